@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(CapekConsole VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CAPEK_BUILD_TESTS "Build the test suite" ON)
+option(CAPEK_BUILD_BENCH "Build the benchmarks (the bench target)" ON)
+option(CAPEK_WERROR "Treat warnings as errors (CI)" OFF)
+option(CAPEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CAPEK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CAPEK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(resources)
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(CAPEK_BUILD_TESTS OR CAPEK_BUILD_BENCH)
+  # KDL is a test oracle and a benchmark baseline only: it is never linked into the product.
+  find_package(orocos_kdl REQUIRED)
+endif()
+if(CAPEK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CAPEK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+# The headless CLI. It links the core only; KDL never enters the product (the KDL
+# baseline lives in bench/capek-bench, which `capek bench` runs).
+add_executable(capek
+  main.cpp
+  cli_args.cpp
+  cmd_bench.cpp
+  cmd_kinematics.cpp
+)
+target_link_libraries(capek PRIVATE capek_core)
+target_compile_definitions(capek PRIVATE CAPEK_VERSION="${PROJECT_VERSION}")
+set_target_properties(capek PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,62 @@
+// capek: the headless command line of Capek Console, for scripts. Output is JSON or CSV,
+// errors are one line on stderr naming the argument, and bad usage exits with 2.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+
+namespace {
+
+constexpr const char* kHelp = R"(capek — headless command line of Capek Console (KUKA LBR iiwa 7 shoe-cleaning cell)
+
+Usage: capek COMMAND [OPTIONS]
+
+Commands:
+  fk --joints q1 … q7            forward kinematics (radians) → JSON {T, delta, points{S,E,W,F}}
+  ik --pose r11 r12 r13 px r21 r22 r23 py r31 r32 r33 pz --delta D
+                                 the 8 analytic IK solutions → JSON {solutions: [8 × {q, valid, reason}]}
+  ik --batch FILE|-              one line of 13 numbers (12 pose values, then δ) per solve; one JSON line each
+  bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
+  bench kinematics [--json]      FK + Jacobian + pseudo-inverses
+  help, --help                   this text
+  --version                      the version
+
+Common options:
+  --description FILE             robot description YAML (default: the built-in resources/robots/iiwa7.yaml)
+
+Joint values accept "q1 q2 … q7" or "q1,q2,…,q7". Angles are radians, lengths metres.
+Exit codes: 0 success, 1 run-time failure, 2 bad arguments or settings.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace capek::cli;
+  if (argc < 2) {
+    std::fputs(kHelp, stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  if (command == "help" || command == "--help" || command == "-h") {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (command == "--version") {
+    std::printf("capek %s\n", CAPEK_VERSION);
+    return 0;
+  }
+  try {
+    if (command == "bench") return cmd_bench(argc, argv);
+    Args args(command, std::vector<std::string>(argv + 2, argv + argc));
+    if (command == "fk") return cmd_fk(args);
+    if (command == "ik") return cmd_ik(args);
+    throw UsageError("unknown command '" + command + "' (see capek --help)");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "capek: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "capek: %s: %s\n", command.c_str(), e.what());
+    return 1;
+  }
+}

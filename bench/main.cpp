@@ -1,0 +1,50 @@
+// capek-bench: the benchmarks behind `capek bench`. It links KDL as the baseline, which is why it
+// is a program of its own: KDL never enters capek_core or the capek executable.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "bench.hpp"
+#include "bench_common.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(capek-bench — benchmarks of the Capek core against KDL
+
+Usage: capek-bench NAME [OPTIONS]
+
+  ik [--poses N] [--json] [--seed S]   analytic IK (all 8 columns) vs KDL ChainIkSolverPos_NR_JL
+                                       on N reachable poses (default 10000)
+  kinematics [--json] [--seed S]       FK + flange Jacobian + damped pseudo-inverses vs KDL FK + Jacobian
+  help, --help                         this text
+
+--json prints exactly one JSON object. Exit codes: 0 success, 1 run-time failure, 2 bad arguments.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace capek::bench;
+  if (argc < 2) {
+    std::fputs("capek-bench: missing benchmark name: ik or kinematics (see capek-bench --help)\n", stderr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "help" || name == "--help" || name == "-h") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (name == "ik") return run_ik(args);
+    if (name == "kinematics") return run_kinematics(args);
+    throw UsageError("unknown benchmark '" + name + "' (expected ik or kinematics)");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "capek-bench %s: %s\n", name.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "capek-bench %s: %s\n", name.c_str(), e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,78 @@
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "model/types.hpp"
+
+namespace capek {
+
+// Enumerations with FRI's numeric values (shared/docs/fri-protocol.md §2.1), so the FRI link
+// can map them one to one and the simulated cell speaks the same language.
+enum class SessionState : std::uint8_t {
+  Idle = 0,
+  MonitoringWait = 1,
+  MonitoringReady = 2,
+  CommandingWait = 3,
+  CommandingActive = 4
+};
+enum class ConnectionQuality : std::uint8_t { Poor = 0, Fair = 1, Good = 2, Excellent = 3 };
+enum class SafetyState : std::uint8_t { Normal = 0, StopLevel0 = 1, StopLevel1 = 2, StopLevel2 = 3 };
+enum class OperationMode : std::uint8_t { Test1 = 0, Test2 = 1, Automatic = 2 };
+enum class DriveState : std::uint8_t { Off = 0, Transitioning = 1, Active = 2 };
+enum class ControlMode : std::uint8_t { Position = 0, CartesianImpedance = 1, JointImpedance = 2, None = 3 };
+enum class ClientCommandMode : std::uint8_t { None = 0, JointPosition = 1, Wrench = 2, Torque = 3, CartesianPose = 4 };
+
+const char* to_string(SessionState s);
+const char* to_string(ConnectionQuality q);
+const char* to_string(SafetyState s);
+const char* to_string(OperationMode m);
+const char* to_string(DriveState d);
+
+inline constexpr int kIoSignals = 40;  // the I/O box's 40 terminals (thesis 1: I/O box)
+
+// The emergency-stop circuits of the cell (thesis 1). Each is true while that stop is active.
+struct EStopInputs {
+  bool smartpad = false;            // the smartPAD's own e-stop
+  bool external_channel_a = false;  // external button, circuit on signals 1 and 2 (NC: open = active)
+  bool external_channel_b = false;  // external button, circuit on signals 10 and 11
+  bool partner = false;             // the partner robot's cross-linked circuit (or the jumper plug removed)
+  bool any() const { return smartpad || external_channel_a || external_channel_b || partner; }
+};
+
+// Everything measured in one cycle (libfranka's discipline: one plain struct, units in names).
+// Torque sign convention (KUKA's): external torques are positive along the generalised force
+// the environment applies, so a flange force F gives tau_ext = Jᵀ F and the flange wrench
+// (Jᵀ)⁺ tau_ext is F itself — a weight hanging on the flange reads as negative f_z.
+struct RobotState {
+  double time_s = 0;                                   // controller time
+  std::uint64_t cycle = 0;                             // count of exchanges since the session began
+  JointVector q_rad = JointVector::Zero();             // Θ_m, measured
+  JointVector q_commanded_rad = JointVector::Zero();   // Θ_c, as the controller last accepted it
+  JointVector tau_measured_nm = JointVector::Zero();   // τ_m
+  JointVector tau_commanded_nm = JointVector::Zero();  // τ_c, the controller's model (gravity + dynamics)
+  JointVector tau_ext_nm = JointVector::Zero();        // τ_ext = τ_m − τ_c
+  SessionState session = SessionState::Idle;
+  ConnectionQuality quality = ConnectionQuality::Poor;
+  SafetyState safety = SafetyState::Normal;
+  OperationMode operation_mode = OperationMode::Automatic;
+  std::array<DriveState, kJoints> drives{};
+  ControlMode control_mode = ControlMode::Position;
+  ClientCommandMode command_mode = ClientCommandMode::JointPosition;
+  EStopInputs estop;
+  std::array<bool, kIoSignals> io{};  // the I/O box terminals, index = signal number − 1
+  bool brush_output = false;          // the brush motor's I/O output as the controller reports it
+
+  bool drives_active() const {
+    for (auto d : drives)
+      if (d != DriveState::Active) return false;
+    return true;
+  }
+};
+
+// One cycle's command to the robot: joint positions (KUKA's joint-position mode) and outputs.
+struct RobotCommand {
+  JointVector q_rad = JointVector::Zero();
+  bool brush_on = false;
+};
+
+}  // namespace capek

@@ -1,0 +1,146 @@
+// The capek command line as a script uses it: real processes, JSON on stdout, one-line
+// errors naming the argument and exit code 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "kinematics/inverse_kinematics.hpp"
+#include "model/forward_kinematics.hpp"
+#include "process.hpp"
+#include "util/json_value.hpp"
+
+namespace capek {
+namespace {
+
+testing::ProcessResult capek(const std::vector<std::string>& args, const std::string& input = "") {
+  return testing::run_process(CAPEK_EXE, args, input);
+}
+
+JsonValue json(const std::string& text) {
+  std::string err;
+  auto v = JsonValue::parse(text, &err);
+  EXPECT_TRUE(v.has_value()) << err << " in: " << text;
+  return v.value_or(JsonValue());
+}
+
+void expect_usage_error(const std::vector<std::string>& args, const std::string& names) {
+  const auto r = capek(args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(names), std::string::npos) << "stderr: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+const JointVector kP3 = (JointVector() << 0, 0.3928, 0, -1.1781, 0, 1.5709, 0).finished();
+
+TEST(Cli, FkAnswersOneJsonObject) {
+  const auto r = capek({"fk", "--joints", "0", "0.3928", "0", "-1.1781", "0", "1.5709", "0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const JsonValue v = json(r.out);
+  ASSERT_EQ(v["T"].size(), 16u);
+  const KinematicState k = forward_kinematics(RobotDescription::builtin(), kP3);
+  for (int i = 0; i < 16; ++i) EXPECT_DOUBLE_EQ(v["T"][i].as_number(), k.flange.matrix()(i / 4, i % 4));
+  EXPECT_DOUBLE_EQ(v["points"]["W"][2].as_number(), k.W.z());
+  EXPECT_DOUBLE_EQ(v["points"]["S"][2].as_number(), 0.34);
+  EXPECT_NEAR(v["delta"].as_number(), 0, 1e-12);
+  // Comma-separated joints are the same call.
+  EXPECT_EQ(capek({"fk", "--joints", "0,0.3928,0,-1.1781,0,1.5709,0"}).out, r.out);
+}
+
+TEST(Cli, IkAnswersEightColumnsAndRecoversFk) {
+  const RobotDescription& robot = RobotDescription::builtin();
+  const JointVector q = (JointVector() << 0.3, 0.7, 0.1, -1.2, 0.5, 0.9, -0.6).finished();  // q3 flipped by π: -174°
+  const Pose t = forward_kinematics(robot, q).flange;
+  std::vector<std::string> args{"ik", "--pose"};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) {
+      std::ostringstream s;
+      s.precision(17);
+      s << t.matrix()(r, c);
+      args.push_back(s.str());
+    }
+  std::ostringstream d;
+  d.precision(17);
+  d << arm_angle(robot, q);
+  args.insert(args.end(), {"--delta", d.str()});
+  const auto r = capek(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const JsonValue v = json(r.out);
+  ASSERT_EQ(v["solutions"].size(), 8u);
+  int recovered = 0, invalid_with_q = 0;
+  for (const auto& s : v["solutions"].as_array()) {
+    ASSERT_TRUE(s["valid"].is_bool());
+    ASSERT_TRUE(s["reason"].is_string());
+    if (!s["valid"].as_bool()) {
+      EXPECT_FALSE(s["reason"].as_string().empty());
+      invalid_with_q += s["q"].size() == 7;
+      continue;
+    }
+    ASSERT_EQ(s["q"].size(), 7u);
+    double err = 0;
+    for (int i = 0; i < 7; ++i) err = std::max(err, std::abs(s["q"][i].as_number() - q[i]));
+    recovered += err < 1e-10;
+  }
+  EXPECT_EQ(recovered, 1);
+  EXPECT_GT(invalid_with_q, 0);  // limit-violating columns still carry their q
+}
+
+TEST(Cli, IkBatchStreamsOneLinePerInputLineInOrder) {
+  std::string input;
+  const RobotDescription& robot = RobotDescription::builtin();
+  std::vector<JointVector> qs;
+  for (int n = 0; n < 5; ++n) {
+    JointVector q = kP3;
+    q[0] = -0.8 + 0.4 * n;
+    qs.push_back(q);
+    const Pose t = forward_kinematics(robot, q).flange;
+    std::ostringstream s;
+    s.precision(17);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) s << t.matrix()(r, c) << ' ';
+    s << arm_angle(robot, q) << '\n';
+    input += s.str();
+  }
+  const auto r = capek({"ik", "--batch", "-"}, input);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    const JsonValue v = json(line);
+    ASSERT_LT(n, 5);
+    const ArmConfiguration cfg = configuration_of(robot, qs[n]);
+    const JsonValue& col = v["solutions"][static_cast<std::size_t>(cfg.column())];
+    ASSERT_TRUE(col["valid"].as_bool()) << line;
+    EXPECT_NEAR(col["q"][0].as_number(), qs[n][0], 1e-10);
+    ++n;
+  }
+  EXPECT_EQ(n, 5);
+  // A bad line: an error object in its place, a message naming the line, exit code 2.
+  const auto bad = capek({"ik", "--batch", "-"}, input.substr(0, input.find('\n') + 1) + "1 2 3\n");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("-:2"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.out.find("\"error\""), std::string::npos);
+}
+
+TEST(Cli, BadArgumentsNameTheArgument) {
+  expect_usage_error({"fk", "--joints", "1", "2", "3"}, "--joints");
+  expect_usage_error({"fk", "--joints", "0", "0", "0", "0", "0", "0", "nan"}, "--joints");
+  expect_usage_error({"fk"}, "--joints");
+  expect_usage_error({"fk", "--joints", "0,0,0,0,0,0,0", "--bogus"}, "--bogus");
+  expect_usage_error({"ik", "--pose", "1", "0", "0", "0.5"}, "--pose");
+  expect_usage_error({"ik", "--pose", "1", "0", "0", "0.5", "0", "1", "0", "0", "0", "0", "1", "0.5"}, "--delta");
+  expect_usage_error({"ik", "--batch", "/nonexistent/file"}, "--batch");
+  expect_usage_error({"fk", "--description", "/nonexistent.yaml", "--joints", "0,0,0,0,0,0,0"}, "--description");
+  expect_usage_error({"frobnicate"}, "frobnicate");
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  const auto r = capek({"--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* w : {"fk", "ik", "--batch", "bench"}) EXPECT_NE(r.out.find(w), std::string::npos) << w;
+}
+
+}  // namespace
+}  // namespace capek
