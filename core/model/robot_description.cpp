@@ -33,6 +33,12 @@ bool RobotDescription::within_limits(const JointVector& q, double tolerance_rad)
   return true;
 }
 
+bool RobotDescription::has_inertials() const {
+  for (const auto& j : joints)
+    if (!j.inertial) return false;
+  return true;
+}
+
 const RobotDescription& RobotDescription::builtin() {
   static const RobotDescription desc = [] {
     auto loaded = load_robot_yaml_text(resources::builtin_iiwa7_yaml(), "<built-in resources/robots/iiwa7.yaml>");
