@@ -21,10 +21,14 @@ endif()
 if(CAPEK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's -Wmaybe-uninitialized misfires under the sanitizers' instrumentation (std::variant,
+  # std::optional); the Release build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)  # Debian libmujoco-dev 2.2.2 (its config needs libqhull-dev)
 
 add_subdirectory(resources)
 add_subdirectory(core)

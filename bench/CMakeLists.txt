@@ -8,10 +8,11 @@ add_executable(capek-bench
   bench_common.cpp
   bench_ik.cpp
   bench_kinematics.cpp
+  bench_sim.cpp
   ${PROJECT_SOURCE_DIR}/tests/tests_support/kdl_chain.cpp
 )
 target_include_directories(capek-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests/tests_support)
-target_link_libraries(capek-bench PRIVATE capek_core ${orocos_kdl_LIBRARIES} benchmark::benchmark)
+target_link_libraries(capek-bench PRIVATE capek_core ${orocos_kdl_LIBRARIES} benchmark::benchmark mujoco::mujoco)
 # Beside capek, where `capek bench` looks for it.
 set_target_properties(capek-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
@@ -19,6 +20,7 @@ set_target_properties(capek-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 add_custom_target(bench
   COMMAND capek-bench ik --json
   COMMAND capek-bench kinematics --json
+  COMMAND capek-bench sim --json
   USES_TERMINAL
   COMMENT "Running capek-bench (ik, kinematics)"
 )

@@ -8,5 +8,6 @@ namespace capek::bench {
 // arguments and return the exit code otherwise.
 int run_ik(const std::vector<std::string>& args);
 int run_kinematics(const std::vector<std::string>& args);
+int run_sim(const std::vector<std::string>& args);
 
 }  // namespace capek::bench

@@ -17,6 +17,7 @@ Usage: capek-bench NAME [OPTIONS]
   ik [--poses N] [--json] [--seed S]   analytic IK (all 8 columns) vs KDL ChainIkSolverPos_NR_JL
                                        on N reachable poses (default 10000)
   kinematics [--json] [--seed S]       FK + flange Jacobian + damped pseudo-inverses vs KDL FK + Jacobian
+  sim [--seconds S] [--json]           the simulated cell free-running, brush on the shoe, vs bare MuJoCo
   help, --help                         this text
 
 --json prints exactly one JSON object. Exit codes: 0 success, 1 run-time failure, 2 bad arguments.
@@ -27,7 +28,7 @@ Usage: capek-bench NAME [OPTIONS]
 int main(int argc, char** argv) {
   using namespace capek::bench;
   if (argc < 2) {
-    std::fputs("capek-bench: missing benchmark name: ik or kinematics (see capek-bench --help)\n", stderr);
+    std::fputs("capek-bench: missing benchmark name: ik, kinematics or sim (see capek-bench --help)\n", stderr);
     return 2;
   }
   const std::string name = argv[1];
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
   try {
     if (name == "ik") return run_ik(args);
     if (name == "kinematics") return run_kinematics(args);
-    throw UsageError("unknown benchmark '" + name + "' (expected ik or kinematics)");
+    if (name == "sim") return run_sim(args);
+    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics or sim)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek-bench %s: %s\n", name.c_str(), e.what());
     return 2;

@@ -1,11 +1,19 @@
-# Resource files compiled into the core, so the programs run with no files beside them.
-set(_embed_out ${CMAKE_CURRENT_BINARY_DIR}/embedded_iiwa7_yaml.cpp)
-add_custom_command(
-  OUTPUT ${_embed_out}
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/robots/iiwa7.yaml -DOUT=${_embed_out}
-          -DNAME=builtin_iiwa7_yaml -DNS=capek::resources -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/iiwa7.yaml ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  COMMENT "Embedding robots/iiwa7.yaml")
-add_library(capek_resources STATIC ${_embed_out})
+# Resource files compiled into the core, so the programs run with no files beside them and
+# each file stays the one source of its numbers.
+set(_embedded)
+function(capek_embed file function_name)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/embedded_${function_name}.cpp)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/${file} -DOUT=${out} -DNAME=${function_name}
+            -DNS=capek::resources -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${file} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    COMMENT "Embedding ${file}")
+  set(_embedded ${_embedded} ${out} PARENT_SCOPE)
+endfunction()
+capek_embed(robots/iiwa7.yaml builtin_iiwa7_yaml)
+capek_embed(sim/cell.yaml builtin_cell_yaml)
+capek_embed(io/io-box.yaml builtin_io_box_yaml)
+capek_embed(poses.yaml builtin_poses_yaml)
+add_library(capek_resources STATIC ${_embedded})
 target_include_directories(capek_resources PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-set(CAPEK_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)

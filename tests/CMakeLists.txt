@@ -9,6 +9,8 @@ add_executable(capek_unit_tests
   unit/test_ik_thesis.cpp
   unit/test_ik_properties.cpp
   unit/test_json_writer.cpp
+  unit/test_analysis.cpp
+  unit/test_csv_record.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_unit_tests PRIVATE tests_support)
@@ -26,6 +28,13 @@ add_library(capek_test_support STATIC tests_support/process.cpp)
 target_include_directories(capek_test_support PUBLIC tests_support)
 add_executable(capek_cli_tests cli/test_cli.cpp)
 target_link_libraries(capek_cli_tests PRIVATE capek_core capek_test_support GTest::gtest_main)
-target_compile_definitions(capek_cli_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>")
+target_compile_definitions(capek_cli_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>" CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(capek_cli_tests capek)
 gtest_discover_tests(capek_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Closed loop on the simulated cell (core + MuJoCo).
+add_executable(capek_sim_tests sim/test_simulated_cell.cpp sim/test_cell_settings.cpp)
+target_link_libraries(capek_sim_tests PRIVATE capek_core GTest::gtest_main)
+target_include_directories(capek_sim_tests PRIVATE sim)
+target_compile_definitions(capek_sim_tests PRIVATE CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(capek_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

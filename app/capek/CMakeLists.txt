@@ -5,6 +5,7 @@ add_executable(capek
   cli_args.cpp
   cmd_bench.cpp
   cmd_kinematics.cpp
+  cmd_sim.cpp
 )
 target_link_libraries(capek PRIVATE capek_core)
 target_compile_definitions(capek PRIVATE CAPEK_VERSION="${PROJECT_VERSION}")

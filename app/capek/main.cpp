@@ -17,6 +17,10 @@ Commands:
   ik --pose r11 r12 r13 px r21 r22 r23 py r31 r32 r33 pz --delta D
                                  the 8 analytic IK solutions → JSON {solutions: [8 × {q, valid, reason}]}
   ik --batch FILE|-              one line of 13 numbers (12 pose values, then δ) per solve; one JSON line each
+  sim --pose NAME|q1,…,q7 --duration S --out DIR [--tool none|flange|brush] [--brush on|off|on@T[-T2]]
+      [--push FX,FY,FZ@T0-T1]… [--step JOINT,RAD@T] [--estop SOURCE@T[-T2]]… [--seed N] [--realtime]
+      [--settings CELL.yaml]     hold a pose on the simulated cell → DIR/samples.csv + DIR/meta.json
+                                 (SOURCE: smartpad, external, external-a, external-b, partner; released at T2)
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   help, --help                   this text
@@ -51,6 +55,7 @@ int main(int argc, char** argv) {
     Args args(command, std::vector<std::string>(argv + 2, argv + argc));
     if (command == "fk") return cmd_fk(args);
     if (command == "ik") return cmd_ik(args);
+    if (command == "sim") return cmd_sim(args, std::vector<std::string>(argv, argv + argc));
     throw UsageError("unknown command '" + command + "' (see capek --help)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek: %s\n", e.what());

@@ -2,13 +2,20 @@
 // errors naming the argument and exit code 2.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "kinematics/inverse_kinematics.hpp"
 #include "model/forward_kinematics.hpp"
 #include "process.hpp"
+#include "record/csv_reader.hpp"
+#include "record/csv_sample_writer.hpp"
 #include "util/json_value.hpp"
+#include "util/text_file.hpp"
 
 namespace capek {
 namespace {
@@ -136,10 +143,90 @@ TEST(Cli, BadArgumentsNameTheArgument) {
   expect_usage_error({"frobnicate"}, "frobnicate");
 }
 
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("capek_cli_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+TEST(CliSim, WritesTheSampleFormatAndMeta) {
+  const std::string out = temp_dir("sim");
+  const auto r =
+      capek({"sim", "--pose", "P3", "--duration", "1", "--push", "0,0,-20@0.5-0.8", "--seed", "3", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable t = read_csv_file(out + "/samples.csv");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.names, CsvSampleWriter::header(false));
+  EXPECT_EQ(t.rows(), 101u);  // t = 0 … 1 s at 10 ms
+  EXPECT_DOUBLE_EQ(t.column("t_s")->back(), 1.0);
+  EXPECT_NEAR(t.column("fz_n")->at(70) - t.column("fz_n")->at(40), -20, 1.5);
+  const auto meta = JsonValue::parse(read_text_file(out + "/meta.json").value());
+  ASSERT_TRUE(meta.has_value());
+  EXPECT_EQ((*meta)["random_seed"].as_number(), 3);
+  EXPECT_EQ((*meta)["tool"].as_string(), "brush");
+  EXPECT_DOUBLE_EQ((*meta)["period_s"].as_number(), 0.01);
+  std::filesystem::remove_all(out);
+}
+
+TEST(CliSim, SameSeedGivesByteIdenticalSamples) {
+  const std::string a = temp_dir("det_a"), b = temp_dir("det_b");
+  for (const auto& out : {a, b}) {
+    const auto r =
+        capek({"sim", "--pose", "P5", "--duration", "1.5", "--brush", "on@0.5", "--seed", "11", "--out", out});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_EQ(read_text_file(a + "/samples.csv").value(), read_text_file(b + "/samples.csv").value());
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+TEST(CliSim, EStopIsRecordedAndReleased) {
+  const std::string out = temp_dir("estop");
+  const auto r = capek({"sim", "--pose", "P3", "--duration", "1", "--estop", "external@0.3-0.6", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable t = read_csv_file(out + "/samples.csv");
+  const auto& estop = *t.column("estop");
+  EXPECT_EQ(estop.at(20), 0);
+  EXPECT_EQ(estop.at(40), 1);
+  EXPECT_EQ(estop.at(80), 0);
+  const auto meta = JsonValue::parse(read_text_file(out + "/meta.json").value());
+  EXPECT_NE((*meta)["cabinet_events"][0]["event"].as_string().find("emergency stop"), std::string::npos);
+  std::filesystem::remove_all(out);
+}
+
+TEST(CliSim, BadArgumentsAndSettingsWriteNothing) {
+  const std::string out = temp_dir("bad");
+  const std::string settings = out + "_cell.yaml";
+  std::string cell = read_text_file(std::string(CAPEK_SOURCE_DIR) + "/resources/sim/cell.yaml").value();
+  cell.replace(cell.find("mass_kg: 2.645"), 14, "mass_kg: -2.645");
+  {
+    std::ofstream f(settings);
+    f << cell;
+  }
+  const std::vector<std::vector<std::string>> cases = {
+      {"sim", "--pose", "P9", "--duration", "1", "--out", out},
+      {"sim", "--pose", "P3", "--duration", "1", "--push", "25,0,0", "--out", out},
+      {"sim", "--pose", "P3", "--duration", "-1", "--out", out},
+      {"sim", "--pose", "P3", "--duration", "1", "--tool", "none", "--brush", "on", "--out", out},
+      {"sim", "--pose", "P3", "--duration", "1", "--estop", "door@1", "--out", out},
+      {"sim", "--pose", "P3", "--duration", "1", "--step", "9,0.01@0.2", "--out", out},
+      {"sim", "--pose", "P3", "--duration", "1", "--settings", settings, "--out", out},
+      {"sim", "--pose", "P3", "--duration", "1"},
+  };
+  const std::vector<std::string> names = {"--pose",  "--push", "--duration",          "--brush",
+                                          "--estop", "--step", "brush_motor.mass_kg", "--out"};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    expect_usage_error(cases[i], names[i]);
+    EXPECT_FALSE(std::filesystem::exists(out)) << "case " << i << " created output";
+  }
+  std::filesystem::remove(settings);
+}
+
 TEST(Cli, HelpListsTheCommands) {
   const auto r = capek({"--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* w : {"fk", "ik", "--batch", "bench"}) EXPECT_NE(r.out.find(w), std::string::npos) << w;
+  for (const char* w : {"fk", "ik", "--batch", "sim", "--estop", "bench"})
+    EXPECT_NE(r.out.find(w), std::string::npos) << w;
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 #pragma once
 #include <string_view>
 
+// The shipped resource files, compiled in verbatim (cmake/EmbedText.cmake).
 namespace capek::resources {
-// The text of resources/robots/iiwa7.yaml, compiled in.
-std::string_view builtin_iiwa7_yaml();
+std::string_view builtin_iiwa7_yaml();   // robots/iiwa7.yaml
+std::string_view builtin_cell_yaml();    // sim/cell.yaml
+std::string_view builtin_io_box_yaml();  // io/io-box.yaml
+std::string_view builtin_poses_yaml();   // poses.yaml
 }  // namespace capek::resources

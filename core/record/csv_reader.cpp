@@ -1,0 +1,270 @@
+#include "record/csv_reader.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <set>
+#include <system_error>
+#include <utility>
+
+namespace capek {
+namespace {
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t';
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+struct Line {
+  std::string_view text;  // without the '\n'
+  bool terminated = false;
+};
+
+Line next_line(std::string_view text, std::size_t& pos) {
+  Line l;
+  const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
+  const std::size_t end = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) : text.size();
+  l.text = text.substr(pos, end - pos);
+  l.terminated = nl != nullptr;
+  pos = nl ? end + 1 : end;
+  return l;
+}
+
+struct RowStatus {
+  enum Kind { kOk, kTooFew, kTooMany, kBadNumber } kind = kOk;
+  std::size_t column = 0;          // 0-based character offset of the offending field
+  std::size_t fields = 0;          // fields seen (for the messages)
+  bool field_reaches_end = false;  // kBadNumber: the bad field is the line's last
+  std::string_view field;          // kBadNumber: the field's text
+};
+
+// Parses one data line into `out` (sized to the header) in a single pass.
+RowStatus parse_row(std::string_view line, std::vector<double>& out) {
+  RowStatus st;
+  const char* const begin = line.data();
+  const char* const end = begin + line.size();
+  const char* p = begin;
+  const std::size_t n = out.size();
+  for (std::size_t i = 0;; ++i) {
+    const char* const field_start = p;
+    if (i == n) {
+      st.kind = RowStatus::kTooMany;
+      st.column = static_cast<std::size_t>(p - begin);
+      st.fields = n + 1;
+      return st;
+    }
+    while (p < end && is_space(*p)) ++p;
+    const auto r = std::from_chars(p, end, out[i]);
+    const char* q = r.ptr;
+    while (q < end && is_space(*q)) ++q;
+    if (r.ec != std::errc() || (q < end && *q != ',')) {
+      const char* comma = static_cast<const char*>(std::memchr(field_start, ',', end - field_start));
+      st.kind = RowStatus::kBadNumber;
+      st.column = static_cast<std::size_t>(field_start - begin);
+      st.field_reaches_end = comma == nullptr;
+      st.field = std::string_view(field_start, static_cast<std::size_t>((comma ? comma : end) - field_start));
+      return st;
+    }
+    if (q == end) {
+      st.fields = i + 1;
+      if (st.fields < n) {
+        st.kind = RowStatus::kTooFew;
+        st.column = line.size();
+      }
+      return st;
+    }
+    p = q + 1;  // past the comma
+  }
+}
+
+std::string where(std::string_view source, std::size_t line_no, std::size_t column) {
+  return std::string(source) + ":" + std::to_string(line_no) + ":" + std::to_string(column + 1) + ": ";
+}
+
+std::string describe(const RowStatus& st, std::size_t expected) {
+  switch (st.kind) {
+    case RowStatus::kTooFew: return std::to_string(st.fields) + " fields, the header has " + std::to_string(expected);
+    case RowStatus::kTooMany: return "more fields than the header's " + std::to_string(expected);
+    case RowStatus::kBadNumber:
+      return st.field.empty() ? std::string("empty field") : "not a number: '" + std::string(st.field) + "'";
+    case RowStatus::kOk: break;
+  }
+  return {};
+}
+
+// Takes the input one line at a time, so that a file can be streamed through a fixed
+// buffer instead of being held whole beside its table.
+class Parser {
+ public:
+  // `size_hint`: the input's length in bytes, for reserving the columns; 0 if unknown.
+  Parser(std::string_view source, std::size_t size_hint, const CsvReadOptions& options)
+      : source_(source), size_hint_(size_hint), options_(options) {}
+
+  // `line` without its '\n' (a '\r' before it is dropped here); `terminated` is false only
+  // for a last line without a newline. Returns false once parsing is over.
+  bool line(std::string_view line, bool terminated) {
+    if (done_) return false;
+    ++line_no_;
+    const std::size_t raw_bytes = line.size() + (terminated ? 1 : 0);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line_no_ == 1) return header(line);
+    if (line.empty()) {
+      // Blank lines are fine only at the end, as editors leave them: decided by what follows.
+      if (blank_line_ == 0) blank_line_ = line_no_;
+      return true;
+    }
+    if (blank_line_ != 0) return fail(where(source_, blank_line_, 0) + "blank line");
+    const RowStatus st = parse_row(line, row_);
+    if (st.kind != RowStatus::kOk) {
+      const std::string msg = where(source_, line_no_, st.column) + describe(st, row_.size());
+      // What a crash leaves: an unterminated last line cut inside a field or before its end.
+      const bool cut =
+          !terminated && (st.kind == RowStatus::kTooFew || (st.kind == RowStatus::kBadNumber && st.field_reaches_end));
+      if (!cut) return fail(msg);
+      t_.truncated_last_line = true;
+      t_.warning = msg + " (truncated last line, ignored)";
+      done_ = true;
+      return false;
+    }
+    if (line_no_ == 2 && size_hint_ > consumed_) {
+      // Rows are about as long as the first one; this saves the vectors' regrowth copies.
+      const std::size_t estimate = (size_hint_ - consumed_) / raw_bytes + 1;
+      for (auto& c : t_.columns) c.reserve(estimate + estimate / 8);
+    }
+    for (std::size_t i = 0; i < kept_.size(); ++i) t_.columns[i].push_back(row_[kept_[i]]);
+    ++t_.row_count;
+    consumed_ += raw_bytes;
+    return true;
+  }
+
+  CsvTable finish() {
+    if (line_no_ == 0 && !done_) fail(where(source_, 1, 0) + "no header line");
+    return std::move(t_);
+  }
+
+ private:
+  bool header(std::string_view line) {
+    consumed_ = line.size() + 1;
+    if (trim(line).empty()) return fail(where(source_, 1, 0) + "no header line");
+    std::set<std::string_view> seen;
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      const std::string_view name =
+          trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+      if (name.empty()) return fail(where(source_, 1, start) + "empty column name");
+      if (!seen.insert(name).second) {
+        return fail(where(source_, 1, start) + "duplicate column '" + std::string(name) + "'");
+      }
+      if (wanted(name)) {
+        t_.names.emplace_back(name);
+        kept_.push_back(seen.size() - 1);
+      }
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    t_.columns.resize(t_.names.size());
+    row_.resize(seen.size());
+    return true;
+  }
+  bool wanted(std::string_view name) const {
+    if (options_.only_columns.empty()) return true;
+    for (const auto& c : options_.only_columns) {
+      if (c == name) return true;
+    }
+    return false;
+  }
+  bool fail(std::string msg) {
+    t_.error = std::move(msg);
+    done_ = true;
+    return false;
+  }
+
+  std::string_view source_;
+  std::size_t size_hint_;
+  std::size_t consumed_ = 0;
+  std::size_t line_no_ = 0;
+  std::size_t blank_line_ = 0;
+  bool done_ = false;
+  const CsvReadOptions& options_;
+  std::vector<double> row_;        // every field of the line
+  std::vector<std::size_t> kept_;  // the file's column of each of the table's columns
+  CsvTable t_;
+};
+
+}  // namespace
+
+int CsvTable::index_of(std::string_view name) const {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+const std::vector<double>* CsvTable::column(std::string_view name) const {
+  const int i = index_of(name);
+  return i < 0 ? nullptr : &columns[static_cast<std::size_t>(i)];
+}
+
+CsvTable read_csv_text(std::string_view text, std::string_view source, const CsvReadOptions& options) {
+  Parser parser(source, text.size(), options);
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const Line l = next_line(text, pos);
+    if (!parser.line(l.text, l.terminated)) break;
+  }
+  return parser.finish();
+}
+
+CsvTable read_csv_file(const std::string& path, const CsvReadOptions& options) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    CsvTable t;
+    t.error = path + ": cannot open: " + std::strerror(errno);
+    return t;
+  }
+  std::size_t size = 0;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long end = std::ftell(f);
+    if (end > 0) size = static_cast<std::size_t>(end);
+    std::rewind(f);
+  }
+  // Streamed through one buffer: recordings reach gigabytes, and the table is big enough.
+  Parser parser(path, size, options);
+  std::string buffer(std::size_t{1} << 20, '\0');
+  std::size_t filled = 0;  // bytes of buffer in use; [0, filled) starts at a line
+  bool more = true;
+  bool failed = false;
+  while (more) {
+    if (filled == buffer.size()) buffer.resize(buffer.size() * 2);  // a line longer than the buffer
+    const std::size_t got = std::fread(buffer.data() + filled, 1, buffer.size() - filled, f);
+    if (got == 0) {
+      failed = std::ferror(f) != 0;
+      break;
+    }
+    filled += got;
+    const std::string_view data(buffer.data(), filled);
+    std::size_t pos = 0;
+    for (std::size_t nl; more && (nl = data.find('\n', pos)) != std::string_view::npos; pos = nl + 1) {
+      more = parser.line(data.substr(pos, nl - pos), true);
+    }
+    filled -= pos;
+    std::memmove(buffer.data(), buffer.data() + pos, filled);
+  }
+  const int errnum = errno;
+  std::fclose(f);
+  if (failed) {
+    CsvTable t;
+    t.error = path + ": read error: " + std::strerror(errnum);
+    return t;
+  }
+  if (more && filled > 0) parser.line(std::string_view(buffer.data(), filled), false);
+  return parser.finish();
+}
+
+}  // namespace capek

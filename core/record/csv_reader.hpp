@@ -1,0 +1,47 @@
+#pragma once
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace capek {
+
+// A numeric CSV as the recorder writes it (shared/docs/sample-format.md), column-major.
+struct CsvTable {
+  std::vector<std::string> names;            // the header (or the columns asked for), in file order
+  std::vector<std::vector<double>> columns;  // columns[i] belongs to names[i]; each rows() long
+  std::size_t row_count = 0;
+
+  // "SOURCE:LINE:COLUMN: what" (1-based, column in characters) on malformed input, else
+  // empty. The rows before the offending line are kept, so a damaged file still shows.
+  std::string error;
+  // The last line had no newline and was cut short (fewer fields, or a last field that is
+  // not a number yet): what a crash mid-write leaves. It is dropped and `warning` says where;
+  // this alone is not an error.
+  bool truncated_last_line = false;
+  std::string warning;
+
+  bool ok() const { return error.empty(); }
+  std::size_t rows() const { return row_count; }
+  // Index in names/columns, or -1.
+  int index_of(std::string_view name) const;
+  // The column called `name`, or nullptr.
+  const std::vector<double>* column(std::string_view name) const;
+};
+
+struct CsvReadOptions {
+  // Keep only these columns (names absent from the file are skipped); empty keeps all. Every
+  // field is still checked. A recording of hours is gigabytes as doubles, a few columns not.
+  std::vector<std::string> only_columns;
+};
+
+// Reads a whole file, streamed through a 1 MiB buffer. Fields are numbers as std::from_chars
+// reads them ('.' decimal point whatever the locale; nan and inf as to_chars writes them),
+// spaces around them allowed, no quoting, "\n" or "\r\n" line ends, the final newline
+// optional, blank lines at the end ignored. Empty fields and blank lines inside are errors:
+// nothing the recorder writes has them.
+CsvTable read_csv_file(const std::string& path, const CsvReadOptions& options = {});
+// The same for text in memory; `source` names it in messages.
+CsvTable read_csv_text(std::string_view text, std::string_view source = "<text>", const CsvReadOptions& options = {});
+
+}  // namespace capek

@@ -1,0 +1,64 @@
+#pragma once
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "config/config_error.hpp"
+#include "model/types.hpp"
+
+namespace capek {
+
+// A rigid part of the tool: its mass and centre of mass in the flange frame.
+struct ToolPart {
+  double mass_kg = 0;
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();
+};
+
+enum class ToolMount { None, Flange, Brush };  // Brush = extended flange + brush motor
+const char* to_string(ToolMount t);
+
+// Everything about the simulated cell except the robot itself (resources/sim/cell.yaml).
+struct CellSettings {
+  double timestep_s = 0.001;
+  double period_s = 0.01;
+
+  double prefilter_hz = 6;
+  JointVector kp_nm_per_rad, kd_nms_per_rad, armature_kgm2;
+  JointVector torque_noise_nm;
+
+  std::array<double, kJoints> model_mass_scale{};
+  std::array<Eigen::Vector3d, kJoints> model_com_offset_m{};
+
+  ToolMount tool = ToolMount::Brush;
+  ToolPart flange, brush_motor;
+  double motor_axis_rad = 0;
+  Eigen::Vector3d brush_centre_m = Eigen::Vector3d::Zero();
+  double brush_radius_m = 0.04, brush_length_m = 0.1;
+
+  double brush_speed_rpm = 1476, brush_spinup_s = 0.3, brush_unbalance_kgm = 0;
+  double brush_reaction_torque_nm = 0;
+  Eigen::Vector3d brush_on_force_offset_n = Eigen::Vector3d::Zero();
+  double bristle_stiffness_n_per_m = 3000, brush_friction = 0.6;
+
+  bool shoe_present = true;
+  Pose shoe_pose = Pose::Identity();
+  double shoe_stiffness_n_per_m = 8000, shoe_damping_ratio = 0.7, shoe_friction = 0.5;
+
+  std::uint64_t seed = 1;
+
+  // The unit vector of the brush motor's axis in the flange frame.
+  Eigen::Vector3d motor_axis() const;
+  double brush_frequency_hz() const { return brush_speed_rpm / 60.0; }
+  int substeps() const;  // physics steps per control period
+
+  // The compiled-in resources/sim/cell.yaml.
+  static const CellSettings& builtin();
+};
+
+// Validates a whole cell file; every error with file:line:column and key path.
+Loaded<CellSettings> load_cell_yaml_text(std::string_view text, const std::string& file_label);
+Loaded<CellSettings> load_cell_yaml_file(const std::string& path);
+// The same checks for settings changed in code (CLI overrides): empty when valid.
+std::vector<std::string> validate(const CellSettings& s);
+
+}  // namespace capek

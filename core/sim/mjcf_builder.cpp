@@ -1,0 +1,152 @@
+#include "sim/mjcf_builder.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "util/json_writer.hpp"
+
+namespace capek {
+namespace {
+
+std::string num(double v) {
+  return JsonWriter::number(std::abs(v) < 1e-15 ? 0.0 : v);
+}
+std::string vec(const Eigen::Vector3d& v) {
+  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+}
+std::string quat(const Eigen::Matrix3d& r) {
+  const Eigen::Quaterniond q(r);
+  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+std::string full_inertia(const Eigen::Matrix3d& i) {
+  return num(i(0, 0)) + " " + num(i(1, 1)) + " " + num(i(2, 2)) + " " + num(i(0, 1)) + " " + num(i(0, 2)) + " " +
+         num(i(1, 2));
+}
+
+// A solid cylinder's inertia about its centre, axis along z: a stand-in for a tool part
+// whose real inertia nobody measured (its mass and CoM are what matter to the forces).
+Eigen::Matrix3d cylinder_inertia(double m, double r, double h) {
+  const double side = m * (3 * r * r + h * h) / 12, axial = m * r * r / 2;
+  return Eigen::Vector3d(side, side, axial).asDiagonal();
+}
+
+void write_tool(std::ostringstream& x, const CellSettings& s, const Pose& flange, const std::string& ind) {
+  x << ind << "<body name=\"tool_flange\" pos=\"" << vec(flange.translation()) << "\" quat=\"" << quat(flange.linear())
+    << "\">\n";
+  x << ind << "  <inertial pos=\"" << vec(s.flange.com_m) << "\" mass=\"" << num(s.flange.mass_kg)
+    << "\" fullinertia=\"" << full_inertia(cylinder_inertia(s.flange.mass_kg, 0.04, 0.03)) << "\"/>\n";
+  x << ind << "  <geom name=\"extended_flange\" type=\"cylinder\" size=\"0.04 0.015\" pos=\"0 0 0.015\" "
+    << "rgba=\"0.6 0.6 0.65 1\"/>\n";
+  if (s.tool == ToolMount::Brush) {
+    const Eigen::Vector3d axis = s.motor_axis();
+    x << ind << "  <body name=\"brush_motor\">\n";
+    x << ind << "    <inertial pos=\"" << vec(s.brush_motor.com_m) << "\" mass=\"" << num(s.brush_motor.mass_kg)
+      << "\" fullinertia=\"" << full_inertia(cylinder_inertia(s.brush_motor.mass_kg, 0.05, 0.12)) << "\"/>\n";
+    x << ind << "    <geom name=\"bracket\" type=\"box\" size=\"0.02 0.02 0.05\" pos=\"0 0 0.08\" "
+      << "rgba=\"0.3 0.3 0.3 1\"/>\n";
+    x << ind << "    <geom name=\"motor\" type=\"cylinder\" size=\"0.045 0.06\" pos=\"" << vec(s.brush_motor.com_m)
+      << "\" zaxis=\"" << vec(axis) << "\" rgba=\"0.2 0.25 0.35 1\"/>\n";
+    // The bristles: the only part of the robot that touches anything (contype 1).
+    x << ind << "    <geom name=\"brush\" type=\"capsule\" size=\"" << num(s.brush_radius_m) << " "
+      << num(s.brush_length_m / 2) << "\" pos=\"" << vec(s.brush_centre_m) << "\" zaxis=\"" << vec(axis)
+      << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" << num(s.brush_friction)
+      << " 0.005 0.0001\" rgba=\"0.55 0.4 0.2 1\"/>\n";
+    x << ind << "    <site name=\"brush_centre\" pos=\"" << vec(s.brush_centre_m) << "\"/>\n";
+    x << ind << "  </body>\n";
+  }
+  x << ind << "</body>\n";
+}
+
+// A shoe about 28 cm long from primitives: sole, toe, vamp, quarters and heel, on a stand.
+void write_scene(std::ostringstream& x, const CellSettings& s) {
+  const std::string env =
+      "contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\"" + num(s.shoe_friction) + " 0.005 0.0001\"";
+  const Eigen::Vector3d p = s.shoe_pose.translation();
+  x << "    <geom name=\"stand_post\" type=\"cylinder\" size=\"0.03 " << num(std::max(0.01, (p.z() - 0.01) / 2))
+    << "\" pos=\"" << num(p.x()) << " " << num(p.y()) << " " << num(std::max(0.01, (p.z() - 0.01) / 2)) << "\" " << env
+    << " rgba=\"0.5 0.5 0.5 1\"/>\n";
+  x << "    <body name=\"shoe\" pos=\"" << vec(p) << "\" quat=\"" << quat(s.shoe_pose.linear()) << "\">\n";
+  x << "      <geom name=\"stand_plate\" type=\"box\" size=\"0.16 0.07 0.005\" pos=\"0 0 -0.005\" " << env
+    << " rgba=\"0.45 0.45 0.45 1\"/>\n";
+  const char* leather = " rgba=\"0.35 0.2 0.1 1\"/>\n";
+  x << "      <geom name=\"shoe_sole\" type=\"box\" size=\"0.14 0.05 0.012\" pos=\"0 0 0.012\" " << env
+    << " rgba=\"0.15 0.15 0.15 1\"/>\n";
+  x << "      <geom name=\"shoe_toe\" type=\"ellipsoid\" size=\"0.05 0.045 0.035\" pos=\"0.09 0 0.035\" " << env
+    << leather;
+  x << "      <geom name=\"shoe_vamp\" type=\"ellipsoid\" size=\"0.08 0.048 0.05\" pos=\"0.02 0 0.05\" " << env
+    << leather;
+  x << "      <geom name=\"shoe_quarters\" type=\"box\" size=\"0.05 0.05 0.045\" pos=\"-0.07 0 0.057\" " << env
+    << leather;
+  x << "      <geom name=\"shoe_heel\" type=\"box\" size=\"0.025 0.045 0.03\" pos=\"-0.115 0 0.042\" " << env
+    << leather;
+  x << "    </body>\n";
+}
+
+}  // namespace
+
+std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, const MjcfOptions& o) {
+  std::ostringstream x;
+  x << "<mujoco model=\"capek_cell\">\n"
+    << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+    << "  <option timestep=\"" << num(s.timestep_s) << "\" integrator=\"Euler\" cone=\"elliptic\" "
+    << "gravity=\"0 0 -9.81\"/>\n"
+    << "  <size njmax=\"200\" nconmax=\"50\"/>\n"
+    << "  <default><geom contype=\"0\" conaffinity=\"0\" rgba=\"0.95 0.5 0.1 1\"/></default>\n"
+    << "  <worldbody>\n"
+    << "    <geom name=\"floor\" type=\"plane\" size=\"1.5 1.5 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n"
+    << "    <geom name=\"base\" type=\"cylinder\" size=\"0.1 0.075\" pos=\"0 0 0.075\" rgba=\"0.3 0.3 0.3 1\"/>\n";
+  if (o.scene && s.shoe_present) write_scene(x, s);
+  std::string ind = "    ";
+  for (int i = 0; i < kJoints; ++i) {
+    const JointSpec& j = robot.joints[i];
+    // Frame i in frame i−1 at q = 0: Rz(offset)·Tz(d)·Tx(a)·Rx(alpha).
+    const Eigen::Matrix3d rz = Eigen::AngleAxisd(j.theta_offset_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d r = rz * Eigen::AngleAxisd(j.alpha_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Vector3d t = rz * Eigen::Vector3d(j.a_m, 0, j.d_m);
+    // The joint turns about z_{i−1} through o_{i−1}: both written in frame i.
+    const Eigen::Vector3d axis = r.transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d joint_pos = -(r.transpose() * t);
+    LinkInertial in =
+        j.inertial.value_or(LinkInertial{1.0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 1e-3});
+    if (o.perturbed) {
+      const double scale = s.model_mass_scale[i];
+      in.mass_kg *= scale;
+      in.inertia_kgm2 *= scale;
+      in.com_m += s.model_com_offset_m[i];
+    }
+    x << ind << "<body name=\"link" << i + 1 << "\" pos=\"" << vec(t) << "\" quat=\"" << quat(r) << "\">\n";
+    x << ind << "  <joint name=\"j" << i + 1 << "\" type=\"hinge\" pos=\"" << vec(joint_pos) << "\" axis=\""
+      << vec(axis) << "\"";
+    if (o.servo_joints)
+      x << " damping=\"" << num(s.kd_nms_per_rad[i]) << "\" armature=\"" << num(s.armature_kgm2[i]) << "\"";
+    x << "/>\n";
+    x << ind << "  <inertial pos=\"" << vec(in.com_m) << "\" mass=\"" << num(in.mass_kg) << "\" fullinertia=\""
+      << full_inertia(in.inertia_kgm2) << "\"/>\n";
+    // Visual geometry: a capsule along the link from o_{i−1} to o_i, or a joint sphere.
+    if (t.norm() > 1e-9)
+      x << ind << "  <geom type=\"capsule\" size=\"0.06\" fromto=\"" << vec(joint_pos) << " 0 0 0\"/>\n";
+    else
+      x << ind << "  <geom type=\"sphere\" size=\"0.065\"/>\n";
+    if (i == kJoints - 1) {
+      x << ind << "  <site name=\"flange\" pos=\"" << vec(robot.flange_from_frame7.translation()) << "\" quat=\""
+        << quat(robot.flange_from_frame7.linear()) << "\"/>\n";
+      if (o.tool && s.tool != ToolMount::None) write_tool(x, s, robot.flange_from_frame7, ind + "  ");
+    }
+    ind += "  ";
+  }
+  for (int i = kJoints - 1; i >= 0; --i) {
+    ind.resize(ind.size() - 2);
+    x << ind << "</body>\n";
+  }
+  x << "  </worldbody>\n";
+  if (o.servo_joints) {
+    x << "  <actuator>\n";
+    for (int i = 0; i < kJoints; ++i)
+      x << "    <motor name=\"m" << i + 1 << "\" joint=\"j" << i + 1 << "\" gear=\"1\" ctrllimited=\"false\"/>\n";
+    x << "  </actuator>\n";
+  }
+  x << "</mujoco>\n";
+  return x.str();
+}
+
+}  // namespace capek

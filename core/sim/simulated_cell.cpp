@@ -1,0 +1,321 @@
+#include "sim/simulated_cell.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/mjcf_builder.hpp"
+#include "sim/mujoco_model.hpp"
+
+namespace capek {
+namespace {
+
+// solimp "d d 0.001 0.5 2": a constant impedance d, so the contact is a linear spring.
+constexpr double kContactImpedance = 0.5;
+// A sphere about the shoe's body origin that holds the shoe and its plate (mjcf_builder.cpp).
+constexpr double kShoeRadius = 0.2;
+
+// MuJoCo's direct (negative) solref is in acceleration units: a force per penetration of k
+// needs solref = −k(1−d)Â, where Â is the inverse weight of the body that moves.
+void set_contact_stiffness(mjModel* m, int geom, double k_n_per_m, double damping_ratio, double inv_weight) {
+  const double d = kContactImpedance;
+  const double b = 2 * damping_ratio * std::sqrt(k_n_per_m / inv_weight);  // with the moving mass 1/Â
+  m->geom_solref[2 * geom + 0] = -k_n_per_m * (1 - d) * inv_weight;
+  m->geom_solref[2 * geom + 1] = -b * (1 - d) * inv_weight;
+  const double imp[5] = {d, d, 0.001, 0.5, 2};
+  for (int k = 0; k < 5; ++k) m->geom_solimp[5 * geom + k] = imp[k];
+}
+
+}  // namespace
+
+const char* to_string(EStopSource s) {
+  switch (s) {
+    case EStopSource::SmartPad: return "smartPAD";
+    case EStopSource::ExternalA: return "external (signals 1, 2)";
+    case EStopSource::ExternalB: return "external (signals 10, 11)";
+    case EStopSource::Partner: return "partner robot";
+  }
+  return "?";
+}
+
+SimulatedCell::SimulatedCell(const RobotDescription& robot, const CellSettings& settings)
+    : robot_(robot), settings_(settings), rng_(settings.seed) {}
+
+SimulatedCell::~SimulatedCell() = default;
+
+std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& robot, const CellSettings& settings,
+                                                     const JointVector& q0, std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return std::unique_ptr<SimulatedCell>();
+  };
+  if (!robot.has_inertials()) return fail("the robot description has no inertials: the cell cannot be simulated");
+  if (const auto problems = validate(settings); !problems.empty()) return fail("cell settings: " + problems.front());
+  if (!q0.allFinite() || !robot.within_limits(q0)) return fail("the initial pose is outside the joint limits");
+
+  std::unique_ptr<SimulatedCell> cell(new SimulatedCell(robot, settings));
+  cell->sim_ = MujocoModel::from_xml(generate_mjcf(robot, settings, {}), error);
+  if (!cell->sim_) return nullptr;
+  MjcfOptions controller_model;
+  controller_model.tool = controller_model.scene = controller_model.servo_joints = false;
+  controller_model.perturbed = true;
+  cell->model_ = MujocoModel::from_xml(generate_mjcf(robot, settings, controller_model), error);
+  if (!cell->model_) return nullptr;
+
+  const MujocoModel& s = *cell->sim_;
+  cell->flange_site_ = s.site("flange");
+  cell->link7_body_ = s.body("link7");
+  cell->brush_body_ = s.body("brush_motor");
+  cell->brush_geom_ = s.geom("brush");
+  cell->brush_site_ = s.site("brush_centre");
+  cell->shoe_body_ = s.body("shoe");
+
+  // Bristles and leather in series: one contact stiffness, set identically on both geoms
+  // (MuJoCo mixes the two geoms' parameters otherwise).
+  if (cell->brush_geom_ >= 0) {
+    mjModel* m = s.m();
+    const double inv_weight = m->body_invweight0[2 * cell->brush_body_];
+    const double k = 1.0 / (1.0 / settings.bristle_stiffness_n_per_m + 1.0 / settings.shoe_stiffness_n_per_m);
+    for (int g = 0; g < m->ngeom; ++g) {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+      const std::string n = name ? name : "";
+      if (g == cell->brush_geom_ || n.rfind("shoe_", 0) == 0 || n.rfind("stand_", 0) == 0)
+        set_contact_stiffness(m, g, k, settings.shoe_damping_ratio, inv_weight);
+    }
+  }
+
+  mjData* d = s.d();
+  for (int i = 0; i < kJoints; ++i) d->qpos[i] = q0[i];
+  cell->accepted_command_ = cell->filter_r_ = cell->hold_q_ = q0;
+  cell->filter_rd_.setZero();
+  cell->filter_rdd_.setZero();
+  cell->state_.session = SessionState::CommandingActive;
+  cell->state_.quality = ConnectionQuality::Excellent;
+  cell->state_.drives.fill(DriveState::Active);
+  mj_forward(s.m(), d);
+  cell->measure();
+  return cell;
+}
+
+void SimulatedCell::stop(const std::string& reason) {
+  if (!drives_on_) return;
+  drives_on_ = false;
+  stop_reason_ = reason;
+  for (int i = 0; i < kJoints; ++i) hold_q_[i] = sim_->d()->qpos[i];
+}
+
+void SimulatedCell::set_estop(EStopSource source, bool pressed) {
+  switch (source) {
+    case EStopSource::SmartPad: estop_.smartpad = pressed; break;
+    case EStopSource::ExternalA: estop_.external_channel_a = pressed; break;
+    case EStopSource::ExternalB: estop_.external_channel_b = pressed; break;
+    case EStopSource::Partner: estop_.partner = pressed; break;
+  }
+}
+
+void SimulatedCell::set_partner_jumper(bool fitted) {
+  partner_jumper_ = fitted;
+}
+
+bool SimulatedCell::reset() {
+  if (any_estop() || !partner_jumper_) return false;
+  if (!drives_on_) {
+    drives_on_ = true;
+    stop_reason_.clear();
+    for (int i = 0; i < kJoints; ++i) accepted_command_[i] = sim_->d()->qpos[i];
+    filter_r_ = accepted_command_;
+    filter_rd_.setZero();
+    filter_rdd_.setZero();
+  }
+  return true;
+}
+
+const RobotState& SimulatedCell::step(const RobotCommand& command) {
+  // The cabinet's own checks, before anything moves: the safety circuits, then the command.
+  if (any_estop() || !partner_jumper_) {
+    std::string which;
+    if (estop_.smartpad)
+      which = to_string(EStopSource::SmartPad);
+    else if (estop_.external_channel_a)
+      which = to_string(EStopSource::ExternalA);
+    else if (estop_.external_channel_b)
+      which = to_string(EStopSource::ExternalB);
+    else
+      which = partner_jumper_ ? to_string(EStopSource::Partner) : "partner circuit open (no jumper plug)";
+    stop("emergency stop: " + which);
+  }
+  if (drives_on_) {
+    for (int i = 0; i < kJoints && drives_on_; ++i) {
+      const double q = command.q_rad[i];
+      const double max_step = robot_.joints[i].velocity_max_rad_s * settings_.period_s;
+      std::ostringstream why;
+      if (!std::isfinite(q)) {
+        why << "command for joint " << i + 1 << " is not a number";
+      } else if (q < robot_.joints[i].position_min_rad || q > robot_.joints[i].position_max_rad) {
+        why << "command for joint " << i + 1 << " outside its limits";
+      } else if (std::abs(q - accepted_command_[i]) > max_step * (1 + 1e-9)) {
+        why << "command for joint " << i + 1 << " jumps " << std::abs(q - accepted_command_[i])
+            << " rad in one period, beyond v_max·T = " << max_step << " rad";
+      }
+      if (!why.str().empty()) stop(why.str());
+    }
+    if (drives_on_) accepted_command_ = command.q_rad;
+  }
+  brush_output_ = command.brush_on;
+  update_contact_gate();
+  for (int k = 0; k < settings_.substeps(); ++k) physics_step();
+  ++periods_;
+  mj_forward(sim_->m(), sim_->d());
+  measure();
+  return state_;
+}
+
+// Collision detection is a large share of a step, and the only thing that can touch anything is
+// the brush. While the brush is farther from the shoe than both can reach in one period,
+// contacts are switched off; they are back on before the two can meet.
+void SimulatedCell::update_contact_gate() {
+  mjModel* m = sim_->m();
+  const mjData* d = sim_->d();
+  bool near = false;
+  if (brush_site_ >= 0 && shoe_body_ >= 0) {
+    const Eigen::Vector3d brush(d->site_xpos + 3 * brush_site_);
+    const Eigen::Vector3d shoe(d->xpos + 3 * shoe_body_);
+    const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + kShoeRadius;
+    const double travel = 2.0 * settings_.period_s;  // faster than the flange can move in one period
+    near = (brush - shoe).norm() < reach + travel + 0.05;
+  }
+  if (near)
+    m->opt.disableflags &= ~mjDSBL_CONTACT;
+  else
+    m->opt.disableflags |= mjDSBL_CONTACT;
+}
+
+void SimulatedCell::physics_step() {
+  const mjModel* m = sim_->m();
+  mjData* d = sim_->d();
+  const double dt = settings_.timestep_s;
+  mj_step1(m, d);  // positions and velocities: qfrc_bias is now this instant's
+  const double wf = 2 * kPi * settings_.prefilter_hz;
+  for (int i = 0; i < kJoints; ++i) {
+    double& r = filter_r_[i];
+    double& rd = filter_rd_[i];
+    double& rdd = filter_rdd_[i];
+    if (drives_on_) {
+      // The cabinet's interpolation: a critically damped 3rd-order filter on the command, so a
+      // step is met smoothly and asymptotically (thesis 9.3: "of order above two").
+      const double rddd = wf * wf * wf * (accepted_command_[i] - r) - 3 * wf * wf * rd - 3 * wf * rdd;
+      rdd += dt * rddd;
+      rd += dt * rdd;
+      r += dt * rd;
+    } else {
+      r = hold_q_[i];  // brakes: hold where the stop caught the arm
+      rd = rdd = 0;
+    }
+    const double kp = settings_.kp_nm_per_rad[i], kd = settings_.kd_nms_per_rad[i];
+    double tau = kp * (r - d->qpos[i]) + kd * (rd - d->qvel[i]) + d->qfrc_bias[i];
+    const double limit = robot_.joints[i].torque_max_nm;
+    tau = std::clamp(tau, -limit, limit);
+    // −Kd·q̇ is the joint's damping, integrated implicitly by MuJoCo; add it back to ctrl.
+    d->ctrl[i] = tau + kd * d->qvel[i];
+  }
+  apply_external_forces();
+  mj_step2(m, d);
+
+  const double target_hz = brush_output_ && settings_.tool == ToolMount::Brush ? settings_.brush_frequency_hz() : 0;
+  brush_speed_hz_ += (target_hz - brush_speed_hz_) * (1 - std::exp(-dt / settings_.brush_spinup_s));
+  brush_phase_rad_ = std::fmod(brush_phase_rad_ + 2 * kPi * brush_speed_hz_ * dt, 2 * kPi);
+}
+
+void SimulatedCell::apply_external_forces() {
+  mjData* d = sim_->d();
+  // xfrc_applied acts at a body's centre of mass: a force at point p adds (p − CoM) × F.
+  auto apply = [&](int body, const Eigen::Vector3d& point, const Eigen::Vector3d& f, const Eigen::Vector3d& t) {
+    const Eigen::Vector3d com(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
+    const Eigen::Vector3d torque = t + (point - com).cross(f);
+    for (int k = 0; k < 3; ++k) {
+      d->xfrc_applied[6 * body + k] = f[k];
+      d->xfrc_applied[6 * body + 3 + k] = torque[k];
+    }
+  };
+  const Eigen::Vector3d flange(d->site_xpos + 3 * flange_site_);
+  apply(link7_body_, flange, push_.head<3>(), push_.tail<3>());
+  if (brush_body_ < 0) return;
+  // The running brush: its rotor's unbalance spins a force at the rotation frequency, the
+  // motor's reaction torque acts about its axis, and the offset the thesis saw shifts in.
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r_flange(d->site_xmat + 9 * flange_site_);
+  const Eigen::Vector3d axis = r_flange * settings_.motor_axis();
+  const Eigen::Vector3d u1 = r_flange * Eigen::Vector3d::UnitZ().cross(settings_.motor_axis()).normalized();
+  const Eigen::Vector3d u2 = axis.cross(u1);
+  const double w = 2 * kPi * brush_speed_hz_;
+  const double running = settings_.brush_frequency_hz() > 0 ? brush_speed_hz_ / settings_.brush_frequency_hz() : 0;
+  const Eigen::Vector3d unbalance =
+      settings_.brush_unbalance_kgm * w * w * (std::cos(brush_phase_rad_) * u1 + std::sin(brush_phase_rad_) * u2);
+  const Eigen::Vector3d offset = running * settings_.brush_on_force_offset_n;
+  const Eigen::Vector3d reaction = running * settings_.brush_reaction_torque_nm * axis;
+  const Eigen::Vector3d centre(d->site_xpos + 3 * brush_site_);
+  apply(brush_body_, centre, unbalance + offset, reaction);
+}
+
+Eigen::Vector3d SimulatedCell::brush_contact_force() const {
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  if (brush_geom_ < 0) return total;
+  const mjModel* m = sim_->m();
+  const mjData* d = sim_->d();
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != brush_geom_ && con.geom2 != brush_geom_) continue;
+    mjtNum local[6];
+    mj_contactForce(m, d, c, local);
+    // The contact frame's rows are its axes in the world; the force acts on geom2 from geom1.
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(con.frame);
+    Eigen::Vector3d f = frame.transpose() * Eigen::Vector3d(local[0], local[1], local[2]);
+    total += con.geom2 == brush_geom_ ? f : Eigen::Vector3d(-f);
+  }
+  return total;
+}
+
+void SimulatedCell::measure() {
+  const mjModel* m = sim_->m();
+  const mjData* d = sim_->d();
+  RobotState& s = state_;
+  // Time as whole periods: MuJoCo's own clock adds up rounding errors of its timestep.
+  s.time_s = static_cast<double>(periods_) * settings_.period_s;
+  s.cycle = periods_;
+  // The joint torque sensor sits between the gear and the link: the drive's torque, less what
+  // the rotor's own inertia took. Reported in KUKA's sense (the load on the drive), so that
+  // τ_ext = τ_m − τ_c = Jᵀ F for a force F on the flange.
+  mjData* md = model_->d();
+  for (int i = 0; i < kJoints; ++i) {
+    s.q_rad[i] = d->qpos[i];
+    const double sensor = d->actuator_force[i] + d->qfrc_passive[i] - m->dof_armature[i] * d->qacc[i];
+    s.tau_measured_nm[i] = -sensor + settings_.torque_noise_nm[i] * noise_(rng_);
+    md->qpos[i] = d->qpos[i];
+    md->qvel[i] = d->qvel[i];
+    md->qacc[i] = d->qacc[i];
+  }
+  // τ_c: the controller's model (perturbed inertials, no tool) at the measured motion.
+  const mjModel* mm = model_->m();
+  mj_kinematics(mm, md);
+  mj_comPos(mm, md);
+  mj_comVel(mm, md);
+  mjtNum rne[kJoints];
+  mj_rne(mm, md, 1, rne);
+  for (int i = 0; i < kJoints; ++i) {
+    s.tau_commanded_nm[i] = -rne[i];
+    s.tau_ext_nm[i] = s.tau_measured_nm[i] - s.tau_commanded_nm[i];
+  }
+  s.q_commanded_rad = drives_on_ ? accepted_command_ : hold_q_;
+  s.safety = drives_on_ ? SafetyState::Normal : SafetyState::StopLevel1;
+  s.drives.fill(drives_on_ ? DriveState::Active : DriveState::Off);
+  s.estop = estop_;
+  if (!partner_jumper_) s.estop.partner = true;
+  s.io.fill(false);
+  s.io[0] = s.io[1] = !estop_.external_channel_a;  // normally closed: 1 while the circuit is whole
+  s.io[9] = s.io[10] = !estop_.external_channel_b;
+  s.io[2] = s.io[11] = !s.estop.partner;
+  s.io[20] = brush_output_;
+  s.brush_output = brush_output_;
+}
+
+}  // namespace capek

@@ -1,0 +1,215 @@
+// The simulated cell, closed loop on MuJoCo: it must behave like the lab's cell in the ways
+// the controller depends on (thesis chapters 2, 6 and 9).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/spectrum.hpp"
+#include "analysis/step_metrics.hpp"
+#include "sim_fixture.hpp"
+
+namespace capek {
+namespace {
+
+using testing::average;
+using testing::SimRun;
+
+CellSettings with_tool(ToolMount tool) {
+  CellSettings s = CellSettings::builtin();
+  s.tool = tool;
+  return s;
+}
+
+TEST(SimulatedCell, ToolWeightShowsInTheFlangeWrenchAtP3) {
+  SimRun brush = SimRun::start("P3", with_tool(ToolMount::Brush));
+  brush.run(2.0);
+  const double fz = average(brush.column([](const Sample& s) { return s.wrench_raw[2]; }, 0.5));
+  EXPECT_NEAR(fz, -(0.346 + 2.645) * 9.81, 0.5);  // −29.34 N (thesis 2.8 + 6.2)
+
+  // Without a tool only the controller model's error remains: about 0.3 N (README).
+  SimRun bare = SimRun::start("P3", with_tool(ToolMount::None));
+  bare.run(2.0);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_LT(std::abs(average(bare.column([k](const Sample& s) { return s.wrench_raw[k]; }, 0.5))), 0.6) << k;
+  SimRun flange = SimRun::start("P3", with_tool(ToolMount::Flange));
+  flange.run(2.0);
+  const double fz_flange = average(flange.column([](const Sample& s) { return s.wrench_raw[2]; }, 0.5));
+  const double fz_bare = average(bare.column([](const Sample& s) { return s.wrench_raw[2]; }, 0.5));
+  EXPECT_NEAR(fz_flange - fz_bare, -0.346 * 9.81, 0.05);
+}
+
+struct StepRun {
+  std::vector<double> t, u, q, tau;
+};
+
+StepRun joint1_step(const std::string& pose) {
+  SimRun r = SimRun::start(pose, with_tool(ToolMount::None));
+  const double q0 = r.cell->state().q_rad[0];
+  r.run(1.5, [&](double t, RobotCommand& c) {
+    if (t >= 0.2 - 1e-9) c.q_rad[0] = q0 + 0.017;  // one period's maximum travel, 0.01 s · 98 °/s
+  });
+  StepRun s;
+  for (const auto& x : r.samples) {
+    s.t.push_back(x.t_s);
+    s.u.push_back(x.qc_rad[0] - q0);
+    s.q.push_back(x.q_rad[0] - q0);
+    s.tau.push_back(x.tau_m_nm[0]);
+  }
+  EXPECT_TRUE(r.cell->stop_reason().empty()) << r.cell->stop_reason();
+  return s;
+}
+
+TEST(SimulatedCell, JointOneStepSettlesAsymptoticallyDiffersByPoseAndRingsAtP2) {
+  const StepRun p1 = joint1_step("P1"), p2 = joint1_step("P2");
+  for (const StepRun* s : {&p1, &p2}) {
+    const StepMetrics m = step_metrics(s->t, s->q, 0.2, {});
+    ASSERT_TRUE(m.valid);
+    EXPECT_NEAR(s->q.back(), 0.017, 2e-5);
+    EXPECT_LT(m.overshoot, 0.02);  // reached asymptotically
+    EXPECT_GT(m.time_constant_63, 0.02);
+    EXPECT_GE(fitted_model_order(s->t, s->u, s->q, 6), 3);  // of order above two
+  }
+  double diff = 0;
+  for (std::size_t i = 0; i < p1.q.size(); ++i) diff = std::max(diff, std::abs(p1.q[i] - p2.q[i]));
+  EXPECT_GT(diff, 0.017 * 0.002) << "the responses at P1 and P2 must differ";  // q is noise-free
+  // Ringing of the heavily loaded joint: sampled at 100 Hz its ~45 Hz alternates cycle by
+  // cycle (the thesis's "50 Hz"). A second difference passes it and removes the slow motion.
+  auto ringing = [](const StepRun& s) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 22; k < 60; ++k, ++n) {
+      const double d2 = (s.tau[k] - 2 * s.tau[k - 1] + s.tau[k - 2]) / 4;
+      sum += d2 * d2;
+    }
+    return std::sqrt(sum / n);
+  };
+  std::printf("joint-1 step: P1/P2 max difference %.3g rad; ringing P2 %.3g, P1 %.3g N·m\n", diff, ringing(p2),
+              ringing(p1));
+  EXPECT_GT(ringing(p2), 1.0);  // N·m
+  EXPECT_GT(ringing(p2), 20 * ringing(p1));
+}
+
+TEST(SimulatedCell, RunningBrushShakesAt24_6HzAndShiftsTheOffset) {
+  SimRun r = SimRun::start("P5", with_tool(ToolMount::Brush));
+  r.run(14.0, [](double t, RobotCommand& c) { c.brush_on = t >= 7 - 1e-9; });
+  const auto fx_on = r.column([](const Sample& s) { return s.wrench_raw[0]; }, 8, 14);
+  const SpectralPeak peak = dominant_peak(amplitude_spectrum(fx_on, 100.0), 2, 49);
+  EXPECT_NEAR(peak.frequency_hz, 24.6, 0.3);
+  EXPECT_GT(peak.amplitude, 0.5);
+  const auto fx_off = r.column([](const Sample& s) { return s.wrench_raw[0]; }, 2, 7);
+  const auto fz_off = r.column([](const Sample& s) { return s.wrench_raw[2]; }, 2, 7);
+  const auto fz_on = r.column([](const Sample& s) { return s.wrench_raw[2]; }, 8, 14);
+  EXPECT_GT(std::abs(average(fx_on) - average(fx_off)), 0.15);
+  EXPECT_GT(std::abs(average(fz_on) - average(fz_off)), 0.1);
+  EXPECT_TRUE(r.states.back().brush_output);
+  EXPECT_TRUE(r.states.back().io[20]);  // signal 21, the brush relay
+  // Without the brush running the spectrum has no such peak.
+  EXPECT_LT(dominant_peak(amplitude_spectrum(fx_off, 100.0), 20, 30).amplitude, 0.2);
+}
+
+TEST(SimulatedCell, APushReadsBackInTheFlangeWrenchWithinFivePercent) {
+  for (int axis = 0; axis < 3; ++axis) {
+    SimRun r = SimRun::start("P3");
+    Wrench push = Wrench::Zero();
+    push[axis] = 25;
+    r.run(3.0, [&](double t, RobotCommand&) { r.cell->set_push(t >= 1 - 1e-9 ? push : Wrench::Zero()); });
+    const auto f = [axis](const Sample& s) { return s.wrench_raw[axis]; };
+    const double delta = average(r.column(f, 1.5, 3)) - average(r.column(f, 0.3, 1));
+    EXPECT_NEAR(delta, 25, 25 * 0.05) << "axis " << axis;
+  }
+}
+
+TEST(SimulatedCell, EveryEStopSourceDropsTheDrivesWithinOneCycleAndLatchesUntilReset) {
+  for (EStopSource src :
+       {EStopSource::SmartPad, EStopSource::ExternalA, EStopSource::ExternalB, EStopSource::Partner}) {
+    SimRun r = SimRun::start("P3");
+    r.run(0.5);
+    EXPECT_TRUE(r.states.back().drives_active());
+    r.cell->set_estop(src, true);
+    r.run(0.01);  // exactly one cycle
+    const RobotState& s = r.states.back();
+    EXPECT_FALSE(s.drives_active()) << to_string(src);
+    EXPECT_EQ(s.safety, SafetyState::StopLevel1);
+    EXPECT_TRUE(s.estop.any());
+    EXPECT_NE(r.cell->stop_reason().find("emergency stop"), std::string::npos);
+    switch (src) {
+      case EStopSource::SmartPad: EXPECT_TRUE(s.estop.smartpad); break;
+      case EStopSource::ExternalA: EXPECT_TRUE(s.estop.external_channel_a && !s.io[0] && !s.io[1]); break;
+      case EStopSource::ExternalB: EXPECT_TRUE(s.estop.external_channel_b && !s.io[9] && !s.io[10]); break;
+      case EStopSource::Partner: EXPECT_TRUE(s.estop.partner && !s.io[2] && !s.io[11]); break;
+    }
+    // The arm is held where it stopped, whatever is commanded.
+    const JointVector stopped = s.q_rad;
+    r.run(0.5, [](double, RobotCommand& c) { c.q_rad[0] += 0.01; });
+    EXPECT_LT((r.states.back().q_rad - stopped).cwiseAbs().maxCoeff(), 1e-4);
+    EXPECT_FALSE(r.cell->reset()) << "reset refused while the e-stop is pressed";
+    r.cell->set_estop(src, false);
+    r.run(0.05);
+    EXPECT_FALSE(r.states.back().drives_active()) << "released is not reset: still stopped";
+    EXPECT_TRUE(r.cell->reset());
+    r.run(0.05);
+    EXPECT_TRUE(r.states.back().drives_active());
+    EXPECT_EQ(r.states.back().safety, SafetyState::Normal);
+  }
+}
+
+TEST(SimulatedCell, PartnerCircuitNeedsTheJumperWhenTheRobotsAreApart) {
+  SimRun r = SimRun::start("P3");
+  r.cell->set_partner_jumper(false);
+  r.run(0.02);
+  EXPECT_FALSE(r.states.back().drives_active());
+  EXPECT_TRUE(r.states.back().estop.partner);
+  EXPECT_FALSE(r.cell->reset());
+  r.cell->set_partner_jumper(true);
+  EXPECT_TRUE(r.cell->reset());
+}
+
+TEST(SimulatedCell, CabinetRefusesACommandJumpingBeyondVmaxT) {
+  SimRun r = SimRun::start("P3");
+  r.run(0.2);
+  r.run(0.01, [](double, RobotCommand& c) { c.q_rad[3] += 0.05; });  // v_max,4·T = 0.0227 rad
+  EXPECT_FALSE(r.states.back().drives_active());
+  EXPECT_NE(r.cell->stop_reason().find("joint 4"), std::string::npos) << r.cell->stop_reason();
+  // A jump within the limit is accepted.
+  SimRun ok = SimRun::start("P3");
+  ok.run(0.01, [](double, RobotCommand& c) { c.q_rad[3] += 0.02; });
+  EXPECT_TRUE(ok.states.back().drives_active()) << ok.cell->stop_reason();
+}
+
+TEST(SimulatedCell, SameSeedSameBitsOtherSeedOtherNoise) {
+  auto run = [](std::uint64_t seed) {
+    CellSettings s = CellSettings::builtin();
+    s.seed = seed;
+    SimRun r = SimRun::start("P5", s);
+    r.run(1.5, [](double t, RobotCommand& c) { c.brush_on = t > 0.5; });
+    return r.states;
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  ASSERT_EQ(a.size(), b.size());
+  bool same = true, differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    same = same && a[i].q_rad == b[i].q_rad && a[i].tau_measured_nm == b[i].tau_measured_nm;
+    differs = differs || a[i].tau_measured_nm != c[i].tau_measured_nm;
+  }
+  EXPECT_TRUE(same);
+  EXPECT_TRUE(differs);
+}
+
+TEST(SimulatedCell, BadSettingsAreRefusedWithAReason) {
+  std::string error;
+  CellSettings s = CellSettings::builtin();
+  s.brush_motor.mass_kg = -1;
+  EXPECT_FALSE(SimulatedCell::create(RobotDescription::builtin(), s, named_pose("P3").value(), &error));
+  EXPECT_NE(error.find("brush_motor.mass_kg"), std::string::npos) << error;
+  JointVector outside = named_pose("P3").value();
+  outside[1] = 2.5;  // beyond ±120°
+  EXPECT_FALSE(SimulatedCell::create(RobotDescription::builtin(), CellSettings::builtin(), outside, &error));
+  EXPECT_NE(error.find("limits"), std::string::npos) << error;
+  RobotDescription no_inertia = RobotDescription::builtin();
+  no_inertia.joints[3].inertial.reset();
+  EXPECT_FALSE(SimulatedCell::create(no_inertia, CellSettings::builtin(), named_pose("P3").value(), &error));
+}
+
+}  // namespace
+}  // namespace capek
