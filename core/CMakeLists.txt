@@ -10,6 +10,7 @@ add_library(capek_core STATIC
   sim/mujoco_model.cpp
   sim/sim_link.cpp
   sim/simulated_cell.cpp
+  config/io_box.cpp
   config/named_poses.cpp
   config/robot_yaml.cpp
   config/yaml_reader.cpp

@@ -160,6 +160,9 @@ StepMetrics step_metrics(std::span<const double> t, std::span<const double> y, d
 
 namespace {
 
+// Rows are samples, and the simulation's recursion runs along them.
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // Index of the largest input change: the step.
 std::size_t largest_change(const std::vector<double>& u) {
   std::size_t step = 0;
@@ -180,7 +183,9 @@ class OutputErrorFitter {
   };
 
   OutputErrorFitter(std::vector<double> u, std::vector<double> y, int max_order)
-      : u_(std::move(u)), y_(std::move(y)), start_(static_cast<std::size_t>(max_order)), step_(largest_change(u_)) {}
+      : u_(std::move(u)), y_(std::move(y)), start_(static_cast<std::size_t>(max_order)) {
+    hankel_basis_ = hankel_singular_vectors(largest_change(u_) + start_, max_order);
+  }
 
   std::size_t rows() const { return y_.size() - start_; }
 
@@ -265,20 +270,9 @@ class OutputErrorFitter {
   // shift's eigenvalues are the poles. An SVD, so noise lands in the discarded singular values
   // instead of biasing the poles.
   Eigen::VectorXd hankel_poles(int order) const {
-    const Eigen::VectorXd none = Eigen::VectorXd::Constant(order, kNaN);
-    const std::size_t first = step_ + static_cast<std::size_t>(order);
-    if (first + 1 >= y_.size()) return none;
-    const Eigen::Index length = static_cast<Eigen::Index>(y_.size() - first - 1);
-    const Eigen::Index m = std::min(length / 2, kMaxHankelRows);
-    if (m <= order + 1) return none;
-    Eigen::MatrixXd hankel(m, length - m + 1);
-    for (Eigen::Index i = 0; i < hankel.rows(); ++i) {
-      for (Eigen::Index j = 0; j < hankel.cols(); ++j) {
-        const std::size_t k = first + static_cast<std::size_t>(i + j);
-        hankel(i, j) = y_[k + 1] - y_[k];
-      }
-    }
-    const Eigen::MatrixXd u = Eigen::BDCSVD<Eigen::MatrixXd>(hankel, Eigen::ComputeThinU).matrixU().leftCols(order);
+    if (hankel_basis_.cols() < order) return Eigen::VectorXd::Constant(order, kNaN);
+    const Eigen::MatrixXd u = hankel_basis_.leftCols(order);
+    const Eigen::Index m = u.rows();
     const Eigen::MatrixXd shift = u.topRows(m - 1).colPivHouseholderQr().solve(u.bottomRows(m - 1));
     const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(shift, false).eigenvalues();
     // Π (1 − λ q⁻¹) = 1 − Σ aᵢ q⁻ⁱ; noise can push a pole outside the unit circle, so pull it in.
@@ -293,13 +287,30 @@ class OutputErrorFitter {
   }
   static constexpr double kMaxPoleRadius = 0.999;
 
+  // Left singular vectors, the max_order dominant ones, of the Hankel matrix of y's increments from
+  // `first` on (shared by every order: the SVD is the costly part).
+  Eigen::MatrixXd hankel_singular_vectors(std::size_t first, int max_order) const {
+    if (first + 1 >= y_.size()) return {};
+    const Eigen::Index length = static_cast<Eigen::Index>(y_.size() - first - 1);
+    const Eigen::Index m = std::min(length / 2, kMaxHankelRows);
+    if (m <= max_order + 1) return {};
+    Eigen::MatrixXd hankel(m, length - m + 1);
+    for (Eigen::Index i = 0; i < hankel.rows(); ++i) {
+      for (Eigen::Index j = 0; j < hankel.cols(); ++j) {
+        const std::size_t k = first + static_cast<std::size_t>(i + j);
+        hankel(i, j) = y_[k + 1] - y_[k];
+      }
+    }
+    return Eigen::BDCSVD<Eigen::MatrixXd>(hankel, Eigen::ComputeThinU).matrixU().leftCols(max_order);
+  }
+
   // With the poles fixed, the simulated output is linear in b, c and the seeds: the Jacobian at zero
   // holds their unit responses, and least squares solves for them exactly.
   Model complete(const Eigen::VectorXd& a, int order) const {
     Model model{Eigen::VectorXd::Zero(parameters(order))};
     if (!a.allFinite()) return model;
     model.theta.head(order) = a;
-    Eigen::MatrixXd jacobian;
+    RowMatrix jacobian;
     simulate(model.theta, order, nullptr, &jacobian);
     const auto linear = jacobian.bottomRows(static_cast<Eigen::Index>(rows())).rightCols(2 * order + 1);
     if (!linear.allFinite() || linear.cwiseAbs().maxCoeff() > kDivergence * static_cast<double>(y_.size())) {
@@ -312,7 +323,7 @@ class OutputErrorFitter {
 
   // Runs the model from u alone and returns the sum of squared errors (infinite if it diverges);
   // with `jacobian`, also ∂ŷ/∂θ for every sample, by differentiating the recursion itself.
-  double simulate(const Eigen::VectorXd& theta, int order, std::vector<double>* out, Eigen::MatrixXd* jacobian) const {
+  double simulate(const Eigen::VectorXd& theta, int order, std::vector<double>* out, RowMatrix* jacobian) const {
     if (!theta.allFinite()) return kInf;
     const std::size_t n = static_cast<std::size_t>(order);
     const std::size_t first = start_ - n;
@@ -351,7 +362,7 @@ class OutputErrorFitter {
   // Minimises the simulation error itself: the criterion the order is judged by.
   void levenberg_marquardt(Model& model, int order) const {
     const Eigen::VectorXd y = targets(y_);
-    Eigen::MatrixXd jacobian;
+    RowMatrix jacobian;
     std::vector<double> simulated;
     double lambda = 1e-3;
     bool fresh = false;
@@ -392,7 +403,7 @@ class OutputErrorFitter {
 
   std::vector<double> u_, y_;
   std::size_t start_;
-  std::size_t step_;
+  Eigen::MatrixXd hankel_basis_;
 };
 
 constexpr double kOrderTolerance = 0.05;

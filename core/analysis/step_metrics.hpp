@@ -44,19 +44,29 @@ struct StepMetrics {
 StepMetrics step_metrics(std::span<const double> t, std::span<const double> y, double t0,
                          const StepMetricsOptions& options = {});
 
-// Order selection for discrete ARX models y[k] = Σᵢ aᵢ y[k−i] + Σᵢ bᵢ u[k−i] + c, i = 1…n, on a
-// uniformly sampled record (t is only checked to increase). Each order is fitted by least squares,
-// then refined by instrumental-variable iterations (instruments: the model's own simulated output),
-// because plain least squares is biased by measurement noise and the bias grows with the sample
-// rate. Each model is judged by its simulation error — run from u alone, not one-step prediction,
-// which a too-high order always wins — as an RMS relative to the standard deviation of y.
-// Criterion: the smallest order whose error is within 5 % of the best order's (plus 1e-6, so
-// noise-free data does not pick an order on rounding). An unstable fit counts as infinite error.
+// The order of a linear model fitted to a step response (u: commanded, y: measured), among
+// discrete models of ARX structure y[k] = Σᵢ aᵢ y[k−i] + Σᵢ bᵢ u[k−i] + c, i = 1…n.
+//
+// Fit: each order minimises the simulation error — the model run from u alone — not the one-step
+// equation error of plain least squares, which measurement noise biases (the more, the faster the
+// sampling) and which a too-high order always wins by predicting the noise. Least squares (Eigen
+// QR) supplies the starting poles, with Steiglitz–McBride refinement and a Hankel-SVD (Kung)
+// estimate beside it; Levenberg–Marquardt finishes. The record is first decimated on a grid through
+// the step so the 10–90 % rise spans ~8 samples, keeping at least 400: at 1 kHz a 0.66 s lag has
+// its pole 0.0015 from 1, where polynomial coefficients are ill-conditioned.
+//
+// Criterion: σ̂ₙ = √(SSEₙ / (N − pₙ)), pₙ = 3n + 1 (a, b, c and n initial outputs), relative to the
+// standard deviation of y; the order is the smallest with σ̂ₙ ≤ 1.05 · min σ̂ + 1e-6 (the floor
+// keeps noise-free data from choosing on rounding). With fewer than ~400 samples the spread of
+// σ̂ from fitting the noise nears 5 % and an order too many can slip through.
+//
+// t must increase; samples are taken as uniform. Only the longest run of finite samples is used.
+// max_order is capped at 12. Order 0: nothing to fit (too short, or u or y constant).
 struct ModelOrderFit {
-  int order = 0;                     // 0: data unusable
-  std::vector<double> relative_rms;  // [n − 1]: error of the order-n model; infinite if unusable
-  int decimation = 1;  // every how many samples were used
-  int n_rows = 0;      // residuals each order was judged on
+  int order = 0;
+  std::vector<double> relative_rms;  // [n − 1]: σ̂ₙ of the order-n model; infinite if it failed
+  int decimation = 1;                // every how many samples were used
+  int n_rows = 0;                    // N, the residuals each order was judged on
 };
 ModelOrderFit fit_model_order(std::span<const double> t, std::span<const double> u, std::span<const double> y,
                               int max_order);

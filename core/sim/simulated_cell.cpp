@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "config/io_box.hpp"
 #include "sim/mjcf_builder.hpp"
 #include "sim/mujoco_model.hpp"
 
@@ -70,6 +71,11 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->brush_geom_ = s.geom("brush");
   cell->brush_site_ = s.site("brush_centre");
   cell->shoe_body_ = s.body("shoe");
+  const IoBox& box = IoBox::builtin();
+  cell->io_external_a_ = box.indexes_of(IoRole::EStopExternalA);
+  cell->io_external_b_ = box.indexes_of(IoRole::EStopExternalB);
+  cell->io_partner_ = box.indexes_of(IoRole::EStopPartner);
+  cell->io_brush_ = box.indexes_of(IoRole::BrushOutput);
 
   // Bristles and leather in series: one contact stiffness, set identically on both geoms
   // (MuJoCo mixes the two geoms' parameters otherwise).
@@ -310,11 +316,13 @@ void SimulatedCell::measure() {
   s.drives.fill(drives_on_ ? DriveState::Active : DriveState::Off);
   s.estop = estop_;
   if (!partner_jumper_) s.estop.partner = true;
+  // The terminals by their roles in resources/io/io-box.yaml; normally closed ones read 1
+  // while their circuit is whole.
   s.io.fill(false);
-  s.io[0] = s.io[1] = !estop_.external_channel_a;  // normally closed: 1 while the circuit is whole
-  s.io[9] = s.io[10] = !estop_.external_channel_b;
-  s.io[2] = s.io[11] = !s.estop.partner;
-  s.io[20] = brush_output_;
+  for (int i : io_external_a_) s.io[i] = !estop_.external_channel_a;
+  for (int i : io_external_b_) s.io[i] = !estop_.external_channel_b;
+  for (int i : io_partner_) s.io[i] = !s.estop.partner;
+  for (int i : io_brush_) s.io[i] = brush_output_;
   s.brush_output = brush_output_;
 }
 

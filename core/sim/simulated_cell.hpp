@@ -2,6 +2,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "link/robot_state.hpp"
 #include "model/robot_description.hpp"
@@ -59,6 +60,7 @@ class SimulatedCell {
   std::unique_ptr<MujocoModel> model_;  // the controller's own (perturbed, no tool) model for τ_c
   int flange_site_ = -1, link7_body_ = -1, brush_body_ = -1, brush_geom_ = -1, brush_site_ = -1, shoe_body_ = -1;
   std::uint64_t periods_ = 0;
+  std::vector<int> io_external_a_, io_external_b_, io_partner_, io_brush_;  // terminals by role
 
   RobotState state_;
   JointVector accepted_command_, filter_r_, filter_rd_, filter_rdd_, hold_q_;

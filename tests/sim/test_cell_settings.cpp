@@ -1,6 +1,7 @@
 // The cell settings file: validated whole, every error at its place, nothing half-applied.
 #include <gtest/gtest.h>
 
+#include "config/io_box.hpp"
 #include "sim/cell_settings.hpp"
 #include "util/text_file.hpp"
 
@@ -62,6 +63,32 @@ TEST(CellSettings, ShoeOutOfReachAndMissingSections) {
   const auto missing = load_cell_yaml_text("cell:\n  physics: {timestep_s: 0.001, period_s: 0.01}\n", "c");
   EXPECT_NE(find(missing, "cell.servo"), nullptr) << missing.error_text();
   EXPECT_FALSE(load_cell_yaml_file("/nonexistent.yaml").ok());
+}
+
+}  // namespace
+}  // namespace capek
+
+namespace capek {
+namespace {
+
+TEST(IoBox, FortyNamedSignalsWithTheThesisEStopWiring) {
+  const IoBox& box = IoBox::builtin();
+  for (int i = 0; i < kIoSignals; ++i) {
+    EXPECT_EQ(box.signals[i].number, i + 1);
+    EXPECT_FALSE(box.signals[i].name.empty()) << i;
+  }
+  EXPECT_EQ(box.indexes_of(IoRole::EStopExternalA), (std::vector<int>{0, 1}));   // signals 1, 2
+  EXPECT_EQ(box.indexes_of(IoRole::EStopExternalB), (std::vector<int>{9, 10}));  // signals 10, 11
+  EXPECT_EQ(box.indexes_of(IoRole::BrushOutput).size(), 1u);
+  EXPECT_TRUE(box.signals[0].normally_closed);
+}
+
+TEST(IoBox, BadFilesAreRefused) {
+  std::string s = read_text_file(std::string(CAPEK_SOURCE_DIR) + "/resources/io/io-box.yaml").value();
+  s.replace(s.find("role: brush_output"), 18, "role: coffee");
+  const auto l = load_io_box_yaml_text(s, "io.yaml");
+  ASSERT_FALSE(l.ok());
+  EXPECT_EQ(l.errors[0].key_path, "io_box.signals[20].role");
 }
 
 }  // namespace

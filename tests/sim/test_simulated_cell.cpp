@@ -7,6 +7,7 @@
 
 #include "analysis/spectrum.hpp"
 #include "analysis/step_metrics.hpp"
+#include "sim/sim_link.hpp"
 #include "sim_fixture.hpp"
 
 namespace capek {
@@ -209,6 +210,36 @@ TEST(SimulatedCell, BadSettingsAreRefusedWithAReason) {
   RobotDescription no_inertia = RobotDescription::builtin();
   no_inertia.joints[3].inertial.reset();
   EXPECT_FALSE(SimulatedCell::create(no_inertia, CellSettings::builtin(), named_pose("P3").value(), &error));
+}
+
+}  // namespace
+}  // namespace capek
+
+namespace capek {
+namespace {
+
+TEST(SimLink, OneExchangePerCycleBehindTheRobotLinkContract) {
+  std::string error;
+  auto cell =
+      SimulatedCell::create(RobotDescription::builtin(), CellSettings::builtin(), named_pose("P3").value(), &error);
+  ASSERT_TRUE(cell) << error;
+  SimLink link(*cell, false);
+  RobotLink& robot = link;
+  EXPECT_DOUBLE_EQ(robot.period_s(), 0.01);
+  RobotState s;
+  ASSERT_TRUE(robot.receive(s));
+  EXPECT_EQ(s.session, SessionState::CommandingActive);
+  EXPECT_DOUBLE_EQ(s.time_s, 0);
+  RobotCommand c;
+  c.q_rad = s.q_rad;
+  c.q_rad[0] += 0.01;
+  for (int k = 0; k < 50; ++k) {
+    robot.send(c);
+    ASSERT_TRUE(robot.receive(s));
+  }
+  EXPECT_NEAR(s.time_s, 0.5, 1e-12);
+  EXPECT_NEAR(s.q_rad[0], named_pose("P3").value()[0] + 0.01, 1e-4);
+  EXPECT_EQ(s.q_commanded_rad[0], c.q_rad[0]);
 }
 
 }  // namespace

@@ -466,42 +466,50 @@ TEST(StepMetrics, NaNSamplesAreSkipped) {
 
 constexpr int kMaxOrder = 6;
 
-int order_of(const std::vector<Section>& sections, double fs, double noise, double post) {
+// A joint commanded from 0.4 rad by `step`, measured with noise of `noise`·|step| (σ).
+int order_of(const std::vector<Section>& sections, double fs, double noise, double post, double step = 0.25) {
   StepRecord r = time_base(fs, 0.2, post);
   simulate(sections, r, fs);
-  r.y = [&] {
-    std::vector<double> y = r.y;
-    for (double& v : y) v = 0.4 + 0.25 * v;  // a joint stepping from 0.4 rad by 0.25 rad
-    add_noise(y, noise * 0.25);
-    return y;
-  }();
-  for (double& v : r.u) v = 0.4 + 0.25 * v;
+  for (double& v : r.u) v = 0.4 + step * v;
+  for (double& v : r.y) v = 0.4 + step * v;
+  add_noise(r.y, noise * std::abs(step));
   const ModelOrderFit fit = fit_model_order(r.t, r.u, r.y, kMaxOrder);
-  for (std::size_t i = 0; i < fit.relative_rms.size(); ++i) {
-    std::printf("[ measured ] order %zu: relative rms %.3e\n", i + 1, fit.relative_rms[i]);
-  }
+  std::printf("[ measured ] %.0f Hz, noise %.0e: order %d (every %d samples, N = %d), relative σ̂", fs, noise, fit.order,
+              fit.decimation, fit.n_rows);
+  for (const double e : fit.relative_rms) std::printf(" %.2e", e);
+  std::printf("\n");
   EXPECT_EQ(fit.order, fitted_model_order(r.t, r.u, r.y, kMaxOrder));
   return fit.order;
 }
 
 const std::vector<Section> kFirstOrder{{kTau, 0, 0}};
 const std::vector<Section> kSecondOrder{{0, 2 * kPi * 5, 0.3}};
+const std::vector<Section> kThirdOrder{{0.3, 0, 0}, {0, 2 * kPi * 8, 0.15}};  // a lag and a resonance
 const std::vector<Section> kFourthOrder{{0, 2 * kPi * 1.5, 0.5}, {0, 2 * kPi * 6, 0.2}};
 
 TEST(AnalysisModelOrder, FirstOrder) {
   EXPECT_EQ(order_of(kFirstOrder, 100.0, 0.0, 5.0), 1);
   EXPECT_EQ(order_of(kFirstOrder, 100.0, 1e-3, 5.0), 1);
   EXPECT_EQ(order_of(kFirstOrder, 1000.0, 1e-3, 5.0), 1);
+  EXPECT_EQ(order_of(kFirstOrder, 1000.0, 1e-2, 5.0), 1);
+  EXPECT_EQ(order_of(kFirstOrder, 1000.0, 1e-3, 5.0, -0.3), 1);
 }
 
 TEST(AnalysisModelOrder, SecondOrderUnderdamped) {
-  EXPECT_EQ(order_of(kSecondOrder, 100.0, 0.0, 2.0), 2);
-  EXPECT_EQ(order_of(kSecondOrder, 100.0, 1e-3, 2.0), 2);
+  EXPECT_EQ(order_of(kSecondOrder, 100.0, 0.0, 4.0), 2);
+  EXPECT_EQ(order_of(kSecondOrder, 100.0, 1e-3, 4.0), 2);
   EXPECT_EQ(order_of(kSecondOrder, 1000.0, 1e-3, 2.0), 2);
+  EXPECT_EQ(order_of(kSecondOrder, 1000.0, 1e-2, 2.0), 2);
+  EXPECT_EQ(order_of(kSecondOrder, 1000.0, 1e-3, 2.0, -0.3), 2);
+}
+
+TEST(AnalysisModelOrder, ThirdOrder) {
+  EXPECT_EQ(order_of(kThirdOrder, 500.0, 0.0, 3.0), 3);
+  EXPECT_EQ(order_of(kThirdOrder, 500.0, 1e-3, 3.0), 3);
 }
 
 TEST(AnalysisModelOrder, FourthOrder) {
-  EXPECT_GE(order_of(kFourthOrder, 100.0, 0.0, 4.0), 3);
+  EXPECT_EQ(order_of(kFourthOrder, 100.0, 0.0, 4.0), 4);
   EXPECT_GE(order_of(kFourthOrder, 100.0, 1e-3, 4.0), 3);
   EXPECT_GE(order_of(kFourthOrder, 1000.0, 1e-3, 4.0), 3);
 }
