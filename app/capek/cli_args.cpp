@@ -91,6 +91,13 @@ std::optional<long long> Args::integer(std::string_view name, long long min, lon
   return i;
 }
 
+std::optional<std::string> Args::positional() {
+  if (args_.empty() || args_.front().rfind("--", 0) == 0) return std::nullopt;
+  std::string v = args_.front();
+  args_.erase(args_.begin());
+  return v;
+}
+
 void Args::finish() const {
   if (!args_.empty()) fail("unexpected argument '" + args_.front() + "'");
 }

@@ -26,7 +26,8 @@ class Args {
   // --name followed by exactly n numbers (or one comma-separated token of n numbers).
   std::optional<std::vector<double>> numbers(std::string_view name, std::size_t n);
   std::optional<long long> integer(std::string_view name, long long min, long long max);
-  void finish() const;  // anything left over is an error naming it
+  std::optional<std::string> positional();  // the first argument, when it is not an option
+  void finish() const;                      // anything left over is an error naming it
 
   [[noreturn]] void fail(const std::string& what) const;
 

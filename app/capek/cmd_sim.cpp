@@ -254,7 +254,7 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
       {"pose", plan.pose_label}, {"duration_s", plan.duration_s}, {"realtime", plan.realtime ? 1.0 : 0.0}};
   JsonWriter s;
   s.begin_object();
-  s.key("timestep_s").value(settings.timestep_s).key("prefilter_hz").value(settings.prefilter_hz);
+  s.key("timestep_s").value(settings.timestep_s).key("smoothing_s").value(settings.smoothing_s);
   s.key("kp_nm_per_rad").numbers(settings.kp_nm_per_rad).key("kd_nms_per_rad").numbers(settings.kd_nms_per_rad);
   s.key("torque_noise_nm").numbers(settings.torque_noise_nm);
   s.key("flange_mass_kg").value(settings.flange.mass_kg).key("brush_motor_mass_kg").value(settings.brush_motor.mass_kg);

@@ -9,5 +9,6 @@ namespace capek::cli {
 int cmd_fk(Args& args);
 int cmd_ik(Args& args);
 int cmd_sim(Args& args, const std::vector<std::string>& command_line);
+int cmd_experiment(Args& args, const std::vector<std::string>& command_line);
 int cmd_bench(int argc, char** argv);  // execs capek-bench
 }  // namespace capek::cli

@@ -21,6 +21,10 @@ Commands:
       [--push FX,FY,FZ@T0-T1]… [--step JOINT,RAD@T] [--estop SOURCE@T[-T2]]… [--seed N] [--realtime]
       [--settings CELL.yaml]     hold a pose on the simulated cell → DIR/samples.csv + DIR/meta.json
                                  (SOURCE: smartpad, external, external-a, external-b, partner; released at T2)
+  experiment --list              the experiments, one line each
+  experiment simulated-force --axis x|y|z [--force N] [--stiffness K] [--mode thesis|robust]
+      [--hold S] [--settings CONTROLLER.yaml] [--seed N] --out DIR
+                                 thesis 9.4 on the simulated cell → samples.csv, meta.json, summary.json
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   help, --help                   this text
@@ -56,6 +60,7 @@ int main(int argc, char** argv) {
     if (command == "fk") return cmd_fk(args);
     if (command == "ik") return cmd_ik(args);
     if (command == "sim") return cmd_sim(args, std::vector<std::string>(argv, argv + argc));
+    if (command == "experiment") return cmd_experiment(args, std::vector<std::string>(argv, argv + argc));
     throw UsageError("unknown command '" + command + "' (see capek --help)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek: %s\n", e.what());

@@ -72,6 +72,23 @@ double hann_kernel(double omega, double n) {
   return std::abs(w(omega)) / w(0.0);
 }
 
+// Offset of an isolated sine from bin k (towards the higher neighbour, in bins) for which the Hann
+// kernel reproduces the ratio of that neighbour to bin k; the ratio rises monotonically across the
+// main lobe, so bisection finds it.
+double hann_offset(double ratio, double samples, double fft_size) {
+  const double bin_omega = 2.0 * kPi / fft_size;
+  const auto model_ratio = [&](double d) {
+    return hann_kernel((1 - d) * bin_omega, samples) / hann_kernel(d * bin_omega, samples);
+  };
+  if (ratio <= model_ratio(0.0)) return 0.0;
+  double lo = 0, hi = 0.5;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (model_ratio(mid) < ratio ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 SpectralPeak refine(const Spectrum& s, std::size_t k) {
   SpectralPeak peak;
   peak.bin = static_cast<int>(k);
@@ -81,35 +98,19 @@ SpectralPeak refine(const Spectrum& s, std::size_t k) {
   if (k == 0 || k + 1 >= s.amplitude.size()) return peak;
   const double a = s.amplitude[k - 1], b = s.amplitude[k], c = s.amplitude[k + 1];
   double offset = 0, value = b;
-  if (a > 0 && b > 0 && c > 0) {
+  if (s.samples >= 4 && s.fft_size >= s.samples) {
+    // The window is known, so its own kernel, not a parabola: a parabola through the log amplitudes
+    // (exact for a Gaussian lobe) reads up to 3.8 % high half-way between bins, one through the
+    // amplitudes 6.6 % low.
+    const double d = hann_offset(std::max(a, c) / b, s.samples, s.fft_size);
+    offset = c > a ? d : -d;
+    value = b / hann_kernel(d * 2.0 * kPi / s.fft_size, s.samples);
+  } else if (a > 0 && b > 0 && c > 0) {
     const auto [o, log_value] = parabola_vertex(std::log(a), std::log(b), std::log(c));
     offset = o;
     value = std::exp(log_value);
   } else {
     std::tie(offset, value) = parabola_vertex(a, b, c);
-  }
-  if (s.samples >= 4 && s.fft_size >= s.samples) {
-    // The Hann lobe is not quite a Gaussian: the parabola reads up to 3.8 % high half-way between bins.
-    // The ratio of the two highest bins pins the offset exactly for an isolated sine, so refine with
-    // the window's own kernel: bisection, as the ratio rises monotonically across the main lobe.
-    const double n = s.samples, bin_omega = 2.0 * kPi / s.fft_size;
-    const double side = c > a ? 1.0 : -1.0;
-    const double ratio = std::max(a, c) / b;
-    const auto model_ratio = [&](double d) {
-      return hann_kernel((1 - d) * bin_omega, n) / hann_kernel(d * bin_omega, n);
-    };
-    double lo = 0, hi = 0.5;
-    if (ratio <= model_ratio(lo)) {
-      hi = 0;
-    } else {
-      for (int i = 0; i < 60; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (model_ratio(mid) < ratio ? lo : hi) = mid;
-      }
-    }
-    const double d = 0.5 * (lo + hi);
-    offset = side * d;
-    value = b / hann_kernel(d * bin_omega, n);
   }
   peak.frequency_hz = (static_cast<double>(k) + offset) * s.bin_width_hz;
   peak.amplitude = value;

@@ -22,7 +22,7 @@ struct Spectrum {
 
 struct SpectralPeak {
   double frequency_hz = std::numeric_limits<double>::quiet_NaN();  // interpolated between bins
-  double amplitude = std::numeric_limits<double>::quiet_NaN();     // interpolated, scalloping corrected
+  double amplitude = std::numeric_limits<double>::quiet_NaN();     // interpolated: scalloping corrected
   int bin = -1;                                                    // the local-maximum bin it was refined from
   bool valid = false;
 };
@@ -32,10 +32,12 @@ struct SpectralPeak {
 // sample is not finite (a gap cannot be dropped without breaking the uniform sampling).
 Spectrum amplitude_spectrum(std::span<const double> x, double sample_rate_hz);
 
-// The highest local maximum with f_min_hz ≤ f ≤ f_max_hz, refined by a parabola through the log
-// amplitudes of it and its two neighbours (exact for a Gaussian lobe, which the Hann main lobe nearly
-// is). A range edge that is merely the top of a slope is not a peak: if the range holds no local
-// maximum the result is invalid.
+// The highest local maximum with f_min_hz ≤ f ≤ f_max_hz, refined between bins: from the ratio of
+// the two highest bins through the Hann window's exact transform, which is exact for an isolated
+// sine (noise and nearby components aside). A spectrum without samples/fft_size (not made by
+// amplitude_spectrum) falls back to a parabola through the log amplitudes of the peak bin and its
+// neighbours, which reads up to 3.8 % high half-way between bins. A range edge that is merely the
+// top of a slope is not a peak: if the range holds no local maximum the result is invalid.
 SpectralPeak dominant_peak(const Spectrum& spectrum, double f_min_hz, double f_max_hz);
 
 // Up to max_peaks local maxima in [f_min_hz, f_max_hz], highest first, each at least

@@ -388,7 +388,7 @@ class OutputErrorFitter {
       const Eigen::VectorXd candidate = model.theta + stacked.colPivHouseholderQr().solve(rhs);
       const double candidate_cost = simulate(candidate, order, nullptr, nullptr);
       if (candidate_cost < model.cost) {
-        const bool converged = model.cost - candidate_cost <= 1e-10 * model.cost;
+        const bool converged = model.cost - candidate_cost <= 1e-7 * model.cost;  // far below the 5 % that matters
         model.theta = candidate;
         model.cost = candidate_cost;
         fresh = false;

@@ -77,9 +77,11 @@ class CellReader {
         r_.error(p["period_s"], "cell.physics.period_s", "must be a whole multiple of timestep_s");
     }
     if (const auto p =
-            section(cell, "servo", "cell", {"prefilter_hz", "kp_nm_per_rad", "kd_nms_per_rad", "armature_kgm2"});
+            section(cell, "servo", "cell",
+                    {"smoothing_s", "acceleration_max_rad_s2", "kp_nm_per_rad", "kd_nms_per_rad", "armature_kgm2"});
         p.IsDefined()) {
-      s.prefilter_hz = ranged(p, "prefilter_hz", "cell.servo", 0.5, 100, s.prefilter_hz);
+      s.smoothing_s = ranged(p, "smoothing_s", "cell.servo", 0, 0.1, s.smoothing_s);
+      s.acceleration_max_rad_s2 = ranged(p, "acceleration_max_rad_s2", "cell.servo", 0.1, 1000, 15);
       s.kp_nm_per_rad = joints(p, "kp_nm_per_rad", "cell.servo", 1, 1e8);
       s.kd_nms_per_rad = joints(p, "kd_nms_per_rad", "cell.servo", 0, 1e6);
       s.armature_kgm2 = joints(p, "armature_kgm2", "cell.servo", 0, 100);

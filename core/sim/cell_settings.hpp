@@ -22,7 +22,8 @@ struct CellSettings {
   double timestep_s = 0.001;
   double period_s = 0.01;
 
-  double prefilter_hz = 6;
+  double smoothing_s = 0.003;           // time constant of the reference chasing the interpolation ramp
+  double acceleration_max_rad_s2 = 15;  // the reference's acceleration limit
   JointVector kp_nm_per_rad, kd_nms_per_rad, armature_kgm2;
   JointVector torque_noise_nm;
 

@@ -94,8 +94,8 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   mjData* d = s.d();
   for (int i = 0; i < kJoints; ++i) d->qpos[i] = q0[i];
   cell->accepted_command_ = cell->filter_r_ = cell->hold_q_ = q0;
+  cell->ramp_from_ = q0;
   cell->filter_rd_.setZero();
-  cell->filter_rdd_.setZero();
   cell->state_.session = SessionState::CommandingActive;
   cell->state_.quality = ConnectionQuality::Excellent;
   cell->state_.drives.fill(DriveState::Active);
@@ -130,9 +130,8 @@ bool SimulatedCell::reset() {
     drives_on_ = true;
     stop_reason_.clear();
     for (int i = 0; i < kJoints; ++i) accepted_command_[i] = sim_->d()->qpos[i];
-    filter_r_ = accepted_command_;
+    filter_r_ = ramp_from_ = accepted_command_;
     filter_rd_.setZero();
-    filter_rdd_.setZero();
   }
   return true;
 }
@@ -166,8 +165,12 @@ const RobotState& SimulatedCell::step(const RobotCommand& command) {
       }
       if (!why.str().empty()) stop(why.str());
     }
-    if (drives_on_) accepted_command_ = command.q_rad;
+    if (drives_on_) {
+      ramp_from_ = accepted_command_;
+      accepted_command_ = command.q_rad;
+    }
   }
+  substep_ = 0;
   brush_output_ = command.brush_on;
   update_contact_gate();
   for (int k = 0; k < settings_.substeps(); ++k) physics_step();
@@ -202,21 +205,27 @@ void SimulatedCell::physics_step() {
   mjData* d = sim_->d();
   const double dt = settings_.timestep_s;
   mj_step1(m, d);  // positions and velocities: qfrc_bias is now this instant's
-  const double wf = 2 * kPi * settings_.prefilter_hz;
+  // Where in the period this step is: the interpolation ramp runs from the previous command
+  // to the new one over exactly one period.
+  const double phase = std::min(1.0, (substep_ + 1) / static_cast<double>(settings_.substeps()));
   for (int i = 0; i < kJoints; ++i) {
     double& r = filter_r_[i];
     double& rd = filter_rd_[i];
-    double& rdd = filter_rdd_[i];
     if (drives_on_) {
-      // The cabinet's interpolation: a critically damped 3rd-order filter on the command, so a
-      // step is met smoothly and asymptotically (thesis 9.3: "of order above two").
-      const double rddd = wf * wf * wf * (accepted_command_[i] - r) - 3 * wf * wf * rd - 3 * wf * rdd;
-      rdd += dt * rddd;
-      rd += dt * rdd;
-      r += dt * rd;
+      // The reference chases the ramp: a first-order approach (smoothing_s) while near it, and
+      // never faster than it can still brake at the acceleration limit — so a small, slow command
+      // is followed within a few ms, and a large step is met smoothly, without overshoot and
+      // without demanding more torque than the joint has.
+      const double target = ramp_from_[i] + phase * (accepted_command_[i] - ramp_from_[i]);
+      const double e = target - r;
+      const double a_max = settings_.acceleration_max_rad_s2;
+      double v_want = std::min(std::sqrt(2 * a_max * std::abs(e)), std::abs(e) / std::max(settings_.smoothing_s, dt));
+      v_want = std::copysign(std::min(v_want, robot_.joints[i].velocity_max_rad_s), e);
+      rd += std::clamp(v_want - rd, -a_max * dt, a_max * dt);
+      r += rd * dt;
     } else {
       r = hold_q_[i];  // brakes: hold where the stop caught the arm
-      rd = rdd = 0;
+      rd = 0;
     }
     const double kp = settings_.kp_nm_per_rad[i], kd = settings_.kd_nms_per_rad[i];
     double tau = kp * (r - d->qpos[i]) + kd * (rd - d->qvel[i]) + d->qfrc_bias[i];
@@ -227,6 +236,7 @@ void SimulatedCell::physics_step() {
   }
   apply_external_forces();
   mj_step2(m, d);
+  ++substep_;
 
   const double target_hz = brush_output_ && settings_.tool == ToolMount::Brush ? settings_.brush_frequency_hz() : 0;
   brush_speed_hz_ += (target_hz - brush_speed_hz_) * (1 - std::exp(-dt / settings_.brush_spinup_s));

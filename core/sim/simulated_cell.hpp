@@ -63,7 +63,8 @@ class SimulatedCell {
   std::vector<int> io_external_a_, io_external_b_, io_partner_, io_brush_;  // terminals by role
 
   RobotState state_;
-  JointVector accepted_command_, filter_r_, filter_rd_, filter_rdd_, hold_q_;
+  JointVector accepted_command_, ramp_from_, filter_r_, filter_rd_, hold_q_;
+  int substep_ = 0;
   bool drives_on_ = true;
   bool brush_output_ = false;
   double brush_speed_hz_ = 0, brush_phase_rad_ = 0;

@@ -6,14 +6,20 @@ cell:
   physics:
     timestep_s: 0.001        # MuJoCo step; the control period must be a whole multiple of it
     period_s: 0.01           # control period (FRI sendPeriod), 0.001 … 0.01
-  # A 3rd-order prefilter stands in for the cabinet's interpolation of each command; then a
-  # stiff PD with gravity feed-forward. Joint damping carries Kd (integrated implicitly) and the
-  # armature is the reflected rotor inertia that keeps light poses stable at 1 ms. The result
-  # is a 5th-order, pose-dependent response: ringing √(Kp/(M11 + armature)) ≈ 45 Hz at P2 (at
-  # 100 Hz sampling it alternates cycle by cycle, the thesis's "50 Hz"), none at P1 (9.3).
-  # Gains and armature are our assumptions, not KUKA data.
+  # KUKA's joint-position mode as we model it: the cabinet spreads each new command over the
+  # period (a linear ramp from the last one, as an interpolator does); the servo's reference
+  # chases that ramp within a few ms, but never faster than it can brake at an acceleration
+  # limit (so the thesis's 0.017 rad step is reached smoothly and asymptotically in ~0.1 s,
+  # 9.3); a stiff PD with gravity feed-forward tracks the reference. Joint damping carries
+  # Kd (MuJoCo integrates it implicitly, so the gains stay stable at 1 ms) and the armature is
+  # the reflected rotor inertia. The fixed gains meet a pose-dependent inertia: at P1 the joint
+  # is well damped, at P2 (arm out, M11 ≈ 6 kg·m²) it rings at √(Kp/(M11 + armature)) ≈ 40 Hz —
+  # sampled at 100 Hz, the thesis's "50 Hz" (9.3). The robot is within a few ms of each command,
+  # so a command reached in one period is what the thesis's loop (8.14) assumes. Gains and
+  # armature are our assumptions, not KUKA data.
   servo:
-    prefilter_hz: 8
+    smoothing_s: 0.003
+    acceleration_max_rad_s2: 15
     kp_nm_per_rad: [4.0e5, 4.0e5, 2.0e5, 2.0e5, 8.0e4, 4.0e4, 4.0e4]
     kd_nms_per_rad: [700, 700, 350, 350, 140, 70, 70]
     armature_kgm2: [0.4, 0.4, 0.2, 0.2, 0.08, 0.04, 0.04]

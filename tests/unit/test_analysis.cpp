@@ -154,25 +154,34 @@ TEST(Spectrum, NoisySineAt1000Hz) {
   expect_sine_found(1000.0);
 }
 
-// Between bins the raw reading loses up to 15 % (Hann scalloping); the interpolation gets it back.
+// Between bins the raw reading loses up to 15 % (Hann scalloping); the interpolation gets it back,
+// exactly with the window's kernel, to within 4 % with the parabola a spectrum of unknown origin gets.
 TEST(Spectrum, OffBinSineInterpolated) {
   constexpr double kFs = 100.0, kA = 1.4;
   const double bin = kFs / 1024;
-  double max_frequency_error = 0, max_amplitude_error = 0, min_raw = kA;
+  double frequency_error = 0, amplitude_error = 0, parabola_frequency_error = 0, parabola_amplitude_error = 0;
+  double min_raw = kA;
   for (double offset = 0; offset <= 1.0; offset += 0.05) {
     const double f = (250 + offset) * bin;
-    const Spectrum s = amplitude_spectrum(sines({{f, kA, 0.3}}, kFs, 10.0), kFs);
+    Spectrum s = amplitude_spectrum(sines({{f, kA, 0.3}}, kFs, 10.0), kFs);
     const SpectralPeak p = dominant_peak(s, 1.0, 50.0);
     ASSERT_TRUE(p.valid);
-    max_frequency_error = std::max(max_frequency_error, std::abs(p.frequency_hz - f));
-    max_amplitude_error = std::max(max_amplitude_error, std::abs(p.amplitude - kA) / kA);
+    frequency_error = std::max(frequency_error, std::abs(p.frequency_hz - f));
+    amplitude_error = std::max(amplitude_error, std::abs(p.amplitude - kA) / kA);
     min_raw = std::min(min_raw, s.amplitude[static_cast<std::size_t>(p.bin)]);
+    s.samples = s.fft_size = 0;
+    const SpectralPeak q = dominant_peak(s, 1.0, 50.0);
+    parabola_frequency_error = std::max(parabola_frequency_error, std::abs(q.frequency_hz - f));
+    parabola_amplitude_error = std::max(parabola_amplitude_error, std::abs(q.amplitude - kA) / kA);
   }
-  std::printf("[ measured ] off-bin: frequency error %.2e Hz (%.3f bin), amplitude error %.2f %%, raw min %.3f\n",
-              max_frequency_error, max_frequency_error / bin, 100 * max_amplitude_error, min_raw);
+  std::printf("[ measured ] off-bin, kernel: %.1e bin, %.1e rel; parabola: %.3f bin, %.2f %%; raw min %.3f\n",
+              frequency_error / bin, amplitude_error, parabola_frequency_error / bin, 100 * parabola_amplitude_error,
+              min_raw);
   EXPECT_LT(min_raw, 0.9 * kA);  // the sweep does cross the scalloping minimum
-  EXPECT_LT(max_frequency_error, 0.05 * bin);
-  EXPECT_LT(max_amplitude_error, 0.01);
+  EXPECT_LT(frequency_error, 1e-4 * bin);
+  EXPECT_LT(amplitude_error, 1e-4);
+  EXPECT_LT(parabola_frequency_error, 0.05 * bin);
+  EXPECT_LT(parabola_amplitude_error, 0.04);
 }
 
 TEST(Spectrum, BinCentredSineReadsItsAmplitude) {

@@ -1,0 +1,186 @@
+#include "control/controller_settings.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "config/yaml_reader.hpp"
+#include "util/json_writer.hpp"
+#include "util/text_file.hpp"
+
+namespace capek {
+namespace {
+
+constexpr const char* kKeys[] = {"mode",
+                                 "stiffness",
+                                 "kp",
+                                 "virtual_mass",
+                                 "damping_ratio",
+                                 "force_reference",
+                                 "dead_band",
+                                 "max_bandwidth_rad_s",
+                                 "nullspace_gain",
+                                 "lowpass_hz",
+                                 "notch",
+                                 "dls",
+                                 "period_s",
+                                 "contact_force_n",
+                                 "environment_stiffness_n_per_m"};
+
+template <std::size_t N>
+void check_all(std::vector<std::string>& e, const char* name, const std::array<double, N>& v, double lo, double hi) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
+      e.push_back(std::string(name) + "[" + std::to_string(i) + "]: must lie in [" + JsonWriter::number(lo) + ", " +
+                  JsonWriter::number(hi) + "], got " + JsonWriter::number(v[i]));
+}
+
+void check(std::vector<std::string>& e, const char* name, double v, double lo, double hi) {
+  if (!std::isfinite(v) || v < lo || v > hi)
+    e.push_back(std::string(name) + ": must lie in [" + JsonWriter::number(lo) + ", " + JsonWriter::number(hi) +
+                "], got " + JsonWriter::number(v));
+}
+
+}  // namespace
+
+const char* to_string(ComplianceMode m) {
+  return m == ComplianceMode::Thesis ? "thesis" : "robust";
+}
+
+std::vector<std::string> ControllerSettings::validate() const {
+  std::vector<std::string> e;
+  std::array<double, 3> kt{stiffness[0], stiffness[1], stiffness[2]}, kr{stiffness[3], stiffness[4], stiffness[5]};
+  check_all(e, "stiffness (translation)", kt, 1, 1e6);
+  check_all(e, "stiffness (rotation)", kr, 0.1, 1e5);
+  std::array<double, kJoints> kp_a;
+  for (int i = 0; i < kJoints; ++i) kp_a[i] = kp[i];
+  check_all(e, "kp", kp_a, 0, 1);
+  check_all(e, "virtual_mass", virtual_mass, 1e-3, 1e3);
+  check_all(e, "damping_ratio", damping_ratio, 0.1, 10);
+  check_all(e, "force_reference", force_reference, -200, 200);
+  check_all(e, "dead_band", dead_band, 0, 50);
+  check(e, "max_bandwidth_rad_s", max_bandwidth_rad_s, 1, 1000);
+  check(e, "nullspace_gain", nullspace_gain, 0, 1);
+  check(e, "lowpass_hz", lowpass_hz, 0, 0.5 / period_s);
+  check(e, "dls.singular_threshold", dls.singular_threshold, 0, 1);
+  check(e, "dls.max_damping", dls.max_damping, 1e-6, 1);
+  check(e, "period_s", period_s, 1e-3, 1e-2);
+  check(e, "contact_force_n", contact_force_n, 0.1, 100);
+  check(e, "environment_stiffness_n_per_m", environment_stiffness_n_per_m, 0, 1e6);
+  return e;
+}
+
+std::string ControllerSettings::fingerprint() const {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the bytes of every value
+  auto mix = [&](double v) {
+    unsigned char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    for (unsigned char c : b) h = (h ^ c) * 1099511628211ULL;
+  };
+  mix(mode == ComplianceMode::Thesis ? 1 : 2);
+  for (double v : stiffness) mix(v);
+  for (int i = 0; i < kJoints; ++i) mix(kp[i]);
+  for (const auto* a : {&virtual_mass, &damping_ratio, &force_reference, &dead_band})
+    for (double v : *a) mix(v);
+  for (double v : {max_bandwidth_rad_s, contact_force_n, environment_stiffness_n_per_m, nullspace_gain, lowpass_hz,
+                   notch ? 1.0 : 0.0, dls.singular_threshold, dls.max_damping, period_s})
+    mix(v);
+  char buf[9];
+  std::snprintf(buf, sizeof buf, "%08x", static_cast<unsigned>(h ^ (h >> 32)));
+  return buf;
+}
+
+Loaded<ControllerSettings> load_controller_yaml_text(std::string_view text, const std::string& label) {
+  YamlReader r(label);
+  Loaded<ControllerSettings> out;
+  const auto root = r.parse(text);
+  ControllerSettings s;
+  if (root && r.expect_map(*root, "", {"controller"})) {
+    const YAML::Node c = (*root)["controller"];
+    const std::string p = "controller";
+    if (c && r.expect_map(c, p, {},
+                          {kKeys[0], kKeys[1], kKeys[2], kKeys[3], kKeys[4], kKeys[5], kKeys[6], kKeys[7], kKeys[8],
+                           kKeys[9], kKeys[10], kKeys[11], kKeys[12], kKeys[13], kKeys[14]})) {
+      if (const auto m = r.string(c, "mode", p)) {
+        if (*m == "thesis")
+          s.mode = ComplianceMode::Thesis;
+        else if (*m == "robust")
+          s.mode = ComplianceMode::Robust;
+        else
+          r.error(c["mode"], p + ".mode", "expected thesis or robust, got '" + *m + "'");
+      }
+      auto six = [&](const char* key, std::array<double, 6>& dst) {
+        if (const auto v = r.numbers(c, key, p, 6))
+          for (int i = 0; i < 6; ++i) dst[i] = (*v)[i];
+      };
+      six("stiffness", s.stiffness);
+      six("virtual_mass", s.virtual_mass);
+      six("damping_ratio", s.damping_ratio);
+      six("force_reference", s.force_reference);
+      six("dead_band", s.dead_band);
+      if (const auto v = r.numbers(c, "kp", p, kJoints))
+        for (int i = 0; i < kJoints; ++i) s.kp[i] = (*v)[i];
+      if (const auto v = r.number(c, "max_bandwidth_rad_s", p)) s.max_bandwidth_rad_s = *v;
+      if (const auto v = r.number(c, "nullspace_gain", p)) s.nullspace_gain = *v;
+      if (const auto v = r.number(c, "lowpass_hz", p)) s.lowpass_hz = *v;
+      if (const auto v = r.number(c, "period_s", p)) s.period_s = *v;
+      if (const auto v = r.number(c, "contact_force_n", p)) s.contact_force_n = *v;
+      if (const auto v = r.number(c, "environment_stiffness_n_per_m", p)) s.environment_stiffness_n_per_m = *v;
+      if (const YAML::Node n = c["notch"]; n && !YAML::convert<bool>::decode(n, s.notch))
+        r.error(n, p + ".notch", "expected true or false");
+      if (const YAML::Node d = c["dls"]; d && r.expect_map(d, p + ".dls", {"singular_threshold", "max_damping"})) {
+        s.dls.singular_threshold = r.number(d, "singular_threshold", p + ".dls").value_or(s.dls.singular_threshold);
+        s.dls.max_damping = r.number(d, "max_damping", p + ".dls").value_or(s.dls.max_damping);
+      }
+      // Range checks after parsing, reported at the controller map (values are all known here).
+      if (!r.failed())
+        for (const auto& problem : s.validate())
+          r.error(c, p + "." + problem.substr(0, problem.find(':')), problem.substr(problem.find(':') + 2));
+    }
+  }
+  out.errors = r.errors();
+  if (out.errors.empty()) out.value = s;
+  return out;
+}
+
+Loaded<ControllerSettings> load_controller_yaml_file(const std::string& path) {
+  const auto text = read_text_file(path);
+  if (!text) return {std::nullopt, {ConfigError{path, 0, 0, "", "cannot open the file"}}};
+  return load_controller_yaml_text(*text, path);
+}
+
+std::string controller_yaml(const ControllerSettings& s) {
+  std::ostringstream y;
+  auto list = [&](const auto& v, int n) {
+    y << "[";
+    for (int i = 0; i < n; ++i) y << (i ? ", " : "") << JsonWriter::number(v[i]);
+    y << "]\n";
+  };
+  y << "# Capek controller settings (fingerprint " << s.fingerprint() << ")\ncontroller:\n";
+  y << "  mode: " << to_string(s.mode) << "\n";
+  y << "  stiffness: ";
+  list(s.stiffness, 6);
+  y << "  kp: ";
+  list(s.kp, kJoints);
+  y << "  virtual_mass: ";
+  list(s.virtual_mass, 6);
+  y << "  damping_ratio: ";
+  list(s.damping_ratio, 6);
+  y << "  force_reference: ";
+  list(s.force_reference, 6);
+  y << "  dead_band: ";
+  list(s.dead_band, 6);
+  y << "  max_bandwidth_rad_s: " << JsonWriter::number(s.max_bandwidth_rad_s) << "\n";
+  y << "  nullspace_gain: " << JsonWriter::number(s.nullspace_gain) << "\n";
+  y << "  lowpass_hz: " << JsonWriter::number(s.lowpass_hz) << "\n";
+  y << "  notch: " << (s.notch ? "true" : "false") << "\n";
+  y << "  dls: {singular_threshold: " << JsonWriter::number(s.dls.singular_threshold)
+    << ", max_damping: " << JsonWriter::number(s.dls.max_damping) << "}\n";
+  y << "  period_s: " << JsonWriter::number(s.period_s) << "\n";
+  y << "  contact_force_n: " << JsonWriter::number(s.contact_force_n) << "\n";
+  y << "  environment_stiffness_n_per_m: " << JsonWriter::number(s.environment_stiffness_n_per_m) << "\n";
+  return y.str();
+}
+
+}  // namespace capek

@@ -1,0 +1,49 @@
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config_error.hpp"
+#include "model/pseudo_inverse.hpp"
+#include "model/types.hpp"
+
+namespace capek {
+
+enum class ComplianceMode { Thesis, Robust };
+const char* to_string(ComplianceMode m);
+
+// Everything the compliance laws use. Validated whole (validate()) and swapped into the loop at
+// a cycle boundary, all of it or none. Axes are [x, y, z, rx, ry, rz] in the base frame:
+// translations in N/m, kg, N; rotations in Nm/rad, kg·m², Nm.
+struct ControllerSettings {
+  ComplianceMode mode = ComplianceMode::Robust;
+  std::array<double, 6> stiffness{1000, 1000, 1000, 5000, 5000, 5000};  // K (thesis 9.4)
+  // Thesis mode: the per-joint P regulator of (8.14), thesis 9.2.
+  JointVector kp = (JointVector() << 0.035, 0.015, 0.05, 0.015, 0.05, 0.015, 0.05).finished();
+  // Robust mode: M ẍ + D ẋ + K x = F − F_ref per axis, D = 2ζ√(K M).
+  std::array<double, 6> virtual_mass{0.3, 0.3, 0.3, 0.02, 0.02, 0.02};
+  std::array<double, 6> damping_ratio{1, 1, 1, 1, 1, 1};
+  std::array<double, 6> force_reference{0, 0, 0, 0, 0, 0};
+  std::array<double, 6> dead_band{0, 0, 0, 0, 0, 0};
+  // Contact scheduling (robust mode): the coupled bandwidth √((K + K_env)/M) is held below
+  // this fraction of the Nyquist-limited bandwidth the loop's delay allows.
+  double max_bandwidth_rad_s = 12;
+  double contact_force_n = 3;                    // |F| above this (translation) means contact …
+  double environment_stiffness_n_per_m = 20000;  // … with a surface at most this stiff
+  double nullspace_gain = 0.1;                   // per cycle, pulls the arm towards the trajectory's joints (keeps δ)
+  double lowpass_hz = 20;                        // anti-aliasing low-pass on the wrench (0: off)
+  bool notch = true;                             // the notch that follows the brush frequency
+  DampingSettings dls;
+  double period_s = 0.01;
+
+  // Every problem, "stiffness[3]: must be positive", empty when the settings can be used.
+  std::vector<std::string> validate() const;
+  std::string fingerprint() const;  // 8 hex digits over every value: the console shows it
+};
+
+Loaded<ControllerSettings> load_controller_yaml_text(std::string_view text, const std::string& label);
+Loaded<ControllerSettings> load_controller_yaml_file(const std::string& path);
+std::string controller_yaml(const ControllerSettings& s);  // the same format, for saving
+
+}  // namespace capek

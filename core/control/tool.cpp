@@ -1,0 +1,151 @@
+#include "control/tool.hpp"
+
+#include <stdexcept>
+
+#include "capek/resources/embedded.hpp"
+#include "config/yaml_reader.hpp"
+#include "util/json_writer.hpp"
+#include "util/text_file.hpp"
+
+namespace capek {
+namespace {
+
+std::string num(double v) {
+  return JsonWriter::number(v);
+}
+
+std::optional<Eigen::Vector3d> vec3(YamlReader& r, const YAML::Node& map, const char* key, const std::string& path) {
+  if (const auto v = r.numbers(map, key, path, 3)) return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+  return std::nullopt;
+}
+
+void read_part(YamlReader& r, const YAML::Node& node, const std::string& path, ToolPartSpec& p) {
+  if (!r.expect_map(node, path, {"name", "mass_kg", "com_m"})) return;
+  p.name = r.string(node, "name", path).value_or("");
+  if (node["name"] && node["name"].IsScalar() && p.name.empty())
+    r.error(node["name"], YamlReader::join(path, "name"), "must not be empty");
+  if (const auto m = r.number(node, "mass_kg", path)) {
+    if (!(*m > 0)) r.error(node["mass_kg"], YamlReader::join(path, "mass_kg"), "must be positive, got " + num(*m));
+    p.mass_kg = *m;
+  }
+  if (const auto c = vec3(r, node, "com_m", path)) {
+    if (!(c->norm() <= kMaxToolComDistanceM))
+      r.error(node["com_m"], YamlReader::join(path, "com_m"),
+              "must lie within " + num(kMaxToolComDistanceM) + " m of the flange (metres, not millimetres)");
+    p.com_m = *c;
+  }
+}
+
+void read_parts(YamlReader& r, const YAML::Node& node, const std::string& path, ToolDescription& tool) {
+  if (!node.IsSequence()) {
+    r.error(node, path, "expected a list of parts (empty for no tool)");
+    return;
+  }
+  if (node.size() > kMaxToolParts) {
+    r.error(node, path, "at most " + std::to_string(kMaxToolParts) + " parts, got " + std::to_string(node.size()));
+    return;
+  }
+  tool.parts.resize(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) read_part(r, node[i], YamlReader::index(path, i), tool.parts[i]);
+  // Names key the calibration's results back to the parts, so two parts may not share one.
+  for (std::size_t i = 0; i < tool.parts.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (!tool.parts[i].name.empty() && tool.parts[i].name == tool.parts[j].name) {
+        r.error(node[i]["name"], YamlReader::join(YamlReader::index(path, i), "name"),
+                "duplicate part name '" + tool.parts[i].name + "' (also " + YamlReader::index(path, j) + ")");
+        break;
+      }
+    }
+  }
+  const double mass = tool.total_mass();
+  if (mass > kMaxToolMassKg)
+    r.error(node, path,
+            "total mass " + num(mass) + " kg exceeds the iiwa 7's payload of " + num(kMaxToolMassKg) + " kg");
+}
+
+void read_offset(YamlReader& r, const YAML::Node& node, const std::string& path, ToolDescription& tool) {
+  if (!r.expect_map(node, path, {"force_n", "moment_nm"})) return;
+  if (const auto f = vec3(r, node, "force_n", path)) tool.brush_on_offset.head<3>() = *f;
+  if (const auto m = vec3(r, node, "moment_nm", path)) tool.brush_on_offset.tail<3>() = *m;
+}
+
+}  // namespace
+
+double ToolDescription::total_mass() const {
+  double m = 0;
+  for (const auto& p : parts) m += p.mass_kg;
+  return m;
+}
+
+Eigen::Vector3d ToolDescription::com() const {
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  for (const auto& p : parts) first += p.mass_kg * p.com_m;
+  const double m = total_mass();
+  return m > 0 ? Eigen::Vector3d(first / m) : Eigen::Vector3d::Zero();
+}
+
+ToolDescription ToolDescription::none() {
+  ToolDescription t;
+  t.name = "none";
+  return t;
+}
+
+const ToolDescription& ToolDescription::builtin() {
+  static const ToolDescription tool = [] {
+    auto loaded = load_tool_yaml_text(resources::builtin_brush_tool_yaml(), "<built-in resources/tools/brush.yaml>");
+    // The embedded file is checked by the test suite; failing here is a build defect.
+    if (!loaded.ok()) throw std::logic_error("built-in tool invalid:\n" + loaded.error_text());
+    return *loaded.value;
+  }();
+  return tool;
+}
+
+Loaded<ToolDescription> load_tool_yaml_text(std::string_view text, const std::string& file_label) {
+  YamlReader r(file_label);
+  Loaded<ToolDescription> out;
+  const auto root = r.parse(text);
+  if (!root) {
+    out.errors = r.errors();
+    return out;
+  }
+  ToolDescription tool;
+  if (r.expect_map(*root, "", {"tool"})) {
+    const YAML::Node t = (*root)["tool"];
+    if (t && r.expect_map(t, "tool", {"name", "parts"}, {"brush_on_offset"})) {
+      tool.name = r.string(t, "name", "tool").value_or("");
+      if (t["name"] && t["name"].IsScalar() && tool.name.empty()) r.error(t["name"], "tool.name", "must not be empty");
+      if (t["parts"]) read_parts(r, t["parts"], "tool.parts", tool);
+      if (t["brush_on_offset"]) read_offset(r, t["brush_on_offset"], "tool.brush_on_offset", tool);
+    }
+  }
+  out.errors = r.errors();
+  if (out.errors.empty()) out.value = std::move(tool);
+  return out;
+}
+
+Loaded<ToolDescription> load_tool_yaml_file(const std::string& path) {
+  const auto text = read_text_file(path);
+  if (!text) return {std::nullopt, {ConfigError{path, 0, 0, "", "cannot open the file"}}};
+  return load_tool_yaml_text(*text, path);
+}
+
+ToolCompensation::ToolCompensation(const ToolDescription& tool)
+    : mass_kg_(tool.total_mass()), brush_on_offset_(tool.brush_on_offset) {
+  for (const auto& p : tool.parts) first_moment_kgm_ += p.mass_kg * p.com_m;
+}
+
+Wrench ToolCompensation::gravity_wrench(const Eigen::Matrix3d& r_base_flange) const {
+  const Eigen::Vector3d g(0, 0, kGravityZ);
+  Wrench w;
+  w.head<3>() = mass_kg_ * g;
+  w.tail<3>() = (r_base_flange * first_moment_kgm_).cross(g);
+  return w;
+}
+
+Wrench ToolCompensation::compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on) const {
+  Wrench out = raw_base - gravity_wrench(r_base_flange);
+  if (brush_on) out -= rotate_wrench(r_base_flange, brush_on_offset_);
+  return out;
+}
+
+}  // namespace capek

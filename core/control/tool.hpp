@@ -1,0 +1,98 @@
+#pragma once
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "config/config_error.hpp"
+#include "model/types.hpp"
+
+namespace capek {
+
+// A tool file describes at most this many rigid parts (the brush cell has two: the extended
+// flange and the brush motor); more is surely a mistake, and the bound keeps the file honest.
+inline constexpr std::size_t kMaxToolParts = 4;
+// The iiwa 7's rated payload (thesis 1): a tool file heavier than this is wrong or unsafe.
+inline constexpr double kMaxToolMassKg = 7.0;
+// A centre of mass farther than this from the flange is a unit mistake (millimetres as metres).
+inline constexpr double kMaxToolComDistanceM = 1.0;
+// The gravity the compensation assumes, as in the simulated cell [m/s²]; base z points up.
+inline constexpr double kGravityZ = -9.81;
+
+// One rigid part of the tool as the controller knows it. (Not `ToolPart`: that name is the
+// simulated cell's true part in sim/cell_settings.hpp, deliberately a different fact.)
+struct ToolPartSpec {
+  std::string name;
+  double mass_kg = 0;
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();  // centre of mass in the flange frame
+};
+
+// What the controller believes is mounted on the flange (resources/tools/*.yaml).
+struct ToolDescription {
+  std::string name;
+  std::vector<ToolPartSpec> parts;  // at most kMaxToolParts; allocated when loaded, never in the loop
+  // The shift of the measured wrench when the brush motor is switched on (thesis 9.6), [f; m] at
+  // the flange point in the FLANGE frame. Its causes (the motor's reaction torque, the mean pull
+  // of the running brush, the cable) turn with the tool, so a base-frame value measured at one pose
+  // would be wrong at every other orientation; calibration measures it in the base frame at the
+  // working pose and stores Rᵀ·offset (rotate_wrench(R.transpose(), ...)).
+  Wrench brush_on_offset = Wrench::Zero();
+
+  double total_mass() const;
+  // The mass-weighted centre of mass in the flange frame; zero for a tool without mass.
+  Eigen::Vector3d com() const;
+
+  // Nothing on the flange: compensation subtracts nothing.
+  static ToolDescription none();
+  // The compiled-in resources/tools/brush.yaml, the cell's default tool.
+  static const ToolDescription& builtin();
+};
+
+// Loads and validates a whole tool file: every key known, required keys present, finite numbers,
+// positive masses, at most kMaxToolParts parts with unique non-empty names, centres of mass within
+// kMaxToolComDistanceM, total mass within kMaxToolMassKg. Every error carries file:line:column and
+// its key path.
+Loaded<ToolDescription> load_tool_yaml_text(std::string_view text, const std::string& file_label);
+Loaded<ToolDescription> load_tool_yaml_file(const std::string& path);
+
+// [R·f; R·m]: a wrench about the same point, re-expressed in another frame.
+inline Wrench rotate_wrench(const Eigen::Matrix3d& r, const Wrench& w) {
+  Wrench out;
+  out.head<3>() = r * w.head<3>();
+  out.tail<3>() = r * w.tail<3>();
+  return out;
+}
+
+// Removes the tool's weight (and the brush's switch-on offset) from the flange wrench.
+//
+// Sign convention: the raw wrench is (Jᵀ)⁺ τ_ext, and τ_ext = Jᵀ F for an external force F on the
+// flange; so a weight hanging on the flange reads F = m·g, pointing down (−z). The gravity wrench
+// below is that reading, and subtracting it leaves ~0 for a tool that only hangs there.
+//
+// Only the tool's mass and first moment Σ mᵢ cᵢ are kept: the per-cycle calls allocate nothing and
+// cost two 3×3 products.
+class ToolCompensation {
+ public:
+  ToolCompensation() = default;  // no tool
+  explicit ToolCompensation(const ToolDescription& tool);
+
+  // The wrench the tool's weight exerts at the flange point, in the base frame:
+  //   f = Σ mᵢ g,   m = Σ (R cᵢ) × (mᵢ g) = (R Σ mᵢ cᵢ) × g,   g = [0, 0, kGravityZ].
+  // The moment is taken about the flange point, so the flange position does not enter: only the
+  // orientation R = R_base_flange (KinematicState::flange.linear()) does.
+  Wrench gravity_wrench(const Eigen::Matrix3d& r_base_flange) const;
+
+  // raw − gravity_wrench(R) − (brush_on ? rotate_wrench(R, brush_on_offset) : 0), base frame.
+  Wrench compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on) const;
+
+  double mass_kg() const { return mass_kg_; }
+  const Eigen::Vector3d& first_moment_kgm() const { return first_moment_kgm_; }  // Σ mᵢ cᵢ, flange frame
+  const Wrench& brush_on_offset() const { return brush_on_offset_; }
+
+ private:
+  double mass_kg_ = 0;
+  Eigen::Vector3d first_moment_kgm_ = Eigen::Vector3d::Zero();
+  Wrench brush_on_offset_ = Wrench::Zero();
+};
+
+}  // namespace capek

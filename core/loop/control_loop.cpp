@@ -1,0 +1,240 @@
+#include "loop/control_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace capek {
+namespace {
+
+// The rotation vector of R (axis·angle), for small Cartesian orientation errors.
+Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd aa(r);
+  return aa.axis() * aa.angle();
+}
+
+}  // namespace
+
+ControlLoop::ControlLoop(const RobotDescription& robot, const ControllerSettings& settings,
+                         const SupervisorSettings& supervisor, const ToolDescription& tool)
+    : robot_(robot), settings_(settings), supervisor_(robot, supervisor), tool_(tool) {
+  apply_settings(settings);
+}
+
+void ControlLoop::apply_settings(const ControllerSettings& s) {
+  settings_ = s;
+  admittance_.configure(s);
+  if (s.lowpass_hz > 0) lowpass_.configure(LowPassSettings{s.lowpass_hz, s.period_s});
+  NotchSettings notch;
+  notch.sample_period_s = s.period_s;
+  notch_ = TrackingNotch(notch);  // starts at the thesis's measured brush speed, 24.6 Hz
+  FrequencyTrackerSettings tracker;
+  tracker.sample_period_s = s.period_s;
+  tracker.min_amplitude = 0.2;  // N: below it there is no running brush to follow
+  brush_frequency_ = FrequencyTracker(tracker);
+}
+
+bool ControlLoop::submit_settings(const ControllerSettings& s, std::string* error) {
+  const auto problems = s.validate();
+  if (!problems.empty()) {
+    if (error) {
+      error->clear();
+      for (const auto& p : problems) *error += p + "\n";
+    }
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.settings = s;
+  return true;
+}
+
+void ControlLoop::set_injected_wrench(const Wrench& w) {
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.injected = w;
+}
+
+void ControlLoop::set_compliance(bool on) {
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.compliance = on;
+}
+
+void ControlLoop::move_to(const JointVector& target, const JointTrajectory::Limits& limits) {
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.move = std::make_pair(target, limits);
+  trajectory_done_ = false;
+}
+
+void ControlLoop::request_stop() {
+  stop_requested_ = true;
+}
+void ControlLoop::request_acknowledge() {
+  acknowledge_requested_ = true;
+}
+
+std::string ControlLoop::last_acknowledge_refusal() const {
+  std::lock_guard<std::mutex> lock(refusal_mutex_);
+  return refusal_;
+}
+
+void ControlLoop::take_pending(const RobotState& state) {
+  // try_lock: a cycle never waits for another thread; what is pending now waits one more cycle.
+  std::unique_lock<std::mutex> lock(pending_mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) return;
+  if (pending_.settings) {
+    const bool period_changed = pending_.settings->period_s != settings_.period_s;
+    apply_settings(*pending_.settings);
+    if (period_changed) admittance_.reset();
+    pending_.settings.reset();
+  }
+  if (pending_.injected) {
+    injected_ = *pending_.injected;
+    pending_.injected.reset();
+  }
+  if (pending_.compliance) {
+    compliance_ = *pending_.compliance;
+    pending_.compliance.reset();
+  }
+  if (pending_.move) {
+    if (!supervisor_.stopped()) {
+      trajectory_.move(previous_command_, pending_.move->first, state.time_s, robot_, pending_.move->second);
+    }
+    pending_.move.reset();
+  }
+}
+
+void ControlLoop::estimate_wrench(const RobotState& state) {
+  forward_kinematics(robot_, state.q_rad, fk_measured_);
+  damped_pseudo_inverses(flange_jacobian(fk_measured_), settings_.dls, pinv_measured_);
+  wrench_raw_.noalias() = pinv_measured_.jt_pinv * state.tau_ext_nm;
+  Wrench w = tool_.compensate(wrench_raw_, fk_measured_.flange.linear(), state.brush_output);
+  // The notch follows the brush only while it runs; otherwise it passes the wrench unchanged.
+  const bool notch_on = settings_.notch && state.brush_output;
+  notch_.set_enabled(notch_on);
+  if (notch_on) {
+    const FrequencyEstimate& f = brush_frequency_.process(w[0]);
+    if (f.valid) notch_.set_centre_hz(f.frequency_hz);
+  }
+  w = notch_.process(w);
+  if (settings_.lowpass_hz > 0) w = lowpass_.process(w);
+  wrench_ = w + injected_;
+}
+
+// Thesis chapter 8, with its slip corrected: F_d = (Jᵀ)⁺ τ_d (here the compensated, filtered
+// wrench), x_d = K⁻¹ F_d, Θ_d = J⁺ x_d, Θ_r = Θ_t + Θ_d, Θ_a = diag(K_p)(Θ_r − Θ_m),
+// |Θ_a,i| ≤ v_max,i·T, Θ_c = Θ_a + Θ_m.
+JointVector ControlLoop::thesis_law(const RobotState& state, const JointVector& q_t) {
+  for (int i = 0; i < 6; ++i) thesis_deflection_[i] = compliance_ ? wrench_[i] / settings_.stiffness[i] : 0.0;
+  const JointVector theta_d = pinv_measured_.j_pinv * thesis_deflection_;
+  const JointVector theta_r = q_t + theta_d;
+  JointVector theta_a = settings_.kp.cwiseProduct(theta_r - state.q_rad);
+  for (int i = 0; i < kJoints; ++i) {
+    const double step = robot_.joints[i].velocity_max_rad_s * settings_.period_s;
+    theta_a[i] = std::clamp(theta_a[i], -step, step);
+  }
+  return theta_a + state.q_rad;
+}
+
+// The robust mode: the Cartesian admittance's deflection x_d displaces the reference pose; one
+// damped least-squares step from the previous command goes towards it, and the null space pulls
+// the arm towards the trajectory's joints, which keeps the elbow angle δ where the trajectory has it.
+JointVector ControlLoop::robust_law(const JointVector& q_t) {
+  const Wrench& x_d = compliance_ ? admittance_.step(wrench_, fk_measured_.F) : Wrench::Zero().eval();
+  forward_kinematics(robot_, q_t, fk_reference_);
+  forward_kinematics(robot_, previous_command_, fk_command_);
+  const Jacobian j = flange_jacobian(fk_command_);
+  damped_pseudo_inverses(j, settings_.dls, pinv_command_);
+  const Eigen::Vector3d p_target = fk_reference_.F + x_d.head<3>();
+  const Eigen::Matrix3d r_target =
+      Eigen::AngleAxisd(x_d.tail<3>().norm(),
+                        x_d.tail<3>().norm() > 1e-12 ? x_d.tail<3>().normalized() : Eigen::Vector3d::UnitZ().eval())
+          .toRotationMatrix() *
+      fk_reference_.flange.linear();
+  Wrench error;
+  error.head<3>() = p_target - fk_command_.F;
+  error.tail<3>() = rotation_vector(r_target * fk_command_.flange.linear().transpose());
+  const JointVector dq_task = pinv_command_.j_pinv * error;
+  const Eigen::Matrix<double, kJoints, kJoints> null =
+      Eigen::Matrix<double, kJoints, kJoints>::Identity() - pinv_command_.j_pinv * j;
+  const JointVector dq_null = null * (settings_.nullspace_gain * (q_t - previous_command_));
+  return previous_command_ + dq_task + dq_null;
+}
+
+void ControlLoop::hold_here(const RobotState& state) {
+  hold_q_ = state.q_rad;
+  trajectory_.hold(hold_q_);
+  trajectory_done_ = true;
+  admittance_.reset();
+}
+
+const RobotCommand& ControlLoop::cycle(const RobotState& state) {
+  if (!started_) {
+    started_ = true;
+    t0_ = state.time_s;
+    previous_command_ = state.q_commanded_rad.allFinite() ? state.q_commanded_rad : state.q_rad;
+    hold_here(state);
+    lowpass_.reset(Wrench::Zero());
+    notch_.reset(Wrench::Zero());
+  }
+  take_pending(state);
+  if (stop_requested_.exchange(false)) supervisor_.software_stop();
+  estimate_wrench(state);
+  supervisor_.check_state(state, wrench_);
+  if (acknowledge_requested_.exchange(false)) {
+    std::string why;
+    if (!supervisor_.acknowledge(state, &why)) {
+      std::lock_guard<std::mutex> lock(refusal_mutex_);
+      refusal_ = why;
+    }
+  }
+
+  JointVector q_command;
+  const JointVector q_t = trajectory_.at(state.time_s);
+  if (supervisor_.stopped()) {
+    // Every stop holds where the robot is and forgets the motion it interrupted.
+    if (!was_stopped_) hold_here(state);
+    was_stopped_ = true;
+    q_command = hold_q_;
+  } else {
+    if (was_stopped_) {
+      // Acknowledged: resume from the hold, the command continuous with what was sent.
+      hold_here(state);
+      previous_command_ = hold_q_;
+      was_stopped_ = false;
+    }
+    q_command = settings_.mode == ComplianceMode::Thesis ? thesis_law(state, q_t) : robust_law(q_t);
+    // Limits: never faster than v_max, never beyond a joint limit.
+    for (int i = 0; i < kJoints; ++i) {
+      const JointSpec& js = robot_.joints[i];
+      const double step = js.velocity_max_rad_s * settings_.period_s * 0.999;
+      q_command[i] = std::clamp(q_command[i], previous_command_[i] - step, previous_command_[i] + step);
+      q_command[i] = std::clamp(q_command[i], js.position_min_rad, js.position_max_rad);
+    }
+    if (!supervisor_.check_command(q_command, previous_command_, settings_.period_s)) {
+      hold_here(state);
+      q_command = hold_q_;
+    }
+  }
+  trajectory_done_ = trajectory_.done(state.time_s);
+  command_.q_rad = q_command;
+  previous_command_ = q_command;
+
+  // The record of this cycle.
+  sample_.t_s = state.time_s - t0_;
+  sample_.q_rad = state.q_rad;
+  sample_.qc_rad = q_command;
+  sample_.tau_m_nm = state.tau_measured_nm;
+  sample_.tau_c_nm = state.tau_commanded_nm;
+  sample_.tau_ext_nm = state.tau_ext_nm;
+  sample_.wrench_raw = wrench_raw_;
+  sample_.flange_p_m = fk_measured_.F;
+  sample_.brush_on = state.brush_output;
+  sample_.estop = state.estop.any();
+  sample_.fault = static_cast<std::uint16_t>(supervisor_.reason());
+  sample_.has_controller = true;
+  sample_.wrench_ctrl = wrench_;
+  sample_.deflection = settings_.mode == ComplianceMode::Thesis ? thesis_deflection_ : admittance_.deflection();
+  forward_kinematics(robot_, q_t, fk_reference_);
+  sample_.reference_p_m = fk_reference_.F;
+  return command_;
+}
+
+}  // namespace capek

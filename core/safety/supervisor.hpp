@@ -1,0 +1,144 @@
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "link/robot_state.hpp"
+#include "model/robot_description.hpp"
+#include "model/types.hpp"
+
+namespace capek {
+
+// Why motion stopped. The numeric value is the `fault` code in every recorded sample
+// (shared/docs/sample-format.md), so values are never renumbered; new reasons go at the end.
+enum class StopReason : std::uint16_t {
+  None = 0,
+  SoftwareStop = 1,
+  EStopSmartPad = 2,
+  EStopExternal = 3,
+  EStopPartner = 4,
+  RobotSafetyStop = 5,
+  DrivesOff = 6,
+  LinkSilent = 7,
+  NonFiniteState = 8,
+  NonFiniteCommand = 9,
+  CommandStepTooLarge = 10,
+  JointLimitMargin = 11,
+  WrenchLimit = 12,
+  ConnectionQuality = 13,
+  LinkLost = 14
+};
+inline constexpr int kStopReasonCount = 15;  // None included
+
+const char* code_name(StopReason r);  // "estop_external", …; "unknown" for a value outside the enum
+const char* describe(StopReason r);   // one sentence for operators
+// Every code, None included → "code_name: sentence", for meta.json's fault_codes.
+std::map<std::uint16_t, std::string> fault_code_table();
+
+struct SupervisorSettings {
+  double joint_limit_margin_rad = deg_to_rad(2);  // stop when a measured joint comes within this of a limit
+  double wrench_force_limit_n = 150;              // on the controller's wrench, |f|
+  double wrench_torque_limit_nm = 20;             // on the controller's wrench, |m|
+  int watchdog_cycles = 5;                        // link silent this many consecutive cycles → LinkSilent
+  bool require_quality_good = true;               // FRI: quality below GOOD stops (only while commanding)
+
+  // The first problem as text, or nothing when the settings are usable.
+  std::optional<std::string> validate() const;
+};
+
+// The latched-fault discipline of architecture.md: the first cause of a stop is latched with
+// its reason and a detail naming the joint or value; the latch holds until acknowledge()
+// succeeds, and acknowledge() succeeds only when no stop condition holds any more.
+//
+// Not thread-safe: it belongs to the control loop's thread. check_state() and check_command()
+// run in the control cycle and neither allocate, do I/O nor throw; the detail text is
+// formatted into a fixed buffer, so detail() is a view of that buffer.
+class Supervisor {
+ public:
+  // Throws std::invalid_argument when the settings do not validate or the robot's limits
+  // leave no room inside the margin (a configuration error, found before any cycle runs).
+  Supervisor(const RobotDescription& robot, SupervisorSettings s);
+
+  // Every cycle, before control: checks the state; returns true when motion is allowed this
+  // cycle (no stop latched, this one included). A state arriving also tells the supervisor
+  // the link is alive: it resets the watchdog and ends a LinkLost condition.
+  // `controller_wrench` is [f; m] in N and N m; its last value is also what acknowledge() checks.
+  bool check_state(const RobotState& state, const Wrench& controller_wrench);
+
+  // After control, before sending: a command that is non-finite, more than v_max·T from the
+  // previous command, or outside the joint limits (without margin) is a defect: it latches
+  // (NonFiniteCommand, CommandStepTooLarge, JointLimitMargin) and returns false, and the loop
+  // then holds. Also false, without a new latch, while an earlier stop is latched.
+  // A period that is not finite and positive is a defect too (CommandStepTooLarge).
+  bool check_command(const JointVector& command, const JointVector& previous_command, double period_s);
+
+  void software_stop();  // the operator's Stop: latches SoftwareStop
+  void link_silent();    // the link missed a cycle (call once per missed cycle)
+  void link_lost();      // the session ended
+
+  // Explicit acknowledge. Refused (false, the blocking condition in `why`) while any stop
+  // condition holds: every state condition on `current` (not only the latched one), the last
+  // controller wrench check_state() saw, the watchdog and a lost link (both end only when
+  // check_state() receives a state). Otherwise clears the latch; command defects and the
+  // software stop do not persist, so they clear once the state is clean.
+  // True, and nothing changes, when no stop is latched.
+  bool acknowledge(const RobotState& current, std::string* why = nullptr);
+
+  bool stopped() const { return reason_ != StopReason::None; }
+  StopReason reason() const { return reason_; }
+  // Names the joint and value of the latched cause; empty when not stopped. Points into the
+  // supervisor's own buffer: valid until the next latch or acknowledge, copy it to keep it.
+  std::string_view detail() const { return {detail_.data(), detail_length_}; }
+  // Controller time (RobotState::time_s) of the last state seen when the stop latched;
+  // NaN when not stopped.
+  double stopped_at_s() const { return stopped_at_s_; }
+  // Other reasons that occurred while this stop was latched, bit i for StopReason value i
+  // (the latched reason itself excluded); cleared by a successful acknowledge.
+  std::uint32_t further_causes() const { return further_causes_; }
+  static constexpr std::uint32_t bit(StopReason r) { return std::uint32_t{1} << static_cast<unsigned>(r); }
+
+  const SupervisorSettings& settings() const { return settings_; }
+
+  // Absolute slack on the v_max·T step check: a few ulps of a joint angle, so a rate limiter's
+  // (previous + v_max·T) − previous passes despite rounding; far below anything physical.
+  static constexpr double kStepToleranceRad = 1e-12;
+
+ private:
+  // One failed condition, with what its detail needs; formatted only if it latches or blocks.
+  struct Violation {
+    StopReason reason = StopReason::None;
+    const char* what = "";   // the field, circuit, state name or component
+    const char* label = "";  // the joint's name, when there is one
+    double value = 0, limit = 0, extra = 0;
+    bool command = false;  // JointLimitMargin: a command outside the range, not a measured joint
+  };
+  // At most one violation per reason: the first joint or field that fails it.
+  using Violations = std::array<Violation, kStopReasonCount>;
+
+  // The state conditions in priority order (e-stops, safety state, drives, link, non-finite,
+  // limits, wrench, quality); returns how many of `out` it filled.
+  int state_violations(const RobotState& s, const Wrench& wrench, Violations& out) const;
+  void trip(const Violation& v);
+  std::size_t format(const Violation& v, char* buf, std::size_t size) const;
+
+  SupervisorSettings settings_;
+  JointVector q_min_, q_max_, v_max_;
+  std::array<std::string, kJoints> names_;  // c_str() in the cycle: no allocation
+
+  StopReason reason_ = StopReason::None;
+  std::array<char, 160> detail_{};
+  std::size_t detail_length_ = 0;
+  double stopped_at_s_;
+  std::uint32_t further_causes_ = 0;
+
+  double last_time_s_ = 0;
+  Wrench last_wrench_ = Wrench::Zero();
+  int silent_cycles_ = 0;
+  bool link_lost_ = false;
+};
+
+}  // namespace capek

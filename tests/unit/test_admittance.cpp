@@ -1,0 +1,121 @@
+// The robust mode's admittance and the controller settings file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include <Eigen/Eigenvalues>
+
+#include "control/admittance.hpp"
+#include "control/controller_settings.hpp"
+
+namespace capek {
+namespace {
+
+TEST(Admittance, ExactDiscretisationMatchesTheContinuousStepResponse) {
+  // Critically damped: x(t) = F/K (1 − (1 + ωt) e^{−ωt}), ω = √(K/M).
+  const double m = 1.0, k = 500, w = std::sqrt(k / m), f = 25, t_s = 0.01;
+  const AxisModel a = AxisModel::discretise(m, 2 * std::sqrt(k * m), k, t_s);
+  Eigen::Vector2d x(0, 0);
+  for (int n = 1; n <= 200; ++n) {
+    x = a.phi * x + a.gamma * f;
+    const double t = n * t_s;
+    EXPECT_NEAR(x[0], f / k * (1 - (1 + w * t) * std::exp(-w * t)), 1e-12) << n;
+  }
+}
+
+TEST(Admittance, StableForEveryStiffnessMassAndPeriod) {
+  for (double k : {100.0, 500.0, 5000.0, 25000.0})
+    for (double m : {0.01, 0.1, 1.0, 100.0})
+      for (double t : {0.001, 0.005, 0.01})
+        for (double zeta : {0.3, 1.0, 3.0}) {
+          const AxisModel a = AxisModel::discretise(m, 2 * zeta * std::sqrt(k * m), k, t);
+          const Eigen::EigenSolver<Eigen::Matrix2d> eig(a.phi);
+          for (int i = 0; i < 2; ++i) EXPECT_LT(std::abs(eig.eigenvalues()[i]), 1.0) << k << " " << m << " " << t;
+        }
+}
+
+TEST(Admittance, ContactIsASurfaceThatPushesBackNotAForce) {
+  ControllerSettings s;
+  s.stiffness = {500, 500, 500, 50, 50, 50};
+  CartesianAdmittance a;
+  a.configure(s);
+  // A constant 25 N while the flange moves freely (a simulated force, or a hand): free space.
+  Wrench f = Wrench::Zero();
+  f[2] = 25;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 100; ++i) {
+    p.z() += 5e-4;
+    a.step(f, p);
+  }
+  EXPECT_FALSE(a.in_contact()) << "K̂ = " << a.environment_stiffness_estimate();
+  // Moving down into an 8 kN/m surface: the force grows with the penetration.
+  CartesianAdmittance b;
+  b.configure(s);
+  p.setZero();
+  for (int i = 0; i < 30 && !b.in_contact(); ++i) {
+    p.z() -= 5e-4;
+    Wrench w = Wrench::Zero();
+    w[2] = 8000 * std::max(0.0, -p.z());
+    b.step(w, p);
+  }
+  EXPECT_TRUE(b.in_contact()) << "K̂ = " << b.environment_stiffness_estimate();
+  EXPECT_NEAR(b.environment_stiffness_estimate(), 8000, 2500);
+  // Lifted off: contact ends only after the force has been gone for 0.2 s.
+  Wrench zero = Wrench::Zero();
+  for (int i = 0; i < 15; ++i) b.step(zero, p);
+  EXPECT_TRUE(b.in_contact());
+  for (int i = 0; i < 10; ++i) b.step(zero, p);
+  EXPECT_FALSE(b.in_contact());
+}
+
+TEST(Admittance, ForceReferenceAndDeadBand) {
+  ControllerSettings s;
+  s.force_reference[2] = 10;  // press with 10 N: in free space the flange moves −F_ref/K
+  s.dead_band[0] = 1;
+  CartesianAdmittance a;
+  a.configure(s);
+  Wrench f = Wrench::Zero();
+  f[0] = 0.8;  // inside the dead band
+  for (int i = 0; i < 300; ++i) a.step(f, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(a.deflection()[0], 0, 1e-12);
+  EXPECT_NEAR(a.deflection()[2], -10.0 / s.stiffness[2], 1e-5);
+}
+
+TEST(ControllerSettings, ValidationNamesTheField) {
+  ControllerSettings s;
+  EXPECT_TRUE(s.validate().empty());
+  s.stiffness[1] = -5;
+  s.virtual_mass[4] = NAN;
+  const auto e = s.validate();
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_NE(e[0].find("stiffness (translation)[1]"), std::string::npos) << e[0];
+  EXPECT_NE(e[1].find("virtual_mass[4]"), std::string::npos) << e[1];
+}
+
+TEST(ControllerSettings, YamlRoundTripAndErrors) {
+  ControllerSettings s;
+  s.mode = ComplianceMode::Thesis;
+  s.stiffness[0] = 750;
+  const auto back = load_controller_yaml_text(controller_yaml(s), "saved.yaml");
+  ASSERT_TRUE(back.ok()) << back.error_text();
+  EXPECT_EQ(back.value->fingerprint(), s.fingerprint());
+  EXPECT_NE(ControllerSettings().fingerprint(), s.fingerprint());
+
+  const auto count = load_controller_yaml_text("controller:\n  stiffness: [1, 2, 3]\n", "c.yaml");
+  ASSERT_FALSE(count.ok());
+  EXPECT_EQ(count.errors[0].key_path, "controller.stiffness");
+  EXPECT_EQ(count.errors[0].line, 2);
+  const auto unknown = load_controller_yaml_text("controller:\n  stifness: [1, 2, 3, 4, 5, 6]\n", "c.yaml");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.errors[0].key_path, "controller.stifness");
+  const auto zero = load_controller_yaml_text("controller:\n  stiffness: [0, 1000, 1000, 5000, 5000, 5000]\n", "c");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(zero.errors[0].to_string().find("stiffness"), std::string::npos);
+  const auto mode = load_controller_yaml_text("controller:\n  mode: fast\n", "c");
+  ASSERT_FALSE(mode.ok());
+  EXPECT_EQ(mode.errors[0].key_path, "controller.mode");
+}
+
+}  // namespace
+}  // namespace capek
