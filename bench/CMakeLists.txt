@@ -8,6 +8,7 @@ add_executable(capek-bench
   bench_common.cpp
   bench_ik.cpp
   bench_kinematics.cpp
+  bench_loop.cpp
   bench_sim.cpp
   ${PROJECT_SOURCE_DIR}/tests/tests_support/kdl_chain.cpp
 )
@@ -21,6 +22,7 @@ add_custom_target(bench
   COMMAND capek-bench ik --json
   COMMAND capek-bench kinematics --json
   COMMAND capek-bench sim --json
+  COMMAND capek-bench loop --json
   USES_TERMINAL
   COMMENT "Running capek-bench (ik, kinematics)"
 )

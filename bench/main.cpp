@@ -18,6 +18,7 @@ Usage: capek-bench NAME [OPTIONS]
                                        on N reachable poses (default 10000)
   kinematics [--json] [--seed S]       FK + flange Jacobian + damped pseudo-inverses vs KDL FK + Jacobian
   sim [--seconds S] [--json]           the simulated cell free-running, brush on the shoe, vs bare MuJoCo
+  loop [--json]                        one control cycle, robust mode, beside the thesis mode
   help, --help                         this text
 
 --json prints exactly one JSON object. Exit codes: 0 success, 1 run-time failure, 2 bad arguments.
@@ -28,7 +29,7 @@ Usage: capek-bench NAME [OPTIONS]
 int main(int argc, char** argv) {
   using namespace capek::bench;
   if (argc < 2) {
-    std::fputs("capek-bench: missing benchmark name: ik, kinematics or sim (see capek-bench --help)\n", stderr);
+    std::fputs("capek-bench: missing benchmark name: ik, kinematics, sim or loop (see capek-bench --help)\n", stderr);
     return 2;
   }
   const std::string name = argv[1];
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
     if (name == "ik") return run_ik(args);
     if (name == "kinematics") return run_kinematics(args);
     if (name == "sim") return run_sim(args);
-    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics or sim)");
+    if (name == "loop") return run_loop(args);
+    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics, sim or loop)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek-bench %s: %s\n", name.c_str(), e.what());
     return 2;

@@ -222,10 +222,44 @@ TEST(CliSim, BadArgumentsAndSettingsWriteNothing) {
   std::filesystem::remove(settings);
 }
 
+TEST(CliExperiment, ListsAndRunsSimulatedForce) {
+  const auto list = capek({"experiment", "--list"});
+  EXPECT_EQ(list.exit_code, 0);
+  EXPECT_NE(list.out.find("simulated-force"), std::string::npos);
+  const std::string out = temp_dir("sf");
+  const auto r = capek({"experiment", "simulated-force", "--axis", "z", "--mode", "robust", "--stiffness", "800",
+                        "--hold", "1.5", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = JsonValue::parse(read_text_file(out + "/summary.json").value());
+  ASSERT_TRUE(summary.has_value());
+  EXPECT_TRUE((*summary)["completed"].as_bool());
+  ASSERT_EQ((*summary)["steps"].size(), 4u);
+  EXPECT_NEAR((*summary)["steps"][0]["deflection_m"].as_number(), 25.0 / 800, 0.002);
+  EXPECT_EQ((*summary)["drops"].as_number(), 0);
+  const CsvTable t = read_csv_file(out + "/samples.csv");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.names, CsvSampleWriter::header(true));
+  const auto meta = JsonValue::parse(read_text_file(out + "/meta.json").value());
+  ASSERT_TRUE(meta.has_value());
+  EXPECT_EQ((*meta)["controller_mode"].as_string(), "robust");
+  std::filesystem::remove_all(out);
+}
+
+TEST(CliExperiment, BadArgumentsNameTheArgument) {
+  const std::string out = temp_dir("sf_bad");
+  expect_usage_error({"experiment", "simulated-force", "--axis", "w", "--out", out}, "--axis");
+  expect_usage_error({"experiment", "simulated-force", "--axis", "x", "--force", "-3", "--out", out}, "--force");
+  expect_usage_error({"experiment", "simulated-force", "--axis", "x", "--mode", "fast", "--out", out}, "--mode");
+  expect_usage_error({"experiment", "simulated-force", "--axis", "x", "--stiffness", "0", "--out", out}, "--stiffness");
+  expect_usage_error({"experiment", "simulated-force", "--axis", "x"}, "--out");
+  expect_usage_error({"experiment", "dance", "--out", out}, "dance");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(Cli, HelpListsTheCommands) {
   const auto r = capek({"--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* w : {"fk", "ik", "--batch", "sim", "--estop", "bench"})
+  for (const char* w : {"fk", "ik", "--batch", "sim", "--estop", "experiment", "simulated-force", "bench"})
     EXPECT_NE(r.out.find(w), std::string::npos) << w;
 }
 
