@@ -1,5 +1,7 @@
 #include "cli_args.hpp"
 
+#include "commands.hpp"
+
 #include <charconv>
 #include <cmath>
 
@@ -19,6 +21,20 @@ std::optional<long long> parse_integer(std::string_view t) {
   const auto res = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || res.ec != std::errc() || res.ptr != t.data() + t.size()) return std::nullopt;
   return v;
+}
+
+RunMeta run_meta(const std::string& program, const std::vector<std::string>& command_line, std::uint64_t seed,
+                 double period_s, const std::string& robot, const std::string& tool) {
+  RunMeta meta;
+  meta.program_name = program;
+  meta.program_version = CAPEK_VERSION;
+  meta.command_line = command_line;
+  meta.start_time_utc = iso8601_utc(std::chrono::system_clock::now());
+  meta.random_seed = seed;
+  meta.period_s = period_s;
+  meta.robot = robot;
+  meta.tool = tool;
+  return meta;
 }
 
 void Args::fail(const std::string& what) const {

@@ -77,15 +77,8 @@ int simulated_force(Args& args, const std::vector<std::string>& command_line) {
   if (!cell) args.fail(error);
   const ToolDescription tool = *builtin_tool("flange");
   SimLink link(*cell, false);
-  RunMeta meta;
-  meta.program_name = "capek experiment simulated-force";
-  meta.program_version = CAPEK_VERSION;
-  meta.command_line = command_line;
-  meta.start_time_utc = iso8601_utc(std::chrono::system_clock::now());
-  meta.random_seed = cell_settings.seed;
-  meta.period_s = settings.period_s;
-  meta.robot = robot.name;
-  meta.tool = tool.name;
+  RunMeta meta = run_meta("capek experiment simulated-force", command_line, cell_settings.seed, settings.period_s,
+                          robot.name, tool.name);
   meta.controller_mode = to_string(settings.mode);
   meta.parameters = {{"axis", *axis}, {"force_n", p.force_n}, {"hold_s", p.hold_s}, {"pose", "P3"}};
   meta.settings_json = "\"" + settings.fingerprint() + "\"";

@@ -208,6 +208,7 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
   std::vector<std::pair<double, std::string>> stops;
   std::string last_reason;
   const auto clock_start = std::chrono::steady_clock::now();
+  const std::string started_utc = iso8601_utc(std::chrono::system_clock::now());
   const long cycles = std::lround(plan.duration_s / settings.period_s);
   auto write = [&](const RobotState& s) {
     sampler.fill(s, 0, 0, sample);
@@ -240,15 +241,8 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
   }
   if (!csv.close()) throw std::runtime_error(csv.error());
 
-  RunMeta meta;
-  meta.program_name = "capek sim";
-  meta.program_version = CAPEK_VERSION;
-  meta.command_line = command_line;
-  meta.start_time_utc = iso8601_utc(std::chrono::system_clock::now());
-  meta.random_seed = settings.seed;
-  meta.period_s = settings.period_s;
-  meta.robot = robot.name;
-  meta.tool = to_string(settings.tool);
+  RunMeta meta =
+      run_meta("capek sim", command_line, settings.seed, settings.period_s, robot.name, to_string(settings.tool));
   meta.fault_codes[0] = "none (capek sim runs no supervisor)";
   meta.parameters = {
       {"pose", plan.pose_label}, {"duration_s", plan.duration_s}, {"realtime", plan.realtime ? 1.0 : 0.0}};
