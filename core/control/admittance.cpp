@@ -57,6 +57,8 @@ void CartesianAdmittance::configure(const ControllerSettings& s) {
     force_ref_[i] = s.force_reference[i];
     dead_band_[i] = s.dead_band[i];
   }
+  approach_speed_ = s.approach_speed_m_s;
+  period_ = s.period_s;
   contact_on_n_ = s.contact_force_n;
   contact_off_n_ = 0.5 * s.contact_force_n;  // hysteresis: noise at the threshold must not chatter
 }
@@ -64,6 +66,10 @@ void CartesianAdmittance::configure(const ControllerSettings& s) {
 void CartesianAdmittance::reset() {
   x_.setZero();
   v_.setZero();
+  xe_.setZero();
+  ve_.setZero();
+  xr_.setZero();
+  vr_.setZero();
   contact_ = false;
   past_n_ = past_i_ = 0;
   sxf_ = sxx_ = k_env_ = 0;
@@ -92,10 +98,24 @@ const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& 
   if (contact_ && quiet_cycles_ > 20) contact_ = false;
   for (int i = 0; i < 6; ++i) {
     const AxisModel& m = contact_ ? contact_model_[i] : free_[i];
-    const double u = apply_dead_band(f[i], dead_band_[i]) - force_ref_[i];
-    const Eigen::Vector2d next = m.phi * Eigen::Vector2d(x_[i], v_[i]) + m.gamma * u;
-    x_[i] = next[0];
-    v_[i] = next[1];
+    // The response to the measured wrench, at the admittance's full speed.
+    const Eigen::Vector2d e = m.phi * Eigen::Vector2d(xe_[i], ve_[i]) + m.gamma * apply_dead_band(f[i], dead_band_[i]);
+    xe_[i] = e[0];
+    ve_[i] = e[1];
+    // The part that seeks the force reference (the same dynamics, input −F_ref) approaches at a
+    // bounded speed, so reaching for a surface never hits it faster than the contact schedule can
+    // follow: the loop sees a surface only after touching it.
+    const Eigen::Vector2d r = m.phi * Eigen::Vector2d(xr_[i], vr_[i]) - m.gamma * force_ref_[i];
+    const double cap = i < 3 ? approach_speed_ : approach_speed_ * 10;  // m/s; rad/s for rotations
+    if (std::abs(r[1]) > cap) {
+      vr_[i] = std::copysign(cap, r[1]);
+      xr_[i] += vr_[i] * period_;
+    } else {
+      xr_[i] = r[0];
+      vr_[i] = r[1];
+    }
+    x_[i] = xe_[i] + xr_[i];
+    v_[i] = ve_[i] + vr_[i];
   }
   return x_;
 }

@@ -40,6 +40,9 @@ class CartesianAdmittance {
   std::array<double, 6> force_ref_{}, dead_band_{};
   double contact_on_n_ = 3, contact_off_n_ = 1.5;
   Wrench x_ = Wrench::Zero(), v_ = Wrench::Zero();
+  Wrench xe_ = Wrench::Zero(), ve_ = Wrench::Zero();  // response to the measured wrench
+  Wrench xr_ = Wrench::Zero(), vr_ = Wrench::Zero();  // response to the force reference, speed-bounded
+  double approach_speed_ = 0.05, period_ = 0.01;
   bool contact_ = false;
   // Contact stiffness estimate: a ring of the last increments' endpoints, and forgetting sums.
   static constexpr int kLag = 10;

@@ -31,6 +31,7 @@ struct ControllerSettings {
   double max_bandwidth_rad_s = 12;
   double contact_force_n = 3;                    // |F| above this (translation) means contact …
   double environment_stiffness_n_per_m = 20000;  // … with a surface at most this stiff
+  double approach_speed_m_s = 0.05;              // how fast the force reference may carry the flange towards a surface
   double nullspace_gain = 0.1;                   // per cycle, pulls the arm towards the trajectory's joints (keeps δ)
   double lowpass_hz = 20;                        // anti-aliasing low-pass on the wrench (0: off)
   bool notch = true;                             // the notch that follows the brush frequency

@@ -22,7 +22,13 @@ ControlLoop::ControlLoop(const RobotDescription& robot, const ControllerSettings
 
 void ControlLoop::apply_settings(const ControllerSettings& s) {
   settings_ = s;
-  admittance_.configure(s);
+  // The tool's own inertia is not in τ_c: accelerating it reads as a force against the motion
+  // and feeds back through the wrench with the loop's delay. Below twice the tool's mass that
+  // feedback outweighs the virtual mass and the free-space loop oscillates, so the translations'
+  // virtual mass never goes below it (the settings the operator sees keep their value).
+  ControllerSettings effective = s;
+  for (int i = 0; i < 3; ++i) effective.virtual_mass[i] = std::max(s.virtual_mass[i], 2 * tool_.mass_kg());
+  admittance_.configure(effective);
   if (s.lowpass_hz > 0) lowpass_.configure(LowPassSettings{s.lowpass_hz, s.period_s});
   NotchSettings notch;
   notch.sample_period_s = s.period_s;

@@ -8,8 +8,10 @@
 #include <unistd.h>
 
 #include "config/named_poses.hpp"
+#include "control/builtin_tools.hpp"
 #include "control/tool.hpp"
 #include "experiments/simulated_force.hpp"
+#include "loop/control_loop.hpp"
 #include "sim/sim_link.hpp"
 
 namespace capek {

@@ -82,6 +82,38 @@ TEST(Admittance, ForceReferenceAndDeadBand) {
   EXPECT_NEAR(a.deflection()[2], -10.0 / s.stiffness[2], 1e-5);
 }
 
+TEST(Admittance, TheForceReferenceApproachesAtBoundedSpeedTheWrenchDoesNot) {
+  ControllerSettings s;
+  s.stiffness = {500, 500, 500, 50, 50, 50};
+  s.force_reference[2] = 10;  // seek 10 N: in free space 2 cm down
+  s.approach_speed_m_s = 0.05;
+  CartesianAdmittance a;
+  a.configure(s);
+  double fastest = 0, previous = 0;
+  for (int i = 0; i < 200; ++i) {
+    a.step(Wrench::Zero(), Eigen::Vector3d::Zero());
+    fastest = std::max(fastest, std::abs(a.deflection()[2] - previous) / s.period_s);
+    previous = a.deflection()[2];
+  }
+  EXPECT_LE(fastest, 0.05 + 1e-12);
+  EXPECT_NEAR(a.deflection()[2], -10.0 / 500, 1e-4);
+  // An external force of the same size moves the flange at the admittance's own speed.
+  ControllerSettings free = s;
+  free.force_reference[2] = 0;
+  CartesianAdmittance b;
+  b.configure(free);
+  Wrench push = Wrench::Zero();
+  push[2] = -10;
+  previous = fastest = 0;
+  for (int i = 0; i < 200; ++i) {
+    b.step(push, Eigen::Vector3d::Zero());
+    fastest = std::max(fastest, std::abs(b.deflection()[2] - previous) / s.period_s);
+    previous = b.deflection()[2];
+  }
+  EXPECT_GT(fastest, 0.2);
+  EXPECT_NEAR(b.deflection()[2], -10.0 / 500, 1e-4);
+}
+
 TEST(ControllerSettings, ValidationNamesTheField) {
   ControllerSettings s;
   EXPECT_TRUE(s.validate().empty());
