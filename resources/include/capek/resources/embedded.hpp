@@ -3,10 +3,10 @@
 
 // The shipped resource files, compiled in verbatim (cmake/EmbedText.cmake).
 namespace capek::resources {
-std::string_view builtin_iiwa7_yaml();   // robots/iiwa7.yaml
-std::string_view builtin_cell_yaml();    // sim/cell.yaml
-std::string_view builtin_io_box_yaml();  // io/io-box.yaml
-std::string_view builtin_poses_yaml();   // poses.yaml
-std::string_view builtin_brush_tool_yaml();  // tools/brush.yaml, the default tool
+std::string_view builtin_iiwa7_yaml();        // robots/iiwa7.yaml
+std::string_view builtin_cell_yaml();         // sim/cell.yaml
+std::string_view builtin_io_box_yaml();       // io/io-box.yaml
+std::string_view builtin_poses_yaml();        // poses.yaml
+std::string_view builtin_brush_tool_yaml();   // tools/brush.yaml, the default tool
 std::string_view builtin_flange_tool_yaml();  // tools/flange.yaml
 }  // namespace capek::resources
