@@ -30,13 +30,20 @@ void ControlLoop::apply_settings(const ControllerSettings& s) {
   for (int i = 0; i < 3; ++i) effective.virtual_mass[i] = std::max(s.virtual_mass[i], 2 * tool_.mass_kg());
   admittance_.configure(effective);
   if (s.lowpass_hz > 0) lowpass_.configure(LowPassSettings{s.lowpass_hz, s.period_s});
-  NotchSettings notch;
-  notch.sample_period_s = s.period_s;
-  notch_ = TrackingNotch(notch);  // starts at the thesis's measured brush speed, 24.6 Hz
   FrequencyTrackerSettings tracker;
   tracker.sample_period_s = s.period_s;
   tracker.min_amplitude = 0.2;  // N: below it there is no running brush to follow
-  brush_frequency_ = FrequencyTracker(tracker);
+  // Fix: the notch and the tracker depend on the period alone, so they are rebuilt only when it
+  // changes (and at construction). Rebuilt on every swap, the tracker allocated its window in the
+  // cycle, and any settings change (a stiffness, say) threw away the tracked brush frequency and
+  // the notch's history (a transient in the filtered wrench).
+  const FrequencyTrackerSettings& now = brush_frequency_.settings();
+  if (now.sample_period_s != tracker.sample_period_s || now.min_amplitude != tracker.min_amplitude) {
+    NotchSettings notch;
+    notch.sample_period_s = s.period_s;
+    notch_ = TrackingNotch(notch);  // starts at the thesis's measured brush speed, 24.6 Hz
+    brush_frequency_ = FrequencyTracker(tracker);
+  }
 }
 
 bool ControlLoop::submit_settings(const ControllerSettings& s, std::string* error) {
@@ -165,7 +172,14 @@ JointVector ControlLoop::robust_law(const JointVector& q_t) {
 }
 
 void ControlLoop::hold_here(const RobotState& state) {
-  hold_q_ = state.q_rad;
+  // Fix: hold where the robot is, but never at a position that is not a number (the joint holds
+  // its last command instead) nor beyond a joint limit (the hold is the limit). Before, a stop on
+  // a NaN or out-of-range measurement commanded exactly that, every cycle until acknowledged.
+  for (int i = 0; i < kJoints; ++i) {
+    const JointSpec& js = robot_.joints[i];
+    const double q = std::isfinite(state.q_rad[i]) ? state.q_rad[i] : previous_command_[i];
+    hold_q_[i] = std::clamp(q, js.position_min_rad, js.position_max_rad);
+  }
   trajectory_.hold(hold_q_);
   trajectory_done_ = true;
   admittance_.reset();
@@ -192,6 +206,19 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     }
   }
 
+  // Limits: never faster than v_max from the command sent last, never beyond a joint limit.
+  // Fix: applied to every command, the held one too. Before, a stop jumped the command straight
+  // to the measured position (any distance from the last command: the tracking error, or a
+  // measurement far off), which the robot refuses as a step beyond v_max·T; the hold is now
+  // approached at v_max and reached within a cycle when the robot was following.
+  auto limit = [&](JointVector& q) {
+    for (int i = 0; i < kJoints; ++i) {
+      const JointSpec& js = robot_.joints[i];
+      const double step = js.velocity_max_rad_s * settings_.period_s * 0.999;
+      q[i] = std::clamp(q[i], previous_command_[i] - step, previous_command_[i] + step);
+      q[i] = std::clamp(q[i], js.position_min_rad, js.position_max_rad);
+    }
+  };
   JointVector q_command;
   const JointVector q_t = trajectory_.at(state.time_s);
   if (supervisor_.stopped()) {
@@ -199,24 +226,22 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     if (!was_stopped_) hold_here(state);
     was_stopped_ = true;
     q_command = hold_q_;
+    limit(q_command);
   } else {
     if (was_stopped_) {
       // Acknowledged: resume from the hold, the command continuous with what was sent.
+      // Fix: previous_command_ stays the command sent last; it used to be reset to the measured
+      // position, so the first command after an acknowledge could jump by the distance between
+      // the two (unchecked: check_command compared it with that reset value).
       hold_here(state);
-      previous_command_ = hold_q_;
       was_stopped_ = false;
     }
     q_command = settings_.mode == ComplianceMode::Thesis ? thesis_law(state, q_t) : robust_law(q_t);
-    // Limits: never faster than v_max, never beyond a joint limit.
-    for (int i = 0; i < kJoints; ++i) {
-      const JointSpec& js = robot_.joints[i];
-      const double step = js.velocity_max_rad_s * settings_.period_s * 0.999;
-      q_command[i] = std::clamp(q_command[i], previous_command_[i] - step, previous_command_[i] + step);
-      q_command[i] = std::clamp(q_command[i], js.position_min_rad, js.position_max_rad);
-    }
+    limit(q_command);
     if (!supervisor_.check_command(q_command, previous_command_, settings_.period_s)) {
       hold_here(state);
       q_command = hold_q_;
+      limit(q_command);
     }
   }
   trajectory_done_ = trajectory_.done(state.time_s);

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
-#include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <thread>
@@ -125,7 +125,7 @@ ControllerSettings different_settings() {
 // What the random run goes through, so the test shows it covered both running and stopped cycles.
 struct Coverage {
   long cycles = 0, running = 0, stopped = 0, thesis = 0, robust = 0, brush = 0;
-  long settings_valid = 0, settings_invalid = 0, acknowledges_ok = 0, moves = 0;
+  long settings_valid = 0, settings_invalid = 0, moves = 0, sessions = 0;
   std::array<long, kStopReasonCount> latched{};
 };
 
@@ -153,13 +153,14 @@ class RandomCell {
     return q;
   }
 
-  JointVector random_target() {
+  // Uniform within the limits; near a limit (as near_limit) with probability `p_near`.
+  JointVector random_target(double p_near) {
     JointVector q;
     for (int i = 0; i < kJoints; ++i) {
       const JointSpec& j = robot().joints[i];
       q[i] = uniform(j.position_min_rad, j.position_max_rad);
     }
-    if (chance(0.3)) q = near_limit(q);
+    if (chance(p_near)) q = near_limit(q);
     return q;
   }
 
@@ -207,34 +208,61 @@ class RandomCell {
 };
 
 TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) {
-  constexpr long kCycles = 1'000'000;
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr long kCycles = 200'000;  // about ten times slower under AddressSanitizer
+#else
+  constexpr long kCycles = 1'000'000;  // about 4 s in Release
+#endif
   RandomCell r(kSeed);
-  ControllerSettings initial;
-  ControlLoop loop(robot(), initial, SupervisorSettings{}, brush_tool());
   const JointVector q_min = robot().position_min(), q_max = robot().position_max(), v_max = robot().velocity_max();
-
-  // The world the loop sees: the robot follows the command with a small tracking error, and
-  // now and then something goes wrong for a while (an episode of some length).
+  std::unique_ptr<ControlLoop> loop;
+  JointVector previous = p3();  // the command returned last
   double t = 0;
-  JointVector q = p3();
-  RobotState s = healthy(q, t);
-  JointVector previous = loop.cycle(s).q_rad;  // a clean first cycle: the command starts at the robot
-  ASSERT_TRUE(previous.allFinite());
+  Coverage cov;
 
+  // A session: a new loop with random valid settings, its first cycle on a clean state where the
+  // robot stands. A stop that lasts (inside a joint limit margin nothing but jogging the arm out
+  // helps; a non-finite simulated force stays until replaced) ends the session: the operator jogs
+  // the arm clear of the limits and starts a new one.
+  auto start_session = [&]() {
+    ControllerSettings settings;
+    do settings = r.random_settings();
+    while (!settings.validate().empty());
+    loop = std::make_unique<ControlLoop>(robot(), settings, SupervisorSettings{}, brush_tool());
+    const double clear = deg_to_rad(10);
+    for (int i = 0; i < kJoints; ++i) previous[i] = std::clamp(previous[i], q_min[i] + clear, q_max[i] - clear);
+    const RobotCommand& first = loop->cycle(healthy(previous, t += settings.period_s));
+    ASSERT_TRUE(first.q_rad.allFinite());
+    for (int i = 0; i < kJoints; ++i)  // the command starts where the robot stands
+      ASSERT_LE(std::abs(first.q_rad[i] - previous[i]), v_max[i] * settings.period_s + 1e-12) << "joint " << i + 1;
+    previous = first.q_rad;
+    ++cov.sessions;
+  };
+  start_session();
+  ASSERT_FALSE(::testing::Test::HasFatalFailure());
+
+  // The world the loop sees: the robot follows the command with a tracking error of up to 0.3
+  // v_max·T, and now and then something goes wrong for a while (an episode of some length).
   int estop_left = 0, drives_left = 0, safety_left = 0, quality_left = 0, push_left = 0, teleport_left = 0;
-  int brush_left = 0;
+  int brush_left = 0, stopped_for = 0;
   EStopInputs estop;
   bool brush = false;
   double push_scale = 2;
-  Coverage cov;
   const auto start = std::chrono::steady_clock::now();
 
   for (long k = 1; k <= kCycles; ++k) {
+    if (stopped_for > 500) {
+      start_session();
+      ASSERT_FALSE(::testing::Test::HasFatalFailure());
+      stopped_for = 0;
+      continue;
+    }
+    ControlLoop& l = *loop;
     // --- requests from "other threads", between cycles
     if (r.chance(0.0005)) {
       const ControllerSettings next = r.random_settings();
       std::string error;
-      const bool ok = loop.submit_settings(next, &error);
+      const bool ok = l.submit_settings(next, &error);
       ASSERT_EQ(ok, next.validate().empty()) << error;
       ASSERT_EQ(ok, error.empty()) << error;
       ++(ok ? cov.settings_valid : cov.settings_invalid);
@@ -244,37 +272,35 @@ TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) 
       for (int i = 0; i < 6; ++i) w[i] = r.uniform(-1, 1) * (i < 3 ? 40 : 4);
       if (r.chance(0.1)) w[r.pick(6)] = r.chance(0.5) ? 1e4 : r.non_finite();
       if (r.chance(0.3)) w.setZero();
-      loop.set_injected_wrench(w);
+      l.set_injected_wrench(w);
     }
-    if (r.chance(0.001)) loop.set_compliance(r.chance(0.8));
+    if (r.chance(0.001)) l.set_compliance(r.chance(0.8));
     if (r.chance(0.004)) {
       JointTrajectory::Limits limits;
       limits.velocity_fraction = r.uniform(0.05, 1.0);
       limits.acceleration_rad_s2 = r.uniform(0.5, 20);
-      JointVector target = r.random_target();
-      if (r.chance(0.05)) target[r.pick(kJoints)] += r.chance(0.5) ? 1.0 : -1.0;  // beyond a limit
-      loop.move_to(target, limits);
+      JointVector target = r.random_target(0.1);
+      if (r.chance(0.02)) target[r.pick(kJoints)] += r.chance(0.5) ? 1.0 : -1.0;  // beyond a limit
+      l.move_to(target, limits);
       ++cov.moves;
     }
-    if (r.chance(0.0005)) loop.request_stop();
-    if (r.chance(0.02)) loop.request_acknowledge();
+    if (r.chance(0.0005)) l.request_stop();
+    if (r.chance(0.02)) l.request_acknowledge();
 
     // --- the state of this cycle
-    const double period = loop.settings().period_s;
+    const double period = l.settings().period_s;
     t += period;
-    JointVector tracking;
-    for (int i = 0; i < kJoints; ++i) tracking[i] = r.uniform(-0.3, 0.3) * v_max[i] * period;
-    q = previous + tracking;
+    JointVector q;
+    for (int i = 0; i < kJoints; ++i) q[i] = previous[i] + r.uniform(-0.3, 0.3) * v_max[i] * period;
     if (teleport_left > 0) {
-      --teleport_left;
-    } else if (r.chance(0.0005)) {
-      teleport_left = r.pick(200);  // the arm is somewhere else for a while (e.g. near a limit)
+      --teleport_left;  // the measurement is somewhere else for a while (e.g. near a limit)
+      q = r.chance(0.9) ? r.near_limit(q) : r.random_target(0);
+    } else if (r.chance(0.0002)) {
+      teleport_left = r.pick(20);
     }
-    if (teleport_left > 0 && r.chance(0.5)) q = r.near_limit(q);
-    if (teleport_left > 0 && r.chance(0.05)) q = r.random_target();
-    s = healthy(q, t);
+    RobotState s = healthy(q, t);
     s.cycle = static_cast<std::uint64_t>(k);
-    s.q_commanded_rad = r.chance(0.99) ? previous : r.random_target();
+    s.q_commanded_rad = r.chance(0.99) ? previous : r.random_target(0.3);
     for (int i = 0; i < kJoints; ++i) {
       s.tau_commanded_nm[i] = r.uniform(-60, 60);
       s.tau_ext_nm[i] += r.uniform(-1, 1) * push_scale;  // on top of the tool's weight
@@ -345,50 +371,59 @@ TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) 
     }
 
     // --- the cycle and its properties
-    const RobotCommand& cmd = loop.cycle(s);
-    const double active_period = loop.settings().period_s;
-    const Sample& sample = loop.sample();
+    const RobotCommand& cmd = l.cycle(s);
+    const double active_period = l.settings().period_s;
+    const Sample& sample = l.sample();
     ASSERT_TRUE(cmd.q_rad.allFinite()) << "cycle " << k << ": " << cmd.q_rad.transpose() << "; "
-                                       << code_name(loop.supervisor().reason()) << " " << loop.supervisor().detail();
+                                       << code_name(l.supervisor().reason()) << " " << l.supervisor().detail();
     for (int i = 0; i < kJoints; ++i) {
       ASSERT_GE(cmd.q_rad[i], q_min[i]) << "cycle " << k << " joint " << i + 1 << " "
-                                        << code_name(loop.supervisor().reason());
+                                        << code_name(l.supervisor().reason());
       ASSERT_LE(cmd.q_rad[i], q_max[i]) << "cycle " << k << " joint " << i + 1 << " "
-                                        << code_name(loop.supervisor().reason());
+                                        << code_name(l.supervisor().reason());
       ASSERT_LE(std::abs(cmd.q_rad[i] - previous[i]), v_max[i] * active_period + 1e-12)
           << "cycle " << k << " joint " << i + 1 << ": " << previous[i] << " → " << cmd.q_rad[i] << " ("
-          << code_name(loop.supervisor().reason()) << " " << loop.supervisor().detail() << ")";
+          << code_name(l.supervisor().reason()) << " " << l.supervisor().detail() << ")";
     }
-    ASSERT_EQ(sample.fault, static_cast<std::uint16_t>(loop.supervisor().reason())) << "cycle " << k;
+    ASSERT_EQ(sample.fault, static_cast<std::uint16_t>(l.supervisor().reason())) << "cycle " << k;
     ASSERT_EQ(sample.qc_rad, cmd.q_rad) << "cycle " << k;
     previous = cmd.q_rad;
 
     ++cov.cycles;
-    if (loop.supervisor().stopped()) {
+    if (l.supervisor().stopped()) {
       ++cov.stopped;
-      ++cov.latched[static_cast<int>(loop.supervisor().reason())];
+      ++stopped_for;
+      ++cov.latched[static_cast<int>(l.supervisor().reason())];
     } else {
       ++cov.running;
+      stopped_for = 0;
     }
-    ++(loop.settings().mode == ComplianceMode::Thesis ? cov.thesis : cov.robust);
+    ++(l.settings().mode == ComplianceMode::Thesis ? cov.thesis : cov.robust);
     if (s.brush_output) ++cov.brush;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%ld cycles in %.2f s (%.2f us/cycle): %ld running, %ld stopped; thesis %ld, robust %ld, brush %ld\n",
-              cov.cycles, seconds, 1e6 * seconds / static_cast<double>(cov.cycles), cov.running, cov.stopped,
-              cov.thesis, cov.robust, cov.brush);
+  std::printf(
+      "%ld cycles in %.2f s (%.2f us/cycle), %ld sessions: %ld running, %ld stopped; thesis %ld, robust %ld, "
+      "brush on %ld\n",
+      cov.cycles, seconds, 1e6 * seconds / static_cast<double>(cov.cycles), cov.sessions, cov.running, cov.stopped,
+      cov.thesis, cov.robust, cov.brush);
   std::printf("settings submitted: %ld valid, %ld refused; %ld moves\n", cov.settings_valid, cov.settings_invalid,
               cov.moves);
   for (int i = 1; i < kStopReasonCount; ++i)
     if (cov.latched[i] > 0)
       std::printf("  stopped cycles with %s: %ld\n", code_name(static_cast<StopReason>(i)), cov.latched[i]);
-  // The run has to have exercised both sides of the loop, or the property says little.
-  EXPECT_GT(cov.running, kCycles / 10);
+  // The run has to have exercised both sides of the loop, and every kind of stop, or the property says little.
+  EXPECT_GT(cov.running, kCycles / 4);
   EXPECT_GT(cov.stopped, kCycles / 10);
   EXPECT_GT(cov.thesis, kCycles / 10);
   EXPECT_GT(cov.robust, kCycles / 10);
   EXPECT_GT(cov.settings_valid, 10);
   EXPECT_GT(cov.settings_invalid, 10);
+  for (StopReason reason :
+       {StopReason::SoftwareStop, StopReason::EStopSmartPad, StopReason::EStopExternal, StopReason::EStopPartner,
+        StopReason::RobotSafetyStop, StopReason::DrivesOff, StopReason::NonFiniteState, StopReason::JointLimitMargin,
+        StopReason::WrenchLimit, StopReason::ConnectionQuality})
+    EXPECT_GT(cov.latched[static_cast<int>(reason)], 0) << code_name(reason);
 }
 
 // The cycle after a stop that caught the robot far from the last command, or with a position that
@@ -421,12 +456,15 @@ TEST(ControlLoopProperties, StopHoldsWithoutJumpingEvenOnABadMeasurement) {
       const JointVector cmd = loop.cycle(s).q_rad;
       ASSERT_TRUE(loop.supervisor().stopped());
       EXPECT_EQ(loop.supervisor().reason(), c.reason) << loop.supervisor().detail();
-      ASSERT_TRUE(cmd.allFinite()) << "cycle " << k << ": " << cmd.transpose();
-      for (int i = 0; i < kJoints; ++i) {
+      bool ok = cmd.allFinite();
+      EXPECT_TRUE(ok) << "cycle " << k << ": " << cmd.transpose();
+      for (int i = 0; i < kJoints && ok; ++i) {
         EXPECT_LE(std::abs(cmd[i] - previous[i]), v_max[i] * 0.01 + 1e-12) << "cycle " << k << " joint " << i + 1;
-        EXPECT_GE(cmd[i], q_min[i]);
-        EXPECT_LE(cmd[i], q_max[i]);
+        EXPECT_GE(cmd[i], q_min[i]) << "cycle " << k << " joint " << i + 1;
+        EXPECT_LE(cmd[i], q_max[i]) << "cycle " << k << " joint " << i + 1;
+        ok = std::abs(cmd[i] - previous[i]) <= v_max[i] * 0.01 + 1e-12 && cmd[i] >= q_min[i] && cmd[i] <= q_max[i];
       }
+      if (!ok) break;  // one report per case
       previous = cmd;
     }
   }
@@ -491,6 +529,7 @@ void expect_cycles_do_not_allocate(ComplianceMode mode) {
     // Requests too (their slots are plain data): a move, a simulated force, a stop and its acknowledge.
     if (k == 100) loop.move_to(target);
     if (k == 500) loop.set_injected_wrench(push);
+    if (k == 1000) loop.set_injected_wrench(Wrench::Zero());
     if (k == 1500) loop.request_stop();
     if (k == 1600) loop.request_acknowledge();
     if (k == 1700) loop.move_to(p3());
@@ -654,26 +693,32 @@ TEST(ControlLoopSettingsSwap, ConcurrentSubmissionsAreNeverSeenHalfApplied) {
   std::atomic<bool> done{false};
   std::atomic<int> submitted{0};
   std::thread submitter([&] {
-    for (int k = 0; k < 20000; ++k) {
+    for (int k = 0; !done; ++k) {
       EXPECT_TRUE(loop.submit_settings(k % 2 ? a : b));
       ++submitted;
+      if (k % 16 == 0) std::this_thread::yield();
     }
-    EXPECT_TRUE(loop.submit_settings(b));
-    done = true;
   });
   double t = 0;
   JointVector q = p3();
   int cycles = 0, seen_a = 0, seen_b = 0;
-  while (!done || cycles < 100) {
+  for (; cycles < 20000; ++cycles) {
     q = loop.cycle(healthy(q, t += loop.settings().period_s)).q_rad;
-    ++cycles;
     const std::string yaml = controller_yaml(loop.settings());
-    ASSERT_TRUE(yaml == yaml_a || yaml == yaml_b) << "cycle " << cycles << ":\n" << yaml;
+    if (yaml != yaml_a && yaml != yaml_b) {
+      ADD_FAILURE() << "cycle " << cycles << ", neither a nor b:\n" << yaml;
+      break;
+    }
     ++(yaml == yaml_a ? seen_a : seen_b);
   }
+  done = true;
   submitter.join();
+  // The last submission is what the next cycle takes over.
+  EXPECT_TRUE(loop.submit_settings(b));
   loop.cycle(healthy(q, t += loop.settings().period_s));
   expect_same_settings(loop.settings(), b);
+  EXPECT_GT(seen_a, 0);
+  EXPECT_GT(seen_b, 0);
   std::printf("%d cycles, %d submissions: settings a seen %d times, b %d times\n", cycles, submitted.load(), seen_a,
               seen_b);
 }
