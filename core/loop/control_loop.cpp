@@ -151,7 +151,6 @@ JointVector ControlLoop::thesis_law(const RobotState& state, const JointVector& 
 // the arm towards the trajectory's joints, which keeps the elbow angle δ where the trajectory has it.
 JointVector ControlLoop::robust_law(const JointVector& q_t) {
   const Wrench& x_d = compliance_ ? admittance_.step(wrench_, fk_measured_.F) : Wrench::Zero().eval();
-  forward_kinematics(robot_, q_t, fk_reference_);
   forward_kinematics(robot_, previous_command_, fk_command_);
   const Jacobian j = flange_jacobian(fk_command_);
   damped_pseudo_inverses(j, settings_.dls, pinv_command_);
@@ -221,6 +220,7 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   };
   JointVector q_command;
   const JointVector q_t = trajectory_.at(state.time_s);
+  forward_kinematics(robot_, q_t, fk_reference_);  // the reference pose: the robust law's and the record's
   if (supervisor_.stopped()) {
     // Every stop holds where the robot is and forgets the motion it interrupted.
     if (!was_stopped_) hold_here(state);
@@ -263,7 +263,6 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   sample_.has_controller = true;
   sample_.wrench_ctrl = wrench_;
   sample_.deflection = settings_.mode == ComplianceMode::Thesis ? thesis_deflection_ : admittance_.deflection();
-  forward_kinematics(robot_, q_t, fk_reference_);
   sample_.reference_p_m = fk_reference_.F;
   return command_;
 }
