@@ -696,13 +696,16 @@ TEST(ControlLoopSettingsSwap, ConcurrentSubmissionsAreNeverSeenHalfApplied) {
     for (int k = 0; !done; ++k) {
       EXPECT_TRUE(loop.submit_settings(k % 2 ? a : b));
       ++submitted;
-      if (k % 16 == 0) std::this_thread::yield();
+      // Yield after both kinds of submission: yielding only after b's would, on a busy machine where
+      // the loop runs only while this thread yields, show the loop b every time.
+      if (k % 8 == 0 || k % 8 == 5) std::this_thread::yield();
     }
   });
   double t = 0;
   JointVector q = p3();
   int cycles = 0, seen_a = 0, seen_b = 0;
-  for (; cycles < 20000; ++cycles) {
+  // At least 20,000 cycles and 200 submissions: the submitter may start late on a busy machine.
+  for (; cycles < 20000 || (submitted < 200 && cycles < 2000000); ++cycles) {
     q = loop.cycle(healthy(q, t += loop.settings().period_s)).q_rad;
     const std::string yaml = controller_yaml(loop.settings());
     if (yaml != yaml_a && yaml != yaml_b) {
