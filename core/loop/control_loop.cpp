@@ -199,10 +199,11 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   supervisor_.check_state(state, wrench_);
   if (acknowledge_requested_.exchange(false)) {
     std::string why;
-    if (!supervisor_.acknowledge(state, &why)) {
-      std::lock_guard<std::mutex> lock(refusal_mutex_);
-      refusal_ = why;
-    }
+    const bool accepted = supervisor_.acknowledge(state, &why);
+    // try_lock: a reader of the refusal (the console) must never hold the cycle up; the next
+    // acknowledge says it again. An accepted acknowledge clears the old refusal.
+    std::unique_lock<std::mutex> lock(refusal_mutex_, std::try_to_lock);
+    if (lock.owns_lock()) refusal_ = accepted ? std::string() : why;
   }
 
   // Limits: never faster than v_max from the command sent last, never beyond a joint limit.
