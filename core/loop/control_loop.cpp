@@ -33,10 +33,8 @@ void ControlLoop::apply_settings(const ControllerSettings& s) {
   FrequencyTrackerSettings tracker;
   tracker.sample_period_s = s.period_s;
   tracker.min_amplitude = 0.2;  // N: below it there is no running brush to follow
-  // Fix: the notch and the tracker depend on the period alone, so they are rebuilt only when it
-  // changes (and at construction). Rebuilt on every swap, the tracker allocated its window in the
-  // cycle, and any settings change (a stiffness, say) threw away the tracked brush frequency and
-  // the notch's history (a transient in the filtered wrench).
+  // The notch and the tracker depend on the period alone: rebuilt only when it changes, so a
+  // stiffness change neither allocates in the cycle nor loses the tracked brush frequency.
   const FrequencyTrackerSettings& now = brush_frequency_.settings();
   if (now.sample_period_s != tracker.sample_period_s || now.min_amplitude != tracker.min_amplitude) {
     NotchSettings notch;
@@ -171,9 +169,9 @@ JointVector ControlLoop::robust_law(const JointVector& q_t) {
 }
 
 void ControlLoop::hold_here(const RobotState& state) {
-  // Fix: hold where the robot is, but never at a position that is not a number (the joint holds
-  // its last command instead) nor beyond a joint limit (the hold is the limit). Before, a stop on
-  // a NaN or out-of-range measurement commanded exactly that, every cycle until acknowledged.
+  // Hold where the robot is, but never at a position that is not a number (the joint holds its
+  // last command instead) nor beyond a joint limit (the hold is the limit): a stop caused by a
+  // bad measurement must not command it.
   for (int i = 0; i < kJoints; ++i) {
     const JointSpec& js = robot_.joints[i];
     const double q = std::isfinite(state.q_rad[i]) ? state.q_rad[i] : previous_command_[i];
@@ -206,11 +204,10 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     if (lock.owns_lock()) refusal_ = accepted ? std::string() : why;
   }
 
-  // Limits: never faster than v_max from the command sent last, never beyond a joint limit.
-  // Fix: applied to every command, the held one too. Before, a stop jumped the command straight
-  // to the measured position (any distance from the last command: the tracking error, or a
-  // measurement far off), which the robot refuses as a step beyond v_max·T; the hold is now
-  // approached at v_max and reached within a cycle when the robot was following.
+  // Limits: never faster than v_max from the command sent last, never beyond a joint limit —
+  // for every command, the held one too: the measured position a stop holds at can be farther
+  // from the last command than v_max·T (tracking error, a bad measurement), and the robot would
+  // refuse that jump; the hold is approached at v_max instead, within a cycle when it followed.
   auto limit = [&](JointVector& q) {
     for (int i = 0; i < kJoints; ++i) {
       const JointSpec& js = robot_.joints[i];
@@ -230,10 +227,8 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     limit(q_command);
   } else {
     if (was_stopped_) {
-      // Acknowledged: resume from the hold, the command continuous with what was sent.
-      // Fix: previous_command_ stays the command sent last; it used to be reset to the measured
-      // position, so the first command after an acknowledge could jump by the distance between
-      // the two (unchecked: check_command compared it with that reset value).
+      // Acknowledged: resume from the hold, the command continuous with what was sent
+      // (previous_command_ stays the command sent last, so the first new one cannot jump).
       hold_here(state);
       was_stopped_ = false;
     }
