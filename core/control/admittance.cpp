@@ -1,18 +1,19 @@
 #include "control/admittance.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace capek {
 namespace {
 
-// exp(A T) of a 2×2 matrix by scaling and squaring with a Taylor series: exact to rounding
-// for the small norms left after scaling.
-Eigen::Matrix2d expm(const Eigen::Matrix2d& a) {
+// exp(A) of a small matrix by scaling and squaring with a Taylor series: exact to rounding for
+// the small norms left after scaling.
+Eigen::Matrix3d expm(const Eigen::Matrix3d& a) {
   const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
   int squarings = 0;
   if (norm > 0.5) squarings = static_cast<int>(std::ceil(std::log2(norm / 0.5)));
-  const Eigen::Matrix2d scaled = a / std::ldexp(1.0, squarings);
-  Eigen::Matrix2d term = Eigen::Matrix2d::Identity(), sum = Eigen::Matrix2d::Identity();
+  const Eigen::Matrix3d scaled = a / std::ldexp(1.0, squarings);
+  Eigen::Matrix3d term = Eigen::Matrix3d::Identity(), sum = Eigen::Matrix3d::Identity();
   for (int k = 1; k <= 16; ++k) {
     term = term * scaled / k;
     sum += term;
@@ -21,9 +22,12 @@ Eigen::Matrix2d expm(const Eigen::Matrix2d& a) {
   return sum;
 }
 
-// An estimated stiffness above this is a surface. The tool's own inertia, which the controller
-// model lacks, reads as up to ~2.5 kN/m while the flange accelerates freely at K = 500 N/m.
+// An estimated stiffness above this is a surface. In free space the transients of a 25 N step at
+// K = 500 N/m (the flange tool) still read as up to ~3.3 kN/m, even with the tool's inertia
+// compensated: a softer surface is recognised only when pressed on with a force reference.
 constexpr double kContactStiffness = 4000;
+// The design stiffness is this much above the largest estimate (see the class comment).
+constexpr double kDesignMargin = 1.5;
 
 double apply_dead_band(double f, double band) {
   if (std::abs(f) <= band) return 0;
@@ -33,34 +37,80 @@ double apply_dead_band(double f, double band) {
 }  // namespace
 
 AxisModel AxisModel::discretise(double m, double d, double k, double t) {
-  Eigen::Matrix2d a;
-  a << 0, 1, -k / m, -d / m;
+  // exp of the augmented [[A, B], [0, 0]]·T holds Φ and Γ = ∫Φ B together, which needs no A⁻¹ and
+  // so holds for K = 0 as well.
+  Eigen::Matrix3d aug = Eigen::Matrix3d::Zero();
+  aug(0, 1) = 1;
+  aug(1, 0) = -k / m;
+  aug(1, 1) = -d / m;
+  aug(1, 2) = 1 / m;
+  const Eigen::Matrix3d e = expm(aug * t);
   AxisModel out;
-  out.phi = expm(a * t);
-  // Γ = A⁻¹(Φ − I)B with B = [0, 1/m]ᵀ; A is invertible because K > 0.
-  out.gamma = a.inverse() * (out.phi - Eigen::Matrix2d::Identity()) * Eigen::Vector2d(0, 1 / m);
+  out.phi = e.topLeftCorner<2, 2>();
+  out.gamma = e.topRightCorner<2, 1>();
   return out;
 }
 
 void CartesianAdmittance::configure(const ControllerSettings& s) {
   for (int i = 0; i < 6; ++i) {
-    const double k = s.stiffness[i], m = s.virtual_mass[i], z = s.damping_ratio[i];
-    free_[i] = AxisModel::discretise(m, 2 * z * std::sqrt(k * m), k, s.period_s);
-    if (i < 3) {
-      const double k_total = k + s.environment_stiffness_n_per_m;
-      const double w = s.max_bandwidth_rad_s;
-      const double mc = std::max(m, k_total / (w * w));
-      contact_model_[i] = AxisModel::discretise(mc, 2 * std::max(z, 1.0) * std::sqrt(k_total * mc), k, s.period_s);
-    } else {
-      contact_model_[i] = free_[i];
-    }
+    k_[i] = s.stiffness[i];
+    m_[i] = s.virtual_mass[i];
+    zeta_[i] = s.damping_ratio[i];
+    free_[i] = AxisModel::discretise(m_[i], 2 * zeta_[i] * std::sqrt(k_[i] * m_[i]), k_[i], s.period_s);
     force_ref_[i] = s.force_reference[i];
+    const bool force_axis = s.force_reference[i] != 0;
+    if (contact_ && force_axis && !force_axis_[i]) {  // becomes a force controller mid-contact: one state
+      xe_[i] += xr_[i];
+      ve_[i] += vr_[i];
+      xr_[i] = vr_[i] = 0;
+    }
+    force_axis_[i] = force_axis;
     dead_band_[i] = s.dead_band[i];
   }
+  lever2_ = s.contact_lever_m * s.contact_lever_m;
+  k_env_max_ = std::max(s.environment_stiffness_n_per_m, kContactStiffness);
+  bandwidth_ = s.max_bandwidth_rad_s;
   approach_speed_ = s.approach_speed_m_s;
   period_ = s.period_s;
   contact_on_n_ = s.contact_force_n;
   contact_off_n_ = 0.5 * s.contact_force_n;  // hysteresis: noise at the threshold must not chatter
+  design_contact(contact_ ? k_design_ : k_env_max_);
+}
+
+// The contact models for a surface of stiffness k_surface (see the class comment).
+void CartesianAdmittance::design_contact(double k_surface) {
+  k_design_ = k_surface;
+  for (int i = 0; i < 6; ++i) {
+    const double k = force_axis_[i] ? 0.0 : k_[i];
+    const double k_total = k + k_surface * (i < 3 ? 1.0 : lever2_);
+    const double mc = std::max(m_[i], k_total / (bandwidth_ * bandwidth_));
+    contact_model_[i] = AxisModel::discretise(mc, 2 * std::max(zeta_[i], 1.0) * std::sqrt(k_total * mc), k, period_);
+  }
+}
+
+// A force-controlled axis has no spring to split the motion into a response to the measured wrench
+// and a bounded approach to the reference: in contact it is one state driven by F − F_ref.
+void CartesianAdmittance::enter_contact() {
+  contact_ = true;
+  design_contact(std::clamp(kDesignMargin * k_env_, kContactStiffness, k_env_max_));
+  for (int i = 0; i < 6; ++i) {
+    if (!force_axis_[i]) continue;
+    xe_[i] += xr_[i];
+    ve_[i] += vr_[i];
+    xr_[i] = vr_[i] = 0;
+  }
+}
+
+// Back in free space the whole displacement of a force-controlled axis becomes the bounded
+// approach again: it seeks the surface at approach_speed, never faster.
+void CartesianAdmittance::leave_contact() {
+  contact_ = false;
+  for (int i = 0; i < 6; ++i) {
+    if (!force_axis_[i]) continue;
+    xr_[i] += xe_[i];
+    vr_[i] = std::clamp(vr_[i] + ve_[i], -approach_speed_, approach_speed_);
+    xe_[i] = ve_[i] = 0;
+  }
 }
 
 void CartesianAdmittance::reset() {
@@ -73,15 +123,17 @@ void CartesianAdmittance::reset() {
   contact_ = false;
   past_n_ = past_i_ = 0;
   sxf_ = sxx_ = k_env_ = 0;
-  quiet_cycles_ = 0;
+  quiet_cycles_ = pressed_cycles_ = 0;
 }
 
 const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& p) {
-  // The surface's stiffness along the motion: increments over kLag cycles (50 ms at 10 ms) are
+  // The surface's stiffness along the motion: increments over kLag cycles (100 ms at 10 ms) are
   // large enough against sensor noise; forgetting 0.9 per cycle keeps about 10 of them.
   const Eigen::Vector3d force3 = f.head<3>();
+  bool pushed_back = false;  // a surface pushes against the motion into it; a push drags along
   if (past_n_ == kLag) {
     const Eigen::Vector3d dx = p - past_x_[past_i_];
+    pushed_back = force3.dot(dx) < 0;
     const Eigen::Vector3d df = force3 - past_f_[past_i_];
     sxf_ = 0.95 * sxf_ + dx.dot(df);
     sxx_ = 0.95 * sxx_ + dx.squaredNorm();
@@ -92,12 +144,34 @@ const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& 
   past_i_ = (past_i_ + 1) % kLag;
   past_n_ = std::min(past_n_ + 1, kLag);
   const double force = force3.norm();
-  if (!contact_ && force > contact_on_n_ && k_env_ > kContactStiffness) contact_ = true;
+  // Pressing with a force reference, the force it asks for appearing is the surface itself: no need
+  // to wait for the stiffness estimate, which takes 100 ms of motion into it (the impact is over by then).
+  bool pressing = false;
+  for (int i = 0; i < 3; ++i)
+    pressing |= force_axis_[i] && f[i] * force_ref_[i] > contact_on_n_ * std::abs(force_ref_[i]);
+  pressed_cycles_ = pressing ? pressed_cycles_ + 1 : 0;
+  const bool pressed = pressed_cycles_ >= 3;  // 30 ms at 10 ms: one noisy reading is not a surface
+  if (!contact_ && ((force > contact_on_n_ && k_env_ > kContactStiffness && pushed_back) || pressed)) {
+    enter_contact();
+  } else if (contact_ && kDesignMargin * k_env_ > 1.1 * k_design_ && k_design_ < k_env_max_) {
+    // A stiffer surface than designed for (or the estimate still rising as the contact builds up):
+    // heavier masses, continuing from the same state. Only ever upwards within a contact.
+    design_contact(std::min(kDesignMargin * k_env_, k_env_max_));
+  }
   // Leaving contact needs the force gone for 0.2 s: a bounce must not switch the fast mass back.
   quiet_cycles_ = force < contact_off_n_ ? quiet_cycles_ + 1 : 0;
-  if (contact_ && quiet_cycles_ > 20) contact_ = false;
+  if (contact_ && quiet_cycles_ > 20) leave_contact();
   for (int i = 0; i < 6; ++i) {
     const AxisModel& m = contact_ ? contact_model_[i] : free_[i];
+    if (contact_ && force_axis_[i]) {
+      const Eigen::Vector2d e =
+          m.phi * Eigen::Vector2d(xe_[i], ve_[i]) + m.gamma * (apply_dead_band(f[i], dead_band_[i]) - force_ref_[i]);
+      xe_[i] = e[0];
+      ve_[i] = e[1];
+      x_[i] = xe_[i];
+      v_[i] = ve_[i];
+      continue;
+    }
     // The response to the measured wrench, at the admittance's full speed.
     const Eigen::Vector2d e = m.phi * Eigen::Vector2d(xe_[i], ve_[i]) + m.gamma * apply_dead_band(f[i], dead_band_[i]);
     xe_[i] = e[0];

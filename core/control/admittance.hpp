@@ -7,7 +7,8 @@ namespace capek {
 
 // One axis of M ẍ + D ẋ + K x = u, discretised exactly (zero-order hold on u): the discrete
 // system has the continuous one's poles mapped through exp(sT), so it is stable for every
-// M, D, K > 0 and every period — unlike explicit Euler, which the thesis's loop resembled.
+// M, D > 0, K ≥ 0 and every period — unlike explicit Euler, which the thesis's loop resembled.
+// K = 0 (a mass and a damper: force control against a surface) is exact too.
 struct AxisModel {
   Eigen::Matrix2d phi = Eigen::Matrix2d::Identity();
   Eigen::Vector2d gamma = Eigen::Vector2d::Zero();
@@ -15,15 +16,25 @@ struct AxisModel {
 };
 
 // The robust mode's Cartesian admittance, six independent axes, with the contact schedule.
+//
 // In free space each axis has the settings' M and ζ (fast). Contact is recognised by what a
 // surface does and a push does not: the force grows as the flange moves into it. A running
-// estimate of that stiffness, K̂ = −Σ Δx·ΔF / Σ Δx² over 50 ms increments with forgetting, above
-// 1 kN/m together with a force above contact_force_n switches the translational axes to a mass
-// large enough that the coupled bandwidth √((K + K_env,max)/M) stays at max_bandwidth_rad_s for
-// any surface up to environment_stiffness_n_per_m, critically damped against that worst case.
-// The loop's delay (a period plus the robot's interpolation) bounds the bandwidth a loop closed
-// through a stiff surface can have; holding the coupled bandwidth under it keeps the loop stable
-// for every surface up to the stated stiffness — softer ones only lower the bandwidth.
+// estimate of that stiffness, K̂ = −Σ Δx·ΔF / Σ Δx² over 100 ms increments with forgetting, above
+// 4 kN/m together with a force above contact_force_n pushing against the motion means contact.
+// (The tool's own inertia would read as such a stiffness while it accelerates; the loop removes
+// it, ToolCompensation's m(g − a).) With a force reference set, the force it asks for appearing
+// for 3 cycles is contact too: the surface the reference presses on, however soft.
+//
+// In contact the surface's stiffness adds to every axis (K_s on translations, K_s·l² on rotations,
+// l = contact_lever_m), and the loop's delay bounds the bandwidth of any loop closed through it.
+// Each axis's mass is raised so that the coupled bandwidth √((K + K_s)/M) is max_bandwidth_rad_s,
+// damped critically, for the design stiffness K_s = 1.5 × the largest K̂ seen in this contact
+// (never below the detection threshold, never above environment_stiffness_n_per_m). Designing for
+// a stiffer surface than the real one only lowers the real bandwidth, so the margin and the peak
+// hold can only err on the stable side; a stiffer surface met later raises K̂ and the mass with it.
+// Axes with a force reference become force controllers in contact: the spring is dropped
+// (M ẍ + D ẋ = F − F_ref), so the surface alone balances the reference and the force settles on
+// F_ref exactly, at the same bounded bandwidth.
 class CartesianAdmittance {
  public:
   void configure(const ControllerSettings& s);  // no allocation: may run at a cycle boundary
@@ -32,24 +43,33 @@ class CartesianAdmittance {
   // → the deflection x_d.
   const Wrench& step(const Wrench& wrench, const Eigen::Vector3d& flange_position);
   double environment_stiffness_estimate() const { return k_env_; }
+  double design_stiffness() const { return k_design_; }  // K_s the contact masses are made for
   const Wrench& deflection() const { return x_; }
   bool in_contact() const { return contact_; }
 
  private:
+  void design_contact(double k_surface);
+  void enter_contact();
+  void leave_contact();
+
   std::array<AxisModel, 6> free_, contact_model_;
+  std::array<double, 6> k_{}, m_{}, zeta_{};
   std::array<double, 6> force_ref_{}, dead_band_{};
+  std::array<bool, 6> force_axis_{};  // has a force reference: a force controller in contact
+  double lever2_ = 0.04, k_env_max_ = 20000, bandwidth_ = 12;
   double contact_on_n_ = 3, contact_off_n_ = 1.5;
   Wrench x_ = Wrench::Zero(), v_ = Wrench::Zero();
   Wrench xe_ = Wrench::Zero(), ve_ = Wrench::Zero();  // response to the measured wrench
   Wrench xr_ = Wrench::Zero(), vr_ = Wrench::Zero();  // response to the force reference, speed-bounded
   double approach_speed_ = 0.05, period_ = 0.01;
   bool contact_ = false;
+  double k_design_ = 0;
   // Contact stiffness estimate: a ring of the last increments' endpoints, and forgetting sums.
   static constexpr int kLag = 10;
   std::array<Eigen::Vector3d, kLag> past_x_{}, past_f_{};
   int past_n_ = 0, past_i_ = 0;
   double sxf_ = 0, sxx_ = 0, k_env_ = 0;
-  int quiet_cycles_ = 0;
+  int quiet_cycles_ = 0, pressed_cycles_ = 0;
 };
 
 }  // namespace capek

@@ -27,7 +27,8 @@ constexpr const char* kKeys[] = {"mode",
                                  "period_s",
                                  "contact_force_n",
                                  "environment_stiffness_n_per_m",
-                                 "approach_speed_m_s"};
+                                 "approach_speed_m_s",
+                                 "contact_lever_m"};
 
 template <std::size_t N>
 void check_all(std::vector<std::string>& e, const char* name, const std::array<double, N>& v, double lo, double hi) {
@@ -70,6 +71,7 @@ std::vector<std::string> ControllerSettings::validate() const {
   check(e, "contact_force_n", contact_force_n, 0.1, 100);
   check(e, "approach_speed_m_s", approach_speed_m_s, 0.001, 1);
   check(e, "environment_stiffness_n_per_m", environment_stiffness_n_per_m, 0, 1e6);
+  check(e, "contact_lever_m", contact_lever_m, 0, 1);
   return e;
 }
 
@@ -85,8 +87,9 @@ std::string ControllerSettings::fingerprint() const {
   for (int i = 0; i < kJoints; ++i) mix(kp[i]);
   for (const auto* a : {&virtual_mass, &damping_ratio, &force_reference, &dead_band})
     for (double v : *a) mix(v);
-  for (double v : {max_bandwidth_rad_s, approach_speed_m_s, contact_force_n, environment_stiffness_n_per_m,
-                   nullspace_gain, lowpass_hz, notch ? 1.0 : 0.0, dls.singular_threshold, dls.max_damping, period_s})
+  for (double v :
+       {max_bandwidth_rad_s, approach_speed_m_s, contact_force_n, environment_stiffness_n_per_m, contact_lever_m,
+        nullspace_gain, lowpass_hz, notch ? 1.0 : 0.0, dls.singular_threshold, dls.max_damping, period_s})
     mix(v);
   char buf[9];
   std::snprintf(buf, sizeof buf, "%08x", static_cast<unsigned>(h ^ (h >> 32)));
@@ -103,7 +106,7 @@ Loaded<ControllerSettings> load_controller_yaml_text(std::string_view text, cons
     const std::string p = "controller";
     if (c && r.expect_map(c, p, {},
                           {kKeys[0], kKeys[1], kKeys[2], kKeys[3], kKeys[4], kKeys[5], kKeys[6], kKeys[7], kKeys[8],
-                           kKeys[9], kKeys[10], kKeys[11], kKeys[12], kKeys[13], kKeys[14], kKeys[15]})) {
+                           kKeys[9], kKeys[10], kKeys[11], kKeys[12], kKeys[13], kKeys[14], kKeys[15], kKeys[16]})) {
       if (const auto m = r.string(c, "mode", p)) {
         if (*m == "thesis")
           s.mode = ComplianceMode::Thesis;
@@ -130,6 +133,7 @@ Loaded<ControllerSettings> load_controller_yaml_text(std::string_view text, cons
       if (const auto v = r.number(c, "contact_force_n", p)) s.contact_force_n = *v;
       if (const auto v = r.number(c, "approach_speed_m_s", p)) s.approach_speed_m_s = *v;
       if (const auto v = r.number(c, "environment_stiffness_n_per_m", p)) s.environment_stiffness_n_per_m = *v;
+      if (const auto v = r.number(c, "contact_lever_m", p)) s.contact_lever_m = *v;
       if (const YAML::Node n = c["notch"]; n && !YAML::convert<bool>::decode(n, s.notch))
         r.error(n, p + ".notch", "expected true or false");
       if (const YAML::Node d = c["dls"]; d && r.expect_map(d, p + ".dls", {"singular_threshold", "max_damping"})) {
@@ -184,6 +188,7 @@ std::string controller_yaml(const ControllerSettings& s) {
   y << "  contact_force_n: " << JsonWriter::number(s.contact_force_n) << "\n";
   y << "  approach_speed_m_s: " << JsonWriter::number(s.approach_speed_m_s) << "\n";
   y << "  environment_stiffness_n_per_m: " << JsonWriter::number(s.environment_stiffness_n_per_m) << "\n";
+  y << "  contact_lever_m: " << JsonWriter::number(s.contact_lever_m) << "\n";
   return y.str();
 }
 

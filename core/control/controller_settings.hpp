@@ -31,10 +31,16 @@ struct ControllerSettings {
   double max_bandwidth_rad_s = 12;
   double contact_force_n = 3;                    // |F| above this (translation) means contact …
   double environment_stiffness_n_per_m = 20000;  // … with a surface at most this stiff
-  double approach_speed_m_s = 0.05;              // how fast the force reference may carry the flange towards a surface
-  double nullspace_gain = 0.1;                   // per cycle, pulls the arm towards the trajectory's joints (keeps δ)
-  double lowpass_hz = 20;                        // anti-aliasing low-pass on the wrench (0: off)
-  bool notch = true;                             // the notch that follows the brush frequency
+  // How far below the flange the tool touches (the brush's bristles: 0.16 m to the roller's axis +
+  // 0.04 m radius). A surface of stiffness K_env there is a rotational stiffness K_env·l² at the
+  // flange, which the rotations' contact schedule must hold too.
+  double contact_lever_m = 0.2;
+  double approach_speed_m_s = 0.05;  // how fast the force reference may carry the flange towards a surface
+  double nullspace_gain = 0.1;       // per cycle, pulls the arm towards the trajectory's joints (keeps δ)
+  // Anti-aliasing low-pass on the wrench (0: off). 10 Hz: at 20 Hz the sensor noise near 25 Hz
+  // survived into the pressing loop as a 2–4 N spectral line on soft surfaces (tests/sim/test_contact).
+  double lowpass_hz = 10;
+  bool notch = true;  // the notch that follows the brush frequency
   DampingSettings dls;
   double period_s = 0.01;
 

@@ -54,6 +54,42 @@ struct LowPassSettings {
   double sample_period_s = 0.01;
 };
 
+// The acceleration of a point from its positions one period apart: the central second
+// difference (p_k − 2p_{k−1} + p_{k−2})/T², i.e. the acceleration one period ago. Differentiating
+// once more would be current but twice as noisy. Zero until three finite positions are known; a
+// position that is not a number starts it over (and reads zero), so a bad measurement cannot
+// leave a NaN behind it. The estimate is bounded by `limit` (per axis): a measured position that
+// jumps (a glitch, a teleport in a test) must not read as an impact the robot cannot make.
+class SecondDifference {
+ public:
+  void reset() {
+    n_ = 0;
+    a_.setZero();
+  }
+  const Eigen::Vector3d& push(const Eigen::Vector3d& p, double period_s) {
+    if (!p.allFinite()) {
+      reset();
+      return a_;
+    }
+    p2_ = p1_;
+    p1_ = p0_;
+    p0_ = p;
+    n_ = n_ < 3 ? n_ + 1 : 3;
+    a_ = n_ == 3 ? ((p0_ - 2 * p1_ + p2_) / (period_s * period_s)).eval() : Eigen::Vector3d::Zero().eval();
+    a_ = a_.cwiseMax(-limit).cwiseMin(limit);
+    return a_;
+  }
+  const Eigen::Vector3d& value() const { return a_; }
+  // m/s²: above what the iiwa's flange reaches (its joints' accelerations at its reach), so real
+  // motion is never clipped.
+  double limit = 20;
+
+ private:
+  Eigen::Vector3d p0_ = Eigen::Vector3d::Zero(), p1_ = Eigen::Vector3d::Zero(), p2_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_ = Eigen::Vector3d::Zero();
+  int n_ = 0;
+};
+
 // A 2nd-order Butterworth low-pass on each of the six wrench components.
 //
 // DC group delay T / (√2 · tan(π f_c T)), close to the analog √2 / (2π f_c) for f_c ≪ 1/T:

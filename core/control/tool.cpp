@@ -135,15 +135,25 @@ ToolCompensation::ToolCompensation(const ToolDescription& tool)
 }
 
 Wrench ToolCompensation::gravity_wrench(const Eigen::Matrix3d& r_base_flange) const {
-  const Eigen::Vector3d g(0, 0, kGravityZ);
+  return load_wrench(r_base_flange, Eigen::Vector3d::Zero());
+}
+
+Wrench ToolCompensation::load_wrench(const Eigen::Matrix3d& r_base_flange, const Eigen::Vector3d& a) const {
+  const Eigen::Vector3d g = Eigen::Vector3d(0, 0, kGravityZ) - a;
   Wrench w;
   w.head<3>() = mass_kg_ * g;
   w.tail<3>() = (r_base_flange * first_moment_kgm_).cross(g);
   return w;
 }
 
-Wrench ToolCompensation::compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on) const {
-  Wrench out = raw_base - gravity_wrench(r_base_flange);
+Eigen::Vector3d ToolCompensation::com_position(const Eigen::Vector3d& p, const Eigen::Matrix3d& r) const {
+  if (mass_kg_ <= 0) return p;
+  return p + r * (first_moment_kgm_ / mass_kg_);
+}
+
+Wrench ToolCompensation::compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on,
+                                    const Eigen::Vector3d& com_acceleration) const {
+  Wrench out = raw_base - load_wrench(r_base_flange, com_acceleration);
   if (brush_on) out -= rotate_wrench(r_base_flange, brush_on_offset_);
   return out;
 }

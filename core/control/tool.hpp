@@ -81,9 +81,18 @@ class ToolCompensation {
   // The moment is taken about the flange point, so the flange position does not enter: only the
   // orientation R = R_base_flange (KinematicState::flange.linear()) does.
   Wrench gravity_wrench(const Eigen::Matrix3d& r_base_flange) const;
+  // The same while the tool's centre of mass accelerates at `a` (base frame): by d'Alembert the
+  // tool pulls on the flange with m(g − a) instead of m·g. τ_c models the arm without the tool, so
+  // without this every acceleration of the 3 kg brush tool reads as an external force against the
+  // motion — at an impact, as tens of newtons. The tool's rotational inertia is neglected (about
+  // 0.01 kg·m²: below 0.1 N·m at the wrist's accelerations).
+  Wrench load_wrench(const Eigen::Matrix3d& r_base_flange, const Eigen::Vector3d& com_acceleration) const;
+  // Where the tool's centre of mass is, base frame, for a flange at (p, R); p when the tool has no mass.
+  Eigen::Vector3d com_position(const Eigen::Vector3d& flange_p, const Eigen::Matrix3d& r_base_flange) const;
 
-  // raw − gravity_wrench(R) − (brush_on ? rotate_wrench(R, brush_on_offset) : 0), base frame.
-  Wrench compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on) const;
+  // raw − load_wrench(R, a) − (brush_on ? rotate_wrench(R, brush_on_offset) : 0), base frame.
+  Wrench compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on,
+                    const Eigen::Vector3d& com_acceleration = Eigen::Vector3d::Zero()) const;
 
   double mass_kg() const { return mass_kg_; }
   const Eigen::Vector3d& first_moment_kgm() const { return first_moment_kgm_; }  // Σ mᵢ cᵢ, flange frame

@@ -93,7 +93,10 @@ void ControlLoop::take_pending(const RobotState& state) {
   if (pending_.settings) {
     const bool period_changed = pending_.settings->period_s != settings_.period_s;
     apply_settings(*pending_.settings);
-    if (period_changed) admittance_.reset();
+    if (period_changed) {
+      admittance_.reset();
+      tool_acceleration_.reset();
+    }
     pending_.settings.reset();
   }
   if (pending_.injected) {
@@ -116,7 +119,9 @@ void ControlLoop::estimate_wrench(const RobotState& state) {
   forward_kinematics(robot_, state.q_rad, fk_measured_);
   damped_pseudo_inverses(flange_jacobian(fk_measured_), settings_.dls, pinv_measured_);
   wrench_raw_.noalias() = pinv_measured_.jt_pinv * state.tau_ext_nm;
-  Wrench w = tool_.compensate(wrench_raw_, fk_measured_.flange.linear(), state.brush_output);
+  const Eigen::Matrix3d& r = fk_measured_.flange.linear();
+  const Eigen::Vector3d& a = tool_acceleration_.push(tool_.com_position(fk_measured_.F, r), settings_.period_s);
+  Wrench w = tool_.compensate(wrench_raw_, r, state.brush_output, a);
   // The notch follows the brush only while it runs; otherwise it passes the wrench unchanged.
   const bool notch_on = settings_.notch && state.brush_output;
   notch_.set_enabled(notch_on);

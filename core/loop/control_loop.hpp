@@ -31,6 +31,7 @@ class ControlLoop {
   const Sample& sample() const { return sample_; }
   const Supervisor& supervisor() const { return supervisor_; }
   const ControllerSettings& settings() const { return settings_; }
+  const CartesianAdmittance& admittance() const { return admittance_; }  // contact state, K̂ (robust mode)
 
   // Any thread. Validated here; applied at the next cycle boundary. False (with the reasons)
   // when invalid: nothing changes then.
@@ -64,6 +65,7 @@ class ControlLoop {
   LowPass2 lowpass_;
   TrackingNotch notch_;
   FrequencyTracker brush_frequency_;
+  SecondDifference tool_acceleration_;  // of the tool's centre of mass, from the measured joints
   CartesianAdmittance admittance_;
   JointTrajectory trajectory_;
 

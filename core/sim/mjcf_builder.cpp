@@ -46,11 +46,17 @@ void write_tool(std::ostringstream& x, const CellSettings& s, const Pose& flange
       << "rgba=\"0.3 0.3 0.3 1\"/>\n";
     x << ind << "    <geom name=\"motor\" type=\"cylinder\" size=\"0.045 0.06\" pos=\"" << vec(s.brush_motor.com_m)
       << "\" zaxis=\"" << vec(axis) << "\" rgba=\"0.2 0.25 0.35 1\"/>\n";
-    // The bristles: the only part of the robot that touches anything (contype 1).
-    x << ind << "    <geom name=\"brush\" type=\"capsule\" size=\"" << num(s.brush_radius_m) << " "
+    // The roller brush as drawn; it touches nothing itself.
+    x << ind << "    <geom name=\"brush_roller\" type=\"capsule\" size=\"" << num(s.brush_radius_m) << " "
       << num(s.brush_length_m / 2) << "\" pos=\"" << vec(s.brush_centre_m) << "\" zaxis=\"" << vec(axis)
-      << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" << num(s.brush_friction)
-      << " 0.005 0.0001\" rgba=\"0.55 0.4 0.2 1\"/>\n";
+      << "\" rgba=\"0.55 0.4 0.2 1\"/>\n";
+    // The bristles' contact: the only part of the robot that touches anything (contype 1). A sphere
+    // of the roller's radius at its centre, because a sphere meets every convex geom in exactly one
+    // contact: a capsule lying on a box face makes two, each with the full stiffness, and the
+    // surface would press back twice as hard as its setting says whenever the roller lies flat.
+    x << ind << "    <geom name=\"brush\" type=\"sphere\" size=\"" << num(s.brush_radius_m) << "\" pos=\""
+      << vec(s.brush_centre_m) << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" << num(s.brush_friction)
+      << " 0.005 0.0001\" rgba=\"0.55 0.4 0.2 0\"/>\n";
     x << ind << "    <site name=\"brush_centre\" pos=\"" << vec(s.brush_centre_m) << "\"/>\n";
     x << ind << "  </body>\n";
   }

@@ -151,3 +151,19 @@ TEST(ControllerSettings, YamlRoundTripAndErrors) {
 
 }  // namespace
 }  // namespace capek
+
+namespace capek {
+namespace {
+// K = 0 (a force-controlled axis in contact) is discretised exactly too: a mass and a damper
+// driven by a constant force reach v = F/D (1 − e^(−D t/M)) and x = ∫v.
+TEST(Admittance, MassDamperWithoutSpringIsExact) {
+  const double m = 10, d = 250, f = 10, t = 0.01;
+  const AxisModel a = AxisModel::discretise(m, d, 0, t);
+  Eigen::Vector2d s = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 50; ++k) s = a.phi * s + a.gamma * f;
+  const double tt = 50 * t, tau = m / d;
+  EXPECT_NEAR(s[1], f / d * (1 - std::exp(-tt / tau)), 1e-12);
+  EXPECT_NEAR(s[0], f / d * (tt - tau * (1 - std::exp(-tt / tau))), 1e-12);
+}
+}  // namespace
+}  // namespace capek

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "allocation_counter.hpp"
+#include "control/filters.hpp"
 #include "control/tool.hpp"
 #include "model/forward_kinematics.hpp"
 #include "model/pseudo_inverse.hpp"
@@ -284,5 +285,33 @@ TEST(ToolYaml, EveryErrorIsReportedAtOnceAndSyntaxAndFilesToo) {
   EXPECT_FALSE(load_tool_yaml_text("", "e.yaml").ok());
 }
 
+}  // namespace
+}  // namespace capek
+
+namespace capek {
+namespace {
+// d'Alembert: a tool accelerating with g (free fall) pulls on nothing; accelerating up at a reads
+// as m(g − a), more weight.
+TEST(ToolCompensation, AcceleratingToolReadsAsMoreOrLessWeight) {
+  const ToolCompensation c(ToolDescription::builtin());
+  const Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  EXPECT_LT(c.load_wrench(r, Eigen::Vector3d(0, 0, kGravityZ)).norm(), 1e-12);
+  const Wrench up = c.load_wrench(r, Eigen::Vector3d(0, 0, 2.0));
+  EXPECT_NEAR(up[2], c.mass_kg() * (kGravityZ - 2.0), 1e-12);
+  // The compensation of a reading taken while accelerating leaves nothing.
+  const Eigen::Vector3d a(1.5, -0.5, 3.0);
+  EXPECT_LT(c.compensate(c.load_wrench(r, a), r, false, a).norm(), 1e-12);
+}
+
+TEST(SecondDifference, AccelerationOfAParabolaAndBoundedAfterAJump) {
+  SecondDifference d;
+  const double t = 0.01;
+  for (int k = 0; k < 5; ++k) d.push(Eigen::Vector3d(0.5 * 2.0 * (k * t) * (k * t), 0, 0), t);
+  EXPECT_NEAR(d.value().x(), 2.0, 1e-9);
+  d.push(Eigen::Vector3d(1.0, 0, 0), t);  // a 1 m jump in one period
+  EXPECT_LE(d.value().x(), d.limit);
+  d.push(Eigen::Vector3d(NAN, 0, 0), t);
+  EXPECT_TRUE(d.value().isZero());
+}
 }  // namespace
 }  // namespace capek
