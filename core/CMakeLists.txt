@@ -26,6 +26,7 @@ add_library(capek_core STATIC
   link/robot_state.cpp
   loop/control_loop.cpp
   loop/joint_trajectory.cpp
+  loop/cartesian_trajectory.cpp
   link/state_sample.cpp
   model/forward_kinematics.cpp
   model/pseudo_inverse.cpp

@@ -18,6 +18,7 @@ add_executable(capek_unit_tests
   tests_support/allocation_counter.cpp
   unit/test_supervisor.cpp
   unit/test_control_loop_properties.cpp
+  unit/test_cartesian_trajectory.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_unit_tests PRIVATE tests_support)

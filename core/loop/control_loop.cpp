@@ -16,7 +16,12 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& r) {
 
 ControlLoop::ControlLoop(const RobotDescription& robot, const ControllerSettings& settings,
                          const SupervisorSettings& supervisor, const ToolDescription& tool)
-    : robot_(robot), settings_(settings), supervisor_(robot, supervisor), tool_(tool) {
+    : robot_(robot),
+      settings_(settings),
+      supervisor_(robot, supervisor),
+      tool_(tool),
+      notch_(make_notch(settings.period_s)),
+      brush_frequency_(make_tracker(settings.period_s)) {
   apply_settings(settings);
 }
 
@@ -30,18 +35,20 @@ void ControlLoop::apply_settings(const ControllerSettings& s) {
   for (int i = 0; i < 3; ++i) effective.virtual_mass[i] = std::max(s.virtual_mass[i], 2 * tool_.mass_kg());
   admittance_.configure(effective);
   if (s.lowpass_hz > 0) lowpass_.configure(LowPassSettings{s.lowpass_hz, s.period_s});
+}
+
+// The brush notch and the frequency tracker depend on the period alone (their buffers are sized
+// by it). They start at the thesis's measured brush speed, 24.6 Hz.
+TrackingNotch ControlLoop::make_notch(double period_s) {
+  NotchSettings notch;
+  notch.sample_period_s = period_s;
+  return TrackingNotch(notch);
+}
+FrequencyTracker ControlLoop::make_tracker(double period_s) {
   FrequencyTrackerSettings tracker;
-  tracker.sample_period_s = s.period_s;
+  tracker.sample_period_s = period_s;
   tracker.min_amplitude = 0.2;  // N: below it there is no running brush to follow
-  // The notch and the tracker depend on the period alone: rebuilt only when it changes, so a
-  // stiffness change neither allocates in the cycle nor loses the tracked brush frequency.
-  const FrequencyTrackerSettings& now = brush_frequency_.settings();
-  if (now.sample_period_s != tracker.sample_period_s || now.min_amplitude != tracker.min_amplitude) {
-    NotchSettings notch;
-    notch.sample_period_s = s.period_s;
-    notch_ = TrackingNotch(notch);  // starts at the thesis's measured brush speed, 24.6 Hz
-    brush_frequency_ = FrequencyTracker(tracker);
-  }
+  return FrequencyTracker(tracker);
 }
 
 bool ControlLoop::submit_settings(const ControllerSettings& s, std::string* error) {
@@ -53,8 +60,12 @@ bool ControlLoop::submit_settings(const ControllerSettings& s, std::string* erro
     }
     return false;
   }
+  TrackingNotch notch = make_notch(s.period_s);
+  FrequencyTracker tracker = make_tracker(s.period_s);
   std::lock_guard<std::mutex> lock(pending_mutex_);
   pending_.settings = s;
+  pending_.notch = std::move(notch);
+  pending_.tracker = std::move(tracker);
   return true;
 }
 
@@ -74,11 +85,26 @@ void ControlLoop::move_to(const JointVector& target, const JointTrajectory::Limi
   trajectory_done_ = false;
 }
 
+void ControlLoop::move_linear(const Pose& target, std::optional<double> delta,
+                              const CartesianTrajectory::Limits& limits) {
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.linear = Pending::Linear{target, delta, limits};
+  trajectory_done_ = false;
+}
+
+std::string ControlLoop::last_move_refusal() const {
+  std::lock_guard<std::mutex> lock(refusal_mutex_);
+  return move_refusal_;
+}
+
 void ControlLoop::request_stop() {
   stop_requested_ = true;
 }
 void ControlLoop::request_acknowledge() {
   acknowledge_requested_ = true;
+}
+void ControlLoop::request_limit_recovery() {
+  recovery_requested_ = true;
 }
 
 std::string ControlLoop::last_acknowledge_refusal() const {
@@ -94,6 +120,9 @@ void ControlLoop::take_pending(const RobotState& state) {
     const bool period_changed = pending_.settings->period_s != settings_.period_s;
     apply_settings(*pending_.settings);
     if (period_changed) {
+      // A stiffness change keeps the tracked brush frequency; a new period needs new buffers.
+      std::swap(notch_, *pending_.notch);
+      std::swap(brush_frequency_, *pending_.tracker);
       admittance_.reset();
       tool_acceleration_.reset();
     }
@@ -108,10 +137,30 @@ void ControlLoop::take_pending(const RobotState& state) {
     pending_.compliance.reset();
   }
   if (pending_.move) {
-    if (!supervisor_.stopped()) {
+    // A stopped loop refuses new motion until acknowledged; the refusal is reported, not silent.
+    move_refused_ = supervisor_.stopped();
+    if (!move_refused_) {
       trajectory_.move(previous_command_, pending_.move->first, state.time_s, robot_, pending_.move->second);
+    } else {
+      trajectory_done_ = true;
     }
     pending_.move.reset();
+    linear_.reset();
+  }
+  if (pending_.linear) {
+    std::string why;
+    if (supervisor_.stopped()) {
+      why = "stopped: acknowledge first";
+    } else {
+      linear_ = CartesianTrajectory::plan(robot_, previous_command_, pending_.linear->target, pending_.linear->delta,
+                                          state.time_s, pending_.linear->limits, &why);
+    }
+    move_refused_ = !linear_.has_value();
+    if (move_refused_) trajectory_done_ = true;
+    // Only a refusal builds text (an operator's request that failed, not the cycle's own work).
+    std::unique_lock<std::mutex> refusal(refusal_mutex_, std::try_to_lock);
+    if (refusal.owns_lock()) move_refusal_ = move_refused_ ? why : std::string();
+    pending_.linear.reset();
   }
 }
 
@@ -183,8 +232,23 @@ void ControlLoop::hold_here(const RobotState& state) {
     hold_q_[i] = std::clamp(q, js.position_min_rad, js.position_max_rad);
   }
   trajectory_.hold(hold_q_);
+  linear_.reset();
   trajectory_done_ = true;
   admittance_.reset();
+}
+
+void ControlLoop::start_limit_recovery(const RobotState& state) {
+  const double out = supervisor_.settings().joint_limit_margin_rad + deg_to_rad(1);
+  JointVector target = hold_q_;
+  for (int i = 0; i < kJoints; ++i) {
+    const JointSpec& js = robot_.joints[i];
+    target[i] = std::clamp(target[i], js.position_min_rad + out, js.position_max_rad - out);
+  }
+  JointTrajectory::Limits slow;
+  slow.velocity_fraction = 0.1;
+  slow.acceleration_rad_s2 = 0.5;
+  trajectory_.move(hold_q_, target, state.time_s, robot_, slow);
+  recovering_ = true;
 }
 
 const RobotCommand& ControlLoop::cycle(const RobotState& state) {
@@ -222,15 +286,37 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     }
   };
   JointVector q_command;
-  const JointVector q_t = trajectory_.at(state.time_s);
+  if (linear_ && linear_->done(state.time_s)) {
+    trajectory_.hold(linear_->end());
+    linear_.reset();
+  }
+  const JointVector q_t = linear_ ? linear_->at(state.time_s) : trajectory_.at(state.time_s);
   forward_kinematics(robot_, q_t, fk_reference_);  // the reference pose: the robust law's and the record's
+  const bool recovery_asked = recovery_requested_.exchange(false);
   if (supervisor_.stopped()) {
     // Every stop holds where the robot is and forgets the motion it interrupted.
-    if (!was_stopped_) hold_here(state);
+    if (!was_stopped_) {
+      hold_here(state);
+      recovering_ = false;
+    }
     was_stopped_ = true;
-    q_command = hold_q_;
+    if (recovery_asked && !recovering_ && supervisor_.only_joint_margin_persists(state)) start_limit_recovery(state);
+    if (recovering_ && supervisor_.causes_besides_joint_margin(state)) {
+      recovering_ = false;  // anything else wrong during the recovery: hold where it got to
+      hold_here(state);
+    }
+    if (recovering_) {
+      q_command = trajectory_.at(state.time_s);
+      if (trajectory_.done(state.time_s)) {
+        recovering_ = false;
+        hold_q_ = trajectory_.target();
+      }
+    } else {
+      q_command = hold_q_;
+    }
     limit(q_command);
   } else {
+    recovering_ = false;
     if (was_stopped_) {
       // Acknowledged: resume from the hold, the command continuous with what was sent
       // (previous_command_ stays the command sent last, so the first new one cannot jump).
@@ -245,7 +331,8 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
       limit(q_command);
     }
   }
-  trajectory_done_ = trajectory_.done(state.time_s);
+  trajectory_done_ = !linear_ && trajectory_.done(state.time_s);
+  recovering_flag_ = recovering_;
   command_.q_rad = q_command;
   previous_command_ = q_command;
 

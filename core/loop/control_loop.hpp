@@ -10,6 +10,7 @@
 #include "control/filters.hpp"
 #include "control/tool.hpp"
 #include "link/robot_state.hpp"
+#include "loop/cartesian_trajectory.hpp"
 #include "loop/joint_trajectory.hpp"
 #include "model/forward_kinematics.hpp"
 #include "model/pseudo_inverse.hpp"
@@ -39,9 +40,22 @@ class ControlLoop {
   void set_injected_wrench(const Wrench& w);  // simulated forces (thesis 9.4), base frame, added to the estimate
   void set_compliance(bool on);               // off: the trajectory alone, as "follow joint trajectory"
   void move_to(const JointVector& target, const JointTrajectory::Limits& limits = {});
+  // A straight flange line to `target` (elbow angle δ kept unless given), through the analytic IK
+  // in the present configuration; planned at the next cycle from the command sent last. A path
+  // that cannot be followed is refused as a whole (last_move_refused(), last_move_refusal()).
+  void move_linear(const Pose& target, std::optional<double> delta = std::nullopt,
+                   const CartesianTrajectory::Limits& limits = {});
+  std::string last_move_refusal() const;
   void request_stop();         // the software Stop: latched like any other stop
   void request_acknowledge();  // taken at the next cycle, refused while a cause persists
+  // Stopped at the joint-limit margin with nothing else wrong: moves the joints inside the margin
+  // straight out of it (to margin + 1°, at a tenth of v_max, compliance off) while the stop stays
+  // latched; afterwards acknowledge succeeds. Ignored in any other situation.
+  void request_limit_recovery();
+  bool recovering() const { return recovering_flag_.load(); }
   bool trajectory_done() const { return trajectory_done_.load(); }
+  // The last move_to arrived while the loop was stopped and was dropped: acknowledge first.
+  bool last_move_refused() const { return move_refused_.load(); }
   std::string last_acknowledge_refusal() const;
 
  private:
@@ -50,13 +64,27 @@ class ControlLoop {
     std::optional<Wrench> injected;
     std::optional<bool> compliance;
     std::optional<std::pair<JointVector, JointTrajectory::Limits>> move;
+    struct Linear {
+      Pose target;
+      std::optional<double> delta;
+      CartesianTrajectory::Limits limits;
+    };
+    std::optional<Linear> linear;
+    // Built by the submitting thread for the submitted period, so a period change does not
+    // allocate in the cycle: swapped in there, and the old ones wait here until the next
+    // submission destroys them, off the cycle too.
+    std::optional<TrackingNotch> notch;
+    std::optional<FrequencyTracker> tracker;
   };
   void take_pending(const RobotState& state);
   void apply_settings(const ControllerSettings& s);
+  static TrackingNotch make_notch(double period_s);
+  static FrequencyTracker make_tracker(double period_s);
   void estimate_wrench(const RobotState& state);
   JointVector thesis_law(const RobotState& state, const JointVector& q_t);
   JointVector robust_law(const JointVector& q_t);
   void hold_here(const RobotState& state);
+  void start_limit_recovery(const RobotState& state);
 
   const RobotDescription& robot_;
   ControllerSettings settings_;
@@ -68,6 +96,7 @@ class ControlLoop {
   SecondDifference tool_acceleration_;  // of the tool's centre of mass, from the measured joints
   CartesianAdmittance admittance_;
   JointTrajectory trajectory_;
+  std::optional<CartesianTrajectory> linear_;  // while a straight-line move runs
 
   KinematicState fk_measured_, fk_command_, fk_reference_;
   PseudoInverses pinv_measured_, pinv_command_;
@@ -76,14 +105,15 @@ class ControlLoop {
   JointVector previous_command_ = JointVector::Zero(), hold_q_ = JointVector::Zero();
   RobotCommand command_;
   Sample sample_;
-  bool started_ = false, compliance_ = true, was_stopped_ = false;
+  bool started_ = false, compliance_ = true, was_stopped_ = false, recovering_ = false;
   double t0_ = 0;
 
   std::mutex pending_mutex_;
   Pending pending_;
   std::atomic<bool> stop_requested_{false}, acknowledge_requested_{false}, trajectory_done_{true};
+  std::atomic<bool> recovery_requested_{false}, recovering_flag_{false}, move_refused_{false};
   mutable std::mutex refusal_mutex_;
-  std::string refusal_;
+  std::string refusal_, move_refusal_;
 };
 
 }  // namespace capek

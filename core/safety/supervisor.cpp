@@ -160,6 +160,12 @@ int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Viol
                                    &s.tau_ext_nm};
     const char* field_names[] = {"q_rad", "q_commanded_rad", "tau_measured_nm", "tau_commanded_nm", "tau_ext_nm"};
     bool found = false;
+    if (!std::isfinite(s.time_s)) {  // the cycle's clock: trajectories are sampled at it
+      Violation& v = add(StopReason::NonFiniteState);
+      v.what = "time_s";
+      v.value = s.time_s;
+      found = true;
+    }
     for (int f = 0; f < 5 && !found; ++f) {
       const int i = first_non_finite(*fields[f]);
       if (i < 0) continue;
@@ -240,7 +246,10 @@ std::size_t Supervisor::format(const Violation& v, char* buf, std::size_t size) 
                         settings_.watchdog_cycles);
       break;
     case StopReason::LinkLost: n = std::snprintf(buf, size, "session ended; no state received since"); break;
-    case StopReason::NonFiniteState: n = std::snprintf(buf, size, "%s %s = %g", v.what, v.label, v.value); break;
+    case StopReason::NonFiniteState:
+      n = *v.label ? std::snprintf(buf, size, "%s %s = %g", v.what, v.label, v.value)
+                   : std::snprintf(buf, size, "%s = %g", v.what, v.value);
+      break;
     case StopReason::NonFiniteCommand:
       if (*v.label)
         n = std::snprintf(buf, size, "%s %s = %g", v.what, v.label, v.value);
@@ -341,6 +350,21 @@ void Supervisor::link_silent() {
 void Supervisor::link_lost() {
   link_lost_ = true;
   trip({StopReason::LinkLost});
+}
+
+bool Supervisor::only_joint_margin_persists(const RobotState& current) const {
+  if (reason_ != StopReason::JointLimitMargin) return false;
+  Violations v;
+  const int n = state_violations(current, last_wrench_, v);
+  return n == 1 && v[0].reason == StopReason::JointLimitMargin && !v[0].command;
+}
+
+bool Supervisor::causes_besides_joint_margin(const RobotState& current) const {
+  Violations v;
+  const int n = state_violations(current, last_wrench_, v);
+  for (int i = 0; i < n; ++i)
+    if (v[i].reason != StopReason::JointLimitMargin || v[i].command) return true;
+  return false;
 }
 
 bool Supervisor::acknowledge(const RobotState& current, std::string* why) {

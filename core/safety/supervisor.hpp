@@ -88,6 +88,15 @@ class Supervisor {
   // True, and nothing changes, when no stop is latched.
   bool acknowledge(const RobotState& current, std::string* why = nullptr);
 
+  // A stop latched for the joint-limit margin whose only remaining cause is a measured joint
+  // still inside the margin: acknowledge is refused (the cause persists), but the loop may then
+  // run the operator's limit recovery — a slow joint move straight out of the margin — after
+  // which the cause is gone and acknowledge succeeds. Without it the arm could never leave.
+  bool only_joint_margin_persists(const RobotState& current) const;
+  // Any persisting cause other than a measured joint inside the margin (an e-stop pressed during
+  // the recovery, say): the recovery must stop and hold.
+  bool causes_besides_joint_margin(const RobotState& current) const;
+
   bool stopped() const { return reason_ != StopReason::None; }
   StopReason reason() const { return reason_; }
   // Names the joint and value of the latched cause; empty when not stopped. Points into the

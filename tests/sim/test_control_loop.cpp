@@ -2,6 +2,7 @@
 // and what the thesis could not get in robust mode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -97,6 +98,51 @@ TEST(ControlLoop, RobustModeIsTenTimesFasterThanTheThesisAtLowStiffness) {
     }
     std::filesystem::remove_all(r.dir);
   }
+}
+
+// A straight-line move on the cell, compliance on (robust mode, brush tool): the measured flange
+// stays on the line and arrives; and the loop refuses one while stopped.
+TEST(ControlLoop, LinearMoveKeepsTheFlangeOnTheLine) {
+  CellSettings cs = CellSettings::builtin();
+  std::string error;
+  const JointVector p3 = named_pose("P3").value();
+  auto cell = SimulatedCell::create(RobotDescription::builtin(), cs, p3, &error);
+  ASSERT_TRUE(cell) << error;
+  ControlLoop loop(RobotDescription::builtin(), ControllerSettings{}, SupervisorSettings{}, ToolDescription::builtin());
+  const RobotState* state = &cell->state();
+  auto cycle = [&] { state = &cell->step(loop.cycle(*state)); };
+  for (int k = 0; k < 50; ++k) cycle();
+  KinematicState fk;
+  forward_kinematics(RobotDescription::builtin(), p3, fk);
+  const Eigen::Vector3d a = fk.F;
+  Pose target = fk.flange;
+  target.translation() += Eigen::Vector3d(0, 0.12, 0.05);
+  const Eigen::Vector3d b = target.translation();
+  loop.move_linear(target);
+  cycle();
+  ASSERT_FALSE(loop.last_move_refused()) << loop.last_move_refusal();
+  double worst = 0;
+  int cycles = 0;
+  while (!loop.trajectory_done() && cycles++ < 1000) {
+    cycle();
+    forward_kinematics(RobotDescription::builtin(), state->q_rad, fk);
+    const Eigen::Vector3d d = b - a;
+    const double s = std::clamp((fk.F - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    worst = std::max(worst, (fk.F - (a + s * d)).norm());
+  }
+  for (int k = 0; k < 50; ++k) cycle();
+  forward_kinematics(RobotDescription::builtin(), state->q_rad, fk);
+  std::printf("linear move of %.0f mm in %.2f s: %.2f mm off the line at most, %.2f mm from the target after\n",
+              1e3 * (b - a).norm(), cycles * 0.01, 1e3 * worst, 1e3 * (fk.F - b).norm());
+  EXPECT_FALSE(loop.supervisor().stopped()) << loop.supervisor().detail();
+  EXPECT_LT(worst, 0.003);
+  EXPECT_LT((fk.F - b).norm(), 0.003);
+  loop.request_stop();
+  cycle();
+  loop.move_linear(fk.flange);
+  cycle();
+  EXPECT_TRUE(loop.last_move_refused());
+  EXPECT_NE(loop.last_move_refusal().find("acknowledge"), std::string::npos) << loop.last_move_refusal();
 }
 
 }  // namespace

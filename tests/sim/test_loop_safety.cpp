@@ -372,6 +372,34 @@ void expect_stop_before_the_limit(double target_a4_deg) {
   EXPECT_TRUE(loop.supervisor().stopped());
   EXPECT_NE(loop.last_acknowledge_refusal().find("joint_limit_margin"), std::string::npos)
       << loop.last_acknowledge_refusal();
+  // A move while stopped is refused, visibly.
+  rig.loop().move_to(aside);
+  rig.cycle();
+  EXPECT_TRUE(loop.last_move_refused());
+  EXPECT_TRUE(loop.supervisor().stopped());
+  // The way out: the limit recovery moves A4 out of the margin while the stop stays latched …
+  rig.loop().request_limit_recovery();
+  rig.cycle();
+  EXPECT_TRUE(loop.recovering());
+  rig.run(10, {}, [&] { return !rig.loop().recovering(); });
+  EXPECT_FALSE(loop.recovering());
+  EXPECT_TRUE(loop.supervisor().stopped());
+  rig.run(0.3);
+  const double out = rig.state().q_rad[3] - a4.position_min_rad;
+  std::printf("limit recovery: A4 %.3f deg from its limit\n", rad_to_deg(out));
+  EXPECT_GT(out, SupervisorSettings{}.joint_limit_margin_rad);
+  EXPECT_NEAR(out, SupervisorSettings{}.joint_limit_margin_rad + deg_to_rad(1), deg_to_rad(0.1));
+  // … and only then acknowledge succeeds and motion is accepted again.
+  rig.loop().request_acknowledge();
+  rig.cycle();
+  EXPECT_FALSE(loop.supervisor().stopped()) << loop.last_acknowledge_refusal();
+  rig.loop().move_to(aside);
+  rig.cycle();
+  EXPECT_FALSE(loop.last_move_refused());
+  ASSERT_TRUE(rig.run_until_done(10));
+  rig.run(0.5);
+  EXPECT_NEAR(rad_to_deg(rig.state().q_rad[3]), rad_to_deg(aside[3]), 0.5);  // compliance holds it near, not at
+  EXPECT_FALSE(loop.supervisor().stopped()) << loop.supervisor().detail();
   EXPECT_TRUE(rig.cell().stop_reason().empty()) << "the cabinet refused a command: " << rig.cell().stop_reason();
   EXPECT_NO_VIOLATIONS(rig);
 }

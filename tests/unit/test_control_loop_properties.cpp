@@ -568,6 +568,15 @@ TEST(ControlLoopProperties, SettingsSwapAtTheCycleBoundaryDoesNotAllocate) {
   loop.cycle(s);
   EXPECT_EQ(test::allocation_count() - before, 0);
   EXPECT_EQ(loop.settings().fingerprint(), b.fingerprint());
+  // A new period too (the notch's and the tracker's buffers are sized by it).
+  ControllerSettings c = b;
+  c.period_s = 0.004;
+  ASSERT_TRUE(loop.submit_settings(c));
+  s.time_s = t += b.period_s;
+  const long before_period = test::allocation_count();
+  loop.cycle(s);
+  EXPECT_EQ(test::allocation_count() - before_period, 0);
+  EXPECT_EQ(loop.settings().period_s, 0.004);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -878,3 +878,39 @@ TEST(SupervisorProperty, RandomStatesAndCommandsNeverLetAnUnsafeCommandThrough) 
 
 }  // namespace
 }  // namespace capek
+
+namespace capek {
+namespace {
+TEST(SupervisorState, NonFiniteClockIsANonFiniteState) {
+  Supervisor sup(robot(), {});
+  RobotState s = nominal();
+  s.time_s = kNaN;
+  EXPECT_FALSE(sup.check_state(s, kZeroWrench));
+  EXPECT_EQ(sup.reason(), StopReason::NonFiniteState);
+  EXPECT_TRUE(contains(sup.detail(), "time_s")) << sup.detail();
+  EXPECT_FALSE(sup.acknowledge(s));
+  EXPECT_TRUE(sup.acknowledge(nominal()));
+}
+
+// Inside the margin acknowledge stays refused, but the supervisor tells the loop the margin is the
+// only cause left (so the limit recovery may run) — and not when anything else persists.
+TEST(SupervisorState, JointMarginAloneAllowsTheLimitRecovery) {
+  const double margin = SupervisorSettings{}.joint_limit_margin_rad;
+  Supervisor sup(robot(), {});
+  RobotState inside = nominal();
+  inside.q_rad[1] = robot().joints[1].position_max_rad - margin / 2;
+  EXPECT_FALSE(sup.only_joint_margin_persists(inside)) << "not stopped yet";
+  EXPECT_FALSE(sup.check_state(inside, kZeroWrench));
+  EXPECT_TRUE(sup.only_joint_margin_persists(inside));
+  EXPECT_FALSE(sup.causes_besides_joint_margin(inside));
+  EXPECT_FALSE(sup.acknowledge(inside));
+  RobotState pressed = inside;
+  pressed.estop.smartpad = true;
+  EXPECT_FALSE(sup.only_joint_margin_persists(pressed));
+  EXPECT_TRUE(sup.causes_besides_joint_margin(pressed));
+  EXPECT_FALSE(sup.only_joint_margin_persists(nominal())) << "out of the margin: nothing persists";
+  EXPECT_TRUE(sup.acknowledge(nominal()));
+  EXPECT_FALSE(sup.only_joint_margin_persists(inside)) << "not stopped any more";
+}
+}  // namespace
+}  // namespace capek
