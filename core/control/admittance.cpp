@@ -26,6 +26,10 @@ Eigen::Matrix3d expm(const Eigen::Matrix3d& a) {
 // K = 500 N/m (the flange tool) still read as up to ~3.3 kN/m, even with the tool's inertia
 // compensated: a softer surface is recognised only when pressed on with a force reference.
 constexpr double kContactStiffness = 4000;
+// The softest surface the contact masses are ever designed for: the softest the issue names
+// (leather, 2 kN/m). A softer design would make a surface found by pressing, before K̂ has seen
+// enough motion, respond too fast if it is stiff; a stiffer one makes soft surfaces sluggish.
+constexpr double kMinDesignStiffness = 3000;
 // The design stiffness is this much above the largest estimate (see the class comment).
 constexpr double kDesignMargin = 1.5;
 
@@ -92,7 +96,7 @@ void CartesianAdmittance::design_contact(double k_surface) {
 // and a bounded approach to the reference: in contact it is one state driven by F − F_ref.
 void CartesianAdmittance::enter_contact() {
   contact_ = true;
-  design_contact(std::clamp(kDesignMargin * k_env_, kContactStiffness, k_env_max_));
+  design_contact(std::clamp(kDesignMargin * k_env_, kMinDesignStiffness, k_env_max_));
   for (int i = 0; i < 6; ++i) {
     if (!force_axis_[i]) continue;
     xe_[i] += xr_[i];

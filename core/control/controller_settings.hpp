@@ -35,7 +35,7 @@ struct ControllerSettings {
   // 0.04 m radius). A surface of stiffness K_env there is a rotational stiffness K_env·l² at the
   // flange, which the rotations' contact schedule must hold too.
   double contact_lever_m = 0.2;
-  double approach_speed_m_s = 0.05;  // how fast the force reference may carry the flange towards a surface
+  double approach_speed_m_s = 0.02;  // how fast the force reference may carry the flange towards a surface
   double nullspace_gain = 0.1;       // per cycle, pulls the arm towards the trajectory's joints (keeps δ)
   // Anti-aliasing low-pass on the wrench (0: off). 10 Hz: at 20 Hz the sensor noise near 25 Hz
   // survived into the pressing loop as a 2–4 N spectral line on soft surfaces (tests/sim/test_contact).

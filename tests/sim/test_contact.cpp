@@ -101,15 +101,28 @@ PressResult press(const CellSettings& cs, ControllerSettings s, double f_ref, do
 TEST(Contact, PressingWithTenNewtonsSettlesWithinHalfASecond) {
   ControllerSettings s;
   s.stiffness = {500, 500, 500, 50, 50, 50};
-  // The cell as it is: bristles (3 kN/m) in series with the leather (8 kN/m), the brush tool.
-  const PressResult p = press(CellSettings::builtin(), s, 10);
-  std::printf("press 10 N: contact at %.2f s, settled %.2f s after, peak %.2f N, mean %.2f N, line %.2f N p2p\n",
-              p.contact_s, p.settled_s, p.peak_n, p.mean_n, p.line_p2p_n);
-  ASSERT_TRUE(std::isfinite(p.contact_s)) << "never touched";
-  EXPECT_EQ(p.fault, 0);
-  EXPECT_LE(p.settled_s, 0.5);
-  EXPECT_LE(p.peak_n, 12.0);  // ≤ 20 % overshoot
-  EXPECT_NEAR(p.mean_n, 10.0, 0.5);
+  // The cell as it is: bristles (3 kN/m) in series with the leather (8 kN/m), the brush tool, the
+  // default approach speed (0.02 m/s) …
+  std::vector<std::pair<CellSettings, double>> cases{{CellSettings::builtin(), s.approach_speed_m_s}};
+  // … and bare surfaces of 8 and 20 kN/m, approached at 0.01 m/s: whatever is stiffer is hit harder
+  // before any loop can react (the contact is recognised 3 cycles after 3 N, the loop's delay is
+  // about 3 more: 60 ms in which the flange keeps coming).
+  cases.emplace_back(surface(8000, 0.01), 0.01);
+  cases.emplace_back(surface(20000, 0.01), 0.01);
+  for (const auto& [cs, approach] : cases) {
+    s.approach_speed_m_s = approach;
+    const PressResult p = press(cs, s, 10);
+    std::printf(
+        "press 10 N on %.0f N/m at %.2f m/s: contact at %.2f s, settled %.2f s after, peak %.2f N, mean %.2f N, "
+        "line %.2f N p2p\n",
+        1 / (1 / cs.bristle_stiffness_n_per_m + 1 / cs.shoe_stiffness_n_per_m), approach, p.contact_s, p.settled_s,
+        p.peak_n, p.mean_n, p.line_p2p_n);
+    ASSERT_TRUE(std::isfinite(p.contact_s)) << "never touched";
+    EXPECT_EQ(p.fault, 0);
+    EXPECT_LE(p.settled_s, 0.5);
+    EXPECT_LE(p.peak_n, 12.0);  // ≤ 20 % overshoot
+    EXPECT_NEAR(p.mean_n, 10.0, 0.5);
+  }
 }
 
 // The sweep: every translational stiffness 100–5000 N/m with every rotational one
@@ -152,7 +165,7 @@ void sweep(double period_s, const std::vector<double>& ks, const std::vector<dou
         EXPECT_LT(line_x, 1.0) << "K " << k << " Kr " << kr << " free space";
       }
       for (double env : {2000.0, 8000.0, 20000.0}) {
-        const PressResult p = press(surface(env, period_s), s, 10, 2.5);
+        const PressResult p = press(surface(env, period_s), s, 10, 4.0);
         std::printf(
             "T %.0f ms K %5.0f Kr %3.0f env %5.0f: settled %.2f s peak %.2f mean %.2f line %.2f N p2p fault %d\n",
             1e3 * period_s, k, kr, env, p.settled_s, p.peak_n, p.mean_n, p.line_p2p_n, p.fault);
