@@ -1,5 +1,6 @@
 #include "sim/mjcf_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -57,6 +58,10 @@ void write_tool(std::ostringstream& x, const CellSettings& s, const Pose& flange
   x << ind << "</body>\n";
 }
 
+// Everything the bristles can touch (write_scene).
+constexpr const char* kEnvironmentGeoms[] = {"stand_post", "stand_plate",   "shoe_sole", "shoe_toe",
+                                             "shoe_vamp",  "shoe_quarters", "shoe_heel"};
+
 // A shoe about 28 cm long from primitives: sole, toe, vamp, quarters and heel, on a stand.
 void write_scene(std::ostringstream& x, const CellSettings& s) {
   const std::string env =
@@ -85,11 +90,16 @@ void write_scene(std::ostringstream& x, const CellSettings& s) {
 }  // namespace
 
 std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, const MjcfOptions& o) {
+  // The only contacts the cell has are the bristles' with the shoe and its stand. They are
+  // listed as explicit pairs and MuJoCo tests only those (collision="predefined"): its
+  // broad phase over all body pairs, which found nothing else anyway, was a large share of
+  // a step. A model without them (the bare arm, the controller's model) keeps MuJoCo's default.
+  const bool contacts = o.tool && s.tool == ToolMount::Brush && o.scene && s.shoe_present;
   std::ostringstream x;
   x << "<mujoco model=\"capek_cell\">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "  <option timestep=\"" << num(s.timestep_s) << "\" integrator=\"Euler\" cone=\"elliptic\" "
-    << "gravity=\"0 0 -9.81\"/>\n"
+    << "gravity=\"0 0 -9.81\"" << (contacts ? " collision=\"predefined\"" : "") << "/>\n"
     << "  <size njmax=\"200\" nconmax=\"50\"/>\n"
     << "  <default><geom contype=\"0\" conaffinity=\"0\" rgba=\"0.95 0.5 0.1 1\"/></default>\n"
     << "  <worldbody>\n"
@@ -139,6 +149,16 @@ std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, 
     x << ind << "</body>\n";
   }
   x << "  </worldbody>\n";
+  if (contacts) {
+    // Friction as MuJoCo would mix it for the two geoms (the larger); stiffness and damping are
+    // set on the compiled pairs (simulated_cell.cpp).
+    const std::string mu = num(std::max(s.brush_friction, s.shoe_friction));
+    x << "  <contact>\n";
+    for (const char* g : kEnvironmentGeoms)
+      x << "    <pair geom1=\"brush\" geom2=\"" << g << "\" condim=\"3\" friction=\"" << mu << " " << mu
+        << " 0.005 0.0001 0.0001\"/>\n";
+    x << "  </contact>\n";
+  }
   if (o.servo_joints) {
     x << "  <actuator>\n";
     for (int i = 0; i < kJoints; ++i)

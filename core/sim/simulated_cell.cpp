@@ -19,13 +19,13 @@ constexpr double kShoeRadius = 0.2;
 
 // MuJoCo's direct (negative) solref is in acceleration units: a force per penetration of k
 // needs solref = −k(1−d)Â, where Â is the inverse weight of the body that moves.
-void set_contact_stiffness(mjModel* m, int geom, double k_n_per_m, double damping_ratio, double inv_weight) {
+void set_contact_stiffness(mjModel* m, int pair, double k_n_per_m, double damping_ratio, double inv_weight) {
   const double d = kContactImpedance;
   const double b = 2 * damping_ratio * std::sqrt(k_n_per_m / inv_weight);  // with the moving mass 1/Â
-  m->geom_solref[2 * geom + 0] = -k_n_per_m * (1 - d) * inv_weight;
-  m->geom_solref[2 * geom + 1] = -b * (1 - d) * inv_weight;
+  m->pair_solref[2 * pair + 0] = -k_n_per_m * (1 - d) * inv_weight;
+  m->pair_solref[2 * pair + 1] = -b * (1 - d) * inv_weight;
   const double imp[5] = {d, d, 0.001, 0.5, 2};
-  for (int k = 0; k < 5; ++k) m->geom_solimp[5 * geom + k] = imp[k];
+  for (int k = 0; k < 5; ++k) m->pair_solimp[5 * pair + k] = imp[k];
 }
 
 }  // namespace
@@ -77,18 +77,12 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->io_partner_ = box.indexes_of(IoRole::EStopPartner);
   cell->io_brush_ = box.indexes_of(IoRole::BrushOutput);
 
-  // Bristles and leather in series: one contact stiffness, set identically on both geoms
-  // (MuJoCo mixes the two geoms' parameters otherwise).
+  // Bristles and leather in series: one contact stiffness on every pair the brush has.
   if (cell->brush_geom_ >= 0) {
     mjModel* m = s.m();
     const double inv_weight = m->body_invweight0[2 * cell->brush_body_];
     const double k = 1.0 / (1.0 / settings.bristle_stiffness_n_per_m + 1.0 / settings.shoe_stiffness_n_per_m);
-    for (int g = 0; g < m->ngeom; ++g) {
-      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-      const std::string n = name ? name : "";
-      if (g == cell->brush_geom_ || n.rfind("shoe_", 0) == 0 || n.rfind("stand_", 0) == 0)
-        set_contact_stiffness(m, g, k, settings.shoe_damping_ratio, inv_weight);
-    }
+    for (int p = 0; p < m->npair; ++p) set_contact_stiffness(m, p, k, settings.shoe_damping_ratio, inv_weight);
   }
 
   mjData* d = s.d();
