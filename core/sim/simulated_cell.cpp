@@ -93,6 +93,7 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->state_.session = SessionState::CommandingActive;
   cell->state_.quality = ConnectionQuality::Excellent;
   cell->state_.drives.fill(DriveState::Active);
+  cell->update_contact_gate();
   mj_forward(s.m(), d);
   cell->measure();
   return cell;
@@ -166,9 +167,12 @@ const RobotState& SimulatedCell::step(const RobotCommand& command) {
   }
   substep_ = 0;
   brush_output_ = command.brush_on;
-  update_contact_gate();
   for (int k = 0; k < settings_.substeps(); ++k) physics_step();
   ++periods_;
+  update_contact_gate();
+  // The state at the period's end, as the sensors see it. This also leaves the position- and
+  // velocity-dependent quantities (kinematics, contacts, bias forces) fresh for the next
+  // period's first physics step, which therefore need not compute them again.
   mj_forward(sim_->m(), sim_->d());
   measure();
   return state_;
@@ -176,7 +180,8 @@ const RobotState& SimulatedCell::step(const RobotCommand& command) {
 
 // Collision detection is a large share of a step, and the only thing that can touch anything is
 // the brush. While the brush is farther from the shoe than both can reach in one period,
-// contacts are switched off; they are back on before the two can meet.
+// contacts are switched off; they are back on before the two can meet. Decided at a period's
+// end, for the whole next period, from the last physics step's positions.
 void SimulatedCell::update_contact_gate() {
   mjModel* m = sim_->m();
   const mjData* d = sim_->d();
@@ -198,7 +203,9 @@ void SimulatedCell::physics_step() {
   const mjModel* m = sim_->m();
   mjData* d = sim_->d();
   const double dt = settings_.timestep_s;
-  mj_step1(m, d);  // positions and velocities: qfrc_bias is now this instant's
+  // Positions and velocities: qfrc_bias is now this instant's. At a period's first step the
+  // mj_forward that ended the last period has computed them for this very state already.
+  if (substep_ > 0) mj_step1(m, d);
   // Where in the period this step is: the interpolation ramp runs from the previous command
   // to the new one over exactly one period.
   const double phase = std::min(1.0, (substep_ + 1) / static_cast<double>(settings_.substeps()));
