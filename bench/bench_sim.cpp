@@ -60,6 +60,7 @@ int run_sim(const std::vector<std::string>& args) {
   // MuJoCo alone: the bare arm, mj_step only.
   MjcfOptions bare;
   bare.tool = bare.scene = false;
+  bare.motors = true;  // the baseline as it always was: MuJoCo's own actuators, no fusing to do
   std::string error;
   auto arm = MujocoModel::from_xml(generate_mjcf(robot, settings, bare), &error);
   if (!arm) throw std::runtime_error(error);

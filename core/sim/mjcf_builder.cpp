@@ -31,31 +31,53 @@ Eigen::Matrix3d cylinder_inertia(double m, double r, double h) {
   return Eigen::Vector3d(side, side, axial).asDiagonal();
 }
 
-void write_tool(std::ostringstream& x, const CellSettings& s, const Pose& flange, const std::string& ind) {
-  x << ind << "<body name=\"tool_flange\" pos=\"" << vec(flange.translation()) << "\" quat=\"" << quat(flange.linear())
-    << "\">\n";
-  x << ind << "  <inertial pos=\"" << vec(s.flange.com_m) << "\" mass=\"" << num(s.flange.mass_kg)
-    << "\" fullinertia=\"" << full_inertia(cylinder_inertia(s.flange.mass_kg, 0.04, 0.03)) << "\"/>\n";
-  x << ind << "  <geom name=\"extended_flange\" type=\"cylinder\" size=\"0.04 0.015\" pos=\"0 0 0.015\" "
+// Adds a rigid part (mass, CoM and inertia about it, in frame f) to a body's inertial.
+void add_part(LinkInertial& body, double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia) {
+  const double total = body.mass_kg + mass;
+  const Eigen::Vector3d c = (body.mass_kg * body.com_m + mass * com) / total;
+  // Parallel axes: m(|r|²·1 − r·rᵀ) moves an inertia from a part's CoM to the common one.
+  auto shift = [&c](double m, const Eigen::Vector3d& at) {
+    const Eigen::Vector3d r = at - c;
+    return Eigen::Matrix3d(m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+  };
+  body.inertia_kgm2 = body.inertia_kgm2 + shift(body.mass_kg, body.com_m) + inertia + shift(mass, com);
+  body.mass_kg = total;
+  body.com_m = c;
+}
+
+// The tool is rigid on link7 and has no joint of its own. Its parts are written into link7
+// itself (their inertials added to link7's, their geoms and sites in link7's frame) rather than
+// as child bodies: the same rigid body, and every physics step has two bodies fewer to go
+// through. `flange` is the flange frame in frame 7.
+void add_tool_inertials(LinkInertial& link7, const CellSettings& s, const Pose& flange) {
+  const Eigen::Matrix3d r = flange.linear();
+  add_part(link7, s.flange.mass_kg, flange * s.flange.com_m,
+           r * cylinder_inertia(s.flange.mass_kg, 0.04, 0.03) * r.transpose());
+  if (s.tool == ToolMount::Brush) {
+    // The motor's inertia as a cylinder about the flange axis, as when it was a body of its own.
+    add_part(link7, s.brush_motor.mass_kg, flange * s.brush_motor.com_m,
+             r * cylinder_inertia(s.brush_motor.mass_kg, 0.05, 0.12) * r.transpose());
+  }
+}
+
+void write_tool_geoms(std::ostringstream& x, const CellSettings& s, const Pose& flange, const std::string& ind) {
+  const Eigen::Matrix3d r = flange.linear();
+  const std::string along_flange = vec(r * Eigen::Vector3d::UnitZ());
+  x << ind << "<geom name=\"extended_flange\" type=\"cylinder\" size=\"0.04 0.015\" pos=\""
+    << vec(flange * Eigen::Vector3d(0, 0, 0.015)) << "\" zaxis=\"" << along_flange << "\" "
     << "rgba=\"0.6 0.6 0.65 1\"/>\n";
   if (s.tool == ToolMount::Brush) {
-    const Eigen::Vector3d axis = s.motor_axis();
-    x << ind << "  <body name=\"brush_motor\">\n";
-    x << ind << "    <inertial pos=\"" << vec(s.brush_motor.com_m) << "\" mass=\"" << num(s.brush_motor.mass_kg)
-      << "\" fullinertia=\"" << full_inertia(cylinder_inertia(s.brush_motor.mass_kg, 0.05, 0.12)) << "\"/>\n";
-    x << ind << "    <geom name=\"bracket\" type=\"box\" size=\"0.02 0.02 0.05\" pos=\"0 0 0.08\" "
-      << "rgba=\"0.3 0.3 0.3 1\"/>\n";
-    x << ind << "    <geom name=\"motor\" type=\"cylinder\" size=\"0.045 0.06\" pos=\"" << vec(s.brush_motor.com_m)
+    const Eigen::Vector3d axis = r * s.motor_axis();
+    x << ind << "<geom name=\"bracket\" type=\"box\" size=\"0.02 0.02 0.05\" pos=\""
+      << vec(flange * Eigen::Vector3d(0, 0, 0.08)) << "\" quat=\"" << quat(r) << "\" rgba=\"0.3 0.3 0.3 1\"/>\n";
+    x << ind << "<geom name=\"motor\" type=\"cylinder\" size=\"0.045 0.06\" pos=\"" << vec(flange * s.brush_motor.com_m)
       << "\" zaxis=\"" << vec(axis) << "\" rgba=\"0.2 0.25 0.35 1\"/>\n";
-    // The bristles: the only part of the robot that touches anything (contype 1).
-    x << ind << "    <geom name=\"brush\" type=\"capsule\" size=\"" << num(s.brush_radius_m) << " "
-      << num(s.brush_length_m / 2) << "\" pos=\"" << vec(s.brush_centre_m) << "\" zaxis=\"" << vec(axis)
-      << "\" contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" << num(s.brush_friction)
-      << " 0.005 0.0001\" rgba=\"0.55 0.4 0.2 1\"/>\n";
-    x << ind << "    <site name=\"brush_centre\" pos=\"" << vec(s.brush_centre_m) << "\"/>\n";
-    x << ind << "  </body>\n";
+    // The bristles: the only part of the robot that touches anything (its contact pairs).
+    x << ind << "<geom name=\"brush\" type=\"capsule\" size=\"" << num(s.brush_radius_m) << " "
+      << num(s.brush_length_m / 2) << "\" pos=\"" << vec(flange * s.brush_centre_m) << "\" zaxis=\"" << vec(axis)
+      << "\" rgba=\"0.55 0.4 0.2 1\"/>\n";
+    x << ind << "<site name=\"brush_centre\" pos=\"" << vec(flange * s.brush_centre_m) << "\"/>\n";
   }
-  x << ind << "</body>\n";
 }
 
 // Everything the bristles can touch (write_scene).
@@ -63,28 +85,31 @@ constexpr const char* kEnvironmentGeoms[] = {"stand_post", "stand_plate",   "sho
                                              "shoe_vamp",  "shoe_quarters", "shoe_heel"};
 
 // A shoe about 28 cm long from primitives: sole, toe, vamp, quarters and heel, on a stand.
+// The shoe is fixed: its geoms are written into the world body at the shoe's pose rather than
+// into a body of its own, which MuJoCo would otherwise move through its kinematics every step.
 void write_scene(std::ostringstream& x, const CellSettings& s) {
-  const std::string env =
-      "contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\"" + num(s.shoe_friction) + " 0.005 0.0001\"";
-  const Eigen::Vector3d p = s.shoe_pose.translation();
+  const std::string env = "condim=\"3\" friction=\"" + num(s.shoe_friction) + " 0.005 0.0001\"";
+  const Pose& shoe = s.shoe_pose;
+  const Eigen::Vector3d p = shoe.translation();
+  const std::string q = quat(shoe.linear());
+  auto at = [&](double px, double py, double pz) { return vec(shoe * Eigen::Vector3d(px, py, pz)); };
   x << "    <geom name=\"stand_post\" type=\"cylinder\" size=\"0.03 " << num(std::max(0.01, (p.z() - 0.01) / 2))
     << "\" pos=\"" << num(p.x()) << " " << num(p.y()) << " " << num(std::max(0.01, (p.z() - 0.01) / 2)) << "\" " << env
     << " rgba=\"0.5 0.5 0.5 1\"/>\n";
-  x << "    <body name=\"shoe\" pos=\"" << vec(p) << "\" quat=\"" << quat(s.shoe_pose.linear()) << "\">\n";
-  x << "      <geom name=\"stand_plate\" type=\"box\" size=\"0.16 0.07 0.005\" pos=\"0 0 -0.005\" " << env
-    << " rgba=\"0.45 0.45 0.45 1\"/>\n";
+  x << "    <site name=\"shoe_origin\" pos=\"" << vec(p) << "\" quat=\"" << q << "\"/>\n";
+  x << "    <geom name=\"stand_plate\" type=\"box\" size=\"0.16 0.07 0.005\" pos=\"" << at(0, 0, -0.005) << "\" quat=\""
+    << q << "\" " << env << " rgba=\"0.45 0.45 0.45 1\"/>\n";
   const char* leather = " rgba=\"0.35 0.2 0.1 1\"/>\n";
-  x << "      <geom name=\"shoe_sole\" type=\"box\" size=\"0.14 0.05 0.012\" pos=\"0 0 0.012\" " << env
-    << " rgba=\"0.15 0.15 0.15 1\"/>\n";
-  x << "      <geom name=\"shoe_toe\" type=\"ellipsoid\" size=\"0.05 0.045 0.035\" pos=\"0.09 0 0.035\" " << env
-    << leather;
-  x << "      <geom name=\"shoe_vamp\" type=\"ellipsoid\" size=\"0.08 0.048 0.05\" pos=\"0.02 0 0.05\" " << env
-    << leather;
-  x << "      <geom name=\"shoe_quarters\" type=\"box\" size=\"0.05 0.05 0.045\" pos=\"-0.07 0 0.057\" " << env
-    << leather;
-  x << "      <geom name=\"shoe_heel\" type=\"box\" size=\"0.025 0.045 0.03\" pos=\"-0.115 0 0.042\" " << env
-    << leather;
-  x << "    </body>\n";
+  x << "    <geom name=\"shoe_sole\" type=\"box\" size=\"0.14 0.05 0.012\" pos=\"" << at(0, 0, 0.012) << "\" quat=\""
+    << q << "\" " << env << " rgba=\"0.15 0.15 0.15 1\"/>\n";
+  x << "    <geom name=\"shoe_toe\" type=\"ellipsoid\" size=\"0.05 0.045 0.035\" pos=\"" << at(0.09, 0, 0.035)
+    << "\" quat=\"" << q << "\" " << env << leather;
+  x << "    <geom name=\"shoe_vamp\" type=\"ellipsoid\" size=\"0.08 0.048 0.05\" pos=\"" << at(0.02, 0, 0.05)
+    << "\" quat=\"" << q << "\" " << env << leather;
+  x << "    <geom name=\"shoe_quarters\" type=\"box\" size=\"0.05 0.05 0.045\" pos=\"" << at(-0.07, 0, 0.057)
+    << "\" quat=\"" << q << "\" " << env << leather;
+  x << "    <geom name=\"shoe_heel\" type=\"box\" size=\"0.025 0.045 0.03\" pos=\"" << at(-0.115, 0, 0.042)
+    << "\" quat=\"" << q << "\" " << env << leather;
 }
 
 }  // namespace
@@ -124,6 +149,8 @@ std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, 
       in.inertia_kgm2 *= scale;
       in.com_m += s.model_com_offset_m[i];
     }
+    const bool tool = i == kJoints - 1 && o.tool && s.tool != ToolMount::None;
+    if (tool) add_tool_inertials(in, s, robot.flange_from_frame7);
     x << ind << "<body name=\"link" << i + 1 << "\" pos=\"" << vec(t) << "\" quat=\"" << quat(r) << "\">\n";
     x << ind << "  <joint name=\"j" << i + 1 << "\" type=\"hinge\" pos=\"" << vec(joint_pos) << "\" axis=\""
       << vec(axis) << "\"";
@@ -140,7 +167,7 @@ std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, 
     if (i == kJoints - 1) {
       x << ind << "  <site name=\"flange\" pos=\"" << vec(robot.flange_from_frame7.translation()) << "\" quat=\""
         << quat(robot.flange_from_frame7.linear()) << "\"/>\n";
-      if (o.tool && s.tool != ToolMount::None) write_tool(x, s, robot.flange_from_frame7, ind + "  ");
+      if (tool) write_tool_geoms(x, s, robot.flange_from_frame7, ind + "  ");
     }
     ind += "  ";
   }
@@ -159,7 +186,7 @@ std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, 
         << " 0.005 0.0001 0.0001\"/>\n";
     x << "  </contact>\n";
   }
-  if (o.servo_joints) {
+  if (o.motors) {
     x << "  <actuator>\n";
     for (int i = 0; i < kJoints; ++i)
       x << "    <motor name=\"m" << i + 1 << "\" joint=\"j" << i + 1 << "\" gear=\"1\" ctrllimited=\"false\"/>\n";

@@ -67,10 +67,12 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   const MujocoModel& s = *cell->sim_;
   cell->flange_site_ = s.site("flange");
   cell->link7_body_ = s.body("link7");
-  cell->brush_body_ = s.body("brush_motor");
   cell->brush_geom_ = s.geom("brush");
+  // The brush motor is fused into link7 (mjcf_builder.cpp): its forces go to the body that
+  // carries the brush geom, at that body's centre of mass.
+  cell->brush_body_ = cell->brush_geom_ >= 0 ? s.m()->geom_bodyid[cell->brush_geom_] : -1;
   cell->brush_site_ = s.site("brush_centre");
-  cell->shoe_body_ = s.body("shoe");
+  cell->shoe_site_ = s.site("shoe_origin");
   const IoBox& box = IoBox::builtin();
   cell->io_external_a_ = box.indexes_of(IoRole::EStopExternalA);
   cell->io_external_b_ = box.indexes_of(IoRole::EStopExternalB);
@@ -186,9 +188,9 @@ void SimulatedCell::update_contact_gate() {
   mjModel* m = sim_->m();
   const mjData* d = sim_->d();
   bool near = false;
-  if (brush_site_ >= 0 && shoe_body_ >= 0) {
+  if (brush_site_ >= 0 && shoe_site_ >= 0) {
     const Eigen::Vector3d brush(d->site_xpos + 3 * brush_site_);
-    const Eigen::Vector3d shoe(d->xpos + 3 * shoe_body_);
+    const Eigen::Vector3d shoe(d->site_xpos + 3 * shoe_site_);
     const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + kShoeRadius;
     const double travel = 2.0 * settings_.period_s;  // faster than the flange can move in one period
     near = (brush - shoe).norm() < reach + travel + 0.05;
@@ -232,8 +234,9 @@ void SimulatedCell::physics_step() {
     double tau = kp * (r - d->qpos[i]) + kd * (rd - d->qvel[i]) + d->qfrc_bias[i];
     const double limit = robot_.joints[i].torque_max_nm;
     tau = std::clamp(tau, -limit, limit);
-    // −Kd·q̇ is the joint's damping, integrated implicitly by MuJoCo; add it back to ctrl.
-    d->ctrl[i] = tau + kd * d->qvel[i];
+    // −Kd·q̇ is the joint's damping, integrated implicitly by MuJoCo; add it back here. The
+    // drive's torque goes in as an applied joint force (the model has no actuators: mjcf_builder).
+    d->qfrc_applied[i] = tau + kd * d->qvel[i];
   }
   apply_external_forces();
   mj_step2(m, d);
@@ -246,13 +249,17 @@ void SimulatedCell::physics_step() {
 
 void SimulatedCell::apply_external_forces() {
   mjData* d = sim_->d();
-  // xfrc_applied acts at a body's centre of mass: a force at point p adds (p − CoM) × F.
+  // xfrc_applied acts at a body's centre of mass: a force at point p adds (p − CoM) × F. The
+  // push and the brush's forces both land on link7, which carries the tool: they add up.
+  for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * link7_body_ + k] = 0;
+  if (brush_body_ >= 0)
+    for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * brush_body_ + k] = 0;
   auto apply = [&](int body, const Eigen::Vector3d& point, const Eigen::Vector3d& f, const Eigen::Vector3d& t) {
     const Eigen::Vector3d com(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
     const Eigen::Vector3d torque = t + (point - com).cross(f);
     for (int k = 0; k < 3; ++k) {
-      d->xfrc_applied[6 * body + k] = f[k];
-      d->xfrc_applied[6 * body + 3 + k] = torque[k];
+      d->xfrc_applied[6 * body + k] += f[k];
+      d->xfrc_applied[6 * body + 3 + k] += torque[k];
     }
   };
   const Eigen::Vector3d flange(d->site_xpos + 3 * flange_site_);
@@ -305,7 +312,7 @@ void SimulatedCell::measure() {
   mjData* md = model_->d();
   for (int i = 0; i < kJoints; ++i) {
     s.q_rad[i] = d->qpos[i];
-    const double sensor = d->actuator_force[i] + d->qfrc_passive[i] - m->dof_armature[i] * d->qacc[i];
+    const double sensor = d->qfrc_applied[i] + d->qfrc_passive[i] - m->dof_armature[i] * d->qacc[i];
     s.tau_measured_nm[i] = -sensor + settings_.torque_noise_nm[i] * noise_(rng_);
     md->qpos[i] = d->qpos[i];
     md->qvel[i] = d->qvel[i];
