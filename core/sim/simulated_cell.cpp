@@ -28,6 +28,25 @@ void set_contact_stiffness(mjModel* m, int pair, double k_n_per_m, double dampin
   for (int k = 0; k < 5; ++k) m->pair_solimp[5 * pair + k] = imp[k];
 }
 
+// Faster than the brush can move [m/s]: how far it may get in one period decides which contacts
+// are tested during it (update_contact_gate).
+constexpr double kMaxBrushSpeed = 2.0;
+constexpr double kGateSlack = 0.01;     // m, on top of one period's travel
+constexpr double kCulledMargin = -1.0;  // m: a pair's margin while it is out of reach
+
+// The half-extents of a geom's bounding box in its own frame.
+Eigen::Vector3d half_extents(const mjModel* m, int g) {
+  const mjtNum* size = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return Eigen::Vector3d::Constant(size[0]);
+    case mjGEOM_CAPSULE: return {size[0], size[0], size[1] + size[0]};
+    case mjGEOM_CYLINDER: return {size[0], size[0], size[1]};
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID: return {size[0], size[1], size[2]};
+    default: return Eigen::Vector3d::Constant(1e6);  // planes and the like: never culled
+  }
+}
+
 }  // namespace
 
 const char* to_string(EStopSource s) {
@@ -192,13 +211,39 @@ void SimulatedCell::update_contact_gate() {
     const Eigen::Vector3d brush(d->site_xpos + 3 * brush_site_);
     const Eigen::Vector3d shoe(d->site_xpos + 3 * shoe_site_);
     const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + kShoeRadius;
-    const double travel = 2.0 * settings_.period_s;  // faster than the flange can move in one period
+    const double travel = kMaxBrushSpeed * settings_.period_s;
     near = (brush - shoe).norm() < reach + travel + 0.05;
   }
   if (near)
     m->opt.disableflags &= ~mjDSBL_CONTACT;
   else
     m->opt.disableflags |= mjDSBL_CONTACT;
+  if (!near) return;
+
+  // Near the shoe, most of its parts are still out of reach, yet MuJoCo's only cull for an
+  // explicit pair is a bounding-sphere test, which a flat sole or plate under the brush passes —
+  // and a capsule–box or capsule–ellipsoid test costs more than the rest of a step. So each
+  // pair is culled here, for one period, when the brush is separated from the part along one of
+  // the part's own axes by more than it can travel: no contact could be missed. A culled pair
+  // gets a margin of −1 m: no contact is ever included below it, and the bounding-sphere test
+  // (radii + margin < 0) rejects the pair before any narrow phase.
+  const double r = settings_.brush_radius_m, h = settings_.brush_length_m / 2;
+  const Eigen::Vector3d centre(d->geom_xpos + 3 * brush_geom_);
+  const Eigen::Vector3d axis(d->geom_xmat[9 * brush_geom_ + 2], d->geom_xmat[9 * brush_geom_ + 5],
+                             d->geom_xmat[9 * brush_geom_ + 8]);
+  const double reach = kMaxBrushSpeed * settings_.period_s + kGateSlack;
+  for (int p = 0; p < m->npair; ++p) {
+    const int g = m->pair_geom1[p] == brush_geom_ ? m->pair_geom2[p] : m->pair_geom1[p];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat + 9 * g);
+    const Eigen::Vector3d pos(d->geom_xpos + 3 * g);
+    const Eigen::Vector3d a = rot.transpose() * (centre + h * axis - pos);
+    const Eigen::Vector3d b = rot.transpose() * (centre - h * axis - pos);
+    const Eigen::Vector3d half = half_extents(m, g);
+    bool apart = false;
+    for (int k = 0; k < 3 && !apart; ++k)
+      apart = std::min(a[k], b[k]) - r > half[k] + reach || std::max(a[k], b[k]) + r < -half[k] - reach;
+    m->pair_margin[p] = apart ? kCulledMargin : 0;
+  }
 }
 
 void SimulatedCell::physics_step() {
