@@ -34,6 +34,14 @@ constexpr double kMaxBrushSpeed = 2.0;
 constexpr double kGateSlack = 0.01;     // m, on top of one period's travel
 constexpr double kCulledMargin = -1.0;  // m: a pair's margin while it is out of reach
 
+// The running brush's bristles slide over the leather at about 6 m/s: kinetic friction, μ·F_n
+// along their velocity relative to the surface. Below this sliding speed the force fades
+// (tanh), so that it is continuous through zero as the motor stops.
+constexpr double kBristleSlipSpeed = 0.01;  // m/s
+// Above this surface speed of the bristles the contact slides in every direction and MuJoCo's
+// own (sticking) friction of the rigid roller is replaced by the bristles' (condim 1).
+constexpr double kBristleSlidingSpeed = 0.05;  // m/s
+
 // The half-extents of a geom's bounding box in its own frame.
 Eigen::Vector3d half_extents(const mjModel* m, int g) {
   const mjtNum* size = m->geom_size + 3 * g;
@@ -219,6 +227,7 @@ void SimulatedCell::update_contact_gate() {
   else
     m->opt.disableflags |= mjDSBL_CONTACT;
   if (!near) return;
+  const bool sliding = 2 * kPi * brush_speed_hz_ * settings_.brush_radius_m > kBristleSlidingSpeed;
 
   // Near the shoe, most of its parts are still out of reach, yet MuJoCo's only cull for an
   // explicit pair is a bounding-sphere test, which a flat sole or plate under the brush passes —
@@ -243,6 +252,7 @@ void SimulatedCell::update_contact_gate() {
     for (int k = 0; k < 3 && !apart; ++k)
       apart = std::min(a[k], b[k]) - r > half[k] + reach || std::max(a[k], b[k]) + r < -half[k] - reach;
     m->pair_margin[p] = apart ? kCulledMargin : 0;
+    m->pair_dim[p] = sliding ? 1 : 3;
   }
 }
 
@@ -286,6 +296,7 @@ void SimulatedCell::physics_step() {
   apply_external_forces();
   mj_step2(m, d);
   ++substep_;
+  update_bristle_friction();
 
   const double target_hz = brush_output_ && settings_.tool == ToolMount::Brush ? settings_.brush_frequency_hz() : 0;
   brush_speed_hz_ += (target_hz - brush_speed_hz_) * (1 - std::exp(-dt / settings_.brush_spinup_s));
@@ -324,6 +335,48 @@ void SimulatedCell::apply_external_forces() {
   const Eigen::Vector3d reaction = running * settings_.brush_reaction_torque_nm * axis;
   const Eigen::Vector3d centre(d->site_xpos + 3 * brush_site_);
   apply(brush_body_, centre, unbalance + offset, reaction);
+  apply(brush_body_, centre, bristle_force_, bristle_moment_);
+}
+
+// The spinning roller drags the leather along under it: at each of the brush's contacts, a
+// force μ·F_n on the brush against the bristles' velocity relative to the shoe (their surface
+// speed ω × r plus the brush's own motion there), F_n being the normal force MuJoCo has just
+// solved for that contact. It is applied during the next physics step (1 ms later), as a wrench
+// at the brush centre. While the brush runs MuJoCo's friction of these contacts is off (condim 1,
+// update_contact_gate), so this is the only tangential force: it vanishes with the motor.
+void SimulatedCell::update_bristle_friction() {
+  bristle_force_.setZero();
+  bristle_moment_.setZero();
+  if (brush_geom_ < 0 || brush_speed_hz_ <= 0) return;
+  const mjModel* m = sim_->m();
+  mjData* d = sim_->d();
+  const Eigen::Vector3d centre(d->geom_xpos + 3 * brush_geom_);
+  const Eigen::Vector3d axis(d->geom_xmat[9 * brush_geom_ + 2], d->geom_xmat[9 * brush_geom_ + 5],
+                             d->geom_xmat[9 * brush_geom_ + 8]);
+  const Eigen::Vector3d spin = 2 * kPi * brush_speed_hz_ * axis;  // the roller turns about +axis
+  mjtNum body_velocity[6];  // [ω; v] of the brush's body at its centre of mass, world frame
+  mj_objectVelocity(m, d, mjOBJ_BODY, brush_body_, body_velocity, 0);
+  const Eigen::Vector3d w_body(body_velocity[0], body_velocity[1], body_velocity[2]);
+  const Eigen::Vector3d v_com(body_velocity[3], body_velocity[4], body_velocity[5]);
+  const Eigen::Vector3d com(d->xipos + 3 * brush_body_);
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != brush_geom_ && con.geom2 != brush_geom_) continue;
+    mjtNum local[6];
+    mj_contactForce(m, d, c, local);
+    const double normal_force = std::max(0.0, local[0]);
+    if (normal_force <= 0) continue;
+    const Eigen::Vector3d point(con.pos);
+    const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
+    const Eigen::Vector3d slip = spin.cross(point - centre) + v_com + w_body.cross(point - com);
+    const Eigen::Vector3d tangential = slip - slip.dot(n) * n;
+    const double speed = tangential.norm();
+    if (speed < 1e-12) continue;
+    const double mu = con.friction[0];  // the pair's sliding friction, as when the brush is off
+    const Eigen::Vector3d f = -mu * normal_force * std::tanh(speed / kBristleSlipSpeed) * tangential / speed;
+    bristle_force_ += f;
+    bristle_moment_ += (point - centre).cross(f);
+  }
 }
 
 Eigen::Vector3d SimulatedCell::brush_contact_force() const {
@@ -341,7 +394,7 @@ Eigen::Vector3d SimulatedCell::brush_contact_force() const {
     Eigen::Vector3d f = frame.transpose() * Eigen::Vector3d(local[0], local[1], local[2]);
     total += con.geom2 == brush_geom_ ? f : Eigen::Vector3d(-f);
   }
-  return total;
+  return total + bristle_force_;  // and the running bristles' friction (update_bristle_friction)
 }
 
 void SimulatedCell::measure() {

@@ -50,6 +50,7 @@ class SimulatedCell {
   void update_contact_gate();
   void physics_step();
   void apply_external_forces();
+  void update_bristle_friction();
   void measure();
   void stop(const std::string& reason);
   bool any_estop() const { return estop_.any(); }
@@ -69,6 +70,9 @@ class SimulatedCell {
   bool brush_output_ = false;
   double brush_speed_hz_ = 0, brush_phase_rad_ = 0;
   Wrench push_ = Wrench::Zero();
+  // The running bristles' friction on the brush, from the last physics step's contacts: the force
+  // and its moment about the brush centre, base frame.
+  Eigen::Vector3d bristle_force_ = Eigen::Vector3d::Zero(), bristle_moment_ = Eigen::Vector3d::Zero();
   EStopInputs estop_;
   bool partner_jumper_ = true;
   std::string stop_reason_;

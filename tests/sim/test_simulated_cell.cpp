@@ -7,6 +7,7 @@
 
 #include "analysis/spectrum.hpp"
 #include "analysis/step_metrics.hpp"
+#include "model/forward_kinematics.hpp"
 #include "sim/sim_link.hpp"
 #include "sim_fixture.hpp"
 
@@ -119,6 +120,69 @@ TEST(SimulatedCell, APushReadsBackInTheFlangeWrenchWithinFivePercent) {
     const double delta = average(r.column(f, 1.5, 3)) - average(r.column(f, 0.3, 1));
     EXPECT_NEAR(delta, 25, 25 * 0.05) << "axis " << axis;
   }
+}
+
+// The brush pressed onto the shoe's vamp, flange facing down (the pose of capek bench sim).
+JointVector brush_on_the_vamp() {
+  return (JointVector() << 0, 0.6499, 0, -1.0222, 0, 1.4695, 0).finished();
+}
+
+TEST(SimulatedCell, RunningBrushDragsTheShoeAlongItsBristlesAndOnlyWhileRunning) {
+  SimRun r;
+  std::string error;
+  r.cell = SimulatedCell::create(RobotDescription::builtin(), with_tool(ToolMount::Brush), brush_on_the_vamp(), &error);
+  ASSERT_TRUE(r.cell) << error;
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> contact;  // the environment's force on the brush, each cycle
+  r.run(13.0, [&](double now, RobotCommand& c) {
+    c.brush_on = now >= 3 - 1e-9 && now < 8 - 1e-9;
+    t.push_back(now);
+    contact.push_back(r.cell->brush_contact_force());
+  });
+  ASSERT_TRUE(r.cell->stop_reason().empty()) << r.cell->stop_reason();
+  auto mean = [&](const std::vector<Eigen::Vector3d>& v, double t0, double t1) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (t[k] >= t0 - 1e-9 && t[k] < t1 - 1e-9) sum += v[k], ++n;
+    return Eigen::Vector3d(sum / n);
+  };
+  std::vector<Eigen::Vector3d> wrench;
+  for (std::size_t k = 1; k < r.samples.size(); ++k)  // sample k is the state at t[k − 1] + T
+    wrench.push_back(
+        Eigen::Vector3d(r.samples[k].wrench_raw[0], r.samples[k].wrench_raw[1], r.samples[k].wrench_raw[2]));
+
+  // With the roller still, the force is the press along the surface normal n. The bristles'
+  // surface velocity at the bottom of the roller, which turns about the motor axis a, is
+  // +ω·a × (p − c) with p − c = −r·n; the friction on the brush is against it: along a × n.
+  const Pose flange = forward_kinematics(RobotDescription::builtin(), brush_on_the_vamp()).flange;
+  const Eigen::Vector3d axis = flange.linear() * CellSettings::builtin().motor_axis();
+  const Eigen::Vector3d off = mean(contact, 1.5, 3), on = mean(contact, 5, 8), stopped = mean(contact, 11, 13);
+  const Eigen::Vector3d n = off.normalized();
+  const Eigen::Vector3d drag_direction = axis.cross(n).normalized();
+  auto tangential = [&n](const Eigen::Vector3d& f) { return Eigen::Vector3d(f - f.dot(n) * n); };
+  const double mu = std::max(CellSettings::builtin().brush_friction, CellSettings::builtin().shoe_friction);
+  const Eigen::Vector3d w_drag = tangential(mean(wrench, 5, 8) - mean(wrench, 1.5, 3));
+  const Eigen::Vector3d w_back = tangential(mean(wrench, 11, 13) - mean(wrench, 1.5, 3));
+  std::printf(
+      "bristle friction: F_n %.2f N off, %.2f N on; tangential %.2f N on (mu F_n %.2f N), %.2f N stopped "
+      "again; flange wrench tangential change %.2f N on (cos to the drag direction %.3f), %.2f N stopped\n",
+      off.dot(n), on.dot(n), tangential(on).norm(), mu * on.dot(n), tangential(stopped).norm(), w_drag.norm(),
+      w_drag.normalized().dot(drag_direction), w_back.norm());
+  ASSERT_GT(off.dot(n), 5.0) << "the brush must be pressed on the shoe";
+  ASSERT_GT(on.dot(n), 5.0);
+  // Running: kinetic friction μ·F_n (bounded by it), along the drag direction, about 6 m/s of
+  // bristle speed being far above the slip speed where the force fades.
+  EXPECT_LE(tangential(on).norm(), mu * on.dot(n) * 1.02);
+  EXPECT_GT(tangential(on).norm(), mu * on.dot(n) * 0.9);
+  EXPECT_GT(tangential(on).normalized().dot(drag_direction), 0.99);
+  // The flange wrench, from the joint torques alone, shows it: its tangential change when the
+  // motor runs is the drag, within the model error and the motor's own offset (under 1 N).
+  EXPECT_NEAR(w_drag.norm(), tangential(on).norm(), 0.1 * tangential(on).norm() + 1.0);
+  EXPECT_GT(w_drag.normalized().dot(drag_direction), 0.95);
+  // Stopped again, the drag is gone: what remains tangentially is under a twentieth of it.
+  EXPECT_LT(tangential(stopped).norm(), 0.05 * tangential(on).norm());
+  EXPECT_LT(w_back.norm(), 0.05 * w_drag.norm() + 0.5);
 }
 
 TEST(SimulatedCell, EveryEStopSourceDropsTheDrivesWithinOneCycleAndLatchesUntilReset) {
