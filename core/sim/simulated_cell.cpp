@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -52,6 +53,20 @@ Eigen::Vector3d half_extents(const mjModel* m, int g) {
     case mjGEOM_BOX:
     case mjGEOM_ELLIPSOID: return {size[0], size[1], size[2]};
     default: return Eigen::Vector3d::Constant(1e6);  // planes and the like: never culled
+  }
+}
+
+// How far a geom reaches from its centre along the unit direction u (its support function),
+// u in the geom's frame.
+double support(const mjModel* m, int g, const Eigen::Vector3d& u) {
+  const mjtNum* size = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return size[0];
+    case mjGEOM_CAPSULE: return size[0] + size[1] * std::abs(u.z());
+    case mjGEOM_CYLINDER: return size[0] * std::hypot(u.x(), u.y()) + size[1] * std::abs(u.z());
+    case mjGEOM_BOX: return size[0] * std::abs(u.x()) + size[1] * std::abs(u.y()) + size[2] * std::abs(u.z());
+    case mjGEOM_ELLIPSOID: return Eigen::Vector3d(size[0] * u.x(), size[1] * u.y(), size[2] * u.z()).norm();
+    default: return 1e6;  // planes and the like: never culled
   }
 }
 
@@ -247,10 +262,20 @@ void SimulatedCell::update_contact_gate() {
     const Eigen::Vector3d pos(d->geom_xpos + 3 * g);
     const Eigen::Vector3d a = rot.transpose() * (centre + h * axis - pos);
     const Eigen::Vector3d b = rot.transpose() * (centre - h * axis - pos);
+    // Separating axes: the part's own three, then the direction from its centre to the nearest
+    // point of the brush's axis (tight for the rounded ellipsoids, whose boxes are loose).
     const Eigen::Vector3d half = half_extents(m, g);
     bool apart = false;
     for (int k = 0; k < 3 && !apart; ++k)
       apart = std::min(a[k], b[k]) - r > half[k] + reach || std::max(a[k], b[k]) + r < -half[k] - reach;
+    if (!apart) {
+      const Eigen::Vector3d ab = b - a;
+      const Eigen::Vector3d nearest = a + std::clamp(-a.dot(ab) / ab.squaredNorm(), 0.0, 1.0) * ab;
+      if (nearest.norm() > 1e-9) {
+        const Eigen::Vector3d u = nearest.normalized();
+        apart = std::min(a.dot(u), b.dot(u)) - r > support(m, g, u) + reach;
+      }
+    }
     m->pair_margin[p] = apart ? kCulledMargin : 0;
     m->pair_dim[p] = sliding ? 1 : 3;
   }
