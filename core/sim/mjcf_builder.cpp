@@ -119,12 +119,14 @@ std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, 
   // listed as explicit pairs and MuJoCo tests only those (collision="predefined"): its
   // broad phase over all body pairs, which found nothing else anyway, was a large share of
   // a step. A model without them (the bare arm, the controller's model) keeps MuJoCo's default.
+  // The brush–vamp contact (capsule–ellipsoid) is found by MPR: its depth to 10 µm instead of
+  // MuJoCo's 1 µm is 0.02 N at the contact's stiffness, and its iterations fewer.
   const bool contacts = o.tool && s.tool == ToolMount::Brush && o.scene && s.shoe_present;
   std::ostringstream x;
   x << "<mujoco model=\"capek_cell\">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "  <option timestep=\"" << num(s.timestep_s) << "\" integrator=\"Euler\" cone=\"elliptic\" "
-    << "gravity=\"0 0 -9.81\"" << (contacts ? " collision=\"predefined\"" : "") << "/>\n"
+    << "gravity=\"0 0 -9.81\"" << (contacts ? " collision=\"predefined\" mpr_tolerance=\"1e-5\"" : "") << "/>\n"
     << "  <size njmax=\"200\" nconmax=\"50\"/>\n"
     << "  <default><geom contype=\"0\" conaffinity=\"0\" rgba=\"0.95 0.5 0.1 1\"/></default>\n"
     << "  <worldbody>\n"
