@@ -36,11 +36,12 @@ constexpr double kGateSlack = 0.01;     // m, on top of one period's travel
 constexpr double kCulledMargin = -1.0;  // m: a pair's margin while it is out of reach
 
 // The running brush's bristles slide over the leather at about 6 m/s: kinetic friction, μ·F_n
-// along their velocity relative to the surface. Below this sliding speed the force fades
-// (tanh), so that it is continuous through zero as the motor stops.
+// along their velocity relative to the surface, fading (tanh) below this slip speed so that
+// the force's direction and size stay continuous.
 constexpr double kBristleSlipSpeed = 0.01;  // m/s
-// Above this surface speed of the bristles the contact slides in every direction and MuJoCo's
-// own (sticking) friction of the rigid roller is replaced by the bristles' (condim 1).
+// Above this surface speed of the bristles (0.2 Hz of the roller) the contact slides in every
+// direction and MuJoCo's own (sticking) friction of the rigid roller is replaced by the
+// bristles' (condim 1); below it, as the motor stops, MuJoCo's friction takes over again.
 constexpr double kBristleSlidingSpeed = 0.05;  // m/s
 
 // The half-extents of a geom's bounding box in its own frame.
@@ -137,6 +138,7 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->state_.session = SessionState::CommandingActive;
   cell->state_.quality = ConnectionQuality::Excellent;
   cell->state_.drives.fill(DriveState::Active);
+  mj_kinematics(s.m(), d);  // where the brush is, for the first period's contact gate
   cell->update_contact_gate();
   mj_forward(s.m(), d);
   cell->measure();
@@ -241,8 +243,10 @@ void SimulatedCell::update_contact_gate() {
     m->opt.disableflags &= ~mjDSBL_CONTACT;
   else
     m->opt.disableflags |= mjDSBL_CONTACT;
+  // Whether the bristles slide for the coming period: then their friction (update_bristle_friction)
+  // replaces MuJoCo's, which would hold the roller as if it were still.
+  bristles_sliding_ = 2 * kPi * brush_speed_hz_ * settings_.brush_radius_m > kBristleSlidingSpeed;
   if (!near) return;
-  const bool sliding = 2 * kPi * brush_speed_hz_ * settings_.brush_radius_m > kBristleSlidingSpeed;
 
   // Near the shoe, most of its parts are still out of reach, yet MuJoCo's only cull for an
   // explicit pair is a bounding-sphere test, which a flat sole or plate under the brush passes —
@@ -277,7 +281,7 @@ void SimulatedCell::update_contact_gate() {
       }
     }
     m->pair_margin[p] = apart ? kCulledMargin : 0;
-    m->pair_dim[p] = sliding ? 1 : 3;
+    m->pair_dim[p] = bristles_sliding_ ? 1 : 3;
   }
 }
 
@@ -372,7 +376,7 @@ void SimulatedCell::apply_external_forces() {
 void SimulatedCell::update_bristle_friction() {
   bristle_force_.setZero();
   bristle_moment_.setZero();
-  if (brush_geom_ < 0 || brush_speed_hz_ <= 0) return;
+  if (brush_geom_ < 0 || !bristles_sliding_) return;
   const mjModel* m = sim_->m();
   mjData* d = sim_->d();
   const Eigen::Vector3d centre(d->geom_xpos + 3 * brush_geom_);

@@ -73,6 +73,7 @@ class SimulatedCell {
   // The running bristles' friction on the brush, from the last physics step's contacts: the force
   // and its moment about the brush centre, base frame.
   Eigen::Vector3d bristle_force_ = Eigen::Vector3d::Zero(), bristle_moment_ = Eigen::Vector3d::Zero();
+  bool bristles_sliding_ = false;  // this period: the running roller's friction instead of MuJoCo's
   EStopInputs estop_;
   bool partner_jumper_ = true;
   std::string stop_reason_;
