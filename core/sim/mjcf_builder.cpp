@@ -31,7 +31,7 @@ Eigen::Matrix3d cylinder_inertia(double m, double r, double h) {
   return Eigen::Vector3d(side, side, axial).asDiagonal();
 }
 
-// Adds a rigid part (mass, CoM and inertia about it, in frame f) to a body's inertial.
+// Adds a rigid part (its mass, CoM and inertia about that CoM, all in the body's frame) to the body's inertial.
 void add_part(LinkInertial& body, double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia) {
   const double total = body.mass_kg + mass;
   const Eigen::Vector3d c = (body.mass_kg * body.com_m + mass * com) / total;
