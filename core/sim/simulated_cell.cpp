@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,13 +20,55 @@ constexpr double kShoeRadius = 0.2;
 
 // MuJoCo's direct (negative) solref is in acceleration units: a force per penetration of k
 // needs solref = −k(1−d)Â, where Â is the inverse weight of the body that moves.
-void set_contact_stiffness(mjModel* m, int geom, double k_n_per_m, double damping_ratio, double inv_weight) {
+void set_contact_stiffness(mjModel* m, int pair, double k_n_per_m, double damping_ratio, double inv_weight) {
   const double d = kContactImpedance;
   const double b = 2 * damping_ratio * std::sqrt(k_n_per_m / inv_weight);  // with the moving mass 1/Â
-  m->geom_solref[2 * geom + 0] = -k_n_per_m * (1 - d) * inv_weight;
-  m->geom_solref[2 * geom + 1] = -b * (1 - d) * inv_weight;
+  m->pair_solref[2 * pair + 0] = -k_n_per_m * (1 - d) * inv_weight;
+  m->pair_solref[2 * pair + 1] = -b * (1 - d) * inv_weight;
   const double imp[5] = {d, d, 0.001, 0.5, 2};
-  for (int k = 0; k < 5; ++k) m->geom_solimp[5 * geom + k] = imp[k];
+  for (int k = 0; k < 5; ++k) m->pair_solimp[5 * pair + k] = imp[k];
+}
+
+// Faster than the brush can move [m/s]: how far it may get in one period decides which contacts
+// are tested during it (update_contact_gate).
+constexpr double kMaxBrushSpeed = 2.0;
+constexpr double kGateSlack = 0.01;     // m, on top of one period's travel
+constexpr double kCulledMargin = -1.0;  // m: a pair's margin while it is out of reach
+
+// The running brush's bristles slide over the leather at about 6 m/s: kinetic friction, μ·F_n
+// along their velocity relative to the surface, fading (tanh) below this slip speed so that
+// the force's direction and size stay continuous.
+constexpr double kBristleSlipSpeed = 0.01;  // m/s
+// Above this surface speed of the bristles (0.2 Hz of the roller) the contact slides in every
+// direction and MuJoCo's own (sticking) friction of the rigid roller is replaced by the
+// bristles' (condim 1); below it, as the motor stops, MuJoCo's friction takes over again.
+constexpr double kBristleSlidingSpeed = 0.05;  // m/s
+
+// The half-extents of a geom's bounding box in its own frame.
+Eigen::Vector3d half_extents(const mjModel* m, int g) {
+  const mjtNum* size = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return Eigen::Vector3d::Constant(size[0]);
+    case mjGEOM_CAPSULE: return {size[0], size[0], size[1] + size[0]};
+    case mjGEOM_CYLINDER: return {size[0], size[0], size[1]};
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID: return {size[0], size[1], size[2]};
+    default: return Eigen::Vector3d::Constant(1e6);  // planes and the like: never culled
+  }
+}
+
+// How far a geom reaches from its centre along the unit direction u (its support function),
+// u in the geom's frame.
+double support(const mjModel* m, int g, const Eigen::Vector3d& u) {
+  const mjtNum* size = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return size[0];
+    case mjGEOM_CAPSULE: return size[0] + size[1] * std::abs(u.z());
+    case mjGEOM_CYLINDER: return size[0] * std::hypot(u.x(), u.y()) + size[1] * std::abs(u.z());
+    case mjGEOM_BOX: return size[0] * std::abs(u.x()) + size[1] * std::abs(u.y()) + size[2] * std::abs(u.z());
+    case mjGEOM_ELLIPSOID: return Eigen::Vector3d(size[0] * u.x(), size[1] * u.y(), size[2] * u.z()).norm();
+    default: return 1e6;  // planes and the like: never culled
+  }
 }
 
 }  // namespace
@@ -67,28 +110,24 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   const MujocoModel& s = *cell->sim_;
   cell->flange_site_ = s.site("flange");
   cell->link7_body_ = s.body("link7");
-  cell->brush_body_ = s.body("brush_motor");
   cell->brush_geom_ = s.geom("brush");
+  // The brush motor is fused into link7 (mjcf_builder.cpp): its forces go to the body that
+  // carries the brush geom, at that body's centre of mass.
+  cell->brush_body_ = cell->brush_geom_ >= 0 ? s.m()->geom_bodyid[cell->brush_geom_] : -1;
   cell->brush_site_ = s.site("brush_centre");
-  cell->shoe_body_ = s.body("shoe");
+  cell->shoe_site_ = s.site("shoe_origin");
   const IoBox& box = IoBox::builtin();
   cell->io_external_a_ = box.indexes_of(IoRole::EStopExternalA);
   cell->io_external_b_ = box.indexes_of(IoRole::EStopExternalB);
   cell->io_partner_ = box.indexes_of(IoRole::EStopPartner);
   cell->io_brush_ = box.indexes_of(IoRole::BrushOutput);
 
-  // Bristles and leather in series: one contact stiffness, set identically on both geoms
-  // (MuJoCo mixes the two geoms' parameters otherwise).
+  // Bristles and leather in series: one contact stiffness on every pair the brush has.
   if (cell->brush_geom_ >= 0) {
     mjModel* m = s.m();
     const double inv_weight = m->body_invweight0[2 * cell->brush_body_];
     const double k = 1.0 / (1.0 / settings.bristle_stiffness_n_per_m + 1.0 / settings.shoe_stiffness_n_per_m);
-    for (int g = 0; g < m->ngeom; ++g) {
-      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-      const std::string n = name ? name : "";
-      if (g == cell->brush_geom_ || n.rfind("shoe_", 0) == 0 || n.rfind("stand_", 0) == 0)
-        set_contact_stiffness(m, g, k, settings.shoe_damping_ratio, inv_weight);
-    }
+    for (int p = 0; p < m->npair; ++p) set_contact_stiffness(m, p, k, settings.shoe_damping_ratio, inv_weight);
   }
 
   mjData* d = s.d();
@@ -99,6 +138,8 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->state_.session = SessionState::CommandingActive;
   cell->state_.quality = ConnectionQuality::Excellent;
   cell->state_.drives.fill(DriveState::Active);
+  mj_kinematics(s.m(), d);  // where the brush is, for the first period's contact gate
+  cell->update_contact_gate();
   mj_forward(s.m(), d);
   cell->measure();
   return cell;
@@ -172,9 +213,12 @@ const RobotState& SimulatedCell::step(const RobotCommand& command) {
   }
   substep_ = 0;
   brush_output_ = command.brush_on;
-  update_contact_gate();
   for (int k = 0; k < settings_.substeps(); ++k) physics_step();
   ++periods_;
+  update_contact_gate();
+  // The state at the period's end, as the sensors see it. This also leaves the position- and
+  // velocity-dependent quantities (kinematics, contacts, bias forces) fresh for the next
+  // period's first physics step, which therefore need not compute them again.
   mj_forward(sim_->m(), sim_->d());
   measure();
   return state_;
@@ -182,29 +226,72 @@ const RobotState& SimulatedCell::step(const RobotCommand& command) {
 
 // Collision detection is a large share of a step, and the only thing that can touch anything is
 // the brush. While the brush is farther from the shoe than both can reach in one period,
-// contacts are switched off; they are back on before the two can meet.
+// contacts are switched off; they are back on before the two can meet. Decided at a period's
+// end, for the whole next period, from the last physics step's positions.
 void SimulatedCell::update_contact_gate() {
   mjModel* m = sim_->m();
   const mjData* d = sim_->d();
   bool near = false;
-  if (brush_site_ >= 0 && shoe_body_ >= 0) {
+  if (brush_site_ >= 0 && shoe_site_ >= 0) {
     const Eigen::Vector3d brush(d->site_xpos + 3 * brush_site_);
-    const Eigen::Vector3d shoe(d->xpos + 3 * shoe_body_);
+    const Eigen::Vector3d shoe(d->site_xpos + 3 * shoe_site_);
     const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + kShoeRadius;
-    const double travel = 2.0 * settings_.period_s;  // faster than the flange can move in one period
+    const double travel = kMaxBrushSpeed * settings_.period_s;
     near = (brush - shoe).norm() < reach + travel + 0.05;
   }
   if (near)
     m->opt.disableflags &= ~mjDSBL_CONTACT;
   else
     m->opt.disableflags |= mjDSBL_CONTACT;
+  // Whether the bristles slide for the coming period: then their friction (update_bristle_friction)
+  // replaces MuJoCo's, which would hold the roller as if it were still.
+  bristles_sliding_ = 2 * kPi * brush_speed_hz_ * settings_.brush_radius_m > kBristleSlidingSpeed;
+  if (!near) return;
+
+  // Near the shoe, most of its parts are still out of reach, yet MuJoCo's only cull for an
+  // explicit pair is a bounding-sphere test, which a flat sole or plate under the brush passes —
+  // and a capsule–box or capsule–ellipsoid test costs more than the rest of a step. So each
+  // pair is culled here, for one period, when the brush is separated from the part along one of
+  // the part's own axes by more than it can travel: no contact could be missed. A culled pair
+  // gets a margin of −1 m: no contact is ever included below it, and the bounding-sphere test
+  // (radii + margin < 0) rejects the pair before any narrow phase.
+  const double r = settings_.brush_radius_m, h = settings_.brush_length_m / 2;
+  const Eigen::Vector3d centre(d->geom_xpos + 3 * brush_geom_);
+  const Eigen::Vector3d axis(d->geom_xmat[9 * brush_geom_ + 2], d->geom_xmat[9 * brush_geom_ + 5],
+                             d->geom_xmat[9 * brush_geom_ + 8]);
+  const double reach = kMaxBrushSpeed * settings_.period_s + kGateSlack;
+  for (int p = 0; p < m->npair; ++p) {
+    const int g = m->pair_geom1[p] == brush_geom_ ? m->pair_geom2[p] : m->pair_geom1[p];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat + 9 * g);
+    const Eigen::Vector3d pos(d->geom_xpos + 3 * g);
+    const Eigen::Vector3d a = rot.transpose() * (centre + h * axis - pos);
+    const Eigen::Vector3d b = rot.transpose() * (centre - h * axis - pos);
+    // Separating axes: the part's own three, then the direction from its centre to the nearest
+    // point of the brush's axis (tight for the rounded ellipsoids, whose boxes are loose).
+    const Eigen::Vector3d half = half_extents(m, g);
+    bool apart = false;
+    for (int k = 0; k < 3 && !apart; ++k)
+      apart = std::min(a[k], b[k]) - r > half[k] + reach || std::max(a[k], b[k]) + r < -half[k] - reach;
+    if (!apart) {
+      const Eigen::Vector3d ab = b - a;
+      const Eigen::Vector3d nearest = a + std::clamp(-a.dot(ab) / ab.squaredNorm(), 0.0, 1.0) * ab;
+      if (nearest.norm() > 1e-9) {
+        const Eigen::Vector3d u = nearest.normalized();
+        apart = std::min(a.dot(u), b.dot(u)) - r > support(m, g, u) + reach;
+      }
+    }
+    m->pair_margin[p] = apart ? kCulledMargin : 0;
+    m->pair_dim[p] = bristles_sliding_ ? 1 : 3;
+  }
 }
 
 void SimulatedCell::physics_step() {
   const mjModel* m = sim_->m();
   mjData* d = sim_->d();
   const double dt = settings_.timestep_s;
-  mj_step1(m, d);  // positions and velocities: qfrc_bias is now this instant's
+  // Positions and velocities: qfrc_bias is now this instant's. At a period's first step the
+  // mj_forward that ended the last period has computed them for this very state already.
+  if (substep_ > 0) mj_step1(m, d);
   // Where in the period this step is: the interpolation ramp runs from the previous command
   // to the new one over exactly one period.
   const double phase = std::min(1.0, (substep_ + 1) / static_cast<double>(settings_.substeps()));
@@ -231,12 +318,14 @@ void SimulatedCell::physics_step() {
     double tau = kp * (r - d->qpos[i]) + kd * (rd - d->qvel[i]) + d->qfrc_bias[i];
     const double limit = robot_.joints[i].torque_max_nm;
     tau = std::clamp(tau, -limit, limit);
-    // −Kd·q̇ is the joint's damping, integrated implicitly by MuJoCo; add it back to ctrl.
-    d->ctrl[i] = tau + kd * d->qvel[i];
+    // −Kd·q̇ is the joint's damping, integrated implicitly by MuJoCo; add it back here. The
+    // drive's torque goes in as an applied joint force (the model has no actuators: mjcf_builder).
+    d->qfrc_applied[i] = tau + kd * d->qvel[i];
   }
   apply_external_forces();
   mj_step2(m, d);
   ++substep_;
+  update_bristle_friction();
 
   const double target_hz = brush_output_ && settings_.tool == ToolMount::Brush ? settings_.brush_frequency_hz() : 0;
   brush_speed_hz_ += (target_hz - brush_speed_hz_) * (1 - std::exp(-dt / settings_.brush_spinup_s));
@@ -245,13 +334,17 @@ void SimulatedCell::physics_step() {
 
 void SimulatedCell::apply_external_forces() {
   mjData* d = sim_->d();
-  // xfrc_applied acts at a body's centre of mass: a force at point p adds (p − CoM) × F.
+  // xfrc_applied acts at a body's centre of mass: a force at point p adds (p − CoM) × F. The
+  // push and the brush's forces both land on link7, which carries the tool: they add up.
+  for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * link7_body_ + k] = 0;
+  if (brush_body_ >= 0)
+    for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * brush_body_ + k] = 0;
   auto apply = [&](int body, const Eigen::Vector3d& point, const Eigen::Vector3d& f, const Eigen::Vector3d& t) {
     const Eigen::Vector3d com(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
     const Eigen::Vector3d torque = t + (point - com).cross(f);
     for (int k = 0; k < 3; ++k) {
-      d->xfrc_applied[6 * body + k] = f[k];
-      d->xfrc_applied[6 * body + 3 + k] = torque[k];
+      d->xfrc_applied[6 * body + k] += f[k];
+      d->xfrc_applied[6 * body + 3 + k] += torque[k];
     }
   };
   const Eigen::Vector3d flange(d->site_xpos + 3 * flange_site_);
@@ -271,6 +364,48 @@ void SimulatedCell::apply_external_forces() {
   const Eigen::Vector3d reaction = running * settings_.brush_reaction_torque_nm * axis;
   const Eigen::Vector3d centre(d->site_xpos + 3 * brush_site_);
   apply(brush_body_, centre, unbalance + offset, reaction);
+  apply(brush_body_, centre, bristle_force_, bristle_moment_);
+}
+
+// The spinning roller drags the leather along under it: at each of the brush's contacts, a
+// force μ·F_n on the brush against the bristles' velocity relative to the shoe (their surface
+// speed ω × r plus the brush's own motion there), F_n being the normal force MuJoCo has just
+// solved for that contact. It is applied during the next physics step (1 ms later), as a wrench
+// at the brush centre. While the brush runs MuJoCo's friction of these contacts is off (condim 1,
+// update_contact_gate), so this is the only tangential force: it vanishes with the motor.
+void SimulatedCell::update_bristle_friction() {
+  bristle_force_.setZero();
+  bristle_moment_.setZero();
+  if (brush_geom_ < 0 || !bristles_sliding_) return;
+  const mjModel* m = sim_->m();
+  mjData* d = sim_->d();
+  const Eigen::Vector3d centre(d->geom_xpos + 3 * brush_geom_);
+  const Eigen::Vector3d axis(d->geom_xmat[9 * brush_geom_ + 2], d->geom_xmat[9 * brush_geom_ + 5],
+                             d->geom_xmat[9 * brush_geom_ + 8]);
+  const Eigen::Vector3d spin = 2 * kPi * brush_speed_hz_ * axis;  // the roller turns about +axis
+  mjtNum body_velocity[6];  // [ω; v] of the brush's body at its centre of mass, world frame
+  mj_objectVelocity(m, d, mjOBJ_BODY, brush_body_, body_velocity, 0);
+  const Eigen::Vector3d w_body(body_velocity[0], body_velocity[1], body_velocity[2]);
+  const Eigen::Vector3d v_com(body_velocity[3], body_velocity[4], body_velocity[5]);
+  const Eigen::Vector3d com(d->xipos + 3 * brush_body_);
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != brush_geom_ && con.geom2 != brush_geom_) continue;
+    mjtNum local[6];
+    mj_contactForce(m, d, c, local);
+    const double normal_force = std::max(0.0, local[0]);
+    if (normal_force <= 0) continue;
+    const Eigen::Vector3d point(con.pos);
+    const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
+    const Eigen::Vector3d slip = spin.cross(point - centre) + v_com + w_body.cross(point - com);
+    const Eigen::Vector3d tangential = slip - slip.dot(n) * n;
+    const double speed = tangential.norm();
+    if (speed < 1e-12) continue;
+    const double mu = con.friction[0];  // the pair's sliding friction, as when the brush is off
+    const Eigen::Vector3d f = -mu * normal_force * std::tanh(speed / kBristleSlipSpeed) * tangential / speed;
+    bristle_force_ += f;
+    bristle_moment_ += (point - centre).cross(f);
+  }
 }
 
 Eigen::Vector3d SimulatedCell::brush_contact_force() const {
@@ -288,7 +423,7 @@ Eigen::Vector3d SimulatedCell::brush_contact_force() const {
     Eigen::Vector3d f = frame.transpose() * Eigen::Vector3d(local[0], local[1], local[2]);
     total += con.geom2 == brush_geom_ ? f : Eigen::Vector3d(-f);
   }
-  return total;
+  return total + bristle_force_;  // and the running bristles' friction (update_bristle_friction)
 }
 
 void SimulatedCell::measure() {
@@ -304,7 +439,7 @@ void SimulatedCell::measure() {
   mjData* md = model_->d();
   for (int i = 0; i < kJoints; ++i) {
     s.q_rad[i] = d->qpos[i];
-    const double sensor = d->actuator_force[i] + d->qfrc_passive[i] - m->dof_armature[i] * d->qacc[i];
+    const double sensor = d->qfrc_applied[i] + d->qfrc_passive[i] - m->dof_armature[i] * d->qacc[i];
     s.tau_measured_nm[i] = -sensor + settings_.torque_noise_nm[i] * noise_(rng_);
     md->qpos[i] = d->qpos[i];
     md->qvel[i] = d->qvel[i];

@@ -50,6 +50,7 @@ class SimulatedCell {
   void update_contact_gate();
   void physics_step();
   void apply_external_forces();
+  void update_bristle_friction();
   void measure();
   void stop(const std::string& reason);
   bool any_estop() const { return estop_.any(); }
@@ -58,7 +59,7 @@ class SimulatedCell {
   CellSettings settings_;
   std::unique_ptr<MujocoModel> sim_;    // the true cell
   std::unique_ptr<MujocoModel> model_;  // the controller's own (perturbed, no tool) model for τ_c
-  int flange_site_ = -1, link7_body_ = -1, brush_body_ = -1, brush_geom_ = -1, brush_site_ = -1, shoe_body_ = -1;
+  int flange_site_ = -1, link7_body_ = -1, brush_body_ = -1, brush_geom_ = -1, brush_site_ = -1, shoe_site_ = -1;
   std::uint64_t periods_ = 0;
   std::vector<int> io_external_a_, io_external_b_, io_partner_, io_brush_;  // terminals by role
 
@@ -69,6 +70,10 @@ class SimulatedCell {
   bool brush_output_ = false;
   double brush_speed_hz_ = 0, brush_phase_rad_ = 0;
   Wrench push_ = Wrench::Zero();
+  // The running bristles' friction on the brush, from the last physics step's contacts: the force
+  // and its moment about the brush centre, base frame.
+  Eigen::Vector3d bristle_force_ = Eigen::Vector3d::Zero(), bristle_moment_ = Eigen::Vector3d::Zero();
+  bool bristles_sliding_ = false;  // this period: the running roller's friction instead of MuJoCo's
   EStopInputs estop_;
   bool partner_jumper_ = true;
   std::string stop_reason_;
