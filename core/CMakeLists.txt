@@ -3,6 +3,9 @@ find_package(Threads REQUIRED)  # the recorder's writer thread
 add_library(capek_core STATIC
   analysis/spectrum.cpp
   analysis/step_metrics.cpp
+  calibration/payload_identification.cpp
+  calibration/calibration_poses.cpp
+  calibration/calibration_run.cpp
   record/csv_sample_writer.cpp
   record/csv_reader.cpp
   record/meta_json.cpp

@@ -63,10 +63,14 @@ void read_parts(YamlReader& r, const YAML::Node& node, const std::string& path, 
             "total mass " + num(mass) + " kg exceeds the iiwa 7's payload of " + num(kMaxToolMassKg) + " kg");
 }
 
-void read_offset(YamlReader& r, const YAML::Node& node, const std::string& path, ToolDescription& tool) {
+void read_offset(YamlReader& r, const YAML::Node& node, const std::string& path, Wrench& offset) {
   if (!r.expect_map(node, path, {"force_n", "moment_nm"})) return;
-  if (const auto f = vec3(r, node, "force_n", path)) tool.brush_on_offset.head<3>() = *f;
-  if (const auto m = vec3(r, node, "moment_nm", path)) tool.brush_on_offset.tail<3>() = *m;
+  if (const auto f = vec3(r, node, "force_n", path)) offset.head<3>() = *f;
+  if (const auto m = vec3(r, node, "moment_nm", path)) offset.tail<3>() = *m;
+}
+
+std::string list3(const Eigen::Vector3d& v) {
+  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
 }
 
 }  // namespace
@@ -111,11 +115,12 @@ Loaded<ToolDescription> load_tool_yaml_text(std::string_view text, const std::st
   ToolDescription tool;
   if (r.expect_map(*root, "", {"tool"})) {
     const YAML::Node t = (*root)["tool"];
-    if (t && r.expect_map(t, "tool", {"name", "parts"}, {"brush_on_offset"})) {
+    if (t && r.expect_map(t, "tool", {"name", "parts"}, {"brush_on_offset", "wrench_offset"})) {
       tool.name = r.string(t, "name", "tool").value_or("");
       if (t["name"] && t["name"].IsScalar() && tool.name.empty()) r.error(t["name"], "tool.name", "must not be empty");
       if (t["parts"]) read_parts(r, t["parts"], "tool.parts", tool);
-      if (t["brush_on_offset"]) read_offset(r, t["brush_on_offset"], "tool.brush_on_offset", tool);
+      if (t["brush_on_offset"]) read_offset(r, t["brush_on_offset"], "tool.brush_on_offset", tool.brush_on_offset);
+      if (t["wrench_offset"]) read_offset(r, t["wrench_offset"], "tool.wrench_offset", tool.wrench_offset);
     }
   }
   out.errors = r.errors();
@@ -129,8 +134,34 @@ Loaded<ToolDescription> load_tool_yaml_file(const std::string& path) {
   return load_tool_yaml_text(*text, path);
 }
 
+std::string tool_yaml(const ToolDescription& tool, const std::string& comment) {
+  std::string y;
+  std::size_t start = 0;
+  while (start < comment.size()) {  // each line of the comment as a YAML comment
+    const std::size_t end = std::min(comment.find('\n', start), comment.size());
+    y += "# " + comment.substr(start, end - start) + "\n";
+    start = end + 1;
+  }
+  auto quoted = [](const std::string& text) {
+    std::string q = "\"";
+    for (char c : text) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    return q + "\"";
+  };
+  y += "tool:\n  name: " + quoted(tool.name) + "\n  parts:" + (tool.parts.empty() ? " []\n" : "\n");
+  for (const auto& p : tool.parts)
+    y += "    - name: " + quoted(p.name) + "\n      mass_kg: " + num(p.mass_kg) + "\n      com_m: " + list3(p.com_m) +
+         "\n";
+  auto offset = [&](const char* key, const Wrench& w) {
+    y += std::string("  ") + key + ":\n    force_n: " + list3(w.head<3>()) + "\n    moment_nm: " + list3(w.tail<3>()) +
+         "\n";
+  };
+  offset("brush_on_offset", tool.brush_on_offset);
+  offset("wrench_offset", tool.wrench_offset);
+  return y;
+}
+
 ToolCompensation::ToolCompensation(const ToolDescription& tool)
-    : mass_kg_(tool.total_mass()), brush_on_offset_(tool.brush_on_offset) {
+    : mass_kg_(tool.total_mass()), brush_on_offset_(tool.brush_on_offset), wrench_offset_(tool.wrench_offset) {
   for (const auto& p : tool.parts) first_moment_kgm_ += p.mass_kg * p.com_m;
 }
 
@@ -153,7 +184,7 @@ Eigen::Vector3d ToolCompensation::com_position(const Eigen::Vector3d& p, const E
 
 Wrench ToolCompensation::compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on,
                                     const Eigen::Vector3d& com_acceleration) const {
-  Wrench out = raw_base - load_wrench(r_base_flange, com_acceleration);
+  Wrench out = raw_base - load_wrench(r_base_flange, com_acceleration) - rotate_wrench(r_base_flange, wrench_offset_);
   if (brush_on) out -= rotate_wrench(r_base_flange, brush_on_offset_);
   return out;
 }

@@ -37,6 +37,10 @@ struct ToolDescription {
   // would be wrong at every other orientation; calibration measures it in the base frame at the
   // working pose and stores Rᵀ·offset (rotate_wrench(R.transpose(), ...)).
   Wrench brush_on_offset = Wrench::Zero();
+  // What the wrench reads with the tool's weight removed and nothing touching it, [f; m] in the
+  // FLANGE frame (like a force sensor's bias): the calibration fits it with the mass; mostly the
+  // controller model's error around the working poses. Zero until calibrated.
+  Wrench wrench_offset = Wrench::Zero();
 
   double total_mass() const;
   // The mass-weighted centre of mass in the flange frame; zero for a tool without mass.
@@ -54,6 +58,8 @@ struct ToolDescription {
 // its key path.
 Loaded<ToolDescription> load_tool_yaml_text(std::string_view text, const std::string& file_label);
 Loaded<ToolDescription> load_tool_yaml_file(const std::string& path);
+// The same format, for saving (what the calibration writes); loads back to the same values.
+std::string tool_yaml(const ToolDescription& tool, const std::string& comment = {});
 
 // [R·f; R·m]: a wrench about the same point, re-expressed in another frame.
 inline Wrench rotate_wrench(const Eigen::Matrix3d& r, const Wrench& w) {
@@ -90,18 +96,21 @@ class ToolCompensation {
   // Where the tool's centre of mass is, base frame, for a flange at (p, R); p when the tool has no mass.
   Eigen::Vector3d com_position(const Eigen::Vector3d& flange_p, const Eigen::Matrix3d& r_base_flange) const;
 
-  // raw − load_wrench(R, a) − (brush_on ? rotate_wrench(R, brush_on_offset) : 0), base frame.
+  // raw − load_wrench(R, a) − rotate_wrench(R, wrench_offset)
+  //     − (brush_on ? rotate_wrench(R, brush_on_offset) : 0), base frame.
   Wrench compensate(const Wrench& raw_base, const Eigen::Matrix3d& r_base_flange, bool brush_on,
                     const Eigen::Vector3d& com_acceleration = Eigen::Vector3d::Zero()) const;
 
   double mass_kg() const { return mass_kg_; }
   const Eigen::Vector3d& first_moment_kgm() const { return first_moment_kgm_; }  // Σ mᵢ cᵢ, flange frame
   const Wrench& brush_on_offset() const { return brush_on_offset_; }
+  const Wrench& wrench_offset() const { return wrench_offset_; }
 
  private:
   double mass_kg_ = 0;
   Eigen::Vector3d first_moment_kgm_ = Eigen::Vector3d::Zero();
   Wrench brush_on_offset_ = Wrench::Zero();
+  Wrench wrench_offset_ = Wrench::Zero();
 };
 
 }  // namespace capek

@@ -360,7 +360,9 @@ void SimulatedCell::apply_external_forces() {
   const double running = settings_.brush_frequency_hz() > 0 ? brush_speed_hz_ / settings_.brush_frequency_hz() : 0;
   const Eigen::Vector3d unbalance =
       settings_.brush_unbalance_kgm * w * w * (std::cos(brush_phase_rad_) * u1 + std::sin(brush_phase_rad_) * u2);
-  const Eigen::Vector3d offset = running * settings_.brush_on_force_offset_n;
+  // The offset's causes (the cable, the mean pull of the running roller) turn with the tool: it is
+  // set in the flange frame, as the controller's tool file holds it.
+  const Eigen::Vector3d offset = running * (r_flange * settings_.brush_on_force_offset_n);
   const Eigen::Vector3d reaction = running * settings_.brush_reaction_torque_nm * axis;
   const Eigen::Vector3d centre(d->site_xpos + 3 * brush_site_);
   apply(brush_body_, centre, unbalance + offset, reaction);

@@ -52,7 +52,7 @@ cell:
     spinup_s: 0.3            # time constant of the motor reaching speed
     unbalance_kgm: 6.0e-5    # m·e of the rotor's unbalance: about 1.4 N at speed
     reaction_torque_nm: 0.15 # about the motor axis while running
-    on_force_offset_n: [0.35, 0.02, -0.25]   # the offset shift the thesis saw when switching on
+    on_force_offset_n: [0.35, 0.02, -0.25]   # the offset shift the thesis saw when switching on; flange frame
     bristle_stiffness_n_per_m: 3000
     friction: 0.6
   shoe:

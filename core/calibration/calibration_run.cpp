@@ -1,0 +1,222 @@
+#include "calibration/calibration_run.hpp"
+
+#include <cmath>
+
+#include "loop/control_loop.hpp"
+#include "model/forward_kinematics.hpp"
+
+namespace capek {
+namespace {
+
+// The loop and link together, one cycle at a time, with the brush output the calibration wants.
+class Driver {
+ public:
+  Driver(RobotLink& link, const RobotDescription& robot)
+      : link_(link), robot_(robot), loop_(robot, ControllerSettings{}, SupervisorSettings{}, ToolDescription::none()) {
+    loop_.set_compliance(false);  // a joint-position robot: the calibration must not move with the wrench
+  }
+  bool start() { return link_.receive(state_); }
+  // One cycle; false when the link ended or the loop stopped.
+  bool cycle() {
+    RobotCommand cmd = loop_.cycle(state_);
+    cmd.brush_on = brush_;
+    link_.send(cmd);
+    if (!link_.receive(state_)) {
+      error_ = "the link ended: " + link_.last_error();
+      return false;
+    }
+    if (loop_.supervisor().stopped()) {
+      error_ = "stopped: " + std::string(loop_.supervisor().detail());
+      return false;
+    }
+    return true;
+  }
+  ControlLoop& loop() { return loop_; }
+  const RobotState& state() const { return state_; }
+  const Sample& sample() const { return loop_.sample(); }
+  double period() const { return link_.period_s(); }
+  bool brush_ = false;
+  std::string error_;
+
+  // Holds where it is after an abort: the software stop, a few cycles for it to take.
+  void hold() {
+    loop_.request_stop();
+    for (int k = 0; k < 3; ++k) {
+      RobotCommand cmd = loop_.cycle(state_);
+      cmd.brush_on = false;
+      link_.send(cmd);
+      if (!link_.receive(state_)) return;
+    }
+  }
+
+ private:
+  RobotLink& link_;
+  const RobotDescription& robot_;
+  ControlLoop loop_;
+  RobotState state_;
+};
+
+}  // namespace
+
+CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& robot, const CalibrationRunSettings& s,
+                                     const CalibrationHooks& hooks) {
+  CalibrationRunResult out;
+  Driver d(link, robot);
+  if (!d.start()) {
+    out.error = "no state from the robot: " + link.last_error();
+    return out;
+  }
+  out.poses = calibration_poses(robot, s.poses, d.state().q_rad, &out.error);
+  if (out.poses.empty()) return out;
+
+  auto progress = [&](int pose, const char* phase) {
+    if (hooks.progress) hooks.progress({pose, static_cast<int>(out.poses.size()), d.brush_, phase});
+  };
+  auto aborted = [&] { return hooks.should_abort && hooks.should_abort(); };
+  auto give_up = [&](const std::string& why, bool abort) {
+    out.error = why;
+    out.aborted = abort;
+    d.hold();
+    return out;
+  };
+  const int per_second = static_cast<int>(std::lround(1.0 / d.period()));
+  // Cycles until `done` holds; false (with the reason) on an abort, a stop or the timeout.
+  auto run_until = [&](const std::function<bool()>& done, double timeout_s, std::string* why) {
+    const int limit = static_cast<int>(std::lround(timeout_s * per_second));
+    for (int k = 0; k < limit; ++k) {
+      if (aborted()) return *why = "aborted by the operator", false;
+      if (!d.cycle()) return *why = d.error_, false;
+      if (done()) return true;
+    }
+    return *why = "timed out", false;
+  };
+
+  std::vector<bool> passes;
+  if (s.brush_off) passes.push_back(false);
+  if (s.brush_on) passes.push_back(true);
+  for (bool brush : passes) {
+    for (int i = 0; i < static_cast<int>(out.poses.size()); ++i) {
+      const JointVector& q = out.poses[i];
+      if (hooks.confirm_move && !hooks.confirm_move(i, q))
+        return give_up("the move to pose " + std::to_string(i + 1) + " was not confirmed", true);
+      progress(i, "moving");
+      d.loop().move_to(q);
+      std::string why;
+      if (!run_until([&] { return d.loop().trajectory_done(); }, 60, &why))
+        return give_up(why, why.rfind("aborted", 0) == 0);
+      if (brush && !d.brush_) {
+        d.brush_ = true;
+        progress(i, "spinning up");
+        int spun = 0;
+        if (!run_until([&] { return ++spun >= s.spinup_s * per_second; }, s.spinup_s + 1, &why))
+          return give_up(why, why.rfind("aborted", 0) == 0);
+      }
+      CalibrationPoseRecord rec;
+      rec.pose = i;
+      rec.brush_on = brush;
+      for (rec.attempts = 1;; ++rec.attempts) {
+        // Still: the joints within still_rad of where they were a settle window ago. The force
+        // over the window's last part is kept: a recording must read the same level.
+        progress(i, rec.attempts == 1 ? "settling" : "repeating");
+        const int window = std::max(1, static_cast<int>(std::lround(s.settle_s * per_second)));
+        std::vector<JointVector> recent;
+        std::vector<Eigen::Vector3d> recent_f;
+        auto still = [&] {
+          recent.push_back(d.state().q_rad);
+          recent_f.push_back(d.sample().wrench_raw.head<3>());
+          if (static_cast<int>(recent.size()) <= window) return false;
+          recent.erase(recent.begin());
+          recent_f.erase(recent_f.begin());
+          double moved = 0;
+          for (const auto& p : recent) moved = std::max(moved, (p - recent.front()).cwiseAbs().maxCoeff());
+          return moved < s.still_rad;
+        };
+        if (!run_until(still, s.settle_timeout_s, &why))
+          return give_up(why == "timed out" ? "the arm did not come to rest at pose " + std::to_string(i + 1) : why,
+                         why.rfind("aborted", 0) == 0);
+        Eigen::Vector3d before = Eigen::Vector3d::Zero();
+        for (const auto& f : recent_f) before += f / static_cast<double>(recent_f.size());
+        // Record: the mean raw wrench, the force's spread, the two halves' means, the arm's motion.
+        progress(i, "recording");
+        const int n = std::max(2, static_cast<int>(std::lround(s.record_s * per_second)));
+        Wrench sum = Wrench::Zero();
+        Eigen::Vector3d half[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+        double sum_f = 0, sum_f2 = 0, moved = 0;
+        const JointVector q0 = d.state().q_rad;
+        for (int k = 0; k < n; ++k) {
+          if (aborted()) return give_up("aborted by the operator", true);
+          if (!d.cycle()) return give_up(d.error_, false);
+          const Wrench& w = d.sample().wrench_raw;
+          sum += w;
+          half[2 * k >= n] += w.head<3>() / (n / 2.0);
+          const double f = w.head<3>().norm();
+          sum_f += f;
+          sum_f2 += f * f;
+          moved = std::max(moved, (d.state().q_rad - q0).cwiseAbs().maxCoeff());
+        }
+        const double mean_f = sum_f / n;
+        rec.force_std_n = std::sqrt(std::max(0.0, sum_f2 / n - mean_f * mean_f));
+        // A disturbance changes the level the tool's weight sets: between the settling and the
+        // recording, or between the recording's halves. (Not the spread: the running brush alone
+        // shakes the flange by 1.4 N, and that averages out.)
+        const Eigen::Vector3d mean = sum.head<3>() / n;
+        const double level_change = std::max((mean - before).norm(), (half[1] - half[0]).norm());
+        if (level_change <= s.disturbed_n && moved < s.still_rad) {
+          rec.q = q0;
+          KinematicState fk;
+          forward_kinematics(robot, q0, fk);
+          rec.observation.r_base_flange = fk.flange.linear();
+          rec.observation.wrench = sum / n;
+          break;
+        }
+        // Disturbed (someone leaned on the tool, the arm was knocked): this recording is worth nothing.
+        ++out.repeats;
+        if (rec.attempts >= s.max_attempts)
+          return give_up("pose " + std::to_string(i + 1) + " was disturbed in " + std::to_string(rec.attempts) +
+                             " recordings in a row (its force changed by up to " + std::to_string(level_change) + " N)",
+                         false);
+      }
+      out.records.push_back(rec);
+    }
+  }
+  d.brush_ = false;
+  for (int k = 0; k < 3; ++k) d.cycle();
+
+  std::vector<PayloadObservation> off, on;
+  for (const auto& r : out.records) (r.brush_on ? on : off).push_back(r.observation);
+  // The weight from the motor-off pass; with only the motor-on pass, from that (offset and all).
+  const PayloadEstimate raw = identify_payload(off.empty() ? on : off, s.no_tool);
+  out.estimate = s.baseline && raw.ok ? subtract_baseline(raw, *s.baseline) : raw;
+  if (!out.estimate.ok) {
+    out.error = out.estimate.error;
+    return out;
+  }
+  if (!off.empty() && !on.empty()) {
+    // The motor's shift: the running pass's offset less the still pass's, both with the arm's
+    // error in them (it cancels), the weight from the still pass.
+    const Wrench running = fit_wrench_offset(on, raw.mass_kg, raw.first_moment);
+    out.brush_on_offset = Wrench(running - raw.offset);
+  }
+  out.completed = true;
+  return out;
+}
+
+ToolDescription calibrated_tool(const std::string& name, const CalibrationRunResult& r,
+                                const std::optional<ToolPartSpec>& base, const std::string& rest_name) {
+  ToolDescription t;
+  t.name = name;
+  const double m = r.estimate.mass_kg;
+  const Eigen::Vector3d first = r.estimate.first_moment;
+  if (base && base->mass_kg < m) {
+    t.parts.push_back(*base);
+    const double rest = m - base->mass_kg;
+    t.parts.push_back({rest_name, rest, (first - base->mass_kg * base->com_m) / rest});
+  } else {
+    t.parts.push_back({name, m, r.estimate.com_m});
+  }
+  t.wrench_offset = r.estimate.offset;
+  if (r.brush_on_offset) t.brush_on_offset = *r.brush_on_offset;
+  return t;
+}
+
+}  // namespace capek

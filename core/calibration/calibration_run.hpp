@@ -1,0 +1,76 @@
+#pragma once
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/calibration_poses.hpp"
+#include "calibration/payload_identification.hpp"
+#include "control/tool.hpp"
+#include "link/robot_link.hpp"
+
+namespace capek {
+
+struct CalibrationRunSettings {
+  CalibrationPoseSettings poses;
+  bool brush_off = true;     // record every pose with the motor off (the weight)
+  bool brush_on = false;     // … and with it running (the switch-on offset, thesis 9.6)
+  double spinup_s = 1.5;     // the motor reaching speed before the first recording with it on
+  double settle_s = 0.6;     // still for this long after a move before recording
+  double record_s = 1.0;     // averaged per pose (24 periods of the brush's 24.6 Hz)
+  double still_rad = 2e-4;   // largest joint motion over a window that counts as still
+  double disturbed_n = 0.5;  // the force's level changing by more during a recording: disturbed
+  int max_attempts = 3;      // per pose, before the calibration gives up
+  double settle_timeout_s = 5;
+  // A run without the tool at the same poses (same start pose, same settings): its fit is taken
+  // off (subtract_baseline). Without it the arm's model error stays in the result (~1 % of mass).
+  std::optional<PayloadEstimate> baseline;
+  bool no_tool = false;  // this run IS the baseline: no tool mounted, any apparent mass is a result
+};
+
+struct CalibrationProgress {
+  int pose = 0, poses = 0;
+  bool brush_on = false;
+  const char* phase = "";  // "moving", "settling", "recording", "repeating", "spinning up"
+};
+
+struct CalibrationHooks {
+  std::function<bool()> should_abort;                                // polled every cycle
+  std::function<void(const CalibrationProgress&)> progress;          // at every phase change
+  std::function<bool(int pose, const JointVector& q)> confirm_move;  // before every move; false aborts
+};
+
+struct CalibrationPoseRecord {
+  int pose = 0;
+  bool brush_on = false;
+  JointVector q = JointVector::Zero();
+  PayloadObservation observation;
+  double force_std_n = 0;
+  int attempts = 1;
+};
+
+struct CalibrationRunResult {
+  bool completed = false, aborted = false;
+  std::string error;  // why it did not complete
+  std::vector<JointVector> poses;
+  std::vector<CalibrationPoseRecord> records;
+  PayloadEstimate estimate;
+  std::optional<Wrench> brush_on_offset;  // flange frame
+  int repeats = 0;                        // recordings repeated after a disturbance
+};
+
+// Drives the calibration on a link that is holding still: plans the poses (all checked before
+// the first motion), moves to each with a joint move (compliance off), waits until the arm is
+// still, records the raw wrench, repeats a recording that was disturbed, and identifies the
+// payload. An abort, a refused confirmation or any stop leaves the robot holding.
+CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& robot,
+                                     const CalibrationRunSettings& settings, const CalibrationHooks& hooks = {});
+
+// The tool file the calibration yields: one part named after the tool, or — when `base` (a part
+// already calibrated, e.g. the extended flange alone) is given — that part and the rest as
+// `rest_name` (the brush motor), so the file keeps the parts apart (thesis 0.346 + 2.645 kg).
+ToolDescription calibrated_tool(const std::string& name, const CalibrationRunResult& result,
+                                const std::optional<ToolPartSpec>& base = std::nullopt,
+                                const std::string& rest_name = "brush_motor");
+
+}  // namespace capek
