@@ -1,5 +1,29 @@
 # The controller core: plain C++20 + Eigen + yaml-cpp. No Qt here (see architecture.md).
 find_package(Threads REQUIRED)  # the recorder's writer thread
+
+# FRI's messages: nanopb code generated at build time from the project's own schemas
+# (fri/fri1.proto for 1.14–1.16, fri/fri2.proto for 2.7) by Debian's nanopb generator, linked
+# against Debian's libnanopb-dev. Nothing is downloaded; see README's design notes.
+enable_language(C)
+find_package(nanopb CONFIG REQUIRED)
+find_program(NANOPB_GENERATOR nanopb_generator.py REQUIRED)
+set(CAPEK_FRI_GEN ${CMAKE_CURRENT_BINARY_DIR}/fri_gen)
+set(CAPEK_FRI_PB_SOURCES)
+foreach(v 1 2)
+  add_custom_command(
+    OUTPUT ${CAPEK_FRI_GEN}/fri${v}.pb.c ${CAPEK_FRI_GEN}/fri${v}.pb.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CAPEK_FRI_GEN}
+    COMMAND ${NANOPB_GENERATOR} -q -I ${CMAKE_CURRENT_SOURCE_DIR}/fri -D ${CAPEK_FRI_GEN}
+            -f ${CMAKE_CURRENT_SOURCE_DIR}/fri/fri${v}.options fri${v}.proto
+    DEPENDS fri/fri${v}.proto fri/fri${v}.options
+    COMMENT "nanopb: fri${v}.proto"
+    VERBATIM)
+  list(APPEND CAPEK_FRI_PB_SOURCES ${CAPEK_FRI_GEN}/fri${v}.pb.c)
+endforeach()
+add_library(capek_fri_pb STATIC ${CAPEK_FRI_PB_SOURCES})
+target_include_directories(capek_fri_pb PUBLIC ${CAPEK_FRI_GEN} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(capek_fri_pb PUBLIC nanopb::protobuf-nanopb-static)
+set_target_properties(capek_fri_pb PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(capek_core STATIC
   analysis/spectrum.cpp
   analysis/step_metrics.cpp
@@ -19,6 +43,7 @@ add_library(capek_core STATIC
   control/builtin_tools.cpp
   control/controller_settings.cpp
   experiments/simulated_force.cpp
+  fri/fri_codec.cpp
   config/named_poses.cpp
   config/robot_yaml.cpp
   config/yaml_reader.cpp
@@ -36,4 +61,4 @@ add_library(capek_core STATIC
   util/text_file.cpp
 )
 target_include_directories(capek_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(capek_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE capek_resources mujoco::mujoco)
+target_link_libraries(capek_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE capek_resources mujoco::mujoco capek_fri_pb)

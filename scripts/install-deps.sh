@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev
   libmujoco-dev libqhull-dev
+  nanopb libnanopb-dev
   xvfb xauth
 )
 
