@@ -44,6 +44,10 @@ add_library(capek_core STATIC
   control/controller_settings.cpp
   experiments/simulated_force.cpp
   fri/fri_codec.cpp
+  fri/fri_link.cpp
+  fri/fri_state_map.cpp
+  fri/udp_socket.cpp
+  fri/simulated_controller.cpp
   config/named_poses.cpp
   config/robot_yaml.cpp
   config/yaml_reader.cpp

@@ -1,0 +1,200 @@
+#include "fri/simulated_controller.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "fri/fri_codec.hpp"
+#include "fri/fri_state_map.hpp"
+
+namespace capek::fri {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool commanding(SessionState s) {
+  return s == SessionState::CommandingWait || s == SessionState::CommandingActive;
+}
+
+}  // namespace
+
+std::string SimControllerSettings::validate() const {
+  if (send_period_ms < 1 || send_period_ms > 10) return "send period must be 1–10 ms";
+  if (receive_multiplier < 1 || receive_multiplier > 100) return "receive multiplier must be 1–100";
+  if (ready_after < 1 || excellent_after < ready_after || commanding_after < 0 || active_after < 0)
+    return "session thresholds must be ready ≥ 1, excellent ≥ ready, commanding and active ≥ 0";
+  if (fair_after_missed < 1 || poor_after_missed < fair_after_missed || idle_after_missed < poor_after_missed)
+    return "missed-reply thresholds must be 1 ≤ fair ≤ poor ≤ idle";
+  if (idle_messages < 1) return "at least one IDLE message ends a session";
+  return {};
+}
+
+SimulatedController::SimulatedController(SimulatedCell& cell, const SimControllerSettings& settings)
+    : cell_(cell), settings_(settings) {}
+
+bool SimulatedController::open(std::string* error) {
+  return socket_.open(settings_.local, error);
+}
+
+void SimulatedController::send_monitor(SessionState session, ConnectionQuality quality, double unix_t0) {
+  const RobotState& s = cell_.state();
+  MonitorMessage m;
+  m.header = {kMonitorMessageId, sequence_++, reflected_};
+  m.has_connection = m.has_send_period = m.has_receive_multiplier = true;
+  m.session = session;
+  m.quality = quality;
+  m.send_period_ms = static_cast<std::uint32_t>(settings_.send_period_ms);
+  m.receive_multiplier = static_cast<std::uint32_t>(settings_.receive_multiplier);
+  monitor_from_state(s, settings_.version, m);
+  m.has_timestamp = true;
+  const double t = unix_t0 + s.time_s;
+  m.timestamp_sec = static_cast<std::uint32_t>(t);
+  m.timestamp_nanosec = static_cast<std::uint32_t>((t - static_cast<double>(m.timestamp_sec)) * 1e9);
+  m.has_ipo = true;
+  m.has_overlay = m.has_tracking = true;
+  m.overlay = OverlayType::Joint;
+  m.tracking_performance = session == SessionState::CommandingActive ? 1.0 : 0.0;
+  if (commanding(session)) {
+    m.ipo_q.present = true;
+    for (int i = 0; i < kJointCount; ++i) m.ipo_q.value[i] = s.q_commanded_rad[i];
+    m.has_command_mode = true;
+    m.command_mode = ClientCommandMode::JointPosition;
+  }
+  std::array<std::uint8_t, kMaxDatagram> out{};
+  const std::size_t n = encode(settings_.version, m, out);
+  if (n > 0) socket_.send({out.data(), n}, settings_.client);
+  last_ = m;
+  ++sent_;
+}
+
+SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
+  SimSessionSummary sum;
+  const double period_s = settings_.send_period_ms * 1e-3;
+  const int rm = settings_.receive_multiplier;
+  const double unix_t0 =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - cell_.time_s();
+  const auto start = Clock::now();
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
+
+  SessionState session = SessionState::MonitoringWait;
+  ConnectionQuality quality = ConnectionQuality::Poor;
+  int good = 0, missed = 0, in_state = 0;
+  bool awaiting = false, got = false;
+  std::uint32_t awaiting_sequence = 0;
+  // The command as the cell follows it: with a multiplier the client's command is reached over
+  // rm periods, as the cabinet's interpolator would, so each period's step stays within v_max·T.
+  RobotCommand cmd;
+  cmd.q_rad = cell_.state().q_commanded_rad;
+  cmd.brush_on = cell_.state().brush_output;
+  JointVector ramp_from = cmd.q_rad, target = cmd.q_rad;
+  int ramp_k = rm;
+
+  auto tick = start;
+  while (true) {
+    if (awaiting) {
+      if (got) {
+        ++good;
+        missed = 0;
+      } else {
+        ++missed;
+        ++sum.missed;
+        if (missed >= settings_.fair_after_missed) good = 0;
+      }
+      awaiting = false;
+      ++in_state;
+    }
+    // Quality from the recent replies; the session from the quality and the application.
+    // `good` counts replies in a row; a single late one (missed < fair_after) keeps the quality.
+    if (missed >= settings_.poor_after_missed)
+      quality = ConnectionQuality::Poor;
+    else if (missed >= settings_.fair_after_missed)
+      quality = ConnectionQuality::Fair;
+    else if (missed == 0)
+      quality = good >= settings_.excellent_after ? ConnectionQuality::Excellent
+                : good >= settings_.ready_after   ? ConnectionQuality::Good
+                                                  : ConnectionQuality::Fair;
+    const bool good_enough = quality >= ConnectionQuality::Good;
+    const SessionState before = session;
+    if (session == SessionState::MonitoringWait && good_enough) {
+      session = SessionState::MonitoringReady;
+    } else if (session == SessionState::MonitoringReady && !good_enough) {
+      session = SessionState::MonitoringWait;
+    } else if (session == SessionState::MonitoringReady && in_state >= settings_.commanding_after) {
+      session = SessionState::CommandingWait;
+    } else if (session == SessionState::CommandingWait && in_state >= settings_.active_after) {
+      session = SessionState::CommandingActive;
+    }
+    if (session != before) in_state = 0;
+    if (session == SessionState::CommandingWait && before != SessionState::CommandingWait) {
+      // The overlay starts where the robot stands.
+      target = ramp_from = cmd.q_rad;
+      ramp_k = rm;
+    }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    if (stop.load()) sum.end = "stopped";
+    if (missed >= settings_.idle_after_missed) sum.end = "replies missing";
+    if (settings_.session_s > 0 && elapsed >= settings_.session_s) sum.end = "duration";
+    if (!sum.end.empty()) break;
+
+    if (commanding(session) && ramp_k < rm) {
+      ++ramp_k;
+      cmd.q_rad = ramp_from + (target - ramp_from) * (static_cast<double>(ramp_k) / rm);
+    }
+    cell_.step(cmd);
+    sum.states_seen[static_cast<int>(session)] = true;
+    send_monitor(session, quality, unix_t0);
+    ++sum.messages;
+    if (sent_ % static_cast<std::uint64_t>(rm) == 0) {
+      awaiting = true;
+      got = false;
+      awaiting_sequence = sequence_ - 1;
+    }
+
+    // Replies until the next period.
+    tick += period;
+    while (true) {
+      const auto now = Clock::now();
+      if (now >= tick) break;
+      std::array<std::uint8_t, kMaxDatagram + 1> buf{};
+      Endpoint from;
+      const long n =
+          socket_.receive(buf, from, std::chrono::duration_cast<std::chrono::microseconds>(tick - now).count());
+      if (n <= 0) continue;
+      CommandMessage c;
+      if (!decode(settings_.version, {buf.data(), static_cast<std::size_t>(std::min<long>(n, buf.size()))}, c)) {
+        ++sum.malformed;
+        continue;
+      }
+      const double t = std::chrono::duration<double>(Clock::now() - start).count();
+      if (settings_.drop_replies_after_s >= 0 && t >= settings_.drop_replies_after_s) {
+        ++sum.replies_ignored;
+        continue;
+      }
+      ++sum.replies;
+      reflected_ = c.header.sequence;
+      // Only the answer to the message that asked for it counts for the quality.
+      if (awaiting && c.header.reflected_sequence == awaiting_sequence) got = true;
+      if (commanding(session) && c.has_command_data && c.q.present) {
+        ramp_from = cmd.q_rad;
+        for (int i = 0; i < kJointCount; ++i) target[i] = c.q.value[i];
+        ramp_k = 0;
+        if (rm == 1) {
+          ramp_k = 1;
+          cmd.q_rad = target;
+        }
+      }
+      bool brush = false;
+      if (commanding(session) && brush_write(c, brush)) cmd.brush_on = brush;
+    }
+  }
+  // The end of the session: IDLE, a few times (the client never answers it).
+  for (int k = 0; k < settings_.idle_messages; ++k) {
+    cell_.step(cmd);
+    send_monitor(SessionState::Idle, ConnectionQuality::Poor, unix_t0);
+    sum.states_seen[0] = true;
+    std::this_thread::sleep_for(period);
+  }
+  sum.cell_stop = cell_.stop_reason();
+  return sum;
+}
+
+}  // namespace capek::fri

@@ -1,0 +1,68 @@
+#pragma once
+// The simulated cell as a KUKA controller running an FRI joint-overlay application
+// (shared/docs/fri-protocol.md §4): every sendPeriod it steps the cell one period and sends a
+// monitoring message from its own port to the client; the session walks MONITORING_WAIT →
+// MONITORING_READY → COMMANDING_WAIT → COMMANDING_ACTIVE while the client keeps answering,
+// the quality drops when replies go missing and the session ends (IDLE) when too many do.
+// KUKA's own rules for these are not public: every threshold is a setting.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "fri/fri_messages.hpp"
+#include "fri/udp_socket.hpp"
+#include "sim/simulated_cell.hpp"
+
+namespace capek::fri {
+
+struct SimControllerSettings {
+  Version version = Version::V1_15;
+  Endpoint local{0, 30200};            // the controller's own port (0: ephemeral)
+  Endpoint client{0x0100007f, 30200};  // where the FRI client listens (127.0.0.1 in network order)
+  int send_period_ms = 10;             // 1–10
+  int receive_multiplier = 1;          // the client answers every n-th message
+  int ready_after = 10;                // replies on time in a row → GOOD → MONITORING_READY
+  int excellent_after = 50;            // … → EXCELLENT
+  int commanding_after = 10;           // replies in MONITORING_READY before the overlay starts
+  int active_after = 5;                // replies in COMMANDING_WAIT before COMMANDING_ACTIVE
+  int fair_after_missed = 2;           // missing replies in a row → FAIR (one late reply is jitter)
+  int poor_after_missed = 5;           // → POOR
+  int idle_after_missed = 10;          // missing replies in a row → the session ends (IDLE)
+  int idle_messages = 3;               // IDLE messages sent at the end of a session
+  double session_s = 0;                // > 0: the application ends the session after this long
+  double drop_replies_after_s = -1;    // test switch: ≥ 0 ignores every reply after this long
+
+  std::string validate() const;  // the first problem, "" when usable
+};
+
+struct SimSessionSummary {
+  std::uint64_t messages = 0, replies = 0, replies_ignored = 0, malformed = 0, missed = 0;
+  std::array<bool, 5> states_seen{};  // by SessionState value
+  std::string end;                    // "duration", "replies missing", "stopped"
+  std::string cell_stop;              // the cell's own stop reason, if it stopped (a refused command)
+};
+
+class SimulatedController {
+ public:
+  // The cell's period must be the send period.
+  SimulatedController(SimulatedCell& cell, const SimControllerSettings& settings);
+
+  bool open(std::string* error);
+  std::uint16_t local_port() const { return socket_.local_port(); }
+
+  // One session, from MONITORING_WAIT to IDLE; returns when it ends or `stop` turns true.
+  SimSessionSummary run(const std::atomic<bool>& stop);
+
+ private:
+  void send_monitor(SessionState session, ConnectionQuality quality, double unix_t0);
+
+  SimulatedCell& cell_;
+  SimControllerSettings settings_;
+  UdpSocket socket_;
+  std::uint32_t sequence_ = 0, reflected_ = 0;
+  std::uint64_t sent_ = 0;
+  MonitorMessage last_;  // the last monitoring message sent (its I/O offers the outputs)
+};
+
+}  // namespace capek::fri

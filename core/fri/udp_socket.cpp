@@ -1,0 +1,123 @@
+#include "fri/udp_socket.hpp"
+
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+
+namespace capek::fri {
+
+std::string Endpoint::to_string() const {
+  in_addr a{};
+  a.s_addr = address;
+  char buf[INET_ADDRSTRLEN] = {};
+  inet_ntop(AF_INET, &a, buf, sizeof buf);
+  return std::string(buf) + ":" + std::to_string(port);
+}
+
+bool parse_endpoint(const std::string& text, std::uint16_t default_port, Endpoint& out, std::string* error) {
+  std::string host = text;
+  std::uint16_t port = default_port;
+  if (const auto colon = text.rfind(':'); colon != std::string::npos) {
+    host = text.substr(0, colon);
+    const std::string p = text.substr(colon + 1);
+    unsigned value = 0;
+    const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), value);
+    if (p.empty() || ec != std::errc() || end != p.data() + p.size() || value == 0 || value > 65535) {
+      if (error) *error = "expected HOST[:PORT] with a port in 1–65535, got '" + text + "'";
+      return false;
+    }
+    port = static_cast<std::uint16_t>(value);
+  }
+  if (host.empty()) {
+    if (error) *error = "expected HOST[:PORT], got '" + text + "'";
+    return false;
+  }
+  in_addr a{};
+  if (inet_pton(AF_INET, host.c_str(), &a) != 1) {
+    addrinfo hints{};
+    hints.ai_family = AF_INET;
+    hints.ai_socktype = SOCK_DGRAM;
+    addrinfo* res = nullptr;
+    if (getaddrinfo(host.c_str(), nullptr, &hints, &res) != 0 || !res) {
+      if (error) *error = "cannot resolve host '" + host + "' to an IPv4 address";
+      return false;
+    }
+    a = reinterpret_cast<sockaddr_in*>(res->ai_addr)->sin_addr;
+    freeaddrinfo(res);
+  }
+  out.address = a.s_addr;
+  out.port = port;
+  return true;
+}
+
+namespace {
+sockaddr_in to_sockaddr(const Endpoint& e) {
+  sockaddr_in s{};
+  s.sin_family = AF_INET;
+  s.sin_addr.s_addr = e.address;
+  s.sin_port = htons(e.port);
+  return s;
+}
+}  // namespace
+
+UdpSocket::~UdpSocket() {
+  close();
+}
+
+void UdpSocket::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+bool UdpSocket::open(const Endpoint& local, std::string* error) {
+  close();
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) {
+    if (error) *error = std::string("socket: ") + std::strerror(errno);
+    return false;
+  }
+  const sockaddr_in s = to_sockaddr(local);
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&s), sizeof s) != 0) {
+    if (error) *error = "cannot bind " + local.to_string() + ": " + std::strerror(errno);
+    close();
+    return false;
+  }
+  return true;
+}
+
+std::uint16_t UdpSocket::local_port() const {
+  sockaddr_in s{};
+  socklen_t len = sizeof s;
+  if (fd_ < 0 || ::getsockname(fd_, reinterpret_cast<sockaddr*>(&s), &len) != 0) return 0;
+  return ntohs(s.sin_port);
+}
+
+long UdpSocket::receive(std::span<std::uint8_t> buffer, Endpoint& from, long timeout_us) {
+  pollfd p{fd_, POLLIN, 0};
+  // ppoll, not poll: a 1 ms period needs deadlines finer than poll's millisecond.
+  timespec ts{timeout_us / 1000000, (timeout_us % 1000000) * 1000};
+  const int r = ::ppoll(&p, 1, timeout_us < 0 ? nullptr : &ts, nullptr);
+  if (r == 0) return 0;
+  if (r < 0) return errno == EINTR ? 0 : -1;
+  sockaddr_in s{};
+  socklen_t len = sizeof s;
+  const ssize_t n = ::recvfrom(fd_, buffer.data(), buffer.size(), MSG_TRUNC, reinterpret_cast<sockaddr*>(&s), &len);
+  if (n < 0) return (errno == EINTR || errno == EAGAIN || errno == ECONNREFUSED) ? 0 : -1;
+  from.address = s.sin_addr.s_addr;
+  from.port = ntohs(s.sin_port);
+  return static_cast<long>(n);
+}
+
+bool UdpSocket::send(std::span<const std::uint8_t> bytes, const Endpoint& to) {
+  const sockaddr_in s = to_sockaddr(to);
+  return ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&s), sizeof s) ==
+         static_cast<ssize_t>(bytes.size());
+}
+
+}  // namespace capek::fri

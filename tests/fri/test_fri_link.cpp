@@ -1,0 +1,334 @@
+// FriLink against a scripted controller: a test socket speaking FRI through the codec, so every
+// rule of the client side (fri-protocol.md §3–4) is checked on real UDP datagrams on 127.0.0.1.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "fri/fri_codec.hpp"
+#include "fri/fri_link.hpp"
+#include "fri/fri_state_map.hpp"
+
+namespace capek::fri {
+namespace {
+
+constexpr std::uint32_t kLoopback = 0x0100007f;  // 127.0.0.1, network order
+
+// The loop side: takes every state and answers with its measured position plus an offset,
+// recording what it saw, until the link ends.
+struct LoopThread {
+  FriLink& link;
+  std::atomic<int> states{0};
+  std::vector<SessionState> sessions;
+  std::mutex m;
+  std::thread t;
+  explicit LoopThread(FriLink& l) : link(l) {
+    t = std::thread([this] {
+      RobotState s;
+      while (link.receive(s)) {
+        {
+          std::lock_guard lock(m);
+          sessions.push_back(s.session);
+        }
+        RobotCommand c;
+        c.q_rad = s.q_rad + JointVector::Constant(0.001);
+        c.brush_on = true;
+        link.send(c);
+        ++states;
+      }
+    });
+  }
+  ~LoopThread() {
+    link.stop();
+    t.join();
+  }
+};
+
+struct ScriptedController {
+  Version v;
+  UdpSocket sock;
+  std::uint16_t client_port;
+  std::uint32_t seq = 0;
+  explicit ScriptedController(Version version, std::uint16_t port) : v(version), client_port(port) {
+    std::string error;
+    EXPECT_TRUE(sock.open({kLoopback, 0}, &error)) << error;
+  }
+  MonitorMessage message(SessionState s, std::uint32_t rm = 1, std::uint32_t period_ms = 100) {
+    MonitorMessage m;
+    m.header = {kMonitorMessageId, seq++, 0};
+    m.has_connection = m.has_send_period = m.has_receive_multiplier = true;
+    m.session = s;
+    m.quality = ConnectionQuality::Excellent;
+    m.send_period_ms = period_ms;
+    m.receive_multiplier = rm;
+    RobotState st;
+    st.q_rad = JointVector::Constant(0.2);
+    st.q_commanded_rad = JointVector::Constant(0.25);
+    st.drives.fill(DriveState::Active);
+    monitor_from_state(st, v, m);
+    if (s == SessionState::CommandingWait || s == SessionState::CommandingActive) {
+      m.has_ipo = m.has_command_mode = true;
+      m.ipo_q.present = true;
+      m.ipo_q.value.fill(0.3);
+      m.command_mode = ClientCommandMode::JointPosition;
+    }
+    return m;
+  }
+  void send(const MonitorMessage& m) {
+    std::array<std::uint8_t, kMaxDatagram> b{};
+    const std::size_t n = encode(v, m, b);
+    ASSERT_GT(n, 0u);
+    ASSERT_TRUE(sock.send({b.data(), n}, {kLoopback, client_port}));
+  }
+  // The reply, if one comes within `timeout_us`.
+  bool reply(CommandMessage& c, long timeout_us = 1000000, std::size_t* size = nullptr) {
+    std::array<std::uint8_t, kMaxDatagram + 1> b{};
+    Endpoint from;
+    const long n = sock.receive(b, from, timeout_us);
+    if (n <= 0) return false;
+    if (size) *size = static_cast<std::size_t>(n);
+    EXPECT_EQ(from.port, client_port);
+    return decode(v, {b.data(), static_cast<std::size_t>(n)}, c);
+  }
+};
+
+FriLinkSettings loopback_settings(Version v) {
+  FriLinkSettings s;
+  s.version = v;
+  s.bind_address = kLoopback;
+  s.port = 0;
+  s.await_s = 5;
+  s.receive_timeout_periods = 20;
+  return s;
+}
+
+class FriLinkTest : public ::testing::TestWithParam<Version> {};
+
+TEST_P(FriLinkTest, AnswersEveryMultiplierthMessageWithReflectedCounters) {
+  FriLink link(loopback_settings(GetParam()));
+  ASSERT_TRUE(link.start());
+  LoopThread loop(link);
+  ScriptedController ctl(GetParam(), link.local_port());
+  std::vector<std::uint32_t> reflected, own;
+  for (int k = 0; k < 10; ++k) {
+    ctl.send(ctl.message(SessionState::MonitoringReady, 2));
+    CommandMessage c;
+    const bool answered = ctl.reply(c, k % 2 ? 1000000 : 30000);
+    EXPECT_EQ(answered, k % 2 == 1) << "message " << k;
+    if (answered) {
+      reflected.push_back(c.header.reflected_sequence);
+      own.push_back(c.header.sequence);
+      EXPECT_EQ(c.header.message_id, kCommandMessageId);
+    }
+  }
+  EXPECT_EQ(reflected, (std::vector<std::uint32_t>{1, 3, 5, 7, 9}));
+  EXPECT_EQ(own, (std::vector<std::uint32_t>{0, 1, 2, 3, 4}));
+  EXPECT_DOUBLE_EQ(link.period_s(), 0.2);  // sendPeriod × receiveMultiplier: one loop cycle
+  EXPECT_EQ(link.stats().answered, 5u);
+  EXPECT_EQ(link.stats().received, 10u);
+}
+
+TEST_P(FriLinkTest, MonitoringReplyIsTheVersionsOwn) {
+  FriLink link(loopback_settings(GetParam()));
+  ASSERT_TRUE(link.start());
+  LoopThread loop(link);
+  ScriptedController ctl(GetParam(), link.local_port());
+  ctl.send(ctl.message(SessionState::MonitoringWait));
+  CommandMessage c;
+  std::size_t size = 0;
+  ASSERT_TRUE(ctl.reply(c, 1000000, &size));
+  if (GetParam() == Version::V1_15) {
+    // 1.x echoes commandedJointPosition: 77 bytes, as the SDK's reply.
+    EXPECT_EQ(size, 77u);
+    ASSERT_TRUE(c.q.present);
+    EXPECT_DOUBLE_EQ(c.q.value[3], 0.25);
+  } else {
+    EXPECT_EQ(size, 18u);  // header only
+    EXPECT_FALSE(c.has_command_data);
+  }
+  EXPECT_EQ(c.io_count, 0);  // no I/O writes outside commanding
+}
+
+TEST_P(FriLinkTest, CommandingStartsFromTheInterpolatorThenSendsTheLoopsCommand) {
+  FriLink link(loopback_settings(GetParam()));
+  ASSERT_TRUE(link.start());
+  LoopThread loop(link);
+  ScriptedController ctl(GetParam(), link.local_port());
+  CommandMessage c;
+  ctl.send(ctl.message(SessionState::MonitoringReady));
+  ASSERT_TRUE(ctl.reply(c));
+  ctl.send(ctl.message(SessionState::CommandingWait));
+  ASSERT_TRUE(ctl.reply(c));
+  ASSERT_TRUE(c.q.present);
+  EXPECT_DOUBLE_EQ(c.q.value[0], 0.3);  // ipo position, not the loop's 0.201
+  ctl.send(ctl.message(SessionState::CommandingActive));
+  ASSERT_TRUE(ctl.reply(c));
+  EXPECT_DOUBLE_EQ(c.q.value[0], 0.201);  // the loop's command
+  EXPECT_FALSE(c.tau.present);
+  EXPECT_FALSE(c.has_wrench);
+  bool brush = false;
+  ASSERT_TRUE(brush_write(c, brush));  // offered as an OUTPUT, so written
+  EXPECT_TRUE(brush);
+
+  link.set_torque_overlay(JointVector::Constant(1.5));
+  MonitorMessage torque = ctl.message(SessionState::CommandingActive);
+  torque.command_mode = ClientCommandMode::Torque;
+  ctl.send(torque);
+  ASSERT_TRUE(ctl.reply(c));
+  ASSERT_TRUE(c.tau.present);
+  EXPECT_DOUBLE_EQ(c.tau.value[6], 1.5);
+  EXPECT_DOUBLE_EQ(c.q.value[0], 0.201);  // with the position, as TORQUE mode requires
+
+  Wrench w;
+  w << 1, 2, 3, 0.1, 0.2, 0.3;
+  link.set_wrench_overlay(w);
+  MonitorMessage wrench = ctl.message(SessionState::CommandingActive);
+  wrench.command_mode = ClientCommandMode::Wrench;
+  ctl.send(wrench);
+  ASSERT_TRUE(ctl.reply(c));
+  ASSERT_TRUE(c.has_wrench);
+  EXPECT_DOUBLE_EQ(c.wrench[2], 3);
+  EXPECT_FALSE(c.tau.present);
+  EXPECT_TRUE(c.q.present);
+}
+
+TEST_P(FriLinkTest, IdleIsNeverAnsweredAndEndsTheSession) {
+  FriLink link(loopback_settings(GetParam()));
+  ASSERT_TRUE(link.start());
+  ScriptedController ctl(GetParam(), link.local_port());
+  std::atomic<bool> ended{false};
+  std::string error;
+  RobotState last;
+  std::vector<SessionState> seen;
+  std::thread loop([&] {
+    RobotState s;
+    while (link.receive(s)) {
+      seen.push_back(s.session);
+      link.send(RobotCommand{s.q_rad, false});
+    }
+    last = s;
+    error = link.last_error();
+    ended = true;
+  });
+  CommandMessage c;
+  ctl.send(ctl.message(SessionState::Idle));  // before a session: ignored, not answered
+  EXPECT_FALSE(ctl.reply(c, 50000));
+  ctl.send(ctl.message(SessionState::MonitoringWait));
+  EXPECT_TRUE(ctl.reply(c));
+  ctl.send(ctl.message(SessionState::Idle));
+  EXPECT_FALSE(ctl.reply(c, 100000));
+  loop.join();
+  EXPECT_TRUE(ended);
+  EXPECT_NE(error.find("IDLE"), std::string::npos) << error;
+  EXPECT_EQ(seen, (std::vector<SessionState>{SessionState::MonitoringWait}));
+  // A message after the end is not answered either, until reopen().
+  ctl.send(ctl.message(SessionState::MonitoringWait));
+  EXPECT_FALSE(ctl.reply(c, 50000));
+  link.stop();
+}
+
+TEST_P(FriLinkTest, ForeignAndMalformedDatagramsAreDroppedAndCounted) {
+  FriLinkSettings s = loopback_settings(GetParam());
+  FriLink link(s);
+  ASSERT_TRUE(link.start());
+  LoopThread loop(link);
+  ScriptedController ctl(GetParam(), link.local_port());
+  ScriptedController intruder(GetParam(), link.local_port());
+  CommandMessage c;
+  ctl.send(ctl.message(SessionState::MonitoringReady));
+  ASSERT_TRUE(ctl.reply(c));
+  intruder.send(intruder.message(SessionState::MonitoringReady));  // another port, same host
+  EXPECT_FALSE(intruder.reply(c, 50000));
+  const std::uint8_t junk[] = {0x0a, 0x05, 0x08, 0x01};
+  ASSERT_TRUE(ctl.sock.send(junk, {kLoopback, link.local_port()}));
+  EXPECT_FALSE(ctl.reply(c, 50000));
+  ctl.send(ctl.message(SessionState::MonitoringReady));
+  EXPECT_TRUE(ctl.reply(c));
+  const FriLinkStats st = link.stats();
+  EXPECT_EQ(st.dropped_foreign, 1u);
+  EXPECT_EQ(st.dropped_malformed, 1u);
+  EXPECT_EQ(st.answered, 2u);
+}
+
+TEST_P(FriLinkTest, ConfiguredControllerAddressFiltersEveryoneElse) {
+  FriLinkSettings s = loopback_settings(GetParam());
+  s.controller_address = 0x0200007f;  // 127.0.0.2: the scripted controller sends from 127.0.0.1
+  FriLink link(s);
+  ASSERT_TRUE(link.start());
+  LoopThread loop(link);
+  ScriptedController ctl(GetParam(), link.local_port());
+  ctl.send(ctl.message(SessionState::MonitoringReady));
+  CommandMessage c;
+  EXPECT_FALSE(ctl.reply(c, 50000));
+  EXPECT_EQ(link.stats().dropped_foreign, 1u);
+}
+
+TEST_P(FriLinkTest, SilenceInASessionEndsTheLink) {
+  FriLinkSettings s = loopback_settings(GetParam());
+  s.receive_timeout_periods = 3;
+  FriLink link(s);
+  ASSERT_TRUE(link.start());
+  ScriptedController ctl(GetParam(), link.local_port());
+  ctl.send(ctl.message(SessionState::MonitoringReady, 1, 5));
+  RobotState st;
+  ASSERT_TRUE(link.receive(st));
+  link.send(RobotCommand{st.q_rad, false});
+  EXPECT_FALSE(link.receive(st));  // nothing more comes: 3 × 5 ms later the link is lost
+  EXPECT_NE(link.last_error().find("no monitoring message"), std::string::npos) << link.last_error();
+  // After acknowledge the caller reopens, and a new session is served.
+  link.reopen();
+  ctl.send(ctl.message(SessionState::MonitoringWait, 1, 5));
+  ASSERT_TRUE(link.receive(st));
+  EXPECT_EQ(st.session, SessionState::MonitoringWait);
+  link.stop();
+}
+
+TEST_P(FriLinkTest, StateCarriesWhatTheControllerReports) {
+  FriLink link(loopback_settings(GetParam()));
+  ASSERT_TRUE(link.start());
+  ScriptedController ctl(GetParam(), link.local_port());
+  MonitorMessage m = ctl.message(SessionState::CommandingActive);
+  RobotState src;
+  src.q_rad = JointVector::Constant(0.2);
+  src.tau_measured_nm = JointVector::Constant(3);
+  src.tau_commanded_nm = JointVector::Constant(2);
+  src.tau_ext_nm = JointVector::Constant(1);
+  src.safety = SafetyState::StopLevel2;
+  src.operation_mode = OperationMode::Test2;
+  src.control_mode = ControlMode::JointImpedance;
+  src.drives.fill(DriveState::Transitioning);
+  src.estop.external_channel_b = true;
+  src.io[9] = src.io[20] = true;
+  src.brush_output = true;
+  monitor_from_state(src, GetParam(), m);
+  m.quality = ConnectionQuality::Fair;
+  ctl.send(m);
+  RobotState st;
+  ASSERT_TRUE(link.receive(st));
+  EXPECT_EQ(st.session, SessionState::CommandingActive);
+  EXPECT_EQ(st.quality, ConnectionQuality::Fair);
+  EXPECT_EQ(st.safety, SafetyState::StopLevel2);
+  EXPECT_EQ(st.operation_mode, OperationMode::Test2);
+  EXPECT_EQ(st.control_mode, ControlMode::JointImpedance);
+  EXPECT_EQ(st.drives[4], DriveState::Transitioning);
+  EXPECT_EQ(st.command_mode, ClientCommandMode::JointPosition);
+  EXPECT_DOUBLE_EQ(st.q_rad[0], 0.2);
+  EXPECT_DOUBLE_EQ(st.q_commanded_rad[0], 0.3);  // the interpolator's position
+  EXPECT_DOUBLE_EQ(st.tau_measured_nm[6], 3);
+  EXPECT_DOUBLE_EQ(st.tau_commanded_nm[6], 2);
+  EXPECT_DOUBLE_EQ(st.tau_ext_nm[6], 1);
+  EXPECT_TRUE(st.estop.external_channel_b);
+  EXPECT_FALSE(st.estop.external_channel_a);
+  EXPECT_TRUE(st.io[9]);
+  EXPECT_TRUE(st.io[20]);
+  EXPECT_FALSE(st.io[0]);
+  EXPECT_TRUE(st.brush_output);
+  link.send(RobotCommand{st.q_rad, false});
+  link.stop();
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions, FriLinkTest, ::testing::Values(Version::V1_15, Version::V2_7),
+                         [](const auto& info) { return info.param == Version::V2_7 ? "v2_7" : "v1_15"; });
+
+}  // namespace
+}  // namespace capek::fri

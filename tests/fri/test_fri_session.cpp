@@ -1,0 +1,159 @@
+// FriLink against the simulated controller in one process, over UDP on 127.0.0.1 with
+// ephemeral ports: whole sessions, both protocol versions, receiveMultiplier 1 and 2.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "config/named_poses.hpp"
+#include "fri/fri_link.hpp"
+#include "fri/simulated_controller.hpp"
+#include "safety/supervisor.hpp"
+
+namespace capek::fri {
+namespace {
+
+constexpr std::uint32_t kLoopback = 0x0100007f;
+
+struct Session {
+  std::unique_ptr<SimulatedCell> cell;
+  std::unique_ptr<FriLink> link;
+  std::unique_ptr<SimulatedController> controller;
+  std::atomic<bool> stop{false};
+  SimSessionSummary summary;
+  std::thread controller_thread;
+
+  Session(Version v, int rm, int period_ms, double session_s, double drop_after_s = -1) {
+    CellSettings cs = CellSettings::builtin();
+    cs.period_s = period_ms * 1e-3;
+    cs.tool = ToolMount::Flange;
+    std::string error;
+    cell = SimulatedCell::create(RobotDescription::builtin(), cs, named_pose("P3").value(), &error);
+    EXPECT_TRUE(cell) << error;
+    FriLinkSettings ls;
+    ls.version = v;
+    ls.bind_address = kLoopback;
+    ls.port = 0;
+    ls.controller_address = kLoopback;
+    ls.await_s = 5;
+    ls.receive_timeout_periods = 50;  // a loaded 2-core test machine: losing the link is tested on purpose
+    link = std::make_unique<FriLink>(ls);
+    EXPECT_TRUE(link->start(&error)) << error;
+    SimControllerSettings ss;
+    ss.version = v;
+    ss.local = {kLoopback, 0};
+    ss.client = {kLoopback, link->local_port()};
+    ss.send_period_ms = period_ms;
+    ss.receive_multiplier = rm;
+    ss.ready_after = 5;
+    ss.excellent_after = 20;
+    ss.commanding_after = 5;
+    ss.active_after = 3;
+    ss.idle_after_missed = drop_after_s >= 0 ? 10 : 100000;  // only lost on purpose
+    ss.session_s = session_s;
+    ss.drop_replies_after_s = drop_after_s;
+    controller = std::make_unique<SimulatedController>(*cell, ss);
+    EXPECT_TRUE(controller->open(&error)) << error;
+    controller_thread = std::thread([this] { summary = controller->run(stop); });
+  }
+  ~Session() {
+    stop = true;
+    if (controller_thread.joinable()) controller_thread.join();
+    link->stop();
+  }
+  void join() { controller_thread.join(); }
+};
+
+struct Param {
+  Version v;
+  int rm;
+};
+
+class FriSessionTest : public ::testing::TestWithParam<Param> {};
+
+TEST_P(FriSessionTest, WalksAllStatesAndEndsWithIdle) {
+  const Param p = GetParam();
+  Session s(p.v, p.rm, 2, 1.0);
+  RobotState st;
+  std::vector<SessionState> order;
+  JointVector first_q = JointVector::Zero();
+  bool have_first = false;
+  int commands = 0;
+  double max_step = 0;
+  JointVector previous = JointVector::Zero();
+  while (s.link->receive(st)) {
+    if (order.empty() || order.back() != st.session) order.push_back(st.session);
+    if (!have_first) {
+      first_q = st.q_rad;
+      have_first = true;
+      previous = st.q_commanded_rad;
+    }
+    // A slow move on joint 1 while commanding: 0.05 rad/s, well inside v_max.
+    RobotCommand c;
+    c.q_rad = previous;
+    if (st.session == SessionState::CommandingActive) c.q_rad[0] += 0.05 * s.link->period_s();
+    max_step = std::max(max_step, (c.q_rad - previous).cwiseAbs().maxCoeff());
+    previous = c.q_rad;
+    s.link->send(c);
+    ++commands;
+  }
+  s.join();
+  EXPECT_NE(s.link->last_error().find("IDLE"), std::string::npos) << s.link->last_error();
+  const std::vector<SessionState> expected = {SessionState::MonitoringWait, SessionState::MonitoringReady,
+                                              SessionState::CommandingWait, SessionState::CommandingActive};
+  // The states in the order they first appeared (a reply late on a loaded machine may send
+  // MONITORING_READY back to WAIT for a moment), and commanding held to the end.
+  std::vector<SessionState> first;
+  for (SessionState x : order)
+    if (std::find(first.begin(), first.end(), x) == first.end()) first.push_back(x);
+  EXPECT_EQ(first, expected);
+  EXPECT_EQ(order.back(), SessionState::CommandingActive);
+  EXPECT_EQ(s.summary.end, "duration");
+  EXPECT_TRUE(s.summary.cell_stop.empty()) << s.summary.cell_stop;  // no command refused
+  // The multiplier: the link answered one message in rm.
+  const FriLinkStats stats = s.link->stats();
+  EXPECT_NEAR(static_cast<double>(stats.answered), static_cast<double>(stats.received) / p.rm, 1.0);
+  EXPECT_DOUBLE_EQ(s.link->period_s(), 0.002 * p.rm);
+  // The arm moved joint 1 as commanded, through FRI.
+  EXPECT_GT(st.q_rad[0] - first_q[0], 0.005);
+  EXPECT_EQ(stats.dropped_malformed, 0u);
+}
+
+TEST_P(FriSessionTest, RepliesLostOnPurposeEndTheSessionAndLatchLinkLost) {
+  const Param p = GetParam();
+  Session s(p.v, p.rm, 2, 0, 0.6);
+  Supervisor supervisor(RobotDescription::builtin(), SupervisorSettings{});
+  RobotState st;
+  bool commanding_reached = false;
+  while (s.link->receive(st)) {
+    commanding_reached |= st.session == SessionState::CommandingActive;
+    supervisor.check_state(st, Wrench::Zero());
+    s.link->send(RobotCommand{st.q_commanded_rad, false});
+  }
+  supervisor.link_lost();  // what the caller does with receive() == false
+  s.join();
+  EXPECT_TRUE(commanding_reached);
+  EXPECT_EQ(s.summary.end, "replies missing");
+  EXPECT_GT(s.summary.replies_ignored, 0u);
+  EXPECT_NE(s.link->last_error().find("IDLE"), std::string::npos) << s.link->last_error();
+  // The quality fell before the end: the last state the loop saw was no longer EXCELLENT.
+  EXPECT_LT(static_cast<int>(st.quality), static_cast<int>(ConnectionQuality::Excellent));
+  EXPECT_TRUE(supervisor.stopped());
+  EXPECT_TRUE(supervisor.reason() == StopReason::LinkLost || supervisor.reason() == StopReason::ConnectionQuality)
+      << code_name(supervisor.reason());
+  // No acknowledge while the link is gone.
+  std::string why;
+  EXPECT_FALSE(supervisor.acknowledge(st, &why));
+}
+
+INSTANTIATE_TEST_SUITE_P(VersionsAndMultipliers, FriSessionTest,
+                         ::testing::Values(Param{Version::V1_15, 1}, Param{Version::V1_15, 2}, Param{Version::V2_7, 1},
+                                           Param{Version::V2_7, 2}),
+                         [](const auto& info) {
+                           return std::string(info.param.v == Version::V2_7 ? "v2_7" : "v1_15") + "_rm" +
+                                  std::to_string(info.param.rm);
+                         });
+
+}  // namespace
+}  // namespace capek::fri
