@@ -1,1 +1,2 @@
 add_subdirectory(capek)
+add_subdirectory(capek-sim)

@@ -51,3 +51,10 @@ add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/
 target_link_libraries(capek_fri_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_fri_tests PRIVATE fri)
 gtest_discover_tests(capek_fri_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+add_executable(capek_fri_process_tests fri/test_fri_process.cpp)
+target_link_libraries(capek_fri_process_tests PRIVATE capek_core capek_test_support GTest::gtest_main)
+target_include_directories(capek_fri_process_tests PRIVATE fri)
+target_compile_definitions(capek_fri_process_tests PRIVATE CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>"
+                                                          CAPEK_EXE="$<TARGET_FILE:capek>")
+add_dependencies(capek_fri_process_tests capek-sim capek)
+gtest_discover_tests(capek_fri_process_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

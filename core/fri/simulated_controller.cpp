@@ -24,6 +24,7 @@ std::string SimControllerSettings::validate() const {
     return "session thresholds must be ready ≥ 1, excellent ≥ ready, commanding and active ≥ 0";
   if (fair_after_missed < 1 || poor_after_missed < fair_after_missed || idle_after_missed < poor_after_missed)
     return "missed-reply thresholds must be 1 ≤ fair ≤ poor ≤ idle";
+  if (!(await_s > 0)) return "the await time must be positive";
   if (idle_messages < 1) return "at least one IDLE message ends a session";
   return {};
 }
@@ -94,7 +95,7 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
       if (got) {
         ++good;
         missed = 0;
-      } else {
+      } else if (sum.replies > 0) {  // before the client's first reply there is no session to lose
         ++missed;
         ++sum.missed;
         if (missed >= settings_.fair_after_missed) good = 0;
@@ -132,6 +133,7 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (stop.load()) sum.end = "stopped";
     if (missed >= settings_.idle_after_missed) sum.end = "replies missing";
+    if (sum.replies == 0 && elapsed >= settings_.await_s) sum.end = "no client";
     if (settings_.session_s > 0 && elapsed >= settings_.session_s) sum.end = "duration";
     if (!sum.end.empty()) break;
 

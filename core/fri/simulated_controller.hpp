@@ -30,6 +30,7 @@ struct SimControllerSettings {
   int poor_after_missed = 5;           // → POOR
   int idle_after_missed = 10;          // missing replies in a row → the session ends (IDLE)
   int idle_messages = 3;               // IDLE messages sent at the end of a session
+  double await_s = 30;                 // for the client's first reply (missing ones count after it)
   double session_s = 0;                // > 0: the application ends the session after this long
   double drop_replies_after_s = -1;    // test switch: ≥ 0 ignores every reply after this long
 
@@ -39,7 +40,7 @@ struct SimControllerSettings {
 struct SimSessionSummary {
   std::uint64_t messages = 0, replies = 0, replies_ignored = 0, malformed = 0, missed = 0;
   std::array<bool, 5> states_seen{};  // by SessionState value
-  std::string end;                    // "duration", "replies missing", "stopped"
+  std::string end;                    // "duration", "replies missing", "no client", "stopped"
   std::string cell_stop;              // the cell's own stop reason, if it stopped (a refused command)
 };
 

@@ -1,0 +1,179 @@
+// capek-sim: the simulated cell as a KUKA controller with an FRI joint-overlay application.
+// It sends monitoring messages every period to the FRI client (--client), walks the session
+// through its states while the client answers, and ends it (IDLE) when the replies stop, the
+// session's time is up or on SIGINT/SIGTERM. A JSON summary of the session goes to stdout.
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "config/named_poses.hpp"
+#include "fri/simulated_controller.hpp"
+#include "util/json_writer.hpp"
+
+namespace {
+
+constexpr const char* kHelp =
+    R"(capek-sim — the simulated cell served over KUKA FRI (a cabinet with a joint-overlay app)
+
+Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.15|2.7] [--seed N]
+                 [--receive-multiplier N] [--pose NAME] [--tool none|flange|brush]
+                 [--session-s S] [--drop-replies-after S] [--idle-after-missed N] [--await-s S]
+
+  --port N                 the controller's own UDP port (0: any free one)            [30200]
+  --client HOST:PORT       the FRI client's address (FriLink's bound port)            [127.0.0.1:30200]
+  --period-ms N            sendPeriod, 1–10 ms                                        [10]
+  --fri V                  protocol: 1.15 (also 1.14, 1.16: bare) or 2.7 (length+CRC) [1.15]
+  --receive-multiplier N   the client answers every N-th message                      [1]
+  --pose NAME              the start pose (resources/poses.yaml)                      [P3]
+  --tool T                 what is mounted on the flange                              [flange]
+  --session-s S            end the session (IDLE) after S seconds; 0 = run until a signal
+  --drop-replies-after S   test switch: ignore every reply after S seconds
+  --idle-after-missed N    missing replies in a row that end the session             [10]
+  --await-s S              how long to wait for the client's first reply              [30]
+  --seed N                 the cell's noise seed
+Exit codes: 0 session ended, 1 run-time failure, 2 bad arguments.
+)";
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) {
+  g_stop = true;
+}
+
+struct Usage {
+  std::string what;
+};
+
+[[noreturn]] void fail(const std::string& arg, const std::string& what) {
+  throw Usage{arg + ": " + what};
+}
+
+long long integer(const std::string& arg, const std::string& v, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long x = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno != 0 || x < lo || x > hi)
+    fail(arg, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
+  return x;
+}
+
+double number(const std::string& arg, const std::string& v, double lo, double hi) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !(x >= lo && x <= hi))
+    fail(arg, "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
+  return x;
+}
+
+int run(const std::vector<std::string>& args) {
+  using namespace capek;
+  using namespace capek::fri;
+  SimControllerSettings s;
+  CellSettings cell_settings = CellSettings::builtin();
+  cell_settings.tool = ToolMount::Flange;
+  std::string pose = "P3";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (i + 1 >= args.size()) fail(a, a.rfind("--", 0) == 0 ? "expects a value" : "unexpected argument");
+    const std::string& v = args[++i];
+    if (a == "--port") {
+      s.local.port = static_cast<std::uint16_t>(integer(a, v, 0, 65535));
+    } else if (a == "--client") {
+      std::string error;
+      if (!parse_endpoint(v, 30200, s.client, &error)) fail(a, error);
+    } else if (a == "--period-ms") {
+      s.send_period_ms = static_cast<int>(integer(a, v, 1, 10));
+    } else if (a == "--fri") {
+      if (v == "1.14" || v == "1.15" || v == "1.16")
+        s.version = Version::V1_15;
+      else if (v == "2.7")
+        s.version = Version::V2_7;
+      else
+        fail(a, "expected 1.14, 1.15, 1.16 or 2.7, got '" + v + "'");
+    } else if (a == "--seed") {
+      cell_settings.seed = static_cast<std::uint64_t>(integer(a, v, 0, (1LL << 53)));
+    } else if (a == "--receive-multiplier") {
+      s.receive_multiplier = static_cast<int>(integer(a, v, 1, 100));
+    } else if (a == "--pose") {
+      if (!named_pose(v)) fail(a, "unknown pose '" + v + "'");
+      pose = v;
+    } else if (a == "--tool") {
+      if (v == "none")
+        cell_settings.tool = ToolMount::None;
+      else if (v == "flange")
+        cell_settings.tool = ToolMount::Flange;
+      else if (v == "brush")
+        cell_settings.tool = ToolMount::Brush;
+      else
+        fail(a, "expected none, flange or brush, got '" + v + "'");
+    } else if (a == "--session-s") {
+      s.session_s = number(a, v, 0, 86400);
+    } else if (a == "--drop-replies-after") {
+      s.drop_replies_after_s = number(a, v, 0, 86400);
+    } else if (a == "--await-s") {
+      s.await_s = number(a, v, 0.001, 86400);
+    } else if (a == "--idle-after-missed") {
+      s.idle_after_missed = static_cast<int>(integer(a, v, 1, 1000000));
+      if (s.poor_after_missed > s.idle_after_missed) s.poor_after_missed = s.idle_after_missed;
+      if (s.fair_after_missed > s.poor_after_missed) s.fair_after_missed = s.poor_after_missed;
+    } else {
+      fail(a, "unknown option (see capek-sim --help)");
+    }
+  }
+  if (const std::string problem = s.validate(); !problem.empty()) fail("settings", problem);
+  cell_settings.period_s = s.send_period_ms * 1e-3;
+
+  std::string error;
+  auto cell = SimulatedCell::create(RobotDescription::builtin(), cell_settings, named_pose(pose).value(), &error);
+  if (!cell) throw std::runtime_error(error);
+  SimulatedController controller(*cell, s);
+  if (!controller.open(&error)) throw std::runtime_error(error);
+  std::fprintf(stderr, "capek-sim: FRI %s controller on port %u, sending every %d ms to %s\n", to_string(s.version),
+               controller.local_port(), s.send_period_ms, s.client.to_string().c_str());
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  const SimSessionSummary sum = controller.run(g_stop);
+  static const char* const kStates[] = {"IDLE", "MONITORING_WAIT", "MONITORING_READY", "COMMANDING_WAIT",
+                                        "COMMANDING_ACTIVE"};
+  std::string states = "[";
+  for (int k = 1; k < 5; ++k)
+    if (sum.states_seen[k]) states += std::string(states.size() > 1 ? "," : "") + "\"" + kStates[k] + "\"";
+  states += "]";
+  std::printf(
+      "{\"end\": %s, \"messages\": %llu, \"replies\": %llu, \"replies_ignored\": %llu, \"missed\": %llu, "
+      "\"malformed\": %llu, \"states\": %s, \"cell_stop\": %s, \"q_rad\": [",
+      JsonWriter::quote(sum.end).c_str(), static_cast<unsigned long long>(sum.messages),
+      static_cast<unsigned long long>(sum.replies), static_cast<unsigned long long>(sum.replies_ignored),
+      static_cast<unsigned long long>(sum.missed), static_cast<unsigned long long>(sum.malformed), states.c_str(),
+      JsonWriter::quote(sum.cell_stop).c_str());
+  for (int i = 0; i < 7; ++i) std::printf("%s%.9g", i ? ", " : "", cell->state().q_rad[i]);
+  std::printf("]}\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const Usage& u) {
+    std::fprintf(stderr, "capek-sim: %s\n", u.what.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "capek-sim: %s\n", e.what());
+    return 1;
+  }
+}
