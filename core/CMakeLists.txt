@@ -48,6 +48,8 @@ add_library(capek_core STATIC
   fri/fri_state_map.cpp
   fri/udp_socket.cpp
   fri/simulated_controller.cpp
+  fri/fri_session.cpp
+  fri/realtime.cpp
   config/named_poses.cpp
   config/robot_yaml.cpp
   config/yaml_reader.cpp

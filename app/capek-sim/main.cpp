@@ -23,6 +23,7 @@ constexpr const char* kHelp =
 Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.15|2.7] [--seed N]
                  [--receive-multiplier N] [--pose NAME] [--tool none|flange|brush]
                  [--session-s S] [--drop-replies-after S] [--idle-after-missed N] [--await-s S]
+                 [--rt-priority N]
 
   --port N                 the controller's own UDP port (0: any free one)            [30200]
   --client HOST:PORT       the FRI client's address (FriLink's bound port)            [127.0.0.1:30200]
@@ -36,6 +37,8 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
   --idle-after-missed N    missing replies in a row that end the session             [10]
   --await-s S              how long to wait for the client's first reply              [30]
   --seed N                 the cell's noise seed
+  --rt-priority N          SCHED_FIFO priority of the controller thread, 0 = normal    [80]
+                           (used where the system allows it, else normal priority)
 Exit codes: 0 session ended, 1 run-time failure, 2 bad arguments.
 )";
 
@@ -75,6 +78,7 @@ int run(const std::vector<std::string>& args) {
   SimControllerSettings s;
   CellSettings cell_settings = CellSettings::builtin();
   cell_settings.tool = ToolMount::Flange;
+  s.realtime_priority = 80;
   std::string pose = "P3";
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -118,6 +122,8 @@ int run(const std::vector<std::string>& args) {
       s.session_s = number(a, v, 0, 86400);
     } else if (a == "--drop-replies-after") {
       s.drop_replies_after_s = number(a, v, 0, 86400);
+    } else if (a == "--rt-priority") {
+      s.realtime_priority = static_cast<int>(integer(a, v, 0, 99));
     } else if (a == "--await-s") {
       s.await_s = number(a, v, 0.001, 86400);
     } else if (a == "--idle-after-missed") {

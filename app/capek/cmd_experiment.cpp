@@ -1,11 +1,15 @@
 // capek experiment NAME …: the thesis experiments as procedures on the simulated cell.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "commands.hpp"
 #include "config/named_poses.hpp"
 #include "control/builtin_tools.hpp"
 #include "experiments/simulated_force.hpp"
+#include "fri/fri_session.hpp"
+#include "fri/realtime.hpp"
 #include "sim/sim_link.hpp"
 #include "util/json_writer.hpp"
 #include "util/text_file.hpp"
@@ -65,6 +69,21 @@ int simulated_force(Args& args, const std::vector<std::string>& command_line) {
   CellSettings cell_settings = CellSettings::builtin();
   cell_settings.tool = ToolMount::Flange;  // thesis 9.4: the extended flange, no brush
   if (const auto seed = args.integer("--seed", 0, (1LL << 53))) cell_settings.seed = static_cast<std::uint64_t>(*seed);
+  // --robot HOST[:PORT]: the real robot (or capek-sim) over FRI instead of the embedded cell.
+  const auto robot_arg = args.value("--robot");
+  fri::Version fri_version = fri::Version::V1_15;
+  if (const auto v = args.value("--fri")) {
+    if (!robot_arg) args.fail("--fri: only with --robot");
+    if (*v == "2.7")
+      fri_version = fri::Version::V2_7;
+    else if (*v != "1.14" && *v != "1.15" && *v != "1.16")
+      args.fail("--fri: expected 1.14, 1.15, 1.16 or 2.7, got '" + *v + "'");
+  }
+  fri::FriLinkSettings fri_settings;
+  if (robot_arg) {
+    std::string why;
+    if (!fri::robot_link_settings(*robot_arg, fri_version, fri_settings, &why)) args.fail("--robot: " + why);
+  }
   const auto out = args.value("--out");
   if (!out) args.fail("--out DIR is required");
   args.finish();
@@ -73,10 +92,28 @@ int simulated_force(Args& args, const std::vector<std::string>& command_line) {
 
   const RobotDescription& robot = RobotDescription::builtin();
   std::string error;
-  auto cell = SimulatedCell::create(robot, cell_settings, named_pose("P3").value(), &error);
-  if (!cell) args.fail(error);
+  std::unique_ptr<SimulatedCell> cell;
+  std::unique_ptr<RobotLink> link;
+  if (robot_arg) {
+    // The robot must stand at P3 (capek-sim --pose P3); the session is held until commanding.
+    fri_settings.expected_period_s = settings.period_s;
+    // The link's thread above the loop, the loop above everything else, where allowed.
+    fri_settings.realtime_priority = 80;
+    fri::try_realtime_priority(70);
+    auto fri_link = std::make_unique<fri::FriLink>(fri_settings);
+    if (!fri_link->start(&error)) throw std::runtime_error(error);
+    RobotState first;
+    if (!fri::hold_until_commanding(*fri_link, first, 60, &error)) throw std::runtime_error(error);
+    if (std::abs(fri_link->period_s() - settings.period_s) > 1e-9)
+      throw std::runtime_error("the robot's period " + std::to_string(fri_link->period_s()) +
+                               " s differs from the controller's " + std::to_string(settings.period_s) + " s");
+    link = std::move(fri_link);
+  } else {
+    cell = SimulatedCell::create(robot, cell_settings, named_pose("P3").value(), &error);
+    if (!cell) args.fail(error);
+    link = std::make_unique<SimLink>(*cell, false);
+  }
   const ToolDescription tool = *builtin_tool("flange");
-  SimLink link(*cell, false);
   RunMeta meta = run_meta("capek experiment simulated-force", command_line, cell_settings.seed, settings.period_s,
                           robot.name, tool.name);
   meta.controller_mode = to_string(settings.mode);
@@ -86,7 +123,8 @@ int simulated_force(Args& args, const std::vector<std::string>& command_line) {
   std::error_code ec;
   std::filesystem::create_directories(*out, ec);
   if (ec) throw std::runtime_error("cannot create " + *out + ": " + ec.message());
-  const SimulatedForceResult r = run_simulated_force(link, robot, settings, tool, p, *out, meta);
+  if (robot_arg) meta.extra.emplace_back("robot_link", JsonWriter::quote(link->description()));
+  const SimulatedForceResult r = run_simulated_force(*link, robot, settings, tool, p, *out, meta);
   std::printf("%s", read_text_file(*out + "/summary.json").value_or("{}\n").c_str());
   return r.completed ? 0 : 1;
 }

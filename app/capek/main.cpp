@@ -23,8 +23,9 @@ Commands:
                                  (SOURCE: smartpad, external, external-a, external-b, partner; released at T2)
   experiment --list              the experiments, one line each
   experiment simulated-force --axis x|y|z [--force N] [--stiffness K] [--mode thesis|robust]
-      [--hold S] [--settings CONTROLLER.yaml] [--seed N] --out DIR
+      [--hold S] [--settings CONTROLLER.yaml] [--seed N] [--robot HOST[:PORT] [--fri 1.15|2.7]] --out DIR
                                  thesis 9.4 on the simulated cell → samples.csv, meta.json, summary.json
+                                 (--robot: over FRI to the controller HOST, FriLink bound to PORT [30200])
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   help, --help                   this text

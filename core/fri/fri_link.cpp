@@ -6,6 +6,7 @@
 
 #include "fri/fri_codec.hpp"
 #include "fri/fri_state_map.hpp"
+#include "fri/realtime.hpp"
 
 namespace capek::fri {
 namespace {
@@ -85,6 +86,10 @@ void FriLink::reopen() {
 }
 
 void FriLink::run() {
+  if (settings_.realtime_priority > 0 && try_realtime_priority(settings_.realtime_priority)) {
+    std::lock_guard lock(mutex_);
+    stats_.realtime = true;
+  }
   std::array<std::uint8_t, kMaxDatagram + 1> buffer{};
   std::int64_t wait_from_ns = now_ns(), last_rx_ns = 0;
   // reopen() clears the end at once; the thread's own session state follows here.

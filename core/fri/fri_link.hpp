@@ -38,6 +38,7 @@ struct FriLinkSettings {
   int receive_timeout_periods = 3;       // silence longer than this many periods ends the link
   double reply_deadline_fraction = 0.8;  // of the period: the loop's command later than this → hold
   double expected_period_s = 0.01;       // period_s() until the controller has told its own
+  int realtime_priority = 0;             // > 0: the thread asks for SCHED_FIFO at this priority
 };
 
 // Reply latency: receipt of the monitoring message → reply sent, 1 µs bins to 2 ms.
@@ -56,6 +57,7 @@ struct FriLinkStats {
   std::uint64_t dropped_malformed = 0;
   std::uint64_t late_commands = 0;  // the loop missed the reply deadline: the hold was sent
   std::uint64_t sessions = 0;       // sessions seen (non-IDLE after IDLE or start)
+  bool realtime = false;            // the thread runs at SCHED_FIFO
   SessionState session = SessionState::Idle;
   LatencyHistogram latency;
 };

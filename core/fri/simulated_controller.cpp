@@ -5,6 +5,7 @@
 
 #include "fri/fri_codec.hpp"
 #include "fri/fri_state_map.hpp"
+#include "fri/realtime.hpp"
 
 namespace capek::fri {
 namespace {
@@ -69,6 +70,7 @@ void SimulatedController::send_monitor(SessionState session, ConnectionQuality q
 
 SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
   SimSessionSummary sum;
+  if (settings_.realtime_priority > 0) try_realtime_priority(settings_.realtime_priority);
   const double period_s = settings_.send_period_ms * 1e-3;
   const int rm = settings_.receive_multiplier;
   const double unix_t0 =

@@ -32,6 +32,7 @@ struct SimControllerSettings {
   int idle_messages = 3;               // IDLE messages sent at the end of a session
   double await_s = 30;                 // for the client's first reply (missing ones count after it)
   double session_s = 0;                // > 0: the application ends the session after this long
+  int realtime_priority = 0;           // > 0: run() asks for SCHED_FIFO at this priority
   double drop_replies_after_s = -1;    // test switch: ≥ 0 ignores every reply after this long
 
   std::string validate() const;  // the first problem, "" when usable

@@ -4,8 +4,14 @@
 
 #include <signal.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <optional>
+#include <sstream>
 
 #include "child_process.hpp"
 #include "fri/fri_link.hpp"
@@ -112,6 +118,105 @@ TEST_P(FriProcessTest, RepliesLostOnPurposeEndTheSession) {
 
 INSTANTIATE_TEST_SUITE_P(Versions, FriProcessTest, ::testing::Values(Version::V1_15, Version::V2_7),
                          [](const auto& info) { return info.param == Version::V2_7 ? "v2_7" : "v1_15"; });
+
+// A UDP port that was free a moment ago, for a process that binds it itself.
+std::uint16_t free_udp_port() {
+  UdpSocket probe;
+  std::string error;
+  EXPECT_TRUE(probe.open({kLoopback, 0}, &error)) << error;
+  return probe.local_port();
+}
+
+std::optional<JsonValue> read_summary(const std::string& dir) {
+  std::ifstream f(dir + "/summary.json");
+  std::stringstream s;
+  s << f.rdbuf();
+  return JsonValue::parse(s.str());
+}
+
+std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("capek-fri-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+// thesis 9.4 over FRI (capek-sim ↔ capek --robot) against the embedded cell: the same
+// deflections and time constants within the cell's noise.
+TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
+  const std::string embedded = temp_dir("embedded"), over_fri = temp_dir("fri");
+  const std::vector<std::string> common = {"experiment", "simulated-force", "--axis", "y", "--hold",
+                                           "1.5",        "--seed",          "5"};
+  auto args = common;
+  args.insert(args.end(), {"--out", embedded});
+  const auto e = capek::testing::run_process(CAPEK_EXE, args);
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+
+  const std::uint16_t port = free_udp_port();
+  const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
+  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
+                                   "--fri", fri, "--seed", "5", "--tool", "flange", "--pose", "P3"});
+  args = common;
+  args.insert(args.end(), {"--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--out", over_fri});
+  const auto f = capek::testing::run_process(CAPEK_EXE, args);
+  EXPECT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
+
+  const auto se = read_summary(embedded), sf = read_summary(over_fri);
+  ASSERT_TRUE(se && sf);
+  ASSERT_TRUE((*sf)["completed"].as_bool()) << f.out;
+  ASSERT_EQ((*se)["steps"].size(), 4u);
+  ASSERT_EQ((*sf)["steps"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE((*se)["steps"][k]["step"].as_string());
+    // 25 N on 1000 N/m is 25 mm; the sensor noise moves the settled value by a few tenths.
+    EXPECT_NEAR((*sf)["steps"][k]["deflection_m"].as_number(), (*se)["steps"][k]["deflection_m"].as_number(), 1e-3);
+    if (k % 2 == 0) {
+      const double te = (*se)["steps"][k]["time_constant_s"].as_number();
+      EXPECT_NEAR((*sf)["steps"][k]["time_constant_s"].as_number(), te, 0.2 * te);
+    }
+  }
+  std::filesystem::remove_all(embedded);
+  std::filesystem::remove_all(over_fri);
+}
+
+// Replies lost on purpose while the experiment runs: the loop stops (quality, then the session's
+// end) and the experiment ends aborted, saying why.
+TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
+  const std::string dir = temp_dir("lost");
+  const std::uint16_t port = free_udp_port();
+  const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
+  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
+                                   "--fri", fri, "--tool", "flange", "--drop-replies-after", "2.5"});
+  const auto f =
+      capek::testing::run_process(CAPEK_EXE, {"experiment", "simulated-force", "--axis", "x", "--hold", "2", "--robot",
+                                              "127.0.0.1:" + std::to_string(port), "--fri", fri, "--out", dir});
+  EXPECT_EQ(f.exit_code, 1) << f.err;
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  const auto s = read_summary(dir);
+  ASSERT_TRUE(s);
+  EXPECT_FALSE((*s)["completed"].as_bool());
+  EXPECT_TRUE((*s)["aborted"].as_bool());
+  const std::string why = (*s)["abort_reason"].as_string();
+  EXPECT_TRUE(why.find("quality") != std::string::npos || why.find("IDLE") != std::string::npos) << why;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--robot", "127.0.0.1:0"}, "--robot"},
+      {{"--robot", ""}, "--robot"},
+      {{"--fri", "2.7"}, "--fri"},  // only with --robot
+      {{"--robot", "127.0.0.1", "--fri", "9"}, "--fri"},
+  };
+  for (const auto& [extra, named] : cases) {
+    std::vector<std::string> args = {"experiment", "simulated-force", "--axis", "x", "--out", "/nonexistent/x"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = capek::testing::run_process(CAPEK_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("capek: experiment: " + named + ": ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
 
 TEST(CapekSimCli, BadArgumentsAreOneLineAndExit2) {
   for (const std::vector<std::string>& args : {std::vector<std::string>{"--period-ms", "0"},

@@ -1,0 +1,31 @@
+#include "fri/fri_session.hpp"
+
+#include <chrono>
+
+namespace capek::fri {
+
+bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& out, std::string* error) {
+  Endpoint e;
+  if (!parse_endpoint(robot, 30200, e, error)) return false;
+  out.version = v;
+  out.controller_address = e.address;
+  out.port = e.port;
+  out.bind_address = 0;
+  return true;
+}
+
+bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s, std::string* error) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (link.receive(state)) {
+    link.send(RobotCommand{state.q_commanded_rad, state.brush_output});
+    if (state.session == SessionState::CommandingActive) return true;
+    if (std::chrono::steady_clock::now() > until) {
+      if (error) *error = "FRI: the session did not reach COMMANDING_ACTIVE within " + std::to_string(timeout_s) + " s";
+      return false;
+    }
+  }
+  if (error) *error = link.last_error();
+  return false;
+}
+
+}  // namespace capek::fri

@@ -1,0 +1,20 @@
+#pragma once
+// Connecting to a robot over FRI the way the CLI and the console do: `--robot HOST[:PORT]`
+// names the controller (datagrams from elsewhere are dropped) and the local port FriLink
+// binds; then the caller holds the robot until the session is commanding.
+#include <memory>
+#include <string>
+
+#include "fri/fri_link.hpp"
+
+namespace capek::fri {
+
+// Parses HOST[:PORT] into link settings (the port defaults to 30200). False with the reason.
+bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& out, std::string* error);
+
+// Receives and answers with a hold (the controller's own commanded position) until the
+// session reaches COMMANDING_ACTIVE; `state` is then its first commanding state, already
+// answered. False with the link's error when the session ends or `timeout_s` passes first.
+bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s, std::string* error);
+
+}  // namespace capek::fri

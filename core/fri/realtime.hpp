@@ -1,0 +1,11 @@
+#pragma once
+// FRI's deadlines are a period (1–10 ms): on a loaded machine a thread of normal priority can
+// be kept off the CPU for longer than that. SCHED_FIFO where the system allows it (root or
+// CAP_SYS_NICE); every thread that uses it blocks on I/O between its short bursts of work.
+namespace capek::fri {
+
+// The calling thread to SCHED_FIFO at `priority` (1–99). False, and nothing changes, when
+// the system refuses; callers go on at normal priority.
+bool try_realtime_priority(int priority);
+
+}  // namespace capek::fri
