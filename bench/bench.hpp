@@ -10,5 +10,6 @@ int run_ik(const std::vector<std::string>& args);
 int run_kinematics(const std::vector<std::string>& args);
 int run_sim(const std::vector<std::string>& args);
 int run_loop(const std::vector<std::string>& args);
+int run_fri(const std::vector<std::string>& args);
 
 }  // namespace capek::bench

@@ -19,6 +19,9 @@ Usage: capek-bench NAME [OPTIONS]
   kinematics [--json] [--seed S]       FK + flange Jacobian + damped pseudo-inverses vs KDL FK + Jacobian
   sim [--seconds S] [--json]           the simulated cell free-running, brush on the shoe, vs bare MuJoCo
   loop [--json]                        one control cycle, robust mode, beside the thesis mode
+  fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json]
+                                       FRI reply latency and missed periods on loopback (default 1 ms,
+                                       60 s) vs a bare UDP responder
   help, --help                         this text
 
 --json prints exactly one JSON object. Exit codes: 0 success, 1 run-time failure, 2 bad arguments.
@@ -29,7 +32,7 @@ Usage: capek-bench NAME [OPTIONS]
 int main(int argc, char** argv) {
   using namespace capek::bench;
   if (argc < 2) {
-    std::fputs("capek-bench: missing benchmark name: ik, kinematics, sim or loop (see capek-bench --help)\n", stderr);
+    std::fputs("capek-bench: missing benchmark name: ik, kinematics, sim, loop or fri (see capek-bench --help)\n", stderr);
     return 2;
   }
   const std::string name = argv[1];
@@ -43,7 +46,8 @@ int main(int argc, char** argv) {
     if (name == "kinematics") return run_kinematics(args);
     if (name == "sim") return run_sim(args);
     if (name == "loop") return run_loop(args);
-    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics, sim or loop)");
+    if (name == "fri") return run_fri(args);
+    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics, sim, loop or fri)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek-bench %s: %s\n", name.c_str(), e.what());
     return 2;

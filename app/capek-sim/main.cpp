@@ -160,11 +160,11 @@ int run(const std::vector<std::string>& args) {
   states += "]";
   std::printf(
       "{\"end\": %s, \"messages\": %llu, \"replies\": %llu, \"replies_ignored\": %llu, \"missed\": %llu, "
-      "\"malformed\": %llu, \"states\": %s, \"cell_stop\": %s, \"q_rad\": [",
+      "\"malformed\": %llu, \"overruns\": %llu, \"states\": %s, \"cell_stop\": %s, \"q_rad\": [",
       JsonWriter::quote(sum.end).c_str(), static_cast<unsigned long long>(sum.messages),
       static_cast<unsigned long long>(sum.replies), static_cast<unsigned long long>(sum.replies_ignored),
-      static_cast<unsigned long long>(sum.missed), static_cast<unsigned long long>(sum.malformed), states.c_str(),
-      JsonWriter::quote(sum.cell_stop).c_str());
+      static_cast<unsigned long long>(sum.missed), static_cast<unsigned long long>(sum.malformed),
+      static_cast<unsigned long long>(sum.overruns), states.c_str(), JsonWriter::quote(sum.cell_stop).c_str());
   for (int i = 0; i < 7; ++i) std::printf("%s%.9g", i ? ", " : "", cell->state().q_rad[i]);
   std::printf("]}\n");
   return 0;

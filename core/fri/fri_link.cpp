@@ -86,6 +86,7 @@ void FriLink::reopen() {
 }
 
 void FriLink::run() {
+  if (settings_.cpu >= 0) try_pin_to_cpu(settings_.cpu);
   if (settings_.realtime_priority > 0 && try_realtime_priority(settings_.realtime_priority)) {
     std::lock_guard lock(mutex_);
     stats_.realtime = true;

@@ -39,6 +39,8 @@ struct FriLinkSettings {
   double reply_deadline_fraction = 0.8;  // of the period: the loop's command later than this → hold
   double expected_period_s = 0.01;       // period_s() until the controller has told its own
   int realtime_priority = 0;             // > 0: the thread asks for SCHED_FIFO at this priority
+  int cpu = -1;                          // ≥ 0: the thread runs on this CPU only (with the loop's: the
+                                         // hand-off then needs no cross-CPU wake-up)
 };
 
 // Reply latency: receipt of the monitoring message → reply sent, 1 µs bins to 2 ms.

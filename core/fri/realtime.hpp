@@ -8,4 +8,9 @@ namespace capek::fri {
 // the system refuses; callers go on at normal priority.
 bool try_realtime_priority(int priority);
 
+// The calling thread onto one CPU. False, and nothing changes, when that CPU is not available.
+bool try_pin_to_cpu(int cpu);
+// The highest-numbered CPU this process may use (0 on a single CPU).
+int last_cpu();
+
 }  // namespace capek::fri

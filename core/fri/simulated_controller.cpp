@@ -91,6 +91,41 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
   JointVector ramp_from = cmd.q_rad, target = cmd.q_rad;
   int ramp_k = rm;
 
+  // One datagram from the client, if one comes within timeout_us; false when none did.
+  const auto receive_one = [&](long timeout_us) {
+    std::array<std::uint8_t, kMaxDatagram + 1> buf{};
+    Endpoint from;
+    const long n = socket_.receive(buf, from, timeout_us);
+    if (n <= 0) return false;
+    if (from.address != settings_.client.address) return true;  // only the configured client is heard
+    CommandMessage c;
+    if (!decode(settings_.version, {buf.data(), static_cast<std::size_t>(std::min<long>(n, buf.size()))}, c)) {
+      ++sum.malformed;
+      return true;
+    }
+    const double t = std::chrono::duration<double>(Clock::now() - start).count();
+    if (settings_.drop_replies_after_s >= 0 && t >= settings_.drop_replies_after_s) {
+      ++sum.replies_ignored;
+      return true;
+    }
+    ++sum.replies;
+    reflected_ = c.header.sequence;
+    // Only the answer to the message that asked for it counts for the quality.
+    if (awaiting && c.header.reflected_sequence == awaiting_sequence) got = true;
+    if (commanding(session) && c.has_command_data && c.q.present) {
+      ramp_from = cmd.q_rad;
+      for (int i = 0; i < kJointCount; ++i) target[i] = c.q.value[i];
+      ramp_k = 0;
+      if (rm == 1) {
+        ramp_k = 1;
+        cmd.q_rad = target;
+      }
+    }
+    bool brush = false;
+    if (commanding(session) && brush_write(c, brush)) cmd.brush_on = brush;
+    return true;
+  };
+
   auto tick = start;
   while (true) {
     if (awaiting) {
@@ -153,41 +188,21 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
       awaiting_sequence = sequence_ - 1;
     }
 
-    // Replies until the next period.
+    // Replies until the next period. A controller that was itself held up (a stall of this
+    // process or of the machine) slips its clock rather than sending a burst the client could
+    // not have answered in time: that is its overrun, not a missed reply.
     tick += period;
+    if (Clock::now() >= tick) {
+      ++sum.overruns;
+      tick = Clock::now() + period;
+    }
     while (true) {
       const auto now = Clock::now();
       if (now >= tick) break;
-      std::array<std::uint8_t, kMaxDatagram + 1> buf{};
-      Endpoint from;
-      const long n =
-          socket_.receive(buf, from, std::chrono::duration_cast<std::chrono::microseconds>(tick - now).count());
-      if (n <= 0) continue;
-      CommandMessage c;
-      if (!decode(settings_.version, {buf.data(), static_cast<std::size_t>(std::min<long>(n, buf.size()))}, c)) {
-        ++sum.malformed;
-        continue;
-      }
-      const double t = std::chrono::duration<double>(Clock::now() - start).count();
-      if (settings_.drop_replies_after_s >= 0 && t >= settings_.drop_replies_after_s) {
-        ++sum.replies_ignored;
-        continue;
-      }
-      ++sum.replies;
-      reflected_ = c.header.sequence;
-      // Only the answer to the message that asked for it counts for the quality.
-      if (awaiting && c.header.reflected_sequence == awaiting_sequence) got = true;
-      if (commanding(session) && c.has_command_data && c.q.present) {
-        ramp_from = cmd.q_rad;
-        for (int i = 0; i < kJointCount; ++i) target[i] = c.q.value[i];
-        ramp_k = 0;
-        if (rm == 1) {
-          ramp_k = 1;
-          cmd.q_rad = target;
-        }
-      }
-      bool brush = false;
-      if (commanding(session) && brush_write(c, brush)) cmd.brush_on = brush;
+      receive_one(std::chrono::duration_cast<std::chrono::microseconds>(tick - now).count());
+    }
+    // What arrived while this thread was late for its tick still arrived in time.
+    while (receive_one(0)) {
     }
   }
   // The end of the session: IDLE, a few times (the client never answers it).

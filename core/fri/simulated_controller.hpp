@@ -40,6 +40,7 @@ struct SimControllerSettings {
 
 struct SimSessionSummary {
   std::uint64_t messages = 0, replies = 0, replies_ignored = 0, malformed = 0, missed = 0;
+  std::uint64_t overruns = 0;         // periods this controller itself started late (its clock slipped)
   std::array<bool, 5> states_seen{};  // by SessionState value
   std::string end;                    // "duration", "replies missing", "no client", "stopped"
   std::string cell_stop;              // the cell's own stop reason, if it stopped (a refused command)

@@ -1,0 +1,201 @@
+// capek-bench fri: FRI on loopback at sendPeriod (1 ms by default): capek-sim's controller in
+// this process sending monitoring messages, FriLink answering with the control loop's command
+// (robust mode at P3). Reply latency is FriLink's own histogram (receipt of the monitoring
+// message → reply sent); "missed" counts the periods whose reply did not reach the controller
+// before its next message. Baseline in the same run: a bare UDP responder answering the same
+// datagrams at once (no codec, no hand-off to a loop thread), measured the same way.
+#include <atomic>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench.hpp"
+#include "bench_common.hpp"
+#include "config/named_poses.hpp"
+#include "control/builtin_tools.hpp"
+#include "fri/fri_codec.hpp"
+#include "fri/fri_link.hpp"
+#include "fri/realtime.hpp"
+#include "fri/simulated_controller.hpp"
+#include "loop/control_loop.hpp"
+#include "util/json_writer.hpp"
+
+namespace capek::bench {
+namespace {
+
+constexpr std::uint32_t kLoopback = 0x0100007f;
+
+struct Figures {
+  double p50 = 0, p999 = 0;
+  std::uint64_t count = 0;
+};
+
+// The same monitoring datagram every period, answered by a bare responder thread.
+Figures baseline(int period_ms, double seconds, fri::Version v) {
+  fri::UdpSocket controller, responder;
+  std::string error;
+  if (!controller.open({kLoopback, 0}, &error) || !responder.open({kLoopback, 0}, &error))
+    throw std::runtime_error(error);
+  std::array<std::uint8_t, fri::kMaxDatagram> monitor{}, reply{};
+  fri::MonitorMessage m;
+  m.has_connection = true;
+  m.session = SessionState::CommandingActive;
+  m.has_monitor_data = m.measured_q.present = m.measured_tau.present = m.external_tau.present = true;
+  const std::size_t n = fri::encode(v, m, monitor);
+  fri::CommandMessage c;
+  c.has_command_data = c.q.present = true;
+  const std::size_t rn = fri::encode(v, c, reply);
+  std::atomic<bool> stop{false};
+  fri::LatencyHistogram h;
+  std::thread t([&] {
+    fri::try_realtime_priority(80);
+    std::array<std::uint8_t, fri::kMaxDatagram + 1> buf{};
+    while (!stop) {
+      fri::Endpoint from;
+      if (responder.receive(buf, from, 20000) <= 0) continue;
+      const auto rx = Clock::now();
+      responder.send({reply.data(), rn}, from);
+      h.add(elapsed_ns(rx, Clock::now()) * 1e-3);
+    }
+  });
+  const auto period = std::chrono::milliseconds(period_ms);
+  auto tick = Clock::now();
+  const auto end = tick + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  std::array<std::uint8_t, fri::kMaxDatagram + 1> buf{};
+  while (Clock::now() < end) {
+    controller.send({monitor.data(), n}, {kLoopback, responder.local_port()});
+    fri::Endpoint from;
+    tick += period;
+    while (Clock::now() < tick)
+      controller.receive(buf, from, std::chrono::duration_cast<std::chrono::microseconds>(tick - Clock::now()).count());
+  }
+  stop = true;
+  t.join();
+  return {h.percentile_us(0.5), h.percentile_us(0.999), h.count};
+}
+
+}  // namespace
+
+int run_fri(const std::vector<std::string>& args) {
+  int period_ms = 1;
+  double seconds = 60;
+  bool json = false;
+  fri::Version version = fri::Version::V1_15;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--json") {
+      json = true;
+    } else if (a == "--period-ms") {
+      period_ms = static_cast<int>(parse_integer(a, option_value(args, i), 1, 10));
+    } else if (a == "--seconds") {
+      seconds = static_cast<double>(parse_integer(a, option_value(args, i), 1, 3600));
+    } else if (a == "--fri") {
+      const std::string& v = option_value(args, i);
+      if (v == "2.7")
+        version = fri::Version::V2_7;
+      else if (v != "1.15")
+        throw UsageError("--fri: expected 1.15 or 2.7, got '" + v + "'");
+    } else {
+      throw UsageError("unknown argument '" + a +
+                       "' (usage: capek-bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json])");
+    }
+  }
+  const Figures base = baseline(period_ms, std::min(seconds, 10.0), version);
+
+  CellSettings cs = CellSettings::builtin();
+  cs.period_s = period_ms * 1e-3;
+  cs.tool = ToolMount::Flange;
+  std::string error;
+  auto cell = SimulatedCell::create(RobotDescription::builtin(), cs, named_pose("P3").value(), &error);
+  if (!cell) throw std::runtime_error(error);
+
+  fri::FriLinkSettings ls;
+  ls.version = version;
+  ls.bind_address = ls.controller_address = kLoopback;
+  ls.port = 0;
+  ls.expected_period_s = cs.period_s;
+  ls.realtime_priority = 80;
+  ls.receive_timeout_periods = 100;  // measure, do not end the run on one stall
+  // The link's thread and the loop's share one CPU (their hand-off is then a local switch, not a
+  // cross-CPU wake-up); the controller, another machine in reality, gets the first CPU.
+  const int loop_cpu = fri::last_cpu();
+  ls.cpu = loop_cpu;
+  fri::FriLink link(ls);
+  if (!link.start(&error)) throw std::runtime_error(error);
+
+  fri::SimControllerSettings ss;
+  ss.version = version;
+  ss.local = {kLoopback, 0};
+  ss.client = {kLoopback, link.local_port()};
+  ss.send_period_ms = period_ms;
+  ss.idle_after_missed = 1 << 30;  // a benchmark counts misses, it does not end on them
+  ss.poor_after_missed = ss.fair_after_missed = 1 << 29;
+  ss.realtime_priority = 85;
+  ss.session_s = seconds;
+  fri::SimulatedController controller(*cell, ss);
+  if (!controller.open(&error)) throw std::runtime_error(error);
+
+  // The loop: robust mode, holding P3, on its own thread like the console's.
+  ControllerSettings settings;
+  settings.period_s = cs.period_s;
+  std::atomic<bool> active{false};
+  std::uint64_t cycles = 0;
+  std::thread loop_thread([&] {
+    fri::try_realtime_priority(70);
+    fri::try_pin_to_cpu(loop_cpu);
+    ControlLoop loop(RobotDescription::builtin(), settings, SupervisorSettings{}, *builtin_tool("flange"));
+    RobotState st;
+    while (link.receive(st)) {
+      if (st.session == SessionState::CommandingActive) active = true;
+      link.send(loop.cycle(st));
+      ++cycles;
+    }
+  });
+  std::atomic<bool> stop{false};
+  fri::SimSessionSummary sum;
+  std::thread controller_thread([&] {
+    if (loop_cpu > 0) fri::try_pin_to_cpu(0);
+    sum = controller.run(stop);
+  });
+  controller_thread.join();
+  link.stop();
+  loop_thread.join();
+  const fri::FriLinkStats st = link.stats();
+  const double p50 = st.latency.percentile_us(0.5), p999 = st.latency.percentile_us(0.999);
+
+  if (json) {
+    JsonWriter w;
+    w.begin_object();
+    w.key("latency_us_p50").value(p50);
+    w.key("latency_us_p999").value(p999);
+    w.key("missed").value(static_cast<long long>(sum.missed));
+    w.key("controller_overruns").value(static_cast<long long>(sum.overruns));
+    w.key("late_commands").value(static_cast<long long>(st.late_commands));
+    w.key("replies").value(static_cast<long long>(st.answered));
+    w.key("messages").value(static_cast<long long>(sum.messages));
+    w.key("period_ms").value(period_ms);
+    w.key("fri").value(fri::to_string(version));
+    w.key("realtime").value(st.realtime);
+    w.key("commanding_reached").value(active.load());
+    w.key("baseline_latency_us_p50").value(base.p50);
+    w.key("baseline_latency_us_p999").value(base.p999);
+    w.key("ratio_p50_to_baseline").value(round_to(p50 / std::max(base.p50, 1.0), 2));
+    w.key("ratio_p999_to_baseline").value(round_to(p999 / std::max(base.p999, 1.0), 2));
+    w.end_object();
+    std::printf("%s\n", w.str().c_str());
+    return 0;
+  }
+  std::printf("capek-bench fri: FRI %s on loopback, sendPeriod %d ms, %.0f s (%llu messages, %llu replies)%s\n",
+              fri::to_string(version), period_ms, seconds, static_cast<unsigned long long>(sum.messages),
+              static_cast<unsigned long long>(st.answered), st.realtime ? ", SCHED_FIFO" : ", normal priority");
+  std::printf("  reply latency  p50 %6.0f us   p99.9 %6.0f us   (target, not asserted: p99.9 <= 200 us)\n", p50, p999);
+  std::printf("  missed periods %llu   late loop commands %llu   controller overruns %llu\n",
+              static_cast<unsigned long long>(sum.missed), static_cast<unsigned long long>(st.late_commands),
+              static_cast<unsigned long long>(sum.overruns));
+  std::printf("  bare UDP responder  p50 %6.0f us   p99.9 %6.0f us   ratio FRI/bare p50 %.2f, p99.9 %.2f\n", base.p50,
+              base.p999, p50 / std::max(base.p50, 1.0), p999 / std::max(base.p999, 1.0));
+  return 0;
+}
+
+}  // namespace capek::bench
