@@ -58,3 +58,13 @@ target_compile_definitions(capek_fri_process_tests PRIVATE CAPEK_SIM_EXE="$<TARG
                                                           CAPEK_EXE="$<TARGET_FILE:capek>")
 add_dependencies(capek_fri_process_tests capek-sim capek)
 gtest_discover_tests(capek_fri_process_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The decoders under libFuzzer (clang only; not part of ctest — the randomized corpus test is).
+option(CAPEK_FRI_FUZZER "Build the libFuzzer target for the FRI decoders (clang)" OFF)
+if(CAPEK_FRI_FUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_executable(capek_fri_fuzzer fri/fuzz_fri_decode.cpp ${PROJECT_SOURCE_DIR}/core/fri/fri_codec.cpp)
+  target_include_directories(capek_fri_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/core)
+  target_link_libraries(capek_fri_fuzzer PRIVATE capek_fri_pb Eigen3::Eigen)
+  target_compile_options(capek_fri_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(capek_fri_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
