@@ -1,11 +1,12 @@
 // capek-bench fri: FRI on loopback at sendPeriod (1 ms by default): capek-sim's controller in
 // this process sending monitoring messages, FriLink answering with the control loop's command
-// (robust mode at P3). Reply latency is FriLink's own histogram (receipt of the monitoring
-// message → reply sent); "missed" counts the periods whose reply did not reach the controller
-// before its next message. Baseline in the same run: a bare UDP responder answering the same
-// datagrams at once (no codec, no hand-off to a loop thread), measured the same way.
+// (robust mode at P3). Reply latency is FriLink's own histogram (the monitoring message's
+// arrival in the kernel → reply sent, so the wait for the thread to be scheduled counts); "missed" counts the periods
+// whose reply did not reach the controller before its next message. Baseline in the same run: a bare UDP responder
+// answering the same datagrams at once (no codec, no hand-off to a loop thread), measured the same way.
 #include <atomic>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,6 +26,12 @@ namespace capek::bench {
 namespace {
 
 constexpr std::uint32_t kLoopback = 0x0100007f;
+
+std::int64_t realtime_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
 
 struct Figures {
   double p50 = 0, p999 = 0;
@@ -53,10 +60,10 @@ Figures baseline(int period_ms, double seconds, fri::Version v) {
     std::array<std::uint8_t, fri::kMaxDatagram + 1> buf{};
     while (!stop) {
       fri::Endpoint from;
-      if (responder.receive(buf, from, 20000) <= 0) continue;
-      const auto rx = Clock::now();
+      std::int64_t arrival_ns = 0;
+      if (responder.receive(buf, from, 20000, &arrival_ns) <= 0) continue;
       responder.send({reply.data(), rn}, from);
-      h.add(elapsed_ns(rx, Clock::now()) * 1e-3);
+      h.add(static_cast<double>(realtime_ns() - arrival_ns) * 1e-3);  // from arrival, as FriLink measures
     }
   });
   const auto period = std::chrono::milliseconds(period_ms);

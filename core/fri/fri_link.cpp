@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "fri/fri_codec.hpp"
 #include "fri/fri_state_map.hpp"
@@ -15,6 +16,11 @@ using Clock = std::chrono::steady_clock;
 
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+}
+std::int64_t realtime_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 bool commanding(SessionState s) {
   return s == SessionState::CommandingWait || s == SessionState::CommandingActive;
@@ -121,13 +127,16 @@ void FriLink::run() {
     // Short slices so stop() and reopen() are seen within 20 ms.
     const long timeout_us = ended ? 20000 : std::min<long>((deadline_ns - t) / 1000 + 1, 20000);
     Endpoint from;
-    const long n = socket_.receive(buffer, from, timeout_us);
+    std::int64_t arrival_ns = 0;
+    const long n = socket_.receive(buffer, from, timeout_us, &arrival_ns);
     if (n == 0) continue;
     if (n < 0) {
       end("FRI: receive failed");
       continue;
     }
-    const std::int64_t rx_ns = now_ns();
+    // The datagram's age when this thread got it: the latency counts from the kernel's arrival.
+    const std::int64_t age_ns = arrival_ns > 0 ? std::max<std::int64_t>(0, realtime_ns() - arrival_ns) : 0;
+    const std::int64_t rx_ns = now_ns() - age_ns;
     if (take_reopen()) continue;  // after the end nothing is answered, until reopen()
     if ((settings_.controller_address && from.address != settings_.controller_address) ||
         (in_session_ && !(from == peer_))) {

@@ -43,7 +43,8 @@ struct FriLinkSettings {
                                          // hand-off then needs no cross-CPU wake-up)
 };
 
-// Reply latency: receipt of the monitoring message → reply sent, 1 µs bins to 2 ms.
+// Reply latency: the monitoring message's arrival (the kernel's timestamp, so the wait for the
+// thread to run is counted) → reply sent, 1 µs bins to 2 ms.
 struct LatencyHistogram {
   static constexpr int kBins = 2000;
   std::array<std::uint64_t, kBins + 1> bins{};  // the last bin: ≥ 2 ms

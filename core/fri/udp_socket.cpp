@@ -82,6 +82,8 @@ bool UdpSocket::open(const Endpoint& local, std::string* error) {
     if (error) *error = std::string("socket: ") + std::strerror(errno);
     return false;
   }
+  const int on = 1;  // kernel arrival times, for latencies that include scheduling
+  ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
   const sockaddr_in s = to_sockaddr(local);
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&s), sizeof s) != 0) {
     if (error) *error = "cannot bind " + local.to_string() + ": " + std::strerror(errno);
@@ -98,7 +100,7 @@ std::uint16_t UdpSocket::local_port() const {
   return ntohs(s.sin_port);
 }
 
-long UdpSocket::receive(std::span<std::uint8_t> buffer, Endpoint& from, long timeout_us) {
+long UdpSocket::receive(std::span<std::uint8_t> buffer, Endpoint& from, long timeout_us, std::int64_t* arrival_ns) {
   pollfd p{fd_, POLLIN, 0};
   // ppoll, not poll: a 1 ms period needs deadlines finer than poll's millisecond.
   timespec ts{timeout_us / 1000000, (timeout_us % 1000000) * 1000};
@@ -106,9 +108,26 @@ long UdpSocket::receive(std::span<std::uint8_t> buffer, Endpoint& from, long tim
   if (r == 0) return 0;
   if (r < 0) return errno == EINTR ? 0 : -1;
   sockaddr_in s{};
-  socklen_t len = sizeof s;
-  const ssize_t n = ::recvfrom(fd_, buffer.data(), buffer.size(), MSG_TRUNC, reinterpret_cast<sockaddr*>(&s), &len);
+  iovec iov{buffer.data(), buffer.size()};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+  msghdr msg{};
+  msg.msg_name = &s;
+  msg.msg_namelen = sizeof s;
+  msg.msg_iov = &iov;
+  msg.msg_iovlen = 1;
+  msg.msg_control = control;
+  msg.msg_controllen = sizeof control;
+  const ssize_t n = ::recvmsg(fd_, &msg, MSG_TRUNC);
   if (n < 0) return (errno == EINTR || errno == EAGAIN || errno == ECONNREFUSED) ? 0 : -1;
+  if (arrival_ns) {
+    *arrival_ns = 0;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c))
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+        timespec ts{};
+        std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+        *arrival_ns = static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+      }
+  }
   from.address = s.sin_addr.s_addr;
   from.port = ntohs(s.sin_port);
   return static_cast<long>(n);

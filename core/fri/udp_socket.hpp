@@ -36,7 +36,9 @@ class UdpSocket {
 
   // Waits up to timeout_us (< 0: forever) for one datagram. Returns its size, 0 on timeout,
   // −1 on error. A datagram larger than `buffer` is reported with its true size (truncated).
-  long receive(std::span<std::uint8_t> buffer, Endpoint& from, long timeout_us);
+  // `arrival_ns`, when given, is the kernel's arrival time of the datagram (CLOCK_REALTIME, ns),
+  // so a latency measured from it includes the wait for this thread to be scheduled.
+  long receive(std::span<std::uint8_t> buffer, Endpoint& from, long timeout_us, std::int64_t* arrival_ns = nullptr);
   bool send(std::span<const std::uint8_t> bytes, const Endpoint& to);
 
  private:
