@@ -147,6 +147,28 @@ TEST_P(FriSessionTest, RepliesLostOnPurposeEndTheSessionAndLatchLinkLost) {
   EXPECT_FALSE(supervisor.acknowledge(st, &why));
 }
 
+// The cabinet's own check: a command jumping more than v_max·T is refused, the cell stops (drives
+// off, latched) and the client sees it in the state it receives.
+TEST_P(FriSessionTest, ACommandBeyondVmaxTimesTIsRefusedByTheController) {
+  const Param p = GetParam();
+  Session s(p.v, p.rm, 2, 1.0);
+  RobotState st;
+  bool jumped = false, seen_stop = false;
+  while (s.link->receive(st)) {
+    RobotCommand c{st.q_commanded_rad, false};
+    if (st.session == SessionState::CommandingActive && !jumped) {
+      c.q_rad[0] += 0.3;  // v_max·T is a few milliradians at 2 ms
+      jumped = true;
+    }
+    if (jumped && !st.drives_active()) seen_stop = true;
+    s.link->send(c);
+  }
+  s.join();
+  EXPECT_TRUE(jumped);
+  EXPECT_FALSE(s.summary.cell_stop.empty());
+  EXPECT_TRUE(seen_stop);
+}
+
 INSTANTIATE_TEST_SUITE_P(VersionsAndMultipliers, FriSessionTest,
                          ::testing::Values(Param{Version::V1_15, 1}, Param{Version::V1_15, 2}, Param{Version::V2_7, 1},
                                            Param{Version::V2_7, 2}),
