@@ -80,6 +80,10 @@ int simulated_force(Args& args, const std::vector<std::string>& command_line) {
       args.fail("--fri: expected 1.14, 1.15, 1.16 or 2.7, got '" + *v + "'");
   }
   fri::FriLinkSettings fri_settings;
+  if (const auto n = args.integer("--fri-timeout-periods", 1, 100000)) {
+    if (!robot_arg) args.fail("--fri-timeout-periods: only with --robot");
+    fri_settings.receive_timeout_periods = static_cast<int>(*n);
+  }
   if (robot_arg) {
     std::string why;
     if (!fri::robot_link_settings(*robot_arg, fri_version, fri_settings, &why)) args.fail("--robot: " + why);

@@ -25,7 +25,8 @@ Commands:
   experiment simulated-force --axis x|y|z [--force N] [--stiffness K] [--mode thesis|robust]
       [--hold S] [--settings CONTROLLER.yaml] [--seed N] [--robot HOST[:PORT] [--fri 1.15|2.7]] --out DIR
                                  thesis 9.4 on the simulated cell → samples.csv, meta.json, summary.json
-                                 (--robot: over FRI to the controller HOST, FriLink bound to PORT [30200])
+                                 (--robot: over FRI to the controller HOST, FriLink bound to PORT [30200];
+                                 --fri-timeout-periods N: silence that ends the link [5])
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   help, --help                   this text

@@ -4,6 +4,7 @@
 #include <pb_encode.h>
 
 #include <cstring>
+#include <type_traits>
 
 #include "fri1.pb.h"
 #include "fri2.pb.h"
@@ -63,6 +64,15 @@ struct V2 {
 };
 
 constexpr std::size_t kFrameOverhead = 8;  // 2.7: uint32 length before, uint32 CRC-32 after
+
+// The value nanopb stored in a C enum field, read as its integer: the wire may carry values the
+// enum does not name, and loading those through the enum type is undefined behaviour in C++.
+template <class E>
+int raw(const E& e) {
+  std::underlying_type_t<E> v;
+  std::memcpy(&v, &e, sizeof v);
+  return static_cast<int>(v);
+}
 
 void fail(const char** error, const char* why) {
   if (error) *error = why;
@@ -192,7 +202,7 @@ bool get(bool has, const PbJoints& in, Joints& out) {
 
 template <class PbIo>
 bool get_io(const PbIo& in, IoValue& out) {
-  const int type = static_cast<int>(in.type), dir = static_cast<int>(in.direction);
+  const int type = raw(in.type), dir = raw(in.direction);
   if (!in_range(type, 0, 2) || !in_range(dir, 0, 1)) return false;
   if (!out.set_name(std::string_view(in.name, strnlen(in.name, sizeof in.name)))) return false;
   out.type = static_cast<IoType>(type);
@@ -212,7 +222,7 @@ const char* from_pb(const Pb& pb, MonitorMessage& m) {
   m.has_connection = pb.has_connectionInfo;
   if (pb.has_connectionInfo) {
     const auto& c = pb.connectionInfo;
-    const int s = static_cast<int>(c.sessionState), q = static_cast<int>(c.quality);
+    const int s = raw(c.sessionState), q = raw(c.quality);
     if (!in_range(s, 0, 4) || !in_range(q, 0, 3)) return "session state or quality out of range";
     m.session = static_cast<SessionState>(s);
     m.quality = static_cast<ConnectionQuality>(q);
@@ -228,8 +238,8 @@ const char* from_pb(const Pb& pb, MonitorMessage& m) {
     m.has_number_of_joints = r.has_numberOfJoints;
     m.number_of_joints = r.numberOfJoints;
     m.has_safety = r.has_safetyState;
-    if (!in_range(static_cast<int>(r.safetyState), 0, 3)) return "safety state out of range";
-    m.safety = static_cast<SafetyState>(r.safetyState);
+    if (!in_range(raw(r.safetyState), 0, 3)) return "safety state out of range";
+    m.safety = static_cast<SafetyState>(raw(r.safetyState));
     if (r.driveState.count != 0 && r.driveState.count != kJointCount) return "drive states: not 7";
     m.drive_count = r.driveState.count;
     for (int i = 0; i < r.driveState.count; ++i) {
@@ -237,11 +247,11 @@ const char* from_pb(const Pb& pb, MonitorMessage& m) {
       m.drives[i] = static_cast<DriveState>(r.driveState.value[i]);
     }
     m.has_operation_mode = r.has_operationMode;
-    if (!in_range(static_cast<int>(r.operationMode), 0, 2)) return "operation mode out of range";
-    m.operation_mode = static_cast<OperationMode>(r.operationMode);
+    if (!in_range(raw(r.operationMode), 0, 2)) return "operation mode out of range";
+    m.operation_mode = static_cast<OperationMode>(raw(r.operationMode));
     m.has_control_mode = r.has_controlMode;
-    if (!in_range(static_cast<int>(r.controlMode), 0, 3)) return "control mode out of range";
-    m.control_mode = static_cast<ControlMode>(r.controlMode);
+    if (!in_range(raw(r.controlMode), 0, 3)) return "control mode out of range";
+    m.control_mode = static_cast<ControlMode>(raw(r.controlMode));
   }
 
   m.has_monitor_data = pb.has_monitorData;
@@ -272,12 +282,11 @@ const char* from_pb(const Pb& pb, MonitorMessage& m) {
   const auto& ipo = pb.ipoData;
   if (!get(ipo.has_jointPosition, ipo.jointPosition, m.ipo_q)) return "joint values: not 7";
   m.has_command_mode = ipo.has_clientCommandMode;
-  if (!in_range(static_cast<int>(ipo.clientCommandMode), 0, Traits::kMaxCommandMode))
-    return "client command mode out of range";
-  m.command_mode = static_cast<ClientCommandMode>(ipo.clientCommandMode);
+  if (!in_range(raw(ipo.clientCommandMode), 0, Traits::kMaxCommandMode)) return "client command mode out of range";
+  m.command_mode = static_cast<ClientCommandMode>(raw(ipo.clientCommandMode));
   m.has_overlay = ipo.has_overlayType;
-  if (!in_range(static_cast<int>(ipo.overlayType), 0, 2)) return "overlay type out of range";
-  m.overlay = static_cast<OverlayType>(ipo.overlayType);
+  if (!in_range(raw(ipo.overlayType), 0, 2)) return "overlay type out of range";
+  m.overlay = static_cast<OverlayType>(raw(ipo.overlayType));
   m.has_tracking = ipo.has_trackingPerformance;
   m.tracking_performance = ipo.trackingPerformance;
   return nullptr;

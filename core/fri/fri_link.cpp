@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 
 #include "fri/fri_codec.hpp"
@@ -10,6 +11,14 @@
 #include "fri/realtime.hpp"
 
 namespace capek::fri {
+namespace {
+// "10" rather than std::to_string's "10.000000".
+inline std::string seconds_text(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", s);
+  return b;
+}
+}  // namespace
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -121,7 +130,7 @@ void FriLink::run() {
     if (!ended && t >= deadline_ns) {
       end(in_session_ ? "FRI: no monitoring message for " + std::to_string(settings_.receive_timeout_periods) +
                             " periods (link lost)"
-                      : "FRI: no monitoring message within " + std::to_string(settings_.await_s) + " s");
+                      : "FRI: no monitoring message within " + seconds_text(settings_.await_s) + " s");
       continue;
     }
     // Short slices so stop() and reopen() are seen within 20 ms.

@@ -35,7 +35,7 @@ struct FriLinkSettings {
   std::uint16_t port = 30200;            // 0 = ephemeral (tests)
   std::uint32_t controller_address = 0;  // network byte order; 0 = accept the first sender
   double await_s = 10;                   // for the first monitoring message of a session
-  int receive_timeout_periods = 3;       // silence longer than this many periods ends the link
+  int receive_timeout_periods = 5;       // silence this many periods ends the link (= the watchdog's 5)
   double reply_deadline_fraction = 0.8;  // of the period: the loop's command later than this → hold
   double expected_period_s = 0.01;       // period_s() until the controller has told its own
   int realtime_priority = 0;             // > 0: the thread asks for SCHED_FIFO at this priority

@@ -1,8 +1,17 @@
 #include "fri/fri_session.hpp"
 
 #include <chrono>
+#include <cstdio>
 
 namespace capek::fri {
+namespace {
+// "10" rather than std::to_string's "10.000000".
+inline std::string seconds_text(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", s);
+  return b;
+}
+}  // namespace
 
 bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& out, std::string* error) {
   Endpoint e;
@@ -20,7 +29,7 @@ bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s,
     link.send(RobotCommand{state.q_commanded_rad, state.brush_output});
     if (state.session == SessionState::CommandingActive) return true;
     if (std::chrono::steady_clock::now() > until) {
-      if (error) *error = "FRI: the session did not reach COMMANDING_ACTIVE within " + std::to_string(timeout_s) + " s";
+      if (error) *error = "FRI: the session did not reach COMMANDING_ACTIVE within " + seconds_text(timeout_s) + " s";
       return false;
     }
   }

@@ -283,6 +283,34 @@ TEST_P(FriLinkTest, SilenceInASessionEndsTheLink) {
   link.stop();
 }
 
+// The loop misses the reply deadline (0.8 of the period): the thread answers with the hold, and
+// the late command is not carried over to the next message.
+TEST_P(FriLinkTest, ALateLoopGetsTheHoldSent) {
+  FriLinkSettings s = loopback_settings(GetParam());
+  FriLink link(s);
+  ASSERT_TRUE(link.start());
+  ScriptedController ctl(GetParam(), link.local_port());
+  RobotState st;
+  CommandMessage c;
+  // 100 ms periods where the test answers (no deadline it could miss), 5 ms where it must not.
+  ctl.send(ctl.message(SessionState::CommandingWait, 1, 100));
+  ASSERT_TRUE(link.receive(st));
+  link.send(RobotCommand{JointVector::Constant(0.301), false});
+  ASSERT_TRUE(ctl.reply(c));
+  ctl.send(ctl.message(SessionState::CommandingActive, 1, 5));
+  ASSERT_TRUE(link.receive(st));
+  ASSERT_TRUE(ctl.reply(c));            // no send(): the hold goes out by itself
+  EXPECT_DOUBLE_EQ(c.q.value[0], 0.3);  // the interpolator's position, where the robot is held
+  EXPECT_EQ(link.stats().late_commands, 1u);
+  link.send(RobotCommand{JointVector::Constant(0.5), false});  // too late for anything
+  ctl.send(ctl.message(SessionState::CommandingActive, 1, 100));
+  ASSERT_TRUE(link.receive(st));
+  link.send(RobotCommand{JointVector::Constant(0.302), false});
+  ASSERT_TRUE(ctl.reply(c));
+  EXPECT_DOUBLE_EQ(c.q.value[0], 0.302);
+  link.stop();
+}
+
 TEST_P(FriLinkTest, StateCarriesWhatTheControllerReports) {
   FriLink link(loopback_settings(GetParam()));
   ASSERT_TRUE(link.start());

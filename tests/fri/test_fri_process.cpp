@@ -153,10 +153,13 @@ TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
 
   const std::uint16_t port = free_udp_port();
   const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
-  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
-                                   "--fri", fri, "--seed", "5", "--tool", "flange", "--pose", "P3"});
+  ChildProcess sim(CAPEK_SIM_EXE,
+                   {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10", "--fri", fri,
+                    "--seed", "5", "--tool", "flange", "--pose", "P3", "--idle-after-missed", "100"});
   args = common;
-  args.insert(args.end(), {"--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--out", over_fri});
+  // 1 s of silence before the link counts as lost: other tests and builds share this machine.
+  args.insert(args.end(), {"--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
+                           "--out", over_fri});
   const auto f = capek::testing::run_process(CAPEK_EXE, args);
   EXPECT_EQ(f.exit_code, 0) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
@@ -187,9 +190,9 @@ TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
   const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
   ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
                                    "--fri", fri, "--tool", "flange", "--drop-replies-after", "2.5"});
-  const auto f =
-      capek::testing::run_process(CAPEK_EXE, {"experiment", "simulated-force", "--axis", "x", "--hold", "2", "--robot",
-                                              "127.0.0.1:" + std::to_string(port), "--fri", fri, "--out", dir});
+  const auto f = capek::testing::run_process(
+      CAPEK_EXE, {"experiment", "simulated-force", "--axis", "x", "--hold", "2", "--robot",
+                  "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100", "--out", dir});
   EXPECT_EQ(f.exit_code, 1) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   const auto s = read_summary(dir);
@@ -207,6 +210,8 @@ TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
       {{"--robot", ""}, "--robot"},
       {{"--fri", "2.7"}, "--fri"},  // only with --robot
       {{"--robot", "127.0.0.1", "--fri", "9"}, "--fri"},
+      {{"--fri-timeout-periods", "10"}, "--fri-timeout-periods"},
+      {{"--robot", "127.0.0.1", "--fri-timeout-periods", "0"}, "--fri-timeout-periods"},
   };
   for (const auto& [extra, named] : cases) {
     std::vector<std::string> args = {"experiment", "simulated-force", "--axis", "x", "--out", "/nonexistent/x"};

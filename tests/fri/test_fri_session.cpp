@@ -37,7 +37,7 @@ struct Session {
     ls.port = 0;
     ls.controller_address = kLoopback;
     ls.await_s = 5;
-    ls.receive_timeout_periods = 50;  // a loaded 2-core test machine: losing the link is tested on purpose
+    ls.receive_timeout_periods = 500;  // 1 s: a loaded 2-core test machine; losing the link is tested on purpose
     link = std::make_unique<FriLink>(ls);
     EXPECT_TRUE(link->start(&error)) << error;
     SimControllerSettings ss;
@@ -154,12 +154,16 @@ TEST_P(FriSessionTest, ACommandBeyondVmaxTimesTIsRefusedByTheController) {
   Session s(p.v, p.rm, 2, 1.0);
   RobotState st;
   bool jumped = false, seen_stop = false;
+  JointVector jump = JointVector::Zero();
   while (s.link->receive(st)) {
     RobotCommand c{st.q_commanded_rad, false};
     if (st.session == SessionState::CommandingActive && !jumped) {
-      c.q_rad[0] += 0.3;  // v_max·T is a few milliradians at 2 ms
+      jump = st.q_commanded_rad;
+      jump[0] += 0.3;  // v_max·T is a few milliradians at 2 ms
       jumped = true;
     }
+    // Held from then on: a cycle the loop answers late sends the hold instead, the next one the jump.
+    if (jumped) c.q_rad = jump;
     if (jumped && !st.drives_active()) seen_stop = true;
     s.link->send(c);
   }
