@@ -1,0 +1,242 @@
+// FriLink in this process against capek-sim as a separate process, on 127.0.0.1 with ephemeral
+// ports: whole sessions in both versions, the end by signal, replies lost on purpose, bad usage.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+#include "child_process.hpp"
+#include "fri/fri_link.hpp"
+#include "process.hpp"
+#include "util/json_value.hpp"
+
+namespace capek::fri {
+namespace {
+
+using testing::ChildProcess;
+
+constexpr std::uint32_t kLoopback = 0x0100007f;
+
+std::unique_ptr<FriLink> start_link(Version v) {
+  FriLinkSettings s;
+  s.version = v;
+  s.bind_address = kLoopback;
+  s.port = 0;
+  s.controller_address = kLoopback;
+  s.await_s = 20;  // capek-sim's start-up (MuJoCo model) on a loaded machine
+  s.receive_timeout_periods = 200;
+  auto link = std::make_unique<FriLink>(s);
+  std::string error;
+  EXPECT_TRUE(link->start(&error)) << error;
+  return link;
+}
+
+std::vector<std::string> sim_args(Version v, std::uint16_t client_port, std::vector<std::string> more) {
+  std::vector<std::string> a = {"--port", "0", "--client", "127.0.0.1:" + std::to_string(client_port), "--period-ms",
+                                "2", "--fri", v == Version::V2_7 ? "2.7" : "1.15",
+                                // A loaded machine can stall either process for tens of ms: the
+                                // session is only lost when a test means it to be (0.5 s of silence).
+                                "--idle-after-missed", "250"};
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+
+// Holds the position it is given until the link ends; returns the session states seen, in order.
+std::vector<SessionState> hold_until_end(FriLink& link, const std::function<void(const RobotState&)>& each = {}) {
+  std::vector<SessionState> order;
+  RobotState st;
+  while (link.receive(st)) {
+    if (order.empty() || order.back() != st.session) order.push_back(st.session);
+    if (each) each(st);
+    link.send(RobotCommand{st.q_commanded_rad, false});
+  }
+  return order;
+}
+
+bool contains(const std::vector<SessionState>& v, SessionState s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+class FriProcessTest : public ::testing::TestWithParam<Version> {};
+
+TEST_P(FriProcessTest, FullSessionAgainstCapekSim) {
+  auto link = start_link(GetParam());
+  ChildProcess sim(CAPEK_SIM_EXE,
+                   sim_args(GetParam(), link->local_port(), {"--session-s", "1.5", "--receive-multiplier", "2"}));
+  const auto order = hold_until_end(*link);
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  ASSERT_FALSE(order.empty());
+  EXPECT_EQ(order.front(), SessionState::MonitoringWait);
+  EXPECT_EQ(order.back(), SessionState::CommandingActive);
+  for (SessionState s : {SessionState::MonitoringReady, SessionState::CommandingWait}) EXPECT_TRUE(contains(order, s));
+  const auto summary = JsonValue::parse(sim.out());
+  ASSERT_TRUE(summary) << sim.out();
+  EXPECT_EQ((*summary)["end"].as_string(), "duration");
+  EXPECT_EQ((*summary)["states"].as_array().size(), 4u);
+  EXPECT_EQ((*summary)["malformed"].as_number(), 0);
+  EXPECT_DOUBLE_EQ(link->period_s(), 0.004);
+}
+
+TEST_P(FriProcessTest, SigtermEndsTheSessionWithIdle) {
+  auto link = start_link(GetParam());
+  ChildProcess sim(CAPEK_SIM_EXE, sim_args(GetParam(), link->local_port(), {}));
+  bool signalled = false;
+  const auto order = hold_until_end(*link, [&](const RobotState& st) {
+    if (!signalled && st.session == SessionState::CommandingActive) {
+      sim.signal(SIGTERM);
+      signalled = true;
+    }
+  });
+  EXPECT_TRUE(signalled);
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  const auto summary = JsonValue::parse(sim.out());
+  ASSERT_TRUE(summary) << sim.out();
+  EXPECT_EQ((*summary)["end"].as_string(), "stopped");
+}
+
+TEST_P(FriProcessTest, RepliesLostOnPurposeEndTheSession) {
+  auto link = start_link(GetParam());
+  ChildProcess sim(CAPEK_SIM_EXE, sim_args(GetParam(), link->local_port(), {"--drop-replies-after", "1"}));
+  const auto order = hold_until_end(*link);
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  const auto summary = JsonValue::parse(sim.out());
+  ASSERT_TRUE(summary) << sim.out();
+  EXPECT_EQ((*summary)["end"].as_string(), "replies missing");
+  EXPECT_GT((*summary)["replies_ignored"].as_number(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions, FriProcessTest, ::testing::Values(Version::V1_15, Version::V2_7),
+                         [](const auto& info) { return info.param == Version::V2_7 ? "v2_7" : "v1_15"; });
+
+// A UDP port that was free a moment ago, for a process that binds it itself.
+std::uint16_t free_udp_port() {
+  UdpSocket probe;
+  std::string error;
+  EXPECT_TRUE(probe.open({kLoopback, 0}, &error)) << error;
+  return probe.local_port();
+}
+
+std::optional<JsonValue> read_summary(const std::string& dir) {
+  std::ifstream f(dir + "/summary.json");
+  std::stringstream s;
+  s << f.rdbuf();
+  return JsonValue::parse(s.str());
+}
+
+std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("capek-fri-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+// thesis 9.4 over FRI (capek-sim ↔ capek --robot) against the embedded cell: the same
+// deflections and time constants within the cell's noise.
+TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
+  const std::string embedded = temp_dir("embedded"), over_fri = temp_dir("fri");
+  const std::vector<std::string> common = {"experiment", "simulated-force", "--axis", "y", "--hold",
+                                           "1.5",        "--seed",          "5"};
+  auto args = common;
+  args.insert(args.end(), {"--out", embedded});
+  const auto e = capek::testing::run_process(CAPEK_EXE, args);
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+
+  const std::uint16_t port = free_udp_port();
+  const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
+  ChildProcess sim(CAPEK_SIM_EXE,
+                   {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10", "--fri", fri,
+                    "--seed", "5", "--tool", "flange", "--pose", "P3", "--idle-after-missed", "100"});
+  args = common;
+  // 1 s of silence before the link counts as lost: other tests and builds share this machine.
+  args.insert(args.end(), {"--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
+                           "--out", over_fri});
+  const auto f = capek::testing::run_process(CAPEK_EXE, args);
+  EXPECT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
+
+  const auto se = read_summary(embedded), sf = read_summary(over_fri);
+  ASSERT_TRUE(se && sf);
+  ASSERT_TRUE((*sf)["completed"].as_bool()) << f.out;
+  ASSERT_EQ((*se)["steps"].size(), 4u);
+  ASSERT_EQ((*sf)["steps"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE((*se)["steps"][k]["step"].as_string());
+    // 25 N on 1000 N/m is 25 mm; the sensor noise moves the settled value by a few tenths.
+    EXPECT_NEAR((*sf)["steps"][k]["deflection_m"].as_number(), (*se)["steps"][k]["deflection_m"].as_number(), 1e-3);
+    if (k % 2 == 0) {
+      const double te = (*se)["steps"][k]["time_constant_s"].as_number();
+      EXPECT_NEAR((*sf)["steps"][k]["time_constant_s"].as_number(), te, 0.2 * te);
+    }
+  }
+  std::filesystem::remove_all(embedded);
+  std::filesystem::remove_all(over_fri);
+}
+
+// Replies lost on purpose while the experiment runs: the loop stops (quality, then the session's
+// end) and the experiment ends aborted, saying why.
+TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
+  const std::string dir = temp_dir("lost");
+  const std::uint16_t port = free_udp_port();
+  const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
+  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
+                                   "--fri", fri, "--tool", "flange", "--drop-replies-after", "2.5"});
+  const auto f = capek::testing::run_process(
+      CAPEK_EXE, {"experiment", "simulated-force", "--axis", "x", "--hold", "2", "--robot",
+                  "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100", "--out", dir});
+  EXPECT_EQ(f.exit_code, 1) << f.err;
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  const auto s = read_summary(dir);
+  ASSERT_TRUE(s);
+  EXPECT_FALSE((*s)["completed"].as_bool());
+  EXPECT_TRUE((*s)["aborted"].as_bool());
+  const std::string why = (*s)["abort_reason"].as_string();
+  EXPECT_TRUE(why.find("quality") != std::string::npos || why.find("IDLE") != std::string::npos) << why;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--robot", "127.0.0.1:0"}, "--robot"},
+      {{"--robot", ""}, "--robot"},
+      {{"--fri", "2.7"}, "--fri"},  // only with --robot
+      {{"--robot", "127.0.0.1", "--fri", "9"}, "--fri"},
+      {{"--fri-timeout-periods", "10"}, "--fri-timeout-periods"},
+      {{"--robot", "127.0.0.1", "--fri-timeout-periods", "0"}, "--fri-timeout-periods"},
+  };
+  for (const auto& [extra, named] : cases) {
+    std::vector<std::string> args = {"experiment", "simulated-force", "--axis", "x", "--out", "/nonexistent/x"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = capek::testing::run_process(CAPEK_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("capek: experiment: " + named + ": ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(CapekSimCli, BadArgumentsAreOneLineAndExit2) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--period-ms", "0"},
+                                               {"--fri", "3.0"},
+                                               {"--client", "127.0.0.1:70000"},
+                                               {"--port"},
+                                               {"--seed", "x"},
+                                               {"--frobnicate", "1"}}) {
+    const auto r = capek::testing::run_process(CAPEK_SIM_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << args[0];
+    EXPECT_EQ(r.err.rfind("capek-sim: " + args[0] + ": ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+}  // namespace
+}  // namespace capek::fri
