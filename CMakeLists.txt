@@ -12,6 +12,7 @@ endif()
 option(CAPEK_BUILD_TESTS "Build the test suite" ON)
 option(CAPEK_BUILD_BENCH "Build the benchmarks (the bench target)" ON)
 option(CAPEK_WERROR "Treat warnings as errors (CI)" OFF)
+option(CAPEK_BUILD_CONSOLE "Build the operator console (Qt5 Widgets)" ON)
 option(CAPEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -30,8 +31,18 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)  # Debian libmujoco-dev 2.2.2 (its config needs libqhull-dev)
 
+if(CAPEK_BUILD_CONSOLE)
+  # Debian 12: qtbase5-dev, libqt5charts5-dev, libqt5opengl5-dev, qttools5-dev(-tools).
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts OpenGL LinguistTools Test)
+  find_package(OpenGL REQUIRED)
+endif()
+
 add_subdirectory(resources)
 add_subdirectory(core)
+if(CAPEK_BUILD_CONSOLE)
+  add_subdirectory(translations)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 
 if(CAPEK_BUILD_TESTS OR CAPEK_BUILD_BENCH)

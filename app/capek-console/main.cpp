@@ -1,0 +1,190 @@
+// capek-console: the operator console on the embedded simulated cell (or, once the FRI link
+// lands, a robot). Wires the facade (worker thread: cell + SimLink + ControlLoop) to the main
+// window; --screenshot and --bench make it scriptable.
+#include <sys/resource.h>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QTimer>
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "controller_facade.hpp"
+#include "language.hpp"
+#include "main_window.hpp"
+#include "plot_panel.hpp"
+#include "settings_editor.hpp"
+
+namespace {
+
+[[noreturn]] void fail(const QString& option, const QString& message) {
+  std::fprintf(stderr, "capek-console: %s: %s\n", qPrintable(option), qPrintable(message));
+  std::exit(2);
+}
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double number(const QCommandLineParser& p, const QString& name, double lo, double hi) {
+  bool ok = false;
+  const double v = p.value(name).toDouble(&ok);
+  if (!ok || !(v >= lo && v <= hi))
+    fail(QStringLiteral("--") + name,
+         QStringLiteral("expected a number in [%1, %2], got '%3'").arg(lo).arg(hi).arg(p.value(name)));
+  return v;
+}
+
+}  // namespace
+
+void set_names() {
+  QCoreApplication::setOrganizationName(QStringLiteral("Capek"));
+  QCoreApplication::setApplicationName(QStringLiteral("capek-console"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(CAPEK_VERSION));
+}
+
+int main(int argc, char** argv) {
+  // The arguments are checked before any window system is touched, so --help, --version and
+  // every argument error work without a display.
+  auto pre = std::make_unique<QCoreApplication>(argc, argv);
+  set_names();
+
+  QCommandLineParser p;
+  p.setApplicationDescription(QStringLiteral(
+      "The Capek operator console: live force plots, stiffness and gain editor, safety and I/O box, brush motor, "
+      "experiments, 3D view and recording. Runs on the embedded simulated cell unless --robot is given."));
+  p.addHelpOption();
+  p.addVersionOption();
+  p.addOptions({
+      {QStringLiteral("sim"), QStringLiteral("Use the embedded simulated cell, paced to the wall clock (default).")},
+      {QStringLiteral("robot"), QStringLiteral("Connect to a robot over FRI at HOST[:PORT] (port 30200 by default)."),
+       QStringLiteral("HOST[:PORT]")},
+      {QStringLiteral("pose"), QStringLiteral("The simulated arm's start pose, P1…P5 (default P3)."),
+       QStringLiteral("NAME"), QStringLiteral("P3")},
+      {QStringLiteral("settings"), QStringLiteral("Controller settings YAML (as capek --settings) applied at start."),
+       QStringLiteral("FILE")},
+      {QStringLiteral("language"), QStringLiteral("en or cs (default: the last one used)."), QStringLiteral("CODE")},
+      {QStringLiteral("redraw-hz"), QStringLiteral("Plot redraw rate, 25…40 Hz (default 25)."), QStringLiteral("HZ"),
+       QStringLiteral("25")},
+      {QStringLiteral("opengl-plots"),
+       QStringLiteral("Draw the plot series with OpenGL (default: the preference, off).")},
+      {QStringLiteral("software-plots"),
+       QStringLiteral("Draw the plot series without OpenGL, whatever the preference.")},
+      {QStringLiteral("screenshot"), QStringLiteral("Save a picture of the main window to FILE and quit."),
+       QStringLiteral("FILE")},
+      {QStringLiteral("after"), QStringLiteral("Seconds to run before --screenshot (default 3)."),
+       QStringLiteral("SECONDS"), QStringLiteral("3")},
+      {QStringLiteral("bench"),
+       QStringLiteral("Run for SECONDS, then print CPU use, redraw rate and loop jitter, and quit."),
+       QStringLiteral("SECONDS")},
+      {QStringLiteral("json"), QStringLiteral("With --bench: print one JSON object.")},
+  });
+  p.process(*pre);
+  if (!p.positionalArguments().isEmpty())
+    fail(p.positionalArguments().first(), QStringLiteral("unexpected argument (see --help)"));
+
+  if (p.isSet(QStringLiteral("robot"))) {
+    const QString target = p.value(QStringLiteral("robot"));
+    static const QRegularExpression re(QStringLiteral("^([A-Za-z0-9.\\-]+)(:(\\d{1,5}))?$"));
+    const auto m = re.match(target);
+    if (!m.hasMatch() || (m.captured(3).size() && (m.captured(3).toInt() < 1 || m.captured(3).toInt() > 65535)))
+      fail(QStringLiteral("--robot"),
+           QStringLiteral("expected HOST[:PORT] with a port in 1…65535, got '%1'").arg(target));
+    fail(QStringLiteral("--robot"),
+         QStringLiteral("FRI link not available yet; leave --robot out to use the embedded simulated cell"));
+  }
+  const int redraw_hz = static_cast<int>(number(p, QStringLiteral("redraw-hz"), 25, 40));
+  const double after_s = number(p, QStringLiteral("after"), 0, 3600);
+  const bool bench = p.isSet(QStringLiteral("bench"));
+  const double bench_s = bench ? number(p, QStringLiteral("bench"), 1, 3600) : 0;
+  if (p.isSet(QStringLiteral("language"))) {
+    const QString code = p.value(QStringLiteral("language"));
+    if (code != QLatin1String("en") && code != QLatin1String("cs"))
+      fail(QStringLiteral("--language"), QStringLiteral("expected en or cs, got '%1'").arg(code));
+    QSettings().setValue(QStringLiteral("ui/language"), code);
+  }
+  if (p.isSet(QStringLiteral("settings"))) {
+    const auto loaded = capek::load_controller_yaml_file(p.value(QStringLiteral("settings")).toStdString());
+    if (!loaded.ok()) fail(QStringLiteral("--settings"), QString::fromStdString(loaded.errors.front().to_string()));
+  }
+  pre.reset();
+  QApplication app(argc, argv);
+  set_names();
+
+  capek::console::ControllerFacade::Options fo;
+  fo.pose = p.value(QStringLiteral("pose"));
+  capek::console::ControllerFacade facade(fo);
+  QString error;
+  if (!facade.start(&error)) fail(QStringLiteral("--pose"), error);
+
+  capek::console::MainWindowOptions wo;
+  wo.redraw_hz = redraw_hz;
+  wo.opengl_series = QSettings().value(QStringLiteral("plots/opengl"), false).toBool();
+  if (p.isSet(QStringLiteral("opengl-plots"))) wo.opengl_series = true;
+  if (p.isSet(QStringLiteral("software-plots"))) wo.opengl_series = false;
+  wo.connection = QCoreApplication::translate("main", "embedded simulated cell");
+  capek::console::MainWindow window(&facade, wo);
+  if (p.isSet(QStringLiteral("settings"))) {
+    const QString file = p.value(QStringLiteral("settings"));
+    if (!window.settingsEditor()->loadFile(file, &error)) fail(QStringLiteral("--settings"), error);
+    auto loaded = capek::load_controller_yaml_file(file.toStdString());
+    capek::ControllerSettings s = *loaded.value;
+    s.period_s = facade.period_s();
+    if (!facade.apply_settings(s, &error)) fail(QStringLiteral("--settings"), error);
+  }
+  window.show();
+
+  if (p.isSet(QStringLiteral("screenshot"))) {
+    const QString file = p.value(QStringLiteral("screenshot"));
+    QTimer::singleShot(static_cast<int>(after_s * 1000), &window, [&window, &facade, file] {
+      const bool ok = window.grab().save(file);
+      if (!ok) std::fprintf(stderr, "capek-console: --screenshot: cannot write %s\n", qPrintable(file));
+      facade.shutdown();
+      QCoreApplication::exit(ok ? 0 : 1);
+    });
+  }
+
+  double cpu0 = 0;
+  std::uint64_t redraws0 = 0;
+  QElapsedTimer wall;
+  if (bench) {
+    // Measured after a 1 s warm-up, so start-up (MuJoCo, the first layout) is not in the figure.
+    QTimer::singleShot(1000, &window, [&] {
+      cpu0 = cpu_seconds();
+      redraws0 = window.plotPanel()->redraws();
+      facade.collect_jitter(true);
+      wall.start();
+    });
+    QTimer::singleShot(static_cast<int>(1000 + bench_s * 1000), &window, [&] {
+      const double seconds = wall.nsecsElapsed() * 1e-9;
+      const double cpu = 100 * (cpu_seconds() - cpu0) / seconds;
+      const double hz = static_cast<double>(window.plotPanel()->redraws() - redraws0) / seconds;
+      std::vector<double> j = facade.collected_jitter_us();
+      double p99 = 0;
+      if (!j.empty()) {
+        const std::size_t k = std::min(j.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(j.size())));
+        std::nth_element(j.begin(), j.begin() + static_cast<std::ptrdiff_t>(k), j.end());
+        p99 = j[k];
+      }
+      if (p.isSet(QStringLiteral("json")))
+        std::printf("{\"cpu_percent\": %.1f, \"redraw_hz\": %.1f, \"loop_jitter_us_p99\": %.0f, \"cycles\": %zu}\n",
+                    cpu, hz, p99, j.size());
+      else
+        std::printf("cpu %.1f %% of one core, redraw %.1f Hz, loop jitter p99 %.0f µs over %zu cycles\n", cpu, hz, p99,
+                    j.size());
+      std::fflush(stdout);
+      facade.shutdown();
+      QCoreApplication::exit(0);
+    });
+  }
+  const int rc = QApplication::exec();
+  facade.shutdown();
+  return rc;
+}

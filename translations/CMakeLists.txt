@@ -1,0 +1,12 @@
+# capek_cs.ts and capek_en.ts are kept in the repository (refresh them with
+# `lupdate widgets app/capek-console -ts translations/capek_cs.ts translations/capek_en.ts`);
+# the build compiles them to .qm with lrelease and embeds them as :/i18n/*.qm.
+set(_ts ${CMAKE_CURRENT_SOURCE_DIR}/capek_cs.ts ${CMAKE_CURRENT_SOURCE_DIR}/capek_en.ts)
+set_source_files_properties(${_ts} PROPERTIES OUTPUT_LOCATION ${CMAKE_CURRENT_BINARY_DIR})
+qt5_add_translation(_qm ${_ts})
+set(_qrc ${CMAKE_CURRENT_BINARY_DIR}/capek_translations.qrc)
+file(WRITE ${_qrc} "<RCC><qresource prefix=\"/i18n\">\n<file>capek_cs.qm</file>\n<file>capek_en.qm</file>\n</qresource></RCC>\n")
+qt5_add_resources(_qrc_cpp ${_qrc})
+set_source_files_properties(${_qrc_cpp} PROPERTIES OBJECT_DEPENDS "${_qm}")
+add_library(capek_translations OBJECT ${_qrc_cpp} ${_qm})
+target_link_libraries(capek_translations PRIVATE Qt5::Core)

@@ -1,0 +1,259 @@
+#include "arm_view.hpp"
+
+#include <GL/gl.h>
+
+#include <QMouseEvent>
+#include <QWheelEvent>
+#include <cmath>
+
+#include "controller_facade.hpp"
+
+namespace capek::console {
+namespace {
+
+void color(float r, float g, float b, float a) {
+  glColor4f(r, g, b, a);
+}
+
+// A cylinder (or a cone, r1 = 0) from a to b.
+void cylinder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r0, double r1, int n = 14) {
+  const Eigen::Vector3d axis = b - a;
+  const double len = axis.norm();
+  if (len < 1e-9) return;
+  const Eigen::Vector3d z = axis / len;
+  const Eigen::Vector3d x =
+      (std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(z).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  glBegin(GL_QUAD_STRIP);
+  for (int i = 0; i <= n; ++i) {
+    const double ang = 2 * M_PI * i / n;
+    const Eigen::Vector3d d = std::cos(ang) * x + std::sin(ang) * y;
+    glNormal3d(d.x(), d.y(), d.z());
+    const Eigen::Vector3d p0 = a + r0 * d, p1 = b + r1 * d;
+    glVertex3d(p0.x(), p0.y(), p0.z());
+    glVertex3d(p1.x(), p1.y(), p1.z());
+  }
+  glEnd();
+  // Caps.
+  for (int end = 0; end < 2; ++end) {
+    const double r = end ? r1 : r0;
+    if (r <= 0) continue;
+    const Eigen::Vector3d c = end ? b : a;
+    const Eigen::Vector3d nz = end ? z : Eigen::Vector3d(-z);
+    glBegin(GL_TRIANGLE_FAN);
+    glNormal3d(nz.x(), nz.y(), nz.z());
+    glVertex3d(c.x(), c.y(), c.z());
+    for (int i = 0; i <= n; ++i) {
+      const double ang = 2 * M_PI * i / n;
+      const Eigen::Vector3d p = c + r * (std::cos(ang) * x + std::sin(ang) * y);
+      glVertex3d(p.x(), p.y(), p.z());
+    }
+    glEnd();
+  }
+}
+
+// An axis-aligned box in the current frame: centre c, half sizes h.
+void box(const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
+  static const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  static const double normals[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  auto corner = [&](int i) {
+    return Eigen::Vector3d(c.x() + ((i & 4) ? h.x() : -h.x()), c.y() + ((i & 2) ? h.y() : -h.y()),
+                           c.z() + ((i & 1) ? h.z() : -h.z()));
+  };
+  glBegin(GL_QUADS);
+  for (int f = 0; f < 6; ++f) {
+    glNormal3dv(normals[f]);
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p = corner(faces[f][k]);
+      glVertex3d(p.x(), p.y(), p.z());
+    }
+  }
+  glEnd();
+}
+
+void multiply(const Pose& pose) {
+  const Eigen::Matrix4d m = pose.matrix();
+  glMultMatrixd(m.data());  // column-major, as OpenGL wants
+}
+
+std::vector<Eigen::Vector3d> arm_points(const KinematicState& k) {
+  std::vector<Eigen::Vector3d> p;
+  p.push_back(Eigen::Vector3d::Zero());
+  for (int i = 1; i <= kJoints; ++i) {
+    const Eigen::Vector3d o = k.frames[i].translation();
+    if ((o - p.back()).norm() > 1e-4) p.push_back(o);
+  }
+  p.push_back(k.F);
+  return p;
+}
+
+}  // namespace
+
+ArmView::ArmView(ControllerFacade* facade, const CellSettings& cell, QWidget* parent)
+    : QOpenGLWidget(parent), facade_(facade), cell_(cell) {
+  setObjectName(QStringLiteral("armView"));
+  setMinimumSize(200, 200);
+  connect(facade_, &ControllerFacade::updated, this, &ArmView::refresh);
+}
+
+void ArmView::refresh() {
+  const SampleHistory& h = facade_->history();
+  if (h.size() == 0) return;
+  const Sample& s = h.latest();
+  if (s.t_s == last_t_) return;
+  last_t_ = s.t_s;
+  const RobotDescription& robot = RobotDescription::builtin();
+  const KinematicState m = forward_kinematics(robot, s.q_rad);
+  const KinematicState c = forward_kinematics(robot, s.qc_rad);
+  measured_ = arm_points(m);
+  commanded_ = arm_points(c);
+  flange_ = m.flange;
+  flange_commanded_ = c.flange;
+  force_ = s.wrench_ctrl.head<3>();
+  reference_ = s.reference_p_m;
+  update();
+}
+
+void ArmView::initializeGL() {
+  glClearColor(0.93f, 0.94f, 0.96f, 1);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+  const GLfloat ambient[] = {0.35f, 0.35f, 0.35f, 1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+void ArmView::resizeGL(int w, int h) {
+  glViewport(0, 0, w, std::max(h, 1));
+}
+
+void ArmView::paintGL() {
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  const double aspect = static_cast<double>(width()) / std::max(1, height());
+  const double near = 0.05, far = 50, f = near * std::tan(0.5 * 40 * M_PI / 180);
+  glFrustum(-f * aspect, f * aspect, -f, f, near, far);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const GLfloat light[] = {0.3f, 0.5f, 1.0f, 0};  // from the viewer, up and to the right
+  glLightfv(GL_LIGHT0, GL_POSITION, light);
+  glTranslated(0, 0, -distance_m_);
+  glRotated(pitch_deg_, 1, 0, 0);
+  glRotated(-90, 1, 0, 0);  // z up
+  glRotated(yaw_deg_, 0, 0, 1);
+  glTranslated(-target_.x(), -target_.y(), -target_.z());
+  drawScene();
+  if (!measured_.empty()) {
+    drawArm(measured_, 1.0f);
+    drawTool(flange_, 1.0f);
+    // The external force at the flange, 1 cm per newton (capped), orange.
+    const double len = std::min(0.4, 0.01 * force_.norm());
+    if (len > 0.005) {
+      const Eigen::Vector3d a = flange_.translation(), dir = force_.normalized();
+      const Eigen::Vector3d tip = a + len * dir, neck = a + std::max(0.0, len - 0.04) * dir;
+      color(1.0f, 0.5f, 0.0f, 1);
+      cylinder(a, neck, 0.007, 0.007);
+      cylinder(neck, tip, 0.02, 0.0);
+    }
+    // The ghost: the commanded arm and the reference point, translucent, drawn last.
+    glEnable(GL_BLEND);
+    glDepthMask(GL_FALSE);
+    drawArm(commanded_, 0.25f);
+    color(0.1f, 0.4f, 1.0f, 0.6f);
+    box(reference_, Eigen::Vector3d(0.012, 0.012, 0.012));
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+}
+
+void ArmView::drawScene() {
+  // The floor grid, 10 cm squares, unlit.
+  glDisable(GL_LIGHTING);
+  glLineWidth(1);
+  glBegin(GL_LINES);
+  glColor3f(0.75f, 0.77f, 0.8f);
+  for (int i = -10; i <= 10; ++i) {
+    glVertex3d(i * 0.1, -1, 0);
+    glVertex3d(i * 0.1, 1, 0);
+    glVertex3d(-1, i * 0.1, 0);
+    glVertex3d(1, i * 0.1, 0);
+  }
+  glEnd();
+  glEnable(GL_LIGHTING);
+  // The robot's pedestal.
+  color(0.35f, 0.35f, 0.38f, 1);
+  cylinder(Eigen::Vector3d(0, 0, -0.001), Eigen::Vector3d(0, 0, 0.02), 0.12, 0.12, 24);
+  if (!cell_.shoe_present) return;
+  // The stand from the floor to the sole, then the shoe in its own frame.
+  const Eigen::Vector3d p = cell_.shoe_pose.translation();
+  color(0.55f, 0.55f, 0.58f, 1);
+  box(Eigen::Vector3d(p.x(), p.y(), 0.5 * p.z()), Eigen::Vector3d(0.04, 0.04, 0.5 * p.z()));
+  glPushMatrix();
+  multiply(cell_.shoe_pose);
+  color(0.25f, 0.16f, 0.1f, 1);
+  box(Eigen::Vector3d(0, 0, 0.012), Eigen::Vector3d(0.14, 0.05, 0.012));  // sole
+  color(0.45f, 0.28f, 0.15f, 1);
+  box(Eigen::Vector3d(0.07, 0, 0.04), Eigen::Vector3d(0.07, 0.045, 0.03));      // toe and vamp
+  box(Eigen::Vector3d(-0.07, 0, 0.057), Eigen::Vector3d(0.05, 0.05, 0.045));    // quarters
+  box(Eigen::Vector3d(-0.115, 0, 0.042), Eigen::Vector3d(0.025, 0.045, 0.03));  // heel
+  glPopMatrix();
+}
+
+void ArmView::drawArm(const std::vector<Eigen::Vector3d>& points, float alpha) {
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    if (i % 2 == 0)
+      color(0.95f, 0.55f, 0.1f, alpha);  // KUKA orange
+    else
+      color(0.85f, 0.85f, 0.85f, alpha);
+    cylinder(points[i], points[i + 1], 0.06, 0.055);
+  }
+  color(0.3f, 0.3f, 0.3f, alpha);
+  for (const auto& p : points) box(p, Eigen::Vector3d(0.045, 0.045, 0.045));
+}
+
+void ArmView::drawTool(const Pose& flange, float alpha) {
+  // The extended flange to the brush motor, then the brush: a cylinder along the motor's axis.
+  const Eigen::Vector3d centre = flange * cell_.brush_centre_m;
+  const Eigen::Vector3d axis = flange.linear() * cell_.motor_axis();
+  color(0.2f, 0.2f, 0.22f, alpha);
+  cylinder(flange.translation(), centre, 0.03, 0.03);
+  if (cell_.tool != ToolMount::Brush) return;
+  color(0.1f, 0.45f, 0.2f, alpha);
+  const double h = 0.5 * cell_.brush_length_m;
+  cylinder(centre - h * axis, centre + h * axis, cell_.brush_radius_m, cell_.brush_radius_m, 20);
+}
+
+void ArmView::mousePressEvent(QMouseEvent* e) {
+  last_mouse_ = e->pos();
+}
+
+void ArmView::mouseMoveEvent(QMouseEvent* e) {
+  const QPoint d = e->pos() - last_mouse_;
+  last_mouse_ = e->pos();
+  if (e->buttons() & Qt::LeftButton) {
+    yaw_deg_ += 0.4 * d.x();
+    pitch_deg_ = std::clamp(pitch_deg_ + 0.4 * d.y(), -89.0, 89.0);
+  } else if (e->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+    // Pan in the view plane: screen right and up expressed in the world.
+    const double yaw = yaw_deg_ * M_PI / 180, pitch = pitch_deg_ * M_PI / 180;
+    const Eigen::Vector3d right(std::cos(yaw), -std::sin(yaw), 0);
+    const Eigen::Vector3d up(std::sin(yaw) * std::sin(pitch), std::cos(yaw) * std::sin(pitch), std::cos(pitch));
+    const double k = distance_m_ * 0.0015;
+    target_ += k * (-d.x() * right + d.y() * up);
+  }
+  update();
+}
+
+void ArmView::wheelEvent(QWheelEvent* e) {
+  distance_m_ = std::clamp(distance_m_ * std::pow(0.9, e->angleDelta().y() / 120.0), 0.3, 10.0);
+  update();
+}
+
+}  // namespace capek::console

@@ -1,0 +1,96 @@
+#include "brush_panel.hpp"
+
+#include <QEvent>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "analysis/spectrum.hpp"
+#include "confirmation.hpp"
+#include "controller_facade.hpp"
+
+namespace capek::console {
+
+BrushPanel::BrushPanel(ControllerFacade* facade, QWidget* parent) : QWidget(parent), facade_(facade) {
+  auto* layout = new QVBoxLayout(this);
+  box_ = new QGroupBox(this);
+  auto* v = new QVBoxLayout(box_);
+  switch_ = new QPushButton(box_);
+  switch_->setObjectName(QStringLiteral("brushSwitch"));
+  switch_->setCheckable(true);
+  commanded_ = new QLabel(box_);
+  measured_ = new QLabel(box_);
+  speed_ = new QLabel(box_);
+  noise_ = new QLabel(box_);
+  notch_ = new QLabel(box_);
+  truth_ = new QLabel(box_);
+  truth_->setStyleSheet(QStringLiteral("color:#555"));
+  for (QWidget* w : std::initializer_list<QWidget*>{switch_, commanded_, measured_, speed_, noise_, notch_, truth_})
+    v->addWidget(w);
+  layout->addWidget(box_);
+  layout->addStretch(1);
+  connect(switch_, &QPushButton::clicked, this, [this](bool on) {
+    if (on && !Confirmation::ask(this, tr("Brush motor"), tr("Start the brush motor?"))) {
+      switch_->setChecked(false);
+      return;
+    }
+    facade_->set_brush(on);
+  });
+  connect(facade_, &ControllerFacade::updated, this, &BrushPanel::refresh);
+  retranslate();
+}
+
+void BrushPanel::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+void BrushPanel::retranslate() {
+  box_->setTitle(tr("Brush motor"));
+  refresh();
+}
+
+// The speed from the force: the brush's unbalance shakes the measured fx at the rotor frequency,
+// so the dominant peak of the last 2 s (below Nyquist) is the speed. Done a few times a second.
+void BrushPanel::estimate() {
+  const SampleHistory& h = facade_->history();
+  const double rate = 1.0 / facade_->period_s();
+  const std::size_t n = std::min<std::size_t>(h.size(), static_cast<std::size_t>(2 * rate));
+  if (n < 64) {
+    speed_text_ = tr("Speed from the force spectrum: —");
+    noise_text_ = tr("Force noise: —");
+    return;
+  }
+  const auto fx = h.channel(kRawFx);
+  window_.assign(fx.end() - static_cast<std::ptrdiff_t>(n), fx.end());
+  const Spectrum sp = amplitude_spectrum(window_, rate);
+  const SpectralPeak p = dominant_peak(sp, 5.0, 0.49 * rate);
+  const double sd = stddev(window_);
+  if (p.valid && p.amplitude > 3 * sd / std::sqrt(static_cast<double>(n)) && p.amplitude > 0.2)
+    speed_text_ = tr("Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)")
+                      .arg(60 * p.frequency_hz, 0, 'f', 0)
+                      .arg(p.frequency_hz, 0, 'f', 2)
+                      .arg(p.amplitude, 0, 'f', 2);
+  else
+    speed_text_ = tr("Speed from the force spectrum: no brush line");
+  noise_text_ = tr("Force noise (fx, σ over 2 s): %1 N").arg(sd, 0, 'f', 3);
+}
+
+void BrushPanel::refresh() {
+  const CellStatus& s = facade_->status();
+  if (ticks_++ % 10 == 0 || speed_text_.isEmpty()) estimate();
+  switch_->setText(s.brush_requested ? tr("Switch brush OFF") : tr("Switch brush ON…"));
+  if (switch_->isChecked() != s.brush_requested) switch_->setChecked(s.brush_requested);
+  commanded_->setText(tr("Commanded output: %1").arg(s.brush_requested ? tr("on") : tr("off")));
+  measured_->setText(tr("Reported by the robot: %1").arg(s.brush_output ? tr("on") : tr("off")));
+  speed_->setText(speed_text_);
+  noise_->setText(noise_text_);
+  const bool notch_on = facade_->active_settings().notch && s.brush_output;
+  notch_->setText(notch_on ? tr("Notch filter: following the brush frequency")
+                           : tr("Notch filter: idle (brush off or notch disabled)"));
+  truth_->setText(tr("Simulated rotor speed (for comparison): %1 rpm").arg(60 * s.brush_speed_hz, 0, 'f', 0));
+}
+
+}  // namespace capek::console

@@ -1,0 +1,39 @@
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "link/robot_state.hpp"
+#include "safety/supervisor.hpp"
+
+namespace capek::console {
+
+// What the worker publishes each cycle besides the Sample: the robot's and the supervisor's
+// state as plain data (no strings: it travels through a lock-free ring), and the loop's timing.
+struct CellStatus {
+  double time_s = 0;
+  std::uint64_t cycle = 0;
+  EStopInputs estop;
+  SafetyState safety = SafetyState::Normal;
+  OperationMode operation_mode = OperationMode::Automatic;
+  std::array<DriveState, kJoints> drives{};
+  SessionState session = SessionState::Idle;
+  ConnectionQuality quality = ConnectionQuality::Poor;
+  std::array<bool, kIoSignals> io{};
+  bool brush_output = false;     // as the robot reports it
+  bool brush_requested = false;  // what the console commands
+  bool partner_jumper = true;    // simulated cell: the jumper plug instead of the cross-link
+  double brush_speed_hz = 0;     // simulated cell: the rotor's true speed (for comparison only)
+
+  StopReason reason = StopReason::None;
+  std::array<char, 160> detail{};         // the supervisor's detail, NUL-terminated
+  std::array<char, 96> cabinet_reason{};  // the (simulated) cabinet's own stop, "" when running
+  bool trajectory_done = true;
+
+  double cycle_cost_us = 0;  // this cycle's loop.cycle() + publishing
+  double jitter_us = 0;      // |interval between states − period|
+  double period_s = 0.01;
+  bool experiment_running = false;
+  double experiment_progress = 0;  // 0…1
+};
+
+}  // namespace capek::console

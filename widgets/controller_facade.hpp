@@ -1,0 +1,159 @@
+#pragma once
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "console_status.hpp"
+#include "control/controller_settings.hpp"
+#include "control/tool.hpp"
+#include "experiments/simulated_force.hpp"
+#include "loop/control_loop.hpp"
+#include "record/recorder.hpp"
+#include "record/spsc_ring.hpp"
+#include "sample_history.hpp"
+#include "sim/sim_link.hpp"
+#include "sim/simulated_cell.hpp"
+
+namespace capek::console {
+
+// The console's one door to the controller core. A worker thread runs the cycle (the simulated
+// cell behind SimLink, paced to the wall clock, and a ControlLoop) exactly as `capek` wires it;
+// each cycle it publishes a Sample and a CellStatus through lock-free SPSC rings. On the GUI
+// thread a QTimer drains them into a SampleHistory and emits updated(); widgets read that and
+// the latest status, and send requests through the methods below, which only use the loop's
+// thread-safe entry points or queue work for the worker's next cycle boundary. Nothing here
+// decides anything about control: the loop and its supervisor do.
+class ControllerFacade : public QObject {
+  Q_OBJECT
+ public:
+  struct Options {
+    bool realtime = true;  // paced to the wall clock (false: as fast as it goes)
+    int poll_hz = 30;      // how often the GUI drains the rings (25–40 Hz)
+    QString pose = QStringLiteral("P3");
+  };
+  explicit ControllerFacade(Options options, QObject* parent = nullptr);
+  ~ControllerFacade() override;
+
+  bool start(QString* error);  // builds the cell, link and loop and starts the worker
+  void shutdown();             // stops the worker (and a recording); idempotent
+
+  // GUI thread, as of the last updated().
+  const CellStatus& status() const { return status_; }
+  const SampleHistory& history() const { return history_; }
+  bool stopped() const { return status_.reason != StopReason::None; }
+  std::uint64_t cycles_seen() const { return statuses_seen_; }
+  std::uint64_t gui_drops() const { return gui_drops_.load(); }
+  QString link_description() const;
+  double period_s() const { return period_s_; }
+  int poll_interval_ms() const { return poll_.interval(); }
+  // The last ~2 s of per-cycle timing, µs.
+  const std::deque<double>& recent_cycle_cost_us() const { return cost_us_; }
+  const std::deque<double>& recent_jitter_us() const { return jitter_us_; }
+  // Every jitter value since collect_jitter(true), for the benchmark.
+  void collect_jitter(bool on) {
+    collect_ = on;
+    collected_jitter_us_.clear();
+  }
+  const std::vector<double>& collected_jitter_us() const { return collected_jitter_us_; }
+
+  // The settings the loop is running (updated once the loop has taken them).
+  ControllerSettings active_settings() const;
+  QString active_fingerprint() const;
+  // Validated by the loop; taken at a cycle boundary. False with the reasons when invalid.
+  bool apply_settings(const ControllerSettings& s, QString* error);
+
+  void software_stop();  // the operator's software Stop (latched like every stop)
+  void acknowledge();    // resets the (simulated) cabinet, then asks the supervisor
+  QString last_acknowledge_refusal() const;
+  // The simulated cell's inputs (the lab's buttons and plugs).
+  void set_estop(EStopSource source, bool pressed);
+  void set_partner_jumper(bool fitted);
+  void set_brush(bool on);  // the caller has asked for confirmation
+  bool move_to(const JointVector& q, QString* error);
+
+  bool start_recording(const QString& dir, QString* error);
+  void stop_recording();
+  bool recording() const { return recorder_.recording(); }
+  const Recorder& recorder() const { return recorder_; }
+  QString recording_dir() const { return recording_dir_; }
+
+  // Moves to the experiment's pose (P3), then runs it on the worker; experimentFinished() at the end.
+  bool run_simulated_force(const SimulatedForceParams& params, const QString& out_dir, QString* error);
+  void abort_experiment() { abort_experiment_ = true; }
+  bool experiment_busy() const { return experiment_phase_.load() != ExperimentPhase::None; }
+
+ Q_SIGNALS:
+  void updated();
+  void experimentFinished(bool completed, const QString& summary, const QString& out_dir);
+
+ private:
+  enum class ExperimentPhase { None, Moving, Running };
+  struct CellRequests {
+    std::vector<std::pair<EStopSource, bool>> estops;
+    std::optional<bool> jumper;
+    bool acknowledge = false;
+  };
+  class TeeLink;
+
+  void poll();
+  void run();  // the worker thread
+  void take_cell_requests();
+  void publish(const RobotState& state, const Sample& sample, bool stopped, StopReason reason, std::string_view detail,
+               double cost_us, double jitter_us);
+  void run_experiment_now();
+  void check_settings_taken();
+
+  Options options_;
+  const RobotDescription& robot_;
+  CellSettings cell_settings_;
+  const ToolDescription* tool_ = nullptr;
+  double period_s_ = 0.01;
+  std::unique_ptr<SimulatedCell> cell_;
+  std::unique_ptr<SimLink> link_;
+  std::unique_ptr<ControlLoop> loop_;  // replaced by the worker after an experiment …
+  mutable std::mutex loop_mutex_;      // … so GUI-side calls into it hold this
+  std::thread worker_;
+  std::atomic<bool> quit_{false};
+
+  SpscRing<Sample> samples_{8192};
+  SpscRing<CellStatus> statuses_{256};
+  std::atomic<std::uint64_t> gui_drops_{0};
+  Recorder recorder_;
+  QString recording_dir_;
+
+  std::mutex requests_mutex_;
+  CellRequests requests_;
+  std::atomic<bool> brush_requested_{false};
+  std::atomic<bool> software_stop_{false};  // also seen by a running experiment
+  bool partner_jumper_ = true;              // worker
+
+  mutable std::mutex settings_mutex_;
+  ControllerSettings active_, submitted_;
+  std::atomic<std::uint64_t> submitted_generation_{0};
+  std::uint64_t taken_generation_ = 0;  // worker
+
+  std::atomic<ExperimentPhase> experiment_phase_{ExperimentPhase::None};
+  std::atomic<bool> abort_experiment_{false};
+  std::atomic<double> experiment_progress_{0};
+  SimulatedForceParams experiment_params_;  // handed over with the phase
+  std::string experiment_dir_;
+  int experiment_wait_cycles_ = 0;
+
+  // GUI thread.
+  QTimer poll_;
+  CellStatus status_;
+  SampleHistory history_;
+  std::uint64_t statuses_seen_ = 0;
+  std::deque<double> cost_us_, jitter_us_;
+  bool collect_ = false;
+  std::vector<double> collected_jitter_us_;
+};
+
+}  // namespace capek::console

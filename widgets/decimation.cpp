@@ -1,0 +1,44 @@
+#include "decimation.hpp"
+
+#include <algorithm>
+
+namespace capek::console {
+
+std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y, double t0, double t1, int columns,
+                             std::vector<PlotPoint>& out) {
+  out.clear();
+  const std::size_t n = std::min(t.size(), y.size());
+  if (n == 0 || !(t1 > t0) || columns < 1) return 0;
+  const std::size_t first = static_cast<std::size_t>(std::lower_bound(t.begin(), t.begin() + n, t0) - t.begin());
+  const std::size_t last = static_cast<std::size_t>(std::upper_bound(t.begin(), t.begin() + n, t1) - t.begin());
+  if (first >= last) return 0;
+  const std::size_t count = last - first;
+  if (count <= 2 * static_cast<std::size_t>(columns)) {
+    for (std::size_t i = first; i < last; ++i) out.push_back({t[i], y[i]});
+    return out.size();
+  }
+  const double width = (t1 - t0) / columns;
+  std::size_t i = first;
+  while (i < last) {
+    // The column of sample i; every sample up to the column's end joins it.
+    const double column = std::min<double>(columns - 1, static_cast<int>((t[i] - t0) / width));
+    const double end = t0 + (column + 1) * width;
+    std::size_t lo = i, hi = i;
+    std::size_t j = i + 1;
+    for (; j < last && (t[j] < end || column == columns - 1); ++j) {
+      if (y[j] < y[lo]) lo = j;
+      if (y[j] > y[hi]) hi = j;
+    }
+    if (lo == hi) {
+      out.push_back({t[lo], y[lo]});
+    } else {
+      const std::size_t a = std::min(lo, hi), b = std::max(lo, hi);
+      out.push_back({t[a], y[a]});
+      out.push_back({t[b], y[b]});
+    }
+    i = j;
+  }
+  return out.size();
+}
+
+}  // namespace capek::console

@@ -1,0 +1,20 @@
+#pragma once
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace capek::console {
+
+struct PlotPoint {
+  double t = 0, y = 0;
+};
+
+// Reduces the samples with t0 ≤ t ≤ t1 to at most two points per pixel column — the column's
+// minimum and maximum, in time order — so a one-sample spike survives however long the window
+// (a plain stride would drop it). Fewer samples than 2 × columns are passed through as they are.
+// `t` is non-decreasing; `t` and `y` have the same length. Replaces `out`'s contents; returns
+// how many points it wrote. Plain C++, no Qt: it is unit-tested on its own.
+std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y, double t0, double t1, int columns,
+                             std::vector<PlotPoint>& out);
+
+}  // namespace capek::console

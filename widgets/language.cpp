@@ -1,0 +1,41 @@
+#include "language.hpp"
+
+#include <QCoreApplication>
+#include <QTranslator>
+#include <memory>
+
+// The .qm files live in a static library: this reference keeps the linker from dropping them.
+static void init_translation_resources() {
+  Q_INIT_RESOURCE(capek_translations);
+}
+
+namespace capek::console {
+namespace {
+std::unique_ptr<QTranslator>& translator() {
+  static std::unique_ptr<QTranslator> t;
+  return t;
+}
+QString& code() {
+  static QString c = QStringLiteral("en");
+  return c;
+}
+}  // namespace
+
+bool Language::set(const QString& c) {
+  if (c != QLatin1String("en") && c != QLatin1String("cs")) return false;
+  static const bool resources = (init_translation_resources(), true);
+  (void)resources;
+  auto next = std::make_unique<QTranslator>();
+  if (!next->load(QStringLiteral(":/i18n/capek_%1.qm").arg(c))) return false;
+  if (translator()) QCoreApplication::removeTranslator(translator().get());
+  translator() = std::move(next);
+  QCoreApplication::installTranslator(translator().get());
+  code() = c;
+  return true;
+}
+
+QString Language::current() {
+  return code();
+}
+
+}  // namespace capek::console

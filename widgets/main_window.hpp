@@ -1,0 +1,81 @@
+#pragma once
+#include <QMainWindow>
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QToolBar;
+
+namespace capek::console {
+
+class ArmView;
+class BrushPanel;
+class ControllerFacade;
+class ExperimentsPanel;
+class PlotPanel;
+class RecordingPanel;
+class SafetyPanel;
+class SettingsEditor;
+class StopBanner;
+class TimingPanel;
+
+struct MainWindowOptions {
+  int redraw_hz = 25;
+  bool opengl_series = false;  // Qt Charts' OpenGL series (a preference; --opengl-plots)
+  QString connection;          // "embedded simulated cell" or the robot's address
+};
+
+// The console's window: the stop banner at the top (fixed, always visible), the live plots in
+// the middle, every other panel in a dock. Dock layout, window state, language, plot window,
+// and the last folders and files are kept in QSettings.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  MainWindow(ControllerFacade* facade, MainWindowOptions options, QWidget* parent = nullptr);
+
+  StopBanner* stopBanner() const { return banner_; }
+  SafetyPanel* safetyPanel() const { return safety_; }
+  SettingsEditor* settingsEditor() const { return editor_; }
+  RecordingPanel* recordingPanel() const { return recording_; }
+  BrushPanel* brushPanel() const { return brush_; }
+  ExperimentsPanel* experimentsPanel() const { return experiments_; }
+  PlotPanel* plotPanel() const { return plots_; }
+  ArmView* armView() const { return arm_; }
+  QAction* stopAction() const { return stop_; }
+  void setLanguage(const QString& code);
+  void saveSettings() const;
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void changeEvent(QEvent* e) override;
+
+ private:
+  QDockWidget* addPanel(QWidget* panel, const char* object_name, Qt::DockWidgetArea area);
+  void retranslate();
+  void restoreSettings();
+  void refreshStatusBar();
+
+  ControllerFacade* facade_;
+  MainWindowOptions options_;
+  StopBanner* banner_;
+  PlotPanel* plots_;
+  SafetyPanel* safety_;
+  SettingsEditor* editor_;
+  RecordingPanel* recording_;
+  BrushPanel* brush_;
+  ExperimentsPanel* experiments_;
+  TimingPanel* timing_;
+  ArmView* arm_;
+  QDockWidget *safety_dock_, *editor_dock_, *recording_dock_, *brush_dock_, *experiments_dock_, *timing_dock_,
+      *arm_dock_;
+  QToolBar* toolbar_;
+  QAction *stop_, *acknowledge_, *quit_, *english_, *czech_, *opengl_pref_;
+  QMenu *file_menu_, *view_menu_, *language_menu_, *settings_menu_;
+  QLabel* fingerprint_;
+  QLabel* clock_;
+  QString last_settings_file_;
+};
+
+}  // namespace capek::console

@@ -1,0 +1,221 @@
+#include "plot_panel.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QEvent>
+#include <QGraphicsLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QMenu>
+#include <QPushButton>
+#include <QScrollBar>
+#include <QSplitter>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+#include "controller_facade.hpp"
+#include "sample_history.hpp"
+
+using namespace QtCharts;
+
+namespace capek::console {
+namespace {
+
+const QColor kColors[7] = {QColor(214, 39, 40),   QColor(44, 160, 44), QColor(31, 119, 180), QColor(255, 127, 14),
+                           QColor(148, 103, 189), QColor(140, 86, 75), QColor(23, 190, 207)};
+
+// Channel names are symbols (fx, τ1, q1): the same in every language.
+const char* const kNames[kChannelCount] = {"fx",    "fy", "fz", "mx", "my",    "mz",    "τ1",    "τ2",    "τ3",
+                                           "τ4",    "τ5", "τ6", "τ7", "x_d,x", "x_d,y", "x_d,z", "p−r x", "p−r y",
+                                           "p−r z", "q1", "q2", "q3", "q4",    "q5",    "q6",    "q7",    "fx raw"};
+
+}  // namespace
+
+PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series, QWidget* parent)
+    : QWidget(parent), facade_(facade) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  auto* controls = new QHBoxLayout;
+  window_label_ = new QLabel(this);
+  window_ = new QComboBox(this);
+  window_->setObjectName(QStringLiteral("plotWindow"));
+  for (int s : {10, 30, 60}) window_->addItem(QStringLiteral("%1 s").arg(s), s);
+  window_->setCurrentIndex(1);
+  pause_ = new QPushButton(this);
+  pause_->setCheckable(true);
+  scroll_label_ = new QLabel(this);
+  scroll_ = new QScrollBar(Qt::Horizontal, this);
+  scroll_->setEnabled(false);
+  controls->addWidget(window_label_);
+  controls->addWidget(window_);
+  controls->addWidget(pause_);
+  controls->addWidget(scroll_label_);
+  controls->addWidget(scroll_, 1);
+  layout->addLayout(controls);
+
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  charts_area_ = splitter;
+  layout->addWidget(splitter, 1);
+  series_.resize(kChannelCount, nullptr);
+  visible_.assign(kChannelCount, true);
+  shown_points_.assign(kChannelCount, 0);
+  const int firsts[4] = {kFx, kTau1, kXdX, kQ1};
+  const int counts[4] = {6, 7, 6, 7};
+  for (int c = 0; c < 4; ++c) {
+    Chart& ch = charts_[c];
+    ch.first = firsts[c];
+    ch.count = counts[c];
+    ch.chart = new QChart;
+    ch.chart->legend()->setAlignment(Qt::AlignTop);
+    ch.chart->setMargins(QMargins(2, 2, 2, 2));
+    ch.chart->layout()->setContentsMargins(0, 0, 0, 0);
+    ch.chart->setBackgroundRoundness(0);
+    ch.x = new QValueAxis;
+    ch.y = new QValueAxis;
+    ch.x->setLabelFormat(QStringLiteral("%.0f"));
+    ch.y->setLabelFormat(QStringLiteral("%.3g"));
+    ch.chart->addAxis(ch.x, Qt::AlignBottom);
+    ch.chart->addAxis(ch.y, Qt::AlignLeft);
+    for (int k = 0; k < ch.count; ++k) {
+      auto* s = new QLineSeries;
+      s->setName(QString::fromUtf8(kNames[ch.first + k]));
+      QPen pen(kColors[k % 7]);
+      pen.setWidthF(1.2);
+      // x_d dashed against the measured p − r, same colour per axis.
+      if (c == 2) pen = QPen(kColors[k % 3], 1.2, k < 3 ? Qt::DashLine : Qt::SolidLine);
+      s->setPen(pen);
+      s->setUseOpenGL(opengl_series);
+      ch.chart->addSeries(s);
+      s->attachAxis(ch.x);
+      s->attachAxis(ch.y);
+      series_[ch.first + k] = s;
+    }
+    ch.view = new QChartView(ch.chart);
+    ch.view->setRenderHint(QPainter::Antialiasing, false);
+    ch.view->setMinimumHeight(120);
+    ch.channels = new QToolButton(this);
+    ch.channels->setPopupMode(QToolButton::InstantPopup);
+    ch.channels->setMenu(new QMenu(ch.channels));
+    controls->addWidget(ch.channels);
+    splitter->addWidget(ch.view);
+  }
+  connect(window_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
+    window_s_ = window_->currentData().toInt();
+    Q_EMIT windowSecondsChanged(window_s_);
+    redraw();
+  });
+  connect(pause_, &QPushButton::toggled, this, &PlotPanel::setPaused);
+  connect(scroll_, &QScrollBar::valueChanged, this, [this] { redraw(); });
+  timer_.setInterval(1000 / std::clamp(redraw_hz, 1, 60));
+  connect(&timer_, &QTimer::timeout, this, &PlotPanel::redraw);
+  timer_.start();
+  retranslate();
+}
+
+void PlotPanel::setWindowSeconds(int seconds) {
+  const int i = window_->findData(seconds);
+  if (i >= 0) window_->setCurrentIndex(i);
+}
+
+void PlotPanel::setPaused(bool paused) {
+  paused_ = paused;
+  if (pause_->isChecked() != paused) pause_->setChecked(paused);
+  const SampleHistory& h = facade_->history();
+  paused_end_ = h.last_time();
+  // Scroll back over what the history holds, in 0.1 s steps; the right end is "now".
+  const int back = static_cast<int>(std::max(0.0, (h.last_time() - h.first_time() - window_s_) * 10));
+  scroll_->setRange(0, back);
+  scroll_->setValue(back);
+  scroll_->setEnabled(paused);
+  retranslate();
+}
+
+void PlotPanel::setChannelVisible(int channel, bool visible) {
+  visible_[channel] = visible;
+  series_[channel]->setVisible(visible);
+  if (!visible) series_[channel]->clear();
+  rebuild_channel_menus();
+}
+
+bool PlotPanel::channelVisible(int channel) const {
+  return visible_[channel];
+}
+int PlotPanel::pointsShown(int channel) const {
+  return shown_points_[channel];
+}
+
+void PlotPanel::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+void PlotPanel::retranslate() {
+  window_label_->setText(tr("Window"));
+  pause_->setText(paused_ ? tr("Resume") : tr("Pause"));
+  scroll_label_->setText(tr("Scroll back"));
+  const QString titles[4] = {tr("Wrench at the flange (tool-compensated) [N, Nm]"),
+                             tr("External joint torques τ_ext [Nm]"),
+                             tr("Deflection x_d (dashed) and p − r (solid) [mm]"), tr("Joint positions [°]")};
+  const QString menus[4] = {tr("Wrench"), tr("τ_ext"), tr("Deflection"), tr("Joints")};
+  for (int c = 0; c < 4; ++c) {
+    charts_[c].chart->setTitle(titles[c]);
+    charts_[c].x->setTitleText(tr("time [s]"));
+    charts_[c].channels->setText(menus[c] + QStringLiteral(" ▾"));
+  }
+  rebuild_channel_menus();
+}
+
+void PlotPanel::rebuild_channel_menus() {
+  for (Chart& ch : charts_) {
+    QMenu* m = ch.channels->menu();
+    m->clear();
+    for (int k = 0; k < ch.count; ++k) {
+      const int channel = ch.first + k;
+      QAction* a = m->addAction(series_[channel]->name());
+      a->setCheckable(true);
+      a->setChecked(visible_[channel]);
+      connect(a, &QAction::toggled, this, [this, channel](bool on) { setChannelVisible(channel, on); });
+    }
+  }
+}
+
+void PlotPanel::redraw() {
+  const SampleHistory& h = facade_->history();
+  if (h.size() == 0) return;
+  double t_end = h.last_time();
+  if (paused_) t_end = paused_end_ - (scroll_->maximum() - scroll_->value()) * 0.1;
+  const double t0 = t_end - window_s_;
+  for (Chart& ch : charts_) {
+    const int columns = std::max(16, static_cast<int>(ch.chart->plotArea().width()));
+    double lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < ch.count; ++k) {
+      const int channel = ch.first + k;
+      if (!visible_[channel]) continue;
+      decimate_min_max(h.times(), h.channel(channel), t0, t_end, columns, scratch_);
+      points_.resize(static_cast<int>(scratch_.size()));
+      for (std::size_t i = 0; i < scratch_.size(); ++i) {
+        points_[static_cast<int>(i)] = QPointF(scratch_[i].t - t_end, scratch_[i].y);
+        lo = std::min(lo, scratch_[i].y);
+        hi = std::max(hi, scratch_[i].y);
+      }
+      series_[channel]->replace(points_);
+      shown_points_[channel] = static_cast<int>(points_.size());
+    }
+    if (!std::isfinite(lo)) lo = -1, hi = 1;
+    const double pad = std::max(1e-3, 0.08 * (hi - lo));
+    ch.y->setRange(lo - pad, hi + pad);
+    ch.y->applyNiceNumbers();
+    if (ch.x->min() != -window_s_) {
+      ch.x->setRange(-window_s_, 0);
+      ch.x->setTickCount(window_s_ == 10 ? 11 : 7);
+    }
+  }
+  ++redraws_;
+}
+
+}  // namespace capek::console

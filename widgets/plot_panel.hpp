@@ -1,0 +1,85 @@
+#pragma once
+#include <QTimer>
+#include <QVector>
+#include <QWidget>
+#include <array>
+#include <vector>
+
+#include "decimation.hpp"
+
+namespace QtCharts {
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+}  // namespace QtCharts
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QScrollBar;
+class QToolButton;
+
+namespace capek::console {
+
+class ControllerFacade;
+
+// Live plots: wrench, τ_ext, deflection against the reference, joint positions. The data comes
+// at the loop's rate into the facade's history; this panel redraws on its own timer (25–40 Hz),
+// each visible channel reduced to min/max per pixel column, so the cost of a redraw depends on
+// the plot's width, not on the window's length.
+class PlotPanel : public QWidget {
+  Q_OBJECT
+ public:
+  PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series, QWidget* parent = nullptr);
+
+  void setWindowSeconds(int seconds);  // 10, 30 or 60
+  int windowSeconds() const { return window_s_; }
+  void setPaused(bool paused);
+  bool paused() const { return paused_; }
+  void setChannelVisible(int channel, bool visible);
+  bool channelVisible(int channel) const;
+  std::uint64_t redraws() const { return redraws_; }
+  int pointsShown(int channel) const;  // for tests and the benchmark
+  QWidget* chartArea() const { return charts_area_; }
+
+ Q_SIGNALS:
+  void windowSecondsChanged(int seconds);
+
+ protected:
+  void changeEvent(QEvent* e) override;
+
+ private:
+  struct Chart {
+    QtCharts::QChart* chart = nullptr;
+    QtCharts::QChartView* view = nullptr;
+    QtCharts::QValueAxis* x = nullptr;
+    QtCharts::QValueAxis* y = nullptr;
+    QToolButton* channels = nullptr;
+    int first = 0, count = 0;
+  };
+  void retranslate();
+  void redraw();
+  void rebuild_channel_menus();
+
+  ControllerFacade* facade_;
+  QTimer timer_;
+  QWidget* charts_area_;
+  std::array<Chart, 4> charts_;
+  std::vector<QtCharts::QLineSeries*> series_;  // by Channel
+  std::vector<bool> visible_;
+  std::vector<int> shown_points_;
+  QComboBox* window_;
+  QPushButton* pause_;
+  QScrollBar* scroll_;
+  QLabel* window_label_;
+  QLabel* scroll_label_;
+  int window_s_ = 30;
+  bool paused_ = false;
+  double paused_end_ = 0;
+  std::uint64_t redraws_ = 0;
+  std::vector<PlotPoint> scratch_;
+  QVector<QPointF> points_;
+};
+
+}  // namespace capek::console

@@ -1,0 +1,88 @@
+#include "stop_banner.hpp"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "controller_facade.hpp"
+#include "texts.hpp"
+
+namespace capek::console {
+
+StopBanner::StopBanner(ControllerFacade* facade, QWidget* parent) : QFrame(parent), facade_(facade) {
+  setObjectName(QStringLiteral("stopBanner"));
+  setFrameShape(QFrame::StyledPanel);
+  setAutoFillBackground(true);
+  auto* row = new QHBoxLayout(this);
+  auto* text = new QVBoxLayout;
+  state_ = new QLabel(this);
+  state_->setObjectName(QStringLiteral("stopState"));
+  QFont big = state_->font();
+  big.setPointSizeF(big.pointSizeF() * 1.5);
+  big.setBold(true);
+  state_->setFont(big);
+  detail_ = new QLabel(this);
+  detail_->setWordWrap(true);
+  hardware_ = new QLabel(this);
+  hardware_->setObjectName(QStringLiteral("hardwareEStops"));
+  text->addWidget(state_);
+  text->addWidget(detail_);
+  text->addWidget(hardware_);
+  row->addLayout(text, 1);
+  acknowledge_ = new QPushButton(this);
+  acknowledge_->setObjectName(QStringLiteral("acknowledge"));
+  acknowledge_->setMinimumHeight(40);
+  row->addWidget(acknowledge_);
+  connect(acknowledge_, &QPushButton::clicked, facade_, [this] { facade_->acknowledge(); });
+  connect(facade_, &ControllerFacade::updated, this, &StopBanner::refresh);
+  retranslate();
+}
+
+QString StopBanner::stateText() const {
+  return state_->text();
+}
+
+void StopBanner::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QFrame::changeEvent(e);
+}
+
+void StopBanner::retranslate() {
+  acknowledge_->setText(tr("Acknowledge"));
+  acknowledge_->setToolTip(tr("Clears a latched stop once its cause is gone (resets the cabinet first)"));
+  refresh();
+}
+
+void StopBanner::refresh() {
+  const CellStatus& s = facade_->status();
+  const bool stopped = s.reason != StopReason::None;
+  QPalette pal = palette();
+  pal.setColor(QPalette::Window, stopped ? QColor(200, 30, 30) : QColor(40, 140, 60));
+  pal.setColor(QPalette::WindowText, Qt::white);
+  setPalette(pal);
+  if (stopped) {
+    state_->setText(tr("STOPPED: %1").arg(Texts::reason(s.reason)));
+    QString d = QString::fromUtf8(s.detail.data());
+    const QString refusal = facade_->last_acknowledge_refusal();
+    if (!refusal.isEmpty()) d += QStringLiteral("\n") + tr("Acknowledge refused: %1").arg(refusal);
+    detail_->setText(d);
+  } else if (s.experiment_running) {
+    state_->setText(tr("RUNNING — experiment in progress"));
+    detail_->setText(tr("Software stop (Esc) aborts it"));
+  } else {
+    state_->setText(tr("RUNNING — motion allowed"));
+    detail_->setText(tr("No stop latched"));
+  }
+  QStringList hw;
+  if (s.estop.smartpad) hw << tr("smartPAD e-stop pressed");
+  if (s.estop.external_channel_a || s.estop.external_channel_b) hw << tr("external e-stop open");
+  if (s.estop.partner) hw << tr("partner circuit open");
+  if (s.cabinet_reason[0] != '\0') hw << tr("cabinet: %1").arg(QString::fromUtf8(s.cabinet_reason.data()));
+  hardware_->setText(hw.isEmpty() ? tr("Hardware e-stops: all released")
+                                  : tr("Hardware: %1").arg(hw.join(QStringLiteral("; "))));
+  acknowledge_->setEnabled(stopped);
+}
+
+}  // namespace capek::console

@@ -1,0 +1,34 @@
+#pragma once
+#include <QFrame>
+
+class QLabel;
+class QPushButton;
+
+namespace capek::console {
+
+class ControllerFacade;
+
+// The stop state, always visible in one fixed place at the top of the window: green while motion
+// is allowed, red with the latched reason and its detail while stopped, with the Acknowledge
+// button beside it; hardware e-stops that are active are named separately from the reason.
+class StopBanner : public QFrame {
+  Q_OBJECT
+ public:
+  explicit StopBanner(ControllerFacade* facade, QWidget* parent = nullptr);
+  QString stateText() const;  // for tests
+
+ protected:
+  void changeEvent(QEvent* e) override;
+
+ private:
+  void retranslate();
+  void refresh();
+
+  ControllerFacade* facade_;
+  QLabel* state_;
+  QLabel* detail_;
+  QLabel* hardware_;
+  QPushButton* acknowledge_;
+};
+
+}  // namespace capek::console

@@ -1,0 +1,75 @@
+#include "texts.hpp"
+
+namespace capek::console {
+
+QString Texts::reason(StopReason r) {
+  switch (r) {
+    case StopReason::None: return tr("no stop");
+    case StopReason::SoftwareStop: return tr("software stop (console)");
+    case StopReason::EStopSmartPad: return tr("smartPAD emergency stop");
+    case StopReason::EStopExternal: return tr("external emergency stop");
+    case StopReason::EStopPartner: return tr("partner robot's emergency stop");
+    case StopReason::RobotSafetyStop: return tr("robot safety stop");
+    case StopReason::DrivesOff: return tr("drives off");
+    case StopReason::LinkSilent: return tr("link silent");
+    case StopReason::NonFiniteState: return tr("non-finite measurement");
+    case StopReason::NonFiniteCommand: return tr("non-finite command");
+    case StopReason::CommandStepTooLarge: return tr("command step too large");
+    case StopReason::JointLimitMargin: return tr("joint limit margin");
+    case StopReason::WrenchLimit: return tr("force/torque limit");
+    case StopReason::ConnectionQuality: return tr("connection quality too low");
+    case StopReason::LinkLost: return tr("link lost");
+  }
+  return tr("unknown (%1)").arg(static_cast<int>(r));
+}
+
+QString Texts::safety(SafetyState s) {
+  switch (s) {
+    case SafetyState::Normal: return tr("normal");
+    case SafetyState::StopLevel0: return tr("safety stop 0");
+    case SafetyState::StopLevel1: return tr("safety stop 1");
+    case SafetyState::StopLevel2: return tr("safety stop 2");
+  }
+  return QStringLiteral("?");
+}
+
+QString Texts::mode(OperationMode m) {
+  switch (m) {
+    case OperationMode::Test1: return tr("T1 (reduced speed)");
+    case OperationMode::Test2: return tr("T2");
+    case OperationMode::Automatic: return tr("automatic");
+  }
+  return QStringLiteral("?");
+}
+
+QString Texts::drive(DriveState d) {
+  switch (d) {
+    case DriveState::Off: return tr("off");
+    case DriveState::Transitioning: return tr("switching");
+    case DriveState::Active: return tr("on");
+  }
+  return QStringLiteral("?");
+}
+
+QString Texts::session(SessionState s) {
+  switch (s) {
+    case SessionState::Idle: return tr("idle");
+    case SessionState::MonitoringWait: return tr("monitoring (wait)");
+    case SessionState::MonitoringReady: return tr("monitoring (ready)");
+    case SessionState::CommandingWait: return tr("commanding (wait)");
+    case SessionState::CommandingActive: return tr("commanding (active)");
+  }
+  return QStringLiteral("?");
+}
+
+QString Texts::quality(ConnectionQuality q) {
+  switch (q) {
+    case ConnectionQuality::Poor: return tr("poor");
+    case ConnectionQuality::Fair: return tr("fair");
+    case ConnectionQuality::Good: return tr("good");
+    case ConnectionQuality::Excellent: return tr("excellent");
+  }
+  return QStringLiteral("?");
+}
+
+}  // namespace capek::console

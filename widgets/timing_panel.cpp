@@ -1,0 +1,70 @@
+#include "timing_panel.hpp"
+
+#include <QEvent>
+#include <QGroupBox>
+#include <QLabel>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <vector>
+
+#include "controller_facade.hpp"
+
+namespace capek::console {
+namespace {
+
+double percentile(const std::deque<double>& d, double p) {
+  if (d.empty()) return 0;
+  std::vector<double> v(d.begin(), d.end());
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+TimingPanel::TimingPanel(ControllerFacade* facade, QString connection, QWidget* parent)
+    : QWidget(parent), facade_(facade), connection_(std::move(connection)) {
+  auto* layout = new QVBoxLayout(this);
+  box_ = new QGroupBox(this);
+  auto* v = new QVBoxLayout(box_);
+  link_ = new QLabel(box_);
+  link_->setWordWrap(true);
+  period_ = new QLabel(box_);
+  cost_ = new QLabel(box_);
+  jitter_ = new QLabel(box_);
+  latency_ = new QLabel(box_);
+  gui_ = new QLabel(box_);
+  for (QLabel* l : {link_, period_, cost_, jitter_, latency_, gui_}) v->addWidget(l);
+  layout->addWidget(box_);
+  layout->addStretch(1);
+  connect(facade_, &ControllerFacade::updated, this, &TimingPanel::refresh);
+  retranslate();
+}
+
+void TimingPanel::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+void TimingPanel::retranslate() {
+  box_->setTitle(tr("Connection and timing"));
+  refresh();
+}
+
+void TimingPanel::refresh() {
+  if (ticks_++ % 8 != 0) return;  // a few times a second is enough to read
+  link_->setText(tr("Connected to: %1 (%2)").arg(connection_, facade_->link_description()));
+  period_->setText(tr("Period: %1 ms").arg(1e3 * facade_->period_s(), 0, 'f', 1));
+  cost_->setText(tr("Cycle cost: median %1 µs, p99 %2 µs")
+                     .arg(percentile(facade_->recent_cycle_cost_us(), 0.5), 0, 'f', 0)
+                     .arg(percentile(facade_->recent_cycle_cost_us(), 0.99), 0, 'f', 0));
+  jitter_->setText(tr("Cycle jitter: median %1 µs, p99 %2 µs")
+                       .arg(percentile(facade_->recent_jitter_us(), 0.5), 0, 'f', 0)
+                       .arg(percentile(facade_->recent_jitter_us(), 0.99), 0, 'f', 0));
+  latency_->setText(tr("Link latency: — (embedded simulation, no network)"));
+  gui_->setText(tr("GUI: drains every %1 ms, %2 samples dropped by the GUI ring")
+                    .arg(facade_->poll_interval_ms())
+                    .arg(facade_->gui_drops()));
+}
+
+}  // namespace capek::console
