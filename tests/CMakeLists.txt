@@ -45,3 +45,32 @@ target_link_libraries(capek_sim_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_sim_tests PRIVATE sim)
 target_compile_definitions(capek_sim_tests PRIVATE CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(capek_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The console's widgets (QtTest), offscreen, on the real facade and simulated cell.
+if(CAPEK_BUILD_CONSOLE)
+  set(CMAKE_AUTOMOC ON)
+  add_executable(capek_gui_decimation_tests gui/test_decimation.cpp)
+  target_link_libraries(capek_gui_decimation_tests PRIVATE capek_plot_math Qt5::Test)
+  add_test(NAME gui.decimation COMMAND capek_gui_decimation_tests)
+
+  add_executable(capek_gui_tests gui/test_console.cpp)
+  target_compile_definitions(capek_gui_tests PRIVATE QT_NO_KEYWORDS)
+  target_link_libraries(capek_gui_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_tests PRIVATE gui)
+  add_test(NAME gui.console COMMAND capek_gui_tests)
+  set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.backingstore.warning=false" TIMEOUT 300)
+
+  # The screenshot needs a real X server with (software) OpenGL for the 3D view.
+  add_executable(capek_gui_screenshot_tests gui/test_screenshot.cpp)
+  target_compile_definitions(capek_gui_screenshot_tests PRIVATE QT_NO_KEYWORDS)
+  target_link_libraries(capek_gui_screenshot_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_screenshot_tests PRIVATE gui)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME gui.screenshot COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24"
+                                         $<TARGET_FILE:capek_gui_screenshot_tests>)
+    set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300)
+  else()
+    message(STATUS "xvfb-run not found: the console's screenshot test is not registered (scripts/install-deps.sh installs it)")
+  endif()
+endif()

@@ -1,1055 +1,1071 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
     <name>Texts</name>
     <message>
-        <location filename="../widgets/texts.cpp" line="7"/>
+        <location filename="../widgets/texts.cpp" line="7" />
         <source>no stop</source>
-        <translation type="unfinished"></translation>
+        <translation>bez zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="8"/>
+        <location filename="../widgets/texts.cpp" line="8" />
         <source>software stop (console)</source>
-        <translation type="unfinished"></translation>
+        <translation>softwarové zastavení (konzole)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="9"/>
+        <location filename="../widgets/texts.cpp" line="9" />
         <source>smartPAD emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="10"/>
+        <location filename="../widgets/texts.cpp" line="10" />
         <source>external emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>externí nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="11"/>
-        <source>partner robot&apos;s emergency stop</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/texts.cpp" line="11" />
+        <source>partner robot's emergency stop</source>
+        <translation>nouzové zastavení partnerského robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="12"/>
+        <location filename="../widgets/texts.cpp" line="12" />
         <source>robot safety stop</source>
-        <translation type="unfinished"></translation>
+        <translation>bezpečnostní zastavení robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="13"/>
+        <location filename="../widgets/texts.cpp" line="13" />
         <source>drives off</source>
-        <translation type="unfinished"></translation>
+        <translation>pohony vypnuty</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="14"/>
+        <location filename="../widgets/texts.cpp" line="14" />
         <source>link silent</source>
-        <translation type="unfinished"></translation>
+        <translation>spojení mlčí</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="15"/>
+        <location filename="../widgets/texts.cpp" line="15" />
         <source>non-finite measurement</source>
-        <translation type="unfinished"></translation>
+        <translation>nekonečné nebo neplatné měření</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="16"/>
+        <location filename="../widgets/texts.cpp" line="16" />
         <source>non-finite command</source>
-        <translation type="unfinished"></translation>
+        <translation>nekonečný nebo neplatný příkaz</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="17"/>
+        <location filename="../widgets/texts.cpp" line="17" />
         <source>command step too large</source>
-        <translation type="unfinished"></translation>
+        <translation>příliš velký krok příkazu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="18"/>
+        <location filename="../widgets/texts.cpp" line="18" />
         <source>joint limit margin</source>
-        <translation type="unfinished"></translation>
+        <translation>rezerva u limitu kloubu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="19"/>
+        <location filename="../widgets/texts.cpp" line="19" />
         <source>force/torque limit</source>
-        <translation type="unfinished"></translation>
+        <translation>limit síly/momentu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="20"/>
+        <location filename="../widgets/texts.cpp" line="20" />
         <source>connection quality too low</source>
-        <translation type="unfinished"></translation>
+        <translation>příliš nízká kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="21"/>
+        <location filename="../widgets/texts.cpp" line="21" />
         <source>link lost</source>
-        <translation type="unfinished"></translation>
+        <translation>spojení ztraceno</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="23"/>
+        <location filename="../widgets/texts.cpp" line="23" />
         <source>unknown (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>neznámý (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="28"/>
+        <location filename="../widgets/texts.cpp" line="28" />
         <source>normal</source>
-        <translation type="unfinished"></translation>
+        <translation>normální</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="29"/>
+        <location filename="../widgets/texts.cpp" line="29" />
         <source>safety stop 0</source>
-        <translation type="unfinished"></translation>
+        <translation>bezpečnostní zastavení 0</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="30"/>
+        <location filename="../widgets/texts.cpp" line="30" />
         <source>safety stop 1</source>
-        <translation type="unfinished"></translation>
+        <translation>bezpečnostní zastavení 1</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="31"/>
+        <location filename="../widgets/texts.cpp" line="31" />
         <source>safety stop 2</source>
-        <translation type="unfinished"></translation>
+        <translation>bezpečnostní zastavení 2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="38"/>
+        <location filename="../widgets/texts.cpp" line="38" />
         <source>T1 (reduced speed)</source>
-        <translation type="unfinished"></translation>
+        <translation>T1 (snížená rychlost)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="39"/>
+        <location filename="../widgets/texts.cpp" line="39" />
         <source>T2</source>
-        <translation type="unfinished"></translation>
+        <translation>T2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="40"/>
+        <location filename="../widgets/texts.cpp" line="40" />
         <source>automatic</source>
-        <translation type="unfinished"></translation>
+        <translation>automatický</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="47"/>
+        <location filename="../widgets/texts.cpp" line="47" />
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="48"/>
+        <location filename="../widgets/texts.cpp" line="48" />
         <source>switching</source>
-        <translation type="unfinished"></translation>
+        <translation>přepíná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="49"/>
+        <location filename="../widgets/texts.cpp" line="49" />
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="56"/>
+        <location filename="../widgets/texts.cpp" line="56" />
         <source>idle</source>
-        <translation type="unfinished"></translation>
+        <translation>nečinné</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="57"/>
+        <location filename="../widgets/texts.cpp" line="57" />
         <source>monitoring (wait)</source>
-        <translation type="unfinished"></translation>
+        <translation>sledování (čeká)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="58"/>
+        <location filename="../widgets/texts.cpp" line="58" />
         <source>monitoring (ready)</source>
-        <translation type="unfinished"></translation>
+        <translation>sledování (připraveno)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="59"/>
+        <location filename="../widgets/texts.cpp" line="59" />
         <source>commanding (wait)</source>
-        <translation type="unfinished"></translation>
+        <translation>řízení (čeká)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="60"/>
+        <location filename="../widgets/texts.cpp" line="60" />
         <source>commanding (active)</source>
-        <translation type="unfinished"></translation>
+        <translation>řízení (aktivní)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="67"/>
+        <location filename="../widgets/texts.cpp" line="67" />
         <source>poor</source>
-        <translation type="unfinished"></translation>
+        <translation>špatná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="68"/>
+        <location filename="../widgets/texts.cpp" line="68" />
         <source>fair</source>
-        <translation type="unfinished"></translation>
+        <translation>slušná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="69"/>
+        <location filename="../widgets/texts.cpp" line="69" />
         <source>good</source>
-        <translation type="unfinished"></translation>
+        <translation>dobrá</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="70"/>
+        <location filename="../widgets/texts.cpp" line="70" />
         <source>excellent</source>
-        <translation type="unfinished"></translation>
+        <translation>výborná</translation>
     </message>
 </context>
 <context>
     <name>capek::console::BrushPanel</name>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="35"/>
-        <location filename="../widgets/brush_panel.cpp" line="51"/>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
+        <location filename="../widgets/brush_panel.cpp" line="51" />
         <source>Brush motor</source>
-        <translation type="unfinished"></translation>
+        <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="35"/>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
         <source>Start the brush motor?</source>
-        <translation type="unfinished"></translation>
+        <translation>Spustit motor kartáče?</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="62"/>
+        <location filename="../widgets/brush_panel.cpp" line="62" />
         <source>Speed from the force spectrum: —</source>
-        <translation type="unfinished"></translation>
+        <translation>Otáčky ze spektra síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="63"/>
+        <location filename="../widgets/brush_panel.cpp" line="63" />
         <source>Force noise: —</source>
-        <translation type="unfinished"></translation>
+        <translation>Šum síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="72"/>
+        <location filename="../widgets/brush_panel.cpp" line="72" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Otáčky ze spektra síly: %1 ot/min (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="77"/>
+        <location filename="../widgets/brush_panel.cpp" line="77" />
         <source>Speed from the force spectrum: no brush line</source>
-        <translation type="unfinished"></translation>
+        <translation>Otáčky ze spektra síly: kartáč ve spektru není</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="78"/>
+        <location filename="../widgets/brush_panel.cpp" line="78" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
-        <translation type="unfinished"></translation>
+        <translation>Šum síly (fx, σ za 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84"/>
+        <location filename="../widgets/brush_panel.cpp" line="84" />
         <source>Switch brush OFF</source>
-        <translation type="unfinished"></translation>
+        <translation>Vypnout kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84"/>
+        <location filename="../widgets/brush_panel.cpp" line="84" />
         <source>Switch brush ON…</source>
-        <translation type="unfinished"></translation>
+        <translation>Zapnout kartáč…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86"/>
+        <location filename="../widgets/brush_panel.cpp" line="86" />
         <source>Commanded output: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Povelový výstup: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86"/>
-        <location filename="../widgets/brush_panel.cpp" line="87"/>
+        <location filename="../widgets/brush_panel.cpp" line="86" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86"/>
-        <location filename="../widgets/brush_panel.cpp" line="87"/>
+        <location filename="../widgets/brush_panel.cpp" line="86" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="87"/>
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>Reported by the robot: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hlášeno robotem: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="91"/>
+        <location filename="../widgets/brush_panel.cpp" line="91" />
         <source>Notch filter: following the brush frequency</source>
-        <translation type="unfinished"></translation>
+        <translation>Pásmová zádrž: sleduje frekvenci kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="92"/>
+        <location filename="../widgets/brush_panel.cpp" line="92" />
         <source>Notch filter: idle (brush off or notch disabled)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pásmová zádrž: nečinná (kartáč vypnut nebo zádrž zakázána)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="93"/>
+        <location filename="../widgets/brush_panel.cpp" line="93" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulované otáčky rotoru (pro srovnání): %1 ot/min</translation>
     </message>
 </context>
 <context>
     <name>capek::console::ControllerFacade</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="94"/>
-        <source>unknown pose &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/controller_facade.cpp" line="96" />
+        <source>unknown pose '%1'</source>
+        <translation>neznámá poloha '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="99"/>
-        <source>no built-in tool for the cell&apos;s mount</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/controller_facade.cpp" line="101" />
+        <source>no built-in tool for the cell's mount</source>
+        <translation>pro nástroj buňky není vestavěný popis</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="141"/>
-        <source>period_s: must be the link&apos;s period, %1 s</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/controller_facade.cpp" line="145" />
+        <source>period_s: must be the link's period, %1 s</source>
+        <translation>period_s: musí být perioda spojení, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="186"/>
-        <location filename="../widgets/controller_facade.cpp" line="222"/>
+        <location filename="../widgets/controller_facade.cpp" line="192" />
+        <location filename="../widgets/controller_facade.cpp" line="229" />
         <source>the robot is stopped: acknowledge the stop first</source>
-        <translation type="unfinished"></translation>
+        <translation>robot stojí: nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="190"/>
+        <location filename="../widgets/controller_facade.cpp" line="196" />
         <source>an experiment is running</source>
-        <translation type="unfinished"></translation>
+        <translation>běží experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="194"/>
+        <location filename="../widgets/controller_facade.cpp" line="200" />
         <source>the target is outside the joint limits</source>
-        <translation type="unfinished"></translation>
+        <translation>cíl je mimo limity kloubů</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="218"/>
+        <location filename="../widgets/controller_facade.cpp" line="225" />
         <source>an experiment is already running</source>
-        <translation type="unfinished"></translation>
+        <translation>experiment už běží</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="228"/>
+        <location filename="../widgets/controller_facade.cpp" line="235" />
         <source>cannot create %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>nelze vytvořit %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="315"/>
+        <location filename="../widgets/controller_facade.cpp" line="323" />
         <source>stopped before the experiment began</source>
-        <translation type="unfinished"></translation>
+        <translation>zastaveno před začátkem experimentu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="360"/>
+        <location filename="../widgets/controller_facade.cpp" line="370" />
         <source>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
 </source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 mm (očekáváno %3 mm), τ63 %4 s, překmit %5%6
+</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="366"/>
+        <location filename="../widgets/controller_facade.cpp" line="376" />
         <source> (not settled)</source>
-        <translation type="unfinished"></translation>
+        <translation> (neustáleno)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="367"/>
+        <location filename="../widgets/controller_facade.cpp" line="377" />
         <source>aborted: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>přerušeno: %1
+</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="368"/>
+        <location filename="../widgets/controller_facade.cpp" line="378" />
         <source>%1 samples, %2 drops</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 vzorků, %2 ztracených</translation>
     </message>
 </context>
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="99"/>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
         <source>Completed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dokončeno.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="99"/>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
         <source>Not completed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nedokončeno.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="113"/>
+        <location filename="../widgets/experiments_panel.cpp" line="119" />
         <source>unknown pose %1</source>
-        <translation type="unfinished"></translation>
+        <translation>neznámá poloha %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="116"/>
+        <location filename="../widgets/experiments_panel.cpp" line="122" />
         <source>Move the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Pohyb robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="116"/>
+        <location filename="../widgets/experiments_panel.cpp" line="122" />
         <source>Move the arm to %1 now?</source>
-        <translation type="unfinished"></translation>
+        <translation>Přesunout rameno nyní do %1?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="122"/>
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
         <source>Simulated forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulované síly</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="123"/>
+        <location filename="../widgets/experiments_panel.cpp" line="129" />
         <source>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</source>
-        <translation type="unfinished"></translation>
+        <translation>Rameno přejede do P3, pak se simulují síly ±%1 N v ose %2. Spustit?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="136"/>
+        <location filename="../widgets/experiments_panel.cpp" line="143" />
         <source>Running…</source>
-        <translation type="unfinished"></translation>
+        <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="146"/>
+        <location filename="../widgets/experiments_panel.cpp" line="153" />
         <source>Motion</source>
-        <translation type="unfinished"></translation>
+        <translation>Pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="147"/>
+        <location filename="../widgets/experiments_panel.cpp" line="154" />
         <source>Pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="148"/>
+        <location filename="../widgets/experiments_panel.cpp" line="155" />
         <source>Move…</source>
-        <translation type="unfinished"></translation>
+        <translation>Přesunout…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="149"/>
+        <location filename="../widgets/experiments_panel.cpp" line="156" />
         <source>Simulated forces (thesis 9.4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulované síly (práce 9.4)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="150"/>
+        <location filename="../widgets/experiments_panel.cpp" line="157" />
         <source>Axis</source>
-        <translation type="unfinished"></translation>
+        <translation>Osa</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="151"/>
+        <location filename="../widgets/experiments_panel.cpp" line="158" />
         <source>Force</source>
-        <translation type="unfinished"></translation>
+        <translation>Síla</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="152"/>
+        <location filename="../widgets/experiments_panel.cpp" line="159" />
         <source>Hold each level</source>
-        <translation type="unfinished"></translation>
+        <translation>Držet každou úroveň</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="153"/>
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
         <source>Output folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="154"/>
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
         <source>Run…</source>
-        <translation type="unfinished"></translation>
+        <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="155"/>
+        <location filename="../widgets/experiments_panel.cpp" line="162" />
         <source>Abort</source>
-        <translation type="unfinished"></translation>
+        <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="156"/>
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
         <source>Open output folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Otevřít výstupní složku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="168"/>
+        <location filename="../widgets/experiments_panel.cpp" line="176" />
         <source>Acknowledge the stop first</source>
-        <translation type="unfinished"></translation>
+        <translation>Nejprve potvrďte zastavení</translation>
     </message>
 </context>
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="151"/>
+        <location filename="../widgets/main_window.cpp" line="154" />
         <source>Capek Console — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Konzole Čapek — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="152"/>
+        <location filename="../widgets/main_window.cpp" line="155" />
         <source>Main toolbar</source>
-        <translation type="unfinished"></translation>
+        <translation>Hlavní lišta</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="153"/>
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>SOFTWARE STOP (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="154"/>
+        <location filename="../widgets/main_window.cpp" line="157" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="155"/>
+        <location filename="../widgets/main_window.cpp" line="158" />
         <source>Acknowledge</source>
-        <translation type="unfinished"></translation>
+        <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156"/>
+        <location filename="../widgets/main_window.cpp" line="159" />
         <source>Safety and I/O box</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezpečnost a I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="157"/>
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>3D pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="158"/>
+        <location filename="../widgets/main_window.cpp" line="161" />
         <source>Stiffness and gains</source>
-        <translation type="unfinished"></translation>
+        <translation>Tuhost a zesílení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159"/>
+        <location filename="../widgets/main_window.cpp" line="162" />
         <source>Motion and experiments</source>
-        <translation type="unfinished"></translation>
+        <translation>Pohyb a experimenty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160"/>
+        <location filename="../widgets/main_window.cpp" line="163" />
         <source>Brush motor</source>
-        <translation type="unfinished"></translation>
+        <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="161"/>
+        <location filename="../widgets/main_window.cpp" line="164" />
         <source>Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162"/>
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>Connection and timing</source>
-        <translation type="unfinished"></translation>
+        <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="163"/>
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164"/>
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165"/>
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166"/>
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167"/>
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168"/>
+        <location filename="../widgets/main_window.cpp" line="171" />
         <source>OpenGL plot series (from the next start)</source>
-        <translation type="unfinished"></translation>
+        <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173"/>
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Settings %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174"/>
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>t = %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>t = %1 s</translation>
     </message>
 </context>
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="161"/>
+        <location filename="../widgets/plot_panel.cpp" line="161" />
         <source>Window</source>
-        <translation type="unfinished"></translation>
+        <translation>Okno</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162"/>
+        <location filename="../widgets/plot_panel.cpp" line="162" />
         <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162"/>
+        <location filename="../widgets/plot_panel.cpp" line="162" />
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="163"/>
+        <location filename="../widgets/plot_panel.cpp" line="163" />
         <source>Scroll back</source>
-        <translation type="unfinished"></translation>
+        <translation>Posun zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="164"/>
+        <location filename="../widgets/plot_panel.cpp" line="164" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
-        <translation type="unfinished"></translation>
+        <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="164"/>
+        <location filename="../widgets/plot_panel.cpp" line="165" />
         <source>External joint torques τ_ext [Nm]</source>
-        <translation type="unfinished"></translation>
+        <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="165"/>
+        <location filename="../widgets/plot_panel.cpp" line="166" />
         <source>Deflection x_d (dashed) and p − r (solid) [mm]</source>
-        <translation type="unfinished"></translation>
+        <translation>Výchylka x_d (čárkovaně) a p − r (plně) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="165"/>
+        <location filename="../widgets/plot_panel.cpp" line="166" />
         <source>Joint positions [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="168"/>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>Wrench</source>
+        <translation>Síly</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>τ_ext</source>
+        <translation>τ_ext</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>Deflection</source>
+        <translation>Výchylka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>Joints</source>
+        <translation>Klouby</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="170" />
         <source>time [s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../widgets/plot_panel.cpp" line="175"/>
-        <source>Channels</source>
-        <translation type="unfinished"></translation>
+        <translation>čas [s]</translation>
     </message>
 </context>
 <context>
     <name>capek::console::RecordingPanel</name>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="54"/>
+        <location filename="../widgets/recording_panel.cpp" line="54" />
         <source>Recording folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Složka záznamů</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="98"/>
+        <location filename="../widgets/recording_panel.cpp" line="101" />
         <source>Recording (CSV + meta.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Záznam (CSV + meta.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="99"/>
+        <location filename="../widgets/recording_panel.cpp" line="102" />
         <source>Folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Složka</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="100"/>
+        <location filename="../widgets/recording_panel.cpp" line="103" />
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Procházet…</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="107"/>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
         <source>Stop recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Zastavit záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="107"/>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
         <source>Start recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Spustit záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="108"/>
+        <location filename="../widgets/recording_panel.cpp" line="111" />
         <source>Recording to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Zaznamenává se do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="109"/>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
         <source>Not recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Nezaznamenává se</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="109"/>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
         <source>Last recording: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Poslední záznam: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="110"/>
+        <location filename="../widgets/recording_panel.cpp" line="113" />
         <source>Samples: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Vzorky: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="111"/>
+        <location filename="../widgets/recording_panel.cpp" line="114" />
         <source>Drops: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ztracené: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="113"/>
+        <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>File size: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Velikost souboru: %1</translation>
     </message>
 </context>
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="96"/>
+        <location filename="../widgets/safety_panel.cpp" line="104" />
         <source>Safety state</source>
-        <translation type="unfinished"></translation>
+        <translation>Stav bezpečnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="97"/>
+        <location filename="../widgets/safety_panel.cpp" line="105" />
         <source>smartPAD e-stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="98"/>
+        <location filename="../widgets/safety_panel.cpp" line="106" />
         <source>External e-stop, channel A (signals 1, 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Externí nouzové zastavení, kanál A (signály 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="99"/>
+        <location filename="../widgets/safety_panel.cpp" line="107" />
         <source>External e-stop, channel B (signals 10, 11)</source>
-        <translation type="unfinished"></translation>
+        <translation>Externí nouzové zastavení, kanál B (signály 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="100"/>
+        <location filename="../widgets/safety_panel.cpp" line="108" />
         <source>Partner robot circuit</source>
-        <translation type="unfinished"></translation>
+        <translation>Okruh partnerského robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="101"/>
+        <location filename="../widgets/safety_panel.cpp" line="109" />
         <source>Robot safety state</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezpečnostní stav robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="102"/>
+        <location filename="../widgets/safety_panel.cpp" line="110" />
         <source>Operation mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Provozní režim</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="103"/>
+        <location filename="../widgets/safety_panel.cpp" line="111" />
         <source>Drives (A1…A7)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pohony (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="104"/>
+        <location filename="../widgets/safety_panel.cpp" line="112" />
         <source>Link session</source>
-        <translation type="unfinished"></translation>
+        <translation>Relace spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="105"/>
+        <location filename="../widgets/safety_panel.cpp" line="113" />
         <source>Link quality</source>
-        <translation type="unfinished"></translation>
+        <translation>Kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="106"/>
+        <location filename="../widgets/safety_panel.cpp" line="114" />
         <source>Supervisor (latched)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dohled (zablokováno)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107"/>
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>Simulated cell: hardware inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulovaná buňka: hardwarové vstupy</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108"/>
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>Press smartPAD e-stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Stisknout nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109"/>
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>Open external channel A</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozpojit externí kanál A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110"/>
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>Open external channel B</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozpojit externí kanál B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111"/>
-        <source>Press partner&apos;s e-stop</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <source>Press partner's e-stop</source>
+        <translation>Stisknout nouzové zastavení partnera</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112"/>
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Jumper plug fitted (robots apart)</source>
-        <translation type="unfinished"></translation>
+        <translation>Propojka zasunuta (roboty odděleně)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113"/>
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>I/O box (40 signals)</source>
-        <translation type="unfinished"></translation>
+        <translation>I/O box (40 signálů)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114"/>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>No.</source>
-        <translation type="unfinished"></translation>
+        <translation>Č.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114"/>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Signal</source>
-        <translation type="unfinished"></translation>
+        <translation>Signál</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114"/>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>Hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120"/>
+        <location filename="../widgets/safety_panel.cpp" line="128" />
         <source>PRESSED</source>
-        <translation type="unfinished"></translation>
+        <translation>STISKNUTO</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120"/>
+        <location filename="../widgets/safety_panel.cpp" line="128" />
         <source>released</source>
-        <translation type="unfinished"></translation>
+        <translation>uvolněno</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122"/>
-        <location filename="../widgets/safety_panel.cpp" line="128"/>
+        <location filename="../widgets/safety_panel.cpp" line="130" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>OPEN (stop)</source>
-        <translation type="unfinished"></translation>
+        <translation>ROZPOJENO (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122"/>
-        <location filename="../widgets/safety_panel.cpp" line="128"/>
+        <location filename="../widgets/safety_panel.cpp" line="130" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>closed</source>
-        <translation type="unfinished"></translation>
+        <translation>sepnuto</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="127"/>
+        <location filename="../widgets/safety_panel.cpp" line="135" />
         <source>jumper plug</source>
-        <translation type="unfinished"></translation>
+        <translation>propojka</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="127"/>
+        <location filename="../widgets/safety_panel.cpp" line="135" />
         <source>cross-link</source>
-        <translation type="unfinished"></translation>
+        <translation>křížové propojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="143"/>
+        <location filename="../widgets/safety_panel.cpp" line="151" />
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>žádné</translation>
     </message>
 </context>
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="83"/>
-        <location filename="../widgets/settings_editor.cpp" line="86"/>
+        <location filename="../widgets/settings_editor.cpp" line="86" />
+        <location filename="../widgets/settings_editor.cpp" line="89" />
         <source>Load controller settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Načíst nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="84"/>
+        <location filename="../widgets/settings_editor.cpp" line="87" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>YAML (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="89"/>
-        <location filename="../widgets/settings_editor.cpp" line="92"/>
+        <location filename="../widgets/settings_editor.cpp" line="92" />
+        <location filename="../widgets/settings_editor.cpp" line="95" />
         <source>Save controller settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Uložit nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="90"/>
+        <location filename="../widgets/settings_editor.cpp" line="93" />
         <source>YAML (*.yaml *.yml)</source>
-        <translation type="unfinished"></translation>
+        <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="141"/>
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>Compliance controller</source>
-        <translation type="unfinished"></translation>
+        <translation>Regulátor poddajnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="142"/>
+        <location filename="../widgets/settings_editor.cpp" line="147" />
         <source>Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Režim</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="143"/>
+        <location filename="../widgets/settings_editor.cpp" line="148" />
         <source>thesis (joint P regulator)</source>
-        <translation type="unfinished"></translation>
+        <translation>podle práce (P regulátor kloubů)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="144"/>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>robust (Cartesian admittance)</source>
-        <translation type="unfinished"></translation>
+        <translation>robustní (kartézská admitance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145"/>
+        <location filename="../widgets/settings_editor.cpp" line="150" />
         <source>Stiffness K (x y z | rx ry rz)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tuhost K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145"/>
+        <location filename="../widgets/settings_editor.cpp" line="150" />
         <source>Joint gains K_p (A1…A7)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zesílení kloubů K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146"/>
+        <location filename="../widgets/settings_editor.cpp" line="151" />
         <source>Virtual mass M (robust mode)</source>
-        <translation type="unfinished"></translation>
+        <translation>Virtuální hmotnost M (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146"/>
+        <location filename="../widgets/settings_editor.cpp" line="151" />
         <source>Damping ratio ζ (robust mode)</source>
-        <translation type="unfinished"></translation>
+        <translation>Poměrný útlum ζ (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147"/>
+        <location filename="../widgets/settings_editor.cpp" line="152" />
         <source>Force reference F_ref</source>
-        <translation type="unfinished"></translation>
+        <translation>Žádaná síla F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>N/m | Nm/rad</source>
-        <translation type="unfinished"></translation>
+        <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>1</source>
-        <translation type="unfinished"></translation>
+        <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>kg | kg·m²</source>
-        <translation type="unfinished"></translation>
+        <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>N | Nm</source>
-        <translation type="unfinished"></translation>
+        <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153"/>
+        <location filename="../widgets/settings_editor.cpp" line="158" />
         <source>Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="154"/>
+        <location filename="../widgets/settings_editor.cpp" line="159" />
         <source>Revert</source>
-        <translation type="unfinished"></translation>
+        <translation>Vrátit</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="155"/>
+        <location filename="../widgets/settings_editor.cpp" line="160" />
         <source>Load…</source>
-        <translation type="unfinished"></translation>
+        <translation>Načíst…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="156"/>
+        <location filename="../widgets/settings_editor.cpp" line="161" />
         <source>Save…</source>
-        <translation type="unfinished"></translation>
+        <translation>Uložit…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="179"/>
+        <location filename="../widgets/settings_editor.cpp" line="184" />
         <source>%1[%2]: not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[%2]: není číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="217"/>
+        <location filename="../widgets/settings_editor.cpp" line="223" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktivní nastavení: %1 — upravené: %2 (nepoužito)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="218"/>
+        <location filename="../widgets/settings_editor.cpp" line="224" />
         <source>Active settings: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktivní nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236"/>
+        <location filename="../widgets/settings_editor.cpp" line="242" />
         <source>the edited settings are not valid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>upravené nastavení není platné: %1</translation>
     </message>
 </context>
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="51"/>
+        <location filename="../widgets/stop_banner.cpp" line="53" />
         <source>Acknowledge</source>
-        <translation type="unfinished"></translation>
+        <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="52"/>
+        <location filename="../widgets/stop_banner.cpp" line="54" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zruší zablokované zastavení, jakmile pomine příčina (nejprve resetuje rozvaděč)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="64"/>
+        <location filename="../widgets/stop_banner.cpp" line="66" />
         <source>STOPPED: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ZASTAVENO: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="67"/>
+        <location filename="../widgets/stop_banner.cpp" line="69" />
         <source>Acknowledge refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="70"/>
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>RUNNING — experiment in progress</source>
-        <translation type="unfinished"></translation>
+        <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="71"/>
+        <location filename="../widgets/stop_banner.cpp" line="73" />
         <source>Software stop (Esc) aborts it</source>
-        <translation type="unfinished"></translation>
+        <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="73"/>
+        <location filename="../widgets/stop_banner.cpp" line="75" />
         <source>RUNNING — motion allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="74"/>
+        <location filename="../widgets/stop_banner.cpp" line="76" />
         <source>No stop latched</source>
-        <translation type="unfinished"></translation>
+        <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="77"/>
+        <location filename="../widgets/stop_banner.cpp" line="79" />
         <source>smartPAD e-stop pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="78"/>
+        <location filename="../widgets/stop_banner.cpp" line="80" />
         <source>external e-stop open</source>
-        <translation type="unfinished"></translation>
+        <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79"/>
+        <location filename="../widgets/stop_banner.cpp" line="81" />
         <source>partner circuit open</source>
-        <translation type="unfinished"></translation>
+        <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="80"/>
+        <location filename="../widgets/stop_banner.cpp" line="82" />
         <source>cabinet: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="81"/>
+        <location filename="../widgets/stop_banner.cpp" line="83" />
         <source>Hardware e-stops: all released</source>
-        <translation type="unfinished"></translation>
+        <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="81"/>
+        <location filename="../widgets/stop_banner.cpp" line="84" />
         <source>Hardware: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hardware: %1</translation>
     </message>
 </context>
 <context>
     <name>capek::console::TimingPanel</name>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="50"/>
+        <location filename="../widgets/timing_panel.cpp" line="50" />
         <source>Connection and timing</source>
-        <translation type="unfinished"></translation>
+        <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="56"/>
+        <location filename="../widgets/timing_panel.cpp" line="56" />
         <source>Connected to: %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Připojeno k: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="57"/>
+        <location filename="../widgets/timing_panel.cpp" line="57" />
         <source>Period: %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Perioda: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="58"/>
+        <location filename="../widgets/timing_panel.cpp" line="58" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
-        <translation type="unfinished"></translation>
+        <translation>Doba cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="61"/>
+        <location filename="../widgets/timing_panel.cpp" line="61" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
-        <translation type="unfinished"></translation>
+        <translation>Kolísání cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="64"/>
+        <location filename="../widgets/timing_panel.cpp" line="64" />
         <source>Link latency: — (embedded simulation, no network)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zpoždění spojení: — (vestavěná simulace, bez sítě)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="65"/>
+        <location filename="../widgets/timing_panel.cpp" line="65" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
-        <translation type="unfinished"></translation>
+        <translation>GUI: vybírá každých %1 ms, %2 vzorků ztraceno v kruhu GUI</translation>
     </message>
 </context>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="114"/>
+        <location filename="../app/capek-console/main.cpp" line="132" />
         <source>embedded simulated cell</source>
-        <translation type="unfinished"></translation>
+        <translation>vestavěná simulovaná buňka</translation>
     </message>
 </context>
 </TS>

@@ -1,1055 +1,1071 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
     <name>Texts</name>
     <message>
-        <location filename="../widgets/texts.cpp" line="7"/>
+        <location filename="../widgets/texts.cpp" line="7" />
         <source>no stop</source>
-        <translation type="unfinished"></translation>
+        <translation>no stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="8"/>
+        <location filename="../widgets/texts.cpp" line="8" />
         <source>software stop (console)</source>
-        <translation type="unfinished"></translation>
+        <translation>software stop (console)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="9"/>
+        <location filename="../widgets/texts.cpp" line="9" />
         <source>smartPAD emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>smartPAD emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="10"/>
+        <location filename="../widgets/texts.cpp" line="10" />
         <source>external emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>external emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="11"/>
-        <source>partner robot&apos;s emergency stop</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/texts.cpp" line="11" />
+        <source>partner robot's emergency stop</source>
+        <translation>partner robot's emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="12"/>
+        <location filename="../widgets/texts.cpp" line="12" />
         <source>robot safety stop</source>
-        <translation type="unfinished"></translation>
+        <translation>robot safety stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="13"/>
+        <location filename="../widgets/texts.cpp" line="13" />
         <source>drives off</source>
-        <translation type="unfinished"></translation>
+        <translation>drives off</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="14"/>
+        <location filename="../widgets/texts.cpp" line="14" />
         <source>link silent</source>
-        <translation type="unfinished"></translation>
+        <translation>link silent</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="15"/>
+        <location filename="../widgets/texts.cpp" line="15" />
         <source>non-finite measurement</source>
-        <translation type="unfinished"></translation>
+        <translation>non-finite measurement</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="16"/>
+        <location filename="../widgets/texts.cpp" line="16" />
         <source>non-finite command</source>
-        <translation type="unfinished"></translation>
+        <translation>non-finite command</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="17"/>
+        <location filename="../widgets/texts.cpp" line="17" />
         <source>command step too large</source>
-        <translation type="unfinished"></translation>
+        <translation>command step too large</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="18"/>
+        <location filename="../widgets/texts.cpp" line="18" />
         <source>joint limit margin</source>
-        <translation type="unfinished"></translation>
+        <translation>joint limit margin</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="19"/>
+        <location filename="../widgets/texts.cpp" line="19" />
         <source>force/torque limit</source>
-        <translation type="unfinished"></translation>
+        <translation>force/torque limit</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="20"/>
+        <location filename="../widgets/texts.cpp" line="20" />
         <source>connection quality too low</source>
-        <translation type="unfinished"></translation>
+        <translation>connection quality too low</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="21"/>
+        <location filename="../widgets/texts.cpp" line="21" />
         <source>link lost</source>
-        <translation type="unfinished"></translation>
+        <translation>link lost</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="23"/>
+        <location filename="../widgets/texts.cpp" line="23" />
         <source>unknown (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>unknown (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="28"/>
+        <location filename="../widgets/texts.cpp" line="28" />
         <source>normal</source>
-        <translation type="unfinished"></translation>
+        <translation>normal</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="29"/>
+        <location filename="../widgets/texts.cpp" line="29" />
         <source>safety stop 0</source>
-        <translation type="unfinished"></translation>
+        <translation>safety stop 0</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="30"/>
+        <location filename="../widgets/texts.cpp" line="30" />
         <source>safety stop 1</source>
-        <translation type="unfinished"></translation>
+        <translation>safety stop 1</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="31"/>
+        <location filename="../widgets/texts.cpp" line="31" />
         <source>safety stop 2</source>
-        <translation type="unfinished"></translation>
+        <translation>safety stop 2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="38"/>
+        <location filename="../widgets/texts.cpp" line="38" />
         <source>T1 (reduced speed)</source>
-        <translation type="unfinished"></translation>
+        <translation>T1 (reduced speed)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="39"/>
+        <location filename="../widgets/texts.cpp" line="39" />
         <source>T2</source>
-        <translation type="unfinished"></translation>
+        <translation>T2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="40"/>
+        <location filename="../widgets/texts.cpp" line="40" />
         <source>automatic</source>
-        <translation type="unfinished"></translation>
+        <translation>automatic</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="47"/>
+        <location filename="../widgets/texts.cpp" line="47" />
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="48"/>
+        <location filename="../widgets/texts.cpp" line="48" />
         <source>switching</source>
-        <translation type="unfinished"></translation>
+        <translation>switching</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="49"/>
+        <location filename="../widgets/texts.cpp" line="49" />
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="56"/>
+        <location filename="../widgets/texts.cpp" line="56" />
         <source>idle</source>
-        <translation type="unfinished"></translation>
+        <translation>idle</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="57"/>
+        <location filename="../widgets/texts.cpp" line="57" />
         <source>monitoring (wait)</source>
-        <translation type="unfinished"></translation>
+        <translation>monitoring (wait)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="58"/>
+        <location filename="../widgets/texts.cpp" line="58" />
         <source>monitoring (ready)</source>
-        <translation type="unfinished"></translation>
+        <translation>monitoring (ready)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="59"/>
+        <location filename="../widgets/texts.cpp" line="59" />
         <source>commanding (wait)</source>
-        <translation type="unfinished"></translation>
+        <translation>commanding (wait)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="60"/>
+        <location filename="../widgets/texts.cpp" line="60" />
         <source>commanding (active)</source>
-        <translation type="unfinished"></translation>
+        <translation>commanding (active)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="67"/>
+        <location filename="../widgets/texts.cpp" line="67" />
         <source>poor</source>
-        <translation type="unfinished"></translation>
+        <translation>poor</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="68"/>
+        <location filename="../widgets/texts.cpp" line="68" />
         <source>fair</source>
-        <translation type="unfinished"></translation>
+        <translation>fair</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="69"/>
+        <location filename="../widgets/texts.cpp" line="69" />
         <source>good</source>
-        <translation type="unfinished"></translation>
+        <translation>good</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="70"/>
+        <location filename="../widgets/texts.cpp" line="70" />
         <source>excellent</source>
-        <translation type="unfinished"></translation>
+        <translation>excellent</translation>
     </message>
 </context>
 <context>
     <name>capek::console::BrushPanel</name>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="35"/>
-        <location filename="../widgets/brush_panel.cpp" line="51"/>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
+        <location filename="../widgets/brush_panel.cpp" line="51" />
         <source>Brush motor</source>
-        <translation type="unfinished"></translation>
+        <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="35"/>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
         <source>Start the brush motor?</source>
-        <translation type="unfinished"></translation>
+        <translation>Start the brush motor?</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="62"/>
+        <location filename="../widgets/brush_panel.cpp" line="62" />
         <source>Speed from the force spectrum: —</source>
-        <translation type="unfinished"></translation>
+        <translation>Speed from the force spectrum: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="63"/>
+        <location filename="../widgets/brush_panel.cpp" line="63" />
         <source>Force noise: —</source>
-        <translation type="unfinished"></translation>
+        <translation>Force noise: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="72"/>
+        <location filename="../widgets/brush_panel.cpp" line="72" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
-        <translation type="unfinished"></translation>
+        <translation>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="77"/>
+        <location filename="../widgets/brush_panel.cpp" line="77" />
         <source>Speed from the force spectrum: no brush line</source>
-        <translation type="unfinished"></translation>
+        <translation>Speed from the force spectrum: no brush line</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="78"/>
+        <location filename="../widgets/brush_panel.cpp" line="78" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
-        <translation type="unfinished"></translation>
+        <translation>Force noise (fx, σ over 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84"/>
+        <location filename="../widgets/brush_panel.cpp" line="84" />
         <source>Switch brush OFF</source>
-        <translation type="unfinished"></translation>
+        <translation>Switch brush OFF</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84"/>
+        <location filename="../widgets/brush_panel.cpp" line="84" />
         <source>Switch brush ON…</source>
-        <translation type="unfinished"></translation>
+        <translation>Switch brush ON…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86"/>
+        <location filename="../widgets/brush_panel.cpp" line="86" />
         <source>Commanded output: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Commanded output: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86"/>
-        <location filename="../widgets/brush_panel.cpp" line="87"/>
+        <location filename="../widgets/brush_panel.cpp" line="86" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>on</source>
-        <translation type="unfinished"></translation>
+        <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86"/>
-        <location filename="../widgets/brush_panel.cpp" line="87"/>
+        <location filename="../widgets/brush_panel.cpp" line="86" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>off</source>
-        <translation type="unfinished"></translation>
+        <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="87"/>
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>Reported by the robot: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Reported by the robot: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="91"/>
+        <location filename="../widgets/brush_panel.cpp" line="91" />
         <source>Notch filter: following the brush frequency</source>
-        <translation type="unfinished"></translation>
+        <translation>Notch filter: following the brush frequency</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="92"/>
+        <location filename="../widgets/brush_panel.cpp" line="92" />
         <source>Notch filter: idle (brush off or notch disabled)</source>
-        <translation type="unfinished"></translation>
+        <translation>Notch filter: idle (brush off or notch disabled)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="93"/>
+        <location filename="../widgets/brush_panel.cpp" line="93" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulated rotor speed (for comparison): %1 rpm</translation>
     </message>
 </context>
 <context>
     <name>capek::console::ControllerFacade</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="94"/>
-        <source>unknown pose &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/controller_facade.cpp" line="96" />
+        <source>unknown pose '%1'</source>
+        <translation>unknown pose '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="99"/>
-        <source>no built-in tool for the cell&apos;s mount</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/controller_facade.cpp" line="101" />
+        <source>no built-in tool for the cell's mount</source>
+        <translation>no built-in tool for the cell's mount</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="141"/>
-        <source>period_s: must be the link&apos;s period, %1 s</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/controller_facade.cpp" line="145" />
+        <source>period_s: must be the link's period, %1 s</source>
+        <translation>period_s: must be the link's period, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="186"/>
-        <location filename="../widgets/controller_facade.cpp" line="222"/>
+        <location filename="../widgets/controller_facade.cpp" line="192" />
+        <location filename="../widgets/controller_facade.cpp" line="229" />
         <source>the robot is stopped: acknowledge the stop first</source>
-        <translation type="unfinished"></translation>
+        <translation>the robot is stopped: acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="190"/>
+        <location filename="../widgets/controller_facade.cpp" line="196" />
         <source>an experiment is running</source>
-        <translation type="unfinished"></translation>
+        <translation>an experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="194"/>
+        <location filename="../widgets/controller_facade.cpp" line="200" />
         <source>the target is outside the joint limits</source>
-        <translation type="unfinished"></translation>
+        <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="218"/>
+        <location filename="../widgets/controller_facade.cpp" line="225" />
         <source>an experiment is already running</source>
-        <translation type="unfinished"></translation>
+        <translation>an experiment is already running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="228"/>
+        <location filename="../widgets/controller_facade.cpp" line="235" />
         <source>cannot create %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>cannot create %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="315"/>
+        <location filename="../widgets/controller_facade.cpp" line="323" />
         <source>stopped before the experiment began</source>
-        <translation type="unfinished"></translation>
+        <translation>stopped before the experiment began</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="360"/>
+        <location filename="../widgets/controller_facade.cpp" line="370" />
         <source>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
 </source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
+</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="366"/>
+        <location filename="../widgets/controller_facade.cpp" line="376" />
         <source> (not settled)</source>
-        <translation type="unfinished"></translation>
+        <translation> (not settled)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="367"/>
+        <location filename="../widgets/controller_facade.cpp" line="377" />
         <source>aborted: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>aborted: %1
+</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="368"/>
+        <location filename="../widgets/controller_facade.cpp" line="378" />
         <source>%1 samples, %2 drops</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 samples, %2 drops</translation>
     </message>
 </context>
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="99"/>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
         <source>Completed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Completed.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="99"/>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
         <source>Not completed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Not completed.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="113"/>
+        <location filename="../widgets/experiments_panel.cpp" line="119" />
         <source>unknown pose %1</source>
-        <translation type="unfinished"></translation>
+        <translation>unknown pose %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="116"/>
+        <location filename="../widgets/experiments_panel.cpp" line="122" />
         <source>Move the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Move the robot</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="116"/>
+        <location filename="../widgets/experiments_panel.cpp" line="122" />
         <source>Move the arm to %1 now?</source>
-        <translation type="unfinished"></translation>
+        <translation>Move the arm to %1 now?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="122"/>
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
         <source>Simulated forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulated forces</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="123"/>
+        <location filename="../widgets/experiments_panel.cpp" line="129" />
         <source>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</source>
-        <translation type="unfinished"></translation>
+        <translation>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="136"/>
+        <location filename="../widgets/experiments_panel.cpp" line="143" />
         <source>Running…</source>
-        <translation type="unfinished"></translation>
+        <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="146"/>
+        <location filename="../widgets/experiments_panel.cpp" line="153" />
         <source>Motion</source>
-        <translation type="unfinished"></translation>
+        <translation>Motion</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="147"/>
+        <location filename="../widgets/experiments_panel.cpp" line="154" />
         <source>Pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="148"/>
+        <location filename="../widgets/experiments_panel.cpp" line="155" />
         <source>Move…</source>
-        <translation type="unfinished"></translation>
+        <translation>Move…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="149"/>
+        <location filename="../widgets/experiments_panel.cpp" line="156" />
         <source>Simulated forces (thesis 9.4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulated forces (thesis 9.4)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="150"/>
+        <location filename="../widgets/experiments_panel.cpp" line="157" />
         <source>Axis</source>
-        <translation type="unfinished"></translation>
+        <translation>Axis</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="151"/>
+        <location filename="../widgets/experiments_panel.cpp" line="158" />
         <source>Force</source>
-        <translation type="unfinished"></translation>
+        <translation>Force</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="152"/>
+        <location filename="../widgets/experiments_panel.cpp" line="159" />
         <source>Hold each level</source>
-        <translation type="unfinished"></translation>
+        <translation>Hold each level</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="153"/>
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
         <source>Output folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="154"/>
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
         <source>Run…</source>
-        <translation type="unfinished"></translation>
+        <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="155"/>
+        <location filename="../widgets/experiments_panel.cpp" line="162" />
         <source>Abort</source>
-        <translation type="unfinished"></translation>
+        <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="156"/>
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
         <source>Open output folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="168"/>
+        <location filename="../widgets/experiments_panel.cpp" line="176" />
         <source>Acknowledge the stop first</source>
-        <translation type="unfinished"></translation>
+        <translation>Acknowledge the stop first</translation>
     </message>
 </context>
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="151"/>
+        <location filename="../widgets/main_window.cpp" line="154" />
         <source>Capek Console — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="152"/>
+        <location filename="../widgets/main_window.cpp" line="155" />
         <source>Main toolbar</source>
-        <translation type="unfinished"></translation>
+        <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="153"/>
+        <location filename="../widgets/main_window.cpp" line="156" />
         <source>SOFTWARE STOP (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="154"/>
+        <location filename="../widgets/main_window.cpp" line="157" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="155"/>
+        <location filename="../widgets/main_window.cpp" line="158" />
         <source>Acknowledge</source>
-        <translation type="unfinished"></translation>
+        <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="156"/>
+        <location filename="../widgets/main_window.cpp" line="159" />
         <source>Safety and I/O box</source>
-        <translation type="unfinished"></translation>
+        <translation>Safety and I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="157"/>
+        <location filename="../widgets/main_window.cpp" line="160" />
         <source>3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="158"/>
+        <location filename="../widgets/main_window.cpp" line="161" />
         <source>Stiffness and gains</source>
-        <translation type="unfinished"></translation>
+        <translation>Stiffness and gains</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="159"/>
+        <location filename="../widgets/main_window.cpp" line="162" />
         <source>Motion and experiments</source>
-        <translation type="unfinished"></translation>
+        <translation>Motion and experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160"/>
+        <location filename="../widgets/main_window.cpp" line="163" />
         <source>Brush motor</source>
-        <translation type="unfinished"></translation>
+        <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="161"/>
+        <location filename="../widgets/main_window.cpp" line="164" />
         <source>Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162"/>
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>Connection and timing</source>
-        <translation type="unfinished"></translation>
+        <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="163"/>
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164"/>
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165"/>
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166"/>
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167"/>
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168"/>
+        <location filename="../widgets/main_window.cpp" line="171" />
         <source>OpenGL plot series (from the next start)</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173"/>
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Settings %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174"/>
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>t = %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>t = %1 s</translation>
     </message>
 </context>
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="161"/>
+        <location filename="../widgets/plot_panel.cpp" line="161" />
         <source>Window</source>
-        <translation type="unfinished"></translation>
+        <translation>Window</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162"/>
+        <location filename="../widgets/plot_panel.cpp" line="162" />
         <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162"/>
+        <location filename="../widgets/plot_panel.cpp" line="162" />
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="163"/>
+        <location filename="../widgets/plot_panel.cpp" line="163" />
         <source>Scroll back</source>
-        <translation type="unfinished"></translation>
+        <translation>Scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="164"/>
+        <location filename="../widgets/plot_panel.cpp" line="164" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
-        <translation type="unfinished"></translation>
+        <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="164"/>
+        <location filename="../widgets/plot_panel.cpp" line="165" />
         <source>External joint torques τ_ext [Nm]</source>
-        <translation type="unfinished"></translation>
+        <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="165"/>
+        <location filename="../widgets/plot_panel.cpp" line="166" />
         <source>Deflection x_d (dashed) and p − r (solid) [mm]</source>
-        <translation type="unfinished"></translation>
+        <translation>Deflection x_d (dashed) and p − r (solid) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="165"/>
+        <location filename="../widgets/plot_panel.cpp" line="166" />
         <source>Joint positions [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="168"/>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>Wrench</source>
+        <translation>Wrench</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>τ_ext</source>
+        <translation>τ_ext</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>Deflection</source>
+        <translation>Deflection</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <source>Joints</source>
+        <translation>Joints</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="170" />
         <source>time [s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../widgets/plot_panel.cpp" line="175"/>
-        <source>Channels</source>
-        <translation type="unfinished"></translation>
+        <translation>time [s]</translation>
     </message>
 </context>
 <context>
     <name>capek::console::RecordingPanel</name>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="54"/>
+        <location filename="../widgets/recording_panel.cpp" line="54" />
         <source>Recording folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Recording folder</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="98"/>
+        <location filename="../widgets/recording_panel.cpp" line="101" />
         <source>Recording (CSV + meta.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Recording (CSV + meta.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="99"/>
+        <location filename="../widgets/recording_panel.cpp" line="102" />
         <source>Folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Folder</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="100"/>
+        <location filename="../widgets/recording_panel.cpp" line="103" />
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="107"/>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
         <source>Stop recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Stop recording</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="107"/>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
         <source>Start recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Start recording</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="108"/>
+        <location filename="../widgets/recording_panel.cpp" line="111" />
         <source>Recording to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Recording to %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="109"/>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
         <source>Not recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Not recording</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="109"/>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
         <source>Last recording: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Last recording: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="110"/>
+        <location filename="../widgets/recording_panel.cpp" line="113" />
         <source>Samples: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Samples: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="111"/>
+        <location filename="../widgets/recording_panel.cpp" line="114" />
         <source>Drops: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Drops: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="113"/>
+        <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>File size: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>File size: %1</translation>
     </message>
 </context>
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="96"/>
+        <location filename="../widgets/safety_panel.cpp" line="104" />
         <source>Safety state</source>
-        <translation type="unfinished"></translation>
+        <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="97"/>
+        <location filename="../widgets/safety_panel.cpp" line="105" />
         <source>smartPAD e-stop</source>
-        <translation type="unfinished"></translation>
+        <translation>smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="98"/>
+        <location filename="../widgets/safety_panel.cpp" line="106" />
         <source>External e-stop, channel A (signals 1, 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>External e-stop, channel A (signals 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="99"/>
+        <location filename="../widgets/safety_panel.cpp" line="107" />
         <source>External e-stop, channel B (signals 10, 11)</source>
-        <translation type="unfinished"></translation>
+        <translation>External e-stop, channel B (signals 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="100"/>
+        <location filename="../widgets/safety_panel.cpp" line="108" />
         <source>Partner robot circuit</source>
-        <translation type="unfinished"></translation>
+        <translation>Partner robot circuit</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="101"/>
+        <location filename="../widgets/safety_panel.cpp" line="109" />
         <source>Robot safety state</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="102"/>
+        <location filename="../widgets/safety_panel.cpp" line="110" />
         <source>Operation mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="103"/>
+        <location filename="../widgets/safety_panel.cpp" line="111" />
         <source>Drives (A1…A7)</source>
-        <translation type="unfinished"></translation>
+        <translation>Drives (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="104"/>
+        <location filename="../widgets/safety_panel.cpp" line="112" />
         <source>Link session</source>
-        <translation type="unfinished"></translation>
+        <translation>Link session</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="105"/>
+        <location filename="../widgets/safety_panel.cpp" line="113" />
         <source>Link quality</source>
-        <translation type="unfinished"></translation>
+        <translation>Link quality</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="106"/>
+        <location filename="../widgets/safety_panel.cpp" line="114" />
         <source>Supervisor (latched)</source>
-        <translation type="unfinished"></translation>
+        <translation>Supervisor (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107"/>
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>Simulated cell: hardware inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulated cell: hardware inputs</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108"/>
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>Press smartPAD e-stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Press smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109"/>
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>Open external channel A</source>
-        <translation type="unfinished"></translation>
+        <translation>Open external channel A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110"/>
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>Open external channel B</source>
-        <translation type="unfinished"></translation>
+        <translation>Open external channel B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111"/>
-        <source>Press partner&apos;s e-stop</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <source>Press partner's e-stop</source>
+        <translation>Press partner's e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112"/>
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Jumper plug fitted (robots apart)</source>
-        <translation type="unfinished"></translation>
+        <translation>Jumper plug fitted (robots apart)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113"/>
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>I/O box (40 signals)</source>
-        <translation type="unfinished"></translation>
+        <translation>I/O box (40 signals)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114"/>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>No.</source>
-        <translation type="unfinished"></translation>
+        <translation>No.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114"/>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Signal</source>
-        <translation type="unfinished"></translation>
+        <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114"/>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>Value</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120"/>
+        <location filename="../widgets/safety_panel.cpp" line="128" />
         <source>PRESSED</source>
-        <translation type="unfinished"></translation>
+        <translation>PRESSED</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120"/>
+        <location filename="../widgets/safety_panel.cpp" line="128" />
         <source>released</source>
-        <translation type="unfinished"></translation>
+        <translation>released</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122"/>
-        <location filename="../widgets/safety_panel.cpp" line="128"/>
+        <location filename="../widgets/safety_panel.cpp" line="130" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>OPEN (stop)</source>
-        <translation type="unfinished"></translation>
+        <translation>OPEN (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122"/>
-        <location filename="../widgets/safety_panel.cpp" line="128"/>
+        <location filename="../widgets/safety_panel.cpp" line="130" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>closed</source>
-        <translation type="unfinished"></translation>
+        <translation>closed</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="127"/>
+        <location filename="../widgets/safety_panel.cpp" line="135" />
         <source>jumper plug</source>
-        <translation type="unfinished"></translation>
+        <translation>jumper plug</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="127"/>
+        <location filename="../widgets/safety_panel.cpp" line="135" />
         <source>cross-link</source>
-        <translation type="unfinished"></translation>
+        <translation>cross-link</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="143"/>
+        <location filename="../widgets/safety_panel.cpp" line="151" />
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>none</translation>
     </message>
 </context>
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="83"/>
-        <location filename="../widgets/settings_editor.cpp" line="86"/>
+        <location filename="../widgets/settings_editor.cpp" line="86" />
+        <location filename="../widgets/settings_editor.cpp" line="89" />
         <source>Load controller settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Load controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="84"/>
+        <location filename="../widgets/settings_editor.cpp" line="87" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>YAML (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="89"/>
-        <location filename="../widgets/settings_editor.cpp" line="92"/>
+        <location filename="../widgets/settings_editor.cpp" line="92" />
+        <location filename="../widgets/settings_editor.cpp" line="95" />
         <source>Save controller settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Save controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="90"/>
+        <location filename="../widgets/settings_editor.cpp" line="93" />
         <source>YAML (*.yaml *.yml)</source>
-        <translation type="unfinished"></translation>
+        <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="141"/>
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>Compliance controller</source>
-        <translation type="unfinished"></translation>
+        <translation>Compliance controller</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="142"/>
+        <location filename="../widgets/settings_editor.cpp" line="147" />
         <source>Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="143"/>
+        <location filename="../widgets/settings_editor.cpp" line="148" />
         <source>thesis (joint P regulator)</source>
-        <translation type="unfinished"></translation>
+        <translation>thesis (joint P regulator)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="144"/>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>robust (Cartesian admittance)</source>
-        <translation type="unfinished"></translation>
+        <translation>robust (Cartesian admittance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145"/>
+        <location filename="../widgets/settings_editor.cpp" line="150" />
         <source>Stiffness K (x y z | rx ry rz)</source>
-        <translation type="unfinished"></translation>
+        <translation>Stiffness K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145"/>
+        <location filename="../widgets/settings_editor.cpp" line="150" />
         <source>Joint gains K_p (A1…A7)</source>
-        <translation type="unfinished"></translation>
+        <translation>Joint gains K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146"/>
+        <location filename="../widgets/settings_editor.cpp" line="151" />
         <source>Virtual mass M (robust mode)</source>
-        <translation type="unfinished"></translation>
+        <translation>Virtual mass M (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146"/>
+        <location filename="../widgets/settings_editor.cpp" line="151" />
         <source>Damping ratio ζ (robust mode)</source>
-        <translation type="unfinished"></translation>
+        <translation>Damping ratio ζ (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147"/>
+        <location filename="../widgets/settings_editor.cpp" line="152" />
         <source>Force reference F_ref</source>
-        <translation type="unfinished"></translation>
+        <translation>Force reference F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>N/m | Nm/rad</source>
-        <translation type="unfinished"></translation>
+        <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>1</source>
-        <translation type="unfinished"></translation>
+        <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>kg | kg·m²</source>
-        <translation type="unfinished"></translation>
+        <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148"/>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>N | Nm</source>
-        <translation type="unfinished"></translation>
+        <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153"/>
+        <location filename="../widgets/settings_editor.cpp" line="158" />
         <source>Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>Apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="154"/>
+        <location filename="../widgets/settings_editor.cpp" line="159" />
         <source>Revert</source>
-        <translation type="unfinished"></translation>
+        <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="155"/>
+        <location filename="../widgets/settings_editor.cpp" line="160" />
         <source>Load…</source>
-        <translation type="unfinished"></translation>
+        <translation>Load…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="156"/>
+        <location filename="../widgets/settings_editor.cpp" line="161" />
         <source>Save…</source>
-        <translation type="unfinished"></translation>
+        <translation>Save…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="179"/>
+        <location filename="../widgets/settings_editor.cpp" line="184" />
         <source>%1[%2]: not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[%2]: not a number</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="217"/>
+        <location filename="../widgets/settings_editor.cpp" line="223" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
-        <translation type="unfinished"></translation>
+        <translation>Active settings: %1 — edited: %2 (not applied)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="218"/>
+        <location filename="../widgets/settings_editor.cpp" line="224" />
         <source>Active settings: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Active settings: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236"/>
+        <location filename="../widgets/settings_editor.cpp" line="242" />
         <source>the edited settings are not valid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>the edited settings are not valid: %1</translation>
     </message>
 </context>
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="51"/>
+        <location filename="../widgets/stop_banner.cpp" line="53" />
         <source>Acknowledge</source>
-        <translation type="unfinished"></translation>
+        <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="52"/>
+        <location filename="../widgets/stop_banner.cpp" line="54" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
-        <translation type="unfinished"></translation>
+        <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="64"/>
+        <location filename="../widgets/stop_banner.cpp" line="66" />
         <source>STOPPED: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="67"/>
+        <location filename="../widgets/stop_banner.cpp" line="69" />
         <source>Acknowledge refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="70"/>
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>RUNNING — experiment in progress</source>
-        <translation type="unfinished"></translation>
+        <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="71"/>
+        <location filename="../widgets/stop_banner.cpp" line="73" />
         <source>Software stop (Esc) aborts it</source>
-        <translation type="unfinished"></translation>
+        <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="73"/>
+        <location filename="../widgets/stop_banner.cpp" line="75" />
         <source>RUNNING — motion allowed</source>
-        <translation type="unfinished"></translation>
+        <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="74"/>
+        <location filename="../widgets/stop_banner.cpp" line="76" />
         <source>No stop latched</source>
-        <translation type="unfinished"></translation>
+        <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="77"/>
+        <location filename="../widgets/stop_banner.cpp" line="79" />
         <source>smartPAD e-stop pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="78"/>
+        <location filename="../widgets/stop_banner.cpp" line="80" />
         <source>external e-stop open</source>
-        <translation type="unfinished"></translation>
+        <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79"/>
+        <location filename="../widgets/stop_banner.cpp" line="81" />
         <source>partner circuit open</source>
-        <translation type="unfinished"></translation>
+        <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="80"/>
+        <location filename="../widgets/stop_banner.cpp" line="82" />
         <source>cabinet: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="81"/>
+        <location filename="../widgets/stop_banner.cpp" line="83" />
         <source>Hardware e-stops: all released</source>
-        <translation type="unfinished"></translation>
+        <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="81"/>
+        <location filename="../widgets/stop_banner.cpp" line="84" />
         <source>Hardware: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hardware: %1</translation>
     </message>
 </context>
 <context>
     <name>capek::console::TimingPanel</name>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="50"/>
+        <location filename="../widgets/timing_panel.cpp" line="50" />
         <source>Connection and timing</source>
-        <translation type="unfinished"></translation>
+        <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="56"/>
+        <location filename="../widgets/timing_panel.cpp" line="56" />
         <source>Connected to: %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Connected to: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="57"/>
+        <location filename="../widgets/timing_panel.cpp" line="57" />
         <source>Period: %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Period: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="58"/>
+        <location filename="../widgets/timing_panel.cpp" line="58" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
-        <translation type="unfinished"></translation>
+        <translation>Cycle cost: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="61"/>
+        <location filename="../widgets/timing_panel.cpp" line="61" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
-        <translation type="unfinished"></translation>
+        <translation>Cycle jitter: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="64"/>
+        <location filename="../widgets/timing_panel.cpp" line="64" />
         <source>Link latency: — (embedded simulation, no network)</source>
-        <translation type="unfinished"></translation>
+        <translation>Link latency: — (embedded simulation, no network)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="65"/>
+        <location filename="../widgets/timing_panel.cpp" line="65" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
-        <translation type="unfinished"></translation>
+        <translation>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</translation>
     </message>
 </context>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="114"/>
+        <location filename="../app/capek-console/main.cpp" line="132" />
         <source>embedded simulated cell</source>
-        <translation type="unfinished"></translation>
+        <translation>embedded simulated cell</translation>
     </message>
 </context>
 </TS>

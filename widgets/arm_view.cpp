@@ -123,9 +123,9 @@ void ArmView::initializeGL() {
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glEnable(GL_NORMALIZE);
   glShadeModel(GL_SMOOTH);
-  const GLfloat ambient[] = {0.35f, 0.35f, 0.35f, 1};
+  const GLfloat ambient[] = {0.45f, 0.45f, 0.45f, 1};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);  // the normals are right; winding is not kept
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
@@ -215,7 +215,7 @@ void ArmView::drawArm(const std::vector<Eigen::Vector3d>& points, float alpha) {
     cylinder(points[i], points[i + 1], 0.06, 0.055);
   }
   color(0.3f, 0.3f, 0.3f, alpha);
-  for (const auto& p : points) box(p, Eigen::Vector3d(0.045, 0.045, 0.045));
+  for (const auto& p : points) box(p, Eigen::Vector3d(0.035, 0.035, 0.035));
 }
 
 void ArmView::drawTool(const Pose& flange, float alpha) {

@@ -40,8 +40,8 @@ class ArmView : public QOpenGLWidget {
   std::vector<Eigen::Vector3d> measured_, commanded_;
   Pose flange_ = Pose::Identity(), flange_commanded_ = Pose::Identity();
   Eigen::Vector3d force_ = Eigen::Vector3d::Zero(), reference_ = Eigen::Vector3d::Zero();
-  double yaw_deg_ = -50, pitch_deg_ = 22, distance_m_ = 2.3;
-  Eigen::Vector3d target_{0.35, 0, 0.45};
+  double yaw_deg_ = -50, pitch_deg_ = 20, distance_m_ = 1.7;
+  Eigen::Vector3d target_{0.35, 0, 0.4};
   QPoint last_mouse_;
   double last_t_ = -1;
 };

@@ -32,6 +32,7 @@ struct CellStatus {
   double cycle_cost_us = 0;  // this cycle's loop.cycle() + publishing
   double jitter_us = 0;      // |interval between states − period|
   double period_s = 0.01;
+  double published_s = 0;  // steady clock when the worker published it (display latency)
   bool experiment_running = false;
   double experiment_progress = 0;  // 0…1
 };

@@ -292,6 +292,7 @@ void ControllerFacade::publish(const RobotState& state, const Sample& sample, bo
   st.cycle_cost_us = cost_us;
   st.jitter_us = jitter_us;
   st.period_s = period_s_;
+  st.published_s = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
   st.experiment_running = experiment_phase_.load() != ExperimentPhase::None;
   st.experiment_progress = experiment_progress_;
   statuses_.try_push(st);  // only the latest matters to the GUI: a full ring just skips one
@@ -386,7 +387,13 @@ void ControllerFacade::run_experiment_now() {
 
 void ControllerFacade::poll() {
   samples_.drain([this](const Sample& s) { history_.append(s); });
-  statuses_.drain([this](const CellStatus& s) {
+  const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  statuses_.drain([this, now](const CellStatus& s) {
+    // How late the screen learns that the stop state changed: from the cycle that first shows the
+    // change to this drain, after which the panels repaint.
+    const bool stop_state = s.estop.any() || s.reason != StopReason::None;
+    if (statuses_seen_ > 0 && stop_state != last_stop_state_) last_change_latency_ms_ = 1e3 * (now - s.published_s);
+    last_stop_state_ = stop_state;
     status_ = s;
     ++statuses_seen_;
     if (s.cycle_cost_us > 0) cost_us_.push_back(s.cycle_cost_us);

@@ -51,6 +51,8 @@ class ControllerFacade : public QObject {
   std::uint64_t cycles_seen() const { return statuses_seen_; }
   std::uint64_t gui_drops() const { return gui_drops_.load(); }
   QString link_description() const;
+  // From the cycle in which the e-stop or stop state last changed to the drain that showed it, ms.
+  double last_stop_change_latency_ms() const { return last_change_latency_ms_; }
   double period_s() const { return period_s_; }
   int poll_interval_ms() const { return poll_.interval(); }
   // The last ~2 s of per-cycle timing, µs.
@@ -153,6 +155,8 @@ class ControllerFacade : public QObject {
   std::uint64_t statuses_seen_ = 0;
   std::deque<double> cost_us_, jitter_us_;
   bool collect_ = false;
+  bool last_stop_state_ = false;
+  double last_change_latency_ms_ = -1;
   std::vector<double> collected_jitter_us_;
 };
 

@@ -17,15 +17,15 @@ std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y
     for (std::size_t i = first; i < last; ++i) out.push_back({t[i], y[i]});
     return out.size();
   }
-  const double width = (t1 - t0) / columns;
+  // One formula decides every sample's column, so a sample on a boundary cannot start a
+  // second group in the same column.
+  const double scale = columns / (t1 - t0);
+  auto column_of = [&](std::size_t k) { return std::min(columns - 1, static_cast<int>((t[k] - t0) * scale)); };
   std::size_t i = first;
   while (i < last) {
-    // The column of sample i; every sample up to the column's end joins it.
-    const double column = std::min<double>(columns - 1, static_cast<int>((t[i] - t0) / width));
-    const double end = t0 + (column + 1) * width;
-    std::size_t lo = i, hi = i;
-    std::size_t j = i + 1;
-    for (; j < last && (t[j] < end || column == columns - 1); ++j) {
+    const int column = column_of(i);
+    std::size_t lo = i, hi = i, j = i + 1;
+    for (; j < last && column_of(j) == column; ++j) {
       if (y[j] < y[lo]) lo = j;
       if (y[j] > y[hi]) hi = j;
     }

@@ -1,6 +1,7 @@
 #include "language.hpp"
 
 #include <QCoreApplication>
+#include <QEvent>
 #include <QTranslator>
 #include <memory>
 
@@ -30,6 +31,9 @@ bool Language::set(const QString& c) {
   if (translator()) QCoreApplication::removeTranslator(translator().get());
   translator() = std::move(next);
   QCoreApplication::installTranslator(translator().get());
+  // installTranslator() posts the LanguageChange events; deliver them now, so every label has
+  // changed when this returns (and the application-level event reaches each widget).
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LanguageChange);
   code() = c;
   return true;
 }

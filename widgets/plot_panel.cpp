@@ -138,7 +138,10 @@ void PlotPanel::setPaused(bool paused) {
 void PlotPanel::setChannelVisible(int channel, bool visible) {
   visible_[channel] = visible;
   series_[channel]->setVisible(visible);
-  if (!visible) series_[channel]->clear();
+  if (!visible) {
+    series_[channel]->clear();
+    shown_points_[channel] = 0;
+  }
   rebuild_channel_menus();
 }
 

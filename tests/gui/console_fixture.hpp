@@ -1,0 +1,35 @@
+#pragma once
+#include <QSettings>
+#include <QStandardPaths>
+#include <memory>
+
+#include "controller_facade.hpp"
+#include "main_window.hpp"
+
+// One console as the program builds it: the facade on the embedded simulated cell (real time)
+// and the main window, with QSettings in QStandardPaths' test location.
+struct Console {
+  Console() {
+    facade = std::make_unique<capek::console::ControllerFacade>(capek::console::ControllerFacade::Options{});
+    QString error;
+    started = facade->start(&error);
+    capek::console::MainWindowOptions o;
+    o.connection = QStringLiteral("embedded simulated cell");
+    window = std::make_unique<capek::console::MainWindow>(facade.get(), o);
+    window->show();
+  }
+  ~Console() {
+    window->close();
+    window.reset();
+    facade->shutdown();
+  }
+  std::unique_ptr<capek::console::ControllerFacade> facade;
+  std::unique_ptr<capek::console::MainWindow> window;
+  bool started = false;
+};
+
+inline void use_test_settings() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName(QStringLiteral("CapekTest"));
+  QCoreApplication::setApplicationName(QStringLiteral("capek-console-test"));
+}

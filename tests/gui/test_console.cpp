@@ -1,0 +1,268 @@
+// The console's widgets offscreen, on the real facade and the simulated cell (no mocks).
+#include <QAction>
+#include <QCheckBox>
+#include <QDir>
+#include <QDirIterator>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "confirmation.hpp"
+#include "console_fixture.hpp"
+#include "experiments_panel.hpp"
+#include "language.hpp"
+#include "plot_panel.hpp"
+#include "record/csv_sample_writer.hpp"
+#include "recording_panel.hpp"
+#include "safety_panel.hpp"
+#include "settings_editor.hpp"
+#include "stop_banner.hpp"
+
+using namespace capek;
+using namespace capek::console;
+
+namespace {
+
+// Waits until the controller's clock has advanced by `seconds` (the loop runs in real time).
+void wait_controller_time(const ControllerFacade& f, double seconds) {
+  const double until = f.status().time_s + seconds;
+  QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
+}
+
+void type_into(QLineEdit* e, const QString& text) {
+  e->selectAll();
+  QTest::keyClick(e, Qt::Key_Backspace);
+  QTest::keyClicks(e, text);
+}
+
+}  // namespace
+
+class ConsoleTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() {
+    use_test_settings();
+    // Never the operator's own settings: test mode puts them under ~/.qttest.
+    QVERIFY2(QSettings().fileName().contains(QStringLiteral("qttest")), qPrintable(QSettings().fileName()));
+  }
+  void init() {
+    QSettings().clear();
+    Language::set(QStringLiteral("en"));
+    Confirmation::set_answerer({});
+  }
+
+  void editorRejectsBadValuesAndApplyReachesTheLoop() {
+    Console c;
+    QVERIFY(c.started);
+    SettingsEditor* ed = c.window->settingsEditor();
+    QLineEdit* k0 = ed->field(QStringLiteral("stiffness"), 0);
+    QLineEdit* kp2 = ed->field(QStringLiteral("kp"), 2);
+    QVERIFY(k0 && kp2);
+    QVERIFY(ed->applyButton()->isEnabled());
+
+    type_into(k0, QStringLiteral("abc"));
+    QVERIFY(!ed->applyButton()->isEnabled());
+    QVERIFY(k0->styleSheet().contains(QStringLiteral("ffc8c8")));
+    QVERIFY(ed->problemText().contains(QStringLiteral("stiffness[0]")));
+
+    type_into(k0, QStringLiteral("-5"));  // a number, out of the core's range
+    QVERIFY(!ed->applyButton()->isEnabled());
+    QVERIFY(k0->styleSheet().contains(QStringLiteral("ffc8c8")));
+    QVERIFY(ed->problemText().contains(QStringLiteral("stiffness (translation)[0]")));
+
+    type_into(k0, QStringLiteral("1500"));
+    QVERIFY(ed->applyButton()->isEnabled());
+    QVERIFY(k0->styleSheet().isEmpty());
+
+    type_into(kp2, QStringLiteral("2"));  // K_p lies in [0, 1]
+    QVERIFY(!ed->applyButton()->isEnabled());
+    QVERIFY(kp2->styleSheet().contains(QStringLiteral("ffc8c8")));
+    QVERIFY(k0->styleSheet().isEmpty());  // only the offending field is marked
+    type_into(kp2, QStringLiteral("0.04"));
+    QVERIFY(ed->applyButton()->isEnabled());
+
+    const QString before = c.facade->active_fingerprint();
+    QCOMPARE(c.facade->active_settings().stiffness[0], 1000.0);
+    QTest::mouseClick(ed->applyButton(), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(c.facade->active_settings().stiffness[0], 1500.0, 5000);
+    QCOMPARE(c.facade->active_settings().kp[2], 0.04);
+    QVERIFY(c.facade->active_fingerprint() != before);
+    auto* fp = c.window->findChild<QLabel*>(QStringLiteral("statusFingerprint"));
+    QTRY_VERIFY(fp->text().contains(c.facade->active_fingerprint()));
+  }
+
+  void editorLoadsAndSavesTheCliYaml() {
+    Console c;
+    QTemporaryDir dir;
+    SettingsEditor* ed = c.window->settingsEditor();
+    type_into(ed->field(QStringLiteral("stiffness"), 1), QStringLiteral("777"));
+    QString error;
+    const QString path = dir.filePath(QStringLiteral("c.yaml"));
+    QVERIFY2(ed->saveFile(path, &error), qPrintable(error));
+    const auto loaded = load_controller_yaml_file(path.toStdString());
+    QVERIFY(loaded.ok());
+    QCOMPARE(loaded.value->stiffness[1], 777.0);
+    QFile bad(dir.filePath(QStringLiteral("bad.yaml")));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("controller:\n  stiffness: [1, 2]\n");
+    bad.close();
+    QVERIFY(!ed->loadFile(bad.fileName(), &error));
+    QVERIFY2(error.contains(QStringLiteral("bad.yaml:2:")), qPrintable(error));
+    QCOMPARE(ed->field(QStringLiteral("stiffness"), 1)->text(), QStringLiteral("777"));  // nothing changed
+  }
+
+  void estopShowsPromptlyAndLatchesUntilAcknowledge() {
+    Console c;
+    SafetyPanel* panel = c.window->safetyPanel();
+    StopBanner* banner = c.window->stopBanner();
+    wait_controller_time(*c.facade, 0.3);
+    QCOMPARE(panel->smartPadText(), QStringLiteral("released"));
+    QVERIFY(banner->stateText().startsWith(QStringLiteral("RUNNING")));
+
+    auto* press = c.window->findChild<QCheckBox*>(QStringLiteral("simSmartPad"));
+    QVERIFY(press);
+    press->click();  // the simulated cell's smartPAD button
+    QTRY_COMPARE_WITH_TIMEOUT(panel->smartPadText(), QStringLiteral("PRESSED"), 5000);
+    // From the cycle the e-stop first appears in to the drain that put it on screen.
+    QVERIFY2(c.facade->last_stop_change_latency_ms() >= 0 && c.facade->last_stop_change_latency_ms() <= 100,
+             qPrintable(QString::number(c.facade->last_stop_change_latency_ms())));
+    QTRY_VERIFY(banner->stateText().contains(QStringLiteral("smartPAD")));
+    QVERIFY(panel->reasonText().contains(QStringLiteral("smartPAD")));
+
+    press->click();  // released: the stop stays latched
+    QTRY_COMPARE_WITH_TIMEOUT(panel->smartPadText(), QStringLiteral("released"), 5000);
+    wait_controller_time(*c.facade, 0.5);
+    QVERIFY(c.facade->stopped());
+    QVERIFY(banner->stateText().startsWith(QStringLiteral("STOPPED")));
+    // No motion while stopped, even with the confirmation answered yes.
+    Confirmation::set_answerer([](const QString&) { return true; });
+    QString error;
+    QVERIFY(!c.window->experimentsPanel()->requestMove(QStringLiteral("P2"), &error));
+    QVERIFY(error.contains(QStringLiteral("acknowledge")));
+
+    auto* ack = banner->findChild<QPushButton*>(QStringLiteral("acknowledge"));
+    QVERIFY(ack->isEnabled());
+    ack->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->stopped(), 5000);
+    QTRY_VERIFY(banner->stateText().startsWith(QStringLiteral("RUNNING")));
+  }
+
+  void everyMotionIsConfirmedAndSoftwareStopNeedsAcknowledge() {
+    Console c;
+    wait_controller_time(*c.facade, 0.2);
+    QStringList questions;
+    bool answer = false;
+    Confirmation::set_answerer([&](const QString& q) {
+      questions << q;
+      return answer;
+    });
+    QString error;
+    QVERIFY(!c.window->experimentsPanel()->requestMove(QStringLiteral("P2"), &error));  // answered no
+    QCOMPARE(questions.size(), 1);
+    QVERIFY(questions.first().contains(QStringLiteral("P2")));
+    QVERIFY(c.facade->status().trajectory_done);
+
+    // Esc is the software stop, labelled as such.
+    QVERIFY(c.window->stopAction()->text().contains(QStringLiteral("SOFTWARE STOP")));
+    QTest::keyClick(c.window.get(), Qt::Key_Escape);
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 5000);
+    QCOMPARE(c.facade->status().reason, StopReason::SoftwareStop);
+    answer = true;
+    QVERIFY(!c.window->experimentsPanel()->requestMove(QStringLiteral("P2"), &error));
+    c.facade->acknowledge();
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->stopped(), 5000);
+    QVERIFY2(c.window->experimentsPanel()->requestMove(QStringLiteral("P2"), &error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->status().trajectory_done, 5000);  // it moves
+
+    // The brush asks too.
+    questions.clear();
+    answer = false;
+    auto* brush = c.window->findChild<QPushButton*>(QStringLiteral("brushSwitch"));
+    brush->click();
+    QCOMPARE(questions.size(), 1);
+    wait_controller_time(*c.facade, 0.1);
+    QVERIFY(!c.facade->status().brush_requested);
+  }
+
+  void recordingWritesTheSampleCsvWithoutDrops() {
+    Console c;
+    QTemporaryDir dir;
+    RecordingPanel* rec = c.window->recordingPanel();
+    rec->setFolder(dir.path());
+    QString error;
+    QVERIFY2(rec->startRecording(&error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->recorder().samples_written() >= 150, 20000);
+    rec->stopRecording();
+    QCOMPARE(c.facade->recorder().drops(), std::uint64_t{0});
+    const QString out = rec->lastRecordingDir();
+    QVERIFY(out.startsWith(dir.path()));
+    QFile csv(QDir(out).filePath(QStringLiteral("samples.csv")));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    const QByteArray header = csv.readLine().trimmed();
+    QStringList expected;
+    for (const auto& h : CsvSampleWriter::header(true)) expected << QString::fromStdString(h);
+    QCOMPARE(QString::fromUtf8(header), expected.join(QLatin1Char(',')));
+    QVERIFY(header.startsWith("t_s,q1_rad,"));
+    qint64 rows = 0;
+    while (!csv.atEnd())
+      if (!csv.readLine().trimmed().isEmpty()) ++rows;
+    QCOMPARE(static_cast<std::uint64_t>(rows), c.facade->recorder().samples_written());
+    QFile meta(QDir(out).filePath(QStringLiteral("meta.json")));
+    QVERIFY(meta.open(QIODevice::ReadOnly));
+    const QByteArray m = meta.readAll();
+    QVERIFY(m.contains("\"drops\": 0") || m.contains("\"drops\":0"));
+    auto* drops = c.window->findChild<QLabel*>(QStringLiteral("recordDrops"));
+    QTRY_COMPARE(drops->text(), QStringLiteral("Drops: 0"));
+  }
+
+  void languageSwitchChangesVisibleLabels() {
+    Console c;
+    QCOMPARE(c.window->stopAction()->text(), QStringLiteral("SOFTWARE STOP (Esc)"));
+    auto* ack = c.window->stopBanner()->findChild<QPushButton*>(QStringLiteral("acknowledge"));
+    QCOMPARE(ack->text(), QStringLiteral("Acknowledge"));
+    c.window->setLanguage(QStringLiteral("cs"));
+    QCOMPARE(c.window->stopAction()->text(), QStringLiteral("SOFTWAROVÉ ZASTAVENÍ (Esc)"));
+    QCOMPARE(ack->text(), QStringLiteral("Potvrdit"));
+    QTRY_VERIFY(c.window->stopBanner()->stateText().startsWith(QStringLiteral("CHOD")));
+    c.window->setLanguage(QStringLiteral("en"));
+    QCOMPARE(ack->text(), QStringLiteral("Acknowledge"));
+  }
+
+  void settingsSurviveARestart() {
+    QTemporaryDir dir;
+    {
+      Console c;
+      c.window->resize(1300, 850);
+      c.window->plotPanel()->setWindowSeconds(60);
+      c.window->recordingPanel()->setFolder(dir.path());
+      c.window->setLanguage(QStringLiteral("cs"));
+      QString error;
+      QVERIFY(c.window->settingsEditor()->saveFile(dir.filePath(QStringLiteral("k.yaml")), &error));
+      c.window->close();
+    }
+    Language::set(QStringLiteral("en"));
+    Console again;
+    QCOMPARE(again.window->plotPanel()->windowSeconds(), 60);
+    QCOMPARE(again.window->recordingPanel()->folder(), dir.path());
+    QCOMPARE(Language::current(), QStringLiteral("cs"));
+    QCOMPARE(again.window->size(), QSize(1300, 850));
+    QCOMPARE(QSettings().value(QStringLiteral("settings/last_file")).toString(),
+             dir.filePath(QStringLiteral("k.yaml")));
+    again.window->setLanguage(QStringLiteral("en"));
+  }
+
+  void plotsShowDecimatedData() {
+    Console c;
+    wait_controller_time(*c.facade, 1.0);
+    QTRY_VERIFY(c.window->plotPanel()->pointsShown(kFx) > 10);
+    // At 100 Hz a 30 s window is up to 3000 samples; the plot never holds more than 2 per column.
+    c.window->plotPanel()->setChannelVisible(kFy, false);
+    QTRY_COMPARE(c.window->plotPanel()->pointsShown(kFy), 0);
+  }
+};
+
+QTEST_MAIN(ConsoleTest)
+#include "test_console.moc"
