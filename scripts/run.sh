@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
-# Quick start, first command: install what is missing, build (Release) and start Capek.
-# Until the console exists this runs the command line's help; extra arguments go to capek.
+# Quick start, first command: install what is missing, build (Release) and start the operator
+# console on the embedded simulated cell. Extra arguments go to capek-console
+# (`bash scripts/run.sh --language cs`, `--screenshot out.png --after 3`, `--help`); the command
+# line is build/bin/capek.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 bash "$here/build.sh"
 build_dir=${CAPEK_BUILD_DIR:-$here/../build}
-if [ $# -eq 0 ]; then set -- --help; fi
-exec "$build_dir/bin/capek" "$@"
+if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
+  case " $* " in
+    *" --help "* | *" -h "* | *" --version "* | *" -v "*) ;;
+    *)
+      echo "run.sh: no display (DISPLAY is not set). On a headless machine try:" >&2
+      echo "  xvfb-run -a bash scripts/run.sh --screenshot console.png --after 3" >&2
+      exit 1
+      ;;
+  esac
+fi
+exec "$build_dir/bin/capek-console" "$@"

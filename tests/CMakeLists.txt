@@ -69,7 +69,8 @@ if(CAPEK_BUILD_CONSOLE)
   if(XVFB_RUN)
     add_test(NAME gui.screenshot COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24"
                                          $<TARGET_FILE:capek_gui_screenshot_tests>)
-    set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300)
+    # A real X server: test.sh exports QT_QPA_PLATFORM=offscreen for the other GUI tests.
+    set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
   else()
     message(STATUS "xvfb-run not found: the console's screenshot test is not registered (scripts/install-deps.sh installs it)")
   endif()

@@ -179,6 +179,14 @@
     </message>
 </context>
 <context>
+    <name>capek::console::ArmView</name>
+    <message>
+        <location filename="../widgets/arm_view.cpp" line="142" />
+        <source>3D view: no OpenGL on this display</source>
+        <translation>3D pohled: na tomto displeji není OpenGL</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::BrushPanel</name>
     <message>
         <location filename="../widgets/brush_panel.cpp" line="35" />
@@ -546,67 +554,67 @@
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="161" />
+        <location filename="../widgets/plot_panel.cpp" line="188" />
         <source>Window</source>
         <translation>Okno</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162" />
+        <location filename="../widgets/plot_panel.cpp" line="189" />
         <source>Resume</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162" />
+        <location filename="../widgets/plot_panel.cpp" line="189" />
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="163" />
+        <location filename="../widgets/plot_panel.cpp" line="190" />
         <source>Scroll back</source>
         <translation>Posun zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="164" />
+        <location filename="../widgets/plot_panel.cpp" line="191" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="165" />
+        <location filename="../widgets/plot_panel.cpp" line="192" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="166" />
-        <source>Deflection x_d (dashed) and p − r (solid) [mm]</source>
-        <translation>Výchylka x_d (čárkovaně) a p − r (plně) [mm]</translation>
-    </message>
-    <message>
-        <location filename="../widgets/plot_panel.cpp" line="166" />
+        <location filename="../widgets/plot_panel.cpp" line="193" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>Wrench</source>
         <translation>Síly</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>Deflection</source>
         <translation>Výchylka</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>Joints</source>
         <translation>Klouby</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="170" />
+        <location filename="../widgets/plot_panel.cpp" line="197" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
     </message>
@@ -1063,7 +1071,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="132" />
+        <location filename="../app/capek-console/main.cpp" line="133" />
         <source>embedded simulated cell</source>
         <translation>vestavěná simulovaná buňka</translation>
     </message>

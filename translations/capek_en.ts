@@ -179,6 +179,14 @@
     </message>
 </context>
 <context>
+    <name>capek::console::ArmView</name>
+    <message>
+        <location filename="../widgets/arm_view.cpp" line="142" />
+        <source>3D view: no OpenGL on this display</source>
+        <translation>3D view: no OpenGL on this display</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::BrushPanel</name>
     <message>
         <location filename="../widgets/brush_panel.cpp" line="35" />
@@ -546,67 +554,67 @@
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="161" />
+        <location filename="../widgets/plot_panel.cpp" line="188" />
         <source>Window</source>
         <translation>Window</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162" />
+        <location filename="../widgets/plot_panel.cpp" line="189" />
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="162" />
+        <location filename="../widgets/plot_panel.cpp" line="189" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="163" />
+        <location filename="../widgets/plot_panel.cpp" line="190" />
         <source>Scroll back</source>
         <translation>Scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="164" />
+        <location filename="../widgets/plot_panel.cpp" line="191" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="165" />
+        <location filename="../widgets/plot_panel.cpp" line="192" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="166" />
-        <source>Deflection x_d (dashed) and p − r (solid) [mm]</source>
-        <translation>Deflection x_d (dashed) and p − r (solid) [mm]</translation>
-    </message>
-    <message>
-        <location filename="../widgets/plot_panel.cpp" line="166" />
+        <location filename="../widgets/plot_panel.cpp" line="193" />
         <source>Joint positions [°]</source>
         <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>Wrench</source>
         <translation>Wrench</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>Deflection</source>
         <translation>Deflection</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="167" />
+        <location filename="../widgets/plot_panel.cpp" line="194" />
         <source>Joints</source>
         <translation>Joints</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="170" />
+        <location filename="../widgets/plot_panel.cpp" line="197" />
         <source>time [s]</source>
         <translation>time [s]</translation>
     </message>
@@ -1063,7 +1071,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="132" />
+        <location filename="../app/capek-console/main.cpp" line="133" />
         <source>embedded simulated cell</source>
         <translation>embedded simulated cell</translation>
     </message>

@@ -16,6 +16,7 @@ add_library(capek_widgets STATIC
   recording_panel.cpp
   safety_panel.cpp
   sample_history.cpp
+  series_layer.cpp
   settings_editor.cpp
   stop_banner.cpp
   texts.cpp

@@ -3,6 +3,8 @@
 #include <GL/gl.h>
 
 #include <QMouseEvent>
+#include <QOpenGLFramebufferObject>
+#include <QPainter>
 #include <QWheelEvent>
 #include <cmath>
 
@@ -90,17 +92,70 @@ std::vector<Eigen::Vector3d> arm_points(const KinematicState& k) {
 }  // namespace
 
 ArmView::ArmView(ControllerFacade* facade, const CellSettings& cell, QWidget* parent)
-    : QOpenGLWidget(parent), facade_(facade), cell_(cell) {
+    : QWidget(parent), facade_(facade), cell_(cell) {
   setObjectName(QStringLiteral("armView"));
   setMinimumSize(200, 200);
+  QSurfaceFormat format;
+  format.setDepthBufferSize(24);
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setProfile(QSurfaceFormat::CompatibilityProfile);  // legacy GL
+  surface_.setFormat(format);
+  surface_.create();
+  context_.setFormat(format);
+  gl_ok_ = surface_.isValid() && context_.create();
   connect(facade_, &ControllerFacade::updated, this, &ArmView::refresh);
+}
+
+ArmView::~ArmView() {
+  if (gl_ok_ && context_.makeCurrent(&surface_)) {
+    fbo_.reset();
+    context_.doneCurrent();
+  }
+}
+
+void ArmView::render() {
+  if (!gl_ok_ || !isVisible() || width() < 2 || height() < 2) return;
+  if (!context_.makeCurrent(&surface_)) return;
+  const qreal dpr = devicePixelRatioF();
+  const QSize size(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  if (!fbo_ || fbo_->size() != size) {
+    fbo_ = std::make_unique<QOpenGLFramebufferObject>(size, QOpenGLFramebufferObject::Depth);
+  }
+  fbo_->bind();
+  if (!gl_initialised_) {
+    initialize_gl();
+    gl_initialised_ = true;
+  }
+  paint_gl(size.width(), size.height());
+  glFinish();
+  frame_ = fbo_->toImage();
+  frame_.setDevicePixelRatio(dpr);
+  fbo_->release();
+  context_.doneCurrent();
+  update();
+}
+
+void ArmView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  if (frame_.isNull()) {
+    p.fillRect(rect(), QColor(237, 240, 245));
+    p.drawText(rect(), Qt::AlignCenter, gl_ok_ ? QString() : tr("3D view: no OpenGL on this display"));
+    return;
+  }
+  p.drawImage(QPoint(0, 0), frame_);
+}
+
+void ArmView::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  render();
 }
 
 void ArmView::refresh() {
   const SampleHistory& h = facade_->history();
   if (h.size() == 0) return;
   const Sample& s = h.latest();
-  if (s.t_s == last_t_) return;
+  // 10 Hz is smooth enough for a schematic, and with software OpenGL every frame costs.
+  if (s.t_s == last_t_ || (s.t_s > last_t_ && s.t_s - last_t_ < 0.1)) return;
   last_t_ = s.t_s;
   const RobotDescription& robot = RobotDescription::builtin();
   const KinematicState m = forward_kinematics(robot, s.q_rad);
@@ -111,10 +166,10 @@ void ArmView::refresh() {
   flange_commanded_ = c.flange;
   force_ = s.wrench_ctrl.head<3>();
   reference_ = s.reference_p_m;
-  update();
+  render();
 }
 
-void ArmView::initializeGL() {
+void ArmView::initialize_gl() {
   glClearColor(0.93f, 0.94f, 0.96f, 1);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_LIGHTING);
@@ -129,15 +184,12 @@ void ArmView::initializeGL() {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
-void ArmView::resizeGL(int w, int h) {
+void ArmView::paint_gl(int w, int h) {
   glViewport(0, 0, w, std::max(h, 1));
-}
-
-void ArmView::paintGL() {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  const double aspect = static_cast<double>(width()) / std::max(1, height());
+  const double aspect = static_cast<double>(w) / std::max(1, h);
   const double near = 0.05, far = 50, f = near * std::tan(0.5 * 40 * M_PI / 180);
   glFrustum(-f * aspect, f * aspect, -f, f, near, far);
   glMatrixMode(GL_MODELVIEW);
@@ -248,12 +300,12 @@ void ArmView::mouseMoveEvent(QMouseEvent* e) {
     const double k = distance_m_ * 0.0015;
     target_ += k * (-d.x() * right + d.y() * up);
   }
-  update();
+  render();
 }
 
 void ArmView::wheelEvent(QWheelEvent* e) {
   distance_m_ = std::clamp(distance_m_ * std::pow(0.9, e->angleDelta().y() / 120.0), 0.3, 10.0);
-  update();
+  render();
 }
 
 }  // namespace capek::console

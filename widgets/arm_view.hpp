@@ -1,11 +1,17 @@
 #pragma once
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
 #include <QPoint>
+#include <QWidget>
+#include <memory>
 #include <vector>
 
 #include "model/forward_kinematics.hpp"
 #include "record/sample.hpp"
 #include "sim/cell_settings.hpp"
+
+class QOpenGLFramebufferObject;
 
 namespace capek::console {
 
@@ -14,23 +20,32 @@ class ControllerFacade;
 // The cell in 3D (legacy OpenGL, enough for a schematic): the arm drawn from FK of the measured
 // joints, the tool and brush, the shoe on its stand, the external force as an arrow at the
 // flange, the commanded arm as a translucent ghost with the reference point. Left drag orbits,
-// right or middle drag pans, the wheel zooms. FK runs when new data arrives, never in paintGL.
-class ArmView : public QOpenGLWidget {
+// right or middle drag pans, the wheel zooms.
+//
+// Rendered with OpenGL into an offscreen framebuffer at 10 Hz and shown as an image, not as a
+// QOpenGLWidget: one QOpenGLWidget makes Qt compose the whole window through OpenGL on every
+// repaint of any widget, which with software OpenGL (llvmpipe, Xvfb) took a third of the CPU
+// for the plots' redraws alone. FK runs when new data arrives; paintEvent only draws the image.
+class ArmView : public QWidget {
   Q_OBJECT
  public:
   ArmView(ControllerFacade* facade, const CellSettings& cell, QWidget* parent = nullptr);
+  ~ArmView() override;
   QSize sizeHint() const override { return {420, 420}; }
+  bool hasOpenGL() const { return gl_ok_; }
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
 
  private:
   void refresh();
+  void render();  // the scene into the framebuffer, then into frame_
+  void initialize_gl();
+  void paint_gl(int w, int h);
   void drawArm(const std::vector<Eigen::Vector3d>& points, float alpha);
   void drawTool(const Pose& flange, float alpha);
   void drawScene();
@@ -43,6 +58,11 @@ class ArmView : public QOpenGLWidget {
   double yaw_deg_ = -50, pitch_deg_ = 20, distance_m_ = 1.7;
   Eigen::Vector3d target_{0.35, 0, 0.4};
   QPoint last_mouse_;
+  QOpenGLContext context_;
+  QOffscreenSurface surface_;
+  std::unique_ptr<QOpenGLFramebufferObject> fbo_;
+  bool gl_ok_ = false, gl_initialised_ = false;
+  QImage frame_;
   double last_t_ = -1;
 };
 

@@ -5,7 +5,7 @@
 namespace capek::console {
 
 std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y, double t0, double t1, int columns,
-                             std::vector<PlotPoint>& out) {
+                             std::vector<PlotPoint>& out, double y_resolution) {
   out.clear();
   const std::size_t n = std::min(t.size(), y.size());
   if (n == 0 || !(t1 > t0) || columns < 1) return 0;
@@ -31,6 +31,8 @@ std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y
     }
     if (lo == hi) {
       out.push_back({t[lo], y[lo]});
+    } else if (static_cast<double>(y[hi]) - y[lo] <= y_resolution) {
+      out.push_back({t[i], 0.5 * (static_cast<double>(y[lo]) + y[hi])});
     } else {
       const std::size_t a = std::min(lo, hi), b = std::max(lo, hi);
       out.push_back({t[a], y[a]});

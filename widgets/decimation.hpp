@@ -12,9 +12,11 @@ struct PlotPoint {
 // Reduces the samples with t0 ≤ t ≤ t1 to at most two points per pixel column — the column's
 // minimum and maximum, in time order — so a one-sample spike survives however long the window
 // (a plain stride would drop it). Fewer samples than 2 × columns are passed through as they are.
-// `t` is non-decreasing; `t` and `y` have the same length. Replaces `out`'s contents; returns
-// how many points it wrote. Plain C++, no Qt: it is unit-tested on its own.
+// A column whose values span no more than `y_resolution` (one pixel's worth of y) is drawn as
+// one point at the middle of its span instead: on screen the two would coincide, and every point
+// costs the chart a stroke. `t` is non-decreasing; `t` and `y` have the same length. Replaces
+// `out`'s contents; returns how many points it wrote. Plain C++, no Qt: unit-tested on its own.
 std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y, double t0, double t1, int columns,
-                             std::vector<PlotPoint>& out);
+                             std::vector<PlotPoint>& out, double y_resolution = 0);
 
 }  // namespace capek::console

@@ -125,7 +125,7 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
 QDockWidget* MainWindow::addPanel(QWidget* panel, const char* object_name, Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(this);
   dock->setObjectName(QString::fromLatin1(object_name));
-  if (qobject_cast<QOpenGLWidget*>(panel)) {
+  if (qobject_cast<ArmView*>(panel)) {
     dock->setWidget(panel);
   } else {
     auto* scroll = new QScrollArea(dock);

@@ -20,6 +20,7 @@
 
 #include "controller_facade.hpp"
 #include "sample_history.hpp"
+#include "series_layer.hpp"
 
 using namespace QtCharts;
 
@@ -37,7 +38,7 @@ const char* const kNames[kChannelCount] = {"fx",    "fy", "fz", "mx", "my",    "
 }  // namespace
 
 PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series, QWidget* parent)
-    : QWidget(parent), facade_(facade) {
+    : QWidget(parent), facade_(facade), opengl_(opengl_series) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   auto* controls = new QHBoxLayout;
@@ -84,12 +85,20 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
     for (int k = 0; k < ch.count; ++k) {
       auto* s = new QLineSeries;
       s->setName(QString::fromUtf8(kNames[ch.first + k]));
-      QPen pen(kColors[k % 7]);
-      pen.setWidthF(1.2);
-      // x_d dashed against the measured p − r, same colour per axis.
-      if (c == 2) pen = QPen(kColors[k % 3], 1.2, k < 3 ? Qt::DashLine : Qt::SolidLine);
+      // Width 1, solid, cosmetic: Qt's fast line path. A wider or dashed pen goes through the
+      // general stroker and costs several times more per point.
+      QPen pen(kColors[k % 7], 1);
+      pen.setCosmetic(true);
+      // x_d lighter than the measured p − r, same hue per axis.
+      if (c == 2) pen.setColor(k < 3 ? kColors[k].lighter(160) : kColors[k - 3]);
       s->setPen(pen);
       s->setUseOpenGL(opengl_series);
+      if (!opengl_series) {
+        if (!ch.layer) ch.layer = new SeriesLayer(ch.chart);
+        ch.layer->pens().push_back(pen);
+        ch.layer->lines().emplace_back();
+        ch.layer->visible().push_back(true);
+      }
       ch.chart->addSeries(s);
       s->attachAxis(ch.x);
       s->attachAxis(ch.y);
@@ -138,6 +147,11 @@ void PlotPanel::setPaused(bool paused) {
 void PlotPanel::setChannelVisible(int channel, bool visible) {
   visible_[channel] = visible;
   series_[channel]->setVisible(visible);
+  for (Chart& ch : charts_)
+    if (ch.layer && channel >= ch.first && channel < ch.first + ch.count) {
+      ch.layer->visible()[channel - ch.first] = visible;
+      ch.layer->update();
+    }
   if (!visible) {
     series_[channel]->clear();
     shown_points_[channel] = 0;
@@ -147,6 +161,19 @@ void PlotPanel::setChannelVisible(int channel, bool visible) {
 
 bool PlotPanel::channelVisible(int channel) const {
   return visible_[channel];
+}
+
+void PlotPanel::setChartVisible(int chart, bool visible) {
+  charts_[chart].view->setVisible(visible);
+  charts_[chart].channels->setVisible(visible);
+}
+
+int PlotPanel::visibleChannels() const {
+  int n = 0;
+  for (const Chart& ch : charts_)
+    if (!ch.view->isHidden())
+      for (int k = 0; k < ch.count; ++k) n += visible_[ch.first + k] ? 1 : 0;
+  return n;
 }
 int PlotPanel::pointsShown(int channel) const {
   return shown_points_[channel];
@@ -163,7 +190,7 @@ void PlotPanel::retranslate() {
   scroll_label_->setText(tr("Scroll back"));
   const QString titles[4] = {tr("Wrench at the flange (tool-compensated) [N, Nm]"),
                              tr("External joint torques τ_ext [Nm]"),
-                             tr("Deflection x_d (dashed) and p − r (solid) [mm]"), tr("Joint positions [°]")};
+                             tr("Deflection x_d (light) and p − r (dark) [mm]"), tr("Joint positions [°]")};
   const QString menus[4] = {tr("Wrench"), tr("τ_ext"), tr("Deflection"), tr("Joints")};
   for (int c = 0; c < 4; ++c) {
     charts_[c].chart->setTitle(titles[c]);
@@ -189,33 +216,64 @@ void PlotPanel::rebuild_channel_menus() {
 
 void PlotPanel::redraw() {
   const SampleHistory& h = facade_->history();
-  if (h.size() == 0) return;
+  if (h.size() == 0 || !isVisible()) return;
   double t_end = h.last_time();
   if (paused_) t_end = paused_end_ - (scroll_->maximum() - scroll_->value()) * 0.1;
   const double t0 = t_end - window_s_;
   for (Chart& ch : charts_) {
+    if (ch.view->isHidden()) continue;
     const int columns = std::max(16, static_cast<int>(ch.chart->plotArea().width()));
+    // One pixel of y at the current axis range: values closer than that are one point on screen.
+    const double y_pixel = (ch.y->max() - ch.y->min()) / std::max(16.0, ch.chart->plotArea().height());
     double lo = INFINITY, hi = -INFINITY;
     for (int k = 0; k < ch.count; ++k) {
       const int channel = ch.first + k;
       if (!visible_[channel]) continue;
-      decimate_min_max(h.times(), h.channel(channel), t0, t_end, columns, scratch_);
-      points_.resize(static_cast<int>(scratch_.size()));
-      for (std::size_t i = 0; i < scratch_.size(); ++i) {
-        points_[static_cast<int>(i)] = QPointF(scratch_[i].t - t_end, scratch_[i].y);
-        lo = std::min(lo, scratch_[i].y);
-        hi = std::max(hi, scratch_[i].y);
+      decimate_min_max(h.times(), h.channel(channel), t0, t_end, columns, scratch_, y_pixel);
+      for (const PlotPoint& q : scratch_) {
+        lo = std::min(lo, q.y);
+        hi = std::max(hi, q.y);
       }
+      shown_points_[channel] = static_cast<int>(scratch_.size());
+      if (ch.layer) continue;  // mapped to pixels below, once the y range is known
+      points_.resize(static_cast<int>(scratch_.size()));
+      for (std::size_t i = 0; i < scratch_.size(); ++i)
+        points_[static_cast<int>(i)] = QPointF(scratch_[i].t - t_end, scratch_[i].y);
       series_[channel]->replace(points_);
-      shown_points_[channel] = static_cast<int>(points_.size());
     }
     if (!std::isfinite(lo)) lo = -1, hi = 1;
-    const double pad = std::max(1e-3, 0.08 * (hi - lo));
-    ch.y->setRange(lo - pad, hi + pad);
-    ch.y->applyNiceNumbers();
+    // Rescale only when the data leaves the range or fills less than a third of it: every new
+    // range lays the axis labels out again, which costs more than drawing the curves.
+    const double span = ch.y->max() - ch.y->min();
+    if (lo < ch.y->min() || hi > ch.y->max() || (hi - lo) < span / 3) {
+      const double pad = std::max(1e-3, 0.08 * (hi - lo));
+      ch.y->setRange(lo - pad, hi + pad);
+      ch.y->applyNiceNumbers();
+    }
     if (ch.x->min() != -window_s_) {
       ch.x->setRange(-window_s_, 0);
       ch.x->setTickCount(window_s_ == 10 ? 11 : 7);
+    }
+    if (ch.layer) {
+      // Scene coordinates of the plot area at the axes' (nice) ranges.
+      const QRectF area = ch.chart->plotArea();
+      ch.layer->setArea(area);
+      const double sx = area.width() / window_s_, y0 = ch.y->min();
+      const double sy = area.height() / std::max(1e-12, ch.y->max() - y0);
+      for (int k = 0; k < ch.count; ++k) {
+        const int channel = ch.first + k;
+        QPolygonF& line = ch.layer->lines()[k];
+        if (!visible_[channel]) {
+          line.clear();
+          continue;
+        }
+        decimate_min_max(h.times(), h.channel(channel), t0, t_end, columns, scratch_, y_pixel);
+        line.resize(static_cast<int>(scratch_.size()));
+        for (std::size_t i = 0; i < scratch_.size(); ++i)
+          line[static_cast<int>(i)] =
+              QPointF(area.left() + (scratch_[i].t - t0) * sx, area.bottom() - (scratch_[i].y - y0) * sy);
+      }
+      ch.layer->update();
     }
   }
   ++redraws_;

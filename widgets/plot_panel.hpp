@@ -23,6 +23,7 @@ class QToolButton;
 namespace capek::console {
 
 class ControllerFacade;
+class SeriesLayer;
 
 // Live plots: wrench, τ_ext, deflection against the reference, joint positions. The data comes
 // at the loop's rate into the facade's history; this panel redraws on its own timer (25–40 Hz),
@@ -39,6 +40,8 @@ class PlotPanel : public QWidget {
   bool paused() const { return paused_; }
   void setChannelVisible(int channel, bool visible);
   bool channelVisible(int channel) const;
+  void setChartVisible(int chart, bool visible);  // 0 wrench, 1 τ_ext, 2 deflection, 3 joints
+  int visibleChannels() const;
   std::uint64_t redraws() const { return redraws_; }
   int pointsShown(int channel) const;  // for tests and the benchmark
   QWidget* chartArea() const { return charts_area_; }
@@ -56,6 +59,7 @@ class PlotPanel : public QWidget {
     QtCharts::QValueAxis* x = nullptr;
     QtCharts::QValueAxis* y = nullptr;
     QToolButton* channels = nullptr;
+    SeriesLayer* layer = nullptr;  // the curves, unless OpenGL series are used
     int first = 0, count = 0;
   };
   void retranslate();
@@ -74,6 +78,7 @@ class PlotPanel : public QWidget {
   QScrollBar* scroll_;
   QLabel* window_label_;
   QLabel* scroll_label_;
+  bool opengl_ = false;
   int window_s_ = 30;
   bool paused_ = false;
   double paused_end_ = 0;

@@ -18,6 +18,7 @@
 #include "language.hpp"
 #include "main_window.hpp"
 #include "plot_panel.hpp"
+#include "sample_history.hpp"
 #include "settings_editor.hpp"
 
 namespace {
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
     s.period_s = facade.period_s();
     if (!facade.apply_settings(s, &error)) fail(QStringLiteral("--settings"), error);
   }
-  window.show();
+  if (!bench) window.show();
 
   if (p.isSet(QStringLiteral("screenshot"))) {
     const QString file = p.value(QStringLiteral("screenshot"));
@@ -151,34 +152,67 @@ int main(int argc, char** argv) {
     });
   }
 
+  // --bench: the same run measures the loop alone (window hidden, nothing drawn) and then with
+  // the window shown, so the jitter and CPU figures have their baseline beside them.
+  struct Phase {
+    double cpu_percent = 0, redraw_hz = 0, jitter_p99_us = 0;
+    std::size_t cycles = 0;
+  };
+  Phase phases[2];
   double cpu0 = 0;
   std::uint64_t redraws0 = 0;
   QElapsedTimer wall;
+  auto begin_phase = [&] {
+    cpu0 = cpu_seconds();
+    redraws0 = window.plotPanel()->redraws();
+    facade.collect_jitter(true);
+    wall.start();
+  };
+  auto end_phase = [&](Phase& ph) {
+    const double seconds = wall.nsecsElapsed() * 1e-9;
+    ph.cpu_percent = 100 * (cpu_seconds() - cpu0) / seconds;
+    ph.redraw_hz = static_cast<double>(window.plotPanel()->redraws() - redraws0) / seconds;
+    std::vector<double> j = facade.collected_jitter_us();
+    ph.cycles = j.size();
+    if (!j.empty()) {
+      const std::size_t k = std::min(j.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(j.size())));
+      std::nth_element(j.begin(), j.begin() + static_cast<std::ptrdiff_t>(k), j.end());
+      ph.jitter_p99_us = j[k];
+    }
+  };
   if (bench) {
-    // Measured after a 1 s warm-up, so start-up (MuJoCo, the first layout) is not in the figure.
-    QTimer::singleShot(1000, &window, [&] {
-      cpu0 = cpu_seconds();
-      redraws0 = window.plotPanel()->redraws();
-      facade.collect_jitter(true);
-      wall.start();
+    // The benchmark's load (issue 6): 13 channels — the wrench and τ_ext — in a 30 s window.
+    window.plotPanel()->setChartVisible(2, false);
+    window.plotPanel()->setChartVisible(3, false);
+    window.plotPanel()->setWindowSeconds(30);
+    window.hide();
+    const int ms = static_cast<int>(bench_s * 1000);
+    // 1 s warm-up each, so start-up (MuJoCo, the first layout) is in neither figure.
+    QTimer::singleShot(1000, &window, begin_phase);
+    QTimer::singleShot(1000 + ms, &window, [&] {
+      end_phase(phases[0]);
+      window.show();
     });
-    QTimer::singleShot(static_cast<int>(1000 + bench_s * 1000), &window, [&] {
-      const double seconds = wall.nsecsElapsed() * 1e-9;
-      const double cpu = 100 * (cpu_seconds() - cpu0) / seconds;
-      const double hz = static_cast<double>(window.plotPanel()->redraws() - redraws0) / seconds;
-      std::vector<double> j = facade.collected_jitter_us();
-      double p99 = 0;
-      if (!j.empty()) {
-        const std::size_t k = std::min(j.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(j.size())));
-        std::nth_element(j.begin(), j.begin() + static_cast<std::ptrdiff_t>(k), j.end());
-        p99 = j[k];
-      }
+    QTimer::singleShot(2000 + ms, &window, begin_phase);
+    QTimer::singleShot(2000 + 2 * ms, &window, [&] {
+      end_phase(phases[1]);
+      int points = 0;  // what the plots hold at the end, all visible channels
+      for (int c = 0; c < capek::console::kChannelCount; ++c) points += window.plotPanel()->pointsShown(c);
+      const Phase& b = phases[0];
+      const Phase& g = phases[1];
+      const double ratio = b.jitter_p99_us > 0 ? g.jitter_p99_us / b.jitter_p99_us : 0;
       if (p.isSet(QStringLiteral("json")))
-        std::printf("{\"cpu_percent\": %.1f, \"redraw_hz\": %.1f, \"loop_jitter_us_p99\": %.0f, \"cycles\": %zu}\n",
-                    cpu, hz, p99, j.size());
+        std::printf(
+            "{\"cpu_percent\": %.1f, \"redraw_hz\": %.1f, \"loop_jitter_us_p99\": %.0f, \"cycles\": %zu, "
+            "\"channels\": %d, \"points\": %d, \"baseline_cpu_percent\": %.1f, \"baseline_loop_jitter_us_p99\": %.0f, "
+            "\"jitter_ratio_to_baseline\": %.2f}\n",
+            g.cpu_percent, g.redraw_hz, g.jitter_p99_us, g.cycles, window.plotPanel()->visibleChannels(), points,
+            b.cpu_percent, b.jitter_p99_us, ratio);
       else
-        std::printf("cpu %.1f %% of one core, redraw %.1f Hz, loop jitter p99 %.0f µs over %zu cycles\n", cpu, hz, p99,
-                    j.size());
+        std::printf(
+            "with the window: cpu %.1f %% of one core, redraw %.1f Hz, loop jitter p99 %.0f µs (%zu cycles)\n"
+            "loop alone:      cpu %.1f %% of one core, loop jitter p99 %.0f µs (%zu cycles); jitter ratio %.2f\n",
+            g.cpu_percent, g.redraw_hz, g.jitter_p99_us, g.cycles, b.cpu_percent, b.jitter_p99_us, b.cycles, ratio);
       std::fflush(stdout);
       facade.shutdown();
       QCoreApplication::exit(0);

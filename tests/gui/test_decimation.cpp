@@ -51,6 +51,23 @@ class DecimationTest : public QObject {
     QCOMPARE(lows, 100);
   }
 
+  void noiseWithinAPixelIsOnePointPerColumnButSpikesStay() {
+    std::vector<double> t(6000);
+    std::vector<float> y(6000);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      t[i] = 0.01 * static_cast<double>(i);
+      y[i] = static_cast<float>(0.01 * std::sin(7.0 * static_cast<double>(i)));  // ±0.01 noise
+    }
+    y[999] = 3.0f;
+    std::vector<PlotPoint> out;
+    const std::size_t n = decimate_min_max(t, y, 0.0, 60.0, 300, out, 0.05);
+    QVERIFY(n <= 301);  // one per column, the spike's column two
+    bool spike = false;
+    for (const auto& p : out) spike = spike || p.y == 3.0;
+    QVERIFY(spike);
+    QVERIFY(decimate_min_max(t, y, 0.0, 60.0, 300, out, 0.0) > 590);  // without it: min and max
+  }
+
   void fewSamplesPassThrough() {
     const std::vector<double> t{0, 1, 2, 3, 4};
     const std::vector<float> y{5, 4, 3, 2, 1};
