@@ -58,7 +58,8 @@ if(CAPEK_BUILD_CONSOLE)
   target_link_libraries(capek_gui_tests PRIVATE capek_widgets Qt5::Test)
   target_include_directories(capek_gui_tests PRIVATE gui)
   add_test(NAME gui.console COMMAND capek_gui_tests)
-  set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.backingstore.warning=false" TIMEOUT 300)
+  set(_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp")
+  set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
   # The screenshot needs a real X server with (software) OpenGL for the 3D view.
   add_executable(capek_gui_screenshot_tests gui/test_screenshot.cpp)
@@ -70,7 +71,7 @@ if(CAPEK_BUILD_CONSOLE)
     add_test(NAME gui.screenshot COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24"
                                          $<TARGET_FILE:capek_gui_screenshot_tests>)
     # A real X server: test.sh exports QT_QPA_PLATFORM=offscreen for the other GUI tests.
-    set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+    set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb;${_lsan}")
   else()
     message(STATUS "xvfb-run not found: the console's screenshot test is not registered (scripts/install-deps.sh installs it)")
   endif()

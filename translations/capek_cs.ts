@@ -358,92 +358,92 @@
         <translation>Nedokončeno.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="119" />
+        <location filename="../widgets/experiments_panel.cpp" line="125" />
         <source>unknown pose %1</source>
         <translation>neznámá poloha %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="122" />
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
         <source>Move the robot</source>
         <translation>Pohyb robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="122" />
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
         <source>Move the arm to %1 now?</source>
         <translation>Přesunout rameno nyní do %1?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <location filename="../widgets/experiments_panel.cpp" line="134" />
         <source>Simulated forces</source>
         <translation>Simulované síly</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="129" />
+        <location filename="../widgets/experiments_panel.cpp" line="135" />
         <source>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</source>
         <translation>Rameno přejede do P3, pak se simulují síly ±%1 N v ose %2. Spustit?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="143" />
+        <location filename="../widgets/experiments_panel.cpp" line="149" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="153" />
+        <location filename="../widgets/experiments_panel.cpp" line="159" />
         <source>Motion</source>
         <translation>Pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="154" />
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
         <source>Pose</source>
         <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="155" />
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
         <source>Move…</source>
         <translation>Přesunout…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="156" />
+        <location filename="../widgets/experiments_panel.cpp" line="162" />
         <source>Simulated forces (thesis 9.4)</source>
         <translation>Simulované síly (práce 9.4)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="157" />
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
         <source>Axis</source>
         <translation>Osa</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="158" />
+        <location filename="../widgets/experiments_panel.cpp" line="164" />
         <source>Force</source>
         <translation>Síla</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <location filename="../widgets/experiments_panel.cpp" line="165" />
         <source>Hold each level</source>
         <translation>Držet každou úroveň</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="160" />
+        <location filename="../widgets/experiments_panel.cpp" line="166" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="161" />
+        <location filename="../widgets/experiments_panel.cpp" line="167" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="168" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="163" />
+        <location filename="../widgets/experiments_panel.cpp" line="169" />
         <source>Open output folder</source>
         <translation>Otevřít výstupní složku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="176" />
+        <location filename="../widgets/experiments_panel.cpp" line="182" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
@@ -685,144 +685,149 @@
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="104" />
+        <location filename="../widgets/safety_panel.cpp" line="105" />
         <source>Safety state</source>
         <translation>Stav bezpečnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="105" />
+        <location filename="../widgets/safety_panel.cpp" line="106" />
         <source>smartPAD e-stop</source>
         <translation>Nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="106" />
+        <location filename="../widgets/safety_panel.cpp" line="107" />
         <source>External e-stop, channel A (signals 1, 2)</source>
         <translation>Externí nouzové zastavení, kanál A (signály 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <location filename="../widgets/safety_panel.cpp" line="108" />
         <source>External e-stop, channel B (signals 10, 11)</source>
         <translation>Externí nouzové zastavení, kanál B (signály 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <location filename="../widgets/safety_panel.cpp" line="109" />
         <source>Partner robot circuit</source>
         <translation>Okruh partnerského robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <location filename="../widgets/safety_panel.cpp" line="110" />
         <source>Robot safety state</source>
         <translation>Bezpečnostní stav robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <location filename="../widgets/safety_panel.cpp" line="111" />
         <source>Operation mode</source>
         <translation>Provozní režim</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <location filename="../widgets/safety_panel.cpp" line="112" />
         <source>Drives (A1…A7)</source>
         <translation>Pohony (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <location filename="../widgets/safety_panel.cpp" line="113" />
         <source>Link session</source>
         <translation>Relace spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <location filename="../widgets/safety_panel.cpp" line="114" />
         <source>Link quality</source>
         <translation>Kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>Supervisor (latched)</source>
         <translation>Dohled (zablokováno)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>Simulated cell: hardware inputs</source>
         <translation>Simulovaná buňka: hardwarové vstupy</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>Press smartPAD e-stop</source>
         <translation>Stisknout nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>Open external channel A</source>
         <translation>Rozpojit externí kanál A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <location filename="../widgets/safety_panel.cpp" line="119" />
         <source>Open external channel B</source>
         <translation>Rozpojit externí kanál B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Press partner's e-stop</source>
         <translation>Stisknout nouzové zastavení partnera</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>Jumper plug fitted (robots apart)</source>
         <translation>Propojka zasunuta (roboty odděleně)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>I/O box (40 signals)</source>
         <translation>I/O box (40 signálů)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>No.</source>
         <translation>Č.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Signal</source>
         <translation>Signál</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Value</source>
         <translation>Hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="128" />
+        <location filename="../widgets/safety_panel.cpp" line="129" />
         <source>PRESSED</source>
         <translation>STISKNUTO</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="128" />
+        <location filename="../widgets/safety_panel.cpp" line="129" />
         <source>released</source>
         <translation>uvolněno</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="130" />
-        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
         <source>OPEN (stop)</source>
         <translation>ROZPOJENO (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="130" />
-        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
         <source>closed</source>
         <translation>sepnuto</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="135" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>jumper plug</source>
         <translation>propojka</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="135" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>cross-link</source>
         <translation>křížové propojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="151" />
+        <location filename="../widgets/safety_panel.cpp" line="147" />
+        <source>all %1</source>
+        <translation>všechny %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="158" />
         <source>none</source>
         <translation>žádné</translation>
     </message>

@@ -358,92 +358,92 @@
         <translation>Not completed.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="119" />
+        <location filename="../widgets/experiments_panel.cpp" line="125" />
         <source>unknown pose %1</source>
         <translation>unknown pose %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="122" />
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
         <source>Move the robot</source>
         <translation>Move the robot</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="122" />
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
         <source>Move the arm to %1 now?</source>
         <translation>Move the arm to %1 now?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <location filename="../widgets/experiments_panel.cpp" line="134" />
         <source>Simulated forces</source>
         <translation>Simulated forces</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="129" />
+        <location filename="../widgets/experiments_panel.cpp" line="135" />
         <source>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</source>
         <translation>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="143" />
+        <location filename="../widgets/experiments_panel.cpp" line="149" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="153" />
+        <location filename="../widgets/experiments_panel.cpp" line="159" />
         <source>Motion</source>
         <translation>Motion</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="154" />
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="155" />
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
         <source>Move…</source>
         <translation>Move…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="156" />
+        <location filename="../widgets/experiments_panel.cpp" line="162" />
         <source>Simulated forces (thesis 9.4)</source>
         <translation>Simulated forces (thesis 9.4)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="157" />
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
         <source>Axis</source>
         <translation>Axis</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="158" />
+        <location filename="../widgets/experiments_panel.cpp" line="164" />
         <source>Force</source>
         <translation>Force</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <location filename="../widgets/experiments_panel.cpp" line="165" />
         <source>Hold each level</source>
         <translation>Hold each level</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="160" />
+        <location filename="../widgets/experiments_panel.cpp" line="166" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="161" />
+        <location filename="../widgets/experiments_panel.cpp" line="167" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="168" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="163" />
+        <location filename="../widgets/experiments_panel.cpp" line="169" />
         <source>Open output folder</source>
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="176" />
+        <location filename="../widgets/experiments_panel.cpp" line="182" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
@@ -685,144 +685,149 @@
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="104" />
+        <location filename="../widgets/safety_panel.cpp" line="105" />
         <source>Safety state</source>
         <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="105" />
+        <location filename="../widgets/safety_panel.cpp" line="106" />
         <source>smartPAD e-stop</source>
         <translation>smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="106" />
+        <location filename="../widgets/safety_panel.cpp" line="107" />
         <source>External e-stop, channel A (signals 1, 2)</source>
         <translation>External e-stop, channel A (signals 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <location filename="../widgets/safety_panel.cpp" line="108" />
         <source>External e-stop, channel B (signals 10, 11)</source>
         <translation>External e-stop, channel B (signals 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <location filename="../widgets/safety_panel.cpp" line="109" />
         <source>Partner robot circuit</source>
         <translation>Partner robot circuit</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <location filename="../widgets/safety_panel.cpp" line="110" />
         <source>Robot safety state</source>
         <translation>Robot safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <location filename="../widgets/safety_panel.cpp" line="111" />
         <source>Operation mode</source>
         <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <location filename="../widgets/safety_panel.cpp" line="112" />
         <source>Drives (A1…A7)</source>
         <translation>Drives (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <location filename="../widgets/safety_panel.cpp" line="113" />
         <source>Link session</source>
         <translation>Link session</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <location filename="../widgets/safety_panel.cpp" line="114" />
         <source>Link quality</source>
         <translation>Link quality</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>Supervisor (latched)</source>
         <translation>Supervisor (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>Simulated cell: hardware inputs</source>
         <translation>Simulated cell: hardware inputs</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>Press smartPAD e-stop</source>
         <translation>Press smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>Open external channel A</source>
         <translation>Open external channel A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <location filename="../widgets/safety_panel.cpp" line="119" />
         <source>Open external channel B</source>
         <translation>Open external channel B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Press partner's e-stop</source>
         <translation>Press partner's e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>Jumper plug fitted (robots apart)</source>
         <translation>Jumper plug fitted (robots apart)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>I/O box (40 signals)</source>
         <translation>I/O box (40 signals)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>No.</source>
         <translation>No.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Value</source>
         <translation>Value</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="128" />
+        <location filename="../widgets/safety_panel.cpp" line="129" />
         <source>PRESSED</source>
         <translation>PRESSED</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="128" />
+        <location filename="../widgets/safety_panel.cpp" line="129" />
         <source>released</source>
         <translation>released</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="130" />
-        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
         <source>OPEN (stop)</source>
         <translation>OPEN (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="130" />
-        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
         <source>closed</source>
         <translation>closed</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="135" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>jumper plug</source>
         <translation>jumper plug</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="135" />
+        <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>cross-link</source>
         <translation>cross-link</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="151" />
+        <location filename="../widgets/safety_panel.cpp" line="147" />
+        <source>all %1</source>
+        <translation>all %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="158" />
         <source>none</source>
         <translation>none</translation>
     </message>

@@ -166,6 +166,7 @@ CS = {
     'jumper plug': 'propojka',
     'cross-link': 'křížové propojení',
     'none': 'žádné',
+    'all %1': 'všechny %1',
     'Load controller settings': 'Načíst nastavení regulátoru',
     'YAML (*.yaml *.yml);;All files (*)': 'YAML (*.yaml *.yml);;Všechny soubory (*)',
     'Save controller settings': 'Uložit nastavení regulátoru',

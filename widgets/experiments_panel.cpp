@@ -109,6 +109,12 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
 void ExperimentsPanel::setOutputRoot(const QString& dir) {
   out_->setText(dir);
 }
+void ExperimentsPanel::setSimulatedForceParameters(int axis, double force_n, double hold_s) {
+  axis_->setCurrentIndex(axis);
+  force_->setValue(force_n);
+  hold_->setValue(hold_s);
+}
+
 QString ExperimentsPanel::summary() const {
   return summary_->toPlainText();
 }

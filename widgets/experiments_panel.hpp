@@ -25,6 +25,8 @@ class ExperimentsPanel : public QWidget {
   bool requestSimulatedForce(QString* error);             // with confirmation
   QString summary() const;
   void setOutputRoot(const QString& dir);
+  void setSimulatedForceParameters(int axis, double force_n, double hold_s);
+  QString lastOutputDir() const { return last_dir_; }
 
  protected:
   void changeEvent(QEvent* e) override;

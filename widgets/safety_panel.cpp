@@ -34,6 +34,7 @@ SafetyPanel::SafetyPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pa
     names_[r] = new QLabel(state_box_);
     values_[r] = new QLabel(state_box_);
     values_[r]->setWordWrap(true);
+    names_[r]->setWordWrap(true);
     grid->addWidget(names_[r], r, 0);
     grid->addWidget(values_[r], r, 1);
   }
@@ -50,10 +51,10 @@ SafetyPanel::SafetyPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pa
   jumper_->setChecked(true);
   press_smartpad_->setObjectName(QStringLiteral("simSmartPad"));
   sim->addWidget(press_smartpad_, 0, 0);
-  sim->addWidget(press_partner_, 0, 1);
   sim->addWidget(open_ext_a_, 1, 0);
-  sim->addWidget(open_ext_b_, 1, 1);
-  sim->addWidget(jumper_, 2, 0, 1, 2);
+  sim->addWidget(open_ext_b_, 2, 0);
+  sim->addWidget(press_partner_, 3, 0);
+  sim->addWidget(jumper_, 4, 0);
   layout->addWidget(sim_box_);
   connect(press_smartpad_, &QCheckBox::toggled, this,
           [this](bool on) { facade_->set_estop(EStopSource::SmartPad, on); });
@@ -137,13 +138,19 @@ void SafetyPanel::refresh() {
             s.estop.partner);
   set_state(values_[kSafety], Texts::safety(s.safety), s.safety != SafetyState::Normal);
   set_state(values_[kMode], Texts::mode(s.operation_mode), false);
-  QStringList drives;
-  bool all_on = true;
+  // All seven alike (the usual case) in a word; otherwise each axis named.
+  bool all_on = true, all_same = true;
   for (auto d : s.drives) {
-    drives << Texts::drive(d);
     all_on = all_on && d == DriveState::Active;
+    all_same = all_same && d == s.drives[0];
   }
-  set_state(values_[kDrives], drives.join(QStringLiteral(" ")), !all_on);
+  QString drives = tr("all %1").arg(Texts::drive(s.drives[0]));
+  if (!all_same) {
+    QStringList each;
+    for (int i = 0; i < kJoints; ++i) each << QStringLiteral("A%1 %2").arg(i + 1).arg(Texts::drive(s.drives[i]));
+    drives = each.join(QStringLiteral(", "));
+  }
+  set_state(values_[kDrives], drives, !all_on);
   set_state(values_[kSession], Texts::session(s.session), false);
   set_state(values_[kQuality], Texts::quality(s.quality), s.quality < ConnectionQuality::Good);
   const bool stopped = s.reason != StopReason::None;

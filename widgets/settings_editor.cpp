@@ -55,7 +55,7 @@ SettingsEditor::SettingsEditor(ControllerFacade* facade, QWidget* parent) : QWid
   mode_->addItem(QString(), static_cast<int>(ComplianceMode::Thesis));
   mode_->addItem(QString(), static_cast<int>(ComplianceMode::Robust));
   grid->addWidget(mode_label_, 0, 0);
-  grid->addWidget(mode_, 0, 1, 1, 4);
+  grid->addWidget(mode_, 0, 1, 1, 6);
   for (int r = 0; r < 5; ++r) addRow(grid, r + 1, QString::fromLatin1(kRows[r]), kCounts[r]);
   layout->addWidget(box_);
   problem_ = new QLabel(this);
@@ -102,16 +102,12 @@ SettingsEditor::SettingsEditor(ControllerFacade* facade, QWidget* parent) : QWid
 void SettingsEditor::addRow(QGridLayout* grid, int row, const QString& key, int count) {
   auto* label = new QLabel(box_);
   row_labels_.push_back(label);
-  grid->addWidget(label, row * 2 - 1, 0, 1, 8);
-  auto* unit = new QLabel(box_);
-  unit_labels_.push_back(unit);
-  unit->setStyleSheet(QStringLiteral("color:#555"));
-  grid->addWidget(unit, row * 2, 0);
+  grid->addWidget(label, row * 2 - 1, 0, 1, 7);
   for (int i = 0; i < count; ++i) {
     auto* e = new QLineEdit(box_);
     e->setObjectName(QStringLiteral("%1_%2").arg(key).arg(i));
-    e->setMinimumWidth(40);
-    grid->addWidget(e, row * 2, i + 1);
+    e->setMinimumWidth(36);
+    grid->addWidget(e, row * 2, i);
     fields_.push_back({key, i, e});
     connect(e, &QLineEdit::textEdited, this, &SettingsEditor::revalidate);
   }
@@ -151,10 +147,8 @@ void SettingsEditor::retranslate() {
                            tr("Virtual mass M (robust mode)"), tr("Damping ratio ζ (robust mode)"),
                            tr("Force reference F_ref")};
   const QString units[5] = {tr("N/m | Nm/rad"), tr("1"), tr("kg | kg·m²"), tr("1"), tr("N | Nm")};
-  for (int r = 0; r < 5; ++r) {
-    row_labels_[r]->setText(rows[r]);
-    unit_labels_[r]->setText(units[r]);
-  }
+  // The units on the row's title, so the fields get the whole width.
+  for (int r = 0; r < 5; ++r) row_labels_[r]->setText(QStringLiteral("%1   [%2]").arg(rows[r], units[r]));
   apply_->setText(tr("Apply"));
   revert_->setText(tr("Revert"));
   load_->setText(tr("Load…"));

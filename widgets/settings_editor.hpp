@@ -57,7 +57,6 @@ class SettingsEditor : public QWidget {
   QComboBox* mode_;
   QLabel* mode_label_;
   std::vector<QLabel*> row_labels_;
-  std::vector<QLabel*> unit_labels_;
   QLabel* problem_;
   QLabel* fingerprint_;
   QPushButton *apply_, *revert_, *load_, *save_;

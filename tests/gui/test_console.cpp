@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -137,6 +138,7 @@ class ConsoleTest : public QObject {
     wait_controller_time(*c.facade, 0.5);
     QVERIFY(c.facade->stopped());
     QVERIFY(banner->stateText().startsWith(QStringLiteral("STOPPED")));
+    c.window->grab().save(QDir::temp().filePath(QStringLiteral("capek-console-stopped.png")));  // for people to look at
     // No motion while stopped, even with the confirmation answered yes.
     Confirmation::set_answerer([](const QString&) { return true; });
     QString error;
@@ -252,6 +254,33 @@ class ConsoleTest : public QObject {
     QCOMPARE(QSettings().value(QStringLiteral("settings/last_file")).toString(),
              dir.filePath(QStringLiteral("k.yaml")));
     again.window->setLanguage(QStringLiteral("en"));
+  }
+
+  void simulatedForceExperimentRunsAndReports() {
+    Console c;
+    QTemporaryDir dir;
+    ExperimentsPanel* ex = c.window->experimentsPanel();
+    ex->setOutputRoot(dir.path());
+    ex->setSimulatedForceParameters(0, 20, 0.5);  // x, ±20 N, 0.5 s a level: 3 s in all
+    Confirmation::set_answerer([](const QString&) { return true; });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::experimentFinished);
+    QString error;
+    QVERIFY2(ex->requestSimulatedForce(&error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->status().experiment_running, 5000);
+    const std::size_t samples_before = c.facade->history().size();
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(finished.first().at(0).toBool(), qPrintable(finished.first().at(1).toString()));
+    QVERIFY(c.facade->history().size() > samples_before + 200);  // the plots kept receiving samples
+    QVERIFY(ex->summary().startsWith(QStringLiteral("Completed.")));
+    QVERIFY(ex->summary().contains(QStringLiteral("0→+F")));
+    const QDir out(ex->lastOutputDir());
+    QVERIFY(out.exists(QStringLiteral("summary.json")));
+    QVERIFY(out.exists(QStringLiteral("samples.csv")));
+    QVERIFY(out.exists(QStringLiteral("meta.json")));
+    // A fresh loop holds after the experiment; motion is still allowed (it was not stopped).
+    wait_controller_time(*c.facade, 0.2);
+    QVERIFY(!c.facade->stopped());
+    QVERIFY(!c.facade->experiment_busy());
   }
 
   void plotsShowDecimatedData() {
