@@ -200,74 +200,74 @@
         <translation>Spustit motor kartáče?</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="62" />
+        <location filename="../widgets/brush_panel.cpp" line="63" />
         <source>Speed from the force spectrum: —</source>
         <translation>Otáčky ze spektra síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="63" />
+        <location filename="../widgets/brush_panel.cpp" line="64" />
         <source>Force noise: —</source>
         <translation>Šum síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="72" />
+        <location filename="../widgets/brush_panel.cpp" line="75" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
         <translation>Otáčky ze spektra síly: %1 ot/min (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="77" />
+        <location filename="../widgets/brush_panel.cpp" line="80" />
         <source>Speed from the force spectrum: no brush line</source>
         <translation>Otáčky ze spektra síly: kartáč ve spektru není</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="78" />
+        <location filename="../widgets/brush_panel.cpp" line="81" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
         <translation>Šum síly (fx, σ za 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>Switch brush OFF</source>
         <translation>Vypnout kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>Switch brush ON…</source>
         <translation>Zapnout kartáč…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86" />
+        <location filename="../widgets/brush_panel.cpp" line="89" />
         <source>Commanded output: %1</source>
         <translation>Povelový výstup: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86" />
-        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86" />
-        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>Reported by the robot: %1</source>
         <translation>Hlášeno robotem: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="91" />
+        <location filename="../widgets/brush_panel.cpp" line="94" />
         <source>Notch filter: following the brush frequency</source>
         <translation>Pásmová zádrž: sleduje frekvenci kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="92" />
+        <location filename="../widgets/brush_panel.cpp" line="95" />
         <source>Notch filter: idle (brush off or notch disabled)</source>
         <translation>Pásmová zádrž: nečinná (kartáč vypnut nebo zádrž zakázána)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="93" />
+        <location filename="../widgets/brush_panel.cpp" line="96" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
         <translation>Simulované otáčky rotoru (pro srovnání): %1 ot/min</translation>
     </message>
@@ -857,107 +857,107 @@
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="142" />
         <source>Compliance controller</source>
         <translation>Regulátor poddajnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="143" />
         <source>Mode</source>
         <translation>Režim</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <location filename="../widgets/settings_editor.cpp" line="144" />
         <source>thesis (joint P regulator)</source>
         <translation>podle práce (P regulátor kloubů)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="145" />
         <source>robust (Cartesian admittance)</source>
         <translation>robustní (kartézská admitance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="150" />
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Tuhost K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="150" />
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Zesílení kloubů K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="151" />
+        <location filename="../widgets/settings_editor.cpp" line="147" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtuální hmotnost M (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="151" />
+        <location filename="../widgets/settings_editor.cpp" line="147" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Poměrný útlum ζ (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <location filename="../widgets/settings_editor.cpp" line="148" />
         <source>Force reference F_ref</source>
         <translation>Žádaná síla F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="158" />
+        <location filename="../widgets/settings_editor.cpp" line="152" />
         <source>Apply</source>
         <translation>Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="159" />
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>Revert</source>
         <translation>Vrátit</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="160" />
+        <location filename="../widgets/settings_editor.cpp" line="154" />
         <source>Load…</source>
         <translation>Načíst…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="161" />
+        <location filename="../widgets/settings_editor.cpp" line="155" />
         <source>Save…</source>
         <translation>Uložit…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="184" />
+        <location filename="../widgets/settings_editor.cpp" line="178" />
         <source>%1[%2]: not a number</source>
         <translation>%1[%2]: není číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="223" />
+        <location filename="../widgets/settings_editor.cpp" line="217" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Aktivní nastavení: %1 — upravené: %2 (nepoužito)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="224" />
+        <location filename="../widgets/settings_editor.cpp" line="218" />
         <source>Active settings: %1</source>
         <translation>Aktivní nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="242" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>the edited settings are not valid: %1</source>
         <translation>upravené nastavení není platné: %1</translation>
     </message>

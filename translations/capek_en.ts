@@ -200,74 +200,74 @@
         <translation>Start the brush motor?</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="62" />
+        <location filename="../widgets/brush_panel.cpp" line="63" />
         <source>Speed from the force spectrum: —</source>
         <translation>Speed from the force spectrum: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="63" />
+        <location filename="../widgets/brush_panel.cpp" line="64" />
         <source>Force noise: —</source>
         <translation>Force noise: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="72" />
+        <location filename="../widgets/brush_panel.cpp" line="75" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
         <translation>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="77" />
+        <location filename="../widgets/brush_panel.cpp" line="80" />
         <source>Speed from the force spectrum: no brush line</source>
         <translation>Speed from the force spectrum: no brush line</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="78" />
+        <location filename="../widgets/brush_panel.cpp" line="81" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
         <translation>Force noise (fx, σ over 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>Switch brush OFF</source>
         <translation>Switch brush OFF</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="84" />
+        <location filename="../widgets/brush_panel.cpp" line="87" />
         <source>Switch brush ON…</source>
         <translation>Switch brush ON…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86" />
+        <location filename="../widgets/brush_panel.cpp" line="89" />
         <source>Commanded output: %1</source>
         <translation>Commanded output: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86" />
-        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86" />
-        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>Reported by the robot: %1</source>
         <translation>Reported by the robot: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="91" />
+        <location filename="../widgets/brush_panel.cpp" line="94" />
         <source>Notch filter: following the brush frequency</source>
         <translation>Notch filter: following the brush frequency</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="92" />
+        <location filename="../widgets/brush_panel.cpp" line="95" />
         <source>Notch filter: idle (brush off or notch disabled)</source>
         <translation>Notch filter: idle (brush off or notch disabled)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="93" />
+        <location filename="../widgets/brush_panel.cpp" line="96" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
         <translation>Simulated rotor speed (for comparison): %1 rpm</translation>
     </message>
@@ -857,107 +857,107 @@
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="142" />
         <source>Compliance controller</source>
         <translation>Compliance controller</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="143" />
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <location filename="../widgets/settings_editor.cpp" line="144" />
         <source>thesis (joint P regulator)</source>
         <translation>thesis (joint P regulator)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="145" />
         <source>robust (Cartesian admittance)</source>
         <translation>robust (Cartesian admittance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="150" />
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Stiffness K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="150" />
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Joint gains K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="151" />
+        <location filename="../widgets/settings_editor.cpp" line="147" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtual mass M (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="151" />
+        <location filename="../widgets/settings_editor.cpp" line="147" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Damping ratio ζ (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <location filename="../widgets/settings_editor.cpp" line="148" />
         <source>Force reference F_ref</source>
         <translation>Force reference F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="149" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="158" />
+        <location filename="../widgets/settings_editor.cpp" line="152" />
         <source>Apply</source>
         <translation>Apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="159" />
+        <location filename="../widgets/settings_editor.cpp" line="153" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="160" />
+        <location filename="../widgets/settings_editor.cpp" line="154" />
         <source>Load…</source>
         <translation>Load…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="161" />
+        <location filename="../widgets/settings_editor.cpp" line="155" />
         <source>Save…</source>
         <translation>Save…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="184" />
+        <location filename="../widgets/settings_editor.cpp" line="178" />
         <source>%1[%2]: not a number</source>
         <translation>%1[%2]: not a number</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="223" />
+        <location filename="../widgets/settings_editor.cpp" line="217" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Active settings: %1 — edited: %2 (not applied)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="224" />
+        <location filename="../widgets/settings_editor.cpp" line="218" />
         <source>Active settings: %1</source>
         <translation>Active settings: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="242" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>the edited settings are not valid: %1</source>
         <translation>the edited settings are not valid: %1</translation>
     </message>

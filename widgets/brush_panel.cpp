@@ -59,6 +59,7 @@ void BrushPanel::estimate() {
   const double rate = 1.0 / facade_->period_s();
   const std::size_t n = std::min<std::size_t>(h.size(), static_cast<std::size_t>(2 * rate));
   if (n < 64) {
+    estimated_hz_ = std::numeric_limits<double>::quiet_NaN();
     speed_text_ = tr("Speed from the force spectrum: —");
     noise_text_ = tr("Force noise: —");
     return;
@@ -68,7 +69,9 @@ void BrushPanel::estimate() {
   const Spectrum sp = amplitude_spectrum(window_, rate);
   const SpectralPeak p = dominant_peak(sp, 5.0, 0.49 * rate);
   const double sd = stddev(window_);
-  if (p.valid && p.amplitude > 3 * sd / std::sqrt(static_cast<double>(n)) && p.amplitude > 0.2)
+  const bool line = p.valid && p.amplitude > 3 * sd / std::sqrt(static_cast<double>(n)) && p.amplitude > 0.2;
+  estimated_hz_ = line ? p.frequency_hz : std::numeric_limits<double>::quiet_NaN();
+  if (line)
     speed_text_ = tr("Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)")
                       .arg(60 * p.frequency_hz, 0, 'f', 0)
                       .arg(p.frequency_hz, 0, 'f', 2)

@@ -1,5 +1,6 @@
 #pragma once
 #include <QWidget>
+#include <limits>
 #include <vector>
 
 class QLabel;
@@ -18,6 +19,7 @@ class BrushPanel : public QWidget {
  public:
   explicit BrushPanel(ControllerFacade* facade, QWidget* parent = nullptr);
   QPushButton* switchButton() const { return switch_; }
+  double estimatedSpeedHz() const { return estimated_hz_; }  // NaN without a brush line
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -32,6 +34,7 @@ class BrushPanel : public QWidget {
   QLabel *commanded_, *measured_, *speed_, *noise_, *notch_, *truth_;
   QPushButton* switch_;
   int ticks_ = 0;
+  double estimated_hz_ = std::numeric_limits<double>::quiet_NaN();
   QString speed_text_, noise_text_;
   std::vector<double> window_;
 };

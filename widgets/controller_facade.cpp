@@ -361,8 +361,15 @@ void ControllerFacade::run_experiment_now() {
   // The procedure's loop is gone; a fresh one holds where the arm is. A stop that ended the
   // experiment stays latched in it, so motion resumes only after Acknowledge.
   {
+    // The latest settings the operator applied, also one applied during the experiment (it
+    // reached the idle loop, which is gone now).
+    ControllerSettings next;
+    {
+      std::lock_guard<std::mutex> lock(settings_mutex_);
+      next = submitted_;
+    }
     std::lock_guard<std::mutex> lock(loop_mutex_);
-    loop_ = std::make_unique<ControlLoop>(robot_, settings, SupervisorSettings{}, *tool_);
+    loop_ = std::make_unique<ControlLoop>(robot_, next, SupervisorSettings{}, *tool_);
     if (r.aborted) loop_->request_stop();
   }
   QString summary;

@@ -220,6 +220,7 @@ void PlotPanel::redraw() {
   double t_end = h.last_time();
   if (paused_) t_end = paused_end_ - (scroll_->maximum() - scroll_->value()) * 0.1;
   const double t0 = t_end - window_s_;
+  shown_end_ = t_end;
   for (Chart& ch : charts_) {
     if (ch.view->isHidden()) continue;
     const int columns = std::max(16, static_cast<int>(ch.chart->plotArea().width()));

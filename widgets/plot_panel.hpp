@@ -43,7 +43,8 @@ class PlotPanel : public QWidget {
   void setChartVisible(int chart, bool visible);  // 0 wrench, 1 τ_ext, 2 deflection, 3 joints
   int visibleChannels() const;
   std::uint64_t redraws() const { return redraws_; }
-  int pointsShown(int channel) const;  // for tests and the benchmark
+  double shownEnd() const { return shown_end_; }  // the right edge of the last redraw, history time
+  int pointsShown(int channel) const;             // for tests and the benchmark
   QWidget* chartArea() const { return charts_area_; }
 
  Q_SIGNALS:
@@ -81,7 +82,7 @@ class PlotPanel : public QWidget {
   bool opengl_ = false;
   int window_s_ = 30;
   bool paused_ = false;
-  double paused_end_ = 0;
+  double paused_end_ = 0, shown_end_ = 0;
   std::uint64_t redraws_ = 0;
   std::vector<PlotPoint> scratch_;
   QVector<QPointF> points_;

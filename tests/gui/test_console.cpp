@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "brush_panel.hpp"
 #include "confirmation.hpp"
 #include "console_fixture.hpp"
 #include "experiments_panel.hpp"
@@ -281,6 +282,35 @@ class ConsoleTest : public QObject {
     wait_controller_time(*c.facade, 0.2);
     QVERIFY(!c.facade->stopped());
     QVERIFY(!c.facade->experiment_busy());
+  }
+
+  void pauseFreezesThePlotsAndResumeFollows() {
+    Console c;
+    wait_controller_time(*c.facade, 0.5);
+    PlotPanel* plots = c.window->plotPanel();
+    plots->setPaused(true);
+    QTest::qWait(100);
+    const double frozen = plots->shownEnd();
+    wait_controller_time(*c.facade, 0.5);
+    QTest::qWait(100);
+    QCOMPARE(plots->shownEnd(), frozen);
+    QVERIFY(c.facade->history().last_time() > frozen + 0.3);
+    plots->setPaused(false);
+    QTRY_VERIFY(plots->shownEnd() > frozen + 0.3);
+  }
+
+  void brushSpeedComesFromTheForceSpectrum() {
+    Console c;
+    Confirmation::set_answerer([](const QString&) { return true; });
+    auto* brush = c.window->findChild<QPushButton*>(QStringLiteral("brushSwitch"));
+    brush->click();
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->status().brush_output, 5000);
+    // 2 s of spectrum after the spin-up; the cell's brush turns at 1476 rpm (24.6 Hz).
+    wait_controller_time(*c.facade, 3.0);
+    const double truth = c.facade->status().brush_speed_hz;
+    QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(c.window->brushPanel()->estimatedSpeedHz()), 5000);
+    const double hz = c.window->brushPanel()->estimatedSpeedHz();
+    QVERIFY2(std::abs(hz - truth) < 0.5, qPrintable(QStringLiteral("%1 Hz against %2 Hz").arg(hz).arg(truth)));
   }
 
   void plotsShowDecimatedData() {
