@@ -215,11 +215,15 @@ void ArmView::paint_gl(int w, int h) {
       cylinder(neck, tip, 0.02, 0.0);
     }
     // The ghost: the commanded arm and the reference point, translucent, drawn last.
+    // Alpha stays 1 in the framebuffer: the image is read as premultiplied, and a blended alpha
+    // below the colour would read as garbage colours.
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
     drawArm(commanded_, 0.25f);
     color(0.1f, 0.4f, 1.0f, 0.6f);
     box(reference_, Eigen::Vector3d(0.012, 0.012, 0.012));
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
