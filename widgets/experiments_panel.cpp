@@ -31,6 +31,7 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
   pose_label_ = new QLabel(motion_box_);
   pose_ = new QComboBox(motion_box_);
   for (const auto& [name, q] : named_poses()) pose_->addItem(QString::fromStdString(name));
+  pose_->setCurrentText(QStringLiteral("P3"));  // the working pose the console starts at
   move_ = new QPushButton(motion_box_);
   m->addWidget(pose_label_);
   m->addWidget(pose_, 1);
@@ -177,7 +178,8 @@ void ExperimentsPanel::refresh() {
   move_->setEnabled(!busy && !stopped);
   run_->setEnabled(!busy && !stopped);
   abort_->setEnabled(busy);
-  progress_->setValue(static_cast<int>(1000 * (busy ? s.experiment_progress : (progress_->value() ? 1.0 : 0.0))));
+  // Full once an experiment has finished, empty before the first; live while one runs.
+  progress_->setValue(static_cast<int>(1000 * (busy ? s.experiment_progress : (finished_ ? 1.0 : 0.0))));
   if (stopped && !busy)
     move_->setToolTip(tr("Acknowledge the stop first"));
   else

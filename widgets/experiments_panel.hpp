@@ -47,6 +47,7 @@ class ExperimentsPanel : public QWidget {
   QProgressBar* progress_;
   QPlainTextEdit* summary_;
   QString last_dir_;
+  bool finished_ = false;
 };
 
 }  // namespace capek::console
