@@ -76,3 +76,17 @@ if(CAPEK_BUILD_CONSOLE)
     message(STATUS "xvfb-run not found: the console's screenshot test is not registered (scripts/install-deps.sh installs it)")
   endif()
 endif()
+
+# capek-console's command line as a user meets it: no display needed, one-line errors, exit 2.
+if(CAPEK_BUILD_CONSOLE)
+  function(capek_console_cli_test name regex)
+    add_test(NAME gui.cli.${name} COMMAND sh -c "\"$0\" \"$@\" 2>&1; echo \"rc=$?\"" $<TARGET_FILE:capek-console> ${ARGN})
+    set_tests_properties(gui.cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=")
+  endfunction()
+  capek_console_cli_test(help "--screenshot <FILE>.*--bench <SECONDS>.*rc=0" --help)
+  capek_console_cli_test(robot "^capek-console: --robot: FRI link not available yet[^\n]*\nrc=2" --robot 192.168.1.10:30200)
+  capek_console_cli_test(robot_bad "^capek-console: --robot: expected HOST\\[:PORT\\] with a port in 1…65535, got 'a:99999'\nrc=2"
+                         --robot a:99999)
+  capek_console_cli_test(redraw "^capek-console: --redraw-hz: expected a number in \\[25, 40\\], got '99'\nrc=2" --redraw-hz 99)
+  capek_console_cli_test(settings "^capek-console: --settings: [^\n]*nowhere.yaml[^\n]*\nrc=2" --settings /nowhere.yaml)
+endif()
