@@ -1,2 +1,5 @@
 add_subdirectory(capek)
 add_subdirectory(capek-sim)
+if(CAPEK_BUILD_CONSOLE)
+  add_subdirectory(capek-console)
+endif()

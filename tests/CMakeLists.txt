@@ -70,3 +70,48 @@ if(CAPEK_FRI_FUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_compile_options(capek_fri_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(capek_fri_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
+
+# The console's widgets (QtTest), offscreen, on the real facade and simulated cell.
+if(CAPEK_BUILD_CONSOLE)
+  set(CMAKE_AUTOMOC ON)
+  add_executable(capek_gui_decimation_tests gui/test_decimation.cpp)
+  target_link_libraries(capek_gui_decimation_tests PRIVATE capek_plot_math Qt5::Test)
+  add_test(NAME gui.decimation COMMAND capek_gui_decimation_tests)
+
+  add_executable(capek_gui_tests gui/test_console.cpp)
+  target_compile_definitions(capek_gui_tests PRIVATE QT_NO_KEYWORDS)
+  target_link_libraries(capek_gui_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_tests PRIVATE gui)
+  add_test(NAME gui.console COMMAND capek_gui_tests)
+  set(_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp")
+  set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+
+  # The screenshot needs a real X server with (software) OpenGL for the 3D view.
+  add_executable(capek_gui_screenshot_tests gui/test_screenshot.cpp)
+  target_compile_definitions(capek_gui_screenshot_tests PRIVATE QT_NO_KEYWORDS)
+  target_link_libraries(capek_gui_screenshot_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_screenshot_tests PRIVATE gui)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME gui.screenshot COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24"
+                                         $<TARGET_FILE:capek_gui_screenshot_tests>)
+    # A real X server: test.sh exports QT_QPA_PLATFORM=offscreen for the other GUI tests.
+    set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb;${_lsan}")
+  else()
+    message(STATUS "xvfb-run not found: the console's screenshot test is not registered (scripts/install-deps.sh installs it)")
+  endif()
+endif()
+
+# capek-console's command line as a user meets it: no display needed, one-line errors, exit 2.
+if(CAPEK_BUILD_CONSOLE)
+  function(capek_console_cli_test name regex)
+    add_test(NAME gui.cli.${name} COMMAND sh -c "\"$0\" \"$@\" 2>&1; echo \"rc=$?\"" $<TARGET_FILE:capek-console> ${ARGN})
+    set_tests_properties(gui.cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=")
+  endfunction()
+  capek_console_cli_test(help "--screenshot <FILE>.*--bench <SECONDS>.*rc=0" --help)
+  capek_console_cli_test(robot "^capek-console: --robot: FRI link not available yet[^\n]*\nrc=2" --robot 192.168.1.10:30200)
+  capek_console_cli_test(robot_bad "^capek-console: --robot: expected HOST\\[:PORT\\] with a port in 1…65535, got 'a:99999'\nrc=2"
+                         --robot a:99999)
+  capek_console_cli_test(redraw "^capek-console: --redraw-hz: expected a number in \\[25, 40\\], got '99'\nrc=2" --redraw-hz 99)
+  capek_console_cli_test(settings "^capek-console: --settings: [^\n]*nowhere.yaml[^\n]*\nrc=2" --settings /nowhere.yaml)
+endif()

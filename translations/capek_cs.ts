@@ -1,0 +1,1084 @@
+<?xml version="1.0" encoding="utf-8"?>
+<TS version="2.1" language="cs_CZ">
+<context>
+    <name>Texts</name>
+    <message>
+        <location filename="../widgets/texts.cpp" line="7" />
+        <source>no stop</source>
+        <translation>bez zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="8" />
+        <source>software stop (console)</source>
+        <translation>softwarové zastavení (konzole)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="9" />
+        <source>smartPAD emergency stop</source>
+        <translation>nouzové zastavení smartPADu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="10" />
+        <source>external emergency stop</source>
+        <translation>externí nouzové zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="11" />
+        <source>partner robot's emergency stop</source>
+        <translation>nouzové zastavení partnerského robotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="12" />
+        <source>robot safety stop</source>
+        <translation>bezpečnostní zastavení robotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="13" />
+        <source>drives off</source>
+        <translation>pohony vypnuty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="14" />
+        <source>link silent</source>
+        <translation>spojení mlčí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="15" />
+        <source>non-finite measurement</source>
+        <translation>nekonečné nebo neplatné měření</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="16" />
+        <source>non-finite command</source>
+        <translation>nekonečný nebo neplatný příkaz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="17" />
+        <source>command step too large</source>
+        <translation>příliš velký krok příkazu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="18" />
+        <source>joint limit margin</source>
+        <translation>rezerva u limitu kloubu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="19" />
+        <source>force/torque limit</source>
+        <translation>limit síly/momentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="20" />
+        <source>connection quality too low</source>
+        <translation>příliš nízká kvalita spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="21" />
+        <source>link lost</source>
+        <translation>spojení ztraceno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="23" />
+        <source>unknown (%1)</source>
+        <translation>neznámý (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="28" />
+        <source>normal</source>
+        <translation>normální</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="29" />
+        <source>safety stop 0</source>
+        <translation>bezpečnostní zastavení 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="30" />
+        <source>safety stop 1</source>
+        <translation>bezpečnostní zastavení 1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="31" />
+        <source>safety stop 2</source>
+        <translation>bezpečnostní zastavení 2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="38" />
+        <source>T1 (reduced speed)</source>
+        <translation>T1 (snížená rychlost)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="39" />
+        <source>T2</source>
+        <translation>T2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="40" />
+        <source>automatic</source>
+        <translation>automatický</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="47" />
+        <source>off</source>
+        <translation>vyp.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="48" />
+        <source>switching</source>
+        <translation>přepíná</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="49" />
+        <source>on</source>
+        <translation>zap.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="56" />
+        <source>idle</source>
+        <translation>nečinné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="57" />
+        <source>monitoring (wait)</source>
+        <translation>sledování (čeká)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="58" />
+        <source>monitoring (ready)</source>
+        <translation>sledování (připraveno)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="59" />
+        <source>commanding (wait)</source>
+        <translation>řízení (čeká)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="60" />
+        <source>commanding (active)</source>
+        <translation>řízení (aktivní)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="67" />
+        <source>poor</source>
+        <translation>špatná</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="68" />
+        <source>fair</source>
+        <translation>slušná</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="69" />
+        <source>good</source>
+        <translation>dobrá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="70" />
+        <source>excellent</source>
+        <translation>výborná</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ArmView</name>
+    <message>
+        <location filename="../widgets/arm_view.cpp" line="142" />
+        <source>3D view: no OpenGL on this display</source>
+        <translation>3D pohled: na tomto displeji není OpenGL</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::BrushPanel</name>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
+        <location filename="../widgets/brush_panel.cpp" line="51" />
+        <source>Brush motor</source>
+        <translation>Motor kartáče</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
+        <source>Start the brush motor?</source>
+        <translation>Spustit motor kartáče?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="63" />
+        <source>Speed from the force spectrum: —</source>
+        <translation>Otáčky ze spektra síly: —</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="64" />
+        <source>Force noise: —</source>
+        <translation>Šum síly: —</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="75" />
+        <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
+        <translation>Otáčky ze spektra síly: %1 ot/min (%2 Hz, %3 N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="80" />
+        <source>Speed from the force spectrum: no brush line</source>
+        <translation>Otáčky ze spektra síly: kartáč ve spektru není</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="81" />
+        <source>Force noise (fx, σ over 2 s): %1 N</source>
+        <translation>Šum síly (fx, σ za 2 s): %1 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <source>Switch brush OFF</source>
+        <translation>Vypnout kartáč</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <source>Switch brush ON…</source>
+        <translation>Zapnout kartáč…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <source>Commanded output: %1</source>
+        <translation>Povelový výstup: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
+        <source>on</source>
+        <translation>zap.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
+        <source>off</source>
+        <translation>vyp.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="90" />
+        <source>Reported by the robot: %1</source>
+        <translation>Hlášeno robotem: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="94" />
+        <source>Notch filter: following the brush frequency</source>
+        <translation>Pásmová zádrž: sleduje frekvenci kartáče</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="95" />
+        <source>Notch filter: idle (brush off or notch disabled)</source>
+        <translation>Pásmová zádrž: nečinná (kartáč vypnut nebo zádrž zakázána)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="96" />
+        <source>Simulated rotor speed (for comparison): %1 rpm</source>
+        <translation>Simulované otáčky rotoru (pro srovnání): %1 ot/min</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ControllerFacade</name>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="96" />
+        <source>unknown pose '%1'</source>
+        <translation>neznámá poloha '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="101" />
+        <source>no built-in tool for the cell's mount</source>
+        <translation>pro nástroj buňky není vestavěný popis</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="145" />
+        <source>period_s: must be the link's period, %1 s</source>
+        <translation>period_s: musí být perioda spojení, %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="192" />
+        <location filename="../widgets/controller_facade.cpp" line="229" />
+        <source>the robot is stopped: acknowledge the stop first</source>
+        <translation>robot stojí: nejprve potvrďte zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="196" />
+        <source>an experiment is running</source>
+        <translation>běží experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="200" />
+        <source>the target is outside the joint limits</source>
+        <translation>cíl je mimo limity kloubů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="225" />
+        <source>an experiment is already running</source>
+        <translation>experiment už běží</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="235" />
+        <source>cannot create %1: %2</source>
+        <translation>nelze vytvořit %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="323" />
+        <source>stopped before the experiment began</source>
+        <translation>zastaveno před začátkem experimentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="370" />
+        <source>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
+</source>
+        <translation>%1: %2 mm (očekáváno %3 mm), τ63 %4 s, překmit %5%6
+</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="376" />
+        <source> (not settled)</source>
+        <translation> (neustáleno)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="377" />
+        <source>aborted: %1
+</source>
+        <translation>přerušeno: %1
+</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="378" />
+        <source>%1 samples, %2 drops</source>
+        <translation>%1 vzorků, %2 ztracených</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ExperimentsPanel</name>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
+        <source>Completed.</source>
+        <translation>Dokončeno.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
+        <source>Not completed.</source>
+        <translation>Nedokončeno.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="125" />
+        <source>unknown pose %1</source>
+        <translation>neznámá poloha %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <source>Move the robot</source>
+        <translation>Pohyb robotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <source>Move the arm to %1 now?</source>
+        <translation>Přesunout rameno nyní do %1?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="134" />
+        <source>Simulated forces</source>
+        <translation>Simulované síly</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="135" />
+        <source>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</source>
+        <translation>Rameno přejede do P3, pak se simulují síly ±%1 N v ose %2. Spustit?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="149" />
+        <source>Running…</source>
+        <translation>Běží…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <source>Motion</source>
+        <translation>Pohyb</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
+        <source>Pose</source>
+        <translation>Poloha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
+        <source>Move…</source>
+        <translation>Přesunout…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <source>Simulated forces (thesis 9.4)</source>
+        <translation>Simulované síly (práce 9.4)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
+        <source>Axis</source>
+        <translation>Osa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="164" />
+        <source>Force</source>
+        <translation>Síla</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="165" />
+        <source>Hold each level</source>
+        <translation>Držet každou úroveň</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="166" />
+        <source>Output folder</source>
+        <translation>Výstupní složka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="167" />
+        <source>Run…</source>
+        <translation>Spustit…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="168" />
+        <source>Abort</source>
+        <translation>Přerušit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="169" />
+        <source>Open output folder</source>
+        <translation>Otevřít výstupní složku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="182" />
+        <source>Acknowledge the stop first</source>
+        <translation>Nejprve potvrďte zastavení</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::MainWindow</name>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="154" />
+        <source>Capek Console — %1</source>
+        <translation>Konzole Čapek — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="155" />
+        <source>Main toolbar</source>
+        <translation>Hlavní lišta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="156" />
+        <source>SOFTWARE STOP (Esc)</source>
+        <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="157" />
+        <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
+        <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="158" />
+        <source>Acknowledge</source>
+        <translation>Potvrdit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="159" />
+        <source>Safety and I/O box</source>
+        <translation>Bezpečnost a I/O box</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="160" />
+        <source>3D view</source>
+        <translation>3D pohled</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="161" />
+        <source>Stiffness and gains</source>
+        <translation>Tuhost a zesílení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="162" />
+        <source>Motion and experiments</source>
+        <translation>Pohyb a experimenty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="163" />
+        <source>Brush motor</source>
+        <translation>Motor kartáče</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="164" />
+        <source>Recording</source>
+        <translation>Záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="165" />
+        <source>Connection and timing</source>
+        <translation>Spojení a časování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="166" />
+        <source>&amp;File</source>
+        <translation>&amp;Soubor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="167" />
+        <source>&amp;Quit</source>
+        <translation>&amp;Konec</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="168" />
+        <source>&amp;View</source>
+        <translation>&amp;Zobrazit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="169" />
+        <source>&amp;Language</source>
+        <translation>&amp;Jazyk</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="170" />
+        <source>&amp;Settings</source>
+        <translation>&amp;Nastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="171" />
+        <source>OpenGL plot series (from the next start)</source>
+        <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="176" />
+        <source>Settings %1</source>
+        <translation>Nastavení %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="177" />
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::PlotPanel</name>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="188" />
+        <source>Window</source>
+        <translation>Okno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <source>Resume</source>
+        <translation>Pokračovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <source>Pause</source>
+        <translation>Pozastavit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="190" />
+        <source>Scroll back</source>
+        <translation>Posun zpět</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="191" />
+        <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
+        <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="192" />
+        <source>External joint torques τ_ext [Nm]</source>
+        <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <source>Joint positions [°]</source>
+        <translation>Polohy kloubů [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>Wrench</source>
+        <translation>Síly</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>τ_ext</source>
+        <translation>τ_ext</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>Deflection</source>
+        <translation>Výchylka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>Joints</source>
+        <translation>Klouby</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="197" />
+        <source>time [s]</source>
+        <translation>čas [s]</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::RecordingPanel</name>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="54" />
+        <source>Recording folder</source>
+        <translation>Složka záznamů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="101" />
+        <source>Recording (CSV + meta.json)</source>
+        <translation>Záznam (CSV + meta.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="102" />
+        <source>Folder</source>
+        <translation>Složka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="103" />
+        <source>Browse…</source>
+        <translation>Procházet…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <source>Stop recording</source>
+        <translation>Zastavit záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <source>Start recording</source>
+        <translation>Spustit záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="111" />
+        <source>Recording to %1</source>
+        <translation>Zaznamenává se do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <source>Not recording</source>
+        <translation>Nezaznamenává se</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <source>Last recording: %1</source>
+        <translation>Poslední záznam: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="113" />
+        <source>Samples: %1</source>
+        <translation>Vzorky: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="114" />
+        <source>Drops: %1</source>
+        <translation>Ztracené: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="116" />
+        <source>File size: %1</source>
+        <translation>Velikost souboru: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::SafetyPanel</name>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="105" />
+        <source>Safety state</source>
+        <translation>Stav bezpečnosti</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="106" />
+        <source>smartPAD e-stop</source>
+        <translation>Nouzové zastavení smartPADu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <source>External e-stop, channel A (signals 1, 2)</source>
+        <translation>Externí nouzové zastavení, kanál A (signály 1, 2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <source>External e-stop, channel B (signals 10, 11)</source>
+        <translation>Externí nouzové zastavení, kanál B (signály 10, 11)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <source>Partner robot circuit</source>
+        <translation>Okruh partnerského robotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <source>Robot safety state</source>
+        <translation>Bezpečnostní stav robotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <source>Operation mode</source>
+        <translation>Provozní režim</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <source>Drives (A1…A7)</source>
+        <translation>Pohony (A1…A7)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <source>Link session</source>
+        <translation>Relace spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <source>Link quality</source>
+        <translation>Kvalita spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <source>Supervisor (latched)</source>
+        <translation>Dohled (zablokováno)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <source>Simulated cell: hardware inputs</source>
+        <translation>Simulovaná buňka: hardwarové vstupy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <source>Press smartPAD e-stop</source>
+        <translation>Stisknout nouzové zastavení smartPADu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <source>Open external channel A</source>
+        <translation>Rozpojit externí kanál A</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <source>Open external channel B</source>
+        <translation>Rozpojit externí kanál B</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <source>Press partner's e-stop</source>
+        <translation>Stisknout nouzové zastavení partnera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <source>Jumper plug fitted (robots apart)</source>
+        <translation>Propojka zasunuta (roboty odděleně)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <source>I/O box (40 signals)</source>
+        <translation>I/O box (40 signálů)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <source>No.</source>
+        <translation>Č.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <source>Signal</source>
+        <translation>Signál</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <source>Value</source>
+        <translation>Hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="129" />
+        <source>PRESSED</source>
+        <translation>STISKNUTO</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="129" />
+        <source>released</source>
+        <translation>uvolněno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <source>OPEN (stop)</source>
+        <translation>ROZPOJENO (stop)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <source>closed</source>
+        <translation>sepnuto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <source>jumper plug</source>
+        <translation>propojka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <source>cross-link</source>
+        <translation>křížové propojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="147" />
+        <source>all %1</source>
+        <translation>všechny %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="158" />
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::SettingsEditor</name>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="86" />
+        <location filename="../widgets/settings_editor.cpp" line="89" />
+        <source>Load controller settings</source>
+        <translation>Načíst nastavení regulátoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="87" />
+        <source>YAML (*.yaml *.yml);;All files (*)</source>
+        <translation>YAML (*.yaml *.yml);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="92" />
+        <location filename="../widgets/settings_editor.cpp" line="95" />
+        <source>Save controller settings</source>
+        <translation>Uložit nastavení regulátoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="93" />
+        <source>YAML (*.yaml *.yml)</source>
+        <translation>YAML (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="142" />
+        <source>Compliance controller</source>
+        <translation>Regulátor poddajnosti</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="143" />
+        <source>Mode</source>
+        <translation>Režim</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="144" />
+        <source>thesis (joint P regulator)</source>
+        <translation>podle práce (P regulátor kloubů)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="145" />
+        <source>robust (Cartesian admittance)</source>
+        <translation>robustní (kartézská admitance)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <source>Stiffness K (x y z | rx ry rz)</source>
+        <translation>Tuhost K (x y z | rx ry rz)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <source>Joint gains K_p (A1…A7)</source>
+        <translation>Zesílení kloubů K_p (A1…A7)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <source>Virtual mass M (robust mode)</source>
+        <translation>Virtuální hmotnost M (robustní režim)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <source>Damping ratio ζ (robust mode)</source>
+        <translation>Poměrný útlum ζ (robustní režim)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <source>Force reference F_ref</source>
+        <translation>Žádaná síla F_ref</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>N/m | Nm/rad</source>
+        <translation>N/m | Nm/rad</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>1</source>
+        <translation>1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>kg | kg·m²</source>
+        <translation>kg | kg·m²</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>N | Nm</source>
+        <translation>N | Nm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <source>Apply</source>
+        <translation>Použít</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <source>Revert</source>
+        <translation>Vrátit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="154" />
+        <source>Load…</source>
+        <translation>Načíst…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="155" />
+        <source>Save…</source>
+        <translation>Uložit…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="178" />
+        <source>%1[%2]: not a number</source>
+        <translation>%1[%2]: není číslo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="217" />
+        <source>Active settings: %1 — edited: %2 (not applied)</source>
+        <translation>Aktivní nastavení: %1 — upravené: %2 (nepoužito)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="218" />
+        <source>Active settings: %1</source>
+        <translation>Aktivní nastavení: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <source>the edited settings are not valid: %1</source>
+        <translation>upravené nastavení není platné: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::StopBanner</name>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="53" />
+        <source>Acknowledge</source>
+        <translation>Potvrdit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="54" />
+        <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
+        <translation>Zruší zablokované zastavení, jakmile pomine příčina (nejprve resetuje rozvaděč)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="66" />
+        <source>STOPPED: %1</source>
+        <translation>ZASTAVENO: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="69" />
+        <source>Acknowledge refused: %1</source>
+        <translation>Potvrzení odmítnuto: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="72" />
+        <source>RUNNING — experiment in progress</source>
+        <translation>CHOD — probíhá experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="73" />
+        <source>Software stop (Esc) aborts it</source>
+        <translation>Softwarové zastavení (Esc) jej přeruší</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="75" />
+        <source>RUNNING — motion allowed</source>
+        <translation>CHOD — pohyb povolen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="76" />
+        <source>No stop latched</source>
+        <translation>Žádné zablokované zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <source>smartPAD e-stop pressed</source>
+        <translation>nouzové zastavení smartPADu stisknuto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="80" />
+        <source>external e-stop open</source>
+        <translation>externí nouzové zastavení rozpojeno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="81" />
+        <source>partner circuit open</source>
+        <translation>okruh partnera rozpojen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="82" />
+        <source>cabinet: %1</source>
+        <translation>rozvaděč: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="83" />
+        <source>Hardware e-stops: all released</source>
+        <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="84" />
+        <source>Hardware: %1</source>
+        <translation>Hardware: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::TimingPanel</name>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="50" />
+        <source>Connection and timing</source>
+        <translation>Spojení a časování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="56" />
+        <source>Connected to: %1 (%2)</source>
+        <translation>Připojeno k: %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="57" />
+        <source>Period: %1 ms</source>
+        <translation>Perioda: %1 ms</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="58" />
+        <source>Cycle cost: median %1 µs, p99 %2 µs</source>
+        <translation>Doba cyklu: medián %1 µs, p99 %2 µs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="61" />
+        <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
+        <translation>Kolísání cyklu: medián %1 µs, p99 %2 µs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="64" />
+        <source>Link latency: — (embedded simulation, no network)</source>
+        <translation>Zpoždění spojení: — (vestavěná simulace, bez sítě)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="65" />
+        <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
+        <translation>GUI: vybírá každých %1 ms, %2 vzorků ztraceno v kruhu GUI</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="133" />
+        <source>embedded simulated cell</source>
+        <translation>vestavěná simulovaná buňka</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1084 @@
+<?xml version="1.0" encoding="utf-8"?>
+<TS version="2.1" language="en_US">
+<context>
+    <name>Texts</name>
+    <message>
+        <location filename="../widgets/texts.cpp" line="7" />
+        <source>no stop</source>
+        <translation>no stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="8" />
+        <source>software stop (console)</source>
+        <translation>software stop (console)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="9" />
+        <source>smartPAD emergency stop</source>
+        <translation>smartPAD emergency stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="10" />
+        <source>external emergency stop</source>
+        <translation>external emergency stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="11" />
+        <source>partner robot's emergency stop</source>
+        <translation>partner robot's emergency stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="12" />
+        <source>robot safety stop</source>
+        <translation>robot safety stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="13" />
+        <source>drives off</source>
+        <translation>drives off</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="14" />
+        <source>link silent</source>
+        <translation>link silent</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="15" />
+        <source>non-finite measurement</source>
+        <translation>non-finite measurement</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="16" />
+        <source>non-finite command</source>
+        <translation>non-finite command</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="17" />
+        <source>command step too large</source>
+        <translation>command step too large</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="18" />
+        <source>joint limit margin</source>
+        <translation>joint limit margin</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="19" />
+        <source>force/torque limit</source>
+        <translation>force/torque limit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="20" />
+        <source>connection quality too low</source>
+        <translation>connection quality too low</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="21" />
+        <source>link lost</source>
+        <translation>link lost</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="23" />
+        <source>unknown (%1)</source>
+        <translation>unknown (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="28" />
+        <source>normal</source>
+        <translation>normal</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="29" />
+        <source>safety stop 0</source>
+        <translation>safety stop 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="30" />
+        <source>safety stop 1</source>
+        <translation>safety stop 1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="31" />
+        <source>safety stop 2</source>
+        <translation>safety stop 2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="38" />
+        <source>T1 (reduced speed)</source>
+        <translation>T1 (reduced speed)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="39" />
+        <source>T2</source>
+        <translation>T2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="40" />
+        <source>automatic</source>
+        <translation>automatic</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="47" />
+        <source>off</source>
+        <translation>off</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="48" />
+        <source>switching</source>
+        <translation>switching</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="49" />
+        <source>on</source>
+        <translation>on</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="56" />
+        <source>idle</source>
+        <translation>idle</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="57" />
+        <source>monitoring (wait)</source>
+        <translation>monitoring (wait)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="58" />
+        <source>monitoring (ready)</source>
+        <translation>monitoring (ready)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="59" />
+        <source>commanding (wait)</source>
+        <translation>commanding (wait)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="60" />
+        <source>commanding (active)</source>
+        <translation>commanding (active)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="67" />
+        <source>poor</source>
+        <translation>poor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="68" />
+        <source>fair</source>
+        <translation>fair</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="69" />
+        <source>good</source>
+        <translation>good</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="70" />
+        <source>excellent</source>
+        <translation>excellent</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ArmView</name>
+    <message>
+        <location filename="../widgets/arm_view.cpp" line="142" />
+        <source>3D view: no OpenGL on this display</source>
+        <translation>3D view: no OpenGL on this display</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::BrushPanel</name>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
+        <location filename="../widgets/brush_panel.cpp" line="51" />
+        <source>Brush motor</source>
+        <translation>Brush motor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="35" />
+        <source>Start the brush motor?</source>
+        <translation>Start the brush motor?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="63" />
+        <source>Speed from the force spectrum: —</source>
+        <translation>Speed from the force spectrum: —</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="64" />
+        <source>Force noise: —</source>
+        <translation>Force noise: —</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="75" />
+        <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
+        <translation>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="80" />
+        <source>Speed from the force spectrum: no brush line</source>
+        <translation>Speed from the force spectrum: no brush line</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="81" />
+        <source>Force noise (fx, σ over 2 s): %1 N</source>
+        <translation>Force noise (fx, σ over 2 s): %1 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <source>Switch brush OFF</source>
+        <translation>Switch brush OFF</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <source>Switch brush ON…</source>
+        <translation>Switch brush ON…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <source>Commanded output: %1</source>
+        <translation>Commanded output: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
+        <source>on</source>
+        <translation>on</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
+        <source>off</source>
+        <translation>off</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="90" />
+        <source>Reported by the robot: %1</source>
+        <translation>Reported by the robot: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="94" />
+        <source>Notch filter: following the brush frequency</source>
+        <translation>Notch filter: following the brush frequency</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="95" />
+        <source>Notch filter: idle (brush off or notch disabled)</source>
+        <translation>Notch filter: idle (brush off or notch disabled)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="96" />
+        <source>Simulated rotor speed (for comparison): %1 rpm</source>
+        <translation>Simulated rotor speed (for comparison): %1 rpm</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ControllerFacade</name>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="96" />
+        <source>unknown pose '%1'</source>
+        <translation>unknown pose '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="101" />
+        <source>no built-in tool for the cell's mount</source>
+        <translation>no built-in tool for the cell's mount</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="145" />
+        <source>period_s: must be the link's period, %1 s</source>
+        <translation>period_s: must be the link's period, %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="192" />
+        <location filename="../widgets/controller_facade.cpp" line="229" />
+        <source>the robot is stopped: acknowledge the stop first</source>
+        <translation>the robot is stopped: acknowledge the stop first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="196" />
+        <source>an experiment is running</source>
+        <translation>an experiment is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="200" />
+        <source>the target is outside the joint limits</source>
+        <translation>the target is outside the joint limits</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="225" />
+        <source>an experiment is already running</source>
+        <translation>an experiment is already running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="235" />
+        <source>cannot create %1: %2</source>
+        <translation>cannot create %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="323" />
+        <source>stopped before the experiment began</source>
+        <translation>stopped before the experiment began</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="370" />
+        <source>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
+</source>
+        <translation>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
+</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="376" />
+        <source> (not settled)</source>
+        <translation> (not settled)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="377" />
+        <source>aborted: %1
+</source>
+        <translation>aborted: %1
+</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="378" />
+        <source>%1 samples, %2 drops</source>
+        <translation>%1 samples, %2 drops</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ExperimentsPanel</name>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
+        <source>Completed.</source>
+        <translation>Completed.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="101" />
+        <source>Not completed.</source>
+        <translation>Not completed.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="125" />
+        <source>unknown pose %1</source>
+        <translation>unknown pose %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <source>Move the robot</source>
+        <translation>Move the robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <source>Move the arm to %1 now?</source>
+        <translation>Move the arm to %1 now?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="134" />
+        <source>Simulated forces</source>
+        <translation>Simulated forces</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="135" />
+        <source>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</source>
+        <translation>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="149" />
+        <source>Running…</source>
+        <translation>Running…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <source>Motion</source>
+        <translation>Motion</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
+        <source>Move…</source>
+        <translation>Move…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <source>Simulated forces (thesis 9.4)</source>
+        <translation>Simulated forces (thesis 9.4)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
+        <source>Axis</source>
+        <translation>Axis</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="164" />
+        <source>Force</source>
+        <translation>Force</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="165" />
+        <source>Hold each level</source>
+        <translation>Hold each level</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="166" />
+        <source>Output folder</source>
+        <translation>Output folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="167" />
+        <source>Run…</source>
+        <translation>Run…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="168" />
+        <source>Abort</source>
+        <translation>Abort</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="169" />
+        <source>Open output folder</source>
+        <translation>Open output folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="182" />
+        <source>Acknowledge the stop first</source>
+        <translation>Acknowledge the stop first</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::MainWindow</name>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="154" />
+        <source>Capek Console — %1</source>
+        <translation>Capek Console — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="155" />
+        <source>Main toolbar</source>
+        <translation>Main toolbar</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="156" />
+        <source>SOFTWARE STOP (Esc)</source>
+        <translation>SOFTWARE STOP (Esc)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="157" />
+        <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
+        <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="158" />
+        <source>Acknowledge</source>
+        <translation>Acknowledge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="159" />
+        <source>Safety and I/O box</source>
+        <translation>Safety and I/O box</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="160" />
+        <source>3D view</source>
+        <translation>3D view</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="161" />
+        <source>Stiffness and gains</source>
+        <translation>Stiffness and gains</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="162" />
+        <source>Motion and experiments</source>
+        <translation>Motion and experiments</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="163" />
+        <source>Brush motor</source>
+        <translation>Brush motor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="164" />
+        <source>Recording</source>
+        <translation>Recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="165" />
+        <source>Connection and timing</source>
+        <translation>Connection and timing</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="166" />
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="167" />
+        <source>&amp;Quit</source>
+        <translation>&amp;Quit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="168" />
+        <source>&amp;View</source>
+        <translation>&amp;View</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="169" />
+        <source>&amp;Language</source>
+        <translation>&amp;Language</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="170" />
+        <source>&amp;Settings</source>
+        <translation>&amp;Settings</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="171" />
+        <source>OpenGL plot series (from the next start)</source>
+        <translation>OpenGL plot series (from the next start)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="176" />
+        <source>Settings %1</source>
+        <translation>Settings %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="177" />
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::PlotPanel</name>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="188" />
+        <source>Window</source>
+        <translation>Window</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <source>Resume</source>
+        <translation>Resume</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="190" />
+        <source>Scroll back</source>
+        <translation>Scroll back</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="191" />
+        <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
+        <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="192" />
+        <source>External joint torques τ_ext [Nm]</source>
+        <translation>External joint torques τ_ext [Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <source>Joint positions [°]</source>
+        <translation>Joint positions [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>Wrench</source>
+        <translation>Wrench</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>τ_ext</source>
+        <translation>τ_ext</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>Deflection</source>
+        <translation>Deflection</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <source>Joints</source>
+        <translation>Joints</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="197" />
+        <source>time [s]</source>
+        <translation>time [s]</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::RecordingPanel</name>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="54" />
+        <source>Recording folder</source>
+        <translation>Recording folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="101" />
+        <source>Recording (CSV + meta.json)</source>
+        <translation>Recording (CSV + meta.json)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="102" />
+        <source>Folder</source>
+        <translation>Folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="103" />
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <source>Stop recording</source>
+        <translation>Stop recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <source>Start recording</source>
+        <translation>Start recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="111" />
+        <source>Recording to %1</source>
+        <translation>Recording to %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <source>Not recording</source>
+        <translation>Not recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <source>Last recording: %1</source>
+        <translation>Last recording: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="113" />
+        <source>Samples: %1</source>
+        <translation>Samples: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="114" />
+        <source>Drops: %1</source>
+        <translation>Drops: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="116" />
+        <source>File size: %1</source>
+        <translation>File size: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::SafetyPanel</name>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="105" />
+        <source>Safety state</source>
+        <translation>Safety state</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="106" />
+        <source>smartPAD e-stop</source>
+        <translation>smartPAD e-stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <source>External e-stop, channel A (signals 1, 2)</source>
+        <translation>External e-stop, channel A (signals 1, 2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <source>External e-stop, channel B (signals 10, 11)</source>
+        <translation>External e-stop, channel B (signals 10, 11)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <source>Partner robot circuit</source>
+        <translation>Partner robot circuit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <source>Robot safety state</source>
+        <translation>Robot safety state</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <source>Operation mode</source>
+        <translation>Operation mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <source>Drives (A1…A7)</source>
+        <translation>Drives (A1…A7)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <source>Link session</source>
+        <translation>Link session</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <source>Link quality</source>
+        <translation>Link quality</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <source>Supervisor (latched)</source>
+        <translation>Supervisor (latched)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <source>Simulated cell: hardware inputs</source>
+        <translation>Simulated cell: hardware inputs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <source>Press smartPAD e-stop</source>
+        <translation>Press smartPAD e-stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <source>Open external channel A</source>
+        <translation>Open external channel A</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <source>Open external channel B</source>
+        <translation>Open external channel B</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <source>Press partner's e-stop</source>
+        <translation>Press partner's e-stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <source>Jumper plug fitted (robots apart)</source>
+        <translation>Jumper plug fitted (robots apart)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <source>I/O box (40 signals)</source>
+        <translation>I/O box (40 signals)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <source>No.</source>
+        <translation>No.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <source>Signal</source>
+        <translation>Signal</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <source>Value</source>
+        <translation>Value</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="129" />
+        <source>PRESSED</source>
+        <translation>PRESSED</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="129" />
+        <source>released</source>
+        <translation>released</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <source>OPEN (stop)</source>
+        <translation>OPEN (stop)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="131" />
+        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <source>closed</source>
+        <translation>closed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <source>jumper plug</source>
+        <translation>jumper plug</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <source>cross-link</source>
+        <translation>cross-link</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="147" />
+        <source>all %1</source>
+        <translation>all %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="158" />
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::SettingsEditor</name>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="86" />
+        <location filename="../widgets/settings_editor.cpp" line="89" />
+        <source>Load controller settings</source>
+        <translation>Load controller settings</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="87" />
+        <source>YAML (*.yaml *.yml);;All files (*)</source>
+        <translation>YAML (*.yaml *.yml);;All files (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="92" />
+        <location filename="../widgets/settings_editor.cpp" line="95" />
+        <source>Save controller settings</source>
+        <translation>Save controller settings</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="93" />
+        <source>YAML (*.yaml *.yml)</source>
+        <translation>YAML (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="142" />
+        <source>Compliance controller</source>
+        <translation>Compliance controller</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="143" />
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="144" />
+        <source>thesis (joint P regulator)</source>
+        <translation>thesis (joint P regulator)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="145" />
+        <source>robust (Cartesian admittance)</source>
+        <translation>robust (Cartesian admittance)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <source>Stiffness K (x y z | rx ry rz)</source>
+        <translation>Stiffness K (x y z | rx ry rz)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <source>Joint gains K_p (A1…A7)</source>
+        <translation>Joint gains K_p (A1…A7)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <source>Virtual mass M (robust mode)</source>
+        <translation>Virtual mass M (robust mode)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <source>Damping ratio ζ (robust mode)</source>
+        <translation>Damping ratio ζ (robust mode)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <source>Force reference F_ref</source>
+        <translation>Force reference F_ref</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>N/m | Nm/rad</source>
+        <translation>N/m | Nm/rad</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>1</source>
+        <translation>1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>kg | kg·m²</source>
+        <translation>kg | kg·m²</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <source>N | Nm</source>
+        <translation>N | Nm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <source>Apply</source>
+        <translation>Apply</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <source>Revert</source>
+        <translation>Revert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="154" />
+        <source>Load…</source>
+        <translation>Load…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="155" />
+        <source>Save…</source>
+        <translation>Save…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="178" />
+        <source>%1[%2]: not a number</source>
+        <translation>%1[%2]: not a number</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="217" />
+        <source>Active settings: %1 — edited: %2 (not applied)</source>
+        <translation>Active settings: %1 — edited: %2 (not applied)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="218" />
+        <source>Active settings: %1</source>
+        <translation>Active settings: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <source>the edited settings are not valid: %1</source>
+        <translation>the edited settings are not valid: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::StopBanner</name>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="53" />
+        <source>Acknowledge</source>
+        <translation>Acknowledge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="54" />
+        <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
+        <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="66" />
+        <source>STOPPED: %1</source>
+        <translation>STOPPED: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="69" />
+        <source>Acknowledge refused: %1</source>
+        <translation>Acknowledge refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="72" />
+        <source>RUNNING — experiment in progress</source>
+        <translation>RUNNING — experiment in progress</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="73" />
+        <source>Software stop (Esc) aborts it</source>
+        <translation>Software stop (Esc) aborts it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="75" />
+        <source>RUNNING — motion allowed</source>
+        <translation>RUNNING — motion allowed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="76" />
+        <source>No stop latched</source>
+        <translation>No stop latched</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <source>smartPAD e-stop pressed</source>
+        <translation>smartPAD e-stop pressed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="80" />
+        <source>external e-stop open</source>
+        <translation>external e-stop open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="81" />
+        <source>partner circuit open</source>
+        <translation>partner circuit open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="82" />
+        <source>cabinet: %1</source>
+        <translation>cabinet: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="83" />
+        <source>Hardware e-stops: all released</source>
+        <translation>Hardware e-stops: all released</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="84" />
+        <source>Hardware: %1</source>
+        <translation>Hardware: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::TimingPanel</name>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="50" />
+        <source>Connection and timing</source>
+        <translation>Connection and timing</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="56" />
+        <source>Connected to: %1 (%2)</source>
+        <translation>Connected to: %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="57" />
+        <source>Period: %1 ms</source>
+        <translation>Period: %1 ms</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="58" />
+        <source>Cycle cost: median %1 µs, p99 %2 µs</source>
+        <translation>Cycle cost: median %1 µs, p99 %2 µs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="61" />
+        <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
+        <translation>Cycle jitter: median %1 µs, p99 %2 µs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="64" />
+        <source>Link latency: — (embedded simulation, no network)</source>
+        <translation>Link latency: — (embedded simulation, no network)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="65" />
+        <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
+        <translation>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="133" />
+        <source>embedded simulated cell</source>
+        <translation>embedded simulated cell</translation>
+    </message>
+</context>
+</TS>
