@@ -18,6 +18,8 @@ add_library(capek_core STATIC
   control/admittance.cpp
   control/builtin_tools.cpp
   control/controller_settings.cpp
+  experiments/parameters.cpp
+  experiments/runner.cpp
   experiments/simulated_force.cpp
   config/named_poses.cpp
   config/robot_yaml.cpp

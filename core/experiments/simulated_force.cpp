@@ -3,96 +3,62 @@
 #include <cmath>
 
 #include "analysis/step_metrics.hpp"
-#include "loop/control_loop.hpp"
-#include "record/recorder.hpp"
-#include "util/json_writer.hpp"
+#include "capek/resources/embedded.hpp"
+#include "experiments/procedures.hpp"
+#include "experiments/runner.hpp"
 
 namespace capek {
 namespace {
 
 constexpr const char* kStepNames[4] = {"0→+F", "+F→0", "0→−F", "−F→0"};
 
-}  // namespace
+struct ForceCase {
+  std::string name;  // "thesis-1000"
+  ControllerSettings settings;
+  int axis = 0;
+  double t_start = 0;  // record time of the case's first cycle
+  std::vector<StepResult> steps;
+};
 
-SimulatedForceResult run_simulated_force(RobotLink& link, const RobotDescription& robot,
-                                         const ControllerSettings& settings, const ToolDescription& tool,
-                                         const SimulatedForceParams& p, const std::string& out_dir, RunMeta meta,
-                                         const std::function<bool()>& should_abort) {
-  SimulatedForceResult result;
-  ControlLoop loop(robot, settings, SupervisorSettings{}, tool);
-  Recorder recorder;
-  meta.fault_codes = fault_code_table();
-  std::string error;
-  if (!recorder.start(out_dir, true, meta, &error)) {
-    result.aborted = true;
-    result.abort_reason = "cannot record: " + error;
-    return result;
-  }
-  // The levels of the injected force: lead-in at 0, then +F, 0, −F, 0.
+// The force profile of one case: 0 (lead-in), +F, 0, −F, 0, each level held; the displacement
+// of the flange from its reference along the axis is what the loop made of it.
+bool run_case(ExperimentContext& ctx, ForceCase& c, const SimulatedForceParams& p) {
+  c.t_start = ctx.now();
   const double levels[5] = {0, p.force_n, 0, -p.force_n, 0};
   const double starts[5] = {0, p.lead_in_s, p.lead_in_s + p.hold_s, p.lead_in_s + 2 * p.hold_s,
                             p.lead_in_s + 3 * p.hold_s};
   const double end_s = p.lead_in_s + 4 * p.hold_s;
-
-  std::vector<double> t, d;
-  RobotState state;
-  if (!link.receive(state)) {
-    result.aborted = true;
-    result.abort_reason = "no state from the robot: " + link.last_error();
-    recorder.stop();
-    return result;
-  }
-  const double t_start = state.time_s;
   int level = -1;
-  while (true) {
-    const double now = state.time_s - t_start;
-    if (now > end_s + 1e-9) {
-      result.completed = true;
-      break;
-    }
-    if (should_abort && should_abort()) {
-      result.aborted = true;
-      result.abort_reason = "aborted by the operator";
-      loop.request_stop();
-    }
+  // One cycle past end_s too: the last level's window includes its end.
+  return ctx.run_for(end_s + 0.5 * ctx.period_s(), [&](double t) {
+    const double now = t - c.t_start;
     int want = 0;
     for (int k = 0; k < 5; ++k)
       if (now + 1e-9 >= starts[k]) want = k;
     if (want != level) {
       level = want;
       Wrench w = Wrench::Zero();
-      w[p.axis] = levels[level];
-      loop.set_injected_wrench(w);
+      w[c.axis] = levels[level];
+      ctx.loop().set_injected_wrench(w);
     }
-    const RobotCommand& cmd = loop.cycle(state);
-    link.send(cmd);
-    const Sample& s = loop.sample();
-    recorder.push(s);
-    t.push_back(now);
-    d.push_back(s.flange_p_m[p.axis] - s.reference_p_m[p.axis]);
-    if (loop.supervisor().stopped()) {
-      result.aborted = true;
-      if (result.abort_reason.empty())
-        result.abort_reason = std::string("stopped: ") + describe(loop.supervisor().reason()) + " " +
-                              std::string(loop.supervisor().detail());
-      // Hold a moment so the record shows the stop, then end.
-      for (int k = 0; k < 10 && link.receive(state); ++k) {
-        link.send(loop.cycle(state));
-        recorder.push(loop.sample());
-      }
-      break;
-    }
-    if (!link.receive(state)) {
-      result.aborted = true;
-      result.abort_reason = "link ended: " + link.last_error();
-      break;
-    }
-  }
+  });
+}
 
-  // Metrics of each transition that was fully recorded.
-  const double k = settings.stiffness[p.axis];
+// Metrics of each transition of the case that was fully recorded.
+void evaluate_case(const ExperimentContext& ctx, ForceCase& c, const SimulatedForceParams& p) {
+  std::vector<double> t, d;
+  for (std::size_t i = 0; i < ctx.samples().size(); ++i) {
+    const double now = ctx.times()[i] - c.t_start;
+    if (now < -1e-9 || now > p.lead_in_s + 4 * p.hold_s + 1e-6) continue;
+    t.push_back(now);
+    const Sample& s = ctx.samples()[i];
+    d.push_back(s.flange_p_m[c.axis] - s.reference_p_m[c.axis]);
+  }
+  const double levels[5] = {0, p.force_n, 0, -p.force_n, 0};
+  const double k = c.settings.stiffness[c.axis];
+  c.steps.clear();
   for (int step = 0; step < 4; ++step) {
-    const double t0 = starts[step + 1];
+    const double t0 = p.lead_in_s + step * p.hold_s;
     const double t1 = t0 + p.hold_s;
     if (t.empty() || t.back() < t1 - 1e-6) break;
     std::vector<double> ts, ys;
@@ -112,32 +78,165 @@ SimulatedForceResult run_simulated_force(RobotLink& link, const RobotDescription
     r.time_constant_s = m.time_constant_63;
     r.overshoot = m.overshoot;
     r.settled = m.settled;
-    result.steps.push_back(r);
+    c.steps.push_back(r);
   }
-  recorder.stop();
-  result.samples = recorder.samples_written();
-  result.drops = recorder.drops();
+}
 
-  JsonWriter j;
-  j.begin_object();
-  j.key("experiment").value("simulated-force");
-  j.key("axis").value(std::string(1, "xyz"[p.axis]));
-  j.key("force_n").value(p.force_n);
-  j.key("stiffness_n_per_m").value(k);
-  j.key("mode").value(to_string(settings.mode));
-  j.key("completed").value(result.completed);
-  j.key("aborted").value(result.aborted);
-  if (result.aborted) j.key("abort_reason").value(result.abort_reason);
-  j.key("samples").value(static_cast<long long>(result.samples));
-  j.key("drops").value(static_cast<long long>(result.drops));
-  j.key("steps").begin_array();
-  for (const auto& s : result.steps) {
-    j.begin_object().key("step").value(s.step).key("deflection_m").value(s.deflection_m);
-    j.key("expected_m").value(s.expected_m).key("time_constant_s").value(s.time_constant_s);
-    j.key("overshoot").value(s.overshoot).key("settled").value(s.settled).end_object();
+// The thesis's time constants (9.4) for a case and step, NaN where it gives none.
+double thesis_tau(const ForceCase& c, int step) {
+  if (c.settings.mode != ComplianceMode::Thesis) return NAN;
+  const bool up = step == 0, down = step == 2;
+  if (!up && !down) return NAN;
+  if (std::abs(c.settings.stiffness[c.axis] - 1000) < 1e-9) return std::array<double, 3>{0.66, 0.27, 0.66}[c.axis];
+  if (std::abs(c.settings.stiffness[c.axis] - 500) < 1e-9) {
+    const double plus[3] = {1.28, 0.50, 0.13}, minus[3] = {1.46, 0.54, 0.13};
+    return up ? plus[c.axis] : minus[c.axis];
   }
-  j.end_array().end_object();
-  write_text_file_atomically(out_dir + "/summary.json", j.str() + "\n", &error);
+  return NAN;
+}
+
+class SimulatedForce : public Procedure {
+ public:
+  SimulatedForce() = default;
+  // One fixed case: run_simulated_force's.
+  SimulatedForce(const ControllerSettings& s, const SimulatedForceParams& p) : fixed_(s), fixed_params_(p) {}
+
+  std::string name() const override { return "simulated-force"; }
+  std::string summary() const override {
+    return "thesis 9.4: ±F simulated along each axis at P3, K = 1000 and 500 (halved gains), both modes; 63 % "
+           "time constants";
+  }
+  std::string thesis_section() const override { return "9.4"; }
+  std::vector<ParamSpec> spec() const override {
+    using K = ParamSpec::Kind;
+    return {{"axes", K::Texts, 0, 0, {"x", "y", "z"}, "axes, in turn"},
+            {"cases",
+             K::Texts,
+             0,
+             0,
+             {"thesis-1000", "thesis-500", "robust-1000", "robust-500"},
+             "mode-K: translational stiffness K [N/m]; thesis mode's K_p scaled by K/1000"},
+            {"force_n", K::Number, 0.1, 100, {}, "the simulated force [N]"},
+            {"hold_s", K::Number, 0.5, 60, {}, "each level [s]"},
+            {"lead_in_s", K::Number, 0.1, 10, {}, "before the first step [s]"}};
+  }
+  std::string_view default_yaml() const override { return resources::builtin_experiment_simulated_force_yaml(); }
+  ToolMount tool(const Params&) const override { return ToolMount::Flange; }  // the extended flange, no brush
+  JointVector start_pose(const Params&) const override { return pose_or_throw("P3"); }
+  ControllerSettings settings(const Params& p, const ControllerSettings& base) const override {
+    if (fixed_) return *fixed_;
+    return case_settings(p.texts("cases").front(), base);
+  }
+
+  void run(ExperimentContext& ctx) override {
+    if (fixed_) {
+      cases_.push_back({"fixed", *fixed_, fixed_params_.axis, 0, {}});
+      run_case(ctx, cases_.back(), fixed_params_);
+      return;
+    }
+    const SimulatedForceParams p = force_params(ctx.params());
+    const ControllerSettings base = ctx.loop().settings();  // case_settings rewrites what differs
+    for (const auto& name : ctx.params().texts("cases"))
+      for (const auto& axis : ctx.params().texts("axes")) {
+        ForceCase c{name, case_settings(name, base), axis[0] - 'x', 0, {}};
+        if (!ctx.submit_settings(c.settings)) return;
+        ctx.progress("case " + name + ", axis " + axis);
+        cases_.push_back(c);
+        if (!run_case(ctx, cases_.back(), p)) return;
+      }
+  }
+
+  void evaluate(const ExperimentContext& ctx, JsonWriter& j, std::vector<ReportRow>& report) override {
+    const SimulatedForceParams p = fixed_ ? fixed_params_ : force_params(ctx.params());
+    j.key("cases").begin_array();
+    for (auto& c : cases_) {
+      evaluate_case(ctx, c, p);
+      j.begin_object().key("case").value(c.name).key("mode").value(to_string(c.settings.mode));
+      j.key("axis").value(std::string(1, "xyz"[c.axis])).key("force_n").value(p.force_n);
+      j.key("stiffness_n_per_m").value(c.settings.stiffness[c.axis]);
+      j.key("steps").begin_array();
+      for (std::size_t i = 0; i < c.steps.size(); ++i) {
+        const StepResult& s = c.steps[i];
+        j.begin_object().key("step").value(s.step).key("deflection_m").value(s.deflection_m);
+        j.key("expected_m").value(s.expected_m).key("time_constant_s").value(s.time_constant_s);
+        j.key("overshoot").value(s.overshoot).key("settled").value(s.settled);
+        j.key("thesis_time_constant_s").value(thesis_tau(c, static_cast<int>(i))).end_object();
+      }
+      j.end_array().end_object();
+    }
+    j.end_array();
+    // The report side by side: one row per axis and step, every case beside the others.
+    for (int axis = 0; axis < 3; ++axis)
+      for (int step = 0; step < 4; ++step) {
+        std::string tau, deflection, thesis;
+        for (const auto& c : cases_) {
+          if (c.axis != axis || step >= static_cast<int>(c.steps.size())) continue;
+          const StepResult& s = c.steps[static_cast<std::size_t>(step)];
+          const char* sep = tau.empty() ? "" : "; ";
+          tau.append(sep).append(c.name).append(" ").append(fmt(s.time_constant_s, "s"));
+          deflection.append(sep).append(c.name).append(" ").append(fmt(1e3 * s.deflection_m, "mm"));
+          if (std::isfinite(thesis_tau(c, step)))
+            thesis.append(thesis.empty() ? "" : "; ").append(c.name).append(" ").append(fmt(thesis_tau(c, step), "s"));
+        }
+        if (tau.empty()) continue;
+        const std::string what = std::string(1, "xyz"[axis]) + " " + kStepNames[step];
+        report.push_back({what + ": τ63", tau, thesis.empty() ? "—" : thesis});
+        report.push_back(
+            {what + ": deflection", deflection, step % 2 == 0 ? "F/K: 25 mm at K = 1000, 50 mm at K = 500" : "0"});
+      }
+  }
+
+  const std::vector<ForceCase>& cases() const { return cases_; }
+
+ private:
+  static SimulatedForceParams force_params(const Params& p) {
+    SimulatedForceParams f;
+    f.force_n = p.number("force_n");
+    f.hold_s = p.number("hold_s");
+    f.lead_in_s = p.number("lead_in_s");
+    return f;
+  }
+  static ControllerSettings case_settings(const std::string& name, const ControllerSettings& base) {
+    const auto dash = name.find('-');
+    const ComplianceMode mode = name.substr(0, dash) == "thesis" ? ComplianceMode::Thesis : ComplianceMode::Robust;
+    return thesis_gains(base, mode, std::stod(name.substr(dash + 1)));
+  }
+
+  std::optional<ControllerSettings> fixed_;
+  SimulatedForceParams fixed_params_;
+  std::vector<ForceCase> cases_;
+};
+
+}  // namespace
+
+std::unique_ptr<Procedure> make_simulated_force() {
+  return std::make_unique<SimulatedForce>();
+}
+
+SimulatedForceResult run_simulated_force(RobotLink& link, const RobotDescription& robot,
+                                         const ControllerSettings& settings, const ToolDescription& tool,
+                                         const SimulatedForceParams& p, const std::string& out_dir, RunMeta meta,
+                                         const std::function<bool()>& should_abort) {
+  SimulatedForce procedure(settings, p);
+  std::string error;
+  const auto params = experiment_params(procedure, {}, &error);
+  SimulatedForceResult result;
+  if (!params) {
+    result.aborted = true;
+    result.abort_reason = error;
+    return result;
+  }
+  ExperimentHooks hooks;
+  hooks.confirm = [](const std::string&) { return true; };  // the caller moved the robot there itself
+  hooks.should_abort = should_abort;
+  const ExperimentOutcome o =
+      run_experiment(procedure, *params, link, nullptr, robot, settings, tool, out_dir, std::move(meta), hooks);
+  result.completed = o.completed;
+  result.aborted = o.aborted || o.refused;
+  result.abort_reason = o.reason;
+  result.samples = o.samples;
+  result.drops = o.drops;
+  if (!procedure.cases().empty()) result.steps = procedure.cases().front().steps;
   return result;
 }
 

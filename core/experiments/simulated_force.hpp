@@ -38,10 +38,11 @@ struct SimulatedForceResult {
   std::uint64_t samples = 0, drops = 0;
 };
 
-// Runs the procedure on a link that is already at the working pose (the caller moved it there),
-// recording every cycle to out_dir (samples.csv with the controller columns, meta.json) and
-// writing summary.json. `should_abort` is polled every cycle: the robot then holds and the
-// output says it was aborted, keeping what was recorded.
+// One case (these settings, one axis) through the common runner (experiments/runner.hpp) on a
+// link that is already at the working pose (the caller moved it there), recording every cycle to
+// out_dir (samples.csv with the controller columns, meta.json) and writing summary.json and
+// report.md. The procedure `simulated-force` runs the thesis's cases side by side the same way. `should_abort` is
+// polled every cycle: the robot then holds and the output says it was aborted, keeping what was recorded.
 SimulatedForceResult run_simulated_force(RobotLink& link, const RobotDescription& robot,
                                          const ControllerSettings& settings, const ToolDescription& tool,
                                          const SimulatedForceParams& params, const std::string& out_dir, RunMeta meta,

@@ -233,8 +233,8 @@ TEST(CliExperiment, ListsAndRunsSimulatedForce) {
   const auto summary = JsonValue::parse(read_text_file(out + "/summary.json").value());
   ASSERT_TRUE(summary.has_value());
   EXPECT_TRUE((*summary)["completed"].as_bool());
-  ASSERT_EQ((*summary)["steps"].size(), 4u);
-  EXPECT_NEAR((*summary)["steps"][0]["deflection_m"].as_number(), 25.0 / 800, 0.002);
+  ASSERT_EQ((*summary)["metrics"]["cases"][0]["steps"].size(), 4u);
+  EXPECT_NEAR((*summary)["metrics"]["cases"][0]["steps"][0]["deflection_m"].as_number(), 25.0 / 800, 0.002);
   EXPECT_EQ((*summary)["drops"].as_number(), 0);
   const CsvTable t = read_csv_file(out + "/samples.csv");
   ASSERT_TRUE(t.ok()) << t.error;

@@ -1,0 +1,14 @@
+#pragma once
+#include <memory>
+
+#include "experiments/runner.hpp"
+
+// The factories behind the registry (runner.cpp), one per procedure file.
+namespace capek {
+std::unique_ptr<Procedure> make_simulated_force();
+
+// Helpers the procedures share.
+JointVector pose_or_throw(const std::string& name);  // a named pose of resources/poses.yaml
+// "thesis"/"robust" → the mode; kp scaled by K/1000 — the thesis's halved gains at K = 500 (9.4).
+ControllerSettings thesis_gains(ControllerSettings base, ComplianceMode mode, double k_translation);
+}  // namespace capek

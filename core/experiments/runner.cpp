@@ -1,0 +1,313 @@
+#include "experiments/runner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "config/named_poses.hpp"
+#include "control/builtin_tools.hpp"
+#include "experiments/procedures.hpp"
+#include "record/recorder.hpp"
+#include "safety/supervisor.hpp"
+#include "sim/simulated_cell.hpp"
+
+namespace capek {
+
+namespace {
+
+using Factory = std::unique_ptr<Procedure> (*)();
+constexpr Factory kFactories[] = {make_simulated_force};
+
+std::string md_escape(std::string s) {
+  for (std::size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\|");
+  return s;
+}
+
+std::string report_md(const Procedure& p, const Params& params, const ExperimentOutcome& o,
+                      const std::vector<ReportRow>& rows) {
+  std::string s = "# " + p.name() + " (thesis " + p.thesis_section() + ")\n\n" + p.summary() + "\n\n";
+  if (o.completed)
+    s += "**Completed.**\n\n";
+  else
+    s += "**ABORTED: " + o.reason + ".** The metrics below are from what was recorded up to then.\n\n";
+  s += "Samples: " + std::to_string(o.samples) + ", dropped: " + std::to_string(o.drops) + ".\n\n";
+  s += "## Parameters\n\n| parameter | value |\n|---|---|\n";
+  for (const auto& kv : params.for_meta()) {
+    const std::string v = std::holds_alternative<double>(kv.value) ? JsonWriter::number(std::get<double>(kv.value))
+                                                                   : std::get<std::string>(kv.value);
+    s += "| " + md_escape(kv.key) + " | " + md_escape(v) + " |\n";
+  }
+  s += "\n## Results beside the thesis\n\n| metric | this run | thesis |\n|---|---|---|\n";
+  for (const auto& r : rows)
+    s += "| " + md_escape(r.metric) + " | " + md_escape(r.measured) + " | " + md_escape(r.thesis) + " |\n";
+  s += "\nThe record: samples.csv (shared/docs/sample-format.md) and meta.json beside this file; the metrics as "
+       "numbers in summary.json. Plots are not rendered yet (they need the console's chart code).\n";
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> experiment_names() {
+  std::vector<std::string> names;
+  for (Factory f : kFactories) names.push_back(f()->name());
+  return names;
+}
+
+std::unique_ptr<Procedure> make_procedure(const std::string& name) {
+  for (Factory f : kFactories) {
+    auto p = f();
+    if (p->name() == name) return p;
+  }
+  return nullptr;
+}
+
+std::optional<Params> experiment_params(const Procedure& p, const std::vector<std::string>& overrides,
+                                        std::string* error) {
+  auto loaded =
+      load_params_yaml(p.default_yaml(), "<built-in resources/experiments/" + p.name() + ".yaml>", p.name(), p.spec());
+  if (!loaded.ok()) {
+    if (error) *error = loaded.errors.front().to_string();
+    return std::nullopt;
+  }
+  Params params = *loaded.value;
+  for (const auto& o : overrides)
+    if (const auto problem = apply_param_override(params, p.spec(), o)) {
+      if (error) *error = *problem;
+      return std::nullopt;
+    }
+  return params;
+}
+
+CellSettings experiment_cell_settings(const Procedure& p, const Params& params, CellSettings base) {
+  base.tool = p.tool(params);
+  return base;
+}
+
+const ToolDescription& experiment_tool(ToolMount mount) {
+  switch (mount) {
+    case ToolMount::None: return *builtin_tool("none");
+    case ToolMount::Flange: return *builtin_tool("flange");
+    case ToolMount::Brush: break;
+  }
+  return *builtin_tool("brush");
+}
+
+JointVector pose_or_throw(const std::string& name) {
+  const auto q = named_pose(name);
+  if (!q) throw std::logic_error("no named pose " + name);
+  return *q;
+}
+
+ControllerSettings thesis_gains(ControllerSettings s, ComplianceMode mode, double k) {
+  const ControllerSettings defaults;
+  s.mode = mode;
+  s.stiffness[0] = s.stiffness[1] = s.stiffness[2] = k;
+  s.kp = defaults.kp * (k / 1000.0);
+  return s;
+}
+
+std::string fmt(double v, const char* unit, int digits) {
+  if (!std::isfinite(v)) return "—";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  std::string s = b;
+  if (*unit) s += std::string(" ") + unit;
+  return s;
+}
+
+// ---- the context ----
+
+double ExperimentContext::now() const {
+  return state_.time_s - t_start_;
+}
+
+void ExperimentContext::progress(const std::string& what) const {
+  if (hooks_.progress) hooks_.progress(what);
+}
+
+void ExperimentContext::mark(const std::string& name) {
+  marks_.emplace_back(name, now());
+}
+
+std::optional<double> ExperimentContext::mark_time(const std::string& name) const {
+  for (const auto& m : marks_)
+    if (m.first == name) return m.second;
+  return std::nullopt;
+}
+
+bool ExperimentContext::submit_settings(const ControllerSettings& s) {
+  std::string error;
+  if (loop_->submit_settings(s, &error)) return true;
+  end("settings refused: " + error);
+  return false;
+}
+
+void ExperimentContext::end(const std::string& reason) {
+  if (!ended_) {
+    ended_ = aborted_ = true;
+    reason_ = reason;
+  }
+}
+
+bool ExperimentContext::cycle_once() {
+  if (ended_) return false;
+  if (hooks_.should_abort && hooks_.should_abort()) {
+    end("aborted by the operator");
+    loop_->request_stop();
+  }
+  RobotCommand cmd = loop_->cycle(state_);
+  const bool stopped = loop_->supervisor().stopped();
+  if (override_ && !stopped) cmd.q_rad = *override_;
+  cmd.brush_on = brush_ && !stopped;
+  link_.send(cmd);
+  Sample s = loop_->sample();
+  s.qc_rad = cmd.q_rad;
+  recorder_->push(s);
+  samples_.push_back(s);
+  times_.push_back(now());
+  if (stopped) {
+    end(std::string("stopped: ") + describe(loop_->supervisor().reason()) + " " +
+        std::string(loop_->supervisor().detail()));
+    // Hold a moment so the record shows the stop, then end.
+    for (int k = 0; k < 10 && link_.receive(state_); ++k) {
+      link_.send(loop_->cycle(state_));
+      recorder_->push(loop_->sample());
+      samples_.push_back(loop_->sample());
+      times_.push_back(now());
+    }
+    return false;
+  }
+  if (!link_.receive(state_)) {
+    end("link ended: " + link_.last_error());
+    return false;
+  }
+  return true;
+}
+
+bool ExperimentContext::run_for(double seconds, const std::function<void(double t)>& each) {
+  const double t_end = now() + seconds;
+  while (now() < t_end - 1e-9) {
+    if (ended_) return false;
+    if (each) each(now());
+    if (!cycle_once()) return false;
+  }
+  return !ended_;
+}
+
+bool ExperimentContext::move_to(const JointVector& q, double velocity_fraction, double settle_s) {
+  JointTrajectory::Limits limits;
+  limits.velocity_fraction = velocity_fraction;
+  loop_->move_to(q, limits);
+  if (!cycle_once()) return false;  // the move is planned at this cycle's start
+  if (loop_->last_move_refused()) {
+    end("move refused");
+    return false;
+  }
+  while (!loop_->trajectory_done())
+    if (!cycle_once()) return false;
+  return run_for(settle_s);
+}
+
+std::vector<double> ExperimentContext::column(const std::function<double(const Sample&)>& f, double t0,
+                                              double t1) const {
+  std::vector<double> v;
+  for (std::size_t i = 0; i < samples_.size(); ++i)
+    if (times_[i] >= t0 - 1e-9 && times_[i] < t1 - 1e-9) v.push_back(f(samples_[i]));
+  return v;
+}
+
+std::vector<double> ExperimentContext::times_in(double t0, double t1) const {
+  std::vector<double> v;
+  for (double t : times_)
+    if (t >= t0 - 1e-9 && t < t1 - 1e-9) v.push_back(t);
+  return v;
+}
+
+// ---- the run ----
+
+ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, RobotLink& link, SimulatedCell* cell,
+                                 const RobotDescription& robot, const ControllerSettings& base_settings,
+                                 const ToolDescription& tool, const std::string& out_dir, RunMeta meta,
+                                 const ExperimentHooks& hooks) {
+  ExperimentOutcome out;
+  auto refuse = [&](const std::string& why) {
+    out.refused = true;
+    out.reason = why;
+    return out;
+  };
+  ExperimentContext ctx(link, cell, robot, params, hooks);
+  if (!link.receive(ctx.state_)) return refuse("no state from the robot: " + link.last_error());
+  if (ctx.state_.estop.any() || !ctx.state_.drives_active() || ctx.state_.safety != SafetyState::Normal)
+    return refuse("a stop is latched (emergency stop or drives off): release and reset it first");
+  const ControllerSettings settings = procedure.settings(params, base_settings);
+  if (const auto problems = settings.validate(); !problems.empty()) return refuse("settings: " + problems.front());
+  const JointVector start = procedure.start_pose(params);
+  const bool at_start = (ctx.state_.q_rad - start).cwiseAbs().maxCoeff() < 1e-3;
+  const std::string plan = "Run " + procedure.name() + " (thesis " + procedure.thesis_section() + ")" +
+                           (at_start ? "" : ", moving the robot to its start pose first") +
+                           "; the robot moves under the procedure's control.";
+  if (!hooks.confirm) return refuse("no confirmation given (a run must be confirmed before the robot moves)");
+  if (!hooks.confirm(plan)) return refuse("not confirmed");
+
+  Recorder recorder;
+  meta.fault_codes = fault_code_table();
+  if (meta.controller_mode.empty()) meta.controller_mode = to_string(settings.mode);
+  for (auto& p : params.for_meta()) meta.parameters.push_back(p);
+  meta.extra.emplace_back("experiment", JsonWriter::quote(procedure.name()));
+  std::string error;
+  if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
+  ctx.recorder_ = &recorder;
+  ctx.loop_ = std::make_unique<ControlLoop>(robot, settings, SupervisorSettings{}, tool);
+  ctx.t_start_ = ctx.state_.time_s;
+  ctx.period_s_ = link.period_s();
+
+  if (!at_start) {
+    ctx.progress("moving to the start pose");
+    ctx.loop_->set_compliance(false);
+    if (ctx.move_to(start)) ctx.loop_->set_compliance(true);
+    ctx.mark("start");
+  }
+  if (!ctx.ended_) {
+    ctx.progress("running");
+    procedure.run(ctx);
+  }
+  out.aborted = ctx.aborted_;
+  out.completed = !ctx.aborted_;
+  out.reason = ctx.reason_;
+  recorder.stop();
+  out.samples = recorder.samples_written();
+  out.drops = recorder.drops();
+  if (!recorder.error().empty() && out.completed) {
+    out.completed = false;
+    out.aborted = true;
+    out.reason = "recording failed: " + recorder.error();
+  }
+
+  JsonWriter j;
+  j.begin_object();
+  j.key("experiment").value(procedure.name());
+  j.key("thesis_section").value(procedure.thesis_section());
+  j.key("completed").value(out.completed);
+  j.key("aborted").value(out.aborted);
+  if (out.aborted) j.key("abort_reason").value(out.reason);
+  j.key("samples").value(static_cast<long long>(out.samples));
+  j.key("drops").value(static_cast<long long>(out.drops));
+  j.key("parameters").begin_object();
+  for (const auto& kv : params.for_meta()) {
+    j.key(kv.key);
+    if (std::holds_alternative<double>(kv.value))
+      j.value(std::get<double>(kv.value));
+    else
+      j.value(std::get<std::string>(kv.value));
+  }
+  j.end_object();
+  std::vector<ReportRow> rows;
+  j.key("metrics").begin_object();
+  procedure.evaluate(ctx, j, rows);
+  j.end_object().end_object();
+  write_text_file_atomically(out_dir + "/summary.json", j.str() + "\n", &error);
+  write_text_file_atomically(out_dir + "/report.md", report_md(procedure, params, out, rows), &error);
+  return out;
+}
+
+}  // namespace capek
