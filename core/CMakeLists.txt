@@ -18,9 +18,14 @@ add_library(capek_core STATIC
   control/admittance.cpp
   control/builtin_tools.cpp
   control/controller_settings.cpp
+  experiments/brush_noise.cpp
+  experiments/jacobian_check.cpp
+  experiments/joint_step.cpp
   experiments/parameters.cpp
+  experiments/real_force.cpp
   experiments/runner.cpp
   experiments/simulated_force.cpp
+  experiments/torque_model_error.cpp
   config/named_poses.cpp
   config/robot_yaml.cpp
   config/yaml_reader.cpp

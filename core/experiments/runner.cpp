@@ -16,7 +16,8 @@ namespace capek {
 namespace {
 
 using Factory = std::unique_ptr<Procedure> (*)();
-constexpr Factory kFactories[] = {make_simulated_force};
+constexpr Factory kFactories[] = {make_jacobian_check,  make_torque_model_error, make_joint_step,
+                                  make_simulated_force, make_real_force,         make_brush_noise};
 
 std::string md_escape(std::string s) {
   for (std::size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\|");

@@ -10,5 +10,10 @@ std::string_view builtin_poses_yaml();        // poses.yaml
 std::string_view builtin_brush_tool_yaml();   // tools/brush.yaml, the default tool
 std::string_view builtin_flange_tool_yaml();  // tools/flange.yaml
 // resources/experiments/NAME.yaml: each procedure's defaults, from the thesis (chapter 9).
+std::string_view builtin_experiment_jacobian_check_yaml();
+std::string_view builtin_experiment_torque_model_error_yaml();
+std::string_view builtin_experiment_joint_step_yaml();
 std::string_view builtin_experiment_simulated_force_yaml();
+std::string_view builtin_experiment_real_force_yaml();
+std::string_view builtin_experiment_brush_noise_yaml();
 }  // namespace capek::resources

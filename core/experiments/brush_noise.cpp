@@ -1,0 +1,142 @@
+// Thesis 9.6: the brush motor on at P5 — the noise it puts into the measured wrench and the
+// offset it shifts — then the brush on the shoe, where the slow z axis did not follow.
+#include <cmath>
+
+#include "analysis/spectrum.hpp"
+#include "capek/resources/embedded.hpp"
+#include "experiments/procedures.hpp"
+#include "sim/simulated_cell.hpp"
+
+namespace capek {
+namespace {
+
+class BrushNoise : public Procedure {
+ public:
+  std::string name() const override { return "brush-noise"; }
+  std::string summary() const override {
+    return "thesis 9.6: brush motor on/off at P5; noise frequency, mean/std per axis, offset shift; then contact "
+           "with the shoe";
+  }
+  std::string thesis_section() const override { return "9.6"; }
+  std::vector<ParamSpec> spec() const override {
+    using K = ParamSpec::Kind;
+    ParamSpec contact{"contact_pose_rad", K::Numbers, -3.1, 3.1, {}, "the brush on the shoe's vamp"};
+    contact.multiple = 7;
+    return {{"on_s", K::Number, 0.5, 60, {}, "motor on at [s]"},
+            {"off_s", K::Number, 1, 120, {}, "motor off at [s], after on_s + 1"},
+            {"after_s", K::Number, 0.2, 60, {}, "recorded after switching off [s]"},
+            {"spinup_s", K::Number, 0, 5, {}, "left out after switching on [s]"},
+            {"stiffness_n_per_m", K::Number, 100, 10000, {}, "K, translations (K_p scaled by K/1000)"},
+            {"mode", K::Text, 0, 0, {"thesis", "robust"}, "the controller mode"},
+            contact,
+            {"contact_s", K::Number, 0, 60, {}, "the brush running on the shoe [s]; 0 skips the contact"}};
+  }
+  std::string_view default_yaml() const override { return resources::builtin_experiment_brush_noise_yaml(); }
+  ToolMount tool(const Params&) const override { return ToolMount::Brush; }
+  JointVector start_pose(const Params&) const override { return pose_or_throw("P5"); }
+  ControllerSettings settings(const Params& p, const ControllerSettings& base) const override {
+    return thesis_gains(base, p.text("mode") == "thesis" ? ComplianceMode::Thesis : ComplianceMode::Robust,
+                        p.number("stiffness_n_per_m"));
+  }
+
+  void run(ExperimentContext& ctx) override {
+    const Params& p = ctx.params();
+    on_ = p.number("on_s");
+    off_ = std::max(p.number("off_s"), on_ + 1);
+    t_begin_ = ctx.now();
+    ctx.progress("motor off");
+    if (!ctx.run_for(on_)) return;
+    ctx.progress("motor on");
+    ctx.set_brush(true);
+    if (!ctx.run_for(off_ - on_)) return;
+    ctx.set_brush(false);
+    ctx.progress("motor off");
+    if (!ctx.run_for(p.number("after_s"))) return;
+    noise_done_ = true;
+    if (p.number("contact_s") <= 0) return;
+    JointVector q;
+    for (int j = 0; j < kJoints; ++j) q[j] = p.numbers("contact_pose_rad")[j];
+    ctx.progress("onto the shoe");
+    if (!ctx.move_to(q, 0.05, 0.5)) return;
+    ctx.set_brush(true);
+    contact_t0_ = ctx.now() + 0.5;  // after the spin-up
+    ctx.progress("brushing the shoe");
+    if (!ctx.run_for(p.number("contact_s"), [&](double t) {
+          if (ctx.cell() && t >= contact_t0_) contact_force_.push_back(ctx.cell()->brush_contact_force().norm());
+        }))
+      return;
+    ctx.set_brush(false);
+    contact_t1_ = ctx.now();
+    ctx.run_for(0.3);
+  }
+
+  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
+    const double rate = 1.0 / ctx.period_s();
+    const double t_on = t_begin_ + on_ + ctx.params().number("spinup_s"), t_off = t_begin_ + off_;
+    const double before0 = t_begin_ + std::min(1.0, 0.5 * on_);
+    auto raw = [](int a) { return [a](const Sample& s) { return s.wrench_raw[a]; }; };
+    SpectralPeak peak;
+    if (noise_done_) peak = dominant_peak(amplitude_spectrum(ctx.column(raw(0), t_on, t_off), rate), 2, rate / 2 - 0.5);
+    js.key("noise_frequency_hz").value(peak.frequency_hz).key("noise_rpm").value(60 * peak.frequency_hz);
+    report.push_back({"noise frequency",
+                      fmt(peak.frequency_hz, "Hz") + " (" + fmt(60 * peak.frequency_hz, "rpm", 4) + ")",
+                      "24.6 Hz (1476 rpm)"});
+    const double thesis_mean[3] = {1.376, 0.06, 0.5746}, thesis_std[3] = {0.052, 0.002, 0.021};
+    js.key("axes").begin_array();
+    for (int a = 0; a < 3; ++a) {
+      const auto on = noise_done_ ? ctx.column(raw(a), t_on, t_off) : std::vector<double>{};
+      const auto off = ctx.column(raw(a), before0, t_begin_ + on_);
+      const SpectralPeak pa =
+          on.size() >= 16 && std::isfinite(peak.frequency_hz)
+              ? dominant_peak(amplitude_spectrum(on, rate), peak.frequency_hz - 1, peak.frequency_hz + 1)
+              : SpectralPeak{};
+      const double shift = mean(on) - mean(off);
+      js.begin_object().key("axis").value(std::string(1, "xyz"[a]));
+      js.key("on_mean_n").value(mean(on)).key("on_std_n").value(stddev(on));
+      js.key("off_mean_n").value(mean(off)).key("off_std_n").value(stddev(off));
+      js.key("offset_shift_n").value(shift).key("noise_amplitude_n").value(pa.amplitude).end_object();
+      const std::string an = std::string("f_") + "xyz"[a];
+      report.push_back({an + " motor on: |mean − motor off| / std",
+                        fmt(std::abs(shift), "N") + " / " + fmt(stddev(on), "N"),
+                        fmt(thesis_mean[a], "N") + " / " + fmt(thesis_std[a], "N")});
+      report.push_back({an + " noise amplitude at the noise frequency", fmt(pa.amplitude, "N"), "—"});
+    }
+    js.end_array();
+    // In contact: does z follow its computed deflection?
+    js.key("contact").begin_object();
+    if (std::isfinite(contact_t1_)) {
+      auto col = [&](auto f) { return ctx.column(f, contact_t0_, contact_t1_); };
+      const auto measured = col([](const Sample& s) { return s.flange_p_m[2] - s.reference_p_m[2]; });
+      const auto computed = col([](const Sample& s) { return s.deflection[2]; });
+      const auto fz = col([](const Sample& s) { return s.wrench_ctrl[2]; });
+      std::vector<double> diff(measured.size());
+      for (std::size_t i = 0; i < diff.size(); ++i) diff[i] = measured[i] - computed[i];
+      js.key("fz_mean_n").value(mean(fz)).key("fz_std_n").value(stddev(fz));
+      js.key("contact_force_mean_n").value(mean(contact_force_));
+      js.key("z_computed_m").value(mean(computed)).key("z_measured_m").value(mean(measured));
+      js.key("z_following_error_rms_m").value(rms(diff));
+      report.push_back({"on the shoe: f_z mean / std", fmt(mean(fz), "N") + " / " + fmt(stddev(fz), "N"), "—"});
+      report.push_back({"on the shoe: z computed / measured deflection",
+                        fmt(1e3 * mean(computed), "mm") + " / " + fmt(1e3 * mean(measured), "mm"),
+                        "z did not follow its computed deflection"});
+      report.push_back({"on the shoe: z following error (rms)", fmt(1e3 * rms(diff), "mm"), "—"});
+      if (!contact_force_.empty())
+        report.push_back({"on the shoe: contact force (simulated cell)", fmt(mean(contact_force_), "N"), "—"});
+    }
+    js.end_object();
+  }
+
+ private:
+  double on_ = 0, off_ = 0, t_begin_ = 0;
+  bool noise_done_ = false;
+  double contact_t0_ = NAN, contact_t1_ = NAN;
+  std::vector<double> contact_force_;
+};
+
+}  // namespace
+
+std::unique_ptr<Procedure> make_brush_noise() {
+  return std::make_unique<BrushNoise>();
+}
+
+}  // namespace capek

@@ -1,0 +1,98 @@
+// Thesis 9.1: simulated deflections x_d → Θ_d through J⁺ computed each cycle from Θ_m → the
+// deflection the robot really makes. The deflection is commanded as the wrench K·x_d added to the
+// estimate, so x_d = K⁻¹F is exactly the commanded one and the loop's own J⁺ does the conversion.
+#include <cmath>
+
+#include "analysis/spectrum.hpp"
+#include "capek/resources/embedded.hpp"
+#include "experiments/procedures.hpp"
+
+namespace capek {
+namespace {
+
+struct Level {
+  int axis;
+  double xd_m;
+  double t0, t1;  // the averaging window: the level's last part
+};
+
+class JacobianCheck : public Procedure {
+ public:
+  std::string name() const override { return "jacobian-check"; }
+  std::string summary() const override {
+    return "thesis 9.1: deflections x_d in steps along each axis through J⁺; the measured deflection's error vs |x_d|";
+  }
+  std::string thesis_section() const override { return "9.1"; }
+  std::vector<ParamSpec> spec() const override {
+    using K = ParamSpec::Kind;
+    return {{"axes", K::Texts, 0, 0, {"x", "y", "z"}, "axes, in turn"},
+            {"deflections_m", K::Numbers, -0.1, 0.1, {}, "the steps of x_d along each axis [m]"},
+            {"mode", K::Text, 0, 0, {"thesis", "robust"}, "the controller mode"},
+            {"stiffness_n_per_m", K::Number, 100, 10000, {}, "K, translations"},
+            {"hold_s", K::Number, 0.3, 30, {}, "each level [s]"},
+            {"average_s", K::Number, 0.05, 5, {}, "the level's last part averaged [s]"}};
+  }
+  std::string_view default_yaml() const override { return resources::builtin_experiment_jacobian_check_yaml(); }
+  ToolMount tool(const Params&) const override { return ToolMount::Flange; }
+  JointVector start_pose(const Params&) const override { return pose_or_throw("P3"); }
+  ControllerSettings settings(const Params& p, const ControllerSettings& base) const override {
+    return thesis_gains(base, p.text("mode") == "thesis" ? ComplianceMode::Thesis : ComplianceMode::Robust,
+                        p.number("stiffness_n_per_m"));
+  }
+
+  void run(ExperimentContext& ctx) override {
+    const Params& p = ctx.params();
+    const double k = p.number("stiffness_n_per_m"), hold = p.number("hold_s");
+    for (const auto& a : p.texts("axes")) {
+      const int axis = a[0] - 'x';
+      ctx.progress("axis " + a);
+      for (double xd : p.numbers("deflections_m")) {
+        Wrench w = Wrench::Zero();
+        w[axis] = k * xd;
+        ctx.loop().set_injected_wrench(w);
+        const double t0 = ctx.now();
+        if (!ctx.run_for(hold)) return;
+        levels_.push_back({axis, xd, t0 + hold - p.number("average_s"), ctx.now()});
+      }
+      ctx.loop().set_injected_wrench(Wrench::Zero());
+      if (!ctx.run_for(hold)) return;
+    }
+  }
+
+  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
+    js.key("levels").begin_array();
+    double worst = 0;
+    for (const auto& l : levels_) {
+      Eigen::Vector3d measured = Eigen::Vector3d::Zero(), computed = Eigen::Vector3d::Zero();
+      for (int c = 0; c < 3; ++c) {
+        measured[c] =
+            mean(ctx.column([c](const Sample& s) { return s.flange_p_m[c] - s.reference_p_m[c]; }, l.t0, l.t1));
+        computed[c] = mean(ctx.column([c](const Sample& s) { return s.deflection[c]; }, l.t0, l.t1));
+      }
+      Eigen::Vector3d xd = Eigen::Vector3d::Zero();
+      xd[l.axis] = l.xd_m;
+      const double error = (measured - xd).norm();
+      worst = std::max(worst, error);
+      js.begin_object().key("axis").value(std::string(1, "xyz"[l.axis])).key("xd_m").value(l.xd_m);
+      js.key("measured_m").numbers(measured).key("computed_m").numbers(computed);
+      js.key("error_m").value(error).key("relative_error").value(error / std::abs(l.xd_m)).end_object();
+      report.push_back({std::string("|x_d| = ") + fmt(std::abs(l.xd_m), "m") + " along " + "xyz"[l.axis] +
+                            ": error of the measured deflection",
+                        fmt(1e3 * error, "mm"), "good enough; grows with |x_d|"});
+    }
+    js.end_array();
+    js.key("worst_error_m").value(worst);
+    report.push_back({"worst error", fmt(1e3 * worst, "mm"), "Jacobian conversion error 0.1 mm (9.4)"});
+  }
+
+ private:
+  std::vector<Level> levels_;
+};
+
+}  // namespace
+
+std::unique_ptr<Procedure> make_jacobian_check() {
+  return std::make_unique<JacobianCheck>();
+}
+
+}  // namespace capek

@@ -1,0 +1,134 @@
+// Thesis 9.3: the joint-1 step response at P1 (least loaded) and P2 (most loaded).
+#include <cmath>
+
+#include "analysis/spectrum.hpp"
+#include "analysis/step_metrics.hpp"
+#include "capek/resources/embedded.hpp"
+#include "experiments/procedures.hpp"
+
+namespace capek {
+namespace {
+
+struct PoseStep {
+  std::string pose;
+  double t_step = NAN;               // record time of the step
+  std::vector<double> t, u, q, tau;  // after the lead-in, relative to the start value
+  StepMetrics m;
+  int order = 0;
+  SpectralPeak ringing;
+};
+
+class JointStep : public Procedure {
+ public:
+  std::string name() const override { return "joint-step"; }
+  std::string summary() const override {
+    return "thesis 9.3: 0.017 rad step on one joint at P1 and P2; rise/settling time, overshoot, oscillation, model "
+           "order";
+  }
+  std::string thesis_section() const override { return "9.3"; }
+  std::vector<ParamSpec> spec() const override {
+    using K = ParamSpec::Kind;
+    return {{"poses", K::Texts, 0, 0, {"P1", "P2", "P3", "P4", "P5"}, "the poses, in turn"},
+            {"joint", K::Number, 1, 7, {}, "the stepped joint, 1–7"},
+            {"step_rad", K::Number, -0.0171, 0.0171, {}, "the step: at most one period's travel at v_max"},
+            {"lead_s", K::Number, 0.05, 5, {}, "holding before the step [s]"},
+            {"record_s", K::Number, 0.2, 10, {}, "recorded after the step [s]"},
+            {"max_order", K::Number, 1, 12, {}, "the highest model order tried"}};
+  }
+  std::string_view default_yaml() const override { return resources::builtin_experiment_joint_step_yaml(); }
+  ToolMount tool(const Params&) const override { return ToolMount::None; }
+  JointVector start_pose(const Params& p) const override { return pose_or_throw(p.texts("poses").front()); }
+
+  void run(ExperimentContext& ctx) override {
+    const Params& p = ctx.params();
+    const int j = static_cast<int>(p.number("joint")) - 1;
+    ctx.loop().set_compliance(false);  // the servo alone, as in the thesis
+    for (const auto& pose : p.texts("poses")) {
+      const JointVector q0 = pose_or_throw(pose);
+      ctx.progress("to " + pose);
+      if (!ctx.move_to(q0)) return;
+      PoseStep s;
+      s.pose = pose;
+      steps_.push_back(s);
+      // A step the planned trajectory would smooth, so the command is set directly.
+      ctx.override_joints(q0);
+      if (!ctx.run_for(p.number("lead_s"))) return;
+      JointVector q1 = q0;
+      q1[j] += p.number("step_rad");
+      steps_.back().t_step = ctx.now();
+      ctx.override_joints(q1);
+      if (!ctx.run_for(p.number("record_s"))) return;
+      // Back by the same step, then the loop's own trajectory (still at q0) takes over.
+      ctx.override_joints(q0);
+      if (!ctx.run_for(0.5)) return;
+      ctx.override_joints(std::nullopt);
+    }
+  }
+
+  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
+    const Params& p = ctx.params();
+    const int j = static_cast<int>(p.number("joint")) - 1;
+    const double lead = p.number("lead_s"), len = p.number("record_s");
+    for (auto& s : steps_) {
+      if (!std::isfinite(s.t_step)) continue;
+      const auto t = ctx.times_in(s.t_step - lead, s.t_step + len);
+      const auto q = ctx.column([j](const Sample& x) { return x.q_rad[j]; }, s.t_step - lead, s.t_step + len);
+      const auto u = ctx.column([j](const Sample& x) { return x.qc_rad[j]; }, s.t_step - lead, s.t_step + len);
+      const auto tau = ctx.column([j](const Sample& x) { return x.tau_m_nm[j]; }, s.t_step, s.t_step + len);
+      if (q.empty()) continue;
+      const double q0 = q.front();
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        s.t.push_back(t[i] - s.t_step);
+        s.q.push_back(q[i] - q0);
+        s.u.push_back(u[i] - q0);
+      }
+      s.tau = tau;
+      StepMetricsOptions o;
+      o.settling_band_fraction = 0.02;
+      s.m = step_metrics(s.t, s.q, 0.0, o);
+      s.order = fitted_model_order(s.t, s.u, s.q, static_cast<int>(p.number("max_order")));
+      // The ringing shows in the joint's torque (the position hardly moves): its strongest line.
+      if (tau.size() >= 16) s.ringing = dominant_peak(amplitude_spectrum(tau, 1.0 / ctx.period_s()), 2, 50);
+    }
+    // Pose dependence: the largest difference between the responses, sample by sample.
+    double diff = NAN;
+    if (steps_.size() >= 2 && !steps_[0].q.empty() && !steps_[1].q.empty()) {
+      diff = 0;
+      for (std::size_t i = 0; i < std::min(steps_[0].q.size(), steps_[1].q.size()); ++i)
+        diff = std::max(diff, std::abs(steps_[0].q[i] - steps_[1].q[i]));
+    }
+    js.key("joint").value(j + 1).key("step_rad").value(p.number("step_rad"));
+    js.key("pose_difference_rad").value(diff);
+    js.key("poses").begin_array();
+    for (const auto& s : steps_) {
+      js.begin_object().key("pose").value(s.pose).key("valid").value(s.m.valid);
+      js.key("rise_time_s").value(s.m.rise_time_10_90).key("time_constant_s").value(s.m.time_constant_63);
+      js.key("settling_time_s").value(s.m.settling_time).key("overshoot").value(s.m.overshoot);
+      js.key("final_value_rad").value(s.m.measured_final_value);
+      js.key("oscillation_frequency_hz").value(s.ringing.frequency_hz);
+      js.key("oscillation_amplitude_nm").value(s.ringing.amplitude);
+      js.key("model_order").value(s.order).end_object();
+      const std::string at = " at " + s.pose;
+      report.push_back({"rise time 10–90 %" + at, fmt(s.m.rise_time_10_90, "s"), "—"});
+      report.push_back({"settling time (2 %)" + at, fmt(s.m.settling_time, "s"), "reaches the target asymptotically"});
+      report.push_back({"overshoot" + at, fmt(100 * s.m.overshoot, "%"), "none (asymptotic)"});
+      report.push_back({"dominant oscillation (τ_m" + std::to_string(j + 1) + ")" + at,
+                        fmt(s.ringing.frequency_hz, "Hz") + ", " + fmt(s.ringing.amplitude, "N·m"),
+                        s.pose == "P2" ? "50 Hz" : "—"});
+      report.push_back({"fitted model order" + at, std::to_string(s.order), "above 2"});
+    }
+    js.end_array();
+    report.push_back({"largest difference P1/P2", fmt(diff, "rad"), "the response depends on the pose"});
+  }
+
+ private:
+  std::vector<PoseStep> steps_;
+};
+
+}  // namespace
+
+std::unique_ptr<Procedure> make_joint_step() {
+  return std::make_unique<JointStep>();
+}
+
+}  // namespace capek

@@ -1,0 +1,112 @@
+// Thesis 9.2: the unloaded robot runs trajectory T1; τ_ext should be 0 and is not (model errors).
+#include <cmath>
+
+#include "analysis/spectrum.hpp"
+#include "capek/resources/embedded.hpp"
+#include "experiments/procedures.hpp"
+
+namespace capek {
+namespace {
+
+struct Window {
+  bool rest;
+  double t0, t1;
+};
+
+class TorqueModelError : public Procedure {
+ public:
+  std::string name() const override { return "torque-model-error"; }
+  std::string summary() const override {
+    return "thesis 9.2: trajectory T1 without a tool; τ_ext per joint at rest and in motion, and its spectral peaks";
+  }
+  std::string thesis_section() const override { return "9.2"; }
+  std::vector<ParamSpec> spec() const override {
+    using K = ParamSpec::Kind;
+    ParamSpec waypoints{"waypoints_rad", K::Numbers, -3.1, 3.1, {}, "T1's rests, 7 joints each, in order"};
+    waypoints.multiple = 7;
+    return {waypoints,
+            {"velocity_fraction", K::Number, 0.01, 0.5, {}, "of v_max, every move"},
+            {"rest_s", K::Number, 0.3, 30, {}, "each rest [s]"},
+            {"settle_s", K::Number, 0, 5, {}, "left out of the rest statistics after arriving [s]"},
+            {"peaks", K::Number, 1, 8, {}, "spectral peaks reported per joint"}};
+  }
+  std::string_view default_yaml() const override { return resources::builtin_experiment_torque_model_error_yaml(); }
+  ToolMount tool(const Params&) const override { return ToolMount::None; }
+  JointVector start_pose(const Params& p) const override { return waypoint(p, 0); }
+
+  void run(ExperimentContext& ctx) override {
+    const Params& p = ctx.params();
+    ctx.loop().set_compliance(false);  // the trajectory alone: nothing may react to the errors measured
+    const std::size_t n = p.numbers("waypoints_rad").size() / 7;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0) {
+        const double t0 = ctx.now();
+        ctx.progress("T1: move " + std::to_string(i));
+        if (!ctx.move_to(waypoint(p, i), p.number("velocity_fraction"), 0)) return;
+        windows_.push_back({false, t0, ctx.now()});
+      }
+      const double t0 = ctx.now();
+      if (!ctx.run_for(p.number("rest_s"))) return;
+      windows_.push_back({true, t0 + p.number("settle_s"), ctx.now()});
+    }
+  }
+
+  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
+    const Params& p = ctx.params();
+    js.key("joints").begin_array();
+    for (int j = 0; j < kJoints; ++j) {
+      auto tau = [j](const Sample& s) { return s.tau_ext_nm[j]; };
+      std::vector<double> rest, motion, longest;
+      std::vector<double> rest_means;
+      for (const auto& w : windows_) {
+        const auto v = ctx.column(tau, w.t0, w.t1);
+        (w.rest ? rest : motion).insert((w.rest ? rest : motion).end(), v.begin(), v.end());
+        if (w.rest && !v.empty()) rest_means.push_back(mean(v));
+        if (!w.rest && v.size() > longest.size()) longest = v;
+      }
+      // The spectrum of the longest motion, where the dynamic model error lives.
+      std::vector<SpectralPeak> pk;
+      if (longest.size() >= 16)
+        pk = peaks(amplitude_spectrum(longest, 1.0 / ctx.period_s()), static_cast<int>(p.number("peaks")), 1.0,
+                   1.0 / (2 * ctx.period_s()), 2.0);
+      js.begin_object().key("joint").value(j + 1);
+      js.key("rest_mean_nm").value(mean(rest)).key("rest_std_nm").value(stddev(rest));
+      js.key("rest_pose_means_nm").numbers(rest_means);
+      js.key("motion_mean_nm").value(mean(motion)).key("motion_std_nm").value(stddev(motion));
+      js.key("peaks").begin_array();
+      std::string peak_text;
+      for (const auto& q : pk) {
+        js.begin_object().key("frequency_hz").value(q.frequency_hz).key("amplitude_nm").value(q.amplitude).end_object();
+        if (!peak_text.empty()) peak_text.append(", ");
+        peak_text.append(fmt(q.frequency_hz, "Hz")).append(" (").append(fmt(q.amplitude, "N·m", 2)).append(")");
+      }
+      js.end_array().end_object();
+      const std::string jn = "τ_ext" + std::to_string(j + 1);
+      report.push_back({jn + " at rest: mean / std", fmt(mean(rest), "N·m") + " / " + fmt(stddev(rest), "N·m"),
+                        "non-zero offsets (static model error)"});
+      report.push_back({jn + " in motion: mean / std", fmt(mean(motion), "N·m") + " / " + fmt(stddev(motion), "N·m"),
+                        "noise (dynamic model error)"});
+      report.push_back({jn + " spectral peaks in motion", peak_text.empty() ? "—" : peak_text, "8 Hz and 17 Hz"});
+    }
+    js.end_array();
+    int rests = 0, moves = 0;
+    for (const auto& w : windows_) (w.rest ? rests : moves)++;
+    js.key("rests").value(rests).key("moves").value(moves);
+  }
+
+ private:
+  static JointVector waypoint(const Params& p, std::size_t i) {
+    JointVector q;
+    for (int j = 0; j < kJoints; ++j) q[j] = p.numbers("waypoints_rad")[7 * i + j];
+    return q;
+  }
+  std::vector<Window> windows_;
+};
+
+}  // namespace
+
+std::unique_ptr<Procedure> make_torque_model_error() {
+  return std::make_unique<TorqueModelError>();
+}
+
+}  // namespace capek
