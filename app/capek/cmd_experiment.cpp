@@ -1,109 +1,66 @@
-// capek experiment NAME …: the thesis experiments as procedures on the simulated cell.
+// capek experiment NAME …: the thesis experiments (core/experiments) on the simulated cell.
 #include <cstdio>
-#include <filesystem>
 
 #include "commands.hpp"
-#include "config/named_poses.hpp"
-#include "control/builtin_tools.hpp"
-#include "experiments/simulated_force.hpp"
+#include "experiments/runner.hpp"
 #include "sim/sim_link.hpp"
+#include "sim/simulated_cell.hpp"
 #include "util/json_writer.hpp"
 #include "util/text_file.hpp"
 
 namespace capek::cli {
-namespace {
 
-struct ExperimentInfo {
-  const char* name;
-  const char* summary;
-};
-constexpr ExperimentInfo kExperiments[] = {
-    {"simulated-force", "thesis 9.4: ±F simulated along one axis at P3; deflection and 63 % time constants"},
-};
-
-int simulated_force(Args& args, const std::vector<std::string>& command_line) {
-  SimulatedForceParams p;
-  const auto axis = args.value("--axis");
-  if (!axis) args.fail("--axis x|y|z is required");
-  if (*axis == "x")
-    p.axis = 0;
-  else if (*axis == "y")
-    p.axis = 1;
-  else if (*axis == "z")
-    p.axis = 2;
-  else
-    args.fail("--axis: expected x, y or z, got '" + *axis + "'");
+int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
+  if (args.flag("--list")) {
+    args.finish();
+    for (const auto& name : experiment_names())
+      std::printf("%-19s %s\n", name.c_str(), make_procedure(name)->summary().c_str());
+    return 0;
+  }
+  const auto name = args.positional();
+  if (!name) args.fail("expected an experiment name (see capek experiment --list)");
+  auto procedure = make_procedure(*name);
+  if (!procedure) args.fail("unknown experiment '" + *name + "' (see capek experiment --list)");
+  std::vector<std::string> overrides;
+  while (const auto p = args.value("--param")) overrides.push_back(*p);
   ControllerSettings settings;
   if (const auto file = args.value("--settings")) {
     auto loaded = load_controller_yaml_file(*file);
     if (!loaded.ok()) args.fail("--settings: " + loaded.errors.front().to_string());
     settings = *loaded.value;
   }
-  if (const auto f = args.value("--force")) {
-    const auto v = parse_number(*f);
-    if (!v || *v <= 0 || *v > 100) args.fail("--force: expected newtons in (0, 100], got '" + *f + "'");
-    p.force_n = *v;
-  }
-  if (const auto k = args.value("--stiffness")) {
-    const auto v = parse_number(*k);
-    if (!v || *v < 10 || *v > 1e5) args.fail("--stiffness: expected N/m in [10, 100000], got '" + *k + "'");
-    settings.stiffness[0] = settings.stiffness[1] = settings.stiffness[2] = *v;
-  }
-  if (const auto m = args.value("--mode")) {
-    if (*m == "thesis")
-      settings.mode = ComplianceMode::Thesis;
-    else if (*m == "robust")
-      settings.mode = ComplianceMode::Robust;
-    else
-      args.fail("--mode: expected thesis or robust, got '" + *m + "'");
-  }
-  if (const auto h = args.value("--hold")) {
-    const auto v = parse_number(*h);
-    if (!v || *v < 0.5 || *v > 60) args.fail("--hold: expected seconds in [0.5, 60], got '" + *h + "'");
-    p.hold_s = *v;
-  }
-  CellSettings cell_settings = CellSettings::builtin();
-  cell_settings.tool = ToolMount::Flange;  // thesis 9.4: the extended flange, no brush
-  if (const auto seed = args.integer("--seed", 0, (1LL << 53))) cell_settings.seed = static_cast<std::uint64_t>(*seed);
+  CellSettings base = CellSettings::builtin();
+  if (const auto seed = args.integer("--seed", 0, (1LL << 53))) base.seed = static_cast<std::uint64_t>(*seed);
   const auto out = args.value("--out");
   if (!out) args.fail("--out DIR is required");
   args.finish();
-  cell_settings.period_s = settings.period_s;
-  if (const auto problems = settings.validate(); !problems.empty()) args.fail("settings: " + problems.front());
-
-  const RobotDescription& robot = RobotDescription::builtin();
   std::string error;
-  auto cell = SimulatedCell::create(robot, cell_settings, named_pose("P3").value(), &error);
-  if (!cell) args.fail(error);
-  const ToolDescription tool = *builtin_tool("flange");
+  const auto params = experiment_params(*procedure, overrides, &error);
+  if (!params) args.fail("--param: " + error);
+  // The procedure's own controller (mode, K, K_p where the thesis fixes them) over --settings.
+  const ControllerSettings run_settings = procedure->settings(*params, settings);
+  if (const auto problems = run_settings.validate(); !problems.empty()) args.fail("--settings: " + problems.front());
+
+  CellSettings cell_settings = experiment_cell_settings(*procedure, *params, base);
+  cell_settings.period_s = run_settings.period_s;
+  const RobotDescription& robot = RobotDescription::builtin();
+  auto cell = SimulatedCell::create(robot, cell_settings, procedure->start_pose(*params), &error);
+  if (!cell) throw std::runtime_error(error);
+  const ToolDescription& tool = experiment_tool(cell_settings.tool);
   SimLink link(*cell, false);
-  RunMeta meta = run_meta("capek experiment simulated-force", command_line, cell_settings.seed, settings.period_s,
+  RunMeta meta = run_meta("capek experiment " + *name, command_line, cell_settings.seed, run_settings.period_s,
                           robot.name, tool.name);
-  meta.controller_mode = to_string(settings.mode);
-  meta.parameters = {{"axis", *axis}, {"force_n", p.force_n}, {"hold_s", p.hold_s}, {"pose", "P3"}};
-  meta.settings_json = "\"" + settings.fingerprint() + "\"";
-  meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(settings)));
-  std::error_code ec;
-  std::filesystem::create_directories(*out, ec);
-  if (ec) throw std::runtime_error("cannot create " + *out + ": " + ec.message());
-  const SimulatedForceResult r = run_simulated_force(link, robot, settings, tool, p, *out, meta);
+  meta.settings_json = JsonWriter::quote(run_settings.fingerprint());
+  meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(run_settings)));
+  ExperimentHooks hooks;
+  // The operator confirmed by typing the command; the console passes its confirmation dialog.
+  hooks.confirm = [](const std::string&) { return true; };
+  const ExperimentOutcome r =
+      run_experiment(*procedure, *params, link, cell.get(), robot, settings, tool, *out, meta, hooks);
+  if (r.refused) throw std::runtime_error("refused: " + r.reason);
   std::printf("%s", read_text_file(*out + "/summary.json").value_or("{}\n").c_str());
+  if (r.aborted) std::fprintf(stderr, "capek: experiment: aborted: %s\n", r.reason.c_str());
   return r.completed ? 0 : 1;
-}
-
-}  // namespace
-
-int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
-  if (args.flag("--list")) {
-    args.finish();
-    for (const auto& e : kExperiments) std::printf("%-18s %s\n", e.name, e.summary);
-    return 0;
-  }
-  const auto name = args.positional();
-  if (!name) args.fail("expected an experiment name (see capek experiment --list)");
-  if (*name == "simulated-force") return simulated_force(args, command_line);
-  args.fail("unknown experiment '" + *name + "' (see capek experiment --list)");
-  return 2;
 }
 
 }  // namespace capek::cli

@@ -22,9 +22,11 @@ Commands:
       [--settings CELL.yaml]     hold a pose on the simulated cell → DIR/samples.csv + DIR/meta.json
                                  (SOURCE: smartpad, external, external-a, external-b, partner; released at T2)
   experiment --list              the experiments, one line each
-  experiment simulated-force --axis x|y|z [--force N] [--stiffness K] [--mode thesis|robust]
-      [--hold S] [--settings CONTROLLER.yaml] [--seed N] --out DIR
-                                 thesis 9.4 on the simulated cell → samples.csv, meta.json, summary.json
+  experiment NAME [--param KEY=VALUE ...] [--settings CONTROLLER.yaml] [--seed N] --out DIR
+                                 a thesis experiment on the simulated cell (jacobian-check, torque-model-error,
+                                 joint-step, simulated-force, real-force, brush-noise; defaults from
+                                 resources/experiments/NAME.yaml, a list as a,b,c) → DIR/samples.csv,
+                                 meta.json, summary.json, report.md; runs without asking (the command confirms)
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   help, --help                   this text

@@ -222,19 +222,35 @@ TEST(CliSim, BadArgumentsAndSettingsWriteNothing) {
   std::filesystem::remove(settings);
 }
 
-TEST(CliExperiment, ListsAndRunsSimulatedForce) {
+TEST(CliExperiment, ListNamesEveryExperimentOnALineEach) {
   const auto list = capek({"experiment", "--list"});
-  EXPECT_EQ(list.exit_code, 0);
-  EXPECT_NE(list.out.find("simulated-force"), std::string::npos);
+  EXPECT_EQ(list.exit_code, 0) << list.err;
+  const std::vector<std::string> names = {"jacobian-check",  "torque-model-error", "joint-step",
+                                          "simulated-force", "real-force",         "brush-noise"};
+  EXPECT_EQ(std::count(list.out.begin(), list.out.end(), '\n'), static_cast<long>(names.size())) << list.out;
+  std::size_t at = 0;
+  for (const auto& n : names) {
+    const std::size_t line = list.out.find(n + " ", at);
+    ASSERT_NE(line, std::string::npos) << n << " in\n" << list.out;
+    EXPECT_TRUE(line == 0 || list.out[line - 1] == '\n') << n;
+    at = line;
+  }
+}
+
+TEST(CliExperiment, RunsSimulatedForceWithParams) {
   const std::string out = temp_dir("sf");
-  const auto r = capek({"experiment", "simulated-force", "--axis", "z", "--mode", "robust", "--stiffness", "800",
-                        "--hold", "1.5", "--out", out});
+  const auto r = capek({"experiment", "simulated-force", "--param", "cases=robust-1000", "--param", "axes=z", "--param",
+                        "hold_s=1.5", "--seed", "3", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = JsonValue::parse(read_text_file(out + "/summary.json").value());
   ASSERT_TRUE(summary.has_value());
+  EXPECT_EQ(r.out, read_text_file(out + "/summary.json").value());
   EXPECT_TRUE((*summary)["completed"].as_bool());
-  ASSERT_EQ((*summary)["metrics"]["cases"][0]["steps"].size(), 4u);
-  EXPECT_NEAR((*summary)["metrics"]["cases"][0]["steps"][0]["deflection_m"].as_number(), 25.0 / 800, 0.002);
+  const JsonValue& c = (*summary)["metrics"]["cases"];
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0]["axis"].as_string(), "z");
+  ASSERT_EQ(c[0]["steps"].size(), 4u);
+  EXPECT_NEAR(c[0]["steps"][0]["deflection_m"].as_number(), 25.0 / 1000, 0.002);
   EXPECT_EQ((*summary)["drops"].as_number(), 0);
   const CsvTable t = read_csv_file(out + "/samples.csv");
   ASSERT_TRUE(t.ok()) << t.error;
@@ -242,18 +258,35 @@ TEST(CliExperiment, ListsAndRunsSimulatedForce) {
   const auto meta = JsonValue::parse(read_text_file(out + "/meta.json").value());
   ASSERT_TRUE(meta.has_value());
   EXPECT_EQ((*meta)["controller_mode"].as_string(), "robust");
+  EXPECT_EQ((*meta)["random_seed"].as_number(), 3);
+  EXPECT_EQ((*meta)["experiment"].as_string(), "simulated-force");
+  EXPECT_EQ((*meta)["parameters"]["hold_s"].as_number(), 1.5);
+  const std::string report = read_text_file(out + "/report.md").value_or("");
+  EXPECT_NE(report.find("# simulated-force (thesis 9.4)"), std::string::npos) << report;
+  EXPECT_NE(report.find("**Completed.**"), std::string::npos) << report;
   std::filesystem::remove_all(out);
 }
 
 TEST(CliExperiment, BadArgumentsNameTheArgument) {
-  const std::string out = temp_dir("sf_bad");
-  expect_usage_error({"experiment", "simulated-force", "--axis", "w", "--out", out}, "--axis");
-  expect_usage_error({"experiment", "simulated-force", "--axis", "x", "--force", "-3", "--out", out}, "--force");
-  expect_usage_error({"experiment", "simulated-force", "--axis", "x", "--mode", "fast", "--out", out}, "--mode");
-  expect_usage_error({"experiment", "simulated-force", "--axis", "x", "--stiffness", "0", "--out", out}, "--stiffness");
-  expect_usage_error({"experiment", "simulated-force", "--axis", "x"}, "--out");
+  const std::string out = temp_dir("exp_bad");
+  const std::string settings = out + "_controller.yaml";
+  {
+    std::ofstream f(settings);
+    f << "not: [a controller\n";
+  }
+  expect_usage_error({"experiment", "joint-step", "--param", "step_rad=3", "--out", out}, "--param: step_rad");
+  expect_usage_error({"experiment", "joint-step", "--param", "wobble=1", "--out", out}, "--param: wobble");
+  expect_usage_error({"experiment", "joint-step", "--param", "poses=P1,P9", "--out", out}, "P9");
+  expect_usage_error({"experiment", "joint-step", "--param", "step_rad", "--out", out}, "--param");
+  expect_usage_error({"experiment", "joint-step", "--param"}, "--param: missing value");
+  expect_usage_error({"experiment", "joint-step", "--seed", "x", "--out", out}, "--seed");
+  expect_usage_error({"experiment", "joint-step", "--settings", settings, "--out", out}, "--settings");
+  expect_usage_error({"experiment", "joint-step", "--bogus", "--out", out}, "--bogus");
+  expect_usage_error({"experiment", "joint-step"}, "--out");
   expect_usage_error({"experiment", "dance", "--out", out}, "dance");
+  expect_usage_error({"experiment", "--out", out}, "experiment name");
   EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(settings);
 }
 
 TEST(Cli, HelpListsTheCommands) {
