@@ -240,6 +240,9 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Rob
   if (!link.receive(ctx.state_)) return refuse("no state from the robot: " + link.last_error());
   if (ctx.state_.estop.any() || !ctx.state_.drives_active() || ctx.state_.safety != SafetyState::Normal)
     return refuse("a stop is latched (emergency stop or drives off): release and reset it first");
+  if (hooks.latched_stop)
+    if (const std::string why = hooks.latched_stop(); !why.empty())
+      return refuse("a stop is latched (" + why + "): acknowledge it first");
   const ControllerSettings settings = procedure.settings(params, base_settings);
   if (const auto problems = settings.validate(); !problems.empty()) return refuse("settings: " + problems.front());
   const JointVector start = procedure.start_pose(params);

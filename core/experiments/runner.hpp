@@ -68,7 +68,10 @@ struct ExperimentHooks {
   // the CLI passes one that accepts (its operator started it on purpose), the console its
   // confirmation dialog.
   std::function<bool(const std::string& plan)> confirm;
-  std::function<bool()> should_abort;                // polled every cycle: true → hold, output marked aborted
+  std::function<bool()> should_abort;  // polled every cycle: true → hold, output marked aborted
+  // A stop latched outside the link's state (the console's own loop, its supervisor): the reason,
+  // or empty. The runner itself checks the robot's e-stops, drives and safety state.
+  std::function<std::string()> latched_stop;
   std::function<void(const std::string&)> progress;  // phase by phase, for a panel or a log
 };
 

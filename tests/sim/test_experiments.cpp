@@ -251,6 +251,12 @@ TEST(Experiments, RefusesWhileAStopIsLatchedOrWithoutConfirmation) {
   EXPECT_TRUE(r->outcome.refused);
   EXPECT_NE(r->outcome.reason.find("stop is latched"), std::string::npos) << r->outcome.reason;
   EXPECT_FALSE(std::filesystem::exists(r->dir));
+  ExperimentHooks latched;
+  latched.latched_stop = [] { return std::string("software stop"); };
+  auto l = run("joint-step", {}, latched);
+  EXPECT_TRUE(l->outcome.refused);
+  EXPECT_NE(l->outcome.reason.find("software stop"), std::string::npos) << l->outcome.reason;
+  EXPECT_FALSE(std::filesystem::exists(l->dir));
   std::string asked;
   ExperimentHooks no;
   no.confirm = [&](const std::string& plan) {
