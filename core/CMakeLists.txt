@@ -45,7 +45,14 @@ add_library(capek_core STATIC
   control/admittance.cpp
   control/builtin_tools.cpp
   control/controller_settings.cpp
+  experiments/brush_noise.cpp
+  experiments/jacobian_check.cpp
+  experiments/joint_step.cpp
+  experiments/parameters.cpp
+  experiments/real_force.cpp
+  experiments/runner.cpp
   experiments/simulated_force.cpp
+  experiments/torque_model_error.cpp
   fri/fri_codec.cpp
   fri/fri_link.cpp
   fri/fri_state_map.cpp

@@ -22,11 +22,14 @@ Commands:
       [--settings CELL.yaml]     hold a pose on the simulated cell → DIR/samples.csv + DIR/meta.json
                                  (SOURCE: smartpad, external, external-a, external-b, partner; released at T2)
   experiment --list              the experiments, one line each
-  experiment simulated-force --axis x|y|z [--force N] [--stiffness K] [--mode thesis|robust]
-      [--hold S] [--settings CONTROLLER.yaml] [--seed N] [--robot HOST[:PORT] [--fri 1.15|2.7]] --out DIR
-                                 thesis 9.4 on the simulated cell → samples.csv, meta.json, summary.json
-                                 (--robot: over FRI to the controller HOST, FriLink bound to PORT [30200];
-                                 --fri-timeout-periods N: silence that ends the link [5])
+  experiment NAME [--param KEY=VALUE ...] [--settings CONTROLLER.yaml] [--seed N] --out DIR
+                                 a thesis experiment on the simulated cell (jacobian-check, torque-model-error,
+                                 joint-step, simulated-force, real-force, brush-noise; defaults from
+                                 resources/experiments/NAME.yaml, a list as a,b,c) → DIR/samples.csv,
+                                 meta.json, summary.json, report.md; runs without asking (the command confirms)
+      [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
+                                 over FRI to the controller HOST (FriLink bound to PORT [30200]) instead of
+                                 the embedded cell; the link ends after N silent periods [5]
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   help, --help                   this text

@@ -144,8 +144,9 @@ std::string temp_dir(const std::string& name) {
 // deflections and time constants within the cell's noise.
 TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
   const std::string embedded = temp_dir("embedded"), over_fri = temp_dir("fri");
-  const std::vector<std::string> common = {"experiment", "simulated-force", "--axis", "y", "--hold",
-                                           "1.5",        "--seed",          "5"};
+  const std::vector<std::string> common = {"experiment", "simulated-force", "--param", "axes=y",
+                                           "--param",    "hold_s=1.5",      "--param", "cases=robust-1000",
+                                           "--seed",     "5"};
   auto args = common;
   args.insert(args.end(), {"--out", embedded});
   const auto e = capek::testing::run_process(CAPEK_EXE, args);
@@ -167,15 +168,17 @@ TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
   const auto se = read_summary(embedded), sf = read_summary(over_fri);
   ASSERT_TRUE(se && sf);
   ASSERT_TRUE((*sf)["completed"].as_bool()) << f.out;
-  ASSERT_EQ((*se)["steps"].size(), 4u);
-  ASSERT_EQ((*sf)["steps"].size(), 4u);
+  const JsonValue& steps_e = (*se)["metrics"]["cases"][0]["steps"];
+  const JsonValue& steps_f = (*sf)["metrics"]["cases"][0]["steps"];
+  ASSERT_EQ(steps_e.size(), 4u);
+  ASSERT_EQ(steps_f.size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) {
-    SCOPED_TRACE((*se)["steps"][k]["step"].as_string());
+    SCOPED_TRACE(steps_e[k]["step"].as_string());
     // 25 N on 1000 N/m is 25 mm; the sensor noise moves the settled value by a few tenths.
-    EXPECT_NEAR((*sf)["steps"][k]["deflection_m"].as_number(), (*se)["steps"][k]["deflection_m"].as_number(), 1e-3);
+    EXPECT_NEAR(steps_f[k]["deflection_m"].as_number(), steps_e[k]["deflection_m"].as_number(), 1e-3);
     if (k % 2 == 0) {
-      const double te = (*se)["steps"][k]["time_constant_s"].as_number();
-      EXPECT_NEAR((*sf)["steps"][k]["time_constant_s"].as_number(), te, 0.2 * te);
+      const double te = steps_e[k]["time_constant_s"].as_number();
+      EXPECT_NEAR(steps_f[k]["time_constant_s"].as_number(), te, 0.2 * te);
     }
   }
   std::filesystem::remove_all(embedded);
@@ -191,8 +194,9 @@ TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
   ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
                                    "--fri", fri, "--tool", "flange", "--drop-replies-after", "2.5"});
   const auto f = capek::testing::run_process(
-      CAPEK_EXE, {"experiment", "simulated-force", "--axis", "x", "--hold", "2", "--robot",
-                  "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100", "--out", dir});
+      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--param", "hold_s=2", "--param",
+                  "cases=robust-1000", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri,
+                  "--fri-timeout-periods", "100", "--out", dir});
   EXPECT_EQ(f.exit_code, 1) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   const auto s = read_summary(dir);
@@ -214,7 +218,7 @@ TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
       {{"--robot", "127.0.0.1", "--fri-timeout-periods", "0"}, "--fri-timeout-periods"},
   };
   for (const auto& [extra, named] : cases) {
-    std::vector<std::string> args = {"experiment", "simulated-force", "--axis", "x", "--out", "/nonexistent/x"};
+    std::vector<std::string> args = {"experiment", "simulated-force", "--out", "/nonexistent/x"};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = capek::testing::run_process(CAPEK_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << r.err;
