@@ -100,6 +100,9 @@ std::string ControlLoop::last_move_refusal() const {
 void ControlLoop::request_stop() {
   stop_requested_ = true;
 }
+void ControlLoop::notify_link_lost() {
+  link_lost_ = true;
+}
 void ControlLoop::request_acknowledge() {
   acknowledge_requested_ = true;
 }
@@ -262,6 +265,7 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   }
   take_pending(state);
   if (stop_requested_.exchange(false)) supervisor_.software_stop();
+  if (link_lost_.exchange(false)) supervisor_.link_lost();
   estimate_wrench(state);
   supervisor_.check_state(state, wrench_);
   if (acknowledge_requested_.exchange(false)) {

@@ -46,7 +46,10 @@ class ControlLoop {
   void move_linear(const Pose& target, std::optional<double> delta = std::nullopt,
                    const CartesianTrajectory::Limits& limits = {});
   std::string last_move_refusal() const;
-  void request_stop();         // the software Stop: latched like any other stop
+  void request_stop();  // the software Stop: latched like any other stop
+  // The link ended (RobotLink::receive() returned false): latches LinkLost now, so the record, the
+  // console and the next session see it; a new session needs an acknowledge. Any thread.
+  void notify_link_lost();
   void request_acknowledge();  // taken at the next cycle, refused while a cause persists
   // Stopped at the joint-limit margin with nothing else wrong: moves the joints inside the margin
   // straight out of it (to margin + 1°, at a tenth of v_max, compliance off) while the stop stays
@@ -112,6 +115,7 @@ class ControlLoop {
   Pending pending_;
   std::atomic<bool> stop_requested_{false}, acknowledge_requested_{false}, trajectory_done_{true};
   std::atomic<bool> recovery_requested_{false}, recovering_flag_{false}, move_refused_{false};
+  std::atomic<bool> link_lost_{false};
   mutable std::mutex refusal_mutex_;
   std::string refusal_, move_refusal_;
 };

@@ -144,9 +144,8 @@ std::string temp_dir(const std::string& name) {
 // deflections and time constants within the cell's noise.
 TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
   const std::string embedded = temp_dir("embedded"), over_fri = temp_dir("fri");
-  const std::vector<std::string> common = {"experiment", "simulated-force", "--param", "axes=y",
-                                           "--param",    "hold_s=1.5",      "--param", "cases=robust-1000",
-                                           "--seed",     "5"};
+  const std::vector<std::string> common = {"experiment", "simulated-force", "--param",           "axes=y", "--param",
+                                           "hold_s=1.5", "--param",         "cases=robust-1000", "--seed", "5"};
   auto args = common;
   args.insert(args.end(), {"--out", embedded});
   const auto e = capek::testing::run_process(CAPEK_EXE, args);
@@ -194,9 +193,9 @@ TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
   ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
                                    "--fri", fri, "--tool", "flange", "--drop-replies-after", "2.5"});
   const auto f = capek::testing::run_process(
-      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--param", "hold_s=2", "--param",
-                  "cases=robust-1000", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri,
-                  "--fri-timeout-periods", "100", "--out", dir});
+      CAPEK_EXE,
+      {"experiment", "simulated-force", "--param", "axes=x", "--param", "hold_s=2", "--param", "cases=robust-1000",
+       "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100", "--out", dir});
   EXPECT_EQ(f.exit_code, 1) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   const auto s = read_summary(dir);

@@ -737,3 +737,24 @@ TEST(ControlLoopSettingsSwap, ConcurrentSubmissionsAreNeverSeenHalfApplied) {
 
 }  // namespace
 }  // namespace capek
+
+namespace capek {
+namespace {
+// The caller's receive() returned false: the loop latches LinkLost at once, holds, and resumes on a
+// new session only after an acknowledge.
+TEST(ControlLoopProperties, ALostLinkLatchesLinkLostUntilAcknowledged) {
+  ControlLoop loop(robot(), ControllerSettings{}, SupervisorSettings{}, brush_tool());
+  double t = 0;
+  loop.cycle(healthy(p3(), t));
+  loop.notify_link_lost();
+  loop.cycle(healthy(p3(), t += 0.01));
+  EXPECT_EQ(loop.supervisor().reason(), StopReason::LinkLost);
+  EXPECT_EQ(loop.sample().fault, static_cast<std::uint16_t>(StopReason::LinkLost));
+  for (int k = 0; k < 5; ++k) loop.cycle(healthy(p3(), t += 0.01));
+  EXPECT_TRUE(loop.supervisor().stopped()) << "a new session does not clear it by itself";
+  loop.request_acknowledge();
+  loop.cycle(healthy(p3(), t += 0.01));
+  EXPECT_FALSE(loop.supervisor().stopped()) << loop.last_acknowledge_refusal();
+}
+}  // namespace
+}  // namespace capek
