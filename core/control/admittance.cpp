@@ -26,9 +26,11 @@ Eigen::Matrix3d expm(const Eigen::Matrix3d& a) {
 // K = 500 N/m (the flange tool) still read as up to ~3.3 kN/m, even with the tool's inertia
 // compensated: a softer surface is recognised only when pressed on with a force reference.
 constexpr double kContactStiffness = 4000;
-// The softest surface the contact masses are ever designed for: the softest the issue names
-// (leather, 2 kN/m). A softer design would make a surface found by pressing, before K̂ has seen
-// enough motion, respond too fast if it is stiff; a stiffer one makes soft surfaces sluggish.
+// The softest surface the contact masses are ever designed for. Pressing finds a surface before
+// K̂ has seen enough motion to be trusted; designing then for a soft one makes a stiff one respond
+// too fast (20 kN/m at 0.01 m/s: 14 N peak for a 10 N reference with 2 kN/m here, 11.6 N with
+// 3 kN/m), designing for a stiff one makes soft ones sluggish (with 4 kN/m, 2 kN/m at a 1 ms period
+// was still 2.3 N short of the reference after 2.5 s).
 constexpr double kMinDesignStiffness = 3000;
 // The design stiffness is this much above the largest estimate (see the class comment).
 constexpr double kDesignMargin = 1.5;
@@ -132,7 +134,7 @@ void CartesianAdmittance::reset() {
 
 const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& p) {
   // The surface's stiffness along the motion: increments over kLag cycles (100 ms at 10 ms) are
-  // large enough against sensor noise; forgetting 0.9 per cycle keeps about 10 of them.
+  // large enough against sensor noise; forgetting 0.95 per cycle keeps about 20 of them.
   const Eigen::Vector3d force3 = f.head<3>();
   bool pushed_back = false;  // a surface pushes against the motion into it; a push drags along
   if (past_n_ == kLag) {

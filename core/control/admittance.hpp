@@ -29,7 +29,7 @@ struct AxisModel {
 // l = contact_lever_m), and the loop's delay bounds the bandwidth of any loop closed through it.
 // Each axis's mass is raised so that the coupled bandwidth √((K + K_s)/M) is max_bandwidth_rad_s,
 // damped critically, for the design stiffness K_s = 1.5 × the largest K̂ seen in this contact
-// (never below 2 kN/m, never above environment_stiffness_n_per_m). Designing for
+// (never below 3 kN/m, never above environment_stiffness_n_per_m). Designing for
 // a stiffer surface than the real one only lowers the real bandwidth, so the margin and the peak
 // hold can only err on the stable side; a stiffer surface met later raises K̂ and the mass with it.
 // Axes with a force reference become force controllers in contact: the spring is dropped
