@@ -28,6 +28,23 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   if (!procedure) args.fail("unknown experiment '" + *name + "' (see capek experiment --list)");
   std::vector<std::string> overrides;
   while (const auto p = args.value("--param")) overrides.push_back(*p);
+  // simulated-force keeps the controller issue's spelling: --axis, --force, --hold, and --mode with
+  // --stiffness as one case "MODE-K" (robust and 1000 N/m when only one of them is given).
+  if (*name == "simulated-force") {
+    if (const auto axis = args.value("--axis")) {
+      if (*axis != "x" && *axis != "y" && *axis != "z") args.fail("--axis: expected x, y or z, got '" + *axis + "'");
+      overrides.push_back("axes=" + *axis);
+    }
+    if (const auto f = args.value("--force")) overrides.push_back("force_n=" + *f);
+    if (const auto h = args.value("--hold")) overrides.push_back("hold_s=" + *h);
+    const auto mode = args.value("--mode");
+    const auto k = args.value("--stiffness");
+    if (mode && *mode != "thesis" && *mode != "robust")
+      args.fail("--mode: expected thesis or robust, got '" + *mode + "'");
+    if (k && (!parse_number(*k) || *parse_number(*k) <= 0))
+      args.fail("--stiffness: expected a positive stiffness in N/m, got '" + *k + "'");
+    if (mode || k) overrides.push_back("cases=" + mode.value_or("robust") + "-" + k.value_or("1000"));
+  }
   ControllerSettings settings;
   if (const auto file = args.value("--settings")) {
     auto loaded = load_controller_yaml_file(*file);

@@ -28,6 +28,8 @@ Commands:
                                  resources/experiments/NAME.yaml, a list as a,b,c) → DIR/samples.csv,
                                  meta.json, summary.json, report.md; runs without asking (the command confirms)
       [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
+  experiment simulated-force [--axis x|y|z] [--force N] [--stiffness K] [--mode thesis|robust] [--hold S] …
+                                 the same as --param axes=…, force_n=…, cases=MODE-K, hold_s=…
                                  over FRI to the controller HOST (FriLink bound to PORT [30200]) instead of
                                  the embedded cell; the link ends after N silent periods [5]
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses

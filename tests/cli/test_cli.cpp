@@ -267,6 +267,32 @@ TEST(CliExperiment, RunsSimulatedForceWithParams) {
   std::filesystem::remove_all(out);
 }
 
+// The controller issue's spelling of simulated-force (--axis, --force, --stiffness, --mode, --hold)
+// is the same run as its --param form.
+TEST(CliExperiment, SimulatedForceTakesTheControllerIssuesOptions) {
+  const std::string out = temp_dir("sf_options");
+  const auto r = capek({"experiment", "simulated-force", "--axis", "x", "--force", "10", "--stiffness", "500", "--mode",
+                        "robust", "--hold", "1.5", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = JsonValue::parse(read_text_file(out + "/summary.json").value());
+  ASSERT_TRUE(summary.has_value());
+  const JsonValue& c = (*summary)["metrics"]["cases"];
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0]["case"].as_string(), "robust-500");
+  EXPECT_EQ(c[0]["axis"].as_string(), "x");
+  EXPECT_NEAR(c[0]["steps"][0]["deflection_m"].as_number(), 10.0 / 500, 0.001);
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--axis", "w"}, {"--mode", "fast"}, {"--stiffness", "-5"}}) {
+    std::vector<std::string> args = {"experiment", "simulated-force", "--out", out + "_bad"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const auto e = capek(args);
+    EXPECT_EQ(e.exit_code, 2) << bad[0];
+    EXPECT_EQ(e.err.rfind("capek: experiment: " + bad[0] + ": ", 0), 0u) << e.err;
+    EXPECT_FALSE(std::filesystem::exists(out + "_bad"));
+  }
+  std::filesystem::remove_all(out);
+}
+
 TEST(CliExperiment, BadArgumentsNameTheArgument) {
   const std::string out = temp_dir("exp_bad");
   const std::string settings = out + "_controller.yaml";
