@@ -77,7 +77,17 @@ void CartesianAdmittance::configure(const ControllerSettings& s) {
   k_env_max_ = std::max(s.environment_stiffness_n_per_m, kContactStiffness);
   bandwidth_ = s.max_bandwidth_rad_s;
   approach_speed_ = s.approach_speed_m_s;
+  // The estimator and the contact timers count time, not cycles: the same at 1 ms as at 10 ms.
+  const int lag = std::clamp(static_cast<int>(std::lround(0.1 / s.period_s)), 1, kMaxLag);
+  if (lag != lag_ || s.period_s != period_) {
+    lag_ = lag;
+    past_n_ = past_i_ = 0;
+  }
   period_ = s.period_s;
+  forget_ = std::pow(0.95, s.period_s / 0.01);
+  sxx_floor_ = 1e-6 * 0.01 / s.period_s;  // the sums hold 0.01/T times as many increments
+  press_cycles_ = std::max(3, static_cast<int>(std::lround(0.03 / s.period_s)));
+  quiet_limit_ = std::max(20, static_cast<int>(std::lround(0.2 / s.period_s)));
   contact_on_n_ = s.contact_force_n;
   contact_off_n_ = 0.5 * s.contact_force_n;  // hysteresis: noise at the threshold must not chatter
   design_contact(contact_ ? k_design_ : k_env_max_);
@@ -133,22 +143,23 @@ void CartesianAdmittance::reset() {
 }
 
 const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& p) {
-  // The surface's stiffness along the motion: increments over kLag cycles (100 ms at 10 ms) are
-  // large enough against sensor noise; forgetting 0.95 per cycle keeps about 20 of them.
+  // The surface's stiffness along the motion: increments over 100 ms are large enough against
+  // sensor noise; forgetting 0.95 per 10 ms keeps about 0.2 s of them.
   const Eigen::Vector3d force3 = f.head<3>();
   bool pushed_back = false;  // a surface pushes against the motion into it; a push drags along
-  if (past_n_ == kLag) {
+  if (past_n_ == lag_) {
     const Eigen::Vector3d dx = p - past_x_[past_i_];
     pushed_back = force3.dot(dx) < 0;
     const Eigen::Vector3d df = force3 - past_f_[past_i_];
-    sxf_ = 0.95 * sxf_ + dx.dot(df);
-    sxx_ = 0.95 * sxx_ + dx.squaredNorm();
-    k_env_ = std::max(0.0, -sxf_ / (sxx_ + 1e-6));  // needs ~1 mm of motion: at rest noise must not read as a wall
+    sxf_ = forget_ * sxf_ + dx.dot(df);
+    sxx_ = forget_ * sxx_ + dx.squaredNorm();
+    k_env_ =
+        std::max(0.0, -sxf_ / (sxx_ + sxx_floor_));  // needs ~1 mm of motion: at rest noise must not read as a wall
   }
   past_x_[past_i_] = p;
   past_f_[past_i_] = force3;
-  past_i_ = (past_i_ + 1) % kLag;
-  past_n_ = std::min(past_n_ + 1, kLag);
+  past_i_ = (past_i_ + 1) % lag_;
+  past_n_ = std::min(past_n_ + 1, lag_);
   const double force = force3.norm();
   // Pressing with a force reference, the force it asks for appearing is the surface itself: no need
   // to wait for the stiffness estimate, which takes 100 ms of motion into it (the impact is over by then).
@@ -156,7 +167,7 @@ const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& 
   for (int i = 0; i < 3; ++i)
     pressing |= force_axis_[i] && f[i] * force_ref_[i] > contact_on_n_ * std::abs(force_ref_[i]);
   pressed_cycles_ = pressing ? pressed_cycles_ + 1 : 0;
-  const bool pressed = pressed_cycles_ >= 3;  // 30 ms at 10 ms: one noisy reading is not a surface
+  const bool pressed = pressed_cycles_ >= press_cycles_;  // 30 ms: one noisy reading is not a surface
   if (!contact_ && ((force > contact_on_n_ && k_env_ > kContactStiffness && pushed_back) || pressed)) {
     enter_contact();
   } else if (contact_ && kDesignMargin * k_env_ > 1.1 * k_design_ && k_design_ < k_env_max_) {
@@ -166,7 +177,7 @@ const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& 
   }
   // Leaving contact needs the force gone for 0.2 s: a bounce must not switch the fast mass back.
   quiet_cycles_ = force < contact_off_n_ ? quiet_cycles_ + 1 : 0;
-  if (contact_ && quiet_cycles_ > 20) leave_contact();
+  if (contact_ && quiet_cycles_ > quiet_limit_) leave_contact();
   for (int i = 0; i < 6; ++i) {
     const AxisModel& m = contact_ ? contact_model_[i] : free_[i];
     if (contact_ && force_axis_[i]) {

@@ -65,8 +65,13 @@ class CartesianAdmittance {
   bool contact_ = false;
   double k_design_ = 0;
   // Contact stiffness estimate: a ring of the last increments' endpoints, and forgetting sums.
-  static constexpr int kLag = 10;
-  std::array<Eigen::Vector3d, kLag> past_x_{}, past_f_{};
+  // Increments span 100 ms whatever the period: up to 100 cycles at 1 ms.
+  static constexpr int kMaxLag = 100;
+  std::array<Eigen::Vector3d, kMaxLag> past_x_{}, past_f_{};
+  int lag_ = 10;          // cycles in 100 ms
+  int press_cycles_ = 3;  // cycles in 30 ms
+  int quiet_limit_ = 20;  // cycles in 200 ms
+  double forget_ = 0.95, sxx_floor_ = 1e-6;
   int past_n_ = 0, past_i_ = 0;
   double sxf_ = 0, sxx_ = 0, k_env_ = 0;
   int quiet_cycles_ = 0, pressed_cycles_ = 0;

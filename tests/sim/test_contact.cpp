@@ -109,14 +109,21 @@ TEST(Contact, PressingWithTenNewtonsSettlesWithinHalfASecond) {
   // about 3 more: 60 ms in which the flange keeps coming).
   cases.emplace_back(surface(8000, 0.01), 0.01);
   cases.emplace_back(surface(20000, 0.01), 0.01);
+  // … and the cell at the faster periods FRI allows.
+  for (double t : {0.005, 0.002, 0.001}) {
+    CellSettings fast = CellSettings::builtin();
+    fast.period_s = t;
+    cases.emplace_back(fast, 0.02);
+  }
   for (const auto& [cs, approach] : cases) {
     s.approach_speed_m_s = approach;
     const PressResult p = press(cs, s, 10);
     std::printf(
-        "press 10 N on %.0f N/m at %.2f m/s: contact at %.2f s, settled %.2f s after, peak %.2f N, mean %.2f N, "
+        "press 10 N on %.0f N/m at %.2f m/s, T %.0f ms: contact at %.2f s, settled %.2f s after, peak %.2f N, mean "
+        "%.2f N, "
         "line %.2f N p2p\n",
-        1 / (1 / cs.bristle_stiffness_n_per_m + 1 / cs.shoe_stiffness_n_per_m), approach, p.contact_s, p.settled_s,
-        p.peak_n, p.mean_n, p.line_p2p_n);
+        1 / (1 / cs.bristle_stiffness_n_per_m + 1 / cs.shoe_stiffness_n_per_m), approach, 1e3 * cs.period_s,
+        p.contact_s, p.settled_s, p.peak_n, p.mean_n, p.line_p2p_n);
     ASSERT_TRUE(std::isfinite(p.contact_s)) << "never touched";
     EXPECT_EQ(p.fault, 0);
     EXPECT_LE(p.settled_s, 0.5);

@@ -84,20 +84,26 @@ TEST(ControlLoop, RobustModeIsTenTimesFasterThanTheThesisAtLowStiffness) {
   ControllerSettings s;
   s.mode = ComplianceMode::Robust;
   s.stiffness = {500, 500, 500, 50, 50, 50};
-  for (int axis = 0; axis < 3; ++axis) {
-    const ForceRun r = simulated_force(s, axis, 2);
-    ASSERT_TRUE(r.result.completed) << r.result.abort_reason;
-    for (const StepResult& step : r.result.steps) {
-      std::printf("robust mode K=500, axis %c, %s: deflection %.4f m (expected %.4f), τ63 %.3f s, overshoot %.1f %%\n",
-                  "xyz"[axis], step.step.c_str(), step.deflection_m, step.expected_m, step.time_constant_s,
-                  100 * step.overshoot);
-      EXPECT_NEAR(step.deflection_m, step.expected_m, 0.05 * std::abs(step.expected_m) + 0.001) << step.step;
-      EXPECT_LE(step.time_constant_s, 0.15) << "axis " << axis << " " << step.step;
-      EXPECT_LE(step.overshoot, 0.06) << "axis " << axis << " " << step.step;
-      EXPECT_TRUE(step.settled) << "axis " << axis << " " << step.step;
+  // At the default 10 ms and at the faster periods FRI allows.
+  for (double period : {0.01, 0.005, 0.002})
+    for (int axis = 0; axis < 3; ++axis) {
+      s.period_s = period;
+      SCOPED_TRACE("period " + std::to_string(period));
+      const ForceRun r = simulated_force(s, axis, 2);
+      ASSERT_TRUE(r.result.completed) << r.result.abort_reason;
+      for (const StepResult& step : r.result.steps) {
+        std::printf(
+            "robust mode K=500, T %.0f ms, axis %c, %s: deflection %.4f m (expected %.4f), τ63 %.3f s, overshoot %.1f "
+            "%%\n",
+            1e3 * period, "xyz"[axis], step.step.c_str(), step.deflection_m, step.expected_m, step.time_constant_s,
+            100 * step.overshoot);
+        EXPECT_NEAR(step.deflection_m, step.expected_m, 0.05 * std::abs(step.expected_m) + 0.001) << step.step;
+        EXPECT_LE(step.time_constant_s, 0.15) << "axis " << axis << " " << step.step;
+        EXPECT_LE(step.overshoot, 0.06) << "axis " << axis << " " << step.step;
+        EXPECT_TRUE(step.settled) << "axis " << axis << " " << step.step;
+      }
+      std::filesystem::remove_all(r.dir);
     }
-    std::filesystem::remove_all(r.dir);
-  }
 }
 
 // A straight-line move on the cell, compliance on (robust mode, brush tool): the measured flange
