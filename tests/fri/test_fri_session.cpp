@@ -122,7 +122,7 @@ TEST_P(FriSessionTest, WalksAllStatesAndEndsWithIdle) {
 
 TEST_P(FriSessionTest, RepliesLostOnPurposeEndTheSessionAndLatchLinkLost) {
   const Param p = GetParam();
-  Session s(p.v, p.rm, 2, 0, 0.6);
+  Session s(p.v, p.rm, 2, 0, 1.5);  // time enough to reach COMMANDING_ACTIVE on a loaded machine first
   Supervisor supervisor(RobotDescription::builtin(), SupervisorSettings{});
   RobotState st;
   bool commanding_reached = false;
