@@ -4,6 +4,7 @@ add_executable(capek
   main.cpp
   cli_args.cpp
   cmd_bench.cpp
+  cmd_calibrate.cpp
   cmd_experiment.cpp
   cmd_kinematics.cpp
   cmd_sim.cpp

@@ -30,6 +30,13 @@ Commands:
       [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
                                  over FRI to the controller HOST (FriLink bound to PORT [30200]) instead of
                                  the embedded cell; the link ends after N silent periods [5]
+  calibrate --tool NAME --out FILE [--poses N] [--brush off|on|both] [--baseline FILE]
+      [--flange-part FILE] [--mount none|flange|brush] [--seed N] [--robot HOST[:PORT] [--fri 1.15|2.7]]
+                                 payload calibration (mass, centre of mass, wrench offset, brush-on shift) on
+                                 the simulated cell (carrying --mount [brush]) or over FRI → the tool YAML in
+                                 FILE and FILE's stem + .report.md; --mount none (no tool) is the baseline run
+                                 and writes the baseline JSON, which --baseline subtracts (the arm's own error);
+                                 --flange-part (a tool file) splits the result into flange + brush_motor
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   help, --help                   this text
@@ -65,6 +72,7 @@ int main(int argc, char** argv) {
     if (command == "fk") return cmd_fk(args);
     if (command == "ik") return cmd_ik(args);
     if (command == "sim") return cmd_sim(args, std::vector<std::string>(argv, argv + argc));
+    if (command == "calibrate") return cmd_calibrate(args);
     if (command == "experiment") return cmd_experiment(args, std::vector<std::string>(argv, argv + argc));
     throw UsageError("unknown command '" + command + "' (see capek --help)");
   } catch (const UsageError& e) {

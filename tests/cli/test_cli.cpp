@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "control/tool.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "model/forward_kinematics.hpp"
 #include "process.hpp"
@@ -289,10 +290,84 @@ TEST(CliExperiment, BadArgumentsNameTheArgument) {
   std::filesystem::remove(settings);
 }
 
+// The calibration as the lab would run it on the simulated cell: the arm without a tool first (the
+// baseline: its model error), then the brush tool with the motor off and on, split into the parts.
+TEST(CliCalibrate, BaselineThenBrushRunGivesTheToolFileWithinOnePercent) {
+  const std::string dir = temp_dir("cal");
+  std::filesystem::create_directories(dir);
+  const auto base = capek({"calibrate", "--tool", "none", "--mount", "none", "--out", dir + "/base.json"});
+  ASSERT_EQ(base.exit_code, 0) << base.err;
+  const auto b = JsonValue::parse(read_text_file(dir + "/base.json").value_or(""));
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ((*b)["format"].as_string(), "capek-calibration-baseline");
+  EXPECT_EQ((*b)["poses"].size(), 8u);
+  EXPECT_LT(std::abs((*b)["mass_kg"].as_number()), 0.1);  // no tool: only the arm's error pulls
+  EXPECT_TRUE(std::filesystem::exists(dir + "/base.report.md"));
+
+  const std::string flange = std::string(CAPEK_SOURCE_DIR) + "/resources/tools/flange.yaml";
+  const auto r = capek({"calibrate", "--tool", "brush", "--brush", "both", "--baseline", dir + "/base.json",
+                        "--flange-part", flange, "--out", dir + "/brush.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const JsonValue summary = json(r.out);
+  EXPECT_TRUE(summary["completed"].as_bool());
+  EXPECT_LT(summary["condition"].as_number(), 30);
+  const auto tool = load_tool_yaml_file(dir + "/brush.yaml");
+  ASSERT_TRUE(tool.ok()) << tool.error_text();
+  std::printf("capek calibrate: total mass %.4f kg (true 2.991), condition %.2f, worst pose residual %.3f N\n",
+              tool.value->total_mass(), summary["condition"].as_number(),
+              summary["worst_residual_force_n"].as_number());
+  EXPECT_NEAR(tool.value->total_mass(), 2.991, 0.01 * 2.991);
+  ASSERT_EQ(tool.value->parts.size(), 2u);
+  EXPECT_EQ(tool.value->parts[0].name, "flange");
+  EXPECT_NEAR(tool.value->parts[0].mass_kg, 0.346, 1e-9);
+  EXPECT_EQ(tool.value->parts[1].name, "brush_motor");
+  EXPECT_GT(tool.value->brush_on_offset.head<3>().norm(), 0.05);  // the cell's motor shifts the wrench
+  const std::string report = read_text_file(dir + "/brush.report.md").value_or("");
+  for (const char* w :
+       {"**Completed.**", "condition number", "brush-on shift", "Residuals per pose", "The current tool file (brush)"})
+    EXPECT_NE(report.find(w), std::string::npos) << w << " in\n" << report;
+
+  // The baseline holds the arm's error at its own 8 poses only.
+  expect_usage_error(
+      {"calibrate", "--tool", "brush", "--poses", "10", "--baseline", dir + "/base.json", "--out", dir + "/other.yaml"},
+      "--baseline: recorded at 8 poses");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/other.yaml"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliCalibrate, BadArgumentsNameTheArgumentAndWriteNothing) {
+  const std::string dir = temp_dir("cal_bad");
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/t.yaml";
+  {
+    std::ofstream f(dir + "/junk.json");
+    f << "{\"format\": \"something else\"}";
+  }
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"calibrate", "--out", out}, "--tool"},
+      {{"calibrate", "--tool", "brush", "--poses", "3", "--out", out}, "--poses"},
+      {{"calibrate", "--tool", "brush", "--brush", "sideways", "--out", out}, "--brush"},
+      {{"calibrate", "--tool", "brush", "--mount", "none", "--brush", "on", "--out", out}, "--brush"},
+      {{"calibrate", "--tool", "brush", "--mount", "table", "--out", out}, "--mount"},
+      {{"calibrate", "--tool", "brush", "--baseline", dir + "/nowhere.json", "--out", out}, "--baseline"},
+      {{"calibrate", "--tool", "brush", "--baseline", dir + "/junk.json", "--out", out}, "--baseline"},
+      {{"calibrate", "--tool", "brush", "--flange-part", dir + "/nowhere.yaml", "--out", out}, "--flange-part"},
+      {{"calibrate", "--tool", "brush", "--fri", "2.7", "--out", out}, "--fri"},
+      {{"calibrate", "--tool", "brush", "--robot", "a:99999", "--out", out}, "--robot"},
+      {{"calibrate", "--tool", "brush", "--out", dir + "/nowhere/t.yaml"}, "--out"},
+      {{"calibrate", "--tool", "brush"}, "--out"},
+      {{"calibrate", "--tool", "brush", "--bogus", "--out", out}, "--bogus"},
+  };
+  for (const auto& [args, name] : cases) expect_usage_error(args, name);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, HelpListsTheCommands) {
   const auto r = capek({"--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* w : {"fk", "ik", "--batch", "sim", "--estop", "experiment", "simulated-force", "bench"})
+  for (const char* w :
+       {"fk", "ik", "--batch", "sim", "--estop", "experiment", "simulated-force", "calibrate", "--baseline", "bench"})
     EXPECT_NE(r.out.find(w), std::string::npos) << w;
 }
 

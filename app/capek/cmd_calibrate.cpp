@@ -1,0 +1,362 @@
+// capek calibrate --tool NAME …: the payload calibration (core/calibration) headless, on the
+// embedded simulated cell or over FRI. Writes the tool file (or, for a run without a tool, the
+// baseline file) and a report beside it; every argument is checked before anything moves.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "calibration/calibration_run.hpp"
+#include "commands.hpp"
+#include "config/named_poses.hpp"
+#include "control/builtin_tools.hpp"
+#include "control/controller_settings.hpp"
+#include "fri/fri_session.hpp"
+#include "fri/realtime.hpp"
+#include "sim/sim_link.hpp"
+#include "sim/simulated_cell.hpp"
+#include "util/json_value.hpp"
+#include "util/json_writer.hpp"
+#include "util/text_file.hpp"
+
+namespace capek::cli {
+namespace {
+
+// A run without a tool, kept for the runs with one (subtract_baseline): its fit and the poses it
+// was recorded at, since the arm's model error it holds is only valid at those poses.
+struct Baseline {
+  PayloadEstimate estimate;
+  std::vector<JointVector> poses;
+};
+
+// Eigen vectors as JSON arrays (index loop: no reliance on Eigen's iterators).
+template <class V>
+void numbers(JsonWriter& w, const V& v) {
+  w.begin_array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) w.value(static_cast<double>(v[i]));
+  w.end_array();
+}
+
+std::string baseline_json(const CalibrationRunResult& r, const CalibrationPoseSettings& s) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("format").value("capek-calibration-baseline");
+  w.key("version").value(1);
+  w.key("mass_kg").value(r.estimate.mass_kg);
+  numbers(w.key("first_moment_kgm"), r.estimate.first_moment);
+  numbers(w.key("offset"), r.estimate.offset);
+  w.key("condition").value(r.estimate.condition);
+  numbers(w.key("flange_point_m"), s.flange_point_m);
+  w.key("poses").begin_array();
+  for (const auto& q : r.poses) numbers(w, q);
+  w.end_array();
+  w.end_object();
+  return w.str() + "\n";
+}
+
+// Reads a baseline file back; false with the reason (naming the key) when it is not one.
+bool load_baseline(const std::string& path, Baseline& b, std::string* why) {
+  const auto text = read_text_file(path);
+  if (!text) {
+    *why = path + ": cannot be read";
+    return false;
+  }
+  std::string err;
+  const auto doc = JsonValue::parse(*text, &err);
+  if (!doc) {
+    *why = path + ": not JSON (" + err + ")";
+    return false;
+  }
+  if ((*doc)["format"].is_string() == false || (*doc)["format"].as_string() != "capek-calibration-baseline") {
+    *why = path + ": format: expected \"capek-calibration-baseline\" (written by capek calibrate --mount none)";
+    return false;
+  }
+  auto vec = [&](const char* key, std::size_t n, double* out) {
+    const JsonValue& v = (*doc)[key];
+    if (!v.is_array() || v.size() != n) return false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!v[i].is_number() || !std::isfinite(v[i].as_number())) return false;
+      out[i] = v[i].as_number();
+    }
+    return true;
+  };
+  b.estimate.ok = true;
+  if (!(*doc)["mass_kg"].is_number() || !std::isfinite((*doc)["mass_kg"].as_number())) {
+    *why = path + ": mass_kg: expected a number";
+    return false;
+  }
+  b.estimate.mass_kg = (*doc)["mass_kg"].as_number();
+  if (!vec("first_moment_kgm", 3, b.estimate.first_moment.data())) {
+    *why = path + ": first_moment_kgm: expected 3 numbers";
+    return false;
+  }
+  if (!vec("offset", 6, b.estimate.offset.data())) {
+    *why = path + ": offset: expected 6 numbers";
+    return false;
+  }
+  b.estimate.condition = (*doc)["condition"].is_number() ? (*doc)["condition"].as_number() : 0;
+  const JsonValue& poses = (*doc)["poses"];
+  if (!poses.is_array() || poses.size() == 0) {
+    *why = path + ": poses: expected a list of joint vectors";
+    return false;
+  }
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    JointVector q;
+    const JsonValue& p = poses[i];
+    bool good = p.is_array() && p.size() == kJoints;
+    for (int j = 0; good && j < kJoints; ++j) {
+      good = p[j].is_number() && std::isfinite(p[j].as_number());
+      if (good) q[j] = p[j].as_number();
+    }
+    if (!good) {
+      *why = path + ": poses[" + std::to_string(i) + "]: expected 7 numbers";
+      return false;
+    }
+    b.poses.push_back(q);
+  }
+  return true;
+}
+
+// Empty when the baseline was recorded at these poses, else why not.
+std::string poses_mismatch(const std::vector<JointVector>& baseline, const std::vector<JointVector>& planned) {
+  if (baseline.size() != planned.size())
+    return "recorded at " + std::to_string(baseline.size()) + " poses, this run plans " +
+           std::to_string(planned.size()) + " (--poses)";
+  for (std::size_t i = 0; i < planned.size(); ++i)
+    if ((baseline[i] - planned[i]).cwiseAbs().maxCoeff() > 1e-3)
+      return "recorded at other poses (pose " + std::to_string(i + 1) +
+             " differs): run the baseline from the same start pose with the same --poses";
+  return {};
+}
+
+std::string fmt(const char* f, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
+}
+// One snprintf for the whole vector (GCC 12's -Wrestrict misfires on "[" + std::string chains).
+std::string vec3(const Eigen::Vector3d& v, double scale = 1, const char* f = "%.4f") {
+  const std::string pattern = std::string("[") + f + ", " + f + ", " + f + "]";
+  char buf[128];
+  std::snprintf(buf, sizeof buf, pattern.c_str(), scale * v.x(), scale * v.y(), scale * v.z());
+  return buf;
+}
+
+std::string tool_lines(const ToolDescription& t) {
+  std::string s;
+  for (const auto& p : t.parts)
+    s += "| " + p.name + " | " + fmt("%.4f", p.mass_kg) + " | " + vec3(p.com_m, 1e3, "%.1f") + " |\n";
+  return s;
+}
+
+// The report beside the output: what was measured, how well, and the current tool file beside it.
+std::string report_md(const std::string& name, const CalibrationRunResult& r, const CalibrationRunSettings& s,
+                      const ToolDescription* result_tool, const ToolDescription* current, const std::string& link,
+                      const std::string& out) {
+  std::string md = "# Tool calibration: " + name + "\n\n";
+  md += "Link: " + link + ". Poses: " + std::to_string(r.poses.size()) + ", brush " +
+        (s.brush_off && s.brush_on ? "off and on"
+         : s.brush_on              ? "on"
+                                   : "off") +
+        (s.no_tool ? ", no tool (baseline run)" : "") +
+        (s.baseline ? ", baseline subtracted" : ", no baseline (the arm's model error stays in the result)") + ".\n\n";
+  if (!r.completed) {
+    md += "**Not completed:** " + r.error + "\n";
+    return md;
+  }
+  md += "**Completed.** Written: `" + out + "`.\n\n";
+  const PayloadEstimate& e = r.estimate;
+  md += "## Estimate\n\n";
+  md += "- mass: " + fmt("%.4f", e.mass_kg) + " kg\n";
+  md += "- centre of mass (flange frame): " + vec3(e.com_m, 1e3, "%.1f") + " mm\n";
+  md += "- wrench offset (flange frame): f " + vec3(e.offset.head<3>(), 1, "%.3f") + " N, m " +
+        vec3(e.offset.tail<3>(), 1, "%.4f") + " N·m\n";
+  md += "- condition number: " + fmt("%.2f", e.condition) + " (refused above " + fmt("%.0f", kMaxPayloadCondition) +
+        ")\n";
+  md += "- recordings repeated after a disturbance: " + std::to_string(r.repeats) + "\n";
+  if (r.brush_on_offset)
+    md += "- brush-on shift (flange frame): f " + vec3(r.brush_on_offset->head<3>(), 1, "%.3f") + " N, m " +
+          vec3(r.brush_on_offset->tail<3>(), 1, "%.4f") + " N·m\n";
+  md += "\n## Residuals per pose (after the fit)\n\n| pose | force [N] | moment [N·m] |\n|---|---|---|\n";
+  for (std::size_t i = 0; i < e.residual_force_n.size(); ++i)
+    md += "| " + std::to_string(i + 1) + " | " + fmt("%.3f", e.residual_force_n[i]) + " | " +
+          fmt("%.4f", i < e.residual_moment_nm.size() ? e.residual_moment_nm[i] : NAN) + " |\n";
+  if (result_tool) {
+    md += "\n## Tool file\n\n| part | mass [kg] | centre of mass [mm] |\n|---|---|---|\n" + tool_lines(*result_tool);
+    md +=
+        "| total | " + fmt("%.4f", result_tool->total_mass()) + " | " + vec3(result_tool->com(), 1e3, "%.1f") + " |\n";
+    if (current) {
+      md += "\n## The current tool file (" + current->name +
+            ")\n\n| part | mass [kg] | centre of mass [mm] |\n|---|---|---|\n" + tool_lines(*current);
+      md += "| total | " + fmt("%.4f", current->total_mass()) + " | " + vec3(current->com(), 1e3, "%.1f") + " |\n";
+      md += "\nbrush-on offset f " + vec3(current->brush_on_offset.head<3>(), 1, "%.3f") + " N; total mass change " +
+            fmt("%+.4f", result_tool->total_mass() - current->total_mass()) + " kg.\n";
+    }
+  }
+  return md;
+}
+
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  return static_cast<bool>(f);
+}
+
+}  // namespace
+
+int cmd_calibrate(Args& args) {
+  const auto name = args.value("--tool");
+  if (!name) args.fail("--tool NAME is required");
+  if (name->empty()) args.fail("--tool: expected a name");
+  CalibrationRunSettings s;
+  if (const auto n = args.integer("--poses", 6, 24)) s.poses.count = static_cast<int>(*n);
+  CellSettings cell_settings = CellSettings::builtin();
+  cell_settings.tool = ToolMount::Brush;
+  const auto mount = args.value("--mount");
+  if (mount) {
+    if (*mount == "none")
+      cell_settings.tool = ToolMount::None;
+    else if (*mount == "flange")
+      cell_settings.tool = ToolMount::Flange;
+    else if (*mount != "brush")
+      args.fail("--mount: expected none, flange or brush, got '" + *mount + "'");
+  }
+  s.no_tool = cell_settings.tool == ToolMount::None;
+  if (const auto brush = args.value("--brush")) {
+    if (*brush == "on") {
+      s.brush_off = false;
+      s.brush_on = true;
+    } else if (*brush == "both") {
+      s.brush_on = true;
+    } else if (*brush != "off") {
+      args.fail("--brush: expected off, on or both, got '" + *brush + "'");
+    }
+    if (s.brush_on && cell_settings.tool != ToolMount::Brush)
+      args.fail("--brush: the brush motor is not mounted (--mount " + std::string(to_string(cell_settings.tool)) + ")");
+  }
+  Baseline baseline;
+  bool have_baseline = false;
+  if (const auto file = args.value("--baseline")) {
+    if (s.no_tool) args.fail("--baseline: not with --mount none (that run makes the baseline)");
+    std::string why;
+    if (!load_baseline(*file, baseline, &why)) args.fail("--baseline: " + why);
+    have_baseline = true;
+    s.baseline = baseline.estimate;
+  }
+  ToolPartSpec flange_part;
+  bool have_flange = false;
+  if (const auto file = args.value("--flange-part")) {
+    if (s.no_tool) args.fail("--flange-part: not with --mount none");
+    const auto loaded = load_tool_yaml_file(*file);
+    if (!loaded.ok()) args.fail("--flange-part: " + loaded.errors.front().to_string());
+    const auto& parts = loaded.value->parts;
+    const auto it = std::find_if(parts.begin(), parts.end(), [](const ToolPartSpec& p) { return p.name == "flange"; });
+    if (it == parts.end() && parts.size() != 1) args.fail("--flange-part: " + *file + ": no part named 'flange'");
+    flange_part = it != parts.end() ? *it : parts.front();
+    have_flange = true;
+  }
+  if (const auto seed = args.integer("--seed", 0, (1LL << 53))) cell_settings.seed = static_cast<std::uint64_t>(*seed);
+  const auto robot_arg = args.value("--robot");
+  fri::Version fri_version = fri::Version::V1_15;
+  if (const auto v = args.value("--fri")) {
+    if (!robot_arg) args.fail("--fri: only with --robot");
+    if (*v == "2.7")
+      fri_version = fri::Version::V2_7;
+    else if (*v != "1.14" && *v != "1.15" && *v != "1.16")
+      args.fail("--fri: expected 1.14, 1.15, 1.16 or 2.7, got '" + *v + "'");
+  }
+  fri::FriLinkSettings fri_settings;
+  if (robot_arg) {
+    std::string why;
+    if (!fri::robot_link_settings(*robot_arg, fri_version, fri_settings, &why)) args.fail("--robot: " + why);
+  }
+  const auto out = args.value("--out");
+  if (!out) args.fail("--out FILE is required");
+  const std::filesystem::path out_path(*out);
+  const std::filesystem::path dir = out_path.has_parent_path() ? out_path.parent_path() : ".";
+  if (!std::filesystem::is_directory(dir)) args.fail("--out: directory '" + dir.string() + "' does not exist");
+  if (out_path.stem().empty()) args.fail("--out: expected a file name");
+  args.finish();
+  const std::string report_path = (dir / (out_path.stem().string() + ".report.md")).string();
+
+  const RobotDescription& robot = RobotDescription::builtin();
+  const JointVector start = named_pose("P3").value();  // the cell's rest above the shoe stand
+  std::string error;
+  // The baseline holds the arm's error at its own poses only: refuse a run that would plan others.
+  if (have_baseline && !robot_arg) {
+    const auto planned = calibration_poses(robot, s.poses, start, &error);
+    if (const std::string m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
+      args.fail("--baseline: " + m);
+  }
+
+  std::unique_ptr<SimulatedCell> cell;
+  std::unique_ptr<RobotLink> link;
+  if (robot_arg) {
+    fri_settings.expected_period_s = ControllerSettings{}.period_s;
+    fri_settings.realtime_priority = 80;
+    fri::try_realtime_priority(70);
+    auto fri_link = std::make_unique<fri::FriLink>(fri_settings);
+    if (!fri_link->start(&error)) throw std::runtime_error(error);
+    RobotState first;
+    if (!fri::hold_until_commanding(*fri_link, first, 60, &error)) throw std::runtime_error(error);
+    if (std::abs(fri_link->period_s() - ControllerSettings{}.period_s) > 1e-9)
+      throw std::runtime_error("the robot's period " + std::to_string(fri_link->period_s()) +
+                               " s differs from the controller's " + std::to_string(ControllerSettings{}.period_s) +
+                               " s");
+    if (have_baseline) {
+      const auto planned = calibration_poses(robot, s.poses, first.q_rad, &error);
+      if (const std::string m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
+        throw std::runtime_error("--baseline: " + m);
+    }
+    link = std::move(fri_link);
+  } else {
+    cell = SimulatedCell::create(robot, cell_settings, start, &error);
+    if (!cell) throw std::runtime_error(error);
+    link = std::make_unique<SimLink>(*cell, false);
+  }
+
+  CalibrationHooks hooks;
+  // The operator confirmed every move by typing the command; the console asks pose by pose.
+  hooks.confirm_move = [](int, const JointVector&) { return true; };
+  hooks.progress = [](const CalibrationProgress& p) {
+    std::fprintf(stderr, "pose %d/%d%s: %s\n", p.pose, p.poses, p.brush_on ? " (brush on)" : "", p.phase);
+  };
+  const CalibrationRunResult r = run_calibration(*link, robot, s, hooks);
+  const ToolDescription* current = builtin_tool(*name);
+  const bool have_tool = r.completed && !s.no_tool;
+  const ToolDescription tool =
+      have_tool ? calibrated_tool(*name, r, have_flange ? std::optional<ToolPartSpec>(flange_part) : std::nullopt)
+                : ToolDescription::none();
+  write_file(report_path, report_md(*name, r, s, have_tool ? &tool : nullptr, current, link->description(), *out));
+  if (!r.completed) {
+    std::fprintf(stderr, "capek: calibrate: %s (report: %s)\n", r.error.c_str(), report_path.c_str());
+    return 1;
+  }
+  const std::string text = s.no_tool
+                               ? baseline_json(r, s.poses)
+                               : tool_yaml(tool, "Calibrated by capek calibrate on " + link->description() + " (" +
+                                                     std::to_string(r.poses.size()) + " poses, condition " +
+                                                     fmt("%.2f", r.estimate.condition) + ")");
+  if (!write_file(*out, text)) throw std::runtime_error("cannot write " + *out);
+  double worst = 0;
+  for (double v : r.estimate.residual_force_n) worst = std::max(worst, v);
+  JsonWriter w;
+  w.begin_object();
+  w.key("completed").value(true);
+  w.key("baseline_run").value(s.no_tool);
+  w.key("mass_kg").value(r.estimate.mass_kg);
+  numbers(w.key("com_m"), r.estimate.com_m);
+  w.key("condition").value(r.estimate.condition);
+  w.key("worst_residual_force_n").value(worst);
+  w.key("repeats").value(r.repeats);
+  if (r.brush_on_offset) numbers(w.key("brush_on_offset"), *r.brush_on_offset);
+  w.key("out").value(*out);
+  w.key("report").value(report_path);
+  w.end_object();
+  std::printf("%s\n", w.str().c_str());
+  return 0;
+}
+
+}  // namespace capek::cli
