@@ -42,6 +42,8 @@ add_subdirectory(core)
 if(CAPEK_BUILD_CONSOLE)
   add_subdirectory(translations)
   add_subdirectory(widgets)
+  # Report plots (PNG, offscreen): Qt5 Gui only, the decimation from widgets/' capek_plot_math.
+  add_subdirectory(report)
 endif()
 add_subdirectory(app)
 

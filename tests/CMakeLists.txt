@@ -103,6 +103,15 @@ if(CAPEK_BUILD_CONSOLE)
   endif()
 endif()
 
+# The report's PNG plots (report/): the renderer offscreen, and capek experiment's PNGs decoded.
+if(TARGET capek_report)
+  add_executable(capek_report_tests report/test_report.cpp)
+  target_link_libraries(capek_report_tests PRIVATE capek_report capek_test_support GTest::gtest_main)
+  target_compile_definitions(capek_report_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>")
+  add_dependencies(capek_report_tests capek)
+  gtest_discover_tests(capek_report_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
+
 # capek-console's command line as a user meets it: no display needed, one-line errors, exit 2.
 if(CAPEK_BUILD_CONSOLE)
   function(capek_console_cli_test name regex)

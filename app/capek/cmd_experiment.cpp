@@ -12,6 +12,9 @@
 #include "sim/simulated_cell.hpp"
 #include "util/json_writer.hpp"
 #include "util/text_file.hpp"
+#ifdef CAPEK_HAVE_REPORT
+#include "report_plots.hpp"
+#endif
 
 namespace capek::cli {
 
@@ -57,6 +60,7 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   }
   const auto out = args.value("--out");
   if (!out) args.fail("--out DIR is required");
+  const bool plots = !args.flag("--no-plots");
   args.finish();
   std::string error;
   const auto params = experiment_params(*procedure, overrides, &error);
@@ -98,10 +102,16 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   ExperimentHooks hooks;
   // The operator confirmed by typing the command; the console passes its confirmation dialog.
   hooks.confirm = [](const std::string&) { return true; };
+#ifdef CAPEK_HAVE_REPORT
+  if (plots) hooks.render_plots = report::render_plots;
+#else
+  (void)plots;  // built without Qt: report.md says no plots were rendered
+#endif
   const ExperimentOutcome r =
       run_experiment(*procedure, *params, *link, cell.get(), robot, settings, tool, *out, meta, hooks);
   if (r.refused) throw std::runtime_error("refused: " + r.reason);
   std::printf("%s", read_text_file(*out + "/summary.json").value_or("{}\n").c_str());
+  if (!r.plot_error.empty()) std::fprintf(stderr, "capek: experiment: plots: %s\n", r.plot_error.c_str());
   if (r.aborted) std::fprintf(stderr, "capek: experiment: aborted: %s\n", r.reason.c_str());
   return r.completed ? 0 : 1;
 }

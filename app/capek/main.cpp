@@ -27,6 +27,7 @@ Commands:
                                  joint-step, simulated-force, real-force, brush-noise; defaults from
                                  resources/experiments/NAME.yaml, a list as a,b,c) → DIR/samples.csv,
                                  meta.json, summary.json, report.md; runs without asking (the command confirms)
+      [--no-plots]               without the report's PNG plots (DIR/*.png, drawn offscreen, linked from report.md)
       [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
                                  over FRI to the controller HOST (FriLink bound to PORT [30200]) instead of
                                  the embedded cell; the link ends after N silent periods [5]

@@ -1,5 +1,6 @@
 // Thesis 9.6: the brush motor on at P5 — the noise it puts into the measured wrench and the
 // offset it shifts — then the brush on the shoe, where the slow z axis did not follow.
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/spectrum.hpp"
@@ -124,6 +125,38 @@ class BrushNoise : public Procedure {
         report.push_back({"on the shoe: contact force (simulated cell)", fmt(mean(contact_force_), "N"), "—"});
     }
     js.end_object();
+  }
+
+  // Figure 9.6: f_x, f_y, f_z around the motor switching on, and their spectrum while it runs.
+  std::vector<PlotSpec> plots(const ExperimentContext& ctx) const override {
+    const double t_switch = t_begin_ + on_, t_on = t_switch + ctx.params().number("spinup_s"), t_off = t_begin_ + off_;
+    PlotSpec time{"brush_noise_force.png",
+                  "9.6: flange force around the brush motor switching on (P5)",
+                  "t − t_motor_on [s]",
+                  "force [N]",
+                  {},
+                  0,
+                  {},
+                  {}};
+    PlotSpec spectrum{"brush_noise_spectrum.png",
+                      "9.6: spectrum of the flange force, motor on",
+                      "f [Hz]",
+                      "amplitude [N]",
+                      PlotSpec::Kind::Spectrum,
+                      0,
+                      {},
+                      {}};
+    for (int a = 0; a < 3; ++a) {
+      const std::string c = std::string("f") + "xyz"[a] + "_n", label = std::string("f_") + "xyz"[a];
+      PlotSeries s = column_series(label, c, t_switch - 1, std::min(t_switch + 2, t_off));
+      s.x_origin = t_switch;
+      time.series.push_back(s);
+      if (noise_done_) spectrum.series.push_back(column_series(label, c, t_on, t_off));
+    }
+    spectrum.references = {{"thesis: 24.6 Hz", 24.6, true}};
+    std::vector<PlotSpec> out{time};
+    if (noise_done_) out.push_back(spectrum);
+    return out;
   }
 
  private:

@@ -76,6 +76,7 @@ class JacobianCheck : public Procedure {
       js.begin_object().key("axis").value(std::string(1, "xyz"[l.axis])).key("xd_m").value(l.xd_m);
       js.key("measured_m").numbers(measured).key("computed_m").numbers(computed);
       js.key("error_m").value(error).key("relative_error").value(error / std::abs(l.xd_m)).end_object();
+      errors_.push_back({l.axis, std::abs(l.xd_m), error});
       report.push_back({std::string("|x_d| = ") + fmt(std::abs(l.xd_m), "m") + " along " + "xyz"[l.axis] +
                             ": error of the measured deflection",
                         fmt(1e3 * error, "mm"), "good enough; grows with |x_d|"});
@@ -85,8 +86,53 @@ class JacobianCheck : public Procedure {
     report.push_back({"worst error", fmt(1e3 * worst, "mm"), "Jacobian conversion error 0.1 mm (9.4)"});
   }
 
+  // Figure 9.1: the error against |x_d| per axis; and the deflections in time, commanded and made.
+  std::vector<PlotSpec> plots(const ExperimentContext&) const override {
+    PlotSpec error{"jacobian_error.png",
+                   "9.1: error of the measured deflection vs |x_d|",
+                   "|x_d| [mm]",
+                   "error [mm]",
+                   {},
+                   0,
+                   {},
+                   {}};
+    for (int axis = 0; axis < 3; ++axis) {
+      PlotSeries s;
+      s.label = std::string("along ") + "xyz"[axis];
+      s.markers = true;
+      for (const auto& e : errors_)
+        if (e.axis == axis) {
+          s.xs.push_back(1e3 * e.xd_abs_m);
+          s.ys.push_back(1e3 * e.error_m);
+        }
+      if (!s.xs.empty()) error.series.push_back(s);
+    }
+    error.references = {{"thesis: J conversion error 0.1 mm", 0.1, false}};
+    PlotSpec time{"jacobian_deflection.png",
+                  "9.1: deflection x_d commanded and measured",
+                  "t [s]",
+                  "deflection [mm]",
+                  {},
+                  0,
+                  {},
+                  {}};
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::string a(1, "xyz"[axis]);
+      time.series.push_back(column_series("x_d," + a + " commanded", "xd" + a + "_m", -INFINITY, INFINITY, 1e3));
+      PlotSeries m = column_series("p" + a + " − r" + a + " measured", "p" + a + "_m", -INFINITY, INFINITY, 1e3);
+      m.y_minus = "r" + a + "_m";
+      time.series.push_back(m);
+    }
+    return {error, time};
+  }
+
  private:
+  struct Error {
+    int axis;
+    double xd_abs_m, error_m;
+  };
   std::vector<Level> levels_;
+  std::vector<Error> errors_;  // evaluate()'s, for the plot
 };
 
 }  // namespace

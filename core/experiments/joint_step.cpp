@@ -121,6 +121,38 @@ class JointStep : public Procedure {
     report.push_back({"largest difference P1/P2", fmt(diff, "rad"), "the response depends on the pose"});
   }
 
+  // Figure 9.3: per pose the measured joint against its command, then the poses overlaid.
+  std::vector<PlotSpec> plots(const ExperimentContext& ctx) const override {
+    const Params& p = ctx.params();
+    const int j = static_cast<int>(p.number("joint"));
+    const std::string jn = std::to_string(j), lead = "t − t_step [s]", dq = "Δq" + jn + " from the pose [mrad]";
+    const double t_lead = p.number("lead_s"), len = p.number("record_s");
+    std::vector<PlotSpec> out;
+    PlotSpec both{
+        "joint_step_poses.png", "9.3: joint " + jn + " step response, poses compared", lead, dq, {}, 0, {}, {}};
+    for (const auto& s : steps_) {
+      if (!std::isfinite(s.t_step)) continue;
+      const double q0 = pose_or_throw(s.pose)[j - 1];
+      auto series = [&](const std::string& label, const std::string& column) {
+        PlotSeries c = column_series(label, column, s.t_step - t_lead, s.t_step + len, 1e3);
+        c.x_origin = s.t_step;
+        c.y_origin = q0;
+        return c;
+      };
+      PlotSpec one{"joint_step_" + s.pose + ".png", "9.3: joint " + jn + " step at " + s.pose, lead, dq, {}, 0, {}, {}};
+      one.series = {series("q_c" + jn + " commanded", "qc" + jn + "_rad"),
+                    series("q" + jn + " measured", "q" + jn + "_rad")};
+      one.references = {{"step " + fmt(1e3 * p.number("step_rad"), "mrad"), 1e3 * p.number("step_rad"), false}};
+      out.push_back(one);
+      both.series.push_back(series("q" + jn + " at " + s.pose, "q" + jn + "_rad"));
+    }
+    if (both.series.size() > 1) {
+      both.references = out.front().references;
+      out.push_back(both);
+    }
+    return out;
+  }
+
  private:
   std::vector<PoseStep> steps_;
 };

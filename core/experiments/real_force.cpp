@@ -93,6 +93,29 @@ class RealForce : public Procedure {
     js.end_array();
   }
 
+  // Figure 9.5: the wrench the controller used, and the deflection it computed beside the one measured.
+  std::vector<PlotSpec> plots(const ExperimentContext&) const override {
+    PlotSpec wrench{"real_force_wrench.png",
+                    "9.5: the pushes: flange force (tool-compensated)",
+                    "t [s]",
+                    "force [N]",
+                    {},
+                    0,
+                    {},
+                    {}};
+    PlotSpec deflection{
+        "real_force_deflection.png", "9.5: deflection following the pushes", "t [s]", "deflection [mm]", {}, 0, {}, {}};
+    for (int a = 0; a < 3; ++a) {
+      const std::string x(1, "xyz"[a]);
+      wrench.series.push_back(column_series("f_" + x, "fc" + x + "_n", -INFINITY, INFINITY));
+      deflection.series.push_back(column_series("x_d," + x + " computed", "xd" + x + "_m", -INFINITY, INFINITY, 1e3));
+      PlotSeries m = column_series("p" + x + " − r" + x + " measured", "p" + x + "_m", -INFINITY, INFINITY, 1e3);
+      m.y_minus = "r" + x + "_m";
+      deflection.series.push_back(m);
+    }
+    return {wrench, deflection};
+  }
+
  private:
   std::vector<Push> pushes_;
 };

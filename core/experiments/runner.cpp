@@ -24,8 +24,10 @@ std::string md_escape(std::string s) {
   return s;
 }
 
+// `plots`: each written file with its title.
 std::string report_md(const Procedure& p, const Params& params, const ExperimentOutcome& o,
-                      const std::vector<ReportRow>& rows) {
+                      const std::vector<ReportRow>& rows,
+                      const std::vector<std::pair<std::string, std::string>>& plots) {
   std::string s = "# " + p.name() + " (thesis " + p.thesis_section() + ")\n\n" + p.summary() + "\n\n";
   if (o.completed)
     s += "**Completed.**\n\n";
@@ -41,8 +43,14 @@ std::string report_md(const Procedure& p, const Params& params, const Experiment
   s += "\n## Results beside the thesis\n\n| metric | this run | thesis |\n|---|---|---|\n";
   for (const auto& r : rows)
     s += "| " + md_escape(r.metric) + " | " + md_escape(r.measured) + " | " + md_escape(r.thesis) + " |\n";
-  s += "\nThe record: samples.csv (shared/docs/sample-format.md) and meta.json beside this file; the metrics as "
-       "numbers in summary.json. Plots are not rendered yet (they need the console's chart code).\n";
+  s += "\n## Plots\n\n";
+  for (const auto& [file, title] : plots) s += "![" + title + "](" + file + ")\n\n";
+  if (!o.plot_error.empty())
+    s += "Some plots could not be drawn: " + o.plot_error + ".\n\n";
+  else if (plots.empty())
+    s += "No plots were rendered for this run.\n\n";
+  s += "The record: samples.csv (shared/docs/sample-format.md) and meta.json beside this file; the metrics as "
+       "numbers in summary.json.\n";
   return s;
 }
 
@@ -310,7 +318,16 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Rob
   procedure.evaluate(ctx, j, rows);
   j.end_object().end_object();
   write_text_file_atomically(out_dir + "/summary.json", j.str() + "\n", &error);
-  write_text_file_atomically(out_dir + "/report.md", report_md(procedure, params, out, rows), &error);
+  std::vector<std::pair<std::string, std::string>> linked;
+  if (hooks.render_plots) {
+    ctx.progress("plots");
+    const std::vector<PlotSpec> specs = procedure.plots(ctx);
+    out.plots = hooks.render_plots(out_dir, specs, &out.plot_error);
+    for (const auto& file : out.plots)
+      for (const auto& spec : specs)
+        if (spec.file == file) linked.emplace_back(file, spec.title);
+  }
+  write_text_file_atomically(out_dir + "/report.md", report_md(procedure, params, out, rows, linked), &error);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "control/controller_settings.hpp"
 #include "control/tool.hpp"
 #include "experiments/parameters.hpp"
+#include "experiments/plot_spec.hpp"
 #include "link/robot_link.hpp"
 #include "loop/control_loop.hpp"
 #include "model/robot_description.hpp"
@@ -49,6 +50,9 @@ class Procedure {
   // Metrics from what was recorded, which may be cut short: members of the open JSON object
   // `metrics`, and the rows of report.md.
   virtual void evaluate(const ExperimentContext& ctx, JsonWriter& metrics, std::vector<ReportRow>& report) = 0;
+  // The report's figures (the thesis's), asked after evaluate(): samples.csv columns over the
+  // windows this run used, metrics as points or reference lines. Only what was recorded.
+  virtual std::vector<PlotSpec> plots(const ExperimentContext&) const { return {}; }
 };
 
 // The registry: every procedure, in thesis order.
@@ -73,6 +77,12 @@ struct ExperimentHooks {
   // or empty. The runner itself checks the robot's e-stops, drives and safety state.
   std::function<std::string()> latched_stop;
   std::function<void(const std::string&)> progress;  // phase by phase, for a panel or a log
+  // Draws the procedure's plots into out_dir once samples.csv and summary.json are written
+  // (report/: capek::report::render_plots); returns the files written, which report.md links, and
+  // sets *error when some could not be drawn. Unset: no plots (the core cannot draw).
+  std::function<std::vector<std::string>(const std::string& out_dir, const std::vector<PlotSpec>& plots,
+                                         std::string* error)>
+      render_plots;
 };
 
 struct ExperimentOutcome {
@@ -81,6 +91,8 @@ struct ExperimentOutcome {
   bool aborted = false;
   std::string reason;  // why refused or aborted
   std::uint64_t samples = 0, drops = 0;
+  std::vector<std::string> plots;  // the PNG files written in out_dir
+  std::string plot_error;          // why some plots are missing, or empty
 };
 
 // The common run: refuses while a stop is latched or without confirmation; records every cycle

@@ -1,5 +1,6 @@
 #include "experiments/simulated_force.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/step_metrics.hpp"
@@ -187,6 +188,41 @@ class SimulatedForce : public Procedure {
   }
 
   const std::vector<ForceCase>& cases() const { return cases_; }
+
+  // Figure 9.4: per axis, the measured deflection of every case against the time since its start,
+  // with ±F/K for each stiffness.
+  std::vector<PlotSpec> plots(const ExperimentContext& ctx) const override {
+    const SimulatedForceParams p = fixed_ ? fixed_params_ : force_params(ctx.params());
+    const double len = p.lead_in_s + 4 * p.hold_s;
+    std::vector<PlotSpec> out;
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::string a(1, "xyz"[axis]);
+      PlotSpec spec{"simulated_force_" + a + ".png",
+                    "9.4: deflection along " + a + " under ±" + fmt(p.force_n, "N") + " simulated, per case",
+                    "t − case start [s]",
+                    "p" + a + " − r" + a + " [mm]",
+                    {},
+                    0,
+                    {},
+                    {}};
+      std::vector<double> stiffnesses;
+      for (const auto& c : cases_) {
+        if (c.axis != axis) continue;
+        PlotSeries s = column_series(c.name, "p" + a + "_m", c.t_start, c.t_start + len, 1e3);
+        s.y_minus = "r" + a + "_m";
+        s.x_origin = c.t_start;
+        spec.series.push_back(s);
+        const double k = c.settings.stiffness[axis];
+        if (std::find(stiffnesses.begin(), stiffnesses.end(), k) == stiffnesses.end()) stiffnesses.push_back(k);
+      }
+      for (double k : stiffnesses) {
+        spec.references.push_back({"+F/K, K = " + fmt(k, "N/m"), 1e3 * p.force_n / k, false});
+        spec.references.push_back({"−F/K, K = " + fmt(k, "N/m"), -1e3 * p.force_n / k, false});
+      }
+      if (!spec.series.empty()) out.push_back(spec);
+    }
+    return out;
+  }
 
  private:
   static SimulatedForceParams force_params(const Params& p) {

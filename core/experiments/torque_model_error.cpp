@@ -1,4 +1,5 @@
 // Thesis 9.2: the unloaded robot runs trajectory T1; τ_ext should be 0 and is not (model errors).
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/spectrum.hpp"
@@ -94,7 +95,38 @@ class TorqueModelError : public Procedure {
     js.key("rests").value(rests).key("moves").value(moves);
   }
 
+  // Figure 9.2: τ_ext of every joint over T1, and its spectrum over the longest motion.
+  std::vector<PlotSpec> plots(const ExperimentContext& ctx) const override {
+    PlotSpec time{
+        "torque_model_tau_ext.png", "9.2: τ_ext per joint along T1 (no tool)", "t [s]", "τ_ext [N·m]", {}, 0, {}, {}};
+    PlotSpec spectrum{"torque_model_spectrum.png",
+                      "9.2: spectrum of τ_ext during the longest motion",
+                      "f [Hz]",
+                      "amplitude [N·m]",
+                      PlotSpec::Kind::Spectrum,
+                      std::min(60.0, 0.5 / ctx.period_s()),
+                      {},
+                      {}};
+    const Window longest = longest_window();
+    for (int j = 1; j <= kJoints; ++j) {
+      const std::string c = "tau_ext" + std::to_string(j) + "_nm", label = "τ_ext" + std::to_string(j);
+      time.series.push_back(column_series(label, c, -INFINITY, INFINITY));
+      if (longest.t1 > longest.t0) spectrum.series.push_back(column_series(label, c, longest.t0, longest.t1));
+    }
+    spectrum.references = {{"thesis: 8 Hz", 8, true}, {"thesis: 17 Hz", 17, true}};
+    std::vector<PlotSpec> out{time};
+    if (!spectrum.series.empty()) out.push_back(spectrum);
+    return out;
+  }
+
  private:
+  // The motion evaluate() takes the spectrum of: the longest.
+  Window longest_window() const {
+    Window best{false, 0, 0};
+    for (const auto& w : windows_)
+      if (!w.rest && w.t1 - w.t0 > best.t1 - best.t0) best = w;
+    return best;
+  }
   static JointVector waypoint(const Params& p, std::size_t i) {
     JointVector q;
     for (int j = 0; j < kJoints; ++j) q[j] = p.numbers("waypoints_rad")[7 * i + j];

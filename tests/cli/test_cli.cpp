@@ -267,6 +267,18 @@ TEST(CliExperiment, RunsSimulatedForceWithParams) {
   std::filesystem::remove_all(out);
 }
 
+TEST(CliExperiment, NoPlotsWritesNoPngAndSaysSo) {
+  const std::string out = temp_dir("np");
+  const auto r =
+      capek({"experiment", "joint-step", "--param", "poses=P1", "--param", "record_s=0.3", "--no-plots", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& e : std::filesystem::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".png") << e.path();
+  const std::string report = read_text_file(out + "/report.md").value_or("");
+  EXPECT_NE(report.find("## Plots\n\nNo plots were rendered for this run."), std::string::npos) << report;
+  EXPECT_EQ(report.find("!["), std::string::npos) << report;
+  std::filesystem::remove_all(out);
+}
+
 TEST(CliExperiment, BadArgumentsNameTheArgument) {
   const std::string out = temp_dir("exp_bad");
   const std::string settings = out + "_controller.yaml";
@@ -282,6 +294,7 @@ TEST(CliExperiment, BadArgumentsNameTheArgument) {
   expect_usage_error({"experiment", "joint-step", "--seed", "x", "--out", out}, "--seed");
   expect_usage_error({"experiment", "joint-step", "--settings", settings, "--out", out}, "--settings");
   expect_usage_error({"experiment", "joint-step", "--bogus", "--out", out}, "--bogus");
+  expect_usage_error({"experiment", "joint-step", "--no-plots=1", "--out", out}, "--no-plots");
   expect_usage_error({"experiment", "joint-step"}, "--out");
   expect_usage_error({"experiment", "dance", "--out", out}, "dance");
   expect_usage_error({"experiment", "--out", out}, "experiment name");
