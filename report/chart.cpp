@@ -85,6 +85,11 @@ QImage render_chart(const Chart& chart, QRect* plot_area) {
   if (xr.hi - xr.lo <= 0) xr = {xr.lo - 0.5, xr.hi + 0.5};
   if (yr.hi - yr.lo <= 0)
     yr = {yr.lo - std::max(0.5, std::abs(yr.lo) * 0.1), yr.hi + std::max(0.5, std::abs(yr.hi) * 0.1)};
+  // Markers at the ends would be cut in half by the frame: room for them.
+  if (std::any_of(chart.series.begin(), chart.series.end(), [](const ChartSeries& s) { return s.markers; })) {
+    const double xpad = 0.03 * (xr.hi - xr.lo);
+    xr = {xr.lo - xpad, xr.hi + xpad};
+  }
   const double pad = 0.06 * (yr.hi - yr.lo);
   yr = {yr.lo - pad, yr.hi + pad};
   auto px = [&](double x) { return area.left() + (x - xr.lo) / (xr.hi - xr.lo) * area.width(); };

@@ -216,8 +216,8 @@ class SimulatedForce : public Procedure {
         if (std::find(stiffnesses.begin(), stiffnesses.end(), k) == stiffnesses.end()) stiffnesses.push_back(k);
       }
       for (double k : stiffnesses) {
-        spec.references.push_back({"+F/K, K = " + fmt(k, "N/m"), 1e3 * p.force_n / k, false});
-        spec.references.push_back({"−F/K, K = " + fmt(k, "N/m"), -1e3 * p.force_n / k, false});
+        spec.references.push_back({"+F/K, K = " + fmt(k, "N/m", 5), 1e3 * p.force_n / k, false});
+        spec.references.push_back({"−F/K, K = " + fmt(k, "N/m", 5), -1e3 * p.force_n / k, false});
       }
       if (!spec.series.empty()) out.push_back(spec);
     }
