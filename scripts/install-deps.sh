@@ -10,7 +10,7 @@ packages=(
   liborocos-kdl-dev
   libmujoco-dev libqhull-dev
   nanopb libnanopb-dev
-  xvfb xauth
+  xvfb xauth fonts-dejavu-core
 )
 
 missing=()
