@@ -87,6 +87,15 @@ if(CAPEK_BUILD_CONSOLE)
   set(_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp")
   set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
+  # The console over FRI against capek-sim as a separate process.
+  add_executable(capek_gui_fri_tests gui/test_console_fri.cpp)
+  target_compile_definitions(capek_gui_fri_tests PRIVATE QT_NO_KEYWORDS CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>")
+  target_link_libraries(capek_gui_fri_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_fri_tests PRIVATE gui fri)
+  add_dependencies(capek_gui_fri_tests capek-sim)
+  add_test(NAME gui.fri COMMAND capek_gui_fri_tests)
+  set_tests_properties(gui.fri PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+
   # The screenshot needs a real X server with (software) OpenGL for the 3D view.
   add_executable(capek_gui_screenshot_tests gui/test_screenshot.cpp)
   target_compile_definitions(capek_gui_screenshot_tests PRIVATE QT_NO_KEYWORDS)
@@ -110,7 +119,9 @@ if(CAPEK_BUILD_CONSOLE)
     set_tests_properties(gui.cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=")
   endfunction()
   capek_console_cli_test(help "--screenshot <FILE>.*--bench <SECONDS>.*rc=0" --help)
-  capek_console_cli_test(robot "^capek-console: --robot: FRI link not available yet[^\n]*\nrc=2" --robot 192.168.1.10:30200)
+  capek_console_cli_test(fri "^capek-console: --fri: expected 1.14, 1.15, 1.16 or 2.7, got '3.0'\nrc=2"
+                         --robot 192.168.1.10:30200 --fri 3.0)
+  capek_console_cli_test(fri_alone "^capek-console: --fri: only with --robot\nrc=2" --fri 2.7)
   capek_console_cli_test(robot_bad "^capek-console: --robot: expected HOST\\[:PORT\\] with a port in 1…65535, got 'a:99999'\nrc=2"
                          --robot a:99999)
   capek_console_cli_test(redraw "^capek-console: --redraw-hz: expected a number in \\[25, 40\\], got '99'\nrc=2" --redraw-hz 99)

@@ -1,4 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
     <name>Texts</name>
@@ -275,175 +275,179 @@
 <context>
     <name>capek::console::ControllerFacade</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="96" />
+        <location filename="../widgets/controller_facade.cpp" line="102" />
         <source>unknown pose '%1'</source>
         <translation>unknown pose '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="101" />
+        <location filename="../widgets/controller_facade.cpp" line="107" />
         <source>no built-in tool for the cell's mount</source>
         <translation>no built-in tool for the cell's mount</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="145" />
+        <location filename="../widgets/controller_facade.cpp" line="173" />
         <source>period_s: must be the link's period, %1 s</source>
         <translation>period_s: must be the link's period, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="192" />
-        <location filename="../widgets/controller_facade.cpp" line="229" />
+        <location filename="../widgets/controller_facade.cpp" line="203" />
+        <source>no session with the robot: waiting for it</source>
+        <translation>no session with the robot: waiting for it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="224" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>the robot is stopped: acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="196" />
+        <location filename="../widgets/controller_facade.cpp" line="228" />
         <source>an experiment is running</source>
         <translation>an experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="200" />
+        <location filename="../widgets/controller_facade.cpp" line="232" />
         <source>the target is outside the joint limits</source>
         <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="225" />
+        <location filename="../widgets/controller_facade.cpp" line="258" />
         <source>an experiment is already running</source>
         <translation>an experiment is already running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="235" />
-        <source>cannot create %1: %2</source>
-        <translation>cannot create %1: %2</translation>
+        <location filename="../widgets/controller_facade.cpp" line="263" />
+        <source>unknown experiment '%1'</source>
+        <translation>unknown experiment '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="323" />
-        <source>stopped before the experiment began</source>
-        <translation>stopped before the experiment began</translation>
+        <location filename="../widgets/controller_facade.cpp" line="530" />
+        <source>Refused: %1</source>
+        <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="370" />
-        <source>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
-</source>
-        <translation>%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6
-</translation>
+        <location filename="../widgets/controller_facade.cpp" line="532" />
+        <source>Completed.</source>
+        <translation>Completed.</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="376" />
-        <source> (not settled)</source>
-        <translation> (not settled)</translation>
+        <location filename="../widgets/controller_facade.cpp" line="532" />
+        <source>Aborted: %1</source>
+        <translation>Aborted: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="377" />
-        <source>aborted: %1
-</source>
-        <translation>aborted: %1
-</translation>
-    </message>
-    <message>
-        <location filename="../widgets/controller_facade.cpp" line="378" />
+        <location filename="../widgets/controller_facade.cpp" line="533" />
         <source>%1 samples, %2 drops</source>
         <translation>%1 samples, %2 drops</translation>
     </message>
 </context>
 <context>
+    <name>capek::console::ExperimentForm</name>
+    <message>
+        <location filename="../widgets/experiment_form.cpp" line="108" />
+        <source>unknown experiment</source>
+        <translation>unknown experiment</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="101" />
-        <source>Completed.</source>
-        <translation>Completed.</translation>
-    </message>
-    <message>
-        <location filename="../widgets/experiments_panel.cpp" line="101" />
-        <source>Not completed.</source>
-        <translation>Not completed.</translation>
-    </message>
-    <message>
-        <location filename="../widgets/experiments_panel.cpp" line="125" />
+        <location filename="../widgets/experiments_panel.cpp" line="142" />
         <source>unknown pose %1</source>
         <translation>unknown pose %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <location filename="../widgets/experiments_panel.cpp" line="145" />
         <source>Move the robot</source>
         <translation>Move the robot</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="128" />
+        <location filename="../widgets/experiments_panel.cpp" line="145" />
         <source>Move the arm to %1 now?</source>
         <translation>Move the arm to %1 now?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="134" />
-        <source>Simulated forces</source>
-        <translation>Simulated forces</translation>
-    </message>
-    <message>
-        <location filename="../widgets/experiments_panel.cpp" line="135" />
-        <source>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</source>
-        <translation>The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?</translation>
-    </message>
-    <message>
-        <location filename="../widgets/experiments_panel.cpp" line="149" />
+        <location filename="../widgets/experiments_panel.cpp" line="167" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <location filename="../widgets/experiments_panel.cpp" line="185" />
         <source>Motion</source>
         <translation>Motion</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="160" />
+        <location filename="../widgets/experiments_panel.cpp" line="186" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="161" />
+        <location filename="../widgets/experiments_panel.cpp" line="187" />
         <source>Move…</source>
         <translation>Move…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
-        <source>Simulated forces (thesis 9.4)</source>
-        <translation>Simulated forces (thesis 9.4)</translation>
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
+        <source>Run an experiment</source>
+        <translation>Run an experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="163" />
-        <source>Axis</source>
-        <translation>Axis</translation>
+        <location filename="../widgets/experiments_panel.cpp" line="161" />
+        <source>Start?</source>
+        <translation>Start?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="164" />
-        <source>Force</source>
-        <translation>Force</translation>
+        <location filename="../widgets/experiments_panel.cpp" line="180" />
+        <source>Thesis %1: %2</source>
+        <translation>Thesis %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="165" />
-        <source>Hold each level</source>
-        <translation>Hold each level</translation>
+        <location filename="../widgets/experiments_panel.cpp" line="188" />
+        <source>Experiments (thesis chapter 9)</source>
+        <translation>Experiments (thesis chapter 9)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="166" />
+        <location filename="../widgets/experiments_panel.cpp" line="189" />
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="190" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="167" />
+        <location filename="../widgets/experiments_panel.cpp" line="191" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="168" />
+        <location filename="../widgets/experiments_panel.cpp" line="192" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="169" />
+        <location filename="../widgets/experiments_panel.cpp" line="193" />
         <source>Open output folder</source>
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="182" />
+        <location filename="../widgets/experiments_panel.cpp" line="211" />
+        <source>waiting for confirmation</source>
+        <translation>waiting for confirmation</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="211" />
+        <source>Phase: %1</source>
+        <translation>Phase: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="215" />
+        <source>Fix the marked parameter first</source>
+        <translation>Fix the marked parameter first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="216" />
+        <location filename="../widgets/experiments_panel.cpp" line="219" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
@@ -685,149 +689,154 @@
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="105" />
+        <location filename="../widgets/safety_panel.cpp" line="107" />
         <source>Safety state</source>
         <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="106" />
+        <location filename="../widgets/safety_panel.cpp" line="108" />
         <source>smartPAD e-stop</source>
         <translation>smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <location filename="../widgets/safety_panel.cpp" line="109" />
         <source>External e-stop, channel A (signals 1, 2)</source>
         <translation>External e-stop, channel A (signals 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <location filename="../widgets/safety_panel.cpp" line="110" />
         <source>External e-stop, channel B (signals 10, 11)</source>
         <translation>External e-stop, channel B (signals 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <location filename="../widgets/safety_panel.cpp" line="111" />
         <source>Partner robot circuit</source>
         <translation>Partner robot circuit</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <location filename="../widgets/safety_panel.cpp" line="112" />
         <source>Robot safety state</source>
         <translation>Robot safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <location filename="../widgets/safety_panel.cpp" line="113" />
         <source>Operation mode</source>
         <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <location filename="../widgets/safety_panel.cpp" line="114" />
         <source>Drives (A1…A7)</source>
         <translation>Drives (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>Link session</source>
         <translation>Link session</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>Link quality</source>
         <translation>Link quality</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>Supervisor (latched)</source>
         <translation>Supervisor (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>Simulated cell: hardware inputs</source>
         <translation>Simulated cell: hardware inputs</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <source>Simulated cell: hardware inputs (not available over FRI)</source>
+        <translation>Simulated cell: hardware inputs (not available over FRI)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Press smartPAD e-stop</source>
         <translation>Press smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>Open external channel A</source>
         <translation>Open external channel A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Open external channel B</source>
         <translation>Open external channel B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Press partner's e-stop</source>
         <translation>Press partner's e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <location filename="../widgets/safety_panel.cpp" line="124" />
         <source>Jumper plug fitted (robots apart)</source>
         <translation>Jumper plug fitted (robots apart)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="125" />
         <source>I/O box (40 signals)</source>
         <translation>I/O box (40 signals)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <location filename="../widgets/safety_panel.cpp" line="126" />
         <source>No.</source>
         <translation>No.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <location filename="../widgets/safety_panel.cpp" line="126" />
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <location filename="../widgets/safety_panel.cpp" line="126" />
         <source>Value</source>
         <translation>Value</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="129" />
+        <location filename="../widgets/safety_panel.cpp" line="132" />
         <source>PRESSED</source>
         <translation>PRESSED</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="129" />
+        <location filename="../widgets/safety_panel.cpp" line="132" />
         <source>released</source>
         <translation>released</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="131" />
-        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <location filename="../widgets/safety_panel.cpp" line="134" />
+        <location filename="../widgets/safety_panel.cpp" line="140" />
         <source>OPEN (stop)</source>
         <translation>OPEN (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="131" />
-        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <location filename="../widgets/safety_panel.cpp" line="134" />
+        <location filename="../widgets/safety_panel.cpp" line="140" />
         <source>closed</source>
         <translation>closed</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <location filename="../widgets/safety_panel.cpp" line="139" />
         <source>jumper plug</source>
         <translation>jumper plug</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <location filename="../widgets/safety_panel.cpp" line="139" />
         <source>cross-link</source>
         <translation>cross-link</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="147" />
+        <location filename="../widgets/safety_panel.cpp" line="150" />
         <source>all %1</source>
         <translation>all %1</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="158" />
+        <location filename="../widgets/safety_panel.cpp" line="161" />
         <source>none</source>
         <translation>none</translation>
     </message>
@@ -975,62 +984,72 @@
         <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="66" />
+        <location filename="../widgets/stop_banner.cpp" line="68" />
+        <source>WAITING for the robot's FRI session</source>
+        <translation>WAITING for the robot's FRI session</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="69" />
+        <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
+        <translation>Start the FRI application on the smartPAD; nothing moves until it is commanding</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="71" />
         <source>STOPPED: %1</source>
         <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="69" />
+        <location filename="../widgets/stop_banner.cpp" line="74" />
         <source>Acknowledge refused: %1</source>
         <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="72" />
+        <location filename="../widgets/stop_banner.cpp" line="77" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="73" />
+        <location filename="../widgets/stop_banner.cpp" line="78" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="75" />
+        <location filename="../widgets/stop_banner.cpp" line="80" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="76" />
+        <location filename="../widgets/stop_banner.cpp" line="81" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <location filename="../widgets/stop_banner.cpp" line="84" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="80" />
+        <location filename="../widgets/stop_banner.cpp" line="85" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="81" />
+        <location filename="../widgets/stop_banner.cpp" line="86" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="82" />
+        <location filename="../widgets/stop_banner.cpp" line="87" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="83" />
+        <location filename="../widgets/stop_banner.cpp" line="88" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="84" />
+        <location filename="../widgets/stop_banner.cpp" line="89" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
@@ -1038,37 +1057,62 @@
 <context>
     <name>capek::console::TimingPanel</name>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="50" />
+        <location filename="../widgets/timing_panel.cpp" line="55" />
         <source>Connection and timing</source>
         <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="56" />
+        <location filename="../widgets/timing_panel.cpp" line="61" />
         <source>Connected to: %1 (%2)</source>
         <translation>Connected to: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="57" />
+        <location filename="../widgets/timing_panel.cpp" line="62" />
         <source>Period: %1 ms</source>
         <translation>Period: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="58" />
+        <location filename="../widgets/timing_panel.cpp" line="63" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
         <translation>Cycle cost: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="61" />
+        <location filename="../widgets/timing_panel.cpp" line="66" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
         <translation>Cycle jitter: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="64" />
+        <location filename="../widgets/timing_panel.cpp" line="74" />
+        <source>Session: %1, quality %2</source>
+        <translation>Session: %1, quality %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="75" />
+        <source>Session: none — waiting for the robot (%1 lost so far)</source>
+        <translation>Session: none — waiting for the robot (%1 lost so far)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="77" />
+        <source>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</source>
+        <translation>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="84" />
+        <source>Reply latency: — (no reply yet)</source>
+        <translation>Reply latency: — (no reply yet)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="86" />
+        <source>Session: embedded, always commanding</source>
+        <translation>Session: embedded, always commanding</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="87" />
         <source>Link latency: — (embedded simulation, no network)</source>
         <translation>Link latency: — (embedded simulation, no network)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="65" />
+        <location filename="../widgets/timing_panel.cpp" line="89" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
         <translation>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</translation>
     </message>
@@ -1076,9 +1120,14 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="133" />
+        <location filename="../app/capek-console/main.cpp" line="100" />
         <source>embedded simulated cell</source>
         <translation>embedded simulated cell</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="123" />
+        <source>robot %1 over FRI %2</source>
+        <translation>robot %1 over FRI %2</translation>
     </message>
 </context>
 </TS>

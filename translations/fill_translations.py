@@ -9,6 +9,31 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 CS = {
+    # FRI link and the procedures' panel
+    'no session with the robot: waiting for it': 'žádná relace s robotem: čeká se na ni',
+    "unknown experiment '%1'": "neznámý experiment '%1'",
+    'Refused: %1': 'Odmítnuto: %1',
+    'Aborted: %1': 'Přerušeno: %1',
+    'unknown experiment': 'neznámý experiment',
+    'Run an experiment': 'Spustit experiment',
+    'Start?': 'Spustit?',
+    'Thesis %1: %2': 'Práce %1: %2',
+    'Experiments (thesis chapter 9)': 'Experimenty (kapitola 9 práce)',
+    'Experiment': 'Experiment',
+    'waiting for confirmation': 'čeká na potvrzení',
+    'Phase: %1': 'Fáze: %1',
+    'Fix the marked parameter first': 'Nejprve opravte označený parametr',
+    'Simulated cell: hardware inputs (not available over FRI)': 'Simulovaná buňka: hardwarové vstupy (přes FRI nedostupné)',
+    "WAITING for the robot's FRI session": 'ČEKÁ na relaci FRI robotu',
+    'Start the FRI application on the smartPAD; nothing moves until it is commanding':
+        'Spusťte aplikaci FRI na smartPADu; nic se nepohne, dokud neřídí',
+    'Session: %1, quality %2': 'Relace: %1, kvalita %2',
+    'Session: none — waiting for the robot (%1 lost so far)': 'Relace: žádná — čeká se na robot (dosud ztraceno %1×)',
+    'Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)':
+        'Latence odpovědi: p50 %1 µs, p99,9 %2 µs (%3 odpovědí, %4 pozdě, %5 zahozeno)',
+    'Reply latency: — (no reply yet)': 'Latence odpovědi: — (zatím žádná odpověď)',
+    'Session: embedded, always commanding': 'Relace: vestavěná, vždy řídí',
+    'robot %1 over FRI %2': 'robot %1 přes FRI %2',
     'no stop': 'bez zastavení',
     'software stop (console)': 'softwarové zastavení (konzole)',
     'smartPAD emergency stop': 'nouzové zastavení smartPADu',

@@ -12,6 +12,7 @@ add_library(capek_widgets STATIC
   brush_panel.cpp
   confirmation.cpp
   controller_facade.cpp
+  experiment_form.cpp
   experiments_panel.cpp
   language.cpp
   main_window.cpp

@@ -2,15 +2,19 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QStringList>
 #include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "config/named_poses.hpp"
 #include "control/builtin_tools.hpp"
 #include "link/state_sample.hpp"
 #include "record/meta_json.hpp"
+#include "util/json_value.hpp"
 #include "util/json_writer.hpp"
 
 namespace capek::console {
@@ -49,7 +53,7 @@ RunMeta console_meta(const char* what, const RobotDescription& robot, const Tool
 // inputs (e-stops) live, without the procedure knowing.
 class ControllerFacade::TeeLink : public RobotLink {
  public:
-  TeeLink(ControllerFacade& f, double total_s) : f_(f), sampler_(f.robot_), total_s_(total_s) {}
+  explicit TeeLink(ControllerFacade& f) : f_(f), sampler_(f.robot_) {}
   bool receive(RobotState& state) override {
     f_.take_cell_requests();
     const auto now = Clock::now();
@@ -62,10 +66,11 @@ class ControllerFacade::TeeLink : public RobotLink {
         last_ ? std::abs(std::chrono::duration<double>(now - *last_).count() - f_.period_s_) * 1e6 : 0.0;
     last_ = now;
     sampler_.fill(state, t0_, 0, sample_);
-    f_.experiment_progress_ = std::clamp((state.time_s - t0_) / total_s_, 0.0, 1.0);
+    if (ok) last_state_ = state;
     f_.publish(state, sample_, false, StopReason::None, {}, 0, jitter);
     return ok;
   }
+  const RobotState& last_state() const { return last_state_; }
   void send(const RobotCommand& command) override { f_.link_->send(command); }
   double period_s() const override { return f_.link_->period_s(); }
   std::string description() const override { return f_.link_->description(); }
@@ -75,9 +80,10 @@ class ControllerFacade::TeeLink : public RobotLink {
   ControllerFacade& f_;
   StateSampler sampler_;
   Sample sample_;
-  double total_s_, t0_ = 0;
+  double t0_ = 0;
   bool started_ = false;
   std::optional<Clock::time_point> last_;
+  RobotState last_state_;
 };
 
 ControllerFacade::ControllerFacade(Options options, QObject* parent)
@@ -102,17 +108,33 @@ bool ControllerFacade::start(QString* error) {
     return false;
   }
   std::string why;
-  cell_ = SimulatedCell::create(robot_, cell_settings_, *q0, &why);
-  if (!cell_) {
-    if (error) *error = QString::fromStdString(why);
-    return false;
-  }
   period_s_ = cell_settings_.period_s;
-  link_ = std::make_unique<SimLink>(*cell_, options_.realtime);
+  if (options_.robot) {
+    // The robot's session may be minutes away (the operator starts the FRI application on the
+    // smartPAD): the link waits for it as long as the console runs; a loss is the worker's to report.
+    fri::FriLinkSettings fs = *options_.robot;
+    fs.await_s = 1e6;
+    fs.expected_period_s = period_s_;
+    auto link = std::make_unique<fri::FriLink>(fs);
+    if (!link->start(&why)) {
+      if (error) *error = QString::fromStdString(why);
+      return false;
+    }
+    fri_ = link.get();
+    link_ = std::move(link);
+  } else {
+    cell_ = SimulatedCell::create(robot_, cell_settings_, *q0, &why);
+    if (!cell_) {
+      if (error) *error = QString::fromStdString(why);
+      return false;
+    }
+    link_ = std::make_unique<SimLink>(*cell_, options_.realtime);
+  }
   ControllerSettings s;
   s.period_s = period_s_;
   active_ = submitted_ = s;
   loop_ = std::make_unique<ControlLoop>(robot_, s, SupervisorSettings{}, *tool_);
+  link_description_ = QString::fromStdString(link_->description());
   quit_ = false;
   worker_ = std::thread([this] { run(); });
   poll_.start();
@@ -123,12 +145,18 @@ void ControllerFacade::shutdown() {
   poll_.stop();
   abort_experiment_ = true;
   quit_ = true;
+  if (fri_) fri_->stop();  // wakes the worker out of receive()
   if (worker_.joinable()) worker_.join();
   recorder_.stop();
 }
 
 QString ControllerFacade::link_description() const {
-  return link_ ? QString::fromStdString(link_->description()) : QString();
+  return link_description_;  // the link may be rebuilt by the worker (a cell for an experiment's tool)
+}
+
+std::optional<fri::FriLinkStats> ControllerFacade::fri_stats() const {
+  if (!fri_) return std::nullopt;
+  return fri_->stats();
 }
 
 ControllerSettings ControllerFacade::active_settings() const {
@@ -164,11 +192,15 @@ void ControllerFacade::software_stop() {
 }
 
 void ControllerFacade::acknowledge() {
+  // Without a session there is no state to acknowledge against; the new session's LinkLost is
+  // acknowledged once it is there, so the operator sees the robot back before motion resumes.
+  if (fri_ && !link_up_) return;
   std::lock_guard<std::mutex> lock(requests_mutex_);
   requests_.acknowledge = true;
 }
 
 QString ControllerFacade::last_acknowledge_refusal() const {
+  if (fri_ && !link_up_) return tr("no session with the robot: waiting for it");
   std::lock_guard<std::mutex> lock(loop_mutex_);
   return loop_ ? QString::fromStdString(loop_->last_acknowledge_refusal()) : QString();
 }
@@ -220,40 +252,57 @@ void ControllerFacade::stop_recording() {
   recorder_.stop();
 }
 
-bool ControllerFacade::run_simulated_force(const SimulatedForceParams& params, const QString& out_dir, QString* error) {
+bool ControllerFacade::start_experiment(const QString& name, const std::vector<std::string>& overrides,
+                                        const QString& out_dir, Confirm confirm, QString* error) {
   if (experiment_busy()) {
     if (error) *error = tr("an experiment is already running");
     return false;
   }
-  if (stopped()) {
-    if (error) *error = tr("the robot is stopped: acknowledge the stop first");
+  const auto procedure = make_procedure(name.toStdString());
+  if (!procedure) {
+    if (error) *error = tr("unknown experiment '%1'").arg(name);
     return false;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir.toStdString(), ec);
-  if (ec) {
-    if (error) *error = tr("cannot create %1: %2").arg(out_dir, QString::fromStdString(ec.message()));
+  std::string why;
+  auto params = experiment_params(*procedure, overrides, &why);
+  if (!params) {
+    if (error) *error = QString::fromStdString(why);
     return false;
   }
-  experiment_params_ = params;
+  experiment_name_ = name.toStdString();
+  experiment_params_ = std::make_unique<Params>(std::move(*params));
   experiment_dir_ = out_dir.toStdString();
+  confirm_ = std::move(confirm);
   abort_experiment_ = false;
   experiment_progress_ = 0;
-  experiment_wait_cycles_ = 0;
   {
-    std::lock_guard<std::mutex> lock(loop_mutex_);
-    loop_->move_to(named_pose("P3").value());
+    std::lock_guard<std::mutex> lock(phase_mutex_);
+    phase_text_.clear();
   }
-  experiment_phase_ = ExperimentPhase::Moving;  // the worker takes it from here
+  experiment_phase_ = ExperimentPhase::Pending;  // the worker takes it from here
   return true;
+}
+
+QString ControllerFacade::experiment_phase_text() const {
+  std::lock_guard<std::mutex> lock(phase_mutex_);
+  return QString::fromStdString(phase_text_);
 }
 
 void ControllerFacade::take_cell_requests() {
   // try_lock: the cycle never waits for the GUI; what is queued now waits one more cycle.
   std::unique_lock<std::mutex> lock(requests_mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;
-  for (const auto& [source, pressed] : requests_.estops) cell_->set_estop(source, pressed);
+  if (cell_)
+    for (const auto& [source, pressed] : requests_.estops) {
+      cell_->set_estop(source, pressed);
+      auto held = std::find_if(estops_.begin(), estops_.end(), [&](const auto& e) { return e.first == source; });
+      if (held != estops_.end())
+        held->second = pressed;
+      else
+        estops_.emplace_back(source, pressed);
+    }
   requests_.estops.clear();
+  if (requests_.jumper && !cell_) requests_.jumper.reset();
   if (requests_.jumper) {
     partner_jumper_ = *requests_.jumper;
     cell_->set_partner_jumper(partner_jumper_);
@@ -261,7 +310,7 @@ void ControllerFacade::take_cell_requests() {
   }
   if (requests_.acknowledge) {
     requests_.acknowledge = false;
-    if (!cell_->stop_reason().empty()) cell_->reset();  // the cabinet's reset first, then the supervisor's
+    if (cell_ && !cell_->stop_reason().empty()) cell_->reset();  // the cabinet's reset first, then the supervisor's
     software_stop_ = false;
     loop_->request_acknowledge();
   }
@@ -284,10 +333,10 @@ void ControllerFacade::publish(const RobotState& state, const Sample& sample, bo
   st.brush_output = state.brush_output;
   st.brush_requested = brush_requested_;
   st.partner_jumper = partner_jumper_;
-  st.brush_speed_hz = cell_->brush_speed_hz();
+  st.brush_speed_hz = cell_ ? cell_->brush_speed_hz() : 0.0;
   st.reason = stopped ? reason : StopReason::None;
   copy_text(st.detail, detail);
-  copy_text(st.cabinet_reason, cell_->stop_reason());
+  copy_text(st.cabinet_reason, cell_ ? cell_->stop_reason() : std::string());
   st.trajectory_done = loop_->trajectory_done();
   st.cycle_cost_us = cost_us;
   st.jitter_us = jitter_us;
@@ -312,27 +361,59 @@ void ControllerFacade::check_settings_taken() {
 
 void ControllerFacade::run() {
   RobotState state;
-  std::optional<Clock::time_point> last;
+  // Not an optional: GCC 12 sees a maybe-uninitialized time_point in it.
+  Clock::time_point last{};
+  bool have_last = false;
   bool was_stopped = false;
+  StateSampler sampler(robot_);
+  Sample held;
   while (!quit_) {
     take_cell_requests();
-    if (experiment_phase_.load() == ExperimentPhase::Moving) {
-      if (loop_->supervisor().stopped() || abort_experiment_) {
-        experiment_phase_ = ExperimentPhase::None;
-        QMetaObject::invokeMethod(
-            this, [this] { Q_EMIT experimentFinished(false, tr("stopped before the experiment began"), {}); },
-            Qt::QueuedConnection);
-      } else if (++experiment_wait_cycles_ > 3 && loop_->trajectory_done()) {
-        run_experiment_now();
-        last.reset();
-        continue;
-      }
+    // Over FRI a procedure starts only in a commanding session (its loop starts from that state).
+    if (experiment_phase_.load() == ExperimentPhase::Pending && (!fri_ || commanding_)) {
+      run_experiment_now();
+      have_last = false;
+      continue;
     }
-    if (!link_->receive(state)) break;  // the simulated cell never ends; a real link would report here
+    if (!link_->receive(state)) {
+      if (!fri_ || quit_) break;  // the simulated cell never ends
+      link_lost(state);
+      have_last = false;
+      continue;
+    }
+    link_up_ = true;
+    if (fri_ && state.session != SessionState::CommandingActive) {
+      // Until the session commands, the robot is answered with its own commanded position (as
+      // fri::hold_until_commanding does) and the loop does not run: a loop cycled on monitoring
+      // states would command from where it was, a jump once commanding begins.
+      commanding_ = false;
+      link_->send(RobotCommand{state.q_commanded_rad, false});
+      sampler.fill(state, 0, 0, held);
+      const bool stopped = relatch_link_lost_ || loop_->supervisor().stopped();
+      publish(state, held, stopped, relatch_link_lost_ ? StopReason::LinkLost : loop_->supervisor().reason(),
+              relatch_link_lost_ ? std::string_view(lost_reason_) : loop_->supervisor().detail(), 0, 0);
+      have_last = false;
+      continue;
+    }
+    if (!commanding_ && relatch_link_lost_) {
+      // A new session after a loss: a fresh loop starts from this state (the robot may have moved
+      // meanwhile) and latches LinkLost at once, so nothing moves before Acknowledge.
+      ControllerSettings next;
+      {
+        std::lock_guard<std::mutex> lock(settings_mutex_);
+        next = submitted_;
+      }
+      std::lock_guard<std::mutex> lock(loop_mutex_);
+      loop_ = std::make_unique<ControlLoop>(robot_, next, SupervisorSettings{}, *tool_);
+      loop_->notify_link_lost();
+      relatch_link_lost_ = false;
+    }
+    commanding_ = true;
     const auto received = Clock::now();
     const double jitter =
-        last ? std::abs(std::chrono::duration<double>(received - *last).count() - period_s_) * 1e6 : 0.0;
+        have_last ? std::abs(std::chrono::duration<double>(received - last).count() - period_s_) * 1e6 : 0.0;
     last = received;
+    have_last = true;
     RobotCommand command = loop_->cycle(state);
     const bool stopped = loop_->supervisor().stopped();
     // A stop switches the brush off; it comes back only when the operator switches it on again.
@@ -346,21 +427,93 @@ void ControllerFacade::run() {
   }
 }
 
+// The session ended (IDLE, silence, the robot's side gone): the loop latches LinkLost at its next
+// cycle, but there is no cycle without a state, so the console is told here, at once. Then the
+// link waits for a new session; its first cycle latches LinkLost, which needs the operator's
+// Acknowledge before anything moves.
+void ControllerFacade::link_lost(RobotState& state) {
+  link_up_ = false;
+  commanding_ = false;
+  relatch_link_lost_ = true;
+  ++link_losses_;
+  std::string why = link_->last_error();
+  lost_reason_ = why;
+  {
+    std::lock_guard<std::mutex> lock(loop_mutex_);
+    loop_->notify_link_lost();
+  }
+  brush_requested_ = false;
+  state.session = SessionState::Idle;
+  state.quality = ConnectionQuality::Poor;
+  publish(state, loop_->sample(), true, StopReason::LinkLost, why, 0, 0);
+  fri_->reopen();
+}
+
+// The runner asks on the worker; the question is the GUI's (a dialog, or a test's answerer). The
+// worker waits for the answer without cycling: the simulated cell waits with it, a FriLink
+// answers the robot with a hold meanwhile.
+bool ControllerFacade::confirm_on_gui(const std::string& plan) {
+  auto answer = std::make_shared<std::atomic<int>>(-1);
+  const Confirm confirm = confirm_;
+  const QString question = QString::fromStdString(plan);
+  QMetaObject::invokeMethod(
+      this, [confirm, question, answer] { answer->store(confirm && confirm(question) ? 1 : 0); }, Qt::QueuedConnection);
+  while (answer->load() < 0) {
+    if (quit_ || abort_experiment_) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return answer->load() == 1;
+}
+
+// A procedure's tool (none, the extended flange, the brush) is mounted on the simulated cell by
+// building it anew where the arm is; the console's own mount comes back the same way after.
+void ControllerFacade::rebuild_cell(CellSettings settings, const JointVector& q) {
+  std::string why;
+  auto cell = SimulatedCell::create(robot_, settings, q, &why);
+  if (!cell) return;  // the cell it has keeps running; the runner reports a tool mismatch as model error
+  cell->set_partner_jumper(partner_jumper_);
+  for (const auto& [source, pressed] : estops_) cell->set_estop(source, pressed);
+  link_ = std::make_unique<SimLink>(*cell, options_.realtime);
+  cell_ = std::move(cell);
+}
+
+std::string ControllerFacade::latched_stop() const {
+  if (software_stop_) return "software stop";
+  if (!loop_->supervisor().stopped()) return {};
+  return std::string(describe(loop_->supervisor().reason()));
+}
+
 void ControllerFacade::run_experiment_now() {
   experiment_phase_ = ExperimentPhase::Running;
-  const SimulatedForceParams p = experiment_params_;
+  auto procedure = make_procedure(experiment_name_);
+  const Params params = *experiment_params_;
+  const ToolDescription& tool = experiment_tool(procedure->tool(params));
   const ControllerSettings settings = active_settings();
-  RunMeta meta =
-      console_meta("capek-console experiment simulated-force", robot_, *tool_, settings, cell_settings_.seed);
-  meta.parameters = {
-      {"axis", std::string(1, "xyz"[p.axis])}, {"force_n", p.force_n}, {"hold_s", p.hold_s}, {"pose", "P3"}};
-  TeeLink tee(*this, p.lead_in_s + 4 * p.hold_s);
-  const SimulatedForceResult r =
-      capek::run_simulated_force(tee, robot_, settings, *tool_, p, experiment_dir_, meta,
-                                 [this] { return abort_experiment_.load() || software_stop_.load() || quit_.load(); });
+  RunMeta meta = console_meta("capek-console", robot_, tool, settings, cell_settings_.seed);
+  meta.program_name = "capek-console experiment " + experiment_name_;
+  if (fri_) meta.extra.emplace_back("robot_link", JsonWriter::quote(link_->description()));
+  const JointVector q_before = loop_->sample().q_rad;
+  // Not while a stop is latched: the runner refuses then, and a new cell would drop the cabinet's latch.
+  if (cell_ && latched_stop().empty() && procedure->tool(params) != cell_settings_.tool)
+    rebuild_cell(experiment_cell_settings(*procedure, params, cell_settings_), q_before);
+
+  ExperimentHooks hooks;
+  hooks.confirm = [this](const std::string& plan) { return confirm_on_gui(plan); };
+  hooks.should_abort = [this] { return abort_experiment_.load() || software_stop_.load() || quit_.load(); };
+  hooks.latched_stop = [this] { return latched_stop(); };
+  hooks.progress = [this](const std::string& what) {
+    std::lock_guard<std::mutex> lock(phase_mutex_);
+    phase_text_ = what;
+  };
+  TeeLink tee(*this);
+  const ExperimentOutcome r =
+      capek::run_experiment(*procedure, params, tee, cell_.get(), robot_, settings, tool, experiment_dir_, meta, hooks);
+  const JointVector q_after = tee.last_state().q_rad.isZero() ? q_before : tee.last_state().q_rad;
+  if (cell_ && cell_->settings().tool != cell_settings_.tool) rebuild_cell(cell_settings_, q_after);
   // The procedure's loop is gone; a fresh one holds where the arm is. A stop that ended the
-  // experiment stays latched in it, so motion resumes only after Acknowledge.
-  {
+  // experiment stays latched in it, so motion resumes only after Acknowledge. A refused run
+  // moved nothing: the console's loop (and its latched stop) carries on.
+  if (!r.refused) {
     // The latest settings the operator applied, also one applied during the experiment (it
     // reached the idle loop, which is gone now).
     ControllerSettings next;
@@ -373,17 +526,38 @@ void ControllerFacade::run_experiment_now() {
     if (r.aborted) loop_->request_stop();
   }
   QString summary;
-  for (const auto& s : r.steps)
-    summary += tr("%1: %2 mm (expected %3 mm), τ63 %4 s, overshoot %5%6\n")
-                   .arg(QString::fromStdString(s.step))
-                   .arg(1e3 * s.deflection_m, 0, 'f', 2)
-                   .arg(1e3 * s.expected_m, 0, 'f', 2)
-                   .arg(s.time_constant_s, 0, 'f', 3)
-                   .arg(QString::number(100 * s.overshoot, 'f', 1) + QStringLiteral(" %"))
-                   .arg(s.settled ? QString() : tr(" (not settled)"));
-  if (r.aborted) summary += tr("aborted: %1\n").arg(QString::fromStdString(r.abort_reason));
-  summary += tr("%1 samples, %2 drops").arg(r.samples).arg(r.drops);
-  const QString dir = QString::fromStdString(experiment_dir_);
+  if (r.refused) {
+    summary = tr("Refused: %1").arg(QString::fromStdString(r.reason));
+  } else {
+    summary = r.completed ? tr("Completed.") : tr("Aborted: %1").arg(QString::fromStdString(r.reason));
+    summary += QStringLiteral("\n") + tr("%1 samples, %2 drops").arg(r.samples).arg(r.drops);
+    // The key metrics as the runner wrote them (summary.json), flattened: "pose.P1.rise_time_s: 0.05".
+    std::ifstream f(experiment_dir_ + "/summary.json");
+    std::stringstream text;
+    text << f.rdbuf();
+    const auto doc = JsonValue::parse(text.str());
+    QStringList lines;
+    std::function<void(const std::string&, const JsonValue&)> add = [&](const std::string& key, const JsonValue& v) {
+      if (lines.size() >= 14) return;
+      if (v.is_object()) {
+        for (const auto& [k, child] : v.as_object()) add(key.empty() ? k : key + "." + k, child);
+      } else if (v.is_array()) {
+        // Per pose, axis or case: labelled by its "pose" where it has one, else numbered.
+        for (std::size_t i = 0; i < v.size(); ++i) {
+          std::string label = std::to_string(i + 1);
+          if (const JsonValue* n = v[i].find("pose"); n && n->is_string()) label = n->as_string();
+          add(key + "." + label, v[i]);
+        }
+      } else if (v.is_number()) {
+        lines << QStringLiteral("%1: %2").arg(QString::fromStdString(key)).arg(v.as_number(), 0, 'g', 4);
+      }
+    };
+    if (doc && doc->is_object())
+      for (const auto& [k, v] : doc->as_object())
+        if (k == "metrics") add({}, v);
+    if (!lines.isEmpty()) summary += QStringLiteral("\n") + lines.join(QLatin1Char('\n'));
+  }
+  const QString dir = r.refused ? QString() : QString::fromStdString(experiment_dir_);
   const bool completed = r.completed;
   experiment_progress_ = 1;
   experiment_phase_ = ExperimentPhase::None;

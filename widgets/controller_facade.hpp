@@ -4,6 +4,7 @@
 #include <QTimer>
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -13,7 +14,8 @@
 #include "console_status.hpp"
 #include "control/controller_settings.hpp"
 #include "control/tool.hpp"
-#include "experiments/simulated_force.hpp"
+#include "experiments/runner.hpp"
+#include "fri/fri_link.hpp"
 #include "loop/control_loop.hpp"
 #include "record/recorder.hpp"
 #include "record/spsc_ring.hpp"
@@ -37,6 +39,8 @@ class ControllerFacade : public QObject {
     bool realtime = true;  // paced to the wall clock (false: as fast as it goes)
     int poll_hz = 30;      // how often the GUI drains the rings (25–40 Hz)
     QString pose = QStringLiteral("P3");
+    // Set: the loop runs over a FriLink to this robot (or capek-sim) instead of the embedded cell.
+    std::optional<fri::FriLinkSettings> robot;
   };
   explicit ControllerFacade(Options options, QObject* parent = nullptr);
   ~ControllerFacade() override;
@@ -51,6 +55,12 @@ class ControllerFacade : public QObject {
   std::uint64_t cycles_seen() const { return statuses_seen_; }
   std::uint64_t gui_drops() const { return gui_drops_.load(); }
   QString link_description() const;
+  // False over FRI: the simulated cell's inputs (e-stop buttons, jumper) do not exist there.
+  bool simulated() const { return fri_ == nullptr; }
+  // Over FRI: a session is delivering states (false before the first and after a loss).
+  bool link_up() const { return link_up_.load(); }
+  int link_losses() const { return link_losses_.load(); }
+  std::optional<fri::FriLinkStats> fri_stats() const;
   // From the cycle in which the e-stop or stop state last changed to the drain that showed it, ms.
   double last_stop_change_latency_ms() const { return last_change_latency_ms_; }
   double period_s() const { return period_s_; }
@@ -86,17 +96,24 @@ class ControllerFacade : public QObject {
   const Recorder& recorder() const { return recorder_; }
   QString recording_dir() const { return recording_dir_; }
 
-  // Moves to the experiment's pose (P3), then runs it on the worker; experimentFinished() at the end.
-  bool run_simulated_force(const SimulatedForceParams& params, const QString& out_dir, QString* error);
+  // Runs a thesis procedure (experiment_names()) through the core's runner on the worker, over
+  // the console's link, while the plots, e-stops and recording stay live. The runner asks
+  // `confirm` with its plan before anything moves; the facade calls it on the GUI thread.
+  // False (nothing started) when busy or the parameters are invalid; everything else —
+  // a latched stop, no confirmation — is the runner's refusal, reported by experimentFinished().
+  using Confirm = std::function<bool(const QString& plan)>;
+  bool start_experiment(const QString& name, const std::vector<std::string>& overrides, const QString& out_dir,
+                        Confirm confirm, QString* error);
   void abort_experiment() { abort_experiment_ = true; }
   bool experiment_busy() const { return experiment_phase_.load() != ExperimentPhase::None; }
+  QString experiment_phase_text() const;  // the runner's last progress message
 
  Q_SIGNALS:
   void updated();
   void experimentFinished(bool completed, const QString& summary, const QString& out_dir);
 
  private:
-  enum class ExperimentPhase { None, Moving, Running };
+  enum class ExperimentPhase { None, Pending, Running };
   struct CellRequests {
     std::vector<std::pair<EStopSource, bool>> estops;
     std::optional<bool> jumper;
@@ -110,6 +127,10 @@ class ControllerFacade : public QObject {
   void publish(const RobotState& state, const Sample& sample, bool stopped, StopReason reason, std::string_view detail,
                double cost_us, double jitter_us);
   void run_experiment_now();
+  bool confirm_on_gui(const std::string& plan);
+  void rebuild_cell(CellSettings settings, const JointVector& q);
+  std::string latched_stop() const;
+  void link_lost(RobotState& state);
   void check_settings_taken();
 
   Options options_;
@@ -118,7 +139,13 @@ class ControllerFacade : public QObject {
   const ToolDescription* tool_ = nullptr;
   double period_s_ = 0.01;
   std::unique_ptr<SimulatedCell> cell_;
-  std::unique_ptr<SimLink> link_;
+  std::unique_ptr<RobotLink> link_;  // SimLink on the cell, or the FriLink
+  fri::FriLink* fri_ = nullptr;      // link_ when it is the FriLink
+  std::atomic<bool> link_up_{false};
+  std::atomic<int> link_losses_{0};
+  bool commanding_ = false;            // worker: the session is COMMANDING_ACTIVE (always, on the cell)
+  bool relatch_link_lost_ = false;     // worker: a loss not yet latched in a loop of the new session
+  std::string lost_reason_;            // worker
   std::unique_ptr<ControlLoop> loop_;  // replaced by the worker after an experiment …
   mutable std::mutex loop_mutex_;      // … so GUI-side calls into it hold this
   std::thread worker_;
@@ -144,9 +171,14 @@ class ControllerFacade : public QObject {
   std::atomic<ExperimentPhase> experiment_phase_{ExperimentPhase::None};
   std::atomic<bool> abort_experiment_{false};
   std::atomic<double> experiment_progress_{0};
-  SimulatedForceParams experiment_params_;  // handed over with the phase
-  std::string experiment_dir_;
-  int experiment_wait_cycles_ = 0;
+  // Handed over with the phase (written before it is set to Pending, read by the worker after).
+  std::string experiment_name_, experiment_dir_;
+  std::unique_ptr<Params> experiment_params_;
+  Confirm confirm_;
+  mutable std::mutex phase_mutex_;
+  std::string phase_text_;
+  std::vector<std::pair<EStopSource, bool>> estops_;  // worker: the cell's inputs, kept over a rebuild
+  QString link_description_;
 
   // GUI thread.
   QTimer poll_;

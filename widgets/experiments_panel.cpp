@@ -4,7 +4,6 @@
 #include <QDateTime>
 #include <QDesktopServices>
 #include <QDir>
-#include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -21,6 +20,8 @@
 #include "config/named_poses.hpp"
 #include "confirmation.hpp"
 #include "controller_facade.hpp"
+#include "experiment_form.hpp"
+#include "experiments/runner.hpp"
 
 namespace capek::console {
 
@@ -38,48 +39,53 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
   m->addWidget(move_);
   layout->addWidget(motion_box_);
 
-  force_box_ = new QGroupBox(this);
-  auto* form = new QFormLayout(force_box_);
-  axis_label_ = new QLabel(force_box_);
-  axis_ = new QComboBox(force_box_);
-  axis_->addItems({QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")});
-  force_label_ = new QLabel(force_box_);
-  force_ = new QDoubleSpinBox(force_box_);
-  force_->setRange(1, 100);
-  force_->setValue(25);
-  force_->setSuffix(QStringLiteral(" N"));
-  hold_label_ = new QLabel(force_box_);
-  hold_ = new QDoubleSpinBox(force_box_);
-  hold_->setRange(0.5, 60);
-  hold_->setValue(5);
-  hold_->setSuffix(QStringLiteral(" s"));
-  out_label_ = new QLabel(force_box_);
-  out_ = new QLineEdit(force_box_);
+  experiment_box_ = new QGroupBox(this);
+  auto* form = new QFormLayout(experiment_box_);
+  choice_label_ = new QLabel(experiment_box_);
+  choice_ = new QComboBox(experiment_box_);
+  choice_->setObjectName(QStringLiteral("experimentChoice"));
+  for (const std::string& name : experiment_names()) {
+    const auto p = make_procedure(name);
+    choice_->addItem(
+        QStringLiteral("%1 (%2)").arg(QString::fromStdString(name), QString::fromStdString(p->thesis_section())),
+        QString::fromStdString(name));
+  }
+  about_ = new QLabel(experiment_box_);
+  about_->setWordWrap(true);
+  form_ = new ExperimentForm(experiment_box_);
+  form_->setObjectName(QStringLiteral("experimentForm"));
+  out_label_ = new QLabel(experiment_box_);
+  out_ = new QLineEdit(experiment_box_);
   out_->setText(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
                 QStringLiteral("/capek-experiments"));
-  form->addRow(axis_label_, axis_);
-  form->addRow(force_label_, force_);
-  form->addRow(hold_label_, hold_);
+  form->addRow(choice_label_, choice_);
+  form->addRow(about_);
+  form->addRow(form_);
   form->addRow(out_label_, out_);
   auto* buttons = new QHBoxLayout;
-  run_ = new QPushButton(force_box_);
-  run_->setObjectName(QStringLiteral("runSimulatedForce"));
-  abort_ = new QPushButton(force_box_);
-  open_ = new QPushButton(force_box_);
+  run_ = new QPushButton(experiment_box_);
+  run_->setObjectName(QStringLiteral("runExperiment"));
+  abort_ = new QPushButton(experiment_box_);
+  abort_->setObjectName(QStringLiteral("abortExperiment"));
+  open_ = new QPushButton(experiment_box_);
   open_->setEnabled(false);
   buttons->addWidget(run_);
   buttons->addWidget(abort_);
   buttons->addWidget(open_);
   form->addRow(buttons);
-  progress_ = new QProgressBar(force_box_);
-  progress_->setRange(0, 1000);
+  progress_ = new QProgressBar(experiment_box_);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
   progress_->setTextVisible(false);
+  phase_ = new QLabel(experiment_box_);
+  phase_->setObjectName(QStringLiteral("experimentPhase"));
   form->addRow(progress_);
-  summary_ = new QPlainTextEdit(force_box_);
+  form->addRow(phase_);
+  summary_ = new QPlainTextEdit(experiment_box_);
   summary_->setReadOnly(true);
-  summary_->setMaximumHeight(110);
+  summary_->setMinimumHeight(90);
   form->addRow(summary_);
-  layout->addWidget(force_box_);
+  layout->addWidget(experiment_box_);
   message_ = new QLabel(this);
   message_->setWordWrap(true);
   message_->setStyleSheet(QStringLiteral("color:#b00000"));
@@ -90,30 +96,40 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
     QString error;
     if (!requestMove(pose_->currentText(), &error)) message_->setText(error);
   });
+  connect(choice_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    form_->setProcedure(choice_->currentData().toString().toStdString());
+    describe();
+    refresh();
+  });
+  connect(form_, &ExperimentForm::validityChanged, this, &ExperimentsPanel::refresh);
   connect(run_, &QPushButton::clicked, this, [this] {
     QString error;
-    if (!requestSimulatedForce(&error)) message_->setText(error);
+    if (!requestExperiment(&error)) message_->setText(error);
   });
   connect(abort_, &QPushButton::clicked, facade_, &ControllerFacade::abort_experiment);
   connect(open_, &QPushButton::clicked, this, [this] { QDesktopServices::openUrl(QUrl::fromLocalFile(last_dir_)); });
-  connect(
-      facade_, &ControllerFacade::experimentFinished, this,
-      [this](bool completed, const QString& summary, const QString& dir) {
-        summary_->setPlainText((completed ? tr("Completed.") : tr("Not completed.")) + QStringLiteral("\n") + summary);
-        if (!dir.isEmpty()) last_dir_ = dir;
-        open_->setEnabled(!last_dir_.isEmpty());
-      });
+  connect(facade_, &ControllerFacade::experimentFinished, this,
+          [this](bool, const QString& summary, const QString& dir) {
+            finished_ = true;
+            summary_->setPlainText(summary);
+            if (!dir.isEmpty()) last_dir_ = dir;
+            open_->setEnabled(!last_dir_.isEmpty());
+            refresh();
+          });
   connect(facade_, &ControllerFacade::updated, this, &ExperimentsPanel::refresh);
+  form_->setProcedure(choice_->currentData().toString().toStdString());
   retranslate();
 }
 
 void ExperimentsPanel::setOutputRoot(const QString& dir) {
   out_->setText(dir);
 }
-void ExperimentsPanel::setSimulatedForceParameters(int axis, double force_n, double hold_s) {
-  axis_->setCurrentIndex(axis);
-  force_->setValue(force_n);
-  hold_->setValue(hold_s);
+
+bool ExperimentsPanel::setExperiment(const QString& name) {
+  const int i = choice_->findData(name);
+  if (i < 0) return false;
+  choice_->setCurrentIndex(i);
+  return true;
 }
 
 QString ExperimentsPanel::summary() const {
@@ -131,21 +147,22 @@ bool ExperimentsPanel::requestMove(const QString& pose, QString* error) {
   return facade_->move_to(*q, error);
 }
 
-bool ExperimentsPanel::requestSimulatedForce(QString* error) {
-  if (!Confirmation::ask(this, tr("Simulated forces"),
-                         tr("The arm moves to P3, then forces of ±%1 N are simulated along %2. Start?")
-                             .arg(force_->value())
-                             .arg(axis_->currentText())))
+bool ExperimentsPanel::requestExperiment(QString* error) {
+  if (!form_->valid()) {
+    if (error) *error = form_->firstError();
     return false;
-  SimulatedForceParams p;
-  p.axis = axis_->currentIndex();
-  p.force_n = force_->value();
-  p.hold_s = hold_->value();
+  }
+  const QString name = choice_->currentData().toString();
   const QString dir = QDir(out_->text())
-                          .filePath(QStringLiteral("simulated-force-%1")
-                                        .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
-  if (!facade_->run_simulated_force(p, dir, error)) return false;
+                          .filePath(QStringLiteral("%1-%2").arg(
+                              name, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+  // The runner says what it will do (its plan, in English from the core); the operator answers.
+  auto confirm = [this](const QString& plan) {
+    return Confirmation::ask(this, tr("Run an experiment"), plan + QStringLiteral("\n\n") + tr("Start?"));
+  };
+  if (!facade_->start_experiment(name, form_->overrides(), dir, confirm, error)) return false;
   last_dir_ = dir;
+  finished_ = false;
   message_->clear();
   summary_->setPlainText(tr("Running…"));
   return true;
@@ -156,34 +173,50 @@ void ExperimentsPanel::changeEvent(QEvent* e) {
   QWidget::changeEvent(e);
 }
 
+void ExperimentsPanel::describe() {
+  // The procedure's own one-line description (the core's, as `capek experiment --list` prints it).
+  const auto p = make_procedure(choice_->currentData().toString().toStdString());
+  about_->setText(
+      p ? tr("Thesis %1: %2").arg(QString::fromStdString(p->thesis_section()), QString::fromStdString(p->summary()))
+        : QString());
+}
+
 void ExperimentsPanel::retranslate() {
   motion_box_->setTitle(tr("Motion"));
   pose_label_->setText(tr("Pose"));
   move_->setText(tr("Move…"));
-  force_box_->setTitle(tr("Simulated forces (thesis 9.4)"));
-  axis_label_->setText(tr("Axis"));
-  force_label_->setText(tr("Force"));
-  hold_label_->setText(tr("Hold each level"));
+  experiment_box_->setTitle(tr("Experiments (thesis chapter 9)"));
+  choice_label_->setText(tr("Experiment"));
   out_label_->setText(tr("Output folder"));
   run_->setText(tr("Run…"));
   abort_->setText(tr("Abort"));
   open_->setText(tr("Open output folder"));
+  describe();
   refresh();
 }
 
 void ExperimentsPanel::refresh() {
-  const CellStatus& s = facade_->status();
   const bool busy = facade_->experiment_busy();
   const bool stopped = facade_->stopped();
   move_->setEnabled(!busy && !stopped);
-  run_->setEnabled(!busy && !stopped);
+  run_->setEnabled(!busy && !stopped && form_->valid());
   abort_->setEnabled(busy);
-  // Full once an experiment has finished, empty before the first; live while one runs.
-  progress_->setValue(static_cast<int>(1000 * (busy ? s.experiment_progress : (finished_ ? 1.0 : 0.0))));
-  if (stopped && !busy)
-    move_->setToolTip(tr("Acknowledge the stop first"));
-  else
-    move_->setToolTip(QString());
+  choice_->setEnabled(!busy);
+  form_->setEnabled(!busy);
+  // The procedures do not say how long they take: a busy bar while one runs, with the runner's
+  // phase beside it; full once one has finished, empty before the first.
+  if (busy) {
+    progress_->setRange(0, 0);
+    const QString phase = facade_->experiment_phase_text();
+    phase_->setText(phase.isEmpty() ? tr("waiting for confirmation") : tr("Phase: %1").arg(phase));
+  } else {
+    progress_->setRange(0, 1);
+    progress_->setValue(finished_ ? 1 : 0);
+    phase_->setText(!form_->valid() ? tr("Fix the marked parameter first")
+                    : stopped       ? tr("Acknowledge the stop first")
+                                    : QString());
+  }
+  move_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : QString());
 }
 
 }  // namespace capek::console

@@ -2,7 +2,6 @@
 #include <QWidget>
 
 class QComboBox;
-class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
 class QLineEdit;
@@ -13,19 +12,22 @@ class QPushButton;
 namespace capek::console {
 
 class ControllerFacade;
+class ExperimentForm;
 
-// Motion (move to a named pose) and the experiments (simulated forces, thesis 9.4, for now):
-// one button per experiment with its parameters, a progress bar, the result summary and a way to
-// open its output folder. Everything that moves asks through Confirmation first.
+// Motion (move to a named pose) and the thesis experiments (9.1–9.6, every procedure the core's
+// runner knows): the procedure, its parameters (checked as typed), Run and Abort, a progress
+// bar with the runner's phase, the result summary and a way to open its output folder.
+// Everything that moves asks through Confirmation first (the runner's plan, for experiments).
 class ExperimentsPanel : public QWidget {
   Q_OBJECT
  public:
   explicit ExperimentsPanel(ControllerFacade* facade, QWidget* parent = nullptr);
   bool requestMove(const QString& pose, QString* error);  // with confirmation
-  bool requestSimulatedForce(QString* error);             // with confirmation
+  bool requestExperiment(QString* error);                 // the chosen one; the runner confirms
+  bool setExperiment(const QString& name);                // false: no such procedure
+  ExperimentForm* form() const { return form_; }
   QString summary() const;
   void setOutputRoot(const QString& dir);
-  void setSimulatedForceParameters(int axis, double force_n, double hold_s);
   QString lastOutputDir() const { return last_dir_; }
 
  protected:
@@ -34,14 +36,15 @@ class ExperimentsPanel : public QWidget {
  private:
   void retranslate();
   void refresh();
+  void describe();
 
   ControllerFacade* facade_;
-  QGroupBox *motion_box_, *force_box_;
+  QGroupBox *motion_box_, *experiment_box_;
   QComboBox* pose_;
   QPushButton* move_;
-  QLabel *pose_label_, *axis_label_, *force_label_, *hold_label_, *out_label_, *message_;
-  QComboBox* axis_;
-  QDoubleSpinBox *force_, *hold_;
+  QLabel *pose_label_, *choice_label_, *about_, *out_label_, *phase_, *message_;
+  QComboBox* choice_;
+  ExperimentForm* form_;
   QLineEdit* out_;
   QPushButton *run_, *abort_, *open_;
   QProgressBar* progress_;

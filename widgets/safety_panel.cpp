@@ -56,6 +56,8 @@ SafetyPanel::SafetyPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pa
   sim->addWidget(press_partner_, 3, 0);
   sim->addWidget(jumper_, 4, 0);
   layout->addWidget(sim_box_);
+  // Over FRI the lab's real buttons are the inputs: the simulated ones would do nothing.
+  sim_box_->setEnabled(facade_->simulated());
   connect(press_smartpad_, &QCheckBox::toggled, this,
           [this](bool on) { facade_->set_estop(EStopSource::SmartPad, on); });
   connect(open_ext_a_, &QCheckBox::toggled, this, [this](bool on) { facade_->set_estop(EStopSource::ExternalA, on); });
@@ -113,7 +115,8 @@ void SafetyPanel::retranslate() {
   names_[kSession]->setText(tr("Link session"));
   names_[kQuality]->setText(tr("Link quality"));
   names_[kReason]->setText(tr("Supervisor (latched)"));
-  sim_box_->setTitle(tr("Simulated cell: hardware inputs"));
+  sim_box_->setTitle(facade_->simulated() ? tr("Simulated cell: hardware inputs")
+                                          : tr("Simulated cell: hardware inputs (not available over FRI)"));
   press_smartpad_->setText(tr("Press smartPAD e-stop"));
   open_ext_a_->setText(tr("Open external channel A"));
   open_ext_b_->setText(tr("Open external channel B"));

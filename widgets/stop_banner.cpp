@@ -61,8 +61,13 @@ void StopBanner::refresh() {
   QPalette pal = palette();
   pal.setColor(QPalette::Window, stopped ? QColor(200, 30, 30) : QColor(40, 140, 60));
   pal.setColor(QPalette::WindowText, Qt::white);
+  const bool waiting = !stopped && !facade_->simulated() && !facade_->link_up();
+  if (waiting) pal.setColor(QPalette::Window, QColor(200, 130, 0));
   setPalette(pal);
-  if (stopped) {
+  if (waiting) {
+    state_->setText(tr("WAITING for the robot's FRI session"));
+    detail_->setText(tr("Start the FRI application on the smartPAD; nothing moves until it is commanding"));
+  } else if (stopped) {
     state_->setText(tr("STOPPED: %1").arg(Texts::reason(s.reason)));
     QString d = QString::fromUtf8(s.detail.data());
     const QString refusal = facade_->last_acknowledge_refusal();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controller_facade.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -33,8 +34,12 @@ TimingPanel::TimingPanel(ControllerFacade* facade, QString connection, QWidget* 
   cost_ = new QLabel(box_);
   jitter_ = new QLabel(box_);
   latency_ = new QLabel(box_);
+  latency_->setObjectName(QStringLiteral("linkLatency"));
+  latency_->setWordWrap(true);
+  session_ = new QLabel(box_);
+  session_->setObjectName(QStringLiteral("linkSession"));
   gui_ = new QLabel(box_);
-  for (QLabel* l : {link_, period_, cost_, jitter_, latency_, gui_}) v->addWidget(l);
+  for (QLabel* l : {link_, session_, period_, latency_, cost_, jitter_, gui_}) v->addWidget(l);
   layout->addWidget(box_);
   layout->addStretch(1);
   connect(facade_, &ControllerFacade::updated, this, &TimingPanel::refresh);
@@ -61,7 +66,26 @@ void TimingPanel::refresh() {
   jitter_->setText(tr("Cycle jitter: median %1 µs, p99 %2 µs")
                        .arg(percentile(facade_->recent_jitter_us(), 0.5), 0, 'f', 0)
                        .arg(percentile(facade_->recent_jitter_us(), 0.99), 0, 'f', 0));
-  latency_->setText(tr("Link latency: — (embedded simulation, no network)"));
+  if (const auto fri = facade_->fri_stats()) {
+    // The link's own view: the live session (IDLE once it ended) and the reply latency, from
+    // the datagram's arrival (kernel timestamp) to the reply sent.
+    const CellStatus& s = facade_->status();
+    session_->setText(facade_->link_up()
+                          ? tr("Session: %1, quality %2").arg(Texts::session(fri->session), Texts::quality(s.quality))
+                          : tr("Session: none — waiting for the robot (%1 lost so far)").arg(facade_->link_losses()));
+    if (fri->latency.count > 0)
+      latency_->setText(tr("Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)")
+                            .arg(fri->latency.percentile_us(0.5), 0, 'f', 0)
+                            .arg(fri->latency.percentile_us(0.999), 0, 'f', 0)
+                            .arg(fri->latency.count)
+                            .arg(fri->late_commands)
+                            .arg(fri->dropped_foreign + fri->dropped_malformed));
+    else
+      latency_->setText(tr("Reply latency: — (no reply yet)"));
+  } else {
+    session_->setText(tr("Session: embedded, always commanding"));
+    latency_->setText(tr("Link latency: — (embedded simulation, no network)"));
+  }
   gui_->setText(tr("GUI: drains every %1 ms, %2 samples dropped by the GUI ring")
                     .arg(facade_->poll_interval_ms())
                     .arg(facade_->gui_drops()));

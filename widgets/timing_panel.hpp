@@ -25,7 +25,7 @@ class TimingPanel : public QWidget {
   ControllerFacade* facade_;
   QString connection_;
   QGroupBox* box_;
-  QLabel *link_, *period_, *cost_, *jitter_, *latency_, *gui_;
+  QLabel *link_, *session_, *period_, *cost_, *jitter_, *latency_, *gui_;
   int ticks_ = 0;
 };
 

@@ -1,5 +1,5 @@
-// capek-console: the operator console on the embedded simulated cell (or, once the FRI link
-// lands, a robot). Wires the facade (worker thread: cell + SimLink + ControlLoop) to the main
+// capek-console: the operator console on the embedded simulated cell or, with --robot, on a
+// robot (or capek-sim) over FRI. Wires the facade (worker thread: cell + SimLink + ControlLoop) to the main
 // window; --screenshot and --bench make it scriptable.
 #include <sys/resource.h>
 
@@ -12,9 +12,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "controller_facade.hpp"
+#include "fri/fri_session.hpp"
 #include "language.hpp"
 #include "main_window.hpp"
 #include "plot_panel.hpp"
@@ -67,6 +69,9 @@ int main(int argc, char** argv) {
       {QStringLiteral("sim"), QStringLiteral("Use the embedded simulated cell, paced to the wall clock (default).")},
       {QStringLiteral("robot"), QStringLiteral("Connect to a robot over FRI at HOST[:PORT] (port 30200 by default)."),
        QStringLiteral("HOST[:PORT]")},
+      {QStringLiteral("fri"),
+       QStringLiteral("With --robot: the FRI version, 1.15 (default; 1.14 and 1.16 alike) or 2.7."),
+       QStringLiteral("VERSION")},
       {QStringLiteral("pose"), QStringLiteral("The simulated arm's start pose, P1…P5 (default P3)."),
        QStringLiteral("NAME"), QStringLiteral("P3")},
       {QStringLiteral("settings"), QStringLiteral("Controller settings YAML (as capek --settings) applied at start."),
@@ -91,6 +96,10 @@ int main(int argc, char** argv) {
   if (!p.positionalArguments().isEmpty())
     fail(p.positionalArguments().first(), QStringLiteral("unexpected argument (see --help)"));
 
+  std::optional<capek::fri::FriLinkSettings> robot;
+  QString connection = QCoreApplication::translate("main", "embedded simulated cell");
+  if (p.isSet(QStringLiteral("fri")) && !p.isSet(QStringLiteral("robot")))
+    fail(QStringLiteral("--fri"), QStringLiteral("only with --robot"));
   if (p.isSet(QStringLiteral("robot"))) {
     const QString target = p.value(QStringLiteral("robot"));
     static const QRegularExpression re(QStringLiteral("^([A-Za-z0-9.\\-]+)(:(\\d{1,5}))?$"));
@@ -98,8 +107,21 @@ int main(int argc, char** argv) {
     if (!m.hasMatch() || (m.captured(3).size() && (m.captured(3).toInt() < 1 || m.captured(3).toInt() > 65535)))
       fail(QStringLiteral("--robot"),
            QStringLiteral("expected HOST[:PORT] with a port in 1…65535, got '%1'").arg(target));
-    fail(QStringLiteral("--robot"),
-         QStringLiteral("FRI link not available yet; leave --robot out to use the embedded simulated cell"));
+    auto version = capek::fri::Version::V1_15;
+    if (p.isSet(QStringLiteral("fri"))) {
+      const QString v = p.value(QStringLiteral("fri"));
+      if (v == QLatin1String("2.7"))
+        version = capek::fri::Version::V2_7;
+      else if (v != QLatin1String("1.14") && v != QLatin1String("1.15") && v != QLatin1String("1.16"))
+        fail(QStringLiteral("--fri"), QStringLiteral("expected 1.14, 1.15, 1.16 or 2.7, got '%1'").arg(v));
+    }
+    capek::fri::FriLinkSettings fs;
+    std::string why;
+    if (!capek::fri::robot_link_settings(target.toStdString(), version, fs, &why))
+      fail(QStringLiteral("--robot"), QString::fromStdString(why));
+    robot = fs;
+    connection = QCoreApplication::translate("main", "robot %1 over FRI %2")
+                     .arg(target, QString::fromLatin1(capek::fri::to_string(version)));
   }
   const int redraw_hz = static_cast<int>(number(p, QStringLiteral("redraw-hz"), 25, 40));
   const double after_s = number(p, QStringLiteral("after"), 0, 3600);
@@ -121,16 +143,17 @@ int main(int argc, char** argv) {
 
   capek::console::ControllerFacade::Options fo;
   fo.pose = p.value(QStringLiteral("pose"));
+  fo.robot = robot;
   capek::console::ControllerFacade facade(fo);
   QString error;
-  if (!facade.start(&error)) fail(QStringLiteral("--pose"), error);
+  if (!facade.start(&error)) fail(robot ? QStringLiteral("--robot") : QStringLiteral("--pose"), error);
 
   capek::console::MainWindowOptions wo;
   wo.redraw_hz = redraw_hz;
   wo.opengl_series = QSettings().value(QStringLiteral("plots/opengl"), false).toBool();
   if (p.isSet(QStringLiteral("opengl-plots"))) wo.opengl_series = true;
   if (p.isSet(QStringLiteral("software-plots"))) wo.opengl_series = false;
-  wo.connection = QCoreApplication::translate("main", "embedded simulated cell");
+  wo.connection = connection;
   capek::console::MainWindow window(&facade, wo);
   if (p.isSet(QStringLiteral("settings"))) {
     const QString file = p.value(QStringLiteral("settings"));

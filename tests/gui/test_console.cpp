@@ -1,6 +1,7 @@
 // The console's widgets offscreen, on the real facade and the simulated cell (no mocks).
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDirIterator>
 #include <QFile>
@@ -14,6 +15,8 @@
 #include "brush_panel.hpp"
 #include "confirmation.hpp"
 #include "console_fixture.hpp"
+#include "experiment_form.hpp"
+#include "experiments/runner.hpp"
 #include "experiments_panel.hpp"
 #include "language.hpp"
 #include "plot_panel.hpp"
@@ -22,6 +25,7 @@
 #include "safety_panel.hpp"
 #include "settings_editor.hpp"
 #include "stop_banner.hpp"
+#include "util/json_value.hpp"
 
 using namespace capek;
 using namespace capek::console;
@@ -257,31 +261,132 @@ class ConsoleTest : public QObject {
     again.window->setLanguage(QStringLiteral("en"));
   }
 
-  void simulatedForceExperimentRunsAndReports() {
+  void experimentsPanelListsEveryProcedureAndChecksParameters() {
+    Console c;
+    ExperimentsPanel* ex = c.window->experimentsPanel();
+    auto* choice = ex->findChild<QComboBox*>(QStringLiteral("experimentChoice"));
+    QVERIFY(choice);
+    QCOMPARE(choice->count(), static_cast<int>(experiment_names().size()));
+    QCOMPARE(choice->count(), 6);
+    for (const std::string& name : experiment_names()) QVERIFY(ex->setExperiment(QString::fromStdString(name)));
+    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
+    auto* run = ex->findChild<QPushButton*>(QStringLiteral("runExperiment"));
+    auto* step = ex->findChild<QLineEdit*>(QStringLiteral("param_step_rad"));
+    auto* step_error = ex->findChild<QLabel*>(QStringLiteral("paramError_step_rad"));
+    QVERIFY(run && step && step_error);
+    QCOMPARE(step->text(), QStringLiteral("0.017"));  // the thesis's default, from joint-step.yaml
+    QTRY_VERIFY(run->isEnabled());
+    type_into(step, QStringLiteral("3"));
+    QVERIFY(!ex->form()->valid());
+    QVERIFY(!run->isEnabled());
+    QTRY_VERIFY(step_error->isVisibleTo(ex));  // fields made while shown appear at the next event loop
+    QVERIFY2(step_error->text().contains(QStringLiteral("step_rad")), qPrintable(step_error->text()));
+    QString error;
+    QVERIFY(!ex->requestExperiment(&error));
+    QVERIFY(error.contains(QStringLiteral("step_rad")));
+    type_into(step, QStringLiteral("0.017"));
+    QVERIFY(ex->form()->valid());
+    QTRY_VERIFY(run->isEnabled());
+    QVERIFY(!step_error->isVisibleTo(ex));
+  }
+
+  void jointStepRunsFromThePanelAndReports() {
     Console c;
     QTemporaryDir dir;
     ExperimentsPanel* ex = c.window->experimentsPanel();
     ex->setOutputRoot(dir.path());
-    ex->setSimulatedForceParameters(0, 20, 0.5);  // x, ±20 N, 0.5 s a level: 3 s in all
+    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
+    QVERIFY(ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1")));  // one pose: a shorter run
+    QStringList plans;
+    Confirmation::set_answerer([&plans](const QString& q) {
+      plans << q;
+      return true;
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::experimentFinished);
+    QString error;
+    QVERIFY2(ex->requestExperiment(&error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->status().experiment_running, 5000);
+    const std::size_t samples_before = c.facade->history().size();
+    QVERIFY(finished.wait(120000));
+    Confirmation::set_answerer({});
+    QVERIFY2(finished.first().at(0).toBool(), qPrintable(finished.first().at(1).toString()));
+    QCOMPARE(plans.size(), 1);  // the runner's plan, asked once through the console's confirmation
+    QVERIFY2(plans.first().contains(QStringLiteral("joint-step")), qPrintable(plans.first()));
+    QVERIFY(c.facade->history().size() > samples_before + 100);  // the plots kept receiving samples
+    QVERIFY2(ex->summary().startsWith(QStringLiteral("Completed.")), qPrintable(ex->summary()));
+    QVERIFY2(ex->summary().contains(QStringLiteral("P1")), qPrintable(ex->summary()));  // per-pose metrics
+    const QDir out(ex->lastOutputDir());
+    for (const char* f : {"summary.json", "samples.csv", "meta.json", "report.md"})
+      QVERIFY2(out.exists(QString::fromLatin1(f)), f);
+    QFile summary(out.filePath(QStringLiteral("summary.json")));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const auto doc = JsonValue::parse(summary.readAll().toStdString());
+    QVERIFY(doc && (*doc)["completed"].is_bool() && (*doc)["completed"].as_bool());
+    wait_controller_time(*c.facade, 0.2);
+    QVERIFY(!c.facade->stopped());  // not stopped: motion is still allowed
+    QVERIFY(!c.facade->experiment_busy());
+  }
+
+  void experimentRefusedWhileAStopIsLatched() {
+    Console c;
+    QTemporaryDir dir;
+    ExperimentsPanel* ex = c.window->experimentsPanel();
+    ex->setOutputRoot(dir.path());
+    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
+    c.facade->software_stop();
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 2000);
+    auto* run = ex->findChild<QPushButton*>(QStringLiteral("runExperiment"));
+    QTRY_VERIFY(!run->isEnabled());
+    int asked = 0;
+    Confirmation::set_answerer([&asked](const QString&) {
+      ++asked;
+      return true;
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::experimentFinished);
+    QString error;
+    QVERIFY2(ex->requestExperiment(&error), qPrintable(error));  // handed to the runner, which refuses
+    QVERIFY(finished.wait(20000));
+    Confirmation::set_answerer({});
+    QVERIFY(!finished.first().at(0).toBool());
+    QVERIFY2(ex->summary().startsWith(QStringLiteral("Refused:")), qPrintable(ex->summary()));
+    QVERIFY2(ex->summary().contains(QStringLiteral("acknowledge")), qPrintable(ex->summary()));
+    QCOMPARE(asked, 0);  // nothing was asked, nothing moved
+    QVERIFY(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty());  // nothing written
+    QVERIFY(c.facade->stopped());  // the stop is still latched
+  }
+
+  void abortedExperimentLeavesAMarkedOutput() {
+    Console c;
+    QTemporaryDir dir;
+    ExperimentsPanel* ex = c.window->experimentsPanel();
+    ex->setOutputRoot(dir.path());
+    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
     Confirmation::set_answerer([](const QString&) { return true; });
     QSignalSpy finished(c.facade.get(), &ControllerFacade::experimentFinished);
     QString error;
-    QVERIFY2(ex->requestSimulatedForce(&error), qPrintable(error));
-    QTRY_VERIFY_WITH_TIMEOUT(c.facade->status().experiment_running, 5000);
-    const std::size_t samples_before = c.facade->history().size();
-    QVERIFY(finished.wait(60000));
-    QVERIFY2(finished.first().at(0).toBool(), qPrintable(finished.first().at(1).toString()));
-    QVERIFY(c.facade->history().size() > samples_before + 200);  // the plots kept receiving samples
-    QVERIFY(ex->summary().startsWith(QStringLiteral("Completed.")));
-    QVERIFY(ex->summary().contains(QStringLiteral("0→+F")));
+    QVERIFY2(ex->requestExperiment(&error), qPrintable(error));
+    // Once it moves (the runner's first phase), the operator aborts.
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->experiment_phase_text().isEmpty(), 20000);
+    wait_controller_time(*c.facade, 0.3);
+    auto* abort = ex->findChild<QPushButton*>(QStringLiteral("abortExperiment"));
+    QVERIFY(abort->isEnabled());
+    QTest::mouseClick(abort, Qt::LeftButton);
+    QVERIFY(finished.wait(30000));
+    Confirmation::set_answerer({});
+    QVERIFY(!finished.first().at(0).toBool());
+    QVERIFY2(ex->summary().startsWith(QStringLiteral("Aborted")), qPrintable(ex->summary()));
     const QDir out(ex->lastOutputDir());
-    QVERIFY(out.exists(QStringLiteral("summary.json")));
+    QFile summary(out.filePath(QStringLiteral("summary.json")));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const auto doc = JsonValue::parse(summary.readAll().toStdString());
+    QVERIFY(doc && (*doc)["aborted"].is_bool() && (*doc)["aborted"].as_bool());
+    QVERIFY((*doc)["abort_reason"].is_string());
     QVERIFY(out.exists(QStringLiteral("samples.csv")));
-    QVERIFY(out.exists(QStringLiteral("meta.json")));
-    // A fresh loop holds after the experiment; motion is still allowed (it was not stopped).
-    wait_controller_time(*c.facade, 0.2);
-    QVERIFY(!c.facade->stopped());
-    QVERIFY(!c.facade->experiment_busy());
+    QVERIFY(out.exists(QStringLiteral("report.md")));
+    // The abort is a stop: latched until Acknowledge.
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 2000);
+    c.facade->acknowledge();
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->stopped(), 5000);
   }
 
   void pauseFreezesThePlotsAndResumeFollows() {

@@ -1,0 +1,128 @@
+// The console over FRI against capek-sim as a separate process on 127.0.0.1: the loop reaches
+// COMMANDING_ACTIVE, the connection panel shows the reply latency, and killing capek-sim latches
+// LinkLost; a new session is taken up and needs Acknowledge.
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <QLabel>
+#include <QPushButton>
+#include <QtTest>
+#include <memory>
+
+#include "child_process.hpp"
+#include "console_fixture.hpp"
+#include "fri/fri_session.hpp"
+#include "stop_banner.hpp"
+#include "texts.hpp"
+
+using namespace capek;
+using namespace capek::console;
+using capek::fri::testing::ChildProcess;
+
+namespace {
+
+// A UDP port nobody holds now: bound to 0, read back, released (the console binds it next).
+std::uint16_t free_udp_port() {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  socklen_t n = sizeof a;
+  const bool ok = fd >= 0 && bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+                  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0;
+  if (fd >= 0) close(fd);
+  return ok ? ntohs(a.sin_port) : 0;
+}
+
+std::vector<std::string> sim_args(std::uint16_t client_port) {
+  // A loaded machine can stall either process: capek-sim ends the session only on the signal.
+  return {"--port",
+          "0",
+          "--client",
+          "127.0.0.1:" + std::to_string(client_port),
+          "--period-ms",
+          "10",
+          "--fri",
+          "1.15",
+          "--idle-after-missed",
+          "250",
+          "--rt-priority",
+          "0"};
+}
+
+}  // namespace
+
+class ConsoleFriTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { use_test_settings(); }
+
+  void commandsOverFriShowsLatencyAndLatchesLinkLost() {
+    const std::uint16_t port = free_udp_port();
+    QVERIFY(port != 0);
+    fri::FriLinkSettings fs;
+    std::string why;
+    QVERIFY2(fri::robot_link_settings("127.0.0.1:" + std::to_string(port), fri::Version::V1_15, fs, &why), why.c_str());
+    fs.receive_timeout_periods = 100;  // 1 s of silence: only the kill ends the session
+    ControllerFacade::Options o;
+    o.robot = fs;
+    ControllerFacade facade(o);
+    QString error;
+    QVERIFY2(facade.start(&error), qPrintable(error));
+    QVERIFY(!facade.simulated());
+    MainWindowOptions wo;
+    wo.connection = QStringLiteral("robot 127.0.0.1:%1 over FRI 1.15").arg(port);
+    MainWindow window(&facade, wo);
+    window.show();
+    auto* state = window.findChild<QLabel*>(QStringLiteral("stopState"));
+    auto* latency = window.findChild<QLabel*>(QStringLiteral("linkLatency"));
+    auto* session = window.findChild<QLabel*>(QStringLiteral("linkSession"));
+    auto* smartpad = window.findChild<QWidget*>(QStringLiteral("simSmartPad"));
+    QVERIFY(state && latency && session && smartpad);
+    QVERIFY(!smartpad->isEnabled());  // the simulated cell's buttons mean nothing over FRI
+    QVERIFY(state->text().contains(QStringLiteral("WAITING")));
+
+    {
+      ChildProcess sim(CAPEK_SIM_EXE, sim_args(port));
+      QTRY_VERIFY_WITH_TIMEOUT(facade.status().session == SessionState::CommandingActive, 60000);
+      QVERIFY2(facade.status().reason == StopReason::None,
+               qPrintable(Texts::reason(facade.status().reason) + QStringLiteral(": ") +
+                          QString::fromUtf8(facade.status().detail.data())));
+      QTRY_VERIFY_WITH_TIMEOUT(latency->text().contains(QStringLiteral("p99.9")), 5000);
+      const auto stats = facade.fri_stats();
+      QVERIFY(stats && stats->latency.count > 0);
+      QVERIFY(stats->latency.percentile_us(0.5) > 0);
+      QTRY_VERIFY_WITH_TIMEOUT(session->text().contains(Texts::session(SessionState::CommandingActive)), 5000);
+      qInfo("reply latency p50 %.0f µs, p99.9 %.0f µs over %llu replies", stats->latency.percentile_us(0.5),
+            stats->latency.percentile_us(0.999), static_cast<unsigned long long>(stats->latency.count));
+      sim.signal(SIGTERM);
+      sim.wait();
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(facade.status().reason, StopReason::LinkLost, 20000);
+    QVERIFY(!facade.link_up());
+    QTRY_VERIFY_WITH_TIMEOUT(state->text().contains(Texts::reason(StopReason::LinkLost)), 2000);
+    QCOMPARE(facade.link_losses(), 1);
+    facade.acknowledge();  // without a session: nothing to acknowledge against
+    QVERIFY(!facade.last_acknowledge_refusal().isEmpty());
+
+    // A new session is taken up, but the stop stays latched until Acknowledge.
+    ChildProcess sim(CAPEK_SIM_EXE, sim_args(port));
+    QTRY_VERIFY_WITH_TIMEOUT(facade.link_up() && facade.status().session == SessionState::CommandingActive, 60000);
+    QCOMPARE(facade.status().reason, StopReason::LinkLost);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        [&] {
+          facade.acknowledge();
+          QTest::qWait(100);
+          return facade.status().reason == StopReason::None;
+        }(),
+        10000);
+    window.close();
+    facade.shutdown();
+  }
+};
+
+QTEST_MAIN(ConsoleFriTest)
+#include "test_console_fri.moc"

@@ -1,0 +1,129 @@
+#include "experiment_form.hpp"
+
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QStringList>
+#include <QVBoxLayout>
+
+#include "experiments/runner.hpp"
+
+namespace capek::console {
+namespace {
+
+QString number_text(double v) {
+  return QString::number(v, 'g', 10);
+}
+
+// The default of one parameter as the operator types it.
+QString value_text(const Params& p, const ParamSpec& s) {
+  QStringList parts;
+  switch (s.kind) {
+    case ParamSpec::Kind::Number: return number_text(p.number(s.key));
+    case ParamSpec::Kind::Text: return QString::fromStdString(p.text(s.key));
+    case ParamSpec::Kind::Numbers:
+      for (double v : p.numbers(s.key)) parts << number_text(v);
+      break;
+    case ParamSpec::Kind::Texts:
+      for (const auto& t : p.texts(s.key)) parts << QString::fromStdString(t);
+      break;
+  }
+  return parts.join(QLatin1Char(','));
+}
+
+QString assignment(const std::string& key, const QLineEdit* e) {
+  // Spaces after commas are the operator's; the runner's list syntax has none.
+  QString v = e->text().trimmed();
+  v.replace(QStringLiteral(", "), QStringLiteral(","));
+  return QString::fromStdString(key) + QLatin1Char('=') + v;
+}
+
+}  // namespace
+
+ExperimentForm::ExperimentForm(QWidget* parent) : QWidget(parent) {
+  form_ = new QFormLayout(this);
+  form_->setContentsMargins(0, 0, 0, 0);
+}
+
+ExperimentForm::~ExperimentForm() = default;
+
+void ExperimentForm::setProcedure(const std::string& name) {
+  while (form_->rowCount() > 0) form_->removeRow(0);
+  fields_.clear();
+  name_ = name;
+  procedure_ = make_procedure(name);
+  if (!procedure_) return;
+  std::string why;
+  const auto defaults = experiment_params(*procedure_, {}, &why);
+  if (!defaults) return;  // the compiled-in file is checked by the core's tests
+  for (const ParamSpec& s : procedure_->spec()) {
+    Field f{s.key,
+            new QLabel(QString::fromStdString(s.key), this),
+            new QLineEdit(value_text(*defaults, s), this),
+            new QLabel(this),
+            {}};
+    f.edit->setObjectName(QStringLiteral("param_") + QString::fromStdString(s.key));
+    f.edit->setToolTip(QString::fromStdString(s.help));
+    f.label->setToolTip(QString::fromStdString(s.help));
+    f.error->setObjectName(QStringLiteral("paramError_") + QString::fromStdString(s.key));
+    f.error->setStyleSheet(QStringLiteral("color:#b00000"));
+    f.error->setWordWrap(true);
+    f.error->hide();
+    auto* column = new QWidget(this);
+    auto* v = new QVBoxLayout(column);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(1);
+    v->addWidget(f.edit);
+    v->addWidget(f.error);
+    form_->addRow(f.label, column);
+    fields_.push_back(f);
+  }
+  for (std::size_t i = 0; i < fields_.size(); ++i)
+    connect(fields_[i].edit, &QLineEdit::textChanged, this, [this, i] {
+      const bool before = valid();
+      check(fields_[i]);
+      if (valid() != before) Q_EMIT validityChanged(valid());
+    });
+  Q_EMIT validityChanged(valid());
+}
+
+void ExperimentForm::check(Field& f) {
+  // The field alone over the defaults: its message names it, whatever the others hold.
+  std::string why;
+  const bool ok = experiment_params(*procedure_, {assignment(f.key, f.edit).toStdString()}, &why).has_value();
+  f.message = ok ? QString() : QString::fromStdString(why);
+  f.error->setText(f.message);
+  f.error->setVisible(!ok);
+  f.edit->setStyleSheet(ok ? QString() : QStringLiteral("background:#ffd6d6"));
+}
+
+bool ExperimentForm::valid() const {
+  if (!procedure_) return false;
+  for (const Field& f : fields_)
+    if (!f.message.isEmpty()) return false;
+  return true;
+}
+
+QString ExperimentForm::firstError() const {
+  if (!procedure_) return tr("unknown experiment");
+  for (const Field& f : fields_)
+    if (!f.message.isEmpty()) return f.message;
+  return {};
+}
+
+std::vector<std::string> ExperimentForm::overrides() const {
+  std::vector<std::string> out;
+  for (const Field& f : fields_) out.push_back(assignment(f.key, f.edit).toStdString());
+  return out;
+}
+
+bool ExperimentForm::setValue(const QString& key, const QString& text) {
+  for (Field& f : fields_)
+    if (QString::fromStdString(f.key) == key) {
+      f.edit->setText(text);
+      return true;
+    }
+  return false;
+}
+
+}  // namespace capek::console

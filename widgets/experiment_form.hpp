@@ -1,0 +1,54 @@
+#pragma once
+#include <QString>
+#include <QWidget>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QFormLayout;
+class QLabel;
+class QLineEdit;
+
+namespace capek {
+class Procedure;
+}
+
+namespace capek::console {
+
+// One procedure's parameters as editable fields, filled from its compiled-in defaults
+// (resources/experiments/NAME.yaml). Each field is checked as typed through the runner's own
+// experiment_params(), so the rules (kind, range, list length) live in one place; an error is
+// shown at its field and the form is invalid until it is fixed.
+class ExperimentForm : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ExperimentForm(QWidget* parent = nullptr);
+  ~ExperimentForm() override;
+  void setProcedure(const std::string& name);
+  const std::string& procedure() const { return name_; }
+  bool valid() const;
+  QString firstError() const;
+  // Every field as "key=value" (lists comma-separated), for experiment_params().
+  std::vector<std::string> overrides() const;
+  bool setValue(const QString& key, const QString& text);  // false: no such field
+
+ Q_SIGNALS:
+  void validityChanged(bool valid);
+
+ private:
+  struct Field {
+    std::string key;
+    QLabel* label;
+    QLineEdit* edit;
+    QLabel* error;
+    QString message;
+  };
+  void check(Field& f);
+
+  std::string name_;
+  std::unique_ptr<Procedure> procedure_;
+  QFormLayout* form_;
+  std::vector<Field> fields_;
+};
+
+}  // namespace capek::console
