@@ -88,6 +88,19 @@ class ConsoleFriTest : public QObject {
     {
       ChildProcess sim(CAPEK_SIM_EXE, sim_args(port));
       QTRY_VERIFY_WITH_TIMEOUT(facade.status().session == SessionState::CommandingActive, 60000);
+      // capek-sim may enter COMMANDING_ACTIVE while its quality is still FAIR: the supervisor then
+      // latches "connection quality too low" on the first commanding cycle, and the operator
+      // acknowledges it once the quality is GOOD. Either way nothing else may be latched.
+      QTRY_VERIFY_WITH_TIMEOUT(facade.status().quality >= ConnectionQuality::Good, 20000);
+      QTRY_VERIFY_WITH_TIMEOUT(
+          [&] {
+            const StopReason r = facade.status().reason;
+            if (r != StopReason::None && r != StopReason::ConnectionQuality) return true;  // fails below
+            if (r == StopReason::ConnectionQuality) facade.acknowledge();
+            QTest::qWait(50);
+            return facade.status().reason == StopReason::None;
+          }(),
+          10000);
       QVERIFY2(facade.status().reason == StopReason::None,
                qPrintable(Texts::reason(facade.status().reason) + QStringLiteral(": ") +
                           QString::fromUtf8(facade.status().detail.data())));
