@@ -6,6 +6,7 @@ add_executable(capek
   cmd_bench.cpp
   cmd_calibrate.cpp
   cmd_experiment.cpp
+  robot_link_options.cpp
   cmd_kinematics.cpp
   cmd_sim.cpp
 )

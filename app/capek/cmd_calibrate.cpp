@@ -13,8 +13,7 @@
 #include "config/named_poses.hpp"
 #include "control/builtin_tools.hpp"
 #include "control/controller_settings.hpp"
-#include "fri/fri_session.hpp"
-#include "fri/realtime.hpp"
+#include "robot_link_options.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
 #include "util/json_value.hpp"
@@ -258,20 +257,7 @@ int cmd_calibrate(Args& args) {
     have_flange = true;
   }
   if (const auto seed = args.integer("--seed", 0, (1LL << 53))) cell_settings.seed = static_cast<std::uint64_t>(*seed);
-  const auto robot_arg = args.value("--robot");
-  fri::Version fri_version = fri::Version::V1_15;
-  if (const auto v = args.value("--fri")) {
-    if (!robot_arg) args.fail("--fri: only with --robot");
-    if (*v == "2.7")
-      fri_version = fri::Version::V2_7;
-    else if (*v != "1.14" && *v != "1.15" && *v != "1.16")
-      args.fail("--fri: expected 1.14, 1.15, 1.16 or 2.7, got '" + *v + "'");
-  }
-  fri::FriLinkSettings fri_settings;
-  if (robot_arg) {
-    std::string why;
-    if (!fri::robot_link_settings(*robot_arg, fri_version, fri_settings, &why)) args.fail("--robot: " + why);
-  }
+  const auto robot_link = robot_link_options(args);  // --robot: over FRI instead of the embedded cell
   const auto out = args.value("--out");
   if (!out) args.fail("--out FILE is required");
   const std::filesystem::path out_path(*out);
@@ -285,7 +271,7 @@ int cmd_calibrate(Args& args) {
   const JointVector start = named_pose("P3").value();  // the cell's rest above the shoe stand
   std::string error;
   // The baseline holds the arm's error at its own poses only: refuse a run that would plan others.
-  if (have_baseline && !robot_arg) {
+  if (have_baseline && !robot_link) {
     const auto planned = calibration_poses(robot, s.poses, start, &error);
     if (const std::string m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
       args.fail("--baseline: " + m);
@@ -293,18 +279,9 @@ int cmd_calibrate(Args& args) {
 
   std::unique_ptr<SimulatedCell> cell;
   std::unique_ptr<RobotLink> link;
-  if (robot_arg) {
-    fri_settings.expected_period_s = ControllerSettings{}.period_s;
-    fri_settings.realtime_priority = 80;
-    fri::try_realtime_priority(70);
-    auto fri_link = std::make_unique<fri::FriLink>(fri_settings);
-    if (!fri_link->start(&error)) throw std::runtime_error(error);
+  if (robot_link) {
     RobotState first;
-    if (!fri::hold_until_commanding(*fri_link, first, 60, &error)) throw std::runtime_error(error);
-    if (std::abs(fri_link->period_s() - ControllerSettings{}.period_s) > 1e-9)
-      throw std::runtime_error("the robot's period " + std::to_string(fri_link->period_s()) +
-                               " s differs from the controller's " + std::to_string(ControllerSettings{}.period_s) +
-                               " s");
+    auto fri_link = open_robot_link(*robot_link, ControllerSettings{}.period_s, &first);
     if (have_baseline) {
       const auto planned = calibration_poses(robot, s.poses, first.q_rad, &error);
       if (const std::string m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())

@@ -1,13 +1,11 @@
 // capek experiment NAME …: the thesis experiments (core/experiments) on the simulated cell, or
 // over FRI on the robot (or capek-sim) with --robot.
-#include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
 #include "experiments/runner.hpp"
-#include "fri/fri_session.hpp"
-#include "fri/realtime.hpp"
+#include "robot_link_options.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
 #include "util/json_writer.hpp"
@@ -56,25 +54,7 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   }
   CellSettings base = CellSettings::builtin();
   if (const auto seed = args.integer("--seed", 0, (1LL << 53))) base.seed = static_cast<std::uint64_t>(*seed);
-  // --robot HOST[:PORT]: the real robot (or capek-sim) over FRI instead of the embedded cell.
-  const auto robot_arg = args.value("--robot");
-  fri::Version fri_version = fri::Version::V1_15;
-  if (const auto v = args.value("--fri")) {
-    if (!robot_arg) args.fail("--fri: only with --robot");
-    if (*v == "2.7")
-      fri_version = fri::Version::V2_7;
-    else if (*v != "1.14" && *v != "1.15" && *v != "1.16")
-      args.fail("--fri: expected 1.14, 1.15, 1.16 or 2.7, got '" + *v + "'");
-  }
-  fri::FriLinkSettings fri_settings;
-  if (const auto n = args.integer("--fri-timeout-periods", 1, 100000)) {
-    if (!robot_arg) args.fail("--fri-timeout-periods: only with --robot");
-    fri_settings.receive_timeout_periods = static_cast<int>(*n);
-  }
-  if (robot_arg) {
-    std::string why;
-    if (!fri::robot_link_settings(*robot_arg, fri_version, fri_settings, &why)) args.fail("--robot: " + why);
-  }
+  const auto robot_link = robot_link_options(args);  // --robot: over FRI instead of the embedded cell
   const auto out = args.value("--out");
   if (!out) args.fail("--out DIR is required");
   const bool plots = !args.flag("--no-plots");
@@ -91,20 +71,9 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   const RobotDescription& robot = RobotDescription::builtin();
   std::unique_ptr<SimulatedCell> cell;
   std::unique_ptr<RobotLink> link;
-  if (robot_arg) {
+  if (robot_link) {
     // The session is held until commanding; the runner then moves to the procedure's start pose.
-    fri_settings.expected_period_s = run_settings.period_s;
-    // The link's thread above the loop, the loop above everything else, where allowed.
-    fri_settings.realtime_priority = 80;
-    fri::try_realtime_priority(70);
-    auto fri_link = std::make_unique<fri::FriLink>(fri_settings);
-    if (!fri_link->start(&error)) throw std::runtime_error(error);
-    RobotState first;
-    if (!fri::hold_until_commanding(*fri_link, first, 60, &error)) throw std::runtime_error(error);
-    if (std::abs(fri_link->period_s() - run_settings.period_s) > 1e-9)
-      throw std::runtime_error("the robot's period " + std::to_string(fri_link->period_s()) +
-                               " s differs from the controller's " + std::to_string(run_settings.period_s) + " s");
-    link = std::move(fri_link);
+    link = open_robot_link(*robot_link, run_settings.period_s, nullptr);
   } else {
     cell = SimulatedCell::create(robot, cell_settings, procedure->start_pose(*params), &error);
     if (!cell) throw std::runtime_error(error);
@@ -115,7 +84,7 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
                           robot.name, tool.name);
   meta.settings_json = JsonWriter::quote(run_settings.fingerprint());
   meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(run_settings)));
-  if (robot_arg) meta.extra.emplace_back("robot_link", JsonWriter::quote(link->description()));
+  if (robot_link) meta.extra.emplace_back("robot_link", JsonWriter::quote(link->description()));
   ExperimentHooks hooks;
   // The operator confirmed by typing the command; the console passes its confirmation dialog.
   hooks.confirm = [](const std::string&) { return true; };

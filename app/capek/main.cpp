@@ -34,7 +34,7 @@ Commands:
                                  over FRI to the controller HOST (FriLink bound to PORT [30200]) instead of
                                  the embedded cell; the link ends after N silent periods [5]
   calibrate --tool NAME --out FILE [--poses N] [--brush off|on|both] [--baseline FILE]
-      [--flange-part FILE] [--mount none|flange|brush] [--seed N] [--robot HOST[:PORT] [--fri 1.15|2.7]]
+      [--flange-part FILE] [--mount none|flange|brush] [--seed N] [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
                                  payload calibration (mass, centre of mass, wrench offset, brush-on shift) on
                                  the simulated cell (carrying --mount [brush]) or over FRI → the tool YAML in
                                  FILE and FILE's stem + .report.md; --mount none (no tool) is the baseline run

@@ -1,0 +1,49 @@
+#include "robot_link_options.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "fri/realtime.hpp"
+
+namespace capek::cli {
+
+std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
+  const auto robot = args.value("--robot");
+  fri::Version version = fri::Version::V1_15;
+  if (const auto v = args.value("--fri")) {
+    if (!robot) args.fail("--fri: only with --robot");
+    if (*v == "2.7")
+      version = fri::Version::V2_7;
+    else if (*v != "1.14" && *v != "1.15" && *v != "1.16")
+      args.fail("--fri: expected 1.14, 1.15, 1.16 or 2.7, got '" + *v + "'");
+  }
+  fri::FriLinkSettings settings;
+  if (const auto n = args.integer("--fri-timeout-periods", 1, 100000)) {
+    if (!robot) args.fail("--fri-timeout-periods: only with --robot");
+    settings.receive_timeout_periods = static_cast<int>(*n);
+  }
+  if (!robot) return std::nullopt;
+  std::string why;
+  if (!fri::robot_link_settings(*robot, version, settings, &why)) args.fail("--robot: " + why);
+  return settings;
+}
+
+std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, double period_s, RobotState* first) {
+  settings.expected_period_s = period_s;
+  // The link's thread above the loop, the loop above everything else, where allowed.
+  settings.realtime_priority = 80;
+  fri::try_realtime_priority(70);
+  auto link = std::make_unique<fri::FriLink>(settings);
+  std::string error;
+  if (!link->start(&error)) throw std::runtime_error(error);
+  RobotState state;
+  if (!fri::hold_until_commanding(*link, state, 60, &error)) throw std::runtime_error(error);
+  if (std::abs(link->period_s() - period_s) > 1e-9)
+    throw std::runtime_error("the robot's period " + std::to_string(link->period_s()) +
+                             " s differs from the controller's " + std::to_string(period_s) + " s");
+  if (first) *first = state;
+  return link;
+}
+
+}  // namespace capek::cli
