@@ -27,9 +27,13 @@ bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s,
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (link.receive(state)) {
     link.send(RobotCommand{state.q_commanded_rad, state.brush_output});
-    if (state.session == SessionState::CommandingActive) return true;
+    // The supervisor stops a commanding session below GOOD: hand it over only once it is there
+    // (a cabinet may enter COMMANDING_ACTIVE while its quality is still FAIR).
+    if (state.session == SessionState::CommandingActive && state.quality >= ConnectionQuality::Good) return true;
     if (std::chrono::steady_clock::now() > until) {
-      if (error) *error = "FRI: the session did not reach COMMANDING_ACTIVE within " + seconds_text(timeout_s) + " s";
+      if (error)
+        *error =
+            "FRI: the session did not reach COMMANDING_ACTIVE at GOOD quality within " + seconds_text(timeout_s) + " s";
       return false;
     }
   }

@@ -13,7 +13,8 @@ namespace capek::fri {
 bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& out, std::string* error);
 
 // Receives and answers with a hold (the controller's own commanded position) until the
-// session reaches COMMANDING_ACTIVE; `state` is then its first commanding state, already
+// session reaches COMMANDING_ACTIVE with quality GOOD or better (what the supervisor requires while
+// commanding); `state` is then that first state, already
 // answered. False with the link's error when the session ends or `timeout_s` passes first.
 bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s, std::string* error);
 
