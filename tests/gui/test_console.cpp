@@ -352,7 +352,8 @@ class ConsoleTest : public QObject {
     QVERIFY2(ex->summary().contains(QStringLiteral("acknowledge")), qPrintable(ex->summary()));
     QCOMPARE(asked, 0);  // nothing was asked, nothing moved
     QVERIFY(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty());  // nothing written
-    QVERIFY(c.facade->stopped());  // the stop is still latched
+    // The stop is still latched (the status reaches the GUI asynchronously, at 30 Hz).
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 2000);
   }
 
   void abortedExperimentLeavesAMarkedOutput() {
