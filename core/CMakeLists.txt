@@ -74,6 +74,7 @@ add_library(capek_core STATIC
   model/pseudo_inverse.cpp
   model/robot_description.cpp
   safety/supervisor.cpp
+  session/session.cpp
   util/json_value.cpp
   util/json_writer.cpp
   util/text_file.cpp

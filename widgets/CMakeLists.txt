@@ -12,7 +12,12 @@ add_library(capek_widgets STATIC
   brush_panel.cpp
   calibration_wizard.cpp
   confirmation.cpp
+  console_link.cpp
   controller_facade.cpp
+  controller_facade_activities.cpp
+  gui_asker.cpp
+  result_text.cpp
+  run_meta.cpp
   experiment_form.cpp
   experiments_panel.cpp
   language.cpp
@@ -30,6 +35,6 @@ add_library(capek_widgets STATIC
 target_include_directories(capek_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(capek_widgets PRIVATE CAPEK_VERSION="${PROJECT_VERSION}")
 target_sources(capek_widgets PRIVATE $<TARGET_OBJECTS:capek_translations>)
-target_link_libraries(capek_widgets PUBLIC capek_core capek_plot_math Qt5::Widgets Qt5::Charts Qt5::OpenGL OpenGL::GL)
+target_link_libraries(capek_widgets PUBLIC capek_core capek_plot_math capek_report Qt5::Widgets Qt5::Charts Qt5::OpenGL OpenGL::GL)
 add_dependencies(capek_widgets capek_translations)
 

@@ -27,9 +27,13 @@ BrushPanel::BrushPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pare
   notch_ = new QLabel(box_);
   notch_->setObjectName(QStringLiteral("brushNotch"));
   notch_->setWordWrap(true);
+  refusal_ = new QLabel(box_);
+  refusal_->setObjectName(QStringLiteral("brushRefusal"));
+  refusal_->setWordWrap(true);
+  refusal_->setStyleSheet(QStringLiteral("color:#b00"));
   truth_ = new QLabel(box_);
   truth_->setStyleSheet(QStringLiteral("color:#555"));
-  for (QWidget* w : std::initializer_list<QWidget*>{switch_, commanded_, measured_, speed_, noise_, notch_, truth_})
+  for (QWidget* w : std::initializer_list<QWidget*>{switch_, refusal_, commanded_, measured_, speed_, noise_, notch_, truth_})
     v->addWidget(w);
   layout->addWidget(box_);
   layout->addStretch(1);
@@ -38,7 +42,14 @@ BrushPanel::BrushPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pare
       switch_->setChecked(false);
       return;
     }
-    facade_->set_brush(on);
+    // A stop latched while the question was open refuses it (never kept for after Acknowledge).
+    QString why;
+    if (!facade_->set_brush(on, &why)) {
+      switch_->setChecked(false);
+      refusal_->setText(tr("Refused: %1").arg(why));
+      return;
+    }
+    refusal_->clear();
   });
   connect(facade_, &ControllerFacade::updated, this, &BrushPanel::refresh);
   retranslate();
@@ -92,6 +103,8 @@ void BrushPanel::refresh() {
   if (ticks_++ % 10 == 0 || speed_text_.isEmpty()) estimate();
   switch_->setText(s.brush_requested ? tr("Switch brush OFF") : tr("Switch brush ON…"));
   if (switch_->isChecked() != s.brush_requested) switch_->setChecked(s.brush_requested);
+  // Switching on cannot act while a stop is latched; switching off always can.
+  switch_->setEnabled(s.brush_requested || !facade_->stopped());
   commanded_->setText(tr("Commanded output: %1").arg(s.brush_requested ? tr("on") : tr("off")));
   measured_->setText(tr("Reported by the robot: %1").arg(s.brush_output ? tr("on") : tr("off")));
   speed_->setText(speed_text_);

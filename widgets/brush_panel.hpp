@@ -32,7 +32,7 @@ class BrushPanel : public QWidget {
 
   ControllerFacade* facade_;
   QGroupBox* box_;
-  QLabel *commanded_, *measured_, *speed_, *noise_, *notch_, *truth_;
+  QLabel *refusal_, *commanded_, *measured_, *speed_, *noise_, *notch_, *truth_;
   QPushButton* switch_;
   int ticks_ = 0;
   double estimated_hz_ = std::numeric_limits<double>::quiet_NaN();

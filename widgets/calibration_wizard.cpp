@@ -408,24 +408,25 @@ bool CalibrationWizard::confirmPose(int pose, int poses, bool brush_on, const Jo
   return ok;
 }
 
-QString CalibrationWizard::phaseName(const QString& phase) const {
-  if (phase == QLatin1String("moving")) return tr("moving");
-  if (phase == QLatin1String("settling")) return tr("settling");
-  if (phase == QLatin1String("recording")) return tr("recording");
-  if (phase == QLatin1String("repeating")) return tr("disturbed: repeating");
-  if (phase == QLatin1String("spinning up")) return tr("brush spinning up");
-  return phase;
+QString CalibrationWizard::phaseName(CalibrationPhase phase) const {
+  switch (phase) {
+    case CalibrationPhase::Moving: return tr("moving");
+    case CalibrationPhase::Settling: return tr("settling");
+    case CalibrationPhase::Recording: return tr("recording");
+    case CalibrationPhase::Repeating: return tr("disturbed: repeating");
+    case CalibrationPhase::SpinningUp: return tr("brush spinning up");
+  }
+  return QString::fromLatin1(to_string(phase));
 }
 
-void CalibrationWizard::onProgress(const CalibrationProgress& p, const QString& phase, int recorded,
-                                   const PayloadEstimate& e) {
+void CalibrationWizard::onProgress(const CalibrationProgress& p, int recorded, const PayloadEstimate& e) {
   if (!running_) return;
+  const CalibrationPhase phase = p.phase;
   const int row = rowOf(p.pose, p.brush_on);
   last_progress_ = p;
-  last_phase_ = phase;
-  if (phase == QLatin1String("settling") && arm_) arm_->setTargetPose(std::nullopt);  // arrived
+  if (phase == CalibrationPhase::Settling && arm_) arm_->setTargetPose(std::nullopt);  // arrived
   if (QTableWidgetItem* item = poses_table_->item(row, 2)) item->setText(phaseName(phase));
-  if (phase == QLatin1String("repeating"))
+  if (phase == CalibrationPhase::Repeating)
     if (QTableWidgetItem* item = poses_table_->item(row, 3))
       item->setText(QString::number(std::max(2, item->text().toInt() + 1)));
   phase_->setText(tr("Pose %1 of %2 (brush %3): %4")
@@ -474,8 +475,7 @@ void CalibrationWizard::onFinished(const CalibrationRunResult& r) {
     if (keep_flange_->isChecked())
       for (const auto& part : current_.parts)
         if (part.name == "flange") flange = part;
-    tool_ = calibrated_tool(current_.name, r, flange);
-    if (!r.brush_on_offset) tool_->brush_on_offset = current_.brush_on_offset;  // not measured: the current one
+    tool_ = calibrated_tool(current_.name, r, current_, flange);
     progress_->setValue(progress_->maximum());
     phase_->setText(tr("Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.")
                         .arg(r.records.size())
@@ -568,10 +568,7 @@ bool CalibrationWizard::saveTool(const QString& path, QString* error) {
     if (error) *error = tr("no calibrated tool");
     return false;
   }
-  const std::string text =
-      tool_yaml(*tool_, "Calibrated by capek-console on " + facade_->link_description().toStdString() + " (" +
-                            std::to_string(result_.poses.size()) + " poses, condition " +
-                            QString::number(result_.estimate.condition, 'f', 2).toStdString() + ")");
+  const std::string text = calibrated_tool_yaml(*tool_, result_);
   QFile f(path);
   if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
       f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size())) {

@@ -72,11 +72,11 @@ class CalibrationWizard : public QWizard {
   void startRun();
   CalibrationRunSettings runSettings() const;
   bool confirmPose(int pose, int poses, bool brush_on, const JointVector& q);
-  void onProgress(const CalibrationProgress& p, const QString& phase, int recorded, const PayloadEstimate& e);
+  void onProgress(const CalibrationProgress& p, int recorded, const PayloadEstimate& e);
   void onFinished(const CalibrationRunResult& r);
   void fillResult();
   int rowOf(int pose, bool brush_on) const;
-  QString phaseName(const QString& phase) const;
+  QString phaseName(CalibrationPhase phase) const;
   void saveWithDialog();
   void applyWithConfirmation();
 
@@ -106,7 +106,6 @@ class CalibrationWizard : public QWizard {
   bool running_ = false, finished_ = false, started_ = false;
   CalibrationRunSettings started_settings_;
   CalibrationProgress last_progress_;
-  QString last_phase_;
   QString off_estimate_;  // the motor-off pass's last estimate, shown on during the running pass
   PayloadEstimate estimate_e_;
   CalibrationRunResult result_;

@@ -1,5 +1,7 @@
 #include "controller_facade.hpp"
 
+#include "run_meta.hpp"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QStringList>
@@ -46,57 +48,14 @@ void fill_held_sample(const RobotDescription& robot, StateSampler& sampler, Kine
   out.has_controller = false;
 }
 
-RunMeta console_meta(const char* what, const RobotDescription& robot, const ToolDescription& tool,
-                     const ControllerSettings& s, std::uint64_t seed) {
-  RunMeta meta;
-  meta.program_name = what;
-  meta.program_version = CAPEK_VERSION;
-  for (const QString& a : QCoreApplication::arguments()) meta.command_line.push_back(a.toStdString());
-  meta.random_seed = seed;
-  meta.period_s = s.period_s;
-  meta.robot = robot.name;
-  meta.tool = tool.name;
-  meta.controller_mode = to_string(s.mode);
-  meta.fault_codes = fault_code_table();
-  meta.settings_json = JsonWriter::quote(s.fingerprint());
-  meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(s)));
-  return meta;
-}
-
 }  // namespace
 
-// During an experiment the procedure owns its own ControlLoop and drives the link itself; this
-// wrapper keeps the cell's inputs (e-stops) live and times the states, without the procedure
-// knowing. The runner's `cycled` hook publishes the procedure's own samples (controller columns
-// included) and stop state, so the console keeps plotting and recording.
-class ControllerFacade::TeeLink : public RobotLink {
- public:
-  explicit TeeLink(ControllerFacade& f) : f_(f) {}
-  bool receive(RobotState& state) override {
-    f_.take_cell_requests();
-    const auto now = Clock::now();
-    const bool ok = f_.link_->receive(state);
-    jitter_us_ = last_ ? std::abs(std::chrono::duration<double>(now - *last_).count() - f_.period_s_) * 1e6 : 0.0;
-    last_ = now;
-    if (ok) last_state_ = state;
-    return ok;
-  }
-  const RobotState& last_state() const { return last_state_; }
-  double jitter_us() const { return jitter_us_; }
-  void send(const RobotCommand& command) override { f_.link_->send(command); }
-  double period_s() const override { return f_.link_->period_s(); }
-  std::string description() const override { return f_.link_->description(); }
-  std::string last_error() const override { return f_.link_->last_error(); }
-
- private:
-  ControllerFacade& f_;
-  double jitter_us_ = 0;
-  std::optional<Clock::time_point> last_;
-  RobotState last_state_;
-};
-
 ControllerFacade::ControllerFacade(Options options, QObject* parent)
-    : QObject(parent), options_(options), robot_(RobotDescription::builtin()), cell_settings_(CellSettings::builtin()) {
+    : QObject(parent),
+      options_(options),
+      robot_(RobotDescription::builtin()),
+      cell_settings_(CellSettings::builtin()),
+      sampler_(robot_) {
   poll_.setInterval(1000 / std::clamp(options_.poll_hz, 25, 40));
   connect(&poll_, &QTimer::timeout, this, &ControllerFacade::poll);
 }
@@ -118,6 +77,7 @@ bool ControllerFacade::start(QString* error) {
   }
   std::string why;
   period_s_ = cell_settings_.period_s;
+  std::unique_ptr<RobotLink> link;
   if (options_.robot) {
     // The robot's session may be minutes away (the operator starts the FRI application on the
     // smartPAD): the link waits for it as long as the console runs; a loss is the worker's to report.
@@ -127,25 +87,29 @@ bool ControllerFacade::start(QString* error) {
     // As `capek --robot` does: the keeper, which holds for a late loop, above the worker (which
     // does the exchange itself, see run()), where the system allows SCHED_FIFO.
     fs.realtime_priority = 80;
-    auto link = std::make_unique<fri::FriLink>(fs);
-    if (!link->start(&why)) {
+    auto fri = std::make_unique<fri::FriLink>(fs);
+    if (!fri->start(&why)) {
       if (error) *error = QString::fromStdString(why);
       return false;
     }
-    fri_ = link.get();
-    link_ = std::move(link);
+    fri_ = fri.get();
+    link = std::move(fri);
   } else {
     cell_ = SimulatedCell::create(robot_, cell_settings_, *q0, &why);
     if (!cell_) {
       if (error) *error = QString::fromStdString(why);
       return false;
     }
-    link_ = std::make_unique<SimLink>(*cell_, options_.realtime);
+    link = std::make_unique<SimLink>(*cell_, options_.realtime);
   }
+  link_ = std::make_unique<ConsoleLink>(
+      std::move(link), fri_, period_s_, [this] { take_cell_requests(); },
+      [this](const RobotState& state) { publish_held(state); });
   ControllerSettings s;
   s.period_s = period_s_;
   active_ = submitted_ = s;
-  loop_ = std::make_unique<ControlLoop>(robot_, s, SupervisorSettings{}, *tool_);
+  session_ = std::make_unique<Session>(*link_, robot_, s, *tool_, cell_.get());
+  session_->set_observer([this](const Session&) { publish_cycle(); });
   link_description_ = QString::fromStdString(link_->description());
   quit_ = false;
   worker_ = std::thread([this] { run(); });
@@ -185,9 +149,13 @@ bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* erro
     if (error) *error = tr("period_s: must be the link's period, %1 s").arg(period_s_);
     return false;
   }
+  // A running activity runs its own controller settings (a procedure's, the calibration's).
+  if (activity_busy()) {
+    if (error) *error = tr("an experiment or a calibration is running: apply the settings after it");
+    return false;
+  }
   std::string why;
-  std::lock_guard<std::mutex> loop_lock(loop_mutex_);
-  if (!loop_ || !loop_->submit_settings(s, &why)) {
+  if (!session_ || !session_->loop().submit_settings(s, &why)) {
     if (error) *error = QString::fromStdString(why).trimmed();
     return false;
   }
@@ -198,9 +166,7 @@ bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* erro
 }
 
 void ControllerFacade::software_stop() {
-  software_stop_ = true;
-  std::lock_guard<std::mutex> lock(loop_mutex_);
-  if (loop_) loop_->request_stop();
+  if (session_) session_->loop().request_stop();
 }
 
 void ControllerFacade::acknowledge() {
@@ -216,8 +182,7 @@ void ControllerFacade::acknowledge() {
 QString ControllerFacade::last_acknowledge_refusal() const {
   if (fri_ && !link_up_) return tr("no session with the robot: waiting for it");
   if (period_refused_) return tr("the robot's session is refused: its period is not the console's");
-  std::lock_guard<std::mutex> lock(loop_mutex_);
-  return loop_ ? QString::fromStdString(loop_->last_acknowledge_refusal()) : QString();
+  return session_ ? QString::fromStdString(session_->loop().last_acknowledge_refusal()) : QString();
 }
 
 void ControllerFacade::set_estop(EStopSource source, bool pressed) {
@@ -230,8 +195,13 @@ void ControllerFacade::set_partner_jumper(bool fitted) {
   requests_.jumper = fitted;
 }
 
-void ControllerFacade::set_brush(bool on) {
-  brush_requested_ = on;
+bool ControllerFacade::set_brush(bool on, QString* error) {
+  if (on && stopped()) {
+    if (error) *error = tr("the robot is stopped: acknowledge the stop first");
+    return false;
+  }
+  if (session_) session_->loop().request_brush(on);
+  return true;
 }
 
 bool ControllerFacade::move_to(const JointVector& q, QString* error) {
@@ -243,7 +213,7 @@ bool ControllerFacade::move_to(const JointVector& q, QString* error) {
     if (error) *error = tr("an experiment is running");
     return false;
   }
-  if (calibration_busy()) {  // its own loop drives the arm; the idle one would keep the move for later
+  if (calibration_busy()) {
     if (error) *error = tr("a calibration is running");
     return false;
   }
@@ -251,8 +221,7 @@ bool ControllerFacade::move_to(const JointVector& q, QString* error) {
     if (error) *error = tr("the target is outside the joint limits");
     return false;
   }
-  std::lock_guard<std::mutex> lock(loop_mutex_);
-  loop_->move_to(q);
+  session_->loop().move_to(q);
   return true;
 }
 
@@ -269,42 +238,6 @@ bool ControllerFacade::start_recording(const QString& dir, QString* error) {
 
 void ControllerFacade::stop_recording() {
   recorder_.stop();
-}
-
-bool ControllerFacade::start_experiment(const QString& name, const std::vector<std::string>& overrides,
-                                        const QString& out_dir, Confirm confirm, QString* error) {
-  if (experiment_busy()) {
-    if (error) *error = tr("an experiment is already running");
-    return false;
-  }
-  const auto procedure = make_procedure(name.toStdString());
-  if (!procedure) {
-    if (error) *error = tr("unknown experiment '%1'").arg(name);
-    return false;
-  }
-  std::string why;
-  auto params = experiment_params(*procedure, overrides, &why);
-  if (!params) {
-    if (error) *error = QString::fromStdString(why);
-    return false;
-  }
-  experiment_name_ = name.toStdString();
-  experiment_params_ = std::make_unique<Params>(std::move(*params));
-  experiment_dir_ = out_dir.toStdString();
-  confirm_ = std::move(confirm);
-  abort_experiment_ = false;
-  experiment_progress_ = 0;
-  {
-    std::lock_guard<std::mutex> lock(phase_mutex_);
-    phase_text_.clear();
-  }
-  experiment_phase_ = ExperimentPhase::Pending;  // the worker takes it from here
-  return true;
-}
-
-QString ControllerFacade::experiment_phase_text() const {
-  std::lock_guard<std::mutex> lock(phase_mutex_);
-  return QString::fromStdString(phase_text_);
 }
 
 void ControllerFacade::take_cell_requests() {
@@ -330,8 +263,7 @@ void ControllerFacade::take_cell_requests() {
   if (requests_.acknowledge) {
     requests_.acknowledge = false;
     if (cell_ && !cell_->stop_reason().empty()) cell_->reset();  // the cabinet's reset first, then the supervisor's
-    software_stop_ = false;
-    loop_->request_acknowledge();
+    session_->loop().request_acknowledge();
   }
 }
 
@@ -351,7 +283,7 @@ void ControllerFacade::publish(const RobotState& state, const Sample& sample, bo
   st.quality = state.quality;
   st.io = state.io;
   st.brush_output = state.brush_output;
-  st.brush_requested = brush_requested_;
+  st.brush_requested = session_->loop().brush_requested();
   st.partner_jumper = partner_jumper_;
   st.brush_speed_hz = cell_ ? cell_->brush_speed_hz() : 0.0;
   st.notch = notch;
@@ -360,7 +292,7 @@ void ControllerFacade::publish(const RobotState& state, const Sample& sample, bo
   st.reason = stopped ? reason : StopReason::None;
   copy_text(st.detail, detail);
   copy_text(st.cabinet_reason, cell_ ? cell_->stop_reason() : std::string());
-  st.trajectory_done = loop_->trajectory_done();
+  st.trajectory_done = session_->loop().trajectory_done();
   st.cycle_cost_us = cost_us;
   st.jitter_us = jitter_us;
   st.period_s = period_s_;
@@ -368,7 +300,7 @@ void ControllerFacade::publish(const RobotState& state, const Sample& sample, bo
   st.experiment_running = experiment_phase_.load() != ExperimentPhase::None;
   st.experiment_progress = experiment_progress_;
   st.calibration_running = calibration_phase_.load() != ExperimentPhase::None;
-  st.tool_mass_kg = loop_->tool_mass_kg();
+  st.tool_mass_kg = session_->loop().tool_mass_kg();
   statuses_.try_push(st);  // only the latest matters to the GUI: a full ring just skips one
 }
 
@@ -378,376 +310,88 @@ void ControllerFacade::check_settings_taken() {
   const std::uint64_t gen = submitted_generation_.load();
   if (gen == taken_generation_) return;
   std::lock_guard<std::mutex> lock(settings_mutex_);
-  if (loop_->settings().fingerprint() == submitted_.fingerprint()) {
-    active_ = loop_->settings();
+  if (session_->loop().settings().fingerprint() == submitted_.fingerprint()) {
+    active_ = session_->loop().settings();
     taken_generation_ = gen;
   }
 }
 
+// The worker: the session's first state (over FRI: once the robot commands), then one cycle after
+// the other — idle, the loop holds or runs the operator's moves; an activity, when one is asked
+// for, runs its cycles on this same session and returns here.
 void ControllerFacade::run() {
-  RobotState state;
-  // Not an optional: GCC 12 sees a maybe-uninitialized time_point in it.
-  Clock::time_point last{};
-  bool have_last = false;
-  bool was_stopped = false;
-  StateSampler sampler(robot_);
-  KinematicState held_fk;
-  Sample held;
   // Over FRI this thread receives and answers the robot's datagrams itself: at normal priority a
   // loaded desktop could delay a reply past the period. (The embedded cell needs no such thing.)
   if (fri_) fri::try_realtime_priority(70);
+  bool linked = session_->start();
   while (!quit_) {
-    take_cell_requests();
-    // Over FRI a procedure starts only in a commanding session (its loop starts from that state).
-    if (experiment_phase_.load() == ExperimentPhase::Pending && (!fri_ || commanding_)) {
-      run_experiment_now();
-      have_last = false;
-      continue;
-    }
-    if (calibration_phase_.load() == ExperimentPhase::Pending && (!fri_ || commanding_)) {
-      run_calibration_now();
-      have_last = false;
-      continue;
-    }
-    if (!link_->receive(state)) {
-      if (!fri_ || quit_) break;  // the simulated cell never ends
-      link_lost(state);
-      have_last = false;
+    if (!linked) {
+      if (!fri_) break;  // the simulated cell never ends
+      link_lost();
+      // A new session after a loss: the loop starts afresh from its first state (the robot may
+      // have moved meanwhile) with LinkLost latched, so nothing moves before Acknowledge.
+      linked = session_->restart();
       continue;
     }
     link_up_ = true;
-    // The robot's period is its session's (the FRI application's send period), the loop's is the
-    // console's settings': as the CLI does, a session at another period is refused, here by never
-    // commanding it. The link knows the period from the session's first message.
-    period_refused_ = fri_ && std::abs(link_->period_s() - period_s_) > 1e-9;
-    if (fri_ && (period_refused_ || state.session != SessionState::CommandingActive)) {
-      // Until the session commands, the robot is answered with its own commanded position (as
-      // fri::hold_until_commanding does) and the loop does not run: a loop cycled on monitoring
-      // states would command from where it was, a jump once commanding begins.
-      commanding_ = false;
-      link_->send(RobotCommand{state.q_commanded_rad, false});
-      fill_held_sample(robot_, sampler, held_fk, state, held);
-      const bool stopped = relatch_link_lost_ || loop_->supervisor().stopped();
-      publish(state, held, stopped, relatch_link_lost_ ? StopReason::LinkLost : loop_->supervisor().reason(),
-              relatch_link_lost_ ? std::string_view(lost_reason_) : loop_->supervisor().detail(), 0, 0);
-      have_last = false;
+    if (experiment_phase_.load() == ExperimentPhase::Pending) {
+      run_experiment_now();
+    } else if (calibration_phase_.load() == ExperimentPhase::Pending) {
+      run_calibration_now();
+    } else {
+      linked = session_->cycle();
       continue;
     }
-    if (!commanding_ && relatch_link_lost_) {
-      // A new session after a loss: a fresh loop starts from this state (the robot may have moved
-      // meanwhile) and latches LinkLost at once, so nothing moves before Acknowledge.
-      ControllerSettings next;
-      {
-        std::lock_guard<std::mutex> lock(settings_mutex_);
-        next = submitted_;
-      }
-      std::lock_guard<std::mutex> lock(loop_mutex_);
-      loop_ = std::make_unique<ControlLoop>(robot_, next, SupervisorSettings{}, current_tool());
-      loop_->notify_link_lost();
-      relatch_link_lost_ = false;
-    }
-    commanding_ = true;
-    const auto received = Clock::now();
-    const double jitter =
-        have_last ? std::abs(std::chrono::duration<double>(received - last).count() - period_s_) * 1e6 : 0.0;
-    last = received;
-    have_last = true;
-    RobotCommand command = loop_->cycle(state);
-    const bool stopped = loop_->supervisor().stopped();
-    // A stop switches the brush off; it comes back only when the operator switches it on again.
-    if (stopped && !was_stopped) brush_requested_ = false;
-    was_stopped = stopped;
-    command.brush_on = brush_requested_ && !stopped;
-    link_->send(command);
-    const double cost = std::chrono::duration<double>(Clock::now() - received).count() * 1e6;
-    check_settings_taken();
-    publish(state, loop_->sample(), stopped, loop_->supervisor().reason(), loop_->supervisor().detail(), cost, jitter,
-            loop_->notch_status());
+    linked = !session_->ended();  // the activity's cycles may have met the link's end
   }
+}
+
+void ControllerFacade::publish_cycle() {
+  const Session& s = *session_;
+  const ControlLoop& loop = s.loop();
+  const double cost = std::chrono::duration<double>(Clock::now() - link_->received()).count() * 1e6;
+  period_refused_ = false;  // a state the loop cycled is one of a session at the console's period
+  loss_pending_ = false;    // latched by this cycle, if there was one
+  check_settings_taken();
+  const Supervisor& sv = loop.supervisor();
+  publish(s.state(), loop.sample(), sv.stopped(), sv.reason(), sv.detail(), cost, link_->jitter_us(),
+          loop.notch_status());
+}
+
+// A state no loop cycled (the session not commanding yet, or refused): the robot columns, and as
+// reference the pose the robot is held at, with the loop's stop state.
+void ControllerFacade::publish_held(const RobotState& state) {
+  period_refused_ = link_->period_refused();
+  link_up_ = true;
+  fill_held_sample(robot_, sampler_, held_fk_, state, held_);
+  if (loss_pending_) {  // the new session's first cycle latches it
+    publish(state, held_, true, StopReason::LinkLost, lost_reason_, 0, 0);
+    return;
+  }
+  const Supervisor& sv = session_->loop().supervisor();
+  publish(state, held_, sv.stopped(), sv.reason(), sv.detail(), 0, 0);
 }
 
 // The session ended (IDLE, silence, the robot's side gone): the loop latches LinkLost at its next
 // cycle, but there is no cycle without a state, so the console is told here, at once. Then the
 // link waits for a new session; its first cycle latches LinkLost, which needs the operator's
 // Acknowledge before anything moves.
-void ControllerFacade::link_lost(RobotState& state) {
+void ControllerFacade::link_lost() {
   link_up_ = false;
   period_refused_ = false;  // the next session says its own period
-  commanding_ = false;
-  relatch_link_lost_ = true;
   ++link_losses_;
-  std::string why = link_->last_error();
+  const std::string why = session_->link_error();
   lost_reason_ = why;
-  {
-    std::lock_guard<std::mutex> lock(loop_mutex_);
-    loop_->notify_link_lost();
-  }
-  brush_requested_ = false;
+  // Lost before the loop ever cycled on this session: it must latch the loss all the same.
+  session_->loop().notify_link_lost();
+  loss_pending_ = true;
+  RobotState state = session_->state();
   state.session = SessionState::Idle;
   state.quality = ConnectionQuality::Poor;
   // The last sample again, with the stop: the loop may never have cycled (lost before commanding),
   // and its empty sample would plot the arm at zero.
-  publish(state, last_published_, true, StopReason::LinkLost, why, 0, 0);
+  publish(state, last_published_, true, StopReason::LinkLost, lost_reason_, 0, 0);
   fri_->reopen();
-}
-
-// The runner asks on the worker; the question is the GUI's (a dialog, or a test's answerer). The
-// worker waits for the answer without cycling: the simulated cell waits with it, a FriLink
-// answers the robot with a hold meanwhile.
-bool ControllerFacade::confirm_on_gui(const std::string& plan) {
-  auto answer = std::make_shared<std::atomic<int>>(-1);
-  const Confirm confirm = confirm_;
-  const QString question = QString::fromStdString(plan);
-  QMetaObject::invokeMethod(
-      this, [confirm, question, answer] { answer->store(confirm && confirm(question) ? 1 : 0); }, Qt::QueuedConnection);
-  while (answer->load() < 0) {
-    if (quit_ || abort_experiment_) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return answer->load() == 1;
-}
-
-// A procedure's tool (none, the extended flange, the brush) is mounted on the simulated cell by
-// building it anew where the arm is; the console's own mount comes back the same way after.
-void ControllerFacade::rebuild_cell(CellSettings settings, const JointVector& q) {
-  std::string why;
-  auto cell = SimulatedCell::create(robot_, settings, q, &why);
-  if (!cell) return;  // the cell it has keeps running; the runner reports a tool mismatch as model error
-  cell->set_partner_jumper(partner_jumper_);
-  for (const auto& [source, pressed] : estops_) cell->set_estop(source, pressed);
-  link_ = std::make_unique<SimLink>(*cell, options_.realtime);
-  cell_ = std::move(cell);
-}
-
-std::string ControllerFacade::latched_stop() const {
-  if (software_stop_) return "software stop";
-  if (!loop_->supervisor().stopped()) return {};
-  return std::string(describe(loop_->supervisor().reason()));
-}
-
-void ControllerFacade::run_experiment_now() {
-  experiment_phase_ = ExperimentPhase::Running;
-  auto procedure = make_procedure(experiment_name_);
-  const Params params = *experiment_params_;
-  const ToolDescription& tool = experiment_tool(procedure->tool(params));
-  const ControllerSettings settings = active_settings();
-  RunMeta meta = console_meta("capek-console", robot_, tool, settings, cell_settings_.seed);
-  meta.program_name = "capek-console experiment " + experiment_name_;
-  if (fri_) meta.extra.emplace_back("robot_link", JsonWriter::quote(link_->description()));
-  const JointVector q_before = loop_->sample().q_rad;
-  // Not while a stop is latched: the runner refuses then, and a new cell would drop the cabinet's latch.
-  if (cell_ && latched_stop().empty() && procedure->tool(params) != cell_settings_.tool)
-    rebuild_cell(experiment_cell_settings(*procedure, params, cell_settings_), q_before);
-
-  ExperimentHooks hooks;
-  hooks.confirm = [this](const std::string& plan) { return confirm_on_gui(plan); };
-  hooks.should_abort = [this] { return abort_experiment_.load() || software_stop_.load() || quit_.load(); };
-  hooks.latched_stop = [this] { return latched_stop(); };
-  hooks.progress = [this](const std::string& what) {
-    std::lock_guard<std::mutex> lock(phase_mutex_);
-    phase_text_ = what;
-  };
-  hooks.fraction = [this](double f) { experiment_progress_ = f; };
-  TeeLink tee(*this);
-  hooks.cycled = [this, &tee](const ControlLoop& loop, const RobotState& state, const Sample& sample) {
-    const Supervisor& sv = loop.supervisor();
-    publish(state, sample, sv.stopped(), sv.reason(), sv.detail(), 0, tee.jitter_us(), loop.notch_status());
-  };
-  const ExperimentOutcome r =
-      capek::run_experiment(*procedure, params, tee, cell_.get(), robot_, settings, tool, experiment_dir_, meta, hooks);
-  const JointVector q_after = tee.last_state().q_rad.isZero() ? q_before : tee.last_state().q_rad;
-  if (cell_ && cell_->settings().tool != cell_settings_.tool) rebuild_cell(cell_settings_, q_after);
-  // The procedure's loop is gone; a fresh one holds where the arm is. A stop that ended the
-  // experiment stays latched in it, so motion resumes only after Acknowledge. A refused run
-  // moved nothing: the console's loop (and its latched stop) carries on.
-  if (!r.refused) {
-    // The latest settings the operator applied, also one applied during the experiment (it
-    // reached the idle loop, which is gone now).
-    ControllerSettings next;
-    {
-      std::lock_guard<std::mutex> lock(settings_mutex_);
-      next = submitted_;
-    }
-    std::lock_guard<std::mutex> lock(loop_mutex_);
-    loop_ = std::make_unique<ControlLoop>(robot_, next, SupervisorSettings{}, current_tool());
-    if (r.aborted) loop_->request_stop();
-  }
-  QString summary;
-  if (r.refused) {
-    summary = tr("Refused: %1").arg(QString::fromStdString(r.reason));
-  } else {
-    summary = r.completed ? tr("Completed.") : tr("Aborted: %1").arg(QString::fromStdString(r.reason));
-    summary += QStringLiteral("\n") + tr("%1 samples, %2 drops").arg(r.samples).arg(r.drops);
-    // The key metrics as the runner wrote them (summary.json), flattened: "pose.P1.rise_time_s: 0.05".
-    std::ifstream f(experiment_dir_ + "/summary.json");
-    std::stringstream text;
-    text << f.rdbuf();
-    const auto doc = JsonValue::parse(text.str());
-    QStringList lines;
-    std::function<void(const std::string&, const JsonValue&)> add = [&](const std::string& key, const JsonValue& v) {
-      if (lines.size() >= 14) return;
-      if (v.is_object()) {
-        for (const auto& [k, child] : v.as_object()) add(key.empty() ? k : key + "." + k, child);
-      } else if (v.is_array()) {
-        // Per pose, axis or case: labelled by its "pose" where it has one, else numbered.
-        for (std::size_t i = 0; i < v.size(); ++i) {
-          std::string label = std::to_string(i + 1);
-          if (const JsonValue* n = v[i].find("pose"); n && n->is_string()) label = n->as_string();
-          add(key + "." + label, v[i]);
-        }
-      } else if (v.is_number()) {
-        lines << QStringLiteral("%1: %2").arg(QString::fromStdString(key)).arg(v.as_number(), 0, 'g', 4);
-      }
-    };
-    if (doc && doc->is_object())
-      for (const auto& [k, v] : doc->as_object())
-        if (k == "metrics") add({}, v);
-    if (!lines.isEmpty()) summary += QStringLiteral("\n") + lines.join(QLatin1Char('\n'));
-  }
-  const QString dir = r.refused ? QString() : QString::fromStdString(experiment_dir_);
-  const bool completed = r.completed;
-  experiment_phase_ = ExperimentPhase::None;
-  QMetaObject::invokeMethod(
-      this, [this, completed, summary, dir] { Q_EMIT experimentFinished(completed, summary, dir); },
-      Qt::QueuedConnection);
-}
-
-ToolDescription ControllerFacade::current_tool() const {
-  std::lock_guard<std::mutex> lock(settings_mutex_);
-  return applied_tool_ ? *applied_tool_ : *tool_;
-}
-
-ToolDescription ControllerFacade::active_tool() const {
-  return current_tool();
-}
-
-bool ControllerFacade::apply_tool(const ToolDescription& tool, QString* error) {
-  if (calibration_busy()) {
-    if (error) *error = tr("a calibration is running");
-    return false;
-  }
-  // The tool file's own checks (masses, centres of mass, the parts), through its text: a tool the
-  // loop takes is one that could have been loaded.
-  const auto checked = load_tool_yaml_text(tool_yaml(tool), tool.name + ".yaml");
-  if (!checked.ok()) {
-    if (error) *error = QString::fromStdString(checked.error_text()).trimmed();
-    return false;
-  }
-  {
-    std::lock_guard<std::mutex> lock(settings_mutex_);
-    applied_tool_ = *checked.value;
-  }
-  std::lock_guard<std::mutex> lock(loop_mutex_);
-  if (loop_) loop_->submit_tool(*checked.value);
-  return true;
-}
-
-std::vector<JointVector> ControllerFacade::plan_calibration(const CalibrationPoseSettings& s, QString* why) const {
-  const JointVector q = history_.size() > 0 ? history_.latest().q_rad : named_pose(options_.pose.toStdString()).value();
-  std::string reason;
-  auto poses = calibration_poses(robot_, s, q, &reason);
-  if (why) *why = QString::fromStdString(reason);
-  return poses;
-}
-
-bool ControllerFacade::start_calibration(const CalibrationRunSettings& s, ConfirmPose confirm, QString* error) {
-  if (experiment_busy() || calibration_busy()) {
-    if (error) *error = tr("an experiment or a calibration is already running");
-    return false;
-  }
-  if (const std::string why = check_calibration_settings(s); !why.empty()) {
-    if (error) *error = QString::fromStdString(why);
-    return false;
-  }
-  calibration_settings_ = s;
-  confirm_pose_ = std::move(confirm);
-  abort_calibration_ = false;
-  calibration_phase_ = ExperimentPhase::Pending;  // the worker takes it from here
-  return true;
-}
-
-// Like run_experiment_now: the core's run_calibration drives the link through the TeeLink with its
-// own loop; the console's loop waits and is replaced by a fresh one that holds where the arm is.
-void ControllerFacade::run_calibration_now() {
-  calibration_phase_ = ExperimentPhase::Running;
-  const CalibrationRunSettings s = calibration_settings_;
-  bool moved = false;
-  int asked = 0;
-  std::vector<PayloadObservation> pass;
-  bool pass_brush = false;
-  CalibrationProgress last;
-  PayloadEstimate estimate;
-  auto report = [this](const CalibrationProgress& p, int recorded, const PayloadEstimate& e) {
-    const QString phase = QString::fromLatin1(p.phase);
-    QMetaObject::invokeMethod(
-        this, [this, p, phase, recorded, e] { Q_EMIT calibrationProgress(p, phase, recorded, e); },
-        Qt::QueuedConnection);
-  };
-  CalibrationHooks hooks;
-  hooks.should_abort = [this] { return abort_calibration_.load() || software_stop_.load() || quit_.load(); };
-  // The running estimate is the current pass's (the motor-off pass, then the running one).
-  auto enter_pass = [&](bool brush) {
-    if (brush == pass_brush) return;
-    pass.clear();
-    estimate = PayloadEstimate{};
-    pass_brush = brush;
-  };
-  hooks.progress = [&](const CalibrationProgress& p) {
-    enter_pass(p.brush_on);
-    last = p;
-    report(p, static_cast<int>(pass.size()), estimate);
-  };
-  hooks.confirm_move = [&](int pose, const JointVector& q) {
-    // Asked on the GUI thread (a dialog, or a test's answerer); the worker waits without cycling.
-    auto answer = std::make_shared<std::atomic<int>>(-1);
-    const ConfirmPose confirm = confirm_pose_;
-    // calibration_poses plans exactly `count` poses; the motor-off pass comes first.
-    const int poses = s.poses.count;
-    const bool brush = s.brush_on && (!s.brush_off || asked >= poses);
-    ++asked;
-    QMetaObject::invokeMethod(
-        this, [confirm, pose, poses, brush, q, answer] { answer->store(confirm && confirm(pose, poses, brush, q)); },
-        Qt::QueuedConnection);
-    while (answer->load() < 0) {
-      if (quit_ || abort_calibration_ || software_stop_) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    moved = moved || answer->load() == 1;
-    return answer->load() == 1;
-  };
-  hooks.recorded = [&](const CalibrationPoseRecord& rec) {
-    enter_pass(rec.brush_on);
-    pass.push_back(rec.observation);
-    if (pass.size() >= 6) {
-      const PayloadEstimate raw = identify_payload(pass, s.no_tool);
-      estimate = s.baseline && raw.ok ? subtract_baseline(raw, *s.baseline) : raw;
-    } else {
-      estimate = PayloadEstimate{};
-    }
-    report(last, static_cast<int>(pass.size()), estimate);
-  };
-  CalibrationRunResult r;
-  if (!latched_stop().empty()) {
-    r.error = "refused: a stop is latched (" + latched_stop() + "): acknowledge first";
-  } else {
-    TeeLink tee(*this);
-    r = run_calibration(tee, robot_, s, hooks);
-  }
-  if (moved) {
-    // The calibration's loop is gone; a fresh one holds where the arm is. One that did not complete
-    // leaves a latched software stop, as an aborted experiment does.
-    ControllerSettings next;
-    {
-      std::lock_guard<std::mutex> lock(settings_mutex_);
-      next = submitted_;
-    }
-    std::lock_guard<std::mutex> lock(loop_mutex_);
-    loop_ = std::make_unique<ControlLoop>(robot_, next, SupervisorSettings{}, current_tool());
-    if (!r.completed) loop_->request_stop();
-  }
-  calibration_phase_ = ExperimentPhase::None;
-  QMetaObject::invokeMethod(
-      this, [this, r] { Q_EMIT calibrationFinished(r); }, Qt::QueuedConnection);
 }
 
 void ControllerFacade::poll() {

@@ -12,27 +12,33 @@
 #include <vector>
 
 #include "calibration/calibration_run.hpp"
+#include "console_link.hpp"
 #include "console_status.hpp"
 #include "control/controller_settings.hpp"
 #include "control/tool.hpp"
 #include "experiments/runner.hpp"
 #include "fri/fri_link.hpp"
+#include "link/state_sample.hpp"
 #include "loop/control_loop.hpp"
 #include "record/recorder.hpp"
 #include "record/spsc_ring.hpp"
 #include "sample_history.hpp"
+#include "session/session.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
 
 namespace capek::console {
 
-// The console's one door to the controller core. A worker thread runs the cycle (the simulated
-// cell behind SimLink, paced to the wall clock, and a ControlLoop) exactly as `capek` wires it;
-// each cycle it publishes a Sample and a CellStatus through lock-free SPSC rings. On the GUI
-// thread a QTimer drains them into a SampleHistory and emits updated(); widgets read that and
-// the latest status, and send requests through the methods below, which only use the loop's
-// thread-safe entry points or queue work for the worker's next cycle boundary. Nothing here
-// decides anything about control: the loop and its supervisor do.
+// The console's one door to the controller core. A worker thread holds the console's one Session
+// (the simulated cell behind SimLink, paced to the wall clock, or the FriLink, under a
+// ConsoleLink that gates the robot's session; one ControlLoop for the console's whole life)
+// exactly as `capek` wires it, and runs the activities (experiments, calibration) on it; each
+// cycle it publishes a Sample and a CellStatus through lock-free SPSC rings. On the GUI thread a
+// QTimer drains them into a SampleHistory and emits updated(); widgets read that and the latest
+// status, and send requests through the methods below, which only use the loop's thread-safe
+// entry points or queue work for the worker's next cycle boundary. Nothing here decides anything
+// about control: the loop and its supervisor do. (This file: the worker session and its
+// publishing; controller_facade_activities.cpp: the activities; result_text: their summaries.)
 class ControllerFacade : public QObject {
   Q_OBJECT
  public:
@@ -90,7 +96,9 @@ class ControllerFacade : public QObject {
   // The simulated cell's inputs (the lab's buttons and plugs).
   void set_estop(EStopSource source, bool pressed);
   void set_partner_jumper(bool fitted);
-  void set_brush(bool on);  // the caller has asked for confirmation
+  // The caller has asked for confirmation. Switching on is refused while a stop is latched (the
+  // loop refuses it too, should a stop come between): never kept to act after Acknowledge.
+  bool set_brush(bool on, QString* error = nullptr);
   bool move_to(const JointVector& q, QString* error);
 
   bool start_recording(const QString& dir, QString* error);
@@ -99,9 +107,10 @@ class ControllerFacade : public QObject {
   const Recorder& recorder() const { return recorder_; }
   QString recording_dir() const { return recording_dir_; }
 
-  // Runs a thesis procedure (experiment_names()) through the core's runner on the worker, over
-  // the console's link, while the plots, e-stops and recording stay live. The runner asks
-  // `confirm` with its plan before anything moves; the facade calls it on the GUI thread.
+  // Runs a thesis procedure (experiment_names()) through the core's runner on the worker, as an
+  // activity of the console's session (its one loop), while the plots, e-stops and recording stay
+  // live. The runner asks `confirm` with its plan before anything moves, on the GUI thread, and
+  // the loop keeps cycling (holding) until the answer.
   // False (nothing started) when busy or the parameters are invalid; everything else —
   // a latched stop, no confirmation — is the runner's refusal, reported by experimentFinished().
   using Confirm = std::function<bool(const QString& plan)>;
@@ -138,7 +147,7 @@ class ControllerFacade : public QObject {
   void updated();
   void experimentFinished(bool completed, const QString& summary, const QString& out_dir);
   // GUI thread. `estimate` is the pass's fit so far (ok once 6 poses are recorded).
-  void calibrationProgress(const capek::CalibrationProgress& progress, const QString& phase, int recorded,
+  void calibrationProgress(const capek::CalibrationProgress& progress, int recorded,
                            const capek::PayloadEstimate& estimate);
   void calibrationFinished(const capek::CalibrationRunResult& result);
 
@@ -149,22 +158,22 @@ class ControllerFacade : public QObject {
     std::optional<bool> jumper;
     bool acknowledge = false;
   };
-  class TeeLink;
 
   void poll();
   void run();  // the worker thread
   void take_cell_requests();
-  // `notch`: the loop that made `sample`, or a default (not running) one for a state no loop cycled.
+  // `notch`: the loop's, or a default (not running) one for a state no loop cycled.
   void publish(const RobotState& state, const Sample& sample, bool stopped, StopReason reason, std::string_view detail,
                double cost_us, double jitter_us, const NotchStatus& notch = {});
+  void publish_cycle();                       // the session's cycle just run
+  void publish_held(const RobotState& state);  // a state the ConsoleLink answered itself
   void run_experiment_now();
   void run_calibration_now();
   ToolDescription current_tool() const;
-  bool confirm_on_gui(const std::string& plan);
   void rebuild_cell(CellSettings settings, const JointVector& q);
-  std::string latched_stop() const;
-  void link_lost(RobotState& state);
+  void link_lost();
   void check_settings_taken();
+  bool activity_busy() const { return experiment_busy() || calibration_busy(); }
 
   Options options_;
   const RobotDescription& robot_;
@@ -172,17 +181,18 @@ class ControllerFacade : public QObject {
   const ToolDescription* tool_ = nullptr;
   double period_s_ = 0.01;
   std::unique_ptr<SimulatedCell> cell_;
-  std::unique_ptr<RobotLink> link_;  // SimLink on the cell, or the FriLink
-  fri::FriLink* fri_ = nullptr;      // link_ when it is the FriLink
+  std::unique_ptr<ConsoleLink> link_;  // over SimLink on the cell, or over the FriLink
+  fri::FriLink* fri_ = nullptr;        // under link_ when it is the FriLink
+  std::unique_ptr<Session> session_;   // the console's one session and loop; cycled by the worker only
   std::atomic<bool> link_up_{false};
   std::atomic<int> link_losses_{0};
-  bool commanding_ = false;                  // worker: the session is COMMANDING_ACTIVE (always, on the cell)
   std::atomic<bool> period_refused_{false};  // worker writes: this session's period is not the console's
-  bool relatch_link_lost_ = false;           // worker: a loss not yet latched in a loop of the new session
   std::string lost_reason_;                  // worker
+  bool loss_pending_ = false;                // worker: a loss the loop has not cycled (latched) yet
   Sample last_published_;                    // worker: publish()'s last sample
-  std::unique_ptr<ControlLoop> loop_;        // replaced by the worker after an experiment …
-  mutable std::mutex loop_mutex_;            // … so GUI-side calls into it hold this
+  StateSampler sampler_;                     // worker: samples of states the loop did not cycle
+  KinematicState held_fk_;
+  Sample held_;
   std::thread worker_;
   std::atomic<bool> quit_{false};
 
@@ -194,9 +204,7 @@ class ControllerFacade : public QObject {
 
   std::mutex requests_mutex_;
   CellRequests requests_;
-  std::atomic<bool> brush_requested_{false};
-  std::atomic<bool> software_stop_{false};  // also seen by a running experiment
-  bool partner_jumper_ = true;              // worker
+  bool partner_jumper_ = true;  // worker
 
   mutable std::mutex settings_mutex_;
   ControllerSettings active_, submitted_;

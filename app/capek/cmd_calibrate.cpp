@@ -198,27 +198,29 @@ int cmd_calibrate(Args& args) {
   }
 
   CalibrationHooks hooks;
-  // The operator confirmed every move by typing the command; the console asks pose by pose.
-  hooks.confirm_move = [](int, const JointVector&) { return true; };
   hooks.progress = [](const CalibrationProgress& p) {
-    std::fprintf(stderr, "pose %d/%d%s: %s\n", p.pose, p.poses, p.brush_on ? " (brush on)" : "", p.phase);
+    std::fprintf(stderr, "pose %d/%d%s: %s\n", p.pose, p.poses, p.brush_on ? " (brush on)" : "", to_string(p.phase));
   };
-  const CalibrationRunResult r = run_calibration(*link, robot, s, hooks);
+  // This command's session: one loop over the link (the calibration reads the raw wrench, so the
+  // loop's tool does not enter the result). The operator confirmed every move by typing the
+  // command; the console asks pose by pose.
+  Session session(*link, robot, ControllerSettings{}, ToolDescription::none(), cell.get());
+  ImmediateAsker yes([](const Question&) { return true; });
+  session.set_asker(&yes);
+  if (!session.start(&error)) throw std::runtime_error(error);
+  const CalibrationRunResult r = run_calibration(session, s, hooks);
   const ToolDescription* current = builtin_tool(*name);
   const bool have_tool = r.completed && !s.no_tool;
   const ToolDescription tool =
-      have_tool ? calibrated_tool(*name, r, have_flange ? std::optional<ToolPartSpec>(flange_part) : std::nullopt)
+      have_tool ? calibrated_tool(*name, r, current ? *current : ToolDescription::none(),
+                                  have_flange ? std::optional<ToolPartSpec>(flange_part) : std::nullopt)
                 : ToolDescription::none();
   write_file(report_path, report_md(*name, r, s, have_tool ? &tool : nullptr, current, link->description(), *out));
   if (!r.completed) {
     std::fprintf(stderr, "capek: calibrate: %s (report: %s)\n", r.error.c_str(), report_path.c_str());
     return 1;
   }
-  const std::string text = s.no_tool
-                               ? baseline_json(r, s.poses)
-                               : tool_yaml(tool, "Calibrated by capek calibrate on " + link->description() + " (" +
-                                                     std::to_string(r.poses.size()) + " poses, condition " +
-                                                     fmt("%.2f", r.estimate.condition) + ")");
+  const std::string text = s.no_tool ? baseline_json(r, s.poses) : calibrated_tool_yaml(tool, r);
   if (!write_file(*out, text)) throw std::runtime_error("cannot write " + *out);
   double worst = 0;
   for (double v : r.estimate.residual_force_n) worst = std::max(worst, v);

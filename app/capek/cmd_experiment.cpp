@@ -87,8 +87,6 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(run_settings)));
   if (robot_link) meta.extra.emplace_back("robot_link", JsonWriter::quote(link->description()));
   ExperimentHooks hooks;
-  // The operator confirmed by typing the command; the console passes its confirmation dialog.
-  hooks.confirm = [](const std::string&) { return true; };
   // On stderr, so the summary on stdout stays the JSON it is: a line per tenth of the run.
   int shown_tenths = -1;
   if (progress)
@@ -103,8 +101,13 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
 #else
   (void)plots;  // built without Qt: report.md says no plots were rendered
 #endif
-  const ExperimentOutcome r =
-      run_experiment(*procedure, *params, *link, cell.get(), robot, settings, tool, *out, meta, hooks);
+  // This command's session: one loop over the link, with the procedure's controller and tool.
+  Session session(*link, robot, run_settings, tool, cell.get());
+  // The operator confirmed by typing the command; the console asks with its confirmation dialog.
+  ImmediateAsker yes([](const Question&) { return true; });
+  session.set_asker(&yes);
+  if (!session.start(&error)) throw std::runtime_error(error);
+  const ExperimentOutcome r = run_experiment(*procedure, *params, session, tool, *out, meta, hooks);
   if (r.refused) throw std::runtime_error("refused: " + r.reason);
   std::printf("%s", read_text_file(*out + "/summary.json").value_or("{}\n").c_str());
   if (!r.plot_error.empty()) std::fprintf(stderr, "capek: experiment: plots: %s\n", r.plot_error.c_str());

@@ -1,6 +1,8 @@
 #include "calibration/calibration_run.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "loop/control_loop.hpp"
 #include "model/forward_kinematics.hpp"
@@ -8,55 +10,51 @@
 namespace capek {
 namespace {
 
-// The loop and link together, one cycle at a time, with the brush output the calibration wants.
+// The session's loop, cycled with the exit condition the calibration needs.
 class Driver {
  public:
-  Driver(RobotLink& link, const RobotDescription& robot)
-      : link_(link), robot_(robot), loop_(robot, ControllerSettings{}, SupervisorSettings{}, ToolDescription::none()) {
-    loop_.set_compliance(false);  // a joint-position robot: the calibration must not move with the wrench
-  }
-  bool start() { return link_.receive(state_); }
+  explicit Driver(Session& session) : session_(session) {}
   // One cycle; false when the link ended or the loop stopped.
   bool cycle() {
-    RobotCommand cmd = loop_.cycle(state_);
-    cmd.brush_on = brush_;
-    link_.send(cmd);
-    if (!link_.receive(state_)) {
-      error_ = "the link ended: " + link_.last_error();
+    if (!session_.cycle()) {
+      error_ = "the link ended: " + session_.link_error();
       return false;
     }
-    if (loop_.supervisor().stopped()) {
-      error_ = "stopped: " + std::string(loop_.supervisor().detail());
+    if (session_.loop().stopped()) {
+      error_ = "stopped: " + latched_stop_text(session_.loop());
       return false;
     }
     return true;
   }
-  ControlLoop& loop() { return loop_; }
-  const RobotState& state() const { return state_; }
-  const Sample& sample() const { return loop_.sample(); }
-  double period() const { return link_.period_s(); }
-  bool brush_ = false;
+  ControlLoop& loop() { return session_.loop(); }
+  const RobotState& state() const { return session_.state(); }
+  const Sample& sample() const { return session_.sample(); }
+  double period() const { return session_.period_s(); }
   std::string error_;
 
   // Holds where it is after an abort: the software stop, a few cycles for it to take.
   void hold() {
-    loop_.request_stop();
-    for (int k = 0; k < 3; ++k) {
-      RobotCommand cmd = loop_.cycle(state_);
-      cmd.brush_on = false;
-      link_.send(cmd);
-      if (!link_.receive(state_)) return;
-    }
+    session_.loop().request_stop();
+    for (int k = 0; k < 3; ++k)
+      if (!session_.cycle()) return;
   }
 
  private:
-  RobotLink& link_;
-  const RobotDescription& robot_;
-  ControlLoop loop_;
-  RobotState state_;
+  Session& session_;
 };
 
 }  // namespace
+
+const char* to_string(CalibrationPhase p) {
+  switch (p) {
+    case CalibrationPhase::Moving: return "moving";
+    case CalibrationPhase::SpinningUp: return "spinning up";
+    case CalibrationPhase::Settling: return "settling";
+    case CalibrationPhase::Repeating: return "repeating";
+    case CalibrationPhase::Recording: return "recording";
+  }
+  return "?";
+}
 
 std::string check_calibration_settings(const CalibrationRunSettings& s) {
   if (!s.brush_off && !s.brush_on) return "neither the brush off nor on: nothing to record";
@@ -67,28 +65,41 @@ std::string check_calibration_settings(const CalibrationRunSettings& s) {
   return {};
 }
 
-CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& robot, const CalibrationRunSettings& s,
+CalibrationRunResult run_calibration(Session& session, const CalibrationRunSettings& s,
                                      const CalibrationHooks& hooks) {
   CalibrationRunResult out;
+  out.origin = session.cell() ? "the simulated cell" : session.link().description();
   out.error = check_calibration_settings(s);
   if (!out.error.empty()) return out;
-  Driver d(link, robot);
-  if (!d.start()) {
-    out.error = "no state from the robot: " + link.last_error();
+  if (session.loop().stopped()) {
+    out.error = "refused: a stop is latched (" + latched_stop_text(session.loop()) + "): acknowledge first";
     return out;
   }
+  const RobotDescription& robot = session.robot();
+  Driver d(session);
   out.poses = calibration_poses(robot, s.poses, d.state().q_rad, &out.error);
   if (out.poses.empty()) return out;
+  // A joint-position robot: the calibration must not move with the wrench it measures.
+  session.loop().set_compliance(false);
+  struct Restore {  // however it ends: compliance back on, the motor off
+    ControlLoop& loop;
+    ~Restore() {
+      loop.request_brush(false);
+      loop.set_compliance(true);
+    }
+  } restore{session.loop()};
+  bool brush_running = false;
+  bool moved = false;
 
   bool pass_on = false;  // the pass's brush (the motor itself starts after the pass's first move)
-  auto progress = [&](int pose, const char* phase) {
+  auto progress = [&](int pose, CalibrationPhase phase) {
     if (hooks.progress) hooks.progress({pose, static_cast<int>(out.poses.size()), pass_on, phase});
   };
   auto aborted = [&] { return hooks.should_abort && hooks.should_abort(); };
   auto give_up = [&](const std::string& why, bool abort) {
     out.error = why;
     out.aborted = abort;
-    d.hold();
+    if (moved) d.hold();
     return out;
   };
   const int per_second = static_cast<int>(std::lround(1.0 / d.period()));
@@ -110,16 +121,28 @@ CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& ro
     pass_on = brush;
     for (int i = 0; i < static_cast<int>(out.poses.size()); ++i) {
       const JointVector& q = out.poses[i];
-      if (hooks.confirm_move && !hooks.confirm_move(i, q))
-        return give_up("the move to pose " + std::to_string(i + 1) + " was not confirmed", true);
-      progress(i, "moving");
+      Question question;
+      question.kind = Question::Kind::CalibrationMove;
+      question.activity = "calibration";
+      question.text = "Move to calibration pose " + std::to_string(i + 1) + " of " + std::to_string(out.poses.size()) +
+                      (brush ? " (the brush motor running)" : "");
+      question.target = q;
+      question.brush_on = brush;
+      question.pose = i;
+      question.poses = static_cast<int>(out.poses.size());
+      std::string asked;
+      if (!session.ask(question, aborted, &asked))
+        return give_up("the move to pose " + std::to_string(i + 1) + ": " + asked, true);
+      progress(i, CalibrationPhase::Moving);
       d.loop().move_to(q);
+      moved = true;
       std::string why;
       if (!run_until([&] { return d.loop().trajectory_done(); }, 60, &why))
         return give_up(why, why.rfind("aborted", 0) == 0);
-      if (brush && !d.brush_) {
-        d.brush_ = true;
-        progress(i, "spinning up");
+      if (brush && !brush_running) {
+        brush_running = true;
+        d.loop().request_brush(true);
+        progress(i, CalibrationPhase::SpinningUp);
         int spun = 0;
         if (!run_until([&] { return ++spun >= s.spinup_s * per_second; }, s.spinup_s + 1, &why))
           return give_up(why, why.rfind("aborted", 0) == 0);
@@ -130,7 +153,7 @@ CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& ro
       for (rec.attempts = 1;; ++rec.attempts) {
         // Still: the joints within still_rad of where they were a settle window ago. The force
         // over the window's last part is kept: a recording must read the same level.
-        progress(i, rec.attempts == 1 ? "settling" : "repeating");
+        progress(i, rec.attempts == 1 ? CalibrationPhase::Settling : CalibrationPhase::Repeating);
         const int window = std::max(1, static_cast<int>(std::lround(s.settle_s * per_second)));
         std::vector<JointVector> recent;
         std::vector<Eigen::Vector3d> recent_f;
@@ -150,7 +173,7 @@ CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& ro
         Eigen::Vector3d before = Eigen::Vector3d::Zero();
         for (const auto& f : recent_f) before += f / static_cast<double>(recent_f.size());
         // Record: the mean raw wrench, the force's spread, the two halves' means, the arm's motion.
-        progress(i, "recording");
+        progress(i, CalibrationPhase::Recording);
         const int n = std::max(2, static_cast<int>(std::lround(s.record_s * per_second)));
         Wrench sum = Wrench::Zero();
         Eigen::Vector3d half[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
@@ -193,7 +216,7 @@ CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& ro
       if (hooks.recorded) hooks.recorded(rec);
     }
   }
-  d.brush_ = false;
+  d.loop().request_brush(false);
   for (int k = 0; k < 3; ++k) d.cycle();
 
   std::vector<PayloadObservation> off, on;
@@ -220,7 +243,7 @@ CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& ro
   return out;
 }
 
-ToolDescription calibrated_tool(const std::string& name, const CalibrationRunResult& r,
+ToolDescription calibrated_tool(const std::string& name, const CalibrationRunResult& r, const ToolDescription& current,
                                 const std::optional<ToolPartSpec>& base, const std::string& rest_name) {
   ToolDescription t;
   t.name = name;
@@ -234,8 +257,19 @@ ToolDescription calibrated_tool(const std::string& name, const CalibrationRunRes
     t.parts.push_back({name, m, r.estimate.com_m});
   }
   t.wrench_offset = r.estimate.offset;
-  if (r.brush_on_offset) t.brush_on_offset = *r.brush_on_offset;
+  t.brush_on_offset = r.brush_on_offset ? *r.brush_on_offset : current.brush_on_offset;
   return t;
+}
+
+std::string calibrated_tool_yaml(const ToolDescription& tool, const CalibrationRunResult& r) {
+  char condition[32];
+  std::snprintf(condition, sizeof condition, "%.2f", r.estimate.condition);
+  const bool on = std::any_of(r.records.begin(), r.records.end(), [](const auto& p) { return p.brush_on; });
+  const bool off = std::any_of(r.records.begin(), r.records.end(), [](const auto& p) { return !p.brush_on; });
+  const char* brush = on && off ? "off and on" : on ? "on" : "off";
+  return tool_yaml(tool, "Calibrated by Capek on " + r.origin + " (" + std::to_string(r.poses.size()) +
+                             " poses, the brush " + brush + ", condition " + condition + ")" +
+                             (r.brush_on_offset ? "" : "\nbrush_on_offset: not measured, kept from the tool file in use"));
 }
 
 }  // namespace capek

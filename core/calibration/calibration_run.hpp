@@ -8,6 +8,7 @@
 #include "calibration/payload_identification.hpp"
 #include "control/tool.hpp"
 #include "link/robot_link.hpp"
+#include "session/session.hpp"
 
 namespace capek {
 
@@ -33,19 +34,23 @@ struct CalibrationRunSettings {
 // motor's shift, and only the baseline tells the two apart.
 std::string check_calibration_settings(const CalibrationRunSettings& s);
 
+enum class CalibrationPhase { Moving, SpinningUp, Settling, Repeating, Recording };
+const char* to_string(CalibrationPhase p);  // "moving", "spinning up", "settling", "repeating", "recording"
+
 struct CalibrationProgress {
   int pose = 0, poses = 0;
-  bool brush_on = false;
-  const char* phase = "";  // "moving", "settling", "recording", "repeating", "spinning up"
+  bool brush_on = false;  // the pass's brush (the motor runs from the pass's first arrival on)
+  CalibrationPhase phase = CalibrationPhase::Moving;
 };
 
 struct CalibrationPoseRecord;
 
+// Every move is asked of the session's Asker first (Question::Kind::CalibrationMove: the pose, the
+// target joints, whether the brush runs); a no aborts with nothing moved further.
 struct CalibrationHooks {
-  std::function<bool()> should_abort;                                // polled every cycle
-  std::function<void(const CalibrationProgress&)> progress;          // at every phase change
-  std::function<bool(int pose, const JointVector& q)> confirm_move;  // before every move; false aborts
-  std::function<void(const CalibrationPoseRecord&)> recorded;        // after every accepted recording
+  std::function<bool()> should_abort;                          // polled every cycle
+  std::function<void(const CalibrationProgress&)> progress;    // at every phase change
+  std::function<void(const CalibrationPoseRecord&)> recorded;  // after every accepted recording
 };
 
 struct CalibrationPoseRecord {
@@ -68,20 +73,28 @@ struct CalibrationRunResult {
   // rest adds nothing but its weight, so what is left is the motor's — and estimate.offset is zero.
   std::optional<Wrench> brush_on_offset;
   int repeats = 0;  // recordings repeated after a disturbance
+  std::string origin;  // where it ran: "the simulated cell", or the robot link's description
 };
 
-// Drives the calibration on a link that is holding still: plans the poses (all checked before
-// the first motion), moves to each with a joint move (compliance off), waits until the arm is
-// still, records the raw wrench, repeats a recording that was disturbed, and identifies the
-// payload. An abort, a refused confirmation or any stop leaves the robot holding.
-CalibrationRunResult run_calibration(RobotLink& link, const RobotDescription& robot,
-                                     const CalibrationRunSettings& settings, const CalibrationHooks& hooks = {});
+// An activity of `session` (its one loop, which must hold still and have no stop latched): plans
+// the poses (all checked before the first motion), asks and moves to each with a joint move
+// (compliance off), waits until the arm is still, records the raw wrench, repeats a recording that
+// was disturbed, and identifies the payload. An abort, a refused confirmation or any stop leaves
+// the robot holding under a latched stop once it has moved. Afterwards the loop has compliance on
+// and the brush off again.
+CalibrationRunResult run_calibration(Session& session, const CalibrationRunSettings& settings,
+                                     const CalibrationHooks& hooks = {});
 
 // The tool file the calibration yields: one part named after the tool, or — when `base` (a part
 // already calibrated, e.g. the extended flange alone) is given — that part and the rest as
 // `rest_name` (the brush motor), so the file keeps the parts apart (thesis 0.346 + 2.645 kg).
+// What the run did not measure is kept from `current` (the tool file in use): the brush-on
+// offset of a run with the brush off only. The one policy of both front ends.
 ToolDescription calibrated_tool(const std::string& name, const CalibrationRunResult& result,
-                                const std::optional<ToolPartSpec>& base = std::nullopt,
+                                const ToolDescription& current, const std::optional<ToolPartSpec>& base = std::nullopt,
                                 const std::string& rest_name = "brush_motor");
+// The tool file's text for that tool, its header naming where and how it was calibrated: the same
+// bytes from `capek calibrate` and the console's wizard for the same result.
+std::string calibrated_tool_yaml(const ToolDescription& tool, const CalibrationRunResult& result);
 
 }  // namespace capek

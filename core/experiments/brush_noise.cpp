@@ -34,6 +34,7 @@ class BrushNoise : public Procedure {
   }
   std::string_view default_yaml() const override { return resources::builtin_experiment_brush_noise_yaml(); }
   ToolMount tool(const Params&) const override { return ToolMount::Brush; }
+  bool uses_brush(const Params&) const override { return true; }
   JointVector start_pose(const Params&) const override { return pose_or_throw("P5"); }
   ControllerSettings settings(const Params& p, const ControllerSettings& base) const override {
     return thesis_gains(base, p.text("mode") == "thesis" ? ComplianceMode::Thesis : ComplianceMode::Robust,

@@ -50,6 +50,18 @@ class JointStep : public Procedure {
     return t;
   }
 
+  // The step is one period's travel at most: the loop refuses more (ControlLoop::step_to), so a
+  // run at another period is refused here, before anything moves, with the limit named.
+  std::string check(const Params& p, const RobotDescription& robot, double period_s) const override {
+    const int j = static_cast<int>(p.number("joint")) - 1;
+    const double step = std::abs(p.number("step_rad"));
+    const double limit = ControlLoop::step_limit_rad(robot.joints[j], period_s);
+    if (step <= limit) return {};
+    return "step_rad: " + fmt(step, "rad") + " on A" + std::to_string(j + 1) + " is above v_max·T = " +
+           fmt(limit, "rad", 4) + " at a period of " + fmt(period_s * 1e3, "ms") + " (" +
+           fmt(robot.joints[j].velocity_max_rad_s, "rad/s", 4) + ")";
+  }
+
   void run(ExperimentContext& ctx) override {
     const Params& p = ctx.params();
     const int j = static_cast<int>(p.number("joint")) - 1;
@@ -61,18 +73,15 @@ class JointStep : public Procedure {
       PoseStep s;
       s.pose = pose;
       steps_.push_back(s);
-      // A step the planned trajectory would smooth, so the command is set directly.
-      ctx.override_joints(q0);
-      if (!ctx.run_for(p.number("lead_s"))) return;
+      // A step the planned trajectory would smooth: the loop commands the joints themselves.
+      if (!ctx.step_to(q0) || !ctx.run_for(p.number("lead_s"))) return;
       JointVector q1 = q0;
       q1[j] += p.number("step_rad");
       steps_.back().t_step = ctx.now();
-      ctx.override_joints(q1);
-      if (!ctx.run_for(p.number("record_s"))) return;
-      // Back by the same step, then the loop's own trajectory (still at q0) takes over.
-      ctx.override_joints(q0);
-      if (!ctx.run_for(0.5)) return;
-      ctx.override_joints(std::nullopt);
+      if (!ctx.step_to(q1) || !ctx.run_for(p.number("record_s"))) return;
+      // Back by the same step, then a move (to where it is) gives the loop its trajectory back.
+      if (!ctx.step_to(q0) || !ctx.run_for(0.5)) return;
+      if (!ctx.move_to(q0, 0.3, 0)) return;
     }
   }
 

@@ -135,7 +135,7 @@ std::string fmt(double v, const char* unit, int digits) {
 // ---- the context ----
 
 double ExperimentContext::now() const {
-  return state_.time_s - t_start_;
+  return session_.state().time_s - t_start_;
 }
 
 void ExperimentContext::progress(const std::string& what) const {
@@ -154,7 +154,7 @@ std::optional<double> ExperimentContext::mark_time(const std::string& name) cons
 
 bool ExperimentContext::submit_settings(const ControllerSettings& s) {
   std::string error;
-  if (loop_->submit_settings(s, &error)) return true;
+  if (session_.loop().submit_settings(s, &error)) return true;
   end("settings refused: " + error);
   return false;
 }
@@ -176,39 +176,36 @@ void ExperimentContext::end(const std::string& reason) {
   }
 }
 
+// The sample of the cycle just run, on the run's time base (now() before that cycle).
+void ExperimentContext::record() {
+  Sample s = session_.sample();
+  s.t_s = times_.empty() ? 0.0 : times_.back();
+  recorder_->push(s);
+  samples_.push_back(s);
+}
+
 bool ExperimentContext::cycle_once() {
   if (ended_) return false;
   if (hooks_.should_abort && hooks_.should_abort()) {
     end("aborted by the operator");
-    loop_->request_stop();
+    session_.loop().request_stop();
   }
-  RobotCommand cmd = loop_->cycle(state_);
-  const bool stopped = loop_->supervisor().stopped();
-  if (override_ && !stopped) cmd.q_rad = *override_;
-  cmd.brush_on = brush_ && !stopped;
-  link_.send(cmd);
-  Sample s = loop_->sample();
-  s.qc_rad = cmd.q_rad;
-  recorder_->push(s);
-  samples_.push_back(s);
   times_.push_back(now());
-  if (hooks_.cycled) hooks_.cycled(*loop_, state_, s);
+  const bool linked = session_.cycle();
+  record();
   report_fraction();
-  if (stopped) {
-    end(std::string("stopped: ") + describe(loop_->supervisor().reason()) + " " +
-        std::string(loop_->supervisor().detail()));
+  if (session_.loop().stopped()) {
+    end("stopped: " + latched_stop_text(session_.loop()));
     // Hold a moment so the record shows the stop, then end.
-    for (int k = 0; k < 10 && link_.receive(state_); ++k) {
-      link_.send(loop_->cycle(state_));
-      recorder_->push(loop_->sample());
-      samples_.push_back(loop_->sample());
+    for (int k = 0; k < 10 && linked; ++k) {
       times_.push_back(now());
-      if (hooks_.cycled) hooks_.cycled(*loop_, state_, loop_->sample());
+      if (!session_.cycle()) break;
+      record();
     }
     return false;
   }
-  if (!link_.receive(state_)) {
-    end("link ended: " + link_.last_error());
+  if (!linked) {
+    end("link ended: " + session_.link_error());
     return false;
   }
   return true;
@@ -227,15 +224,25 @@ bool ExperimentContext::run_for(double seconds, const std::function<void(double 
 bool ExperimentContext::move_to(const JointVector& q, double velocity_fraction, double settle_s) {
   JointTrajectory::Limits limits;
   limits.velocity_fraction = velocity_fraction;
-  loop_->move_to(q, limits);
+  session_.loop().move_to(q, limits);
   if (!cycle_once()) return false;  // the move is planned at this cycle's start
-  if (loop_->last_move_refused()) {
-    end("move refused");
+  if (session_.loop().last_move_refused()) {
+    end("move refused: " + session_.loop().last_move_refusal());
     return false;
   }
-  while (!loop_->trajectory_done())
+  while (!session_.loop().trajectory_done())
     if (!cycle_once()) return false;
   return run_for(settle_s);
+}
+
+bool ExperimentContext::step_to(const JointVector& q) {
+  session_.loop().step_to(q);
+  if (!cycle_once()) return false;  // the step is taken at this cycle's start
+  if (session_.loop().last_move_refused()) {
+    end(session_.loop().last_move_refusal());
+    return false;
+  }
+  return true;
 }
 
 std::vector<double> ExperimentContext::column(const std::function<double(const Sample&)>& f, double t0,
@@ -255,8 +262,7 @@ std::vector<double> ExperimentContext::times_in(double t0, double t1) const {
 
 // ---- the run ----
 
-ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, RobotLink& link, SimulatedCell* cell,
-                                 const RobotDescription& robot, const ControllerSettings& base_settings,
+ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Session& session,
                                  const ToolDescription& tool, const std::string& out_dir, RunMeta meta,
                                  const ExperimentHooks& hooks) {
   ExperimentOutcome out;
@@ -265,22 +271,32 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Rob
     out.reason = why;
     return out;
   };
-  ExperimentContext ctx(link, cell, robot, params, hooks);
-  if (!link.receive(ctx.state_)) return refuse("no state from the robot: " + link.last_error());
-  if (ctx.state_.estop.any() || !ctx.state_.drives_active() || ctx.state_.safety != SafetyState::Normal)
+  ExperimentContext ctx(session, params, hooks);
+  ControlLoop& loop = session.loop();
+  const RobotDescription& robot = session.robot();
+  const RobotState& state = session.state();
+  if (state.estop.any() || !state.drives_active() || state.safety != SafetyState::Normal)
     return refuse("a stop is latched (emergency stop or drives off): release and reset it first");
-  if (hooks.latched_stop)
-    if (const std::string why = hooks.latched_stop(); !why.empty())
-      return refuse("a stop is latched (" + why + "): acknowledge it first");
-  const ControllerSettings settings = procedure.settings(params, base_settings);
+  if (loop.stopped()) return refuse("a stop is latched (" + latched_stop_text(loop) + "): acknowledge it first");
+  const ControllerSettings before = loop.settings();
+  const ControllerSettings settings = procedure.settings(params, before);
   if (const auto problems = settings.validate(); !problems.empty()) return refuse("settings: " + problems.front());
+  if (std::abs(settings.period_s - session.period_s()) > 1e-9)
+    return refuse("settings: period_s " + fmt(settings.period_s, "s") + " is not the robot's period, " +
+                  fmt(session.period_s(), "s"));
+  if (const std::string why = procedure.check(params, robot, session.period_s()); !why.empty()) return refuse(why);
   const JointVector start = procedure.start_pose(params);
-  const bool at_start = (ctx.state_.q_rad - start).cwiseAbs().maxCoeff() < 1e-3;
-  const std::string plan = "Run " + procedure.name() + " (thesis " + procedure.thesis_section() + ")" +
-                           (at_start ? "" : ", moving the robot to its start pose first") +
-                           "; the robot moves under the procedure's control.";
-  if (!hooks.confirm) return refuse("no confirmation given (a run must be confirmed before the robot moves)");
-  if (!hooks.confirm(plan)) return refuse("not confirmed");
+  const bool at_start = (state.q_rad - start).cwiseAbs().maxCoeff() < 1e-3;
+  Question question;
+  question.kind = Question::Kind::StartExperiment;
+  question.activity = procedure.name();
+  question.text = "Run " + procedure.name() + " (thesis " + procedure.thesis_section() + ")" +
+                  (at_start ? "" : ", moving the robot to its start pose first") +
+                  "; the robot moves under the procedure's control.";
+  if (!at_start) question.target = start;
+  question.brush_on = procedure.uses_brush(params);
+  std::string why;
+  if (!session.ask(question, hooks.should_abort, &why)) return refuse(why);
 
   Recorder recorder;
   meta.fault_codes = fault_code_table();
@@ -290,23 +306,33 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Rob
   std::string error;
   if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
   ctx.recorder_ = &recorder;
-  ctx.loop_ = std::make_unique<ControlLoop>(robot, settings, SupervisorSettings{}, tool);
-  ctx.t_start_ = ctx.state_.time_s;
-  ctx.period_s_ = link.period_s();
+  // The run's own controller and tool, taken by the session's loop at its next cycle boundary.
+  loop.submit_settings(settings);
+  loop.submit_tool(tool);
+  loop.set_injected_wrench(Wrench::Zero());
+  loop.request_brush(false);
+  ctx.t_start_ = state.time_s;
+  ctx.period_s_ = session.period_s();
   ctx.planned_s_ = procedure.planned_s(params, robot) +
-                   (at_start ? 0.0 : planned_move_s(robot, ctx.state_.q_rad, start, 0.3, 0.5, ctx.period_s_));
+                   (at_start ? 0.0 : planned_move_s(robot, state.q_rad, start, 0.3, 0.5, ctx.period_s_));
   if (hooks.fraction) hooks.fraction(0);
 
   if (!at_start) {
     ctx.progress("moving to the start pose");
-    ctx.loop_->set_compliance(false);
-    if (ctx.move_to(start)) ctx.loop_->set_compliance(true);
+    loop.set_compliance(false);
+    if (ctx.move_to(start)) loop.set_compliance(true);
     ctx.mark("start");
   }
   if (!ctx.ended_) {
     ctx.progress("running");
+    loop.set_compliance(true);
     procedure.run(ctx);
   }
+  // The session's loop goes on as it was before the run (a stop that ended it stays latched).
+  loop.request_brush(false);
+  loop.set_injected_wrench(Wrench::Zero());
+  loop.set_compliance(true);
+  loop.submit_settings(before);
   out.aborted = ctx.aborted_;
   out.completed = !ctx.aborted_;
   out.reason = ctx.reason_;

@@ -15,6 +15,7 @@
 #include "model/robot_description.hpp"
 #include "record/meta_json.hpp"
 #include "record/sample.hpp"
+#include "session/session.hpp"
 #include "sim/cell_settings.hpp"
 #include "util/json_writer.hpp"
 
@@ -48,6 +49,11 @@ class Procedure {
   // (planned_move_s), so the runner can publish the run's progress as a fraction. An estimate (a
   // move waits for its trajectory, the cycles round up), never shown above 1.
   virtual double planned_s(const Params& p, const RobotDescription& robot) const = 0;
+  // Why these parameters cannot run on this robot at this period (empty: they can), asked before
+  // anything moves; e.g. a step beyond what one period at v_max travels.
+  virtual std::string check(const Params&, const RobotDescription&, double /*period_s*/) const { return {}; }
+  // The brush motor runs during the run (the confirmation says so).
+  virtual bool uses_brush(const Params&) const { return false; }
   // The motions and stimuli. Every ExperimentContext call that runs cycles returns false once the
   // run must end (aborted, stopped, link lost): return then.
   virtual void run(ExperimentContext& ctx) = 0;
@@ -72,22 +78,13 @@ CellSettings experiment_cell_settings(const Procedure& p, const Params& params, 
 const ToolDescription& experiment_tool(ToolMount mount);
 
 struct ExperimentHooks {
-  // Asked once, before anything moves, with what the run will do; false refuses the run. Required:
-  // the CLI passes one that accepts (its operator started it on purpose), the console its
-  // confirmation dialog.
-  std::function<bool(const std::string& plan)> confirm;
-  std::function<bool()> should_abort;  // polled every cycle: true → hold, output marked aborted
-  // A stop latched outside the link's state (the console's own loop, its supervisor): the reason,
-  // or empty. The runner itself checks the robot's e-stops, drives and safety state.
-  std::function<std::string()> latched_stop;
+  // Polled every cycle: true → hold under a latched software stop, output marked aborted.
+  std::function<bool()> should_abort;
   std::function<void(const std::string&)> progress;  // phase by phase, for a panel or a log
   // The run's progress, 0–1, non-decreasing: the record's time against the procedure's plan
   // (the start move included), called when it has grown by 0.5 % or more; 1 once a run has
   // completed (its summary and report written), never for a refused or aborted one.
   std::function<void(double fraction)> fraction;
-  // After every cycle: the procedure's loop, the state it cycled on and the sample recorded, for a
-  // live display (the console's plots, its stop banner); on the cycling thread, so keep it short.
-  std::function<void(const ControlLoop& loop, const RobotState& state, const Sample& recorded)> cycled;
   // Draws the procedure's plots into out_dir once samples.csv and summary.json are written
   // (report/: capek::report::render_plots); returns the files written, which report.md links, and
   // sets *error when some could not be drawn. Unset: no plots (the core cannot draw).
@@ -106,23 +103,25 @@ struct ExperimentOutcome {
   std::string plot_error;          // why some plots are missing, or empty
 };
 
-// The common run: refuses while a stop is latched or without confirmation; records every cycle
-// to out_dir (samples.csv with the controller columns, meta.json with the parameters); moves to
-// the start pose; runs the procedure; writes summary.json and report.md, marked aborted when
-// it was. `cell` is the simulated cell behind `link`, or null on the real robot.
-ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, RobotLink& link, SimulatedCell* cell,
-                                 const RobotDescription& robot, const ControllerSettings& settings,
+// The common run, as an activity of `session` (its one loop; the session's Asker confirms):
+// refuses while a stop is latched, for parameters the robot cannot run, or without confirmation;
+// records every cycle to out_dir (samples.csv with the controller columns, t from the run's start;
+// meta.json with the parameters); gives the loop the procedure's settings and `tool`; moves to the
+// start pose; runs the procedure; writes summary.json and report.md, marked aborted when it was.
+// Afterwards the loop runs the settings it had before, compliance on, the brush off, no injected
+// wrench; the tool stays `tool` (the caller puts its own back).
+ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Session& session,
                                  const ToolDescription& tool, const std::string& out_dir, RunMeta meta,
                                  const ExperimentHooks& hooks);
 
 // What a procedure sees while it runs: the loop, the cycles it runs, what has been recorded.
 class ExperimentContext {
  public:
-  ControlLoop& loop() { return *loop_; }
-  const ControlLoop& loop() const { return *loop_; }
-  SimulatedCell* cell() const { return cell_; }  // the simulated cell's hook, null on the real robot
+  ControlLoop& loop() { return session_.loop(); }
+  const ControlLoop& loop() const { return session_.loop(); }
+  SimulatedCell* cell() const { return session_.cell(); }  // the simulated cell's hook, null on the real robot
   const Params& params() const { return params_; }
-  const RobotDescription& robot() const { return robot_; }
+  const RobotDescription& robot() const { return session_.robot(); }
   double period_s() const { return period_s_; }
   double now() const;  // s since the record began, of the next cycle
 
@@ -130,10 +129,10 @@ class ExperimentContext {
   bool run_for(double seconds, const std::function<void(double t)>& each = {});
   // A joint move through the loop (planned within v_max), then `settle_s` of holding.
   bool move_to(const JointVector& q, double velocity_fraction = 0.3, double settle_s = 0.5);
-  // Commands these joints instead of the loop's trajectory while nothing is stopped (a step input,
-  // which a planned move would smooth); nullopt gives the loop its command back.
-  void override_joints(const std::optional<JointVector>& q) { override_ = q; }
-  void set_brush(bool on) { brush_ = on; }
+  // A step input (ControlLoop::step_to: the loop commands q itself, through its limits and its
+  // supervisor); false, the run ended with the loop's reason, when the loop refuses it.
+  bool step_to(const JointVector& q);
+  void set_brush(bool on) { session_.loop().request_brush(on); }
   bool submit_settings(const ControllerSettings& s);
   void progress(const std::string& what) const;
   // A named instant (the record's time now), for evaluate().
@@ -149,28 +148,22 @@ class ExperimentContext {
   std::vector<double> times_in(double t0, double t1) const;
 
  private:
-  friend ExperimentOutcome run_experiment(Procedure&, const Params&, RobotLink&, SimulatedCell*,
-                                          const RobotDescription&, const ControllerSettings&, const ToolDescription&,
+  friend ExperimentOutcome run_experiment(Procedure&, const Params&, Session&, const ToolDescription&,
                                           const std::string&, RunMeta, const ExperimentHooks&);
-  ExperimentContext(RobotLink& link, SimulatedCell* cell, const RobotDescription& robot, const Params& params,
-                    const ExperimentHooks& hooks)
-      : link_(link), cell_(cell), robot_(robot), params_(params), hooks_(hooks) {}
+  ExperimentContext(Session& session, const Params& params, const ExperimentHooks& hooks)
+      : session_(session), params_(params), hooks_(hooks) {}
   bool cycle_once();
+  void record();
   void end(const std::string& reason);
   void report_fraction();
 
-  RobotLink& link_;
-  SimulatedCell* cell_;
-  const RobotDescription& robot_;
+  Session& session_;
   const Params& params_;
   const ExperimentHooks& hooks_;
-  std::unique_ptr<ControlLoop> loop_;
   class Recorder* recorder_ = nullptr;
-  RobotState state_;
   double t_start_ = 0, period_s_ = 0.01;
   double planned_s_ = 0, reported_fraction_ = 0;  // the whole run's plan; the fraction last reported
-  std::optional<JointVector> override_;
-  bool brush_ = false, ended_ = false, aborted_ = false;
+  bool ended_ = false, aborted_ = false;
   std::string reason_;
   std::vector<Sample> samples_;
   std::vector<double> times_;

@@ -256,8 +256,7 @@ std::unique_ptr<Procedure> make_simulated_force() {
   return std::make_unique<SimulatedForce>();
 }
 
-SimulatedForceResult run_simulated_force(RobotLink& link, const RobotDescription& robot,
-                                         const ControllerSettings& settings, const ToolDescription& tool,
+SimulatedForceResult run_simulated_force(Session& session, const ControllerSettings& settings, const ToolDescription& tool,
                                          const SimulatedForceParams& p, const std::string& out_dir, RunMeta meta,
                                          const std::function<bool()>& should_abort) {
   SimulatedForce procedure(settings, p);
@@ -270,10 +269,8 @@ SimulatedForceResult run_simulated_force(RobotLink& link, const RobotDescription
     return result;
   }
   ExperimentHooks hooks;
-  hooks.confirm = [](const std::string&) { return true; };  // the caller moved the robot there itself
   hooks.should_abort = should_abort;
-  const ExperimentOutcome o =
-      run_experiment(procedure, *params, link, nullptr, robot, settings, tool, out_dir, std::move(meta), hooks);
+  const ExperimentOutcome o = run_experiment(procedure, *params, session, tool, out_dir, std::move(meta), hooks);
   result.completed = o.completed;
   result.aborted = o.aborted || o.refused;
   result.abort_reason = o.reason;

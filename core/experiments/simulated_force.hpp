@@ -8,6 +8,7 @@
 #include "link/robot_link.hpp"
 #include "model/robot_description.hpp"
 #include "record/meta_json.hpp"
+#include "session/session.hpp"
 
 namespace capek {
 
@@ -38,13 +39,13 @@ struct SimulatedForceResult {
   std::uint64_t samples = 0, drops = 0;
 };
 
-// One case (these settings, one axis) through the common runner (experiments/runner.hpp) on a
-// link that is already at the working pose (the caller moved it there), recording every cycle to
+// One case (these settings, one axis) through the common runner (experiments/runner.hpp) as an
+// activity of `session`, whose arm is already at the working pose (the caller moved it there; its
+// Asker confirms), recording every cycle to
 // out_dir (samples.csv with the controller columns, meta.json) and writing summary.json and
 // report.md. The procedure `simulated-force` runs the thesis's cases side by side the same way. `should_abort` is
 // polled every cycle: the robot then holds and the output says it was aborted, keeping what was recorded.
-SimulatedForceResult run_simulated_force(RobotLink& link, const RobotDescription& robot,
-                                         const ControllerSettings& settings, const ToolDescription& tool,
+SimulatedForceResult run_simulated_force(Session& session, const ControllerSettings& settings, const ToolDescription& tool,
                                          const SimulatedForceParams& params, const std::string& out_dir, RunMeta meta,
                                          const std::function<bool()>& should_abort = {});
 

@@ -241,10 +241,13 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
 }
 
 void FriLink::hold_locked() {
-  // Hold where the interpolator is.
+  // Hold where the interpolator is. The brush keeps running over a late reply or two only while the
+  // robot reports nothing wrong; a stopped robot, or a loop that stays away, switches it off (the
+  // loop's own rule — requested, drives on, no stop — cannot be applied without the loop).
   RobotCommand cmd;
   cmd.q_rad = pending_hold_q_;
-  cmd.brush_on = last_command_.brush_on;
+  cmd.brush_on = last_command_.brush_on && ++consecutive_holds_ <= kBrushHolds && state_.drives_active() &&
+                 !state_.estop.any() && state_.safety == SafetyState::Normal;
   ++stats_.late_commands;
   answer_locked(cmd);
 }
@@ -361,6 +364,7 @@ void FriLink::send(const RobotCommand& command) {
     return;
   }
   if (pending_reader_ == std::this_thread::get_id()) ++stats_.answered_on_receiving_thread;
+  consecutive_holds_ = 0;
   answer_locked(command);
 }
 

@@ -164,6 +164,9 @@ class FriLink : public RobotLink {
   JointVector pending_hold_q_ = JointVector::Zero();
   std::int64_t keeper_wake_ns_ = 0;  // when the keeper wakes next (max while awake)
   RobotCommand last_command_;
+  // Holds sent in a row since the loop last answered; the brush survives only this many.
+  int consecutive_holds_ = 0;
+  static constexpr int kBrushHolds = 2;
   std::uint32_t sequence_ = 0;
   bool commanding_started_ = false;
 };

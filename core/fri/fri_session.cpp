@@ -26,7 +26,7 @@ bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& o
 bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s, std::string* error) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (link.receive(state)) {
-    link.send(RobotCommand{state.q_commanded_rad, state.brush_output});
+    link.send(RobotCommand{state.q_commanded_rad, false});  // the brush runs only once the loop commands it
     // The supervisor stops a commanding session below GOOD: hand it over only once it is there
     // (a cabinet may enter COMMANDING_ACTIVE while its quality is still FAIR).
     if (state.session == SessionState::CommandingActive && state.quality >= ConnectionQuality::Good) return true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace capek {
@@ -95,14 +96,40 @@ void ControlLoop::set_compliance(bool on) {
 void ControlLoop::move_to(const JointVector& target, const JointTrajectory::Limits& limits) {
   std::lock_guard<std::mutex> lock(pending_mutex_);
   pending_.move = std::make_pair(target, limits);
-  trajectory_done_ = false;
+  pending_.linear.reset();
+  pending_.step.reset();
+  pending_.motion = ++motions_requested_;
 }
 
 void ControlLoop::move_linear(const Pose& target, std::optional<double> delta,
                               const CartesianTrajectory::Limits& limits) {
   std::lock_guard<std::mutex> lock(pending_mutex_);
   pending_.linear = Pending::Linear{target, delta, limits};
-  trajectory_done_ = false;
+  pending_.move.reset();
+  pending_.step.reset();
+  pending_.motion = ++motions_requested_;
+}
+
+void ControlLoop::step_to(const JointVector& target) {
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.step = target;
+  pending_.move.reset();
+  pending_.linear.reset();
+  pending_.motion = ++motions_requested_;
+}
+
+void ControlLoop::request_brush(bool on) {
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.brush = on;
+}
+
+std::string ControlLoop::last_brush_refusal() const {
+  std::lock_guard<std::mutex> lock(refusal_mutex_);
+  return brush_refusal_;
+}
+
+void ControlLoop::restart() {
+  restart_requested_ = true;
 }
 
 std::string ControlLoop::last_move_refusal() const {
@@ -159,32 +186,86 @@ void ControlLoop::take_pending(const RobotState& state) {
     compliance_ = *pending_.compliance;
     pending_.compliance.reset();
   }
-  if (pending_.move) {
-    // A stopped loop refuses new motion until acknowledged; the refusal is reported, not silent.
-    move_refused_ = supervisor_.stopped();
-    if (!move_refused_) {
-      trajectory_.move(previous_command_, pending_.move->first, state.time_s, robot_, pending_.move->second);
-    } else {
-      trajectory_done_ = true;
-    }
-    pending_.move.reset();
-    linear_.reset();
-  }
-  if (pending_.linear) {
-    std::string why;
-    if (supervisor_.stopped()) {
-      why = "stopped: acknowledge first";
-    } else {
-      linear_ = CartesianTrajectory::plan(robot_, previous_command_, pending_.linear->target, pending_.linear->delta,
-                                          state.time_s, pending_.linear->limits, &why);
-    }
-    move_refused_ = !linear_.has_value();
-    if (move_refused_) trajectory_done_ = true;
-    // Only a refusal builds text (an operator's request that failed, not the cycle's own work).
+  take_motion(state);
+  if (pending_.brush) {
+    // Refused while stopped, and dropped: a request is never kept to act after Acknowledge.
+    const bool refused = *pending_.brush && supervisor_.stopped();
+    brush_requested_ = *pending_.brush && !refused;
     std::unique_lock<std::mutex> refusal(refusal_mutex_, std::try_to_lock);
-    if (refusal.owns_lock()) move_refusal_ = move_refused_ ? why : std::string();
-    pending_.linear.reset();
+    if (refusal.owns_lock())
+      brush_refusal_ = refused ? std::string("the brush: ") + describe(supervisor_.reason()) + ": acknowledge first"
+                               : std::string();
+    pending_.brush.reset();
   }
+}
+
+// A step that one cycle cannot travel within v_max·T is refused whole, the joint and the limit named
+// (the limit would otherwise turn it into a ramp, which is no step).
+std::string ControlLoop::step_refusal(const JointVector& target) const {
+  for (int i = 0; i < kJoints; ++i) {
+    const JointSpec& js = robot_.joints[i];
+    const double travel = std::abs(target[i] - previous_command_[i]);
+    if (!std::isfinite(target[i])) return "step: A" + std::to_string(i + 1) + " is not a number";
+    if (target[i] < js.position_min_rad || target[i] > js.position_max_rad)
+      return "step: A" + std::to_string(i + 1) + " beyond its joint limit";
+    const double limit = step_limit_rad(js, settings_.period_s);
+    if (travel > limit) {
+      char b[200];
+      std::snprintf(b, sizeof b, "step: A%d would travel %.4g rad in one cycle, above v_max·T = %.4g rad (%.4g rad/s × %.4g s)",
+                    i + 1, travel, limit, js.velocity_max_rad_s, settings_.period_s);
+      return b;
+    }
+  }
+  return {};
+}
+
+void ControlLoop::refuse_motion(const std::string& why) {
+  move_refused_ = !why.empty();
+  // Only a refusal builds text (an operator's request that failed, not the cycle's own work).
+  std::unique_lock<std::mutex> refusal(refusal_mutex_, std::try_to_lock);
+  if (refusal.owns_lock()) move_refusal_ = why;
+}
+
+// The motion requested last (a move, a line or a step: a new one replaces one not yet taken). A
+// stopped loop refuses new motion until acknowledged; the refusal is reported, not silent.
+void ControlLoop::take_motion(const RobotState& state) {
+  if (pending_.motion == motions_taken_.load()) return;
+  std::string why;
+  if (supervisor_.stopped()) why = "stopped: acknowledge first";
+  bool moving = false;
+  if (pending_.move) {
+    if (why.empty()) {
+      trajectory_.move(previous_command_, pending_.move->first, state.time_s, robot_, pending_.move->second);
+      linear_.reset();
+      stepping_ = false;
+      moving = true;
+    }
+  } else if (pending_.linear) {
+    if (why.empty()) {
+      auto line = CartesianTrajectory::plan(robot_, previous_command_, pending_.linear->target, pending_.linear->delta,
+                                            state.time_s, pending_.linear->limits, &why);
+      if (line) {
+        linear_ = std::move(line);
+        stepping_ = false;
+        moving = true;
+      }
+    }
+  } else if (pending_.step) {
+    if (why.empty()) why = step_refusal(*pending_.step);
+    if (why.empty()) {
+      trajectory_.hold(*pending_.step);
+      linear_.reset();
+      stepping_ = true;
+      moving = true;
+    }
+  }
+  // A refused motion leaves what ran before it running (a hold, or the motion it did not replace).
+  if (moving) trajectory_done_ = false;
+  refuse_motion(why);
+  pending_.move.reset();
+  pending_.linear.reset();
+  pending_.step.reset();
+  motions_taken_ = pending_.motion;
 }
 
 void ControlLoop::estimate_wrench(const RobotState& state) {
@@ -266,6 +347,7 @@ void ControlLoop::hold_here(const RobotState& state) {
   }
   trajectory_.hold(hold_q_);
   linear_.reset();
+  stepping_ = false;
   trajectory_done_ = true;
   admittance_.reset();
 }
@@ -285,6 +367,7 @@ void ControlLoop::start_limit_recovery(const RobotState& state) {
 }
 
 const RobotCommand& ControlLoop::cycle(const RobotState& state) {
+  if (restart_requested_.exchange(false)) started_ = false;
   if (!started_) {
     started_ = true;
     t0_ = state.time_s;
@@ -314,7 +397,7 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   auto limit = [&](JointVector& q) {
     for (int i = 0; i < kJoints; ++i) {
       const JointSpec& js = robot_.joints[i];
-      const double step = js.velocity_max_rad_s * settings_.period_s * 0.999;
+      const double step = step_limit_rad(js, settings_.period_s);
       q[i] = std::clamp(q[i], previous_command_[i] - step, previous_command_[i] + step);
       q[i] = std::clamp(q[i], js.position_min_rad, js.position_max_rad);
     }
@@ -357,7 +440,10 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
       hold_here(state);
       was_stopped_ = false;
     }
-    q_command = settings_.mode == ComplianceMode::Thesis ? thesis_law(state, q_t) : robust_law(q_t);
+    if (stepping_)
+      q_command = q_t;  // a step input, checked like every command below
+    else
+      q_command = settings_.mode == ComplianceMode::Thesis ? thesis_law(state, q_t) : robust_law(q_t);
     limit(q_command);
     if (!supervisor_.check_command(q_command, previous_command_, settings_.period_s)) {
       hold_here(state);
@@ -367,6 +453,11 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   }
   trajectory_done_ = !linear_ && trajectory_.done(state.time_s);
   recovering_flag_ = recovering_;
+  // The brush, by its one rule: requested, the drives on, no stop latched; a stop drops the request.
+  const bool stopped = supervisor_.stopped();
+  if (stopped) brush_requested_ = false;
+  stopped_flag_ = stopped;
+  command_.brush_on = brush_requested_.load() && !stopped && state.drives_active();
   command_.q_rad = q_command;
   previous_command_ = q_command;
 

@@ -49,7 +49,33 @@ class ControlLoop {
   void submit_tool(const ToolDescription& tool);
   void set_injected_wrench(const Wrench& w);  // simulated forces (thesis 9.4), base frame, added to the estimate
   void set_compliance(bool on);               // off: the trajectory alone, as "follow joint trajectory"
+  // A joint move, planned at the next cycle from the command sent last (within v_max and the
+  // joint limits). Refused while stopped (last_move_refused()).
   void move_to(const JointVector& target, const JointTrajectory::Limits& limits = {});
+  // A joint step (thesis 9.3): from the next cycle the command is `target` itself, not a planned
+  // trajectory towards it, until the next move, step or stop. It goes through the same limits and
+  // the supervisor's check as every command, and is refused as a whole — nothing moves — while
+  // stopped or when a joint would travel more than v_max·T of the period in force in one cycle
+  // (the refusal names the joint and the limit: last_move_refusal()). Compliance is not applied
+  // to it: a step is the servo's input.
+  void step_to(const JointVector& target);
+  // The most one joint may travel in one period of `period_s`, as every command is limited (rad).
+  static double step_limit_rad(const JointSpec& joint, double period_s) {
+    return joint.velocity_max_rad_s * period_s * 0.999;
+  }
+  // Any thread. The brush motor's output is decided in the cycle by one rule: on only while it is
+  // requested, the drives are on and no stop is latched. Every stop drops the request in the cycle
+  // that latches it, so the motor stays off after Acknowledge until it is asked for again; a
+  // request to switch on while stopped is refused (last_brush_refusal()) and dropped, never kept.
+  void request_brush(bool on);
+  bool brush_requested() const { return brush_requested_.load(); }
+  std::string last_brush_refusal() const;
+  // Any thread: a stop is latched as of the last cycle (the supervisor's own state is the cycle's).
+  bool stopped() const { return stopped_flag_.load(); }
+  // Any thread: a new robot session (FRI, after a loss) — the next cycle starts afresh from its
+  // state (holding at the position the robot reports as commanded, no motion kept) with whatever
+  // stop is latched still latched.
+  void restart();
   // A straight flange line to `target` (elbow angle δ kept unless given), through the analytic IK
   // in the present configuration; planned at the next cycle from the command sent last. A path
   // that cannot be followed is refused as a whole (last_move_refused(), last_move_refusal()).
@@ -66,7 +92,11 @@ class ControlLoop {
   // latched; afterwards acknowledge succeeds. Ignored in any other situation.
   void request_limit_recovery();
   bool recovering() const { return recovering_flag_.load(); }
-  bool trajectory_done() const { return trajectory_done_.load(); }
+  // Every motion requested so far has been taken by a cycle and has ended (or was refused).
+  bool trajectory_done() const {
+    const std::uint64_t taken = motions_taken_.load();
+    return taken == motions_requested_.load() && trajectory_done_.load();
+  }
   // The last move_to arrived while the loop was stopped and was dropped: acknowledge first.
   bool last_move_refused() const { return move_refused_.load(); }
   std::string last_acknowledge_refusal() const;
@@ -84,6 +114,9 @@ class ControlLoop {
       CartesianTrajectory::Limits limits;
     };
     std::optional<Linear> linear;
+    std::optional<JointVector> step;
+    std::optional<bool> brush;
+    std::uint64_t motion = 0;  // the generation of the last motion request (move, line or step)
     // Built by the submitting thread for the submitted period, so a period change does not
     // allocate in the cycle: swapped in there, and the old ones wait here until the next
     // submission destroys them, off the cycle too.
@@ -99,6 +132,9 @@ class ControlLoop {
   JointVector robust_law(const JointVector& q_t);
   void hold_here(const RobotState& state);
   void start_limit_recovery(const RobotState& state);
+  void take_motion(const RobotState& state);
+  void refuse_motion(const std::string& why);
+  std::string step_refusal(const JointVector& target) const;
 
   const RobotDescription& robot_;
   ControllerSettings settings_;
@@ -111,6 +147,7 @@ class ControlLoop {
   CartesianAdmittance admittance_;
   JointTrajectory trajectory_;
   std::optional<CartesianTrajectory> linear_;  // while a straight-line move runs
+  bool stepping_ = false;                      // the command is the trajectory's hold itself (step_to)
 
   KinematicState fk_measured_, fk_command_, fk_reference_;
   PseudoInverses pinv_measured_, pinv_command_;
@@ -126,11 +163,15 @@ class ControlLoop {
   std::mutex pending_mutex_;
   Pending pending_;
   std::atomic<bool> stop_requested_{false}, acknowledge_requested_{false}, trajectory_done_{true};
+  // Requests count up (under pending_mutex_), the cycle records the one it took: trajectory_done()
+  // cannot read a finished old motion as the new one's end. trajectory_done_ is the cycle's alone.
+  std::atomic<std::uint64_t> motions_requested_{0}, motions_taken_{0};
+  std::atomic<bool> brush_requested_{false}, stopped_flag_{false}, restart_requested_{false};
   std::atomic<bool> recovery_requested_{false}, recovering_flag_{false}, move_refused_{false};
   std::atomic<bool> link_lost_{false};
   std::atomic<double> tool_mass_kg_{0};
   mutable std::mutex refusal_mutex_;
-  std::string refusal_, move_refusal_;
+  std::string refusal_, move_refusal_, brush_refusal_;
 };
 
 }  // namespace capek

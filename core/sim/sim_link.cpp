@@ -17,9 +17,20 @@ bool SimLink::receive(RobotState& state) {
   state = cell_.step(pending_);
   ++cycles_;
   if (realtime_) {
-    const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(cycles_ * cell_.settings().period_s));
-    std::this_thread::sleep_until(due);
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(cell_.settings().period_s));
+    const auto due = start_ + period * static_cast<std::int64_t>(cycles_);
+    const auto now = std::chrono::steady_clock::now();
+    // A cycle that came late (a slow disk, a descheduled thread) is not made up by running the
+    // following ones flat out: a cell more than two periods behind starts its clock again from
+    // now, so the simulated time keeps the wall clock's pace — as a real cabinet, whose periods
+    // come at their rate whatever the client did.
+    if (now > due + 2 * period) {
+      start_ = now - period * static_cast<std::int64_t>(cycles_);
+      ++late_restarts_;
+    } else {
+      std::this_thread::sleep_until(due);
+    }
   }
   return true;
 }

@@ -18,6 +18,8 @@ class SimLink : public RobotLink {
   void send(const RobotCommand& command) override { pending_ = command; }
   double period_s() const override { return cell_.settings().period_s; }
   std::string description() const override { return realtime_ ? "simulated cell (real time)" : "simulated cell"; }
+  // Paced: how often the cell fell more than two periods behind and kept its pace from then on.
+  std::uint64_t late_restarts() const { return late_restarts_; }
 
  private:
   SimulatedCell& cell_;
@@ -25,7 +27,7 @@ class SimLink : public RobotLink {
   bool started_ = false;
   RobotCommand pending_;
   std::chrono::steady_clock::time_point start_;
-  std::uint64_t cycles_ = 0;
+  std::uint64_t cycles_ = 0, late_restarts_ = 0;
 };
 
 }  // namespace capek

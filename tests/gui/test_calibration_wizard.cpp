@@ -16,6 +16,7 @@
 #include "calibration_wizard.hpp"
 #include "config/named_poses.hpp"
 #include "confirmation.hpp"
+#include "test_session.hpp"
 #include "console_fixture.hpp"
 #include "experiments_panel.hpp"
 #include "language.hpp"
@@ -72,7 +73,8 @@ class CalibrationWizardTest : public QObject {
     CalibrationRunSettings s;
     s.poses.count = kPoses;
     s.no_tool = true;
-    const CalibrationRunResult r = run_calibration(link, RobotDescription::builtin(), s);
+    TestSession test(link, cell.get());
+    const CalibrationRunResult r = run_calibration(test.session, s);
     QVERIFY2(r.completed, r.error.c_str());
     baseline_ = dir_.filePath(QStringLiteral("baseline.json"));
     std::ofstream(baseline_.toStdString()) << baseline_json(r, s.poses);

@@ -10,6 +10,8 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QElapsedTimer>
+#include <QProcess>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
@@ -23,6 +25,7 @@
 #include "experiments_panel.hpp"
 #include "language.hpp"
 #include "plot_panel.hpp"
+#include "record/csv_reader.hpp"
 #include "record/csv_sample_writer.hpp"
 #include "recording_panel.hpp"
 #include "safety_panel.hpp"
@@ -333,6 +336,20 @@ class ConsoleTest : public QObject {
     const QDir out(ex->lastOutputDir());
     for (const char* f : {"summary.json", "samples.csv", "meta.json", "report.md"})
       QVERIFY2(out.exists(QString::fromLatin1(f)), f);
+    // The same files as `capek experiment joint-step --param poses=P1` writes, PNG plots included.
+    QTemporaryDir cli_dir;
+    QProcess cli;
+    cli.start(QStringLiteral(CAPEK_EXE), {QStringLiteral("experiment"), QStringLiteral("joint-step"),
+                                          QStringLiteral("--param"), QStringLiteral("poses=P1"), QStringLiteral("--out"),
+                                          cli_dir.filePath(QStringLiteral("run"))});
+    QVERIFY(cli.waitForFinished(120000));
+    QCOMPARE(cli.exitCode(), 0);
+    const QStringList console_files = out.entryList(QDir::Files, QDir::Name);
+    QCOMPARE(console_files, QDir(cli_dir.filePath(QStringLiteral("run"))).entryList(QDir::Files, QDir::Name));
+    QVERIFY2(!out.entryList({QStringLiteral("*.png")}, QDir::Files).isEmpty(), qPrintable(console_files.join(' ')));
+    QFile report(out.filePath(QStringLiteral("report.md")));
+    QVERIFY(report.open(QIODevice::ReadOnly));
+    QVERIFY(!report.readAll().contains("No plots were rendered"));
     QFile summary(out.filePath(QStringLiteral("summary.json")));
     QVERIFY(summary.open(QIODevice::ReadOnly));
     const auto doc = JsonValue::parse(summary.readAll().toStdString());
@@ -340,6 +357,74 @@ class ConsoleTest : public QObject {
     wait_controller_time(*c.facade, 0.2);
     QVERIFY(!c.facade->stopped());  // not stopped: motion is still allowed
     QVERIFY(!c.facade->experiment_busy());
+  }
+
+  // A question left open (here 5 s) keeps the loop cycling and the paced cell in real time: after
+  // Yes the run takes as long on the wall clock as it records (it used to catch up flat out and be
+  // on disk 0.12 s after Yes). The recording's end is the runner's "plots" phase.
+  void anOpenQuestionKeepsTheCellInRealTime() {
+    Console c;
+    QTemporaryDir dir;
+    ExperimentsPanel* ex = c.window->experimentsPanel();
+    ex->setOutputRoot(dir.path());
+    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
+    QVERIFY(ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1")));
+    QElapsedTimer wall;
+    double controller_time_while_open = 0;
+    Confirmation::set_answerer([&](const QString&) {
+      const double t0 = c.facade->status().time_s;
+      QTest::qWait(5000);  // the operator reads the question; the GUI's event loop runs meanwhile
+      controller_time_while_open = c.facade->status().time_s - t0;
+      wall.start();
+      return true;
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::experimentFinished);
+    QString error;
+    QVERIFY2(ex->requestExperiment(&error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->experiment_phase_text() == QStringLiteral("plots") || !finished.isEmpty(),
+                             60000);
+    const double wall_s = wall.elapsed() / 1e3;
+    QVERIFY(finished.wait(60000) || !finished.isEmpty());
+    Confirmation::set_answerer({});
+    QVERIFY2(finished.first().at(0).toBool(), qPrintable(finished.first().at(1).toString()));
+    // While the question was open the loop held, cycling in real time.
+    QVERIFY2(controller_time_while_open > 4.5 && controller_time_while_open < 5.5,
+             qPrintable(QString::number(controller_time_while_open)));
+    const CsvTable t = read_csv_file(QDir(ex->lastOutputDir()).filePath(QStringLiteral("samples.csv")).toStdString());
+    QVERIFY2(t.ok(), t.error.c_str());
+    const auto tcol = std::find(t.names.begin(), t.names.end(), "t_s") - t.names.begin();
+    const double recorded_s = t.columns[static_cast<std::size_t>(tcol)].back();
+    qInfo("recorded %.2f s of samples in %.2f s of wall clock after Yes", recorded_s, wall_s);
+    QVERIFY2(std::abs(recorded_s - wall_s) < 0.1 * wall_s,
+             qPrintable(QStringLiteral("recorded %1 s, wall %2 s").arg(recorded_s).arg(wall_s)));
+  }
+
+  // A brush request whose answer comes while a stop is latched is refused with its reason, and
+  // the motor is still off after Acknowledge; while stopped the switch cannot be pressed at all.
+  void aBrushRequestWhileStoppedIsRefusedAndNotKept() {
+    Console c;
+    wait_controller_time(*c.facade, 0.2);
+    auto* brush = c.window->findChild<QPushButton*>(QStringLiteral("brushSwitch"));
+    auto* refusal = c.window->findChild<QLabel*>(QStringLiteral("brushRefusal"));
+    QVERIFY(brush && refusal);
+    Confirmation::set_answerer([&](const QString&) {
+      c.facade->software_stop();  // the stop comes while the question is open
+      for (int k = 0; k < 200 && !c.facade->stopped(); ++k) QTest::qWait(10);
+      return true;
+    });
+    brush->click();
+    Confirmation::set_answerer({});
+    QVERIFY2(refusal->text().contains(QStringLiteral("acknowledge")), qPrintable(refusal->text()));
+    QString why;
+    QVERIFY(!c.facade->set_brush(true, &why));
+    QVERIFY(!why.isEmpty());
+    QTRY_VERIFY(!brush->isEnabled());
+    c.facade->acknowledge();
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->stopped(), 5000);
+    wait_controller_time(*c.facade, 0.5);
+    QVERIFY(!c.facade->status().brush_requested);
+    QVERIFY(!c.facade->status().brush_output);
+    QVERIFY(brush->isEnabled());
   }
 
   void experimentRefusedWhileAStopIsLatched() {

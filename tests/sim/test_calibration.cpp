@@ -11,6 +11,7 @@
 #include "loop/control_loop.hpp"
 #include "model/forward_kinematics.hpp"
 #include "sim/sim_link.hpp"
+#include "test_session.hpp"
 
 namespace capek {
 namespace {
@@ -22,6 +23,8 @@ const RobotDescription& robot() {
 struct Cell {
   std::unique_ptr<SimulatedCell> cell;
   std::unique_ptr<SimLink> link;
+  std::unique_ptr<TestSession> test;
+  Session& session() { return test->session; }
   explicit Cell(ToolMount tool = ToolMount::Brush) {
     std::string error;
     CellSettings settings = CellSettings::builtin();
@@ -29,6 +32,7 @@ struct Cell {
     cell = SimulatedCell::create(robot(), settings, named_pose("P3").value(), &error);
     EXPECT_TRUE(cell) << error;
     link = std::make_unique<SimLink>(*cell, false);
+    test = std::make_unique<TestSession>(*link, cell.get());
   }
 };
 
@@ -69,7 +73,7 @@ const PayloadEstimate& baseline() {
     Cell bare(ToolMount::None);
     CalibrationRunSettings s;
     s.no_tool = true;
-    const CalibrationRunResult r = run_calibration(*bare.link, robot(), s);
+    const CalibrationRunResult r = run_calibration(bare.session(), s);
     EXPECT_TRUE(r.completed) << r.error;
     std::printf("baseline without a tool: apparent mass %.4f kg, offset f [%.3f %.3f %.3f] N\n", r.estimate.mass_kg,
                 r.estimate.offset[0], r.estimate.offset[1], r.estimate.offset[2]);
@@ -83,7 +87,7 @@ TEST(Calibration, FindsTheToolsMassCentreOfMassAndBrushOffset) {
   CalibrationRunSettings s;
   s.brush_on = true;
   s.baseline = baseline();
-  const CalibrationRunResult r = run_calibration(*c.link, robot(), s);
+  const CalibrationRunResult r = run_calibration(c.session(), s);
   ASSERT_TRUE(r.completed) << "'" << r.error << "' after " << r.records.size() << " of " << r.poses.size() << " poses";
   const PayloadEstimate& e = r.estimate;
   double worst_f = 0;
@@ -105,7 +109,7 @@ TEST(Calibration, FindsTheToolsMassCentreOfMassAndBrushOffset) {
   // The calibrated tool's compensation leaves ≤ 0.5 N at 10 other poses (the nominal tool file,
   // centres of mass on the flange axis, for comparison).
   std::optional<ToolPartSpec> flange = ToolPartSpec{"flange", 0.346, Eigen::Vector3d(0, 0, 0.015)};
-  const ToolDescription tool = calibrated_tool("brush", r, flange);
+  const ToolDescription tool = calibrated_tool("brush", r, ToolDescription::none(), flange);
   ASSERT_EQ(tool.parts.size(), 2u);
   EXPECT_NEAR(tool.parts[1].mass_kg, CellSettings::builtin().brush_motor.mass_kg, 0.03);
   const auto reloaded = load_tool_yaml_text(tool_yaml(tool, "calibrated"), "calibrated.yaml");
@@ -152,7 +156,7 @@ TEST(Calibration, BrushOnAloneNeedsABaselineAndThenStoresTheShiftAsTheBrushOnOff
     s.brush_off = false;
     s.brush_on = true;
     const JointVector q0 = c.cell->state().q_rad;
-    const CalibrationRunResult r = run_calibration(*c.link, robot(), s);
+    const CalibrationRunResult r = run_calibration(c.session(), s);
     EXPECT_FALSE(r.completed);
     EXPECT_NE(r.error.find("needs a baseline"), std::string::npos) << r.error;
     EXPECT_TRUE(r.records.empty());
@@ -163,7 +167,7 @@ TEST(Calibration, BrushOnAloneNeedsABaselineAndThenStoresTheShiftAsTheBrushOnOff
   s.brush_off = false;
   s.brush_on = true;
   s.baseline = baseline();
-  const CalibrationRunResult r = run_calibration(*c.link, robot(), s);
+  const CalibrationRunResult r = run_calibration(c.session(), s);
   ASSERT_TRUE(r.completed) << r.error;
   ASSERT_TRUE(r.brush_on_offset.has_value());
   std::printf("brush on alone: mass %.4f kg (true %.4f), brush-on shift f [%.3f %.3f %.3f] N (true [%.3f %.3f %.3f])\n",
@@ -172,7 +176,7 @@ TEST(Calibration, BrushOnAloneNeedsABaselineAndThenStoresTheShiftAsTheBrushOnOff
               CellSettings::builtin().brush_on_force_offset_n.y(), CellSettings::builtin().brush_on_force_offset_n.z());
   EXPECT_NEAR(r.estimate.mass_kg, true_mass(), 0.01 * true_mass());
   EXPECT_LT((r.brush_on_offset->head<3>() - CellSettings::builtin().brush_on_force_offset_n).norm(), 0.1);
-  const ToolDescription tool = calibrated_tool("brush", r);
+  const ToolDescription tool = calibrated_tool("brush", r, ToolDescription::none());
   EXPECT_EQ(tool.wrench_offset, Wrench::Zero());
   EXPECT_EQ(tool.brush_on_offset, *r.brush_on_offset);
 }
@@ -185,12 +189,12 @@ TEST(Calibration, ADisturbedRecordingIsDetectedAndRepeated) {
   CalibrationHooks hooks;
   hooks.progress = [&](const CalibrationProgress& p) {
     // Someone leans on the tool during the third recording: 8 N for the whole of it.
-    if (std::string(p.phase) == "recording" && ++recordings == 3)
+    if (p.phase == CalibrationPhase::Recording && ++recordings == 3)
       c.cell->set_push((Wrench() << 0, 0, -8, 0, 0, 0).finished());
-    if (std::string(p.phase) != "recording") c.cell->set_push(Wrench::Zero());
+    if (p.phase != CalibrationPhase::Recording) c.cell->set_push(Wrench::Zero());
   };
   // The push must end before the repeat: the next phase after "recording" is "repeating".
-  const CalibrationRunResult r = run_calibration(*c.link, robot(), s, hooks);
+  const CalibrationRunResult r = run_calibration(c.session(), s, hooks);
   ASSERT_TRUE(r.completed) << r.error;
   EXPECT_GE(r.repeats, 1);
   EXPECT_NEAR(r.estimate.mass_kg, true_mass(), 0.01 * true_mass());
@@ -199,10 +203,9 @@ TEST(Calibration, ADisturbedRecordingIsDetectedAndRepeated) {
 TEST(Calibration, AbortLeavesWhatWasRecordedAndHolds) {
   Cell c;
   CalibrationRunSettings s;
-  CalibrationHooks hooks;
   int moves = 0;
-  hooks.confirm_move = [&](int, const JointVector&) { return ++moves < 3; };  // the operator declines the third move
-  const CalibrationRunResult r = run_calibration(*c.link, robot(), s, hooks);
+  c.test->answer = [&](const Question&) { return ++moves < 3; };  // the operator declines the third move
+  const CalibrationRunResult r = run_calibration(c.session(), s);
   EXPECT_FALSE(r.completed);
   EXPECT_TRUE(r.aborted);
   EXPECT_EQ(r.records.size(), 2u);

@@ -18,6 +18,7 @@
 #include "loop/control_loop.hpp"
 #include "model/forward_kinematics.hpp"
 #include "sim/sim_link.hpp"
+#include "test_session.hpp"
 
 namespace capek {
 namespace {
@@ -52,7 +53,8 @@ ForceRun simulated_force(const ControllerSettings& settings, int axis, double ho
   std::filesystem::remove_all(r.dir);
   std::filesystem::create_directories(r.dir);
   RunMeta meta;
-  r.result = run_simulated_force(link, RobotDescription::builtin(), settings, flange_tool(), p, r.dir, meta);
+  TestSession test(link, sim.get(), settings, flange_tool());
+  r.result = run_simulated_force(test.session, settings, flange_tool(), p, r.dir, meta);
   return r;
 }
 

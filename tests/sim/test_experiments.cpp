@@ -16,6 +16,7 @@
 #include "record/csv_sample_writer.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
+#include "test_session.hpp"
 #include "util/json_value.hpp"
 #include "util/text_file.hpp"
 
@@ -24,6 +25,7 @@ namespace {
 
 struct Run {
   ExperimentOutcome outcome;
+  std::vector<Question> asked;
   JsonValue summary;
   std::string dir;
   std::unique_ptr<SimulatedCell> cell;
@@ -36,7 +38,9 @@ std::string out_dir(const std::string& name) {
 
 // The CLI's path in code: defaults + overrides, the procedure's cell at its start pose, a runner.
 std::unique_ptr<Run> run(const std::string& name, const std::vector<std::string>& overrides, ExperimentHooks hooks = {},
-                         const std::function<void(SimulatedCell&)>& before = {}) {
+                         const std::function<void(SimulatedCell&)>& before = {},
+                         const std::function<bool(const Question&)>& answer = {},
+                         const std::function<void(Session&)>& before_run = {}) {
   auto r = std::make_unique<Run>();
   auto procedure = make_procedure(name);
   EXPECT_TRUE(procedure) << name;
@@ -53,9 +57,11 @@ std::unique_ptr<Run> run(const std::string& name, const std::vector<std::string>
   SimLink link(*r->cell, false);
   r->dir = out_dir(name);
   std::filesystem::remove_all(r->dir);
-  if (!hooks.confirm) hooks.confirm = [](const std::string&) { return true; };
-  r->outcome = run_experiment(*procedure, *params, link, r->cell.get(), RobotDescription::builtin(),
-                              ControllerSettings{}, experiment_tool(cs.tool), r->dir, RunMeta{}, hooks);
+  TestSession test(link, r->cell.get(), procedure->settings(*params, ControllerSettings{}), experiment_tool(cs.tool));
+  if (answer) test.answer = answer;
+  if (before_run) before_run(test.session);
+  r->outcome = run_experiment(*procedure, *params, test.session, experiment_tool(cs.tool), r->dir, RunMeta{}, hooks);
+  r->asked = test.asked;
   if (const auto text = read_text_file(r->dir + "/summary.json"))
     if (auto v = JsonValue::parse(*text)) r->summary = std::move(*v);
   return r;
@@ -292,22 +298,49 @@ TEST(Experiments, RefusesWhileAStopIsLatchedOrWithoutConfirmation) {
   EXPECT_TRUE(r->outcome.refused);
   EXPECT_NE(r->outcome.reason.find("stop is latched"), std::string::npos) << r->outcome.reason;
   EXPECT_FALSE(std::filesystem::exists(r->dir));
-  ExperimentHooks latched;
-  latched.latched_stop = [] { return std::string("software stop"); };
-  auto l = run("joint-step", {}, latched);
+  // The session's own loop stopped (the operator's software stop): refused, nothing asked.
+  auto l = run("joint-step", {}, {}, {}, {}, [](Session& session) {
+    session.loop().request_stop();
+    session.cycle();
+  });
   EXPECT_TRUE(l->outcome.refused);
   EXPECT_NE(l->outcome.reason.find("software stop"), std::string::npos) << l->outcome.reason;
+  EXPECT_TRUE(l->asked.empty());
   EXPECT_FALSE(std::filesystem::exists(l->dir));
-  std::string asked;
-  ExperimentHooks no;
-  no.confirm = [&](const std::string& plan) {
-    asked = plan;
-    return false;
-  };
-  auto d = run("joint-step", {}, no);
+  auto d = run("joint-step", {}, {}, {}, [](const Question&) { return false; });
   EXPECT_TRUE(d->outcome.refused);
-  EXPECT_NE(asked.find("joint-step"), std::string::npos) << asked;
+  ASSERT_EQ(d->asked.size(), 1u);
+  EXPECT_NE(d->asked.front().text.find("joint-step"), std::string::npos) << d->asked.front().text;
+  EXPECT_EQ(d->asked.front().kind, Question::Kind::StartExperiment);
   EXPECT_FALSE(std::filesystem::exists(d->dir));
+}
+
+// A step beyond v_max·T of the period in force is refused before anything moves, the limit named;
+// the thesis's 0.017 rad at 10 ms runs.
+TEST(Experiments, JointStepBeyondOnePeriodsTravelIsRefusedWithTheLimit) {
+  for (const double period : {0.001, 0.002, 0.005}) {
+    auto procedure = make_procedure("joint-step");
+    std::string error;
+    const auto params = experiment_params(*procedure, {"poses=P1"}, &error);
+    ASSERT_TRUE(params) << error;
+    CellSettings cs = experiment_cell_settings(*procedure, *params, CellSettings::builtin());
+    cs.period_s = period;
+    auto cell = SimulatedCell::create(RobotDescription::builtin(), cs, procedure->start_pose(*params), &error);
+    ASSERT_TRUE(cell) << error;
+    SimLink link(*cell, false);
+    ControllerSettings settings;
+    settings.period_s = period;
+    TestSession test(link, cell.get(), settings, experiment_tool(cs.tool));
+    const JointVector q0 = cell->state().q_rad;
+    const std::string dir = out_dir("step_refused");
+    const ExperimentOutcome o = run_experiment(*procedure, *params, test.session, experiment_tool(cs.tool), dir, {}, {});
+    EXPECT_TRUE(o.refused) << period;
+    EXPECT_NE(o.reason.find("v_max·T"), std::string::npos) << o.reason;
+    EXPECT_NE(o.reason.find("A1"), std::string::npos) << o.reason;
+    EXPECT_TRUE(test.asked.empty());
+    EXPECT_LT((cell->state().q_rad - q0).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_FALSE(std::filesystem::exists(dir));
+  }
 }
 
 TEST(ExperimentParams, ErrorsNameFileLineColumnAndKeyPath) {

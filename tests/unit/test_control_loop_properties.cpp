@@ -125,7 +125,7 @@ ControllerSettings different_settings() {
 // What the random run goes through, so the test shows it covered both running and stopped cycles.
 struct Coverage {
   long cycles = 0, running = 0, stopped = 0, thesis = 0, robust = 0, brush = 0;
-  long settings_valid = 0, settings_invalid = 0, moves = 0, sessions = 0;
+  long settings_valid = 0, settings_invalid = 0, moves = 0, sessions = 0, steps = 0, brush_commanded = 0;
   std::array<long, kStopReasonCount> latched{};
 };
 
@@ -284,6 +284,15 @@ TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) 
       l.move_to(target, limits);
       ++cov.moves;
     }
+    if (r.chance(0.003)) {
+      // A step input (joint-step's): half of them beyond one period's travel, which the loop refuses.
+      JointVector target = previous;
+      const int j = r.pick(kJoints);
+      target[j] += r.uniform(-2, 2) * v_max[j] * l.settings().period_s;
+      l.step_to(target);
+      ++cov.steps;
+    }
+    if (r.chance(0.003)) l.request_brush(r.chance(0.7));
     if (r.chance(0.0005)) l.request_stop();
     if (r.chance(0.02)) l.request_acknowledge();
 
@@ -387,6 +396,11 @@ TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) 
     }
     ASSERT_EQ(sample.fault, static_cast<std::uint16_t>(l.supervisor().reason())) << "cycle " << k;
     ASSERT_EQ(sample.qc_rad, cmd.q_rad) << "cycle " << k;
+    // The brush by its one rule: never in a cycle with a stop latched or a drive not active.
+    if (l.supervisor().stopped() || !s.drives_active()) {
+      ASSERT_FALSE(cmd.brush_on) << "cycle " << k << " " << code_name(l.supervisor().reason());
+    }
+    if (cmd.brush_on) ++cov.brush_commanded;
     previous = cmd.q_rad;
 
     ++cov.cycles;
@@ -419,6 +433,8 @@ TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) 
   EXPECT_GT(cov.robust, kCycles / 10);
   EXPECT_GT(cov.settings_valid, 10);
   EXPECT_GT(cov.settings_invalid, 10);
+  EXPECT_GT(cov.steps, 1000);
+  EXPECT_GT(cov.brush_commanded, kCycles / 20);
   for (StopReason reason :
        {StopReason::SoftwareStop, StopReason::EStopSmartPad, StopReason::EStopExternal, StopReason::EStopPartner,
         StopReason::RobotSafetyStop, StopReason::DrivesOff, StopReason::NonFiniteState, StopReason::JointLimitMargin,
@@ -811,6 +827,67 @@ namespace capek {
 namespace {
 // The caller's receive() returned false: the loop latches LinkLost at once, holds, and resumes on a
 // new session only after an acknowledge.
+// A step is a loop request like a move: one within v_max·T of the period in force is commanded as
+// it is, one beyond is refused whole (the joint and the limit named) and nothing moves — at 1, 2, 5
+// and 10 ms.
+TEST(ControlLoopProperties, AStepBeyondOnePeriodsTravelIsRefusedAndOneWithinIsCommandedAsItIs) {
+  for (const double period : {0.001, 0.002, 0.005, 0.01}) {
+    ControllerSettings settings;
+    settings.period_s = period;
+    ControlLoop loop(robot(), settings, SupervisorSettings{}, brush_tool());
+    double t = 0;
+    JointVector q = p3();
+    loop.cycle(healthy(q, t));
+    const double limit = ControlLoop::step_limit_rad(robot().joints[0], period);
+    JointVector beyond = q;
+    beyond[0] += 1.5 * limit;
+    loop.step_to(beyond);
+    const RobotCommand& refused = loop.cycle(healthy(q, t += period));
+    EXPECT_TRUE(loop.last_move_refused()) << period;
+    EXPECT_NE(loop.last_move_refusal().find("A1"), std::string::npos) << loop.last_move_refusal();
+    EXPECT_NE(loop.last_move_refusal().find("v_max·T"), std::string::npos) << loop.last_move_refusal();
+    EXPECT_LT(std::abs(refused.q_rad[0] - q[0]), 1e-9) << period;
+    EXPECT_FALSE(loop.supervisor().stopped());
+    JointVector within = q;
+    within[0] += 0.9 * limit;
+    loop.step_to(within);
+    const RobotCommand& stepped = loop.cycle(healthy(q, t += period));
+    EXPECT_FALSE(loop.last_move_refused()) << loop.last_move_refusal();
+    EXPECT_DOUBLE_EQ(stepped.q_rad[0], within[0]) << period;
+    EXPECT_FALSE(loop.supervisor().stopped()) << loop.supervisor().detail();
+    // Held there (the robot following), until a move gives the loop its trajectory back.
+    for (int k = 0; k < 5; ++k) EXPECT_DOUBLE_EQ(loop.cycle(healthy(within, t += period)).q_rad[0], within[0]);
+  }
+}
+
+// The brush: on only while requested, drives on and no stop; a stop drops the request in the same
+// cycle, a request to switch on while stopped is refused with its reason, and after Acknowledge
+// the motor stays off until asked again.
+TEST(ControlLoopProperties, TheBrushIsOffInTheCycleOfAStopAndARequestWhileStoppedIsRefused) {
+  ControlLoop loop(robot(), ControllerSettings{}, SupervisorSettings{}, brush_tool());
+  double t = 0;
+  const JointVector q = p3();
+  loop.request_brush(true);
+  EXPECT_TRUE(loop.cycle(healthy(q, t += 0.01)).brush_on);
+  RobotState drives_off = healthy(q, t += 0.01);
+  drives_off.drives[3] = DriveState::Off;
+  EXPECT_FALSE(loop.cycle(drives_off).brush_on);  // the cycle that latches DrivesOff
+  EXPECT_TRUE(loop.supervisor().stopped());
+  EXPECT_FALSE(loop.brush_requested());
+  loop.request_brush(true);  // asked while stopped
+  EXPECT_FALSE(loop.cycle(healthy(q, t += 0.01)).brush_on);
+  EXPECT_NE(loop.last_brush_refusal().find("acknowledge"), std::string::npos) << loop.last_brush_refusal();
+  loop.request_acknowledge();
+  const RobotCommand& after = loop.cycle(healthy(q, t += 0.01));
+  EXPECT_FALSE(loop.supervisor().stopped()) << loop.last_acknowledge_refusal();
+  EXPECT_FALSE(after.brush_on);  // the refused request was not kept
+  for (int k = 0; k < 10; ++k) EXPECT_FALSE(loop.cycle(healthy(q, t += 0.01)).brush_on);
+  loop.request_brush(true);
+  EXPECT_TRUE(loop.cycle(healthy(q, t += 0.01)).brush_on);
+  loop.request_stop();
+  EXPECT_FALSE(loop.cycle(healthy(q, t += 0.01)).brush_on);  // the software stop's own cycle
+}
+
 TEST(ControlLoopProperties, ALostLinkLatchesLinkLostUntilAcknowledged) {
   ControlLoop loop(robot(), ControllerSettings{}, SupervisorSettings{}, brush_tool());
   double t = 0;

@@ -1,0 +1,53 @@
+#include "console_link.hpp"
+
+#include <cmath>
+
+namespace capek::console {
+
+ConsoleLink::ConsoleLink(std::unique_ptr<RobotLink> link, fri::FriLink* fri, double console_period_s,
+                         std::function<void()> before_receive, std::function<void(const RobotState&)> held)
+    : link_(std::move(link)),
+      fri_(fri),
+      console_period_s_(console_period_s),
+      before_receive_(std::move(before_receive)),
+      held_(std::move(held)) {}
+
+void ConsoleLink::replace(std::unique_ptr<RobotLink> link) {
+  link_ = std::move(link);
+  carry_time_ = true;
+}
+
+bool ConsoleLink::receive(RobotState& state) {
+  for (;;) {
+    if (before_receive_) before_receive_();
+    if (!link_->receive(state)) {
+      have_last_ = false;
+      period_refused_ = false;  // the next session says its own period
+      return false;
+    }
+    if (carry_time_) {
+      // A new cell starts its clock at zero: continue from the last state the session saw.
+      time_offset_s_ = last_time_s_ + link_->period_s() - state.time_s;
+      carry_time_ = false;
+    }
+    state.time_s += time_offset_s_;
+    if (!fri_) break;
+    // The robot's period is its session's (the FRI application's send period), the loop's is the
+    // console's settings': as the CLI does, a session at another period is refused, here by never
+    // commanding it. The link knows the period from the session's first message.
+    period_refused_ = std::abs(link_->period_s() - console_period_s_) > 1e-9;
+    if (!period_refused_ && state.session == SessionState::CommandingActive) break;
+    link_->send(RobotCommand{state.q_commanded_rad, false});
+    have_last_ = false;
+    if (held_) held_(state);
+  }
+  const auto now = std::chrono::steady_clock::now();
+  jitter_us_ = have_last_ ? std::abs(std::chrono::duration<double>(now - received_).count() - link_->period_s()) * 1e6
+                          : 0.0;
+  received_ = now;
+  have_last_ = true;
+  last_time_s_ = state.time_s;
+  return true;
+}
+
+}  // namespace capek::console

@@ -1,0 +1,56 @@
+#pragma once
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "fri/fri_link.hpp"
+#include "link/robot_link.hpp"
+#include "sim/simulated_cell.hpp"
+
+namespace capek::console {
+
+// The link under the console's one session: the embedded cell (behind a SimLink, which may be
+// rebuilt for an experiment's tool) or the FriLink to the robot. The session sees only states it
+// may command: over FRI, until the robot's session is COMMANDING_ACTIVE at the console's period,
+// every state is answered here with the robot's own commanded position (nothing moves; the loop
+// does not cycle on monitoring states, whose command would jump once commanding begins), and
+// shown through `held`. Time stays monotonic across a rebuilt cell.
+class ConsoleLink : public RobotLink {
+ public:
+  // `before_receive`: the worker's requests for the cell (e-stops, acknowledge), taken each cycle.
+  // `held`: a state answered here, not given to the loop (publish it with the loop's stop state).
+  ConsoleLink(std::unique_ptr<RobotLink> link, fri::FriLink* fri, double console_period_s,
+              std::function<void()> before_receive, std::function<void(const RobotState&)> held);
+
+  bool receive(RobotState& state) override;
+  void send(const RobotCommand& command) override { link_->send(command); }
+  double period_s() const override { return link_->period_s(); }
+  std::string description() const override { return link_->description(); }
+  std::string last_error() const override { return link_->last_error(); }
+
+  // The embedded cell rebuilt (another tool): the next state comes from this link, its time
+  // carried on from the last one the session saw.
+  void replace(std::unique_ptr<RobotLink> link);
+  // Over FRI: the robot's period is not the console's (the session is answered, never commanded).
+  bool period_refused() const { return period_refused_; }
+  // |interval between the last two states − period|, µs (0 for the first).
+  double jitter_us() const { return jitter_us_; }
+  // The time the last state given to the session arrived.
+  std::chrono::steady_clock::time_point received() const { return received_; }
+
+ private:
+  std::unique_ptr<RobotLink> link_;
+  fri::FriLink* fri_;
+  double console_period_s_;
+  std::function<void()> before_receive_;
+  std::function<void(const RobotState&)> held_;
+  bool period_refused_ = false;
+  double time_offset_s_ = 0, last_time_s_ = 0;
+  bool carry_time_ = false;
+  double jitter_us_ = 0;
+  bool have_last_ = false;
+  std::chrono::steady_clock::time_point received_{};
+};
+
+}  // namespace capek::console
