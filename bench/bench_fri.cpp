@@ -162,11 +162,8 @@ int run_fri(const std::vector<std::string>& args) {
     } else if (a == "--busy-poll-us") {
       sched.busy_poll_us = static_cast<int>(parse_integer(a, option_value(args, i), 0, 500));
     } else if (a == "--fri") {
-      const std::string& v = option_value(args, i);
-      if (v == "2.7")
-        version = fri::Version::V2_7;
-      else if (v != "1.15")
-        throw UsageError("--fri: expected 1.15 or 2.7, got '" + v + "'");
+      std::string why;
+      if (!fri::parse_version(option_value(args, i), version, &why)) throw UsageError("--fri: " + why);
     } else {
       throw UsageError("unknown argument '" + a +
                        "' (usage: capek-bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--no-realtime] "

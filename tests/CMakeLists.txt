@@ -50,7 +50,8 @@ target_compile_definitions(capek_sim_tests PRIVATE CAPEK_SOURCE_DIR="${PROJECT_S
 gtest_discover_tests(capek_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The FRI codec, FriLink and capek-sim (issue 5): byte-level, randomized and loopback tests.
-add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/test_fri_link.cpp fri/test_fri_session.cpp)
+add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/test_fri_link.cpp fri/test_fri_session.cpp
+  fri/test_fri_options.cpp)
 target_link_libraries(capek_fri_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_fri_tests PRIVATE fri)
 gtest_discover_tests(capek_fri_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

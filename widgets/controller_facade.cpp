@@ -419,7 +419,7 @@ void ControllerFacade::run() {
     // The robot's period is its session's (the FRI application's send period), the loop's is the
     // console's settings': as the CLI does, a session at another period is refused, here by never
     // commanding it. The link knows the period from the session's first message.
-    period_refused_ = fri_ && std::abs(link_->period_s() - period_s_) > 1e-9;
+    period_refused_ = fri_ && !fri::session_period_matches(link_->period_s(), period_s_);
     if (fri_ && (period_refused_ || state.session != SessionState::CommandingActive)) {
       // Until the session commands, the robot is answered with its own commanded position (as
       // fri::hold_until_commanding does) and the loop does not run: a loop cycled on monitoring

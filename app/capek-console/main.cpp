@@ -108,15 +108,11 @@ int main(int argc, char** argv) {
       fail(QStringLiteral("--robot"),
            QStringLiteral("expected HOST[:PORT] with a port in 1…65535, got '%1'").arg(target));
     auto version = capek::fri::Version::V1_15;
-    if (p.isSet(QStringLiteral("fri"))) {
-      const QString v = p.value(QStringLiteral("fri"));
-      if (v == QLatin1String("2.7"))
-        version = capek::fri::Version::V2_7;
-      else if (v != QLatin1String("1.14") && v != QLatin1String("1.15") && v != QLatin1String("1.16"))
-        fail(QStringLiteral("--fri"), QStringLiteral("expected 1.14, 1.15, 1.16 or 2.7, got '%1'").arg(v));
-    }
-    capek::fri::FriLinkSettings fs;
     std::string why;
+    if (p.isSet(QStringLiteral("fri")) &&
+        !capek::fri::parse_version(p.value(QStringLiteral("fri")).toStdString(), version, &why))
+      fail(QStringLiteral("--fri"), QString::fromStdString(why));
+    capek::fri::FriLinkSettings fs;
     if (!capek::fri::robot_link_settings(target.toStdString(), version, fs, &why))
       fail(QStringLiteral("--robot"), QString::fromStdString(why));
     robot = fs;

@@ -96,12 +96,8 @@ int run(const std::vector<std::string>& args) {
     } else if (a == "--period-ms") {
       s.send_period_ms = static_cast<int>(integer(a, v, 1, 10));
     } else if (a == "--fri") {
-      if (v == "1.14" || v == "1.15" || v == "1.16")
-        s.version = Version::V1_15;
-      else if (v == "2.7")
-        s.version = Version::V2_7;
-      else
-        fail(a, "expected 1.14, 1.15, 1.16 or 2.7, got '" + v + "'");
+      std::string error;
+      if (!parse_version(v, s.version, &error)) fail(a, error);
     } else if (a == "--seed") {
       cell_settings.seed = static_cast<std::uint64_t>(integer(a, v, 0, (1LL << 53)));
     } else if (a == "--receive-multiplier") {

@@ -1,6 +1,5 @@
 #include "robot_link_options.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -13,10 +12,8 @@ std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
   fri::Version version = fri::Version::V1_15;
   if (const auto v = args.value("--fri")) {
     if (!robot) args.fail("--fri: only with --robot");
-    if (*v == "2.7")
-      version = fri::Version::V2_7;
-    else if (*v != "1.14" && *v != "1.15" && *v != "1.16")
-      args.fail("--fri: expected 1.14, 1.15, 1.16 or 2.7, got '" + *v + "'");
+    std::string why;
+    if (!fri::parse_version(*v, version, &why)) args.fail("--fri: " + why);
   }
   fri::FriLinkSettings settings;
   if (const auto n = args.integer("--fri-timeout-periods", 1, 100000)) {
@@ -40,9 +37,7 @@ std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, dou
   if (!link->start(&error)) throw std::runtime_error(error);
   RobotState state;
   if (!fri::hold_until_commanding(*link, state, 60, &error)) throw std::runtime_error(error);
-  if (std::abs(link->period_s() - period_s) > 1e-9)
-    throw std::runtime_error("the robot's period " + std::to_string(link->period_s()) +
-                             " s differs from the controller's " + std::to_string(period_s) + " s");
+  if (!fri::session_period_matches(link->period_s(), period_s, &error)) throw std::runtime_error("refused: " + error);
   if (first) *first = state;
   return link;
 }

@@ -393,6 +393,19 @@ const char* to_string(Version v) {
   return v == Version::V2_7 ? "2.7" : "1.15";
 }
 
+bool parse_version(std::string_view text, Version& out, std::string* error) {
+  if (text == "1.14" || text == "1.15" || text == "1.16") {
+    out = Version::V1_15;
+    return true;
+  }
+  if (text == "2.7") {
+    out = Version::V2_7;
+    return true;
+  }
+  if (error) *error = "expected 1.14, 1.15, 1.16 or 2.7, got '" + std::string(text) + "'";
+  return false;
+}
+
 std::string_view IoValue::name_view() const {
   return {name.data(), strnlen(name.data(), name.size())};
 }

@@ -377,6 +377,14 @@ double FriLink::period_s() const {
   return period_s_locked();
 }
 
+bool session_period_matches(double robot_period_s, double loop_period_s, std::string* why) {
+  if (std::abs(robot_period_s - loop_period_s) <= 1e-9) return true;
+  if (why)
+    *why = "the robot's FRI period is " + seconds_text(1e3 * robot_period_s) + " ms, the loop's " +
+           seconds_text(1e3 * loop_period_s) + " ms";
+  return false;
+}
+
 std::string FriLink::description() const {
   std::string d =
       std::string("KUKA FRI ") + to_string(settings_.version) + " client on port " + std::to_string(local_port());

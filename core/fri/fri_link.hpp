@@ -55,6 +55,12 @@ struct FriLinkSettings {
   int busy_poll_us = 0;
 };
 
+// The one rule for a session's period: the loop answering a robot's FRI session runs at that
+// session's period (FriLink::period_s(): sendPeriod × receiveMultiplier), or the session is
+// refused. True when they are equal (to 1 ns); false otherwise, with the reason in *why
+// ("the robot's FRI period is 5 ms, the loop's 10 ms"). No heap unless refused with a reason.
+bool session_period_matches(double robot_period_s, double loop_period_s, std::string* why = nullptr);
+
 // Reply latency: the monitoring message's arrival (the kernel's timestamp, so the wait for the
 // thread to run is counted) → reply sent, 1 µs bins to 2 ms. Also the loop's own share of it.
 struct LatencyHistogram {

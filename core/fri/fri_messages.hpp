@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "link/robot_state.hpp"
@@ -14,6 +15,9 @@ namespace capek::fri {
 // 1.14, 1.15 and 1.16 share one schema and bare datagrams; 2.7 adds length + CRC-32 framing.
 enum class Version : std::uint8_t { V1_15, V2_7 };
 const char* to_string(Version v);  // "1.15", "2.7"
+// The versions as the command lines spell them (--fri): "1.14", "1.15" and "1.16" are V1_15,
+// "2.7" is V2_7. False otherwise, with "expected 1.14, 1.15, 1.16 or 2.7, got 'TEXT'" in *error.
+bool parse_version(std::string_view text, Version& out, std::string* error);
 
 inline constexpr std::uint32_t kMonitorMessageId = 0x245142;  // LBRMONITORMESSAGEID
 inline constexpr std::uint32_t kCommandMessageId = 0x34001;   // LBRCOMMANDMESSAGEID

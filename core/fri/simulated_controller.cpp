@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "fri/fri_codec.hpp"
+#include "fri/fri_link.hpp"
 #include "fri/fri_state_map.hpp"
 #include "fri/realtime.hpp"
 
@@ -34,6 +35,12 @@ SimulatedController::SimulatedController(SimulatedCell& cell, const SimControlle
     : cell_(cell), settings_(settings) {}
 
 bool SimulatedController::open(std::string* error) {
+  // The cell is this controller's loop: it steps one period per message sent.
+  std::string why;
+  if (!session_period_matches(settings_.send_period_ms * 1e-3, cell_.settings().period_s, &why)) {
+    if (error) *error = "the simulated cell: " + why;
+    return false;
+  }
   return socket_.open(settings_.local, error);
 }
 

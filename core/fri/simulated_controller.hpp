@@ -49,7 +49,7 @@ struct SimSessionSummary {
 
 class SimulatedController {
  public:
-  // The cell's period must be the send period.
+  // The cell's period must be the send period: open() refuses it otherwise.
   SimulatedController(SimulatedCell& cell, const SimControllerSettings& settings);
 
   bool open(std::string* error);

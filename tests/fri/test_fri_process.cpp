@@ -207,6 +207,23 @@ TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
   std::filesystem::remove_all(dir);
 }
 
+// A robot whose FRI session runs at another period than the controller's (5 against 10 ms) is
+// refused once its session is commanding: nothing recorded, both periods in the one-line reason.
+TEST(CapekCli, RobotAtAnotherPeriodIsRefused) {
+  const std::string dir = temp_dir("period");
+  const std::uint16_t port = free_udp_port();
+  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "5",
+                                   "--tool", "flange", "--idle-after-missed", "100"});
+  const auto f = capek::testing::run_process(
+      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--robot", "127.0.0.1:" + std::to_string(port),
+                  "--fri-timeout-periods", "100", "--out", dir});
+  EXPECT_EQ(f.exit_code, 1) << f.err;
+  EXPECT_EQ(f.err, "capek: experiment: refused: the robot's FRI period is 5 ms, the loop's 10 ms\n");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/samples.csv"));
+  EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--robot", "127.0.0.1:0"}, "--robot"},

@@ -17,6 +17,17 @@ namespace {
 
 constexpr std::uint32_t kLoopback = 0x0100007f;
 
+// The cell as capek-sim serves it by default: the flange tool at P3, stepping every period_s.
+std::unique_ptr<SimulatedCell> flange_cell(double period_s) {
+  CellSettings cs = CellSettings::builtin();
+  cs.period_s = period_s;
+  cs.tool = ToolMount::Flange;
+  std::string error;
+  auto cell = SimulatedCell::create(RobotDescription::builtin(), cs, named_pose("P3").value(), &error);
+  EXPECT_TRUE(cell) << error;
+  return cell;
+}
+
 struct Session {
   std::unique_ptr<SimulatedCell> cell;
   std::unique_ptr<FriLink> link;
@@ -26,12 +37,8 @@ struct Session {
   std::thread controller_thread;
 
   Session(Version v, int rm, int period_ms, double session_s, double drop_after_s = -1) {
-    CellSettings cs = CellSettings::builtin();
-    cs.period_s = period_ms * 1e-3;
-    cs.tool = ToolMount::Flange;
+    cell = flange_cell(period_ms * 1e-3);
     std::string error;
-    cell = SimulatedCell::create(RobotDescription::builtin(), cs, named_pose("P3").value(), &error);
-    EXPECT_TRUE(cell) << error;
     FriLinkSettings ls;
     ls.version = v;
     ls.bind_address = kLoopback;
@@ -180,12 +187,9 @@ TEST_P(FriSessionTest, ACommandBeyondVmaxTimesTIsRefusedByTheController) {
 // the session commands once the quality is back. The client here is raw UDP, so it can miss
 // replies exactly where it means to.
 TEST(FriSimulatedController, CommandsOnlyAtGoodQuality) {
-  CellSettings cs = CellSettings::builtin();
-  cs.period_s = 0.005;
-  cs.tool = ToolMount::Flange;
+  auto cell = flange_cell(0.005);
+  ASSERT_TRUE(cell);
   std::string error;
-  auto cell = SimulatedCell::create(RobotDescription::builtin(), cs, named_pose("P3").value(), &error);
-  ASSERT_TRUE(cell) << error;
   UdpSocket client;
   ASSERT_TRUE(client.open({kLoopback, 0}, &error)) << error;
   SimControllerSettings ss;
@@ -260,6 +264,25 @@ INSTANTIATE_TEST_SUITE_P(VersionsAndMultipliers, FriSessionTest,
                            return std::string(info.param.v == Version::V2_7 ? "v2_7" : "v1_15") + "_rm" +
                                   std::to_string(info.param.rm);
                          });
+
+// The simulated controller steps its cell once per message: a cell at another period than the
+// send period is refused (fri::session_period_matches) before any socket is opened.
+TEST(FriSimulatedController, RefusesACellAtAnotherPeriod) {
+  auto cell = flange_cell(0.005);
+  ASSERT_TRUE(cell);
+  SimControllerSettings ss;
+  ss.local = {kLoopback, 0};
+  ss.send_period_ms = 10;
+  SimulatedController refused(*cell, ss);
+  std::string error;
+  EXPECT_FALSE(refused.open(&error));
+  EXPECT_EQ(error, "the simulated cell: the robot's FRI period is 10 ms, the loop's 5 ms");
+  EXPECT_EQ(refused.local_port(), 0) << "no socket opened";
+  ss.send_period_ms = 5;
+  SimulatedController matching(*cell, ss);
+  EXPECT_TRUE(matching.open(&error)) << error;
+  EXPECT_NE(matching.local_port(), 0);
+}
 
 }  // namespace
 }  // namespace capek::fri
