@@ -1,3 +1,4 @@
+add_subdirectory(cli)
 add_subdirectory(capek)
 add_subdirectory(capek-sim)
 if(CAPEK_BUILD_CONSOLE)

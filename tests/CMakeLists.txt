@@ -37,8 +37,9 @@ add_library(capek_test_support STATIC tests_support/process.cpp)
 target_include_directories(capek_test_support PUBLIC tests_support)
 add_executable(capek_cli_tests cli/test_cli.cpp)
 target_link_libraries(capek_cli_tests PRIVATE capek_core capek_test_support GTest::gtest_main)
-target_compile_definitions(capek_cli_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>" CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(capek_cli_tests capek)
+target_compile_definitions(capek_cli_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>" CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>"
+                                                   CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(capek_cli_tests capek capek-sim)
 gtest_discover_tests(capek_cli_tests DISCOVERY_TIMEOUT 60)
 
 # Closed loop on the simulated cell (core + MuJoCo).

@@ -2,15 +2,14 @@
 // It sends monitoring messages every period to the FRI client (--client), walks the session
 // through its states while the client answers, and ends it (IDLE) when the replies stop, the
 // session's time is up or on SIGINT/SIGTERM. A JSON summary of the session goes to stdout.
+#include <array>
 #include <atomic>
-#include <cerrno>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "cli_args.hpp"
 #include "config/named_poses.hpp"
 #include "fri/simulated_controller.hpp"
 #include "util/json_writer.hpp"
@@ -47,90 +46,49 @@ extern "C" void on_signal(int) {
   g_stop = true;
 }
 
-struct Usage {
-  std::string what;
-};
-
-[[noreturn]] void fail(const std::string& arg, const std::string& what) {
-  throw Usage{arg + ": " + what};
-}
-
-long long integer(const std::string& arg, const std::string& v, long long lo, long long hi) {
-  char* end = nullptr;
-  errno = 0;
-  const long long x = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno != 0 || x < lo || x > hi)
-    fail(arg, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
-  return x;
-}
-
-double number(const std::string& arg, const std::string& v, double lo, double hi) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(x >= lo && x <= hi))
-    fail(arg, "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
-  return x;
-}
-
-int run(const std::vector<std::string>& args) {
+int run(std::vector<std::string> argv) {
   using namespace capek;
   using namespace capek::fri;
+  using cli::Args;
   SimControllerSettings s;
   CellSettings cell_settings = CellSettings::builtin();
   cell_settings.tool = ToolMount::Flange;
   s.realtime_priority = 80;
   std::string pose = "P3";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
-    if (i + 1 >= args.size()) fail(a, a.rfind("--", 0) == 0 ? "expects a value" : "unexpected argument");
-    const std::string& v = args[++i];
-    if (a == "--port") {
-      s.local.port = static_cast<std::uint16_t>(integer(a, v, 0, 65535));
-    } else if (a == "--client") {
-      std::string error;
-      if (!parse_endpoint(v, 30200, s.client, &error)) fail(a, error);
-    } else if (a == "--period-ms") {
-      s.send_period_ms = static_cast<int>(integer(a, v, 1, 10));
-    } else if (a == "--fri") {
-      std::string error;
-      if (!parse_version(v, s.version, &error)) fail(a, error);
-    } else if (a == "--seed") {
-      cell_settings.seed = static_cast<std::uint64_t>(integer(a, v, 0, (1LL << 53)));
-    } else if (a == "--receive-multiplier") {
-      s.receive_multiplier = static_cast<int>(integer(a, v, 1, 100));
-    } else if (a == "--pose") {
-      if (!named_pose(v)) fail(a, "unknown pose '" + v + "'");
-      pose = v;
-    } else if (a == "--tool") {
-      if (v == "none")
-        cell_settings.tool = ToolMount::None;
-      else if (v == "flange")
-        cell_settings.tool = ToolMount::Flange;
-      else if (v == "brush")
-        cell_settings.tool = ToolMount::Brush;
-      else
-        fail(a, "expected none, flange or brush, got '" + v + "'");
-    } else if (a == "--session-s") {
-      s.session_s = number(a, v, 0, 86400);
-    } else if (a == "--drop-replies-after") {
-      s.drop_replies_after_s = number(a, v, 0, 86400);
-    } else if (a == "--rt-priority") {
-      s.realtime_priority = static_cast<int>(integer(a, v, 0, 99));
-    } else if (a == "--await-s") {
-      s.await_s = number(a, v, 0.001, 86400);
-    } else if (a == "--idle-after-missed") {
-      s.idle_after_missed = static_cast<int>(integer(a, v, 1, 1000000));
-      if (s.poor_after_missed > s.idle_after_missed) s.poor_after_missed = s.idle_after_missed;
-      if (s.fair_after_missed > s.poor_after_missed) s.fair_after_missed = s.poor_after_missed;
-    } else {
-      fail(a, "unknown option (see capek-sim --help)");
-    }
+  Args args("", std::move(argv), "capek-sim --help");
+  if (args.flag("--help") || args.flag("-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
   }
-  if (const std::string problem = s.validate(); !problem.empty()) fail("settings", problem);
+  if (const auto port = args.integer("--port", 0, 65535)) s.local.port = static_cast<std::uint16_t>(*port);
+  if (const auto client = args.value("--client")) {
+    std::string error;
+    if (!parse_endpoint(*client, 30200, s.client, &error)) args.fail("--client: " + error);
+  }
+  if (const auto ms = args.integer("--period-ms", 1, 10)) s.send_period_ms = static_cast<int>(*ms);
+  if (const auto v = args.value("--fri")) {
+    std::string error;
+    if (!parse_version(*v, s.version, &error)) args.fail("--fri: " + error);
+  }
+  if (const auto seed = args.integer("--seed", 0, (1LL << 53))) cell_settings.seed = static_cast<std::uint64_t>(*seed);
+  if (const auto rm = args.integer("--receive-multiplier", 1, 100)) s.receive_multiplier = static_cast<int>(*rm);
+  if (const auto v = args.value("--pose")) {
+    if (!named_pose(*v)) args.fail("--pose: unknown pose '" + *v + "'");
+    pose = *v;
+  }
+  if (const auto tool = args.choice("--tool", {"none", "flange", "brush"}))
+    cell_settings.tool = std::array{ToolMount::None, ToolMount::Flange, ToolMount::Brush}[*tool];
+  if (const auto t = args.number("--session-s", 0, 86400)) s.session_s = *t;
+  if (const auto t = args.number("--drop-replies-after", 0, 86400)) s.drop_replies_after_s = *t;
+  if (const auto p = args.integer("--rt-priority", 0, 99)) s.realtime_priority = static_cast<int>(*p);
+  if (const auto t = args.number("--await-s", 0.001, 86400)) s.await_s = *t;
+  if (const auto n = args.integer("--idle-after-missed", 1, 1000000)) {
+    s.idle_after_missed = static_cast<int>(*n);
+    if (s.poor_after_missed > s.idle_after_missed) s.poor_after_missed = s.idle_after_missed;
+    if (s.fair_after_missed > s.poor_after_missed) s.fair_after_missed = s.poor_after_missed;
+  }
+  args.finish();
+  if (const std::string problem = s.validate(); !problem.empty()) args.fail("settings: " + problem);
   cell_settings.period_s = s.send_period_ms * 1e-3;
 
   std::string error;
@@ -171,8 +129,8 @@ int run(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   try {
     return run(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const Usage& u) {
-    std::fprintf(stderr, "capek-sim: %s\n", u.what.c_str());
+  } catch (const capek::cli::UsageError& u) {
+    std::fprintf(stderr, "capek-sim: %s\n", u.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "capek-sim: %s\n", e.what());

@@ -2,15 +2,15 @@
 # baseline lives in bench/capek-bench, which `capek bench` runs).
 add_executable(capek
   main.cpp
-  cli_args.cpp
   cmd_bench.cpp
   cmd_calibrate.cpp
   cmd_experiment.cpp
   robot_link_options.cpp
   cmd_kinematics.cpp
   cmd_sim.cpp
+  run_meta.cpp
 )
-target_link_libraries(capek PRIVATE capek_core)
+target_link_libraries(capek PRIVATE capek_core capek_cli_args)
 target_compile_definitions(capek PRIVATE CAPEK_VERSION="${PROJECT_VERSION}")
 set_target_properties(capek PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # The experiments' PNG plots (report/, Qt5 Gui offscreen), when the Qt part is built.

@@ -115,15 +115,8 @@ int cmd_calibrate(Args& args) {
   if (const auto n = args.integer("--poses", 6, 24)) s.poses.count = static_cast<int>(*n);
   CellSettings cell_settings = CellSettings::builtin();
   cell_settings.tool = ToolMount::Brush;
-  const auto mount = args.value("--mount");
-  if (mount) {
-    if (*mount == "none")
-      cell_settings.tool = ToolMount::None;
-    else if (*mount == "flange")
-      cell_settings.tool = ToolMount::Flange;
-    else if (*mount != "brush")
-      args.fail("--mount: expected none, flange or brush, got '" + *mount + "'");
-  }
+  if (const auto mount = args.choice("--mount", {"none", "flange", "brush"}))
+    cell_settings.tool = std::array{ToolMount::None, ToolMount::Flange, ToolMount::Brush}[*mount];
   s.no_tool = cell_settings.tool == ToolMount::None;
   if (const auto brush = args.value("--brush")) {
     if (*brush == "on") {

@@ -1,5 +1,6 @@
 // capek sim: holds a pose (or steps a joint) on the simulated cell with scripted brush,
 // pushes and e-stops, and records every cycle as samples.csv + meta.json.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,17 +35,6 @@ std::optional<TimeRange> parse_range(const std::string& s, bool allow_open) {
   if (!b || *b <= *a) return std::nullopt;
   r.t1 = *b;
   return r;
-}
-
-std::vector<std::string> split(const std::string& s, char c) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto at = s.find(c, start);
-    out.push_back(s.substr(start, at == std::string::npos ? std::string::npos : at - start));
-    if (at == std::string::npos) return out;
-    start = at + 1;
-  }
 }
 
 struct Push {
@@ -119,16 +109,8 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
   const auto d = parse_number(*duration);
   if (!d || *d <= 0 || *d > 3600) args.fail("--duration: expected seconds in (0, 3600], got '" + *duration + "'");
   plan.duration_s = *d;
-  if (const auto tool = args.value("--tool")) {
-    if (*tool == "none")
-      settings.tool = ToolMount::None;
-    else if (*tool == "flange")
-      settings.tool = ToolMount::Flange;
-    else if (*tool == "brush")
-      settings.tool = ToolMount::Brush;
-    else
-      args.fail("--tool: expected none, flange or brush, got '" + *tool + "'");
-  }
+  if (const auto tool = args.choice("--tool", {"none", "flange", "brush"}))
+    settings.tool = std::array{ToolMount::None, ToolMount::Flange, ToolMount::Brush}[*tool];
   if (const auto brush = args.value("--brush")) {
     if (*brush == "on" || *brush == "off") {
       plan.brush_constant = *brush == "on";

@@ -44,13 +44,17 @@ Commands:
                                  --brush on alone needs --baseline (the motor's shift is stored as brush-on offset)
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
-  help, --help                   this text
+  bench sim|loop [--json], bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json] …
+                                 the cell, one control cycle, FRI on loopback (capek bench --help: all options)
+  help, --help, COMMAND --help   this text
   --version                      the version
 
 Common options:
   --description FILE             robot description YAML (default: the built-in resources/robots/iiwa7.yaml)
 
 Joint values accept "q1 q2 … q7" or "q1,q2,…,q7". Angles are radians, lengths metres.
+Options come in any order, each once (--param, --push, --estop: as often as needed); a value is
+never another option ("--out --seed 3" is an error naming --out), while negative numbers and "-" are values.
 Exit codes: 0 success, 1 run-time failure, 2 bad arguments or settings.
 )";
 
@@ -72,8 +76,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    if (command == "bench") return cmd_bench(argc, argv);
-    Args args(command, std::vector<std::string>(argv + 2, argv + argc));
+    if (command == "bench") return cmd_bench(argc, argv);  // capek-bench reads its own options
+    const std::vector<std::string> rest(argv + 2, argv + argc);
+    // "capek COMMAND --help": the same text, which lists every command's options.
+    for (const auto& a : rest)
+      if (a == "--help" || a == "-h") {
+        std::fputs(kHelp, stdout);
+        return 0;
+      }
+    Args args(command, rest, "capek --help");
     if (command == "fk") return cmd_fk(args);
     if (command == "ik") return cmd_ik(args);
     if (command == "sim") return cmd_sim(args, std::vector<std::string>(argv, argv + argc));

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -427,12 +428,117 @@ TEST(CliCalibrate, BadArgumentsNameTheArgumentAndWriteNothing) {
   std::filesystem::remove_all(dir);
 }
 
+// The parsing both programs share (app/cli): a value is never another option, whatever order the
+// options are read in; unknown options, missing values, bad numbers and repeated options are each
+// one line naming the option, exit code 2, and nothing is written.
+TEST(CliArgs, AnOptionIsNeverTakenAsAValue) {
+  const std::string out = temp_dir("args");
+  // --seed is read before --out: it must not leave --out the stray argument after it.
+  expect_usage_error({"experiment", "joint-step", "--out", "--seed", "3", out},
+                     "experiment: --out: missing value (the next argument, '--seed', is an option)");
+  expect_usage_error({"experiment", "joint-step", "--seed", "3", "--out", "--no-plots"},
+                     "experiment: --out: missing value (the next argument, '--no-plots', is an option)");
+  expect_usage_error({"sim", "--pose", "--duration", "1", "--out", out}, "sim: --pose: missing value");
+  expect_usage_error({"calibrate", "--tool", "--out", out + "/t.yaml"}, "calibrate: --tool: missing value");
+  expect_usage_error({"experiment", "simulated-force", "--robot", "--fri", "2.7", "--out", out},
+                     "experiment: --robot: missing value");
+  expect_usage_error({"fk", "--joints", "--json"}, "fk: --joints: missing value");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists("--seed"));
+  // Negative numbers and "-" (standard input) are values, not options.
+  const auto neg = capek({"fk", "--joints", "-0.1", "0.3928", "0", "-1.1781", "0", "1.5709", "-.2"});
+  EXPECT_EQ(neg.exit_code, 0) << neg.err;
+  expect_usage_error({"experiment", "simulated-force", "--stiffness", "-5", "--out", out},
+                     "experiment: --stiffness: expected a positive stiffness");
+}
+
+TEST(CliArgs, UnknownMissingBadAndRepeatedOptionsNameTheOption) {
+  const std::string out = temp_dir("args2");
+  expect_usage_error({"sim", "--pose", "P3", "--duration", "1", "--wobble", "--out", out},
+                     "sim: --wobble: unknown option (see capek --help)");
+  expect_usage_error({"experiment", "joint-step", "--axis", "x", "--out", out}, "experiment: --axis: unknown option");
+  expect_usage_error({"sim", "--pose", "P3", "--duration", "1", "--out"}, "sim: --out: missing value");
+  expect_usage_error({"calibrate", "--tool", "brush", "--out", out + "/t.yaml", "--poses"},
+                     "calibrate: --poses: missing value");
+  expect_usage_error({"sim", "--pose", "P3", "--duration", "ten", "--out", out}, "sim: --duration: expected seconds");
+  expect_usage_error({"sim", "--pose", "P3", "--duration", "1", "--tool", "mop", "--out", out},
+                     "sim: --tool: expected none, flange or brush, got 'mop'");
+  expect_usage_error({"calibrate", "--tool", "brush", "--poses", "8.5", "--out", out + "/t.yaml"},
+                     "calibrate: --poses: expected an integer in [6, 24], got '8.5'");
+  expect_usage_error({"experiment", "joint-step", "--seed", "1e3", "--out", out}, "experiment: --seed: expected an integer");
+  expect_usage_error({"experiment", "joint-step", "--seed", "1", "--seed", "2", "--out", out},
+                     "experiment: --seed: given more than once");
+  expect_usage_error({"experiment", "joint-step", "stray", "--out", out}, "experiment: unexpected argument 'stray'");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+testing::ProcessResult capek_sim(const std::vector<std::string>& args) {
+  return testing::run_process(CAPEK_SIM_EXE, args);
+}
+
+void expect_sim_usage_error(const std::vector<std::string>& args, const std::string& message) {
+  const auto r = capek_sim(args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.err.rfind("capek-sim: " + message, 0), 0u) << "stderr: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+TEST(CliArgs, CapekSimSharesTheParsing) {
+  // A value that is an option (capek-sim used to take "--port" as the client's address).
+  expect_sim_usage_error({"--client", "--port", "0"},
+                         "--client: missing value (the next argument, '--port', is an option)");
+  expect_sim_usage_error({"--port", "0", "--period-ms", "--fri", "2.7"}, "--period-ms: missing value");
+  expect_sim_usage_error({"--frobnicate", "--port", "0"}, "--frobnicate: unknown option (see capek-sim --help)");
+  expect_sim_usage_error({"--port", "0", "--session-s"}, "--session-s: missing value");
+  expect_sim_usage_error({"--session-s", "ten"}, "--session-s: expected a number in [0, 86400], got 'ten'");
+  expect_sim_usage_error({"--await-s", "0"}, "--await-s: expected a number in [0.001, 86400], got '0'");
+  expect_sim_usage_error({"--receive-multiplier", "2.5"},
+                         "--receive-multiplier: expected an integer in [1, 100], got '2.5'");
+  expect_sim_usage_error({"--port", "1", "--port", "2"}, "--port: given more than once");
+  expect_sim_usage_error({"--fri", "2.8"}, "--fri: expected 1.14, 1.15, 1.16 or 2.7, got '2.8'");
+  expect_sim_usage_error({"--pose", "P9"}, "--pose: unknown pose 'P9'");
+  expect_sim_usage_error({"--tool", "brushes"}, "--tool: expected none, flange or brush, got 'brushes'");
+  expect_sim_usage_error({"30200"}, "unexpected argument '30200'");
+}
+
+// The option itself, not a longer one it begins ("--fri" in "--fri-timeout-periods").
+bool names_option(const std::string& text, const std::string& option) {
+  for (auto at = text.find(option); at != std::string::npos; at = text.find(option, at + 1)) {
+    const char next = at + option.size() < text.size() ? text[at + option.size()] : ' ';
+    if (next != '-' && !std::isalnum(static_cast<unsigned char>(next))) return true;
+  }
+  return false;
+}
+
+TEST(CliArgs, CapekSimHelpListsEveryOption) {
+  const auto r = capek_sim({"--port", "0", "--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* o : {"--port", "--client", "--period-ms", "--fri", "--seed", "--receive-multiplier", "--pose",
+                        "--tool", "--session-s", "--drop-replies-after", "--idle-after-missed", "--await-s",
+                        "--rt-priority"})
+    EXPECT_TRUE(names_option(r.out, std::string("  ") + o)) << o;
+  EXPECT_EQ(capek_sim({"-h"}).out, r.out);
+}
+
 TEST(Cli, HelpListsTheCommands) {
   const auto r = capek({"--help"});
   EXPECT_EQ(r.exit_code, 0);
   for (const char* w :
        {"fk", "ik", "--batch", "sim", "--estop", "experiment", "simulated-force", "calibrate", "--baseline", "bench"})
     EXPECT_NE(r.out.find(w), std::string::npos) << w;
+  // Every option the commands read.
+  for (const char* o : {"--joints", "--pose", "--delta", "--description", "--duration", "--out", "--tool", "--brush",
+                        "--push", "--step", "--estop", "--seed", "--realtime", "--settings", "--list", "--param",
+                        "--no-plots", "--progress", "--robot", "--fri", "--fri-timeout-periods", "--axis", "--force",
+                        "--stiffness", "--mode", "--hold", "--poses", "--baseline", "--flange-part", "--mount"})
+    EXPECT_TRUE(names_option(r.out, o)) << o;
+  // After a command, --help is the same text (not an unknown option).
+  for (const char* command : {"fk", "sim", "experiment", "calibrate"}) {
+    const auto c = capek({command, "--help"});
+    EXPECT_EQ(c.exit_code, 0) << command << ": " << c.err;
+    EXPECT_EQ(c.out, r.out) << command;
+  }
 }
 
 }  // namespace
