@@ -37,8 +37,9 @@ add_library(capek_test_support STATIC tests_support/process.cpp)
 target_include_directories(capek_test_support PUBLIC tests_support)
 add_executable(capek_cli_tests cli/test_cli.cpp)
 target_link_libraries(capek_cli_tests PRIVATE capek_core capek_test_support GTest::gtest_main)
-target_compile_definitions(capek_cli_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>" CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(capek_cli_tests capek)
+target_compile_definitions(capek_cli_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>" CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>"
+                                                   CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(capek_cli_tests capek capek-sim)
 gtest_discover_tests(capek_cli_tests DISCOVERY_TIMEOUT 60)
 
 # Closed loop on the simulated cell (core + MuJoCo).
@@ -50,7 +51,8 @@ target_compile_definitions(capek_sim_tests PRIVATE CAPEK_SOURCE_DIR="${PROJECT_S
 gtest_discover_tests(capek_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The FRI codec, FriLink and capek-sim (issue 5): byte-level, randomized and loopback tests.
-add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/test_fri_link.cpp fri/test_fri_session.cpp)
+add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/test_fri_link.cpp fri/test_fri_session.cpp
+  fri/test_fri_options.cpp)
 target_link_libraries(capek_fri_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_fri_tests PRIVATE fri)
 gtest_discover_tests(capek_fri_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

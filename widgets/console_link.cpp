@@ -35,7 +35,7 @@ bool ConsoleLink::receive(RobotState& state) {
     // The robot's period is its session's (the FRI application's send period), the loop's is the
     // console's settings': as the CLI does, a session at another period is refused, here by never
     // commanding it. The link knows the period from the session's first message.
-    period_refused_ = std::abs(link_->period_s() - console_period_s_) > 1e-9;
+    period_refused_ = !fri::session_period_matches(link_->period_s(), console_period_s_);
     if (!period_refused_ && state.session == SessionState::CommandingActive) break;
     link_->send(RobotCommand{state.q_commanded_rad, false});
     have_last_ = false;
