@@ -189,100 +189,105 @@
 <context>
     <name>capek::console::BrushPanel</name>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="37" />
-        <location filename="../widgets/brush_panel.cpp" line="57" />
+        <location filename="../widgets/brush_panel.cpp" line="41" />
+        <location filename="../widgets/brush_panel.cpp" line="68" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="37" />
+        <location filename="../widgets/brush_panel.cpp" line="41" />
         <source>Start the brush motor?</source>
         <translation>Start the brush motor?</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="69" />
+        <location filename="../widgets/brush_panel.cpp" line="49" />
+        <source>Refused: %1</source>
+        <translation>Refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="80" />
         <source>Speed from the force spectrum: —</source>
         <translation>Speed from the force spectrum: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="70" />
+        <location filename="../widgets/brush_panel.cpp" line="81" />
         <source>Force noise: —</source>
         <translation>Force noise: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="81" />
+        <location filename="../widgets/brush_panel.cpp" line="92" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
         <translation>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="86" />
+        <location filename="../widgets/brush_panel.cpp" line="97" />
         <source>Speed from the force spectrum: no brush line</source>
         <translation>Speed from the force spectrum: no brush line</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="87" />
+        <location filename="../widgets/brush_panel.cpp" line="98" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
         <translation>Force noise (fx, σ over 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="93" />
+        <location filename="../widgets/brush_panel.cpp" line="104" />
         <source>Switch brush OFF</source>
         <translation>Switch brush OFF</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="93" />
+        <location filename="../widgets/brush_panel.cpp" line="104" />
         <source>Switch brush ON…</source>
         <translation>Switch brush ON…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="95" />
+        <location filename="../widgets/brush_panel.cpp" line="108" />
         <source>Commanded output: %1</source>
         <translation>Commanded output: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="95" />
-        <location filename="../widgets/brush_panel.cpp" line="96" />
+        <location filename="../widgets/brush_panel.cpp" line="108" />
+        <location filename="../widgets/brush_panel.cpp" line="109" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="95" />
-        <location filename="../widgets/brush_panel.cpp" line="96" />
+        <location filename="../widgets/brush_panel.cpp" line="108" />
+        <location filename="../widgets/brush_panel.cpp" line="109" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="96" />
+        <location filename="../widgets/brush_panel.cpp" line="109" />
         <source>Reported by the robot: %1</source>
         <translation>Reported by the robot: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="101" />
+        <location filename="../widgets/brush_panel.cpp" line="114" />
         <source>stated delay %1 ms</source>
         <translation>stated delay %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="103" />
+        <location filename="../widgets/brush_panel.cpp" line="116" />
         <source>Notch filter: — (the console's loop is not running)</source>
         <translation>Notch filter: — (the console's loop is not running)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="105" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</source>
         <translation>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="122" />
         <source>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</source>
         <translation>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="115" />
+        <location filename="../widgets/brush_panel.cpp" line="128" />
         <source>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</source>
         <translation>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="118" />
+        <location filename="../widgets/brush_panel.cpp" line="131" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
         <translation>Simulated rotor speed (for comparison): %1 rpm</translation>
     </message>
@@ -499,8 +504,8 @@
         <location filename="../widgets/calibration_wizard.cpp" line="358" />
         <location filename="../widgets/calibration_wizard.cpp" line="396" />
         <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="434" />
-        <location filename="../widgets/calibration_wizard.cpp" line="452" />
+        <location filename="../widgets/calibration_wizard.cpp" line="435" />
+        <location filename="../widgets/calibration_wizard.cpp" line="453" />
         <source>on</source>
         <translation>on</translation>
     </message>
@@ -508,8 +513,8 @@
         <location filename="../widgets/calibration_wizard.cpp" line="358" />
         <location filename="../widgets/calibration_wizard.cpp" line="396" />
         <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="434" />
-        <location filename="../widgets/calibration_wizard.cpp" line="452" />
+        <location filename="../widgets/calibration_wizard.cpp" line="435" />
+        <location filename="../widgets/calibration_wizard.cpp" line="453" />
         <source>off</source>
         <translation>off</translation>
     </message>
@@ -554,47 +559,47 @@
         <translation>not confirmed</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="412" />
+        <location filename="../widgets/calibration_wizard.cpp" line="413" />
         <source>moving</source>
         <translation>moving</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="413" />
+        <location filename="../widgets/calibration_wizard.cpp" line="414" />
         <source>settling</source>
         <translation>settling</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="414" />
+        <location filename="../widgets/calibration_wizard.cpp" line="415" />
         <source>recording</source>
         <translation>recording</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="415" />
+        <location filename="../widgets/calibration_wizard.cpp" line="416" />
         <source>disturbed: repeating</source>
         <translation>disturbed: repeating</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="416" />
+        <location filename="../widgets/calibration_wizard.cpp" line="417" />
         <source>brush spinning up</source>
         <translation>brush spinning up</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="431" />
+        <location filename="../widgets/calibration_wizard.cpp" line="432" />
         <source>Pose %1 of %2 (brush %3): %4</source>
         <translation>Pose %1 of %2 (brush %3): %4</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="439" />
+        <location filename="../widgets/calibration_wizard.cpp" line="440" />
         <source>recorded</source>
         <translation>recorded</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="450" />
+        <location filename="../widgets/calibration_wizard.cpp" line="451" />
         <source>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</source>
         <translation>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="460" />
+        <location filename="../widgets/calibration_wizard.cpp" line="461" />
         <source>Estimate: from the sixth recorded pose (%1 recorded)</source>
         <translation>Estimate: from the sixth recorded pose (%1 recorded)</translation>
     </message>
@@ -665,47 +670,47 @@
     </message>
     <message>
         <location filename="../widgets/calibration_wizard.cpp" line="568" />
-        <location filename="../widgets/calibration_wizard.cpp" line="597" />
+        <location filename="../widgets/calibration_wizard.cpp" line="594" />
         <source>no calibrated tool</source>
         <translation>no calibrated tool</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="578" />
+        <location filename="../widgets/calibration_wizard.cpp" line="575" />
         <source>%1: cannot be written</source>
         <translation>%1: cannot be written</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="581" />
+        <location filename="../widgets/calibration_wizard.cpp" line="578" />
         <source>Saved: %1</source>
         <translation>Saved: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="588" />
+        <location filename="../widgets/calibration_wizard.cpp" line="585" />
         <source>Save the tool file</source>
         <translation>Save the tool file</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="589" />
+        <location filename="../widgets/calibration_wizard.cpp" line="586" />
         <source>Tool files (*.yaml)</source>
         <translation>Tool files (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="601" />
+        <location filename="../widgets/calibration_wizard.cpp" line="598" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="609" />
+        <location filename="../widgets/calibration_wizard.cpp" line="606" />
         <source>Apply the calibrated tool?</source>
         <translation>Apply the calibrated tool?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="610" />
+        <location filename="../widgets/calibration_wizard.cpp" line="607" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="615" />
+        <location filename="../widgets/calibration_wizard.cpp" line="612" />
         <source>Not applied: %1</source>
         <translation>Not applied: %1</translation>
     </message>
@@ -713,83 +718,93 @@
 <context>
     <name>capek::console::ControllerFacade</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="110" />
+        <location filename="../widgets/controller_facade.cpp" line="70" />
         <source>unknown pose '%1'</source>
         <translation>unknown pose '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="115" />
+        <location filename="../widgets/controller_facade.cpp" line="75" />
         <source>no built-in tool for the cell's mount</source>
         <translation>no built-in tool for the cell's mount</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="181" />
+        <location filename="../widgets/controller_facade.cpp" line="149" />
         <source>period_s: must be the link's period, %1 s</source>
         <translation>period_s: must be the link's period, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="213" />
+        <location filename="../widgets/controller_facade.cpp" line="154" />
+        <source>an experiment or a calibration is running: apply the settings after it</source>
+        <translation>an experiment or a calibration is running: apply the settings after it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="183" />
         <source>no session with the robot: waiting for it</source>
         <translation>no session with the robot: waiting for it</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="214" />
+        <location filename="../widgets/controller_facade.cpp" line="184" />
         <source>the robot's session is refused: its period is not the console's</source>
         <translation>the robot's session is refused: its period is not the console's</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="235" />
+        <location filename="../widgets/controller_facade.cpp" line="200" />
+        <location filename="../widgets/controller_facade.cpp" line="209" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>the robot is stopped: acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="239" />
+        <location filename="../widgets/controller_facade.cpp" line="213" />
         <source>an experiment is running</source>
         <translation>an experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="243" />
-        <location filename="../widgets/controller_facade.cpp" line="619" />
+        <location filename="../widgets/controller_facade.cpp" line="217" />
         <source>a calibration is running</source>
         <translation>a calibration is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="247" />
+        <location filename="../widgets/controller_facade.cpp" line="221" />
         <source>the target is outside the joint limits</source>
         <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="273" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="19" />
         <source>an experiment is already running</source>
         <translation>an experiment is already running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="278" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="24" />
         <source>unknown experiment '%1'</source>
         <translation>unknown experiment '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="570" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="123" />
+        <source>an experiment or a calibration is running</source>
+        <translation>an experiment or a calibration is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/result_text.cpp" line="17" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="572" />
+        <location filename="../widgets/result_text.cpp" line="20" />
         <source>Completed.</source>
         <translation>Completed.</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="572" />
+        <location filename="../widgets/result_text.cpp" line="21" />
         <source>Aborted: %1</source>
         <translation>Aborted: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="573" />
+        <location filename="../widgets/result_text.cpp" line="24" />
         <source>%1 samples, %2 drops</source>
         <translation>%1 samples, %2 drops</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="648" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="151" />
         <source>an experiment or a calibration is already running</source>
         <translation>an experiment or a calibration is already running</translation>
     </message>
@@ -1604,7 +1619,7 @@
         <translation>embedded simulated cell</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="123" />
+        <location filename="../app/capek-console/main.cpp" line="119" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 over FRI %2</translation>
     </message>

@@ -9,6 +9,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 CS = {
+    # One loop per session: what cannot act while an activity runs
+    'an experiment or a calibration is running: apply the settings after it':
+        'probíhá experiment nebo kalibrace: nastavení použijte až po ní',
+    'an experiment or a calibration is running': 'probíhá experiment nebo kalibrace',
     # FRI link and the procedures' panel
     'no session with the robot: waiting for it': 'žádná relace s robotem: čeká se na ni',
     "unknown experiment '%1'": "neznámý experiment '%1'",

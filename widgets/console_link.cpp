@@ -42,8 +42,8 @@ bool ConsoleLink::receive(RobotState& state) {
     if (held_) held_(state);
   }
   const auto now = std::chrono::steady_clock::now();
-  jitter_us_ = have_last_ ? std::abs(std::chrono::duration<double>(now - received_).count() - link_->period_s()) * 1e6
-                          : 0.0;
+  jitter_us_ =
+      have_last_ ? std::abs(std::chrono::duration<double>(now - received_).count() - link_->period_s()) * 1e6 : 0.0;
   received_ = now;
   have_last_ = true;
   last_time_s_ = state.time_s;

@@ -165,7 +165,7 @@ class ControllerFacade : public QObject {
   // `notch`: the loop's, or a default (not running) one for a state no loop cycled.
   void publish(const RobotState& state, const Sample& sample, bool stopped, StopReason reason, std::string_view detail,
                double cost_us, double jitter_us, const NotchStatus& notch = {});
-  void publish_cycle();                       // the session's cycle just run
+  void publish_cycle();                        // the session's cycle just run
   void publish_held(const RobotState& state);  // a state the ConsoleLink answered itself
   void run_experiment_now();
   void run_calibration_now();

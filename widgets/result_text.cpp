@@ -9,22 +9,21 @@
 #include "util/json_value.hpp"
 
 namespace capek::console {
-namespace {
-
-// The texts keep the facade's translation context, where they were first translated.
-QString tr_facade(const char* text) {
-  return QCoreApplication::translate("capek::console::ControllerFacade", text);
-}
-
-}  // namespace
-
+// The texts keep the facade's translation context, where they were first translated (written out
+// in full at each call, so lupdate finds them).
 QString experiment_summary(const ExperimentOutcome& r, const std::string& out_dir) {
   QString summary;
   if (r.refused) {
-    summary = tr_facade("Refused: %1").arg(QString::fromStdString(r.reason));
+    summary = QCoreApplication::translate("capek::console::ControllerFacade", "Refused: %1")
+                  .arg(QString::fromStdString(r.reason));
   } else {
-    summary = r.completed ? tr_facade("Completed.") : tr_facade("Aborted: %1").arg(QString::fromStdString(r.reason));
-    summary += QStringLiteral("\n") + tr_facade("%1 samples, %2 drops").arg(r.samples).arg(r.drops);
+    summary = r.completed ? QCoreApplication::translate("capek::console::ControllerFacade", "Completed.")
+                          : QCoreApplication::translate("capek::console::ControllerFacade", "Aborted: %1")
+                                .arg(QString::fromStdString(r.reason));
+    summary +=
+        QStringLiteral("\n") + QCoreApplication::translate("capek::console::ControllerFacade", "%1 samples, %2 drops")
+                                   .arg(r.samples)
+                                   .arg(r.drops);
     // The key metrics as the runner wrote them (summary.json), flattened: "pose.P1.rise_time_s: 0.05".
     std::ifstream f(out_dir + "/summary.json");
     std::stringstream text;

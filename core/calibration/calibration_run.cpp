@@ -65,8 +65,7 @@ std::string check_calibration_settings(const CalibrationRunSettings& s) {
   return {};
 }
 
-CalibrationRunResult run_calibration(Session& session, const CalibrationRunSettings& s,
-                                     const CalibrationHooks& hooks) {
+CalibrationRunResult run_calibration(Session& session, const CalibrationRunSettings& s, const CalibrationHooks& hooks) {
   CalibrationRunResult out;
   out.origin = session.cell() ? "the simulated cell" : session.link().description();
   out.error = check_calibration_settings(s);
@@ -267,9 +266,10 @@ std::string calibrated_tool_yaml(const ToolDescription& tool, const CalibrationR
   const bool on = std::any_of(r.records.begin(), r.records.end(), [](const auto& p) { return p.brush_on; });
   const bool off = std::any_of(r.records.begin(), r.records.end(), [](const auto& p) { return !p.brush_on; });
   const char* brush = on && off ? "off and on" : on ? "on" : "off";
-  return tool_yaml(tool, "Calibrated by Capek on " + r.origin + " (" + std::to_string(r.poses.size()) +
-                             " poses, the brush " + brush + ", condition " + condition + ")" +
-                             (r.brush_on_offset ? "" : "\nbrush_on_offset: not measured, kept from the tool file in use"));
+  return tool_yaml(tool,
+                   "Calibrated by Capek on " + r.origin + " (" + std::to_string(r.poses.size()) + " poses, the brush " +
+                       brush + ", condition " + condition + ")" +
+                       (r.brush_on_offset ? "" : "\nbrush_on_offset: not measured, kept from the tool file in use"));
 }
 
 }  // namespace capek

@@ -72,7 +72,7 @@ struct CalibrationRunResult {
   // the brush on alone (a baseline given): the whole offset beyond the baseline — a rigid tool at
   // rest adds nothing but its weight, so what is left is the motor's — and estimate.offset is zero.
   std::optional<Wrench> brush_on_offset;
-  int repeats = 0;  // recordings repeated after a disturbance
+  int repeats = 0;     // recordings repeated after a disturbance
   std::string origin;  // where it ran: "the simulated cell", or the robot link's description
 };
 

@@ -57,8 +57,8 @@ class JointStep : public Procedure {
     const double step = std::abs(p.number("step_rad"));
     const double limit = ControlLoop::step_limit_rad(robot.joints[j], period_s);
     if (step <= limit) return {};
-    return "step_rad: " + fmt(step, "rad") + " on A" + std::to_string(j + 1) + " is above v_max·T = " +
-           fmt(limit, "rad", 4) + " at a period of " + fmt(period_s * 1e3, "ms") + " (" +
+    return "step_rad: " + fmt(step, "rad") + " on A" + std::to_string(j + 1) +
+           " is above v_max·T = " + fmt(limit, "rad", 4) + " at a period of " + fmt(period_s * 1e3, "ms") + " (" +
            fmt(robot.joints[j].velocity_max_rad_s, "rad/s", 4) + ")";
   }
 

@@ -193,8 +193,8 @@ void ControlLoop::take_pending(const RobotState& state) {
     brush_requested_ = *pending_.brush && !refused;
     std::unique_lock<std::mutex> refusal(refusal_mutex_, std::try_to_lock);
     if (refusal.owns_lock())
-      brush_refusal_ = refused ? std::string("the brush: ") + describe(supervisor_.reason()) + ": acknowledge first"
-                               : std::string();
+      brush_refusal_ =
+          refused ? std::string("the brush: ") + describe(supervisor_.reason()) + ": acknowledge first" : std::string();
     pending_.brush.reset();
   }
 }
@@ -211,7 +211,8 @@ std::string ControlLoop::step_refusal(const JointVector& target) const {
     const double limit = step_limit_rad(js, settings_.period_s);
     if (travel > limit) {
       char b[200];
-      std::snprintf(b, sizeof b, "step: A%d would travel %.4g rad in one cycle, above v_max·T = %.4g rad (%.4g rad/s × %.4g s)",
+      std::snprintf(b, sizeof b,
+                    "step: A%d would travel %.4g rad in one cycle, above v_max·T = %.4g rad (%.4g rad/s × %.4g s)",
                     i + 1, travel, limit, js.velocity_max_rad_s, settings_.period_s);
       return b;
     }
