@@ -75,13 +75,18 @@ void ControllerFacade::run_experiment_now() {
   RunMeta meta = console_meta("capek-console", robot_, tool, settings, cell_settings_.seed);
   meta.program_name = "capek-console experiment " + experiment_name_;
   if (fri_) meta.extra.emplace_back("robot_link", JsonWriter::quote(link_->description()));
-  const JointVector q_before = session_->state().q_rad;
-  // Not while a stop is latched: the runner refuses then, and a new cell would drop the cabinet's latch.
-  const bool remount = cell_ && !session_->loop().stopped() && procedure->tool(params) != cell_settings_.tool;
-  if (remount) rebuild_cell(experiment_cell_settings(*procedure, params, cell_settings_), q_before);
+  // The procedure's tool is mounted on the simulated cell once the run is confirmed (the runner
+  // gives the loop that tool's compensation in the same cycle), and the console's own after it.
+  const bool remount = cell_ && procedure->tool(params) != cell_settings_.tool;
+  bool remounted = false;
 
   ExperimentHooks hooks;
   hooks.should_abort = [this] { return abort_experiment_.load() || quit_.load(); };
+  hooks.confirmed = [&] {
+    if (!remount) return;
+    rebuild_cell(experiment_cell_settings(*procedure, params, cell_settings_), session_->state().q_rad);
+    remounted = true;
+  };
   hooks.progress = [this](const std::string& what) {
     std::lock_guard<std::mutex> lock(phase_mutex_);
     phase_text_ = what;
@@ -93,7 +98,7 @@ void ControllerFacade::run_experiment_now() {
   session_->set_asker(&asker);
   const ExperimentOutcome r = capek::run_experiment(*procedure, params, *session_, tool, experiment_dir_, meta, hooks);
   session_->set_asker(nullptr);
-  if (remount) rebuild_cell(cell_settings_, session_->state().q_rad);
+  if (remounted) rebuild_cell(cell_settings_, session_->state().q_rad);
   session_->loop().submit_tool(current_tool());
   {
     // The latest settings the operator applied (the runner put back those it found).

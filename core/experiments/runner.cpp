@@ -297,6 +297,7 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   question.brush_on = procedure.uses_brush(params);
   std::string why;
   if (!session.ask(question, hooks.should_abort, &why)) return refuse(why);
+  if (hooks.confirmed) hooks.confirmed();
 
   Recorder recorder;
   meta.fault_codes = fault_code_table();

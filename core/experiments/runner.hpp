@@ -80,6 +80,10 @@ const ToolDescription& experiment_tool(ToolMount mount);
 struct ExperimentHooks {
   // Polled every cycle: true → hold under a latched software stop, output marked aborted.
   std::function<bool()> should_abort;
+  // Called once the run is confirmed, between two cycles, before the loop takes the run's settings
+  // and tool (the console mounts the procedure's tool on its simulated cell here, not before the
+  // question: the loop keeps cycling while it is open, compensating the tool it has).
+  std::function<void()> confirmed;
   std::function<void(const std::string&)> progress;  // phase by phase, for a panel or a log
   // The run's progress, 0–1, non-decreasing: the record's time against the procedure's plan
   // (the start move included), called when it has grown by 0.5 % or more; 1 once a run has

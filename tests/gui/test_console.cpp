@@ -4,14 +4,14 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDirIterator>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
-#include <QElapsedTimer>
-#include <QProcess>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
@@ -339,9 +339,9 @@ class ConsoleTest : public QObject {
     // The same files as `capek experiment joint-step --param poses=P1` writes, PNG plots included.
     QTemporaryDir cli_dir;
     QProcess cli;
-    cli.start(QStringLiteral(CAPEK_EXE), {QStringLiteral("experiment"), QStringLiteral("joint-step"),
-                                          QStringLiteral("--param"), QStringLiteral("poses=P1"), QStringLiteral("--out"),
-                                          cli_dir.filePath(QStringLiteral("run"))});
+    cli.start(QStringLiteral(CAPEK_EXE),
+              {QStringLiteral("experiment"), QStringLiteral("joint-step"), QStringLiteral("--param"),
+               QStringLiteral("poses=P1"), QStringLiteral("--out"), cli_dir.filePath(QStringLiteral("run"))});
     QVERIFY(cli.waitForFinished(120000));
     QCOMPARE(cli.exitCode(), 0);
     const QStringList console_files = out.entryList(QDir::Files, QDir::Name);
@@ -369,12 +369,16 @@ class ConsoleTest : public QObject {
     ex->setOutputRoot(dir.path());
     QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
     QVERIFY(ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1")));
+    wait_controller_time(*c.facade, 1.0);  // past the start's settling
     QElapsedTimer wall;
     double controller_time_while_open = 0;
+    double moved_while_open = 0;
     Confirmation::set_answerer([&](const QString&) {
       const double t0 = c.facade->status().time_s;
+      const JointVector q0 = c.facade->history().latest().q_rad;
       QTest::qWait(5000);  // the operator reads the question; the GUI's event loop runs meanwhile
       controller_time_while_open = c.facade->status().time_s - t0;
+      moved_while_open = (c.facade->history().latest().q_rad - q0).cwiseAbs().maxCoeff();
       wall.start();
       return true;
     });
@@ -390,6 +394,11 @@ class ConsoleTest : public QObject {
     // While the question was open the loop held, cycling in real time.
     QVERIFY2(controller_time_while_open > 4.5 && controller_time_while_open < 5.5,
              qPrintable(QString::number(controller_time_while_open)));
+    // … and held still: nothing of the run (its tool, its settings) reached the loop before Yes.
+    qInfo("joints moved by up to %.2g rad while the question was open", moved_while_open);
+    // (Idle compliance wanders by ~0.5 mrad on the force noise; a tool mounted before Yes and not
+    // compensated lifted the arm by 28 mm, ~0.04 rad.)
+    QVERIFY2(moved_while_open < 5e-3, qPrintable(QString::number(moved_while_open)));
     const CsvTable t = read_csv_file(QDir(ex->lastOutputDir()).filePath(QStringLiteral("samples.csv")).toStdString());
     QVERIFY2(t.ok(), t.error.c_str());
     const auto tcol = std::find(t.names.begin(), t.names.end(), "t_s") - t.names.begin();
