@@ -54,7 +54,7 @@ struct ScriptedController {
     std::string error;
     EXPECT_TRUE(sock.open({kLoopback, 0}, &error)) << error;
   }
-  MonitorMessage message(SessionState s, std::uint32_t rm = 1, std::uint32_t period_ms = 100) {
+  MonitorMessage message(SessionState s, std::uint32_t rm = 1, std::uint32_t period_ms = 100, bool drives_on = true) {
     MonitorMessage m;
     m.header = {kMonitorMessageId, seq++, 0};
     m.has_connection = m.has_send_period = m.has_receive_multiplier = true;
@@ -65,7 +65,7 @@ struct ScriptedController {
     RobotState st;
     st.q_rad = JointVector::Constant(0.2);
     st.q_commanded_rad = JointVector::Constant(0.25);
-    st.drives.fill(DriveState::Active);
+    st.drives.fill(drives_on ? DriveState::Active : DriveState::Off);
     monitor_from_state(st, v, m);
     if (s == SessionState::CommandingWait || s == SessionState::CommandingActive) {
       m.has_ipo = m.has_command_mode = true;
@@ -415,6 +415,55 @@ TEST_P(FriLinkTest, AnAwayLoopIsCoveredByHolds) {
   EXPECT_TRUE(loops_command);
   EXPECT_TRUE(back);
   EXPECT_EQ(link.stats().answered_on_receiving_thread, 3u);
+  link.stop();
+}
+
+// The hold cannot ask the loop's rule (requested, drives on, no stop), so it keeps a running brush
+// only over two late replies in a row with the robot healthy: a loop that stays away, or a robot
+// that reports its drives off, gets the brush switched off in the hold itself.
+TEST_P(FriLinkTest, TheHoldSwitchesTheBrushOffForALoopThatStaysAwayOrAStoppedRobot) {
+  FriLink link(loopback_settings(GetParam()));
+  ASSERT_TRUE(link.start());
+  ScriptedController ctl(GetParam(), link.local_port());
+  RobotState st;
+  CommandMessage c;
+  bool brush = false;
+  auto loop_answers = [&] {
+    ctl.send(ctl.message(SessionState::CommandingActive, 1, 20));
+    ASSERT_TRUE(link.receive(st));
+    link.send(RobotCommand{JointVector::Constant(0.3), true});
+    ASSERT_TRUE(ctl.reply(c));
+    ASSERT_TRUE(brush_write(c, brush));
+    EXPECT_TRUE(brush);
+  };
+  loop_answers();
+  loop_answers();
+  std::vector<bool> held;
+  for (int k = 0; k < 4; ++k) {  // the loop away: the keeper holds
+    ctl.send(ctl.message(SessionState::CommandingActive, 1, 20));
+    ASSERT_TRUE(ctl.reply(c)) << "message " << k;
+    ASSERT_TRUE(brush_write(c, brush));
+    held.push_back(brush);
+  }
+  EXPECT_EQ(held, (std::vector<bool>{true, true, false, false}));
+  // Back, brush on; then away while the robot reports its drives off: off in the first hold.
+  std::thread back([&] {
+    RobotState s;
+    if (link.receive(s)) link.send(RobotCommand{JointVector::Constant(0.3), true});
+  });
+  bool loops_command = false;
+  for (int k = 0; k < 20 && !loops_command; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ctl.send(ctl.message(SessionState::CommandingActive, 1, 20));
+    ASSERT_TRUE(ctl.reply(c));
+    loops_command = brush_write(c, brush) && brush;
+  }
+  back.join();
+  ASSERT_TRUE(loops_command);
+  ctl.send(ctl.message(SessionState::CommandingActive, 1, 20, false));
+  ASSERT_TRUE(ctl.reply(c));
+  ASSERT_TRUE(brush_write(c, brush));
+  EXPECT_FALSE(brush);
   link.stop();
 }
 

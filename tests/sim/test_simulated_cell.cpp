@@ -2,6 +2,9 @@
 // the controller depends on (thesis chapters 2, 6 and 9).
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <cmath>
 #include <cstdio>
 
@@ -304,6 +307,35 @@ TEST(SimLink, OneExchangePerCycleBehindTheRobotLinkContract) {
   EXPECT_NEAR(s.time_s, 0.5, 1e-12);
   EXPECT_NEAR(s.q_rad[0], named_pose("P3").value()[0] + 0.01, 1e-4);
   EXPECT_EQ(s.q_commanded_rad[0], c.q_rad[0]);
+}
+
+// A paced cell that fell behind (a dialog, a slow disk held its client) keeps the wall clock's pace
+// from then on instead of running the missed periods flat out. Asserted as a lower bound on the
+// time the next periods take, which a loaded machine can only lengthen.
+TEST(SimLink, APacedCellKeepsItsPaceAfterAStallInsteadOfCatchingUp) {
+  std::string error;
+  auto cell =
+      SimulatedCell::create(RobotDescription::builtin(), CellSettings::builtin(), named_pose("P3").value(), &error);
+  ASSERT_TRUE(cell) << error;
+  SimLink link(*cell, true);
+  RobotState s;
+  ASSERT_TRUE(link.receive(s));
+  RobotCommand hold;
+  hold.q_rad = s.q_commanded_rad;
+  for (int k = 0; k < 5; ++k) {
+    link.send(hold);
+    ASSERT_TRUE(link.receive(s));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // 30 periods without an exchange
+  const auto start = std::chrono::steady_clock::now();
+  constexpr int kPeriods = 20;
+  for (int k = 0; k < kPeriods; ++k) {
+    link.send(hold);
+    ASSERT_TRUE(link.receive(s));
+  }
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(took_s, (kPeriods - 2) * 0.01) << "caught up flat out";
+  EXPECT_GE(link.late_restarts(), 1u);
 }
 
 }  // namespace
