@@ -398,6 +398,24 @@ TEST(CliCalibrate, BaselineThenBrushRunGivesTheToolFileWithinOnePercent) {
   std::filesystem::remove_all(dir);
 }
 
+// What a run does not measure is kept from the tool in use, as the console's wizard keeps it: a
+// motor-off run leaves the shipped brush file's brush-on offset in the file, and says so. (The
+// shipped file's offset is zero, what the command wrote before; the CLI names no other tool in use.)
+TEST(CliCalibrate, AMotorOffRunKeepsTheToolFilesBrushOnOffset) {
+  const std::string dir = temp_dir("cal_off");
+  std::filesystem::create_directories(dir);
+  const auto r = capek({"calibrate", "--tool", "brush", "--brush", "off", "--poses", "6", "--out", dir + "/off.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto tool = load_tool_yaml_file(dir + "/off.yaml");
+  ASSERT_TRUE(tool.ok()) << tool.error_text();
+  const auto shipped = load_tool_yaml_file(std::string(CAPEK_SOURCE_DIR) + "/resources/tools/brush.yaml");
+  ASSERT_TRUE(shipped.ok()) << shipped.error_text();
+  EXPECT_EQ(tool.value->brush_on_offset, shipped.value->brush_on_offset);
+  EXPECT_NE(read_text_file(dir + "/off.yaml").value_or("").find("brush_on_offset: not measured, kept"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliCalibrate, BadArgumentsNameTheArgumentAndWriteNothing) {
   const std::string dir = temp_dir("cal_bad");
   std::filesystem::create_directories(dir);
@@ -465,7 +483,8 @@ TEST(CliArgs, UnknownMissingBadAndRepeatedOptionsNameTheOption) {
                      "sim: --tool: expected none, flange or brush, got 'mop'");
   expect_usage_error({"calibrate", "--tool", "brush", "--poses", "8.5", "--out", out + "/t.yaml"},
                      "calibrate: --poses: expected an integer in [6, 24], got '8.5'");
-  expect_usage_error({"experiment", "joint-step", "--seed", "1e3", "--out", out}, "experiment: --seed: expected an integer");
+  expect_usage_error({"experiment", "joint-step", "--seed", "1e3", "--out", out},
+                     "experiment: --seed: expected an integer");
   expect_usage_error({"experiment", "joint-step", "--seed", "1", "--seed", "2", "--out", out},
                      "experiment: --seed: given more than once");
   expect_usage_error({"experiment", "joint-step", "stray", "--out", out}, "experiment: unexpected argument 'stray'");
@@ -514,9 +533,9 @@ bool names_option(const std::string& text, const std::string& option) {
 TEST(CliArgs, CapekSimHelpListsEveryOption) {
   const auto r = capek_sim({"--port", "0", "--help"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  for (const char* o : {"--port", "--client", "--period-ms", "--fri", "--seed", "--receive-multiplier", "--pose",
-                        "--tool", "--session-s", "--drop-replies-after", "--idle-after-missed", "--await-s",
-                        "--rt-priority"})
+  for (const char* o :
+       {"--port", "--client", "--period-ms", "--fri", "--seed", "--receive-multiplier", "--pose", "--tool",
+        "--session-s", "--drop-replies-after", "--idle-after-missed", "--await-s", "--rt-priority"})
     EXPECT_TRUE(names_option(r.out, std::string("  ") + o)) << o;
   EXPECT_EQ(capek_sim({"-h"}).out, r.out);
 }
@@ -528,10 +547,12 @@ TEST(Cli, HelpListsTheCommands) {
        {"fk", "ik", "--batch", "sim", "--estop", "experiment", "simulated-force", "calibrate", "--baseline", "bench"})
     EXPECT_NE(r.out.find(w), std::string::npos) << w;
   // Every option the commands read.
-  for (const char* o : {"--joints", "--pose", "--delta", "--description", "--duration", "--out", "--tool", "--brush",
-                        "--push", "--step", "--estop", "--seed", "--realtime", "--settings", "--list", "--param",
-                        "--no-plots", "--progress", "--robot", "--fri", "--fri-timeout-periods", "--axis", "--force",
-                        "--stiffness", "--mode", "--hold", "--poses", "--baseline", "--flange-part", "--mount"})
+  for (const char* o :
+       {"--joints",      "--pose",  "--delta",     "--description", "--duration", "--out",      "--tool",
+        "--brush",       "--push",  "--step",      "--estop",       "--seed",     "--realtime", "--settings",
+        "--list",        "--param", "--no-plots",  "--progress",    "--robot",    "--fri",      "--fri-timeout-periods",
+        "--axis",        "--force", "--stiffness", "--mode",        "--hold",     "--poses",    "--baseline",
+        "--flange-part", "--mount"})
     EXPECT_TRUE(names_option(r.out, o)) << o;
   // After a command, --help is the same text (not an unknown option).
   for (const char* command : {"fk", "sim", "experiment", "calibrate"}) {

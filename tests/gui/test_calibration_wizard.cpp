@@ -16,11 +16,12 @@
 #include "calibration_wizard.hpp"
 #include "config/named_poses.hpp"
 #include "confirmation.hpp"
-#include "test_session.hpp"
 #include "console_fixture.hpp"
+#include "control/builtin_tools.hpp"
 #include "experiments_panel.hpp"
 #include "language.hpp"
 #include "sim/sim_link.hpp"
+#include "test_session.hpp"
 
 using namespace capek;
 using namespace capek::console;
@@ -269,6 +270,48 @@ class CalibrationWizardTest : public QObject {
   }
 
   // Choices that cannot run are refused before Start, naming why.
+  // The wizard's Save writes the bytes `capek calibrate --tool brush` writes for the same run: one
+  // core policy (what a run did not measure is kept from the tool in use — the brush-on offset of a
+  // motor-off run) and one file text, for the brush off, on (with a baseline) and both.
+  void saveWritesTheCommandLinesToolFileForTheSameRun() {
+    const ToolDescription& brush = *builtin_tool("brush");
+    for (const auto mode :
+         {CalibrationWizard::Brush::Off, CalibrationWizard::Brush::On, CalibrationWizard::Brush::Both}) {
+      Console c(unpaced());
+      QVERIFY(c.started);
+      QTRY_VERIFY_WITH_TIMEOUT(c.facade->history().size() > 10, 10000);
+      Confirmation::set_answerer([](const QString&) { return true; });
+      CalibrationWizard* w = c.window->openCalibrationWizard();
+      w->setPoses(kPoses);
+      w->setBrush(mode);
+      QString error;
+      if (mode == CalibrationWizard::Brush::On) QVERIFY2(w->setBaselineFile(baseline_, &error), qPrintable(error));
+      QTRY_VERIFY2(w->problemText().isEmpty(), qPrintable(w->problemText()));
+      w->next();
+      QTRY_VERIFY_WITH_TIMEOUT(w->finished(), 240000);
+      QVERIFY2(w->result().completed, w->result().error.c_str());
+      const QString file = dir_.filePath(QStringLiteral("same_as_cli.yaml"));
+      QVERIFY2(w->saveTool(file, &error), qPrintable(error));
+      QFile f(file);
+      QVERIFY(f.open(QIODevice::ReadOnly));
+      const std::string saved = f.readAll().toStdString();
+      // What app/capek/cmd_calibrate.cpp writes for this result with --tool brush (the shipped
+      // brush file as the tool in use; the wizard keeps its flange part as --flange-part does).
+      std::optional<ToolPartSpec> flange;
+      for (const auto& part : brush.parts)
+        if (part.name == "flange") flange = part;
+      const CalibrationRunResult& r = w->result();
+      QCOMPARE(saved, calibrated_tool_yaml(calibrated_tool("brush", r, brush, flange), r));
+      if (mode == CalibrationWizard::Brush::Off) {  // not measured: the shipped file's, in both
+        QVERIFY(!r.brush_on_offset.has_value());
+        QVERIFY(w->calibratedTool()->brush_on_offset == brush.brush_on_offset);
+        QVERIFY(saved.find("brush_on_offset: not measured") != std::string::npos);
+      }
+      Confirmation::set_answerer({});
+      w->reject();
+    }
+  }
+
   void impossibleChoicesDisableStart() {
     Console c(unpaced());
     QVERIFY(c.started);
