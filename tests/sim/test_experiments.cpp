@@ -11,6 +11,8 @@
 
 #include <unistd.h>
 
+#include "calibration/calibration_run.hpp"
+#include "config/named_poses.hpp"
 #include "experiments/runner.hpp"
 #include "record/csv_reader.hpp"
 #include "record/csv_sample_writer.hpp"
@@ -333,13 +335,86 @@ TEST(Experiments, JointStepBeyondOnePeriodsTravelIsRefusedWithTheLimit) {
     TestSession test(link, cell.get(), settings, experiment_tool(cs.tool));
     const JointVector q0 = cell->state().q_rad;
     const std::string dir = out_dir("step_refused");
-    const ExperimentOutcome o = run_experiment(*procedure, *params, test.session, experiment_tool(cs.tool), dir, {}, {});
+    const ExperimentOutcome o =
+        run_experiment(*procedure, *params, test.session, experiment_tool(cs.tool), dir, {}, {});
     EXPECT_TRUE(o.refused) << period;
     EXPECT_NE(o.reason.find("v_max·T"), std::string::npos) << o.reason;
     EXPECT_NE(o.reason.find("A1"), std::string::npos) << o.reason;
     EXPECT_TRUE(test.asked.empty());
     EXPECT_LT((cell->state().q_rad - q0).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_FALSE(std::filesystem::exists(dir));
+  }
+}
+
+// Every activity that moves the arm, at 1, 2, 5 and 10 ms: each command the cell gets is the
+// loop's, within v_max·T of the one before, and the cell never stops for a jump — the joint step
+// (run at 10 ms, refused before any motion at the shorter periods), an experiment's planned moves
+// (torque-model-error) and the calibration's.
+TEST(Activities, NoCommandJumpsBeyondVmaxTAtAnyPeriod) {
+  const RobotDescription& robot = RobotDescription::builtin();
+  for (const double period : {0.001, 0.002, 0.005, 0.01}) {
+    for (const std::string activity : {"joint-step", "torque-model-error", "calibration"}) {
+      CellSettings cs = CellSettings::builtin();
+      std::unique_ptr<Procedure> procedure;
+      std::optional<Params> params;
+      JointVector start = named_pose("P3").value();
+      std::string error;
+      if (activity != "calibration") {
+        procedure = make_procedure(activity);
+        params = experiment_params(
+            *procedure, activity == "joint-step" ? std::vector<std::string>{"poses=P1"} : std::vector<std::string>{},
+            &error);
+        ASSERT_TRUE(params) << error;
+        cs = experiment_cell_settings(*procedure, *params, cs);
+        start = procedure->start_pose(*params);
+      }
+      cs.period_s = period;
+      auto cell = SimulatedCell::create(robot, cs, start, &error);
+      ASSERT_TRUE(cell) << error;
+      SimLink link(*cell, false);
+      ControllerSettings settings;
+      settings.period_s = period;
+      TestSession test(link, cell.get(), settings, experiment_tool(cs.tool));
+      double worst = 0;  // the largest step of any joint, as a fraction of its v_max·T
+      bool first = true;
+      JointVector previous;
+      long commands = 0;
+      test.session.set_observer([&](const Session& s) {
+        const JointVector& q = s.command().q_rad;
+        if (!first)
+          for (int i = 0; i < kJoints; ++i)
+            worst = std::max(worst, std::abs(q[i] - previous[i]) / (robot.joints[i].velocity_max_rad_s * period));
+        first = false;
+        previous = q;
+        ++commands;
+      });
+      bool ran = false;
+      if (procedure) {
+        const std::string dir = out_dir("jumps");
+        const ExperimentOutcome o =
+            run_experiment(*procedure, *params, test.session, experiment_tool(cs.tool), dir, RunMeta{}, {});
+        std::filesystem::remove_all(dir);
+        if (activity == "joint-step" && period < 0.01) {
+          EXPECT_TRUE(o.refused) << period;
+        } else {
+          EXPECT_TRUE(o.completed) << activity << " at " << period << ": " << o.reason;
+          ran = true;
+        }
+      } else {
+        CalibrationRunSettings s;
+        s.poses.count = 6;
+        const CalibrationRunResult r = run_calibration(test.session, s);
+        EXPECT_TRUE(r.completed) << period << ": " << r.error;
+        ran = true;
+      }
+      EXPECT_EQ(cell->stop_reason(), "") << activity << " at " << period;
+      EXPECT_LE(worst, 1.0) << activity << " at " << period;
+      if (ran) {
+        EXPECT_GT(commands, 100) << activity << " at " << period;
+      }
+      std::printf("%s at %g ms: %ld commands, largest step %.3f of v_max·T\n", activity.c_str(), 1e3 * period, commands,
+                  worst);
+    }
   }
 }
 
