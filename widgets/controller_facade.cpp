@@ -326,7 +326,7 @@ void ControllerFacade::run() {
   bool linked = session_->start();
   while (!quit_) {
     if (!linked) {
-      if (!fri_) break;  // the simulated cell never ends
+      if (!fri_ || quit_) break;  // the simulated cell never ends; a stopped link is not reopened
       link_lost();
       // A new session after a loss: the loop starts afresh from its first state (the robot may
       // have moved meanwhile) with LinkLost latched, so nothing moves before Acknowledge.
