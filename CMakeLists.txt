@@ -29,6 +29,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev 3.11.2, header-only: every JSON read or written
 find_package(mujoco REQUIRED)  # Debian libmujoco-dev 2.2.2 (its config needs libqhull-dev)
 
 if(CAPEK_BUILD_CONSOLE)

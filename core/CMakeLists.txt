@@ -74,9 +74,11 @@ add_library(capek_core STATIC
   model/pseudo_inverse.cpp
   model/robot_description.cpp
   safety/supervisor.cpp
+  util/json.cpp
   util/json_value.cpp
   util/json_writer.cpp
+  util/number_text.cpp
   util/text_file.cpp
 )
 target_include_directories(capek_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(capek_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE capek_resources mujoco::mujoco capek_fri_pb)
+target_link_libraries(capek_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads PRIVATE capek_resources mujoco::mujoco capek_fri_pb)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   qtbase5-dev libqt5charts5-dev libqt5opengl5-dev qttools5-dev qttools5-dev-tools
-  libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev
   libmujoco-dev libqhull-dev
   nanopb libnanopb-dev
