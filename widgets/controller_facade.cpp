@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "calibration/payload_identification.hpp"
 #include "config/named_poses.hpp"
@@ -17,8 +15,6 @@
 #include "fri/realtime.hpp"
 #include "link/state_sample.hpp"
 #include "record/meta_json.hpp"
-#include "util/json_value.hpp"
-#include "util/json_writer.hpp"
 
 namespace capek::console {
 namespace {
@@ -58,8 +54,8 @@ RunMeta console_meta(const char* what, const RobotDescription& robot, const Tool
   meta.tool = tool.name;
   meta.controller_mode = to_string(s.mode);
   meta.fault_codes = fault_code_table();
-  meta.settings_json = JsonWriter::quote(s.fingerprint());
-  meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(s)));
+  meta.settings = s.fingerprint();
+  meta.extra.emplace_back("controller_yaml", controller_yaml(s));
   return meta;
 }
 
@@ -533,7 +529,7 @@ void ControllerFacade::run_experiment_now() {
   const ControllerSettings settings = active_settings();
   RunMeta meta = console_meta("capek-console", robot_, tool, settings, cell_settings_.seed);
   meta.program_name = "capek-console experiment " + experiment_name_;
-  if (fri_) meta.extra.emplace_back("robot_link", JsonWriter::quote(link_->description()));
+  if (fri_) meta.extra.emplace_back("robot_link", link_->description());
   const JointVector q_before = loop_->sample().q_rad;
   // Not while a stop is latched: the runner refuses then, and a new cell would drop the cabinet's latch.
   if (cell_ && latched_stop().empty() && procedure->tool(params) != cell_settings_.tool)
@@ -578,30 +574,26 @@ void ControllerFacade::run_experiment_now() {
   } else {
     summary = r.completed ? tr("Completed.") : tr("Aborted: %1").arg(QString::fromStdString(r.reason));
     summary += QStringLiteral("\n") + tr("%1 samples, %2 drops").arg(r.samples).arg(r.drops);
-    // The key metrics as the runner wrote them (summary.json), flattened: "pose.P1.rise_time_s: 0.05".
-    std::ifstream f(experiment_dir_ + "/summary.json");
-    std::stringstream text;
-    text << f.rdbuf();
-    const auto doc = JsonValue::parse(text.str());
+    // The key metrics as the runner returned them (summary.json's "metrics"), flattened in the
+    // procedure's order: "poses.P1.rise_time_s: 0.05".
+    using Json = nlohmann::ordered_json;
     QStringList lines;
-    std::function<void(const std::string&, const JsonValue&)> add = [&](const std::string& key, const JsonValue& v) {
+    std::function<void(const std::string&, const Json&)> add = [&](const std::string& key, const Json& v) {
       if (lines.size() >= 14) return;
       if (v.is_object()) {
-        for (const auto& [k, child] : v.as_object()) add(key.empty() ? k : key + "." + k, child);
+        for (const auto& [k, child] : v.items()) add(key.empty() ? k : key + "." + k, child);
       } else if (v.is_array()) {
         // Per pose, axis or case: labelled by its "pose" where it has one, else numbered.
         for (std::size_t i = 0; i < v.size(); ++i) {
           std::string label = std::to_string(i + 1);
-          if (const JsonValue* n = v[i].find("pose"); n && n->is_string()) label = n->as_string();
+          if (const auto n = v[i].find("pose"); n != v[i].end() && n->is_string()) label = n->get<std::string>();
           add(key + "." + label, v[i]);
         }
       } else if (v.is_number()) {
-        lines << QStringLiteral("%1: %2").arg(QString::fromStdString(key)).arg(v.as_number(), 0, 'g', 4);
+        lines << QStringLiteral("%1: %2").arg(QString::fromStdString(key)).arg(v.get<double>(), 0, 'g', 4);
       }
     };
-    if (doc && doc->is_object())
-      for (const auto& [k, v] : doc->as_object())
-        if (k == "metrics") add({}, v);
+    add({}, r.metrics);
     if (!lines.isEmpty()) summary += QStringLiteral("\n") + lines.join(QLatin1Char('\n'));
   }
   const QString dir = r.refused ? QString() : QString::fromStdString(experiment_dir_);

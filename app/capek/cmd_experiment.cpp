@@ -8,8 +8,7 @@
 #include "robot_link_options.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
-#include "util/json_writer.hpp"
-#include "util/text_file.hpp"
+#include "util/json.hpp"
 #ifdef CAPEK_HAVE_REPORT
 #include "report_plots.hpp"
 #endif
@@ -83,9 +82,9 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   const ToolDescription& tool = experiment_tool(cell_settings.tool);
   RunMeta meta = run_meta("capek experiment " + *name, command_line, cell_settings.seed, run_settings.period_s,
                           robot.name, tool.name);
-  meta.settings_json = JsonWriter::quote(run_settings.fingerprint());
-  meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(run_settings)));
-  if (robot_link) meta.extra.emplace_back("robot_link", JsonWriter::quote(link->description()));
+  meta.settings = run_settings.fingerprint();
+  meta.extra.emplace_back("controller_yaml", controller_yaml(run_settings));
+  if (robot_link) meta.extra.emplace_back("robot_link", link->description());
   ExperimentHooks hooks;
   // The operator confirmed by typing the command; the console passes its confirmation dialog.
   hooks.confirm = [](const std::string&) { return true; };
@@ -106,7 +105,8 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   const ExperimentOutcome r =
       run_experiment(*procedure, *params, *link, cell.get(), robot, settings, tool, *out, meta, hooks);
   if (r.refused) throw std::runtime_error("refused: " + r.reason);
-  std::printf("%s", read_text_file(*out + "/summary.json").value_or("{}\n").c_str());
+  // The summary as data from the run (the text summary.json holds), not read back from disk.
+  std::printf("%s\n", json_text(experiment_summary(*procedure, *params, r)).c_str());
   if (!r.plot_error.empty()) std::fprintf(stderr, "capek: experiment: plots: %s\n", r.plot_error.c_str());
   if (r.aborted) std::fprintf(stderr, "capek: experiment: aborted: %s\n", r.reason.c_str());
   return r.completed ? 0 : 1;

@@ -13,6 +13,7 @@
 #include "record/csv_sample_writer.hpp"
 #include "record/meta_json.hpp"
 #include "sim/simulated_cell.hpp"
+#include "util/json.hpp"
 #include "util/json_writer.hpp"
 
 namespace capek::cli {
@@ -246,23 +247,18 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
   meta.fault_codes[0] = "none (capek sim runs no supervisor)";
   meta.parameters = {
       {"pose", plan.pose_label}, {"duration_s", plan.duration_s}, {"realtime", plan.realtime ? 1.0 : 0.0}};
-  JsonWriter s;
-  s.begin_object();
-  s.key("timestep_s").value(settings.timestep_s).key("smoothing_s").value(settings.smoothing_s);
-  s.key("kp_nm_per_rad").numbers(settings.kp_nm_per_rad).key("kd_nms_per_rad").numbers(settings.kd_nms_per_rad);
-  s.key("torque_noise_nm").numbers(settings.torque_noise_nm);
-  s.key("flange_mass_kg").value(settings.flange.mass_kg).key("brush_motor_mass_kg").value(settings.brush_motor.mass_kg);
-  s.key("brush_speed_rpm")
-      .value(settings.brush_speed_rpm)
-      .key("shoe_stiffness_n_per_m")
-      .value(settings.shoe_stiffness_n_per_m);
-  s.end_object();
-  meta.settings_json = s.str();
-  JsonWriter ev;
-  ev.begin_array();
-  for (const auto& [t, what] : stops) ev.begin_object().key("t_s").value(t).key("event").value(what).end_object();
-  ev.end_array();
-  meta.extra.emplace_back("cabinet_events", ev.str());
+  meta.settings = {{"timestep_s", settings.timestep_s},
+                   {"smoothing_s", settings.smoothing_s},
+                   {"kp_nm_per_rad", json_numbers(settings.kp_nm_per_rad)},
+                   {"kd_nms_per_rad", json_numbers(settings.kd_nms_per_rad)},
+                   {"torque_noise_nm", json_numbers(settings.torque_noise_nm)},
+                   {"flange_mass_kg", settings.flange.mass_kg},
+                   {"brush_motor_mass_kg", settings.brush_motor.mass_kg},
+                   {"brush_speed_rpm", settings.brush_speed_rpm},
+                   {"shoe_stiffness_n_per_m", settings.shoe_stiffness_n_per_m}};
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const auto& [t, what] : stops) events.push_back({{"t_s", t}, {"event", what}});
+  meta.extra.emplace_back("cabinet_events", std::move(events));
   if (!write_text_file_atomically(plan.out + "/meta.json", meta_json(meta), &error)) throw std::runtime_error(error);
   std::printf("{\"samples\":%ld,\"out\":%s}\n", cycles + 1, JsonWriter::quote(plan.out).c_str());
   return 0;

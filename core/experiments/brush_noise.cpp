@@ -82,19 +82,20 @@ class BrushNoise : public Procedure {
     ctx.run_for(0.3);
   }
 
-  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
+  void evaluate(const ExperimentContext& ctx, nlohmann::ordered_json& js, std::vector<ReportRow>& report) override {
     const double rate = 1.0 / ctx.period_s();
     const double t_on = t_begin_ + on_ + ctx.params().number("spinup_s"), t_off = t_begin_ + off_;
     const double before0 = t_begin_ + std::min(1.0, 0.5 * on_);
     auto raw = [](int a) { return [a](const Sample& s) { return s.wrench_raw[a]; }; };
     SpectralPeak peak;
     if (noise_done_) peak = dominant_peak(amplitude_spectrum(ctx.column(raw(0), t_on, t_off), rate), 2, rate / 2 - 0.5);
-    js.key("noise_frequency_hz").value(peak.frequency_hz).key("noise_rpm").value(60 * peak.frequency_hz);
+    js["noise_frequency_hz"] = peak.frequency_hz;
+    js["noise_rpm"] = 60 * peak.frequency_hz;
     report.push_back({"noise frequency",
                       fmt(peak.frequency_hz, "Hz") + " (" + fmt(60 * peak.frequency_hz, "rpm", 4) + ")",
                       "24.6 Hz (1476 rpm)"});
     const double thesis_mean[3] = {1.376, 0.06, 0.5746}, thesis_std[3] = {0.052, 0.002, 0.021};
-    js.key("axes").begin_array();
+    nlohmann::ordered_json axes = nlohmann::ordered_json::array();
     for (int a = 0; a < 3; ++a) {
       const auto on = noise_done_ ? ctx.column(raw(a), t_on, t_off) : std::vector<double>{};
       const auto off = ctx.column(raw(a), before0, t_begin_ + on_);
@@ -103,19 +104,22 @@ class BrushNoise : public Procedure {
               ? dominant_peak(amplitude_spectrum(on, rate), peak.frequency_hz - 1, peak.frequency_hz + 1)
               : SpectralPeak{};
       const double shift = mean(on) - mean(off);
-      js.begin_object().key("axis").value(std::string(1, "xyz"[a]));
-      js.key("on_mean_n").value(mean(on)).key("on_std_n").value(stddev(on));
-      js.key("off_mean_n").value(mean(off)).key("off_std_n").value(stddev(off));
-      js.key("offset_shift_n").value(shift).key("noise_amplitude_n").value(pa.amplitude).end_object();
+      axes.push_back({{"axis", std::string(1, "xyz"[a])},
+                      {"on_mean_n", mean(on)},
+                      {"on_std_n", stddev(on)},
+                      {"off_mean_n", mean(off)},
+                      {"off_std_n", stddev(off)},
+                      {"offset_shift_n", shift},
+                      {"noise_amplitude_n", pa.amplitude}});
       const std::string an = std::string("f_") + "xyz"[a];
       report.push_back({an + " motor on: |mean − motor off| / std",
                         fmt(std::abs(shift), "N") + " / " + fmt(stddev(on), "N"),
                         fmt(thesis_mean[a], "N") + " / " + fmt(thesis_std[a], "N")});
       report.push_back({an + " noise amplitude at the noise frequency", fmt(pa.amplitude, "N"), "—"});
     }
-    js.end_array();
+    js["axes"] = std::move(axes);
     // In contact: does z follow its computed deflection?
-    js.key("contact").begin_object();
+    nlohmann::ordered_json contact = nlohmann::ordered_json::object();
     if (std::isfinite(contact_t1_)) {
       auto col = [&](auto f) { return ctx.column(f, contact_t0_, contact_t1_); };
       const auto measured = col([](const Sample& s) { return s.flange_p_m[2] - s.reference_p_m[2]; });
@@ -123,10 +127,12 @@ class BrushNoise : public Procedure {
       const auto fz = col([](const Sample& s) { return s.wrench_ctrl[2]; });
       std::vector<double> diff(measured.size());
       for (std::size_t i = 0; i < diff.size(); ++i) diff[i] = measured[i] - computed[i];
-      js.key("fz_mean_n").value(mean(fz)).key("fz_std_n").value(stddev(fz));
-      js.key("contact_force_mean_n").value(mean(contact_force_));
-      js.key("z_computed_m").value(mean(computed)).key("z_measured_m").value(mean(measured));
-      js.key("z_following_error_rms_m").value(rms(diff));
+      contact = {{"fz_mean_n", mean(fz)},
+                 {"fz_std_n", stddev(fz)},
+                 {"contact_force_mean_n", mean(contact_force_)},
+                 {"z_computed_m", mean(computed)},
+                 {"z_measured_m", mean(measured)},
+                 {"z_following_error_rms_m", rms(diff)}};
       report.push_back({"on the shoe: f_z mean / std", fmt(mean(fz), "N") + " / " + fmt(stddev(fz), "N"), "—"});
       report.push_back({"on the shoe: z computed / measured deflection",
                         fmt(1e3 * mean(computed), "mm") + " / " + fmt(1e3 * mean(measured), "mm"),
@@ -135,7 +141,7 @@ class BrushNoise : public Procedure {
       if (!contact_force_.empty())
         report.push_back({"on the shoe: contact force (simulated cell)", fmt(mean(contact_force_), "N"), "—"});
     }
-    js.end_object();
+    js["contact"] = std::move(contact);
   }
 
   // Figure 9.6: f_x, f_y, f_z around the motor switching on, and their spectrum while it runs.

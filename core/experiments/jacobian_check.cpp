@@ -64,8 +64,8 @@ class JacobianCheck : public Procedure {
     }
   }
 
-  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
-    js.key("levels").begin_array();
+  void evaluate(const ExperimentContext& ctx, nlohmann::ordered_json& js, std::vector<ReportRow>& report) override {
+    nlohmann::ordered_json levels = nlohmann::ordered_json::array();
     double worst = 0;
     for (const auto& l : levels_) {
       Eigen::Vector3d measured = Eigen::Vector3d::Zero(), computed = Eigen::Vector3d::Zero();
@@ -78,16 +78,19 @@ class JacobianCheck : public Procedure {
       xd[l.axis] = l.xd_m;
       const double error = (measured - xd).norm();
       worst = std::max(worst, error);
-      js.begin_object().key("axis").value(std::string(1, "xyz"[l.axis])).key("xd_m").value(l.xd_m);
-      js.key("measured_m").numbers(measured).key("computed_m").numbers(computed);
-      js.key("error_m").value(error).key("relative_error").value(error / std::abs(l.xd_m)).end_object();
+      levels.push_back({{"axis", std::string(1, "xyz"[l.axis])},
+                        {"xd_m", l.xd_m},
+                        {"measured_m", json_numbers(measured)},
+                        {"computed_m", json_numbers(computed)},
+                        {"error_m", error},
+                        {"relative_error", error / std::abs(l.xd_m)}});
       errors_.push_back({l.axis, std::abs(l.xd_m), error});
       report.push_back({std::string("|x_d| = ") + fmt(std::abs(l.xd_m), "m") + " along " + "xyz"[l.axis] +
                             ": error of the measured deflection",
                         fmt(1e3 * error, "mm"), "good enough; grows with |x_d|"});
     }
-    js.end_array();
-    js.key("worst_error_m").value(worst);
+    js["levels"] = std::move(levels);
+    js["worst_error_m"] = worst;
     report.push_back({"worst error", fmt(1e3 * worst, "mm"), "Jacobian conversion error 0.1 mm (9.4)"});
   }
 

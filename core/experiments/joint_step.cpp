@@ -76,7 +76,7 @@ class JointStep : public Procedure {
     }
   }
 
-  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
+  void evaluate(const ExperimentContext& ctx, nlohmann::ordered_json& js, std::vector<ReportRow>& report) override {
     const Params& p = ctx.params();
     const int j = static_cast<int>(p.number("joint")) - 1;
     const double lead = p.number("lead_s"), len = p.number("record_s");
@@ -108,17 +108,21 @@ class JointStep : public Procedure {
       for (std::size_t i = 0; i < std::min(steps_[0].q.size(), steps_[1].q.size()); ++i)
         diff = std::max(diff, std::abs(steps_[0].q[i] - steps_[1].q[i]));
     }
-    js.key("joint").value(j + 1).key("step_rad").value(p.number("step_rad"));
-    js.key("pose_difference_rad").value(diff);
-    js.key("poses").begin_array();
+    js["joint"] = j + 1;
+    js["step_rad"] = p.number("step_rad");
+    js["pose_difference_rad"] = diff;
+    nlohmann::ordered_json poses = nlohmann::ordered_json::array();
     for (const auto& s : steps_) {
-      js.begin_object().key("pose").value(s.pose).key("valid").value(s.m.valid);
-      js.key("rise_time_s").value(s.m.rise_time_10_90).key("time_constant_s").value(s.m.time_constant_63);
-      js.key("settling_time_s").value(s.m.settling_time).key("overshoot").value(s.m.overshoot);
-      js.key("final_value_rad").value(s.m.measured_final_value);
-      js.key("oscillation_frequency_hz").value(s.ringing.frequency_hz);
-      js.key("oscillation_amplitude_nm").value(s.ringing.amplitude);
-      js.key("model_order").value(s.order).end_object();
+      poses.push_back({{"pose", s.pose},
+                       {"valid", s.m.valid},
+                       {"rise_time_s", s.m.rise_time_10_90},
+                       {"time_constant_s", s.m.time_constant_63},
+                       {"settling_time_s", s.m.settling_time},
+                       {"overshoot", s.m.overshoot},
+                       {"final_value_rad", s.m.measured_final_value},
+                       {"oscillation_frequency_hz", s.ringing.frequency_hz},
+                       {"oscillation_amplitude_nm", s.ringing.amplitude},
+                       {"model_order", s.order}});
       const std::string at = " at " + s.pose;
       report.push_back({"rise time 10–90 %" + at, fmt(s.m.rise_time_10_90, "s"), "—"});
       report.push_back({"settling time (2 %)" + at, fmt(s.m.settling_time, "s"), "reaches the target asymptotically"});
@@ -128,7 +132,7 @@ class JointStep : public Procedure {
                         s.pose == "P2" ? "50 Hz" : "—"});
       report.push_back({"fitted model order" + at, std::to_string(s.order), "above 2"});
     }
-    js.end_array();
+    js["poses"] = std::move(poses);
     report.push_back({"largest difference P1/P2", fmt(diff, "rad"), "the response depends on the pose"});
   }
 

@@ -73,8 +73,8 @@ class RealForce : public Procedure {
       }
   }
 
-  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
-    js.key("pushes").begin_array();
+  void evaluate(const ExperimentContext& ctx, nlohmann::ordered_json& js, std::vector<ReportRow>& report) override {
+    nlohmann::ordered_json pushes = nlohmann::ordered_json::array();
     for (const auto& u : pushes_) {
       const int a = u.axis;
       const auto measured =
@@ -85,17 +85,19 @@ class RealForce : public Procedure {
       std::vector<double> diff(measured.size());
       for (std::size_t i = 0; i < diff.size(); ++i) diff[i] = measured[i] - computed[i];
       const std::string dir = std::string(u.sign > 0 ? "+" : "−") + "xyz"[a];
-      js.begin_object().key("direction").value(dir);
-      js.key("force_n").value(mean(force)).key("force_raw_std_n").value(stddev(raw));
-      js.key("computed_deflection_m").value(mean(computed)).key("measured_deflection_m").value(mean(measured));
-      js.key("following_error_rms_m").value(rms(diff)).end_object();
+      pushes.push_back({{"direction", dir},
+                        {"force_n", mean(force)},
+                        {"force_raw_std_n", stddev(raw)},
+                        {"computed_deflection_m", mean(computed)},
+                        {"measured_deflection_m", mean(measured)},
+                        {"following_error_rms_m", rms(diff)}});
       report.push_back(
           {"push " + dir + ": F, computed / measured deflection",
            fmt(mean(force), "N") + ", " + fmt(1e3 * mean(computed), "mm") + " / " + fmt(1e3 * mean(measured), "mm"),
            "the regulator follows the computed deflection"});
       report.push_back({"push " + dir + ": following error (rms)", fmt(1e3 * rms(diff), "mm"), "—"});
     }
-    js.end_array();
+    js["pushes"] = std::move(pushes);
   }
 
   // Figure 9.5: the wrench the controller used, and the deflection it computed beside the one measured.

@@ -11,6 +11,7 @@
 #include "record/recorder.hpp"
 #include "safety/supervisor.hpp"
 #include "sim/simulated_cell.hpp"
+#include "util/number_text.hpp"
 
 namespace capek {
 
@@ -37,7 +38,7 @@ std::string report_md(const Procedure& p, const Params& params, const Experiment
   s += "Samples: " + std::to_string(o.samples) + ", dropped: " + std::to_string(o.drops) + ".\n\n";
   s += "## Parameters\n\n| parameter | value |\n|---|---|\n";
   for (const auto& kv : params.for_meta()) {
-    const std::string v = std::holds_alternative<double>(kv.value) ? JsonWriter::number(std::get<double>(kv.value))
+    const std::string v = std::holds_alternative<double>(kv.value) ? number_text(std::get<double>(kv.value))
                                                                    : std::get<std::string>(kv.value);
     s += "| " + md_escape(kv.key) + " | " + md_escape(v) + " |\n";
   }
@@ -129,6 +130,24 @@ std::string fmt(double v, const char* unit, int digits) {
   std::snprintf(b, sizeof b, "%.*g", digits, v);
   std::string s = b;
   if (*unit) s += std::string(" ") + unit;
+  return s;
+}
+
+nlohmann::ordered_json experiment_summary(const Procedure& procedure, const Params& params,
+                                          const ExperimentOutcome& outcome) {
+  nlohmann::ordered_json s;
+  s["experiment"] = procedure.name();
+  s["thesis_section"] = procedure.thesis_section();
+  s["completed"] = outcome.completed;
+  s["aborted"] = outcome.aborted;
+  if (outcome.aborted) s["abort_reason"] = outcome.reason;
+  s["samples"] = outcome.samples;
+  s["drops"] = outcome.drops;
+  nlohmann::ordered_json p = nlohmann::ordered_json::object();
+  for (const auto& kv : params.for_meta())
+    p[kv.key] = std::visit([](const auto& v) { return nlohmann::ordered_json(v); }, kv.value);
+  s["parameters"] = std::move(p);
+  s["metrics"] = outcome.metrics;
   return s;
 }
 
@@ -286,7 +305,7 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Rob
   meta.fault_codes = fault_code_table();
   if (meta.controller_mode.empty()) meta.controller_mode = to_string(settings.mode);
   for (auto& p : params.for_meta()) meta.parameters.push_back(p);
-  meta.extra.emplace_back("experiment", JsonWriter::quote(procedure.name()));
+  meta.extra.emplace_back("experiment", procedure.name());
   std::string error;
   if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
   ctx.recorder_ = &recorder;
@@ -319,29 +338,11 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Rob
     out.reason = "recording failed: " + recorder.error();
   }
 
-  JsonWriter j;
-  j.begin_object();
-  j.key("experiment").value(procedure.name());
-  j.key("thesis_section").value(procedure.thesis_section());
-  j.key("completed").value(out.completed);
-  j.key("aborted").value(out.aborted);
-  if (out.aborted) j.key("abort_reason").value(out.reason);
-  j.key("samples").value(static_cast<long long>(out.samples));
-  j.key("drops").value(static_cast<long long>(out.drops));
-  j.key("parameters").begin_object();
-  for (const auto& kv : params.for_meta()) {
-    j.key(kv.key);
-    if (std::holds_alternative<double>(kv.value))
-      j.value(std::get<double>(kv.value));
-    else
-      j.value(std::get<std::string>(kv.value));
-  }
-  j.end_object();
   std::vector<ReportRow> rows;
-  j.key("metrics").begin_object();
-  procedure.evaluate(ctx, j, rows);
-  j.end_object().end_object();
-  write_text_file_atomically(out_dir + "/summary.json", j.str() + "\n", &error);
+  out.metrics = nlohmann::ordered_json::object();
+  procedure.evaluate(ctx, out.metrics, rows);
+  write_text_file_atomically(out_dir + "/summary.json", json_text(experiment_summary(procedure, params, out)) + "\n",
+                             &error);
   std::vector<std::pair<std::string, std::string>> linked;
   if (hooks.render_plots) {
     ctx.progress("plots");

@@ -16,7 +16,7 @@
 #include "record/meta_json.hpp"
 #include "record/sample.hpp"
 #include "sim/cell_settings.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace capek {
 
@@ -51,9 +51,11 @@ class Procedure {
   // The motions and stimuli. Every ExperimentContext call that runs cycles returns false once the
   // run must end (aborted, stopped, link lost): return then.
   virtual void run(ExperimentContext& ctx) = 0;
-  // Metrics from what was recorded, which may be cut short: members of the open JSON object
-  // `metrics`, and the rows of report.md.
-  virtual void evaluate(const ExperimentContext& ctx, JsonWriter& metrics, std::vector<ReportRow>& report) = 0;
+  // Metrics from what was recorded, which may be cut short: members of the JSON object `metrics`
+  // (in the order they are added; NaN for what could not be measured, written as null), and the
+  // rows of report.md.
+  virtual void evaluate(const ExperimentContext& ctx, nlohmann::ordered_json& metrics,
+                        std::vector<ReportRow>& report) = 0;
   // The report's figures (the thesis's), asked after evaluate(): samples.csv columns over the
   // windows this run used, metrics as points or reference lines. Only what was recorded.
   virtual std::vector<PlotSpec> plots(const ExperimentContext&) const { return {}; }
@@ -104,7 +106,15 @@ struct ExperimentOutcome {
   std::uint64_t samples = 0, drops = 0;
   std::vector<std::string> plots;  // the PNG files written in out_dir
   std::string plot_error;          // why some plots are missing, or empty
+  // The procedure's metrics (evaluate()), the object summary.json holds as "metrics"; null when
+  // refused. For a front end to show without reading summary.json back.
+  nlohmann::ordered_json metrics;
 };
+
+// summary.json's document for a run that was not refused: the experiment, how it ended, its
+// parameters and `outcome.metrics`. run_experiment writes it; the CLI prints the same.
+nlohmann::ordered_json experiment_summary(const Procedure& procedure, const Params& params,
+                                          const ExperimentOutcome& outcome);
 
 // The common run: refuses while a stop is latched or without confirmation; records every cycle
 // to out_dir (samples.csv with the controller columns, meta.json with the parameters); moves to

@@ -154,25 +154,30 @@ class SimulatedForce : public Procedure {
       }
   }
 
-  void evaluate(const ExperimentContext& ctx, JsonWriter& j, std::vector<ReportRow>& report) override {
+  void evaluate(const ExperimentContext& ctx, nlohmann::ordered_json& j, std::vector<ReportRow>& report) override {
     const SimulatedForceParams p = fixed_ ? fixed_params_ : force_params(ctx.params());
-    j.key("cases").begin_array();
+    nlohmann::ordered_json cases = nlohmann::ordered_json::array();
     for (auto& c : cases_) {
       evaluate_case(ctx, c, p);
-      j.begin_object().key("case").value(c.name).key("mode").value(to_string(c.settings.mode));
-      j.key("axis").value(std::string(1, "xyz"[c.axis])).key("force_n").value(p.force_n);
-      j.key("stiffness_n_per_m").value(c.settings.stiffness[c.axis]);
-      j.key("steps").begin_array();
+      nlohmann::ordered_json steps = nlohmann::ordered_json::array();
       for (std::size_t i = 0; i < c.steps.size(); ++i) {
         const StepResult& s = c.steps[i];
-        j.begin_object().key("step").value(s.step).key("deflection_m").value(s.deflection_m);
-        j.key("expected_m").value(s.expected_m).key("time_constant_s").value(s.time_constant_s);
-        j.key("overshoot").value(s.overshoot).key("settled").value(s.settled);
-        j.key("thesis_time_constant_s").value(thesis_tau(c, static_cast<int>(i))).end_object();
+        steps.push_back({{"step", s.step},
+                         {"deflection_m", s.deflection_m},
+                         {"expected_m", s.expected_m},
+                         {"time_constant_s", s.time_constant_s},
+                         {"overshoot", s.overshoot},
+                         {"settled", s.settled},
+                         {"thesis_time_constant_s", thesis_tau(c, static_cast<int>(i))}});
       }
-      j.end_array().end_object();
+      cases.push_back({{"case", c.name},
+                       {"mode", to_string(c.settings.mode)},
+                       {"axis", std::string(1, "xyz"[c.axis])},
+                       {"force_n", p.force_n},
+                       {"stiffness_n_per_m", c.settings.stiffness[c.axis]},
+                       {"steps", std::move(steps)}});
     }
-    j.end_array();
+    j["cases"] = std::move(cases);
     // The report side by side: one row per axis and step, every case beside the others.
     for (int axis = 0; axis < 3; ++axis)
       for (int step = 0; step < 4; ++step) {

@@ -62,9 +62,9 @@ class TorqueModelError : public Procedure {
     }
   }
 
-  void evaluate(const ExperimentContext& ctx, JsonWriter& js, std::vector<ReportRow>& report) override {
+  void evaluate(const ExperimentContext& ctx, nlohmann::ordered_json& js, std::vector<ReportRow>& report) override {
     const Params& p = ctx.params();
-    js.key("joints").begin_array();
+    nlohmann::ordered_json joints = nlohmann::ordered_json::array();
     for (int j = 0; j < kJoints; ++j) {
       auto tau = [j](const Sample& s) { return s.tau_ext_nm[j]; };
       std::vector<double> rest, motion, longest;
@@ -80,18 +80,20 @@ class TorqueModelError : public Procedure {
       if (longest.size() >= 16)
         pk = peaks(amplitude_spectrum(longest, 1.0 / ctx.period_s()), static_cast<int>(p.number("peaks")), 1.0,
                    1.0 / (2 * ctx.period_s()), 2.0);
-      js.begin_object().key("joint").value(j + 1);
-      js.key("rest_mean_nm").value(mean(rest)).key("rest_std_nm").value(stddev(rest));
-      js.key("rest_pose_means_nm").numbers(rest_means);
-      js.key("motion_mean_nm").value(mean(motion)).key("motion_std_nm").value(stddev(motion));
-      js.key("peaks").begin_array();
+      nlohmann::ordered_json peak_list = nlohmann::ordered_json::array();
       std::string peak_text;
       for (const auto& q : pk) {
-        js.begin_object().key("frequency_hz").value(q.frequency_hz).key("amplitude_nm").value(q.amplitude).end_object();
+        peak_list.push_back({{"frequency_hz", q.frequency_hz}, {"amplitude_nm", q.amplitude}});
         if (!peak_text.empty()) peak_text.append(", ");
         peak_text.append(fmt(q.frequency_hz, "Hz")).append(" (").append(fmt(q.amplitude, "N·m", 2)).append(")");
       }
-      js.end_array().end_object();
+      joints.push_back({{"joint", j + 1},
+                        {"rest_mean_nm", mean(rest)},
+                        {"rest_std_nm", stddev(rest)},
+                        {"rest_pose_means_nm", json_numbers(rest_means)},
+                        {"motion_mean_nm", mean(motion)},
+                        {"motion_std_nm", stddev(motion)},
+                        {"peaks", std::move(peak_list)}});
       const std::string jn = "τ_ext" + std::to_string(j + 1);
       report.push_back({jn + " at rest: mean / std", fmt(mean(rest), "N·m") + " / " + fmt(stddev(rest), "N·m"),
                         "non-zero offsets (static model error)"});
@@ -99,10 +101,11 @@ class TorqueModelError : public Procedure {
                         "noise (dynamic model error)"});
       report.push_back({jn + " spectral peaks in motion", peak_text.empty() ? "—" : peak_text, "8 Hz and 17 Hz"});
     }
-    js.end_array();
+    js["joints"] = std::move(joints);
     int rests = 0, moves = 0;
     for (const auto& w : windows_) (w.rest ? rests : moves)++;
-    js.key("rests").value(rests).key("moves").value(moves);
+    js["rests"] = rests;
+    js["moves"] = moves;
   }
 
   // Figure 9.2: τ_ext of every joint over T1, and its spectrum over the longest motion.

@@ -1,15 +1,12 @@
 #include "record/meta_json.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <set>
 #include <system_error>
 
-#include "util/json_value.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <fcntl.h>
@@ -18,57 +15,6 @@
 
 namespace capek {
 namespace {
-
-// JsonWriter cannot splice a pre-rendered value, so the top-level object is assembled here
-// from members that each render their value with it (or are checked fragments).
-class Members {
- public:
-  void add(std::string_view key, std::string_view json) {
-    if (!keys_.insert(std::string(key)).second) {
-      warnings_.push_back("duplicate member '" + std::string(key) + "' dropped");
-      return;
-    }
-    out_ += out_.empty() ? '{' : ',';
-    out_ += JsonWriter::quote(key);
-    out_ += ':';
-    out_ += json;
-  }
-  // A caller's fragment: spliced in only when it is one valid JSON value.
-  void add_fragment(std::string_view key, std::string_view json) {
-    std::string why;
-    if (JsonValue::parse(json, &why)) {
-      add(key, json);
-    } else {
-      // Appended piecewise: GCC 12 reports a false -Wrestrict on "'" + std::string(...).
-      std::string what = "member '";
-      what += key;
-      what += "' is not valid JSON (" + why + "); stored as a string";
-      warnings_.push_back(std::move(what));
-      add(key, JsonWriter::quote(json));
-    }
-  }
-  void warn(std::string what) { warnings_.push_back(std::move(what)); }
-  std::string finish() {
-    if (!warnings_.empty()) {
-      JsonWriter w;
-      w.begin_array();
-      for (const auto& s : warnings_) w.value(s);
-      w.end_array();
-      warnings_.clear();
-      add("meta_warnings", w.str());
-    }
-    return out_.empty() ? "{}" : out_ + "}";
-  }
-
- private:
-  std::string out_;
-  std::set<std::string> keys_;
-  std::vector<std::string> warnings_;
-};
-
-std::string str(std::string_view s) {
-  return JsonWriter::quote(s);
-}
 
 void set_error(std::string* error, const std::string& what) {
   if (error) *error = what;
@@ -91,61 +37,40 @@ void sync_directory_of(const std::filesystem::path& p) {
 }  // namespace
 
 std::string meta_json(const RunMeta& meta) {
-  Members m;
-  m.add("program", str(meta.program_name));
-  m.add("program_version", str(meta.program_version));
-  {
-    JsonWriter w;
-    w.begin_array();
-    for (const auto& a : meta.command_line) w.value(a);
-    w.end_array();
-    m.add("command_line", w.str());
-  }
-  m.add("start_time_utc", str(meta.start_time_utc));
-  if (meta.random_seed) {
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof buf, *meta.random_seed);
-    m.add("random_seed", std::string_view(buf, static_cast<std::size_t>(r.ptr - buf)));
-  } else {
-    m.add("random_seed", "null");
-  }
-  m.add("period_s", JsonWriter::number(meta.period_s));
-  m.add("robot", str(meta.robot));
-  m.add("tool", str(meta.tool));
-  m.add("controller_mode", str(meta.controller_mode));
-  {
-    JsonWriter w;
-    w.begin_object();
-    std::set<std::string_view> keys;
-    for (const auto& p : meta.parameters) {
-      if (!keys.insert(p.key).second) {  // JSON objects have one value per key: the first wins
-        m.warn("duplicate parameter '" + p.key + "' dropped");
-        continue;
-      }
-      w.key(p.key);
-      if (const auto* s = std::get_if<std::string>(&p.value)) {
-        w.value(*s);
-      } else {
-        w.value(std::get<double>(p.value));
-      }
+  using Json = nlohmann::ordered_json;
+  std::vector<std::string> warnings;
+  Json d = Json::object();
+  d["program"] = meta.program_name;
+  d["program_version"] = meta.program_version;
+  d["command_line"] = meta.command_line;
+  d["start_time_utc"] = meta.start_time_utc;
+  d["random_seed"] = meta.random_seed ? Json(*meta.random_seed) : Json(nullptr);
+  d["period_s"] = meta.period_s;
+  d["robot"] = meta.robot;
+  d["tool"] = meta.tool;
+  d["controller_mode"] = meta.controller_mode;
+  Json parameters = Json::object();
+  for (const auto& p : meta.parameters) {
+    if (parameters.contains(p.key)) {  // JSON objects have one value per key: the first wins
+      warnings.push_back("duplicate parameter '" + p.key + "' dropped");
+      continue;
     }
-    w.end_object();
-    m.add("parameters", w.str());
+    parameters[p.key] = std::visit([](const auto& v) { return Json(v); }, p.value);
   }
-  {
-    JsonWriter w;
-    w.begin_object();
-    for (const auto& [code, text] : meta.fault_codes) w.key(std::to_string(code)).value(text);
-    w.end_object();
-    m.add("fault_codes", w.str());
+  d["parameters"] = std::move(parameters);
+  Json faults = Json::object();
+  for (const auto& [code, text] : meta.fault_codes) faults[std::to_string(code)] = text;
+  d["fault_codes"] = std::move(faults);
+  d["settings"] = meta.settings;
+  for (const auto& [key, value] : meta.extra) {
+    if (d.contains(key) || key == "meta_warnings") {
+      warnings.push_back("duplicate member '" + key + "' dropped");
+      continue;
+    }
+    d[key] = value;
   }
-  if (meta.settings_json.empty()) {
-    m.add("settings", "null");
-  } else {
-    m.add_fragment("settings", meta.settings_json);
-  }
-  for (const auto& [key, json] : meta.extra) m.add_fragment(key, json);
-  return m.finish() + "\n";
+  if (!warnings.empty()) d["meta_warnings"] = warnings;
+  return json_text(d) + "\n";
 }
 
 std::string iso8601_utc(std::chrono::system_clock::time_point t) {

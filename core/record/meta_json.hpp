@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,17 +30,17 @@ struct RunMeta {
   std::string controller_mode;                       // empty when no controller runs
   std::vector<Parameter> parameters;                 // experiment parameters, in order
   std::map<std::uint16_t, std::string> fault_codes;  // the CSV's `fault` column → text
-  // A complete JSON value (e.g. JsonWriter::str()) stored as "settings": gains, filters, …
-  std::string settings_json;
-  // Further top-level members: key → a complete JSON value as text, written as given.
-  std::vector<std::pair<std::string, std::string>> extra;
+  // Stored as "settings": gains, filters, … (null when there are none).
+  nlohmann::ordered_json settings;
+  // Further top-level members, after the ones above, in this order.
+  std::vector<std::pair<std::string, nlohmann::ordered_json>> extra;
 };
 
-// The document, one JSON object. The seed is an exact integer literal (a reader that keeps
-// numbers as doubles, JsonValue included, is exact up to 2^53). The document stays valid
-// whatever the caller passes: a settings or extra value that does not parse is stored as a
-// JSON string instead, an extra key already used and a repeated parameter key are dropped,
-// and each of these is listed in a "meta_warnings" array.
+// The document, one JSON object on one line (util/json.hpp: json_text), its members in the order
+// above, then `extra`, then "meta_warnings" when there are any. The seed is an exact integer
+// literal (a reader that keeps numbers as doubles is exact up to 2^53). An extra key already used
+// (or "meta_warnings") and a repeated parameter key are dropped, the first one kept, and each is
+// listed in a "meta_warnings" array.
 std::string meta_json(const RunMeta& meta);
 
 // "YYYY-MM-DDTHH:MM:SS.mmmZ".

@@ -7,8 +7,6 @@
 #include <utility>
 #include <vector>
 
-#include "util/json_writer.hpp"
-
 #if defined(__unix__) || defined(__APPLE__)
 #include <sys/stat.h>
 #include <unistd.h>
@@ -201,11 +199,11 @@ void Recorder::write_meta() {
   const std::string problem = error();
   RunMeta meta = meta_;
   // Ours first: meta_json keeps the first of a repeated key, and these counts are the truth.
-  std::vector<std::pair<std::string, std::string>> extra = {
-      {"samples", std::to_string(samples_written())},
-      {"drops", std::to_string(drops())},
-      {"bytes", std::to_string(bytes_written())},
-      {"record_error", problem.empty() ? std::string("null") : JsonWriter::quote(problem)},
+  std::vector<std::pair<std::string, nlohmann::ordered_json>> extra = {
+      {"samples", samples_written()},
+      {"drops", drops()},
+      {"bytes", bytes_written()},
+      {"record_error", problem.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(problem)},
   };
   extra.insert(extra.end(), meta.extra.begin(), meta.extra.end());
   meta.extra = std::move(extra);

@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -28,7 +29,7 @@
 #include "safety_panel.hpp"
 #include "settings_editor.hpp"
 #include "stop_banner.hpp"
-#include "util/json_value.hpp"
+#include "util/json.hpp"
 
 using namespace capek;
 using namespace capek::console;
@@ -329,14 +330,24 @@ class ConsoleTest : public QObject {
     QVERIFY2(plans.first().contains(QStringLiteral("joint-step")), qPrintable(plans.first()));
     QVERIFY(c.facade->history().size() > samples_before + 100);  // the plots kept receiving samples
     QVERIFY2(ex->summary().startsWith(QStringLiteral("Completed.")), qPrintable(ex->summary()));
-    QVERIFY2(ex->summary().contains(QStringLiteral("P1")), qPrintable(ex->summary()));  // per-pose metrics
+    // The runner's metrics flattened, in the procedure's order, labelled by pose, 4 significant digits.
+    const QStringList lines = ex->summary().split(QLatin1Char('\n'));
+    QVERIFY2(lines.size() <= 2 + 14, qPrintable(ex->summary()));
+    QCOMPARE(lines.value(2), QStringLiteral("joint: 1"));
+    QCOMPARE(lines.value(3), QStringLiteral("step_rad: 0.017"));
+    const int rise_at = lines.indexOf(QRegularExpression(QStringLiteral("poses\\.P1\\.rise_time_s: .+")));
+    QVERIFY2(rise_at > 3, qPrintable(ex->summary()));
+    const double rise = lines.value(rise_at).section(QStringLiteral(": "), 1).toDouble();
+    QVERIFY2(rise > 0 && rise < 1, qPrintable(lines.value(rise_at)));
     const QDir out(ex->lastOutputDir());
     for (const char* f : {"summary.json", "samples.csv", "meta.json", "report.md"})
       QVERIFY2(out.exists(QString::fromLatin1(f)), f);
     QFile summary(out.filePath(QStringLiteral("summary.json")));
     QVERIFY(summary.open(QIODevice::ReadOnly));
-    const auto doc = JsonValue::parse(summary.readAll().toStdString());
-    QVERIFY(doc && (*doc)["completed"].is_bool() && (*doc)["completed"].as_bool());
+    std::string why;
+    const auto doc = parse_json(summary.readAll().toStdString(), "summary.json", &why);
+    QVERIFY2(doc && doc->is_object(), why.c_str());
+    QCOMPARE(doc->value("completed", nlohmann::ordered_json()), nlohmann::ordered_json(true));
     wait_controller_time(*c.facade, 0.2);
     QVERIFY(!c.facade->stopped());  // not stopped: motion is still allowed
     QVERIFY(!c.facade->experiment_busy());
@@ -394,9 +405,11 @@ class ConsoleTest : public QObject {
     const QDir out(ex->lastOutputDir());
     QFile summary(out.filePath(QStringLiteral("summary.json")));
     QVERIFY(summary.open(QIODevice::ReadOnly));
-    const auto doc = JsonValue::parse(summary.readAll().toStdString());
-    QVERIFY(doc && (*doc)["aborted"].is_bool() && (*doc)["aborted"].as_bool());
-    QVERIFY((*doc)["abort_reason"].is_string());
+    std::string why;
+    const auto doc = parse_json(summary.readAll().toStdString(), "summary.json", &why);
+    QVERIFY2(doc && doc->is_object(), why.c_str());
+    QCOMPARE(doc->value("aborted", nlohmann::ordered_json()), nlohmann::ordered_json(true));
+    QVERIFY(doc->value("abort_reason", nlohmann::ordered_json()).is_string());
     QVERIFY(out.exists(QStringLiteral("samples.csv")));
     QVERIFY(out.exists(QStringLiteral("report.md")));
     // The abort is a stop: latched until Acknowledge.

@@ -16,7 +16,7 @@
 #include "record/csv_sample_writer.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
-#include "util/json_value.hpp"
+#include "util/json.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
@@ -24,7 +24,8 @@ namespace {
 
 struct Run {
   ExperimentOutcome outcome;
-  JsonValue summary;
+  nlohmann::ordered_json summary;  // summary.json as read back
+  std::string summary_text;        // experiment_summary() of the outcome, as text
   std::string dir;
   std::unique_ptr<SimulatedCell> cell;
   ~Run() { std::filesystem::remove_all(dir); }
@@ -56,13 +57,18 @@ std::unique_ptr<Run> run(const std::string& name, const std::vector<std::string>
   if (!hooks.confirm) hooks.confirm = [](const std::string&) { return true; };
   r->outcome = run_experiment(*procedure, *params, link, r->cell.get(), RobotDescription::builtin(),
                               ControllerSettings{}, experiment_tool(cs.tool), r->dir, RunMeta{}, hooks);
-  if (const auto text = read_text_file(r->dir + "/summary.json"))
-    if (auto v = JsonValue::parse(*text)) r->summary = std::move(*v);
+  if (!r->outcome.refused) r->summary_text = json_text(experiment_summary(*procedure, *params, r->outcome)) + "\n";
+  if (const auto text = read_text_file(r->dir + "/summary.json")) {
+    std::string why;
+    auto v = parse_json(*text, r->dir + "/summary.json", &why);
+    EXPECT_TRUE(v) << why;
+    if (v) r->summary = std::move(*v);
+  }
   return r;
 }
 
-double num(const JsonValue& v) {
-  return v.is_number() ? v.as_number() : NAN;
+double num(const nlohmann::ordered_json& v) {
+  return v.is_number() ? v.get<double>() : NAN;
 }
 
 // Every run's output: a CSV in the sample format with the controller columns, meta.json naming
@@ -72,15 +78,20 @@ void expect_valid_output(const Run& r, bool completed) {
   ASSERT_TRUE(t.ok()) << t.error;
   EXPECT_EQ(t.names, CsvSampleWriter::header(true));
   EXPECT_GT(t.row_count, 10u);
-  EXPECT_EQ(static_cast<double>(t.row_count), num(r.summary["samples"]));
-  const auto meta = JsonValue::parse(read_text_file(r.dir + "/meta.json").value_or(""));
-  ASSERT_TRUE(meta.has_value());
-  EXPECT_EQ((*meta)["experiment"].as_string(), r.summary["experiment"].as_string());
-  EXPECT_GT((*meta)["parameters"].size(), 0u);
+  EXPECT_EQ(static_cast<double>(t.row_count), num(r.summary.at("samples")));
+  std::string why;
+  const auto meta = parse_json(read_text_file(r.dir + "/meta.json").value_or(""), "meta.json", &why);
+  ASSERT_TRUE(meta.has_value()) << why;
+  EXPECT_EQ(meta->at("experiment").get<std::string>(), r.summary.at("experiment").get<std::string>());
+  EXPECT_GT(meta->at("parameters").size(), 0u);
   ASSERT_TRUE(r.summary.is_object());
-  EXPECT_EQ(r.summary["completed"].as_bool(), completed);
-  EXPECT_EQ(r.summary["aborted"].as_bool(), !completed);
-  EXPECT_EQ(num(r.summary["drops"]), 0);
+  EXPECT_EQ(r.summary.at("completed").get<bool>(), completed);
+  EXPECT_EQ(r.summary.at("aborted").get<bool>(), !completed);
+  EXPECT_EQ(num(r.summary.at("drops")), 0);
+  // The outcome carries the metrics summary.json holds (the same text: NaN is null in both).
+  ASSERT_TRUE(r.outcome.metrics.is_object());
+  EXPECT_EQ(json_text(r.outcome.metrics), json_text(r.summary.at("metrics")));
+  EXPECT_EQ(r.summary_text, read_text_file(r.dir + "/summary.json").value_or("")) << "the summary as data is the file";
   const std::string report = read_text_file(r.dir + "/report.md").value_or("");
   EXPECT_NE(report.find("| metric | this run | thesis |"), std::string::npos);
   EXPECT_EQ(report.find("ABORTED") != std::string::npos, !completed);
@@ -105,14 +116,15 @@ TEST(Experiments, JacobianCheckMeasuresTheDeflectionErrorPerStep) {
   auto r = run("jacobian-check", {"axes=x,z", "deflections_m=0.005,0.04", "hold_s=2.5"});
   ASSERT_TRUE(r->outcome.completed) << r->outcome.reason;
   expect_valid_output(*r, true);
-  const JsonValue& levels = r->summary["metrics"]["levels"];
+  const nlohmann::ordered_json& levels = r->summary.at("metrics").at("levels");
   ASSERT_EQ(levels.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
-    const double xd = num(levels[i]["xd_m"]), e = num(levels[i]["error_m"]);
-    std::printf("jacobian-check %s |x_d| %.3f m: error %.2f mm\n", levels[i]["axis"].as_string().c_str(), xd, 1e3 * e);
+    const double xd = num(levels.at(i).at("xd_m")), e = num(levels.at(i).at("error_m"));
+    std::printf("jacobian-check %s |x_d| %.3f m: error %.2f mm\n", levels.at(i).at("axis").get<std::string>().c_str(),
+                xd, 1e3 * e);
     EXPECT_LT(e, 0.1 * std::abs(xd) + 0.001);
   }
-  EXPECT_GT(num(levels[1]["error_m"]), num(levels[0]["error_m"]));  // x: 40 mm worse than 5 mm
+  EXPECT_GT(num(levels.at(1).at("error_m")), num(levels.at(0).at("error_m")));  // x: 40 mm worse than 5 mm
 }
 
 // 9.2: with no tool, τ_ext is not zero — offsets at rest from the controller model's error.
@@ -120,18 +132,18 @@ TEST(Experiments, TorqueModelErrorSeesTheModelsOffsetsAtRestAndNoiseInMotion) {
   auto r = run("torque-model-error", {"rest_s=1", "velocity_fraction=0.2"});
   ASSERT_TRUE(r->outcome.completed) << r->outcome.reason;
   expect_valid_output(*r, true);
-  const JsonValue& m = r->summary["metrics"];
-  EXPECT_EQ(num(m["rests"]), 3);
-  EXPECT_EQ(num(m["moves"]), 2);
-  ASSERT_EQ(m["joints"].size(), 7u);
+  const nlohmann::ordered_json& m = r->summary.at("metrics");
+  EXPECT_EQ(num(m.at("rests")), 3);
+  EXPECT_EQ(num(m.at("moves")), 2);
+  ASSERT_EQ(m.at("joints").size(), 7u);
   double largest_offset = 0;
   for (std::size_t j = 0; j < 7; ++j) {
-    const JsonValue& jj = m["joints"][j];
-    EXPECT_GT(num(jj["rest_std_nm"]), 0) << j;
-    EXPECT_GT(num(jj["motion_std_nm"]), 0) << j;
-    EXPECT_EQ(jj["rest_pose_means_nm"].size(), 3u);
-    EXPECT_EQ(jj["peaks"].size(), 2u) << j;
-    largest_offset = std::max(largest_offset, std::abs(num(jj["rest_mean_nm"])));
+    const nlohmann::ordered_json& jj = m.at("joints").at(j);
+    EXPECT_GT(num(jj.at("rest_std_nm")), 0) << j;
+    EXPECT_GT(num(jj.at("motion_std_nm")), 0) << j;
+    EXPECT_EQ(jj.at("rest_pose_means_nm").size(), 3u);
+    EXPECT_EQ(jj.at("peaks").size(), 2u) << j;
+    largest_offset = std::max(largest_offset, std::abs(num(jj.at("rest_mean_nm"))));
   }
   EXPECT_GT(largest_offset, 0.05);  // N·m: the perturbed model of the cell
 }
@@ -141,21 +153,22 @@ TEST(Experiments, JointStepOrderAboveTwoAndPoseDependent) {
   auto r = run("joint-step", {"record_s=1.2"});
   ASSERT_TRUE(r->outcome.completed) << r->outcome.reason;
   expect_valid_output(*r, true);
-  const JsonValue& m = r->summary["metrics"];
-  ASSERT_EQ(m["poses"].size(), 2u);
+  const nlohmann::ordered_json& m = r->summary.at("metrics");
+  ASSERT_EQ(m.at("poses").size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
-    const JsonValue& p = m["poses"][i];
+    const nlohmann::ordered_json& p = m.at("poses").at(i);
     std::printf("joint-step %s: rise %.3f s, settling %.3f s, overshoot %.1f %%, %.1f Hz, order %g\n",
-                p["pose"].as_string().c_str(), num(p["rise_time_s"]), num(p["settling_time_s"]),
-                100 * num(p["overshoot"]), num(p["oscillation_frequency_hz"]), num(p["model_order"]));
-    EXPECT_GT(num(p["model_order"]), 2);
-    EXPECT_NEAR(num(p["final_value_rad"]), 0.017, 2e-4);
-    EXPECT_GT(num(p["rise_time_s"]), 0);
-    EXPECT_LT(num(p["overshoot"]), 0.05);
+                p.at("pose").get<std::string>().c_str(), num(p.at("rise_time_s")), num(p.at("settling_time_s")),
+                100 * num(p.at("overshoot")), num(p.at("oscillation_frequency_hz")), num(p.at("model_order")));
+    EXPECT_GT(num(p.at("model_order")), 2);
+    EXPECT_NEAR(num(p.at("final_value_rad")), 0.017, 2e-4);
+    EXPECT_GT(num(p.at("rise_time_s")), 0);
+    EXPECT_LT(num(p.at("overshoot")), 0.05);
   }
-  EXPECT_GT(num(m["pose_difference_rad"]), 0.017 * 0.002);
+  EXPECT_GT(num(m.at("pose_difference_rad")), 0.017 * 0.002);
   // The loaded pose rings harder.
-  EXPECT_GT(num(m["poses"][1]["oscillation_amplitude_nm"]), num(m["poses"][0]["oscillation_amplitude_nm"]));
+  EXPECT_GT(num(m.at("poses").at(1).at("oscillation_amplitude_nm")),
+            num(m.at("poses").at(0).at("oscillation_amplitude_nm")));
 }
 
 // 9.4 side by side: thesis mode within ±20 % of the thesis's τ, robust mode faster on every axis.
@@ -163,12 +176,12 @@ TEST(Experiments, SimulatedForceThesisModeMatchesAndRobustIsFasterOnEveryAxis) {
   auto r = run("simulated-force", {"hold_s=4", "cases=thesis-1000,robust-1000,thesis-500,robust-500"});
   ASSERT_TRUE(r->outcome.completed) << r->outcome.reason;
   expect_valid_output(*r, true);
-  const JsonValue& cases = r->summary["metrics"]["cases"];
+  const nlohmann::ordered_json& cases = r->summary.at("metrics").at("cases");
   ASSERT_EQ(cases.size(), 12u);
   auto tau = [&](const std::string& name, const std::string& axis, std::size_t step) {
     for (std::size_t i = 0; i < cases.size(); ++i)
-      if (cases[i]["case"].as_string() == name && cases[i]["axis"].as_string() == axis)
-        return num(cases[i]["steps"][step]["time_constant_s"]);
+      if (cases.at(i).at("case").get<std::string>() == name && cases.at(i).at("axis").get<std::string>() == axis)
+        return num(cases.at(i).at("steps").at(step).at("time_constant_s"));
     return std::numeric_limits<double>::quiet_NaN();
   };
   const double thesis[3] = {0.66, 0.27, 0.66};
@@ -192,14 +205,15 @@ TEST(Experiments, RealForceFollowsTheScriptedPushes) {
   auto r = run("real-force", {"push_s=2", "release_s=1"});
   ASSERT_TRUE(r->outcome.completed) << r->outcome.reason;
   expect_valid_output(*r, true);
-  const JsonValue& pushes = r->summary["metrics"]["pushes"];
+  const nlohmann::ordered_json& pushes = r->summary.at("metrics").at("pushes");
   ASSERT_EQ(pushes.size(), 6u);
   for (std::size_t i = 0; i < 6; ++i) {
-    const JsonValue& p = pushes[i];
+    const nlohmann::ordered_json& p = pushes.at(i);
     const double sign = i % 2 == 0 ? 1 : -1;
-    EXPECT_NEAR(num(p["force_n"]), sign * 15, 1.0) << p["direction"].as_string();
-    EXPECT_NEAR(num(p["computed_deflection_m"]), sign * 0.015, 0.0015) << p["direction"].as_string();
-    EXPECT_NEAR(num(p["measured_deflection_m"]), num(p["computed_deflection_m"]), 0.002) << p["direction"].as_string();
+    EXPECT_NEAR(num(p.at("force_n")), sign * 15, 1.0) << p.at("direction").get<std::string>();
+    EXPECT_NEAR(num(p.at("computed_deflection_m")), sign * 0.015, 0.0015) << p.at("direction").get<std::string>();
+    EXPECT_NEAR(num(p.at("measured_deflection_m")), num(p.at("computed_deflection_m")), 0.002)
+        << p.at("direction").get<std::string>();
   }
 }
 
@@ -208,13 +222,13 @@ TEST(Experiments, BrushNoiseAt24_6HzShiftsTheOffsetThenTouchesTheShoe) {
   auto r = run("brush-noise", {"on_s=2", "off_s=6", "after_s=0.5", "contact_s=1.5"});
   ASSERT_TRUE(r->outcome.completed) << r->outcome.reason;
   expect_valid_output(*r, true);
-  const JsonValue& m = r->summary["metrics"];
-  std::printf("brush-noise: %.2f Hz, x shift %.3f N, contact force %.2f N\n", num(m["noise_frequency_hz"]),
-              num(m["axes"][0]["offset_shift_n"]), num(m["contact"]["contact_force_mean_n"]));
-  EXPECT_NEAR(num(m["noise_frequency_hz"]), 24.6, 0.3);
-  EXPECT_GT(std::abs(num(m["axes"][0]["offset_shift_n"])), 0.15);
-  EXPECT_GT(num(m["axes"][0]["noise_amplitude_n"]), 0.5);
-  EXPECT_GT(num(m["contact"]["contact_force_mean_n"]), 1.0);  // the brush is on the shoe
+  const nlohmann::ordered_json& m = r->summary.at("metrics");
+  std::printf("brush-noise: %.2f Hz, x shift %.3f N, contact force %.2f N\n", num(m.at("noise_frequency_hz")),
+              num(m.at("axes").at(0).at("offset_shift_n")), num(m.at("contact").at("contact_force_mean_n")));
+  EXPECT_NEAR(num(m.at("noise_frequency_hz")), 24.6, 0.3);
+  EXPECT_GT(std::abs(num(m.at("axes").at(0).at("offset_shift_n"))), 0.15);
+  EXPECT_GT(num(m.at("axes").at(0).at("noise_amplitude_n")), 0.5);
+  EXPECT_GT(num(m.at("contact").at("contact_force_mean_n")), 1.0);  // the brush is on the shoe
 }
 
 // Every procedure's plan matches its run (its recorded length within 10 %), and the progress it
@@ -241,7 +255,7 @@ TEST(Experiments, ProgressClimbsToOneAndThePlanMatchesTheRun) {
     const auto procedure = make_procedure(name);
     const auto params = experiment_params(*procedure, overrides, nullptr);
     const double planned = procedure->planned_s(*params, RobotDescription::builtin());
-    const double recorded = num(r->summary["samples"]) * ControllerSettings{}.period_s;
+    const double recorded = num(r->summary.at("samples")) * ControllerSettings{}.period_s;
     std::printf("%s: planned %.2f s, recorded %.2f s, last fraction before 1: %.3f\n", name.c_str(), planned, recorded,
                 fractions[fractions.size() - 2]);
     EXPECT_NEAR(recorded / planned, 1.0, 0.1) << name;
@@ -268,9 +282,9 @@ TEST(Experiments, AnAbortedRunHoldsAndLeavesAValidMarkedOutput) {
   EXPECT_TRUE(r->outcome.aborted);
   EXPECT_NE(r->outcome.reason.find("aborted"), std::string::npos) << r->outcome.reason;
   expect_valid_output(*r, false);
-  EXPECT_NE(r->summary["abort_reason"].as_string().find("aborted"), std::string::npos);
+  EXPECT_NE(r->summary.at("abort_reason").get<std::string>().find("aborted"), std::string::npos);
   // What was recorded is kept: about the 2.5 s plus the hold after the stop.
-  EXPECT_NEAR(num(r->summary["samples"]), 261, 5);
+  EXPECT_NEAR(num(r->summary.at("samples")), 261, 5);
   // The robot holds: the last recorded cycles do not move.
   const CsvTable t = read_csv_file(r->dir + "/samples.csv");
   ASSERT_TRUE(t.ok());
@@ -291,6 +305,7 @@ TEST(Experiments, RefusesWhileAStopIsLatchedOrWithoutConfirmation) {
   });
   EXPECT_TRUE(r->outcome.refused);
   EXPECT_NE(r->outcome.reason.find("stop is latched"), std::string::npos) << r->outcome.reason;
+  EXPECT_TRUE(r->outcome.metrics.is_null());  // nothing measured
   EXPECT_FALSE(std::filesystem::exists(r->dir));
   ExperimentHooks latched;
   latched.latched_stop = [] { return std::string("software stop"); };

@@ -18,7 +18,7 @@
 #include "record/csv_sample_writer.hpp"
 #include "record/meta_json.hpp"
 #include "record/sample.hpp"
-#include "util/json_value.hpp"
+#include "util/json.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
@@ -520,56 +520,74 @@ RunMeta example_meta() {
   m.controller_mode = "cartesian_compliance";
   m.parameters = {{"stiffness_n_per_m", 500.0}, {"axis", std::string("z")}, {"repeats", 3.0}};
   m.fault_codes = {{0, "none"}, {3, "joint limit"}, {12, "estop"}};
-  m.settings_json = R"({"gains":{"kp":[1,2,3]},"filter_hz":20})";
-  m.extra = {{"experiment", R"({"name":"step","id":7})"}};
+  m.settings = {{"gains", {{"kp", {1, 2, 3}}}}, {"filter_hz", 20}};
+  m.extra = {{"experiment", {{"name", "step"}, {"id", 7}}}};
   return m;
 }
 
 TEST(MetaJson, ParsesAndHoldsEveryField) {
   const std::string text = meta_json(example_meta());
   std::string why;
-  const auto doc = JsonValue::parse(text, &why);
+  const auto doc = parse_json(text, "meta.json", &why);
   ASSERT_TRUE(doc) << why << "\n" << text;
-  const JsonValue& d = *doc;
-  EXPECT_EQ(d["program"].as_string(), "capek");
-  EXPECT_EQ(d["program_version"].as_string(), "0.1.0");
-  ASSERT_EQ(d["command_line"].size(), 6u);
-  EXPECT_EQ(d["command_line"][5].as_string(), "a \"b\".csv");
-  EXPECT_EQ(d["start_time_utc"].as_string(), "2023-11-14T22:13:20.123Z");
-  EXPECT_TRUE(d["random_seed"].is_number());
+  const nlohmann::ordered_json& d = *doc;
+  EXPECT_EQ(d.at("program"), "capek");
+  EXPECT_EQ(d.at("program_version"), "0.1.0");
+  ASSERT_EQ(d.at("command_line").size(), 6u);
+  EXPECT_EQ(d.at("command_line").at(5), "a \"b\".csv");
+  EXPECT_EQ(d.at("start_time_utc"), "2023-11-14T22:13:20.123Z");
+  EXPECT_TRUE(d.at("random_seed").is_number_unsigned());
+  EXPECT_EQ(d.at("random_seed").get<std::uint64_t>(), 18446744073709551615ull);
   EXPECT_NE(text.find("\"random_seed\":18446744073709551615"), std::string::npos) << "the seed is exact in the text";
-  EXPECT_EQ(d["period_s"].as_number(), 1e-3);
-  EXPECT_EQ(d["robot"].as_string(), "iiwa7");
-  EXPECT_EQ(d["tool"].as_string(), "brush");
-  EXPECT_EQ(d["controller_mode"].as_string(), "cartesian_compliance");
-  EXPECT_EQ(d["parameters"]["stiffness_n_per_m"].as_number(), 500.0);
-  EXPECT_EQ(d["parameters"]["axis"].as_string(), "z");
-  EXPECT_EQ(d["parameters"]["repeats"].as_number(), 3.0);
-  EXPECT_EQ(d["fault_codes"]["0"].as_string(), "none");
-  EXPECT_EQ(d["fault_codes"]["3"].as_string(), "joint limit");
-  EXPECT_EQ(d["fault_codes"]["12"].as_string(), "estop");
-  EXPECT_EQ(d["settings"]["gains"]["kp"][2].as_number(), 3.0);
-  EXPECT_EQ(d["settings"]["filter_hz"].as_number(), 20.0);
-  EXPECT_EQ(d["experiment"]["name"].as_string(), "step");
-  EXPECT_EQ(d.find("meta_warnings"), nullptr);
+  EXPECT_EQ(d.at("period_s").get<double>(), 1e-3);
+  EXPECT_EQ(d.at("robot"), "iiwa7");
+  EXPECT_EQ(d.at("tool"), "brush");
+  EXPECT_EQ(d.at("controller_mode"), "cartesian_compliance");
+  EXPECT_EQ(d.at("parameters").at("stiffness_n_per_m").get<double>(), 500.0);
+  EXPECT_EQ(d.at("parameters").at("axis"), "z");
+  EXPECT_EQ(d.at("parameters").at("repeats").get<double>(), 3.0);
+  EXPECT_EQ(d.at("fault_codes").at("0"), "none");
+  EXPECT_EQ(d.at("fault_codes").at("3"), "joint limit");
+  EXPECT_EQ(d.at("fault_codes").at("12"), "estop");
+  EXPECT_EQ(d.at("settings").at("gains").at("kp").at(2).get<double>(), 3.0);
+  EXPECT_EQ(d.at("settings").at("filter_hz").get<double>(), 20.0);
+  EXPECT_EQ(d.at("experiment").at("name"), "step");
+  EXPECT_FALSE(d.contains("meta_warnings"));
+  // The members in the order sample-format.md lists them, the caller's extras last; the
+  // parameters in the experiment's order.
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : d.items()) keys.push_back(k);
+  const std::vector<std::string> expected = {
+      "program", "program_version", "command_line", "start_time_utc", "random_seed", "period_s",  "robot",
+      "tool",    "controller_mode", "parameters",   "fault_codes",    "settings",    "experiment"};
+  EXPECT_EQ(keys, expected);
+  EXPECT_EQ(d.at("parameters").begin().key(), "stiffness_n_per_m");
+  EXPECT_EQ(text.find('\n'), text.size() - 1) << "one line";
 }
 
-TEST(MetaJson, BadFragmentsKeepTheDocumentValid) {
+TEST(MetaJson, RepeatedKeysAreDroppedAndListedAndNonFiniteIsNull) {
   RunMeta m = example_meta();
   m.random_seed.reset();
-  m.settings_json = "{\"kp\": ";  // cut short
-  m.extra.push_back({"robot", "\"shadowed\""});
+  m.period_s = std::numeric_limits<double>::quiet_NaN();
+  m.settings = nullptr;
+  m.extra.push_back({"robot", "shadowed"});
+  m.extra.push_back({"meta_warnings", "the caller's"});
   m.parameters.push_back({"axis", std::string("x")});
   const std::string text = meta_json(m);
-  const auto doc = JsonValue::parse(text);
-  ASSERT_TRUE(doc) << text;
-  EXPECT_TRUE((*doc)["random_seed"].is_null());
-  EXPECT_EQ((*doc)["settings"].as_string(), "{\"kp\": ");
-  EXPECT_EQ((*doc)["robot"].as_string(), "iiwa7");
-  EXPECT_EQ((*doc)["parameters"]["axis"].as_string(), "z");
-  EXPECT_EQ((*doc)["meta_warnings"].size(), 3u) << text;
+  std::string why;
+  const auto doc = parse_json(text, "meta.json", &why);
+  ASSERT_TRUE(doc) << why << "\n" << text;
+  EXPECT_TRUE(doc->at("random_seed").is_null());
+  EXPECT_TRUE(doc->at("period_s").is_null());  // JSON has no NaN: null, "no value"
+  EXPECT_TRUE(doc->at("settings").is_null());
+  EXPECT_EQ(doc->at("robot"), "iiwa7");  // the first kept
+  EXPECT_EQ(doc->at("parameters").at("axis"), "z");
+  ASSERT_EQ(doc->at("meta_warnings").size(), 3u) << text;
+  EXPECT_EQ(doc->at("meta_warnings").at(0), "duplicate parameter 'axis' dropped");
+  EXPECT_EQ(doc->at("meta_warnings").at(1), "duplicate member 'robot' dropped");
+  EXPECT_EQ(doc->at("meta_warnings").at(2), "duplicate member 'meta_warnings' dropped");
   EXPECT_EQ(meta_json(RunMeta{}).back(), '\n');
-  EXPECT_TRUE(JsonValue::parse(meta_json(RunMeta{})));
+  EXPECT_TRUE(parse_json(meta_json(RunMeta{}), "empty meta"));
 }
 
 TEST(MetaJson, Iso8601Utc) {

@@ -17,7 +17,7 @@
 #include "record/recorder.hpp"
 #include "record/sample.hpp"
 #include "record/spsc_ring.hpp"
-#include "util/json_value.hpp"
+#include "util/json.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
@@ -362,11 +362,12 @@ TEST(Recorder, DiskFullIsReportedAndPushKeepsReturning) {
 
   const auto meta_text = read_text_file(dir.file("meta.json"));
   ASSERT_TRUE(meta_text);
-  const auto meta = JsonValue::parse(*meta_text);
-  ASSERT_TRUE(meta);
-  ASSERT_TRUE((*meta)["record_error"].is_string());
-  EXPECT_EQ((*meta)["record_error"].as_string(), recorder.error());
-  EXPECT_EQ((*meta)["drops"].as_number(), static_cast<double>(pushes));
+  std::string why;
+  const auto meta = parse_json(*meta_text, "meta.json", &why);
+  ASSERT_TRUE(meta) << why;
+  ASSERT_TRUE(meta->at("record_error").is_string());
+  EXPECT_EQ(meta->at("record_error"), recorder.error());
+  EXPECT_EQ(meta->at("drops").get<std::uint64_t>(), pushes);
 }
 
 TEST(Recorder, StartFailsWhenTheDirectoryCannotBeCreated) {
@@ -387,7 +388,7 @@ TEST(Recorder, MetaJsonWrittenOnStopWithCounts) {
   RunMeta meta;
   meta.program_version = "9.9.9-test";
   meta.period_s = 0.001;
-  meta.extra = {{"custom", "{\"a\":1}"}, {"samples", "\"the caller's, overridden\""}};
+  meta.extra = {{"custom", {{"a", 1}}}, {"samples", "the caller's, overridden"}};
   Recorder recorder;
   std::string error;
   ASSERT_TRUE(recorder.start(dir.str(), true, meta, &error)) << error;
@@ -403,20 +404,21 @@ TEST(Recorder, MetaJsonWrittenOnStopWithCounts) {
   const auto text = read_text_file(dir.file("meta.json"));
   ASSERT_TRUE(text);
   std::string why;
-  const auto doc = JsonValue::parse(*text, &why);
+  const auto doc = parse_json(*text, "meta.json", &why);
   ASSERT_TRUE(doc) << why;
-  const JsonValue& m = *doc;
-  ASSERT_TRUE(m["samples"].is_number()) << *text;
-  EXPECT_EQ(m["samples"].as_number(), 10.0);
-  ASSERT_TRUE(m["drops"].is_number());
-  EXPECT_EQ(m["drops"].as_number(), 0.0);
-  ASSERT_TRUE(m["bytes"].is_number());
-  EXPECT_EQ(m["bytes"].as_number(), static_cast<double>(fs::file_size(dir.file("samples.csv"))));
-  EXPECT_TRUE(m["record_error"].is_null());
-  EXPECT_EQ(m["program_version"].as_string(), "9.9.9-test");
-  EXPECT_FALSE(m["start_time_utc"].as_string().empty());  // filled in by start()
-  EXPECT_EQ(m["custom"]["a"].as_number(), 1.0);
-  EXPECT_TRUE(m["meta_warnings"].is_array());  // the caller's "samples" was dropped, and said so
+  const nlohmann::ordered_json& m = *doc;
+  ASSERT_TRUE(m.at("samples").is_number_unsigned()) << *text;
+  EXPECT_EQ(m.at("samples").get<std::uint64_t>(), 10u);
+  ASSERT_TRUE(m.at("drops").is_number_unsigned());
+  EXPECT_EQ(m.at("drops").get<std::uint64_t>(), 0u);
+  ASSERT_TRUE(m.at("bytes").is_number_unsigned());
+  EXPECT_EQ(m.at("bytes").get<std::uint64_t>(), fs::file_size(dir.file("samples.csv")));
+  EXPECT_TRUE(m.at("record_error").is_null());
+  EXPECT_EQ(m.at("program_version"), "9.9.9-test");
+  EXPECT_FALSE(m.at("start_time_utc").get<std::string>().empty());  // filled in by start()
+  EXPECT_EQ(m.at("custom").at("a").get<double>(), 1.0);
+  // The caller's "samples" was dropped, and said so.
+  EXPECT_EQ(m.at("meta_warnings"), nlohmann::ordered_json::array({"duplicate member 'samples' dropped"}));
 
   const auto csv = read_text_file(dir.file("samples.csv"));
   ASSERT_TRUE(csv);
