@@ -46,13 +46,6 @@ inline void keep(T& value) {
   benchmark::DoNotOptimize(value);
 }
 
-// v with `decimals` decimals, for JSON that reads cleanly: dividing by the power of ten (rather
-// than multiplying by 0.1) gives the double nearest the decimal, which prints as such.
-inline double round_to(double v, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  return std::round(v * scale) / scale;
-}
-
 // Position error [m] and rotation angle [rad] between two poses. The angle is atan2 of the
 // skew and symmetric parts, accurate near 0 (where acos of the trace is not) and near π.
 struct PoseError {

@@ -27,7 +27,7 @@
 #include "fri/realtime.hpp"
 #include "fri/simulated_controller.hpp"
 #include "loop/control_loop.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace capek::bench {
 namespace {
@@ -253,42 +253,39 @@ int run_fri(const std::vector<std::string>& args) {
   const double load_after = load_average();
 
   if (json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("latency_us_p50").value(p50);
-    w.key("latency_us_p999").value(p999);
-    w.key("missed").value(static_cast<long long>(sum.missed));
-    w.key("controller_overruns").value(static_cast<long long>(sum.overruns));
-    w.key("late_commands").value(static_cast<long long>(st.late_commands));
-    w.key("replies").value(static_cast<long long>(st.answered));
-    w.key("messages").value(static_cast<long long>(sum.messages));
-    w.key("received").value(static_cast<long long>(st.received));
-    w.key("dropped").value(static_cast<long long>(st.dropped_foreign + st.dropped_malformed));
-    w.key("period_ms").value(period_ms);
-    w.key("fri").value(fri::to_string(version));
-    w.key("realtime").value(loop_realtime.load());
-    w.key("keeper_realtime").value(st.realtime);
-    w.key("pin").value(sched.pin);
-    w.key("busy_poll_us").value(sched.busy_poll_us);
-    w.key("mlockall").value(locked);
-    w.key("loop_cycle_us_p50").value(st.cycle.percentile_us(0.5));
-    w.key("loop_cycle_us_p999").value(st.cycle.percentile_us(0.999));
-    w.key("answered_on_receiving_thread").value(static_cast<long long>(st.answered_on_receiving_thread));
-    w.key("load_before").value(load_before);
-    w.key("load_after").value(load_after);
-    w.key("commanding_reached").value(active.load());
-    w.key("loop_cycles").value(static_cast<long long>(cycles));
-    w.key("link_losses").value(static_cast<long long>(losses));
-    w.key("link_lost").value(link_lost);
-    w.key("baseline_latency_us_p50").value(base.p50);
-    w.key("baseline_latency_us_p999").value(base.p999);
-    w.key("baseline_missed").value(static_cast<long long>(base.missed));
-    w.key("baseline_controller_overruns").value(static_cast<long long>(base.overruns));
-    w.key("baseline_seconds").value(base.seconds);
-    w.key("ratio_p50_to_baseline").value(round_to(p50 / std::max(base.p50, 1.0), 2));
-    w.key("ratio_p999_to_baseline").value(round_to(p999 / std::max(base.p999, 1.0), 2));
-    w.end_object();
-    std::printf("%s\n", w.str().c_str());
+    const nlohmann::ordered_json out = {{"latency_us_p50", p50},
+                                        {"latency_us_p999", p999},
+                                        {"missed", sum.missed},
+                                        {"controller_overruns", sum.overruns},
+                                        {"late_commands", st.late_commands},
+                                        {"replies", st.answered},
+                                        {"messages", sum.messages},
+                                        {"received", st.received},
+                                        {"dropped", st.dropped_foreign + st.dropped_malformed},
+                                        {"period_ms", period_ms},
+                                        {"fri", fri::to_string(version)},
+                                        {"realtime", loop_realtime.load()},
+                                        {"keeper_realtime", st.realtime},
+                                        {"pin", sched.pin},
+                                        {"busy_poll_us", sched.busy_poll_us},
+                                        {"mlockall", locked},
+                                        {"loop_cycle_us_p50", st.cycle.percentile_us(0.5)},
+                                        {"loop_cycle_us_p999", st.cycle.percentile_us(0.999)},
+                                        {"answered_on_receiving_thread", st.answered_on_receiving_thread},
+                                        {"load_before", load_before},
+                                        {"load_after", load_after},
+                                        {"commanding_reached", active.load()},
+                                        {"loop_cycles", cycles},
+                                        {"link_losses", losses},
+                                        {"link_lost", link_lost},
+                                        {"baseline_latency_us_p50", base.p50},
+                                        {"baseline_latency_us_p999", base.p999},
+                                        {"baseline_missed", base.missed},
+                                        {"baseline_controller_overruns", base.overruns},
+                                        {"baseline_seconds", base.seconds},
+                                        {"ratio_p50_to_baseline", round_to(p50 / std::max(base.p50, 1.0), 2)},
+                                        {"ratio_p999_to_baseline", round_to(p999 / std::max(base.p999, 1.0), 2)}};
+    std::printf("%s\n", json_text(out).c_str());
     return 0;
   }
   std::printf("capek-bench fri: FRI %s on loopback, sendPeriod %d ms, %.0f s (%llu messages, %llu replies)%s%s%s\n",

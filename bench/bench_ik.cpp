@@ -16,7 +16,7 @@
 #include "kdl_chain.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "model/forward_kinematics.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace capek::bench {
 namespace {
@@ -155,16 +155,13 @@ int run_ik(const std::vector<std::string>& args) {
   const double ratio = kdl.ns_median / analytic_ns;
 
   if (json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("poses").value(poses);
-    w.key("analytic_ns_median").value(round_to(analytic_ns, 1));
-    w.key("kdl_ns_median").value(round_to(kdl.ns_median, 1));
-    w.key("ratio").value(round_to(ratio, 1));
-    w.key("analytic_success").value(analytic_rate);
-    w.key("kdl_success").value(kdl.success);
-    w.end_object();
-    std::printf("%s\n", w.str().c_str());
+    const nlohmann::ordered_json out = {{"poses", poses},
+                                        {"analytic_ns_median", round_to(analytic_ns, 1)},
+                                        {"kdl_ns_median", round_to(kdl.ns_median, 1)},
+                                        {"ratio", round_to(ratio, 1)},
+                                        {"analytic_success", analytic_rate},
+                                        {"kdl_success", kdl.success}};
+    std::printf("%s\n", json_text(out).c_str());
     return 0;
   }
   std::printf("capek-bench ik: %d reachable poses (seed %llu), analytic median of %d rounds, KDL median over poses\n",

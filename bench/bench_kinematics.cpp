@@ -14,7 +14,7 @@
 #include "kdl_chain.hpp"
 #include "model/forward_kinematics.hpp"
 #include "model/pseudo_inverse.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace capek::bench {
 namespace {
@@ -83,13 +83,10 @@ int run_kinematics(const std::vector<std::string>& args) {
   const double ratio = kdl_ns / capek_ns;
 
   if (json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("fk_jacobian_pinv_ns_median").value(round_to(capek_ns, 1));
-    w.key("kdl_fk_jacobian_ns_median").value(round_to(kdl_ns, 1));
-    w.key("ratio").value(round_to(ratio, 2));
-    w.end_object();
-    std::printf("%s\n", w.str().c_str());
+    const nlohmann::ordered_json out = {{"fk_jacobian_pinv_ns_median", round_to(capek_ns, 1)},
+                                        {"kdl_fk_jacobian_ns_median", round_to(kdl_ns, 1)},
+                                        {"ratio", round_to(ratio, 2)}};
+    std::printf("%s\n", json_text(out).c_str());
     return 0;
   }
   std::printf("capek-bench kinematics: %d random configurations (seed %llu), median of %d rounds\n", kConfigurations,

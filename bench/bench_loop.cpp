@@ -12,7 +12,7 @@
 #include "control/builtin_tools.hpp"
 #include "loop/control_loop.hpp"
 #include "sim/simulated_cell.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace capek::bench {
 namespace {
@@ -69,15 +69,12 @@ int run_loop(const std::vector<std::string>& args) {
   const double median_ns = percentile(robust, 0.5), p99_ns = percentile(robust, 0.99);
   const double thesis_ns = percentile(thesis, 0.5);
   if (json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("cycle_ns_median").value(round_to(median_ns, 0));
-    w.key("cycle_ns_p99").value(round_to(p99_ns, 0));
-    w.key("thesis_cycle_ns_median").value(round_to(thesis_ns, 0));
-    w.key("ratio_robust_to_thesis").value(round_to(median_ns / thesis_ns, 2));
-    w.key("cycles").value(static_cast<long long>(robust.size()));
-    w.end_object();
-    std::printf("%s\n", w.str().c_str());
+    const nlohmann::ordered_json out = {{"cycle_ns_median", round_to(median_ns, 0)},
+                                        {"cycle_ns_p99", round_to(p99_ns, 0)},
+                                        {"thesis_cycle_ns_median", round_to(thesis_ns, 0)},
+                                        {"ratio_robust_to_thesis", round_to(median_ns / thesis_ns, 2)},
+                                        {"cycles", robust.size()}};
+    std::printf("%s\n", json_text(out).c_str());
     return 0;
   }
   std::printf("capek-bench loop: %zu cycles on recorded states (P5, brush on)\n", robust.size());

@@ -12,7 +12,7 @@
 #include "sim/mjcf_builder.hpp"
 #include "sim/mujoco_model.hpp"
 #include "sim/simulated_cell.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace capek::bench {
 namespace {
@@ -76,16 +76,13 @@ int run_sim(const std::vector<std::string>& args) {
   const double steps_per_s = factor / settings.timestep_s;
   const double bare_steps = median(bare_rates);
   if (json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("realtime_factor").value(round_to(factor, 1));
-    w.key("cell_steps_per_s").value(round_to(steps_per_s, 0));
-    w.key("mujoco_bare_arm_steps_per_s").value(round_to(bare_steps, 0));
-    w.key("ratio_to_bare").value(round_to(steps_per_s / bare_steps, 3));
-    w.key("brush_contact_force_n").value(round_to(contact_force, 2));
-    w.key("timestep_s").value(settings.timestep_s);
-    w.end_object();
-    std::printf("%s\n", w.str().c_str());
+    const nlohmann::ordered_json out = {{"realtime_factor", round_to(factor, 1)},
+                                        {"cell_steps_per_s", round_to(steps_per_s, 0)},
+                                        {"mujoco_bare_arm_steps_per_s", round_to(bare_steps, 0)},
+                                        {"ratio_to_bare", round_to(steps_per_s / bare_steps, 3)},
+                                        {"brush_contact_force_n", round_to(contact_force, 2)},
+                                        {"timestep_s", settings.timestep_s}};
+    std::printf("%s\n", json_text(out).c_str());
     return 0;
   }
   std::printf("capek-bench sim: %g s simulated, brush on the shoe (%.1f N), median of %d rounds\n", seconds,

@@ -22,6 +22,7 @@
 #include "plot_panel.hpp"
 #include "sample_history.hpp"
 #include "settings_editor.hpp"
+#include "util/json.hpp"
 
 namespace {
 
@@ -225,12 +226,16 @@ int main(int argc, char** argv) {
       const Phase& g = phases[1];
       const double ratio = b.jitter_p99_us > 0 ? g.jitter_p99_us / b.jitter_p99_us : 0;
       if (p.isSet(QStringLiteral("json")))
-        std::printf(
-            "{\"cpu_percent\": %.1f, \"redraw_hz\": %.1f, \"loop_jitter_us_p99\": %.0f, \"cycles\": %zu, "
-            "\"channels\": %d, \"points\": %d, \"baseline_cpu_percent\": %.1f, \"baseline_loop_jitter_us_p99\": %.0f, "
-            "\"jitter_ratio_to_baseline\": %.2f}\n",
-            g.cpu_percent, g.redraw_hz, g.jitter_p99_us, g.cycles, window.plotPanel()->visibleChannels(), points,
-            b.cpu_percent, b.jitter_p99_us, ratio);
+        std::printf("%s\n", capek::json_text({{"cpu_percent", capek::round_to(g.cpu_percent, 1)},
+                                              {"redraw_hz", capek::round_to(g.redraw_hz, 1)},
+                                              {"loop_jitter_us_p99", capek::round_to(g.jitter_p99_us, 0)},
+                                              {"cycles", g.cycles},
+                                              {"channels", window.plotPanel()->visibleChannels()},
+                                              {"points", points},
+                                              {"baseline_cpu_percent", capek::round_to(b.cpu_percent, 1)},
+                                              {"baseline_loop_jitter_us_p99", capek::round_to(b.jitter_p99_us, 0)},
+                                              {"jitter_ratio_to_baseline", capek::round_to(ratio, 2)}})
+                                .c_str());
       else
         std::printf(
             "with the window: cpu %.1f %% of one core, redraw %.1f Hz, loop jitter p99 %.0f µs (%zu cycles)\n"

@@ -13,7 +13,7 @@
 
 #include "config/named_poses.hpp"
 #include "fri/simulated_controller.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace {
 
@@ -154,19 +154,20 @@ int run(const std::vector<std::string>& args) {
   const SimSessionSummary sum = controller.run(g_stop);
   static const char* const kStates[] = {"IDLE", "MONITORING_WAIT", "MONITORING_READY", "COMMANDING_WAIT",
                                         "COMMANDING_ACTIVE"};
-  std::string states = "[";
+  nlohmann::ordered_json states = nlohmann::ordered_json::array();
   for (int k = 1; k < 5; ++k)
-    if (sum.states_seen[k]) states += std::string(states.size() > 1 ? "," : "") + "\"" + kStates[k] + "\"";
-  states += "]";
-  std::printf(
-      "{\"end\": %s, \"messages\": %llu, \"replies\": %llu, \"replies_ignored\": %llu, \"missed\": %llu, "
-      "\"malformed\": %llu, \"overruns\": %llu, \"states\": %s, \"cell_stop\": %s, \"q_rad\": [",
-      JsonWriter::quote(sum.end).c_str(), static_cast<unsigned long long>(sum.messages),
-      static_cast<unsigned long long>(sum.replies), static_cast<unsigned long long>(sum.replies_ignored),
-      static_cast<unsigned long long>(sum.missed), static_cast<unsigned long long>(sum.malformed),
-      static_cast<unsigned long long>(sum.overruns), states.c_str(), JsonWriter::quote(sum.cell_stop).c_str());
-  for (int i = 0; i < 7; ++i) std::printf("%s%.9g", i ? ", " : "", cell->state().q_rad[i]);
-  std::printf("]}\n");
+    if (sum.states_seen[k]) states.push_back(kStates[k]);
+  const nlohmann::ordered_json summary = {{"end", sum.end},
+                                          {"messages", sum.messages},
+                                          {"replies", sum.replies},
+                                          {"replies_ignored", sum.replies_ignored},
+                                          {"missed", sum.missed},
+                                          {"malformed", sum.malformed},
+                                          {"overruns", sum.overruns},
+                                          {"states", std::move(states)},
+                                          {"cell_stop", sum.cell_stop},
+                                          {"q_rad", json_numbers(cell->state().q_rad)}};
+  std::printf("%s\n", json_text(summary).c_str());
   return 0;
 }
 

@@ -17,20 +17,11 @@
 #include "robot_link_options.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
-#include "util/json_value.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 #include "util/text_file.hpp"
 
 namespace capek::cli {
 namespace {
-
-// Eigen vectors as JSON arrays (index loop: no reliance on Eigen's iterators).
-template <class V>
-void numbers(JsonWriter& w, const V& v) {
-  w.begin_array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) w.value(static_cast<double>(v[i]));
-  w.end_array();
-}
 
 std::string fmt(const char* f, double a) {
   char buf[64];
@@ -222,20 +213,17 @@ int cmd_calibrate(Args& args) {
   if (!write_file(*out, text)) throw std::runtime_error("cannot write " + *out);
   double worst = 0;
   for (double v : r.estimate.residual_force_n) worst = std::max(worst, v);
-  JsonWriter w;
-  w.begin_object();
-  w.key("completed").value(true);
-  w.key("baseline_run").value(s.no_tool);
-  w.key("mass_kg").value(r.estimate.mass_kg);
-  numbers(w.key("com_m"), r.estimate.com_m);
-  w.key("condition").value(r.estimate.condition);
-  w.key("worst_residual_force_n").value(worst);
-  w.key("repeats").value(r.repeats);
-  if (r.brush_on_offset) numbers(w.key("brush_on_offset"), *r.brush_on_offset);
-  w.key("out").value(*out);
-  w.key("report").value(report_path);
-  w.end_object();
-  std::printf("%s\n", w.str().c_str());
+  nlohmann::ordered_json summary = {{"completed", true},
+                                    {"baseline_run", s.no_tool},
+                                    {"mass_kg", r.estimate.mass_kg},
+                                    {"com_m", json_numbers(r.estimate.com_m)},
+                                    {"condition", r.estimate.condition},
+                                    {"worst_residual_force_n", worst},
+                                    {"repeats", r.repeats}};
+  if (r.brush_on_offset) summary["brush_on_offset"] = json_numbers(*r.brush_on_offset);
+  summary["out"] = *out;
+  summary["report"] = report_path;
+  std::printf("%s\n", json_text(summary).c_str());
   return 0;
 }
 

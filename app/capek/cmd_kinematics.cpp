@@ -8,7 +8,7 @@
 #include "config/robot_yaml.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "model/forward_kinematics.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 
 namespace capek::cli {
 namespace {
@@ -25,28 +25,17 @@ RobotDescription robot_from(Args& args) {
   return *loaded.value;
 }
 
-void write_point(JsonWriter& j, const char* name, const Eigen::Vector3d& p) {
-  j.key(name).numbers(std::array<double, 3>{p.x(), p.y(), p.z()});
-}
-
 std::string ik_json(const IkResult& r) {
-  JsonWriter j;
-  j.begin_object().key("solutions").begin_array();
+  nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
   for (int c = 0; c < 8; ++c) {
     const IkSolution& s = r.columns[c];
     const ArmConfiguration cfg = ArmConfiguration::from_column(c);
-    j.begin_object().key("q");
-    if (s.has_q)
-      j.numbers(s.q);
-    else
-      j.begin_array().end_array();
-    j.key("valid").value(s.valid()).key("reason").value(s.reason());
-    j.key("configuration").begin_object();
-    j.key("shoulder").value(cfg.shoulder).key("elbow").value(cfg.elbow).key("wrist").value(cfg.wrist);
-    j.end_object().end_object();
+    solutions.push_back({{"q", s.has_q ? json_numbers(s.q) : nlohmann::ordered_json::array()},
+                         {"valid", s.valid()},
+                         {"reason", s.reason()},
+                         {"configuration", {{"shoulder", cfg.shoulder}, {"elbow", cfg.elbow}, {"wrist", cfg.wrist}}}});
   }
-  j.end_array().end_object();
-  return j.str();
+  return json_text({{"solutions", std::move(solutions)}});
 }
 
 Pose pose_from_12(const double* v) {
@@ -83,7 +72,7 @@ int ik_batch(const RobotDescription& robot, const std::string& file) {
       const std::string msg =
           "line " + std::to_string(line_no) + ": expected 13 finite numbers (12 pose values, then delta)";
       std::fprintf(stderr, "capek ik: --batch %s:%d: expected 13 finite numbers\n", file.c_str(), line_no);
-      std::printf("{\"error\":%s}\n", JsonWriter::quote(msg).c_str());
+      std::printf("%s\n", json_text({{"error", msg}}).c_str());
       ++bad;
     } else {
       std::printf("%s\n", ik_json(solve_ik(robot, pose_from_12(v.data()), v[12])).c_str());
@@ -102,21 +91,16 @@ int cmd_fk(Args& args) {
   args.finish();
   JointVector jq = Eigen::Map<const JointVector>(q->data());
   const KinematicState k = forward_kinematics(robot, jq);
-  JsonWriter j;
-  j.begin_object().key("T").begin_array();
+  nlohmann::ordered_json t = nlohmann::ordered_json::array();
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) j.value(k.flange.matrix()(r, c));
-  j.end_array();
-  j.key("delta").value(arm_angle(robot, jq));
-  j.key("points").begin_object();
-  write_point(j, "S", k.S);
-  write_point(j, "E", k.E);
-  write_point(j, "W", k.W);
-  write_point(j, "F", k.F);
-  j.end_object();
-  j.key("within_limits").value(robot.within_limits(jq));
-  j.end_object();
-  std::printf("%s\n", j.str().c_str());
+    for (int c = 0; c < 4; ++c) t.push_back(k.flange.matrix()(r, c));
+  const nlohmann::ordered_json answer = {
+      {"T", std::move(t)},
+      {"delta", arm_angle(robot, jq)},
+      {"points",
+       {{"S", json_numbers(k.S)}, {"E", json_numbers(k.E)}, {"W", json_numbers(k.W)}, {"F", json_numbers(k.F)}}},
+      {"within_limits", robot.within_limits(jq)}};
+  std::printf("%s\n", json_text(answer).c_str());
   return 0;
 }
 

@@ -14,7 +14,6 @@
 #include "record/meta_json.hpp"
 #include "sim/simulated_cell.hpp"
 #include "util/json.hpp"
-#include "util/json_writer.hpp"
 
 namespace capek::cli {
 namespace {
@@ -260,7 +259,7 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
   for (const auto& [t, what] : stops) events.push_back({{"t_s", t}, {"event", what}});
   meta.extra.emplace_back("cabinet_events", std::move(events));
   if (!write_text_file_atomically(plan.out + "/meta.json", meta_json(meta), &error)) throw std::runtime_error(error);
-  std::printf("{\"samples\":%ld,\"out\":%s}\n", cycles + 1, JsonWriter::quote(plan.out).c_str());
+  std::printf("%s\n", json_text({{"samples", cycles + 1}, {"out", plan.out}}).c_str());
   return 0;
 }
 

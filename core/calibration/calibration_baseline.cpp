@@ -2,38 +2,23 @@
 
 #include <cmath>
 
-#include "util/json_value.hpp"
-#include "util/json_writer.hpp"
+#include "util/json.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
-namespace {
-
-// Eigen vectors as JSON arrays (index loop: no reliance on Eigen's iterators).
-template <class V>
-void numbers(JsonWriter& w, const V& v) {
-  w.begin_array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) w.value(static_cast<double>(v[i]));
-  w.end_array();
-}
-
-}  // namespace
 
 std::string baseline_json(const CalibrationRunResult& r, const CalibrationPoseSettings& s) {
-  JsonWriter w;
-  w.begin_object();
-  w.key("format").value("capek-calibration-baseline");
-  w.key("version").value(1);
-  w.key("mass_kg").value(r.estimate.mass_kg);
-  numbers(w.key("first_moment_kgm"), r.estimate.first_moment);
-  numbers(w.key("offset"), r.estimate.offset);
-  w.key("condition").value(r.estimate.condition);
-  numbers(w.key("flange_point_m"), s.flange_point_m);
-  w.key("poses").begin_array();
-  for (const auto& q : r.poses) numbers(w, q);
-  w.end_array();
-  w.end_object();
-  return w.str() + "\n";
+  nlohmann::ordered_json poses = nlohmann::ordered_json::array();
+  for (const auto& q : r.poses) poses.push_back(json_numbers(q));
+  const nlohmann::ordered_json doc = {{"format", "capek-calibration-baseline"},
+                                      {"version", 1},
+                                      {"mass_kg", r.estimate.mass_kg},
+                                      {"first_moment_kgm", json_numbers(r.estimate.first_moment)},
+                                      {"offset", json_numbers(r.estimate.offset)},
+                                      {"condition", r.estimate.condition},
+                                      {"flange_point_m", json_numbers(s.flange_point_m)},
+                                      {"poses", std::move(poses)}};
+  return json_text(doc) + "\n";
 }
 
 bool load_baseline(const std::string& path, CalibrationBaseline& b, std::string* why) {
@@ -42,54 +27,51 @@ bool load_baseline(const std::string& path, CalibrationBaseline& b, std::string*
     *why = path + ": cannot be read";
     return false;
   }
-  std::string err;
-  const auto doc = JsonValue::parse(*text, &err);
-  if (!doc) {
-    *why = path + ": not JSON (" + err + ")";
-    return false;
-  }
-  if ((*doc)["format"].is_string() == false || (*doc)["format"].as_string() != "capek-calibration-baseline") {
+  const auto doc = parse_json(*text, path, why);  // "path:line:column: not JSON: …"
+  if (!doc) return false;
+  using Json = nlohmann::ordered_json;
+  static const Json kAbsent;
+  // A member, or null when absent (also when the document is not an object).
+  auto member = [&](const char* key) -> const Json& {
+    const auto it = doc->find(key);
+    return it == doc->end() ? kAbsent : *it;
+  };
+  auto finite = [](const Json& v) { return v.is_number() && std::isfinite(v.get<double>()); };
+  if (member("format") != "capek-calibration-baseline") {
     *why = path + ": format: expected \"capek-calibration-baseline\" (written by capek calibrate --mount none)";
     return false;
   }
-  auto vec = [&](const char* key, std::size_t n, double* out) {
-    const JsonValue& v = (*doc)[key];
+  auto vec = [&](const Json& v, std::size_t n, double* out) {
     if (!v.is_array() || v.size() != n) return false;
     for (std::size_t i = 0; i < n; ++i) {
-      if (!v[i].is_number() || !std::isfinite(v[i].as_number())) return false;
-      out[i] = v[i].as_number();
+      if (!finite(v[i])) return false;
+      out[i] = v[i].get<double>();
     }
     return true;
   };
   b.estimate.ok = true;
-  if (!(*doc)["mass_kg"].is_number() || !std::isfinite((*doc)["mass_kg"].as_number())) {
+  if (!finite(member("mass_kg"))) {
     *why = path + ": mass_kg: expected a number";
     return false;
   }
-  b.estimate.mass_kg = (*doc)["mass_kg"].as_number();
-  if (!vec("first_moment_kgm", 3, b.estimate.first_moment.data())) {
+  b.estimate.mass_kg = member("mass_kg").get<double>();
+  if (!vec(member("first_moment_kgm"), 3, b.estimate.first_moment.data())) {
     *why = path + ": first_moment_kgm: expected 3 numbers";
     return false;
   }
-  if (!vec("offset", 6, b.estimate.offset.data())) {
+  if (!vec(member("offset"), 6, b.estimate.offset.data())) {
     *why = path + ": offset: expected 6 numbers";
     return false;
   }
-  b.estimate.condition = (*doc)["condition"].is_number() ? (*doc)["condition"].as_number() : 0;
-  const JsonValue& poses = (*doc)["poses"];
-  if (!poses.is_array() || poses.size() == 0) {
+  b.estimate.condition = member("condition").is_number() ? member("condition").get<double>() : 0;
+  const Json& poses = member("poses");
+  if (!poses.is_array() || poses.empty()) {
     *why = path + ": poses: expected a list of joint vectors";
     return false;
   }
   for (std::size_t i = 0; i < poses.size(); ++i) {
     JointVector q;
-    const JsonValue& p = poses[i];
-    bool good = p.is_array() && p.size() == kJoints;
-    for (int j = 0; good && j < kJoints; ++j) {
-      good = p[j].is_number() && std::isfinite(p[j].as_number());
-      if (good) q[j] = p[j].as_number();
-    }
-    if (!good) {
+    if (!vec(poses[i], kJoints, q.data())) {
       *why = path + ": poses[" + std::to_string(i) + "]: expected 7 numbers";
       return false;
     }

@@ -16,7 +16,7 @@
 #include "process.hpp"
 #include "record/csv_reader.hpp"
 #include "record/csv_sample_writer.hpp"
-#include "util/json_value.hpp"
+#include "util/json.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
@@ -26,11 +26,20 @@ testing::ProcessResult capek(const std::vector<std::string>& args, const std::st
   return testing::run_process(CAPEK_EXE, args, input);
 }
 
-JsonValue json(const std::string& text) {
+using Json = nlohmann::ordered_json;
+
+// The document, or null (and a failure) when it is not JSON.
+Json json(const std::string& text, const std::string& source = "stdout") {
   std::string err;
-  auto v = JsonValue::parse(text, &err);
+  auto v = parse_json(text, source, &err);
   EXPECT_TRUE(v.has_value()) << err << " in: " << text;
-  return v.value_or(JsonValue());
+  return v.value_or(Json());
+}
+
+Json json_file(const std::string& path) {
+  const auto text = read_text_file(path);
+  EXPECT_TRUE(text.has_value()) << path;
+  return json(text.value_or(""), path);
 }
 
 void expect_usage_error(const std::vector<std::string>& args, const std::string& names) {
@@ -46,13 +55,13 @@ const JointVector kP3 = (JointVector() << 0, 0.3928, 0, -1.1781, 0, 1.5709, 0).f
 TEST(Cli, FkAnswersOneJsonObject) {
   const auto r = capek({"fk", "--joints", "0", "0.3928", "0", "-1.1781", "0", "1.5709", "0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const JsonValue v = json(r.out);
-  ASSERT_EQ(v["T"].size(), 16u);
+  const Json v = json(r.out);
+  ASSERT_EQ(v.at("T").size(), 16u);
   const KinematicState k = forward_kinematics(RobotDescription::builtin(), kP3);
-  for (int i = 0; i < 16; ++i) EXPECT_DOUBLE_EQ(v["T"][i].as_number(), k.flange.matrix()(i / 4, i % 4));
-  EXPECT_DOUBLE_EQ(v["points"]["W"][2].as_number(), k.W.z());
-  EXPECT_DOUBLE_EQ(v["points"]["S"][2].as_number(), 0.34);
-  EXPECT_NEAR(v["delta"].as_number(), 0, 1e-12);
+  for (int i = 0; i < 16; ++i) EXPECT_DOUBLE_EQ(v.at("T").at(i).get<double>(), k.flange.matrix()(i / 4, i % 4));
+  EXPECT_DOUBLE_EQ(v.at("points").at("W").at(2).get<double>(), k.W.z());
+  EXPECT_DOUBLE_EQ(v.at("points").at("S").at(2).get<double>(), 0.34);
+  EXPECT_NEAR(v.at("delta").get<double>(), 0, 1e-12);
   // Comma-separated joints are the same call.
   EXPECT_EQ(capek({"fk", "--joints", "0,0.3928,0,-1.1781,0,1.5709,0"}).out, r.out);
 }
@@ -75,20 +84,20 @@ TEST(Cli, IkAnswersEightColumnsAndRecoversFk) {
   args.insert(args.end(), {"--delta", d.str()});
   const auto r = capek(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const JsonValue v = json(r.out);
-  ASSERT_EQ(v["solutions"].size(), 8u);
+  const Json v = json(r.out);
+  ASSERT_EQ(v.at("solutions").size(), 8u);
   int recovered = 0, invalid_with_q = 0;
-  for (const auto& s : v["solutions"].as_array()) {
-    ASSERT_TRUE(s["valid"].is_bool());
-    ASSERT_TRUE(s["reason"].is_string());
-    if (!s["valid"].as_bool()) {
-      EXPECT_FALSE(s["reason"].as_string().empty());
-      invalid_with_q += s["q"].size() == 7;
+  for (const auto& s : v.at("solutions")) {
+    ASSERT_TRUE(s.at("valid").is_boolean());
+    ASSERT_TRUE(s.at("reason").is_string());
+    if (!s.at("valid").get<bool>()) {
+      EXPECT_FALSE(s.at("reason").get<std::string>().empty());
+      invalid_with_q += s.at("q").size() == 7;
       continue;
     }
-    ASSERT_EQ(s["q"].size(), 7u);
+    ASSERT_EQ(s.at("q").size(), 7u);
     double err = 0;
-    for (int i = 0; i < 7; ++i) err = std::max(err, std::abs(s["q"][i].as_number() - q[i]));
+    for (int i = 0; i < 7; ++i) err = std::max(err, std::abs(s.at("q").at(i).get<double>() - q[i]));
     recovered += err < 1e-10;
   }
   EXPECT_EQ(recovered, 1);
@@ -117,12 +126,12 @@ TEST(Cli, IkBatchStreamsOneLinePerInputLineInOrder) {
   std::string line;
   int n = 0;
   while (std::getline(lines, line)) {
-    const JsonValue v = json(line);
+    const Json v = json(line);
     ASSERT_LT(n, 5);
     const ArmConfiguration cfg = configuration_of(robot, qs[n]);
-    const JsonValue& col = v["solutions"][static_cast<std::size_t>(cfg.column())];
-    ASSERT_TRUE(col["valid"].as_bool()) << line;
-    EXPECT_NEAR(col["q"][0].as_number(), qs[n][0], 1e-10);
+    const Json& col = v.at("solutions").at(static_cast<std::size_t>(cfg.column()));
+    ASSERT_TRUE(col.at("valid").get<bool>()) << line;
+    EXPECT_NEAR(col.at("q").at(0).get<double>(), qs[n][0], 1e-10);
     ++n;
   }
   EXPECT_EQ(n, 5);
@@ -162,11 +171,11 @@ TEST(CliSim, WritesTheSampleFormatAndMeta) {
   EXPECT_EQ(t.rows(), 101u);  // t = 0 … 1 s at 10 ms
   EXPECT_DOUBLE_EQ(t.column("t_s")->back(), 1.0);
   EXPECT_NEAR(t.column("fz_n")->at(70) - t.column("fz_n")->at(40), -20, 1.5);
-  const auto meta = JsonValue::parse(read_text_file(out + "/meta.json").value());
-  ASSERT_TRUE(meta.has_value());
-  EXPECT_EQ((*meta)["random_seed"].as_number(), 3);
-  EXPECT_EQ((*meta)["tool"].as_string(), "brush");
-  EXPECT_DOUBLE_EQ((*meta)["period_s"].as_number(), 0.01);
+  const Json meta = json_file(out + "/meta.json");
+  ASSERT_TRUE(meta.is_object());
+  EXPECT_EQ(meta.at("random_seed").get<double>(), 3);
+  EXPECT_EQ(meta.at("tool").get<std::string>(), "brush");
+  EXPECT_DOUBLE_EQ(meta.at("period_s").get<double>(), 0.01);
   std::filesystem::remove_all(out);
 }
 
@@ -191,8 +200,8 @@ TEST(CliSim, EStopIsRecordedAndReleased) {
   EXPECT_EQ(estop.at(20), 0);
   EXPECT_EQ(estop.at(40), 1);
   EXPECT_EQ(estop.at(80), 0);
-  const auto meta = JsonValue::parse(read_text_file(out + "/meta.json").value());
-  EXPECT_NE((*meta)["cabinet_events"][0]["event"].as_string().find("emergency stop"), std::string::npos);
+  const Json meta = json_file(out + "/meta.json");
+  EXPECT_NE(meta.at("cabinet_events").at(0).at("event").get<std::string>().find("emergency stop"), std::string::npos);
   std::filesystem::remove_all(out);
 }
 
@@ -244,25 +253,50 @@ TEST(CliExperiment, RunsSimulatedForceWithParams) {
   const auto r = capek({"experiment", "simulated-force", "--param", "cases=robust-1000", "--param", "axes=z", "--param",
                         "hold_s=1.5", "--seed", "3", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto summary = JsonValue::parse(read_text_file(out + "/summary.json").value());
-  ASSERT_TRUE(summary.has_value());
+  const Json summary = json_file(out + "/summary.json");
+  ASSERT_TRUE(summary.is_object());
   EXPECT_EQ(r.out, read_text_file(out + "/summary.json").value());
-  EXPECT_TRUE((*summary)["completed"].as_bool());
-  const JsonValue& c = (*summary)["metrics"]["cases"];
+  EXPECT_TRUE(summary.at("completed").get<bool>());
+  const Json& c = summary.at("metrics").at("cases");
   ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0]["axis"].as_string(), "z");
-  ASSERT_EQ(c[0]["steps"].size(), 4u);
-  EXPECT_NEAR(c[0]["steps"][0]["deflection_m"].as_number(), 25.0 / 1000, 0.002);
-  EXPECT_EQ((*summary)["drops"].as_number(), 0);
+  EXPECT_EQ(c.at(0).at("axis").get<std::string>(), "z");
+  ASSERT_EQ(c.at(0).at("steps").size(), 4u);
+  EXPECT_NEAR(c.at(0).at("steps").at(0).at("deflection_m").get<double>(), 25.0 / 1000, 0.002);
+  EXPECT_EQ(summary.at("drops").get<double>(), 0);
   const CsvTable t = read_csv_file(out + "/samples.csv");
   ASSERT_TRUE(t.ok()) << t.error;
   EXPECT_EQ(t.names, CsvSampleWriter::header(true));
-  const auto meta = JsonValue::parse(read_text_file(out + "/meta.json").value());
-  ASSERT_TRUE(meta.has_value());
-  EXPECT_EQ((*meta)["controller_mode"].as_string(), "robust");
-  EXPECT_EQ((*meta)["random_seed"].as_number(), 3);
-  EXPECT_EQ((*meta)["experiment"].as_string(), "simulated-force");
-  EXPECT_EQ((*meta)["parameters"]["hold_s"].as_number(), 1.5);
+  const Json meta = json_file(out + "/meta.json");
+  ASSERT_TRUE(meta.is_object());
+  EXPECT_EQ(meta.at("controller_mode").get<std::string>(), "robust");
+  EXPECT_EQ(meta.at("random_seed").get<double>(), 3);
+  EXPECT_EQ(meta.at("experiment").get<std::string>(), "simulated-force");
+  EXPECT_EQ(meta.at("parameters").at("hold_s").get<double>(), 1.5);
+  // What shared/docs/sample-format.md says meta.json records, each with its type: program version,
+  // settings (robot, tool, controller mode and gains, period), the seed, the start time, the fault
+  // codes and, for an experiment, its parameters.
+  EXPECT_TRUE(meta.at("program").is_string());
+  EXPECT_FALSE(meta.at("program_version").get<std::string>().empty());
+  EXPECT_TRUE(meta.at("command_line").is_array());
+  EXPECT_EQ(meta.at("robot").get<std::string>(), RobotDescription::builtin().name);
+  EXPECT_FALSE(meta.at("tool").get<std::string>().empty());
+  EXPECT_TRUE(meta.at("settings").is_string());  // the controller's fingerprint; its gains in controller_yaml
+  EXPECT_NE(meta.at("controller_yaml").get<std::string>().find("  stiffness: [1000, 1000, 1000,"), std::string::npos)
+      << meta.at("controller_yaml");
+  EXPECT_DOUBLE_EQ(meta.at("period_s").get<double>(), 0.01);
+  EXPECT_TRUE(meta.at("random_seed").is_number_unsigned());
+  EXPECT_EQ(meta.at("start_time_utc").get<std::string>().size(), 24u);  // 2024-01-02T03:04:05.678Z
+  EXPECT_TRUE(meta.at("fault_codes").is_object());
+  EXPECT_TRUE(meta.at("fault_codes").at("0").is_string());
+  EXPECT_TRUE(meta.at("parameters").is_object());
+  EXPECT_EQ(meta.at("samples").get<double>(), summary.at("samples").get<double>());
+  EXPECT_FALSE(meta.contains("meta_warnings"));
+  // summary.json: the run, its parameters as meta.json has them, then the metrics.
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : summary.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"experiment", "thesis_section", "completed", "aborted", "samples", "drops",
+                                            "parameters", "metrics"}));
+  EXPECT_EQ(summary.at("parameters"), meta.at("parameters"));
   const std::string report = read_text_file(out + "/report.md").value_or("");
   EXPECT_NE(report.find("# simulated-force (thesis 9.4)"), std::string::npos) << report;
   EXPECT_NE(report.find("**Completed.**"), std::string::npos) << report;
@@ -276,13 +310,13 @@ TEST(CliExperiment, SimulatedForceTakesTheControllerIssuesOptions) {
   const auto r = capek({"experiment", "simulated-force", "--axis", "x", "--force", "10", "--stiffness", "500", "--mode",
                         "robust", "--hold", "1.5", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto summary = JsonValue::parse(read_text_file(out + "/summary.json").value());
-  ASSERT_TRUE(summary.has_value());
-  const JsonValue& c = (*summary)["metrics"]["cases"];
+  const Json summary = json_file(out + "/summary.json");
+  ASSERT_TRUE(summary.is_object());
+  const Json& c = summary.at("metrics").at("cases");
   ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0]["case"].as_string(), "robust-500");
-  EXPECT_EQ(c[0]["axis"].as_string(), "x");
-  EXPECT_NEAR(c[0]["steps"][0]["deflection_m"].as_number(), 10.0 / 500, 0.001);
+  EXPECT_EQ(c.at(0).at("case").get<std::string>(), "robust-500");
+  EXPECT_EQ(c.at(0).at("axis").get<std::string>(), "x");
+  EXPECT_NEAR(c.at(0).at("steps").at(0).at("deflection_m").get<double>(), 10.0 / 500, 0.001);
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--axis", "w"}, {"--mode", "fast"}, {"--stiffness", "-5"}}) {
     std::vector<std::string> args = {"experiment", "simulated-force", "--out", out + "_bad"};
@@ -359,25 +393,25 @@ TEST(CliCalibrate, BaselineThenBrushRunGivesTheToolFileWithinOnePercent) {
   std::filesystem::create_directories(dir);
   const auto base = capek({"calibrate", "--tool", "none", "--mount", "none", "--out", dir + "/base.json"});
   ASSERT_EQ(base.exit_code, 0) << base.err;
-  const auto b = JsonValue::parse(read_text_file(dir + "/base.json").value_or(""));
-  ASSERT_TRUE(b.has_value());
-  EXPECT_EQ((*b)["format"].as_string(), "capek-calibration-baseline");
-  EXPECT_EQ((*b)["poses"].size(), 8u);
-  EXPECT_LT(std::abs((*b)["mass_kg"].as_number()), 0.1);  // no tool: only the arm's error pulls
+  const Json b = json_file(dir + "/base.json");
+  ASSERT_TRUE(b.is_object());
+  EXPECT_EQ(b.at("format").get<std::string>(), "capek-calibration-baseline");
+  EXPECT_EQ(b.at("poses").size(), 8u);
+  EXPECT_LT(std::abs(b.at("mass_kg").get<double>()), 0.1);  // no tool: only the arm's error pulls
   EXPECT_TRUE(std::filesystem::exists(dir + "/base.report.md"));
 
   const std::string flange = std::string(CAPEK_SOURCE_DIR) + "/resources/tools/flange.yaml";
   const auto r = capek({"calibrate", "--tool", "brush", "--brush", "both", "--baseline", dir + "/base.json",
                         "--flange-part", flange, "--out", dir + "/brush.yaml"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const JsonValue summary = json(r.out);
-  EXPECT_TRUE(summary["completed"].as_bool());
-  EXPECT_LT(summary["condition"].as_number(), 30);
+  const Json summary = json(r.out);
+  EXPECT_TRUE(summary.at("completed").get<bool>());
+  EXPECT_LT(summary.at("condition").get<double>(), 30);
   const auto tool = load_tool_yaml_file(dir + "/brush.yaml");
   ASSERT_TRUE(tool.ok()) << tool.error_text();
   std::printf("capek calibrate: total mass %.4f kg (true 2.991), condition %.2f, worst pose residual %.3f N\n",
-              tool.value->total_mass(), summary["condition"].as_number(),
-              summary["worst_residual_force_n"].as_number());
+              tool.value->total_mass(), summary.at("condition").get<double>(),
+              summary.at("worst_residual_force_n").get<double>());
   EXPECT_NEAR(tool.value->total_mass(), 2.991, 0.01 * 2.991);
   ASSERT_EQ(tool.value->parts.size(), 2u);
   EXPECT_EQ(tool.value->parts[0].name, "flange");
@@ -404,6 +438,8 @@ TEST(CliCalibrate, BadArgumentsNameTheArgumentAndWriteNothing) {
   {
     std::ofstream f(dir + "/junk.json");
     f << "{\"format\": \"something else\"}";
+    std::ofstream g(dir + "/cut.json");
+    g << "{\"format\": \"capek-calibration-baseline\",\n \"mass_kg\": 0.01,\n \"offset\": [1, 2";
   }
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"calibrate", "--out", out}, "--tool"},
@@ -415,6 +451,9 @@ TEST(CliCalibrate, BadArgumentsNameTheArgumentAndWriteNothing) {
       {{"calibrate", "--tool", "brush", "--mount", "table", "--out", out}, "--mount"},
       {{"calibrate", "--tool", "brush", "--baseline", dir + "/nowhere.json", "--out", out}, "--baseline"},
       {{"calibrate", "--tool", "brush", "--baseline", dir + "/junk.json", "--out", out}, "--baseline"},
+      // Not JSON: the file, line and column where it stops being JSON.
+      {{"calibrate", "--tool", "brush", "--baseline", dir + "/cut.json", "--out", out},
+       "--baseline: " + dir + "/cut.json:3:17: not JSON: syntax error"},
       {{"calibrate", "--tool", "brush", "--flange-part", dir + "/nowhere.yaml", "--out", out}, "--flange-part"},
       {{"calibrate", "--tool", "brush", "--fri", "2.7", "--out", out}, "--fri"},
       {{"calibrate", "--tool", "brush", "--robot", "a:99999", "--out", out}, "--robot"},
@@ -423,7 +462,7 @@ TEST(CliCalibrate, BadArgumentsNameTheArgumentAndWriteNothing) {
       {{"calibrate", "--tool", "brush", "--bogus", "--out", out}, "--bogus"},
   };
   for (const auto& [args, name] : cases) expect_usage_error(args, name);
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
   std::filesystem::remove_all(dir);
 }
 

@@ -16,7 +16,7 @@
 #include "child_process.hpp"
 #include "fri/fri_link.hpp"
 #include "process.hpp"
-#include "util/json_value.hpp"
+#include "util/json.hpp"
 
 namespace capek::fri {
 namespace {
@@ -78,11 +78,14 @@ TEST_P(FriProcessTest, FullSessionAgainstCapekSim) {
   EXPECT_EQ(order.front(), SessionState::MonitoringWait);
   EXPECT_EQ(order.back(), SessionState::CommandingActive);
   for (SessionState s : {SessionState::MonitoringReady, SessionState::CommandingWait}) EXPECT_TRUE(contains(order, s));
-  const auto summary = JsonValue::parse(sim.out());
-  ASSERT_TRUE(summary) << sim.out();
-  EXPECT_EQ((*summary)["end"].as_string(), "duration");
-  EXPECT_EQ((*summary)["states"].as_array().size(), 4u);
-  EXPECT_EQ((*summary)["malformed"].as_number(), 0);
+  std::string why;
+  const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
+  ASSERT_TRUE(summary) << why;
+  EXPECT_EQ(summary->at("end").get<std::string>(), "duration");
+  EXPECT_EQ(summary->at("states").size(), 4u);
+  EXPECT_EQ(summary->at("malformed").get<double>(), 0);
+  ASSERT_EQ(summary->at("q_rad").size(), 7u);
+  EXPECT_TRUE(summary->at("q_rad").at(6).is_number_float());
   EXPECT_DOUBLE_EQ(link->period_s(), 0.004);
 }
 
@@ -99,9 +102,10 @@ TEST_P(FriProcessTest, SigtermEndsTheSessionWithIdle) {
   EXPECT_TRUE(signalled);
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
-  const auto summary = JsonValue::parse(sim.out());
-  ASSERT_TRUE(summary) << sim.out();
-  EXPECT_EQ((*summary)["end"].as_string(), "stopped");
+  std::string why;
+  const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
+  ASSERT_TRUE(summary) << why;
+  EXPECT_EQ(summary->at("end").get<std::string>(), "stopped");
 }
 
 TEST_P(FriProcessTest, RepliesLostOnPurposeEndTheSession) {
@@ -110,10 +114,11 @@ TEST_P(FriProcessTest, RepliesLostOnPurposeEndTheSession) {
   const auto order = hold_until_end(*link);
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
-  const auto summary = JsonValue::parse(sim.out());
-  ASSERT_TRUE(summary) << sim.out();
-  EXPECT_EQ((*summary)["end"].as_string(), "replies missing");
-  EXPECT_GT((*summary)["replies_ignored"].as_number(), 0);
+  std::string why;
+  const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
+  ASSERT_TRUE(summary) << why;
+  EXPECT_EQ(summary->at("end").get<std::string>(), "replies missing");
+  EXPECT_GT(summary->at("replies_ignored").get<double>(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, FriProcessTest, ::testing::Values(Version::V1_15, Version::V2_7),
@@ -127,11 +132,14 @@ std::uint16_t free_udp_port() {
   return probe.local_port();
 }
 
-std::optional<JsonValue> read_summary(const std::string& dir) {
+std::optional<nlohmann::ordered_json> read_summary(const std::string& dir) {
   std::ifstream f(dir + "/summary.json");
   std::stringstream s;
   s << f.rdbuf();
-  return JsonValue::parse(s.str());
+  std::string why;
+  auto doc = parse_json(s.str(), dir + "/summary.json", &why);
+  EXPECT_TRUE(doc) << why;
+  return doc;
 }
 
 std::string temp_dir(const std::string& name) {
@@ -166,18 +174,18 @@ TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
 
   const auto se = read_summary(embedded), sf = read_summary(over_fri);
   ASSERT_TRUE(se && sf);
-  ASSERT_TRUE((*sf)["completed"].as_bool()) << f.out;
-  const JsonValue& steps_e = (*se)["metrics"]["cases"][0]["steps"];
-  const JsonValue& steps_f = (*sf)["metrics"]["cases"][0]["steps"];
+  ASSERT_TRUE(sf->at("completed").get<bool>()) << f.out;
+  const nlohmann::ordered_json& steps_e = se->at("metrics").at("cases").at(0).at("steps");
+  const nlohmann::ordered_json& steps_f = sf->at("metrics").at("cases").at(0).at("steps");
   ASSERT_EQ(steps_e.size(), 4u);
   ASSERT_EQ(steps_f.size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) {
-    SCOPED_TRACE(steps_e[k]["step"].as_string());
+    SCOPED_TRACE(steps_e.at(k).at("step").get<std::string>());
     // 25 N on 1000 N/m is 25 mm; the sensor noise moves the settled value by a few tenths.
-    EXPECT_NEAR(steps_f[k]["deflection_m"].as_number(), steps_e[k]["deflection_m"].as_number(), 1e-3);
+    EXPECT_NEAR(steps_f.at(k).at("deflection_m").get<double>(), steps_e.at(k).at("deflection_m").get<double>(), 1e-3);
     if (k % 2 == 0) {
-      const double te = steps_e[k]["time_constant_s"].as_number();
-      EXPECT_NEAR(steps_f[k]["time_constant_s"].as_number(), te, 0.2 * te);
+      const double te = steps_e.at(k).at("time_constant_s").get<double>();
+      EXPECT_NEAR(steps_f.at(k).at("time_constant_s").get<double>(), te, 0.2 * te);
     }
   }
   std::filesystem::remove_all(embedded);
@@ -200,9 +208,9 @@ TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   const auto s = read_summary(dir);
   ASSERT_TRUE(s);
-  EXPECT_FALSE((*s)["completed"].as_bool());
-  EXPECT_TRUE((*s)["aborted"].as_bool());
-  const std::string why = (*s)["abort_reason"].as_string();
+  EXPECT_FALSE(s->at("completed").get<bool>());
+  EXPECT_TRUE(s->at("aborted").get<bool>());
+  const std::string why = s->at("abort_reason").get<std::string>();
   EXPECT_TRUE(why.find("quality") != std::string::npos || why.find("IDLE") != std::string::npos) << why;
   std::filesystem::remove_all(dir);
 }
