@@ -75,8 +75,6 @@ add_library(capek_core STATIC
   model/robot_description.cpp
   safety/supervisor.cpp
   util/json.cpp
-  util/json_value.cpp
-  util/json_writer.cpp
   util/number_text.cpp
   util/text_file.cpp
 )

@@ -8,7 +8,6 @@ add_executable(capek_unit_tests
   unit/test_pseudo_inverse.cpp
   unit/test_ik_thesis.cpp
   unit/test_ik_properties.cpp
-  unit/test_json_writer.cpp
   unit/test_json.cpp
   unit/test_admittance.cpp
   unit/test_analysis.cpp

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "config/yaml_reader.hpp"
-#include "util/json_writer.hpp"
+#include "util/number_text.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
@@ -34,14 +34,14 @@ template <std::size_t N>
 void check_all(std::vector<std::string>& e, const char* name, const std::array<double, N>& v, double lo, double hi) {
   for (std::size_t i = 0; i < N; ++i)
     if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
-      e.push_back(std::string(name) + "[" + std::to_string(i) + "]: must lie in [" + JsonWriter::number(lo) + ", " +
-                  JsonWriter::number(hi) + "], got " + JsonWriter::number(v[i]));
+      e.push_back(std::string(name) + "[" + std::to_string(i) + "]: must lie in [" + number_text(lo) + ", " +
+                  number_text(hi) + "], got " + number_text(v[i]));
 }
 
 void check(std::vector<std::string>& e, const char* name, double v, double lo, double hi) {
   if (!std::isfinite(v) || v < lo || v > hi)
-    e.push_back(std::string(name) + ": must lie in [" + JsonWriter::number(lo) + ", " + JsonWriter::number(hi) +
-                "], got " + JsonWriter::number(v));
+    e.push_back(std::string(name) + ": must lie in [" + number_text(lo) + ", " + number_text(hi) + "], got " +
+                number_text(v));
 }
 
 }  // namespace
@@ -161,7 +161,7 @@ std::string controller_yaml(const ControllerSettings& s) {
   std::ostringstream y;
   auto list = [&](const auto& v, int n) {
     y << "[";
-    for (int i = 0; i < n; ++i) y << (i ? ", " : "") << JsonWriter::number(v[i]);
+    for (int i = 0; i < n; ++i) y << (i ? ", " : "") << number_text(v[i]);
     y << "]\n";
   };
   y << "# Capek controller settings (fingerprint " << s.fingerprint() << ")\ncontroller:\n";
@@ -178,17 +178,17 @@ std::string controller_yaml(const ControllerSettings& s) {
   list(s.force_reference, 6);
   y << "  dead_band: ";
   list(s.dead_band, 6);
-  y << "  max_bandwidth_rad_s: " << JsonWriter::number(s.max_bandwidth_rad_s) << "\n";
-  y << "  nullspace_gain: " << JsonWriter::number(s.nullspace_gain) << "\n";
-  y << "  lowpass_hz: " << JsonWriter::number(s.lowpass_hz) << "\n";
+  y << "  max_bandwidth_rad_s: " << number_text(s.max_bandwidth_rad_s) << "\n";
+  y << "  nullspace_gain: " << number_text(s.nullspace_gain) << "\n";
+  y << "  lowpass_hz: " << number_text(s.lowpass_hz) << "\n";
   y << "  notch: " << (s.notch ? "true" : "false") << "\n";
-  y << "  dls: {singular_threshold: " << JsonWriter::number(s.dls.singular_threshold)
-    << ", max_damping: " << JsonWriter::number(s.dls.max_damping) << "}\n";
-  y << "  period_s: " << JsonWriter::number(s.period_s) << "\n";
-  y << "  contact_force_n: " << JsonWriter::number(s.contact_force_n) << "\n";
-  y << "  approach_speed_m_s: " << JsonWriter::number(s.approach_speed_m_s) << "\n";
-  y << "  environment_stiffness_n_per_m: " << JsonWriter::number(s.environment_stiffness_n_per_m) << "\n";
-  y << "  contact_lever_m: " << JsonWriter::number(s.contact_lever_m) << "\n";
+  y << "  dls: {singular_threshold: " << number_text(s.dls.singular_threshold)
+    << ", max_damping: " << number_text(s.dls.max_damping) << "}\n";
+  y << "  period_s: " << number_text(s.period_s) << "\n";
+  y << "  contact_force_n: " << number_text(s.contact_force_n) << "\n";
+  y << "  approach_speed_m_s: " << number_text(s.approach_speed_m_s) << "\n";
+  y << "  environment_stiffness_n_per_m: " << number_text(s.environment_stiffness_n_per_m) << "\n";
+  y << "  contact_lever_m: " << number_text(s.contact_lever_m) << "\n";
   return y.str();
 }
 

@@ -4,14 +4,14 @@
 
 #include "capek/resources/embedded.hpp"
 #include "config/yaml_reader.hpp"
-#include "util/json_writer.hpp"
+#include "util/number_text.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
 namespace {
 
 std::string num(double v) {
-  return JsonWriter::number(v);
+  return number_text(v);
 }
 
 std::optional<Eigen::Vector3d> vec3(YamlReader& r, const YAML::Node& map, const char* key, const std::string& path) {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "config/yaml_reader.hpp"
-#include "util/json_writer.hpp"
+#include "util/number_text.hpp"
 
 namespace capek {
 
@@ -44,7 +44,7 @@ std::string joined(const std::vector<std::string>& items, const char* separator)
 
 std::string range_text(const ParamSpec& s) {
   std::string out("[");
-  out.append(JsonWriter::number(s.min)).append(", ").append(JsonWriter::number(s.max)).append("]");
+  out.append(number_text(s.min)).append(", ").append(number_text(s.max)).append("]");
   return out;
 }
 
@@ -130,7 +130,7 @@ std::vector<RunMeta::Parameter> Params::for_meta() const {
       case ParamSpec::Kind::Text: out.push_back({key, v.text}); break;
       case ParamSpec::Kind::Numbers: {
         std::vector<std::string> items;
-        for (double x : v.numbers) items.push_back(JsonWriter::number(x));
+        for (double x : v.numbers) items.push_back(number_text(x));
         out.push_back({key, joined(items, ",")});
         break;
       }

@@ -5,14 +5,14 @@
 
 #include "capek/resources/embedded.hpp"
 #include "config/yaml_reader.hpp"
-#include "util/json_writer.hpp"
+#include "util/number_text.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
 namespace {
 
 std::string num(double v) {
-  return JsonWriter::number(v);
+  return number_text(v);
 }
 
 class CellReader {

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "util/json_writer.hpp"
+#include "util/number_text.hpp"
 
 namespace capek {
 namespace {
 
 std::string num(double v) {
-  return JsonWriter::number(std::abs(v) < 1e-15 ? 0.0 : v);
+  return number_text(std::abs(v) < 1e-15 ? 0.0 : v);
 }
 std::string vec(const Eigen::Vector3d& v) {
   return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
