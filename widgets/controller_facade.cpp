@@ -10,8 +10,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "calibration/payload_identification.hpp"
 #include "config/named_poses.hpp"
@@ -19,8 +17,6 @@
 #include "fri/realtime.hpp"
 #include "link/state_sample.hpp"
 #include "record/meta_json.hpp"
-#include "util/json_value.hpp"
-#include "util/json_writer.hpp"
 
 namespace capek::console {
 namespace {

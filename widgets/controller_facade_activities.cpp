@@ -9,7 +9,6 @@
 #include "report_plots.hpp"
 #include "result_text.hpp"
 #include "run_meta.hpp"
-#include "util/json_writer.hpp"
 
 namespace capek::console {
 
@@ -74,7 +73,7 @@ void ControllerFacade::run_experiment_now() {
   const ControllerSettings settings = procedure->settings(params, active_settings());
   RunMeta meta = console_meta("capek-console", robot_, tool, settings, cell_settings_.seed);
   meta.program_name = "capek-console experiment " + experiment_name_;
-  if (fri_) meta.extra.emplace_back("robot_link", JsonWriter::quote(link_->description()));
+  if (fri_) meta.extra.emplace_back("robot_link", link_->description());
   // The procedure's tool is mounted on the simulated cell once the run is confirmed (the runner
   // gives the loop that tool's compensation in the same cycle), and the console's own after it.
   const bool remount = cell_ && procedure->tool(params) != cell_settings_.tool;
@@ -105,7 +104,7 @@ void ControllerFacade::run_experiment_now() {
     std::lock_guard<std::mutex> lock(settings_mutex_);
     session_->loop().submit_settings(submitted_);
   }
-  const QString summary = experiment_summary(r, experiment_dir_);
+  const QString summary = experiment_summary_text(r);
   const QString dir = r.refused ? QString() : QString::fromStdString(experiment_dir_);
   const bool completed = r.completed;
   experiment_phase_ = ExperimentPhase::None;

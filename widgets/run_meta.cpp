@@ -3,7 +3,6 @@
 #include <QCoreApplication>
 
 #include "safety/supervisor.hpp"
-#include "util/json_writer.hpp"
 
 namespace capek::console {
 
@@ -19,8 +18,8 @@ RunMeta console_meta(const char* what, const RobotDescription& robot, const Tool
   meta.tool = tool.name;
   meta.controller_mode = to_string(s.mode);
   meta.fault_codes = fault_code_table();
-  meta.settings_json = JsonWriter::quote(s.fingerprint());
-  meta.extra.emplace_back("controller_yaml", JsonWriter::quote(controller_yaml(s)));
+  meta.settings = s.fingerprint();
+  meta.extra.emplace_back("controller_yaml", controller_yaml(s));
   return meta;
 }
 
