@@ -13,6 +13,7 @@ option(CAPEK_BUILD_TESTS "Build the test suite" ON)
 option(CAPEK_BUILD_BENCH "Build the benchmarks (the bench target)" ON)
 option(CAPEK_WERROR "Treat warnings as errors (CI)" OFF)
 option(CAPEK_BUILD_CONSOLE "Build the operator console (Qt5 Widgets)" ON)
+option(CAPEK_BUILD_REPORT_PLOTS "Build capek experiment's PNG report plots (Qt5 Gui offscreen; not the console)" ON)
 option(CAPEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -36,14 +37,20 @@ if(CAPEK_BUILD_CONSOLE)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts OpenGL LinguistTools Test)
   find_package(OpenGL REQUIRED)
 endif()
+if(CAPEK_BUILD_REPORT_PLOTS)
+  # The report plots need Qt5 Gui only (qtbase5-dev), none of the console's Widgets, Charts or OpenGL.
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Gui)
+endif()
 
 add_subdirectory(resources)
 add_subdirectory(core)
+if(CAPEK_BUILD_REPORT_PLOTS)
+  # Report plots (PNG, offscreen): Qt5 Gui and the core (its min/max decimation, core/plot), no widgets/.
+  add_subdirectory(report)
+endif()
 if(CAPEK_BUILD_CONSOLE)
   add_subdirectory(translations)
   add_subdirectory(widgets)
-  # Report plots (PNG, offscreen): Qt5 Gui only, the decimation from widgets/' capek_plot_math.
-  add_subdirectory(report)
 endif()
 add_subdirectory(app)
 

@@ -73,6 +73,7 @@ add_library(capek_core STATIC
   model/forward_kinematics.cpp
   model/pseudo_inverse.cpp
   model/robot_description.cpp
+  plot/decimation.cpp
   safety/supervisor.cpp
   util/json_value.cpp
   util/json_writer.cpp

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <span>
 
-#include "decimation.hpp"
+#include "plot/decimation.hpp"
 
 namespace capek::report {
 namespace {
@@ -129,7 +129,7 @@ QImage render_chart(const Chart& chart, QRect* plot_area) {
 
   // The series: each finite run decimated to min/max per pixel column, so a one-sample spike stays.
   p.setClipRect(area.adjusted(1, 1, -1, -1));
-  std::vector<console::PlotPoint> reduced;
+  std::vector<PlotPoint> reduced;
   std::vector<double> rx;
   std::vector<float> ry;
   const double y_pixel = (yr.hi - yr.lo) / area.height();
@@ -148,8 +148,8 @@ QImage render_chart(const Chart& chart, QRect* plot_area) {
       if (rx.empty()) continue;
       QPolygonF line;
       if (monotone) {
-        console::decimate_min_max(std::span<const double>(rx), std::span<const float>(ry), xr.lo, xr.hi, area.width(),
-                                  reduced, y_pixel);
+        decimate_min_max(std::span<const double>(rx), std::span<const float>(ry), xr.lo, xr.hi, area.width(), reduced,
+                         y_pixel);
         for (const auto& q : reduced) line << QPointF(px(q.t), py(q.y));
       } else {
         for (std::size_t j = 0; j < rx.size(); ++j) line << QPointF(px(rx[j]), py(ry[j]));

@@ -20,6 +20,7 @@ add_executable(capek_unit_tests
   unit/test_control_loop_properties.cpp
   unit/test_cartesian_trajectory.cpp
   unit/test_payload_identification.cpp
+  unit/test_decimation.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_unit_tests PRIVATE tests_support)
@@ -75,10 +76,6 @@ endif()
 # The console's widgets (QtTest), offscreen, on the real facade and simulated cell.
 if(CAPEK_BUILD_CONSOLE)
   set(CMAKE_AUTOMOC ON)
-  add_executable(capek_gui_decimation_tests gui/test_decimation.cpp)
-  target_link_libraries(capek_gui_decimation_tests PRIVATE capek_plot_math Qt5::Test)
-  add_test(NAME gui.decimation COMMAND capek_gui_decimation_tests)
-
   add_executable(capek_gui_tests gui/test_console.cpp)
   target_compile_definitions(capek_gui_tests PRIVATE QT_NO_KEYWORDS)
   target_link_libraries(capek_gui_tests PRIVATE capek_widgets Qt5::Test)

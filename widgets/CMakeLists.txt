@@ -1,9 +1,5 @@
 # The operator console's widgets: panels, plots, the 3D view and the facade over the core's
 # worker thread. No control logic lives here (shared/docs/architecture.md).
-# The decimation is plain C++: its own small library, unit-tested without Qt.
-add_library(capek_plot_math STATIC decimation.cpp)
-target_include_directories(capek_plot_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-
 set(CMAKE_AUTOMOC ON)
 # Qt's `signals` macro would clash with the core's IoBox::signals.
 add_compile_definitions(QT_NO_KEYWORDS)
@@ -30,6 +26,6 @@ add_library(capek_widgets STATIC
 target_include_directories(capek_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(capek_widgets PRIVATE CAPEK_VERSION="${PROJECT_VERSION}")
 target_sources(capek_widgets PRIVATE $<TARGET_OBJECTS:capek_translations>)
-target_link_libraries(capek_widgets PUBLIC capek_core capek_plot_math Qt5::Widgets Qt5::Charts Qt5::OpenGL OpenGL::GL)
+target_link_libraries(capek_widgets PUBLIC capek_core Qt5::Widgets Qt5::Charts Qt5::OpenGL OpenGL::GL)
 add_dependencies(capek_widgets capek_translations)
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <vector>
 
-#include "decimation.hpp"
+#include "plot/decimation.hpp"
 
 namespace QtCharts {
 class QChart;

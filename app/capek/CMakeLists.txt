@@ -13,7 +13,7 @@ add_executable(capek
 target_link_libraries(capek PRIVATE capek_core)
 target_compile_definitions(capek PRIVATE CAPEK_VERSION="${PROJECT_VERSION}")
 set_target_properties(capek PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-# The experiments' PNG plots (report/, Qt5 Gui offscreen), when the Qt part is built.
+# The experiments' PNG plots (report/, Qt5 Gui offscreen), unless CAPEK_BUILD_REPORT_PLOTS is off.
 if(TARGET capek_report)
   target_link_libraries(capek PRIVATE capek_report)
   target_compile_definitions(capek PRIVATE CAPEK_HAVE_REPORT=1)

@@ -3,7 +3,7 @@
 #include <span>
 #include <vector>
 
-namespace capek::console {
+namespace capek {
 
 struct PlotPoint {
   double t = 0, y = 0;
@@ -15,8 +15,9 @@ struct PlotPoint {
 // A column whose values span no more than `y_resolution` (one pixel's worth of y) is drawn as
 // one point at the middle of its span instead: on screen the two would coincide, and every point
 // costs the chart a stroke. `t` is non-decreasing; `t` and `y` have the same length. Replaces
-// `out`'s contents; returns how many points it wrote. Plain C++, no Qt: unit-tested on its own.
+// `out`'s contents; returns how many points it wrote. Plain C++, no Qt: the console's live plots
+// (widgets/plot_panel.cpp) and the experiments' report plots (report/chart.cpp) both draw through it.
 std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y, double t0, double t1, int columns,
                              std::vector<PlotPoint>& out, double y_resolution = 0);
 
-}  // namespace capek::console
+}  // namespace capek

@@ -1,8 +1,8 @@
-#include "decimation.hpp"
+#include "plot/decimation.hpp"
 
 #include <algorithm>
 
-namespace capek::console {
+namespace capek {
 
 std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y, double t0, double t1, int columns,
                              std::vector<PlotPoint>& out, double y_resolution) {
@@ -43,4 +43,4 @@ std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y
   return out.size();
 }
 
-}  // namespace capek::console
+}  // namespace capek
