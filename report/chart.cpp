@@ -147,7 +147,7 @@ QImage render_chart(const Chart& chart, QRect* plot_area) {
         rx.push_back(s.x[i]), ry.push_back(static_cast<float>(s.y[i]));
       if (rx.empty()) continue;
       QPolygonF line;
-      if (monotone) {
+      if (monotone && !s.markers) {  // a marker series draws each of its (few) points
         decimate_min_max(std::span<const double>(rx), std::span<const float>(ry), xr.lo, xr.hi, area.width(), reduced,
                          y_pixel);
         for (const auto& q : reduced) line << QPointF(px(q.t), py(q.y));

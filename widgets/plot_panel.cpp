@@ -179,6 +179,16 @@ int PlotPanel::pointsShown(int channel) const {
   return shown_points_[channel];
 }
 
+QPolygonF PlotPanel::drawnPoints(int channel) const {
+  for (const Chart& ch : charts_) {
+    if (!ch.layer || channel < ch.first || channel >= ch.first + ch.count) continue;
+    if (!visible_[channel]) return {};
+    // The layer's polylines are in scene coordinates; the view shows the scene through its transform.
+    return ch.view->viewportTransform().map(ch.layer->mapToScene(ch.layer->lines()[channel - ch.first]));
+  }
+  return {};
+}
+
 void PlotPanel::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) retranslate();
   QWidget::changeEvent(e);
@@ -223,14 +233,22 @@ void PlotPanel::redraw() {
   shown_end_ = t_end;
   for (Chart& ch : charts_) {
     if (ch.view->isHidden()) continue;
-    const int columns = std::max(16, static_cast<int>(ch.chart->plotArea().width()));
+    // The decimation's columns are the screen's pixel columns under the plot area (its edges
+    // fall inside pixels): column c is x in [x_first + c, x_first + c + 1), so each column's
+    // minimum and maximum land in one pixel column, not astride two. The first and the last
+    // column reach past the window by less than a pixel; the layer clips what is outside.
+    const QRectF plot = ch.chart->plotArea();
+    const double x_first = std::floor(plot.left());
+    const int columns = std::max(1, static_cast<int>(std::floor(plot.right()) - x_first) + 1);
+    const double s_per_px = window_s_ / std::max(1.0, plot.width());
+    const double ta = t0 - (plot.left() - x_first) * s_per_px, tb = ta + columns * s_per_px;
     // One pixel of y at the current axis range: values closer than that are one point on screen.
     const double y_pixel = (ch.y->max() - ch.y->min()) / std::max(16.0, ch.chart->plotArea().height());
     double lo = INFINITY, hi = -INFINITY;
     for (int k = 0; k < ch.count; ++k) {
       const int channel = ch.first + k;
       if (!visible_[channel]) continue;
-      decimate_min_max(h.times(), h.channel(channel), t0, t_end, columns, scratch_, y_pixel);
+      decimate_min_max(h.times(), h.channel(channel), ta, tb, columns, scratch_, y_pixel);
       for (const PlotPoint& q : scratch_) {
         lo = std::min(lo, q.y);
         hi = std::max(hi, q.y);
@@ -268,7 +286,7 @@ void PlotPanel::redraw() {
           line.clear();
           continue;
         }
-        decimate_min_max(h.times(), h.channel(channel), t0, t_end, columns, scratch_, y_pixel);
+        decimate_min_max(h.times(), h.channel(channel), ta, tb, columns, scratch_, y_pixel);
         line.resize(static_cast<int>(scratch_.size()));
         for (std::size_t i = 0; i < scratch_.size(); ++i)
           line[static_cast<int>(i)] =

@@ -1,4 +1,5 @@
 #pragma once
+#include <QPolygonF>
 #include <QTimer>
 #include <QVector>
 #include <QWidget>
@@ -45,6 +46,9 @@ class PlotPanel : public QWidget {
   std::uint64_t redraws() const { return redraws_; }
   double shownEnd() const { return shown_end_; }  // the right edge of the last redraw, history time
   int pointsShown(int channel) const;             // for tests and the benchmark
+  // The curve of `channel` as it is drawn: the vertices of its polyline in the chart view's
+  // viewport pixels. Empty for a hidden channel, and with OpenGL series (Qt Charts draws those).
+  QPolygonF drawnPoints(int channel) const;
   QWidget* chartArea() const { return charts_area_; }
 
  Q_SIGNALS:

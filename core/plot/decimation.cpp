@@ -12,11 +12,6 @@ std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y
   const std::size_t first = static_cast<std::size_t>(std::lower_bound(t.begin(), t.begin() + n, t0) - t.begin());
   const std::size_t last = static_cast<std::size_t>(std::upper_bound(t.begin(), t.begin() + n, t1) - t.begin());
   if (first >= last) return 0;
-  const std::size_t count = last - first;
-  if (count <= 2 * static_cast<std::size_t>(columns)) {
-    for (std::size_t i = first; i < last; ++i) out.push_back({t[i], y[i]});
-    return out.size();
-  }
   // One formula decides every sample's column, so a sample on a boundary cannot start a
   // second group in the same column.
   const double scale = columns / (t1 - t0);
@@ -29,7 +24,9 @@ std::size_t decimate_min_max(std::span<const double> t, std::span<const float> y
       if (y[j] < y[lo]) lo = j;
       if (y[j] > y[hi]) hi = j;
     }
-    if (lo == hi) {
+    if (j - i <= 2) {
+      for (std::size_t k = i; k < j; ++k) out.push_back({t[k], y[k]});
+    } else if (lo == hi) {
       out.push_back({t[lo], y[lo]});
     } else if (static_cast<double>(y[hi]) - y[lo] <= y_resolution) {
       out.push_back({t[i], 0.5 * (static_cast<double>(y[lo]) + y[hi])});

@@ -13,6 +13,7 @@
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "brush_panel.hpp"
@@ -39,6 +40,28 @@ namespace {
 void wait_controller_time(const ControllerFacade& f, double seconds) {
   const double until = f.status().time_s + seconds;
   QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
+}
+
+// Every curve the plots draw: at most 2 vertices of its polyline in any pixel column of the screen.
+void expect_at_most_two_points_per_pixel_column(const PlotPanel& plots) {
+  int curves = 0;
+  for (int channel = 0; channel < kChannelCount; ++channel) {
+    const QPolygonF line = plots.drawnPoints(channel);
+    if (line.isEmpty()) continue;
+    ++curves;
+    std::map<int, int> per_column;
+    int most = 0, where = 0;
+    for (const QPointF& p : line) {
+      const int column = static_cast<int>(std::floor(p.x()));
+      if (++per_column[column] > most) most = per_column[column], where = column;
+    }
+    QVERIFY2(most <= 2, qPrintable(QStringLiteral("channel %1: %2 points in pixel column %3 (%4 points in all)")
+                                       .arg(channel)
+                                       .arg(most)
+                                       .arg(where)
+                                       .arg(line.size())));
+  }
+  QVERIFY(curves > 20);  // the four charts' curves, all visible but one at most
 }
 
 void type_into(QLineEdit* e, const QString& text) {
@@ -466,13 +489,39 @@ class ConsoleTest : public QObject {
     QTRY_VERIFY(panel->notchText().startsWith(QStringLiteral("Notch filter: inactive")));
   }
 
+  // The plots draw at most 2 points (a column's minimum and maximum) in each pixel column of the
+  // screen, counted on the polylines as drawn: right after the start, when the samples crowd the
+  // window's last second, and with a full 60 s window of 100 Hz samples.
   void plotsShowDecimatedData() {
-    Console c;
-    wait_controller_time(*c.facade, 1.0);
-    QTRY_VERIFY(c.window->plotPanel()->pointsShown(kFx) > 10);
-    // At 100 Hz a 30 s window is up to 3000 samples; the plot never holds more than 2 per column.
-    c.window->plotPanel()->setChannelVisible(kFy, false);
-    QTRY_COMPARE(c.window->plotPanel()->pointsShown(kFy), 0);
+    {
+      Console c;
+      PlotPanel* plots = c.window->plotPanel();
+      wait_controller_time(*c.facade, 1.0);
+      QTRY_VERIFY(plots->pointsShown(kFx) > 10);
+      QCOMPARE(plots->windowSeconds(), 30);
+      QVERIFY(c.facade->history().last_time() - c.facade->history().first_time() < 15);  // the window not yet full
+      expect_at_most_two_points_per_pixel_column(*plots);
+      if (QTest::currentTestFailed()) return;
+      plots->setChannelVisible(kFy, false);
+      QTRY_COMPARE(plots->pointsShown(kFy), 0);
+      QVERIFY(plots->drawnPoints(kFy).isEmpty());
+    }
+    ControllerFacade::Options unpaced;
+    unpaced.realtime = false;
+    Console c(unpaced);
+    PlotPanel* plots = c.window->plotPanel();
+    plots->setWindowSeconds(60);
+    wait_controller_time(*c.facade, 65.0);
+    const SampleHistory& h = c.facade->history();
+    QTRY_VERIFY(plots->shownEnd() - 60 > h.first_time());  // the last redraw's window is full
+    const auto& t = h.times();
+    const auto in_window = std::count_if(
+        t.begin(), t.end(), [&](double x) { return x >= plots->shownEnd() - 60 && x <= plots->shownEnd(); });
+    QVERIFY2(in_window > 5000, qPrintable(QString::number(in_window)));
+    // Decimated: far fewer points drawn than samples in the window.
+    QVERIFY2(plots->drawnPoints(kFx).size() < in_window / 2,
+             qPrintable(QString::number(plots->drawnPoints(kFx).size())));
+    expect_at_most_two_points_per_pixel_column(*plots);
   }
 };
 

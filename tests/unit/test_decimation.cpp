@@ -1,8 +1,10 @@
 // The plots' min/max decimation (core/plot): spikes survive, the point count is bounded by the
-// width, and few samples pass through untouched.
+// width — in every column, however the samples crowd — and few samples pass through untouched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "plot/decimation.hpp"
@@ -64,6 +66,26 @@ TEST(Decimation, NoiseWithinAPixelIsOnePointPerColumnButSpikesStay) {
   for (const auto& p : out) spike = spike || p.y == 3.0;
   EXPECT_TRUE(spike);
   EXPECT_GT(decimate_min_max(t, y, 0.0, 60.0, 300, out, 0.0), 590u);  // without it: min and max
+}
+
+TEST(Decimation, SamplesCrowdingPartOfTheWindowStillGiveAtMostTwoPerColumn) {
+  // The console's first second in a 30 s window: 100 samples on the last 10 of 300 columns. Fewer
+  // samples than columns in all, ten in each column they fill.
+  std::vector<double> t(100);
+  std::vector<float> y(100);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = 29.0 + 0.01 * static_cast<double>(i);
+    y[i] = static_cast<float>(std::sin(3.0 * static_cast<double>(i)));
+  }
+  y[42] = 5.0f;
+  std::vector<PlotPoint> out;
+  const std::size_t n = decimate_min_max(t, y, 0.0, 30.0, 300, out);
+  EXPECT_EQ(n, 20u);  // the minimum and the maximum of each of the ten columns
+  std::map<int, int> per_column;
+  for (const auto& p : out) ++per_column[std::min(299, static_cast<int>(p.t * 10.0))];
+  EXPECT_EQ(per_column.size(), 10u);
+  for (const auto& [column, points] : per_column) EXPECT_LE(points, 2) << "column " << column;
+  EXPECT_TRUE(std::any_of(out.begin(), out.end(), [](const PlotPoint& p) { return p.y == 5.0 && p.t == 29.42; }));
 }
 
 TEST(Decimation, FewSamplesPassThrough) {
