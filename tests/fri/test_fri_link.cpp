@@ -345,7 +345,10 @@ TEST_P(FriLinkTest, TheLoopsCycleRunsOnTheThreadThatReceived) {
   other.stop();
 }
 
-// Busy-polling before a message is due changes when the loop's thread looks, not what it answers.
+// Busy-polling before a message is due changes when the loop's thread looks, not what it answers:
+// the loop's own command, before the deadline. The link counts each reply as on time (sent by the
+// loop's thread that received the message) or late (the hold). A loaded machine may make the loop
+// late now and then; a busy-poll that kept the loop's thread from its messages makes every reply late.
 TEST_P(FriLinkTest, BusyPollingAnswersEveryMessageTheSame) {
   FriLinkSettings s = loopback_settings(GetParam());
   s.busy_poll_us = 500;
@@ -354,21 +357,27 @@ TEST_P(FriLinkTest, BusyPollingAnswersEveryMessageTheSame) {
   LoopThread loop(link);
   ScriptedController ctl(GetParam(), link.local_port());
   CommandMessage c;
-  int loops_commands = 0;
+  std::uint64_t late = 0;
   for (int k = 0; k < 10; ++k) {
     // At the period the messages claim, so the loop's thread polls for them when they are due.
     if (k > 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ctl.send(ctl.message(k < 2 ? SessionState::CommandingWait : SessionState::CommandingActive, 1, 20));
     ASSERT_TRUE(ctl.reply(c)) << "message " << k;
     EXPECT_EQ(c.header.reflected_sequence, static_cast<std::uint32_t>(k));
-    if (c.q.value[0] == 0.201) ++loops_commands;  // else the hold (0.3), had the loop been late
+    // Counted before the reply left: this reply is in the counts, as one or the other.
+    const FriLinkStats st = link.stats();
+    EXPECT_EQ(st.answered, static_cast<std::uint64_t>(k + 1));
+    EXPECT_EQ(st.answered_on_receiving_thread + st.late_commands, st.answered) << "message " << k;
+    const bool held = st.late_commands > late;
+    late = st.late_commands;
+    // The first commanding reply is the interpolator's (0.3) whoever sends it; each other one is
+    // the loop's command (0.2 + 0.001) when on time and the hold (the interpolator's 0.3) when late.
+    EXPECT_DOUBLE_EQ(c.q.value[0], k == 0 || held ? 0.3 : 0.201) << "message " << k << (held ? ", late" : ", on time");
   }
-  EXPECT_EQ(link.stats().answered, 10u);
-  EXPECT_EQ(link.stats().answered_on_receiving_thread, link.stats().answered - link.stats().late_commands);
-  // The first commanding reply is the interpolator's (0.3) whoever sends it; each other one is the
-  // loop's command unless it was held.
-  EXPECT_LE(loops_commands, 9);
-  EXPECT_GE(static_cast<std::uint64_t>(loops_commands) + link.stats().late_commands, 9u);
+  const FriLinkStats st = link.stats();
+  EXPECT_EQ(st.answered, 10u);
+  EXPECT_GT(st.answered_on_receiving_thread, st.late_commands)
+      << st.answered_on_receiving_thread << " replies on time, " << st.late_commands << " late";
 }
 
 // The loop away for a while (the console's worker waiting for the operator's answer): the keeper
