@@ -43,7 +43,7 @@ struct FriLinkSettings {
   std::uint16_t port = 30200;            // 0 = ephemeral (tests)
   std::uint32_t controller_address = 0;  // network byte order; 0 = accept the first sender
   double await_s = 10;                   // for the first monitoring message of a session
-  int receive_timeout_periods = 5;       // silence this many periods ends the link (= the watchdog's 5)
+  int receive_timeout_periods = 5;       // silence this many periods ends the link (→ LinkLost)
   double reply_deadline_fraction = 0.8;  // of the period: the loop's command later than this → hold
   double expected_period_s = 0.01;       // period_s() until the controller has told its own
   // The keeper thread's scheduling (the loop's thread is its owner's to set): SCHED_FIFO at this

@@ -62,7 +62,8 @@ const char* describe(StopReason r) {
       return "The partner robot's emergency stop is active, or the jumper plug that closes its circuit is removed.";
     case StopReason::RobotSafetyStop: return "The robot controller reports a safety stop.";
     case StopReason::DrivesOff: return "The robot's drives are not all active.";
-    case StopReason::LinkSilent: return "The robot link missed too many consecutive cycles (watchdog).";
+    case StopReason::LinkSilent:  // in old recordings only
+      return "The robot link missed too many consecutive cycles (retired: a silent link latches link_lost).";
     case StopReason::NonFiniteState:
       return "The robot state, or the wrench estimated from it, contains a NaN or infinite value.";
     case StopReason::NonFiniteCommand: return "The controller computed a NaN or infinite joint command.";
@@ -92,7 +93,6 @@ std::optional<std::string> SupervisorSettings::validate() const {
     return "joint_limit_margin_rad must be finite and >= 0";
   if (!finite_positive(wrench_force_limit_n)) return "wrench_force_limit_n must be finite and > 0";
   if (!finite_positive(wrench_torque_limit_nm)) return "wrench_torque_limit_nm must be finite and > 0";
-  if (watchdog_cycles < 1) return "watchdog_cycles must be >= 1";
   return std::nullopt;
 }
 
@@ -150,9 +150,6 @@ int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Viol
     }
   }
 
-  if (silent_cycles_ >= settings_.watchdog_cycles) {
-    add(StopReason::LinkSilent).value = silent_cycles_;
-  }
   if (link_lost_) add(StopReason::LinkLost);
 
   {
@@ -232,7 +229,10 @@ int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Viol
 std::size_t Supervisor::format(const Violation& v, char* buf, std::size_t size) const {
   int n = 0;
   switch (v.reason) {
-    case StopReason::None: n = std::snprintf(buf, size, "%s", ""); break;
+    case StopReason::None:
+    case StopReason::LinkSilent:  // retired: nothing latches it
+      n = std::snprintf(buf, size, "%s", "");
+      break;
     case StopReason::SoftwareStop: n = std::snprintf(buf, size, "software stop requested by the operator"); break;
     case StopReason::EStopSmartPad: n = std::snprintf(buf, size, "smartPAD emergency stop active"); break;
     case StopReason::EStopExternal: n = std::snprintf(buf, size, "external emergency stop active (%s)", v.what); break;
@@ -241,10 +241,6 @@ std::size_t Supervisor::format(const Violation& v, char* buf, std::size_t size) 
       break;
     case StopReason::RobotSafetyStop: n = std::snprintf(buf, size, "robot controller reports %s", v.what); break;
     case StopReason::DrivesOff: n = std::snprintf(buf, size, "drive of %s is %s", v.label, v.what); break;
-    case StopReason::LinkSilent:
-      n = std::snprintf(buf, size, "no state for %.0f consecutive cycles (watchdog %d)", v.value,
-                        settings_.watchdog_cycles);
-      break;
     case StopReason::LinkLost: n = std::snprintf(buf, size, "session ended; no state received since"); break;
     case StopReason::NonFiniteState:
       n = *v.label ? std::snprintf(buf, size, "%s %s = %g", v.what, v.label, v.value)
@@ -294,7 +290,6 @@ void Supervisor::trip(const Violation& v) {
 
 bool Supervisor::check_state(const RobotState& state, const Wrench& controller_wrench) {
   // A state arrived: the link is alive again, whatever it did before.
-  silent_cycles_ = 0;
   link_lost_ = false;
   if (std::isfinite(state.time_s)) last_time_s_ = state.time_s;
   last_wrench_ = controller_wrench;
@@ -339,12 +334,6 @@ bool Supervisor::check_command(const JointVector& command, const JointVector& pr
 
 void Supervisor::software_stop() {
   trip({StopReason::SoftwareStop});
-}
-
-void Supervisor::link_silent() {
-  // Saturate: a link silent for months must not wrap the counter into "alive".
-  if (silent_cycles_ < settings_.watchdog_cycles) ++silent_cycles_;
-  if (silent_cycles_ >= settings_.watchdog_cycles) trip({StopReason::LinkSilent, "", "", double(silent_cycles_)});
 }
 
 void Supervisor::link_lost() {

@@ -23,7 +23,7 @@ enum class StopReason : std::uint16_t {
   EStopPartner = 4,
   RobotSafetyStop = 5,
   DrivesOff = 6,
-  LinkSilent = 7,
+  LinkSilent = 7,  // retired, never latched: silence ends the link itself, which latches LinkLost
   NonFiniteState = 8,
   NonFiniteCommand = 9,
   CommandStepTooLarge = 10,
@@ -43,7 +43,6 @@ struct SupervisorSettings {
   double joint_limit_margin_rad = deg_to_rad(2);  // stop when a measured joint comes within this of a limit
   double wrench_force_limit_n = 150;              // on the controller's wrench, |f|
   double wrench_torque_limit_nm = 20;             // on the controller's wrench, |m|
-  int watchdog_cycles = 5;                        // link silent this many consecutive cycles → LinkSilent
   bool require_quality_good = true;               // FRI: quality below GOOD stops (only while commanding)
 
   // The first problem as text, or nothing when the settings are usable.
@@ -65,7 +64,7 @@ class Supervisor {
 
   // Every cycle, before control: checks the state; returns true when motion is allowed this
   // cycle (no stop latched, this one included). A state arriving also tells the supervisor
-  // the link is alive: it resets the watchdog and ends a LinkLost condition.
+  // the link is alive: it ends a LinkLost condition.
   // `controller_wrench` is [f; m] in N and N m; its last value is also what acknowledge() checks.
   bool check_state(const RobotState& state, const Wrench& controller_wrench);
 
@@ -77,13 +76,14 @@ class Supervisor {
   bool check_command(const JointVector& command, const JointVector& previous_command, double period_s);
 
   void software_stop();  // the operator's Stop: latches SoftwareStop
-  void link_silent();    // the link missed a cycle (call once per missed cycle)
-  void link_lost();      // the session ended
+  // The session ended or went silent: the link's receive() returned false (FriLink ends a session
+  // after receive_timeout_periods without a message). ControlLoop::notify_link_lost() calls it.
+  void link_lost();
 
   // Explicit acknowledge. Refused (false, the blocking condition in `why`) while any stop
   // condition holds: every state condition on `current` (not only the latched one), the last
-  // controller wrench check_state() saw, the watchdog and a lost link (both end only when
-  // check_state() receives a state). Otherwise clears the latch; command defects and the
+  // controller wrench check_state() saw and a lost link (which ends only when check_state()
+  // receives a state). Otherwise clears the latch; command defects and the
   // software stop do not persist, so they clear once the state is clean.
   // True, and nothing changes, when no stop is latched.
   bool acknowledge(const RobotState& current, std::string* why = nullptr);
@@ -146,7 +146,6 @@ class Supervisor {
 
   double last_time_s_ = 0;
   Wrench last_wrench_ = Wrench::Zero();
-  int silent_cycles_ = 0;
   bool link_lost_ = false;
 };
 

@@ -819,6 +819,12 @@ TEST(ControlLoopProperties, ALostLinkLatchesLinkLostUntilAcknowledged) {
   loop.cycle(healthy(p3(), t += 0.01));
   EXPECT_EQ(loop.supervisor().reason(), StopReason::LinkLost);
   EXPECT_EQ(loop.sample().fault, static_cast<std::uint16_t>(StopReason::LinkLost));
+  for (int k = 0; k < 5; ++k) {  // lost again in each new session before anyone acknowledged: the same latch
+    loop.notify_link_lost();
+    loop.cycle(healthy(p3(), t += 0.01));
+  }
+  EXPECT_EQ(loop.supervisor().reason(), StopReason::LinkLost);
+  EXPECT_EQ(loop.supervisor().further_causes(), 0u);
   for (int k = 0; k < 5; ++k) loop.cycle(healthy(p3(), t += 0.01));
   EXPECT_TRUE(loop.supervisor().stopped()) << "a new session does not clear it by itself";
   loop.request_acknowledge();

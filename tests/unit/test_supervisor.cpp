@@ -73,7 +73,6 @@ Case state_case(StopReason reason, std::function<void(RobotState&)> spoil) {
 }
 
 std::vector<Case> all_cases() {
-  const int watchdog = SupervisorSettings{}.watchdog_cycles;
   const double margin = SupervisorSettings{}.joint_limit_margin_rad;
   const double q4_max = robot().joints[3].position_max_rad;
   Wrench push = Wrench::Zero();
@@ -88,11 +87,6 @@ std::vector<Case> all_cases() {
   cases.push_back(state_case(StopReason::EStopPartner, [](RobotState& s) { s.estop.partner = true; }));
   cases.push_back(state_case(StopReason::RobotSafetyStop, [](RobotState& s) { s.safety = SafetyState::StopLevel1; }));
   cases.push_back(state_case(StopReason::DrivesOff, [](RobotState& s) { s.drives[3] = DriveState::Off; }));
-  cases.push_back({StopReason::LinkSilent,
-                   [watchdog](Supervisor& s) {
-                     for (int i = 0; i < watchdog; ++i) s.link_silent();
-                   },
-                   ack_nominal, receive_clean});
   cases.push_back(state_case(StopReason::NonFiniteState, [](RobotState& s) { s.tau_ext_nm[2] = kNaN; }));
   cases.push_back({StopReason::NonFiniteCommand,
                    [](Supervisor& s) {
@@ -167,8 +161,6 @@ TEST(SupervisorSettings, BadValuesAreNamed) {
       {[](auto& s) { s.wrench_force_limit_n = kNaN; }, "wrench_force_limit_n"},
       {[](auto& s) { s.wrench_torque_limit_nm = -1; }, "wrench_torque_limit_nm"},
       {[](auto& s) { s.wrench_torque_limit_nm = kInf; }, "wrench_torque_limit_nm"},
-      {[](auto& s) { s.watchdog_cycles = 0; }, "watchdog_cycles"},
-      {[](auto& s) { s.watchdog_cycles = -3; }, "watchdog_cycles"},
   };
   for (const Bad& b : bad) {
     SupervisorSettings s;
@@ -218,7 +210,9 @@ TEST(Supervisor, EveryReasonLatchesWithADetail) {
     EXPECT_FALSE(sup.check_command(nominal().q_rad, nominal().q_rad, kPeriod));
     EXPECT_EQ(sup.reason(), c.reason);
   }
-  EXPECT_EQ(covered.size(), static_cast<std::size_t>(kStopReasonCount - 1));  // all but None
+  // All but None and the retired LinkSilent, which nothing latches (a silent link is LinkLost).
+  EXPECT_EQ(covered.size(), static_cast<std::size_t>(kStopReasonCount - 2));
+  EXPECT_EQ(covered.count(StopReason::LinkSilent), 0u);
 }
 
 TEST(Supervisor, DetailsNameTheJointOrValue) {
@@ -680,37 +674,19 @@ TEST(SupervisorState, QualityBelowGoodStopsOnlyWhileCommanding) {
   }
 }
 
-TEST(SupervisorState, WatchdogAfterNSilentCycles) {
-  for (int n : {1, 3, 5}) {
-    SCOPED_TRACE(n);
-    SupervisorSettings settings;
-    settings.watchdog_cycles = n;
-    Supervisor sup(robot(), settings);
-    // n − 1 silent cycles, then a state: the count starts again.
-    for (int round = 0; round < 3; ++round) {
-      for (int k = 0; k < n - 1; ++k) sup.link_silent();
-      EXPECT_TRUE(sup.check_state(nominal(), kZeroWrench));
-    }
-    for (int k = 0; k < n - 1; ++k) sup.link_silent();
-    EXPECT_FALSE(sup.stopped());
-    sup.link_silent();
-    EXPECT_TRUE(sup.stopped());
-    EXPECT_EQ(sup.reason(), StopReason::LinkSilent);
-    EXPECT_TRUE(contains(sup.detail(), "watchdog " + std::to_string(n))) << sup.detail();
-    for (int k = 0; k < 100; ++k) sup.link_silent();  // still silent
-    EXPECT_EQ(sup.reason(), StopReason::LinkSilent);
-    EXPECT_FALSE(sup.acknowledge(nominal()));  // no state has arrived since
-    EXPECT_FALSE(sup.check_state(nominal(), kZeroWrench));
-    EXPECT_TRUE(sup.acknowledge(nominal()));
-  }
-}
-
+// The caller's receive() returned false (FriLink: the session ended, or no message came for
+// receive_timeout_periods): LinkLost latches, stays the one cause however often the loss is
+// reported again, and blocks acknowledge until a state arrives.
 TEST(SupervisorState, LinkLostBlocksAcknowledgeUntilAStateArrives) {
   Supervisor sup(robot(), {});
   sup.check_state(nominal(4.0), kZeroWrench);
   sup.link_lost();
   EXPECT_EQ(sup.reason(), StopReason::LinkLost);
   EXPECT_DOUBLE_EQ(sup.stopped_at_s(), 4.0);
+  EXPECT_TRUE(contains(sup.detail(), "no state received")) << sup.detail();
+  for (int k = 0; k < 100; ++k) sup.link_lost();  // still no session
+  EXPECT_EQ(sup.reason(), StopReason::LinkLost);
+  EXPECT_EQ(sup.further_causes(), 0u);
   std::string why;
   EXPECT_FALSE(sup.acknowledge(nominal(), &why));
   EXPECT_TRUE(contains(why, "link_lost")) << why;
@@ -744,7 +720,6 @@ TEST(Supervisor, CycleChecksDoNotAllocate) {
     s.check_command(nan_cmd, good.q_rad, kPeriod);
     s.check_command(far_cmd, good.q_rad, kPeriod);
     s.software_stop();
-    s.link_silent();
     s.link_lost();
     s.acknowledge(bad);  // refused, and without `why` it does not allocate either
     s.check_state(good, kZeroWrench);
