@@ -2,6 +2,7 @@
 // the flange 0.346 kg and the brush motor 2.645 kg, centres of mass off the flange axis).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -73,6 +74,9 @@ const PayloadEstimate& baseline() {
     EXPECT_TRUE(r.completed) << r.error;
     std::printf("baseline without a tool: apparent mass %.4f kg, offset f [%.3f %.3f %.3f] N\n", r.estimate.mass_kg,
                 r.estimate.offset[0], r.estimate.offset[1], r.estimate.offset[2]);
+    // README: "like a payload of a few tens of grams" (32 g here): too much to ignore, far below a tool.
+    EXPECT_GT(std::abs(r.estimate.mass_kg), 0.01);
+    EXPECT_LT(std::abs(r.estimate.mass_kg), 0.1);
     return r.estimate;
   }();
   return b;
@@ -171,7 +175,7 @@ TEST(Calibration, BrushOnAloneNeedsABaselineAndThenStoresTheShiftAsTheBrushOnOff
               (*r.brush_on_offset)[2], CellSettings::builtin().brush_on_force_offset_n.x(),
               CellSettings::builtin().brush_on_force_offset_n.y(), CellSettings::builtin().brush_on_force_offset_n.z());
   EXPECT_NEAR(r.estimate.mass_kg, true_mass(), 0.01 * true_mass());
-  EXPECT_LT((r.brush_on_offset->head<3>() - CellSettings::builtin().brush_on_force_offset_n).norm(), 0.1);
+  EXPECT_LT((r.brush_on_offset->head<3>() - CellSettings::builtin().brush_on_force_offset_n).norm(), 0.02);  // README
   const ToolDescription tool = calibrated_tool("brush", r);
   EXPECT_EQ(tool.wrench_offset, Wrench::Zero());
   EXPECT_EQ(tool.brush_on_offset, *r.brush_on_offset);

@@ -185,6 +185,9 @@ void sweep(double period_s, const std::vector<double>& ks, const std::vector<dou
         EXPECT_EQ(p.fault, 0);
         EXPECT_LT(p.line_p2p_n, 1.0) << "K " << k << " Kr " << kr << " env " << env;
         EXPECT_NEAR(p.mean_n, 10.0, 1.0) << "K " << k << " Kr " << kr << " env " << env;
+        // The impact at the default approach speed: the stiffer the surface, the harder (README: up
+        // to 16 N on 20 kN/m; measured 15.9 N at most, at 10 ms).
+        EXPECT_LE(p.peak_n, 17.0) << "K " << k << " Kr " << kr << " env " << env;
       }
     }
   }

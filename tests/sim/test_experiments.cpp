@@ -217,8 +217,8 @@ TEST(Experiments, BrushNoiseAt24_6HzShiftsTheOffsetThenTouchesTheShoe) {
   EXPECT_GT(num(m["contact"]["contact_force_mean_n"]), 1.0);  // the brush is on the shoe
 }
 
-// Every procedure's plan matches its run (its recorded length within 10 %), and the progress it
-// gives the runner climbs from 0, never back, to 1 once the run has completed.
+// Every procedure's plan matches its run (its recorded length within 1 %, as README states), and the
+// progress it gives the runner climbs from 0, never back, to 1 once the run has completed.
 TEST(Experiments, ProgressClimbsToOneAndThePlanMatchesTheRun) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> runs = {
       {"jacobian-check", {"axes=x", "deflections_m=0.01", "hold_s=0.5"}},
@@ -242,9 +242,9 @@ TEST(Experiments, ProgressClimbsToOneAndThePlanMatchesTheRun) {
     const auto params = experiment_params(*procedure, overrides, nullptr);
     const double planned = procedure->planned_s(*params, RobotDescription::builtin());
     const double recorded = num(r->summary["samples"]) * ControllerSettings{}.period_s;
-    std::printf("%s: planned %.2f s, recorded %.2f s, last fraction before 1: %.3f\n", name.c_str(), planned, recorded,
-                fractions[fractions.size() - 2]);
-    EXPECT_NEAR(recorded / planned, 1.0, 0.1) << name;
+    std::printf("%s: planned %.3f s, recorded %.3f s (ratio %.4f), last fraction before 1: %.3f\n", name.c_str(),
+                planned, recorded, recorded / planned, fractions[fractions.size() - 2]);
+    EXPECT_NEAR(recorded / planned, 1.0, 0.01) << name;
   }
   // Aborted: it never reaches 1.
   std::vector<double> fractions;

@@ -32,8 +32,13 @@ TEST(SimulatedCell, ToolWeightShowsInTheFlangeWrenchAtP3) {
   // Without a tool only the controller model's error remains: about 0.3 N (README).
   SimRun bare = SimRun::start("P3", with_tool(ToolMount::None));
   bare.run(2.0);
-  for (int k = 0; k < 3; ++k)
-    EXPECT_LT(std::abs(average(bare.column([k](const Sample& s) { return s.wrench_raw[k]; }, 0.5))), 0.6) << k;
+  double error[3];
+  for (int k = 0; k < 3; ++k) {
+    error[k] = average(bare.column([k](const Sample& s) { return s.wrench_raw[k]; }, 0.5));
+    EXPECT_LT(std::abs(error[k]), 0.6) << k;
+  }
+  std::printf("P3: brush tool f_z %.2f N (its weight %.2f N); no tool, the model's error f [%.2f %.2f %.2f] N\n", fz,
+              -(0.346 + 2.645) * 9.81, error[0], error[1], error[2]);
   SimRun flange = SimRun::start("P3", with_tool(ToolMount::Flange));
   flange.run(2.0);
   const double fz_flange = average(flange.column([](const Sample& s) { return s.wrench_raw[2]; }, 0.5));
@@ -64,9 +69,11 @@ StepRun joint1_step(const std::string& pose) {
 
 TEST(SimulatedCell, JointOneStepSettlesAsymptoticallyDiffersByPoseAndRingsAtP2) {
   const StepRun p1 = joint1_step("P1"), p2 = joint1_step("P2");
-  for (const StepRun* s : {&p1, &p2}) {
+  for (const auto& [pose, s] : {std::pair{"P1", &p1}, std::pair{"P2", &p2}}) {
     const StepMetrics m = step_metrics(s->t, s->q, 0.2, {});
     ASSERT_TRUE(m.valid);
+    std::printf("joint-1 step at %s: overshoot %.3f %%, τ63 %.3f s, final %.6f rad\n", pose, 100 * m.overshoot,
+                m.time_constant_63, s->q.back());
     EXPECT_NEAR(s->q.back(), 0.017, 2e-5);
     EXPECT_LT(m.overshoot, 0.03);  // reached asymptotically: the servo follows its braking reference within 3 %
     EXPECT_GT(m.time_constant_63, 0.02);
