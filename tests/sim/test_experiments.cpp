@@ -433,6 +433,62 @@ TEST(Activities, NoCommandJumpsBeyondVmaxTAtAnyPeriod) {
   }
 }
 
+// The brush output, decided in the loop's cycle only: in an experiment that runs the motor and in
+// the calibration's motor-on pass, a software stop while it runs switches it off in the very cycle
+// that latches the stop, and it stays off (the activity ends; nothing switches it on again).
+TEST(Activities, TheBrushIsOffInTheCycleOfAStop) {
+  for (const std::string activity : {"brush-noise", "calibration"}) {
+    const RobotDescription& robot = RobotDescription::builtin();
+    CellSettings cs = CellSettings::builtin();
+    std::unique_ptr<Procedure> procedure;
+    std::optional<Params> params;
+    std::string error;
+    if (activity == "brush-noise") {
+      procedure = make_procedure(activity);
+      params = experiment_params(*procedure, {"on_s=0.5", "off_s=3", "after_s=0.2", "contact_s=0"}, &error);
+      ASSERT_TRUE(params) << error;
+      cs = experiment_cell_settings(*procedure, *params, cs);
+    }
+    auto cell =
+        SimulatedCell::create(robot, cs, procedure ? procedure->start_pose(*params) : named_pose("P3").value(), &error);
+    ASSERT_TRUE(cell) << error;
+    SimLink link(*cell, false);
+    TestSession test(link, cell.get(), ControllerSettings{}, experiment_tool(cs.tool));
+    long brush_cycles = 0, stopped_cycles = 0, stopped_with_brush = 0;
+    test.session.set_observer([&](const Session& s) {
+      const bool stopped = s.loop().supervisor().stopped();
+      if (s.command().brush_on) ++brush_cycles;
+      if (stopped) ++stopped_cycles;
+      if (stopped && s.command().brush_on) ++stopped_with_brush;
+      // The operator's software stop after the motor has run for 0.3 s.
+      if (brush_cycles == 30) test.session.loop().request_stop();
+    });
+    if (procedure) {
+      const std::string dir = out_dir("brush_stop");
+      const ExperimentOutcome o =
+          run_experiment(*procedure, *params, test.session, experiment_tool(cs.tool), dir, RunMeta{}, {});
+      std::filesystem::remove_all(dir);
+      EXPECT_TRUE(o.aborted) << o.reason;
+      EXPECT_NE(o.reason.find("software stop"), std::string::npos) << o.reason;
+    } else {
+      CalibrationRunSettings s;
+      s.poses.count = 6;
+      s.brush_on = true;  // off, then on: the stop comes in the motor-on pass
+      const CalibrationRunResult r = run_calibration(test.session, s);
+      EXPECT_FALSE(r.completed);
+    }
+    for (int k = 0; k < 20; ++k) {  // the session goes on idle, stopped
+      test.session.cycle();
+      if (test.session.command().brush_on) ++stopped_with_brush;
+    }
+    std::printf("%s: %ld cycles with the brush on before the stop, %ld stopped cycles\n", activity.c_str(),
+                brush_cycles, stopped_cycles);
+    EXPECT_EQ(brush_cycles, 30) << activity;  // on until the stop, never after
+    EXPECT_GT(stopped_cycles, 0) << activity;
+    EXPECT_EQ(stopped_with_brush, 0) << activity;
+  }
+}
+
 TEST(ExperimentParams, ErrorsNameFileLineColumnAndKeyPath) {
   const std::vector<ParamSpec> spec = {{"step_rad", ParamSpec::Kind::Number, 0, 0.1, {}, ""},
                                        {"poses", ParamSpec::Kind::Texts, 0, 0, {"P1", "P2"}, ""}};
