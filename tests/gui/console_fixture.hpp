@@ -1,4 +1,5 @@
 #pragma once
+#include <QFileInfo>
 #include <QSettings>
 #include <QStandardPaths>
 #include <memory>
@@ -29,8 +30,11 @@ struct Console {
   bool started = false;
 };
 
+// Each test program its own QSettings file: ctest runs them in parallel, and one's clear() must not
+// reach another's settings between a write and the read back (settingsSurviveARestart failed so).
 inline void use_test_settings() {
   QStandardPaths::setTestModeEnabled(true);
   QCoreApplication::setOrganizationName(QStringLiteral("CapekTest"));
-  QCoreApplication::setApplicationName(QStringLiteral("capek-console-test"));
+  QCoreApplication::setApplicationName(QStringLiteral("capek-console-test-") +
+                                       QFileInfo(QCoreApplication::applicationFilePath()).baseName());
 }
