@@ -433,7 +433,7 @@ TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) 
   EXPECT_GT(cov.robust, kCycles / 10);
   EXPECT_GT(cov.settings_valid, 10);
   EXPECT_GT(cov.settings_invalid, 10);
-  EXPECT_GT(cov.steps, 1000);
+  EXPECT_GT(cov.steps, kCycles / 1000);  // ~3 per 1000 cycles
   EXPECT_GT(cov.brush_commanded, kCycles / 20);
   for (StopReason reason :
        {StopReason::SoftwareStop, StopReason::EStopSmartPad, StopReason::EStopExternal, StopReason::EStopPartner,
