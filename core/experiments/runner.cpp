@@ -8,6 +8,7 @@
 #include "config/named_poses.hpp"
 #include "control/builtin_tools.hpp"
 #include "experiments/procedures.hpp"
+#include "fri/fri_link.hpp"
 #include "record/recorder.hpp"
 #include "safety/supervisor.hpp"
 #include "sim/simulated_cell.hpp"
@@ -300,9 +301,9 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   const ControllerSettings before = loop.settings();
   const ControllerSettings settings = procedure.settings(params, before);
   if (const auto problems = settings.validate(); !problems.empty()) return refuse("settings: " + problems.front());
-  if (std::abs(settings.period_s - session.period_s()) > 1e-9)
-    return refuse("settings: period_s " + fmt(settings.period_s, "s") + " is not the robot's period, " +
-                  fmt(session.period_s(), "s"));
+  // The one session-period rule (core/fri), as capek --robot, capek-sim and the console apply it.
+  if (std::string why; !fri::session_period_matches(session.period_s(), settings.period_s, &why))
+    return refuse("settings: " + why);
   if (const std::string why = procedure.check(params, robot, session.period_s()); !why.empty()) return refuse(why);
   const JointVector start = procedure.start_pose(params);
   const bool at_start = (state.q_rad - start).cwiseAbs().maxCoeff() < 1e-3;
