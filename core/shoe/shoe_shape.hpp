@@ -1,0 +1,44 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "model/types.hpp"
+
+namespace capek {
+
+// The parts of a shoe a plan and its coverage are counted by. The sole is never brushed.
+enum class ShoeRegion { Sole, Toe, Vamp, Quarters, Heel };
+inline constexpr int kShoeRegions = 5;
+const char* to_string(ShoeRegion r);  // "sole", "toe", "vamp", "quarters", "heel"
+
+// A convex primitive of a shoe as the simulated cell builds it (MuJoCo collides meshes as their
+// convex hull, so the simulated shoe stays primitives): pose and size in the shoe's frame
+// (origin at the sole's centre on the stand, x towards the toe, z up).
+struct ShoePrimitive {
+  enum class Type { Box, Ellipsoid };
+  std::string name;                                       // "toe"; the cell's geom is "shoe_" + name
+  Type type = Type::Box;
+  Eigen::Vector3d half_size_m = Eigen::Vector3d::Zero();  // box half-extents / ellipsoid semi-axes
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();     // in the shoe frame, axes along the shoe's
+  ShoeRegion region = ShoeRegion::Vamp;
+};
+
+// The built-in shoe, about 28 cm long: sole, toe, vamp, quarters and heel (what the cell had
+// hard-coded in mjcf_builder.cpp before shoes became data).
+const std::vector<ShoePrimitive>& builtin_shoe_primitives();
+
+// A triangle mesh in the shoe frame, each triangle with its region. Counter-clockwise seen from
+// outside (the normal points out of the shoe).
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<ShoeRegion> regions;  // one per triangle (empty until assigned)
+
+  Eigen::Vector3d normal(int triangle) const;  // unit, outward
+  double area(int triangle) const;
+  Eigen::Vector3d centroid(int triangle) const;
+  double total_area() const;
+};
+
+}  // namespace capek
