@@ -257,6 +257,7 @@ ToolDescription calibrated_tool(const std::string& name, const CalibrationRunRes
   }
   t.wrench_offset = r.estimate.offset;
   t.brush_on_offset = r.brush_on_offset ? *r.brush_on_offset : current.brush_on_offset;
+  t.roller = current.roller;  // the calibration weighs the tool; its geometry stays what it was
   return t;
 }
 

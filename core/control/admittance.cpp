@@ -143,6 +143,7 @@ void CartesianAdmittance::leave_contact() {
 
 void CartesianAdmittance::reset() {
   x_.setZero();
+  x_base_.setZero();
   v_.setZero();
   xe_.setZero();
   ve_.setZero();
@@ -155,10 +156,13 @@ void CartesianAdmittance::reset() {
   quiet_cycles_ = pressed_cycles_ = 0;
 }
 
-const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& p) {
+const Wrench& CartesianAdmittance::step(const Wrench& f_base, const Eigen::Vector3d& p, const Eigen::Matrix3d& frame) {
+  Wrench f;  // the wrench along the task frame's axes
+  f.head<3>() = frame.transpose() * f_base.head<3>();
+  f.tail<3>() = frame.transpose() * f_base.tail<3>();
   // The surface's stiffness along the motion: increments over 100 ms are large enough against
   // sensor noise; forgetting 0.95 per 10 ms keeps about 0.2 s of them.
-  const Eigen::Vector3d force3 = f.head<3>();
+  const Eigen::Vector3d force3 = f_base.head<3>();
   bool pushed_back = false;  // a surface pushes against the motion into it; a push drags along
   if (past_n_ == lag_) {
     const Eigen::Vector3d dx = p - past_x_[past_i_];
@@ -182,7 +186,7 @@ const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& 
   pressed_cycles_ = pressing ? pressed_cycles_ + 1 : 0;
   const bool pressed = pressed_cycles_ >= press_cycles_;  // 30 ms: one noisy reading is not a surface
   if (!contact_ && ((force > contact_on_n_ && k_env_ > kContactStiffness && pushed_back) || pressed)) {
-    enter_contact(force3);
+    enter_contact(f.head<3>());
   } else if (contact_ && kDesignMargin * k_env_ > 1.1 * k_design_ && k_design_ < k_env_max_) {
     // A stiffer surface than designed for (or the estimate still rising as the contact builds up):
     // heavier masses, continuing from the same state. Only ever upwards within a contact.
@@ -221,7 +225,9 @@ const Wrench& CartesianAdmittance::step(const Wrench& f, const Eigen::Vector3d& 
     x_[i] = xe_[i] + xr_[i];
     v_[i] = ve_[i] + vr_[i];
   }
-  return x_;
+  x_base_.head<3>() = frame * x_.head<3>();
+  x_base_.tail<3>() = frame * x_.tail<3>();
+  return x_base_;
 }
 
 }  // namespace capek

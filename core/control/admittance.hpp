@@ -46,12 +46,19 @@ class CartesianAdmittance {
  public:
   void configure(const ControllerSettings& s);  // no allocation: may run at a cycle boundary
   void reset();
-  // One cycle: the wrench the law sees (compensated, filtered) and the measured flange position
-  // → the deflection x_d.
-  const Wrench& step(const Wrench& wrench, const Eigen::Vector3d& flange_position);
+  // One cycle: the wrench the law sees (compensated, filtered) and the measured flange position,
+  // both in the base frame → the deflection x_d in the base frame. The six axes (their K, M, ζ,
+  // force references and dead bands) are those of the task frame `frame` (its columns in the base
+  // frame): the base frame itself unless an activity sets one, e.g. shoe brushing's, whose z is the
+  // surface's outward normal, so that one axis presses along the normal wherever the surface
+  // faces and the others hold the brush stiffly along it. The stiffness estimate and the contact
+  // test use base-frame vectors (they only take norms and dot products), so a frame turning along
+  // a stroke does not read as motion.
+  const Wrench& step(const Wrench& wrench, const Eigen::Vector3d& flange_position,
+                     const Eigen::Matrix3d& frame = Eigen::Matrix3d::Identity());
   double environment_stiffness_estimate() const { return k_env_; }
   double design_stiffness() const { return k_design_; }  // K_s the contact masses are made for
-  const Wrench& deflection() const { return x_; }
+  const Wrench& deflection() const { return x_base_; }  // base frame, as step() returned it
   bool in_contact() const { return contact_; }
 
  private:
@@ -66,7 +73,8 @@ class CartesianAdmittance {
   double lever2_ = 0.04, k_env_max_ = 20000, bandwidth_ = 12;
   Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();  // of the contact, from the force entering it
   double contact_on_n_ = 3, contact_off_n_ = 1.5;
-  Wrench x_ = Wrench::Zero(), v_ = Wrench::Zero();
+  Wrench x_ = Wrench::Zero(), v_ = Wrench::Zero();  // in the task frame
+  Wrench x_base_ = Wrench::Zero();
   Wrench xe_ = Wrench::Zero(), ve_ = Wrench::Zero();  // response to the measured wrench
   Wrench xr_ = Wrench::Zero(), vr_ = Wrench::Zero();  // response to the force reference, speed-bounded
   double approach_speed_ = 0.05, period_ = 0.01;

@@ -36,6 +36,29 @@ void read_part(YamlReader& r, const YAML::Node& node, const std::string& path, T
   }
 }
 
+void read_roller(YamlReader& r, const YAML::Node& node, const std::string& path, RollerGeometry& g) {
+  if (!r.expect_map(node, path, {"centre_m", "axis_deg", "radius_m", "length_m"})) return;
+  if (const auto c = vec3(r, node, "centre_m", path)) {
+    if (!(c->norm() <= kMaxToolComDistanceM))
+      r.error(node["centre_m"], YamlReader::join(path, "centre_m"),
+              "must lie within " + num(kMaxToolComDistanceM) + " m of the flange (metres, not millimetres)");
+    g.centre_m = *c;
+  }
+  if (const auto a = r.number(node, "axis_deg", path)) {
+    if (!(std::abs(*a) <= 360)) r.error(node["axis_deg"], YamlReader::join(path, "axis_deg"), "must be within ±360°");
+    g.axis_deg = *a;
+  }
+  auto size = [&](const char* key, double& out) {
+    if (const auto v = r.number(node, key, path)) {
+      if (!(*v > 0 && *v <= 0.5))
+        r.error(node[key], YamlReader::join(path, key), "must be positive and at most 0.5 m, got " + num(*v));
+      out = *v;
+    }
+  };
+  size("radius_m", g.radius_m);
+  size("length_m", g.length_m);
+}
+
 void read_parts(YamlReader& r, const YAML::Node& node, const std::string& path, ToolDescription& tool) {
   if (!node.IsSequence()) {
     r.error(node, path, "expected a list of parts (empty for no tool)");
@@ -115,12 +138,13 @@ Loaded<ToolDescription> load_tool_yaml_text(std::string_view text, const std::st
   ToolDescription tool;
   if (r.expect_map(*root, "", {"tool"})) {
     const YAML::Node t = (*root)["tool"];
-    if (t && r.expect_map(t, "tool", {"name", "parts"}, {"brush_on_offset", "wrench_offset"})) {
+    if (t && r.expect_map(t, "tool", {"name", "parts"}, {"brush_on_offset", "wrench_offset", "roller"})) {
       tool.name = r.string(t, "name", "tool").value_or("");
       if (t["name"] && t["name"].IsScalar() && tool.name.empty()) r.error(t["name"], "tool.name", "must not be empty");
       if (t["parts"]) read_parts(r, t["parts"], "tool.parts", tool);
       if (t["brush_on_offset"]) read_offset(r, t["brush_on_offset"], "tool.brush_on_offset", tool.brush_on_offset);
       if (t["wrench_offset"]) read_offset(r, t["wrench_offset"], "tool.wrench_offset", tool.wrench_offset);
+      if (t["roller"]) read_roller(r, t["roller"], "tool.roller", tool.roller.emplace());
     }
   }
   out.errors = r.errors();
@@ -157,6 +181,9 @@ std::string tool_yaml(const ToolDescription& tool, const std::string& comment) {
   };
   offset("brush_on_offset", tool.brush_on_offset);
   offset("wrench_offset", tool.wrench_offset);
+  if (tool.roller)
+    y += "  roller:\n    centre_m: " + list3(tool.roller->centre_m) + "\n    axis_deg: " + num(tool.roller->axis_deg) +
+         "\n    radius_m: " + num(tool.roller->radius_m) + "\n    length_m: " + num(tool.roller->length_m) + "\n";
   return y;
 }
 

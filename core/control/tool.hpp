@@ -1,4 +1,6 @@
 #pragma once
+#include <cmath>
+#include <optional>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -27,6 +29,19 @@ struct ToolPartSpec {
   Eigen::Vector3d com_m = Eigen::Vector3d::Zero();  // centre of mass in the flange frame
 };
 
+// The roller brush as a plan needs it (resources/tools/brush.yaml's `roller`): where its axis
+// lies in the flange frame — through `centre_m`, along `axis()`, the motor mounted at 45° in the
+// flange's xy plane — and its bristles' radius and length.
+struct RollerGeometry {
+  Eigen::Vector3d centre_m{0, 0, 0.16};
+  double axis_deg = -45;  // in the flange xy plane, from the flange x axis
+  double radius_m = 0.04, length_m = 0.10;
+  Eigen::Vector3d axis() const {
+    const double a = axis_deg * 3.14159265358979323846 / 180;
+    return {std::cos(a), std::sin(a), 0};
+  }
+};
+
 // What the controller believes is mounted on the flange (resources/tools/*.yaml).
 struct ToolDescription {
   std::string name;
@@ -41,6 +56,8 @@ struct ToolDescription {
   // FLANGE frame (like a force sensor's bias): the calibration fits it with the mass; mostly the
   // controller model's error around the working poses. Zero until calibrated.
   Wrench wrench_offset = Wrench::Zero();
+  // The roller, when the tool is a brush (what shoe cleaning plans with); none for other tools.
+  std::optional<RollerGeometry> roller;
 
   double total_mass() const;
   // The mass-weighted centre of mass in the flange frame; zero for a tool without mass.

@@ -26,6 +26,7 @@ ControlLoop::ControlLoop(const RobotDescription& robot, const ControllerSettings
       brush_frequency_(make_tracker(settings.period_s)) {
   apply_settings(settings);
   tool_mass_kg_ = tool_.mass_kg();
+  force_limit_n_ = supervisor.wrench_force_limit_n;
 }
 
 void ControlLoop::apply_settings(const ControllerSettings& s) {
@@ -98,6 +99,7 @@ void ControlLoop::move_to(const JointVector& target, const JointTrajectory::Limi
   pending_.move = std::make_pair(target, limits);
   pending_.linear.reset();
   pending_.step.reset();
+  pending_.path.reset();
   pending_.motion = ++motions_requested_;
 }
 
@@ -107,6 +109,7 @@ void ControlLoop::move_linear(const Pose& target, std::optional<double> delta,
   pending_.linear = Pending::Linear{target, delta, limits};
   pending_.move.reset();
   pending_.step.reset();
+  pending_.path.reset();
   pending_.motion = ++motions_requested_;
 }
 
@@ -115,7 +118,23 @@ void ControlLoop::step_to(const JointVector& target) {
   pending_.step = target;
   pending_.move.reset();
   pending_.linear.reset();
+  pending_.path.reset();
   pending_.motion = ++motions_requested_;
+}
+
+void ControlLoop::follow_path(std::shared_ptr<const JointPath> path) {
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.path = std::move(path);
+  pending_.move.reset();
+  pending_.linear.reset();
+  pending_.step.reset();
+  pending_.motion = ++motions_requested_;
+}
+
+void ControlLoop::set_force_limit(double newtons) {
+  if (!(newtons > 0) || !std::isfinite(newtons)) return;  // no limit is no option
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.force_limit = newtons;
 }
 
 void ControlLoop::request_brush(bool on) {
@@ -187,6 +206,11 @@ void ControlLoop::take_pending(const RobotState& state) {
     pending_.compliance.reset();
   }
   take_motion(state);
+  if (pending_.force_limit) {
+    supervisor_.set_wrench_force_limit(*pending_.force_limit);
+    force_limit_n_ = *pending_.force_limit;
+    pending_.force_limit.reset();
+  }
   if (pending_.brush) {
     // Refused while stopped, and dropped: a request is never kept to act after Acknowledge.
     const bool refused = *pending_.brush && supervisor_.stopped();
@@ -259,6 +283,27 @@ void ControlLoop::take_motion(const RobotState& state) {
       stepping_ = true;
       moving = true;
     }
+  } else if (pending_.path) {
+    if (why.empty()) {
+      // The path is followed from the command sent last: a start elsewhere would be a jump.
+      for (int i = 0; i < kJoints && why.empty(); ++i)
+        if (std::abs(pending_.path->front()[i] - previous_command_[i]) > step_limit_rad(robot_.joints[i], settings_.period_s))
+          why = "path: A" + std::to_string(i + 1) + " starts away from the present command: move to its start first";
+    }
+    if (why.empty()) {
+      // The requester keeps its own reference to every path (follow_path), so dropping one here
+      // never frees it in the cycle.
+      path_ = pending_.path;
+      path_t0_ = state.time_s;
+      linear_.reset();
+      stepping_ = false;
+      moving = true;
+    }
+  }
+  // Any other motion ends a path and works in the base frame again.
+  if (moving && !pending_.path) {
+    path_.reset();
+    task_frame_.setIdentity();
   }
   // A refused motion leaves what ran before it running (a hold, or the motion it did not replace).
   if (moving) trajectory_done_ = false;
@@ -266,6 +311,7 @@ void ControlLoop::take_motion(const RobotState& state) {
   pending_.move.reset();
   pending_.linear.reset();
   pending_.step.reset();
+  pending_.path.reset();
   motions_taken_ = pending_.motion;
 }
 
@@ -317,7 +363,7 @@ JointVector ControlLoop::thesis_law(const RobotState& state, const JointVector& 
 // damped least-squares step from the previous command goes towards it, and the null space pulls
 // the arm towards the trajectory's joints, which keeps the elbow angle δ where the trajectory has it.
 JointVector ControlLoop::robust_law(const JointVector& q_t) {
-  const Wrench& x_d = compliance_ ? admittance_.step(wrench_, fk_measured_.F) : Wrench::Zero().eval();
+  const Wrench& x_d = compliance_ ? admittance_.step(wrench_, fk_measured_.F, task_frame_) : Wrench::Zero().eval();
   forward_kinematics(robot_, previous_command_, fk_command_);
   const Jacobian j = flange_jacobian(fk_command_);
   damped_pseudo_inverses(j, settings_.dls, pinv_command_);
@@ -348,6 +394,7 @@ void ControlLoop::hold_here(const RobotState& state) {
   }
   trajectory_.hold(hold_q_);
   linear_.reset();
+  path_.reset();  // the task frame stays: nothing turns under a stop
   stepping_ = false;
   trajectory_done_ = true;
   admittance_.reset();
@@ -408,7 +455,15 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     trajectory_.hold(linear_->end());
     linear_.reset();
   }
-  const JointVector q_t = linear_ ? linear_->at(state.time_s) : trajectory_.at(state.time_s);
+  if (path_ && state.time_s - path_t0_ >= path_->duration_s()) {
+    trajectory_.hold(path_->back());
+    task_frame_ = path_->frame_at(path_->duration_s());
+    path_.reset();
+  }
+  if (path_) task_frame_ = path_->frame_at(state.time_s - path_t0_);
+  const JointVector q_t = linear_ ? linear_->at(state.time_s)
+                          : path_ ? path_->at(state.time_s - path_t0_)
+                                  : trajectory_.at(state.time_s);
   forward_kinematics(robot_, q_t, fk_reference_);  // the reference pose: the robust law's and the record's
   const bool recovery_asked = recovery_requested_.exchange(false);
   if (supervisor_.stopped()) {
@@ -452,7 +507,7 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
       limit(q_command);
     }
   }
-  trajectory_done_ = !linear_ && trajectory_.done(state.time_s);
+  trajectory_done_ = !linear_ && !path_ && trajectory_.done(state.time_s);
   recovering_flag_ = recovering_;
   // The brush, by its one rule: requested, the drives on, no stop latched; a stop drops the request.
   const bool stopped = supervisor_.stopped();

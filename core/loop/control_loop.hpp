@@ -11,6 +11,7 @@
 #include "control/tool.hpp"
 #include "link/robot_state.hpp"
 #include "loop/cartesian_trajectory.hpp"
+#include "loop/joint_path.hpp"
 #include "loop/joint_trajectory.hpp"
 #include "model/forward_kinematics.hpp"
 #include "model/pseudo_inverse.hpp"
@@ -82,6 +83,17 @@ class ControlLoop {
   void move_linear(const Pose& target, std::optional<double> delta = std::nullopt,
                    const CartesianTrajectory::Limits& limits = {});
   std::string last_move_refusal() const;
+  // A sampled joint path (a brushing stroke), followed from the next cycle with the compliance law
+  // on it and the admittance's axes in the path's task frame (JointPath::frame_at), which stays in
+  // force after the path has ended until the next move, line or step. It must start where the
+  // command is (within one period's v_max·T: move there first); refused as a whole otherwise and
+  // while stopped (last_move_refusal()). The caller keeps its own reference to the path, so that
+  // the cycle never frees it.
+  void follow_path(std::shared_ptr<const JointPath> path);
+  // The supervisor's limit on |f| of the controller's wrench from the next cycle (an activity's own,
+  // e.g. the cleaning's 30 N); a crossing latches WrenchLimit like any stop. Any thread.
+  void set_force_limit(double newtons);
+  double force_limit() const { return force_limit_n_.load(); }
   void request_stop();  // the software Stop: latched like any other stop
   // The link ended (RobotLink::receive() returned false): latches LinkLost now, so the record, the
   // console and the next session see it; a new session needs an acknowledge. Any thread.
@@ -115,6 +127,8 @@ class ControlLoop {
     };
     std::optional<Linear> linear;
     std::optional<JointVector> step;
+    std::shared_ptr<const JointPath> path;
+    std::optional<double> force_limit;
     std::optional<bool> brush;
     std::uint64_t motion = 0;  // the generation of the last motion request (move, line or step)
     // Built by the submitting thread for the submitted period, so a period change does not
@@ -147,6 +161,9 @@ class ControlLoop {
   CartesianAdmittance admittance_;
   JointTrajectory trajectory_;
   std::optional<CartesianTrajectory> linear_;  // while a straight-line move runs
+  std::shared_ptr<const JointPath> path_;      // while a sampled path runs
+  double path_t0_ = 0;
+  Eigen::Matrix3d task_frame_ = Eigen::Matrix3d::Identity();  // the admittance's axes (follow_path)
   bool stepping_ = false;                      // the command is the trajectory's hold itself (step_to)
 
   KinematicState fk_measured_, fk_command_, fk_reference_;
@@ -169,7 +186,7 @@ class ControlLoop {
   std::atomic<bool> brush_requested_{false}, stopped_flag_{false}, restart_requested_{false};
   std::atomic<bool> recovery_requested_{false}, recovering_flag_{false}, move_refused_{false};
   std::atomic<bool> link_lost_{false};
-  std::atomic<double> tool_mass_kg_{0};
+  std::atomic<double> tool_mass_kg_{0}, force_limit_n_{0};
   mutable std::mutex refusal_mutex_;
   std::string refusal_, move_refusal_, brush_refusal_;
 };

@@ -111,6 +111,8 @@ class Supervisor {
   static constexpr std::uint32_t bit(StopReason r) { return std::uint32_t{1} << static_cast<unsigned>(r); }
 
   const SupervisorSettings& settings() const { return settings_; }
+  // An activity's own limit on the controller's |f| (the cleaning's 30 N), from the next check on.
+  void set_wrench_force_limit(double newtons) { settings_.wrench_force_limit_n = newtons; }
 
   // Absolute slack on the v_max·T step check: a few ulps of a joint angle, so a rate limiter's
   // (previous + v_max·T) − previous passes despite rounding; far below anything physical.

@@ -17,3 +17,11 @@ tool:
   brush_on_offset:
     force_n: [0.0, 0.0, 0.0]
     moment_nm: [0.0, 0.0, 0.0]
+  # The roller brush, for planning strokes (shoe cleaning): its centre in the flange frame, its
+  # axis in the flange xy plane at the motor mount's angle from the flange x axis (the 45° mount,
+  # thesis 6.2; the simulated cell's motor_axis_deg), and the bristles' radius and length.
+  roller:
+    centre_m: [0.0, 0.0, 0.16]
+    axis_deg: -45
+    radius_m: 0.04
+    length_m: 0.10
