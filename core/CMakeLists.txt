@@ -36,6 +36,7 @@ add_library(capek_core STATIC
   record/meta_json.cpp
   record/recorder.cpp
   shoe/shoe_shape.cpp
+  shoe/tessellation.cpp
   sim/cell_settings.cpp
   sim/mjcf_builder.cpp
   sim/mujoco_model.cpp
