@@ -35,6 +35,7 @@ add_library(capek_core STATIC
   record/csv_reader.cpp
   record/meta_json.cpp
   record/recorder.cpp
+  shoe/shoe_regions.cpp
   shoe/shoe_shape.cpp
   shoe/tessellation.cpp
   sim/cell_settings.cpp

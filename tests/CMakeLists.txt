@@ -22,6 +22,7 @@ add_executable(capek_unit_tests
   unit/test_payload_identification.cpp
   unit/test_decimation.cpp
   unit/test_shoe_tessellation.cpp
+  unit/test_shoe_regions.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_unit_tests PRIVATE tests_support)
