@@ -35,8 +35,12 @@ add_library(capek_core STATIC
   record/csv_reader.cpp
   record/meta_json.cpp
   record/recorder.cpp
+  shoe/mesh_files.cpp
+  shoe/mesh_problems.cpp
+  shoe/ply_reader.cpp
   shoe/shoe_regions.cpp
   shoe/shoe_shape.cpp
+  shoe/stl_reader.cpp
   shoe/tessellation.cpp
   sim/cell_settings.cpp
   sim/mjcf_builder.cpp

@@ -22,7 +22,9 @@ add_executable(capek_unit_tests
   unit/test_payload_identification.cpp
   unit/test_decimation.cpp
   unit/test_shoe_tessellation.cpp
+  unit/test_mesh_files.cpp
   unit/test_shoe_regions.cpp
+  tests_support/mesh_bytes.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_unit_tests PRIVATE tests_support)
