@@ -38,6 +38,7 @@ add_library(capek_core STATIC
   shoe/mesh_files.cpp
   shoe/mesh_problems.cpp
   shoe/ply_reader.cpp
+  shoe/shoe_description.cpp
   shoe/shoe_regions.cpp
   shoe/shoe_shape.cpp
   shoe/stl_reader.cpp

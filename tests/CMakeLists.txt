@@ -24,6 +24,7 @@ add_executable(capek_unit_tests
   unit/test_shoe_tessellation.cpp
   unit/test_mesh_files.cpp
   unit/test_shoe_regions.cpp
+  unit/test_shoe_description.cpp
   tests_support/mesh_bytes.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)

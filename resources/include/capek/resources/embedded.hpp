@@ -9,6 +9,7 @@ std::string_view builtin_io_box_yaml();       // io/io-box.yaml
 std::string_view builtin_poses_yaml();        // poses.yaml
 std::string_view builtin_brush_tool_yaml();   // tools/brush.yaml, the default tool
 std::string_view builtin_flange_tool_yaml();  // tools/flange.yaml
+std::string_view builtin_shoe_yaml();         // shoes/builtin.yaml, the default shoe
 // resources/experiments/NAME.yaml: each procedure's defaults, from the thesis (chapter 9).
 std::string_view builtin_experiment_jacobian_check_yaml();
 std::string_view builtin_experiment_torque_model_error_yaml();
