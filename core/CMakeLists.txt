@@ -35,6 +35,7 @@ add_library(capek_core STATIC
   record/csv_reader.cpp
   record/meta_json.cpp
   record/recorder.cpp
+  shoe/coverage.cpp
   shoe/mesh_files.cpp
   shoe/mesh_problems.cpp
   shoe/ply_reader.cpp
