@@ -35,7 +35,15 @@ add_library(capek_core STATIC
   record/csv_reader.cpp
   record/meta_json.cpp
   record/recorder.cpp
+  shoe/coverage.cpp
+  shoe/mesh_files.cpp
+  shoe/mesh_problems.cpp
+  shoe/ply_reader.cpp
+  shoe/shoe_description.cpp
+  shoe/shoe_regions.cpp
   shoe/shoe_shape.cpp
+  shoe/stl_reader.cpp
+  shoe/tessellation.cpp
   loop/joint_path.cpp
   sim/cell_settings.cpp
   sim/mjcf_builder.cpp

@@ -21,6 +21,12 @@ add_executable(capek_unit_tests
   unit/test_cartesian_trajectory.cpp
   unit/test_payload_identification.cpp
   unit/test_decimation.cpp
+  unit/test_shoe_tessellation.cpp
+  unit/test_mesh_files.cpp
+  unit/test_shoe_regions.cpp
+  unit/test_shoe_description.cpp
+  unit/test_coverage.cpp
+  tests_support/mesh_bytes.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_unit_tests PRIVATE tests_support)
