@@ -1,6 +1,8 @@
 #include "sim/cell_settings.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "capek/resources/embedded.hpp"
@@ -56,11 +58,30 @@ class CellReader {
 
   // A named sub-map: present and a map, or an error and an undefined node.
   YAML::Node section(const YAML::Node& parent, const char* key, const std::string& path,
-                     std::initializer_list<std::string_view> required) {
+                     std::initializer_list<std::string_view> required,
+                     std::initializer_list<std::string_view> optional = {}) {
     const YAML::Node n = parent[key];
     if (!n) return YAML::Node(YAML::NodeType::Undefined);
-    if (!r_.expect_map(n, YamlReader::join(path, key), required)) return YAML::Node(YAML::NodeType::Undefined);
+    if (!r_.expect_map(n, YamlReader::join(path, key), required, optional))
+      return YAML::Node(YAML::NodeType::Undefined);
     return n;
+  }
+
+  // cell.shoe.shift: where the shoe really stands against where the plan expects it. Optional,
+  // and so is each of its keys (zero).
+  void shift(const YAML::Node& shoe, CellSettings& s) {
+    const std::string path = "cell.shoe.shift";
+    const auto p = section(shoe, "shift", "cell.shoe", {}, {"xyz_m", "yaw_deg"});
+    if (!p.IsDefined()) return;
+    if (p["xyz_m"]) {
+      s.shoe_shift_m = vec3(p, "xyz_m", path);
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(s.shoe_shift_m[k]) > kMaxShoeShiftM)
+          r_.error(p["xyz_m"][k], YamlReader::index(YamlReader::join(path, "xyz_m"), static_cast<std::size_t>(k)),
+                   "must lie within ±" + num(kMaxShoeShiftM) + " m, got " + num(s.shoe_shift_m[k]));
+    }
+    if (p["yaw_deg"])
+      s.shoe_shift_yaw_rad = deg_to_rad(ranged(p, "yaw_deg", path, -kMaxShoeShiftYawDeg, kMaxShoeShiftYawDeg, 0));
   }
 
   void read(const YAML::Node& root, CellSettings& s) {
@@ -127,8 +148,9 @@ class CellReader {
       s.bristle_stiffness_n_per_m = ranged(p, "bristle_stiffness_n_per_m", "cell.brush", 100, 1e6, 3000);
       s.brush_friction = ranged(p, "friction", "cell.brush", 0, 3, 0.6);
     }
-    if (const auto p = section(cell, "shoe", "cell",
-                               {"present", "xyz_m", "rpy_deg", "stiffness_n_per_m", "damping_ratio", "friction"});
+    if (const auto p =
+            section(cell, "shoe", "cell",
+                    {"present", "xyz_m", "rpy_deg", "stiffness_n_per_m", "damping_ratio", "friction"}, {"shift"});
         p.IsDefined()) {
       const YAML::Node present = p["present"];
       bool b = true;
@@ -149,6 +171,7 @@ class CellReader {
       s.shoe_stiffness_n_per_m = ranged(p, "stiffness_n_per_m", "cell.shoe", 2000, 20000, s.shoe_stiffness_n_per_m);
       s.shoe_damping_ratio = ranged(p, "damping_ratio", "cell.shoe", 0, 2, s.shoe_damping_ratio);
       s.shoe_friction = ranged(p, "friction", "cell.shoe", 0, 3, s.shoe_friction);
+      shift(p, s);
     }
   }
 
@@ -173,6 +196,43 @@ Eigen::Vector3d CellSettings::motor_axis() const {
 
 int CellSettings::substeps() const {
   return static_cast<int>(std::lround(period_s / timestep_s));
+}
+
+Pose CellSettings::actual_shoe_pose() const {
+  return Eigen::Translation3d(shoe_shift_m) * shoe_pose *
+         Eigen::AngleAxisd(shoe_shift_yaw_rad, Eigen::Vector3d::UnitZ());
+}
+
+std::optional<std::pair<Eigen::Vector3d, double>> parse_shoe_shift(std::string_view text, std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = "--shoe-shift: " + why;
+    return std::nullopt;
+  };
+  const std::string usage = "expected DX,DY,DZ[,YAW_DEG] in m and degrees, got '" + std::string(text) + "'";
+  std::vector<double> v;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    std::string_view field =
+        text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
+    while (!field.empty() && field.back() == ' ') field.remove_suffix(1);
+    double x = 0;
+    const auto r = std::from_chars(field.data(), field.data() + field.size(), x);
+    if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(x))
+      return fail(usage);
+    v.push_back(x);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 3 && v.size() != 4) return fail(usage);
+  const char* names[] = {"DX", "DY", "DZ"};
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(v[k]) > kMaxShoeShiftM)
+      return fail(std::string(names[k]) + " must lie within ±" + num(kMaxShoeShiftM) + " m, got " + num(v[k]));
+  const double yaw_deg = v.size() == 4 ? v[3] : 0.0;
+  if (std::abs(yaw_deg) > kMaxShoeShiftYawDeg)
+    return fail("YAW_DEG must lie within ±" + num(kMaxShoeShiftYawDeg) + "°, got " + num(yaw_deg));
+  return std::pair<Eigen::Vector3d, double>{Eigen::Vector3d(v[0], v[1], v[2]), deg_to_rad(yaw_deg)};
 }
 
 Loaded<CellSettings> load_cell_yaml_text(std::string_view text, const std::string& file_label) {
@@ -207,6 +267,24 @@ std::vector<std::string> validate(const CellSettings& s) {
   need(s.flange.com_m.allFinite() && s.brush_motor.com_m.allFinite(), "tool centres of mass must be finite");
   need(s.shoe_stiffness_n_per_m >= 2000 && s.shoe_stiffness_n_per_m <= 20000,
        "shoe.stiffness_n_per_m must lie in [2000, 20000]");
+  need(s.shoe_shift_m.allFinite() && s.shoe_shift_m.cwiseAbs().maxCoeff() <= kMaxShoeShiftM,
+       "shoe.shift.xyz_m must lie within ±" + num(kMaxShoeShiftM) + " m on each axis");
+  need(std::isfinite(s.shoe_shift_yaw_rad) && std::abs(s.shoe_shift_yaw_rad) <= deg_to_rad(kMaxShoeShiftYawDeg) + 1e-12,
+       "shoe.shift.yaw_deg must lie within ±" + num(kMaxShoeShiftYawDeg) + "°");
+  // The parts become MJCF geoms "shoe_" + name: names unique and plain, sizes a real solid.
+  need(!s.shoe_present || !s.shoe_parts.empty(), "shoe_parts: a present shoe needs at least one part");
+  std::set<std::string> names;
+  for (const ShoePrimitive& part : s.shoe_parts) {
+    const bool plain = !part.name.empty() && part.name.find_first_not_of(
+                                                 "abcdefghijklmnopqrstuvwxyz"
+                                                 "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
+    need(plain, "shoe_parts: part name '" + part.name + "' must be letters, digits and _");
+    need(names.insert(part.name).second, "shoe_parts: part name '" + part.name + "' appears twice");
+    need(part.half_size_m.allFinite() && part.half_size_m.minCoeff() > 0 && part.half_size_m.maxCoeff() <= 0.5,
+         "shoe_parts: part '" + part.name + "' needs half sizes in (0, 0.5] m");
+    need(part.centre_m.allFinite() && part.centre_m.norm() <= 0.5,
+         "shoe_parts: part '" + part.name + "' must lie within 0.5 m of the shoe's origin");
+  }
   return e;
 }
 

@@ -1,10 +1,14 @@
 #pragma once
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "config/config_error.hpp"
 #include "model/types.hpp"
+#include "shoe/shoe_shape.hpp"
 
 namespace capek {
 
@@ -42,7 +46,13 @@ struct CellSettings {
   double bristle_stiffness_n_per_m = 3000, brush_friction = 0.6;
 
   bool shoe_present = true;
-  Pose shoe_pose = Pose::Identity();
+  Pose shoe_pose = Pose::Identity();  // where the plan expects the shoe (the sole's centre on the stand)
+  // The shoe's convex parts in the shoe frame; the cell's geoms are "shoe_" + name.
+  std::vector<ShoePrimitive> shoe_parts = builtin_shoe_primitives();
+  // Where the shoe really stands differs from shoe_pose by this (the cleaning issue's misplaced
+  // shoe): moved in the base frame, turned about its own vertical axis through the sole's centre.
+  Eigen::Vector3d shoe_shift_m = Eigen::Vector3d::Zero();
+  double shoe_shift_yaw_rad = 0;
   double shoe_stiffness_n_per_m = 8000, shoe_damping_ratio = 0.7, shoe_friction = 0.5;
 
   std::uint64_t seed = 1;
@@ -51,6 +61,8 @@ struct CellSettings {
   Eigen::Vector3d motor_axis() const;
   double brush_frequency_hz() const { return brush_speed_rpm / 60.0; }
   int substeps() const;  // physics steps per control period
+  // Where the physical shoe (and its stand) is: Translation(shoe_shift_m) · shoe_pose · Rz(yaw).
+  Pose actual_shoe_pose() const;
 
   // The compiled-in resources/sim/cell.yaml.
   static const CellSettings& builtin();
@@ -61,5 +73,13 @@ Loaded<CellSettings> load_cell_yaml_text(std::string_view text, const std::strin
 Loaded<CellSettings> load_cell_yaml_file(const std::string& path);
 // The same checks for settings changed in code (CLI overrides): empty when valid.
 std::vector<std::string> validate(const CellSettings& s);
+
+// The largest shift of the shoe a cell accepts: a shoe set down by hand, not one on another stand.
+inline constexpr double kMaxShoeShiftM = 0.1;
+inline constexpr double kMaxShoeShiftYawDeg = 30;
+
+// The command line's spelling of a shoe shift, "DX,DY,DZ[,YAW_DEG]" in metres and degrees:
+// the shift in m and the yaw in rad, or nullopt with `error` saying why (the limits above included).
+std::optional<std::pair<Eigen::Vector3d, double>> parse_shoe_shift(std::string_view text, std::string* error);
 
 }  // namespace capek

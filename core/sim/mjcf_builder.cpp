@@ -88,36 +88,31 @@ void write_tool_geoms(std::ostringstream& x, const CellSettings& s, const Pose& 
   }
 }
 
-// Everything the bristles can touch (write_scene).
-constexpr const char* kEnvironmentGeoms[] = {"stand_post", "stand_plate",   "shoe_sole", "shoe_toe",
-                                             "shoe_vamp",  "shoe_quarters", "shoe_heel"};
+// The stand's parts the bristles can touch besides the shoe's own (write_scene).
+constexpr const char* kStandGeoms[] = {"stand_post", "stand_plate"};
 
-// A shoe about 28 cm long from primitives: sole, toe, vamp, quarters and heel, on a stand.
-// The shoe is fixed: its geoms are written into the world body at the shoe's pose rather than
-// into a body of its own, which MuJoCo would otherwise move through its kinematics every step.
+// The shoe from its primitives (settings.shoe_parts) on a stand, where it really stands
+// (settings.actual_shoe_pose(): the plan's shoe_pose, shifted). The shoe is fixed: its geoms are
+// written into the world body at that pose rather than into a body of its own, which MuJoCo
+// would otherwise move through its kinematics every step.
 void write_scene(std::ostringstream& x, const CellSettings& s) {
   const std::string env = "condim=\"3\" friction=\"" + num(s.shoe_friction) + " 0.005 0.0001\"";
-  const Pose& shoe = s.shoe_pose;
+  const Pose shoe = s.actual_shoe_pose();
   const Eigen::Vector3d p = shoe.translation();
   const std::string q = quat(shoe.linear());
-  auto at = [&](double px, double py, double pz) { return vec(shoe * Eigen::Vector3d(px, py, pz)); };
+  auto at = [&](const Eigen::Vector3d& in_shoe) { return vec(shoe * in_shoe); };
   x << "    <geom name=\"stand_post\" type=\"cylinder\" size=\"0.03 " << num(std::max(0.01, (p.z() - 0.01) / 2))
     << "\" pos=\"" << num(p.x()) << " " << num(p.y()) << " " << num(std::max(0.01, (p.z() - 0.01) / 2)) << "\" " << env
     << " rgba=\"0.5 0.5 0.5 1\"/>\n";
   x << "    <site name=\"shoe_origin\" pos=\"" << vec(p) << "\" quat=\"" << q << "\"/>\n";
-  x << "    <geom name=\"stand_plate\" type=\"box\" size=\"0.16 0.07 0.005\" pos=\"" << at(0, 0, -0.005) << "\" quat=\""
-    << q << "\" " << env << " rgba=\"0.45 0.45 0.45 1\"/>\n";
-  const char* leather = " rgba=\"0.35 0.2 0.1 1\"/>\n";
-  x << "    <geom name=\"shoe_sole\" type=\"box\" size=\"0.14 0.05 0.012\" pos=\"" << at(0, 0, 0.012) << "\" quat=\""
-    << q << "\" " << env << " rgba=\"0.15 0.15 0.15 1\"/>\n";
-  x << "    <geom name=\"shoe_toe\" type=\"ellipsoid\" size=\"0.05 0.045 0.035\" pos=\"" << at(0.09, 0, 0.035)
-    << "\" quat=\"" << q << "\" " << env << leather;
-  x << "    <geom name=\"shoe_vamp\" type=\"ellipsoid\" size=\"0.08 0.048 0.05\" pos=\"" << at(0.02, 0, 0.05)
-    << "\" quat=\"" << q << "\" " << env << leather;
-  x << "    <geom name=\"shoe_quarters\" type=\"box\" size=\"0.05 0.05 0.045\" pos=\"" << at(-0.07, 0, 0.057)
-    << "\" quat=\"" << q << "\" " << env << leather;
-  x << "    <geom name=\"shoe_heel\" type=\"box\" size=\"0.025 0.045 0.03\" pos=\"" << at(-0.115, 0, 0.042)
-    << "\" quat=\"" << q << "\" " << env << leather;
+  x << "    <geom name=\"stand_plate\" type=\"box\" size=\"0.16 0.07 0.005\" pos=\"" << at({0, 0, -0.005})
+    << "\" quat=\"" << q << "\" " << env << " rgba=\"0.45 0.45 0.45 1\"/>\n";
+  for (const ShoePrimitive& part : s.shoe_parts) {
+    const char* type = part.type == ShoePrimitive::Type::Box ? "box" : "ellipsoid";
+    const char* colour = part.region == ShoeRegion::Sole ? "0.15 0.15 0.15 1" : "0.35 0.2 0.1 1";  // rubber, leather
+    x << "    <geom name=\"shoe_" << part.name << "\" type=\"" << type << "\" size=\"" << vec(part.half_size_m)
+      << "\" pos=\"" << at(part.centre_m) << "\" quat=\"" << q << "\" " << env << " rgba=\"" << colour << "\"/>\n";
+  }
 }
 
 }  // namespace
@@ -191,9 +186,13 @@ std::string generate_mjcf(const RobotDescription& robot, const CellSettings& s, 
     // set on the compiled pairs (simulated_cell.cpp).
     const std::string mu = num(std::max(s.brush_friction, s.shoe_friction));
     x << "  <contact>\n";
-    for (const char* g : kEnvironmentGeoms)
-      x << "    <pair geom1=\"brush\" geom2=\"" << g << "\" condim=\"3\" friction=\"" << mu << " " << mu
+    // Everything the bristles can touch: the stand, then each part of the shoe.
+    auto pair = [&](const std::string& geom) {
+      x << "    <pair geom1=\"brush\" geom2=\"" << geom << "\" condim=\"3\" friction=\"" << mu << " " << mu
         << " 0.005 0.0001 0.0001\"/>\n";
+    };
+    for (const char* g : kStandGeoms) pair(g);
+    for (const ShoePrimitive& part : s.shoe_parts) pair("shoe_" + part.name);
     x << "  </contact>\n";
   }
   if (o.motors) {

@@ -15,8 +15,17 @@ namespace {
 
 // solimp "d d 0.001 0.5 2": a constant impedance d, so the contact is a linear spring.
 constexpr double kContactImpedance = 0.5;
-// A sphere about the shoe's body origin that holds the shoe and its plate (mjcf_builder.cpp).
+// A sphere about the shoe's origin that holds the built-in shoe and its plate (mjcf_builder.cpp):
+// the least the contact gate assumes; a larger shoe's parts widen it (shoe_reach).
 constexpr double kShoeRadius = 0.2;
+
+// How far the shoe and its plate reach from the shoe's origin: each part's bounding box.
+double shoe_reach(const CellSettings& s) {
+  double reach = kShoeRadius;
+  for (const ShoePrimitive& part : s.shoe_parts)
+    reach = std::max(reach, part.centre_m.norm() + part.half_size_m.norm());
+  return reach;
+}
 
 // MuJoCo's direct (negative) solref is in acceleration units: a force per penetration of k
 // needs solref = −k(1−d)Â, where Â is the inverse weight of the body that moves.
@@ -116,6 +125,7 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->brush_body_ = cell->brush_geom_ >= 0 ? s.m()->geom_bodyid[cell->brush_geom_] : -1;
   cell->brush_site_ = s.site("brush_centre");
   cell->shoe_site_ = s.site("shoe_origin");
+  cell->shoe_reach_m_ = shoe_reach(settings);
   const IoBox& box = IoBox::builtin();
   cell->io_external_a_ = box.indexes_of(IoRole::EStopExternalA);
   cell->io_external_b_ = box.indexes_of(IoRole::EStopExternalB);
@@ -239,7 +249,7 @@ void SimulatedCell::update_contact_gate() {
   if (brush_site_ >= 0 && shoe_site_ >= 0) {
     const Eigen::Vector3d brush(d->site_xpos + 3 * brush_site_);
     const Eigen::Vector3d shoe(d->site_xpos + 3 * shoe_site_);
-    const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + kShoeRadius;
+    const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + shoe_reach_m_;
     const double travel = kMaxBrushSpeed * settings_.period_s;
     near = (brush - shoe).norm() < reach + travel + 0.05;
   }

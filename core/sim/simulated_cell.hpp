@@ -60,6 +60,7 @@ class SimulatedCell {
   std::unique_ptr<MujocoModel> sim_;    // the true cell
   std::unique_ptr<MujocoModel> model_;  // the controller's own (perturbed, no tool) model for τ_c
   int flange_site_ = -1, link7_body_ = -1, brush_body_ = -1, brush_geom_ = -1, brush_site_ = -1, shoe_site_ = -1;
+  double shoe_reach_m_ = 0;  // the shoe's bounding sphere about shoe_origin, for the contact gate
   std::uint64_t periods_ = 0;
   std::vector<int> io_external_a_, io_external_b_, io_partner_, io_brush_;  // terminals by role
 

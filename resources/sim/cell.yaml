@@ -62,3 +62,7 @@ cell:
     stiffness_n_per_m: 8000    # leather-like, 2–20 kN/m
     damping_ratio: 0.7
     friction: 0.5
+    # Where the shoe really stands against where the plan expects it (xyz_m, rpy_deg above): the
+    # shoe and its stand moved in the base frame and turned about the shoe's own vertical axis
+    # through the sole's centre. |xyz_m| ≤ 0.1 m on each axis, |yaw_deg| ≤ 30.
+    shift: {xyz_m: [0, 0, 0], yaw_deg: 0}

@@ -65,6 +65,110 @@ TEST(CellSettings, ShoeOutOfReachAndMissingSections) {
   EXPECT_FALSE(load_cell_yaml_file("/nonexistent.yaml").ok());
 }
 
+TEST(CellSettings, ShoeShiftIsReadAndTheActualPoseMovesAndTurnsAboutTheSolesCentre) {
+  EXPECT_EQ(CellSettings::builtin().shoe_shift_m, Eigen::Vector3d::Zero());
+  EXPECT_EQ(CellSettings::builtin().shoe_shift_yaw_rad, 0.0);
+  EXPECT_TRUE(CellSettings::builtin().actual_shoe_pose().isApprox(CellSettings::builtin().shoe_pose, 1e-15));
+  const auto l = load_cell_yaml_text(
+      edited("shift: {xyz_m: [0, 0, 0], yaw_deg: 0}", "shift: {xyz_m: [0.03, -0.02, 0.01], yaw_deg: 20}"), "c.yaml");
+  ASSERT_TRUE(l.ok()) << l.error_text();
+  const CellSettings& s = *l.value;
+  EXPECT_TRUE(s.shoe_shift_m.isApprox(Eigen::Vector3d(0.03, -0.02, 0.01)));
+  EXPECT_NEAR(s.shoe_shift_yaw_rad, deg_to_rad(20), 1e-15);
+  // The plan's pose is untouched; the actual one has the sole's centre moved by the shift …
+  EXPECT_TRUE(s.shoe_pose.translation().isApprox(Eigen::Vector3d(0.62, 0, 0.2)));
+  const Pose actual = s.actual_shoe_pose();
+  EXPECT_TRUE(actual.translation().isApprox(Eigen::Vector3d(0.65, -0.02, 0.21), 1e-12));
+  // … and the toe (+x of the shoe) turned 20° about the vertical through it.
+  const Eigen::Vector3d toe = actual * Eigen::Vector3d(0.1, 0, 0) - actual.translation();
+  EXPECT_NEAR(std::atan2(toe.y(), toe.x()), deg_to_rad(20), 1e-12);
+  EXPECT_NEAR(toe.z(), 0, 1e-15);
+  // Each key alone is enough.
+  const auto yaw_only =
+      load_cell_yaml_text(edited("shift: {xyz_m: [0, 0, 0], yaw_deg: 0}", "shift: {yaw_deg: -5}"), "c");
+  ASSERT_TRUE(yaw_only.ok()) << yaw_only.error_text();
+  EXPECT_EQ(yaw_only.value->shoe_shift_m, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(yaw_only.value->shoe_shift_yaw_rad, deg_to_rad(-5), 1e-15);
+}
+
+TEST(CellSettings, ShoeShiftBeyondItsLimitsIsRefusedAtItsPlace) {
+  const std::string zero = "shift: {xyz_m: [0, 0, 0], yaw_deg: 0}";
+  const auto far = load_cell_yaml_text(edited(zero, "shift: {xyz_m: [0, 0.15, 0], yaw_deg: 0}"), "c.yaml");
+  EXPECT_FALSE(far.ok());
+  const ConfigError* e = find(far, "cell.shoe.shift.xyz_m[1]");
+  ASSERT_NE(e, nullptr) << far.error_text();
+  EXPECT_NE(e->to_string().find("c.yaml:"), std::string::npos);
+  EXPECT_GT(e->line, 0);
+  EXPECT_GT(e->column, 0);
+  EXPECT_NE(e->message.find("0.1"), std::string::npos) << e->message;
+
+  const auto turned = load_cell_yaml_text(edited(zero, "shift: {xyz_m: [0, 0, 0], yaw_deg: 31}"), "c.yaml");
+  EXPECT_NE(find(turned, "cell.shoe.shift.yaw_deg"), nullptr) << turned.error_text();
+  const auto unknown = load_cell_yaml_text(edited(zero, "shift: {xyz_m: [0, 0, 0], roll_deg: 3}"), "c.yaml");
+  EXPECT_NE(find(unknown, "cell.shoe.shift.roll_deg"), nullptr) << unknown.error_text();
+  const auto short_list = load_cell_yaml_text(edited(zero, "shift: {xyz_m: [0, 0]}"), "c.yaml");
+  EXPECT_NE(find(short_list, "cell.shoe.shift.xyz_m"), nullptr) << short_list.error_text();
+  const auto not_a_map = load_cell_yaml_text(edited(zero, "shift: 0.05"), "c.yaml");
+  EXPECT_NE(find(not_a_map, "cell.shoe.shift"), nullptr) << not_a_map.error_text();
+  for (const auto* l : {&far, &turned, &unknown, &short_list, &not_a_map}) EXPECT_FALSE(l->value.has_value());
+
+  // Settings changed in code get the same limits.
+  CellSettings s = CellSettings::builtin();
+  s.shoe_shift_m.z() = -0.11;
+  EXPECT_FALSE(validate(s).empty());
+  s.shoe_shift_m.z() = 0.1;
+  EXPECT_TRUE(validate(s).empty());
+  s.shoe_shift_yaw_rad = deg_to_rad(-30.5);
+  EXPECT_FALSE(validate(s).empty());
+}
+
+TEST(CellSettings, ShoePartsThatCannotBecomeGeomsAreRefused) {
+  CellSettings s = CellSettings::builtin();
+  ASSERT_EQ(s.shoe_parts.size(), builtin_shoe_primitives().size());
+  EXPECT_TRUE(validate(s).empty());
+  s.shoe_parts.push_back(s.shoe_parts.front());  // "sole" twice: two geoms of one name
+  EXPECT_FALSE(validate(s).empty());
+  s = CellSettings::builtin();
+  s.shoe_parts[1].name = "toe cap";
+  EXPECT_FALSE(validate(s).empty());
+  s = CellSettings::builtin();
+  s.shoe_parts[2].half_size_m.y() = 0;
+  EXPECT_FALSE(validate(s).empty());
+  s = CellSettings::builtin();
+  s.shoe_parts.clear();
+  EXPECT_FALSE(validate(s).empty());
+  s.shoe_present = false;
+  EXPECT_TRUE(validate(s).empty());
+}
+
+TEST(ParseShoeShift, ReadsMetresAndDegrees) {
+  std::string error;
+  const auto a = parse_shoe_shift("0.01,-0.02,0.005", &error);
+  ASSERT_TRUE(a) << error;
+  EXPECT_TRUE(a->first.isApprox(Eigen::Vector3d(0.01, -0.02, 0.005)));
+  EXPECT_EQ(a->second, 0.0);
+  const auto b = parse_shoe_shift("0, 0, 0, -12.5", &error);
+  ASSERT_TRUE(b) << error;
+  EXPECT_EQ(b->first, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(b->second, deg_to_rad(-12.5), 1e-15);
+}
+
+TEST(ParseShoeShift, BadSpellingsSayWhatWasExpected) {
+  const std::string usage = "--shoe-shift: expected DX,DY,DZ[,YAW_DEG] in m and degrees, got ";
+  for (const char* bad : {"", "0.01,0.02", "0.01,0.02,0.03,4,5", "a,b,c", "0.01,,0.02", "0.01,0.02,0.03,", "1e-2,2cm,0",
+                          "nan,0,0", "0,0,inf"}) {
+    std::string error;
+    EXPECT_FALSE(parse_shoe_shift(bad, &error)) << bad;
+    EXPECT_EQ(error, usage + "'" + bad + "'");
+  }
+  std::string error;
+  EXPECT_FALSE(parse_shoe_shift("0,0.2,0", &error));
+  EXPECT_EQ(error, "--shoe-shift: DY must lie within ±0.1 m, got 0.2");
+  EXPECT_FALSE(parse_shoe_shift("0,0,0,45", &error));
+  EXPECT_EQ(error, "--shoe-shift: YAW_DEG must lie within ±30°, got 45");
+  EXPECT_TRUE(parse_shoe_shift("0,0,0", nullptr).has_value());  // the error text is optional
+}
+
 }  // namespace
 }  // namespace capek
 
