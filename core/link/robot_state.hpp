@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "model/types.hpp"
 
@@ -61,6 +62,11 @@ struct RobotState {
   EStopInputs estop;
   std::array<bool, kIoSignals> io{};  // the I/O box terminals, index = signal number − 1
   bool brush_output = false;          // the brush motor's I/O output as the controller reports it
+  // The true brush–shoe normal force [N] from the physics: summed over the brush's contacts with
+  // the shoe's parts (not its stand), 0 out of contact. NaN where nobody knows it: the real robot
+  // (and anything behind FRI, which does not carry it). Only the simulated cell fills it, for
+  // records and tests to hold the controller's estimate against; no control path reads it.
+  double contact_n = std::numeric_limits<double>::quiet_NaN();
 
   bool drives_active() const {
     for (auto d : drives)

@@ -16,6 +16,7 @@ void StateSampler::fill(const RobotState& state, double t0_s, std::uint16_t faul
   out.brush_on = state.brush_output;
   out.estop = state.estop.any();
   out.fault = fault;
+  out.contact_n = state.contact_n;
 }
 
 }  // namespace capek

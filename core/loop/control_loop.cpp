@@ -478,6 +478,7 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   sample_.wrench_ctrl = wrench_;
   sample_.deflection = settings_.mode == ComplianceMode::Thesis ? thesis_deflection_ : admittance_.deflection();
   sample_.reference_p_m = fk_reference_.F;
+  sample_.contact_n = state.contact_n;
   return command_;
 }
 

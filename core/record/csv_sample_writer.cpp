@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 namespace capek {
@@ -59,18 +60,24 @@ CsvSampleWriter::~CsvSampleWriter() {
 void CsvSampleWriter::init(std::size_t buffer_bytes) {
   capacity_ = std::max(buffer_bytes, kMaxRowBytes);
   buffer_.reserve(capacity_);
+}
+
+// Once per file, with the first row (or at close() without one): its one allocation is not per row.
+bool CsvSampleWriter::write_header(bool contact_column) {
+  header_pending_ = false;
+  contact_column_ = contact_column;
   std::string line;
-  for (const std::string& name : header(controller_columns_)) {
+  for (const std::string& name : header(controller_columns_, contact_column_)) {
     if (!line.empty()) line += ',';
     line += name;
   }
   line += '\n';
-  if (ok()) append_line(line.data(), line.data() + line.size());
+  return ok() && append_line(line.data(), line.data() + line.size());
 }
 
-std::vector<std::string> CsvSampleWriter::header(bool controller_columns) {
+std::vector<std::string> CsvSampleWriter::header(bool controller_columns, bool contact_column) {
   std::vector<std::string> n;
-  n.reserve(63);
+  n.reserve(64);
   n.push_back("t_s");
   add_indexed(n, "q", "_rad");
   add_indexed(n, "qc", "_rad");
@@ -85,6 +92,7 @@ std::vector<std::string> CsvSampleWriter::header(bool controller_columns) {
       n.push_back(c);
     }
   }
+  if (contact_column) n.push_back("contact_n");
   return n;
 }
 
@@ -94,6 +102,7 @@ bool CsvSampleWriter::write(const Sample& s) {
     fail("write after close", 0);
     return false;
   }
+  if (header_pending_ && !write_header(std::isfinite(s.contact_n))) return false;
   char* const begin = row_.data();
   char* const end = begin + row_.size();
   char* p = put(begin, end, s.t_s);
@@ -114,6 +123,10 @@ bool CsvSampleWriter::write(const Sample& s) {
     p = put_all(p, end, s.wrench_ctrl);
     p = put_all(p, end, s.deflection);
     p = put_all(p, end, s.reference_p_m);
+  }
+  if (contact_column_) {
+    *p++ = ',';
+    p = put(p, end, s.contact_n);
   }
   *p++ = '\n';
   if (!append_line(begin, p)) return false;
@@ -157,6 +170,7 @@ bool CsvSampleWriter::flush() {
 
 bool CsvSampleWriter::close() {
   if (closed_) return ok();
+  if (header_pending_ && file_ != nullptr) write_header(false);
   if (file_ != nullptr) flush();
   closed_ = true;
   if (owns_file_ && file_ != nullptr) {

@@ -16,6 +16,14 @@ namespace capek {
 // by a crash is valid CSV up to its last complete line. No allocation per row, no
 // exceptions: the first I/O error is latched, reported by error(), and every later call
 // returns false.
+//
+// The contact column: a record from the simulated cell carries the physics' brush–shoe normal
+// force (Sample::contact_n), which no real robot knows. The first sample decides: when its
+// contact_n is a number, the header gets a `contact_n` column after the others (the controller
+// columns where there are any) and every row fills it; when it is NaN the file has no such column
+// and is byte for byte what it was before contact truth existed. So the header waits for the
+// first row: flush() before it writes nothing, and close() without any row writes the header
+// without the column (a record of no samples knows no contact).
 class CsvSampleWriter {
  public:
   static constexpr std::size_t kDefaultBufferBytes = std::size_t{1} << 16;
@@ -29,12 +37,12 @@ class CsvSampleWriter {
   CsvSampleWriter(const CsvSampleWriter&) = delete;
   CsvSampleWriter& operator=(const CsvSampleWriter&) = delete;
 
-  // The header of sample-format.md: the base columns, then the controller columns.
-  static std::vector<std::string> header(bool controller_columns);
+  // The header of sample-format.md: the base columns, then the controller columns, then contact_n.
+  static std::vector<std::string> header(bool controller_columns, bool contact_column = false);
 
-  // Appends one row (the header goes first, on construction). The controller columns are
+  // Appends one row (the header goes first, with the first row). The controller columns are
   // written from the Sample's fields whenever the writer has them, whatever has_controller
-  // says, so every row has the header's field count.
+  // says, so every row has the header's field count; so is contact_n, NaN or not.
   bool write(const Sample& s);
   // Hands the buffered lines to the stream and fflush()es it.
   bool flush();
@@ -44,14 +52,16 @@ class CsvSampleWriter {
   bool ok() const { return error_.empty(); }
   std::string error() const { return error_; }
   bool controller_columns() const { return controller_columns_; }
+  bool contact_column() const { return contact_column_; }       // decided by the first row
   std::uint64_t rows_written() const { return rows_written_; }  // accepted by write()
   std::uint64_t rows_flushed() const { return rows_flushed_; }  // of those, handed to fwrite successfully
 
  private:
-  // Generous upper bound of one row: 63 fields of at most 24 characters, a separator each.
+  // Generous upper bound of one row: 64 fields of at most 24 characters, a separator each.
   static constexpr std::size_t kMaxRowBytes = 2048;
 
   void init(std::size_t buffer_bytes);
+  bool write_header(bool contact_column);
   bool drain();  // fwrite the block buffer; it holds whole lines only
   bool append_line(const char* begin, const char* end);
   void fail(const char* what, int errnum);
@@ -60,6 +70,8 @@ class CsvSampleWriter {
   bool owns_file_ = false;
   bool closed_ = false;
   bool controller_columns_ = false;
+  bool header_pending_ = true;
+  bool contact_column_ = false;
   std::string path_;  // for messages; empty for a caller's stream
   std::string buffer_;
   std::size_t capacity_ = 0;

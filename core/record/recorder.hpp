@@ -19,7 +19,7 @@ namespace capek {
 
 struct RecorderOptions {
   // Samples the ring holds (rounded up to a power of two); allocated once, with the
-  // Recorder. 2^16 Samples are 31 MiB (sizeof(Sample) == 496) and 65 s of cycles at
+  // Recorder. 2^16 Samples are 31 MiB (sizeof(Sample) == 504) and 65 s of cycles at
   // 1 kHz: room for the disk to stall that long before a sample is dropped.
   std::size_t ring_capacity = std::size_t{1} << 16;
   // The longest a written row stays in our buffer before it reaches the file, so a crash

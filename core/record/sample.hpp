@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <limits>
 
 #include "model/types.hpp"
 
@@ -26,6 +27,10 @@ struct Sample {
   Wrench wrench_ctrl = Wrench::Zero();  // tool-compensated, filtered
   Wrench deflection = Wrench::Zero();   // x_d [m, rad]
   Eigen::Vector3d reference_p_m = Eigen::Vector3d::Zero();
+
+  // The physics' brush–shoe normal force (RobotState::contact_n): NaN unless a simulated cell
+  // knows it. The writer adds its column when the record's first sample has it (csv_sample_writer.hpp).
+  double contact_n = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace capek

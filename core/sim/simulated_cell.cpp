@@ -126,6 +126,17 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->brush_site_ = s.site("brush_centre");
   cell->shoe_site_ = s.site("shoe_origin");
   cell->shoe_reach_m_ = shoe_reach(settings);
+  // The pairs name everything the bristles can touch (mjcf_builder.cpp): "shoe_" + part, "stand_*".
+  cell->touch_part_.assign(static_cast<std::size_t>(s.m()->ngeom), std::string());
+  cell->touch_shoe_.assign(static_cast<std::size_t>(s.m()->ngeom), 0);
+  for (int p = 0; p < s.m()->npair; ++p) {
+    const int g = s.m()->pair_geom1[p] == cell->brush_geom_ ? s.m()->pair_geom2[p] : s.m()->pair_geom1[p];
+    const char* name = mj_id2name(s.m(), mjOBJ_GEOM, g);
+    const std::string full = name ? name : "";
+    const bool shoe = full.rfind("shoe_", 0) == 0;
+    cell->touch_part_[g] = shoe ? full.substr(5) : full;
+    cell->touch_shoe_[g] = shoe;
+  }
   const IoBox& box = IoBox::builtin();
   cell->io_external_a_ = box.indexes_of(IoRole::EStopExternalA);
   cell->io_external_b_ = box.indexes_of(IoRole::EStopExternalB);
@@ -442,6 +453,47 @@ Eigen::Vector3d SimulatedCell::brush_contact_force() const {
   return total + bristle_force_;  // and the running bristles' friction (update_bristle_friction)
 }
 
+std::vector<BrushContact> SimulatedCell::brush_contacts() const {
+  std::vector<BrushContact> out;
+  if (brush_geom_ < 0) return out;
+  const mjModel* m = sim_->m();
+  const mjData* d = sim_->d();
+  out.reserve(static_cast<std::size_t>(d->ncon));
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != brush_geom_ && con.geom2 != brush_geom_) continue;
+    const int other = con.geom1 == brush_geom_ ? con.geom2 : con.geom1;
+    mjtNum local[6];
+    mj_contactForce(m, d, c, local);
+    // The frame's normal points from geom1 to geom2: away from the shoe when the brush is geom2.
+    const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
+    BrushContact b;
+    b.point = Eigen::Vector3d(con.pos[0], con.pos[1], con.pos[2]);
+    b.normal = con.geom2 == brush_geom_ ? n : Eigen::Vector3d(-n);
+    b.normal_force_n = std::max(0.0, local[0]);
+    b.part = touch_part_[other];
+    b.shoe = touch_shoe_[other] != 0;
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+double SimulatedCell::shoe_normal_force() const {
+  if (brush_geom_ < 0) return 0;
+  const mjModel* m = sim_->m();
+  const mjData* d = sim_->d();
+  double sum = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != brush_geom_ && con.geom2 != brush_geom_) continue;
+    if (!touch_shoe_[con.geom1 == brush_geom_ ? con.geom2 : con.geom1]) continue;
+    mjtNum local[6];
+    mj_contactForce(m, d, c, local);
+    sum += std::max(0.0, local[0]);
+  }
+  return sum;
+}
+
 void SimulatedCell::measure() {
   const mjModel* m = sim_->m();
   const mjData* d = sim_->d();
@@ -485,6 +537,7 @@ void SimulatedCell::measure() {
   for (int i : io_partner_) s.io[i] = !s.estop.partner;
   for (int i : io_brush_) s.io[i] = brush_output_;
   s.brush_output = brush_output_;
+  s.contact_n = shoe_normal_force();
 }
 
 }  // namespace capek

@@ -15,6 +15,15 @@ class MujocoModel;
 enum class EStopSource { SmartPad, ExternalA, ExternalB, Partner };
 const char* to_string(EStopSource s);
 
+// One contact of the bristles with the shoe or its stand, as the physics solved it.
+struct BrushContact {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // base frame [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, out of the shoe (or stand), towards the brush
+  double normal_force_n = 0;                         // ≥ 0, along `normal` on the brush
+  std::string part;   // the shoe's part ("toe", "vamp", …) or "stand_post", "stand_plate"
+  bool shoe = false;  // a part of the shoe, not of its stand
+};
+
 // The lab's cell on MuJoCo: the iiwa 7 in KUKA's joint-position mode, the tool, the brush
 // motor, the shoe, the I/O box and the e-stop circuits. One step() is one control period.
 // Like the real cabinet it stops by itself on any e-stop and on a command it must refuse,
@@ -44,6 +53,9 @@ class SimulatedCell {
   double brush_speed_hz() const { return brush_speed_hz_; }
   // The net contact force the environment (shoe, stand) exerts on the brush, base frame [N].
   Eigen::Vector3d brush_contact_force() const;
+  // The brush's contacts at the state's instant (the period's end), with their normal forces:
+  // the physics' own truth, which a plan's coverage or a test can hold the measured wrench against.
+  std::vector<BrushContact> brush_contacts() const;
 
  private:
   SimulatedCell(const RobotDescription& robot, const CellSettings& settings);
@@ -52,6 +64,7 @@ class SimulatedCell {
   void apply_external_forces();
   void update_bristle_friction();
   void measure();
+  double shoe_normal_force() const;  // RobotState::contact_n
   void stop(const std::string& reason);
   bool any_estop() const { return estop_.any(); }
 
@@ -60,6 +73,9 @@ class SimulatedCell {
   std::unique_ptr<MujocoModel> sim_;    // the true cell
   std::unique_ptr<MujocoModel> model_;  // the controller's own (perturbed, no tool) model for τ_c
   int flange_site_ = -1, link7_body_ = -1, brush_body_ = -1, brush_geom_ = -1, brush_site_ = -1, shoe_site_ = -1;
+  // What the brush can touch, by geom id: the part's name (empty for none) and whether it is the shoe's.
+  std::vector<std::string> touch_part_;
+  std::vector<char> touch_shoe_;
   double shoe_reach_m_ = 0;  // the shoe's bounding sphere about shoe_origin, for the contact gate
   std::uint64_t periods_ = 0;
   std::vector<int> io_external_a_, io_external_b_, io_partner_, io_brush_;  // terminals by role

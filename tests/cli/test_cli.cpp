@@ -168,7 +168,8 @@ TEST(CliSim, WritesTheSampleFormatAndMeta) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const CsvTable t = read_csv_file(out + "/samples.csv");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.names, CsvSampleWriter::header(false));
+  // The simulated cell knows its contacts: the record carries them (contact_n).
+  EXPECT_EQ(t.names, CsvSampleWriter::header(false, /*contact_column=*/true));
   EXPECT_EQ(t.rows(), 101u);  // t = 0 … 1 s at 10 ms
   EXPECT_DOUBLE_EQ(t.column("t_s")->back(), 1.0);
   EXPECT_NEAR(t.column("fz_n")->at(70) - t.column("fz_n")->at(40), -20, 1.5);
@@ -266,7 +267,7 @@ TEST(CliExperiment, RunsSimulatedForceWithParams) {
   EXPECT_EQ(summary.at("drops").get<double>(), 0);
   const CsvTable t = read_csv_file(out + "/samples.csv");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.names, CsvSampleWriter::header(true));
+  EXPECT_EQ(t.names, CsvSampleWriter::header(true, /*contact_column=*/true));  // on the simulated cell
   const Json meta = json_file(out + "/meta.json");
   ASSERT_TRUE(meta.is_object());
   EXPECT_EQ(meta.at("controller_mode").get<std::string>(), "robust");

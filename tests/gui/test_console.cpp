@@ -240,7 +240,8 @@ class ConsoleTest : public QObject {
     QVERIFY(csv.open(QIODevice::ReadOnly));
     const QByteArray header = csv.readLine().trimmed();
     QStringList expected;
-    for (const auto& h : CsvSampleWriter::header(true)) expected << QString::fromStdString(h);
+    // The console runs the simulated cell here, whose records carry the contact truth.
+    for (const auto& h : CsvSampleWriter::header(true, true)) expected << QString::fromStdString(h);
     QCOMPARE(QString::fromUtf8(header), expected.join(QLatin1Char(',')));
     QVERIFY(header.startsWith("t_s,q1_rad,"));
     qint64 rows = 0;

@@ -79,12 +79,13 @@ double num(const nlohmann::ordered_json& v) {
   return v.is_number() ? v.get<double>() : NAN;
 }
 
-// Every run's output: a CSV in the sample format with the controller columns, meta.json naming
+// Every run's output: a CSV in the sample format with the controller columns (and, the cell being
+// simulated, the contact truth), meta.json naming
 // the experiment and its parameters, summary.json, report.md.
 void expect_valid_output(const Run& r, bool completed) {
   const CsvTable t = read_csv_file(r.dir + "/samples.csv");
   ASSERT_TRUE(t.ok()) << t.error;
-  EXPECT_EQ(t.names, CsvSampleWriter::header(true));
+  EXPECT_EQ(t.names, CsvSampleWriter::header(true, /*contact_column=*/true));  // the cell knows its contacts
   EXPECT_GT(t.row_count, 10u);
   EXPECT_EQ(static_cast<double>(t.row_count), num(r.summary.at("samples")));
   std::string why;

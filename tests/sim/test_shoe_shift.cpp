@@ -1,16 +1,19 @@
 // The shoe as data and displaced (the cleaning issue): the cell builds the shoe from its parts,
-// and a shifted shoe really stands elsewhere in the compiled model, while the plan's shoe_pose
-// stays where it was.
+// and a shifted shoe really stands elsewhere — its geoms in the compiled model, and under the
+// brush — while the plan's shoe_pose stays where it was.
 #include <gtest/gtest.h>
 
 #include <mujoco/mujoco.h>
 
+#include "brush_fixture.hpp"
 #include "sim/mjcf_builder.hpp"
 #include "sim/mujoco_model.hpp"
 #include "sim/simulated_cell.hpp"
 
 namespace capek {
 namespace {
+
+using testing::brush_bottom_at;
 
 CellSettings shifted(const Eigen::Vector3d& xyz, double yaw_deg) {
   CellSettings s = CellSettings::builtin();
@@ -85,6 +88,45 @@ TEST(ShoeShift, TheContactPairsFollowTheShoesParts) {
                                                "shoe_quarters", "shoe_tongue"}));
   EXPECT_EQ(model->geom("shoe_heel"), -1);
   EXPECT_GE(model->geom("shoe_tongue"), 0);
+}
+
+// The brush pressed `depth_m` into the nominal quarters' top, held for a second: the force the
+// shoe really presses back with.
+double press_quarters(const CellSettings& s, double depth_m, std::vector<BrushContact>* contacts = nullptr) {
+  // The quarters' top in the plan's frame: the part's centre and half height (builtin_shoe_primitives).
+  const Eigen::Vector3d top = CellSettings::builtin().shoe_pose * Eigen::Vector3d(-0.067, 0, 0.057 + 0.045);
+  const JointVector q = brush_bottom_at(s, top - Eigen::Vector3d(0, 0, depth_m));
+  std::string error;
+  auto cell = SimulatedCell::create(RobotDescription::builtin(), s, q, &error);
+  EXPECT_TRUE(cell) << error;
+  if (!cell) return NAN;
+  RobotCommand cmd;
+  cmd.q_rad = q;
+  for (int k = 0; k < 100; ++k) cell->step(cmd);
+  EXPECT_TRUE(cell->stop_reason().empty()) << cell->stop_reason();
+  if (contacts) *contacts = cell->brush_contacts();
+  return cell->state().contact_n;
+}
+
+TEST(ShoeShift, TheBrushTouchesTheShoeWhereItReallyStands) {
+  const CellSettings& b = CellSettings::builtin();
+  const double k = 1 / (1 / b.bristle_stiffness_n_per_m + 1 / b.shoe_stiffness_n_per_m);
+  std::vector<BrushContact> contacts;
+  const double nominal = press_quarters(b, 0.004, &contacts);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].part, "quarters");
+  EXPECT_NEAR(nominal, k * 0.004, 0.15 * k * 0.004);
+  // Raised by 3 mm, the same arm pose presses 3 mm deeper.
+  const double raised = press_quarters(shifted({0, 0, 0.003}, 0), 0.004);
+  EXPECT_NEAR(raised - nominal, k * 0.003, 0.1 * k * 0.003);
+  // Lowered by a centimetre, or moved 10 cm towards the toe, the brush is in the air.
+  EXPECT_EQ(press_quarters(shifted({0, 0, -0.01}, 0), 0.004, &contacts), 0.0);
+  EXPECT_TRUE(contacts.empty());
+  EXPECT_EQ(press_quarters(shifted({0.1, 0, 0}, 0), 0.004, &contacts), 0.0);
+  EXPECT_TRUE(contacts.empty());
+  // Turned by 30° about the sole's centre the quarters still lie under the brush (it is 6.7 cm
+  // behind that centre, within the box's half width): the same press.
+  EXPECT_NEAR(press_quarters(shifted({0, 0, 0}, 30), 0.004), nominal, 0.02 * nominal);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "analysis/spectrum.hpp"
 #include "analysis/step_metrics.hpp"
+#include "brush_fixture.hpp"
 #include "model/forward_kinematics.hpp"
 #include "sim/sim_link.hpp"
 #include "sim_fixture.hpp"
@@ -132,10 +133,7 @@ TEST(SimulatedCell, APushReadsBackInTheFlangeWrenchWithinFivePercent) {
   }
 }
 
-// The brush pressed onto the shoe's vamp, flange facing down (the pose of capek bench sim).
-JointVector brush_on_the_vamp() {
-  return (JointVector() << 0, 0.6499, 0, -1.0222, 0, 1.4695, 0).finished();
-}
+using testing::brush_on_the_vamp;
 
 TEST(SimulatedCell, RunningBrushDragsTheShoeAlongItsBristlesAndOnlyWhileRunning) {
   SimRun r;

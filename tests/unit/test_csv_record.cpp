@@ -173,6 +173,77 @@ TEST(CsvSampleWriter, WritesTheHeaderLineAndPlainRows) {
   EXPECT_EQ(text, header + "\n" + row + "\n");
 }
 
+// The contact truth (Sample::contact_n): a column only when the first sample has it, so a record
+// without it is what it always was.
+TEST(CsvSampleWriter, TheFirstSampleDecidesTheContactColumn) {
+  std::vector<std::string> with_contact = kBaseColumns;
+  with_contact.push_back("contact_n");
+  EXPECT_EQ(CsvSampleWriter::header(false, true), with_contact);
+  std::vector<std::string> all = kBaseColumns;
+  all.insert(all.end(), kControllerColumns.begin(), kControllerColumns.end());
+  all.push_back("contact_n");
+  EXPECT_EQ(CsvSampleWriter::header(true, true), all);
+
+  TempDir dir;
+  auto write = [&](const std::string& name, bool controller, const std::vector<Sample>& rows) {
+    const std::string path = dir.file(name);
+    CsvSampleWriter w(path, controller, 4096);
+    for (const Sample& s : rows) EXPECT_TRUE(w.write(s)) << w.error();
+    EXPECT_TRUE(w.close()) << w.error();
+    return std::make_pair(read_all(path), w.contact_column());
+  };
+  std::vector<Sample> rows;
+  for (int i = 0; i < 300; ++i) rows.push_back(cycle_sample(i));
+  const auto [plain, plain_contact] = write("plain.csv", true, rows);
+  EXPECT_FALSE(plain_contact);
+
+  // With contact truth: the same text but for a last column, which reads back bit for bit.
+  std::vector<Sample> touching = rows;
+  for (int i = 0; i < 300; ++i) touching[i].contact_n = i < 100 ? 0.0 : 12.5 + (0.1 + 0.2) * i;
+  touching[200].contact_n = std::numeric_limits<double>::quiet_NaN();  // unknown in a row: "nan"
+  const auto [text, has_contact] = write("contact.csv", true, touching);
+  EXPECT_TRUE(has_contact);
+  const CsvTable t = read_csv_text(text, "contact.csv");
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.names, CsvSampleWriter::header(true, true));
+  ASSERT_EQ(t.rows(), rows.size());
+  const std::vector<double>& c = *t.column("contact_n");
+  for (int i = 0; i < 300; ++i) {
+    if (i == 200)
+      EXPECT_TRUE(std::isnan(c[i]));
+    else
+      EXPECT_TRUE(same_bits(c[i], touching[i].contact_n)) << i;
+  }
+  const CsvTable p = read_csv_text(plain, "plain.csv");
+  ASSERT_TRUE(p.ok()) << p.error;
+  for (std::size_t k = 0; k < p.names.size(); ++k) EXPECT_EQ(p.columns[k], t.columns[k]) << p.names[k];
+
+  // A first sample without it fixes a file without the column, whatever follows.
+  std::vector<Sample> late = rows;
+  late[1].contact_n = 3.0;
+  EXPECT_EQ(write("late.csv", true, late).first, plain);
+  // No sample at all: the header alone, without the column.
+  std::string header;
+  for (const auto& name : kBaseColumns) header += (header.empty() ? "" : ",") + name;
+  EXPECT_EQ(write("empty.csv", false, {}).first, header + "\n");
+}
+
+TEST(CsvSampleWriter, AFlushBeforeTheFirstRowLeavesTheHeaderToIt) {
+  TempDir dir;
+  const std::string path = dir.file("early.csv");
+  CsvSampleWriter w(path, false);
+  ASSERT_TRUE(w.flush()) << w.error();
+  EXPECT_EQ(read_all(path), "");  // nothing is known about the columns yet
+  Sample s = cycle_sample(1);
+  s.contact_n = 4.0;
+  ASSERT_TRUE(w.write(s));
+  ASSERT_TRUE(w.close()) << w.error();
+  const CsvTable t = read_csv_text(read_all(path));
+  ASSERT_TRUE(t.ok()) << t.error;
+  EXPECT_EQ(t.names, CsvSampleWriter::header(false, true));
+  EXPECT_EQ(t.column("contact_n")->front(), 4.0);
+}
+
 TEST(CsvRecord, RoundTripIsBitIdentical) {
   TempDir dir;
   std::mt19937_64 rng(20240501);
