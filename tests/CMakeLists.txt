@@ -46,7 +46,7 @@ gtest_discover_tests(capek_cli_tests DISCOVERY_TIMEOUT 60)
 # Closed loop on the simulated cell (core + MuJoCo).
 add_executable(capek_sim_tests sim/test_simulated_cell.cpp sim/test_cell_settings.cpp sim/test_control_loop.cpp sim/test_loop_safety.cpp
   sim/test_contact.cpp sim/test_calibration.cpp sim/test_experiments.cpp sim/test_shoe_shift.cpp
-  sim/test_contact_truth.cpp)
+  sim/test_contact_truth.cpp sim/test_bristle_friction.cpp)
 target_link_libraries(capek_sim_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_sim_tests PRIVATE sim tests_support)
 target_compile_definitions(capek_sim_tests PRIVATE CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

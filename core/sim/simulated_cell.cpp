@@ -44,9 +44,14 @@ constexpr double kMaxBrushSpeed = 2.0;
 constexpr double kGateSlack = 0.01;     // m, on top of one period's travel
 constexpr double kCulledMargin = -1.0;  // m: a pair's margin while it is out of reach
 
-// The running brush's bristles slide over the leather at about 6 m/s: kinetic friction, μ·F_n
-// along their velocity relative to the surface, fading (tanh) below this slip speed so that
-// the force's direction and size stay continuous.
+// The running brush's bristles slide over the leather at about 6 m/s. Their drag is μ·F_n at the
+// motor's rated speed, along their velocity relative to the surface, and follows the rotor's speed
+// below it (the issue: size and direction follow the motor's speed and the normal force): the
+// bristles are no rigid surface in Coulomb sliding but flexible tips that strike, bend and let
+// go, and fewer strikes a second carry less of the leather along. So the drag grows with the motor
+// as it spins up, fades with it as it stops, and is small (under 1 % of μ·F_n) where MuJoCo's
+// friction takes over again (kBristleSlidingSpeed): no step in the force at either end. The tanh
+// keeps the direction continuous where the slip itself passes through zero.
 constexpr double kBristleSlipSpeed = 0.01;  // m/s
 // Above this surface speed of the bristles (0.2 Hz of the roller) the contact slides in every
 // direction and MuJoCo's own (sticking) friction of the rigid roller is replaced by the
@@ -271,6 +276,11 @@ void SimulatedCell::update_contact_gate() {
   // Whether the bristles slide for the coming period: then their friction (update_bristle_friction)
   // replaces MuJoCo's, which would hold the roller as if it were still.
   bristles_sliding_ = 2 * kPi * brush_speed_hz_ * settings_.brush_radius_m > kBristleSlidingSpeed;
+  if (!bristles_sliding_) {
+    // From the next step on MuJoCo's friction holds the roller: none of the bristles' on top of it.
+    bristle_force_.setZero();
+    bristle_moment_.setZero();
+  }
   if (!near) return;
 
   // Near the shoe, most of its parts are still out of reach, yet MuJoCo's only cull for an
@@ -395,11 +405,12 @@ void SimulatedCell::apply_external_forces() {
 }
 
 // The spinning roller drags the leather along under it: at each of the brush's contacts, a
-// force μ·F_n on the brush against the bristles' velocity relative to the shoe (their surface
-// speed ω × r plus the brush's own motion there), F_n being the normal force MuJoCo has just
-// solved for that contact. It is applied during the next physics step (1 ms later), as a wrench
-// at the brush centre. While the brush runs MuJoCo's friction of these contacts is off (condim 1,
-// update_contact_gate), so this is the only tangential force: it vanishes with the motor.
+// force μ·F_n·(rotor speed / rated speed) on the brush against the bristles' velocity relative to
+// the shoe (their surface speed ω × r plus the brush's own motion there), F_n being the normal
+// force MuJoCo has just solved for that contact (kBristleSlipSpeed says why the speed). It is
+// applied during the next physics step (1 ms later), as a wrench at the brush centre. While the
+// brush runs MuJoCo's friction of these contacts is off (condim 1, update_contact_gate), so this
+// is the only tangential force: it fades with the motor, and MuJoCo's friction is back once stopped.
 void SimulatedCell::update_bristle_friction() {
   bristle_force_.setZero();
   bristle_moment_.setZero();
@@ -410,6 +421,8 @@ void SimulatedCell::update_bristle_friction() {
   const Eigen::Vector3d axis(d->geom_xmat[9 * brush_geom_ + 2], d->geom_xmat[9 * brush_geom_ + 5],
                              d->geom_xmat[9 * brush_geom_ + 8]);
   const Eigen::Vector3d spin = 2 * kPi * brush_speed_hz_ * axis;  // the roller turns about +axis
+  const double rated_hz = settings_.brush_frequency_hz();
+  const double running = rated_hz > 0 ? std::min(1.0, brush_speed_hz_ / rated_hz) : 0.0;
   mjtNum body_velocity[6];  // [ω; v] of the brush's body at its centre of mass, world frame
   mj_objectVelocity(m, d, mjOBJ_BODY, brush_body_, body_velocity, 0);
   const Eigen::Vector3d w_body(body_velocity[0], body_velocity[1], body_velocity[2]);
@@ -429,7 +442,7 @@ void SimulatedCell::update_bristle_friction() {
     const double speed = tangential.norm();
     if (speed < 1e-12) continue;
     const double mu = con.friction[0];  // the pair's sliding friction, as when the brush is off
-    const Eigen::Vector3d f = -mu * normal_force * std::tanh(speed / kBristleSlipSpeed) * tangential / speed;
+    const Eigen::Vector3d f = -mu * normal_force * running * std::tanh(speed / kBristleSlipSpeed) * tangential / speed;
     bristle_force_ += f;
     bristle_moment_ += (point - centre).cross(f);
   }
