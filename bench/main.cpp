@@ -17,7 +17,8 @@ Usage: capek-bench NAME [OPTIONS]
   ik [--poses N] [--json] [--seed S]   analytic IK (all 8 columns) vs KDL ChainIkSolverPos_NR_JL
                                        on N reachable poses (default 10000)
   kinematics [--json] [--seed S]       FK + flange Jacobian + damped pseudo-inverses vs KDL FK + Jacobian
-  sim [--seconds S] [--json]           the simulated cell free-running, brush on the shoe, vs bare MuJoCo
+  sim [--seconds S] [--json]           the simulated cell free-running, brush on the shoe (held, and
+                                       brushing along it), vs bare MuJoCo
   loop [--json]                        one control cycle, robust mode, beside the thesis mode
   fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json]
       [--baseline-seconds S] [--no-realtime] [--pin same|apart|none] [--busy-poll-us N] [--mlockall]
