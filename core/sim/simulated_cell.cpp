@@ -15,8 +15,17 @@ namespace {
 
 // solimp "d d 0.001 0.5 2": a constant impedance d, so the contact is a linear spring.
 constexpr double kContactImpedance = 0.5;
-// A sphere about the shoe's body origin that holds the shoe and its plate (mjcf_builder.cpp).
+// A sphere about the shoe's origin that holds the built-in shoe and its plate (mjcf_builder.cpp):
+// the least the contact gate assumes; a larger shoe's parts widen it (shoe_reach).
 constexpr double kShoeRadius = 0.2;
+
+// How far the shoe and its plate reach from the shoe's origin: each part's bounding box.
+double shoe_reach(const CellSettings& s) {
+  double reach = kShoeRadius;
+  for (const ShoePrimitive& part : s.shoe_parts)
+    reach = std::max(reach, part.centre_m.norm() + part.half_size_m.norm());
+  return reach;
+}
 
 // MuJoCo's direct (negative) solref is in acceleration units: a force per penetration of k
 // needs solref = −k(1−d)Â, where Â is the inverse weight of the body that moves.
@@ -35,9 +44,14 @@ constexpr double kMaxBrushSpeed = 2.0;
 constexpr double kGateSlack = 0.01;     // m, on top of one period's travel
 constexpr double kCulledMargin = -1.0;  // m: a pair's margin while it is out of reach
 
-// The running brush's bristles slide over the leather at about 6 m/s: kinetic friction, μ·F_n
-// along their velocity relative to the surface, fading (tanh) below this slip speed so that
-// the force's direction and size stay continuous.
+// The running brush's bristles slide over the leather at about 6 m/s. Their drag is μ·F_n at the
+// motor's rated speed, along their velocity relative to the surface, and follows the rotor's speed
+// below it (the issue: size and direction follow the motor's speed and the normal force): the
+// bristles are no rigid surface in Coulomb sliding but flexible tips that strike, bend and let
+// go, and fewer strikes a second carry less of the leather along. So the drag grows with the motor
+// as it spins up, fades with it as it stops, and is small (under 1 % of μ·F_n) where MuJoCo's
+// friction takes over again (kBristleSlidingSpeed): no step in the force at either end. The tanh
+// keeps the direction continuous where the slip itself passes through zero.
 constexpr double kBristleSlipSpeed = 0.01;  // m/s
 // Above this surface speed of the bristles (0.2 Hz of the roller) the contact slides in every
 // direction and MuJoCo's own (sticking) friction of the rigid roller is replaced by the
@@ -116,6 +130,18 @@ std::unique_ptr<SimulatedCell> SimulatedCell::create(const RobotDescription& rob
   cell->brush_body_ = cell->brush_geom_ >= 0 ? s.m()->geom_bodyid[cell->brush_geom_] : -1;
   cell->brush_site_ = s.site("brush_centre");
   cell->shoe_site_ = s.site("shoe_origin");
+  cell->shoe_reach_m_ = shoe_reach(settings);
+  // The pairs name everything the bristles can touch (mjcf_builder.cpp): "shoe_" + part, "stand_*".
+  cell->touch_part_.assign(static_cast<std::size_t>(s.m()->ngeom), std::string());
+  cell->touch_shoe_.assign(static_cast<std::size_t>(s.m()->ngeom), 0);
+  for (int p = 0; p < s.m()->npair; ++p) {
+    const int g = s.m()->pair_geom1[p] == cell->brush_geom_ ? s.m()->pair_geom2[p] : s.m()->pair_geom1[p];
+    const char* name = mj_id2name(s.m(), mjOBJ_GEOM, g);
+    const std::string full = name ? name : "";
+    const bool shoe = full.rfind("shoe_", 0) == 0;
+    cell->touch_part_[g] = shoe ? full.substr(5) : full;
+    cell->touch_shoe_[g] = shoe;
+  }
   const IoBox& box = IoBox::builtin();
   cell->io_external_a_ = box.indexes_of(IoRole::EStopExternalA);
   cell->io_external_b_ = box.indexes_of(IoRole::EStopExternalB);
@@ -239,7 +265,7 @@ void SimulatedCell::update_contact_gate() {
   if (brush_site_ >= 0 && shoe_site_ >= 0) {
     const Eigen::Vector3d brush(d->site_xpos + 3 * brush_site_);
     const Eigen::Vector3d shoe(d->site_xpos + 3 * shoe_site_);
-    const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + kShoeRadius;
+    const double reach = settings_.brush_radius_m + settings_.brush_length_m / 2 + shoe_reach_m_;
     const double travel = kMaxBrushSpeed * settings_.period_s;
     near = (brush - shoe).norm() < reach + travel + 0.05;
   }
@@ -250,6 +276,11 @@ void SimulatedCell::update_contact_gate() {
   // Whether the bristles slide for the coming period: then their friction (update_bristle_friction)
   // replaces MuJoCo's, which would hold the roller as if it were still.
   bristles_sliding_ = 2 * kPi * brush_speed_hz_ * settings_.brush_radius_m > kBristleSlidingSpeed;
+  if (!bristles_sliding_) {
+    // From the next step on MuJoCo's friction holds the roller: none of the bristles' on top of it.
+    bristle_force_.setZero();
+    bristle_moment_.setZero();
+  }
   if (!near) return;
 
   // Near the shoe, most of its parts are still out of reach, yet MuJoCo's only cull for an
@@ -374,11 +405,12 @@ void SimulatedCell::apply_external_forces() {
 }
 
 // The spinning roller drags the leather along under it: at each of the brush's contacts, a
-// force μ·F_n on the brush against the bristles' velocity relative to the shoe (their surface
-// speed ω × r plus the brush's own motion there), F_n being the normal force MuJoCo has just
-// solved for that contact. It is applied during the next physics step (1 ms later), as a wrench
-// at the brush centre. While the brush runs MuJoCo's friction of these contacts is off (condim 1,
-// update_contact_gate), so this is the only tangential force: it vanishes with the motor.
+// force μ·F_n·(rotor speed / rated speed) on the brush against the bristles' velocity relative to
+// the shoe (their surface speed ω × r plus the brush's own motion there), F_n being the normal
+// force MuJoCo has just solved for that contact (kBristleSlipSpeed says why the speed). It is
+// applied during the next physics step (1 ms later), as a wrench at the brush centre. While the
+// brush runs MuJoCo's friction of these contacts is off (condim 1, update_contact_gate), so this
+// is the only tangential force: it fades with the motor, and MuJoCo's friction is back once stopped.
 void SimulatedCell::update_bristle_friction() {
   bristle_force_.setZero();
   bristle_moment_.setZero();
@@ -389,6 +421,8 @@ void SimulatedCell::update_bristle_friction() {
   const Eigen::Vector3d axis(d->geom_xmat[9 * brush_geom_ + 2], d->geom_xmat[9 * brush_geom_ + 5],
                              d->geom_xmat[9 * brush_geom_ + 8]);
   const Eigen::Vector3d spin = 2 * kPi * brush_speed_hz_ * axis;  // the roller turns about +axis
+  const double rated_hz = settings_.brush_frequency_hz();
+  const double running = rated_hz > 0 ? std::min(1.0, brush_speed_hz_ / rated_hz) : 0.0;
   mjtNum body_velocity[6];  // [ω; v] of the brush's body at its centre of mass, world frame
   mj_objectVelocity(m, d, mjOBJ_BODY, brush_body_, body_velocity, 0);
   const Eigen::Vector3d w_body(body_velocity[0], body_velocity[1], body_velocity[2]);
@@ -408,7 +442,7 @@ void SimulatedCell::update_bristle_friction() {
     const double speed = tangential.norm();
     if (speed < 1e-12) continue;
     const double mu = con.friction[0];  // the pair's sliding friction, as when the brush is off
-    const Eigen::Vector3d f = -mu * normal_force * std::tanh(speed / kBristleSlipSpeed) * tangential / speed;
+    const Eigen::Vector3d f = -mu * normal_force * running * std::tanh(speed / kBristleSlipSpeed) * tangential / speed;
     bristle_force_ += f;
     bristle_moment_ += (point - centre).cross(f);
   }
@@ -430,6 +464,47 @@ Eigen::Vector3d SimulatedCell::brush_contact_force() const {
     total += con.geom2 == brush_geom_ ? f : Eigen::Vector3d(-f);
   }
   return total + bristle_force_;  // and the running bristles' friction (update_bristle_friction)
+}
+
+std::vector<BrushContact> SimulatedCell::brush_contacts() const {
+  std::vector<BrushContact> out;
+  if (brush_geom_ < 0) return out;
+  const mjModel* m = sim_->m();
+  const mjData* d = sim_->d();
+  out.reserve(static_cast<std::size_t>(d->ncon));
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != brush_geom_ && con.geom2 != brush_geom_) continue;
+    const int other = con.geom1 == brush_geom_ ? con.geom2 : con.geom1;
+    mjtNum local[6];
+    mj_contactForce(m, d, c, local);
+    // The frame's normal points from geom1 to geom2: away from the shoe when the brush is geom2.
+    const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
+    BrushContact b;
+    b.point = Eigen::Vector3d(con.pos[0], con.pos[1], con.pos[2]);
+    b.normal = con.geom2 == brush_geom_ ? n : Eigen::Vector3d(-n);
+    b.normal_force_n = std::max(0.0, local[0]);
+    b.part = touch_part_[other];
+    b.shoe = touch_shoe_[other] != 0;
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+double SimulatedCell::shoe_normal_force() const {
+  if (brush_geom_ < 0) return 0;
+  const mjModel* m = sim_->m();
+  const mjData* d = sim_->d();
+  double sum = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != brush_geom_ && con.geom2 != brush_geom_) continue;
+    if (!touch_shoe_[con.geom1 == brush_geom_ ? con.geom2 : con.geom1]) continue;
+    mjtNum local[6];
+    mj_contactForce(m, d, c, local);
+    sum += std::max(0.0, local[0]);
+  }
+  return sum;
 }
 
 void SimulatedCell::measure() {
@@ -475,6 +550,7 @@ void SimulatedCell::measure() {
   for (int i : io_partner_) s.io[i] = !s.estop.partner;
   for (int i : io_brush_) s.io[i] = brush_output_;
   s.brush_output = brush_output_;
+  s.contact_n = shoe_normal_force();
 }
 
 }  // namespace capek
