@@ -44,6 +44,8 @@ add_library(capek_core STATIC
   shoe/shoe_shape.cpp
   shoe/stl_reader.cpp
   shoe/tessellation.cpp
+  clean/cleaning_plan.cpp
+  clean/cleaning_run.cpp
   loop/joint_path.cpp
   sim/cell_settings.cpp
   sim/mjcf_builder.cpp

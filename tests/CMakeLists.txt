@@ -58,6 +58,12 @@ target_include_directories(capek_sim_tests PRIVATE sim tests_support)
 target_compile_definitions(capek_sim_tests PRIVATE CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(capek_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# Shoe cleaning (issue 14): the plan and closed-loop runs on the simulated cell.
+add_executable(capek_clean_tests clean/test_cleaning.cpp)
+target_link_libraries(capek_clean_tests PRIVATE capek_core GTest::gtest_main)
+target_include_directories(capek_clean_tests PRIVATE tests_support)
+gtest_discover_tests(capek_clean_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # The FRI codec, FriLink and capek-sim (issue 5): byte-level, randomized and loopback tests.
 add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/test_fri_link.cpp fri/test_fri_session.cpp
   fri/test_fri_options.cpp)

@@ -42,6 +42,14 @@ Commands:
                                  and writes the baseline JSON, which --baseline subtracts (the arm's own error);
                                  --flange-part (a tool file) splits the result into flange + brush_motor;
                                  --brush on alone needs --baseline (the motor's shift is stored as brush-on offset)
+  clean --shoe FILE --out DIR [--force N] [--force-limit N] [--speed M/S] [--spacing M] [--seed N]
+      [--shoe-shift DX,DY,DZ[,YAW_DEG]] [--leather-stiffness N/M] [--settings CONTROLLER.yaml] [--no-plots]
+      [--progress] [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
+                                 brush the shoe (resources/shoes/builtin.yaml: the built-in one) under force
+                                 control: strokes over its upper pressing N [10] newtons along the normal, a stop
+                                 above the force limit [30 N]; on the simulated cell the shoe may be displaced
+                                 (m, degrees about z) from where the plan expects it → DIR/samples.csv (with
+                                 contact_n on the cell), meta.json, summary.json, report.md
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   bench sim|loop [--json], bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json] …
@@ -89,6 +97,7 @@ int main(int argc, char** argv) {
     if (command == "ik") return cmd_ik(args);
     if (command == "sim") return cmd_sim(args, std::vector<std::string>(argv, argv + argc));
     if (command == "calibrate") return cmd_calibrate(args);
+    if (command == "clean") return cmd_clean(args, std::vector<std::string>(argv, argv + argc));
     if (command == "experiment") return cmd_experiment(args, std::vector<std::string>(argv, argv + argc));
     throw UsageError("unknown command '" + command + "' (see capek --help)");
   } catch (const UsageError& e) {

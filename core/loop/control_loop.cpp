@@ -285,10 +285,14 @@ void ControlLoop::take_motion(const RobotState& state) {
     }
   } else if (pending_.path) {
     if (why.empty()) {
-      // The path is followed from the command sent last: a start elsewhere would be a jump.
+      // The path continues the reference where it is now (the command is the reference displaced by
+      // the compliance, which the path keeps): a start elsewhere would be a jump of the reference.
+      const JointVector now = linear_ ? linear_->at(state.time_s)
+                              : path_ ? path_->at(state.time_s - path_t0_)
+                                      : trajectory_.at(state.time_s);
       for (int i = 0; i < kJoints && why.empty(); ++i)
-        if (std::abs(pending_.path->front()[i] - previous_command_[i]) > step_limit_rad(robot_.joints[i], settings_.period_s))
-          why = "path: A" + std::to_string(i + 1) + " starts away from the present command: move to its start first";
+        if (std::abs(pending_.path->front()[i] - now[i]) > step_limit_rad(robot_.joints[i], settings_.period_s))
+          why = "path: A" + std::to_string(i + 1) + " starts away from the present reference: move to its start first";
     }
     if (why.empty()) {
       // The requester keeps its own reference to every path (follow_path), so dropping one here

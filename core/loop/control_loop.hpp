@@ -86,7 +86,7 @@ class ControlLoop {
   // A sampled joint path (a brushing stroke), followed from the next cycle with the compliance law
   // on it and the admittance's axes in the path's task frame (JointPath::frame_at), which stays in
   // force after the path has ended until the next move, line or step. It must start where the
-  // command is (within one period's v_max·T: move there first); refused as a whole otherwise and
+  // reference is (within one period's v_max·T: move there first); refused as a whole otherwise and
   // while stopped (last_move_refusal()). The caller keeps its own reference to the path, so that
   // the cycle never frees it.
   void follow_path(std::shared_ptr<const JointPath> path);

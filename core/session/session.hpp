@@ -17,13 +17,15 @@ class SimulatedCell;
 // What an activity asks the operator before the robot does something: typed, so each front end
 // words it itself (the console in its language, with a ghost of `target` in the 3D view).
 struct Question {
-  enum class Kind { StartExperiment, CalibrationMove };
+  enum class Kind { StartExperiment, CalibrationMove, StartCleaning, ResumeCleaning };
   Kind kind = Kind::StartExperiment;
   std::string text;                   // the plan in one English sentence (the CLI's log, tests)
   std::string activity;               // "joint-step", "calibration"
   std::optional<JointVector> target;  // where the arm goes first, when it moves
   bool brush_on = false;              // the brush motor runs during what is asked
-  int pose = -1, poses = 0;           // a calibration move: pose index (0-based) of `poses`
+  int pose = -1, poses = 0;           // a calibration move: pose index (0-based) of `poses`;
+                                      // cleaning: the stroke it starts from (0-based) of `poses`
+  double duration_s = 0;              // what is asked takes about this long (cleaning), 0: not said
 };
 
 // The one way an activity asks. Neither call blocks: the session keeps cycling (the robot holds,

@@ -17,10 +17,12 @@ const std::vector<ShoePrimitive>& builtin_shoe_primitives() {
   using T = ShoePrimitive::Type;
   static const std::vector<ShoePrimitive> parts = {
       {"sole", T::Box, {0.14, 0.05, 0.012}, {0, 0, 0.012}, ShoeRegion::Sole},
-      {"toe", T::Ellipsoid, {0.05, 0.045, 0.035}, {0.09, 0, 0.035}, ShoeRegion::Toe},
-      {"vamp", T::Ellipsoid, {0.08, 0.048, 0.05}, {0.02, 0, 0.05}, ShoeRegion::Vamp},
+      // Half-ellipsoids standing on the sole and a heel counter as high as the quarters
+      // (resources/shoes/builtin.yaml says why).
+      {"toe", T::Ellipsoid, {0.05, 0.045, 0.046}, {0.09, 0, 0.024}, ShoeRegion::Toe},
+      {"vamp", T::Ellipsoid, {0.08, 0.048, 0.076}, {0.02, 0, 0.024}, ShoeRegion::Vamp},
       {"quarters", T::Box, {0.05, 0.05, 0.045}, {-0.07, 0, 0.057}, ShoeRegion::Quarters},
-      {"heel", T::Box, {0.025, 0.045, 0.03}, {-0.115, 0, 0.042}, ShoeRegion::Heel},
+      {"heel", T::Box, {0.025, 0.048, 0.045}, {-0.115, 0, 0.057}, ShoeRegion::Heel},
   };
   return parts;
 }

@@ -24,8 +24,8 @@ struct ShoePrimitive {
   ShoeRegion region = ShoeRegion::Vamp;
 };
 
-// The built-in shoe, about 28 cm long: sole, toe, vamp, quarters and heel (what the cell had
-// hard-coded in mjcf_builder.cpp before shoes became data).
+// The built-in shoe, about 28 cm long: sole, toe, vamp, quarters and heel, as
+// resources/shoes/builtin.yaml holds them (the simulated cell's shoe unless told otherwise).
 const std::vector<ShoePrimitive>& builtin_shoe_primitives();
 
 // A triangle mesh in the shoe frame, each triangle with its region. Counter-clockwise seen from

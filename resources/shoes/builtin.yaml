@@ -5,7 +5,11 @@ shoe:
   name: builtin            # how the console and the results name this shoe
   # Where the plan expects the sole's centre in the robot base frame. rpy: roll about x, then
   # pitch about y, then yaw about z, in degrees (as the cell's shoe pose).
-  pose: {xyz_m: [0.62, 0.0, 0.20], rpy_deg: [0, 0, 0]}
+  # Turned 90° from the cell's default shoe (toe to +y): toe and heel then lie as far from the
+  # robot as the sides, all within reach; toe-out along +x the toe's front is beyond the arm (the
+  # wrist would be 0.82 m from the shoulder, which reaches 0.80 m) and the heel's back too close
+  # (A4 would fold past its 120°).
+  pose: {xyz_m: [0.62, 0.0, 0.20], rpy_deg: [0, 0, 90]}
   # Boxes and ellipsoids, axes along the shoe's: the simulated cell builds exactly these (as
   # geoms "shoe_" + name, so names are unique, letters, digits, _ and -), and the plan and its
   # coverage use the outer surface of their union. half_size_m: a box's half-extents or an
@@ -13,10 +17,13 @@ shoe:
   # heel, what the coverage is counted by (the sole is never brushed).
   primitives:
     - {name: sole, type: box, half_size_m: [0.14, 0.05, 0.012], centre_m: [0, 0, 0.012], region: sole}
-    - {name: toe, type: ellipsoid, half_size_m: [0.05, 0.045, 0.035], centre_m: [0.09, 0, 0.035], region: toe}
-    - {name: vamp, type: ellipsoid, half_size_m: [0.08, 0.048, 0.05], centre_m: [0.02, 0, 0.05], region: vamp}
+    # The toe and the vamp are half-ellipsoids standing on the sole (their centres at its top), so
+    # the upper meets the sole as a wall, as a shoe's does, not as an overhang no brush reaches; the
+    # heel counter rises to the quarters' top instead of leaving a 2 cm step behind them.
+    - {name: toe, type: ellipsoid, half_size_m: [0.05, 0.045, 0.046], centre_m: [0.09, 0, 0.024], region: toe}
+    - {name: vamp, type: ellipsoid, half_size_m: [0.08, 0.048, 0.076], centre_m: [0.02, 0, 0.024], region: vamp}
     - {name: quarters, type: box, half_size_m: [0.05, 0.05, 0.045], centre_m: [-0.07, 0, 0.057], region: quarters}
-    - {name: heel, type: box, half_size_m: [0.025, 0.045, 0.03], centre_m: [-0.115, 0, 0.042], region: heel}
+    - {name: heel, type: box, half_size_m: [0.025, 0.048, 0.045], centre_m: [-0.115, 0, 0.057], region: heel}
   # Or, instead of primitives, a scanned shoe already in the shoe frame: a PLY or STL file
   # (relative to this file's folder) and the factor from its units to metres (optional, 1;
   # 0.001 for a scan in millimetres). Its regions are assigned by position along the shoe.

@@ -85,7 +85,8 @@ TEST(ShoeDescription, TheBuiltinIsTheCellsPrimitives) {
   EXPECT_EQ(s.source, "built-in");
   EXPECT_TRUE(s.mesh_file.empty());
   EXPECT_TRUE(s.pose.translation().isApprox(Eigen::Vector3d(0.62, 0, 0.20)));
-  EXPECT_TRUE(s.pose.linear().isIdentity());
+  // Toe to +y (builtin.yaml says why).
+  EXPECT_TRUE(s.pose.linear().isApprox(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
   const auto& expected = builtin_shoe_primitives();
   ASSERT_EQ(s.primitives.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -169,22 +170,22 @@ TEST(ShoeDescription, PrimitivesOrAMeshNeverBothNorNeither) {
 }
 
 TEST(ShoeDescription, BadPrimitivesAreRefusedAtTheirPlace) {
-  const std::string toe = "    - {name: toe, type: ellipsoid, half_size_m: [0.05, 0.045, 0.035]";
+  const std::string toe = "    - {name: toe, type: ellipsoid, half_size_m: [0.05, 0.045, 0.046]";
   const int toe_line = line_of(shipped(), toe);
   expect_error(load(edited("name: toe, type: ellipsoid", "name: toe, type: cylinder")), "shoe.primitives[1].type",
                toe_line, "expected box or ellipsoid, got 'cylinder'");
-  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.035]", "half_size_m: [0.05, 0, 0.035]")),
+  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.046]", "half_size_m: [0.05, 0, 0.046]")),
                "shoe.primitives[1].half_size_m[1]", toe_line, "must be positive, got 0");
-  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.035]", "half_size_m: [50, 0.045, 0.035]")),
+  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.046]", "half_size_m: [50, 0.045, 0.046]")),
                "shoe.primitives[1].half_size_m[0]", toe_line, "metres, not millimetres");
-  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.035]", "half_size_m: [0.05, 0.045]")),
+  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.046]", "half_size_m: [0.05, 0.045]")),
                "shoe.primitives[1].half_size_m", toe_line, "expected exactly 3 entries, got 2");
-  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.035]", "half_size_m: [0.05, wide, 0.035]")),
+  expect_error(load(edited("half_size_m: [0.05, 0.045, 0.046]", "half_size_m: [0.05, wide, 0.046]")),
                "shoe.primitives[1].half_size_m[1]", toe_line, "expected a number, got 'wide'");
-  expect_error(load(edited("centre_m: [0.09, 0, 0.035], region: toe", "centre_m: [0.09, 0, 0.035], region: tongue")),
+  expect_error(load(edited("centre_m: [0.09, 0, 0.024], region: toe", "centre_m: [0.09, 0, 0.024], region: tongue")),
                "shoe.primitives[1].region", toe_line,
                "unknown region 'tongue' (expected sole, toe, vamp, quarters or heel)");
-  expect_error(load(edited("centre_m: [0.09, 0, 0.035]", "centre_m: [90, 0, 35]")), "shoe.primitives[1].centre_m",
+  expect_error(load(edited("centre_m: [0.09, 0, 0.024]", "centre_m: [90, 0, 35]")), "shoe.primitives[1].centre_m",
                toe_line, "metres, not millimetres");
   expect_error(load(edited("{name: toe, type", "{name: toe, colour: red, type")), "shoe.primitives[1].colour", toe_line,
                "unknown key");
@@ -204,7 +205,7 @@ TEST(ShoeDescription, BadNamesPosesAndDocumentsAreRefused) {
   const int pose_line = line_of(shipped(), "  pose:");
   expect_error(load(edited("xyz_m: [0.62, 0.0, 0.20]", "xyz_m: [620, 0, 200]")), "shoe.pose.xyz_m", pose_line,
                "within the arm's reach");
-  const auto rpy = load(edited("rpy_deg: [0, 0, 0]", "rpy: [0, 0, 0]"));
+  const auto rpy = load(edited("rpy_deg: [0, 0, 90]", "rpy: [0, 0, 90]"));
   EXPECT_TRUE(has_error(rpy, "shoe.pose.rpy", "unknown key")) << rpy.error_text();
   EXPECT_TRUE(has_error(rpy, "shoe.pose.rpy_deg", "missing required key")) << rpy.error_text();
   expect_error(load(edited("name: builtin", "name: ''")), "shoe.name", line_of(shipped(), "  name: builtin"),

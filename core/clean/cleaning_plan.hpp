@@ -1,0 +1,71 @@
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/tool.hpp"
+#include "loop/joint_path.hpp"
+#include "model/robot_description.hpp"
+#include "shoe/shoe_shape.hpp"
+
+namespace capek {
+
+// How a shoe is brushed: the force, the speeds and the stroke layout. Defaults are the issue's.
+struct CleaningSettings {
+  double force_n = 10;                     // the normal force reference
+  double force_limit_n = 30;               // above it the arm stops, latched (WrenchLimit)
+  double stroke_speed_m_s = 0.04;          // of the roller's centre while brushing
+  // The strokes' reference runs this far outside the planned surface along its normal: the force
+  // reference carries the roller the rest of the way (at approach_speed_m_s, up to
+  // force_n / normal_stiffness beyond the reference), so it meets the surface wherever the shoe
+  // really is, at a speed the contact schedule can follow, and presses from there.
+  double standoff_m = 0.03;
+  double approach_distance_m = 0.02;       // the retreat's further way out after a stroke
+  double approach_speed_m_s = 0.03;        // of the seek and the retreat
+  double stroke_spacing_m = 0.07;          // between neighbouring strokes' planes
+  double clearance_m = 0.01;               // arm and tool (not the bristles) from the shoe and stand
+  double normal_stiffness_n_per_m = 120;   // K along the normal before contact: how far it seeks
+  double tangential_stiffness_n_per_m = 4000;  // K along the surface: the stroke stays where planned
+
+  // Every problem, "force_n: must be within 1–30 N", empty when usable.
+  std::vector<std::string> validate() const;
+};
+
+// One brushing stroke: a hold at its start (in the first contact's task frame) from which the force
+// reference seeks the surface, the brushing along the surface (the roller's centre on the offset of
+// the shoe's section by the bristles' radius and the standoff, the tool's orientation constant, δ
+// constant: no configuration change and no wrist turn inside it), and a retreat along the last
+// contact's normal. Base frame.
+struct Stroke {
+  std::string name;  // "across x=+35 mm, left", "toe front"
+  ShoeRegion region = ShoeRegion::Vamp;
+  std::vector<Eigen::Vector3d> contacts, normals;  // the planned contact points and outward normals
+  double delta_rad = 0;
+  double margin_rad = 0;  // the smallest joint-limit (or singularity) distance along the stroke
+  std::shared_ptr<const JointPath> approach, brush, retreat;
+  // The way from the stroke before (its retreat's end) to this one's start: joint moves through
+  // these, then to approach->front(); empty when the direct move is clear of the shoe.
+  std::vector<JointVector> via;
+  double duration_s() const;
+};
+
+struct CleaningPlan {
+  std::vector<Stroke> strokes;
+  Pose shoe_pose = Pose::Identity();  // where the plan expects the shoe (base frame)
+  double estimated_s = 0;             // strokes, transfers between them and the moves from and to `home`
+  double period_s = 0.01;
+};
+
+// Plans the strokes over the upper of `mesh` (shoe frame, regions assigned) at `shoe_pose` for the
+// brush `roller`, every waypoint through the analytic IK. Empty, with the stroke and the reason in
+// *why, when a stroke cannot be reached (workspace, joint limits, configuration) or cleared, or the
+// settings are invalid: nothing is half-planned.
+std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& shoe_pose,
+                                          const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
+                                          std::string* why);
+
+// The joint move between two strokes (and from/to the start) as the plan estimates it [s].
+double transfer_s(const RobotDescription& robot, const JointVector& from, const JointVector& to);
+
+}  // namespace capek

@@ -1,0 +1,405 @@
+#include "clean/cleaning_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "record/recorder.hpp"
+#include "util/text_file.hpp"
+
+namespace capek {
+namespace {
+
+constexpr double kSettleBandN = 1.5;        // the force has settled on the reference within this …
+constexpr double kSettleHoldS = 0.3;        // … for this long, before the brushing part starts
+constexpr double kSettleTimeoutS = 2.0;     // or after this long anyway
+constexpr double kCoverageToleranceM = 0.004;  // how far beyond the roller's radius the bristles reach
+constexpr double kTouchN = 0.5;             // a normal force above this is a touch (coverage)
+
+// One run's cycling, recording and bookkeeping.
+class Run {
+ public:
+  Run(Session& session, const CleaningHooks& hooks, Recorder& recorder, CoverageGrid& coverage, const Pose& shoe,
+      const RollerGeometry& roller, double force_n)
+      : session_(session), hooks_(hooks), recorder_(recorder), coverage_(coverage), shoe_inv_(shoe.inverse()),
+        roller_(roller), force_n_(force_n) {}
+
+  // One cycle; false once the run must end (a stop, the link, an abort).
+  bool cycle() {
+    if (hooks_.should_abort && hooks_.should_abort()) {
+      aborted_ = true;
+      session_.loop().request_stop();
+    }
+    const bool linked = session_.cycle();
+    Sample s = session_.sample();
+    s.t_s = t_;
+    t_ += session_.period_s();
+    recorder_.push(s);
+    account(s);
+    if (!linked) {
+      reason_ = "link ended: " + session_.link_error();
+      return false;
+    }
+    if (session_.loop().stopped()) {
+      if (reason_.empty()) reason_ = "stopped: " + latched_stop_text(session_.loop());
+      return false;
+    }
+    return true;
+  }
+  bool cycles(double seconds) {
+    for (double t = 0; t < seconds - 1e-9; t += session_.period_s())
+      if (!cycle()) return false;
+    return true;
+  }
+  // Cycles until the loop's motion has ended.
+  bool until_done() {
+    if (!cycle()) return false;  // the request is taken at this cycle's start
+    if (session_.loop().last_move_refused()) {
+      reason_ = "motion refused: " + session_.loop().last_move_refusal();
+      return false;
+    }
+    while (!session_.loop().trajectory_done())
+      if (!cycle()) return false;
+    return true;
+  }
+
+  // The normal force now: the physics' own on the simulated cell, else the controller's wrench along
+  // the task frame's normal (the loop's deflection direction is not recorded, so the plan's normal).
+  double normal_force(const Sample& s) const {
+    if (std::isfinite(s.contact_n)) return s.contact_n;
+    return std::max(0.0, s.wrench_ctrl.head<3>().dot(normal_));
+  }
+  void set_normal(const Eigen::Vector3d& n) { normal_ = n; }
+  void set_brushing(StrokeOutcome* stroke) { brushing_ = stroke; }
+
+  double t() const { return t_; }
+  bool aborted() const { return aborted_; }
+  const std::string& reason() const { return reason_; }
+  void clear_reason() { reason_.clear(); }
+  bool truth() const { return truth_; }
+  double max_force() const { return max_force_; }
+  double rms_error() const { return contact_n_ > 0 ? std::sqrt(sq_error_ / contact_n_) : std::nan(""); }
+  double contact_s() const { return contact_n_ * session_.period_s(); }
+  double last_force() const { return last_force_; }
+
+ private:
+  void account(const Sample& s) {
+    truth_ = std::isfinite(s.contact_n);
+    const double f = normal_force(s);
+    last_force_ = f;
+    max_force_ = std::max(max_force_, truth_ ? s.contact_n : s.wrench_ctrl.head<3>().norm());
+    if (brushing_) brushing_->max_contact_force_n = std::max(brushing_->max_contact_force_n, f);
+    if (f <= kTouchN) return;
+    // Where the bristles touch: the roller at the measured flange pose, in the shoe's frame.
+    if (brushing_) {
+      const double e = f - force_n_;
+      sq_error_ += e * e;
+      ++contact_n_;
+      stroke_sq_ += e * e;
+      ++stroke_n_;
+      brushing_->contact_s = stroke_n_ * session_.period_s();
+      brushing_->normal_force_rms_error_n = std::sqrt(stroke_sq_ / stroke_n_);
+    }
+    const KinematicState k = forward_kinematics(session_.robot(), s.q_rad);
+    const Eigen::Matrix3d& r = k.flange.linear();
+    const Eigen::Vector3d centre = shoe_inv_ * (k.F + r * roller_.centre_m);
+    const Eigen::Vector3d axis = shoe_inv_.linear() * (r * roller_.axis());
+    coverage_.mark_roller(centre, axis, roller_.length_m / 2, roller_.radius_m, kCoverageToleranceM);
+  }
+
+ public:
+  void begin_stroke() { stroke_sq_ = 0, stroke_n_ = 0; }
+
+ private:
+  Session& session_;
+  const CleaningHooks& hooks_;
+  Recorder& recorder_;
+  CoverageGrid& coverage_;
+  Pose shoe_inv_;
+  RollerGeometry roller_;
+  double force_n_;
+  double t_ = 0;
+  bool aborted_ = false, truth_ = false;
+  std::string reason_;
+  Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();
+  StrokeOutcome* brushing_ = nullptr;
+  double max_force_ = 0, sq_error_ = 0, last_force_ = 0, stroke_sq_ = 0;
+  std::uint64_t contact_n_ = 0, stroke_n_ = 0;
+};
+
+double nan_to_null_safe(double v) {
+  return std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string num(double v, const char* f = "%.3g") {
+  if (!std::isfinite(v)) return "—";
+  char b[32];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string report_md(const CleaningOutcome& o, const CleaningSettings& s, const std::vector<std::string>& figures) {
+  std::string md = "# Shoe cleaning\n\n";
+  md += o.completed ? "Completed.\n\n" : "**Not completed: " + o.reason + "**\n\n";
+  md += "Normal force reference " + num(s.force_n) + " N, force limit " + num(s.force_limit_n) + " N, strokes at " +
+        num(s.stroke_speed_m_s * 1000) + " mm/s.\n\n";
+  md += std::string("Figures are ") +
+        (o.truth ? "the physics' own (contact_n: the true brush–shoe normal force)"
+                 : "the controller's estimate (the wrench along the planned normal)") +
+        ".\n\n";
+  md += "| metric | measured | target |\n|---|---|---|\n";
+  md += "| normal-force RMS error over the contact time | " + num(o.normal_force_rms_error_n) + " N | ≤ 1 N |\n";
+  md += "| largest contact force | " + num(o.max_contact_force_n) + " N | ≤ " + num(s.force_limit_n) + " N |\n";
+  md += "| upper brushed | " + num(100 * o.coverage, "%.1f") + " % | ≥ 95 % |\n";
+  md += "| robot time | " + num(o.duration_s, "%.1f") + " s | ≤ 180 s |\n\n";
+  md += "| stroke | region | done | contact | RMS error | max force | coverage after |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& st : o.strokes)
+    md += "| " + st.name + " | " + to_string(st.region) + " | " + (st.completed ? "yes" : "no") + " | " +
+          num(st.contact_s, "%.1f") + " s | " + num(st.normal_force_rms_error_n) + " N | " +
+          num(st.max_contact_force_n) + " N | " + num(100 * st.coverage_after, "%.1f") + " % |\n";
+  md += "\n";
+  for (const auto& f : figures) md += "![" + f + "](" + f + ")\n\n";
+  md += "The record: samples.csv and meta.json beside this file; the figures as numbers in summary.json.\n";
+  return md;
+}
+
+}  // namespace
+
+ControllerSettings cleaning_controller(const ControllerSettings& base, const CleaningSettings& s, bool pressing) {
+  ControllerSettings c = base;
+  c.mode = ComplianceMode::Robust;
+  c.stiffness[0] = c.stiffness[1] = s.tangential_stiffness_n_per_m;
+  // Soft along the normal only while pressing (how far the reference seeks); otherwise as stiff
+  // as along the surface, so moving between strokes holds the tool where it is sent.
+  c.stiffness[2] = pressing ? s.normal_stiffness_n_per_m : s.tangential_stiffness_n_per_m;
+  c.approach_speed_m_s = s.approach_speed_m_s;
+  c.force_reference = {0, 0, pressing ? s.force_n : 0.0, 0, 0, 0};
+  c.dead_band = {0, 0, 0, 0, 0, 0};
+  return c;
+}
+
+CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const CleaningSettings& settings,
+                             CoverageGrid& coverage, const Pose& shoe_in_base, const RollerGeometry& roller,
+                             const std::string& out_dir, RunMeta meta, const CleaningHooks& hooks) {
+  CleaningOutcome out;
+  auto refuse = [&](const std::string& why) {
+    out.refused = true;
+    out.reason = why;
+    return out;
+  };
+  ControlLoop& loop = session.loop();
+  const RobotState& state = session.state();
+  if (state.estop.any() || !state.drives_active() || state.safety != SafetyState::Normal)
+    return refuse("a stop is latched (emergency stop or drives off): release and reset it first");
+  if (loop.stopped()) return refuse("a stop is latched (" + latched_stop_text(loop) + "): acknowledge it first");
+  if (plan.strokes.empty()) return refuse("the plan has no strokes");
+  if (std::abs(plan.period_s - session.period_s()) > 1e-9) return refuse("the plan was made for another period");
+  if (const auto p = settings.validate(); !p.empty()) return refuse("cleaning settings: " + p.front());
+  const ControllerSettings before = loop.settings();
+  const double limit_before = loop.force_limit();
+  const ControllerSettings free = cleaning_controller(before, settings, false);
+  const ControllerSettings press = cleaning_controller(before, settings, true);
+  if (const auto p = press.validate(); !p.empty()) return refuse("controller: " + p.front());
+
+  Question q;
+  q.kind = Question::Kind::StartCleaning;
+  q.activity = "clean-shoe";
+  q.brush_on = true;
+  q.target = plan.strokes.front().approach->front();
+  q.pose = 0;
+  q.poses = static_cast<int>(plan.strokes.size());
+  q.duration_s = plan.estimated_s;
+  char text[200];
+  std::snprintf(text, sizeof text, "Brush the shoe: %zu strokes, about %.0f s, pressing %.0f N, the brush running",
+                plan.strokes.size(), plan.estimated_s, settings.force_n);
+  q.text = text;
+  std::string why;
+  if (!session.ask(q, hooks.should_abort, &why)) return refuse(why);
+
+  Recorder recorder;
+  meta.fault_codes = fault_code_table();
+  meta.controller_mode = "robust";
+  meta.parameters.push_back({"force_n", settings.force_n});
+  meta.parameters.push_back({"force_limit_n", settings.force_limit_n});
+  meta.parameters.push_back({"stroke_speed_m_s", settings.stroke_speed_m_s});
+  meta.parameters.push_back({"strokes", static_cast<double>(plan.strokes.size())});
+  meta.extra.emplace_back("activity", "clean-shoe");
+  std::string error;
+  if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
+
+  Run run(session, hooks, recorder, coverage, shoe_in_base, roller, settings.force_n);
+  auto say = [&](const std::string& what) {
+    if (hooks.progress) hooks.progress(what);
+  };
+  loop.submit_settings(free);
+  loop.set_force_limit(settings.force_limit_n);
+  loop.set_compliance(true);
+  out.strokes.resize(plan.strokes.size());
+  double planned_done = 0;
+  auto publish = [&](int k, double f) {
+    if (!hooks.fraction) return;
+    const double stroke_s = plan.strokes[k].duration_s();
+    hooks.fraction(k, std::clamp(f, 0.0, 1.0),
+                   std::clamp((planned_done + f * stroke_s) / std::max(plan.estimated_s, 1e-9), 0.0, 1.0));
+  };
+
+  // One stroke: move to its approach, press, brush, retreat. False when the run was interrupted.
+  auto brush_stroke = [&](int k) -> bool {
+    const Stroke& st = plan.strokes[k];
+    StrokeOutcome& so = out.strokes[k];
+    so.name = st.name;
+    so.region = st.region;
+    say("stroke " + std::to_string(k + 1) + "/" + std::to_string(plan.strokes.size()) + ": " + st.name);
+    loop.submit_settings(free);
+    JointTrajectory::Limits limits;
+    limits.velocity_fraction = 0.3;
+    for (const JointVector& via : st.via) {
+      loop.move_to(via, limits);
+      if (!run.until_done()) return false;
+    }
+    loop.move_to(st.approach->front(), limits);
+    if (!run.until_done() || !run.cycles(0.2)) return false;
+    publish(k, 0);
+    loop.request_brush(true);
+    run.set_normal(st.normals.front());
+    loop.follow_path(st.approach);  // the task frame onto the stroke's first normal
+    if (!run.until_done()) return false;
+    loop.submit_settings(press);
+    // Contact: the force the reference asks for, then settled on it. The seek reaches force/K beyond
+    // the reference at the approach speed.
+    const double timeout = settings.force_n / settings.normal_stiffness_n_per_m / settings.approach_speed_m_s + 1.0;
+    double waited = 0, settled = 0;
+    while (waited < timeout && run.last_force() < 0.5 * settings.force_n) {
+      if (!run.cycle()) return false;
+      waited += session.period_s();
+    }
+    so.contact_found = run.last_force() >= 0.5 * settings.force_n;
+    if (so.contact_found) {
+      for (double t = 0; t < kSettleTimeoutS && settled < kSettleHoldS; t += session.period_s()) {
+        if (!run.cycle()) return false;
+        settled = std::abs(run.last_force() - settings.force_n) < kSettleBandN ? settled + session.period_s() : 0;
+      }
+      run.begin_stroke();
+      run.set_brushing(&so);
+      loop.follow_path(st.brush);
+      if (!run.cycle()) return false;
+      const double t0 = run.t();
+      while (!loop.trajectory_done()) {
+        publish(k, (run.t() - t0) / std::max(st.brush->duration_s(), 1e-9));
+        if (!run.cycle()) return false;
+      }
+      run.set_brushing(nullptr);
+    } else {
+      say("stroke " + std::to_string(k + 1) + ": no contact within reach; skipped");
+    }
+    run.set_normal(st.normals.back());
+    loop.submit_settings(free);
+    loop.follow_path(st.retreat);
+    if (!run.until_done()) return false;
+    so.completed = so.contact_found;
+    so.coverage_after = coverage.fraction();
+    planned_done += st.duration_s();
+    publish(k, 1);
+    return true;
+  };
+
+  int k = 0;
+  while (k < static_cast<int>(plan.strokes.size())) {
+    if (brush_stroke(k)) {
+      ++k;
+      continue;
+    }
+    run.set_brushing(nullptr);
+    out.stopped_in = k;
+    if (run.aborted() || session.ended() || !hooks.resume_after_stop) break;
+    // Held under the latched stop (the brush off in its cycle); the operator acknowledges, then is
+    // asked whether to resume from this stroke. A request made while stopped is never kept.
+    say("stopped in stroke " + std::to_string(k + 1) + ": " + run.reason() + "; acknowledge to resume");
+    bool acknowledged = false;
+    while (!acknowledged) {
+      if (hooks.should_abort && hooks.should_abort()) break;
+      if (!session.cycle()) break;
+      recorder.push(session.sample());
+      acknowledged = !loop.stopped();
+    }
+    if (!acknowledged) break;
+    loop.submit_settings(free);
+    Question resume;
+    resume.kind = Question::Kind::ResumeCleaning;
+    resume.activity = "clean-shoe";
+    resume.brush_on = true;
+    resume.target = plan.strokes[k].approach->front();
+    resume.pose = k;
+    resume.poses = static_cast<int>(plan.strokes.size());
+    resume.text = "Resume the cleaning from stroke " + std::to_string(k + 1) + " (" + plan.strokes[k].name + ")";
+    if (!session.ask(resume, hooks.should_abort, &why)) {
+      run.clear_reason();
+      out.reason = "not resumed: " + why;
+      break;
+    }
+    run.clear_reason();
+    ++out.resumes;
+    out.strokes[k] = StrokeOutcome{};
+  }
+  out.completed = k == static_cast<int>(plan.strokes.size());
+  out.aborted = run.aborted();
+  if (!out.completed && out.reason.empty()) out.reason = run.reason().empty() ? "ended" : run.reason();
+  if (out.completed) out.stopped_in = -1;
+
+  // Back to what the session ran before.
+  loop.request_brush(false);
+  loop.submit_settings(before);
+  loop.set_force_limit(limit_before);
+  if (!session.ended()) {
+    session.cycle();
+    recorder.push(session.sample());
+  }
+  recorder.stop();
+  out.samples = recorder.samples_written();
+  out.drops = recorder.drops();
+  out.truth = run.truth();
+  out.normal_force_rms_error_n = run.rms_error();
+  out.max_contact_force_n = run.max_force();
+  out.coverage = coverage.fraction();
+  out.duration_s = run.t();
+
+  nlohmann::ordered_json j;
+  j["activity"] = "clean-shoe";
+  j["completed"] = out.completed;
+  j["aborted"] = out.aborted;
+  if (!out.completed) j["reason"] = out.reason;
+  j["force_n"] = settings.force_n;
+  j["figures_from"] = out.truth ? "physics (contact_n)" : "controller estimate";
+  j["normal_force_rms_error_n"] = nan_to_null_safe(out.normal_force_rms_error_n);
+  j["max_contact_force_n"] = out.max_contact_force_n;
+  j["coverage"] = out.coverage;
+  nlohmann::ordered_json regions;
+  for (int r = 1; r < kShoeRegions; ++r) regions[to_string(static_cast<ShoeRegion>(r))] = coverage.fraction(static_cast<ShoeRegion>(r));
+  j["coverage_by_region"] = regions;
+  j["duration_s"] = out.duration_s;
+  j["estimated_s"] = plan.estimated_s;
+  j["resumes"] = out.resumes;
+  nlohmann::ordered_json strokes = nlohmann::ordered_json::array();
+  for (const auto& st : out.strokes) {
+    nlohmann::ordered_json s;
+    s["name"] = st.name;
+    s["region"] = to_string(st.region);
+    s["completed"] = st.completed;
+    s["contact_s"] = st.contact_s;
+    s["normal_force_rms_error_n"] = st.contact_s > 0 ? st.normal_force_rms_error_n : std::nan("");
+    s["max_contact_force_n"] = st.max_contact_force_n;
+    s["coverage_after"] = st.coverage_after;
+    strokes.push_back(s);
+  }
+  j["strokes"] = strokes;
+  j["samples"] = out.samples;
+  j["drops"] = out.drops;
+  out.summary = j;
+  write_text_file_atomically(out_dir + "/summary.json", json_text(j) + "\n", &error);
+  if (hooks.render) out.figures = hooks.render(out_dir, coverage, shoe_in_base, &out.figure_error);
+  write_text_file_atomically(out_dir + "/report.md", report_md(out, settings, out.figures), &error);
+  return out;
+}
+
+}  // namespace capek

@@ -1,0 +1,69 @@
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "clean/cleaning_plan.hpp"
+#include "control/controller_settings.hpp"
+#include "record/meta_json.hpp"
+#include "session/session.hpp"
+#include "shoe/coverage.hpp"
+#include "util/json.hpp"
+
+namespace capek {
+
+struct CleaningHooks {
+  std::function<bool()> should_abort;                 // polled every cycle: true ends the run under a software stop
+  std::function<void(const std::string&)> progress;  // phase by phase
+  // Each cycle's state of the run: the stroke (0-based), how far through it (0–1) and the whole (0–1).
+  std::function<void(int stroke, double stroke_fraction, double overall)> fraction;
+  // After a stop: wait (cycling, holding) for the operator's Acknowledge, then ask to resume from
+  // the stroke it stopped in (the console, tests). Off: a stop ends the run (the command line).
+  bool resume_after_stop = false;
+  // Draws report.md's figures into out_dir (report/: the normal force, the coverage map); returns
+  // the files written. Unset: no figures (the core cannot draw).
+  std::function<std::vector<std::string>(const std::string& out_dir, const CoverageGrid& coverage,
+                                         const Pose& shoe_in_base, std::string* error)>
+      render;
+};
+
+struct StrokeOutcome {
+  std::string name;
+  ShoeRegion region = ShoeRegion::Vamp;
+  bool completed = false, contact_found = false;
+  double contact_s = 0;                // time in contact while brushing
+  double normal_force_rms_error_n = 0;  // over that time; NaN without any
+  double max_contact_force_n = 0;
+  double coverage_after = 0;           // of the whole upper, once this stroke was done
+};
+
+struct CleaningOutcome {
+  bool refused = false, completed = false, aborted = false;
+  std::string reason;  // why refused, aborted or stopped
+  int stopped_in = -1;  // the stroke a stop interrupted (the one a resume starts from)
+  int resumes = 0;
+  std::vector<StrokeOutcome> strokes;
+  double normal_force_rms_error_n = 0, max_contact_force_n = 0, coverage = 0, duration_s = 0;
+  bool truth = false;  // the figures are the physics' own (contact_n), not the controller's estimate
+  std::uint64_t samples = 0, drops = 0;
+  std::vector<std::string> figures;
+  std::string figure_error;
+  nlohmann::ordered_json summary;  // summary.json's document
+};
+
+// The controller a cleaning runs on, from the session's: the robust law in the task frame of the
+// surface (z its outward normal), compliant along the normal, stiff along the surface; the force
+// reference along the normal when `pressing`.
+ControllerSettings cleaning_controller(const ControllerSettings& base, const CleaningSettings& s, bool pressing);
+
+// Brushes `plan` as an activity of `session` (its one loop; the session's Asker confirms and is asked
+// to resume): refused while a stop is latched or without confirmation. Records every cycle to out_dir
+// (samples.csv with the controller columns and, on the simulated cell, contact_n; meta.json),
+// keeps `coverage` (in the shoe's frame at `shoe_in_base`, where the shoe really is: the cell's on the
+// simulated cell, the plan's on the robot) from where the bristles touched, and writes summary.json
+// and report.md. Afterwards the loop runs its earlier settings and force limit, the brush off.
+CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const CleaningSettings& settings,
+                             CoverageGrid& coverage, const Pose& shoe_in_base, const RollerGeometry& roller,
+                             const std::string& out_dir, RunMeta meta, const CleaningHooks& hooks);
+
+}  // namespace capek
