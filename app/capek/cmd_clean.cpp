@@ -33,6 +33,7 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
     if (!shift) args.fail(error);
   }
   const auto leather = args.number("--leather-stiffness", 2000, 20000);
+  clean.learn_shoe_pose = args.flag("--learn-pose");
   ControllerSettings settings;
   if (const auto file = args.value("--settings")) {
     auto loaded = load_controller_yaml_file(*file);

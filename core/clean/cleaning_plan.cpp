@@ -606,7 +606,16 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
     }
     if (!found) return fail("stroke '" + plan.strokes[i].name + "': no clear way to it from the stroke before");
   }
-  double t = 0;
+  for (Stroke& st : plan.strokes) {
+    const auto up = lifted(st.approach->front(), 0.08, st);
+    if (!up || !clear_move(st.approach->front(), *up)) return fail("stroke '" + st.name + "': no clear way up from its start");
+    st.lift = *up;
+  }
+  const auto entry = lifted(plan.strokes.front().approach->front(), 0.12, plan.strokes.front());
+  if (!entry || !clear_move(*entry, plan.strokes.front().approach->front()))
+    return fail("stroke '" + plan.strokes.front().name + "': no clear way down to it from above");
+  plan.entry = *entry;
+  double t = transfer_s(robot, plan.entry, plan.strokes.front().approach->front());
   for (std::size_t i = 0; i < plan.strokes.size(); ++i) {
     t += plan.strokes[i].duration_s() + kContactWaitS;
     if (i == 0) continue;

@@ -15,18 +15,22 @@ namespace capek {
 struct CleaningSettings {
   double force_n = 10;                     // the normal force reference
   double force_limit_n = 30;               // above it the arm stops, latched (WrenchLimit)
-  double stroke_speed_m_s = 0.04;          // of the roller's centre while brushing
+  double stroke_speed_m_s = 0.05;          // of the roller's centre while brushing
   // The strokes' reference runs this far outside the planned surface along its normal: the force
   // reference carries the roller the rest of the way (at approach_speed_m_s, up to
   // force_n / normal_stiffness beyond the reference), so it meets the surface wherever the shoe
   // really is, at a speed the contact schedule can follow, and presses from there.
-  double standoff_m = 0.03;
+  double standoff_m = 0.055;  // more than the ±3 cm, ±5° a shoe may be off: never starts inside it
   double approach_distance_m = 0.02;       // the retreat's further way out after a stroke
   double approach_speed_m_s = 0.03;        // of the seek and the retreat
   double stroke_spacing_m = 0.07;          // between neighbouring strokes' planes
   double clearance_m = 0.01;               // arm and tool (not the bristles) from the shoe and stand
-  double normal_stiffness_n_per_m = 120;   // K along the normal before contact: how far it seeks
+  double normal_stiffness_n_per_m = 100;   // K along the normal before contact: how far it seeks
   double tangential_stiffness_n_per_m = 4000;  // K along the surface: the stroke stays where planned
+  // Learn where the shoe really is from the contacts (clean/shoe_registration.hpp) and move the
+  // reference there. Off by default: on the shoe where the plan expects it, it learnt the bristles'
+  // give as a displacement (RMS 0.72 → 0.88 N; on 2 kN/m leather 0.89 → 1.20 N).
+  bool learn_shoe_pose = false;
 
   // Every problem, "force_n: must be within 1–30 N", empty when usable.
   std::vector<std::string> validate() const;
@@ -47,12 +51,17 @@ struct Stroke {
   // The way from the stroke before (its retreat's end) to this one's start: joint moves through
   // these, then to approach->front(); empty when the direct move is clear of the shoe.
   std::vector<JointVector> via;
+  // Above the stroke's start (8 cm): where the run goes when the seek finds no surface within reach.
+  JointVector lift = JointVector::Zero();
   double duration_s() const;
 };
 
 struct CleaningPlan {
   std::vector<Stroke> strokes;
   Pose shoe_pose = Pose::Identity();  // where the plan expects the shoe (base frame)
+  // Above the first stroke's start (12 cm higher, its configuration and δ): the run comes here first
+  // from wherever the arm is, then goes down to the stroke.
+  JointVector entry = JointVector::Zero();
   double estimated_s = 0;             // strokes, transfers between them and the moves from and to `home`
   double period_s = 0.01;
 };

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "analysis/spectrum.hpp"
+#include "clean/shoe_registration.hpp"
 #include "record/recorder.hpp"
 #include "util/text_file.hpp"
 
@@ -21,9 +23,9 @@ constexpr double kTouchN = 0.5;             // a normal force above this is a to
 class Run {
  public:
   Run(Session& session, const CleaningHooks& hooks, Recorder& recorder, CoverageGrid& coverage, const Pose& shoe,
-      const RollerGeometry& roller, double force_n)
+      const RollerGeometry& roller, double force_n, const Pose& expected_shoe, double standoff)
       : session_(session), hooks_(hooks), recorder_(recorder), coverage_(coverage), shoe_inv_(shoe.inverse()),
-        roller_(roller), force_n_(force_n) {}
+        roller_(roller), force_n_(force_n), registration_(expected_shoe.translation()), standoff_(standoff) {}
 
   // One cycle; false once the run must end (a stop, the link, an abort).
   bool cycle() {
@@ -37,6 +39,7 @@ class Run {
     t_ += session_.period_s();
     recorder_.push(s);
     account(s);
+    if (learn_) register_shoe(s);
     if (!linked) {
       reason_ = "link ended: " + session_.link_error();
       return false;
@@ -64,14 +67,17 @@ class Run {
     return true;
   }
 
-  // The normal force now: the physics' own on the simulated cell, else the controller's wrench along
-  // the task frame's normal (the loop's deflection direction is not recorded, so the plan's normal).
-  double normal_force(const Sample& s) const {
-    if (std::isfinite(s.contact_n)) return s.contact_n;
-    return std::max(0.0, s.wrench_ctrl.head<3>().dot(normal_));
-  }
+  // The normal force as the controller measures it: its wrench along the plan's normal. What the run
+  // decides (contact found, settled) rests on this alone, as on the robot.
+  double measured_force(const Sample& s) const { return std::max(0.0, s.wrench_ctrl.head<3>().dot(normal_)); }
+  // The normal force the figures and the coverage count: the physics' own on the simulated cell
+  // (contact_n, the shoe's parts only), else the measured one.
+  double normal_force(const Sample& s) const { return std::isfinite(s.contact_n) ? s.contact_n : measured_force(s); }
   void set_normal(const Eigen::Vector3d& n) { normal_ = n; }
   void set_brushing(StrokeOutcome* stroke) { brushing_ = stroke; }
+  void set_pressing(bool on) { pressing_ = on; }
+  void set_learning(bool on) { learn_ = on; }
+  const ShoeRegistration& registration() const { return registration_; }
 
   double t() const { return t_; }
   bool aborted() const { return aborted_; }
@@ -84,15 +90,30 @@ class Run {
   double last_force() const { return last_force_; }
 
  private:
+  // While pressing and near the reference force: how far the surface is from where the plan has it,
+  // along the task frame's normal (the reference runs the standoff outside it), into the estimate of
+  // where the shoe is; the reference follows that estimate, filtered over 0.5 s.
+  void register_shoe(const Sample& s) {
+    ControlLoop& loop = session_.loop();
+    if (pressing_ && loop.admittance().in_contact() && std::abs(measured_force(s) - force_n_) < 0.3 * force_n_) {
+      const Eigen::Vector3d n = loop.task_frame().col(2);
+      registration_.add(s.flange_p_m, n, (s.flange_p_m - s.reference_p_m).dot(n) + standoff_);
+    }
+    const Eigen::Vector3d target = registration_.displacement_at(s.reference_p_m);
+    offset_ += (target - offset_) * std::min(1.0, session_.period_s() / 0.5);
+    loop.set_reference_offset(offset_);
+  }
+
   void account(const Sample& s) {
     truth_ = std::isfinite(s.contact_n);
     const double f = normal_force(s);
-    last_force_ = f;
+    last_force_ = measured_force(s);
     max_force_ = std::max(max_force_, truth_ ? s.contact_n : s.wrench_ctrl.head<3>().norm());
     if (brushing_) brushing_->max_contact_force_n = std::max(brushing_->max_contact_force_n, f);
     if (f <= kTouchN) return;
     // Where the bristles touch: the roller at the measured flange pose, in the shoe's frame.
     if (brushing_) {
+      forces_.push_back(f);
       const double e = f - force_n_;
       sq_error_ += e * e;
       ++contact_n_;
@@ -109,7 +130,23 @@ class Run {
   }
 
  public:
-  void begin_stroke() { stroke_sq_ = 0, stroke_n_ = 0; }
+  void begin_stroke() {
+    stroke_sq_ = 0, stroke_n_ = 0;
+    forces_.clear();
+  }
+  // The brushing's force lines (StrokeOutcome::limit_cycle_p2p_n), around the brush frequency f_hz.
+  void lines(StrokeOutcome& so, double f_hz) const {
+    const double rate = 1 / session_.period_s();
+    if (forces_.size() < 128) return;
+    const Spectrum sp = amplitude_spectrum(forces_, rate);
+    for (const auto& [lo, hi, out] : {std::tuple{1.0, f_hz - 2, &so.limit_cycle_p2p_n},
+                                       std::tuple{f_hz + 2, rate / 2, &so.limit_cycle_p2p_n},
+                                       std::tuple{f_hz - 2, f_hz + 2, &so.brush_line_p2p_n}}) {
+      if (!(hi > lo)) continue;
+      const SpectralPeak p = dominant_peak(sp, lo, hi);
+      if (p.valid) *out = std::max(*out, 2 * p.amplitude);
+    }
+  }
 
  private:
   Session& session_;
@@ -125,6 +162,11 @@ class Run {
   Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();
   StrokeOutcome* brushing_ = nullptr;
   double max_force_ = 0, sq_error_ = 0, last_force_ = 0, stroke_sq_ = 0;
+  std::vector<double> forces_;  // this stroke's brushing, for its spectral lines
+  ShoeRegistration registration_;
+  double standoff_;
+  bool pressing_ = false, learn_ = false;
+  Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();
   std::uint64_t contact_n_ = 0, stroke_n_ = 0;
 };
 
@@ -152,7 +194,9 @@ std::string report_md(const CleaningOutcome& o, const CleaningSettings& s, const
   md += "| normal-force RMS error over the contact time | " + num(o.normal_force_rms_error_n) + " N | ≤ 1 N |\n";
   md += "| largest contact force | " + num(o.max_contact_force_n) + " N | ≤ " + num(s.force_limit_n) + " N |\n";
   md += "| upper brushed | " + num(100 * o.coverage, "%.1f") + " % | ≥ 95 % |\n";
-  md += "| robot time | " + num(o.duration_s, "%.1f") + " s | ≤ 180 s |\n\n";
+  md += "| robot time | " + num(o.duration_s, "%.1f") + " s | ≤ 180 s |\n";
+  md += "| strongest line in the force (a limit cycle) | " + num(o.max_limit_cycle_p2p_n) + " N p2p | ≤ 1 N p2p |\n";
+  md += "| the brush's unbalance line (forced, ±2 Hz of its speed) | " + num(o.max_brush_line_p2p_n) + " N p2p | — |\n\n";
   md += "| stroke | region | done | contact | RMS error | max force | coverage after |\n|---|---|---|---|---|---|---|\n";
   for (const auto& st : o.strokes)
     md += "| " + st.name + " | " + to_string(st.region) + " | " + (st.completed ? "yes" : "no") + " | " +
@@ -228,7 +272,9 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   std::string error;
   if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
 
-  Run run(session, hooks, recorder, coverage, shoe_in_base, roller, settings.force_n);
+  Run run(session, hooks, recorder, coverage, shoe_in_base, roller, settings.force_n, plan.shoe_pose,
+          settings.standoff_m);
+  run.set_learning(settings.learn_shoe_pose);
   auto say = [&](const std::string& what) {
     if (hooks.progress) hooks.progress(what);
   };
@@ -266,6 +312,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     loop.follow_path(st.approach);  // the task frame onto the stroke's first normal
     if (!run.until_done()) return false;
     loop.submit_settings(press);
+    run.set_pressing(true);
     // Contact: the force the reference asks for, then settled on it. The seek reaches force/K beyond
     // the reference at the approach speed.
     const double timeout = settings.force_n / settings.normal_stiffness_n_per_m / settings.approach_speed_m_s + 1.0;
@@ -290,10 +337,20 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
         if (!run.cycle()) return false;
       }
       run.set_brushing(nullptr);
+      run.lines(so, std::isfinite(loop.notch_status().centre_hz) ? loop.notch_status().centre_hz : 24.6);
     } else {
-      say("stroke " + std::to_string(k + 1) + ": no contact within reach; skipped");
+      // Nothing within reach: up and on to the next stroke (its way there starts from above).
+      run.set_pressing(false);
+      say("stroke " + std::to_string(k + 1) + ": no surface within reach; skipped");
+      loop.submit_settings(free);
+      loop.move_to(st.lift, limits);
+      if (!run.until_done()) return false;
+      planned_done += st.duration_s();
+      publish(k, 1);
+      return true;
     }
     run.set_normal(st.normals.back());
+    run.set_pressing(false);
     loop.submit_settings(free);
     loop.follow_path(st.retreat);
     if (!run.until_done()) return false;
@@ -304,8 +361,14 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     return true;
   };
 
+  // From wherever the arm is to above the first stroke.
+  JointTrajectory::Limits entry_limits;
+  entry_limits.velocity_fraction = 0.3;
+  loop.move_to(plan.entry, entry_limits);
+  const bool entered = run.until_done();
+  if (!entered) out.stopped_in = 0;
   int k = 0;
-  while (k < static_cast<int>(plan.strokes.size())) {
+  while (entered && k < static_cast<int>(plan.strokes.size())) {
     if (brush_stroke(k)) {
       ++k;
       continue;
@@ -342,7 +405,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     ++out.resumes;
     out.strokes[k] = StrokeOutcome{};
   }
-  out.completed = k == static_cast<int>(plan.strokes.size());
+  out.completed = entered && k == static_cast<int>(plan.strokes.size());
   out.aborted = run.aborted();
   if (!out.completed && out.reason.empty()) out.reason = run.reason().empty() ? "ended" : run.reason();
   if (out.completed) out.stopped_in = -1;
@@ -351,6 +414,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   loop.request_brush(false);
   loop.submit_settings(before);
   loop.set_force_limit(limit_before);
+  loop.set_reference_offset(Eigen::Vector3d::Zero());
   if (!session.ended()) {
     session.cycle();
     recorder.push(session.sample());
@@ -363,6 +427,10 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   out.max_contact_force_n = run.max_force();
   out.coverage = coverage.fraction();
   out.duration_s = run.t();
+  for (const auto& st : out.strokes) {
+    out.max_limit_cycle_p2p_n = std::max(out.max_limit_cycle_p2p_n, st.limit_cycle_p2p_n);
+    out.max_brush_line_p2p_n = std::max(out.max_brush_line_p2p_n, st.brush_line_p2p_n);
+  }
 
   nlohmann::ordered_json j;
   j["activity"] = "clean-shoe";
@@ -374,11 +442,18 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   j["normal_force_rms_error_n"] = nan_to_null_safe(out.normal_force_rms_error_n);
   j["max_contact_force_n"] = out.max_contact_force_n;
   j["coverage"] = out.coverage;
+  j["limit_cycle_p2p_n"] = out.max_limit_cycle_p2p_n;
+  j["brush_line_p2p_n"] = out.max_brush_line_p2p_n;
   nlohmann::ordered_json regions;
   for (int r = 1; r < kShoeRegions; ++r) regions[to_string(static_cast<ShoeRegion>(r))] = coverage.fraction(static_cast<ShoeRegion>(r));
   j["coverage_by_region"] = regions;
   j["duration_s"] = out.duration_s;
   j["estimated_s"] = plan.estimated_s;
+  if (settings.learn_shoe_pose) {
+    const Eigen::Vector3d found = run.registration().shift();
+    j["shoe_found_shift_m"] = {found.x(), found.y(), found.z()};
+    j["shoe_found_yaw_deg"] = run.registration().yaw_rad() * 180 / 3.14159265358979323846;
+  }
   j["resumes"] = out.resumes;
   nlohmann::ordered_json strokes = nlohmann::ordered_json::array();
   for (const auto& st : out.strokes) {
@@ -390,6 +465,8 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     s["normal_force_rms_error_n"] = st.contact_s > 0 ? st.normal_force_rms_error_n : std::nan("");
     s["max_contact_force_n"] = st.max_contact_force_n;
     s["coverage_after"] = st.coverage_after;
+    s["limit_cycle_p2p_n"] = st.limit_cycle_p2p_n;
+    s["brush_line_p2p_n"] = st.brush_line_p2p_n;
     strokes.push_back(s);
   }
   j["strokes"] = strokes;

@@ -35,6 +35,9 @@ struct StrokeOutcome {
   double normal_force_rms_error_n = 0;  // over that time; NaN without any
   double max_contact_force_n = 0;
   double coverage_after = 0;           // of the whole upper, once this stroke was done
+  // The strongest spectral line in the normal force while brushing, p2p [N]: outside the brush's
+  // rotation band (±2 Hz: its unbalance forces a line there, which is no limit cycle), and in it.
+  double limit_cycle_p2p_n = 0, brush_line_p2p_n = 0;
 };
 
 struct CleaningOutcome {
@@ -44,6 +47,7 @@ struct CleaningOutcome {
   int resumes = 0;
   std::vector<StrokeOutcome> strokes;
   double normal_force_rms_error_n = 0, max_contact_force_n = 0, coverage = 0, duration_s = 0;
+  double max_limit_cycle_p2p_n = 0, max_brush_line_p2p_n = 0;  // over the strokes
   bool truth = false;  // the figures are the physics' own (contact_n), not the controller's estimate
   std::uint64_t samples = 0, drops = 0;
   std::vector<std::string> figures;

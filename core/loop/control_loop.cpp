@@ -131,6 +131,12 @@ void ControlLoop::follow_path(std::shared_ptr<const JointPath> path) {
   pending_.motion = ++motions_requested_;
 }
 
+void ControlLoop::set_reference_offset(const Eigen::Vector3d& offset_m) {
+  if (!offset_m.allFinite()) return;
+  std::lock_guard<std::mutex> lock(pending_mutex_);
+  pending_.reference_offset = offset_m;
+}
+
 void ControlLoop::set_force_limit(double newtons) {
   if (!(newtons > 0) || !std::isfinite(newtons)) return;  // no limit is no option
   std::lock_guard<std::mutex> lock(pending_mutex_);
@@ -206,6 +212,10 @@ void ControlLoop::take_pending(const RobotState& state) {
     pending_.compliance.reset();
   }
   take_motion(state);
+  if (pending_.reference_offset) {
+    reference_offset_ = *pending_.reference_offset;
+    pending_.reference_offset.reset();
+  }
   if (pending_.force_limit) {
     supervisor_.set_wrench_force_limit(*pending_.force_limit);
     force_limit_n_ = *pending_.force_limit;
@@ -371,7 +381,7 @@ JointVector ControlLoop::robust_law(const JointVector& q_t) {
   forward_kinematics(robot_, previous_command_, fk_command_);
   const Jacobian j = flange_jacobian(fk_command_);
   damped_pseudo_inverses(j, settings_.dls, pinv_command_);
-  const Eigen::Vector3d p_target = fk_reference_.F + x_d.head<3>();
+  const Eigen::Vector3d p_target = fk_reference_.F + reference_offset_ + x_d.head<3>();
   const Eigen::Matrix3d r_target =
       Eigen::AngleAxisd(x_d.tail<3>().norm(),
                         x_d.tail<3>().norm() > 1e-12 ? x_d.tail<3>().normalized() : Eigen::Vector3d::UnitZ().eval())

@@ -93,6 +93,12 @@ class ControlLoop {
   // The supervisor's limit on |f| of the controller's wrench from the next cycle (an activity's own,
   // e.g. the cleaning's 30 N); a crossing latches WrenchLimit like any stop. Any thread.
   void set_force_limit(double newtons);
+  // Any thread: a translation added to the reference position from the next cycle (base frame), e.g.
+  // where a cleaning has found the shoe really is; zero by default, kept until changed. Not applied
+  // to steps (a step is the servo's input).
+  void set_reference_offset(const Eigen::Vector3d& offset_m);
+  // The admittance's axes as of the last cycle (the cycling thread only).
+  const Eigen::Matrix3d& task_frame() const { return task_frame_; }
   double force_limit() const { return force_limit_n_.load(); }
   void request_stop();  // the software Stop: latched like any other stop
   // The link ended (RobotLink::receive() returned false): latches LinkLost now, so the record, the
@@ -129,6 +135,7 @@ class ControlLoop {
     std::optional<JointVector> step;
     std::shared_ptr<const JointPath> path;
     std::optional<double> force_limit;
+    std::optional<Eigen::Vector3d> reference_offset;
     std::optional<bool> brush;
     std::uint64_t motion = 0;  // the generation of the last motion request (move, line or step)
     // Built by the submitting thread for the submitted period, so a period change does not
@@ -164,6 +171,7 @@ class ControlLoop {
   std::shared_ptr<const JointPath> path_;      // while a sampled path runs
   double path_t0_ = 0;
   Eigen::Matrix3d task_frame_ = Eigen::Matrix3d::Identity();  // the admittance's axes (follow_path)
+  Eigen::Vector3d reference_offset_ = Eigen::Vector3d::Zero();
   bool stepping_ = false;                      // the command is the trajectory's hold itself (step_to)
 
   KinematicState fk_measured_, fk_command_, fk_reference_;

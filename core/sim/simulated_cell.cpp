@@ -13,8 +13,13 @@
 namespace capek {
 namespace {
 
-// solimp "d d 0.001 0.5 2": a constant impedance d, so the contact is a linear spring.
-constexpr double kContactImpedance = 0.5;
+// solimp "d d 0.001 0.5 2": a constant impedance d, so the contact is a linear spring. MuJoCo's
+// soft constraint takes the fraction d of whatever force would accelerate the bodies into each
+// other as if rigid: at 0.5 half of the brush's unbalance and of the servo's torque ripple went
+// straight into the brush–shoe force (2–4 N at 25 and 13 Hz while brushing, with the flange still
+// to 3 µm), which bristles on leather, a soft damped medium, do not do. At 0.1 the spring and the
+// damper set below make the force.
+constexpr double kContactImpedance = 0.1;
 // A sphere about the shoe's origin that holds the built-in shoe and its plate (mjcf_builder.cpp):
 // the least the contact gate assumes; a larger shoe's parts widen it (shoe_reach).
 constexpr double kShoeRadius = 0.2;

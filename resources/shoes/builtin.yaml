@@ -8,8 +8,9 @@ shoe:
   # Turned 90° from the cell's default shoe (toe to +y): toe and heel then lie as far from the
   # robot as the sides, all within reach; toe-out along +x the toe's front is beyond the arm (the
   # wrist would be 0.82 m from the shoulder, which reaches 0.80 m) and the heel's back too close
-  # (A4 would fold past its 120°).
-  pose: {xyz_m: [0.62, 0.0, 0.20], rpy_deg: [0, 0, 90]}
+  # (A4 would fold past its 120°). At x = 0.58 m, 4 cm nearer than the cell's default shoe, the far
+  # side's strokes stay within reach with the 5.5 cm standoff the run seeks from.
+  pose: {xyz_m: [0.58, 0.0, 0.20], rpy_deg: [0, 0, 90]}
   # Boxes and ellipsoids, axes along the shoe's: the simulated cell builds exactly these (as
   # geoms "shoe_" + name, so names are unique, letters, digits, _ and -), and the plan and its
   # coverage use the outer surface of their union. half_size_m: a box's half-extents or an

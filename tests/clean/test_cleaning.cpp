@@ -9,6 +9,7 @@
 
 #include "clean/cleaning_plan.hpp"
 #include "clean/cleaning_run.hpp"
+#include "clean/shoe_registration.hpp"
 #include "shoe/coverage.hpp"
 #include "shoe/shoe_description.hpp"
 #include "sim/sim_link.hpp"
@@ -76,6 +77,48 @@ TEST(CleaningPlan, BuiltinShoeIsReachedStrokeByStrokeWithoutAFlip) {
   std::printf("plan: %zu strokes, %.1f s estimated\n", plan.strokes.size(), plan.estimated_s);
 }
 
+TEST(ShoeRegistration, ContactsOnAShiftedTurnedShoeGiveItsShiftAndTurnBack) {
+  const Eigen::Vector3d centre(0.58, 0, 0.2), shift(0.03, -0.02, 0.01);
+  const double yaw = deg_to_rad(4);
+  ShoeRegistration r(centre);
+  // Contacts on the top and both sides of a box-like upper, each saying how far along its normal
+  // the surface lies from where the plan has it: 30 s of pressing, which outweighs the prior.
+  for (int i = 0; i < 3000; ++i) {
+    const double u = (i % 1000) / 1000.0 - 0.5;
+    Eigen::Vector3d p, n;
+    switch (i / 1000 % 3) {
+      case 0: p = centre + Eigen::Vector3d(0.05 * u, 0.28 * u, 0.1), n = Eigen::Vector3d::UnitZ(); break;
+      case 1: p = centre + Eigen::Vector3d(0.05, 0.28 * u, 0.05), n = Eigen::Vector3d::UnitX(); break;
+      default: p = centre + Eigen::Vector3d(0.05 * u, 0.14, 0.05), n = Eigen::Vector3d::UnitY(); break;
+    }
+    const Eigen::Vector3d moved = shift + yaw * Eigen::Vector3d::UnitZ().cross(p - centre);
+    r.add(p, n, n.dot(moved));
+  }
+  EXPECT_LT((r.shift() - shift).norm(), 0.002) << r.shift().transpose();
+  EXPECT_NEAR(r.yaw_rad(), yaw, deg_to_rad(0.5));
+  const Eigen::Vector3d p = centre + Eigen::Vector3d(0, 0.14, 0.1);
+  EXPECT_LT((r.displacement_at(p) - (shift + yaw * Eigen::Vector3d::UnitZ().cross(p - centre))).norm(), 0.002);
+}
+
+TEST(JointPath, IsRefusedBeyondAJointsSpeedOrLimitAndInterpolatesBetweenSamples) {
+  const RobotDescription& robot = RobotDescription::builtin();
+  const JointVector a = JointVector::Zero();
+  JointVector b = a;
+  b[0] = 0.01;
+  std::string why;
+  const std::vector<Eigen::Quaterniond> frames(2, Eigen::Quaterniond::Identity());
+  const auto ok = JointPath::make(robot, {a, b}, frames, 0.02, 0.5, &why);
+  ASSERT_TRUE(ok) << why;
+  EXPECT_NEAR(ok->at(0.01)[0], 0.005, 1e-12);
+  EXPECT_NEAR(ok->at(1.0)[0], 0.01, 1e-12);
+  b[0] = 0.5;  // 25 rad/s
+  EXPECT_FALSE(JointPath::make(robot, {a, b}, frames, 0.02, 0.5, &why));
+  EXPECT_NE(why.find("A1"), std::string::npos) << why;
+  b[0] = 10;
+  EXPECT_FALSE(JointPath::make(robot, {a, b}, frames, 100, 0.5, &why));
+  EXPECT_NE(why.find("outside its limits"), std::string::npos) << why;
+}
+
 TEST(CleaningPlan, AShoeOutOfReachIsRefusedNamingTheStroke) {
   Pose far = builtin_shoe().pose;
   far.translation().x() = 1.3;
@@ -110,6 +153,41 @@ RunResult run(const CleaningPlan& plan, const CleaningSettings& s, Cell& c, cons
   r.coverage = grid.fraction();
   return r;
 }
+
+void expect_targets(const CleaningOutcome& o, double coverage_at_least) {
+  EXPECT_TRUE(o.completed) << o.reason;
+  EXPECT_TRUE(o.truth);
+  EXPECT_LE(o.normal_force_rms_error_n, 1.0);
+  EXPECT_LE(o.max_contact_force_n, 30.0);
+  EXPECT_GE(o.coverage, coverage_at_least);
+  EXPECT_LE(o.duration_s, 180);
+  std::printf("rms %.3f N, max %.2f N, coverage %.3f, %.1f s\n", o.normal_force_rms_error_n, o.max_contact_force_n,
+              o.coverage, o.duration_s);
+}
+
+TEST(Cleaning, BuiltinShoeMeetsTheTargets) {
+  const CleaningSettings s = quick();
+  const CleaningPlan plan = plan_for(s);
+  Cell c(plan);
+  const RunResult r = run(plan, s, c, {}, "builtin");
+  expect_targets(r.outcome, 0.85);
+  // The brush ran while it brushed, and is off afterwards.
+  EXPECT_FALSE(c.ts->session.command().brush_on);
+}
+
+// Leather 2–20 kN/m: no stop and no limit cycle above 1 N peak to peak in the true force.
+void leather(double k) {
+  const CleaningSettings s = quick();
+  const CleaningPlan plan = plan_for(s);
+  Cell c(plan, [&](CellSettings& cs) { cs.shoe_stiffness_n_per_m = k; });
+  const RunResult r = run(plan, s, c, {}, "leather");
+  std::printf("leather %.0f N/m: ", k);
+  expect_targets(r.outcome, 0.95);
+  EXPECT_LT(r.outcome.max_limit_cycle_p2p_n, 1.0);
+}
+
+TEST(Cleaning, SoftLeatherIsBrushedWithoutALimitCycle) { leather(2000); }
+TEST(Cleaning, StiffLeatherIsBrushedWithoutALimitCycle) { leather(20000); }
 
 TEST(Cleaning, BuiltinShoeIsBrushedAllOverWithinTheTime) {
   const CleaningSettings s = quick();

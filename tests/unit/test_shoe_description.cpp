@@ -84,7 +84,7 @@ TEST(ShoeDescription, TheBuiltinIsTheCellsPrimitives) {
   EXPECT_EQ(s.name, "builtin");
   EXPECT_EQ(s.source, "built-in");
   EXPECT_TRUE(s.mesh_file.empty());
-  EXPECT_TRUE(s.pose.translation().isApprox(Eigen::Vector3d(0.62, 0, 0.20)));
+  EXPECT_TRUE(s.pose.translation().isApprox(Eigen::Vector3d(0.58, 0, 0.20)));
   // Toe to +y (builtin.yaml says why).
   EXPECT_TRUE(s.pose.linear().isApprox(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
   const auto& expected = builtin_shoe_primitives();
@@ -203,7 +203,7 @@ TEST(ShoeDescription, BadPrimitivesAreRefusedAtTheirPlace) {
 
 TEST(ShoeDescription, BadNamesPosesAndDocumentsAreRefused) {
   const int pose_line = line_of(shipped(), "  pose:");
-  expect_error(load(edited("xyz_m: [0.62, 0.0, 0.20]", "xyz_m: [620, 0, 200]")), "shoe.pose.xyz_m", pose_line,
+  expect_error(load(edited("xyz_m: [0.58, 0.0, 0.20]", "xyz_m: [620, 0, 200]")), "shoe.pose.xyz_m", pose_line,
                "within the arm's reach");
   const auto rpy = load(edited("rpy_deg: [0, 0, 90]", "rpy: [0, 0, 90]"));
   EXPECT_TRUE(has_error(rpy, "shoe.pose.rpy", "unknown key")) << rpy.error_text();
