@@ -51,7 +51,7 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
   if (const auto p = clean.validate(); !p.empty()) args.fail(p.front());
 
   auto loaded = load_shoe_yaml_file(*shoe_file);
-  if (!loaded.ok()) args.fail("--shoe: " + loaded.error_text());
+  if (!loaded.ok()) args.fail("--shoe: " + loaded.errors.front().to_string());
   const ShoeDescription& shoe = *loaded.value;
   if (!robot_link && shoe.primitives.empty())
     args.fail("--shoe: " + *shoe_file +

@@ -27,12 +27,8 @@ class Run {
       : session_(session), hooks_(hooks), recorder_(recorder), coverage_(coverage), shoe_inv_(shoe.inverse()),
         roller_(roller), force_n_(force_n), registration_(expected_shoe.translation()), standoff_(standoff) {}
 
-  // One cycle; false once the run must end (a stop, the link, an abort).
-  bool cycle() {
-    if (hooks_.should_abort && hooks_.should_abort()) {
-      aborted_ = true;
-      session_.loop().request_stop();
-    }
+  // One cycle recorded on the run's time base; false once the link has ended.
+  bool record_cycle() {
     const bool linked = session_.cycle();
     Sample s = session_.sample();
     s.t_s = t_;
@@ -40,6 +36,15 @@ class Run {
     recorder_.push(s);
     account(s);
     if (learn_) register_shoe(s);
+    return linked;
+  }
+  // One cycle; false once the run must end (a stop, the link, an abort).
+  bool cycle() {
+    if (hooks_.should_abort && hooks_.should_abort()) {
+      aborted_ = true;
+      session_.loop().request_stop();
+    }
+    const bool linked = record_cycle();
     if (!linked) {
       reason_ = "link ended: " + session_.link_error();
       return false;
@@ -250,7 +255,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   q.kind = Question::Kind::StartCleaning;
   q.activity = "clean-shoe";
   q.brush_on = true;
-  q.target = plan.strokes.front().approach->front();
+  q.target = plan.entry;  // where the arm goes first
   q.pose = 0;
   q.poses = static_cast<int>(plan.strokes.size());
   q.duration_s = plan.estimated_s;
@@ -382,8 +387,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     bool acknowledged = false;
     while (!acknowledged) {
       if (hooks.should_abort && hooks.should_abort()) break;
-      if (!session.cycle()) break;
-      recorder.push(session.sample());
+      if (!run.record_cycle()) break;
       acknowledged = !loop.stopped();
     }
     if (!acknowledged) break;
@@ -415,10 +419,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   loop.submit_settings(before);
   loop.set_force_limit(limit_before);
   loop.set_reference_offset(Eigen::Vector3d::Zero());
-  if (!session.ended()) {
-    session.cycle();
-    recorder.push(session.sample());
-  }
+  if (!session.ended()) run.record_cycle();
   recorder.stop();
   out.samples = recorder.samples_written();
   out.drops = recorder.drops();

@@ -388,6 +388,43 @@ TEST(CliExperiment, BadArgumentsNameTheArgument) {
   std::filesystem::remove(settings);
 }
 
+const std::string kShoe = std::string(CAPEK_SOURCE_DIR) + "/resources/shoes/builtin.yaml";
+
+TEST(CliClean, BrushesTheBuiltinShoeAndWritesItsRecord) {
+  const std::string out = temp_dir("clean");
+  const auto r = capek({"clean", "--shoe", kShoe, "--out", out, "--no-plots"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json summary = json(r.out);
+  EXPECT_EQ(summary["completed"], true);
+  EXPECT_GE(summary["coverage"].get<double>(), 0.95);
+  EXPECT_LE(summary["normal_force_rms_error_n"].get<double>(), 1.0);
+  EXPECT_LE(summary["max_contact_force_n"].get<double>(), 30.0);
+  EXPECT_LE(summary["duration_s"].get<double>(), 180.0);
+  EXPECT_EQ(summary["strokes"].size(), 10u);
+  EXPECT_EQ(json_file(out + "/summary.json"), summary);
+  const Json meta = json_file(out + "/meta.json");
+  EXPECT_EQ(meta["activity"], "clean-shoe");
+  const CsvTable t = read_csv_file(out + "/samples.csv");
+  ASSERT_TRUE(t.error.empty()) << t.error;
+  EXPECT_NE(t.column("contact_n"), nullptr);
+  const auto report = read_text_file(out + "/report.md");
+  ASSERT_TRUE(report.has_value());
+  EXPECT_NE(report->find("upper brushed"), std::string::npos);
+}
+
+TEST(CliClean, BadArgumentsNameTheArgumentAndWriteNothing) {
+  const std::string out = temp_dir("clean_bad");
+  expect_usage_error({"clean", "--out", out}, "--shoe");
+  expect_usage_error({"clean", "--shoe", kShoe}, "--out");
+  expect_usage_error({"clean", "--shoe", kShoe, "--force", "50", "--out", out}, "--force");
+  expect_usage_error({"clean", "--shoe", kShoe, "--shoe-shift", "0.01,0.02", "--out", out}, "--shoe-shift");
+  expect_usage_error({"clean", "--shoe", kShoe, "--shoe-shift", "0,0.2,0", "--out", out}, "--shoe-shift");
+  expect_usage_error({"clean", "--shoe", kShoe, "--leather-stiffness", "50", "--out", out}, "--leather-stiffness");
+  expect_usage_error({"clean", "--shoe", out + "_missing.yaml", "--out", out}, "--shoe");
+  expect_usage_error({"clean", "--shoe", kShoe, "--force", "20", "--force-limit", "15", "--out", out}, "force_limit_n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 // The calibration as the lab would run it on the simulated cell: the arm without a tool first (the
 // baseline: its model error), then the brush tool with the motor off and on, split into the parts.
 TEST(CliCalibrate, BaselineThenBrushRunGivesTheToolFileWithinOnePercent) {
