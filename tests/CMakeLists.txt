@@ -109,6 +109,13 @@ if(CAPEK_BUILD_CONSOLE)
   set_tests_properties(gui.calibration PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
 
   # The console over FRI against capek-sim as a separate process.
+  add_executable(capek_gui_clean_tests gui/test_clean_panel.cpp)
+  target_compile_definitions(capek_gui_clean_tests PRIVATE QT_NO_KEYWORDS CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(capek_gui_clean_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_clean_tests PRIVATE gui)
+  add_test(NAME gui.clean COMMAND capek_gui_clean_tests)
+  set_tests_properties(gui.clean PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
+
   add_executable(capek_gui_fri_tests gui/test_console_fri.cpp)
   target_compile_definitions(capek_gui_fri_tests PRIVATE QT_NO_KEYWORDS CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>")
   target_link_libraries(capek_gui_fri_tests PRIVATE capek_widgets Qt5::Test)

@@ -3,185 +3,215 @@
 <context>
     <name>Texts</name>
     <message>
-        <location filename="../widgets/texts.cpp" line="7" />
+        <location filename="../widgets/texts.cpp" line="9" />
         <source>no stop</source>
         <translation>bez zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="8" />
+        <location filename="../widgets/texts.cpp" line="10" />
         <source>software stop (console)</source>
         <translation>softwarové zastavení (konzole)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="9" />
+        <location filename="../widgets/texts.cpp" line="11" />
         <source>smartPAD emergency stop</source>
         <translation>nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="10" />
+        <location filename="../widgets/texts.cpp" line="12" />
         <source>external emergency stop</source>
         <translation>externí nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="11" />
+        <location filename="../widgets/texts.cpp" line="13" />
         <source>partner robot's emergency stop</source>
         <translation>nouzové zastavení partnerského robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="12" />
+        <location filename="../widgets/texts.cpp" line="14" />
         <source>robot safety stop</source>
         <translation>bezpečnostní zastavení robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="13" />
+        <location filename="../widgets/texts.cpp" line="15" />
         <source>drives off</source>
         <translation>pohony vypnuty</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="14" />
+        <location filename="../widgets/texts.cpp" line="16" />
         <source>link silent</source>
         <translation>spojení mlčí</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="15" />
+        <location filename="../widgets/texts.cpp" line="17" />
         <source>non-finite measurement</source>
         <translation>nekonečné nebo neplatné měření</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="16" />
+        <location filename="../widgets/texts.cpp" line="18" />
         <source>non-finite command</source>
         <translation>nekonečný nebo neplatný příkaz</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="17" />
+        <location filename="../widgets/texts.cpp" line="19" />
         <source>command step too large</source>
         <translation>příliš velký krok příkazu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="18" />
+        <location filename="../widgets/texts.cpp" line="20" />
         <source>joint limit margin</source>
         <translation>rezerva u limitu kloubu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="19" />
+        <location filename="../widgets/texts.cpp" line="21" />
         <source>force/torque limit</source>
         <translation>limit síly/momentu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="20" />
+        <location filename="../widgets/texts.cpp" line="22" />
         <source>connection quality too low</source>
         <translation>příliš nízká kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="21" />
+        <location filename="../widgets/texts.cpp" line="23" />
         <source>link lost</source>
         <translation>spojení ztraceno</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="23" />
+        <location filename="../widgets/texts.cpp" line="25" />
         <source>unknown (%1)</source>
         <translation>neznámý (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="28" />
+        <location filename="../widgets/texts.cpp" line="30" />
         <source>normal</source>
         <translation>normální</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="29" />
+        <location filename="../widgets/texts.cpp" line="31" />
         <source>safety stop 0</source>
         <translation>bezpečnostní zastavení 0</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="30" />
+        <location filename="../widgets/texts.cpp" line="32" />
         <source>safety stop 1</source>
         <translation>bezpečnostní zastavení 1</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="31" />
+        <location filename="../widgets/texts.cpp" line="33" />
         <source>safety stop 2</source>
         <translation>bezpečnostní zastavení 2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="38" />
+        <location filename="../widgets/texts.cpp" line="40" />
         <source>T1 (reduced speed)</source>
         <translation>T1 (snížená rychlost)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="39" />
+        <location filename="../widgets/texts.cpp" line="41" />
         <source>T2</source>
         <translation>T2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="40" />
+        <location filename="../widgets/texts.cpp" line="42" />
         <source>automatic</source>
         <translation>automatický</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="47" />
+        <location filename="../widgets/texts.cpp" line="49" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="48" />
+        <location filename="../widgets/texts.cpp" line="50" />
         <source>switching</source>
         <translation>přepíná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="49" />
+        <location filename="../widgets/texts.cpp" line="51" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="56" />
+        <location filename="../widgets/texts.cpp" line="58" />
         <source>idle</source>
         <translation>nečinné</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="57" />
+        <location filename="../widgets/texts.cpp" line="59" />
         <source>monitoring (wait)</source>
         <translation>sledování (čeká)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="58" />
+        <location filename="../widgets/texts.cpp" line="60" />
         <source>monitoring (ready)</source>
         <translation>sledování (připraveno)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="59" />
+        <location filename="../widgets/texts.cpp" line="61" />
         <source>commanding (wait)</source>
         <translation>řízení (čeká)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="60" />
+        <location filename="../widgets/texts.cpp" line="62" />
         <source>commanding (active)</source>
         <translation>řízení (aktivní)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="67" />
+        <location filename="../widgets/texts.cpp" line="69" />
         <source>poor</source>
         <translation>špatná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="68" />
+        <location filename="../widgets/texts.cpp" line="70" />
         <source>fair</source>
         <translation>slušná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="69" />
+        <location filename="../widgets/texts.cpp" line="71" />
         <source>good</source>
         <translation>dobrá</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="70" />
+        <location filename="../widgets/texts.cpp" line="72" />
         <source>excellent</source>
         <translation>výborná</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="83" />
+        <source>about %1 s</source>
+        <translation>asi %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="84" />
+        <source>about %1 min</source>
+        <translation>asi %1 min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="85" />
+        <source>about %1 min %2 s</source>
+        <translation>asi %1 min %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="89" />
+        <source>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</source>
+        <translation>První cíl ramene je modře ve 3D pohledu. Nevstupujte do dosahu ramene.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="91" />
+        <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
+        <translation>Pokračovat od tahu %1 z %2 (%3)? Kartáč se znovu rozběhne, přítlak %4 N.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="97" />
+        <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
+        <translation>Kartáčovat botu: počet tahů %1, %2, přítlak %3 N, kartáč běží.</translation>
     </message>
 </context>
 <context>
     <name>capek::console::ArmView</name>
     <message>
-        <location filename="../widgets/arm_view.cpp" line="142" />
+        <location filename="../widgets/arm_view.cpp" line="164" />
         <source>3D view: no OpenGL on this display</source>
         <translation>3D pohled: na tomto displeji není OpenGL</translation>
     </message>
@@ -716,97 +746,412 @@
     </message>
 </context>
 <context>
-    <name>capek::console::ControllerFacade</name>
+    <name>capek::console::CleanPanel</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="70" />
-        <source>unknown pose '%1'</source>
-        <translation>neznámá poloha '%1'</translation>
+        <location filename="../widgets/clean_panel.cpp" line="69" />
+        <source>N, last %1 s</source>
+        <translation>N, posledních %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="75" />
-        <source>no built-in tool for the cell's mount</source>
-        <translation>pro nástroj buňky není vestavěný popis</translation>
+        <location filename="../widgets/clean_panel.cpp" line="249" />
+        <source>Open a shoe file</source>
+        <translation>Otevřít soubor boty</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="149" />
-        <source>period_s: must be the link's period, %1 s</source>
-        <translation>period_s: musí být perioda spojení, %1 s</translation>
+        <location filename="../widgets/clean_panel.cpp" line="250" />
+        <source>Shoe files (*.yaml *.yml);;All files (*)</source>
+        <translation>Soubory bot (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="154" />
-        <source>an experiment or a calibration is running: apply the settings after it</source>
-        <translation>probíhá experiment nebo kalibrace: nastavení použijte až po ní</translation>
+        <location filename="../widgets/clean_panel.cpp" line="285" />
+        <source>Cannot use %1:
+%2</source>
+        <translation>%1 nelze použít:
+%2</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="183" />
-        <source>no session with the robot: waiting for it</source>
-        <translation>žádná relace s robotem: čeká se na ni</translation>
+        <location filename="../widgets/clean_panel.cpp" line="355" />
+        <source>%1 strokes, %2 (estimated), on %3</source>
+        <translation>Počet tahů %1, %2 (odhad), bota %3</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="184" />
-        <source>the robot's session is refused: its period is not the console's</source>
-        <translation>relace robotu je odmítnuta: její perioda není periodou konzole</translation>
+        <location filename="../widgets/clean_panel.cpp" line="360" />
+        <source>%1. %2 (%3, %4 s)</source>
+        <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="200" />
-        <location filename="../widgets/controller_facade.cpp" line="209" />
-        <source>the robot is stopped: acknowledge the stop first</source>
-        <translation>robot stojí: nejprve potvrďte zastavení</translation>
+        <location filename="../widgets/clean_panel.cpp" line="385" />
+        <source>Running…</source>
+        <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="213" />
-        <source>an experiment is running</source>
-        <translation>běží experiment</translation>
+        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <source>Resume the cleaning?</source>
+        <translation>Pokračovat v čištění?</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="217" />
-        <source>a calibration is running</source>
-        <translation>probíhá kalibrace</translation>
+        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <source>Clean the shoe?</source>
+        <translation>Vyčistit botu?</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="221" />
-        <source>the target is outside the joint limits</source>
-        <translation>cíl je mimo limity kloubů</translation>
-    </message>
-    <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="19" />
-        <source>an experiment is already running</source>
-        <translation>experiment už běží</translation>
-    </message>
-    <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="24" />
-        <source>unknown experiment '%1'</source>
-        <translation>neznámý experiment '%1'</translation>
-    </message>
-    <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="123" />
-        <source>an experiment or a calibration is running</source>
-        <translation>probíhá experiment nebo kalibrace</translation>
-    </message>
-    <message>
-        <location filename="../widgets/result_text.cpp" line="17" />
+        <location filename="../widgets/clean_panel.cpp" line="424" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="20" />
+        <location filename="../widgets/clean_panel.cpp" line="430" />
+        <source>Completed: %1 of %2 strokes brushed.</source>
+        <translation>Dokončeno: vykartáčováno %1 z %2 tahů.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="432" />
+        <source>Aborted in stroke %1 of %2: %3</source>
+        <translation>Přerušeno v tahu %1 z %2: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="434" />
+        <source>Not completed (stroke %1 of %2): %3</source>
+        <translation>Nedokončeno (tah %1 z %2): %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="435" />
+        <source>Resumed after a stop: %1×</source>
+        <translation>Pokračování po zastavení: %1×</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="436" />
+        <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
+        <translation>RMS chyba normálové síly: %1 N (cíl ≤ 1 N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="437" />
+        <source>Largest contact force: %1 N</source>
+        <translation>Největší kontaktní síla: %1 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="438" />
+        <source>Upper brushed: %1 % (target ≥ 95 %)</source>
+        <translation>Vykartáčovaný svršek: %1 % (cíl ≥ 95 %)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="439" />
+        <source>Duration: %1 s (estimated %2 s)</source>
+        <translation>Doba: %1 s (odhad %2 s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <source>Forces from the physics (the simulated contact force).</source>
+        <translation>Síly z fyziky (simulovaná kontaktní síla).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="441" />
+        <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
+        <translation>Síly z odhadu regulátoru (jeho síla podél plánované normály).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="442" />
+        <source>Files in %1: %2</source>
+        <translation>Soubory v %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="443" />
+        <source>Figures: %1</source>
+        <translation>Obrázky: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="478" />
+        <location filename="../widgets/clean_panel.cpp" line="479" />
+        <source>Shoe</source>
+        <translation>Bota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="482" />
+        <source>built-in (%1)</source>
+        <translation>vestavěná (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="483" />
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="485" />
+        <source>Built-in</source>
+        <translation>Vestavěná</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <source>Open…</source>
+        <translation>Otevřít…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="487" />
+        <source>Brushing</source>
+        <translation>Kartáčování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="488" />
+        <source>Force [N]</source>
+        <translation>Síla [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="489" />
+        <source>Force limit [N]</source>
+        <translation>Limit síly [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="490" />
+        <source>Stroke speed [mm/s]</source>
+        <translation>Rychlost tahu [mm/s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="491" />
+        <source>Stroke spacing [mm]</source>
+        <translation>Rozteč tahů [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <source>Shoe shift (simulated cell)</source>
+        <translation>Posun boty (simulovaná buňka)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="493" />
+        <source>dx [mm]</source>
+        <translation>dx [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="494" />
+        <source>dy [mm]</source>
+        <translation>dy [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="495" />
+        <source>dz [mm]</source>
+        <translation>dz [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="496" />
+        <source>yaw [°]</source>
+        <translation>natočení [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="498" />
+        <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
+        <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná, povrch najde síla.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="500" />
+        <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
+        <translation>Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="501" />
+        <source>Clean the shoe</source>
+        <translation>Vyčistit botu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="502" />
+        <source>Output folder</source>
+        <translation>Výstupní složka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="503" />
+        <source>Preview</source>
+        <translation>Náhled</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="504" />
+        <source>Plan the strokes and show them in the 3D view; nothing moves</source>
+        <translation>Naplánuje tahy a ukáže je ve 3D pohledu; nic se nepohne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="505" />
+        <source>Run…</source>
+        <translation>Spustit…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="506" />
+        <source>Abort</source>
+        <translation>Přerušit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="507" />
+        <source>Overall</source>
+        <translation>Celkem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="509" />
+        <source>The plan cannot be made: %1</source>
+        <translation>Plán nelze sestavit: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="513" />
+        <source>Preview plans the strokes (nothing moves).</source>
+        <translation>Náhled naplánuje tahy (nic se nepohne).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <source>Acknowledge the stop first</source>
+        <translation>Nejprve potvrďte zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <source>Waiting for confirmation</source>
+        <translation>Čeká na potvrzení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="547" />
+        <source>Stroke %1 of %2: %3</source>
+        <translation>Tah %1 z %2: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <source>Stopped: acknowledge to be asked whether to resume from it</source>
+        <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="552" />
+        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <source>Normal force: %1 N (reference %2 N; %3)</source>
+        <translation>Normálová síla: %1 N (požadovaná %2 N; %3)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <source>the simulated contact force</source>
+        <translation>simulovaná kontaktní síla</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <source>the controller's estimate</source>
+        <translation>odhad regulátoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="568" />
+        <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
+        <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ControllerFacade</name>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="66" />
+        <source>unknown pose '%1'</source>
+        <translation>neznámá poloha '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="71" />
+        <source>no built-in tool for the cell's mount</source>
+        <translation>pro nástroj buňky není vestavěný popis</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="147" />
+        <source>period_s: must be the link's period, %1 s</source>
+        <translation>period_s: musí být perioda spojení, %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="152" />
+        <source>an experiment, a calibration or a cleaning is running: apply the settings after it</source>
+        <translation>probíhá experiment, kalibrace nebo čištění: nastavení použijte až po něm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="181" />
+        <source>no session with the robot: waiting for it</source>
+        <translation>žádná relace s robotem: čeká se na ni</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="182" />
+        <source>the robot's session is refused: its period is not the console's</source>
+        <translation>relace robotu je odmítnuta: její perioda není periodou konzole</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="198" />
+        <location filename="../widgets/controller_facade.cpp" line="207" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="61" />
+        <source>the robot is stopped: acknowledge the stop first</source>
+        <translation>robot stojí: nejprve potvrďte zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="211" />
+        <source>an experiment is running</source>
+        <translation>běží experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="215" />
+        <source>a calibration is running</source>
+        <translation>probíhá kalibrace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="219" />
+        <source>a cleaning is running</source>
+        <translation>probíhá čištění</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="223" />
+        <source>the target is outside the joint limits</source>
+        <translation>cíl je mimo limity kloubů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_activities.cpp" line="18" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="155" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="60" />
+        <source>an experiment, a calibration or a cleaning is already running</source>
+        <translation>již probíhá experiment, kalibrace nebo čištění</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_activities.cpp" line="23" />
+        <source>unknown experiment '%1'</source>
+        <translation>neznámý experiment '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_activities.cpp" line="127" />
+        <source>an experiment, a calibration or a cleaning is running</source>
+        <translation>probíhá experiment, kalibrace nebo čištění</translation>
+    </message>
+    <message>
+        <location filename="../widgets/result_text.cpp" line="15" />
+        <source>Refused: %1</source>
+        <translation>Odmítnuto: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/result_text.cpp" line="17" />
         <source>Completed.</source>
         <translation>Dokončeno.</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="21" />
+        <location filename="../widgets/result_text.cpp" line="18" />
         <source>Aborted: %1</source>
         <translation>Přerušeno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="24" />
+        <location filename="../widgets/result_text.cpp" line="21" />
         <source>%1 samples, %2 drops</source>
         <translation>%1 vzorků, %2 ztracených</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="151" />
-        <source>an experiment or a calibration is already running</source>
-        <translation>experiment nebo kalibrace už probíhá</translation>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="44" />
+        <source>the shoe has no surface to brush</source>
+        <translation>bota nemá povrch ke kartáčování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="63" />
+        <source>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</source>
+        <translation>posun boty patří simulované buňce: u robotu stojí bota tam, kde stojí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="65" />
+        <source>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</source>
+        <translation>%1 je naskenovaná síť: simulovaná buňka staví boty jen z primitiv; kartáčujte ji na robotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="76" />
+        <source>the plan cannot be made: %1</source>
+        <translation>plán nelze sestavit: %1</translation>
     </message>
 </context>
 <context>
@@ -929,112 +1274,117 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>Capek Console — %1</source>
         <translation>Konzole Čapek — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="161" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Main toolbar</source>
         <translation>Hlavní lišta</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="163" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Safety and I/O box</source>
         <translation>Bezpečnost a I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="171" />
         <source>3D view</source>
         <translation>3D pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Stiffness and gains</source>
         <translation>Tuhost a zesílení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Motion and experiments</source>
         <translation>Pohyb a experimenty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="174" />
+        <source>Clean shoe</source>
+        <translation>Čištění boty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>Brush motor</source>
         <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Recording</source>
         <translation>Záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="171" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Connection and timing</source>
         <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Quit</source>
         <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>&amp;Settings</source>
         <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Settings %1</source>
         <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -1042,67 +1392,67 @@
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="188" />
+        <location filename="../widgets/plot_panel.cpp" line="198" />
         <source>Window</source>
         <translation>Okno</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <location filename="../widgets/plot_panel.cpp" line="199" />
         <source>Resume</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <location filename="../widgets/plot_panel.cpp" line="199" />
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="190" />
+        <location filename="../widgets/plot_panel.cpp" line="200" />
         <source>Scroll back</source>
         <translation>Posun zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="191" />
+        <location filename="../widgets/plot_panel.cpp" line="201" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="192" />
+        <location filename="../widgets/plot_panel.cpp" line="202" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <location filename="../widgets/plot_panel.cpp" line="203" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <location filename="../widgets/plot_panel.cpp" line="203" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Wrench</source>
         <translation>Síly</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Deflection</source>
         <translation>Výchylka</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Joints</source>
         <translation>Klouby</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="197" />
+        <location filename="../widgets/plot_panel.cpp" line="207" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
     </message>
@@ -1614,12 +1964,12 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="100" />
+        <location filename="../app/capek-console/main.cpp" line="101" />
         <source>embedded simulated cell</source>
         <translation>vestavěná simulovaná buňka</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="119" />
+        <location filename="../app/capek-console/main.cpp" line="120" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>

@@ -3,185 +3,215 @@
 <context>
     <name>Texts</name>
     <message>
-        <location filename="../widgets/texts.cpp" line="7" />
+        <location filename="../widgets/texts.cpp" line="9" />
         <source>no stop</source>
         <translation>no stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="8" />
+        <location filename="../widgets/texts.cpp" line="10" />
         <source>software stop (console)</source>
         <translation>software stop (console)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="9" />
+        <location filename="../widgets/texts.cpp" line="11" />
         <source>smartPAD emergency stop</source>
         <translation>smartPAD emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="10" />
+        <location filename="../widgets/texts.cpp" line="12" />
         <source>external emergency stop</source>
         <translation>external emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="11" />
+        <location filename="../widgets/texts.cpp" line="13" />
         <source>partner robot's emergency stop</source>
         <translation>partner robot's emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="12" />
+        <location filename="../widgets/texts.cpp" line="14" />
         <source>robot safety stop</source>
         <translation>robot safety stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="13" />
+        <location filename="../widgets/texts.cpp" line="15" />
         <source>drives off</source>
         <translation>drives off</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="14" />
+        <location filename="../widgets/texts.cpp" line="16" />
         <source>link silent</source>
         <translation>link silent</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="15" />
+        <location filename="../widgets/texts.cpp" line="17" />
         <source>non-finite measurement</source>
         <translation>non-finite measurement</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="16" />
+        <location filename="../widgets/texts.cpp" line="18" />
         <source>non-finite command</source>
         <translation>non-finite command</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="17" />
+        <location filename="../widgets/texts.cpp" line="19" />
         <source>command step too large</source>
         <translation>command step too large</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="18" />
+        <location filename="../widgets/texts.cpp" line="20" />
         <source>joint limit margin</source>
         <translation>joint limit margin</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="19" />
+        <location filename="../widgets/texts.cpp" line="21" />
         <source>force/torque limit</source>
         <translation>force/torque limit</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="20" />
+        <location filename="../widgets/texts.cpp" line="22" />
         <source>connection quality too low</source>
         <translation>connection quality too low</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="21" />
+        <location filename="../widgets/texts.cpp" line="23" />
         <source>link lost</source>
         <translation>link lost</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="23" />
+        <location filename="../widgets/texts.cpp" line="25" />
         <source>unknown (%1)</source>
         <translation>unknown (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="28" />
+        <location filename="../widgets/texts.cpp" line="30" />
         <source>normal</source>
         <translation>normal</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="29" />
+        <location filename="../widgets/texts.cpp" line="31" />
         <source>safety stop 0</source>
         <translation>safety stop 0</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="30" />
+        <location filename="../widgets/texts.cpp" line="32" />
         <source>safety stop 1</source>
         <translation>safety stop 1</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="31" />
+        <location filename="../widgets/texts.cpp" line="33" />
         <source>safety stop 2</source>
         <translation>safety stop 2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="38" />
+        <location filename="../widgets/texts.cpp" line="40" />
         <source>T1 (reduced speed)</source>
         <translation>T1 (reduced speed)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="39" />
+        <location filename="../widgets/texts.cpp" line="41" />
         <source>T2</source>
         <translation>T2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="40" />
+        <location filename="../widgets/texts.cpp" line="42" />
         <source>automatic</source>
         <translation>automatic</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="47" />
+        <location filename="../widgets/texts.cpp" line="49" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="48" />
+        <location filename="../widgets/texts.cpp" line="50" />
         <source>switching</source>
         <translation>switching</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="49" />
+        <location filename="../widgets/texts.cpp" line="51" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="56" />
+        <location filename="../widgets/texts.cpp" line="58" />
         <source>idle</source>
         <translation>idle</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="57" />
+        <location filename="../widgets/texts.cpp" line="59" />
         <source>monitoring (wait)</source>
         <translation>monitoring (wait)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="58" />
+        <location filename="../widgets/texts.cpp" line="60" />
         <source>monitoring (ready)</source>
         <translation>monitoring (ready)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="59" />
+        <location filename="../widgets/texts.cpp" line="61" />
         <source>commanding (wait)</source>
         <translation>commanding (wait)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="60" />
+        <location filename="../widgets/texts.cpp" line="62" />
         <source>commanding (active)</source>
         <translation>commanding (active)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="67" />
+        <location filename="../widgets/texts.cpp" line="69" />
         <source>poor</source>
         <translation>poor</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="68" />
+        <location filename="../widgets/texts.cpp" line="70" />
         <source>fair</source>
         <translation>fair</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="69" />
+        <location filename="../widgets/texts.cpp" line="71" />
         <source>good</source>
         <translation>good</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="70" />
+        <location filename="../widgets/texts.cpp" line="72" />
         <source>excellent</source>
         <translation>excellent</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="83" />
+        <source>about %1 s</source>
+        <translation>about %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="84" />
+        <source>about %1 min</source>
+        <translation>about %1 min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="85" />
+        <source>about %1 min %2 s</source>
+        <translation>about %1 min %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="89" />
+        <source>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</source>
+        <translation>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="91" />
+        <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
+        <translation>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="97" />
+        <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
+        <translation>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</translation>
     </message>
 </context>
 <context>
     <name>capek::console::ArmView</name>
     <message>
-        <location filename="../widgets/arm_view.cpp" line="142" />
+        <location filename="../widgets/arm_view.cpp" line="164" />
         <source>3D view: no OpenGL on this display</source>
         <translation>3D view: no OpenGL on this display</translation>
     </message>
@@ -716,97 +746,412 @@
     </message>
 </context>
 <context>
-    <name>capek::console::ControllerFacade</name>
+    <name>capek::console::CleanPanel</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="70" />
-        <source>unknown pose '%1'</source>
-        <translation>unknown pose '%1'</translation>
+        <location filename="../widgets/clean_panel.cpp" line="69" />
+        <source>N, last %1 s</source>
+        <translation>N, last %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="75" />
-        <source>no built-in tool for the cell's mount</source>
-        <translation>no built-in tool for the cell's mount</translation>
+        <location filename="../widgets/clean_panel.cpp" line="249" />
+        <source>Open a shoe file</source>
+        <translation>Open a shoe file</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="149" />
-        <source>period_s: must be the link's period, %1 s</source>
-        <translation>period_s: must be the link's period, %1 s</translation>
+        <location filename="../widgets/clean_panel.cpp" line="250" />
+        <source>Shoe files (*.yaml *.yml);;All files (*)</source>
+        <translation>Shoe files (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="154" />
-        <source>an experiment or a calibration is running: apply the settings after it</source>
-        <translation>an experiment or a calibration is running: apply the settings after it</translation>
+        <location filename="../widgets/clean_panel.cpp" line="285" />
+        <source>Cannot use %1:
+%2</source>
+        <translation>Cannot use %1:
+%2</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="183" />
-        <source>no session with the robot: waiting for it</source>
-        <translation>no session with the robot: waiting for it</translation>
+        <location filename="../widgets/clean_panel.cpp" line="355" />
+        <source>%1 strokes, %2 (estimated), on %3</source>
+        <translation>%1 strokes, %2 (estimated), on %3</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="184" />
-        <source>the robot's session is refused: its period is not the console's</source>
-        <translation>the robot's session is refused: its period is not the console's</translation>
+        <location filename="../widgets/clean_panel.cpp" line="360" />
+        <source>%1. %2 (%3, %4 s)</source>
+        <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="200" />
-        <location filename="../widgets/controller_facade.cpp" line="209" />
-        <source>the robot is stopped: acknowledge the stop first</source>
-        <translation>the robot is stopped: acknowledge the stop first</translation>
+        <location filename="../widgets/clean_panel.cpp" line="385" />
+        <source>Running…</source>
+        <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="213" />
-        <source>an experiment is running</source>
-        <translation>an experiment is running</translation>
+        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <source>Resume the cleaning?</source>
+        <translation>Resume the cleaning?</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="217" />
-        <source>a calibration is running</source>
-        <translation>a calibration is running</translation>
+        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <source>Clean the shoe?</source>
+        <translation>Clean the shoe?</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="221" />
-        <source>the target is outside the joint limits</source>
-        <translation>the target is outside the joint limits</translation>
-    </message>
-    <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="19" />
-        <source>an experiment is already running</source>
-        <translation>an experiment is already running</translation>
-    </message>
-    <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="24" />
-        <source>unknown experiment '%1'</source>
-        <translation>unknown experiment '%1'</translation>
-    </message>
-    <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="123" />
-        <source>an experiment or a calibration is running</source>
-        <translation>an experiment or a calibration is running</translation>
-    </message>
-    <message>
-        <location filename="../widgets/result_text.cpp" line="17" />
+        <location filename="../widgets/clean_panel.cpp" line="424" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="20" />
+        <location filename="../widgets/clean_panel.cpp" line="430" />
+        <source>Completed: %1 of %2 strokes brushed.</source>
+        <translation>Completed: %1 of %2 strokes brushed.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="432" />
+        <source>Aborted in stroke %1 of %2: %3</source>
+        <translation>Aborted in stroke %1 of %2: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="434" />
+        <source>Not completed (stroke %1 of %2): %3</source>
+        <translation>Not completed (stroke %1 of %2): %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="435" />
+        <source>Resumed after a stop: %1×</source>
+        <translation>Resumed after a stop: %1×</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="436" />
+        <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
+        <translation>Normal-force RMS error: %1 N (target ≤ 1 N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="437" />
+        <source>Largest contact force: %1 N</source>
+        <translation>Largest contact force: %1 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="438" />
+        <source>Upper brushed: %1 % (target ≥ 95 %)</source>
+        <translation>Upper brushed: %1 % (target ≥ 95 %)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="439" />
+        <source>Duration: %1 s (estimated %2 s)</source>
+        <translation>Duration: %1 s (estimated %2 s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <source>Forces from the physics (the simulated contact force).</source>
+        <translation>Forces from the physics (the simulated contact force).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="441" />
+        <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
+        <translation>Forces from the controller's estimate (its wrench along the planned normal).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="442" />
+        <source>Files in %1: %2</source>
+        <translation>Files in %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="443" />
+        <source>Figures: %1</source>
+        <translation>Figures: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="478" />
+        <location filename="../widgets/clean_panel.cpp" line="479" />
+        <source>Shoe</source>
+        <translation>Shoe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="482" />
+        <source>built-in (%1)</source>
+        <translation>built-in (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="483" />
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="485" />
+        <source>Built-in</source>
+        <translation>Built-in</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <source>Open…</source>
+        <translation>Open…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="487" />
+        <source>Brushing</source>
+        <translation>Brushing</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="488" />
+        <source>Force [N]</source>
+        <translation>Force [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="489" />
+        <source>Force limit [N]</source>
+        <translation>Force limit [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="490" />
+        <source>Stroke speed [mm/s]</source>
+        <translation>Stroke speed [mm/s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="491" />
+        <source>Stroke spacing [mm]</source>
+        <translation>Stroke spacing [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <source>Shoe shift (simulated cell)</source>
+        <translation>Shoe shift (simulated cell)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="493" />
+        <source>dx [mm]</source>
+        <translation>dx [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="494" />
+        <source>dy [mm]</source>
+        <translation>dy [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="495" />
+        <source>dz [mm]</source>
+        <translation>dz [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="496" />
+        <source>yaw [°]</source>
+        <translation>yaw [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="498" />
+        <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
+        <translation>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="500" />
+        <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
+        <translation>Only with the embedded simulated cell: on the robot the shoe is where it stands.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="501" />
+        <source>Clean the shoe</source>
+        <translation>Clean the shoe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="502" />
+        <source>Output folder</source>
+        <translation>Output folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="503" />
+        <source>Preview</source>
+        <translation>Preview</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="504" />
+        <source>Plan the strokes and show them in the 3D view; nothing moves</source>
+        <translation>Plan the strokes and show them in the 3D view; nothing moves</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="505" />
+        <source>Run…</source>
+        <translation>Run…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="506" />
+        <source>Abort</source>
+        <translation>Abort</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="507" />
+        <source>Overall</source>
+        <translation>Overall</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="509" />
+        <source>The plan cannot be made: %1</source>
+        <translation>The plan cannot be made: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="513" />
+        <source>Preview plans the strokes (nothing moves).</source>
+        <translation>Preview plans the strokes (nothing moves).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <source>Acknowledge the stop first</source>
+        <translation>Acknowledge the stop first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <source>Waiting for confirmation</source>
+        <translation>Waiting for confirmation</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="547" />
+        <source>Stroke %1 of %2: %3</source>
+        <translation>Stroke %1 of %2: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <source>Stopped: acknowledge to be asked whether to resume from it</source>
+        <translation>Stopped: acknowledge to be asked whether to resume from it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="552" />
+        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <source>Normal force: %1 N (reference %2 N; %3)</source>
+        <translation>Normal force: %1 N (reference %2 N; %3)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <source>the simulated contact force</source>
+        <translation>the simulated contact force</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <source>the controller's estimate</source>
+        <translation>the controller's estimate</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="568" />
+        <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
+        <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ControllerFacade</name>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="66" />
+        <source>unknown pose '%1'</source>
+        <translation>unknown pose '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="71" />
+        <source>no built-in tool for the cell's mount</source>
+        <translation>no built-in tool for the cell's mount</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="147" />
+        <source>period_s: must be the link's period, %1 s</source>
+        <translation>period_s: must be the link's period, %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="152" />
+        <source>an experiment, a calibration or a cleaning is running: apply the settings after it</source>
+        <translation>an experiment, a calibration or a cleaning is running: apply the settings after it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="181" />
+        <source>no session with the robot: waiting for it</source>
+        <translation>no session with the robot: waiting for it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="182" />
+        <source>the robot's session is refused: its period is not the console's</source>
+        <translation>the robot's session is refused: its period is not the console's</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="198" />
+        <location filename="../widgets/controller_facade.cpp" line="207" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="61" />
+        <source>the robot is stopped: acknowledge the stop first</source>
+        <translation>the robot is stopped: acknowledge the stop first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="211" />
+        <source>an experiment is running</source>
+        <translation>an experiment is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="215" />
+        <source>a calibration is running</source>
+        <translation>a calibration is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="219" />
+        <source>a cleaning is running</source>
+        <translation>a cleaning is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="223" />
+        <source>the target is outside the joint limits</source>
+        <translation>the target is outside the joint limits</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_activities.cpp" line="18" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="155" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="60" />
+        <source>an experiment, a calibration or a cleaning is already running</source>
+        <translation>an experiment, a calibration or a cleaning is already running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_activities.cpp" line="23" />
+        <source>unknown experiment '%1'</source>
+        <translation>unknown experiment '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_activities.cpp" line="127" />
+        <source>an experiment, a calibration or a cleaning is running</source>
+        <translation>an experiment, a calibration or a cleaning is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/result_text.cpp" line="15" />
+        <source>Refused: %1</source>
+        <translation>Refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/result_text.cpp" line="17" />
         <source>Completed.</source>
         <translation>Completed.</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="21" />
+        <location filename="../widgets/result_text.cpp" line="18" />
         <source>Aborted: %1</source>
         <translation>Aborted: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="24" />
+        <location filename="../widgets/result_text.cpp" line="21" />
         <source>%1 samples, %2 drops</source>
         <translation>%1 samples, %2 drops</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="151" />
-        <source>an experiment or a calibration is already running</source>
-        <translation>an experiment or a calibration is already running</translation>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="44" />
+        <source>the shoe has no surface to brush</source>
+        <translation>the shoe has no surface to brush</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="63" />
+        <source>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</source>
+        <translation>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="65" />
+        <source>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</source>
+        <translation>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="76" />
+        <source>the plan cannot be made: %1</source>
+        <translation>the plan cannot be made: %1</translation>
     </message>
 </context>
 <context>
@@ -929,112 +1274,117 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="160" />
+        <location filename="../widgets/main_window.cpp" line="165" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="161" />
+        <location filename="../widgets/main_window.cpp" line="166" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="162" />
+        <location filename="../widgets/main_window.cpp" line="167" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="163" />
+        <location filename="../widgets/main_window.cpp" line="168" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="164" />
+        <location filename="../widgets/main_window.cpp" line="169" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="170" />
         <source>Safety and I/O box</source>
         <translation>Safety and I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="171" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Stiffness and gains</source>
         <translation>Stiffness and gains</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Motion and experiments</source>
         <translation>Motion and experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="174" />
+        <source>Clean shoe</source>
+        <translation>Clean shoe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="171" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Connection and timing</source>
         <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -1042,67 +1392,67 @@
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="188" />
+        <location filename="../widgets/plot_panel.cpp" line="198" />
         <source>Window</source>
         <translation>Window</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <location filename="../widgets/plot_panel.cpp" line="199" />
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="189" />
+        <location filename="../widgets/plot_panel.cpp" line="199" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="190" />
+        <location filename="../widgets/plot_panel.cpp" line="200" />
         <source>Scroll back</source>
         <translation>Scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="191" />
+        <location filename="../widgets/plot_panel.cpp" line="201" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="192" />
+        <location filename="../widgets/plot_panel.cpp" line="202" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <location filename="../widgets/plot_panel.cpp" line="203" />
         <source>Joint positions [°]</source>
         <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="193" />
+        <location filename="../widgets/plot_panel.cpp" line="203" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Wrench</source>
         <translation>Wrench</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Deflection</source>
         <translation>Deflection</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="194" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Joints</source>
         <translation>Joints</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="197" />
+        <location filename="../widgets/plot_panel.cpp" line="207" />
         <source>time [s]</source>
         <translation>time [s]</translation>
     </message>
@@ -1614,12 +1964,12 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="100" />
+        <location filename="../app/capek-console/main.cpp" line="101" />
         <source>embedded simulated cell</source>
         <translation>embedded simulated cell</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="119" />
+        <location filename="../app/capek-console/main.cpp" line="120" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 over FRI %2</translation>
     </message>

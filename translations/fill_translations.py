@@ -363,6 +363,82 @@ CS = {
     'Calibrate tool…': 'Kalibrovat nástroj…',
     "Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)":
         'Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)',
+    # The Clean shoe panel (issue 14)
+    'an experiment, a calibration or a cleaning is running: apply the settings after it':
+        'probíhá experiment, kalibrace nebo čištění: nastavení použijte až po něm',
+    'a cleaning is running': 'probíhá čištění',
+    'an experiment, a calibration or a cleaning is already running': 'již probíhá experiment, kalibrace nebo čištění',
+    'an experiment, a calibration or a cleaning is running': 'probíhá experiment, kalibrace nebo čištění',
+    'the shoe has no surface to brush': 'bota nemá povrch ke kartáčování',
+    "the shoe's shift is the simulated cell's: on the robot the shoe is where it stands":
+        'posun boty patří simulované buňce: u robotu stojí bota tam, kde stojí',
+    '%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot':
+        '%1 je naskenovaná síť: simulovaná buňka staví boty jen z primitiv; kartáčujte ji na robotu',
+    'the plan cannot be made: %1': 'plán nelze sestavit: %1',
+    'Clean shoe': 'Čištění boty',
+    'about %1 s': 'asi %1 s',
+    'about %1 min': 'asi %1 min',
+    'about %1 min %2 s': 'asi %1 min %2 s',
+    "The arm's first target is shown in blue in the 3D view. Keep clear of the arm.":
+        'První cíl ramene je modře ve 3D pohledu. Nevstupujte do dosahu ramene.',
+    'Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.':
+        'Pokračovat od tahu %1 z %2 (%3)? Kartáč se znovu rozběhne, přítlak %4 N.',
+    'Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.':
+        'Kartáčovat botu: počet tahů %1, %2, přítlak %3 N, kartáč běží.',
+    'N, last %1 s': 'N, posledních %1 s',
+    'Open a shoe file': 'Otevřít soubor boty',
+    'Shoe files (*.yaml *.yml);;All files (*)': 'Soubory bot (*.yaml *.yml);;Všechny soubory (*)',
+    'Cannot use %1:\n%2': '%1 nelze použít:\n%2',
+    '%1 strokes, %2 (estimated), on %3': 'Počet tahů %1, %2 (odhad), bota %3',
+    '%1. %2 (%3, %4 s)': '%1. %2 (%3, %4 s)',
+    'Resume the cleaning?': 'Pokračovat v čištění?',
+    'Clean the shoe?': 'Vyčistit botu?',
+    'Completed: %1 of %2 strokes brushed.': 'Dokončeno: vykartáčováno %1 z %2 tahů.',
+    'Aborted in stroke %1 of %2: %3': 'Přerušeno v tahu %1 z %2: %3',
+    'Not completed (stroke %1 of %2): %3': 'Nedokončeno (tah %1 z %2): %3',
+    'Resumed after a stop: %1×': 'Pokračování po zastavení: %1×',
+    'Normal-force RMS error: %1 N (target ≤ 1 N)': 'RMS chyba normálové síly: %1 N (cíl ≤ 1 N)',
+    'Largest contact force: %1 N': 'Největší kontaktní síla: %1 N',
+    'Upper brushed: %1 % (target ≥ 95 %)': 'Vykartáčovaný svršek: %1 % (cíl ≥ 95 %)',
+    'Duration: %1 s (estimated %2 s)': 'Doba: %1 s (odhad %2 s)',
+    'Forces from the physics (the simulated contact force).': 'Síly z fyziky (simulovaná kontaktní síla).',
+    "Forces from the controller's estimate (its wrench along the planned normal).":
+        'Síly z odhadu regulátoru (jeho síla podél plánované normály).',
+    'Files in %1: %2': 'Soubory v %1: %2',
+    'Figures: %1': 'Obrázky: %1',
+    'Shoe': 'Bota',
+    'built-in (%1)': 'vestavěná (%1)',
+    '%1 (%2)': '%1 (%2)',
+    'Built-in': 'Vestavěná',
+    'Open…': 'Otevřít…',
+    'Brushing': 'Kartáčování',
+    'Force [N]': 'Síla [N]',
+    'Force limit [N]': 'Limit síly [N]',
+    'Stroke speed [mm/s]': 'Rychlost tahu [mm/s]',
+    'Stroke spacing [mm]': 'Rozteč tahů [mm]',
+    'Shoe shift (simulated cell)': 'Posun boty (simulovaná buňka)',
+    'dx [mm]': 'dx [mm]',
+    'dy [mm]': 'dy [mm]',
+    'dz [mm]': 'dz [mm]',
+    'yaw [°]': 'natočení [°]',
+    'Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.':
+        'Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná, povrch najde síla.',
+    'Only with the embedded simulated cell: on the robot the shoe is where it stands.':
+        'Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.',
+    'Clean the shoe': 'Vyčistit botu',
+    'Preview': 'Náhled',
+    'Plan the strokes and show them in the 3D view; nothing moves': 'Naplánuje tahy a ukáže je ve 3D pohledu; nic se nepohne',
+    'Overall': 'Celkem',
+    'The plan cannot be made: %1': 'Plán nelze sestavit: %1',
+    'Preview plans the strokes (nothing moves).': 'Náhled naplánuje tahy (nic se nepohne).',
+    'Waiting for confirmation': 'Čeká na potvrzení',
+    'Stroke %1 of %2: %3': 'Tah %1 z %2: %3',
+    'Stopped: acknowledge to be asked whether to resume from it': 'Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat',
+    'Normal force: %1 N (reference %2 N; %3)': 'Normálová síla: %1 N (požadovaná %2 N; %3)',
+    'the simulated contact force': 'simulovaná kontaktní síla',
+    "the controller's estimate": 'odhad regulátoru',
+    'Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)':
+        'Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)',
 }
 
 

@@ -11,6 +11,8 @@ add_library(capek_widgets STATIC
   console_link.cpp
   controller_facade.cpp
   controller_facade_activities.cpp
+  controller_facade_cleaning.cpp
+  clean_panel.cpp
   gui_asker.cpp
   result_text.cpp
   run_meta.cpp

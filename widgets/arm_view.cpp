@@ -4,6 +4,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLFramebufferObject>
+#include <QFontMetrics>
 #include <QPainter>
 #include <QWheelEvent>
 #include <cmath>
@@ -73,6 +74,25 @@ void box(const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
   glEnd();
 }
 
+// An axis-aligned ellipsoid in the current frame: centre c, semi-axes h.
+void ellipsoid(const Eigen::Vector3d& c, const Eigen::Vector3d& h, int rings = 12, int sectors = 20) {
+  for (int i = 0; i < rings; ++i) {
+    const double a0 = M_PI * (static_cast<double>(i) / rings - 0.5), a1 = M_PI * (static_cast<double>(i + 1) / rings - 0.5);
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= sectors; ++j) {
+      const double b = 2 * M_PI * j / sectors;
+      for (const double a : {a1, a0}) {
+        const Eigen::Vector3d u(std::cos(a) * std::cos(b), std::cos(a) * std::sin(b), std::sin(a));
+        const Eigen::Vector3d n = u.cwiseQuotient(h).normalized();  // the surface normal of the ellipsoid
+        glNormal3d(n.x(), n.y(), n.z());
+        const Eigen::Vector3d p = c + u.cwiseProduct(h);
+        glVertex3d(p.x(), p.y(), p.z());
+      }
+    }
+    glEnd();
+  }
+}
+
 void multiply(const Pose& pose) {
   const Eigen::Matrix4d m = pose.matrix();
   glMultMatrixd(m.data());  // column-major, as OpenGL wants
@@ -104,6 +124,8 @@ ArmView::ArmView(ControllerFacade* facade, const CellSettings& cell, QWidget* pa
   context_.setFormat(format);
   gl_ok_ = surface_.isValid() && context_.create();
   connect(facade_, &ControllerFacade::updated, this, &ArmView::refresh);
+  connect(facade_, &ControllerFacade::cellChanged, this,
+          [this] { setCell(facade_->shown_cell(), facade_->shown_shoe_mesh()); });
 }
 
 ArmView::~ArmView() {
@@ -143,6 +165,23 @@ void ArmView::paintEvent(QPaintEvent*) {
     return;
   }
   p.drawImage(QPoint(0, 0), frame_);
+  // The strokes' numbers, in order, beside where each starts on the shoe.
+  if (!labels_.empty()) {
+    QFont f = font();
+    f.setBold(true);
+    f.setPointSizeF(std::max(7.0, f.pointSizeF() * 0.85));
+    p.setFont(f);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QFontMetrics fm(f);
+    for (const auto& [at, text] : labels_) {
+      const double r = 0.5 * std::max(fm.horizontalAdvance(text) + 6, fm.height());
+      const QRectF disc(at.x() - r, at.y() - r, 2 * r, 2 * r);
+      p.setPen(QPen(QColor(10, 40, 140), 1));
+      p.setBrush(QColor(255, 255, 255, 220));
+      p.drawEllipse(disc);
+      p.drawText(disc, Qt::AlignCenter, text);
+    }
+  }
 }
 
 void ArmView::resizeEvent(QResizeEvent* e) {
@@ -212,6 +251,7 @@ void ArmView::paint_gl(int w, int h) {
   glRotated(yaw_deg_, 0, 0, 1);
   glTranslated(-target_.x(), -target_.y(), -target_.z());
   drawScene();
+  drawCleaning();
   if (!measured_.empty()) {
     drawArm(measured_, 1.0f);
     drawTool(flange_, 1.0f);
@@ -260,20 +300,154 @@ void ArmView::drawScene() {
   // The robot's pedestal.
   color(0.35f, 0.35f, 0.38f, 1);
   cylinder(Eigen::Vector3d(0, 0, -0.001), Eigen::Vector3d(0, 0, 0.02), 0.12, 0.12, 24);
-  if (!cell_.shoe_present) return;
-  // The stand from the floor to the sole, then the shoe in its own frame.
-  const Eigen::Vector3d p = cell_.shoe_pose.translation();
+  if (cell_.shoe_present) drawShoe();
+}
+
+// The stand from the floor to the sole, then the shoe's parts in its own frame, where the shoe
+// really stands (the cell's shift included): what the physics collides with.
+void ArmView::drawShoe() {
+  const Pose pose = cell_.actual_shoe_pose();
+  const Eigen::Vector3d p = pose.translation();
   color(0.55f, 0.55f, 0.58f, 1);
-  box(Eigen::Vector3d(p.x(), p.y(), 0.5 * p.z()), Eigen::Vector3d(0.04, 0.04, 0.5 * p.z()));
   glPushMatrix();
-  multiply(cell_.shoe_pose);
-  color(0.25f, 0.16f, 0.1f, 1);
-  box(Eigen::Vector3d(0, 0, 0.012), Eigen::Vector3d(0.14, 0.05, 0.012));  // sole
-  color(0.45f, 0.28f, 0.15f, 1);
-  box(Eigen::Vector3d(0.07, 0, 0.04), Eigen::Vector3d(0.07, 0.045, 0.03));      // toe and vamp
-  box(Eigen::Vector3d(-0.07, 0, 0.057), Eigen::Vector3d(0.05, 0.05, 0.045));    // quarters
-  box(Eigen::Vector3d(-0.115, 0, 0.042), Eigen::Vector3d(0.025, 0.045, 0.03));  // heel
+  glTranslated(p.x(), p.y(), 0);
+  glRotated(std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)) * 180 / M_PI, 0, 0, 1);  // turned with the shoe
+  box(Eigen::Vector3d(0, 0, 0.5 * p.z()), Eigen::Vector3d(0.04, 0.04, 0.5 * p.z()));
   glPopMatrix();
+  glPushMatrix();
+  multiply(pose);
+  for (const ShoePrimitive& part : cell_.shoe_parts) {
+    if (part.region == ShoeRegion::Sole)
+      color(0.25f, 0.16f, 0.1f, 1);
+    else
+      color(0.45f, 0.28f, 0.15f, 1);
+    if (part.type == ShoePrimitive::Type::Box) {
+      box(part.centre_m, part.half_size_m);
+    } else {
+      ellipsoid(part.centre_m, part.half_size_m);
+    }
+  }
+  if (cell_.shoe_parts.empty() && mesh_) {
+    color(0.45f, 0.28f, 0.15f, 1);
+    glBegin(GL_TRIANGLES);
+    for (std::size_t t = 0; t < mesh_->triangles.size(); ++t) {
+      const Eigen::Vector3d n = mesh_->normal(static_cast<int>(t));
+      glNormal3d(n.x(), n.y(), n.z());
+      for (const int v : mesh_->triangles[t]) {
+        const Eigen::Vector3d& x = mesh_->vertices[static_cast<std::size_t>(v)];
+        glVertex3d(x.x(), x.y(), x.z());
+      }
+    }
+    glEnd();
+  }
+  glPopMatrix();
+}
+
+// The plan: each stroke's planned contacts as a line over the shoe (the one running now in yellow),
+// a dot where the brush starts it (its approach); the numbers are drawn on the image (labels_).
+// The coverage: each cell of the grid a point just outside the surface, green once brushed.
+void ArmView::drawCleaning() {
+  labels_.clear();
+  GLdouble model[16], projection[16];
+  GLint viewport[4];
+  glGetDoublev(GL_MODELVIEW_MATRIX, model);
+  glGetDoublev(GL_PROJECTION_MATRIX, projection);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  const Eigen::Matrix4d mvp = Eigen::Map<const Eigen::Matrix4d>(projection) * Eigen::Map<const Eigen::Matrix4d>(model);
+  const qreal dpr = devicePixelRatioF();
+  auto to_widget = [&](const Eigen::Vector3d& x, QPointF* out) {
+    const Eigen::Vector4d c = mvp * Eigen::Vector4d(x.x(), x.y(), x.z(), 1);
+    if (c.w() <= 1e-9) return false;
+    const double px = viewport[0] + (c.x() / c.w() + 1) * 0.5 * viewport[2];
+    const double py = viewport[1] + (c.y() / c.w() + 1) * 0.5 * viewport[3];
+    *out = QPointF(px / dpr, (viewport[3] - py) / dpr);
+    return true;
+  };
+  glDisable(GL_LIGHTING);
+  if (coverage_shown_) {
+    const auto& cells = facade_->coverage_cells();
+    const auto& brushed = facade_->coverage_brushed();
+    const Pose shoe = facade_->coverage_shoe_pose();
+    cells_drawn_ = static_cast<int>(cells.size());
+    brushed_drawn_ = 0;
+    glPointSize(3);
+    glBegin(GL_POINTS);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const bool b = i < brushed.size() && brushed[i];
+      brushed_drawn_ += b ? 1 : 0;
+      if (b)
+        glColor3f(0.1f, 0.75f, 0.2f);
+      else
+        glColor3f(0.85f, 0.15f, 0.12f);
+      const Eigen::Vector3d x = shoe * (cells[i].centroid + 0.002 * cells[i].normal);
+      glVertex3d(x.x(), x.y(), x.z());
+    }
+    glEnd();
+  }
+  if (plan_) {
+    const int running = facade_->cleaning_busy() ? facade_->cleaning_progress().stroke : -1;
+    for (std::size_t k = 0; k < plan_->strokes.size(); ++k) {
+      const Stroke& st = plan_->strokes[k];
+      const bool now = static_cast<int>(k) == running;
+      glLineWidth(now ? 4 : 2);
+      if (now)
+        glColor3f(1.0f, 0.8f, 0.0f);
+      else
+        glColor3f(0.1f, 0.35f, 0.95f);
+      glBegin(GL_LINE_STRIP);
+      for (std::size_t i = 0; i < st.contacts.size(); ++i) {
+        const Eigen::Vector3d x = st.contacts[i] + 0.003 * st.normals[i];  // just off the surface
+        glVertex3d(x.x(), x.y(), x.z());
+      }
+      glEnd();
+      if (k < approach_points_.size()) {
+        glPointSize(7);
+        glBegin(GL_POINTS);
+        glColor3f(0.0f, 0.6f, 0.85f);
+        glVertex3d(approach_points_[k].x(), approach_points_[k].y(), approach_points_[k].z());
+        glEnd();
+        // A thin line from the approach point to where the stroke meets the shoe.
+        if (!st.contacts.empty()) {
+          glLineWidth(1);
+          glBegin(GL_LINES);
+          glVertex3d(approach_points_[k].x(), approach_points_[k].y(), approach_points_[k].z());
+          glVertex3d(st.contacts.front().x(), st.contacts.front().y(), st.contacts.front().z());
+          glEnd();
+        }
+      }
+      QPointF at;
+      if (!st.contacts.empty() && to_widget(st.contacts.front() + 0.01 * st.normals.front(), &at))
+        labels_.emplace_back(at, QString::number(k + 1));
+    }
+    glLineWidth(1);
+    glPointSize(1);
+  }
+  glEnable(GL_LIGHTING);
+}
+
+void ArmView::setCell(const CellSettings& cell, std::shared_ptr<const TriangleMesh> mesh) {
+  cell_ = cell;
+  mesh_ = std::move(mesh);
+  render();
+}
+
+void ArmView::setCleaningPlan(std::shared_ptr<const CleaningPlan> plan) {
+  plan_ = std::move(plan);
+  approach_points_.clear();
+  labels_.clear();
+  if (plan_)
+    for (const Stroke& st : plan_->strokes) {
+      if (!st.approach || st.approach->size() == 0) continue;
+      const KinematicState k = forward_kinematics(RobotDescription::builtin(), st.approach->front());
+      approach_points_.push_back(k.flange * cell_.brush_centre_m);
+    }
+  render();
+}
+
+void ArmView::setCoverageShown(bool on) {
+  coverage_shown_ = on;
+  if (!on) cells_drawn_ = brushed_drawn_ = 0;
+  render();
 }
 
 void ArmView::drawArm(const std::vector<Eigen::Vector3d>& points, float alpha, bool target) {

@@ -3,11 +3,14 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QPoint>
+#include <QPointF>
 #include <QWidget>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
+#include "clean/cleaning_plan.hpp"
 #include "model/forward_kinematics.hpp"
 #include "record/sample.hpp"
 #include "sim/cell_settings.hpp"
@@ -19,9 +22,12 @@ namespace capek::console {
 class ControllerFacade;
 
 // The cell in 3D (legacy OpenGL, enough for a schematic): the arm drawn from FK of the measured
-// joints, the tool and brush, the shoe on its stand, the external force as an arrow at the
-// flange, the commanded arm as a translucent ghost with the reference point. Left drag orbits,
-// right or middle drag pans, the wheel zooms.
+// joints, the tool and brush, the shoe on its stand (the cell's shoe parts, boxes and ellipsoids,
+// where the shoe really stands: CellSettings::actual_shoe_pose(); a scanned shoe as its mesh), the
+// external force as an arrow at the flange, the commanded arm as a translucent ghost with the
+// reference point. A cleaning plan is drawn over the shoe (each stroke's contacts as a polyline,
+// numbered in order, its approach point), and a cleaning's coverage as the grid's cells, green
+// where brushed, red where not. Left drag orbits, right or middle drag pans, the wheel zooms.
 //
 // Rendered with OpenGL into an offscreen framebuffer at 10 Hz and shown as an image, not as a
 // QOpenGLWidget: one QOpenGLWidget makes Qt compose the whole window through OpenGL on every
@@ -38,6 +44,20 @@ class ArmView : public QWidget {
   // ghost with its tool until cleared (nullopt), so the operator sees it before confirming.
   void setTargetPose(const std::optional<JointVector>& q);
   bool hasTargetPose() const { return !target_points_.empty(); }
+  // The cell as drawn (its shoe); `mesh`: a scanned shoe's surface (shoe frame), drawn when the
+  // cell has no shoe parts. The facade's cellChanged() sets it.
+  void setCell(const CellSettings& cell, std::shared_ptr<const TriangleMesh> mesh = nullptr);
+  const CellSettings& cell() const { return cell_; }
+  // A cleaning plan to draw (null: none).
+  void setCleaningPlan(std::shared_ptr<const CleaningPlan> plan);
+  int cleaningStrokesShown() const { return plan_ ? static_cast<int>(plan_->strokes.size()) : 0; }
+  // The facade's coverage grid drawn on the shoe (its running or last cleaning's).
+  void setCoverageShown(bool on);
+  bool coverageShown() const { return coverage_shown_; }
+  int coverageCellsDrawn() const { return cells_drawn_; }
+  int brushedCellsDrawn() const { return brushed_drawn_; }
+  // The stroke numbers as last drawn, in widget coordinates (for tests and people).
+  const std::vector<std::pair<QPointF, QString>>& labels() const { return labels_; }
 
  protected:
   void paintEvent(QPaintEvent* e) override;
@@ -54,6 +74,8 @@ class ArmView : public QWidget {
   void drawArm(const std::vector<Eigen::Vector3d>& points, float alpha, bool target = false);
   void drawTool(const Pose& flange, float alpha, bool target = false);
   void drawScene();
+  void drawShoe();
+  void drawCleaning();  // the plan and the coverage, after the scene
 
   ControllerFacade* facade_;
   CellSettings cell_;
@@ -70,6 +92,12 @@ class ArmView : public QWidget {
   bool gl_ok_ = false, gl_initialised_ = false;
   QImage frame_;
   double last_t_ = -1;
+  std::shared_ptr<const TriangleMesh> mesh_;
+  std::shared_ptr<const CleaningPlan> plan_;
+  std::vector<Eigen::Vector3d> approach_points_;  // per stroke, the brush's centre where it starts
+  bool coverage_shown_ = false;
+  int cells_drawn_ = 0, brushed_drawn_ = 0;
+  std::vector<std::pair<QPointF, QString>> labels_;
 };
 
 }  // namespace capek::console

@@ -107,6 +107,7 @@ bool ControllerFacade::start(QString* error) {
   session_ = std::make_unique<Session>(*link_, robot_, s, *tool_, cell_.get());
   session_->set_observer([this](const Session&) { publish_cycle(); });
   link_description_ = QString::fromStdString(link_->description());
+  shown_cell_ = cell_settings_;
   quit_ = false;
   worker_ = std::thread([this] { run(); });
   poll_.start();
@@ -116,6 +117,7 @@ bool ControllerFacade::start(QString* error) {
 void ControllerFacade::shutdown() {
   poll_.stop();
   abort_experiment_ = true;
+  abort_cleaning_ = true;
   quit_ = true;
   if (fri_) fri_->stop();  // wakes the worker out of receive()
   if (worker_.joinable()) worker_.join();
@@ -147,7 +149,7 @@ bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* erro
   }
   // A running activity runs its own controller settings (a procedure's, the calibration's).
   if (activity_busy()) {
-    if (error) *error = tr("an experiment or a calibration is running: apply the settings after it");
+    if (error) *error = tr("an experiment, a calibration or a cleaning is running: apply the settings after it");
     return false;
   }
   std::string why;
@@ -211,6 +213,10 @@ bool ControllerFacade::move_to(const JointVector& q, QString* error) {
   }
   if (calibration_busy()) {
     if (error) *error = tr("a calibration is running");
+    return false;
+  }
+  if (cleaning_busy()) {
+    if (error) *error = tr("a cleaning is running");
     return false;
   }
   if (!robot_.within_limits(q)) {
@@ -334,6 +340,8 @@ void ControllerFacade::run() {
       run_experiment_now();
     } else if (calibration_phase_.load() == ExperimentPhase::Pending) {
       run_calibration_now();
+    } else if (cleaning_phase_.load() == ExperimentPhase::Pending) {
+      run_cleaning_now();
     } else {
       linked = session_->cycle();
       continue;
@@ -352,6 +360,7 @@ void ControllerFacade::publish_cycle() {
   const Supervisor& sv = loop.supervisor();
   publish(s.state(), loop.sample(), sv.stopped(), sv.reason(), sv.detail(), cost, link_->jitter_us(),
           loop.notch_status());
+  if (cleaning_running_) publish_cleaning();
 }
 
 // A state no loop cycled (the session not commanding yet, or refused): the robot columns, and as
@@ -405,6 +414,7 @@ void ControllerFacade::poll() {
     jitter_us_.push_back(s.jitter_us);
     if (collect_) collected_jitter_us_.push_back(s.jitter_us);
   });
+  drain_cleaning();
   const std::size_t keep = static_cast<std::size_t>(2.0 / period_s_);
   while (cost_us_.size() > keep) cost_us_.pop_front();
   while (jitter_us_.size() > keep) jitter_us_.pop_front();

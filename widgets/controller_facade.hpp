@@ -1,10 +1,12 @@
 #pragma once
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 #include <atomic>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "calibration/calibration_run.hpp"
+#include "clean/cleaning_plan.hpp"
 #include "console_link.hpp"
 #include "console_status.hpp"
 #include "control/controller_settings.hpp"
@@ -24,10 +27,18 @@
 #include "record/spsc_ring.hpp"
 #include "sample_history.hpp"
 #include "session/session.hpp"
+#include "shoe/coverage.hpp"
+#include "shoe/shoe_description.hpp"
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
 
 namespace capek::console {
+
+// One cycle's normal force of a cleaning, worker to GUI.
+struct CleaningForcePoint {
+  double t_s = 0, force_n = 0;
+  bool truth = false;  // the physics' contact_n
+};
 
 // The console's one door to the controller core. A worker thread holds the console's one Session
 // (the simulated cell behind SimLink, paced to the wall clock, or the FriLink, under a
@@ -137,6 +148,62 @@ class ControllerFacade : public QObject {
   // empty with the reason when they cannot make a well-conditioned set).
   std::vector<JointVector> plan_calibration(const CalibrationPoseSettings& s, QString* why) const;
 
+  // Shoe cleaning (issue 14) through the core's plan_cleaning and run_cleaning, an activity of the
+  // console's session like an experiment. plan_cleaning: the plan alone, nothing moves (GUI thread;
+  // empty with the stroke and the reason). start_cleaning: refused with its reason while stopped,
+  // while another activity runs, or when the shoe or the settings cannot be run; on the worker the
+  // embedded cell gets the shoe (its primitives at its pose, displaced by `shift`) when it has
+  // another, the plan is made and run, asking through `ask` (the StartCleaning question, and
+  // ResumeCleaning after a stop once it is acknowledged), recording into out_dir. `shift` is the
+  // embedded cell's only (refused over FRI). Progress: cleaning_progress(), the coverage and the
+  // normal force below, each updated(); the end: cleaningFinished() with cleaning_result().
+  struct ShoeShift {
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    double yaw_rad = 0;
+  };
+  using Ask = std::function<bool(const Question& q)>;  // GUI thread; true: yes
+  std::optional<CleaningPlan> plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
+                                            QString* why) const;
+  bool start_cleaning(const ShoeDescription& shoe, const CleaningSettings& s, const std::optional<ShoeShift>& shift,
+                      const QString& out_dir, Ask ask, QString* error);
+  void abort_cleaning() { abort_cleaning_ = true; }
+  bool cleaning_busy() const { return cleaning_phase_.load() != ExperimentPhase::None; }
+  // GUI thread, as of the last updated().
+  struct CleaningProgress {
+    int stroke = -1, strokes = 0;    // 0-based; -1 before the first
+    double stroke_fraction = 0;      // of the stroke's brushing, 0–1
+    double overall = 0;              // of the plan's strokes, 0–1 (1 once completed)
+    double normal_force_n = std::numeric_limits<double>::quiet_NaN();  // the last cycle's
+    bool force_truth = false;        // the physics' contact_n (else the controller's wrench along the normal)
+    QString phase;                   // the run's last progress message
+  };
+  const CleaningProgress& cleaning_progress() const { return cleaning_progress_; }
+  // The running (or last) cleaning's plan (null before the first start).
+  std::shared_ptr<const CleaningPlan> cleaning_plan() const { return cleaning_plan_gui_; }
+  // Its coverage grid's cells (the shoe's frame) and which are brushed, and where the shoe is.
+  const std::vector<CoverageGrid::Cell>& coverage_cells() const { return coverage_cells_; }
+  const std::vector<bool>& coverage_brushed() const { return coverage_brushed_; }
+  int coverage_brushed_count() const { return coverage_brushed_count_; }
+  Pose coverage_shoe_pose() const { return coverage_shoe_pose_; }
+  // The normal force of the running (or last) cleaning, every cycle: (controller time s, N).
+  const std::deque<std::pair<double, double>>& normal_force_history() const { return normal_force_; }
+  struct CleaningResult {
+    bool refused = false, completed = false, aborted = false;
+    QString reason;
+    int stopped_in = -1, resumes = 0, strokes = 0, strokes_completed = 0;
+    double rms_error_n = 0, max_force_n = 0, coverage = 0, duration_s = 0, estimated_s = 0;
+    bool truth = false;
+    QString out_dir;    // empty when nothing was written (refused)
+    QStringList files;  // the files written there
+    QString figure_error;
+  };
+  const CleaningResult& cleaning_result() const { return cleaning_result_; }
+  // The embedded cell's settings as the 3D view should draw them (its shoe after a cleaning put
+  // another; over FRI the cleaning's shoe at its planned pose). GUI thread; cellChanged() says when.
+  const CellSettings& shown_cell() const { return shown_cell_; }
+  // A scanned shoe (no primitives) drawn as its mesh; null otherwise.
+  std::shared_ptr<const TriangleMesh> shown_shoe_mesh() const { return shown_mesh_; }
+
   // The tool the loop compensates (the cell's built-in one until apply_tool).
   ToolDescription active_tool() const;
   // Validated as a tool file is; the loop takes it at a cycle boundary (status().tool_mass_kg
@@ -150,6 +217,9 @@ class ControllerFacade : public QObject {
   void calibrationProgress(const capek::CalibrationProgress& progress, int recorded,
                            const capek::PayloadEstimate& estimate);
   void calibrationFinished(const capek::CalibrationRunResult& result);
+  void cleaningStarted();   // GUI thread: the run is confirmed or refused soon; the plan and cells are there
+  void cleaningFinished();  // GUI thread: cleaning_result() has it
+  void cellChanged();       // shown_cell() changed
 
  private:
   enum class ExperimentPhase { None, Pending, Running };
@@ -169,11 +239,14 @@ class ControllerFacade : public QObject {
   void publish_held(const RobotState& state);  // a state the ConsoleLink answered itself
   void run_experiment_now();
   void run_calibration_now();
+  void run_cleaning_now();
+  void publish_cleaning();  // worker, each cycle of a cleaning: its force and newly brushed cells
+  void drain_cleaning();    // GUI thread, in poll()
   ToolDescription current_tool() const;
   void rebuild_cell(CellSettings settings, const JointVector& q);
   void link_lost();
   void check_settings_taken();
-  bool activity_busy() const { return experiment_busy() || calibration_busy(); }
+  bool activity_busy() const { return experiment_busy() || calibration_busy() || cleaning_busy(); }
 
   Options options_;
   const RobotDescription& robot_;
@@ -228,7 +301,39 @@ class ControllerFacade : public QObject {
   std::vector<std::pair<EStopSource, bool>> estops_;  // worker: the cell's inputs, kept over a rebuild
   QString link_description_;
 
+  // The cleaning, handed over with its phase like the experiment's.
+  std::atomic<ExperimentPhase> cleaning_phase_{ExperimentPhase::None};
+  std::atomic<bool> abort_cleaning_{false};
+  struct CleaningJob {
+    ShoeDescription shoe;
+    CleaningSettings settings;
+    std::optional<ShoeShift> shift;
+    std::string out_dir;
+    Ask ask;
+    std::shared_ptr<const CleaningPlan> plan;
+    std::unique_ptr<CoverageGrid> coverage;
+  };
+  std::unique_ptr<CleaningJob> cleaning_job_;
+  // Worker, while a cleaning runs: what publish_cleaning() reads.
+  const CleaningJob* cleaning_running_ = nullptr;
+  std::vector<unsigned char> coverage_published_;
+  std::atomic<int> cleaning_stroke_{-1};
+  std::atomic<double> cleaning_stroke_fraction_{0}, cleaning_overall_{0};
+  SpscRing<CleaningForcePoint> cleaning_force_{4096};
+  SpscRing<int> cleaning_brushed_{1 << 16};  // the indexes of newly brushed cells
+  std::atomic<bool> coverage_overflow_{false};
+
   // GUI thread.
+  CleaningProgress cleaning_progress_;
+  std::shared_ptr<const CleaningPlan> cleaning_plan_gui_;
+  std::vector<CoverageGrid::Cell> coverage_cells_;
+  std::vector<bool> coverage_brushed_;
+  int coverage_brushed_count_ = 0;
+  Pose coverage_shoe_pose_ = Pose::Identity();
+  std::deque<std::pair<double, double>> normal_force_;
+  CleaningResult cleaning_result_;
+  CellSettings shown_cell_;
+  std::shared_ptr<const TriangleMesh> shown_mesh_;
   QTimer poll_;
   CellStatus status_;
   SampleHistory history_;

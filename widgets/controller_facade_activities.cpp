@@ -14,8 +14,8 @@ namespace capek::console {
 
 bool ControllerFacade::start_experiment(const QString& name, const std::vector<std::string>& overrides,
                                         const QString& out_dir, Confirm confirm, QString* error) {
-  if (experiment_busy()) {
-    if (error) *error = tr("an experiment is already running");
+  if (activity_busy()) {
+    if (error) *error = tr("an experiment, a calibration or a cleaning is already running");
     return false;
   }
   const auto procedure = make_procedure(name.toStdString());
@@ -124,7 +124,7 @@ ToolDescription ControllerFacade::active_tool() const {
 
 bool ControllerFacade::apply_tool(const ToolDescription& tool, QString* error) {
   if (activity_busy()) {  // an experiment runs its procedure's tool; the calibration measures the tool
-    if (error) *error = tr("an experiment or a calibration is running");
+    if (error) *error = tr("an experiment, a calibration or a cleaning is running");
     return false;
   }
   // The tool file's own checks (masses, centres of mass, the parts), through its text: a tool the
@@ -151,8 +151,8 @@ std::vector<JointVector> ControllerFacade::plan_calibration(const CalibrationPos
 }
 
 bool ControllerFacade::start_calibration(const CalibrationRunSettings& s, ConfirmPose confirm, QString* error) {
-  if (experiment_busy() || calibration_busy()) {
-    if (error) *error = tr("an experiment or a calibration is already running");
+  if (activity_busy()) {
+    if (error) *error = tr("an experiment, a calibration or a cleaning is already running");
     return false;
   }
   if (const std::string why = check_calibration_settings(s); !why.empty()) {

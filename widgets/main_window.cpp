@@ -16,6 +16,7 @@
 #include "arm_view.hpp"
 #include "brush_panel.hpp"
 #include "calibration_wizard.hpp"
+#include "clean_panel.hpp"
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
 #include "language.hpp"
@@ -67,16 +68,19 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   brush_ = new BrushPanel(facade_);
   experiments_ = new ExperimentsPanel(facade_);
   timing_ = new TimingPanel(facade_, options_.connection);
-  arm_ = new ArmView(facade_, CellSettings::builtin());
+  arm_ = new ArmView(facade_, facade_->shown_cell());
+  clean_ = new CleanPanel(facade_, arm_);
   safety_dock_ = addPanel(safety_, "safetyDock", Qt::LeftDockWidgetArea);
   arm_dock_ = addPanel(arm_, "armDock", Qt::RightDockWidgetArea);
   editor_dock_ = addPanel(editor_, "editorDock", Qt::RightDockWidgetArea);
   experiments_dock_ = addPanel(experiments_, "experimentsDock", Qt::RightDockWidgetArea);
+  clean_dock_ = addPanel(clean_, "cleanDock", Qt::RightDockWidgetArea);
   brush_dock_ = addPanel(brush_, "brushDock", Qt::RightDockWidgetArea);
   recording_dock_ = addPanel(recording_, "recordingDock", Qt::RightDockWidgetArea);
   timing_dock_ = addPanel(timing_, "timingDock", Qt::LeftDockWidgetArea);
   tabifyDockWidget(editor_dock_, experiments_dock_);
-  tabifyDockWidget(experiments_dock_, brush_dock_);
+  tabifyDockWidget(experiments_dock_, clean_dock_);
+  tabifyDockWidget(clean_dock_, brush_dock_);
   tabifyDockWidget(brush_dock_, recording_dock_);
   tabifyDockWidget(safety_dock_, timing_dock_);
   safety_dock_->raise();
@@ -88,7 +92,8 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   quit_ = file_menu_->addAction(QString(), this, &QWidget::close);
   view_menu_ = menuBar()->addMenu(QString());
   for (QDockWidget* d :
-       {safety_dock_, arm_dock_, editor_dock_, experiments_dock_, brush_dock_, recording_dock_, timing_dock_})
+       {safety_dock_, arm_dock_, editor_dock_, experiments_dock_, clean_dock_, brush_dock_, recording_dock_,
+        timing_dock_})
     view_menu_->addAction(d->toggleViewAction());
   language_menu_ = menuBar()->addMenu(QString());
   auto* group = new QActionGroup(this);
@@ -166,6 +171,7 @@ void MainWindow::retranslate() {
   arm_dock_->setWindowTitle(tr("3D view"));
   editor_dock_->setWindowTitle(tr("Stiffness and gains"));
   experiments_dock_->setWindowTitle(tr("Motion and experiments"));
+  clean_dock_->setWindowTitle(tr("Clean shoe"));
   brush_dock_->setWindowTitle(tr("Brush motor"));
   recording_dock_->setWindowTitle(tr("Recording"));
   timing_dock_->setWindowTitle(tr("Connection and timing"));

@@ -14,6 +14,7 @@ namespace capek::console {
 class ArmView;
 class BrushPanel;
 class CalibrationWizard;
+class CleanPanel;
 class ControllerFacade;
 class ExperimentsPanel;
 class PlotPanel;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   RecordingPanel* recordingPanel() const { return recording_; }
   BrushPanel* brushPanel() const { return brush_; }
   ExperimentsPanel* experimentsPanel() const { return experiments_; }
+  CleanPanel* cleanPanel() const { return clean_; }
   PlotPanel* plotPanel() const { return plots_; }
   ArmView* armView() const { return arm_; }
   QAction* stopAction() const { return stop_; }
@@ -72,9 +74,10 @@ class MainWindow : public QMainWindow {
   RecordingPanel* recording_;
   BrushPanel* brush_;
   ExperimentsPanel* experiments_;
+  CleanPanel* clean_;
   TimingPanel* timing_;
   ArmView* arm_;
-  QDockWidget *safety_dock_, *editor_dock_, *recording_dock_, *brush_dock_, *experiments_dock_, *timing_dock_,
+  QDockWidget *safety_dock_, *editor_dock_, *recording_dock_, *brush_dock_, *experiments_dock_, *clean_dock_, *timing_dock_,
       *arm_dock_;
   QToolBar* toolbar_;
   QAction *stop_, *acknowledge_, *quit_, *english_, *czech_, *opengl_pref_;

@@ -1,5 +1,7 @@
 #include "texts.hpp"
 
+#include <cmath>
+
 namespace capek::console {
 
 QString Texts::reason(StopReason r) {
@@ -70,6 +72,33 @@ QString Texts::quality(ConnectionQuality q) {
     case ConnectionQuality::Excellent: return tr("excellent");
   }
   return QStringLiteral("?");
+}
+
+}  // namespace capek::console
+
+namespace capek::console {
+
+QString Texts::about_duration(double seconds) {
+  const long s = std::max(0L, std::lround(seconds));
+  if (s < 60) return tr("about %1 s").arg(s);
+  if (s % 60 == 0) return tr("about %1 min").arg(s / 60);
+  return tr("about %1 min %2 s").arg(s / 60).arg(s % 60);
+}
+
+QString Texts::cleaning_question(const Question& q, double force_n, const QString& stroke_name) {
+  const QString keep_clear = tr("The arm's first target is shown in blue in the 3D view. Keep clear of the arm.");
+  if (q.kind == Question::Kind::ResumeCleaning)
+    return tr("Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.")
+               .arg(q.pose + 1)
+               .arg(q.poses)
+               .arg(stroke_name)
+               .arg(force_n, 0, 'f', 0) +
+           QStringLiteral("\n\n") + keep_clear;
+  return tr("Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.")
+             .arg(q.poses)
+             .arg(about_duration(q.duration_s))
+             .arg(force_n, 0, 'f', 0) +
+         QStringLiteral("\n\n") + keep_clear;
 }
 
 }  // namespace capek::console

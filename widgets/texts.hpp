@@ -3,6 +3,7 @@
 #include <QString>
 
 #include "link/robot_state.hpp"
+#include "session/session.hpp"
 #include "safety/supervisor.hpp"
 
 namespace capek::console {
@@ -18,6 +19,11 @@ class Texts {
   static QString drive(DriveState d);
   static QString session(SessionState s);
   static QString quality(ConnectionQuality q);
+  // "about 2 min 40 s", "about 45 s".
+  static QString about_duration(double seconds);
+  // A cleaning's question (Question::Kind::StartCleaning or ResumeCleaning) as the operator reads it:
+  // the strokes, the time, the force, the brush; or from which stroke it resumes (`stroke_name`).
+  static QString cleaning_question(const Question& q, double force_n, const QString& stroke_name);
 };
 
 }  // namespace capek::console

@@ -1,0 +1,403 @@
+// The Clean shoe panel end to end, offscreen, on the real facade and the embedded simulated cell
+// (no mocks); the run's questions answered through the console's one Confirmation service.
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "arm_view.hpp"
+#include "clean_panel.hpp"
+#include "confirmation.hpp"
+#include "console_fixture.hpp"
+#include "language.hpp"
+#include "texts.hpp"
+
+using namespace capek;
+using namespace capek::console;
+
+namespace {
+
+// A quicker plan than the (fewer, faster strokes) for the runs.
+CleaningSettings quick() {
+  CleaningSettings s;
+  s.stroke_spacing_m = 0.09;
+  s.stroke_speed_m_s = 0.05;
+  return s;
+}
+
+ControllerFacade::Options unpaced() {
+  // The embedded cell as fast as it goes (a cleaning is minutes of robot time); the session,
+  // its questions and the GUI are the same as when paced.
+  ControllerFacade::Options o;
+  o.realtime = false;
+  return o;
+}
+
+void wait_controller_time(const ControllerFacade& f, double seconds) {
+  const double until = f.status().time_s + seconds;
+  QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
+}
+
+double moved_since(const ControllerFacade& f, const JointVector& q0) {
+  return (f.history().latest().q_rad - q0).cwiseAbs().maxCoeff();
+}
+
+bool write_file(const QString& path, const QByteArray& text) {
+  QFile f(path);
+  return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
+}
+
+}  // namespace
+
+class CleanPanelTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { use_test_settings(); }
+  void init() {
+    QSettings().clear();
+    Language::set(QStringLiteral("en"));
+    Confirmation::set_answerer({});
+  }
+
+  // Preview: the plan in the panel (its strokes listed, the estimate) and in the 3D view (the
+  // strokes numbered over the shoe); nothing asked, nothing moves.
+  void previewShowsTheStrokesAndAnEstimate() {
+    Console c;
+    QVERIFY(c.started);
+    CleanPanel* panel = c.window->cleanPanel();
+    QVERIFY(panel);
+    panel->setSettings(quick());
+    wait_controller_time(*c.facade, 0.5);
+    const JointVector q0 = c.facade->history().latest().q_rad;
+    const int asked = static_cast<int>(Confirmation::asked().size());
+    QString error;
+    QVERIFY2(panel->requestPreview(&error), qPrintable(error));
+    QString why;
+    const auto plan = c.facade->plan_cleaning(builtin_shoe(), quick(), &why);
+    QVERIFY2(plan, qPrintable(why));
+    const int n = static_cast<int>(plan->strokes.size());
+    QVERIFY(n >= 4);
+    QVERIFY2(panel->planText().startsWith(QStringLiteral("%1 strokes, about ").arg(n)), qPrintable(panel->planText()));
+    QVERIFY2(panel->planText().contains(QRegularExpression(QStringLiteral("about \\d+ min( \\d+ s)?"))),
+             qPrintable(panel->planText()));
+    auto* list = panel->findChild<QPlainTextEdit*>(QStringLiteral("cleanStrokes"));
+    QCOMPARE(list->toPlainText().split(QLatin1Char('\n')).size(), n);
+    QVERIFY(list->toPlainText().startsWith(QStringLiteral("1. ") + QString::fromStdString(plan->strokes[0].name)));
+    qInfo("%s", qPrintable(panel->planText()));
+    ArmView* view = c.window->armView();
+    QCOMPARE(view->cleaningStrokesShown(), n);
+    qInfo("3D view %s OpenGL", view->hasOpenGL() ? "with" : "without");
+    if (view->hasOpenGL()) {
+      view->grab();  // drawn at least once at its size
+      QCOMPARE(static_cast<int>(view->labels().size()), n);
+      QCOMPARE(view->labels().front().second, QStringLiteral("1"));
+    }
+    wait_controller_time(*c.facade, 0.5);
+    QCOMPARE(static_cast<int>(Confirmation::asked().size()), asked);
+    QVERIFY(!c.facade->cleaning_busy());
+    QVERIFY2(moved_since(*c.facade, q0) < 5e-3, qPrintable(QString::number(moved_since(*c.facade, q0))));
+    QVERIFY(!c.facade->status().brush_requested);
+  }
+
+  // A plan that cannot be made says which stroke and why; a bad shoe file says file:line:column;
+  // the 3D view draws the shoe from the cell's parts.
+  void aPlanThatCannotBeMadeShowsItsReason() {
+    Console c;
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    // The built-in shoe lifted out of the arm's reach (1.1 m up; the loader takes it, the plan cannot).
+    QFile builtin(QStringLiteral(CAPEK_SOURCE_DIR "/resources/shoes/builtin.yaml"));
+    QVERIFY(builtin.open(QIODevice::ReadOnly));
+    QByteArray far = builtin.readAll();
+    QVERIFY(far.contains("xyz_m: [0.62, 0.0, 0.20]"));
+    far.replace("xyz_m: [0.62, 0.0, 0.20]", "xyz_m: [0.62, 0.0, 1.10]");
+    const QString far_file = dir.filePath(QStringLiteral("far.yaml"));
+    QVERIFY(write_file(far_file, far));
+    QString error;
+    QVERIFY2(panel->openShoeFile(far_file, &error), qPrintable(error));
+    QVERIFY(!panel->requestPreview(&error));
+    QVERIFY(!error.isEmpty());
+    QVERIFY2(panel->planText().startsWith(QStringLiteral("The plan cannot be made: ")), qPrintable(panel->planText()));
+    QVERIFY2(panel->planText().contains(error), qPrintable(panel->planText()));
+    qInfo("%s", qPrintable(panel->planText()));
+    QCOMPARE(c.window->armView()->cleaningStrokesShown(), 0);
+    QVERIFY(!c.facade->cleaning_busy());
+    // A broken file: the loader's message with its place; the shoe stays the one before.
+    const QString bad = dir.filePath(QStringLiteral("bad.yaml"));
+    QVERIFY(write_file(bad, "shoe:\n  name: broken\n  pose: {xyz_m: [0.6, 0, 0.2], rpy_deg: [0, 0, 0]}\n"
+                            "  primitives:\n    - {name: sole, type: cube, half_size_m: [0.1, 0.05, 0.01], "
+                            "centre_m: [0, 0, 0.01], region: sole}\n"));
+    QVERIFY(!panel->openShoeFile(bad, &error));
+    auto* shown = panel->findChild<QLabel*>(QStringLiteral("cleanShoeError"));
+    QVERIFY2(shown->text().contains(QRegularExpression(QStringLiteral("bad\\.yaml:\\d+:\\d+"))),
+             qPrintable(shown->text()));
+    QCOMPARE(QString::fromStdString(panel->shoe().source), far_file);
+    // The view draws the cell's own shoe parts where the shoe stands.
+    QCOMPARE(c.window->armView()->cell().shoe_parts.size(), CellSettings::builtin().shoe_parts.size());
+  }
+
+  // A run asked while a stop is latched is refused with its reason; nothing is asked or written.
+  void runRefusedWhileStopped() {
+    Console c;
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    c.facade->software_stop();
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 2000);
+    QTRY_VERIFY(!panel->findChild<QPushButton*>(QStringLiteral("cleanRun"))->isEnabled());
+    int asked = 0;
+    Confirmation::set_answerer([&asked](const QString&) {
+      ++asked;
+      return true;
+    });
+    QString error;
+    QVERIFY(!panel->requestRun(&error));
+    QVERIFY2(error.contains(QStringLiteral("acknowledge")), qPrintable(error));
+    QVERIFY2(panel->message().contains(QStringLiteral("acknowledge")), qPrintable(panel->message()));
+    QVERIFY(!c.facade->cleaning_busy());
+    wait_controller_time(*c.facade, 0.3);
+    QCOMPARE(asked, 0);
+    QVERIFY(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty());
+  }
+
+  // Answered no: the run is refused with the reason, nothing moves, the brush stays off, nothing
+  // is recorded. (Paced, as the operator has it.)
+  void answeredNoNothingMoves() {
+    Console c;
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    panel->setSettings(quick());
+    wait_controller_time(*c.facade, 0.5);
+    const JointVector q0 = c.facade->history().latest().q_rad;
+    QStringList questions;
+    bool ghost = false;
+    Confirmation::set_answerer([&](const QString& q) {
+      questions << q;
+      ghost = c.window->armView()->hasTargetPose();
+      return false;
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
+    QString error;
+    QVERIFY2(panel->requestRun(&error), qPrintable(error));
+    QVERIFY(finished.wait(30000));
+    Confirmation::set_answerer({});
+    QCOMPARE(questions.size(), 1);
+    QVERIFY2(questions.first().startsWith(QStringLiteral("Brush the shoe: ")), qPrintable(questions.first()));
+    QVERIFY(ghost);  // the first target shown while asked …
+    QVERIFY(!c.window->armView()->hasTargetPose());  // … and gone with the answer
+    QVERIFY(c.facade->cleaning_result().refused);
+    QVERIFY2(panel->summary().startsWith(QStringLiteral("Refused: ")), qPrintable(panel->summary()));
+    wait_controller_time(*c.facade, 0.5);
+    QVERIFY2(moved_since(*c.facade, q0) < 5e-3, qPrintable(QString::number(moved_since(*c.facade, q0))));
+    QVERIFY(!c.facade->status().brush_requested);
+    QVERIFY(!c.facade->status().brush_output);
+    QVERIFY(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty());
+    QVERIFY(!c.facade->stopped());
+  }
+
+  // Yes: the whole plan brushed on the embedded cell, which got the built-in shoe first; the bars
+  // go up to 100 %, the normal force and the coverage come in while it runs, the summary and the
+  // files at the end.
+  void runCompletesOnTheEmbeddedCell() {
+    Console c(unpaced());
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    panel->setSettings(quick());
+    QString why;
+    const auto plan = c.facade->plan_cleaning(builtin_shoe(), quick(), &why);
+    QVERIFY2(plan, qPrintable(why));
+    const int n = static_cast<int>(plan->strokes.size());
+    QStringList questions;
+    Confirmation::set_answerer([&](const QString& q) {
+      questions << q;
+      return true;
+    });
+    std::vector<int> overall;
+    std::vector<int> brushed;
+    int strokes_seen = 0;
+    connect(c.facade.get(), &ControllerFacade::updated, panel, [&] {
+      if (!c.facade->cleaning_busy()) return;
+      overall.push_back(panel->overallPermille());
+      brushed.push_back(c.facade->coverage_brushed_count());
+      strokes_seen = std::max(strokes_seen, c.facade->cleaning_progress().stroke + 1);
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
+    QString error;
+    QVERIFY2(panel->requestRun(&error), qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    Confirmation::set_answerer({});
+    const auto& r = c.facade->cleaning_result();
+    QVERIFY2(r.completed, qPrintable(panel->summary()));
+    qInfo("%s", qPrintable(panel->summary()));
+    QCOMPARE(questions.size(), 1);
+    const QString expected = QStringLiteral("Brush the shoe: %1 strokes, %2, pressing 10 N, the brush running.")
+                                 .arg(n)
+                                 .arg(Texts::about_duration(plan->estimated_s));
+    QVERIFY2(questions.first().startsWith(expected), qPrintable(questions.first() + " / " + expected));
+    QVERIFY2(panel->summary().startsWith(QStringLiteral("Completed: %1 of %1 strokes brushed.").arg(n)),
+             qPrintable(panel->summary()));
+    for (const char* line : {"Normal-force RMS error: ", "Largest contact force: ", "Upper brushed: ", "Duration: ",
+                             "Files in "})
+      QVERIFY2(panel->summary().contains(QString::fromLatin1(line)), line);
+    QCOMPARE(panel->overallPermille(), 1000);
+    QVERIFY(std::is_sorted(overall.begin(), overall.end()));
+    QVERIFY(std::any_of(overall.begin(), overall.end(), [](int v) { return v > 200 && v < 800; }));
+    QVERIFY(std::is_sorted(brushed.begin(), brushed.end()));
+    QVERIFY(strokes_seen >= n / 2);  // the stroke shown moved on through the run
+    QVERIFY2(r.coverage > 0.5, qPrintable(QString::number(r.coverage)));
+    // The GUI's coverage is the run's: every brushed cell came through.
+    const auto& cells = c.facade->coverage_cells();
+    double area = 0, done = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      area += cells[i].area_m2;
+      if (c.facade->coverage_brushed()[i]) done += cells[i].area_m2;
+    }
+    QVERIFY2(std::abs(done / area - r.coverage) < 1e-9, qPrintable(QStringLiteral("%1 %2").arg(done / area).arg(r.coverage)));
+    QVERIFY2(panel->coverageText().startsWith(QStringLiteral("Coverage: %1 %").arg(100 * r.coverage, 0, 'f', 1)),
+             qPrintable(panel->coverageText()));
+    // The normal force, every cycle, from the physics.
+    const auto& force = c.facade->normal_force_history();
+    QVERIFY(force.size() > 500);
+    const double most = std::max_element(force.begin(), force.end(), [](auto& a, auto& b) { return a.second < b.second; })->second;
+    QVERIFY2(most > 5, qPrintable(QString::number(most)));
+    QVERIFY2(panel->forceText().startsWith(QStringLiteral("Normal force: ")), qPrintable(panel->forceText()));
+    QVERIFY(c.facade->cleaning_progress().force_truth);
+    // The cell has the built-in shoe where it says; the view draws it there, with the coverage.
+    QVERIFY(c.window->armView()->cell().shoe_pose.isApprox(builtin_shoe().pose, 1e-9));
+    QCOMPARE(c.window->armView()->cell().shoe_parts.size(), builtin_shoe().primitives.size());
+    if (c.window->armView()->hasOpenGL()) {
+      c.window->armView()->grab();
+      QCOMPARE(c.window->armView()->coverageCellsDrawn(), static_cast<int>(cells.size()));
+      QCOMPARE(c.window->armView()->brushedCellsDrawn(), c.facade->coverage_brushed_count());
+    }
+    const QDir out(panel->lastOutputDir());
+    QVERIFY2(out.dirName().startsWith(QStringLiteral("clean-shoe-")), qPrintable(out.path()));
+    for (const QString& f : r.files) QVERIFY2(out.exists(f), qPrintable(f));
+    for (const char* f : {"summary.json", "samples.csv", "meta.json", "report.md", "coverage_map.png"})
+      QVERIFY2(r.files.contains(QString::fromLatin1(f)), f);
+    QVERIFY(!c.facade->cleaning_busy());
+    QVERIFY(!c.facade->stopped());
+    QTRY_VERIFY(!c.facade->status().brush_requested);
+  }
+
+  // A software stop mid-run: the brush goes off, the run waits (holding) for the Acknowledge, then
+  // asks to resume from the stroke it stopped in; yes: it resumes there and completes.
+  void aStopMidRunResumesFromThatStroke() {
+    Console c(unpaced());
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    panel->setSettings(quick());
+    QStringList questions;
+    Confirmation::set_answerer([&](const QString& q) {
+      questions << q;
+      return true;
+    });
+    bool stop_sent = false;
+    connect(c.facade.get(), &ControllerFacade::updated, panel, [&] {
+      const auto& p = c.facade->cleaning_progress();
+      if (!stop_sent && c.facade->cleaning_busy() && p.stroke >= 1 && p.stroke_fraction > 0.2 &&
+          c.facade->status().brush_output) {
+        stop_sent = true;
+        c.facade->software_stop();
+      }
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
+    QString error;
+    QVERIFY2(panel->requestRun(&error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(stop_sent, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 5000);
+    // Held under the stop: the brush off, the run still there, not asking yet.
+    wait_controller_time(*c.facade, 0.5);
+    QVERIFY(c.facade->stopped());
+    QVERIFY(!c.facade->status().brush_output);
+    QVERIFY(!c.facade->status().brush_requested);
+    QVERIFY(c.facade->cleaning_busy());
+    QCOMPARE(questions.size(), 1);
+    const int stopped_in = c.facade->cleaning_progress().stroke;
+    QVERIFY(stopped_in >= 1);
+    QVERIFY2(panel->strokeText().contains(QStringLiteral("acknowledge")), qPrintable(panel->strokeText()));
+    c.facade->acknowledge();
+    QTRY_VERIFY_WITH_TIMEOUT(questions.size() == 2, 10000);
+    const int n = c.facade->cleaning_progress().strokes;
+    QVERIFY2(questions[1].startsWith(QStringLiteral("Resume from stroke %1 of %2 (").arg(stopped_in + 1).arg(n)),
+             qPrintable(questions[1]));
+    QVERIFY(finished.wait(240000));
+    Confirmation::set_answerer({});
+    const auto& r = c.facade->cleaning_result();
+    QVERIFY2(r.completed, qPrintable(panel->summary()));
+    QCOMPARE(r.resumes, 1);
+    QVERIFY2(panel->summary().contains(QStringLiteral("Resumed after a stop: 1×")), qPrintable(panel->summary()));
+    QCOMPARE(panel->overallPermille(), 1000);
+  }
+
+  // Abort mid-run: the run ends under a latched stop, the summary says where; the coverage grew.
+  void abortEndsTheRun() {
+    Console c(unpaced());
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    panel->setSettings(quick());
+    Confirmation::set_answerer([](const QString&) { return true; });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
+    QString error;
+    QVERIFY2(panel->requestRun(&error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->cleaning_progress().stroke >= 1, 120000);
+    auto* abort = panel->findChild<QPushButton*>(QStringLiteral("cleanAbort"));
+    QVERIFY(abort->isEnabled());
+    QTest::mouseClick(abort, Qt::LeftButton);
+    QVERIFY(finished.wait(60000));
+    Confirmation::set_answerer({});
+    const auto& r = c.facade->cleaning_result();
+    QVERIFY(!r.completed);
+    QVERIFY(r.aborted);
+    QVERIFY2(panel->summary().startsWith(QStringLiteral("Aborted in stroke ")), qPrintable(panel->summary()));
+    QVERIFY(c.facade->coverage_brushed_count() > 0);
+    QVERIFY(r.coverage > 0 && r.coverage < 1);
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 2000);
+    QVERIFY(!c.facade->status().brush_output);
+  }
+
+  // The panel and the questions in Czech.
+  void czechTexts() {
+    Console c;
+    CleanPanel* panel = c.window->cleanPanel();
+    QVERIFY(Language::set(QStringLiteral("cs")));
+    auto* run = panel->findChild<QPushButton*>(QStringLiteral("cleanRun"));
+    auto* preview = panel->findChild<QPushButton*>(QStringLiteral("cleanPreview"));
+    QCOMPARE(preview->text(), QStringLiteral("Náhled"));
+    QCOMPARE(run->text(), QStringLiteral("Spustit…"));
+    Question q;
+    q.kind = Question::Kind::StartCleaning;
+    q.poses = 10;
+    q.duration_s = 160;
+    const QString start = Texts::cleaning_question(q, 10, QString());
+    QVERIFY2(start.startsWith(QStringLiteral("Kartáčovat botu: počet tahů 10, asi 2 min 40 s, přítlak 10 N, kartáč běží.")),
+             qPrintable(start));
+    q.kind = Question::Kind::ResumeCleaning;
+    q.pose = 3;
+    const QString resume = Texts::cleaning_question(q, 10, QStringLiteral("toe front"));
+    QVERIFY2(resume.startsWith(QStringLiteral("Pokračovat od tahu 4 z 10 (toe front)?")), qPrintable(resume));
+    QString error;
+    QVERIFY(panel->requestPreview(&error) || !error.isEmpty());
+    QVERIFY2(panel->planText().contains(QStringLiteral("tahů")) || panel->planText().contains(QStringLiteral("plán")),
+             qPrintable(panel->planText()));
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(run->text(), QStringLiteral("Run…"));
+    QVERIFY2(Texts::cleaning_question(q, 10, QStringLiteral("toe front")).startsWith(QStringLiteral("Resume from stroke 4 of 10 (toe front)?")),
+             "English again");
+  }
+};
+
+QTEST_MAIN(CleanPanelTest)
+#include "test_clean_panel.moc"

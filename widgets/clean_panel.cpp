@@ -1,0 +1,575 @@
+#include "clean_panel.hpp"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPlainTextEdit>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "arm_view.hpp"
+#include "confirmation.hpp"
+#include "texts.hpp"
+
+namespace capek::console {
+
+// The normal force of the running (or last) cleaning over its last seconds, with the reference
+// (dashed) and the limit (red). Reads the facade's history; no state of its own.
+class ForceStrip : public QWidget {
+ public:
+  ForceStrip(ControllerFacade* facade, QWidget* parent) : QWidget(parent), facade_(facade) {
+    setMinimumHeight(90);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  }
+  QSize sizeHint() const override { return {300, 90}; }
+  void setLines(double reference_n, double limit_n) {
+    reference_n_ = reference_n;
+    limit_n_ = limit_n;
+    update();
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QRectF r = QRectF(rect()).adjusted(30, 4, -4, -14);
+    p.fillRect(rect(), palette().base());
+    p.setPen(palette().mid().color());
+    p.drawRect(r);
+    const auto& h = facade_->normal_force_history();
+    double top = std::max(limit_n_, reference_n_) * 1.15;
+    for (const auto& [t, f] : h) top = std::max(top, f * 1.05);
+    const double t1 = h.empty() ? kWindowS : h.back().first, t0 = t1 - kWindowS;
+    auto x = [&](double t) { return r.left() + (t - t0) / kWindowS * r.width(); };
+    auto y = [&](double f) { return r.bottom() - std::clamp(f / top, 0.0, 1.0) * r.height(); };
+    p.setPen(palette().text().color());
+    QFont small = font();
+    small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
+    p.setFont(small);
+    p.drawText(QRectF(0, r.top() - 2, 28, 14), Qt::AlignRight, QString::number(top, 'f', 0));
+    p.drawText(QRectF(0, r.bottom() - 12, 28, 14), Qt::AlignRight, QStringLiteral("0"));
+    p.drawText(QRectF(r.left(), r.bottom() + 1, r.width(), 13), Qt::AlignRight,
+               QCoreApplication::translate("capek::console::CleanPanel", "N, last %1 s").arg(static_cast<int>(kWindowS)));
+    p.setPen(QPen(QColor(0, 130, 60), 1, Qt::DashLine));
+    p.drawLine(QPointF(r.left(), y(reference_n_)), QPointF(r.right(), y(reference_n_)));
+    p.setPen(QPen(QColor(200, 30, 30), 1));
+    p.drawLine(QPointF(r.left(), y(limit_n_)), QPointF(r.right(), y(limit_n_)));
+    QPainterPath path;
+    bool first = true;
+    for (const auto& [t, f] : h) {
+      if (t < t0) continue;
+      const QPointF q(x(t), y(f));
+      if (first)
+        path.moveTo(q);
+      else
+        path.lineTo(q);
+      first = false;
+    }
+    p.setPen(QPen(QColor(20, 60, 200), 1.3));
+    p.drawPath(path);
+  }
+
+ private:
+  static constexpr double kWindowS = 20;
+  ControllerFacade* facade_;
+  double reference_n_ = 10, limit_n_ = 30;
+};
+
+namespace {
+constexpr int kSteps = 1000;
+
+QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, double step, int decimals) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setObjectName(QString::fromLatin1(name));
+  s->setRange(lo, hi);
+  s->setSingleStep(step);
+  s->setDecimals(decimals);
+  return s;
+}
+}  // namespace
+
+CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
+    : QWidget(parent), facade_(facade), arm_(arm) {
+  setObjectName(QStringLiteral("cleanPanel"));
+  auto* layout = new QVBoxLayout(this);
+
+  shoe_box_ = new QGroupBox(this);
+  auto* sl = new QGridLayout(shoe_box_);
+  shoe_label_ = new QLabel(shoe_box_);
+  shoe_name_ = new QLabel(shoe_box_);
+  shoe_name_->setObjectName(QStringLiteral("cleanShoeName"));
+  shoe_name_->setWordWrap(true);
+  builtin_ = new QPushButton(shoe_box_);
+  builtin_->setObjectName(QStringLiteral("cleanBuiltinShoe"));
+  open_ = new QPushButton(shoe_box_);
+  open_->setObjectName(QStringLiteral("cleanOpenShoe"));
+  shoe_error_ = new QLabel(shoe_box_);
+  shoe_error_->setObjectName(QStringLiteral("cleanShoeError"));
+  shoe_error_->setWordWrap(true);
+  shoe_error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  shoe_error_->setStyleSheet(QStringLiteral("color:#b00000"));
+  sl->addWidget(shoe_label_, 0, 0);
+  sl->addWidget(shoe_name_, 0, 1);
+  sl->addWidget(builtin_, 0, 2);
+  sl->addWidget(open_, 0, 3);
+  sl->addWidget(shoe_error_, 1, 0, 1, 4);
+  sl->setColumnStretch(1, 1);
+  layout->addWidget(shoe_box_);
+
+  settings_box_ = new QGroupBox(this);
+  auto* form = new QFormLayout(settings_box_);
+  force_ = spin(settings_box_, "cleanForce", 1, 30, 1, 1);
+  limit_ = spin(settings_box_, "cleanForceLimit", 5, 150, 5, 0);
+  speed_ = spin(settings_box_, "cleanSpeed", 5, 200, 5, 0);
+  spacing_ = spin(settings_box_, "cleanSpacing", 10, 200, 5, 0);
+  force_label_ = new QLabel(settings_box_);
+  limit_label_ = new QLabel(settings_box_);
+  speed_label_ = new QLabel(settings_box_);
+  spacing_label_ = new QLabel(settings_box_);
+  form->addRow(force_label_, force_);
+  form->addRow(limit_label_, limit_);
+  form->addRow(speed_label_, speed_);
+  form->addRow(spacing_label_, spacing_);
+  layout->addWidget(settings_box_);
+
+  shift_box_ = new QGroupBox(this);
+  auto* shl = new QGridLayout(shift_box_);
+  dx_ = spin(shift_box_, "cleanShiftX", -1000 * kMaxShoeShiftM, 1000 * kMaxShoeShiftM, 5, 0);
+  dy_ = spin(shift_box_, "cleanShiftY", -1000 * kMaxShoeShiftM, 1000 * kMaxShoeShiftM, 5, 0);
+  dz_ = spin(shift_box_, "cleanShiftZ", -1000 * kMaxShoeShiftM, 1000 * kMaxShoeShiftM, 5, 0);
+  yaw_ = spin(shift_box_, "cleanShiftYaw", -kMaxShoeShiftYawDeg, kMaxShoeShiftYawDeg, 1, 0);
+  dx_label_ = new QLabel(shift_box_);
+  dy_label_ = new QLabel(shift_box_);
+  dz_label_ = new QLabel(shift_box_);
+  yaw_label_ = new QLabel(shift_box_);
+  shl->addWidget(dx_label_, 0, 0);
+  shl->addWidget(dx_, 0, 1);
+  shl->addWidget(dy_label_, 0, 2);
+  shl->addWidget(dy_, 0, 3);
+  shl->addWidget(dz_label_, 1, 0);
+  shl->addWidget(dz_, 1, 1);
+  shl->addWidget(yaw_label_, 1, 2);
+  shl->addWidget(yaw_, 1, 3);
+  shift_note_ = new QLabel(shift_box_);
+  shift_note_->setWordWrap(true);
+  shift_note_->setStyleSheet(QStringLiteral("color:#555"));
+  shl->addWidget(shift_note_, 2, 0, 1, 4);
+  layout->addWidget(shift_box_);
+
+  run_box_ = new QGroupBox(this);
+  auto* rl = new QVBoxLayout(run_box_);
+  auto* out_row = new QHBoxLayout;
+  out_label_ = new QLabel(run_box_);
+  out_ = new QLineEdit(run_box_);
+  out_->setObjectName(QStringLiteral("cleanOutput"));
+  out_->setText(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
+                QStringLiteral("/capek-experiments"));
+  out_row->addWidget(out_label_);
+  out_row->addWidget(out_, 1);
+  rl->addLayout(out_row);
+  auto* buttons = new QHBoxLayout;
+  preview_button_ = new QPushButton(run_box_);
+  preview_button_->setObjectName(QStringLiteral("cleanPreview"));
+  run_ = new QPushButton(run_box_);
+  run_->setObjectName(QStringLiteral("cleanRun"));
+  abort_ = new QPushButton(run_box_);
+  abort_->setObjectName(QStringLiteral("cleanAbort"));
+  buttons->addWidget(preview_button_);
+  buttons->addWidget(run_);
+  buttons->addWidget(abort_);
+  rl->addLayout(buttons);
+  message_ = new QLabel(run_box_);
+  message_->setObjectName(QStringLiteral("cleanMessage"));
+  message_->setWordWrap(true);
+  message_->setStyleSheet(QStringLiteral("color:#b00000"));
+  rl->addWidget(message_);
+  plan_ = new QLabel(run_box_);
+  plan_->setObjectName(QStringLiteral("cleanPlan"));
+  plan_->setWordWrap(true);
+  rl->addWidget(plan_);
+  strokes_list_ = new QPlainTextEdit(run_box_);
+  strokes_list_->setObjectName(QStringLiteral("cleanStrokes"));
+  strokes_list_->setReadOnly(true);
+  strokes_list_->setMaximumHeight(110);
+  strokes_list_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  rl->addWidget(strokes_list_);
+  stroke_ = new QLabel(run_box_);
+  stroke_->setObjectName(QStringLiteral("cleanStroke"));
+  stroke_->setWordWrap(true);
+  rl->addWidget(stroke_);
+  stroke_bar_ = new QProgressBar(run_box_);
+  stroke_bar_->setObjectName(QStringLiteral("cleanStrokeProgress"));
+  stroke_bar_->setRange(0, kSteps);
+  rl->addWidget(stroke_bar_);
+  overall_label_ = new QLabel(run_box_);
+  rl->addWidget(overall_label_);
+  overall_bar_ = new QProgressBar(run_box_);
+  overall_bar_->setObjectName(QStringLiteral("cleanOverallProgress"));
+  overall_bar_->setRange(0, kSteps);
+  rl->addWidget(overall_bar_);
+  force_now_ = new QLabel(run_box_);
+  force_now_->setObjectName(QStringLiteral("cleanForceNow"));
+  rl->addWidget(force_now_);
+  strip_ = new ForceStrip(facade_, run_box_);
+  rl->addWidget(strip_);
+  coverage_ = new QLabel(run_box_);
+  coverage_->setObjectName(QStringLiteral("cleanCoverage"));
+  coverage_->setWordWrap(true);
+  rl->addWidget(coverage_);
+  summary_ = new QPlainTextEdit(run_box_);
+  summary_->setObjectName(QStringLiteral("cleanSummary"));
+  summary_->setReadOnly(true);
+  summary_->setMinimumHeight(120);
+  rl->addWidget(summary_);
+  layout->addWidget(run_box_);
+  layout->addStretch(1);
+
+  setSettings(CleaningSettings{});
+  useBuiltinShoe();
+
+  connect(builtin_, &QPushButton::clicked, this, &CleanPanel::useBuiltinShoe);
+  connect(open_, &QPushButton::clicked, this, [this] {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open a shoe file"), QString(),
+                                                      tr("Shoe files (*.yaml *.yml);;All files (*)"));
+    if (file.isEmpty()) return;
+    QString error;
+    openShoeFile(file, &error);  // shown in the panel
+  });
+  connect(preview_button_, &QPushButton::clicked, this, [this] {
+    QString error;
+    requestPreview(&error);  // the reason is shown in the panel
+  });
+  connect(run_, &QPushButton::clicked, this, [this] {
+    QString error;
+    if (!requestRun(&error)) message_->setText(error);
+  });
+  connect(abort_, &QPushButton::clicked, this, &CleanPanel::requestAbort);
+  connect(facade_, &ControllerFacade::updated, this, &CleanPanel::refresh);
+  connect(facade_, &ControllerFacade::cleaningFinished, this, &CleanPanel::finished);
+  for (QDoubleSpinBox* s : {force_, limit_})
+    connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this] { strip_->setLines(force_->value(), limit_->value()); });
+  retranslate();
+}
+
+void CleanPanel::useBuiltinShoe() {
+  shoe_ = std::shared_ptr<const ShoeDescription>(&builtin_shoe(), [](const ShoeDescription*) {});
+  shoe_error_->clear();
+  preview_.reset();
+  plan_reason_.clear();
+  if (arm_) arm_->setCleaningPlan(nullptr);
+  retranslate();
+}
+
+bool CleanPanel::openShoeFile(const QString& path, QString* error) {
+  auto loaded = load_shoe_yaml_file(path.toStdString());
+  if (!loaded.ok()) {
+    const QString why = QString::fromStdString(loaded.error_text()).trimmed();
+    shoe_error_->setText(tr("Cannot use %1:\n%2").arg(QFileInfo(path).fileName(), why));
+    if (error) *error = why;
+    return false;
+  }
+  shoe_ = std::make_shared<const ShoeDescription>(std::move(*loaded.value));
+  shoe_error_->clear();
+  preview_.reset();
+  plan_reason_.clear();
+  if (arm_) arm_->setCleaningPlan(nullptr);
+  retranslate();
+  return true;
+}
+
+CleaningSettings CleanPanel::settings() const {
+  CleaningSettings s;
+  s.force_n = force_->value();
+  s.force_limit_n = limit_->value();
+  s.stroke_speed_m_s = speed_->value() / 1000;
+  s.stroke_spacing_m = spacing_->value() / 1000;
+  return s;
+}
+
+void CleanPanel::setSettings(const CleaningSettings& s) {
+  force_->setValue(s.force_n);
+  limit_->setValue(s.force_limit_n);
+  speed_->setValue(1000 * s.stroke_speed_m_s);
+  spacing_->setValue(1000 * s.stroke_spacing_m);
+}
+
+ControllerFacade::ShoeShift CleanPanel::shift() const {
+  ControllerFacade::ShoeShift s;
+  s.m = Eigen::Vector3d(dx_->value(), dy_->value(), dz_->value()) / 1000;
+  s.yaw_rad = deg_to_rad(yaw_->value());
+  return s;
+}
+
+void CleanPanel::setShift(const ControllerFacade::ShoeShift& s) {
+  dx_->setValue(1000 * s.m.x());
+  dy_->setValue(1000 * s.m.y());
+  dz_->setValue(1000 * s.m.z());
+  yaw_->setValue(rad_to_deg(s.yaw_rad));
+}
+
+void CleanPanel::setOutputRoot(const QString& dir) {
+  out_->setText(dir);
+}
+
+bool CleanPanel::requestPreview(QString* error) {
+  QString why;
+  auto plan = facade_->plan_cleaning(*shoe_, settings(), &why);
+  message_->clear();
+  if (!plan) {
+    preview_.reset();
+    plan_reason_ = why;
+    if (arm_) arm_->setCleaningPlan(nullptr);
+    retranslate();
+    if (error) *error = why;
+    return false;
+  }
+  plan_reason_.clear();
+  preview_ = std::make_shared<const CleaningPlan>(std::move(*plan));
+  if (arm_) {
+    arm_->setCleaningPlan(preview_);
+    arm_->setCoverageShown(false);
+  }
+  showPlan(*preview_);
+  return true;
+}
+
+void CleanPanel::showPlan(const CleaningPlan& plan) {
+  plan_->setText(tr("%1 strokes, %2 (estimated), on %3").arg(plan.strokes.size())
+                     .arg(Texts::about_duration(plan.estimated_s), QString::fromStdString(shoe_->name)));
+  QStringList lines;
+  for (std::size_t k = 0; k < plan.strokes.size(); ++k) {
+    const Stroke& st = plan.strokes[k];
+    lines << tr("%1. %2 (%3, %4 s)")
+                 .arg(k + 1)
+                 .arg(QString::fromStdString(st.name), QString::fromLatin1(to_string(st.region)))
+                 .arg(st.duration_s(), 0, 'f', 0);
+  }
+  strokes_list_->setPlainText(lines.join(QLatin1Char('\n')));
+}
+
+bool CleanPanel::requestRun(QString* error) {
+  const QString dir = QDir(out_->text())
+                          .filePath(QStringLiteral("clean-shoe-%1").arg(
+                              QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+  std::optional<ControllerFacade::ShoeShift> shift;
+  if (facade_->simulated()) shift = this->shift();
+  const CleaningSettings s = settings();
+  QPointer<CleanPanel> self(this);
+  auto ask = [self, force = s.force_n](const Question& q) { return self && self->ask(q, force); };
+  if (!facade_->start_cleaning(*shoe_, s, shift, dir, ask, error)) {
+    if (error) message_->setText(*error);
+    return false;
+  }
+  run_force_n_ = s.force_n;
+  last_dir_ = dir;
+  has_result_ = false;
+  message_->clear();
+  summary_->setPlainText(tr("Running…"));
+  strip_->setLines(s.force_n, s.force_limit_n);
+  if (auto plan = facade_->cleaning_plan()) {
+    showPlan(*plan);
+    if (arm_) arm_->setCleaningPlan(plan);
+  }
+  if (arm_) arm_->setCoverageShown(true);
+  refresh();
+  return true;
+}
+
+void CleanPanel::requestAbort() {
+  facade_->abort_cleaning();
+}
+
+// The run's question, worded here (the core's Question is typed), with the arm's first target as
+// a ghost in the 3D view while it is open.
+bool CleanPanel::ask(const Question& q, double force_n) {
+  QString stroke_name;
+  if (const auto plan = facade_->cleaning_plan(); plan && q.pose >= 0 && q.pose < static_cast<int>(plan->strokes.size()))
+    stroke_name = QString::fromStdString(plan->strokes[static_cast<std::size_t>(q.pose)].name);
+  if (arm_) arm_->setTargetPose(q.target);
+  const QString title =
+      q.kind == Question::Kind::ResumeCleaning ? tr("Resume the cleaning?") : tr("Clean the shoe?");
+  const bool yes = Confirmation::ask(this, title, Texts::cleaning_question(q, force_n, stroke_name));
+  if (arm_) arm_->setTargetPose(std::nullopt);
+  return yes;
+}
+
+void CleanPanel::finished() {
+  has_result_ = true;
+  const auto& r = facade_->cleaning_result();
+  if (!r.out_dir.isEmpty()) last_dir_ = r.out_dir;
+  summary_->setPlainText(resultText());
+  refresh();
+}
+
+QString CleanPanel::resultText() const {
+  const auto& r = facade_->cleaning_result();
+  if (r.refused) return tr("Refused: %1").arg(r.reason);
+  auto number = [](double v, int decimals) {
+    return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—");
+  };
+  QStringList lines;
+  if (r.completed)
+    lines << tr("Completed: %1 of %2 strokes brushed.").arg(r.strokes_completed).arg(r.strokes);
+  else if (r.aborted)
+    lines << tr("Aborted in stroke %1 of %2: %3").arg(r.stopped_in + 1).arg(r.strokes).arg(r.reason);
+  else
+    lines << tr("Not completed (stroke %1 of %2): %3").arg(r.stopped_in + 1).arg(r.strokes).arg(r.reason);
+  if (r.resumes > 0) lines << tr("Resumed after a stop: %1×").arg(r.resumes);
+  lines << tr("Normal-force RMS error: %1 N (target ≤ 1 N)").arg(number(r.rms_error_n, 2));
+  lines << tr("Largest contact force: %1 N").arg(number(r.max_force_n, 1));
+  lines << tr("Upper brushed: %1 % (target ≥ 95 %)").arg(number(100 * r.coverage, 1));
+  lines << tr("Duration: %1 s (estimated %2 s)").arg(number(r.duration_s, 1), number(r.estimated_s, 0));
+  lines << (r.truth ? tr("Forces from the physics (the simulated contact force).")
+                    : tr("Forces from the controller's estimate (its wrench along the planned normal)."));
+  if (!r.out_dir.isEmpty()) lines << tr("Files in %1: %2").arg(r.out_dir, r.files.join(QStringLiteral(", ")));
+  if (!r.figure_error.isEmpty()) lines << tr("Figures: %1").arg(r.figure_error);
+  return lines.join(QLatin1Char('\n'));
+}
+
+QString CleanPanel::planText() const {
+  return plan_->text();
+}
+QString CleanPanel::message() const {
+  return message_->text();
+}
+QString CleanPanel::summary() const {
+  return summary_->toPlainText();
+}
+QString CleanPanel::strokeText() const {
+  return stroke_->text();
+}
+int CleanPanel::strokePermille() const {
+  return stroke_bar_->value();
+}
+int CleanPanel::overallPermille() const {
+  return overall_bar_->value();
+}
+QString CleanPanel::forceText() const {
+  return force_now_->text();
+}
+QString CleanPanel::coverageText() const {
+  return coverage_->text();
+}
+
+void CleanPanel::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+void CleanPanel::retranslate() {
+  shoe_box_->setTitle(tr("Shoe"));
+  shoe_label_->setText(tr("Shoe"));
+  const bool builtin = shoe_ && shoe_->source == "built-in";
+  if (shoe_)
+    shoe_name_->setText(builtin ? tr("built-in (%1)").arg(QString::fromStdString(shoe_->name))
+                                : tr("%1 (%2)").arg(QString::fromStdString(shoe_->name),
+                                                    QFileInfo(QString::fromStdString(shoe_->source)).fileName()));
+  builtin_->setText(tr("Built-in"));
+  open_->setText(tr("Open…"));
+  settings_box_->setTitle(tr("Brushing"));
+  force_label_->setText(tr("Force [N]"));
+  limit_label_->setText(tr("Force limit [N]"));
+  speed_label_->setText(tr("Stroke speed [mm/s]"));
+  spacing_label_->setText(tr("Stroke spacing [mm]"));
+  shift_box_->setTitle(tr("Shoe shift (simulated cell)"));
+  dx_label_->setText(tr("dx [mm]"));
+  dy_label_->setText(tr("dy [mm]"));
+  dz_label_->setText(tr("dz [mm]"));
+  yaw_label_->setText(tr("yaw [°]"));
+  shift_note_->setText(facade_->simulated()
+                           ? tr("Where the shoe really stands against where the plan expects it: the plan does not "
+                                "know the shift, the force finds the surface.")
+                           : tr("Only with the embedded simulated cell: on the robot the shoe is where it stands."));
+  run_box_->setTitle(tr("Clean the shoe"));
+  out_label_->setText(tr("Output folder"));
+  preview_button_->setText(tr("Preview"));
+  preview_button_->setToolTip(tr("Plan the strokes and show them in the 3D view; nothing moves"));
+  run_->setText(tr("Run…"));
+  abort_->setText(tr("Abort"));
+  overall_label_->setText(tr("Overall"));
+  if (!plan_reason_.isEmpty())
+    plan_->setText(tr("The plan cannot be made: %1").arg(plan_reason_));
+  else if (preview_ && !facade_->cleaning_busy())
+    showPlan(*preview_);
+  else if (!preview_ && !facade_->cleaning_plan())
+    plan_->setText(tr("Preview plans the strokes (nothing moves)."));
+  if (has_result_) summary_->setPlainText(resultText());
+  refresh();
+}
+
+void CleanPanel::refresh() {
+  const bool busy = facade_->cleaning_busy();
+  const bool stopped = facade_->stopped();
+  const bool other = facade_->experiment_busy() || facade_->calibration_busy();
+  for (QWidget* w : std::initializer_list<QWidget*>{shoe_box_, settings_box_, out_})
+    w->setEnabled(!busy);
+  shift_box_->setEnabled(!busy && facade_->simulated());
+  for (QWidget* w : std::initializer_list<QWidget*>{dx_, dy_, dz_, yaw_}) w->setEnabled(facade_->simulated());
+  preview_button_->setEnabled(!busy);
+  run_->setEnabled(!busy && !stopped && !other);
+  run_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : QString());
+  abort_->setEnabled(busy);
+  const auto& p = facade_->cleaning_progress();
+  const bool shown = busy || has_result_;
+  if (!shown) {
+    stroke_->setText(QString());
+    stroke_bar_->setValue(0);
+    overall_bar_->setValue(0);
+    force_now_->setText(QString());
+    coverage_->setText(QString());
+    return;
+  }
+  const auto plan = facade_->cleaning_plan();
+  if (busy && p.stroke < 0) {
+    stroke_->setText(p.phase.isEmpty() ? tr("Waiting for confirmation") : p.phase);
+  } else if (p.stroke >= 0) {
+    const QString name = plan && p.stroke < static_cast<int>(plan->strokes.size())
+                             ? QString::fromStdString(plan->strokes[static_cast<std::size_t>(p.stroke)].name)
+                             : QString();
+    QString text = tr("Stroke %1 of %2: %3").arg(p.stroke + 1).arg(p.strokes).arg(name);
+    if (busy && stopped) text += QStringLiteral("\n") + tr("Stopped: acknowledge to be asked whether to resume from it");
+    stroke_->setText(text);
+  }
+  stroke_bar_->setValue(static_cast<int>(std::lround(std::clamp(p.stroke_fraction, 0.0, 1.0) * kSteps)));
+  stroke_bar_->setFormat(tr("%1 %").arg(100 * p.stroke_fraction, 0, 'f', 0));
+  overall_bar_->setValue(static_cast<int>(std::lround(std::clamp(p.overall, 0.0, 1.0) * kSteps)));
+  overall_bar_->setFormat(tr("%1 %").arg(100 * p.overall, 0, 'f', 1));
+  if (std::isfinite(p.normal_force_n))
+    force_now_->setText(tr("Normal force: %1 N (reference %2 N; %3)")
+                            .arg(p.normal_force_n, 0, 'f', 1)
+                            .arg(run_force_n_, 0, 'f', 0)
+                            .arg(p.force_truth ? tr("the simulated contact force") : tr("the controller's estimate")));
+  const int cells = static_cast<int>(facade_->coverage_cells().size());
+  double area = 0, brushed = 0;
+  const auto& c = facade_->coverage_cells();
+  const auto& b = facade_->coverage_brushed();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    area += c[i].area_m2;
+    if (i < b.size() && b[i]) brushed += c[i].area_m2;
+  }
+  coverage_->setText(tr("Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)")
+                         .arg(area > 0 ? 100 * brushed / area : 0.0, 0, 'f', 1)
+                         .arg(facade_->coverage_brushed_count())
+                         .arg(cells));
+  strip_->update();
+}
+
+}  // namespace capek::console
