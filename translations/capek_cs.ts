@@ -753,286 +753,311 @@
         <translation>N, posledních %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="249" />
+        <location filename="../widgets/clean_panel.cpp" line="261" />
         <source>Open a shoe file</source>
         <translation>Otevřít soubor boty</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="250" />
+        <location filename="../widgets/clean_panel.cpp" line="262" />
         <source>Shoe files (*.yaml *.yml);;All files (*)</source>
         <translation>Soubory bot (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="285" />
+        <location filename="../widgets/clean_panel.cpp" line="299" />
         <source>Cannot use %1:
 %2</source>
         <translation>%1 nelze použít:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="355" />
+        <location filename="../widgets/clean_panel.cpp" line="383" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>Počet tahů %1, %2 (odhad), bota %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="360" />
+        <location filename="../widgets/clean_panel.cpp" line="387" />
+        <source>The shoe is set down where it is shown in blue when the run starts.</source>
+        <translation>Po spuštění se bota postaví tam, kde je zobrazena modře.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="392" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="385" />
+        <location filename="../widgets/clean_panel.cpp" line="417" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <location filename="../widgets/clean_panel.cpp" line="440" />
         <source>Resume the cleaning?</source>
         <translation>Pokračovat v čištění?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <location filename="../widgets/clean_panel.cpp" line="440" />
         <source>Clean the shoe?</source>
         <translation>Vyčistit botu?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="424" />
+        <location filename="../widgets/clean_panel.cpp" line="456" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="430" />
+        <location filename="../widgets/clean_panel.cpp" line="462" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Dokončeno: vykartáčováno %1 z %2 tahů.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="432" />
+        <location filename="../widgets/clean_panel.cpp" line="464" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Přerušeno v tahu %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="434" />
+        <location filename="../widgets/clean_panel.cpp" line="466" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Nedokončeno (tah %1 z %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="435" />
+        <location filename="../widgets/clean_panel.cpp" line="467" />
         <source>Resumed after a stop: %1×</source>
         <translation>Pokračování po zastavení: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="436" />
+        <location filename="../widgets/clean_panel.cpp" line="468" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>RMS chyba normálové síly: %1 N (cíl ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="437" />
+        <location filename="../widgets/clean_panel.cpp" line="469" />
         <source>Largest contact force: %1 N</source>
         <translation>Největší kontaktní síla: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="438" />
+        <location filename="../widgets/clean_panel.cpp" line="470" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Vykartáčovaný svršek: %1 % (cíl ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="439" />
+        <location filename="../widgets/clean_panel.cpp" line="471" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Doba: %1 s (odhad %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <location filename="../widgets/clean_panel.cpp" line="472" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Síly z fyziky (simulovaná kontaktní síla).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="441" />
+        <location filename="../widgets/clean_panel.cpp" line="473" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Síly z odhadu regulátoru (jeho síla podél plánované normály).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="442" />
+        <location filename="../widgets/clean_panel.cpp" line="474" />
         <source>Files in %1: %2</source>
         <translation>Soubory v %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="443" />
+        <location filename="../widgets/clean_panel.cpp" line="475" />
         <source>Figures: %1</source>
         <translation>Obrázky: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="478" />
-        <location filename="../widgets/clean_panel.cpp" line="479" />
+        <location filename="../widgets/clean_panel.cpp" line="510" />
+        <location filename="../widgets/clean_panel.cpp" line="511" />
         <source>Shoe</source>
         <translation>Bota</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="482" />
+        <location filename="../widgets/clean_panel.cpp" line="514" />
         <source>built-in (%1)</source>
         <translation>vestavěná (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="483" />
+        <location filename="../widgets/clean_panel.cpp" line="515" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="485" />
+        <location filename="../widgets/clean_panel.cpp" line="517" />
         <source>Built-in</source>
         <translation>Vestavěná</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <location filename="../widgets/clean_panel.cpp" line="518" />
         <source>Open…</source>
         <translation>Otevřít…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="487" />
+        <location filename="../widgets/clean_panel.cpp" line="519" />
         <source>Brushing</source>
         <translation>Kartáčování</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="488" />
+        <location filename="../widgets/clean_panel.cpp" line="520" />
         <source>Force [N]</source>
         <translation>Síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="489" />
-        <source>Force limit [N]</source>
-        <translation>Limit síly [N]</translation>
+        <location filename="../widgets/clean_panel.cpp" line="521" />
+        <source>Limit [N]</source>
+        <translation>Limit [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="490" />
-        <source>Stroke speed [mm/s]</source>
-        <translation>Rychlost tahu [mm/s]</translation>
+        <location filename="../widgets/clean_panel.cpp" line="522" />
+        <source>Speed [mm/s]</source>
+        <translation>Rychlost [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="491" />
-        <source>Stroke spacing [mm]</source>
-        <translation>Rozteč tahů [mm]</translation>
+        <location filename="../widgets/clean_panel.cpp" line="523" />
+        <source>Spacing [mm]</source>
+        <translation>Rozteč [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <location filename="../widgets/clean_panel.cpp" line="524" />
+        <source>The normal force the brush presses with, 1–30 N</source>
+        <translation>Normálová síla, kterou kartáč tlačí, 1–30 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="525" />
+        <source>Above this force the arm stops (latched)</source>
+        <translation>Nad touto silou se rameno zastaví (s blokováním)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="526" />
+        <source>The roller's speed along a stroke</source>
+        <translation>Rychlost válce podél tahu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="527" />
+        <source>The distance between neighbouring strokes</source>
+        <translation>Vzdálenost sousedních tahů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="528" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Posun boty (simulovaná buňka)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="493" />
+        <location filename="../widgets/clean_panel.cpp" line="529" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="494" />
+        <location filename="../widgets/clean_panel.cpp" line="530" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="495" />
+        <location filename="../widgets/clean_panel.cpp" line="531" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="496" />
+        <location filename="../widgets/clean_panel.cpp" line="532" />
         <source>yaw [°]</source>
         <translation>natočení [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="498" />
+        <location filename="../widgets/clean_panel.cpp" line="534" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
         <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná, povrch najde síla.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="500" />
+        <location filename="../widgets/clean_panel.cpp" line="536" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="501" />
+        <location filename="../widgets/clean_panel.cpp" line="537" />
         <source>Clean the shoe</source>
         <translation>Vyčistit botu</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="502" />
+        <location filename="../widgets/clean_panel.cpp" line="538" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="503" />
+        <location filename="../widgets/clean_panel.cpp" line="539" />
         <source>Preview</source>
         <translation>Náhled</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="504" />
+        <location filename="../widgets/clean_panel.cpp" line="540" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Naplánuje tahy a ukáže je ve 3D pohledu; nic se nepohne</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="505" />
+        <location filename="../widgets/clean_panel.cpp" line="541" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="506" />
+        <location filename="../widgets/clean_panel.cpp" line="542" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="507" />
+        <location filename="../widgets/clean_panel.cpp" line="543" />
         <source>Overall</source>
         <translation>Celkem</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="509" />
+        <location filename="../widgets/clean_panel.cpp" line="545" />
         <source>The plan cannot be made: %1</source>
         <translation>Plán nelze sestavit: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="513" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Náhled naplánuje tahy (nic se nepohne).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <location filename="../widgets/clean_panel.cpp" line="564" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <location filename="../widgets/clean_panel.cpp" line="578" />
         <source>Waiting for confirmation</source>
         <translation>Čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="547" />
+        <location filename="../widgets/clean_panel.cpp" line="583" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Tah %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="584" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="552" />
-        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <location filename="../widgets/clean_panel.cpp" line="588" />
+        <location filename="../widgets/clean_panel.cpp" line="590" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <location filename="../widgets/clean_panel.cpp" line="592" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normálová síla: %1 N (požadovaná %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="595" />
         <source>the simulated contact force</source>
         <translation>simulovaná kontaktní síla</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="595" />
         <source>the controller's estimate</source>
         <translation>odhad regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="568" />
+        <location filename="../widgets/clean_panel.cpp" line="604" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
     </message>
@@ -1245,28 +1270,28 @@
         <translation>Otevřít výstupní složku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="227" />
+        <location filename="../widgets/experiments_panel.cpp" line="228" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="230" />
+        <location filename="../widgets/experiments_panel.cpp" line="231" />
         <source>waiting for confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="230" />
+        <location filename="../widgets/experiments_panel.cpp" line="231" />
         <source>Phase: %1</source>
         <translation>Fáze: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="232" />
+        <location filename="../widgets/experiments_panel.cpp" line="233" />
         <source>Fix the marked parameter first</source>
         <translation>Nejprve opravte označený parametr</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
-        <location filename="../widgets/experiments_panel.cpp" line="236" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
+        <location filename="../widgets/experiments_panel.cpp" line="237" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
@@ -1849,51 +1874,61 @@
     </message>
     <message>
         <location filename="../widgets/stop_banner.cpp" line="86" />
+        <source>RUNNING — shoe cleaning in progress</source>
+        <translation>BĚŽÍ — probíhá čištění boty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
+        <translation>Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="89" />
         <source>RUNNING — experiment in progress</source>
         <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <location filename="../widgets/stop_banner.cpp" line="90" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="89" />
+        <location filename="../widgets/stop_banner.cpp" line="92" />
         <source>RUNNING — motion allowed</source>
         <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="90" />
+        <location filename="../widgets/stop_banner.cpp" line="93" />
         <source>No stop latched</source>
         <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="93" />
+        <location filename="../widgets/stop_banner.cpp" line="96" />
         <source>smartPAD e-stop pressed</source>
         <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="94" />
+        <location filename="../widgets/stop_banner.cpp" line="97" />
         <source>external e-stop open</source>
         <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="95" />
+        <location filename="../widgets/stop_banner.cpp" line="98" />
         <source>partner circuit open</source>
         <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="96" />
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>cabinet: %1</source>
         <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="100" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <location filename="../widgets/stop_banner.cpp" line="101" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>

@@ -753,286 +753,311 @@
         <translation>N, last %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="249" />
+        <location filename="../widgets/clean_panel.cpp" line="261" />
         <source>Open a shoe file</source>
         <translation>Open a shoe file</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="250" />
+        <location filename="../widgets/clean_panel.cpp" line="262" />
         <source>Shoe files (*.yaml *.yml);;All files (*)</source>
         <translation>Shoe files (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="285" />
+        <location filename="../widgets/clean_panel.cpp" line="299" />
         <source>Cannot use %1:
 %2</source>
         <translation>Cannot use %1:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="355" />
+        <location filename="../widgets/clean_panel.cpp" line="383" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>%1 strokes, %2 (estimated), on %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="360" />
+        <location filename="../widgets/clean_panel.cpp" line="387" />
+        <source>The shoe is set down where it is shown in blue when the run starts.</source>
+        <translation>The shoe is set down where it is shown in blue when the run starts.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="392" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="385" />
+        <location filename="../widgets/clean_panel.cpp" line="417" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <location filename="../widgets/clean_panel.cpp" line="440" />
         <source>Resume the cleaning?</source>
         <translation>Resume the cleaning?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="408" />
+        <location filename="../widgets/clean_panel.cpp" line="440" />
         <source>Clean the shoe?</source>
         <translation>Clean the shoe?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="424" />
+        <location filename="../widgets/clean_panel.cpp" line="456" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="430" />
+        <location filename="../widgets/clean_panel.cpp" line="462" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Completed: %1 of %2 strokes brushed.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="432" />
+        <location filename="../widgets/clean_panel.cpp" line="464" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Aborted in stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="434" />
+        <location filename="../widgets/clean_panel.cpp" line="466" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Not completed (stroke %1 of %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="435" />
+        <location filename="../widgets/clean_panel.cpp" line="467" />
         <source>Resumed after a stop: %1×</source>
         <translation>Resumed after a stop: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="436" />
+        <location filename="../widgets/clean_panel.cpp" line="468" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>Normal-force RMS error: %1 N (target ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="437" />
+        <location filename="../widgets/clean_panel.cpp" line="469" />
         <source>Largest contact force: %1 N</source>
         <translation>Largest contact force: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="438" />
+        <location filename="../widgets/clean_panel.cpp" line="470" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Upper brushed: %1 % (target ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="439" />
+        <location filename="../widgets/clean_panel.cpp" line="471" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Duration: %1 s (estimated %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <location filename="../widgets/clean_panel.cpp" line="472" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Forces from the physics (the simulated contact force).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="441" />
+        <location filename="../widgets/clean_panel.cpp" line="473" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Forces from the controller's estimate (its wrench along the planned normal).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="442" />
+        <location filename="../widgets/clean_panel.cpp" line="474" />
         <source>Files in %1: %2</source>
         <translation>Files in %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="443" />
+        <location filename="../widgets/clean_panel.cpp" line="475" />
         <source>Figures: %1</source>
         <translation>Figures: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="478" />
-        <location filename="../widgets/clean_panel.cpp" line="479" />
+        <location filename="../widgets/clean_panel.cpp" line="510" />
+        <location filename="../widgets/clean_panel.cpp" line="511" />
         <source>Shoe</source>
         <translation>Shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="482" />
+        <location filename="../widgets/clean_panel.cpp" line="514" />
         <source>built-in (%1)</source>
         <translation>built-in (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="483" />
+        <location filename="../widgets/clean_panel.cpp" line="515" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="485" />
+        <location filename="../widgets/clean_panel.cpp" line="517" />
         <source>Built-in</source>
         <translation>Built-in</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <location filename="../widgets/clean_panel.cpp" line="518" />
         <source>Open…</source>
         <translation>Open…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="487" />
+        <location filename="../widgets/clean_panel.cpp" line="519" />
         <source>Brushing</source>
         <translation>Brushing</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="488" />
+        <location filename="../widgets/clean_panel.cpp" line="520" />
         <source>Force [N]</source>
         <translation>Force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="489" />
-        <source>Force limit [N]</source>
-        <translation>Force limit [N]</translation>
+        <location filename="../widgets/clean_panel.cpp" line="521" />
+        <source>Limit [N]</source>
+        <translation>Limit [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="490" />
-        <source>Stroke speed [mm/s]</source>
-        <translation>Stroke speed [mm/s]</translation>
+        <location filename="../widgets/clean_panel.cpp" line="522" />
+        <source>Speed [mm/s]</source>
+        <translation>Speed [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="491" />
-        <source>Stroke spacing [mm]</source>
-        <translation>Stroke spacing [mm]</translation>
+        <location filename="../widgets/clean_panel.cpp" line="523" />
+        <source>Spacing [mm]</source>
+        <translation>Spacing [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <location filename="../widgets/clean_panel.cpp" line="524" />
+        <source>The normal force the brush presses with, 1–30 N</source>
+        <translation>The normal force the brush presses with, 1–30 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="525" />
+        <source>Above this force the arm stops (latched)</source>
+        <translation>Above this force the arm stops (latched)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="526" />
+        <source>The roller's speed along a stroke</source>
+        <translation>The roller's speed along a stroke</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="527" />
+        <source>The distance between neighbouring strokes</source>
+        <translation>The distance between neighbouring strokes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="528" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Shoe shift (simulated cell)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="493" />
+        <location filename="../widgets/clean_panel.cpp" line="529" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="494" />
+        <location filename="../widgets/clean_panel.cpp" line="530" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="495" />
+        <location filename="../widgets/clean_panel.cpp" line="531" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="496" />
+        <location filename="../widgets/clean_panel.cpp" line="532" />
         <source>yaw [°]</source>
         <translation>yaw [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="498" />
+        <location filename="../widgets/clean_panel.cpp" line="534" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
         <translation>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="500" />
+        <location filename="../widgets/clean_panel.cpp" line="536" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Only with the embedded simulated cell: on the robot the shoe is where it stands.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="501" />
+        <location filename="../widgets/clean_panel.cpp" line="537" />
         <source>Clean the shoe</source>
         <translation>Clean the shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="502" />
+        <location filename="../widgets/clean_panel.cpp" line="538" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="503" />
+        <location filename="../widgets/clean_panel.cpp" line="539" />
         <source>Preview</source>
         <translation>Preview</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="504" />
+        <location filename="../widgets/clean_panel.cpp" line="540" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Plan the strokes and show them in the 3D view; nothing moves</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="505" />
+        <location filename="../widgets/clean_panel.cpp" line="541" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="506" />
+        <location filename="../widgets/clean_panel.cpp" line="542" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="507" />
+        <location filename="../widgets/clean_panel.cpp" line="543" />
         <source>Overall</source>
         <translation>Overall</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="509" />
+        <location filename="../widgets/clean_panel.cpp" line="545" />
         <source>The plan cannot be made: %1</source>
         <translation>The plan cannot be made: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="513" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Preview plans the strokes (nothing moves).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <location filename="../widgets/clean_panel.cpp" line="564" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <location filename="../widgets/clean_panel.cpp" line="578" />
         <source>Waiting for confirmation</source>
         <translation>Waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="547" />
+        <location filename="../widgets/clean_panel.cpp" line="583" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="584" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Stopped: acknowledge to be asked whether to resume from it</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="552" />
-        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <location filename="../widgets/clean_panel.cpp" line="588" />
+        <location filename="../widgets/clean_panel.cpp" line="590" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <location filename="../widgets/clean_panel.cpp" line="592" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normal force: %1 N (reference %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="595" />
         <source>the simulated contact force</source>
         <translation>the simulated contact force</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="595" />
         <source>the controller's estimate</source>
         <translation>the controller's estimate</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="568" />
+        <location filename="../widgets/clean_panel.cpp" line="604" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
     </message>
@@ -1245,28 +1270,28 @@
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="227" />
+        <location filename="../widgets/experiments_panel.cpp" line="228" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="230" />
+        <location filename="../widgets/experiments_panel.cpp" line="231" />
         <source>waiting for confirmation</source>
         <translation>waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="230" />
+        <location filename="../widgets/experiments_panel.cpp" line="231" />
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="232" />
+        <location filename="../widgets/experiments_panel.cpp" line="233" />
         <source>Fix the marked parameter first</source>
         <translation>Fix the marked parameter first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
-        <location filename="../widgets/experiments_panel.cpp" line="236" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
+        <location filename="../widgets/experiments_panel.cpp" line="237" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
@@ -1849,51 +1874,61 @@
     </message>
     <message>
         <location filename="../widgets/stop_banner.cpp" line="86" />
+        <source>RUNNING — shoe cleaning in progress</source>
+        <translation>RUNNING — shoe cleaning in progress</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
+        <translation>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="89" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <location filename="../widgets/stop_banner.cpp" line="90" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="89" />
+        <location filename="../widgets/stop_banner.cpp" line="92" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="90" />
+        <location filename="../widgets/stop_banner.cpp" line="93" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="93" />
+        <location filename="../widgets/stop_banner.cpp" line="96" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="94" />
+        <location filename="../widgets/stop_banner.cpp" line="97" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="95" />
+        <location filename="../widgets/stop_banner.cpp" line="98" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="96" />
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="100" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <location filename="../widgets/stop_banner.cpp" line="101" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>

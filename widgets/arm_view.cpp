@@ -271,6 +271,7 @@ void ArmView::paint_gl(int w, int h) {
     glDepthMask(GL_FALSE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
     drawArm(commanded_, 0.25f);
+    if (incomingShoeShown()) drawShoe(*incoming_, 0.35f);
     if (!target_points_.empty()) {
       drawArm(target_points_, 0.45f, true);
       drawTool(target_flange_, 0.45f, true);
@@ -300,15 +301,16 @@ void ArmView::drawScene() {
   // The robot's pedestal.
   color(0.35f, 0.35f, 0.38f, 1);
   cylinder(Eigen::Vector3d(0, 0, -0.001), Eigen::Vector3d(0, 0, 0.02), 0.12, 0.12, 24);
-  if (cell_.shoe_present) drawShoe();
+  if (cell_.shoe_present) drawShoe(cell_);
 }
 
 // The stand from the floor to the sole, then the shoe's parts in its own frame, where the shoe
 // really stands (the cell's shift included): what the physics collides with.
-void ArmView::drawShoe() {
-  const Pose pose = cell_.actual_shoe_pose();
+void ArmView::drawShoe(const CellSettings& cell, float alpha) {
+  const bool ghost = alpha < 1;
+  const Pose pose = cell.actual_shoe_pose();
   const Eigen::Vector3d p = pose.translation();
-  color(0.55f, 0.55f, 0.58f, 1);
+  color(0.55f, 0.55f, 0.58f, alpha);
   glPushMatrix();
   glTranslated(p.x(), p.y(), 0);
   glRotated(std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)) * 180 / M_PI, 0, 0, 1);  // turned with the shoe
@@ -316,8 +318,10 @@ void ArmView::drawShoe() {
   glPopMatrix();
   glPushMatrix();
   multiply(pose);
-  for (const ShoePrimitive& part : cell_.shoe_parts) {
-    if (part.region == ShoeRegion::Sole)
+  for (const ShoePrimitive& part : cell.shoe_parts) {
+    if (ghost)
+      color(0.2f, 0.45f, 1.0f, alpha);  // as the target ghost: blue
+    else if (part.region == ShoeRegion::Sole)
       color(0.25f, 0.16f, 0.1f, 1);
     else
       color(0.45f, 0.28f, 0.15f, 1);
@@ -327,7 +331,7 @@ void ArmView::drawShoe() {
       ellipsoid(part.centre_m, part.half_size_m);
     }
   }
-  if (cell_.shoe_parts.empty() && mesh_) {
+  if (cell.shoe_parts.empty() && mesh_ && !ghost) {
     color(0.45f, 0.28f, 0.15f, 1);
     glBegin(GL_TRIANGLES);
     for (std::size_t t = 0; t < mesh_->triangles.size(); ++t) {
@@ -389,17 +393,31 @@ void ArmView::drawCleaning() {
     for (std::size_t k = 0; k < plan_->strokes.size(); ++k) {
       const Stroke& st = plan_->strokes[k];
       const bool now = static_cast<int>(k) == running;
-      glLineWidth(now ? 4 : 2);
-      if (now)
-        glColor3f(1.0f, 0.8f, 0.0f);
-      else
-        glColor3f(0.1f, 0.35f, 0.95f);
-      glBegin(GL_LINE_STRIP);
-      for (std::size_t i = 0; i < st.contacts.size(); ++i) {
-        const Eigen::Vector3d x = st.contacts[i] + 0.003 * st.normals[i];  // just off the surface
-        glVertex3d(x.x(), x.y(), x.z());
+      // Twice: faint through whatever hides it (the far side, another shoe), then solid where seen.
+      for (const bool hidden : {true, false}) {
+        if (hidden) {
+          glDisable(GL_DEPTH_TEST);
+          glEnable(GL_BLEND);
+          glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+        }
+        glLineWidth(now ? 4 : 2.5f);
+        const float a = hidden ? 0.3f : 1.0f;
+        if (now)
+          glColor4f(1.0f, 0.8f, 0.0f, a);
+        else
+          glColor4f(0.1f, 0.35f, 0.95f, a);
+        glBegin(GL_LINE_STRIP);
+        for (std::size_t i = 0; i < st.contacts.size(); ++i) {
+          const Eigen::Vector3d x = st.contacts[i] + 0.003 * st.normals[i];  // just off the surface
+          glVertex3d(x.x(), x.y(), x.z());
+        }
+        glEnd();
+        if (hidden) {
+          glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+          glDisable(GL_BLEND);
+          glEnable(GL_DEPTH_TEST);
+        }
       }
-      glEnd();
       if (k < approach_points_.size()) {
         glPointSize(7);
         glBegin(GL_POINTS);
@@ -416,13 +434,34 @@ void ArmView::drawCleaning() {
         }
       }
       QPointF at;
-      if (!st.contacts.empty() && to_widget(st.contacts.front() + 0.01 * st.normals.front(), &at))
+      // The number a third of the way along: the strokes that start side by side part there.
+      const std::size_t mark = st.contacts.size() / 3;
+      if (!st.contacts.empty() && to_widget(st.contacts[mark] + 0.01 * st.normals[mark], &at))
         labels_.emplace_back(at, QString::number(k + 1));
     }
     glLineWidth(1);
     glPointSize(1);
   }
   glEnable(GL_LIGHTING);
+}
+
+void ArmView::setIncomingShoe(const std::optional<CellSettings>& cell) {
+  incoming_ = cell;
+  render();
+}
+
+bool ArmView::incomingShoeShown() const {
+  if (!incoming_ || !incoming_->shoe_present) return false;
+  const CellSettings& a = *incoming_;
+  const CellSettings& b = cell_;
+  if (!b.shoe_present || !a.actual_shoe_pose().isApprox(b.actual_shoe_pose(), 1e-9) ||
+      a.shoe_parts.size() != b.shoe_parts.size())
+    return true;
+  for (std::size_t i = 0; i < a.shoe_parts.size(); ++i)
+    if (a.shoe_parts[i].type != b.shoe_parts[i].type || !a.shoe_parts[i].centre_m.isApprox(b.shoe_parts[i].centre_m) ||
+        !a.shoe_parts[i].half_size_m.isApprox(b.shoe_parts[i].half_size_m))
+      return true;
+  return false;
 }
 
 void ArmView::setCell(const CellSettings& cell, std::shared_ptr<const TriangleMesh> mesh) {
@@ -432,6 +471,14 @@ void ArmView::setCell(const CellSettings& cell, std::shared_ptr<const TriangleMe
 }
 
 void ArmView::setCleaningPlan(std::shared_ptr<const CleaningPlan> plan) {
+  // A plan newly shown: the view turns to the shoe, near enough to read the strokes (once; the
+  // operator's own orbit and zoom stay afterwards).
+  if (plan && plan != plan_ && !focused_on_shoe_) {
+    target_ = plan->shoe_pose.translation() + Eigen::Vector3d(0, 0, 0.06);
+    distance_m_ = std::min(distance_m_, 1.05);
+    pitch_deg_ = std::max(pitch_deg_, 35.0);
+    focused_on_shoe_ = true;
+  }
   plan_ = std::move(plan);
   approach_points_.clear();
   labels_.clear();

@@ -48,6 +48,10 @@ class ArmView : public QWidget {
   // cell has no shoe parts. The facade's cellChanged() sets it.
   void setCell(const CellSettings& cell, std::shared_ptr<const TriangleMesh> mesh = nullptr);
   const CellSettings& cell() const { return cell_; }
+  // The shoe as the cell will have it once a cleaning starts (another shoe file, another shift),
+  // drawn translucent where it will stand while it differs from the cell's; nullopt: none.
+  void setIncomingShoe(const std::optional<CellSettings>& cell);
+  bool incomingShoeShown() const;
   // A cleaning plan to draw (null: none).
   void setCleaningPlan(std::shared_ptr<const CleaningPlan> plan);
   int cleaningStrokesShown() const { return plan_ ? static_cast<int>(plan_->strokes.size()) : 0; }
@@ -74,7 +78,7 @@ class ArmView : public QWidget {
   void drawArm(const std::vector<Eigen::Vector3d>& points, float alpha, bool target = false);
   void drawTool(const Pose& flange, float alpha, bool target = false);
   void drawScene();
-  void drawShoe();
+  void drawShoe(const CellSettings& cell, float alpha = 1.0f);
   void drawCleaning();  // the plan and the coverage, after the scene
 
   ControllerFacade* facade_;
@@ -94,8 +98,9 @@ class ArmView : public QWidget {
   double last_t_ = -1;
   std::shared_ptr<const TriangleMesh> mesh_;
   std::shared_ptr<const CleaningPlan> plan_;
+  std::optional<CellSettings> incoming_;
   std::vector<Eigen::Vector3d> approach_points_;  // per stroke, the brush's centre where it starts
-  bool coverage_shown_ = false;
+  bool coverage_shown_ = false, focused_on_shoe_ = false;
   int cells_drawn_ = 0, brushed_drawn_ = 0;
   std::vector<std::pair<QPointF, QString>> labels_;
 };

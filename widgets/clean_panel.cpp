@@ -65,7 +65,7 @@ class ForceStrip : public QWidget {
     p.setFont(small);
     p.drawText(QRectF(0, r.top() - 2, 28, 14), Qt::AlignRight, QString::number(top, 'f', 0));
     p.drawText(QRectF(0, r.bottom() - 12, 28, 14), Qt::AlignRight, QStringLiteral("0"));
-    p.drawText(QRectF(r.left(), r.bottom() + 1, r.width(), 13), Qt::AlignRight,
+    p.drawText(QRectF(r.left(), r.bottom() + 1, r.width(), 13), Qt::AlignLeft,
                QCoreApplication::translate("capek::console::CleanPanel", "N, last %1 s").arg(static_cast<int>(kWindowS)));
     p.setPen(QPen(QColor(0, 130, 60), 1, Qt::DashLine));
     p.drawLine(QPointF(r.left(), y(reference_n_)), QPointF(r.right(), y(reference_n_)));
@@ -101,6 +101,7 @@ QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, do
   s->setRange(lo, hi);
   s->setSingleStep(step);
   s->setDecimals(decimals);
+  s->setMaximumWidth(90);
   return s;
 }
 }  // namespace
@@ -125,16 +126,19 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   shoe_error_->setWordWrap(true);
   shoe_error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   shoe_error_->setStyleSheet(QStringLiteral("color:#b00000"));
+  auto* shoe_buttons = new QHBoxLayout;
+  shoe_buttons->addStretch(1);
+  shoe_buttons->addWidget(builtin_);
+  shoe_buttons->addWidget(open_);
   sl->addWidget(shoe_label_, 0, 0);
   sl->addWidget(shoe_name_, 0, 1);
-  sl->addWidget(builtin_, 0, 2);
-  sl->addWidget(open_, 0, 3);
-  sl->addWidget(shoe_error_, 1, 0, 1, 4);
+  sl->addLayout(shoe_buttons, 0, 2);
+  sl->addWidget(shoe_error_, 1, 0, 1, 3);
   sl->setColumnStretch(1, 1);
   layout->addWidget(shoe_box_);
 
   settings_box_ = new QGroupBox(this);
-  auto* form = new QFormLayout(settings_box_);
+  auto* form = new QGridLayout(settings_box_);
   force_ = spin(settings_box_, "cleanForce", 1, 30, 1, 1);
   limit_ = spin(settings_box_, "cleanForceLimit", 5, 150, 5, 0);
   speed_ = spin(settings_box_, "cleanSpeed", 5, 200, 5, 0);
@@ -143,10 +147,16 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   limit_label_ = new QLabel(settings_box_);
   speed_label_ = new QLabel(settings_box_);
   spacing_label_ = new QLabel(settings_box_);
-  form->addRow(force_label_, force_);
-  form->addRow(limit_label_, limit_);
-  form->addRow(speed_label_, speed_);
-  form->addRow(spacing_label_, spacing_);
+  form->addWidget(force_label_, 0, 0);
+  form->addWidget(force_, 0, 1);
+  form->addWidget(limit_label_, 0, 2);
+  form->addWidget(limit_, 0, 3);
+  form->addWidget(speed_label_, 1, 0);
+  form->addWidget(speed_, 1, 1);
+  form->addWidget(spacing_label_, 1, 2);
+  form->addWidget(spacing_, 1, 3);
+  form->setColumnStretch(1, 1);
+  form->setColumnStretch(3, 1);
   layout->addWidget(settings_box_);
 
   shift_box_ = new QGroupBox(this);
@@ -159,14 +169,15 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   dy_label_ = new QLabel(shift_box_);
   dz_label_ = new QLabel(shift_box_);
   yaw_label_ = new QLabel(shift_box_);
-  shl->addWidget(dx_label_, 0, 0);
-  shl->addWidget(dx_, 0, 1);
-  shl->addWidget(dy_label_, 0, 2);
-  shl->addWidget(dy_, 0, 3);
-  shl->addWidget(dz_label_, 1, 0);
-  shl->addWidget(dz_, 1, 1);
-  shl->addWidget(yaw_label_, 1, 2);
-  shl->addWidget(yaw_, 1, 3);
+  int cell = 0;
+  for (auto [label, box] : {std::pair{dx_label_, dx_}, std::pair{dy_label_, dy_}, std::pair{dz_label_, dz_},
+                            std::pair{yaw_label_, yaw_}}) {
+    shl->addWidget(label, cell / 2, 2 * (cell % 2));
+    shl->addWidget(box, cell / 2, 2 * (cell % 2) + 1);
+    ++cell;
+  }
+  shl->setColumnStretch(1, 1);
+  shl->setColumnStretch(3, 1);
   shift_note_ = new QLabel(shift_box_);
   shift_note_->setWordWrap(true);
   shift_note_->setStyleSheet(QStringLiteral("color:#555"));
@@ -183,7 +194,6 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
                 QStringLiteral("/capek-experiments"));
   out_row->addWidget(out_label_);
   out_row->addWidget(out_, 1);
-  rl->addLayout(out_row);
   auto* buttons = new QHBoxLayout;
   preview_button_ = new QPushButton(run_box_);
   preview_button_->setObjectName(QStringLiteral("cleanPreview"));
@@ -195,6 +205,7 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   buttons->addWidget(run_);
   buttons->addWidget(abort_);
   rl->addLayout(buttons);
+  rl->addLayout(out_row);
   message_ = new QLabel(run_box_);
   message_->setObjectName(QStringLiteral("cleanMessage"));
   message_->setWordWrap(true);
@@ -209,7 +220,6 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   strokes_list_->setReadOnly(true);
   strokes_list_->setMaximumHeight(110);
   strokes_list_->setLineWrapMode(QPlainTextEdit::NoWrap);
-  rl->addWidget(strokes_list_);
   stroke_ = new QLabel(run_box_);
   stroke_->setObjectName(QStringLiteral("cleanStroke"));
   stroke_->setWordWrap(true);
@@ -226,6 +236,7 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   rl->addWidget(overall_bar_);
   force_now_ = new QLabel(run_box_);
   force_now_->setObjectName(QStringLiteral("cleanForceNow"));
+  force_now_->setWordWrap(true);
   rl->addWidget(force_now_);
   strip_ = new ForceStrip(facade_, run_box_);
   rl->addWidget(strip_);
@@ -238,6 +249,7 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   summary_->setReadOnly(true);
   summary_->setMinimumHeight(120);
   rl->addWidget(summary_);
+  rl->addWidget(strokes_list_);  // the plan's strokes, for reference, below what changes
   layout->addWidget(run_box_);
   layout->addStretch(1);
 
@@ -272,9 +284,11 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
 void CleanPanel::useBuiltinShoe() {
   shoe_ = std::shared_ptr<const ShoeDescription>(&builtin_shoe(), [](const ShoeDescription*) {});
   shoe_error_->clear();
+  shoe_error_->setVisible(false);
   preview_.reset();
   plan_reason_.clear();
   if (arm_) arm_->setCleaningPlan(nullptr);
+  if (arm_) arm_->setIncomingShoe(std::nullopt);
   retranslate();
 }
 
@@ -283,14 +297,17 @@ bool CleanPanel::openShoeFile(const QString& path, QString* error) {
   if (!loaded.ok()) {
     const QString why = QString::fromStdString(loaded.error_text()).trimmed();
     shoe_error_->setText(tr("Cannot use %1:\n%2").arg(QFileInfo(path).fileName(), why));
+    shoe_error_->setVisible(true);
     if (error) *error = why;
     return false;
   }
   shoe_ = std::make_shared<const ShoeDescription>(std::move(*loaded.value));
   shoe_error_->clear();
+  shoe_error_->setVisible(false);
   preview_.reset();
   plan_reason_.clear();
   if (arm_) arm_->setCleaningPlan(nullptr);
+  if (arm_) arm_->setIncomingShoe(std::nullopt);
   retranslate();
   return true;
 }
@@ -333,6 +350,17 @@ bool CleanPanel::requestPreview(QString* error) {
   QString why;
   auto plan = facade_->plan_cleaning(*shoe_, settings(), &why);
   message_->clear();
+  if (arm_) {
+    // Where the shoe will stand once the run starts (the cell gets it then), when not there already.
+    CellSettings incoming = facade_->shown_cell();
+    incoming.shoe_present = true;
+    incoming.shoe_pose = shoe_->pose;
+    incoming.shoe_parts = shoe_->primitives;
+    const auto s = facade_->simulated() ? shift() : ControllerFacade::ShoeShift{};
+    incoming.shoe_shift_m = s.m;
+    incoming.shoe_shift_yaw_rad = s.yaw_rad;
+    arm_->setIncomingShoe(incoming);
+  }
   if (!plan) {
     preview_.reset();
     plan_reason_ = why;
@@ -352,8 +380,12 @@ bool CleanPanel::requestPreview(QString* error) {
 }
 
 void CleanPanel::showPlan(const CleaningPlan& plan) {
-  plan_->setText(tr("%1 strokes, %2 (estimated), on %3").arg(plan.strokes.size())
-                     .arg(Texts::about_duration(plan.estimated_s), QString::fromStdString(shoe_->name)));
+  QString text = tr("%1 strokes, %2 (estimated), on %3")
+                     .arg(plan.strokes.size())
+                     .arg(Texts::about_duration(plan.estimated_s), QString::fromStdString(shoe_->name));
+  if (arm_ && arm_->incomingShoeShown() && !facade_->cleaning_busy())
+    text += QStringLiteral("\n") + tr("The shoe is set down where it is shown in blue when the run starts.");
+  plan_->setText(text);
   QStringList lines;
   for (std::size_t k = 0; k < plan.strokes.size(); ++k) {
     const Stroke& st = plan.strokes[k];
@@ -486,9 +518,13 @@ void CleanPanel::retranslate() {
   open_->setText(tr("Open…"));
   settings_box_->setTitle(tr("Brushing"));
   force_label_->setText(tr("Force [N]"));
-  limit_label_->setText(tr("Force limit [N]"));
-  speed_label_->setText(tr("Stroke speed [mm/s]"));
-  spacing_label_->setText(tr("Stroke spacing [mm]"));
+  limit_label_->setText(tr("Limit [N]"));
+  speed_label_->setText(tr("Speed [mm/s]"));
+  spacing_label_->setText(tr("Spacing [mm]"));
+  force_label_->setToolTip(tr("The normal force the brush presses with, 1–30 N"));
+  limit_label_->setToolTip(tr("Above this force the arm stops (latched)"));
+  speed_label_->setToolTip(tr("The roller's speed along a stroke"));
+  spacing_label_->setToolTip(tr("The distance between neighbouring strokes"));
   shift_box_->setTitle(tr("Shoe shift (simulated cell)"));
   dx_label_->setText(tr("dx [mm]"));
   dy_label_->setText(tr("dy [mm]"));

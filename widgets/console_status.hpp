@@ -43,6 +43,7 @@ struct CellStatus {
   bool experiment_running = false;
   double experiment_progress = 0;  // 0…1
   bool calibration_running = false;
+  bool cleaning_running = false;
   double tool_mass_kg = 0;  // the tool the loop compensates (changes at a cycle boundary after apply_tool)
 };
 

@@ -302,6 +302,7 @@ void ControllerFacade::publish(const RobotState& state, const Sample& sample, bo
   st.experiment_running = experiment_phase_.load() != ExperimentPhase::None;
   st.experiment_progress = experiment_progress_;
   st.calibration_running = calibration_phase_.load() != ExperimentPhase::None;
+  st.cleaning_running = cleaning_phase_.load() != ExperimentPhase::None;
   st.tool_mass_kg = session_->loop().tool_mass_kg();
   statuses_.try_push(st);  // only the latest matters to the GUI: a full ring just skips one
 }

@@ -215,8 +215,9 @@ void ExperimentsPanel::retranslate() {
 void ExperimentsPanel::refresh() {
   const bool busy = facade_->experiment_busy();
   const bool stopped = facade_->stopped();
-  move_->setEnabled(!busy && !stopped);
-  run_->setEnabled(!busy && !stopped && form_->valid());
+  const bool other = facade_->calibration_busy() || facade_->cleaning_busy();  // the session's one activity
+  move_->setEnabled(!busy && !stopped && !other);
+  run_->setEnabled(!busy && !stopped && !other && form_->valid());
   abort_->setEnabled(busy);
   choice_->setEnabled(!busy);
   form_->setEnabled(!busy);

@@ -82,6 +82,9 @@ void StopBanner::refresh() {
     const QString refusal = facade_->last_acknowledge_refusal();
     if (!refusal.isEmpty()) d += QStringLiteral("\n") + tr("Acknowledge refused: %1").arg(refusal);
     detail_->setText(d);
+  } else if (s.cleaning_running) {
+    state_->setText(tr("RUNNING — shoe cleaning in progress"));
+    detail_->setText(tr("Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume"));
   } else if (s.experiment_running) {
     state_->setText(tr("RUNNING — experiment in progress"));
     detail_->setText(tr("Software stop (Esc) aborts it"));

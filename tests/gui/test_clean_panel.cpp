@@ -169,7 +169,8 @@ class CleanPanelTest : public QObject {
   }
 
   // Answered no: the run is refused with the reason, nothing moves, the brush stays off, nothing
-  // is recorded. (Paced, as the operator has it.)
+  // is recorded. Paced, as the operator has it: while the question is open (2 s here) the session
+  // keeps cycling in real time, holding the arm.
   void answeredNoNothingMoves() {
     Console c;
     CleanPanel* panel = c.window->cleanPanel();
@@ -180,9 +181,13 @@ class CleanPanelTest : public QObject {
     const JointVector q0 = c.facade->history().latest().q_rad;
     QStringList questions;
     bool ghost = false;
+    double controller_time_while_open = 0;
     Confirmation::set_answerer([&](const QString& q) {
       questions << q;
       ghost = c.window->armView()->hasTargetPose();
+      const double t0 = c.facade->status().time_s;
+      QTest::qWait(2000);  // the operator reads the question; the GUI's event loop runs meanwhile
+      controller_time_while_open = c.facade->status().time_s - t0;
       return false;
     });
     QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
@@ -192,6 +197,8 @@ class CleanPanelTest : public QObject {
     Confirmation::set_answerer({});
     QCOMPARE(questions.size(), 1);
     QVERIFY2(questions.first().startsWith(QStringLiteral("Brush the shoe: ")), qPrintable(questions.first()));
+    QVERIFY2(controller_time_while_open > 1.8 && controller_time_while_open < 2.2,
+             qPrintable(QString::number(controller_time_while_open)));
     QVERIFY(ghost);  // the first target shown while asked …
     QVERIFY(!c.window->armView()->hasTargetPose());  // … and gone with the answer
     QVERIFY(c.facade->cleaning_result().refused);
