@@ -117,8 +117,8 @@ class CleanPanelTest : public QObject {
     QFile builtin(QStringLiteral(CAPEK_SOURCE_DIR "/resources/shoes/builtin.yaml"));
     QVERIFY(builtin.open(QIODevice::ReadOnly));
     QByteArray far = builtin.readAll();
-    QVERIFY(far.contains("xyz_m: [0.62, 0.0, 0.20]"));
-    far.replace("xyz_m: [0.62, 0.0, 0.20]", "xyz_m: [0.62, 0.0, 1.10]");
+    QVERIFY(far.contains("xyz_m: [0.58, 0.0, 0.20]"));
+    far.replace("xyz_m: [0.58, 0.0, 0.20]", "xyz_m: [0.58, 0.0, 1.10]");
     const QString far_file = dir.filePath(QStringLiteral("far.yaml"));
     QVERIFY(write_file(far_file, far));
     QString error;
