@@ -72,13 +72,15 @@ class Run {
     return true;
   }
 
-  // The normal force as the controller measures it: its wrench along the plan's normal. What the run
-  // decides (contact found, settled) rests on this alone, as on the robot.
-  double measured_force(const Sample& s) const { return std::max(0.0, s.wrench_ctrl.head<3>().dot(normal_)); }
+  // The normal force as the controller measures it: its wrench along the task frame's normal (the
+  // plan's, where the stroke is now). What the run decides (contact found, settled) rests on this
+  // alone, as on the robot.
+  double measured_force(const Sample& s) const {
+    return std::max(0.0, s.wrench_ctrl.head<3>().dot(session_.loop().task_frame().col(2)));
+  }
   // The normal force the figures and the coverage count: the physics' own on the simulated cell
   // (contact_n, the shoe's parts only), else the measured one.
   double normal_force(const Sample& s) const { return std::isfinite(s.contact_n) ? s.contact_n : measured_force(s); }
-  void set_normal(const Eigen::Vector3d& n) { normal_ = n; }
   void set_brushing(StrokeOutcome* stroke) { brushing_ = stroke; }
   void set_pressing(bool on) { pressing_ = on; }
   void set_learning(bool on) { learn_ = on; }
@@ -115,7 +117,10 @@ class Run {
     last_force_ = measured_force(s);
     max_force_ = std::max(max_force_, truth_ ? s.contact_n : s.wrench_ctrl.head<3>().norm());
     if (brushing_) brushing_->max_contact_force_n = std::max(brushing_->max_contact_force_n, f);
-    if (f <= kTouchN) return;
+    if (f <= kTouchN) {
+      if (brushing_) brushing_->lost_contact_s += session_.period_s();  // the RMS is over contact alone
+      return;
+    }
     // Where the bristles touch: the roller at the measured flange pose, in the shoe's frame.
     if (brushing_) {
       forces_.push_back(f);
@@ -164,7 +169,6 @@ class Run {
   double t_ = 0;
   bool aborted_ = false, truth_ = false;
   std::string reason_;
-  Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();
   StrokeOutcome* brushing_ = nullptr;
   double max_force_ = 0, sq_error_ = 0, last_force_ = 0, stroke_sq_ = 0;
   std::vector<double> forces_;  // this stroke's brushing, for its spectral lines
@@ -313,7 +317,6 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     if (!run.until_done() || !run.cycles(0.2)) return false;
     publish(k, 0);
     loop.request_brush(true);
-    run.set_normal(st.normals.front());
     loop.follow_path(st.approach);  // the task frame onto the stroke's first normal
     if (!run.until_done()) return false;
     loop.submit_settings(press);
@@ -354,7 +357,6 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
       publish(k, 1);
       return true;
     }
-    run.set_normal(st.normals.back());
     run.set_pressing(false);
     loop.submit_settings(free);
     loop.follow_path(st.retreat);
@@ -442,6 +444,9 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   j["figures_from"] = out.truth ? "physics (contact_n)" : "controller estimate";
   j["normal_force_rms_error_n"] = nan_to_null_safe(out.normal_force_rms_error_n);
   j["max_contact_force_n"] = out.max_contact_force_n;
+  double lost = 0;
+  for (const auto& st : out.strokes) lost += st.lost_contact_s;
+  j["lost_contact_s"] = lost;
   j["coverage"] = out.coverage;
   j["limit_cycle_p2p_n"] = out.max_limit_cycle_p2p_n;
   j["brush_line_p2p_n"] = out.max_brush_line_p2p_n;
@@ -463,6 +468,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     s["region"] = to_string(st.region);
     s["completed"] = st.completed;
     s["contact_s"] = st.contact_s;
+    s["lost_contact_s"] = st.lost_contact_s;
     s["normal_force_rms_error_n"] = st.contact_s > 0 ? st.normal_force_rms_error_n : std::nan("");
     s["max_contact_force_n"] = st.max_contact_force_n;
     s["coverage_after"] = st.coverage_after;

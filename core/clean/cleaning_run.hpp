@@ -32,6 +32,7 @@ struct StrokeOutcome {
   ShoeRegion region = ShoeRegion::Vamp;
   bool completed = false, contact_found = false;
   double contact_s = 0;                // time in contact while brushing
+  double lost_contact_s = 0;           // time out of contact while brushing (not in the RMS)
   double normal_force_rms_error_n = 0;  // over that time; NaN without any
   double max_contact_force_n = 0;
   double coverage_after = 0;           // of the whole upper, once this stroke was done

@@ -161,6 +161,8 @@ void expect_targets(const CleaningOutcome& o, double coverage_at_least) {
   EXPECT_LE(o.max_contact_force_n, 30.0);
   EXPECT_GE(o.coverage, coverage_at_least);
   EXPECT_LE(o.duration_s, 180);
+  // The RMS is over the contact time: contact is not lost while brushing, so none is left out of it.
+  for (const auto& st : o.strokes) EXPECT_LT(st.lost_contact_s, 0.1) << st.name;
   std::printf("rms %.3f N, max %.2f N, coverage %.3f, %.1f s\n", o.normal_force_rms_error_n, o.max_contact_force_n,
               o.coverage, o.duration_s);
 }
