@@ -748,316 +748,316 @@
 <context>
     <name>capek::console::CleanPanel</name>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="69" />
+        <location filename="../widgets/clean_panel.cpp" line="72" />
         <source>N, last %1 s</source>
         <translation>N, posledních %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="261" />
+        <location filename="../widgets/clean_panel.cpp" line="276" />
         <source>Open a shoe file</source>
         <translation>Otevřít soubor boty</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="262" />
+        <location filename="../widgets/clean_panel.cpp" line="277" />
         <source>Shoe files (*.yaml *.yml);;All files (*)</source>
         <translation>Soubory bot (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="299" />
+        <location filename="../widgets/clean_panel.cpp" line="314" />
         <source>Cannot use %1:
 %2</source>
         <translation>%1 nelze použít:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="383" />
+        <location filename="../widgets/clean_panel.cpp" line="400" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>Počet tahů %1, %2 (odhad), bota %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="387" />
+        <location filename="../widgets/clean_panel.cpp" line="404" />
         <source>The shoe is set down where it is shown in blue when the run starts.</source>
         <translation>Po spuštění se bota postaví tam, kde je zobrazena modře.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="392" />
+        <location filename="../widgets/clean_panel.cpp" line="409" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="417" />
+        <location filename="../widgets/clean_panel.cpp" line="434" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <location filename="../widgets/clean_panel.cpp" line="458" />
         <source>Resume the cleaning?</source>
         <translation>Pokračovat v čištění?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <location filename="../widgets/clean_panel.cpp" line="458" />
         <source>Clean the shoe?</source>
         <translation>Vyčistit botu?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="456" />
+        <location filename="../widgets/clean_panel.cpp" line="474" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="462" />
+        <location filename="../widgets/clean_panel.cpp" line="480" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Dokončeno: vykartáčováno %1 z %2 tahů.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="464" />
+        <location filename="../widgets/clean_panel.cpp" line="482" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Přerušeno v tahu %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="466" />
+        <location filename="../widgets/clean_panel.cpp" line="484" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Nedokončeno (tah %1 z %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="467" />
+        <location filename="../widgets/clean_panel.cpp" line="485" />
         <source>Resumed after a stop: %1×</source>
         <translation>Pokračování po zastavení: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="468" />
+        <location filename="../widgets/clean_panel.cpp" line="486" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>RMS chyba normálové síly: %1 N (cíl ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="469" />
+        <location filename="../widgets/clean_panel.cpp" line="487" />
         <source>Largest contact force: %1 N</source>
         <translation>Největší kontaktní síla: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="470" />
+        <location filename="../widgets/clean_panel.cpp" line="488" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Vykartáčovaný svršek: %1 % (cíl ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="471" />
+        <location filename="../widgets/clean_panel.cpp" line="489" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Doba: %1 s (odhad %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="472" />
+        <location filename="../widgets/clean_panel.cpp" line="490" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Síly z fyziky (simulovaná kontaktní síla).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="473" />
+        <location filename="../widgets/clean_panel.cpp" line="491" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Síly z odhadu regulátoru (jeho síla podél plánované normály).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="474" />
+        <location filename="../widgets/clean_panel.cpp" line="492" />
         <source>Files in %1: %2</source>
         <translation>Soubory v %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="475" />
+        <location filename="../widgets/clean_panel.cpp" line="493" />
         <source>Figures: %1</source>
         <translation>Obrázky: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="510" />
-        <location filename="../widgets/clean_panel.cpp" line="511" />
+        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <location filename="../widgets/clean_panel.cpp" line="529" />
         <source>Shoe</source>
         <translation>Bota</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="514" />
+        <location filename="../widgets/clean_panel.cpp" line="532" />
         <source>built-in (%1)</source>
         <translation>vestavěná (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="515" />
+        <location filename="../widgets/clean_panel.cpp" line="533" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="517" />
+        <location filename="../widgets/clean_panel.cpp" line="535" />
         <source>Built-in</source>
         <translation>Vestavěná</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="518" />
+        <location filename="../widgets/clean_panel.cpp" line="536" />
         <source>Open…</source>
         <translation>Otevřít…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="519" />
+        <location filename="../widgets/clean_panel.cpp" line="537" />
         <source>Brushing</source>
         <translation>Kartáčování</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="520" />
+        <location filename="../widgets/clean_panel.cpp" line="538" />
         <source>Force [N]</source>
         <translation>Síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="521" />
+        <location filename="../widgets/clean_panel.cpp" line="539" />
         <source>Limit [N]</source>
         <translation>Limit [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="522" />
+        <location filename="../widgets/clean_panel.cpp" line="540" />
         <source>Speed [mm/s]</source>
         <translation>Rychlost [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="523" />
+        <location filename="../widgets/clean_panel.cpp" line="541" />
         <source>Spacing [mm]</source>
         <translation>Rozteč [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="524" />
+        <location filename="../widgets/clean_panel.cpp" line="542" />
         <source>The normal force the brush presses with, 1–30 N</source>
         <translation>Normálová síla, kterou kartáč tlačí, 1–30 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="525" />
+        <location filename="../widgets/clean_panel.cpp" line="543" />
         <source>Above this force the arm stops (latched)</source>
         <translation>Nad touto silou se rameno zastaví (s blokováním)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="526" />
+        <location filename="../widgets/clean_panel.cpp" line="544" />
         <source>The roller's speed along a stroke</source>
         <translation>Rychlost válce podél tahu</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="527" />
+        <location filename="../widgets/clean_panel.cpp" line="545" />
         <source>The distance between neighbouring strokes</source>
         <translation>Vzdálenost sousedních tahů</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <location filename="../widgets/clean_panel.cpp" line="546" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Posun boty (simulovaná buňka)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="529" />
+        <location filename="../widgets/clean_panel.cpp" line="547" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="530" />
+        <location filename="../widgets/clean_panel.cpp" line="548" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="531" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="532" />
+        <location filename="../widgets/clean_panel.cpp" line="550" />
         <source>yaw [°]</source>
         <translation>natočení [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="534" />
+        <location filename="../widgets/clean_panel.cpp" line="552" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
         <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná, povrch najde síla.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="536" />
+        <location filename="../widgets/clean_panel.cpp" line="554" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="537" />
+        <location filename="../widgets/clean_panel.cpp" line="555" />
         <source>Clean the shoe</source>
         <translation>Vyčistit botu</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="538" />
+        <location filename="../widgets/clean_panel.cpp" line="556" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="539" />
+        <location filename="../widgets/clean_panel.cpp" line="557" />
         <source>Preview</source>
         <translation>Náhled</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="540" />
+        <location filename="../widgets/clean_panel.cpp" line="558" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Naplánuje tahy a ukáže je ve 3D pohledu; nic se nepohne</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="541" />
+        <location filename="../widgets/clean_panel.cpp" line="559" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <location filename="../widgets/clean_panel.cpp" line="560" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="543" />
+        <location filename="../widgets/clean_panel.cpp" line="561" />
         <source>Overall</source>
         <translation>Celkem</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="545" />
+        <location filename="../widgets/clean_panel.cpp" line="563" />
         <source>The plan cannot be made: %1</source>
         <translation>Plán nelze sestavit: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="549" />
+        <location filename="../widgets/clean_panel.cpp" line="567" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Náhled naplánuje tahy (nic se nepohne).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="564" />
+        <location filename="../widgets/clean_panel.cpp" line="582" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="578" />
+        <location filename="../widgets/clean_panel.cpp" line="597" />
         <source>Waiting for confirmation</source>
         <translation>Čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="583" />
+        <location filename="../widgets/clean_panel.cpp" line="602" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Tah %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="584" />
+        <location filename="../widgets/clean_panel.cpp" line="603" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="588" />
-        <location filename="../widgets/clean_panel.cpp" line="590" />
+        <location filename="../widgets/clean_panel.cpp" line="607" />
+        <location filename="../widgets/clean_panel.cpp" line="609" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="592" />
+        <location filename="../widgets/clean_panel.cpp" line="611" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normálová síla: %1 N (požadovaná %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="595" />
+        <location filename="../widgets/clean_panel.cpp" line="614" />
         <source>the simulated contact force</source>
         <translation>simulovaná kontaktní síla</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="595" />
+        <location filename="../widgets/clean_panel.cpp" line="614" />
         <source>the controller's estimate</source>
         <translation>odhad regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="604" />
+        <location filename="../widgets/clean_panel.cpp" line="623" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
     </message>
@@ -1097,7 +1097,7 @@
     <message>
         <location filename="../widgets/controller_facade.cpp" line="198" />
         <location filename="../widgets/controller_facade.cpp" line="207" />
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="61" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>robot stojí: nejprve potvrďte zastavení</translation>
     </message>
@@ -1124,7 +1124,7 @@
     <message>
         <location filename="../widgets/controller_facade_activities.cpp" line="18" />
         <location filename="../widgets/controller_facade_activities.cpp" line="155" />
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="60" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="66" />
         <source>an experiment, a calibration or a cleaning is already running</source>
         <translation>již probíhá experiment, kalibrace nebo čištění</translation>
     </message>
@@ -1164,12 +1164,12 @@
         <translation>bota nemá povrch ke kartáčování</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="63" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="61" />
         <source>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</source>
         <translation>posun boty patří simulované buňce: u robotu stojí bota tam, kde stojí</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="65" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="63" />
         <source>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</source>
         <translation>%1 je naskenovaná síť: simulovaná buňka staví boty jen z primitiv; kartáčujte ji na robotu</translation>
     </message>

@@ -748,316 +748,316 @@
 <context>
     <name>capek::console::CleanPanel</name>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="69" />
+        <location filename="../widgets/clean_panel.cpp" line="72" />
         <source>N, last %1 s</source>
         <translation>N, last %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="261" />
+        <location filename="../widgets/clean_panel.cpp" line="276" />
         <source>Open a shoe file</source>
         <translation>Open a shoe file</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="262" />
+        <location filename="../widgets/clean_panel.cpp" line="277" />
         <source>Shoe files (*.yaml *.yml);;All files (*)</source>
         <translation>Shoe files (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="299" />
+        <location filename="../widgets/clean_panel.cpp" line="314" />
         <source>Cannot use %1:
 %2</source>
         <translation>Cannot use %1:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="383" />
+        <location filename="../widgets/clean_panel.cpp" line="400" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>%1 strokes, %2 (estimated), on %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="387" />
+        <location filename="../widgets/clean_panel.cpp" line="404" />
         <source>The shoe is set down where it is shown in blue when the run starts.</source>
         <translation>The shoe is set down where it is shown in blue when the run starts.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="392" />
+        <location filename="../widgets/clean_panel.cpp" line="409" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="417" />
+        <location filename="../widgets/clean_panel.cpp" line="434" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <location filename="../widgets/clean_panel.cpp" line="458" />
         <source>Resume the cleaning?</source>
         <translation>Resume the cleaning?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="440" />
+        <location filename="../widgets/clean_panel.cpp" line="458" />
         <source>Clean the shoe?</source>
         <translation>Clean the shoe?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="456" />
+        <location filename="../widgets/clean_panel.cpp" line="474" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="462" />
+        <location filename="../widgets/clean_panel.cpp" line="480" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Completed: %1 of %2 strokes brushed.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="464" />
+        <location filename="../widgets/clean_panel.cpp" line="482" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Aborted in stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="466" />
+        <location filename="../widgets/clean_panel.cpp" line="484" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Not completed (stroke %1 of %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="467" />
+        <location filename="../widgets/clean_panel.cpp" line="485" />
         <source>Resumed after a stop: %1×</source>
         <translation>Resumed after a stop: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="468" />
+        <location filename="../widgets/clean_panel.cpp" line="486" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>Normal-force RMS error: %1 N (target ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="469" />
+        <location filename="../widgets/clean_panel.cpp" line="487" />
         <source>Largest contact force: %1 N</source>
         <translation>Largest contact force: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="470" />
+        <location filename="../widgets/clean_panel.cpp" line="488" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Upper brushed: %1 % (target ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="471" />
+        <location filename="../widgets/clean_panel.cpp" line="489" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Duration: %1 s (estimated %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="472" />
+        <location filename="../widgets/clean_panel.cpp" line="490" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Forces from the physics (the simulated contact force).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="473" />
+        <location filename="../widgets/clean_panel.cpp" line="491" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Forces from the controller's estimate (its wrench along the planned normal).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="474" />
+        <location filename="../widgets/clean_panel.cpp" line="492" />
         <source>Files in %1: %2</source>
         <translation>Files in %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="475" />
+        <location filename="../widgets/clean_panel.cpp" line="493" />
         <source>Figures: %1</source>
         <translation>Figures: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="510" />
-        <location filename="../widgets/clean_panel.cpp" line="511" />
+        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <location filename="../widgets/clean_panel.cpp" line="529" />
         <source>Shoe</source>
         <translation>Shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="514" />
+        <location filename="../widgets/clean_panel.cpp" line="532" />
         <source>built-in (%1)</source>
         <translation>built-in (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="515" />
+        <location filename="../widgets/clean_panel.cpp" line="533" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="517" />
+        <location filename="../widgets/clean_panel.cpp" line="535" />
         <source>Built-in</source>
         <translation>Built-in</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="518" />
+        <location filename="../widgets/clean_panel.cpp" line="536" />
         <source>Open…</source>
         <translation>Open…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="519" />
+        <location filename="../widgets/clean_panel.cpp" line="537" />
         <source>Brushing</source>
         <translation>Brushing</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="520" />
+        <location filename="../widgets/clean_panel.cpp" line="538" />
         <source>Force [N]</source>
         <translation>Force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="521" />
+        <location filename="../widgets/clean_panel.cpp" line="539" />
         <source>Limit [N]</source>
         <translation>Limit [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="522" />
+        <location filename="../widgets/clean_panel.cpp" line="540" />
         <source>Speed [mm/s]</source>
         <translation>Speed [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="523" />
+        <location filename="../widgets/clean_panel.cpp" line="541" />
         <source>Spacing [mm]</source>
         <translation>Spacing [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="524" />
+        <location filename="../widgets/clean_panel.cpp" line="542" />
         <source>The normal force the brush presses with, 1–30 N</source>
         <translation>The normal force the brush presses with, 1–30 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="525" />
+        <location filename="../widgets/clean_panel.cpp" line="543" />
         <source>Above this force the arm stops (latched)</source>
         <translation>Above this force the arm stops (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="526" />
+        <location filename="../widgets/clean_panel.cpp" line="544" />
         <source>The roller's speed along a stroke</source>
         <translation>The roller's speed along a stroke</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="527" />
+        <location filename="../widgets/clean_panel.cpp" line="545" />
         <source>The distance between neighbouring strokes</source>
         <translation>The distance between neighbouring strokes</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="528" />
+        <location filename="../widgets/clean_panel.cpp" line="546" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Shoe shift (simulated cell)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="529" />
+        <location filename="../widgets/clean_panel.cpp" line="547" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="530" />
+        <location filename="../widgets/clean_panel.cpp" line="548" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="531" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="532" />
+        <location filename="../widgets/clean_panel.cpp" line="550" />
         <source>yaw [°]</source>
         <translation>yaw [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="534" />
+        <location filename="../widgets/clean_panel.cpp" line="552" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
         <translation>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="536" />
+        <location filename="../widgets/clean_panel.cpp" line="554" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Only with the embedded simulated cell: on the robot the shoe is where it stands.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="537" />
+        <location filename="../widgets/clean_panel.cpp" line="555" />
         <source>Clean the shoe</source>
         <translation>Clean the shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="538" />
+        <location filename="../widgets/clean_panel.cpp" line="556" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="539" />
+        <location filename="../widgets/clean_panel.cpp" line="557" />
         <source>Preview</source>
         <translation>Preview</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="540" />
+        <location filename="../widgets/clean_panel.cpp" line="558" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Plan the strokes and show them in the 3D view; nothing moves</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="541" />
+        <location filename="../widgets/clean_panel.cpp" line="559" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <location filename="../widgets/clean_panel.cpp" line="560" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="543" />
+        <location filename="../widgets/clean_panel.cpp" line="561" />
         <source>Overall</source>
         <translation>Overall</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="545" />
+        <location filename="../widgets/clean_panel.cpp" line="563" />
         <source>The plan cannot be made: %1</source>
         <translation>The plan cannot be made: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="549" />
+        <location filename="../widgets/clean_panel.cpp" line="567" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Preview plans the strokes (nothing moves).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="564" />
+        <location filename="../widgets/clean_panel.cpp" line="582" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="578" />
+        <location filename="../widgets/clean_panel.cpp" line="597" />
         <source>Waiting for confirmation</source>
         <translation>Waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="583" />
+        <location filename="../widgets/clean_panel.cpp" line="602" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="584" />
+        <location filename="../widgets/clean_panel.cpp" line="603" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Stopped: acknowledge to be asked whether to resume from it</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="588" />
-        <location filename="../widgets/clean_panel.cpp" line="590" />
+        <location filename="../widgets/clean_panel.cpp" line="607" />
+        <location filename="../widgets/clean_panel.cpp" line="609" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="592" />
+        <location filename="../widgets/clean_panel.cpp" line="611" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normal force: %1 N (reference %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="595" />
+        <location filename="../widgets/clean_panel.cpp" line="614" />
         <source>the simulated contact force</source>
         <translation>the simulated contact force</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="595" />
+        <location filename="../widgets/clean_panel.cpp" line="614" />
         <source>the controller's estimate</source>
         <translation>the controller's estimate</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="604" />
+        <location filename="../widgets/clean_panel.cpp" line="623" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
     </message>
@@ -1097,7 +1097,7 @@
     <message>
         <location filename="../widgets/controller_facade.cpp" line="198" />
         <location filename="../widgets/controller_facade.cpp" line="207" />
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="61" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>the robot is stopped: acknowledge the stop first</translation>
     </message>
@@ -1124,7 +1124,7 @@
     <message>
         <location filename="../widgets/controller_facade_activities.cpp" line="18" />
         <location filename="../widgets/controller_facade_activities.cpp" line="155" />
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="60" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="66" />
         <source>an experiment, a calibration or a cleaning is already running</source>
         <translation>an experiment, a calibration or a cleaning is already running</translation>
     </message>
@@ -1164,12 +1164,12 @@
         <translation>the shoe has no surface to brush</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="63" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="61" />
         <source>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</source>
         <translation>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_cleaning.cpp" line="65" />
+        <location filename="../widgets/controller_facade_cleaning.cpp" line="63" />
         <source>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</source>
         <translation>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</translation>
     </message>

@@ -19,7 +19,10 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStandardPaths>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -94,6 +97,18 @@ class ForceStrip : public QWidget {
 
 namespace {
 constexpr int kSteps = 1000;
+
+// The panel sits in its dock's scroll area: scroll so that `w` is at the top of what is shown (the
+// plan after Preview, the progress once running), once the layout has taken the new texts in.
+void bring_into_view(QWidget* panel, QWidget* w) {
+  QTimer::singleShot(0, panel, [panel, w] {
+    for (QWidget* p = panel->parentWidget(); p; p = p->parentWidget())
+      if (auto* scroll = qobject_cast<QScrollArea*>(p)) {
+        scroll->verticalScrollBar()->setValue(w->mapTo(panel, QPoint(0, 0)).y() - 6);
+        return;
+      }
+  });
+}
 
 QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, double step, int decimals) {
   auto* s = new QDoubleSpinBox(parent);
@@ -366,6 +381,7 @@ bool CleanPanel::requestPreview(QString* error) {
     plan_reason_ = why;
     if (arm_) arm_->setCleaningPlan(nullptr);
     retranslate();
+    bring_into_view(this, preview_button_);
     if (error) *error = why;
     return false;
   }
@@ -376,6 +392,7 @@ bool CleanPanel::requestPreview(QString* error) {
     arm_->setCoverageShown(false);
   }
   showPlan(*preview_);
+  bring_into_view(this, preview_button_);
   return true;
 }
 
@@ -422,6 +439,7 @@ bool CleanPanel::requestRun(QString* error) {
   }
   if (arm_) arm_->setCoverageShown(true);
   refresh();
+  bring_into_view(this, stroke_);
   return true;
 }
 
@@ -563,6 +581,7 @@ void CleanPanel::refresh() {
   run_->setEnabled(!busy && !stopped && !other);
   run_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : QString());
   abort_->setEnabled(busy);
+  message_->setVisible(!message_->text().isEmpty());
   const auto& p = facade_->cleaning_progress();
   const bool shown = busy || has_result_;
   if (!shown) {

@@ -57,14 +57,14 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
     if (error) *error = why;
     return false;
   };
-  if (activity_busy()) return refuse(tr("an experiment, a calibration or a cleaning is already running"));
-  if (stopped()) return refuse(tr("the robot is stopped: acknowledge the stop first"));
   if (!simulated() && shift && (shift->m.norm() > 0 || shift->yaw_rad != 0))
     return refuse(tr("the shoe's shift is the simulated cell's: on the robot the shoe is where it stands"));
   if (simulated() && shoe.primitives.empty())
     return refuse(tr("%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the "
                      "robot")
                       .arg(QString::fromStdString(shoe.source)));
+  if (activity_busy()) return refuse(tr("an experiment, a calibration or a cleaning is already running"));
+  if (stopped()) return refuse(tr("the robot is stopped: acknowledge the stop first"));
   if (shift) {
     CellSettings c = cell_settings_;
     c.shoe_shift_m = shift->m;
