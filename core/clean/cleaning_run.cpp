@@ -300,7 +300,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   };
 
   // One stroke: move to its approach, press, brush, retreat. False when the run was interrupted.
-  auto brush_stroke = [&](int k) -> bool {
+  auto brush_stroke = [&](int k, bool from_above) -> bool {
     const Stroke& st = plan.strokes[k];
     StrokeOutcome& so = out.strokes[k];
     so.name = st.name;
@@ -309,7 +309,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     loop.submit_settings(free);
     JointTrajectory::Limits limits;
     limits.velocity_fraction = 0.3;
-    for (const JointVector& via : st.via) {
+    for (const JointVector& via : from_above ? std::vector<JointVector>{st.lift} : st.via) {
       loop.move_to(via, limits);
       if (!run.until_done()) return false;
     }
@@ -375,9 +375,11 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   const bool entered = run.until_done();
   if (!entered) out.stopped_in = 0;
   int k = 0;
+  bool resuming = false;
   while (entered && k < static_cast<int>(plan.strokes.size())) {
-    if (brush_stroke(k)) {
+    if (brush_stroke(k, resuming)) {
       ++k;
+      resuming = false;
       continue;
     }
     run.set_brushing(nullptr);
@@ -410,6 +412,22 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     run.clear_reason();
     ++out.resumes;
     out.strokes[k] = StrokeOutcome{};
+    // Off the surface first, straight out along the normal it pressed on, then over the stroke's
+    // start: a joint move from mid-stroke to the start would sweep the bristles through the shoe
+    // (the console's resume test stopped in contact tripped the force limit within a second).
+    {
+      const Eigen::Vector3d n = loop.task_frame().col(2);
+      Pose out_pose = forward_kinematics(session.robot(), session.state().q_rad).flange;
+      out_pose.translation() += 0.05 * n;
+      loop.submit_settings(free);
+      loop.move_linear(out_pose);
+      if (!run.until_done()) {
+        if (loop.stopped() && !session.ended()) continue;  // stopped again: acknowledge, asked again
+        out.reason = run.reason();  // the way out refused (or the link gone): the run ends here
+        break;
+      }
+    }
+    resuming = true;
   }
   out.completed = entered && k == static_cast<int>(plan.strokes.size());
   out.aborted = run.aborted();

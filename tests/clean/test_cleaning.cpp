@@ -204,7 +204,8 @@ TEST(Cleaning, BuiltinShoeIsBrushedAllOverWithinTheTime) {
   EXPECT_FALSE(c.ts->session.command().brush_on);
 }
 
-TEST(Cleaning, AStopMidStrokeHoldsLatchedWithTheBrushOffAndResumesFromThatStroke) {
+// A stop `stop_after_s` into the third stroke's brushing (in contact), held, acknowledged, resumed.
+void stop_and_resume(double stop_after_s) {
   const CleaningSettings s = quick();
   const CleaningPlan plan = plan_for(s);
   Cell c(plan);
@@ -224,7 +225,7 @@ TEST(Cleaning, AStopMidStrokeHoldsLatchedWithTheBrushOffAndResumesFromThatStroke
     if (f > 0) stroke_t += 0.01;
   };
   hooks.should_abort = [&] {
-    if (!stop_sent && stroke == 2 && stroke_t > 2.0) {
+    if (!stop_sent && stroke == 2 && stroke_t > stop_after_s) {
       loop.request_stop();
       stop_sent = true;
     }
@@ -253,6 +254,11 @@ TEST(Cleaning, AStopMidStrokeHoldsLatchedWithTheBrushOffAndResumesFromThatStroke
   EXPECT_EQ(c.ts->asked.back().pose, 2);
   EXPECT_TRUE(r.outcome.strokes[2].completed);
 }
+
+TEST(Cleaning, AStopEarlyInAStrokeHoldsLatchedWithTheBrushOffAndResumesFromThatStroke) { stop_and_resume(1.0); }
+// Late in the stroke, far from its start: the resume leaves the surface first (a joint move from here
+// to the stroke's start would sweep the roller through the shoe).
+TEST(Cleaning, AStopLateInAStrokeResumesWithoutAFurtherStop) { stop_and_resume(5.5); }
 
 TEST(Cleaning, AResumeAnsweredNoEndsTheRunAndAStopWithoutResumeEndsItToo) {
   const CleaningSettings s = quick();

@@ -361,11 +361,9 @@ class CleanPanelTest : public QObject {
     const int n = c.facade->cleaning_progress().strokes;
     QVERIFY2(questions[1].startsWith(QStringLiteral("Resume from stroke %1 of %2 (").arg(stopped_in + 1).arg(n)),
              qPrintable(questions[1]));
-    // It resumes there and completes — or, stopped past the first third of the brushing or in the
-    // retreat, latches a force/torque limit within a second of Yes: the core's resume moves from
-    // where the arm was held straight into the stroke's via/approach moves (planned from the stroke
-    // before's retreat) and drives the roller into the shoe. Recorded as an expected failure (XFAIL,
-    // with the stop) until core/clean/cleaning_run.cpp retreats first; not a pass.
+    // It resumes there and completes without a second stop: the core's resume leaves the surface along
+    // its normal and goes over the stroke's start first (before it did not, and a stop in contact
+    // latched a force/torque limit within a second of Yes).
     bool stopped_again = false;
     QElapsedTimer waited;
     waited.start();
@@ -385,17 +383,10 @@ class CleanPanelTest : public QObject {
       }
     }
     if (stopped_again) {
-      const QByteArray why = QStringLiteral("core/clean/cleaning_run.cpp: resuming from a stop in contact latched '%1: %2' "
-                                            "(the resume's via/approach joint moves start from where the stop held "
-                                            "the arm, in contact or retreating, not from the previous stroke's "
-                                            "retreat they were planned from)")
-                                 .arg(Texts::reason(c.facade->status().reason),
-                                      QString::fromUtf8(c.facade->status().detail.data()))
-                                 .toUtf8();
+      qWarning("stopped again: %s: %s", qPrintable(Texts::reason(c.facade->status().reason)), c.facade->status().detail.data());
       c.facade->abort_cleaning();
       QVERIFY(!finished.isEmpty() || finished.wait(30000));
       Confirmation::set_answerer({});
-      QEXPECT_FAIL("", why.constData(), Abort);
     }
     QVERIFY(!stopped_again);
     QVERIFY(!finished.isEmpty() || finished.wait(240000));
