@@ -106,6 +106,10 @@ class Run {
       const Eigen::Vector3d n = loop.task_frame().col(2);
       registration_.add(s.flange_p_m, n, (s.flange_p_m - s.reference_p_m).dot(n) + standoff_);
     }
+    if (loop.stopped()) {
+      offset_.setZero();  // the loop forgot it (hold_here); it is learnt in again after a resume
+      return;
+    }
     const Eigen::Vector3d target = registration_.displacement_at(s.reference_p_m);
     offset_ += (target - offset_) * std::min(1.0, session_.period_s() / 0.5);
     loop.set_reference_offset(offset_);
@@ -291,12 +295,14 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   loop.set_force_limit(settings.force_limit_n);
   loop.set_compliance(true);
   out.strokes.resize(plan.strokes.size());
-  double planned_done = 0;
+  double planned_done = 0, strokes_s = 0;
+  for (const Stroke& st : plan.strokes) strokes_s += st.duration_s();
   auto publish = [&](int k, double f) {
     if (!hooks.fraction) return;
     const double stroke_s = plan.strokes[k].duration_s();
+    // Of the strokes' own time (the transfers between them are not counted, so the whole reaches 1).
     hooks.fraction(k, std::clamp(f, 0.0, 1.0),
-                   std::clamp((planned_done + f * stroke_s) / std::max(plan.estimated_s, 1e-9), 0.0, 1.0));
+                   std::clamp((planned_done + f * stroke_s) / std::max(strokes_s, 1e-9), 0.0, 1.0));
   };
 
   // One stroke: move to its approach, press, brush, retreat. False when the run was interrupted.

@@ -213,7 +213,8 @@ void ControlLoop::take_pending(const RobotState& state) {
   }
   take_motion(state);
   if (pending_.reference_offset) {
-    reference_offset_ = *pending_.reference_offset;
+    // Dropped while stopped, as every request that would move the arm after Acknowledge.
+    if (!supervisor_.stopped()) reference_offset_ = *pending_.reference_offset;
     pending_.reference_offset.reset();
   }
   if (pending_.force_limit) {
@@ -409,6 +410,9 @@ void ControlLoop::hold_here(const RobotState& state) {
   trajectory_.hold(hold_q_);
   linear_.reset();
   path_.reset();  // the task frame stays: nothing turns under a stop
+  // A stop forgets the reference offset as it forgets the motion: the hold is where the arm is, and
+  // an offset kept would move the target by it at Acknowledge.
+  reference_offset_.setZero();
   stepping_ = false;
   trajectory_done_ = true;
   admittance_.reset();
