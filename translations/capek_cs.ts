@@ -1021,45 +1021,58 @@
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="597" />
+        <location filename="../widgets/clean_panel.cpp" line="596" />
         <source>Waiting for confirmation</source>
         <translation>Čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="602" />
+        <location filename="../widgets/clean_panel.cpp" line="601" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Tah %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="603" />
+        <location filename="../widgets/clean_panel.cpp" line="602" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="607" />
-        <location filename="../widgets/clean_panel.cpp" line="609" />
+        <location filename="../widgets/clean_panel.cpp" line="606" />
+        <location filename="../widgets/clean_panel.cpp" line="608" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="611" />
+        <location filename="../widgets/clean_panel.cpp" line="610" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normálová síla: %1 N (požadovaná %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="614" />
+        <location filename="../widgets/clean_panel.cpp" line="613" />
         <source>the simulated contact force</source>
         <translation>simulovaná kontaktní síla</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="614" />
+        <location filename="../widgets/clean_panel.cpp" line="613" />
         <source>the controller's estimate</source>
         <translation>odhad regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="623" />
+        <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::Confirmation</name>
+    <message>
+        <location filename="../widgets/confirmation.cpp" line="25" />
+        <source>&amp;Yes</source>
+        <translation>&amp;Ano</translation>
+    </message>
+    <message>
+        <location filename="../widgets/confirmation.cpp" line="26" />
+        <source>&amp;No</source>
+        <translation>&amp;Ne</translation>
     </message>
 </context>
 <context>

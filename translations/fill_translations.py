@@ -376,6 +376,8 @@ CS = {
         '%1 je naskenovaná síť: simulovaná buňka staví boty jen z primitiv; kartáčujte ji na robotu',
     'the plan cannot be made: %1': 'plán nelze sestavit: %1',
     'Clean shoe': 'Čištění boty',
+    '&Yes': '&Ano',
+    '&No': '&Ne',
     'RUNNING — shoe cleaning in progress': 'BĚŽÍ — probíhá čištění boty',
     'Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume':
         'Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat',

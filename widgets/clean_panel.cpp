@@ -584,22 +584,21 @@ void CleanPanel::refresh() {
   message_->setVisible(!message_->text().isEmpty());
   const auto& p = facade_->cleaning_progress();
   const bool shown = busy || has_result_;
-  if (!shown) {
-    stroke_->setText(QString());
-    stroke_bar_->setValue(0);
-    overall_bar_->setValue(0);
-    force_now_->setText(QString());
-    coverage_->setText(QString());
-    return;
-  }
+  // The run's part shows once there is a run (Preview alone shows the plan).
+  for (QWidget* w : std::initializer_list<QWidget*>{stroke_, stroke_bar_, overall_label_, overall_bar_, force_now_,
+                                                    strip_, coverage_, summary_})
+    w->setVisible(shown);
+  if (!shown) return;
   const auto plan = facade_->cleaning_plan();
-  if (busy && p.stroke < 0) {
-    stroke_->setText(p.phase.isEmpty() ? tr("Waiting for confirmation") : p.phase);
-  } else if (p.stroke >= 0) {
-    const QString name = plan && p.stroke < static_cast<int>(plan->strokes.size())
-                             ? QString::fromStdString(plan->strokes[static_cast<std::size_t>(p.stroke)].name)
+  // Confirmed once the run reports a phase; until its first stroke's fraction it is on the way to it.
+  const int k = p.stroke >= 0 ? p.stroke : (p.phase.isEmpty() ? -1 : 0);
+  if (busy && k < 0) {
+    stroke_->setText(tr("Waiting for confirmation"));
+  } else if (k >= 0) {
+    const QString name = plan && k < static_cast<int>(plan->strokes.size())
+                             ? QString::fromStdString(plan->strokes[static_cast<std::size_t>(k)].name)
                              : QString();
-    QString text = tr("Stroke %1 of %2: %3").arg(p.stroke + 1).arg(p.strokes).arg(name);
+    QString text = tr("Stroke %1 of %2: %3").arg(k + 1).arg(p.strokes).arg(name);
     if (busy && stopped) text += QStringLiteral("\n") + tr("Stopped: acknowledge to be asked whether to resume from it");
     stroke_->setText(text);
   }

@@ -361,23 +361,17 @@ class CleanPanelTest : public QObject {
     const int n = c.facade->cleaning_progress().strokes;
     QVERIFY2(questions[1].startsWith(QStringLiteral("Resume from stroke %1 of %2 (").arg(stopped_in + 1).arg(n)),
              qPrintable(questions[1]));
-    // It resumes there and completes — or, stopped past the first third of the brushing or in the
-    // retreat, latches a force/torque limit within a second of Yes: the core's resume moves from
-    // where the arm was held straight into the stroke's via/approach moves (planned from the stroke
-    // before's retreat) and drives the roller into the shoe. Recorded as an expected failure (XFAIL,
+    // It resumes there and completes — or, stopped past about the first third of the brushing (held
+    // pressing on the shoe), latches a force/torque limit at the Acknowledge or within a second of
+    // Yes: the core's resume takes its stiff settings and moves to the stroke's start (its via and
+    // approach moves, planned from the stroke before's retreat) from where the arm was held, without
+    // retreating first, and drives the roller into the shoe. Recorded as an expected failure (XFAIL,
     // with the stop) until core/clean/cleaning_run.cpp retreats first; not a pass.
     bool stopped_again = false;
     QElapsedTimer waited;
     waited.start();
-    qint64 said = 0;
     while (finished.isEmpty() && waited.elapsed() < 240000) {
       QTest::qWait(20);
-      if (waited.elapsed() - said > 5000) {
-        said = waited.elapsed();
-        qInfo("t=%.1f stopped=%d busy=%d stroke=%d phase=%s", c.facade->status().time_s, c.facade->stopped(),
-              c.facade->cleaning_busy(), c.facade->cleaning_progress().stroke,
-              qPrintable(c.facade->cleaning_progress().phase));
-      }
       // (Not the test's own software stop: the status that shows the Acknowledge may come after the answer.)
       if (c.facade->stopped() && c.facade->status().reason != StopReason::SoftwareStop && c.facade->cleaning_busy()) {
         stopped_again = true;
@@ -385,22 +379,22 @@ class CleanPanelTest : public QObject {
       }
     }
     if (stopped_again) {
-      const QByteArray why = QStringLiteral("core/clean/cleaning_run.cpp: resuming from a stop in contact latched '%1: %2' "
-                                            "(the resume's via/approach joint moves start from where the stop held "
-                                            "the arm, in contact or retreating, not from the previous stroke's "
-                                            "retreat they were planned from)")
-                                 .arg(Texts::reason(c.facade->status().reason),
-                                      QString::fromUtf8(c.facade->status().detail.data()))
-                                 .toUtf8();
       c.facade->abort_cleaning();
       QVERIFY(!finished.isEmpty() || finished.wait(30000));
-      Confirmation::set_answerer({});
-      QEXPECT_FAIL("", why.constData(), Abort);
     }
-    QVERIFY(!stopped_again);
     QVERIFY(!finished.isEmpty() || finished.wait(240000));
     Confirmation::set_answerer({});
     const auto& r = c.facade->cleaning_result();
+    const StopReason last = c.facade->status().reason;
+    if (!r.completed && last != StopReason::None && last != StopReason::SoftwareStop) {
+      const QByteArray why =
+          QStringLiteral("core/clean/cleaning_run.cpp: resuming from a stop held in contact latched '%1: %2' (after the "
+                         "Acknowledge the run takes its stiff settings and moves to the stroke's start from where the "
+                         "stop held the arm, without retreating first); the run: %3")
+              .arg(Texts::reason(last), QString::fromUtf8(c.facade->status().detail.data()), r.reason)
+              .toUtf8();
+      QEXPECT_FAIL("", why.constData(), Abort);
+    }
     QVERIFY2(r.completed, qPrintable(panel->summary()));
     QCOMPARE(r.resumes, 1);
     QVERIFY2(panel->summary().contains(QStringLiteral("Resumed after a stop: 1×")), qPrintable(panel->summary()));
