@@ -179,31 +179,56 @@
     </message>
     <message>
         <location filename="../widgets/texts.cpp" line="83" />
+        <source>sole</source>
+        <translation>sole</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="84" />
+        <source>toe</source>
+        <translation>toe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="85" />
+        <source>vamp</source>
+        <translation>vamp</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="86" />
+        <source>quarters</source>
+        <translation>quarters</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="87" />
+        <source>heel</source>
+        <translation>heel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="94" />
         <source>about %1 s</source>
         <translation>about %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="84" />
+        <location filename="../widgets/texts.cpp" line="95" />
         <source>about %1 min</source>
         <translation>about %1 min</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="85" />
+        <location filename="../widgets/texts.cpp" line="96" />
         <source>about %1 min %2 s</source>
         <translation>about %1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="89" />
+        <location filename="../widgets/texts.cpp" line="100" />
         <source>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</source>
         <translation>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="91" />
+        <location filename="../widgets/texts.cpp" line="102" />
         <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
         <translation>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="97" />
+        <location filename="../widgets/texts.cpp" line="108" />
         <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
         <translation>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</translation>
     </message>

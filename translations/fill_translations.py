@@ -377,6 +377,11 @@ CS = {
     'the plan cannot be made: %1': 'plán nelze sestavit: %1',
     'Clean shoe': 'Čištění boty',
     '&Yes': '&Ano',
+    'sole': 'podešev',
+    'toe': 'špička',
+    'vamp': 'nárt',
+    'quarters': 'boky',
+    'heel': 'pata',
     '&No': '&Ne',
     'RUNNING — shoe cleaning in progress': 'BĚŽÍ — probíhá čištění boty',
     'Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume':

@@ -408,7 +408,7 @@ void CleanPanel::showPlan(const CleaningPlan& plan) {
     const Stroke& st = plan.strokes[k];
     lines << tr("%1. %2 (%3, %4 s)")
                  .arg(k + 1)
-                 .arg(QString::fromStdString(st.name), QString::fromLatin1(to_string(st.region)))
+                 .arg(QString::fromStdString(st.name), Texts::region(st.region))
                  .arg(st.duration_s(), 0, 'f', 0);
   }
   strokes_list_->setPlainText(lines.join(QLatin1Char('\n')));

@@ -78,6 +78,17 @@ QString Texts::quality(ConnectionQuality q) {
 
 namespace capek::console {
 
+QString Texts::region(ShoeRegion r) {
+  switch (r) {
+    case ShoeRegion::Sole: return tr("sole");
+    case ShoeRegion::Toe: return tr("toe");
+    case ShoeRegion::Vamp: return tr("vamp");
+    case ShoeRegion::Quarters: return tr("quarters");
+    case ShoeRegion::Heel: return tr("heel");
+  }
+  return QStringLiteral("?");
+}
+
 QString Texts::about_duration(double seconds) {
   const long s = std::max(0L, std::lround(seconds));
   if (s < 60) return tr("about %1 s").arg(s);

@@ -4,6 +4,7 @@
 
 #include "link/robot_state.hpp"
 #include "session/session.hpp"
+#include "shoe/shoe_shape.hpp"
 #include "safety/supervisor.hpp"
 
 namespace capek::console {
@@ -19,6 +20,7 @@ class Texts {
   static QString drive(DriveState d);
   static QString session(SessionState s);
   static QString quality(ConnectionQuality q);
+  static QString region(ShoeRegion r);
   // "about 2 min 40 s", "about 45 s".
   static QString about_duration(double seconds);
   // A cleaning's question (Question::Kind::StartCleaning or ResumeCleaning) as the operator reads it:
