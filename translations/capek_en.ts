@@ -179,31 +179,56 @@
     </message>
     <message>
         <location filename="../widgets/texts.cpp" line="83" />
+        <source>sole</source>
+        <translation>sole</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="84" />
+        <source>toe</source>
+        <translation>toe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="85" />
+        <source>vamp</source>
+        <translation>vamp</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="86" />
+        <source>quarters</source>
+        <translation>quarters</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="87" />
+        <source>heel</source>
+        <translation>heel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="94" />
         <source>about %1 s</source>
         <translation>about %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="84" />
+        <location filename="../widgets/texts.cpp" line="95" />
         <source>about %1 min</source>
         <translation>about %1 min</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="85" />
+        <location filename="../widgets/texts.cpp" line="96" />
         <source>about %1 min %2 s</source>
         <translation>about %1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="89" />
+        <location filename="../widgets/texts.cpp" line="100" />
         <source>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</source>
         <translation>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="91" />
+        <location filename="../widgets/texts.cpp" line="102" />
         <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
         <translation>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="97" />
+        <location filename="../widgets/texts.cpp" line="108" />
         <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
         <translation>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</translation>
     </message>
@@ -1021,45 +1046,58 @@
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="597" />
+        <location filename="../widgets/clean_panel.cpp" line="596" />
         <source>Waiting for confirmation</source>
         <translation>Waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="602" />
+        <location filename="../widgets/clean_panel.cpp" line="601" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="603" />
+        <location filename="../widgets/clean_panel.cpp" line="602" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Stopped: acknowledge to be asked whether to resume from it</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="607" />
-        <location filename="../widgets/clean_panel.cpp" line="609" />
+        <location filename="../widgets/clean_panel.cpp" line="606" />
+        <location filename="../widgets/clean_panel.cpp" line="608" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="611" />
+        <location filename="../widgets/clean_panel.cpp" line="610" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normal force: %1 N (reference %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="614" />
+        <location filename="../widgets/clean_panel.cpp" line="613" />
         <source>the simulated contact force</source>
         <translation>the simulated contact force</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="614" />
+        <location filename="../widgets/clean_panel.cpp" line="613" />
         <source>the controller's estimate</source>
         <translation>the controller's estimate</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="623" />
+        <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::Confirmation</name>
+    <message>
+        <location filename="../widgets/confirmation.cpp" line="25" />
+        <source>&amp;Yes</source>
+        <translation>&amp;Yes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/confirmation.cpp" line="26" />
+        <source>&amp;No</source>
+        <translation>&amp;No</translation>
     </message>
 </context>
 <context>

@@ -367,15 +367,8 @@ class CleanPanelTest : public QObject {
     bool stopped_again = false;
     QElapsedTimer waited;
     waited.start();
-    qint64 said = 0;
     while (finished.isEmpty() && waited.elapsed() < 240000) {
       QTest::qWait(20);
-      if (waited.elapsed() - said > 5000) {
-        said = waited.elapsed();
-        qInfo("t=%.1f stopped=%d busy=%d stroke=%d phase=%s", c.facade->status().time_s, c.facade->stopped(),
-              c.facade->cleaning_busy(), c.facade->cleaning_progress().stroke,
-              qPrintable(c.facade->cleaning_progress().phase));
-      }
       // (Not the test's own software stop: the status that shows the Acknowledge may come after the answer.)
       if (c.facade->stopped() && c.facade->status().reason != StopReason::SoftwareStop && c.facade->cleaning_busy()) {
         stopped_again = true;
@@ -388,10 +381,10 @@ class CleanPanelTest : public QObject {
       QVERIFY(!finished.isEmpty() || finished.wait(30000));
       Confirmation::set_answerer({});
     }
-    QVERIFY(!stopped_again);
     QVERIFY(!finished.isEmpty() || finished.wait(240000));
     Confirmation::set_answerer({});
     const auto& r = c.facade->cleaning_result();
+    QVERIFY2(!stopped_again, "stopped again after the resume");
     QVERIFY2(r.completed, qPrintable(panel->summary()));
     QCOMPARE(r.resumes, 1);
     QVERIFY2(panel->summary().contains(QStringLiteral("Resumed after a stop: 1×")), qPrintable(panel->summary()));
