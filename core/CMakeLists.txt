@@ -46,7 +46,7 @@ add_library(capek_core STATIC
   shoe/tessellation.cpp
   clean/cleaning_plan.cpp
   clean/cleaning_run.cpp
-  clean/shoe_registration.cpp
+  clean/shoe_locating.cpp
   loop/joint_path.cpp
   sim/cell_settings.cpp
   sim/mjcf_builder.cpp

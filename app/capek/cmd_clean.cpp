@@ -33,7 +33,7 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
     if (!shift) args.fail(error);
   }
   const auto leather = args.number("--leather-stiffness", 2000, 20000);
-  clean.learn_shoe_pose = args.flag("--learn-pose");
+  clean.locate_shoe = !args.flag("--no-locate");
   ControllerSettings settings;
   if (const auto file = args.value("--settings")) {
     auto loaded = load_controller_yaml_file(*file);
@@ -65,7 +65,8 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
   std::string error;
   const auto plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &error);
   if (!plan) throw std::runtime_error("the plan cannot be run: " + error);
-  std::fprintf(stderr, "capek: clean: %zu strokes planned, about %.0f s\n", plan->strokes.size(), plan->estimated_s);
+  std::fprintf(stderr, "capek: clean: %zu touches and %zu strokes planned, about %.0f s\n", plan->probes.size(),
+               plan->strokes.size(), plan->estimated_s);
 
   cell_settings.period_s = settings.period_s;
   cell_settings.tool = ToolMount::Brush;
@@ -84,7 +85,7 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
   if (robot_link) {
     link = open_robot_link(*robot_link, settings.period_s, nullptr);
   } else {
-    cell = SimulatedCell::create(robot, cell_settings, plan->strokes.front().approach->front(), &error);
+    cell = SimulatedCell::create(robot, cell_settings, plan->entry, &error);
     if (!cell) throw std::runtime_error(error);
     link = std::make_unique<SimLink>(*cell, false);
   }
@@ -110,6 +111,11 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
       shown = tenths;
       std::fprintf(stderr, "capek: clean: progress %d %% (stroke %d)\n", 10 * tenths, stroke + 1);
     };
+  if (progress) hooks.progress = [](const std::string& what) { std::fprintf(stderr, "capek: clean: %s\n", what.c_str()); };
+  hooks.replanned = [](const CleaningPlan&, const ShoeFix& fix) {
+    std::fprintf(stderr, "capek: clean: the shoe found %+.1f, %+.1f, %+.1f mm and %+.2f° from where expected\n",
+                 1000 * fix.shift_m.x(), 1000 * fix.shift_m.y(), 1000 * fix.shift_m.z(), rad_to_deg(fix.yaw_rad));
+  };
 #ifdef CAPEK_HAVE_REPORT
   if (plots) hooks.render = report::render_cleaning;
 #else

@@ -44,12 +44,12 @@ Commands:
                                  --brush on alone needs --baseline (the motor's shift is stored as brush-on offset)
   clean --shoe FILE --out DIR [--force N] [--force-limit N] [--speed M/S] [--spacing M] [--seed N]
       [--shoe-shift DX,DY,DZ[,YAW_DEG]] [--leather-stiffness N/M] [--settings CONTROLLER.yaml] [--no-plots]
-      [--learn-pose] [--progress] [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
+      [--no-locate] [--progress] [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
                                  brush the shoe (resources/shoes/builtin.yaml: the built-in one) under force
                                  control: strokes over its upper pressing N [10] newtons along the normal, a stop
-                                 above the force limit [30 N]; on the simulated cell the shoe may be displaced
-                                 (m, degrees about z) from where the plan expects it, and --learn-pose moves the
-                                 strokes to where the contacts find it → DIR/samples.csv (with
+                                 above the force limit [30 N]; first touches the shoe at 6 points and plans the
+                                 strokes where it is found (--no-locate: where the file has it); on the simulated
+                                 cell the shoe may be displaced (m, degrees about z) → DIR/samples.csv (with
                                  contact_n on the cell), meta.json, summary.json, report.md
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses

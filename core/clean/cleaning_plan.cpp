@@ -13,13 +13,15 @@
 namespace capek {
 namespace {
 
-// The stand's plate under the sole, in the shoe frame (mjcf_builder.cpp builds the same box).
-const Eigen::Vector3d kPlateHalf(0.16, 0.07, 0.005), kPlateCentre(0, 0, -0.005);
+const Eigen::Vector3d& kPlateHalf = kStandPlate.half_size_m;  // the stand's plate (shoe/shoe_shape.hpp)
+const Eigen::Vector3d& kPlateCentre = kStandPlate.centre_m;
 constexpr double kStepRad = deg_to_rad(2);    // between neighbouring directions of a stroke's sweep
 constexpr double kSampleS = 0.02;             // spacing of a path's samples in time
 constexpr double kMaxJointStep = 0.08;        // rad between neighbouring sweep samples: more is a flip
-constexpr double kTransferVelocity = 0.3;     // of v_max, for moves between strokes
 constexpr double kContactWaitS = 1.6;         // the plan's estimate of finding the surface and settling
+constexpr double kMinMarginRad = deg_to_rad(5);  // from a joint's limit along a stroke: the stop's is 2°
+constexpr double kViaMarginRad = deg_to_rad(3);  // … and at a way point between strokes (no press moves it)
+constexpr double kTouchWaitS = 1.9;           // … and of a touch's seek over its standoff
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[160];
@@ -216,12 +218,17 @@ Eigen::Quaterniond task_frame(const Eigen::Vector3d& n, const Eigen::Vector3d& a
   return Eigen::Quaterniond(r);
 }
 
-// How far q is from its joint limits and from the singular A4 = 0 and A6 = 0 [rad]; the plan's score.
-double margin(const RobotDescription& robot, const JointVector& q) {
+// How far q is from its joint limits [rad].
+double limit_margin(const RobotDescription& robot, const JointVector& q) {
   double m = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kJoints; ++i)
     m = std::min({m, q[i] - robot.joints[i].position_min_rad, robot.joints[i].position_max_rad - q[i]});
-  return std::min({m, std::abs(q[3]), std::abs(q[5])});
+  return m;
+}
+
+// … and from the singular A4 = 0 and A6 = 0 [rad]; the plan's score.
+double margin(const RobotDescription& robot, const JointVector& q) {
+  return std::min({limit_margin(robot, q), std::abs(q[3]), std::abs(q[5])});
 }
 
 // The arm and the tool's body as capsules (segment, radius), base frame; the bristles excluded.
@@ -333,6 +340,8 @@ std::vector<std::string> CleaningSettings::validate() const {
   if (force_limit_n <= force_n) p.push_back("force_limit_n: must be above force_n");
   within("stroke_speed_m_s", stroke_speed_m_s, 0.005, 0.2, "m/s");
   within("standoff_m", standoff_m, 0, 0.06, "m");
+  within("located_standoff_m", located_standoff_m, 0.005, 0.06, "m");
+  within("locate_tolerance_m", locate_tolerance_m, 0.0005, 0.02, "m");
   within("approach_distance_m", approach_distance_m, 0.005, 0.15, "m");
   within("approach_speed_m_s", approach_speed_m_s, 0.005, 0.1, "m/s");
   within("stroke_spacing_m", stroke_spacing_m, 0.01, 0.2, "m");
@@ -353,13 +362,40 @@ double Stroke::duration_s() const {
 
 double transfer_s(const RobotDescription& robot, const JointVector& from, const JointVector& to) {
   JointTrajectory::Limits limits;
-  limits.velocity_fraction = kTransferVelocity;
+  limits.velocity_fraction = kCleaningTransferVelocity;
   return JointTrajectory::duration(from, to, robot, limits) + 0.3;
 }
 
-std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& shoe,
-                                          const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
-                                          std::string* why) {
+namespace {
+
+constexpr double kUncertaintyM = kShoePlacementUncertaintyM;
+constexpr double kBristleGiveM = 0.01;  // how far the bristles (and the leather) may let a stroke in
+
+// Where a touch goes on the upper, as fractions of its extent in the shoe frame, with the direction it
+// comes from and the roller's axis: the heel's back, the side facing +y behind and in front, the
+// top, the toe's front, the side facing −y. Together they fix the shift along x, y and z and the turn
+// about z; ordered for short moves between them. The touches from the sides go in at three quarters
+// of the upper's height: the roller's lowest point then stays above the stand's plate (which
+// reaches 2 cm beyond the sole) even with the shoe 3 cm lower than expected.
+struct ProbeSpec {
+  const char* name;
+  Eigen::Vector3d at;    // fractions of the extent, 0–1, of the point aimed at
+  Eigen::Vector3d from;  // the direction it is aimed from
+  Eigen::Vector3d axis;  // the roller's, shoe frame
+};
+const ProbeSpec kProbes[] = {
+    {"heel back", {0.0, 0.5, 0.75}, {-1, 0, 0}, {0, 1, 0}},
+    {"side +y, behind", {0.1, 1.0, 0.75}, {0, 1, 0}, {1, 0, 0}},
+    {"side +y, in front", {0.35, 1.0, 0.75}, {0, 1, 0}, {1, 0, 0}},
+    {"top", {0.3, 0.5, 1.0}, {0, 0, 1}, {1, 0, 0}},
+    {"toe front", {1.0, 0.5, 0.75}, {1, 0, 0}, {0, 1, 0}},
+    {"side -y", {0.4, 0.0, 0.75}, {0, -1, 0}, {1, 0, 0}},
+};
+
+std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& expected,
+                                      const Pose& shoe, double stroke_standoff, bool with_probes,
+                                      const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
+                                      std::string* why) {
   auto fail = [&](const std::string& w) {
     if (why) *why = w;
     return std::optional<CleaningPlan>();
@@ -415,13 +451,16 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
     specs.push_back({name, ey, ex, y, -20, -115});
   }
 
-  const auto obstacles = obstacle_points(mesh, shoe);
+  const auto obstacles = obstacle_points(mesh, shoe), expected_obstacles = obstacle_points(mesh, expected);
   CleaningPlan plan;
+  plan.expected_pose = expected;
   plan.shoe_pose = shoe;
   plan.period_s = period_s;
-  // One sweep into a stroke; nothing (and *problem) when no way round, configuration and δ reaches
-  // and clears all of it.
-  auto plan_stroke = [&](const Sweep& s, std::string* stroke_problem) -> std::optional<Stroke> {
+  // One sweep into a stroke, the shoe at `shoe` (its obstacle points `obstacles`), the reference
+  // `standoff` outside the surface; nothing (and *problem) when no way round, configuration and δ
+  // reaches and clears all of it.
+  auto plan_stroke_at = [&](const Sweep& s, const Pose& shoe, const std::vector<Eigen::Vector3d>& obstacles,
+                            double standoff, double deepest, std::string* stroke_problem) -> std::optional<Stroke> {
     // Base frame.
     std::vector<Eigen::Vector3d> centres, contacts, normals;
     for (std::size_t i = 0; i < s.centres.size(); ++i) {
@@ -431,7 +470,7 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
     }
     // The reference: the planned centres the standoff out; the retreat further out still.
     std::vector<Eigen::Vector3d> offset = centres;
-    for (std::size_t i = 0; i < offset.size(); ++i) offset[i] += settings.standoff_m * normals[i];
+    for (std::size_t i = 0; i < offset.size(); ++i) offset[i] += standoff * normals[i];
     const Eigen::Vector3d start_out = offset.front();
     const Eigen::Vector3d end_out = offset.back() + settings.approach_distance_m * normals.back();
     // Which way round the roller, which configuration and which δ: the best worst-case margin over
@@ -455,11 +494,16 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
       for (std::size_t i = 0; i < offset.size(); i += std::max<std::size_t>(1, offset.size() / 6))
         checks.push_back(flange_at(offset[i]));
       checks.push_back(flange_at(end_out));
+      // Reached (not cleared: the roller is in the shoe's place) as far as the seek may go in: a shoe
+      // further away than planned.
+      std::vector<Pose> reach = checks;
+      for (std::size_t i = 0; i < centres.size(); i += std::max<std::size_t>(1, centres.size() / 6))
+        reach.push_back(flange_at(centres[i] - deepest * normals[i]));
       for (double deg = -180; deg < 180; deg += 10) {
         const double delta = deg_to_rad(deg);
         std::array<double, 8> score;
         score.fill(std::numeric_limits<double>::infinity());
-        for (const Pose& f : checks) {
+        for (const Pose& f : reach) {
           const IkResult ik = solve_ik(robot, f, delta);
           for (int c = 0; c < 8; ++c)
             score[c] = ik.columns[c].valid() ? std::min(score[c], margin(robot, ik.columns[c].q))
@@ -467,6 +511,10 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
         }
         for (int c = 0; c < 8; ++c) {
           if (score[c] <= best.score) continue;
+          if (score[c] < kMinMarginRad) {
+            last_problem = "a joint would come within " + fmt("%.0f°", rad_to_deg(kMinMarginRad)) + " of its limit";
+            continue;
+          }
           // Clear of the shoe at the checked samples.
           bool clear = true;
           for (const Pose& f : checks) {
@@ -546,6 +594,37 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
     }
     return stroke;
   };
+  auto plan_stroke = [&](const Sweep& s, std::string* problem) {
+    return plan_stroke_at(s, shoe, obstacles, stroke_standoff, kBristleGiveM, problem);
+  };
+  // The touches, at the expected pose, seeking from the full standoff (the shoe may be ±3 cm off).
+  if (with_probes) {
+    for (const ProbeSpec& p : kProbes) {
+      const Eigen::Vector3d aim = lo + p.at.cwiseProduct(hi - lo) + 0.3 * p.from;
+      Sweep s;
+      s.name = std::string("touch ") + p.name;
+      s.axis = p.axis;
+      Eigen::Vector3d c = aim, q = aim, n = p.from;
+      int tri = -1;
+      for (int it = 0; it < 4; ++it) {  // the roller's sphere touching the mesh's nearest point
+        const auto [nearest, t] = query.nearest(c);
+        q = nearest, tri = t;
+        if ((c - q).norm() < 1e-9) break;
+        n = (c - q).normalized();
+        c = q + r * n;
+      }
+      if (tri < 0) return fail("touch '" + std::string(p.name) + "': the shoe has no surface there");
+      s.region = mesh.regions[tri];
+      const Eigen::Vector3d along = n.cross(p.axis).normalized();
+      s.centres = {c, c + 0.002 * along};
+      s.contacts = {q, q};
+      s.normals = {n, n};
+      std::string problem;
+      auto st = plan_stroke_at(s, expected, expected_obstacles, kTouchStandoffM, kUncertaintyM, &problem);
+      if (!st) return fail("touch '" + std::string(p.name) + "': " + problem);
+      plan.probes.push_back(std::move(*st));
+    }
+  }
   // A sweep the arm cannot brush in one piece (an arch whose far side would put the motor over the
   // shoe) is brushed as two halves that overlap at the top, each with the roller turned its own way.
   for (const Spec& spec : specs) {
@@ -573,15 +652,20 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
   if (plan.strokes.empty()) return fail("no stroke reaches the shoe's upper");
   // The moves between strokes: straight in joint space where that keeps the arm, the tool and the
   // bristles clear of the shoe at every one of 24 samples; otherwise by way of the two ends lifted
-  // (8 cm, then 16 cm) in their strokes' configurations.
-  auto clear_move = [&](const JointVector& a, const JointVector& b) {
+  // (8 cm, then 16 cm) in their strokes' configurations. Before the shoe is found (to and between
+  // the touches) clear of it wherever it may be: kUncertaintyM more from where it is expected.
+  auto clear_move = [&](const JointVector& a, const JointVector& b, bool unknown) {
+    const Pose& at = unknown ? expected : shoe;
+    const Pose at_inv = at.inverse();
+    const double extra = unknown ? kUncertaintyM : 0.0;
     for (int k = 0; k <= 24; ++k) {
       const JointVector q = a + (b - a) * (k / 24.0);
-      if (clearance(robot, q, roller, obstacles) < settings.clearance_m) return false;
+      if (clearance(robot, q, roller, unknown ? expected_obstacles : obstacles) < settings.clearance_m + extra)
+        return false;
       const KinematicState fk = forward_kinematics(robot, q);
-      const Eigen::Vector3d centre = shoe.inverse() * (fk.F + fk.flange.linear() * roller.centre_m);
-      if ((centre - query.nearest(centre).first).norm() < r + 0.005) return false;
-      if (box_distance(centre, kPlateCentre, kPlateHalf) < r + 0.005) return false;
+      const Eigen::Vector3d centre = at_inv * (fk.F + fk.flange.linear() * roller.centre_m);
+      if ((centre - query.nearest(centre).first).norm() < r + 0.005 + extra) return false;
+      if (box_distance(centre, kPlateCentre, kPlateHalf) < r + 0.005 + extra) return false;
     }
     return true;
   };
@@ -589,45 +673,89 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
     Pose f = forward_kinematics(robot, q).flange;
     f.translation().z() += up;
     const IkSolution sol = solve_ik(robot, f, st.delta_rad).in_configuration(configuration_of(robot, q));
-    if (!sol.valid()) return std::nullopt;
+    // Clear of the joints' limits (a joint move passes a singular pose without harm).
+    if (!sol.valid() || limit_margin(robot, sol.q) < kViaMarginRad) return std::nullopt;
     return sol.q;
   };
-  for (std::size_t i = 1; i < plan.strokes.size(); ++i) {
-    const JointVector from = plan.strokes[i - 1].retreat->back(), to = plan.strokes[i].approach->front();
-    if (clear_move(from, to)) continue;
+  // The touches, then the strokes: one sequence to route.
+  std::vector<Stroke*> seq;
+  for (Stroke& st : plan.probes) seq.push_back(&st);
+  for (Stroke& st : plan.strokes) seq.push_back(&st);
+  const std::size_t probes = plan.probes.size();
+  auto what = [&](std::size_t i) { return (i < probes ? "'" : "stroke '") + seq[i]->name + "'"; };
+  for (std::size_t i = 1; i < seq.size(); ++i) {
+    const bool unknown = i < probes;  // to a touch: the shoe not yet found
+    const JointVector from = seq[i - 1]->retreat->back(), to = seq[i]->approach->front();
+    if (clear_move(from, to, unknown)) continue;
     bool found = false;
     for (const double up : {0.08, 0.16}) {
-      const auto a = lifted(from, up, plan.strokes[i - 1]), b = lifted(to, up, plan.strokes[i]);
-      if (a && b && clear_move(from, *a) && clear_move(*a, *b) && clear_move(*b, to)) {
-        plan.strokes[i].via = {*a, *b};
+      const auto a = lifted(from, up, *seq[i - 1]), b = lifted(to, up, *seq[i]);
+      if (a && b && clear_move(from, *a, unknown) && clear_move(*a, *b, unknown) && clear_move(*b, to, unknown)) {
+        seq[i]->via = {*a, *b};
         found = true;
         break;
       }
     }
-    if (!found) return fail("stroke '" + plan.strokes[i].name + "': no clear way to it from the stroke before");
+    if (!found) return fail(what(i) + ": no clear way to it from the " + (i <= probes ? "touch" : "stroke") + " before");
   }
-  for (Stroke& st : plan.strokes) {
-    const auto up = lifted(st.approach->front(), 0.08, st);
-    if (!up || !clear_move(st.approach->front(), *up)) return fail("stroke '" + st.name + "': no clear way up from its start");
-    st.lift = *up;
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    Stroke& st = *seq[i];
+    // 8 cm up; at the edge of the workspace (a shoe found far and high) less, or more.
+    bool lifted_clear = false;
+    for (const double h : {0.08, 0.05, 0.12}) {
+      const auto up = lifted(st.approach->front(), h, st);
+      if (!up || !clear_move(st.approach->front(), *up, i < probes)) continue;
+      st.lift = *up;
+      lifted_clear = true;
+      break;
+    }
+    if (!lifted_clear) return fail(what(i) + ": no clear way up from its start");
   }
-  const auto entry = lifted(plan.strokes.front().approach->front(), 0.12, plan.strokes.front());
-  if (!entry || !clear_move(*entry, plan.strokes.front().approach->front()))
-    return fail("stroke '" + plan.strokes.front().name + "': no clear way down to it from above");
+  const auto entry = lifted(seq.front()->approach->front(), 0.12, *seq.front());
+  if (!entry || !clear_move(*entry, seq.front()->approach->front(), probes > 0))
+    return fail(what(0) + ": no clear way down to it from above");
   plan.entry = *entry;
-  double t = transfer_s(robot, plan.entry, plan.strokes.front().approach->front());
-  for (std::size_t i = 0; i < plan.strokes.size(); ++i) {
-    t += plan.strokes[i].duration_s() + kContactWaitS;
+  double t = transfer_s(robot, plan.entry, seq.front()->approach->front());
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    t += seq[i]->duration_s() + (i < probes ? kTouchWaitS : kContactWaitS);
     if (i == 0) continue;
-    JointVector at = plan.strokes[i - 1].retreat->back();
-    for (const JointVector& v : plan.strokes[i].via) {
+    JointVector at = seq[i - 1]->retreat->back();
+    for (const JointVector& v : seq[i]->via) {
       t += transfer_s(robot, at, v);
       at = v;
     }
-    t += transfer_s(robot, at, plan.strokes[i].approach->front());
+    t += transfer_s(robot, at, seq[i]->approach->front());
   }
   plan.estimated_s = t;
   return plan;
+}
+
+}  // namespace
+
+std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& shoe,
+                                          const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
+                                          std::string* why) {
+  // With the touches first, the strokes are brushed where the shoe is found, seeking from the
+  // located standoff: planned so here too, so that the preview and the estimate are of what runs.
+  auto plan = plan_impl(robot, mesh, shoe, shoe, settings.locate_shoe ? settings.located_standoff_m : settings.standoff_m,
+                        settings.locate_shoe, roller, settings, period_s, why);
+  if (plan) plan->mesh = std::make_shared<const TriangleMesh>(mesh);
+  return plan;
+}
+
+std::optional<CleaningPlan> plan_cleaning_at(const RobotDescription& robot, const CleaningPlan& plan, const Pose& found,
+                                             const RollerGeometry& roller, const CleaningSettings& settings,
+                                             std::string* why) {
+  if (!plan.mesh) {
+    if (why) *why = "the plan has no shoe to plan again";
+    return std::nullopt;
+  }
+  auto again = plan_impl(robot, *plan.mesh, plan.expected_pose, found, settings.located_standoff_m, !plan.probes.empty(),
+                         roller, settings, plan.period_s, why);
+  if (!again) return again;
+  again->mesh = plan.mesh;
+  again->located = true;
+  return again;
 }
 
 }  // namespace capek

@@ -11,11 +11,22 @@
 
 namespace capek {
 
+// How far a shoe may be from where its description has it (±3 cm, and ±5° at half a shoe's length):
+// the touches that find it keep their moves this much further from it, and start from it by this
+// and 2 cm more.
+inline constexpr double kShoePlacementUncertaintyM = 0.035;
+inline constexpr double kTouchStandoffM = kShoePlacementUncertaintyM + 0.02;
+
+// The joint moves between strokes (and touches), as a fraction of each joint's v_max.
+inline constexpr double kCleaningTransferVelocity = 0.5;
+
 // How a shoe is brushed: the force, the speeds and the stroke layout. Defaults are the issue's.
 struct CleaningSettings {
   double force_n = 10;                     // the normal force reference
   double force_limit_n = 30;               // above it the arm stops, latched (WrenchLimit)
-  double stroke_speed_m_s = 0.05;          // of the roller's centre while brushing
+  // of the roller's centre while brushing: at 5 cm/s the RMS error on 2 kN/m leather was 1.03 N, at
+  // 4 cm/s 0.90 N (the toe's arch the worst), and the slowest run with a displaced shoe 173 s
+  double stroke_speed_m_s = 0.04;
   // The strokes' reference runs this far outside the planned surface along its normal: the force
   // reference carries the roller the rest of the way (at approach_speed_m_s, up to
   // force_n / normal_stiffness beyond the reference), so it meets the surface wherever the shoe
@@ -27,10 +38,12 @@ struct CleaningSettings {
   double clearance_m = 0.01;               // arm and tool (not the bristles) from the shoe and stand
   double normal_stiffness_n_per_m = 100;   // K along the normal before contact: how far it seeks
   double tangential_stiffness_n_per_m = 4000;  // K along the surface: the stroke stays where planned
-  // Learn where the shoe really is from the contacts (clean/shoe_registration.hpp) and move the
-  // reference there. Off by default: on the shoe where the plan expects it, it learnt the bristles'
-  // give as a displacement (RMS 0.72 → 0.88 N; on 2 kN/m leather 0.89 → 1.20 N).
-  bool learn_shoe_pose = false;
+  // Touch the shoe first where its description says it is (both sides, the top, the heel's back and
+  // the toe's front: clean/shoe_locating.hpp), plan the strokes again where it was found, and brush
+  // those, seeking from located_standoff_m. Off: the strokes as planned, seeking from standoff_m.
+  bool locate_shoe = true;
+  double located_standoff_m = 0.02;  // the found pose is good to a few mm; the bristles' give is 1–5 mm
+  double locate_tolerance_m = 0.003;  // a touch further from the fitted surface: not this shoe
 
   // Every problem, "force_n: must be within 1–30 N", empty when usable.
   std::vector<std::string> validate() const;
@@ -57,8 +70,15 @@ struct Stroke {
 };
 
 struct CleaningPlan {
+  // The touches that find the shoe (CleaningSettings::locate_shoe), each a stroke whose brushing is
+  // 2 mm: it seeks the surface along its normal from the standoff and goes back. Planned at
+  // expected_pose, their moves kept clear of the shoe anywhere within ±3.5 cm of it.
+  std::vector<Stroke> probes;
   std::vector<Stroke> strokes;
-  Pose shoe_pose = Pose::Identity();  // where the plan expects the shoe (base frame)
+  Pose expected_pose = Pose::Identity();  // where the shoe's description has it (base frame)
+  Pose shoe_pose = Pose::Identity();  // where the strokes are planned: expected_pose, or where it was found
+  bool located = false;               // the strokes are planned where the touches found the shoe
+  std::shared_ptr<const TriangleMesh> mesh;  // the shoe's (its frame), for the plan where it is found
   // Above the first stroke's start (12 cm higher, its configuration and δ): the run comes here first
   // from wherever the arm is, then goes down to the stroke.
   JointVector entry = JointVector::Zero();
@@ -73,6 +93,13 @@ struct CleaningPlan {
 std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& shoe_pose,
                                           const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
                                           std::string* why);
+
+// The same plan's touches, and its strokes planned again for the shoe at `found` (from its
+// touches: clean/shoe_locating.hpp), seeking from located_standoff_m; the first stroke's way there
+// starts at the last touch's end. Empty, with the reason, when the shoe there cannot be brushed.
+std::optional<CleaningPlan> plan_cleaning_at(const RobotDescription& robot, const CleaningPlan& plan, const Pose& found,
+                                             const RollerGeometry& roller, const CleaningSettings& settings,
+                                             std::string* why);
 
 // The joint move between two strokes (and from/to the start) as the plan estimates it [s].
 double transfer_s(const RobotDescription& robot, const JointVector& from, const JointVector& to);

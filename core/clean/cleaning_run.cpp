@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "analysis/spectrum.hpp"
-#include "clean/shoe_registration.hpp"
+#include "clean/shoe_locating.hpp"
 #include "record/recorder.hpp"
 #include "util/text_file.hpp"
 
@@ -18,14 +18,20 @@ constexpr double kSettleHoldS = 0.3;        // … for this long, before the bru
 constexpr double kSettleTimeoutS = 2.0;     // or after this long anyway
 constexpr double kCoverageToleranceM = 0.004;  // how far beyond the roller's radius the bristles reach
 constexpr double kTouchN = 0.5;             // a normal force above this is a touch (coverage)
+constexpr double kProbeTouchN = 1.0;        // a locating touch has found the surface (the brush still) …
+constexpr int kProbeBaselineCycles = 20;    // … this much above the force held out of contact before it
+constexpr double kTouchSpeedMS = 0.02;      // a locating touch's seek
+constexpr double kReleaseSpeedMS = 0.1;     // the compliance lets go of a press this fast
+constexpr double kSettledDeflectionM = 0.001;  // the compliance has let go of a press within this …
+constexpr double kSettleDeflectionS = 4.0;     // … or after this long anyway
 
 // One run's cycling, recording and bookkeeping.
 class Run {
  public:
   Run(Session& session, const CleaningHooks& hooks, Recorder& recorder, CoverageGrid& coverage, const Pose& shoe,
-      const RollerGeometry& roller, double force_n, const Pose& expected_shoe, double standoff)
+      const RollerGeometry& roller, double force_n)
       : session_(session), hooks_(hooks), recorder_(recorder), coverage_(coverage), shoe_inv_(shoe.inverse()),
-        roller_(roller), force_n_(force_n), registration_(expected_shoe.translation()), standoff_(standoff) {}
+        roller_(roller), force_n_(force_n) {}
 
   // One cycle recorded on the run's time base; false once the link has ended.
   bool record_cycle() {
@@ -35,7 +41,6 @@ class Run {
     t_ += session_.period_s();
     recorder_.push(s);
     account(s);
-    if (learn_) register_shoe(s);
     return linked;
   }
   // One cycle; false once the run must end (a stop, the link, an abort).
@@ -82,9 +87,8 @@ class Run {
   // (contact_n, the shoe's parts only), else the measured one.
   double normal_force(const Sample& s) const { return std::isfinite(s.contact_n) ? s.contact_n : measured_force(s); }
   void set_brushing(StrokeOutcome* stroke) { brushing_ = stroke; }
-  void set_pressing(bool on) { pressing_ = on; }
-  void set_learning(bool on) { learn_ = on; }
-  const ShoeRegistration& registration() const { return registration_; }
+  // Where the coverage counts the shoe from now on (on the robot: where the touches found it).
+  void set_shoe_pose(const Pose& shoe) { shoe_inv_ = shoe.inverse(); }
 
   double t() const { return t_; }
   bool aborted() const { return aborted_; }
@@ -95,30 +99,14 @@ class Run {
   double rms_error() const { return contact_n_ > 0 ? std::sqrt(sq_error_ / contact_n_) : std::nan(""); }
   double contact_s() const { return contact_n_ * session_.period_s(); }
   double last_force() const { return last_force_; }
+  double last_raw_force() const { return last_raw_force_; }  // signed: − pulls
 
  private:
-  // While pressing and near the reference force: how far the surface is from where the plan has it,
-  // along the task frame's normal (the reference runs the standoff outside it), into the estimate of
-  // where the shoe is; the reference follows that estimate, filtered over 0.5 s.
-  void register_shoe(const Sample& s) {
-    ControlLoop& loop = session_.loop();
-    if (pressing_ && loop.admittance().in_contact() && std::abs(measured_force(s) - force_n_) < 0.3 * force_n_) {
-      const Eigen::Vector3d n = loop.task_frame().col(2);
-      registration_.add(s.flange_p_m, n, (s.flange_p_m - s.reference_p_m).dot(n) + standoff_);
-    }
-    if (loop.stopped()) {
-      offset_.setZero();  // the loop forgot it (hold_here); it is learnt in again after a resume
-      return;
-    }
-    const Eigen::Vector3d target = registration_.displacement_at(s.reference_p_m);
-    offset_ += (target - offset_) * std::min(1.0, session_.period_s() / 0.5);
-    loop.set_reference_offset(offset_);
-  }
-
   void account(const Sample& s) {
     truth_ = std::isfinite(s.contact_n);
     const double f = normal_force(s);
     last_force_ = measured_force(s);
+    last_raw_force_ = s.wrench_ctrl.head<3>().dot(session_.loop().task_frame().col(2));
     max_force_ = std::max(max_force_, truth_ ? s.contact_n : s.wrench_ctrl.head<3>().norm());
     if (brushing_) brushing_->max_contact_force_n = std::max(brushing_->max_contact_force_n, f);
     if (f <= kTouchN) {
@@ -174,12 +162,8 @@ class Run {
   bool aborted_ = false, truth_ = false;
   std::string reason_;
   StrokeOutcome* brushing_ = nullptr;
-  double max_force_ = 0, sq_error_ = 0, last_force_ = 0, stroke_sq_ = 0;
+  double max_force_ = 0, sq_error_ = 0, last_force_ = 0, last_raw_force_ = 0, stroke_sq_ = 0;
   std::vector<double> forces_;  // this stroke's brushing, for its spectral lines
-  ShoeRegistration registration_;
-  double standoff_;
-  bool pressing_ = false, learn_ = false;
-  Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();
   std::uint64_t contact_n_ = 0, stroke_n_ = 0;
 };
 
@@ -230,7 +214,9 @@ ControllerSettings cleaning_controller(const ControllerSettings& base, const Cle
   // Soft along the normal only while pressing (how far the reference seeks); otherwise as stiff
   // as along the surface, so moving between strokes holds the tool where it is sent.
   c.stiffness[2] = pressing ? s.normal_stiffness_n_per_m : s.tangential_stiffness_n_per_m;
-  c.approach_speed_m_s = s.approach_speed_m_s;
+  // Pressing, the speed the force reference seeks the surface at; otherwise the speed the
+  // compliance lets go of a press at (back out along the normal, away from the shoe), quicker.
+  c.approach_speed_m_s = pressing ? s.approach_speed_m_s : kReleaseSpeedMS;
   c.force_reference = {0, 0, pressing ? s.force_n : 0.0, 0, 0, 0};
   c.dead_band = {0, 0, 0, 0, 0, 0};
   return c;
@@ -257,6 +243,15 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   const double limit_before = loop.force_limit();
   const ControllerSettings free = cleaning_controller(before, settings, false);
   const ControllerSettings press = cleaning_controller(before, settings, true);
+  // A locating touch seeks further than a stroke (a shoe as far off as it may be, beyond its
+  // standoff, and as much again): the normal stiffness that puts the force reference that far.
+  const double kTouchReachM = kTouchStandoffM + 2 * kShoePlacementUncertaintyM;
+  ControllerSettings touching = press;
+  touching.stiffness[2] = settings.force_n / kTouchReachM;
+  // … and slower: it meets the shoe wherever it is, sideways as well as from above, and the arm's own
+  // lag carries it on a few cycles after it stops asking (at 3 cm/s up to 26 N on a shifted shoe's
+  // side, at 2 cm/s below the strokes' own first contacts).
+  touching.approach_speed_m_s = std::min(settings.approach_speed_m_s, kTouchSpeedMS);
   if (const auto p = press.validate(); !p.empty()) return refuse("controller: " + p.front());
 
   Question q;
@@ -268,8 +263,14 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   q.poses = static_cast<int>(plan.strokes.size());
   q.duration_s = plan.estimated_s;
   char text[200];
-  std::snprintf(text, sizeof text, "Brush the shoe: %zu strokes, about %.0f s, pressing %.0f N, the brush running",
-                plan.strokes.size(), plan.estimated_s, settings.force_n);
+  if (plan.probes.empty())
+    std::snprintf(text, sizeof text, "Brush the shoe: %zu strokes, about %.0f s, pressing %.0f N, the brush running",
+                  plan.strokes.size(), plan.estimated_s, settings.force_n);
+  else
+    std::snprintf(text, sizeof text,
+                  "Touch the shoe at %zu points to find it, then brush it: %zu strokes, about %.0f s, pressing %.0f N, "
+                  "the brush running",
+                  plan.probes.size(), plan.strokes.size(), plan.estimated_s, settings.force_n);
   q.text = text;
   std::string why;
   if (!session.ask(q, hooks.should_abort, &why)) return refuse(why);
@@ -285,48 +286,152 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   std::string error;
   if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
 
-  Run run(session, hooks, recorder, coverage, shoe_in_base, roller, settings.force_n, plan.shoe_pose,
-          settings.standoff_m);
-  run.set_learning(settings.learn_shoe_pose);
+  Run run(session, hooks, recorder, coverage, shoe_in_base, roller, settings.force_n);
   auto say = [&](const std::string& what) {
     if (hooks.progress) hooks.progress(what);
   };
   loop.submit_settings(free);
   loop.set_force_limit(settings.force_limit_n);
   loop.set_compliance(true);
+  // The strokes run: the plan's, or once the touches have found the shoe, those planned there.
+  std::optional<CleaningPlan> located;
+  const CleaningPlan* current = &plan;
   out.strokes.resize(plan.strokes.size());
   double planned_done = 0, strokes_s = 0;
   for (const Stroke& st : plan.strokes) strokes_s += st.duration_s();
   auto publish = [&](int k, double f) {
     if (!hooks.fraction) return;
-    const double stroke_s = plan.strokes[k].duration_s();
+    const double stroke_s = current->strokes[k].duration_s();
     // Of the strokes' own time (the transfers between them are not counted, so the whole reaches 1).
     hooks.fraction(k, std::clamp(f, 0.0, 1.0),
                    std::clamp((planned_done + f * stroke_s) / std::max(strokes_s, 1e-9), 0.0, 1.0));
   };
-
-  // One stroke: move to its approach, press, brush, retreat. False when the run was interrupted.
-  auto brush_stroke = [&](int k, bool from_above) -> bool {
-    const Stroke& st = plan.strokes[k];
-    StrokeOutcome& so = out.strokes[k];
-    so.name = st.name;
-    so.region = st.region;
-    say("stroke " + std::to_string(k + 1) + "/" + std::to_string(plan.strokes.size()) + ": " + st.name);
-    loop.submit_settings(free);
-    JointTrajectory::Limits limits;
-    limits.velocity_fraction = 0.3;
+  JointTrajectory::Limits limits;
+  limits.velocity_fraction = kCleaningTransferVelocity;
+  // Cycles (holding) until the compliance has let go of what the last press deflected it by: it
+  // returns at the approach speed, and a seek that started before would measure from a moving tool.
+  auto settle = [&]() {
+    for (double t = 0; t < kSettleDeflectionS && loop.admittance().deflection().head<3>().norm() > kSettledDeflectionM;
+         t += session.period_s())
+      if (!run.cycle()) return false;
+    return true;
+  };
+  auto go_to_start = [&](const Stroke& st, bool from_above) {
     for (const JointVector& via : from_above ? std::vector<JointVector>{st.lift} : st.via) {
       loop.move_to(via, limits);
       if (!run.until_done()) return false;
     }
     loop.move_to(st.approach->front(), limits);
-    if (!run.until_done() || !run.cycles(0.2)) return false;
+    return run.until_done() && run.cycles(0.2);
+  };
+
+  // One touch that locates the shoe: to its start, along its normal until the bristles (still) meet
+  // the surface, and back out; its travel noted, or nothing found within reach. False when interrupted.
+  std::vector<std::optional<ProbeTouch>> touches(plan.probes.size());
+  auto touch = [&](int j, bool from_above) -> bool {
+    const Stroke& st = plan.probes[j];
+    say("locating the shoe, " + std::to_string(j + 1) + "/" + std::to_string(plan.probes.size()) + ": " + st.name);
+    loop.submit_settings(free);
+    if (!go_to_start(st, from_above)) return false;
+    loop.follow_path(st.approach);
+    if (!run.until_done() || !settle()) return false;
+    // The force along the normal before the seek, held still: what the estimate reads out of contact
+    // (its model's error in this pose and the move's last transient), which a touch rises above.
+    double baseline = 0;
+    for (int i = 0; i < kProbeBaselineCycles; ++i) {
+      if (!run.cycle()) return false;
+      baseline += run.last_raw_force() / kProbeBaselineCycles;
+    }
+    loop.submit_settings(touching);
+    const Eigen::Vector3d n = loop.task_frame().col(2);
+    const double timeout = kTouchReachM / touching.approach_speed_m_s + 1.0;
+    double travel = 0;
+    bool met = false;
+    int above = 0;  // cycles in a row above the baseline by kProbeTouchN: the first of them is the touch
+    for (double waited = 0; waited < timeout && !met; waited += session.period_s()) {
+      if (!run.cycle()) return false;
+      const Sample& s = session.sample();
+      if (run.last_raw_force() - baseline >= kProbeTouchN) {
+        if (above++ == 0) travel = (s.reference_p_m - s.flange_p_m).dot(n);
+      } else {
+        above = 0;
+      }
+      met = above >= 3;
+    }
+    loop.submit_settings(free);
+    loop.follow_path(st.brush);
+    if (!run.until_done()) return false;
+    loop.follow_path(st.retreat);
+    if (!run.until_done() || !settle()) return false;  // the next move from the tool where it is sent
+    touches[j].reset();
+    if (met) {
+      const KinematicState k0 = forward_kinematics(session.robot(), st.approach->front());
+      ProbeTouch t;
+      t.start_centre = k0.F + k0.flange.linear() * roller.centre_m;
+      t.axis = k0.flange.linear() * roller.axis();
+      t.normal = st.normals.front();
+      t.travel_m = travel;
+      touches[j] = t;
+    }
+    return true;
+  };
+  // Where the touches found the shoe, and the strokes planned there. False (the reason in out) when
+  // the shoe is not the one described or cannot be brushed where it is.
+  auto locate = [&]() -> bool {
+    std::vector<ProbeTouch> found;
+    for (const auto& t : touches) {
+      if (t) found.push_back(*t);
+      out.touch_travel_m.push_back(t ? t->travel_m : std::nan(""));
+    }
+    // The bristles as they touch: the roller's capsule on the robot; on the embedded simulated cell
+    // a sphere of its radius at its centre, which is what the cell's contact is (mjcf_builder.cpp:
+    // a capsule lying on a box face would make two contacts, each with the full stiffness).
+    RollerGeometry contact = roller;
+    if (session.cell()) contact.length_m = 0;
+    const ShoeFix fix = locate_shoe(SurfaceSamples(*plan.mesh), plan.expected_pose, found, contact,
+                                    settings.locate_tolerance_m);
+    out.locate_tried = true;
+    out.fix = fix;
+    out.touches_found = static_cast<int>(found.size());
+    if (!fix.ok) {
+      out.reason = "the shoe was not found where its description has it: " + fix.why;
+      return false;
+    }
+    char b[200];
+    std::snprintf(b, sizeof b, "the shoe found %+.1f, %+.1f, %+.1f mm and %+.1f° from where expected (fit %.2f mm RMS)",
+                  1000 * fix.shift_m.x(), 1000 * fix.shift_m.y(), 1000 * fix.shift_m.z(), fix.yaw_rad * 180 / kPi,
+                  1000 * fix.rms_residual_m);
+    say(b);
+    std::string why_not;
+    located = plan_cleaning_at(session.robot(), plan, fix.pose, roller, settings, &why_not);
+    if (!located || located->strokes.size() != plan.strokes.size()) {
+      out.reason = std::string(b) + ", where it cannot be brushed: " +
+                   (located ? "its strokes differ from the plan's" : why_not);
+      located.reset();
+      return false;
+    }
+    current = &*located;
+    strokes_s = 0;
+    for (const Stroke& st : current->strokes) strokes_s += st.duration_s();
+    if (!run.truth()) run.set_shoe_pose(fix.pose);  // on the robot the coverage counts where it was found
+    if (hooks.replanned) hooks.replanned(*current, fix);
+    return true;
+  };
+
+  // One stroke: move to its approach, press, brush, retreat. False when the run was interrupted.
+  auto brush_stroke = [&](int k, bool from_above) -> bool {
+    const Stroke& st = current->strokes[k];
+    StrokeOutcome& so = out.strokes[k];
+    so.name = st.name;
+    so.region = st.region;
+    say("stroke " + std::to_string(k + 1) + "/" + std::to_string(current->strokes.size()) + ": " + st.name);
+    loop.submit_settings(free);
+    if (!go_to_start(st, from_above)) return false;
     publish(k, 0);
     loop.request_brush(true);
     loop.follow_path(st.approach);  // the task frame onto the stroke's first normal
-    if (!run.until_done()) return false;
+    if (!run.until_done() || !settle()) return false;
     loop.submit_settings(press);
-    run.set_pressing(true);
     // Contact: the force the reference asks for, then settled on it. The seek reaches force/K beyond
     // the reference at the approach speed.
     const double timeout = settings.force_n / settings.normal_stiffness_n_per_m / settings.approach_speed_m_s + 1.0;
@@ -354,7 +459,6 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
       run.lines(so, std::isfinite(loop.notch_status().centre_hz) ? loop.notch_status().centre_hz : 24.6);
     } else {
       // Nothing within reach: up and on to the next stroke (its way there starts from above).
-      run.set_pressing(false);
       say("stroke " + std::to_string(k + 1) + ": no surface within reach; skipped");
       loop.submit_settings(free);
       loop.move_to(st.lift, limits);
@@ -363,10 +467,9 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
       publish(k, 1);
       return true;
     }
-    run.set_pressing(false);
     loop.submit_settings(free);
     loop.follow_path(st.retreat);
-    if (!run.until_done()) return false;
+    if (!run.until_done() || !settle()) return false;  // the next move from the tool where it is sent
     so.completed = so.contact_found;
     so.coverage_after = coverage.fraction();
     planned_done += st.duration_s();
@@ -374,26 +477,32 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     return true;
   };
 
-  // From wherever the arm is to above the first stroke.
-  JointTrajectory::Limits entry_limits;
-  entry_limits.velocity_fraction = 0.3;
-  loop.move_to(plan.entry, entry_limits);
+  // From wherever the arm is to above the first touch (or stroke); then the touches, one after the
+  // other, the shoe located and the strokes planned again where it is, and the strokes: one
+  // sequence, so that a stop in any part of it resumes from the touch or stroke it interrupted.
+  loop.move_to(plan.entry, limits);
   const bool entered = run.until_done();
-  if (!entered) out.stopped_in = 0;
+  const int probes = static_cast<int>(plan.probes.size()), items = probes + static_cast<int>(plan.strokes.size());
   int k = 0;
-  bool resuming = false;
-  while (entered && k < static_cast<int>(plan.strokes.size())) {
-    if (brush_stroke(k, resuming)) {
+  bool resuming = false, ended = !entered;
+  if (!entered) out.stopped_in = 0;
+  while (!ended && k < items) {
+    const bool probing = k < probes;
+    const Stroke& item = probing ? plan.probes[k] : current->strokes[k - probes];
+    if (probing ? touch(k, resuming) : brush_stroke(k - probes, resuming)) {
       ++k;
       resuming = false;
+      if (k == probes && probes > 0 && !locate()) break;
       continue;
     }
     run.set_brushing(nullptr);
-    out.stopped_in = k;
+    out.stopped_in = probing ? 0 : k - probes;
     if (run.aborted() || session.ended() || !hooks.resume_after_stop) break;
     // Held under the latched stop (the brush off in its cycle); the operator acknowledges, then is
-    // asked whether to resume from this stroke. A request made while stopped is never kept.
-    say("stopped in stroke " + std::to_string(k + 1) + ": " + run.reason() + "; acknowledge to resume");
+    // asked whether to resume from this touch or stroke. A request made while stopped is never kept.
+    const std::string where = probing ? "touch " + std::to_string(k + 1) + " locating the shoe"
+                                      : "stroke " + std::to_string(k - probes + 1);
+    say("stopped in " + where + ": " + run.reason() + "; acknowledge to resume");
     bool acknowledged = false;
     while (!acknowledged) {
       if (hooks.should_abort && hooks.should_abort()) break;
@@ -406,10 +515,10 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     resume.kind = Question::Kind::ResumeCleaning;
     resume.activity = "clean-shoe";
     resume.brush_on = true;
-    resume.target = plan.strokes[k].approach->front();
-    resume.pose = k;
+    resume.target = item.approach->front();
+    resume.pose = probing ? 0 : k - probes;
     resume.poses = static_cast<int>(plan.strokes.size());
-    resume.text = "Resume the cleaning from stroke " + std::to_string(k + 1) + " (" + plan.strokes[k].name + ")";
+    resume.text = "Resume the cleaning from " + where + " (" + item.name + ")";
     if (!session.ask(resume, hooks.should_abort, &why)) {
       run.clear_reason();
       out.reason = "not resumed: " + why;
@@ -417,17 +526,30 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     }
     run.clear_reason();
     ++out.resumes;
-    out.strokes[k] = StrokeOutcome{};
-    // Off the surface first, straight out along the normal it pressed on, then over the stroke's
-    // start: a joint move from mid-stroke to the start would sweep the bristles through the shoe
-    // (the console's resume test stopped in contact tripped the force limit within a second).
+    if (!probing) out.strokes[k - probes] = StrokeOutcome{};
+    // Off the surface first, straight out along the normal it pressed on, then straight up to the
+    // height of the way over the start, then over the start: a joint move from mid-stroke to the start
+    // would sweep the bristles through the shoe (the console's resume test stopped in contact tripped
+    // the force limit within a second), and so may one from beside the shoe, low, to above the start
+    // when the shoe's top lies between (a stop late in an arch's half, on the shoe's side).
     {
       const Eigen::Vector3d n = loop.task_frame().col(2);
       Pose out_pose = forward_kinematics(session.robot(), session.state().q_rad).flange;
       out_pose.translation() += 0.05 * n;
+      Pose up_pose = out_pose;
+      up_pose.translation().z() =
+          std::max(out_pose.translation().z(), forward_kinematics(session.robot(), item.lift).flange.translation().z());
       loop.submit_settings(free);
-      loop.move_linear(out_pose);
-      if (!run.until_done()) {
+      bool left = true;
+      for (const Pose* p : {&out_pose, &up_pose}) {
+        if (p == &up_pose && (up_pose.translation() - out_pose.translation()).norm() < 0.005) break;
+        loop.move_linear(*p);
+        if (!run.until_done() || !settle()) {
+          left = false;
+          break;
+        }
+      }
+      if (!left) {
         if (loop.stopped() && !session.ended()) continue;  // stopped again: acknowledge, asked again
         out.reason = run.reason();  // the way out refused (or the link gone): the run ends here
         break;
@@ -435,7 +557,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     }
     resuming = true;
   }
-  out.completed = entered && k == static_cast<int>(plan.strokes.size());
+  out.completed = k == items;
   out.aborted = run.aborted();
   if (!out.completed && out.reason.empty()) out.reason = run.reason().empty() ? "ended" : run.reason();
   if (out.completed) out.stopped_in = -1;
@@ -479,10 +601,26 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   j["coverage_by_region"] = regions;
   j["duration_s"] = out.duration_s;
   j["estimated_s"] = plan.estimated_s;
-  if (settings.learn_shoe_pose) {
-    const Eigen::Vector3d found = run.registration().shift();
-    j["shoe_found_shift_m"] = {found.x(), found.y(), found.z()};
-    j["shoe_found_yaw_deg"] = run.registration().yaw_rad() * 180 / 3.14159265358979323846;
+  if (out.locate_tried) {
+    nlohmann::ordered_json l;
+    l["found"] = out.fix.ok;
+    if (!out.fix.ok) l["why"] = out.fix.why;
+    l["shift_m"] = {out.fix.shift_m.x(), out.fix.shift_m.y(), out.fix.shift_m.z()};
+    l["yaw_deg"] = out.fix.yaw_rad * 180 / kPi;
+    l["rms_residual_mm"] = 1000 * out.fix.rms_residual_m;
+    l["worst_residual_mm"] = 1000 * out.fix.worst_residual_m;
+    l["touches_found"] = out.touches_found;
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (std::size_t i = 0, used = 0; i < plan.probes.size() && i < out.touch_travel_m.size(); ++i) {
+      nlohmann::ordered_json t;
+      t["name"] = plan.probes[i].name;
+      const bool met = std::isfinite(out.touch_travel_m[i]);
+      t["travel_mm"] = met ? 1000 * out.touch_travel_m[i] : std::nan("");
+      t["residual_mm"] = met && used < out.fix.residuals_m.size() ? 1000 * out.fix.residuals_m[used++] : std::nan("");
+      list.push_back(t);
+    }
+    l["touches"] = list;
+    j["located"] = l;
   }
   j["resumes"] = out.resumes;
   nlohmann::ordered_json strokes = nlohmann::ordered_json::array();

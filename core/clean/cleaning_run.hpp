@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "clean/cleaning_plan.hpp"
+#include "clean/shoe_locating.hpp"
 #include "control/controller_settings.hpp"
 #include "record/meta_json.hpp"
 #include "session/session.hpp"
@@ -20,6 +21,8 @@ struct CleaningHooks {
   // After a stop: wait (cycling, holding) for the operator's Acknowledge, then ask to resume from
   // the stroke it stopped in (the console, tests). Off: a stop ends the run (the command line).
   bool resume_after_stop = false;
+  // Once the touches have found the shoe: the plan whose strokes the run brushes now, and the fix.
+  std::function<void(const CleaningPlan&, const ShoeFix&)> replanned;
   // Draws report.md's figures into out_dir (report/: the normal force, the coverage map); returns
   // the files written. Unset: no figures (the core cannot draw).
   std::function<std::vector<std::string>(const std::string& out_dir, const CoverageGrid& coverage,
@@ -46,6 +49,10 @@ struct CleaningOutcome {
   std::string reason;  // why refused, aborted or stopped
   int stopped_in = -1;  // the stroke a stop interrupted (the one a resume starts from)
   int resumes = 0;
+  bool locate_tried = false;  // the touches were all made and the shoe's pose fitted to them
+  ShoeFix fix;                // that fit
+  int touches_found = 0;      // of the plan's touches, those that met the shoe
+  std::vector<double> touch_travel_m;  // each touch's travel until it met the shoe; NaN: it met nothing
   std::vector<StrokeOutcome> strokes;
   double normal_force_rms_error_n = 0, max_contact_force_n = 0, coverage = 0, duration_s = 0;
   double max_limit_cycle_p2p_n = 0, max_brush_line_p2p_n = 0;  // over the strokes

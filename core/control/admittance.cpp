@@ -141,6 +141,15 @@ void CartesianAdmittance::leave_contact() {
   }
 }
 
+void CartesianAdmittance::change_frame(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to) {
+  const Eigen::Matrix3d r = to.transpose() * from;  // old task coordinates → new
+  if ((r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12) return;
+  for (Wrench* w : {&x_, &v_, &xe_, &ve_, &xr_, &vr_}) {
+    w->head<3>() = r * w->head<3>().eval();
+    w->tail<3>() = r * w->tail<3>().eval();
+  }
+}
+
 void CartesianAdmittance::reset() {
   x_.setZero();
   x_base_.setZero();

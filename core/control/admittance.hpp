@@ -56,6 +56,11 @@ class CartesianAdmittance {
   // a stroke does not read as motion.
   const Wrench& step(const Wrench& wrench, const Eigen::Vector3d& flange_position,
                      const Eigen::Matrix3d& frame = Eigen::Matrix3d::Identity());
+  // The task frame changes at once from `from` to `to` (a new motion): the state is re-expressed in
+  // the new axes, so that the deflection stays where it is in the base frame. Stepping in a new
+  // frame without this turns the deflection with the axes: a 5 cm press along one normal would
+  // become 5 cm along another in one cycle.
+  void change_frame(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to);
   double environment_stiffness_estimate() const { return k_env_; }
   double design_stiffness() const { return k_design_; }  // K_s the contact masses are made for
   const Wrench& deflection() const { return x_base_; }  // base frame, as step() returned it

@@ -322,6 +322,7 @@ void ControlLoop::take_motion(const RobotState& state) {
   }
   // A refused motion leaves what ran before it running (a hold, or the motion it did not replace).
   if (moving) trajectory_done_ = false;
+  frame_changed_ |= moving;
   refuse_motion(why);
   pending_.move.reset();
   pending_.linear.reset();
@@ -378,6 +379,11 @@ JointVector ControlLoop::thesis_law(const RobotState& state, const JointVector& 
 // damped least-squares step from the previous command goes towards it, and the null space pulls
 // the arm towards the trajectory's joints, which keeps the elbow angle δ where the trajectory has it.
 JointVector ControlLoop::robust_law(const JointVector& q_t) {
+  if (frame_changed_) {
+    admittance_.change_frame(stepped_frame_, task_frame_);
+    frame_changed_ = false;
+  }
+  stepped_frame_ = task_frame_;
   const Wrench& x_d = compliance_ ? admittance_.step(wrench_, fk_measured_.F, task_frame_) : Wrench::Zero().eval();
   forward_kinematics(robot_, previous_command_, fk_command_);
   const Jacobian j = flange_jacobian(fk_command_);

@@ -171,6 +171,11 @@ class ControlLoop {
   std::shared_ptr<const JointPath> path_;      // while a sampled path runs
   double path_t0_ = 0;
   Eigen::Matrix3d task_frame_ = Eigen::Matrix3d::Identity();  // the admittance's axes (follow_path)
+  // The frame the admittance last stepped in, and whether a new motion may have changed it at once
+  // (a path starting in its own frame, a joint move back in the base frame): the admittance's state
+  // is then re-expressed so that the deflection stays where it is instead of turning with the axes.
+  Eigen::Matrix3d stepped_frame_ = Eigen::Matrix3d::Identity();
+  bool frame_changed_ = false;
   Eigen::Vector3d reference_offset_ = Eigen::Vector3d::Zero();
   bool stepping_ = false;                      // the command is the trajectory's hold itself (step_to)
 

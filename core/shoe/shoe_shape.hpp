@@ -24,6 +24,15 @@ struct ShoePrimitive {
   ShoeRegion region = ShoeRegion::Vamp;
 };
 
+// The stand's plate the sole stands on, a box in the shoe frame (its top at z = 0), 2 cm wider than
+// the built-in sole all round: the simulated cell builds it, the plan keeps the arm clear of it, and a
+// touch that locates the shoe may meet it.
+struct StandPlate {
+  Eigen::Vector3d half_size_m{0.16, 0.07, 0.005};
+  Eigen::Vector3d centre_m{0, 0, -0.005};
+};
+inline const StandPlate kStandPlate;
+
 // The built-in shoe, about 28 cm long: sole, toe, vamp, quarters and heel, as
 // resources/shoes/builtin.yaml holds them (the simulated cell's shoe unless told otherwise).
 const std::vector<ShoePrimitive>& builtin_shoe_primitives();

@@ -105,7 +105,8 @@ void write_scene(std::ostringstream& x, const CellSettings& s) {
     << "\" pos=\"" << num(p.x()) << " " << num(p.y()) << " " << num(std::max(0.01, (p.z() - 0.01) / 2)) << "\" " << env
     << " rgba=\"0.5 0.5 0.5 1\"/>\n";
   x << "    <site name=\"shoe_origin\" pos=\"" << vec(p) << "\" quat=\"" << q << "\"/>\n";
-  x << "    <geom name=\"stand_plate\" type=\"box\" size=\"0.16 0.07 0.005\" pos=\"" << at({0, 0, -0.005})
+  x << "    <geom name=\"stand_plate\" type=\"box\" size=\"" << vec(kStandPlate.half_size_m) << "\" pos=\""
+    << at(kStandPlate.centre_m)
     << "\" quat=\"" << q << "\" " << env << " rgba=\"0.45 0.45 0.45 1\"/>\n";
   for (const ShoePrimitive& part : s.shoe_parts) {
     const char* type = part.type == ShoePrimitive::Type::Box ? "box" : "ellipsoid";

@@ -4,12 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 
 #include "clean/cleaning_plan.hpp"
 #include "clean/cleaning_run.hpp"
-#include "clean/shoe_registration.hpp"
+#include "clean/shoe_locating.hpp"
 #include "shoe/coverage.hpp"
 #include "shoe/shoe_description.hpp"
 #include "sim/sim_link.hpp"
@@ -28,7 +29,6 @@ std::string temp_dir(const std::string& name) {
 CleaningSettings quick() {
   CleaningSettings s;
   s.stroke_spacing_m = 0.09;
-  s.stroke_speed_m_s = 0.05;
   return s;
 }
 
@@ -43,7 +43,7 @@ struct Cell {
     settings.shoe_parts = builtin_shoe().primitives;
     if (adjust) adjust(settings);
     std::string error;
-    cell = SimulatedCell::create(RobotDescription::builtin(), settings, plan.strokes.front().approach->front(), &error);
+    cell = SimulatedCell::create(RobotDescription::builtin(), settings, plan.entry, &error);
     EXPECT_TRUE(cell) << error;
     link = std::make_unique<SimLink>(*cell, false);
     ts = std::make_unique<TestSession>(*link, cell.get(), ControllerSettings{}, ToolDescription::builtin());
@@ -77,27 +77,53 @@ TEST(CleaningPlan, BuiltinShoeIsReachedStrokeByStrokeWithoutAFlip) {
   std::printf("plan: %zu strokes, %.1f s estimated\n", plan.strokes.size(), plan.estimated_s);
 }
 
-TEST(ShoeRegistration, ContactsOnAShiftedTurnedShoeGiveItsShiftAndTurnBack) {
-  const Eigen::Vector3d centre(0.58, 0, 0.2), shift(0.03, -0.02, 0.01);
-  const double yaw = deg_to_rad(4);
-  ShoeRegistration r(centre);
-  // Contacts on the top and both sides of a box-like upper, each saying how far along its normal
-  // the surface lies from where the plan has it: 30 s of pressing, which outweighs the prior.
-  for (int i = 0; i < 3000; ++i) {
-    const double u = (i % 1000) / 1000.0 - 0.5;
-    Eigen::Vector3d p, n;
-    switch (i / 1000 % 3) {
-      case 0: p = centre + Eigen::Vector3d(0.05 * u, 0.28 * u, 0.1), n = Eigen::Vector3d::UnitZ(); break;
-      case 1: p = centre + Eigen::Vector3d(0.05, 0.28 * u, 0.05), n = Eigen::Vector3d::UnitX(); break;
-      default: p = centre + Eigen::Vector3d(0.05 * u, 0.14, 0.05), n = Eigen::Vector3d::UnitY(); break;
+TEST(ShoeLocating, TouchesOfAShiftedTurnedShoeGiveItsPoseBackAndAForeignShapeIsRefused) {
+  const ShoeDescription shoe = builtin_shoe();
+  const RollerGeometry roller;
+  std::string why;
+  const auto plan = plan_cleaning(RobotDescription::builtin(), shoe.mesh, shoe.pose, roller, CleaningSettings{}, 0.01, &why);
+  ASSERT_TRUE(plan) << why;
+  ASSERT_EQ(plan->probes.size(), 6u);
+  const SurfaceSamples surface(shoe.mesh);
+  // Each touch as the roller would really make it on the displaced shoe: from its start along the
+  // normal, until its capsule meets the surface.
+  auto touches_at = [&](const Pose& actual, const SurfaceSamples& s) {
+    std::vector<ProbeTouch> t;
+    for (const Stroke& p : plan->probes) {
+      const KinematicState k = forward_kinematics(RobotDescription::builtin(), p.approach->front());
+      ProbeTouch pt;
+      pt.start_centre = k.F + k.flange.linear() * roller.centre_m;
+      pt.axis = k.flange.linear() * roller.axis();
+      pt.normal = p.normals.front();
+      pt.travel_m = touch_travel(s, actual, pt, roller.radius_m, roller.length_m / 2, 0.2);
+      EXPECT_LT(pt.travel_m, 0.1) << p.name;
+      t.push_back(pt);
     }
-    const Eigen::Vector3d moved = shift + yaw * Eigen::Vector3d::UnitZ().cross(p - centre);
-    r.add(p, n, n.dot(moved));
+    return t;
+  };
+  // At the expected pose every touch travels the standoff.
+  for (const ProbeTouch& t : touches_at(shoe.pose, surface)) EXPECT_NEAR(t.travel_m, CleaningSettings{}.standoff_m, 0.002);
+  for (const auto& [shift, yaw_deg] : {std::pair{Eigen::Vector3d(0.03, -0.03, 0.03), 5.0},
+                                       std::pair{Eigen::Vector3d(-0.03, 0.03, -0.03), -5.0},
+                                       std::pair{Eigen::Vector3d(0.0, 0.0, 0.0), 0.0}}) {
+    const Pose actual = displaced_pose(shoe.pose, shift, deg_to_rad(yaw_deg));
+    const ShoeFix fix = locate_shoe(surface, shoe.pose, touches_at(actual, surface), roller);
+    ASSERT_TRUE(fix.ok) << fix.why;
+    EXPECT_LT((fix.shift_m - shift).norm(), 0.001) << fix.shift_m.transpose();
+    EXPECT_NEAR(rad_to_deg(fix.yaw_rad), yaw_deg, 0.3);
+    EXPECT_LT(fix.rms_residual_m, 0.0005);
   }
-  EXPECT_LT((r.shift() - shift).norm(), 0.002) << r.shift().transpose();
-  EXPECT_NEAR(r.yaw_rad(), yaw, deg_to_rad(0.5));
-  const Eigen::Vector3d p = centre + Eigen::Vector3d(0, 0.14, 0.1);
-  EXPECT_LT((r.displacement_at(p) - (shift + yaw * Eigen::Vector3d::UnitZ().cross(p - centre))).norm(), 0.002);
+  // Fewer than four touches fix nothing.
+  auto three = touches_at(shoe.pose, surface);
+  three.resize(3);
+  EXPECT_FALSE(locate_shoe(surface, shoe.pose, three, roller).ok);
+  // A shoe 2 cm wider than described: no pose explains the touches on both sides.
+  auto wide = touches_at(shoe.pose, surface);
+  for (ProbeTouch& t : wide)
+    if (std::abs(t.normal.x()) > 0.9) t.travel_m -= 0.02;
+  const ShoeFix foreign = locate_shoe(surface, shoe.pose, wide, roller);
+  EXPECT_FALSE(foreign.ok);
+  EXPECT_NE(foreign.why.find("not the one described"), std::string::npos) << foreign.why;
 }
 
 TEST(JointPath, IsRefusedBeyondAJointsSpeedOrLimitAndInterpolatesBetweenSamples) {
@@ -123,9 +149,15 @@ TEST(CleaningPlan, AShoeOutOfReachIsRefusedNamingTheStroke) {
   Pose far = builtin_shoe().pose;
   far.translation().x() = 1.3;
   std::string why;
-  const auto plan = plan_cleaning(RobotDescription::builtin(), builtin_shoe().mesh, far, *ToolDescription::builtin().roller,
-                                  CleaningSettings{}, 0.01, &why);
-  EXPECT_FALSE(plan);
+  CleaningSettings s;
+  // The touches come first: the first one out of reach is named …
+  EXPECT_FALSE(plan_cleaning(RobotDescription::builtin(), builtin_shoe().mesh, far, *ToolDescription::builtin().roller, s,
+                             0.01, &why));
+  EXPECT_NE(why.find("touch '"), std::string::npos) << why;
+  // … and without them, the first stroke.
+  s.locate_shoe = false;
+  EXPECT_FALSE(plan_cleaning(RobotDescription::builtin(), builtin_shoe().mesh, far, *ToolDescription::builtin().roller, s,
+                             0.01, &why));
   EXPECT_NE(why.find("stroke '"), std::string::npos) << why;
 }
 
@@ -189,6 +221,53 @@ void leather(double k) {
 }
 
 TEST(Cleaning, SoftLeatherIsBrushedWithoutALimitCycle) { leather(2000); }
+
+// Where the shoe really is: 3 cm off in x, y and z and turned 5°, two opposite corners of the
+// issue's box. The touches find it, the strokes are planned there, and it is brushed as well.
+void displaced(const Eigen::Vector3d& shift, double yaw_deg) {
+  const CleaningSettings s = quick();
+  const CleaningPlan plan = plan_for(s);
+  Cell c(plan, [&](CellSettings& cs) {
+    cs.shoe_shift_m = shift;
+    cs.shoe_shift_yaw_rad = deg_to_rad(yaw_deg);
+  });
+  std::optional<ShoeFix> found;
+  CleaningHooks hooks;
+  hooks.replanned = [&](const CleaningPlan& p, const ShoeFix& fix) {
+    found = fix;
+    EXPECT_TRUE(p.located);
+    EXPECT_EQ(p.strokes.size(), plan.strokes.size());
+  };
+  const RunResult r = run(plan, s, c, hooks, "displaced");
+  ASSERT_TRUE(found) << r.outcome.reason;
+  EXPECT_LT((found->shift_m - shift).norm(), 0.003) << found->shift_m.transpose();
+  EXPECT_NEAR(rad_to_deg(found->yaw_rad), yaw_deg, 1.0);
+  std::printf("shifted %+.0f %+.0f %+.0f mm %+.0f°: ", 1000 * shift.x(), 1000 * shift.y(), 1000 * shift.z(), yaw_deg);
+  expect_targets(r.outcome, 0.95);
+  EXPECT_TRUE(r.outcome.summary["located"]["found"].get<bool>());
+}
+
+TEST(Cleaning, AShoeDisplacedUpAwayAndTurnedIsFoundAndBrushed) { displaced({0.03, -0.03, 0.03}, -5); }
+TEST(Cleaning, AShoeDisplacedDownNearerAndTurnedIsFoundAndBrushed) { displaced({-0.03, 0.03, -0.03}, 5); }
+
+TEST(Cleaning, AShoeNotAsDescribedIsRefusedAfterTheTouchesBeforeAnyStroke) {
+  const CleaningSettings s = quick();
+  const CleaningPlan plan = plan_for(s);
+  // The cell's shoe 2 cm wider across its quarters and heel than the description.
+  Cell c(plan, [&](CellSettings& cs) {
+    for (ShoePrimitive& p : cs.shoe_parts)
+      if (p.region == ShoeRegion::Quarters || p.region == ShoeRegion::Heel) p.half_size_m.y() += 0.01;
+  });
+  bool replanned = false;
+  CleaningHooks hooks;
+  hooks.replanned = [&](const CleaningPlan&, const ShoeFix&) { replanned = true; };
+  const RunResult r = run(plan, s, c, hooks, "foreign");
+  EXPECT_FALSE(r.outcome.completed);
+  EXPECT_FALSE(replanned);
+  EXPECT_NE(r.outcome.reason.find("not the one described"), std::string::npos) << r.outcome.reason;
+  for (const auto& st : r.outcome.strokes) EXPECT_FALSE(st.contact_found) << st.name;  // no stroke began
+  EXPECT_FALSE(c.ts->session.loop().stopped());  // refused, not a stop: nothing to acknowledge
+}
 TEST(Cleaning, StiffLeatherIsBrushedWithoutALimitCycle) { leather(20000); }
 
 TEST(Cleaning, BuiltinShoeIsBrushedAllOverWithinTheTime) {
@@ -204,28 +283,25 @@ TEST(Cleaning, BuiltinShoeIsBrushedAllOverWithinTheTime) {
   EXPECT_FALSE(c.ts->session.command().brush_on);
 }
 
-// A stop `stop_after_s` into the third stroke's brushing (in contact), held, acknowledged, resumed.
-void stop_and_resume(double stop_after_s) {
+// A stop at `fraction` of stroke `k`'s brushing (in contact), held, acknowledged, resumed.
+void stop_and_resume(int k, double fraction) {
   const CleaningSettings s = quick();
   const CleaningPlan plan = plan_for(s);
   Cell c(plan);
   Session& session = c.ts->session;
   ControlLoop& loop = session.loop();
-  // The stop: 2 s into the third stroke's brushing; then 1 s held, then the operator's Acknowledge.
+  // The stop; then 1 s held, then the operator's Acknowledge.
   int stroke = -1;
-  double stroke_t = 0;
+  double stroke_f = 0;
   int stopped_cycles = 0, brush_on_while_stopped = 0;
   bool stop_sent = false, acknowledged = false;
   JointVector held = JointVector::Zero();
   double held_drift = 0;
   CleaningHooks hooks;
   hooks.resume_after_stop = true;
-  hooks.fraction = [&](int k, double f, double) {
-    if (k != stroke) stroke = k, stroke_t = 0;
-    if (f > 0) stroke_t += 0.01;
-  };
+  hooks.fraction = [&](int at, double f, double) { stroke = at, stroke_f = f; };
   hooks.should_abort = [&] {
-    if (!stop_sent && stroke == 2 && stroke_t > stop_after_s) {
+    if (!stop_sent && stroke == k && stroke_f > fraction) {
       loop.request_stop();
       stop_sent = true;
     }
@@ -251,14 +327,46 @@ void stop_and_resume(double stop_after_s) {
   // Asked to resume, from the stroke the stop interrupted.
   ASSERT_GE(c.ts->asked.size(), 2u);
   EXPECT_EQ(c.ts->asked.back().kind, Question::Kind::ResumeCleaning);
-  EXPECT_EQ(c.ts->asked.back().pose, 2);
-  EXPECT_TRUE(r.outcome.strokes[2].completed);
+  EXPECT_EQ(c.ts->asked.back().pose, k);
+  EXPECT_TRUE(r.outcome.strokes[k].completed);
 }
 
-TEST(Cleaning, AStopEarlyInAStrokeHoldsLatchedWithTheBrushOffAndResumesFromThatStroke) { stop_and_resume(1.0); }
+TEST(Cleaning, AStopEarlyInAStrokeHoldsLatchedWithTheBrushOffAndResumesFromThatStroke) { stop_and_resume(2, 0.15); }
 // Late in the stroke, far from its start: the resume leaves the surface first (a joint move from here
-// to the stroke's start would sweep the roller through the shoe).
-TEST(Cleaning, AStopLateInAStrokeResumesWithoutAFurtherStop) { stop_and_resume(5.5); }
+// to the stroke's start would sweep the roller through the shoe) …
+TEST(Cleaning, AStopLateInAStrokeResumesWithoutAFurtherStop) { stop_and_resume(2, 0.85); }
+// … and rises above the shoe before it goes over the start: low on the shoe's side at the end of an
+// arch's second half, the start lies beyond the top (the console's resume test met 50 N there).
+TEST(Cleaning, AStopLowOnTheShoesSideResumesOverTheTop) { stop_and_resume(1, 0.8); }
+
+TEST(Cleaning, AStopWhileLocatingTheShoeResumesFromThatTouch) {
+  const CleaningSettings s = quick();
+  const CleaningPlan plan = plan_for(s);
+  Cell c(plan);
+  ControlLoop& loop = c.ts->session.loop();
+  bool in_second_touch = false, stop_sent = false;
+  int cycles = 0, stopped_cycles = 0;
+  CleaningHooks hooks;
+  hooks.resume_after_stop = true;
+  hooks.progress = [&](const std::string& what) { in_second_touch = what.find("locating the shoe, 2/") != std::string::npos; };
+  hooks.should_abort = [&] {
+    if (in_second_touch && !stop_sent && ++cycles == 250) {  // 2.5 s in: seeking, or on the way back
+      loop.request_stop();
+      stop_sent = true;
+    }
+    if (loop.stopped() && ++stopped_cycles == 50) loop.request_acknowledge();
+    return false;
+  };
+  const RunResult r = run(plan, s, c, hooks, "touch-stop");
+  EXPECT_TRUE(stop_sent);
+  EXPECT_TRUE(r.outcome.completed) << r.outcome.reason;
+  EXPECT_EQ(r.outcome.resumes, 1);
+  ASSERT_GE(c.ts->asked.size(), 2u);
+  EXPECT_EQ(c.ts->asked.back().kind, Question::Kind::ResumeCleaning);
+  EXPECT_NE(c.ts->asked.back().text.find("touch 2"), std::string::npos) << c.ts->asked.back().text;
+  EXPECT_TRUE(r.outcome.fix.ok) << r.outcome.fix.why;
+  EXPECT_EQ(r.outcome.touches_found, 6);
+}
 
 TEST(Cleaning, AResumeAnsweredNoEndsTheRunAndAStopWithoutResumeEndsItToo) {
   const CleaningSettings s = quick();

@@ -114,6 +114,32 @@ TEST(Admittance, TheForceReferenceApproachesAtBoundedSpeedTheWrenchDoesNot) {
   EXPECT_NEAR(b.deflection()[2], -10.0 / 500, 1e-4);
 }
 
+TEST(Admittance, ANewTaskFrameKeepsTheDeflectionWhereItIs) {
+  ControllerSettings s;
+  s.stiffness = {500, 500, 100, 50, 50, 50};
+  s.force_reference[2] = 10;  // seek along the task frame's z: 10 cm out in free space
+  s.approach_speed_m_s = 0.05;
+  // The task frame of a press on a wall: its z along the base's −x.
+  Eigen::Matrix3d wall;
+  wall << 0, 0, -1, 0, 1, 0, 1, 0, 0;
+  CartesianAdmittance a;
+  a.configure(s);
+  for (int i = 0; i < 100; ++i) a.step(Wrench::Zero(), Eigen::Vector3d::Zero(), wall);
+  const Eigen::Vector3d before = a.deflection().head<3>();
+  ASSERT_GT(before.norm(), 0.03);
+  ASSERT_NEAR(before.normalized().dot(Eigen::Vector3d::UnitX()), 1, 1e-9);  // −z of the wall frame
+  // A joint move back in the base frame, no force reference: the deflection returns from where it
+  // is, along where it is, never turned onto the base's z in one cycle.
+  ControllerSettings free = s;
+  free.force_reference[2] = 0;
+  a.configure(free);
+  a.change_frame(wall, Eigen::Matrix3d::Identity());
+  a.step(Wrench::Zero(), Eigen::Vector3d::Zero());
+  const Eigen::Vector3d after = a.deflection().head<3>();
+  EXPECT_LT((after - before).norm(), 0.05 * s.period_s + 1e-9) << after.transpose();
+  EXPECT_LT(std::abs(after.z()), 1e-9);
+}
+
 TEST(ControllerSettings, ValidationNamesTheField) {
   ControllerSettings s;
   EXPECT_TRUE(s.validate().empty());
