@@ -224,11 +224,21 @@
     </message>
     <message>
         <location filename="../widgets/texts.cpp" line="102" />
+        <source>Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.</source>
+        <translation>Pokračovat v hledání boty od dotyku %1 z %2? Kartáč stojí až do tahů.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="107" />
         <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
         <translation>Pokračovat od tahu %1 z %2 (%3)? Kartáč se znovu rozběhne, přítlak %4 N.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="108" />
+        <location filename="../widgets/texts.cpp" line="114" />
+        <source>Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.</source>
+        <translation>Najít botu dotykem v %1 bodech a pak ji kartáčovat tam, kde je: %2 tahů, %3, přítlak %4 N, kartáč běží.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="121" />
         <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
         <translation>Kartáčovat botu: počet tahů %1, %2, přítlak %3 N, kartáč běží.</translation>
     </message>
@@ -788,301 +798,322 @@
         <translation>Soubory bot (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="314" />
+        <location filename="../widgets/clean_panel.cpp" line="321" />
         <source>Cannot use %1:
 %2</source>
         <translation>%1 nelze použít:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="400" />
+        <location filename="../widgets/clean_panel.cpp" line="407" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>Počet tahů %1, %2 (odhad), bota %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="404" />
+        <location filename="../widgets/clean_panel.cpp" line="411" />
+        <source>Planned where the touches found the shoe.</source>
+        <translation>Naplánováno tam, kde dotyky botu našly.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="413" />
+        <source>First %1 touches find where the shoe really is; the strokes are then planned there.</source>
+        <translation>Nejprve %1 dotyků zjistí, kde bota skutečně je; tahy se pak naplánují tam.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="416" />
         <source>The shoe is set down where it is shown in blue when the run starts.</source>
         <translation>Po spuštění se bota postaví tam, kde je zobrazena modře.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="409" />
+        <location filename="../widgets/clean_panel.cpp" line="421" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="434" />
+        <location filename="../widgets/clean_panel.cpp" line="446" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="458" />
+        <location filename="../widgets/clean_panel.cpp" line="470" />
         <source>Resume the cleaning?</source>
         <translation>Pokračovat v čištění?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="458" />
+        <location filename="../widgets/clean_panel.cpp" line="470" />
         <source>Clean the shoe?</source>
         <translation>Vyčistit botu?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="474" />
+        <location filename="../widgets/clean_panel.cpp" line="486" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="480" />
+        <location filename="../widgets/clean_panel.cpp" line="492" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Dokončeno: vykartáčováno %1 z %2 tahů.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="482" />
+        <location filename="../widgets/clean_panel.cpp" line="494" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Přerušeno v tahu %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="484" />
+        <location filename="../widgets/clean_panel.cpp" line="496" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Nedokončeno (tah %1 z %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="485" />
+        <location filename="../widgets/clean_panel.cpp" line="497" />
         <source>Resumed after a stop: %1×</source>
         <translation>Pokračování po zastavení: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <location filename="../widgets/clean_panel.cpp" line="499" />
+        <source>Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.</source>
+        <translation>Bota nalezena %1, %2, %3 mm a %4° od očekávané polohy (shoda %5 mm RMS); tahy naplánovány tam.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="502" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>RMS chyba normálové síly: %1 N (cíl ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="487" />
+        <location filename="../widgets/clean_panel.cpp" line="503" />
         <source>Largest contact force: %1 N</source>
         <translation>Největší kontaktní síla: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="488" />
+        <location filename="../widgets/clean_panel.cpp" line="504" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Vykartáčovaný svršek: %1 % (cíl ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="489" />
+        <location filename="../widgets/clean_panel.cpp" line="505" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Doba: %1 s (odhad %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="490" />
+        <location filename="../widgets/clean_panel.cpp" line="506" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Síly z fyziky (simulovaná kontaktní síla).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="491" />
+        <location filename="../widgets/clean_panel.cpp" line="507" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Síly z odhadu regulátoru (jeho síla podél plánované normály).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <location filename="../widgets/clean_panel.cpp" line="508" />
         <source>Files in %1: %2</source>
         <translation>Soubory v %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="493" />
+        <location filename="../widgets/clean_panel.cpp" line="509" />
         <source>Figures: %1</source>
         <translation>Obrázky: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="528" />
-        <location filename="../widgets/clean_panel.cpp" line="529" />
+        <location filename="../widgets/clean_panel.cpp" line="544" />
+        <location filename="../widgets/clean_panel.cpp" line="545" />
         <source>Shoe</source>
         <translation>Bota</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="532" />
+        <location filename="../widgets/clean_panel.cpp" line="548" />
         <source>built-in (%1)</source>
         <translation>vestavěná (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="533" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="535" />
+        <location filename="../widgets/clean_panel.cpp" line="551" />
         <source>Built-in</source>
         <translation>Vestavěná</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="536" />
+        <location filename="../widgets/clean_panel.cpp" line="552" />
         <source>Open…</source>
         <translation>Otevřít…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="537" />
+        <location filename="../widgets/clean_panel.cpp" line="553" />
         <source>Brushing</source>
         <translation>Kartáčování</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="538" />
+        <location filename="../widgets/clean_panel.cpp" line="554" />
         <source>Force [N]</source>
         <translation>Síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="539" />
+        <location filename="../widgets/clean_panel.cpp" line="555" />
         <source>Limit [N]</source>
         <translation>Limit [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="540" />
+        <location filename="../widgets/clean_panel.cpp" line="556" />
         <source>Speed [mm/s]</source>
         <translation>Rychlost [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="541" />
+        <location filename="../widgets/clean_panel.cpp" line="557" />
         <source>Spacing [mm]</source>
         <translation>Rozteč [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <location filename="../widgets/clean_panel.cpp" line="558" />
         <source>The normal force the brush presses with, 1–30 N</source>
         <translation>Normálová síla, kterou kartáč tlačí, 1–30 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="543" />
+        <location filename="../widgets/clean_panel.cpp" line="559" />
         <source>Above this force the arm stops (latched)</source>
         <translation>Nad touto silou se rameno zastaví (s blokováním)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="544" />
+        <location filename="../widgets/clean_panel.cpp" line="560" />
         <source>The roller's speed along a stroke</source>
         <translation>Rychlost válce podél tahu</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="545" />
+        <location filename="../widgets/clean_panel.cpp" line="561" />
         <source>The distance between neighbouring strokes</source>
         <translation>Vzdálenost sousedních tahů</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="546" />
+        <location filename="../widgets/clean_panel.cpp" line="562" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Posun boty (simulovaná buňka)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="547" />
+        <location filename="../widgets/clean_panel.cpp" line="563" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="564" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="549" />
+        <location filename="../widgets/clean_panel.cpp" line="565" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="550" />
+        <location filename="../widgets/clean_panel.cpp" line="566" />
         <source>yaw [°]</source>
         <translation>natočení [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="552" />
+        <location filename="../widgets/clean_panel.cpp" line="568" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
         <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná, povrch najde síla.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <location filename="../widgets/clean_panel.cpp" line="570" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="555" />
+        <location filename="../widgets/clean_panel.cpp" line="571" />
         <source>Clean the shoe</source>
         <translation>Vyčistit botu</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <location filename="../widgets/clean_panel.cpp" line="572" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="557" />
+        <location filename="../widgets/clean_panel.cpp" line="573" />
         <source>Preview</source>
         <translation>Náhled</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="558" />
+        <location filename="../widgets/clean_panel.cpp" line="574" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Naplánuje tahy a ukáže je ve 3D pohledu; nic se nepohne</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="575" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="560" />
+        <location filename="../widgets/clean_panel.cpp" line="576" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="561" />
+        <location filename="../widgets/clean_panel.cpp" line="577" />
         <source>Overall</source>
         <translation>Celkem</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="563" />
+        <location filename="../widgets/clean_panel.cpp" line="579" />
         <source>The plan cannot be made: %1</source>
         <translation>Plán nelze sestavit: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="567" />
+        <location filename="../widgets/clean_panel.cpp" line="583" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Náhled naplánuje tahy (nic se nepohne).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="582" />
+        <location filename="../widgets/clean_panel.cpp" line="598" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="596" />
+        <location filename="../widgets/clean_panel.cpp" line="612" />
+        <source>Finding the shoe: touch %1 of %2 (the brush still)</source>
+        <translation>Hledání boty: dotyk %1 z %2 (kartáč stojí)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="616" />
         <source>Waiting for confirmation</source>
         <translation>Čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="601" />
+        <location filename="../widgets/clean_panel.cpp" line="621" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Tah %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="602" />
+        <location filename="../widgets/clean_panel.cpp" line="613" />
+        <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="606" />
-        <location filename="../widgets/clean_panel.cpp" line="608" />
+        <location filename="../widgets/clean_panel.cpp" line="626" />
+        <location filename="../widgets/clean_panel.cpp" line="628" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="610" />
+        <location filename="../widgets/clean_panel.cpp" line="630" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normálová síla: %1 N (požadovaná %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="613" />
+        <location filename="../widgets/clean_panel.cpp" line="633" />
         <source>the simulated contact force</source>
         <translation>simulovaná kontaktní síla</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="613" />
+        <location filename="../widgets/clean_panel.cpp" line="633" />
         <source>the controller's estimate</source>
         <translation>odhad regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="622" />
+        <location filename="../widgets/clean_panel.cpp" line="642" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
     </message>

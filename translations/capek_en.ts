@@ -224,11 +224,21 @@
     </message>
     <message>
         <location filename="../widgets/texts.cpp" line="102" />
+        <source>Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.</source>
+        <translation>Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="107" />
         <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
         <translation>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="108" />
+        <location filename="../widgets/texts.cpp" line="114" />
+        <source>Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.</source>
+        <translation>Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="121" />
         <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
         <translation>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</translation>
     </message>
@@ -788,301 +798,322 @@
         <translation>Shoe files (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="314" />
+        <location filename="../widgets/clean_panel.cpp" line="321" />
         <source>Cannot use %1:
 %2</source>
         <translation>Cannot use %1:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="400" />
+        <location filename="../widgets/clean_panel.cpp" line="407" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>%1 strokes, %2 (estimated), on %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="404" />
+        <location filename="../widgets/clean_panel.cpp" line="411" />
+        <source>Planned where the touches found the shoe.</source>
+        <translation>Planned where the touches found the shoe.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="413" />
+        <source>First %1 touches find where the shoe really is; the strokes are then planned there.</source>
+        <translation>First %1 touches find where the shoe really is; the strokes are then planned there.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="416" />
         <source>The shoe is set down where it is shown in blue when the run starts.</source>
         <translation>The shoe is set down where it is shown in blue when the run starts.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="409" />
+        <location filename="../widgets/clean_panel.cpp" line="421" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="434" />
+        <location filename="../widgets/clean_panel.cpp" line="446" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="458" />
+        <location filename="../widgets/clean_panel.cpp" line="470" />
         <source>Resume the cleaning?</source>
         <translation>Resume the cleaning?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="458" />
+        <location filename="../widgets/clean_panel.cpp" line="470" />
         <source>Clean the shoe?</source>
         <translation>Clean the shoe?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="474" />
+        <location filename="../widgets/clean_panel.cpp" line="486" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="480" />
+        <location filename="../widgets/clean_panel.cpp" line="492" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Completed: %1 of %2 strokes brushed.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="482" />
+        <location filename="../widgets/clean_panel.cpp" line="494" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Aborted in stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="484" />
+        <location filename="../widgets/clean_panel.cpp" line="496" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Not completed (stroke %1 of %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="485" />
+        <location filename="../widgets/clean_panel.cpp" line="497" />
         <source>Resumed after a stop: %1×</source>
         <translation>Resumed after a stop: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <location filename="../widgets/clean_panel.cpp" line="499" />
+        <source>Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.</source>
+        <translation>Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="502" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>Normal-force RMS error: %1 N (target ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="487" />
+        <location filename="../widgets/clean_panel.cpp" line="503" />
         <source>Largest contact force: %1 N</source>
         <translation>Largest contact force: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="488" />
+        <location filename="../widgets/clean_panel.cpp" line="504" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Upper brushed: %1 % (target ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="489" />
+        <location filename="../widgets/clean_panel.cpp" line="505" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Duration: %1 s (estimated %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="490" />
+        <location filename="../widgets/clean_panel.cpp" line="506" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Forces from the physics (the simulated contact force).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="491" />
+        <location filename="../widgets/clean_panel.cpp" line="507" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Forces from the controller's estimate (its wrench along the planned normal).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <location filename="../widgets/clean_panel.cpp" line="508" />
         <source>Files in %1: %2</source>
         <translation>Files in %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="493" />
+        <location filename="../widgets/clean_panel.cpp" line="509" />
         <source>Figures: %1</source>
         <translation>Figures: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="528" />
-        <location filename="../widgets/clean_panel.cpp" line="529" />
+        <location filename="../widgets/clean_panel.cpp" line="544" />
+        <location filename="../widgets/clean_panel.cpp" line="545" />
         <source>Shoe</source>
         <translation>Shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="532" />
+        <location filename="../widgets/clean_panel.cpp" line="548" />
         <source>built-in (%1)</source>
         <translation>built-in (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="533" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="535" />
+        <location filename="../widgets/clean_panel.cpp" line="551" />
         <source>Built-in</source>
         <translation>Built-in</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="536" />
+        <location filename="../widgets/clean_panel.cpp" line="552" />
         <source>Open…</source>
         <translation>Open…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="537" />
+        <location filename="../widgets/clean_panel.cpp" line="553" />
         <source>Brushing</source>
         <translation>Brushing</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="538" />
+        <location filename="../widgets/clean_panel.cpp" line="554" />
         <source>Force [N]</source>
         <translation>Force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="539" />
+        <location filename="../widgets/clean_panel.cpp" line="555" />
         <source>Limit [N]</source>
         <translation>Limit [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="540" />
+        <location filename="../widgets/clean_panel.cpp" line="556" />
         <source>Speed [mm/s]</source>
         <translation>Speed [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="541" />
+        <location filename="../widgets/clean_panel.cpp" line="557" />
         <source>Spacing [mm]</source>
         <translation>Spacing [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="542" />
+        <location filename="../widgets/clean_panel.cpp" line="558" />
         <source>The normal force the brush presses with, 1–30 N</source>
         <translation>The normal force the brush presses with, 1–30 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="543" />
+        <location filename="../widgets/clean_panel.cpp" line="559" />
         <source>Above this force the arm stops (latched)</source>
         <translation>Above this force the arm stops (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="544" />
+        <location filename="../widgets/clean_panel.cpp" line="560" />
         <source>The roller's speed along a stroke</source>
         <translation>The roller's speed along a stroke</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="545" />
+        <location filename="../widgets/clean_panel.cpp" line="561" />
         <source>The distance between neighbouring strokes</source>
         <translation>The distance between neighbouring strokes</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="546" />
+        <location filename="../widgets/clean_panel.cpp" line="562" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Shoe shift (simulated cell)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="547" />
+        <location filename="../widgets/clean_panel.cpp" line="563" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="564" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="549" />
+        <location filename="../widgets/clean_panel.cpp" line="565" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="550" />
+        <location filename="../widgets/clean_panel.cpp" line="566" />
         <source>yaw [°]</source>
         <translation>yaw [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="552" />
+        <location filename="../widgets/clean_panel.cpp" line="568" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
         <translation>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <location filename="../widgets/clean_panel.cpp" line="570" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Only with the embedded simulated cell: on the robot the shoe is where it stands.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="555" />
+        <location filename="../widgets/clean_panel.cpp" line="571" />
         <source>Clean the shoe</source>
         <translation>Clean the shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <location filename="../widgets/clean_panel.cpp" line="572" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="557" />
+        <location filename="../widgets/clean_panel.cpp" line="573" />
         <source>Preview</source>
         <translation>Preview</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="558" />
+        <location filename="../widgets/clean_panel.cpp" line="574" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Plan the strokes and show them in the 3D view; nothing moves</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="575" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="560" />
+        <location filename="../widgets/clean_panel.cpp" line="576" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="561" />
+        <location filename="../widgets/clean_panel.cpp" line="577" />
         <source>Overall</source>
         <translation>Overall</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="563" />
+        <location filename="../widgets/clean_panel.cpp" line="579" />
         <source>The plan cannot be made: %1</source>
         <translation>The plan cannot be made: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="567" />
+        <location filename="../widgets/clean_panel.cpp" line="583" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Preview plans the strokes (nothing moves).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="582" />
+        <location filename="../widgets/clean_panel.cpp" line="598" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="596" />
+        <location filename="../widgets/clean_panel.cpp" line="612" />
+        <source>Finding the shoe: touch %1 of %2 (the brush still)</source>
+        <translation>Finding the shoe: touch %1 of %2 (the brush still)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="616" />
         <source>Waiting for confirmation</source>
         <translation>Waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="601" />
+        <location filename="../widgets/clean_panel.cpp" line="621" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="602" />
+        <location filename="../widgets/clean_panel.cpp" line="613" />
+        <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Stopped: acknowledge to be asked whether to resume from it</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="606" />
-        <location filename="../widgets/clean_panel.cpp" line="608" />
+        <location filename="../widgets/clean_panel.cpp" line="626" />
+        <location filename="../widgets/clean_panel.cpp" line="628" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="610" />
+        <location filename="../widgets/clean_panel.cpp" line="630" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normal force: %1 N (reference %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="613" />
+        <location filename="../widgets/clean_panel.cpp" line="633" />
         <source>the simulated contact force</source>
         <translation>the simulated contact force</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="613" />
+        <location filename="../widgets/clean_panel.cpp" line="633" />
         <source>the controller's estimate</source>
         <translation>the controller's estimate</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="622" />
+        <location filename="../widgets/clean_panel.cpp" line="642" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
     </message>

@@ -9,6 +9,17 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 CS = {
+    # Shoe cleaning: finding the shoe first
+    'Finding the shoe: touch %1 of %2 (the brush still)': 'Hledání boty: dotyk %1 z %2 (kartáč stojí)',
+    'Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.':
+        'Bota nalezena %1, %2, %3 mm a %4° od očekávané polohy (shoda %5 mm RMS); tahy naplánovány tam.',
+    'Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.':
+        'Pokračovat v hledání boty od dotyku %1 z %2? Kartáč stojí až do tahů.',
+    'Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.':
+        'Najít botu dotykem v %1 bodech a pak ji kartáčovat tam, kde je: %2 tahů, %3, přítlak %4 N, kartáč běží.',
+    'Planned where the touches found the shoe.': 'Naplánováno tam, kde dotyky botu našly.',
+    'First %1 touches find where the shoe really is; the strokes are then planned there.':
+        'Nejprve %1 dotyků zjistí, kde bota skutečně je; tahy se pak naplánují tam.',
     # One loop per session: what cannot act while an activity runs
     'an experiment or a calibration is running: apply the settings after it':
         'probíhá experiment nebo kalibrace: nastavení použijte až po ní',

@@ -290,6 +290,13 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   connect(abort_, &QPushButton::clicked, this, &CleanPanel::requestAbort);
   connect(facade_, &ControllerFacade::updated, this, &CleanPanel::refresh);
   connect(facade_, &ControllerFacade::cleaningFinished, this, &CleanPanel::finished);
+  // The touches found the shoe: its strokes where it is, in the list and the 3D view.
+  connect(facade_, &ControllerFacade::cleaningReplanned, this, [this] {
+    if (const auto plan = facade_->cleaning_plan()) {
+      showPlan(*plan);
+      if (arm_) arm_->setCleaningPlan(plan);
+    }
+  });
   for (QDoubleSpinBox* s : {force_, limit_})
     connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this] { strip_->setLines(force_->value(), limit_->value()); });
@@ -400,6 +407,11 @@ void CleanPanel::showPlan(const CleaningPlan& plan) {
   QString text = tr("%1 strokes, %2 (estimated), on %3")
                      .arg(plan.strokes.size())
                      .arg(Texts::about_duration(plan.estimated_s), QString::fromStdString(shoe_->name));
+  if (plan.located)
+    text += QStringLiteral("\n") + tr("Planned where the touches found the shoe.");
+  else if (!plan.probes.empty())
+    text += QStringLiteral("\n") + tr("First %1 touches find where the shoe really is; the strokes are then planned there.")
+                                       .arg(plan.probes.size());
   if (arm_ && arm_->incomingShoeShown() && !facade_->cleaning_busy())
     text += QStringLiteral("\n") + tr("The shoe is set down where it is shown in blue when the run starts.");
   plan_->setText(text);
@@ -483,6 +495,10 @@ QString CleanPanel::resultText() const {
   else
     lines << tr("Not completed (stroke %1 of %2): %3").arg(r.stopped_in + 1).arg(r.strokes).arg(r.reason);
   if (r.resumes > 0) lines << tr("Resumed after a stop: %1×").arg(r.resumes);
+  if (r.located)
+    lines << tr("Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.")
+                 .arg(number(1000 * r.found_shift_m.x(), 1), number(1000 * r.found_shift_m.y(), 1),
+                      number(1000 * r.found_shift_m.z(), 1), number(r.found_yaw_deg, 1), number(r.fit_rms_mm, 2));
   lines << tr("Normal-force RMS error: %1 N (target ≤ 1 N)").arg(number(r.rms_error_n, 2));
   lines << tr("Largest contact force: %1 N").arg(number(r.max_force_n, 1));
   lines << tr("Upper brushed: %1 % (target ≥ 95 %)").arg(number(100 * r.coverage, 1));
@@ -592,7 +608,11 @@ void CleanPanel::refresh() {
   const auto plan = facade_->cleaning_plan();
   // Confirmed once the run reports a phase; until its first stroke's fraction it is on the way to it.
   const int k = p.stroke >= 0 ? p.stroke : (p.phase.isEmpty() ? -1 : 0);
-  if (busy && k < 0) {
+  if (busy && p.touch >= 0 && p.stroke < 0) {
+    QString text = tr("Finding the shoe: touch %1 of %2 (the brush still)").arg(p.touch + 1).arg(p.touches);
+    if (stopped) text += QStringLiteral("\n") + tr("Stopped: acknowledge to be asked whether to resume from it");
+    stroke_->setText(text);
+  } else if (busy && k < 0) {
     stroke_->setText(tr("Waiting for confirmation"));
   } else if (k >= 0) {
     const QString name = plan && k < static_cast<int>(plan->strokes.size())

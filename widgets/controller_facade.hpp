@@ -171,6 +171,7 @@ class ControllerFacade : public QObject {
   // GUI thread, as of the last updated().
   struct CleaningProgress {
     int stroke = -1, strokes = 0;    // 0-based; -1 before the first
+    int touch = -1, touches = 0;     // the touch finding the shoe (0-based); -1 when none runs
     double stroke_fraction = 0;      // of the stroke's brushing, 0–1
     double overall = 0;              // of the plan's strokes, 0–1 (1 once completed)
     double normal_force_n = std::numeric_limits<double>::quiet_NaN();  // the last cycle's
@@ -193,6 +194,9 @@ class ControllerFacade : public QObject {
     int stopped_in = -1, resumes = 0, strokes = 0, strokes_completed = 0;
     double rms_error_n = 0, max_force_n = 0, coverage = 0, duration_s = 0, estimated_s = 0;
     bool truth = false;
+    bool located = false;  // the touches found the shoe; where, from where it was expected:
+    Eigen::Vector3d found_shift_m = Eigen::Vector3d::Zero();
+    double found_yaw_deg = 0, fit_rms_mm = 0;
     QString out_dir;    // empty when nothing was written (refused)
     QStringList files;  // the files written there
     QString figure_error;
@@ -217,6 +221,7 @@ class ControllerFacade : public QObject {
   void calibrationProgress(const capek::CalibrationProgress& progress, int recorded,
                            const capek::PayloadEstimate& estimate);
   void calibrationFinished(const capek::CalibrationRunResult& result);
+  void cleaningReplanned();  // GUI thread: the touches found the shoe; cleaning_plan() is the plan there
   void cleaningStarted();   // GUI thread: the run is confirmed or refused soon; the plan and cells are there
   void cleaningFinished();  // GUI thread: cleaning_result() has it
   void cellChanged();       // shown_cell() changed
@@ -317,7 +322,7 @@ class ControllerFacade : public QObject {
   // Worker, while a cleaning runs: what publish_cleaning() reads.
   const CleaningJob* cleaning_running_ = nullptr;
   std::vector<unsigned char> coverage_published_;
-  std::atomic<int> cleaning_stroke_{-1};
+  std::atomic<int> cleaning_stroke_{-1}, cleaning_touch_{-1}, cleaning_touches_{0};
   std::atomic<double> cleaning_stroke_fraction_{0}, cleaning_overall_{0};
   SpscRing<CleaningForcePoint> cleaning_force_{4096};
   SpscRing<int> cleaning_brushed_{1 << 16};  // the indexes of newly brushed cells

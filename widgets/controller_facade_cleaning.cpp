@@ -107,6 +107,7 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
   cleaning_progress_.strokes = static_cast<int>(job->plan->strokes.size());
   cleaning_result_ = CleaningResult{};
   cleaning_stroke_ = -1;
+  cleaning_touch_ = -1;
   cleaning_stroke_fraction_ = 0;
   cleaning_overall_ = 0;
   coverage_overflow_ = false;
@@ -204,6 +205,21 @@ void ControllerFacade::run_cleaning_now() {
     const double all = std::max(before.back(), 1e-9);
     cleaning_overall_ = std::clamp((before[k] + f * plan.strokes[k].duration_s()) / all, 0.0, 1.0);
   };
+  hooks.touching = [this](int touch, int touches) {
+    cleaning_touch_ = touch;
+    cleaning_touches_ = touches;
+  };
+  // The plan where the shoe was found: the GUI's copy for the 3D view and the panel.
+  hooks.replanned = [this](const CleaningPlan& found, const ShoeFix&) {
+    auto p = std::make_shared<const CleaningPlan>(found);
+    QMetaObject::invokeMethod(
+        this,
+        [this, p] {
+          cleaning_plan_gui_ = p;
+          Q_EMIT cleaningReplanned();
+        },
+        Qt::QueuedConnection);
+  };
   hooks.resume_after_stop = true;
   hooks.render = report::render_cleaning;  // the same figures as `capek clean`
   coverage_published_.assign(job.coverage->cells().size(), 0);
@@ -239,6 +255,10 @@ void ControllerFacade::run_cleaning_now() {
   out.duration_s = r.duration_s;
   out.estimated_s = plan.estimated_s;
   out.truth = r.truth;
+  out.located = r.fix.ok;
+  out.found_shift_m = r.fix.shift_m;
+  out.found_yaw_deg = rad_to_deg(r.fix.yaw_rad);
+  out.fit_rms_mm = 1000 * r.fix.rms_residual_m;
   out.figure_error = QString::fromStdString(r.figure_error);
   if (!r.refused) {
     out.out_dir = QString::fromStdString(job.out_dir);
@@ -313,6 +333,8 @@ void ControllerFacade::drain_cleaning() {
   });
   if (cleaning_busy()) {
     cleaning_progress_.stroke = cleaning_stroke_.load();
+    cleaning_progress_.touch = cleaning_touch_.load();
+    cleaning_progress_.touches = cleaning_touches_.load();
     cleaning_progress_.stroke_fraction = cleaning_stroke_fraction_.load();
     cleaning_progress_.overall = cleaning_overall_.load();
     std::lock_guard<std::mutex> lock(phase_mutex_);

@@ -98,11 +98,24 @@ QString Texts::about_duration(double seconds) {
 
 QString Texts::cleaning_question(const Question& q, double force_n, const QString& stroke_name) {
   const QString keep_clear = tr("The arm's first target is shown in blue in the 3D view. Keep clear of the arm.");
+  if (q.kind == Question::Kind::ResumeCleaning && q.touch >= 0)
+    return tr("Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.")
+               .arg(q.touch + 1)
+               .arg(q.touches) +
+           QStringLiteral("\n\n") + keep_clear;
   if (q.kind == Question::Kind::ResumeCleaning)
     return tr("Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.")
                .arg(q.pose + 1)
                .arg(q.poses)
                .arg(stroke_name)
+               .arg(force_n, 0, 'f', 0) +
+           QStringLiteral("\n\n") + keep_clear;
+  if (q.touches > 0)
+    return tr("Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, "
+              "the brush running.")
+               .arg(q.touches)
+               .arg(q.poses)
+               .arg(about_duration(q.duration_s))
                .arg(force_n, 0, 'f', 0) +
            QStringLiteral("\n\n") + keep_clear;
   return tr("Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.")

@@ -262,6 +262,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   q.pose = 0;
   q.poses = static_cast<int>(plan.strokes.size());
   q.duration_s = plan.estimated_s;
+  q.touches = static_cast<int>(plan.probes.size());
   char text[200];
   if (plan.probes.empty())
     std::snprintf(text, sizeof text, "Brush the shoe: %zu strokes, about %.0f s, pressing %.0f N, the brush running",
@@ -331,6 +332,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   auto touch = [&](int j, bool from_above) -> bool {
     const Stroke& st = plan.probes[j];
     say("locating the shoe, " + std::to_string(j + 1) + "/" + std::to_string(plan.probes.size()) + ": " + st.name);
+    if (hooks.touching) hooks.touching(j, static_cast<int>(plan.probes.size()));
     loop.submit_settings(free);
     if (!go_to_start(st, from_above)) return false;
     loop.follow_path(st.approach);
@@ -388,6 +390,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     // a capsule lying on a box face would make two contacts, each with the full stiffness).
     RollerGeometry contact = roller;
     if (session.cell()) contact.length_m = 0;
+    if (hooks.touching) hooks.touching(-1, static_cast<int>(plan.probes.size()));
     const ShoeFix fix = locate_shoe(SurfaceSamples(*plan.mesh), plan.expected_pose, found, contact,
                                     settings.locate_tolerance_m);
     out.locate_tried = true;
@@ -518,6 +521,8 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     resume.target = item.approach->front();
     resume.pose = probing ? 0 : k - probes;
     resume.poses = static_cast<int>(plan.strokes.size());
+    resume.touch = probing ? k : -1;
+    resume.touches = probes;
     resume.text = "Resume the cleaning from " + where + " (" + item.name + ")";
     if (!session.ask(resume, hooks.should_abort, &why)) {
       run.clear_reason();

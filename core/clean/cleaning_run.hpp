@@ -21,6 +21,8 @@ struct CleaningHooks {
   // After a stop: wait (cycling, holding) for the operator's Acknowledge, then ask to resume from
   // the stroke it stopped in (the console, tests). Off: a stop ends the run (the command line).
   bool resume_after_stop = false;
+  // Each touch finding the shoe as it starts (0-based, of `touches`); -1 once they are done.
+  std::function<void(int touch, int touches)> touching;
   // Once the touches have found the shoe: the plan whose strokes the run brushes now, and the fix.
   std::function<void(const CleaningPlan&, const ShoeFix&)> replanned;
   // Draws report.md's figures into out_dir (report/: the normal force, the coverage map); returns

@@ -25,6 +25,8 @@ struct Question {
   bool brush_on = false;              // the brush motor runs during what is asked
   int pose = -1, poses = 0;           // a calibration move: pose index (0-based) of `poses`;
                                       // cleaning: the stroke it starts from (0-based) of `poses`
+  int touch = -1, touches = 0;        // cleaning: the touch finding the shoe it resumes from (0-based)
+                                      // of `touches` (-1: a stroke); a start: how many touches first
   double duration_s = 0;              // what is asked takes about this long (cleaning), 0: not said
 };
 

@@ -216,7 +216,8 @@ class CleanPanelTest : public QObject {
     QVERIFY(finished.wait(30000));
     Confirmation::set_answerer({});
     QCOMPARE(questions.size(), 1);
-    QVERIFY2(questions.first().startsWith(QStringLiteral("Brush the shoe: ")), qPrintable(questions.first()));
+    QVERIFY2(questions.first().startsWith(QStringLiteral("Find the shoe by touching it at 6 points, then brush it")),
+             qPrintable(questions.first()));
     QVERIFY2(controller_time_while_open > 1.8 && controller_time_while_open < 2.2,
              qPrintable(QString::number(controller_time_while_open)));
     QVERIFY(ghost);  // the first target shown while asked …
@@ -267,10 +268,19 @@ class CleanPanelTest : public QObject {
     QVERIFY2(r.completed, qPrintable(panel->summary()));
     qInfo("%s", qPrintable(panel->summary()));
     QCOMPARE(questions.size(), 1);
-    const QString expected = QStringLiteral("Brush the shoe: %1 strokes, %2, pressing 10 N, the brush running.")
-                                 .arg(n)
-                                 .arg(Texts::about_duration(plan->estimated_s));
+    const QString expected =
+        QStringLiteral("Find the shoe by touching it at 6 points, then brush it where it is: %1 strokes, %2, pressing 10 N, "
+                       "the brush running.")
+            .arg(n)
+            .arg(Texts::about_duration(plan->estimated_s));
     QVERIFY2(questions.first().startsWith(expected), qPrintable(questions.first() + " / " + expected));
+    // The touches found it where the cell has it; the panel and the 3D view show the strokes planned there.
+    QVERIFY2(panel->summary().contains(QStringLiteral("Shoe found ")), qPrintable(panel->summary()));
+    QVERIFY(r.located);
+    QVERIFY2(r.found_shift_m.norm() < 0.002, qPrintable(QString::number(1000 * r.found_shift_m.norm())));
+    QVERIFY(c.facade->cleaning_plan()->located);
+    QVERIFY2(panel->planText().contains(QStringLiteral("Planned where the touches found the shoe")),
+             qPrintable(panel->planText()));
     QVERIFY2(panel->summary().startsWith(QStringLiteral("Completed: %1 of %1 strokes brushed.").arg(n)),
              qPrintable(panel->summary()));
     for (const char* line : {"Normal-force RMS error: ", "Largest contact force: ", "Upper brushed: ", "Duration: ",
