@@ -1011,11 +1011,6 @@
         <translation>natočení [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="568" />
-        <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.</source>
-        <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná, povrch najde síla.</translation>
-    </message>
-    <message>
         <location filename="../widgets/clean_panel.cpp" line="570" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.</translation>
@@ -1090,6 +1085,11 @@
         <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="568" />
+        <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift; the touches find the shoe and the force its surface.</source>
+        <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná; botu najdou dotyky a její povrch síla.</translation>
     </message>
     <message>
         <location filename="../widgets/clean_panel.cpp" line="626" />

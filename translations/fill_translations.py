@@ -448,8 +448,8 @@ CS = {
     'dy [mm]': 'dy [mm]',
     'dz [mm]': 'dz [mm]',
     'yaw [°]': 'natočení [°]',
-    'Where the shoe really stands against where the plan expects it: the plan does not know the shift, the force finds the surface.':
-        'Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná, povrch najde síla.',
+    'Where the shoe really stands against where the plan expects it: the plan does not know the shift; the touches find the shoe and the force its surface.':
+        'Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná; botu najdou dotyky a její povrch síla.',
     'Only with the embedded simulated cell: on the robot the shoe is where it stands.':
         'Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.',
     'Clean the shoe': 'Vyčistit botu',

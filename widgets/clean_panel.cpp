@@ -566,7 +566,7 @@ void CleanPanel::retranslate() {
   yaw_label_->setText(tr("yaw [°]"));
   shift_note_->setText(facade_->simulated()
                            ? tr("Where the shoe really stands against where the plan expects it: the plan does not "
-                                "know the shift, the force finds the surface.")
+                                "know the shift; the touches find the shoe and the force its surface.")
                            : tr("Only with the embedded simulated cell: on the robot the shoe is where it stands."));
   run_box_->setTitle(tr("Clean the shoe"));
   out_label_->setText(tr("Output folder"));

@@ -124,6 +124,8 @@ class Run {
       brushing_->contact_s = stroke_n_ * session_.period_s();
       brushing_->normal_force_rms_error_n = std::sqrt(stroke_sq_ / stroke_n_);
     }
+    // Brushed only where the brush turns: a touch that finds the shoe (the brush still) cleans nothing.
+    if (!s.brush_on) return;
     const KinematicState k = forward_kinematics(session_.robot(), s.q_rad);
     const Eigen::Matrix3d& r = k.flange.linear();
     const Eigen::Vector3d centre = shoe_inv_ * (k.F + r * roller_.centre_m);
