@@ -93,6 +93,23 @@ double box_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& centre, con
   return d.norm();
 }
 
+// The bristles' sphere (radius, centre *c) brought onto the mesh: its nearest point *q, the normal
+// *n from it to the centre, *c moved to touch there, `iterations` times. The triangle touched, or −1
+// when none is, or when *c lies on the surface (no normal to go by) and `on_surface_fails`.
+int touch_mesh(const MeshQuery& query, double radius, int iterations, bool on_surface_fails, Eigen::Vector3d* c,
+               Eigen::Vector3d* q, Eigen::Vector3d* n) {
+  int tri = -1;
+  for (int it = 0; it < iterations; ++it) {
+    const auto [nearest, t] = query.nearest(*c);
+    *q = nearest;
+    tri = t;
+    if ((*c - *q).norm() < 1e-9) return on_surface_fails ? -1 : tri;
+    *n = (*c - *q).normalized();
+    *c = *q + radius * *n;
+  }
+  return tri;
+}
+
 // A stroke before IK: the roller's axis (shoe frame) and the centre path with its contacts.
 struct Sweep {
   std::string name;
@@ -134,15 +151,7 @@ Sweep sweep(const std::string& name, const TriangleMesh& mesh, const MeshQuery& 
       if (p.dot(d) > best->dot(d)) best = &p;
     Eigen::Vector3d c = *best + radius * d;
     Eigen::Vector3d q = *best, n = d;
-    int tri = -1;
-    for (int it = 0; it < 3; ++it) {  // the sphere of the bristles touching the mesh's nearest point
-      const auto [nearest, t] = query.nearest(c);
-      q = nearest;
-      tri = t;
-      if ((c - q).norm() < 1e-9) break;
-      n = (c - q).normalized();
-      c = q + radius * n;
-    }
+    const int tri = touch_mesh(query, radius, 3, false, &c, &q, &n);
     if (tri < 0 || mesh.regions.empty()) continue;
     const ShoeRegion region = mesh.regions[tri];
     // Not the sole, and clear of the stand's plate by a few mm.
@@ -157,17 +166,8 @@ Sweep sweep(const std::string& name, const TriangleMesh& mesh, const MeshQuery& 
   // The hull's directions cross a flat face in one step, leaving the stroke's end wherever on the
   // face the farthest point happened to be: each end goes on along its own direction, the roller
   // kept on the surface, down to the sole or the stand's plate (or 6 cm).
-  auto touch = [&](Eigen::Vector3d c, Eigen::Vector3d& q, Eigen::Vector3d& n) -> int {
-    int tri = -1;
-    for (int it = 0; it < 3; ++it) {
-      const auto [nearest, t] = query.nearest(c);
-      q = nearest;
-      tri = t;
-      if ((c - q).norm() < 1e-9) return -1;
-      n = (c - q).normalized();
-      c = q + radius * n;
-    }
-    return tri;
+  auto touch = [&](Eigen::Vector3d c, Eigen::Vector3d& q, Eigen::Vector3d& n) {
+    return touch_mesh(query, radius, 3, true, &c, &q, &n);
   };
   auto extend = [&](bool front) {
     for (int k = 0; k < 30 && s.centres.size() >= 2; ++k) {
@@ -605,14 +605,7 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
       s.name = std::string("touch ") + p.name;
       s.axis = p.axis;
       Eigen::Vector3d c = aim, q = aim, n = p.from;
-      int tri = -1;
-      for (int it = 0; it < 4; ++it) {  // the roller's sphere touching the mesh's nearest point
-        const auto [nearest, t] = query.nearest(c);
-        q = nearest, tri = t;
-        if ((c - q).norm() < 1e-9) break;
-        n = (c - q).normalized();
-        c = q + r * n;
-      }
+      const int tri = touch_mesh(query, r, 4, false, &c, &q, &n);
       if (tri < 0) return fail("touch '" + std::string(p.name) + "': the shoe has no surface there");
       s.region = mesh.regions[tri];
       const Eigen::Vector3d along = n.cross(p.axis).normalized();
