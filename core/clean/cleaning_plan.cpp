@@ -19,9 +19,9 @@ constexpr double kStepRad = deg_to_rad(2);    // between neighbouring directions
 constexpr double kSampleS = 0.02;             // spacing of a path's samples in time
 constexpr double kMaxJointStep = 0.08;        // rad between neighbouring sweep samples: more is a flip
 constexpr double kContactWaitS = 1.6;         // the plan's estimate of finding the surface and settling
+constexpr double kTouchWaitS = 1.9;           // … and of a touch's seek over its standoff
 constexpr double kMinMarginRad = deg_to_rad(5);  // from a joint's limit along a stroke: the stop's is 2°
 constexpr double kViaMarginRad = deg_to_rad(3);  // … and at a way point between strokes (no press moves it)
-constexpr double kTouchWaitS = 1.9;           // … and of a touch's seek over its standoff
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[160];

@@ -248,13 +248,17 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   // A locating touch seeks further than a stroke (a shoe as far off as it may be, beyond its
   // standoff, and as much again): the normal stiffness that puts the force reference that far.
   const double kTouchReachM = kTouchStandoffM + 2 * kShoePlacementUncertaintyM;
-  ControllerSettings touching = press;
-  touching.stiffness[2] = settings.force_n / kTouchReachM;
-  // … and slower: it meets the shoe wherever it is, sideways as well as from above, and the arm's own
-  // lag carries it on a few cycles after it stops asking (at 3 cm/s up to 26 N on a shifted shoe's
-  // side, at 2 cm/s below the strokes' own first contacts).
-  touching.approach_speed_m_s = std::min(settings.approach_speed_m_s, kTouchSpeedMS);
-  if (const auto p = press.validate(); !p.empty()) return refuse("controller: " + p.front());
+  const ControllerSettings touching = [&] {
+    ControllerSettings t = press;
+    t.stiffness[2] = settings.force_n / kTouchReachM;
+    // … and slower: it meets the shoe wherever it is, sideways as well as from above, and the arm's own
+    // lag carries it on a few cycles after it stops asking (on a shifted shoe's side up to 26 N at
+    // 3 cm/s, 23 N at 2 cm/s).
+    t.approach_speed_m_s = std::min(settings.approach_speed_m_s, kTouchSpeedMS);
+    return t;
+  }();
+  for (const ControllerSettings* c : {&press, &touching})
+    if (const auto p = c->validate(); !p.empty()) return refuse("controller: " + p.front());
 
   Question q;
   q.kind = Question::Kind::StartCleaning;
@@ -311,8 +315,9 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   };
   JointTrajectory::Limits limits;
   limits.velocity_fraction = kCleaningTransferVelocity;
-  // Cycles (holding) until the compliance has let go of what the last press deflected it by: it
-  // returns at the approach speed, and a seek that started before would measure from a moving tool.
+  // Cycles (holding) until the compliance has let go of what the last press deflected it by (it
+  // returns at kReleaseSpeedMS): a seek that started before would measure from a moving tool, and a
+  // move would carry the deflection along, towards the shoe.
   auto settle = [&]() {
     for (double t = 0; t < kSettleDeflectionS && loop.admittance().deflection().head<3>().norm() > kSettledDeflectionM;
          t += session.period_s())
@@ -489,9 +494,9 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   const bool entered = run.until_done();
   const int probes = static_cast<int>(plan.probes.size()), items = probes + static_cast<int>(plan.strokes.size());
   int k = 0;
-  bool resuming = false, ended = !entered;
+  bool resuming = false;
   if (!entered) out.stopped_in = 0;
-  while (!ended && k < items) {
+  while (entered && k < items) {
     const bool probing = k < probes;
     const Stroke& item = probing ? plan.probes[k] : current->strokes[k - probes];
     if (probing ? touch(k, resuming) : brush_stroke(k - probes, resuming)) {
@@ -519,7 +524,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     Question resume;
     resume.kind = Question::Kind::ResumeCleaning;
     resume.activity = "clean-shoe";
-    resume.brush_on = true;
+    resume.brush_on = !probing;  // the touches keep the brush still
     resume.target = item.approach->front();
     resume.pose = probing ? 0 : k - probes;
     resume.poses = static_cast<int>(plan.strokes.size());

@@ -205,6 +205,9 @@ class CleanPanelTest : public QObject {
     Confirmation::set_answerer([&](const QString& q) {
       questions << q;
       ghost = c.window->armView()->hasTargetPose();
+      // The status as the GUI has it now: the plan (made on the GUI thread, 1–2 s on a loaded
+      // machine) may have kept it from refreshing until the question came.
+      QTest::qWait(200);
       const double t0 = c.facade->status().time_s;
       QTest::qWait(2000);  // the operator reads the question; the GUI's event loop runs meanwhile
       controller_time_while_open = c.facade->status().time_s - t0;
