@@ -44,7 +44,8 @@ bool SimulatedController::open(std::string* error) {
   return socket_.open(settings_.local, error);
 }
 
-void SimulatedController::send_monitor(SessionState session, ConnectionQuality quality, double unix_t0) {
+void SimulatedController::send_monitor(SessionState session, ConnectionQuality quality, double unix_t0,
+                                       const JointVector& ipo) {
   const RobotState& s = cell_.state();
   MonitorMessage m;
   m.header = {kMonitorMessageId, sequence_++, reflected_};
@@ -64,7 +65,7 @@ void SimulatedController::send_monitor(SessionState session, ConnectionQuality q
   m.tracking_performance = session == SessionState::CommandingActive ? 1.0 : 0.0;
   if (commanding(session)) {
     m.ipo_q.present = true;
-    for (int i = 0; i < kJointCount; ++i) m.ipo_q.value[i] = s.q_commanded_rad[i];
+    for (int i = 0; i < kJointCount; ++i) m.ipo_q.value[i] = ipo[i];
     m.has_command_mode = true;
     m.command_mode = ClientCommandMode::JointPosition;
   }
@@ -97,6 +98,11 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
   cmd.brush_on = cell_.state().brush_output;
   JointVector ramp_from = cmd.q_rad, target = cmd.q_rad;
   int ramp_k = rm;
+  // The application's own motion under the overlay is a position hold: its interpolator commands
+  // the pose held from the overlay's start, whatever the client commands (fri-protocol.md §4).
+  // A client's overlay is its command minus this; reporting the last command here instead made an
+  // overlay client's ipo + offset accumulate (issue 15).
+  JointVector ipo = cmd.q_rad;
 
   // One datagram from the client, if one comes within timeout_us; false when none did.
   const auto receive_one = [&](long timeout_us) {
@@ -175,8 +181,8 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
     }
     if (session != before) in_state = 0;
     if (session == SessionState::CommandingWait && before != SessionState::CommandingWait) {
-      // The overlay starts where the robot stands.
-      target = ramp_from = cmd.q_rad;
+      // The overlay starts where the robot stands, and the position hold holds that pose.
+      target = ramp_from = ipo = cmd.q_rad;
       ramp_k = rm;
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
@@ -192,7 +198,7 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
     }
     cell_.step(cmd);
     sum.states_seen[static_cast<int>(session)] = true;
-    send_monitor(session, quality, unix_t0);
+    send_monitor(session, quality, unix_t0, ipo);
     ++sum.messages;
     if (sent_ % static_cast<std::uint64_t>(rm) == 0) {
       awaiting = true;
@@ -220,7 +226,7 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
   // The end of the session: IDLE, a few times (the client never answers it).
   for (int k = 0; k < settings_.idle_messages; ++k) {
     cell_.step(cmd);
-    send_monitor(SessionState::Idle, ConnectionQuality::Poor, unix_t0);
+    send_monitor(SessionState::Idle, ConnectionQuality::Poor, unix_t0, ipo);
     sum.states_seen[0] = true;
     std::this_thread::sleep_for(period);
   }

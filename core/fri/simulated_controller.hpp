@@ -59,7 +59,8 @@ class SimulatedController {
   SimSessionSummary run(const std::atomic<bool>& stop);
 
  private:
-  void send_monitor(SessionState session, ConnectionQuality quality, double unix_t0);
+  // `ipo`: the robot application's interpolator position, sent as ipoData while commanding.
+  void send_monitor(SessionState session, ConnectionQuality quality, double unix_t0, const JointVector& ipo);
 
   SimulatedCell& cell_;
   SimControllerSettings settings_;

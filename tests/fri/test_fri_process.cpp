@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +15,7 @@
 #include <sstream>
 
 #include "child_process.hpp"
+#include "fri/fri_codec.hpp"
 #include "fri/fri_link.hpp"
 #include "process.hpp"
 #include "util/json.hpp"
@@ -119,6 +121,89 @@ TEST_P(FriProcessTest, RepliesLostOnPurposeEndTheSession) {
   ASSERT_TRUE(summary) << why;
   EXPECT_EQ(summary->at("end").get<std::string>(), "replies missing");
   EXPECT_GT(summary->at("replies_ignored").get<double>(), 0);
+}
+
+// A joint-overlay client as the SDK's examples write one, in raw UDP (not FriLink): it answers
+// each commanding message with ipo + its own offset, a sine of 0.025 rad on A4. ipoData is the
+// application's interpolator (the held pose), so the offset must not accumulate: the measured A4
+// follows ipo + offset and ends back at ipo. (Before the fix ipo was the last command, and A4 ran
+// off by about 1 rad in 1.5 s until the cell refused a jump.)
+TEST_P(FriProcessTest, JointOverlayOnIpoFollowsWithoutDrift) {
+  const Version v = GetParam();
+  UdpSocket client;
+  std::string error;
+  ASSERT_TRUE(client.open({kLoopback, 0}, &error)) << error;
+  auto args = sim_args(v, client.local_port(), {"--session-s", "5"});
+  *(std::find(args.begin(), args.end(), "--period-ms") + 1) = "10";  // 3 s of commanding in 300 messages
+  ChildProcess sim(CAPEK_SIM_EXE, args);
+  constexpr double kAmplitude = 0.025, kHz = 0.5;
+  std::uint32_t sequence = 0;
+  int active = 0;  // COMMANDING_ACTIVE messages answered so far: the overlay's clock
+  bool have_ipo = false;
+  JointVector first_ipo = JointVector::Zero();
+  double ipo_moved = 0, error_sum = 0, error_max = 0, last_error = 0, last_offset = 0;
+  int errors = 0;
+  bool idle = false;
+  for (long timeout_us = 30000000; !idle;) {  // capek-sim's start-up first, then a period or so
+    std::array<std::uint8_t, kMaxDatagram + 1> b{};
+    Endpoint from;
+    const long n = client.receive(b, from, timeout_us);
+    ASSERT_GT(n, 0) << "no message from capek-sim; " << sim.err();
+    timeout_us = 2000000;
+    MonitorMessage m;
+    ASSERT_TRUE(decode(v, {b.data(), static_cast<std::size_t>(n)}, m));
+    if (m.session == SessionState::Idle) {
+      idle = true;
+      continue;
+    }
+    CommandMessage c;
+    c.header = {kCommandMessageId, sequence++, m.header.sequence};
+    const bool cmd = m.session == SessionState::CommandingWait || m.session == SessionState::CommandingActive;
+    if (cmd) {
+      ASSERT_TRUE(m.ipo_q.present);
+      JointVector ipo;
+      for (int i = 0; i < kJointCount; ++i) ipo[i] = m.ipo_q.value[i];
+      if (!have_ipo) first_ipo = ipo, have_ipo = true;
+      ipo_moved = std::max(ipo_moved, (ipo - first_ipo).cwiseAbs().maxCoeff());
+      // The measured A4 against the target the previous reply set (ipo + that offset).
+      if (m.session == SessionState::CommandingActive && active > 0) {
+        last_error = m.measured_q.value[3] - (ipo[3] + last_offset);
+        error_sum += std::abs(last_error);
+        error_max = std::max(error_max, std::abs(last_error));
+        ++errors;
+      }
+      double offset = 0;
+      if (m.session == SessionState::CommandingActive) offset = kAmplitude * std::sin(2 * M_PI * kHz * 0.01 * active++);
+      c.has_command_data = true;
+      c.q = m.ipo_q;
+      c.q.value[3] += offset;
+      last_offset = offset;
+    } else if (v == Version::V1_15 && m.commanded_q.present) {
+      c.has_command_data = true;  // the 1.x SDK's monitoring reply: the commanded position echoed
+      c.q = m.commanded_q;
+    }
+    std::array<std::uint8_t, kMaxDatagram> out{};
+    const std::size_t size = encode(v, c, out);
+    ASSERT_GT(size, 0u);
+    ASSERT_TRUE(client.send({out.data(), size}, from));
+  }
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  std::string why;
+  const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
+  ASSERT_TRUE(summary) << why;
+  EXPECT_EQ(summary->at("cell_stop").get<std::string>(), "");  // no jump refused
+  ASSERT_GT(active, 150) << "too little of the session was commanding to judge";
+  const double mean_error = error_sum / errors;
+  std::printf("A4 overlay: %d commanding messages, |measured - (ipo + offset)| mean %.2e max %.2e rad, "
+              "last %.2e rad (offset %.4f), ipo moved %.2e rad\n",
+              active, mean_error, error_max, last_error, last_offset, ipo_moved);
+  EXPECT_LT(ipo_moved, 1e-9);  // a position hold: the interpolator does not follow the client
+  // A tracking lag of a period or two on a 0.025 rad sine is ~1 mrad; a drift is orders more.
+  EXPECT_LT(mean_error, 0.003);
+  EXPECT_LT(error_max, 0.01);
+  EXPECT_LT(std::abs(last_error), 0.01);
+  const double final_a4 = summary->at("q_rad").at(3).get<double>();
+  EXPECT_LT(std::abs(final_a4 - (first_ipo[3] + last_offset)), 0.01) << "A4 ended at " << final_a4;
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, FriProcessTest, ::testing::Values(Version::V1_15, Version::V2_7),
