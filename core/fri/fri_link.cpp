@@ -204,6 +204,10 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
   if (m.has_send_period && m.send_period_ms > 0) period_ms_ = m.send_period_ms;
   multiplier_ = m.has_receive_multiplier && m.receive_multiplier > 0 ? m.receive_multiplier : 1;
   state_from_monitor(m, state_);
+  // Θ_c once this link commands: what it sent last, which the controller took. ipoData is the
+  // robot application's own interpolator (the held pose under a position hold) and does not follow
+  // the client (fri-protocol.md §4): a hold there would jump the robot back to it.
+  if (commanding(m.session) && commanding_started_) state_.q_commanded_rad = last_sent_q_;
   if (m.has_timestamp) {
     const double ts = m.timestamp_sec + 1e-9 * m.timestamp_nanosec;
     if (!have_t0_) {
@@ -262,6 +266,8 @@ void FriLink::answer_locked(const RobotCommand& cmd) {
   ++stats_.answered;      // counted before it leaves, so whoever sees the reply sees the count
   const bool sent = socket_.send({out.data(), size}, pending_from_);
   commanding_started_ = commanding(pending_m_.session);
+  if (commanding_started_)
+    for (int i = 0; i < kJointCount; ++i) last_sent_q_[i] = c.q.value[i];
   last_command_ = cmd;
   if (sent) stats_.latency.add(static_cast<double>(now_ns() - pending_rx_ns_) * 1e-3);
 }

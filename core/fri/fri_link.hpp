@@ -170,6 +170,7 @@ class FriLink : public RobotLink {
   JointVector pending_hold_q_ = JointVector::Zero();
   std::int64_t keeper_wake_ns_ = 0;  // when the keeper wakes next (max while awake)
   RobotCommand last_command_;
+  JointVector last_sent_q_ = JointVector::Zero();  // the joint positions of the last commanding reply
   // Holds sent in a row since the loop last answered; the brush survives only this many.
   int consecutive_holds_ = 0;
   static constexpr int kBrushHolds = 2;

@@ -42,8 +42,9 @@ void state_from_monitor(const MonitorMessage& m, RobotState& s) {
   copy(m.measured_tau, s.tau_measured_nm);
   copy(m.commanded_tau, s.tau_commanded_nm);
   copy(m.external_tau, s.tau_ext_nm);
-  // Θ_c: the interpolator's position while commanding (what the next command continues from),
-  // otherwise what the controller reports as commanded (1.x), otherwise the measured position.
+  // Θ_c: the interpolator's position while commanding (where the overlay starts; FriLink puts its
+  // own last command here once it commands), otherwise what the controller reports as commanded
+  // (1.x), otherwise the measured position.
   if (m.ipo_q.present)
     copy(m.ipo_q, s.q_commanded_rad);
   else if (m.commanded_q.present)

@@ -301,7 +301,7 @@ TEST_P(FriLinkTest, ALateLoopGetsTheHoldSent) {
   ctl.send(ctl.message(SessionState::CommandingActive, 1, 5));
   ASSERT_TRUE(link.receive(st));
   ASSERT_TRUE(ctl.reply(c));            // no send(): the hold goes out by itself
-  EXPECT_DOUBLE_EQ(c.q.value[0], 0.3);  // the interpolator's position, where the robot is held
+  EXPECT_DOUBLE_EQ(c.q.value[0], 0.3);  // the last command sent: the first commanding reply's ipo
   EXPECT_EQ(link.stats().late_commands, 1u);
   link.send(RobotCommand{JointVector::Constant(0.5), false});  // too late for anything
   ctl.send(ctl.message(SessionState::CommandingActive, 1, 100));
@@ -358,6 +358,7 @@ TEST_P(FriLinkTest, BusyPollingAnswersEveryMessageTheSame) {
   ScriptedController ctl(GetParam(), link.local_port());
   CommandMessage c;
   std::uint64_t late = 0;
+  double previous = 0;
   for (int k = 0; k < 10; ++k) {
     // At the period the messages claim, so the loop's thread polls for them when they are due.
     if (k > 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -371,8 +372,10 @@ TEST_P(FriLinkTest, BusyPollingAnswersEveryMessageTheSame) {
     const bool held = st.late_commands > late;
     late = st.late_commands;
     // The first commanding reply is the interpolator's (0.3) whoever sends it; each other one is
-    // the loop's command (0.2 + 0.001) when on time and the hold (the interpolator's 0.3) when late.
-    EXPECT_DOUBLE_EQ(c.q.value[0], k == 0 || held ? 0.3 : 0.201) << "message " << k << (held ? ", late" : ", on time");
+    // the loop's command (0.2 + 0.001) when on time and the hold (the last reply's position) when late.
+    EXPECT_DOUBLE_EQ(c.q.value[0], k == 0 ? 0.3 : held ? previous : 0.201)
+        << "message " << k << (held ? ", late" : ", on time");
+    previous = c.q.value[0];
   }
   const FriLinkStats st = link.stats();
   EXPECT_EQ(st.answered, 10u);
@@ -399,7 +402,9 @@ TEST_P(FriLinkTest, AnAwayLoopIsCoveredByHolds) {
   for (int k = 0; k < 5; ++k) {
     ctl.send(ctl.message(SessionState::CommandingActive, 1, 20));
     ASSERT_TRUE(ctl.reply(c)) << "message " << k << " while the loop is away";
-    EXPECT_DOUBLE_EQ(c.q.value[0], 0.3);  // the hold, at the interpolator's position
+    // The hold, at the last command: not at ipo (0.3), the application's held pose, which the
+    // robot has left under the overlay (holding there would be a jump back).
+    EXPECT_DOUBLE_EQ(c.q.value[0], 0.302);
   }
   EXPECT_EQ(link.stats().late_commands, 5u);
   // Back: the keeper may hold one more message while it gives the socket back. The messages come
