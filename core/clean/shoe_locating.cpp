@@ -74,7 +74,7 @@ double touch_travel(const SurfaceSamples& surface, const Pose& shoe, const Probe
   };
   for (const Eigen::Vector3d& p : surface.points()) {
     const Eigen::Vector3d u = shoe * p - probe.start_centre;
-    // A point behind the roller's travel or far beside it cannot be met first.
+    // A point beyond the roller's ends along its axis (more than its radius) is never met.
     if (std::abs(u.dot(e)) > half_length_m + radius_m) continue;
     double t;
     const Eigen::Vector3d w0 = u - u.dot(e) * e;
