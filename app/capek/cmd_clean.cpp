@@ -112,10 +112,12 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
       std::fprintf(stderr, "capek: clean: progress %d %% (stroke %d)\n", 10 * tenths, stroke + 1);
     };
   if (progress) hooks.progress = [](const std::string& what) { std::fprintf(stderr, "capek: clean: %s\n", what.c_str()); };
-  hooks.replanned = [](const CleaningPlan&, const ShoeFix& fix) {
-    std::fprintf(stderr, "capek: clean: the shoe found %+.1f, %+.1f, %+.1f mm and %+.2f° from where expected\n",
-                 1000 * fix.shift_m.x(), 1000 * fix.shift_m.y(), 1000 * fix.shift_m.z(), rad_to_deg(fix.yaw_rad));
-  };
+  // Without --progress the run's own "the shoe found …" is not printed: say it once anyway.
+  if (!progress)
+    hooks.replanned = [](const CleaningPlan&, const ShoeFix& fix) {
+      std::fprintf(stderr, "capek: clean: the shoe found %+.1f, %+.1f, %+.1f mm and %+.2f° from where expected\n",
+                   1000 * fix.shift_m.x(), 1000 * fix.shift_m.y(), 1000 * fix.shift_m.z(), rad_to_deg(fix.yaw_rad));
+    };
 #ifdef CAPEK_HAVE_REPORT
   if (plots) hooks.render = report::render_cleaning;
 #else
