@@ -28,6 +28,7 @@ class ConsoleLink : public RobotLink {
   double period_s() const override { return link_->period_s(); }
   std::string description() const override { return link_->description(); }
   std::string last_error() const override { return link_->last_error(); }
+  bool real_time() const override { return link_->real_time(); }
 
   // The embedded cell rebuilt (another tool): the next state comes from this link, its time
   // carried on from the last one the session saw.

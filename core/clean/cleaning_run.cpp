@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <limits>
 
 #include "analysis/spectrum.hpp"
@@ -398,8 +399,34 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     RollerGeometry contact = roller;
     if (session.cell()) contact.length_m = 0;
     if (hooks.touching) hooks.touching(-1, static_cast<int>(plan.probes.size()));
-    const ShoeFix fix = locate_shoe(SurfaceSamples(*plan.mesh), plan.expected_pose, found, contact,
-                                    settings.locate_tolerance_m);
+    // The fit and the plan where the shoe was found take a second or two: computed beside the loop,
+    // which cycles meanwhile on a robot or a paced cell (holding, its limits and the supervisor
+    // running), as it does while a question is open; an unpaced cell's time stands still meanwhile.
+    // The computation reads only the plan and the settings.
+    const RobotDescription& robot = session.robot();
+    struct Found {
+      ShoeFix fix;
+      std::optional<CleaningPlan> plan;  // the strokes where it was found, when it was
+      std::string why_not;               // why they cannot be planned there
+    };
+    auto work = std::async(std::launch::async, [&, found, contact] {
+      Found r;
+      r.fix = locate_shoe(SurfaceSamples(*plan.mesh), plan.expected_pose, found, contact, settings.locate_tolerance_m);
+      if (r.fix.ok) r.plan = plan_cleaning_at(robot, plan, r.fix.pose, roller, settings, &r.why_not);
+      return r;
+    });
+    // A stop meanwhile stays latched; the first stroke's move is then refused and the run asks to
+    // resume as after any stop. Only a link that ends ends the wait.
+    while (session.link().real_time() && work.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      run.cycle();
+      if (session.ended()) break;
+    }
+    Found result = work.get();
+    const ShoeFix& fix = result.fix;
+    if (session.ended()) {
+      out.reason = run.reason();
+      return false;
+    }
     out.locate_tried = true;
     out.fix = fix;
     out.touches_found = static_cast<int>(found.size());
@@ -412,11 +439,10 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
                   1000 * fix.shift_m.x(), 1000 * fix.shift_m.y(), 1000 * fix.shift_m.z(), fix.yaw_rad * 180 / kPi,
                   1000 * fix.rms_residual_m);
     say(b);
-    std::string why_not;
-    located = plan_cleaning_at(session.robot(), plan, fix.pose, roller, settings, &why_not);
+    located = std::move(result.plan);
     if (!located || located->strokes.size() != plan.strokes.size()) {
       out.reason = std::string(b) + ", where it cannot be brushed: " +
-                   (located ? "its strokes differ from the plan's" : why_not);
+                   (located ? "its strokes differ from the plan's" : result.why_not);
       located.reset();
       return false;
     }

@@ -21,6 +21,10 @@ class RobotLink {
   virtual double period_s() const = 0;
   virtual std::string description() const = 0;
   virtual std::string last_error() const { return {}; }
+  // Whether time passes on its own (a robot, a paced cell): an activity that computes for a while
+  // must keep the loop cycling meanwhile. False for a simulation stepped by the cycles, whose time
+  // stands still while nothing cycles.
+  virtual bool real_time() const { return true; }
 };
 
 }  // namespace capek

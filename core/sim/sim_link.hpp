@@ -18,6 +18,7 @@ class SimLink : public RobotLink {
   void send(const RobotCommand& command) override { pending_ = command; }
   double period_s() const override { return cell_.settings().period_s; }
   std::string description() const override { return realtime_ ? "simulated cell (real time)" : "simulated cell"; }
+  bool real_time() const override { return realtime_; }
   // Paced: how often the cell fell more than two periods behind and kept its pace from then on.
   std::uint64_t late_restarts() const { return late_restarts_; }
 

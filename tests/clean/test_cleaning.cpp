@@ -32,12 +32,28 @@ CleaningSettings quick() {
   return s;
 }
 
+// The unpaced cell as a link whose time passes on its own (a robot's, a paced cell's): what an
+// activity must keep cycling while it computes, here without waiting for the wall clock.
+class RealTimeLink : public RobotLink {
+ public:
+  explicit RealTimeLink(RobotLink& inner) : inner_(inner) {}
+  bool receive(RobotState& state) override { return inner_.receive(state); }
+  void send(const RobotCommand& command) override { inner_.send(command); }
+  double period_s() const override { return inner_.period_s(); }
+  std::string description() const override { return inner_.description(); }
+  bool real_time() const override { return true; }
+
+ private:
+  RobotLink& inner_;
+};
+
 struct Cell {
   CellSettings settings = CellSettings::builtin();
   std::unique_ptr<SimulatedCell> cell;
   std::unique_ptr<SimLink> link;
+  std::unique_ptr<RealTimeLink> real_time;
   std::unique_ptr<TestSession> ts;
-  Cell(const CleaningPlan& plan, const std::function<void(CellSettings&)>& adjust = {}) {
+  Cell(const CleaningPlan& plan, const std::function<void(CellSettings&)>& adjust = {}, bool as_real_time = false) {
     settings.tool = ToolMount::Brush;
     settings.shoe_pose = builtin_shoe().pose;
     settings.shoe_parts = builtin_shoe().primitives;
@@ -46,7 +62,9 @@ struct Cell {
     cell = SimulatedCell::create(RobotDescription::builtin(), settings, plan.entry, &error);
     EXPECT_TRUE(cell) << error;
     link = std::make_unique<SimLink>(*cell, false);
-    ts = std::make_unique<TestSession>(*link, cell.get(), ControllerSettings{}, ToolDescription::builtin());
+    if (as_real_time) real_time = std::make_unique<RealTimeLink>(*link);
+    ts = std::make_unique<TestSession>(as_real_time ? static_cast<RobotLink&>(*real_time) : *link, cell.get(),
+                                       ControllerSettings{}, ToolDescription::builtin());
   }
 };
 
@@ -249,6 +267,38 @@ void displaced(const Eigen::Vector3d& shift, double yaw_deg) {
 
 TEST(Cleaning, AShoeDisplacedUpAwayAndTurnedIsFoundAndBrushed) { displaced({0.03, -0.03, 0.03}, -5); }
 TEST(Cleaning, AShoeDisplacedDownNearerAndTurnedIsFoundAndBrushed) { displaced({-0.03, 0.03, -0.03}, 5); }
+
+// The fit and the plan where the shoe was found take a second or two: on a robot (a link whose time
+// passes on its own) the loop keeps cycling meanwhile, holding the arm where the last touch left it.
+TEST(Cleaning, WhileTheShoeIsPlannedAgainTheLoopKeepsCyclingAndHolds) {
+  const CleaningSettings s = quick();
+  const CleaningPlan plan = plan_for(s);
+  Cell c(plan, {}, true);
+  bool waiting = false;
+  int cycles_waiting = 0;
+  JointVector at = JointVector::Zero();
+  double drift = 0;
+  CleaningHooks hooks;
+  hooks.touching = [&](int touch, int) {
+    waiting = touch < 0;
+    at = c.ts->session.state().q_rad;
+  };
+  hooks.replanned = [&](const CleaningPlan&, const ShoeFix&) { waiting = false; };
+  hooks.should_abort = [&] {
+    if (waiting) {
+      ++cycles_waiting;
+      drift = std::max(drift, (c.ts->session.state().q_rad - at).cwiseAbs().maxCoeff());
+    }
+    return false;
+  };
+  const RunResult r = run(plan, s, c, hooks, "replan-cycling");
+  EXPECT_TRUE(r.outcome.completed) << r.outcome.reason;
+  EXPECT_GT(cycles_waiting, 10);  // none before: the loop stood still for the whole computation
+  // Held: it moves no further than the arm settles after the last touch's retreat (2.3 mrad
+  // measured; a move to the first stroke would be tenths of a radian).
+  EXPECT_LT(drift, 0.005);
+  std::printf("%d cycles while planning again, %.2g rad of drift\n", cycles_waiting, drift);
+}
 
 TEST(Cleaning, AShoeNotAsDescribedIsRefusedAfterTheTouchesBeforeAnyStroke) {
   const CleaningSettings s = quick();
