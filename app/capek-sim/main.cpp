@@ -22,7 +22,7 @@ constexpr const char* kHelp =
 Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.15|2.7] [--seed N]
                  [--receive-multiplier N] [--pose NAME] [--tool none|flange|brush]
                  [--session-s S] [--drop-replies-after S] [--idle-after-missed N] [--await-s S]
-                 [--rt-priority N]
+                 [--rt-priority N] [--jitter-timestamps-ms A]
 
   --port N                 the controller's own UDP port (0: any free one)            [30200]
   --client HOST:PORT       the FRI client's address (FriLink's bound port)            [127.0.0.1:30200]
@@ -35,7 +35,9 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
   --drop-replies-after S   test switch: ignore every reply after S seconds
   --idle-after-missed N    missing replies in a row that end the session             [10]
   --await-s S              how long to wait for the client's first reply              [30]
-  --seed N                 the cell's noise seed
+  --seed N                 the cell's noise seed (and the timestamp jitter's)
+  --jitter-timestamps-ms A test switch: space the timestamps period ± up to A ms (A below
+                           the period); the messages still go out once a period      [0]
   --rt-priority N          SCHED_FIFO priority of the controller thread, 0 = normal    [80]
                            (used where the system allows it, else normal priority)
 Exit codes: 0 session ended, 1 run-time failure, 2 bad arguments.
@@ -70,7 +72,10 @@ int run(std::vector<std::string> argv) {
     std::string error;
     if (!parse_version(*v, s.version, &error)) args.fail("--fri: " + error);
   }
-  if (const auto seed = args.integer("--seed", 0, (1LL << 53))) cell_settings.seed = static_cast<std::uint64_t>(*seed);
+  if (const auto seed = args.integer("--seed", 0, (1LL << 53))) {
+    cell_settings.seed = static_cast<std::uint64_t>(*seed);
+    s.jitter_seed = cell_settings.seed;
+  }
   if (const auto rm = args.integer("--receive-multiplier", 1, 100)) s.receive_multiplier = static_cast<int>(*rm);
   if (const auto v = args.value("--pose")) {
     if (!named_pose(*v)) args.fail("--pose: unknown pose '" + *v + "'");
@@ -80,6 +85,10 @@ int run(std::vector<std::string> argv) {
     cell_settings.tool = std::array{ToolMount::None, ToolMount::Flange, ToolMount::Brush}[*tool];
   if (const auto t = args.number("--session-s", 0, 86400)) s.session_s = *t;
   if (const auto t = args.number("--drop-replies-after", 0, 86400)) s.drop_replies_after_s = *t;
+  if (const auto a = args.number("--jitter-timestamps-ms", 0, 9.999)) {
+    if (*a >= s.send_period_ms) args.fail("--jitter-timestamps-ms: must be below the period (--period-ms)");
+    s.jitter_timestamps_ms = *a;
+  }
   if (const auto p = args.integer("--rt-priority", 0, 99)) s.realtime_priority = static_cast<int>(*p);
   if (const auto t = args.number("--await-s", 0.001, 86400)) s.await_s = *t;
   if (const auto n = args.integer("--idle-after-missed", 1, 1000000)) {
@@ -120,6 +129,8 @@ int run(std::vector<std::string> argv) {
                                           {"overruns", sum.overruns},
                                           {"states", std::move(states)},
                                           {"cell_stop", sum.cell_stop},
+                                          {"timestamp_spacing_ms",
+                                           {1e3 * sum.stamp_spacing_min_s, 1e3 * sum.stamp_spacing_max_s}},
                                           {"q_rad", json_numbers(cell->state().q_rad)}};
   std::printf("%s\n", json_text(summary).c_str());
   return 0;

@@ -61,7 +61,17 @@ void evaluate_case(const ExperimentContext& ctx, ForceCase& c, const SimulatedFo
   for (int step = 0; step < 4; ++step) {
     const double t0 = p.lead_in_s + step * p.hold_s;
     const double t1 = t0 + p.hold_s;
-    if (t.empty() || t.back() < t1 - 1e-6) break;
+    StepResult r;
+    r.step = kStepNames[step];
+    r.expected_m = levels[step + 1] / k;
+    // Recorded to its end, give or take a cycle (a message lost or a time stamped late); a window
+    // that stops short is reported as not evaluable, not dropped (issue 15 lost "−F→0" so).
+    if (t.empty() || t.back() < t1 - 1.5 * ctx.period_s()) {
+      r.deflection_m = r.time_constant_s = r.overshoot = NAN;
+      r.settled = r.evaluable = false;
+      c.steps.push_back(r);
+      continue;
+    }
     std::vector<double> ts, ys;
     for (std::size_t i = 0; i < t.size(); ++i)
       if (t[i] >= t0 - 0.5 && t[i] <= t1 + 1e-9) {
@@ -72,10 +82,7 @@ void evaluate_case(const ExperimentContext& ctx, ForceCase& c, const SimulatedFo
     o.settling_band_fraction = 0.05;
     o.settling_band_min = 2e-4;
     const StepMetrics m = step_metrics(ts, ys, t0, o);
-    StepResult r;
-    r.step = kStepNames[step];
     r.deflection_m = m.measured_final_value;
-    r.expected_m = levels[step + 1] / k;
     r.time_constant_s = m.time_constant_63;
     r.overshoot = m.overshoot;
     r.settled = m.settled;
@@ -168,6 +175,7 @@ class SimulatedForce : public Procedure {
                          {"time_constant_s", s.time_constant_s},
                          {"overshoot", s.overshoot},
                          {"settled", s.settled},
+                         {"evaluable", s.evaluable},
                          {"thesis_time_constant_s", thesis_tau(c, static_cast<int>(i))}});
       }
       cases.push_back({{"case", c.name},
@@ -186,8 +194,9 @@ class SimulatedForce : public Procedure {
           if (c.axis != axis || step >= static_cast<int>(c.steps.size())) continue;
           const StepResult& s = c.steps[static_cast<std::size_t>(step)];
           const char* sep = tau.empty() ? "" : "; ";
-          tau.append(sep).append(c.name).append(" ").append(fmt(s.time_constant_s, "s"));
-          deflection.append(sep).append(c.name).append(" ").append(fmt(1e3 * s.deflection_m, "mm"));
+          const char* none = "not evaluable (not recorded to its end)";
+          tau.append(sep).append(c.name).append(" ").append(s.evaluable ? fmt(s.time_constant_s, "s") : none);
+          deflection.append(sep).append(c.name).append(" ").append(s.evaluable ? fmt(1e3 * s.deflection_m, "mm") : none);
           if (std::isfinite(thesis_tau(c, step)))
             thesis.append(thesis.empty() ? "" : "; ").append(c.name).append(" ").append(fmt(thesis_tau(c, step), "s"));
         }

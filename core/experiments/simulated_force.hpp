@@ -29,6 +29,9 @@ struct StepResult {
   double time_constant_s = 0;  // to 63 % of the change
   double overshoot = 0;        // fraction of the change
   bool settled = false;
+  // False when the level's window was not recorded to its end (the run stopped first): the step is
+  // still reported, unsettled and with NaN figures, never left out.
+  bool evaluable = true;
 };
 
 struct SimulatedForceResult {

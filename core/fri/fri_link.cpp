@@ -192,6 +192,7 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
 
 bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t received_ns) {
   std::lock_guard lock(mutex_);
+  const bool new_session = !in_session_;
   if (!in_session_) {
     in_session_ = true;
     peer_ = from;
@@ -208,14 +209,20 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
   // robot application's own interpolator (the held pose under a position hold) and does not follow
   // the client (fri-protocol.md §4): a hold there would jump the robot back to it.
   if (commanding(m.session) && commanding_started_) state_.q_commanded_rad = last_sent_q_;
-  if (m.has_timestamp) {
-    const double ts = m.timestamp_sec + 1e-9 * m.timestamp_nanosec;
-    if (!have_t0_) {
-      have_t0_ = true;
-      t0_ = ts;
-    }
-    state_.time_s = ts - t0_;
+  // The time base is the controller's own cycles: its sequence counter times sendPeriod, not its
+  // timestamps. A cabinet sends once a period; stamps spaced irregularly (3–16 ms apart instead of
+  // 10, issue 15) made t_s jitter with them, and an experiment's last step window fell short of its
+  // end. A datagram lost on the way still counts its period (the counter skips it); a counter that
+  // stands, jumps back or restarts (a new session) counts one period, so time never runs back.
+  const double step_s = period_ms_ ? period_ms_ * 1e-3 : settings_.expected_period_s;
+  if (have_sequence_) {
+    std::uint32_t skipped = m.header.sequence - last_sequence_;  // modulo 2^32
+    if (new_session || skipped == 0 || skipped > kMaxSequenceGap) skipped = 1;
+    time_s_ += skipped * step_s;
   }
+  have_sequence_ = true;
+  last_sequence_ = m.header.sequence;
+  state_.time_s = time_s_;
   const std::int64_t period_ns = period_ns_locked();
   const auto deadline_ns =
       static_cast<std::int64_t>(settings_.reply_deadline_fraction * static_cast<double>(period_ns));
@@ -226,7 +233,6 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
   }
   send_counter_ = 0;
   if (pending_) hold_locked();  // the loop took this state without answering the previous one
-  if (!m.has_timestamp) state_.time_s = static_cast<double>(exchanges_) * period_s_locked();
   state_.cycle = exchanges_++;
   pending_ = true;
   pending_m_ = m;

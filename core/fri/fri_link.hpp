@@ -146,8 +146,11 @@ class FriLink : public RobotLink {
   std::int64_t wait_from_ns_ = 0, last_rx_ns_ = 0;
   RobotState state_;  // mapped from every message
   std::uint64_t exchanges_ = 0;
-  bool have_t0_ = false;
-  double t0_ = 0;
+  // The time base (handle()): periods counted by the controller's sequence counter.
+  static constexpr std::uint32_t kMaxSequenceGap = 1000;  // more is a restarted counter, not a loss
+  bool have_sequence_ = false;
+  std::uint32_t last_sequence_ = 0;
+  double time_s_ = 0;
 
   // Shared with send(), the keeper and readers of stats() on any thread.
   mutable std::mutex mutex_;

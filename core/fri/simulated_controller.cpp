@@ -1,5 +1,6 @@
 #include "fri/simulated_controller.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -28,11 +29,13 @@ std::string SimControllerSettings::validate() const {
     return "missed-reply thresholds must be 1 ≤ fair ≤ poor ≤ idle";
   if (!(await_s > 0)) return "the await time must be positive";
   if (idle_messages < 1) return "at least one IDLE message ends a session";
+  if (!(jitter_timestamps_ms >= 0 && jitter_timestamps_ms < send_period_ms))
+    return "the timestamp jitter must be at least 0 and below the send period";
   return {};
 }
 
 SimulatedController::SimulatedController(SimulatedCell& cell, const SimControllerSettings& settings)
-    : cell_(cell), settings_(settings) {}
+    : cell_(cell), settings_(settings), jitter_rng_(settings.jitter_seed) {}
 
 bool SimulatedController::open(std::string* error) {
   // The cell is this controller's loop: it steps one period per message sent.
@@ -56,7 +59,20 @@ void SimulatedController::send_monitor(SessionState session, ConnectionQuality q
   m.receive_multiplier = static_cast<std::uint32_t>(settings_.receive_multiplier);
   monitor_from_state(s, settings_.version, m);
   m.has_timestamp = true;
-  const double t = unix_t0 + s.time_s;
+  if (settings_.jitter_timestamps_ms > 0) {
+    // Each spacing is the period ± up to the jitter, drawn so the offset from the cell's time stays
+    // within ± the jitter too: irregular stamps that do not drift from the controller's cycles.
+    const double a = settings_.jitter_timestamps_ms * 1e-3;
+    std::uniform_real_distribution<double> d(std::max(-a, -a - stamp_offset_s_), std::min(a, a - stamp_offset_s_));
+    stamp_offset_s_ += d(jitter_rng_);
+  }
+  const double t = unix_t0 + s.time_s + stamp_offset_s_;
+  if (last_stamp_s_ >= 0) {
+    const double spacing = t - last_stamp_s_;
+    spacing_min_s_ = sent_ > 1 ? std::min(spacing_min_s_, spacing) : spacing;
+    spacing_max_s_ = sent_ > 1 ? std::max(spacing_max_s_, spacing) : spacing;
+  }
+  last_stamp_s_ = t;
   m.timestamp_sec = static_cast<std::uint32_t>(t);
   m.timestamp_nanosec = static_cast<std::uint32_t>((t - static_cast<double>(m.timestamp_sec)) * 1e9);
   m.has_ipo = true;
@@ -231,6 +247,8 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
     std::this_thread::sleep_for(period);
   }
   sum.cell_stop = cell_.stop_reason();
+  sum.stamp_spacing_min_s = spacing_min_s_;
+  sum.stamp_spacing_max_s = spacing_max_s_;
   return sum;
 }
 

@@ -9,6 +9,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <random>
 #include <string>
 
 #include "fri/fri_messages.hpp"
@@ -35,6 +36,10 @@ struct SimControllerSettings {
   double session_s = 0;                // > 0: the application ends the session after this long
   int realtime_priority = 0;           // > 0: run() asks for SCHED_FIFO at this priority
   double drop_replies_after_s = -1;    // test switch: ≥ 0 ignores every reply after this long
+  // Test switch: > 0 spaces the messages' timestamps period ± up to this many ms (a cabinet's
+  // irregular stamps); the messages still go out once a period. Below the period, so they advance.
+  double jitter_timestamps_ms = 0;
+  std::uint64_t jitter_seed = 1;
 
   std::string validate() const;  // the first problem, "" when usable
 };
@@ -45,6 +50,7 @@ struct SimSessionSummary {
   std::array<bool, 5> states_seen{};  // by SessionState value
   std::string end;                    // "duration", "replies missing", "no client", "stopped"
   std::string cell_stop;              // the cell's own stop reason, if it stopped (a refused command)
+  double stamp_spacing_min_s = 0, stamp_spacing_max_s = 0;  // between the timestamps sent
 };
 
 class SimulatedController {
@@ -68,6 +74,9 @@ class SimulatedController {
   std::uint32_t sequence_ = 0, reflected_ = 0;
   std::uint64_t sent_ = 0;
   MonitorMessage last_;  // the last monitoring message sent (its I/O offers the outputs)
+  std::mt19937_64 jitter_rng_;
+  double stamp_offset_s_ = 0;  // the timestamps' offset from the cell's time, within ± the jitter
+  double last_stamp_s_ = -1, spacing_min_s_ = 0, spacing_max_s_ = 0;
 };
 
 }  // namespace capek::fri
