@@ -2,6 +2,7 @@
 // It sends monitoring messages every period to the FRI client (--client), walks the session
 // through its states while the client answers, and ends it (IDLE) when the replies stop, the
 // session's time is up or on SIGINT/SIGTERM. A JSON summary of the session goes to stdout.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <csignal>
@@ -22,7 +23,7 @@ constexpr const char* kHelp =
 Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.15|2.7] [--seed N]
                  [--receive-multiplier N] [--pose NAME] [--tool none|flange|brush]
                  [--session-s S] [--drop-replies-after S] [--idle-after-missed N] [--await-s S]
-                 [--rt-priority N] [--jitter-timestamps-ms A]
+                 [--fair-after-missed N] [--rt-priority N] [--jitter-timestamps-ms A]
 
   --port N                 the controller's own UDP port (0: any free one)            [30200]
   --client HOST:PORT       the FRI client's address (FriLink's bound port)            [127.0.0.1:30200]
@@ -34,6 +35,8 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
   --session-s S            end the session (IDLE) after S seconds; 0 = run until a signal
   --drop-replies-after S   test switch: ignore every reply after S seconds
   --idle-after-missed N    missing replies in a row that end the session             [10]
+  --fair-after-missed N    missing replies in a row that drop the quality to FAIR     [2]
+                           (a test on a loaded machine: below GOOD the client stops)
   --await-s S              how long to wait for the client's first reply              [30]
   --seed N                 the cell's noise seed (and the timestamp jitter's)
   --jitter-timestamps-ms A test switch: space the timestamps period ± up to A ms (A below
@@ -95,6 +98,11 @@ int run(std::vector<std::string> argv) {
     s.idle_after_missed = static_cast<int>(*n);
     if (s.poor_after_missed > s.idle_after_missed) s.poor_after_missed = s.idle_after_missed;
     if (s.fair_after_missed > s.poor_after_missed) s.fair_after_missed = s.poor_after_missed;
+  }
+  if (const auto n = args.integer("--fair-after-missed", 1, 1000000)) {
+    // POOR follows at the same count or later; above --idle-after-missed the settings refuse it.
+    s.fair_after_missed = static_cast<int>(*n);
+    s.poor_after_missed = std::max(s.poor_after_missed, s.fair_after_missed);
   }
   args.finish();
   if (const std::string problem = s.validate(); !problem.empty()) args.fail("settings: " + problem);

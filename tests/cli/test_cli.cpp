@@ -612,7 +612,8 @@ TEST(CliArgs, CapekSimHelpListsEveryOption) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   for (const char* o :
        {"--port", "--client", "--period-ms", "--fri", "--seed", "--receive-multiplier", "--pose", "--tool",
-        "--session-s", "--drop-replies-after", "--idle-after-missed", "--await-s", "--rt-priority"})
+        "--session-s", "--drop-replies-after", "--idle-after-missed", "--await-s", "--fair-after-missed",
+        "--rt-priority", "--jitter-timestamps-ms"})
     EXPECT_TRUE(names_option(r.out, std::string("  ") + o)) << o;
   EXPECT_EQ(capek_sim({"-h"}).out, r.out);
 }

@@ -18,6 +18,7 @@
 #include "fri/fri_codec.hpp"
 #include "fri/fri_link.hpp"
 #include "process.hpp"
+#include "record/csv_reader.hpp"
 #include "util/json.hpp"
 
 namespace capek::fri {
@@ -248,7 +249,11 @@ TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
   const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
   ChildProcess sim(CAPEK_SIM_EXE,
                    {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10", "--fri", fri,
-                    "--seed", "5", "--tool", "flange", "--pose", "P3", "--idle-after-missed", "100"});
+                    "--seed", "5", "--tool", "flange", "--pose", "P3", "--idle-after-missed", "100",
+                    // What is compared here is the experiment, not the link's timing: a machine
+                    // loaded by other tests can starve both processes for two periods, which a
+                    // cabinet's default would call FAIR and the supervisor stop on.
+                    "--fair-after-missed", "20"});
   args = common;
   // 1 s of silence before the link counts as lost: other tests and builds share this machine.
   args.insert(args.end(), {"--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
@@ -280,16 +285,16 @@ TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
 // The controller's timestamps spaced irregularly (period 10 ms ± 7: 3–17 ms apart) while it still
 // sends once a period: the experiment runs on the controller's cycles, so every step of the case
 // is recorded and evaluated. (On the timestamps' time base the last step, "−F→0", went missing.)
-// Disabled for now: it passed 7 of 9 runs here, and twice aborted early on "FRI connection quality
-// FAIR in COMMANDING_ACTIVE" on a loaded 2-core machine; whether the jitter has a part in that is
-// not known yet. Run it with --gtest_also_run_disabled_tests.
-TEST_P(FriProcessTest, DISABLED_SimulatedForceOverFriWithJitteredTimestampsReportsEveryStep) {
+// Its early aborts on "quality FAIR" (2 of 9 runs) were the loaded machine's, not the jitter's: the
+// test without jitter above aborted the same way beside 3 builds; both now allow 20 missed replies.
+TEST_P(FriProcessTest, SimulatedForceOverFriWithJitteredTimestampsReportsEveryStep) {
   const std::string dir = temp_dir("jitter");
   const std::uint16_t port = free_udp_port();
   const std::string fri = GetParam() == Version::V2_7 ? "2.7" : "1.15";
   ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
                                    "--fri", fri, "--seed", "5", "--tool", "flange", "--pose", "P3",
-                                   "--idle-after-missed", "100", "--jitter-timestamps-ms", "7"});
+                                   "--idle-after-missed", "100", "--fair-after-missed", "20",
+                                   "--jitter-timestamps-ms", "7"});
   const auto f = capek::testing::run_process(
       CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=y", "--param", "hold_s=1.5", "--param",
                   "cases=robust-1000", "--seed", "5", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri,
@@ -322,6 +327,21 @@ TEST_P(FriProcessTest, DISABLED_SimulatedForceOverFriWithJitteredTimestampsRepor
     // 25 N on 1000 N/m: ±25 mm, then back to 0.
     EXPECT_NEAR(steps.at(k).at("deflection_m").get<double>(), steps.at(k).at("expected_m").get<double>(), 1.5e-3);
   }
+  // The record's clock is the controller's cycles: every row a whole number of periods after the
+  // one before (a datagram lost on the way counts its period), most of them exactly one. On the
+  // timestamps' time base the spacings were the stamps' own, 3–17 ms.
+  const CsvTable t = read_csv_file(dir + "/samples.csv");
+  ASSERT_TRUE(t.ok()) << t.error;
+  const std::vector<double>& ts = *t.column("t_s");
+  ASSERT_GT(ts.size(), 500u);
+  std::size_t one_period = 0;
+  for (std::size_t i = 1; i < ts.size(); ++i) {
+    const double periods = (ts[i] - ts[i - 1]) / 0.01;
+    EXPECT_GE(periods, 1 - 1e-6) << "row " << i;
+    EXPECT_NEAR(periods, std::round(periods), 1e-6) << "row " << i;
+    if (std::abs(periods - 1) < 1e-6) ++one_period;
+  }
+  EXPECT_GE(one_period, (ts.size() - 1) * 99 / 100);
   std::filesystem::remove_all(dir);
 }
 
