@@ -196,6 +196,7 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
   if (!in_session_) {
     in_session_ = true;
     peer_ = from;
+    session_peer_ = from;
     send_counter_ = 0;
     commanding_started_ = false;
     ++stats_.sessions;
@@ -404,7 +405,15 @@ bool session_period_matches(double robot_period_s, double loop_period_s, std::st
 std::string FriLink::description() const {
   std::string d =
       std::string("KUKA FRI ") + to_string(settings_.version) + " client on port " + std::to_string(local_port());
-  if (settings_.controller_address) d += ", controller " + Endpoint{settings_.controller_address, 0}.to_string();
+  // The address the session came from once there is one (port included: a cabinet sends from its
+  // own); before that the one configured, whose port is not known yet.
+  std::lock_guard lock(mutex_);
+  if (session_peer_.address)
+    d += ", controller " + session_peer_.to_string();
+  else if (settings_.controller_address) {
+    const std::string a = Endpoint{settings_.controller_address, 0}.to_string();
+    d += ", controller " + a.substr(0, a.rfind(':')) + " (no session yet)";
+  }
   return d;
 }
 

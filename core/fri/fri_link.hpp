@@ -159,6 +159,7 @@ class FriLink : public RobotLink {
   bool reopen_requested_ = false;
   std::string error_;
   std::uint32_t period_ms_ = 0, multiplier_ = 1;
+  Endpoint session_peer_{};  // the last session's controller (peer_ is the reader's), for description()
   JointVector torque_overlay_ = JointVector::Zero();
   Wrench wrench_overlay_ = Wrench::Zero();
   FriLinkStats stats_;

@@ -261,6 +261,18 @@ TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
   const auto f = capek::testing::run_process(CAPEK_EXE, args);
   EXPECT_EQ(f.exit_code, 0) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
+  // meta.json names the controller the session came from, port included (was "127.0.0.1:0").
+  const std::string said = "controller on port ";
+  const std::size_t at = sim.err().find(said);
+  ASSERT_NE(at, std::string::npos) << sim.err();
+  const std::string sim_port = std::to_string(std::stoi(sim.err().substr(at + said.size())));
+  std::ifstream meta_file(over_fri + "/meta.json");
+  const std::string meta_text((std::istreambuf_iterator<char>(meta_file)), std::istreambuf_iterator<char>());
+  std::string why;
+  const auto meta = parse_json(meta_text, "meta.json", &why);
+  ASSERT_TRUE(meta) << why;
+  const std::string link = meta->at("robot_link").get<std::string>();
+  EXPECT_NE(link.find(", controller 127.0.0.1:" + sim_port), std::string::npos) << link;
 
   const auto se = read_summary(embedded), sf = read_summary(over_fri);
   ASSERT_TRUE(se && sf);
