@@ -185,12 +185,23 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
     // are always at GOOD or better. Once commanding, a falling quality is reported, and the
     // session ends when replies stay missing (the client's supervisor stops on it first).
     const bool good_enough = quality >= ConnectionQuality::Good;
+    // A safety stop (the drives off: a refused command, an e-stop) aborts the robot application's
+    // motion, and the position hold that carries the overlay with it: the session leaves
+    // commanding for MONITORING_READY (the connection itself is as good as it was) and reports the
+    // stop in its safety state and drives. This application does not start its motion again while
+    // the stop lasts; capek-sim has no reset input, so the rest of the session is monitoring.
+    // Before (issue 15) it stayed COMMANDING_ACTIVE at EXCELLENT with the drives off.
+    const RobotState& robot = cell_.state();
+    const bool robot_ready = robot.safety == SafetyState::Normal && robot.drives_active();
     const SessionState before = session;
-    if (session == SessionState::MonitoringWait && good_enough) {
+    if (commanding(session) && !robot_ready) {
+      session = good_enough ? SessionState::MonitoringReady : SessionState::MonitoringWait;
+      ++sum.motion_aborts;
+    } else if (session == SessionState::MonitoringWait && good_enough) {
       session = SessionState::MonitoringReady;
     } else if ((session == SessionState::MonitoringReady || session == SessionState::CommandingWait) && !good_enough) {
       session = SessionState::MonitoringWait;
-    } else if (session == SessionState::MonitoringReady && in_state >= settings_.commanding_after) {
+    } else if (session == SessionState::MonitoringReady && in_state >= settings_.commanding_after && robot_ready) {
       session = SessionState::CommandingWait;
     } else if (session == SessionState::CommandingWait && in_state >= settings_.active_after) {
       session = SessionState::CommandingActive;

@@ -4,7 +4,8 @@
 // monitoring message from its own port to the client; the session walks MONITORING_WAIT →
 // MONITORING_READY → COMMANDING_WAIT → COMMANDING_ACTIVE while the client keeps answering (at
 // GOOD quality or better: below it before commanding, back to MONITORING_WAIT),
-// the quality drops when replies go missing and the session ends (IDLE) when too many do.
+// the quality drops when replies go missing and the session ends (IDLE) when too many do. A safety
+// stop (drives off) ends commanding: MONITORING_READY, the stop in the safety state and drives.
 // KUKA's own rules for these are not public: every threshold is a setting.
 #include <array>
 #include <atomic>
@@ -50,6 +51,7 @@ struct SimSessionSummary {
   std::array<bool, 5> states_seen{};  // by SessionState value
   std::string end;                    // "duration", "replies missing", "no client", "stopped"
   std::string cell_stop;              // the cell's own stop reason, if it stopped (a refused command)
+  std::uint64_t motion_aborts = 0;    // commanding left for monitoring by a safety stop
   double stamp_spacing_min_s = 0, stamp_spacing_max_s = 0;  // between the timestamps sent
 };
 

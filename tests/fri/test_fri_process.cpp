@@ -234,6 +234,75 @@ std::string temp_dir(const std::string& name) {
   return d.string();
 }
 
+// A safety stop ends commanding, as a cabinet aborts the application's motion and the overlay's
+// position hold with it: a jump beyond v_max·T stops capek-sim's drives; the session goes back to
+// MONITORING_READY at the quality it had, reports the stop (safety state, drives), and does not
+// command again. Before, it stayed COMMANDING_ACTIVE at EXCELLENT with the drives off.
+TEST_P(FriProcessTest, SafetyStopEndsCommanding) {
+  const Version v = GetParam();
+  UdpSocket client;
+  std::string error;
+  ASSERT_TRUE(client.open({kLoopback, 0}, &error)) << error;
+  auto args = sim_args(v, client.local_port(), {"--session-s", "4"});
+  *(std::find(args.begin(), args.end(), "--period-ms") + 1) = "10";
+  ChildProcess sim(CAPEK_SIM_EXE, args);
+  std::uint32_t sequence = 0;
+  int active = 0, after = 0, commanding_after = 0, ready_after = 0, stopped_after = 0;
+  bool jumped = false, idle = false;
+  ConnectionQuality worst_after = ConnectionQuality::Excellent;
+  for (long timeout_us = 30000000; !idle;) {
+    std::array<std::uint8_t, kMaxDatagram + 1> b{};
+    Endpoint from;
+    const long n = client.receive(b, from, timeout_us);
+    ASSERT_GT(n, 0) << "no message from capek-sim; " << sim.err();
+    timeout_us = 2000000;
+    MonitorMessage m;
+    ASSERT_TRUE(decode(v, {b.data(), static_cast<std::size_t>(n)}, m));
+    if (m.session == SessionState::Idle) {
+      idle = true;
+      continue;
+    }
+    const bool cmd = m.session == SessionState::CommandingWait || m.session == SessionState::CommandingActive;
+    if (jumped && ++after > 2) {  // the stop is seen in the message after the jump's period
+      commanding_after += cmd;
+      ready_after += m.session == SessionState::MonitoringReady;
+      const bool drives_off = m.drive_count == kJointCount && m.drives[0] != DriveState::Active;
+      stopped_after += m.has_safety && m.safety != SafetyState::Normal && drives_off;
+      worst_after = std::min(worst_after, m.quality);
+    }
+    CommandMessage c;
+    c.header = {kCommandMessageId, sequence++, m.header.sequence};
+    if (cmd) {
+      ASSERT_TRUE(m.ipo_q.present);
+      c.has_command_data = true;
+      c.q = m.ipo_q;
+      if (m.session == SessionState::CommandingActive && ++active == 20) {
+        c.q.value[0] += 0.5;  // 50 rad/s for one period: the cabinet refuses it and stops
+        jumped = true;
+      }
+    } else if (v == Version::V1_15 && m.commanded_q.present) {
+      c.has_command_data = true;
+      c.q = m.commanded_q;
+    }
+    std::array<std::uint8_t, kMaxDatagram> out{};
+    const std::size_t size = encode(v, c, out);
+    ASSERT_GT(size, 0u);
+    ASSERT_TRUE(client.send({out.data(), size}, from));
+  }
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  ASSERT_TRUE(jumped);
+  EXPECT_GT(after, 50);
+  EXPECT_EQ(commanding_after, 0);
+  EXPECT_EQ(ready_after, after - 2);
+  EXPECT_EQ(stopped_after, after - 2);
+  EXPECT_GE(worst_after, ConnectionQuality::Good);
+  std::string why;
+  const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
+  ASSERT_TRUE(summary) << why;
+  EXPECT_EQ(summary->at("motion_aborts").get<int>(), 1);
+  EXPECT_NE(summary->at("cell_stop").get<std::string>(), "");
+}
+
 // thesis 9.4 over FRI (capek-sim ↔ capek --robot) against the embedded cell: the same
 // deflections and time constants within the cell's noise.
 TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
