@@ -138,6 +138,7 @@ int run(std::vector<std::string> argv) {
                                           {"states", std::move(states)},
                                           {"cell_stop", sum.cell_stop},
                                           {"motion_aborts", sum.motion_aborts},
+                                          {"replies_late", sum.replies_late},
                                           {"timestamp_spacing_ms",
                                            {1e3 * sum.stamp_spacing_min_s, 1e3 * sum.stamp_spacing_max_s}},
                                           {"q_rad", json_numbers(cell->state().q_rad)}};

@@ -166,9 +166,10 @@ int cmd_calibrate(Args& args) {
 
   std::unique_ptr<SimulatedCell> cell;
   std::unique_ptr<RobotLink> link;
+  ControllerSettings loop_settings;  // over FRI at the robot's period
   if (robot_link) {
     RobotState first;
-    auto fri_link = open_robot_link(*robot_link, ControllerSettings{}.period_s, &first);
+    auto fri_link = open_robot_link(*robot_link, loop_settings, &first);
     if (have_baseline) {
       const auto planned = calibration_poses(robot, s.poses, first.q_rad, &error);
       if (const std::string m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
@@ -188,7 +189,7 @@ int cmd_calibrate(Args& args) {
   // This command's session: one loop over the link (the calibration reads the raw wrench, so the
   // loop's tool does not enter the result). The operator confirmed every move by typing the
   // command; the console asks pose by pose.
-  Session session(*link, robot, ControllerSettings{}, ToolDescription::none(), cell.get());
+  Session session(*link, robot, loop_settings, ToolDescription::none(), cell.get());
   ImmediateAsker yes([](const Question&) { return true; });
   session.set_asker(&yes);
   if (!session.start(&error)) throw std::runtime_error(error);

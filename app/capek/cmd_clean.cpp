@@ -63,7 +63,7 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
   const RobotDescription& robot = RobotDescription::builtin();
 
   std::string error;
-  const auto plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &error);
+  auto plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &error);
   if (!plan) throw std::runtime_error("the plan cannot be run: " + error);
   std::fprintf(stderr, "capek: clean: %zu touches and %zu strokes planned, about %.0f s\n", plan->probes.size(),
                plan->strokes.size(), plan->estimated_s);
@@ -83,7 +83,14 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
   std::unique_ptr<SimulatedCell> cell;
   std::unique_ptr<RobotLink> link;
   if (robot_link) {
-    link = open_robot_link(*robot_link, settings.period_s, nullptr);
+    const double planned_period_s = settings.period_s;
+    link = open_robot_link(*robot_link, settings, nullptr);
+    // The loop follows the robot's period: the plan's paths are sampled at the loop's.
+    if (settings.period_s != planned_period_s) {
+      cell_settings.period_s = settings.period_s;
+      plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &error);
+      if (!plan) throw std::runtime_error("the plan cannot be run at the robot's period: " + error);
+    }
   } else {
     cell = SimulatedCell::create(robot, cell_settings, plan->entry, &error);
     if (!cell) throw std::runtime_error(error);

@@ -63,7 +63,7 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   const auto params = experiment_params(*procedure, overrides, &error);
   if (!params) args.fail("--param: " + error);
   // The procedure's own controller (mode, K, K_p where the thesis fixes them) over --settings.
-  const ControllerSettings run_settings = procedure->settings(*params, settings);
+  ControllerSettings run_settings = procedure->settings(*params, settings);
   if (const auto problems = run_settings.validate(); !problems.empty()) args.fail("--settings: " + problems.front());
 
   CellSettings cell_settings = experiment_cell_settings(*procedure, *params, base);
@@ -73,7 +73,8 @@ int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   std::unique_ptr<RobotLink> link;
   if (robot_link) {
     // The session is held until commanding; the runner then moves to the procedure's start pose.
-    link = open_robot_link(*robot_link, run_settings.period_s, nullptr);
+    link = open_robot_link(*robot_link, run_settings, nullptr);
+    cell_settings.period_s = run_settings.period_s;
   } else {
     cell = SimulatedCell::create(robot, cell_settings, procedure->start_pose(*params), &error);
     if (!cell) throw std::runtime_error(error);

@@ -1,5 +1,6 @@
 #include "robot_link_options.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -26,8 +27,9 @@ std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
   return settings;
 }
 
-std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, double period_s, RobotState* first) {
-  settings.expected_period_s = period_s;
+std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, ControllerSettings& loop_settings,
+                                              RobotState* first) {
+  settings.expected_period_s = loop_settings.period_s;
   // The loop (this thread: FriLink's exchange runs on it) above everything else, and the link's
   // keeper, which holds for a late loop, above the loop, where allowed.
   settings.realtime_priority = 80;
@@ -37,7 +39,11 @@ std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, dou
   if (!link->start(&error)) throw std::runtime_error(error);
   RobotState state;
   if (!fri::hold_until_commanding(*link, state, 60, &error)) throw std::runtime_error(error);
-  if (!fri::session_period_matches(link->period_s(), period_s, &error)) throw std::runtime_error("refused: " + error);
+  const double said = loop_settings.period_s, robot = link->period_s();
+  if (!fri::follow_robot_period(robot, loop_settings, &error)) throw std::runtime_error("refused: " + error);
+  if (!fri::session_period_matches(robot, said))
+    std::fprintf(stderr, "capek: the loop follows the robot's FRI period, %g ms (the controller settings said %g ms)\n",
+                 1e3 * robot, 1e3 * said);
   if (first) *first = state;
   return link;
 }

@@ -12,8 +12,11 @@ namespace capek::cli {
 // options, before args.finish(); nothing when --robot is absent (--fri and the timeout then fail).
 std::optional<fri::FriLinkSettings> robot_link_options(Args& args);
 
-// Starts the link, holds the robot until COMMANDING_ACTIVE (its first commanding state in
-// *first) and refuses a robot whose period is not the controller's. Throws std::runtime_error.
-std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, double period_s, RobotState* first);
+// Starts the link and holds the robot until COMMANDING_ACTIVE (its first commanding state in
+// *first). The loop follows the robot's period: `loop_settings` are set to it, and a line on
+// stderr says so when it differs from theirs; a period at which they are not valid is refused.
+// Throws std::runtime_error ("refused: …" for that).
+std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, ControllerSettings& loop_settings,
+                                              RobotState* first);
 
 }  // namespace capek::cli

@@ -210,6 +210,7 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
   // robot application's own interpolator (the held pose under a position hold) and does not follow
   // the client (fri-protocol.md §4): a hold there would jump the robot back to it.
   if (commanding(m.session) && commanding_started_) state_.q_commanded_rad = last_sent_q_;
+  state_.command_replaced = commanding(m.session) && commanding_started_ && last_reply_replaced_;
   // The time base is the controller's own cycles: its sequence counter times sendPeriod, not its
   // timestamps. A cabinet sends once a period; stamps spaced irregularly (3–16 ms apart instead of
   // 10, issue 15) made t_s jitter with them, and an experiment's last step window fell short of its
@@ -260,6 +261,7 @@ void FriLink::hold_locked() {
   cmd.brush_on = last_command_.brush_on && ++consecutive_holds_ <= kBrushHolds && state_.drives_active() &&
                  !state_.estop.any() && state_.safety == SafetyState::Normal;
   ++stats_.late_commands;
+  last_reply_replaced_ = true;
   answer_locked(cmd);
 }
 
@@ -378,6 +380,7 @@ void FriLink::send(const RobotCommand& command) {
   }
   if (pending_reader_ == std::this_thread::get_id()) ++stats_.answered_on_receiving_thread;
   consecutive_holds_ = 0;
+  last_reply_replaced_ = pending_first_commanding_;  // that reply is the interpolator's position
   answer_locked(command);
 }
 

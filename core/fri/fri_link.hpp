@@ -177,6 +177,7 @@ class FriLink : public RobotLink {
   JointVector last_sent_q_ = JointVector::Zero();  // the joint positions of the last commanding reply
   // Holds sent in a row since the loop last answered; the brush survives only this many.
   int consecutive_holds_ = 0;
+  bool last_reply_replaced_ = false;  // the last reply was not the loop's command (RobotState::command_replaced)
   static constexpr int kBrushHolds = 2;
   std::uint32_t sequence_ = 0;
   bool commanding_started_ = false;

@@ -41,4 +41,20 @@ bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s,
   return false;
 }
 
+bool follow_robot_period(double robot_period_s, ControllerSettings& settings, std::string* why) {
+  ControllerSettings at = settings;
+  at.period_s = robot_period_s;
+  const std::vector<std::string> problems = at.validate();
+  if (!problems.empty()) {
+    if (why) {
+      *why = "the robot's FRI period is " + seconds_text(1e3 * robot_period_s) +
+             " ms, at which the controller settings are not valid: ";
+      for (std::size_t i = 0; i < problems.size(); ++i) *why += (i ? "; " : "") + problems[i];
+    }
+    return false;
+  }
+  settings = at;
+  return true;
+}
+
 }  // namespace capek::fri

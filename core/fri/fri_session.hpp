@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "control/controller_settings.hpp"
 #include "fri/fri_link.hpp"
 
 namespace capek::fri {
@@ -17,5 +18,11 @@ bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& o
 // commanding); `state` is then that first state, already
 // answered. False with the link's error when the session ends or `timeout_s` passes first.
 bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s, std::string* error);
+
+// The loop follows the robot's FRI period (sendPeriod × receiveMultiplier, 1–10 ms on a cabinet):
+// `settings` at that period when they are valid there, its filters then sized for it by whoever
+// submits them. False with the reason, `settings` unchanged, when they are not: "the robot's FRI
+// period is 2 ms, at which the controller settings are not valid: lowpass_hz: must lie in …".
+bool follow_robot_period(double robot_period_s, ControllerSettings& settings, std::string* why);
 
 }  // namespace capek::fri

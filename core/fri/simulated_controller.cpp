@@ -139,8 +139,15 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
     }
     ++sum.replies;
     reflected_ = c.header.sequence;
-    // Only the answer to the message that asked for it counts for the quality.
-    if (awaiting && c.header.reflected_sequence == awaiting_sequence) got = true;
+    // Only the answer to the message that asked for it counts, for the quality and for the robot:
+    // a reply to an earlier message came after its period and is dropped, as a cabinet drops it.
+    // Taken, it made two of the client's steps one (both replies read in one period of a starved
+    // controller), beyond v_max·T, and the cell stopped for it (issue 15, 1 ms on a loaded machine).
+    if (!awaiting || c.header.reflected_sequence != awaiting_sequence) {
+      ++sum.replies_late;
+      return true;
+    }
+    got = true;
     if (commanding(session) && c.has_command_data && c.q.present) {
       ramp_from = cmd.q_rad;
       for (int i = 0; i < kJointCount; ++i) target[i] = c.q.value[i];

@@ -47,6 +47,7 @@ struct SimControllerSettings {
 
 struct SimSessionSummary {
   std::uint64_t messages = 0, replies = 0, replies_ignored = 0, malformed = 0, missed = 0;
+  std::uint64_t replies_late = 0;     // replies to an earlier message than the one awaiting: dropped
   std::uint64_t overruns = 0;         // periods this controller itself started late (its clock slipped)
   std::array<bool, 5> states_seen{};  // by SessionState value
   std::string end;                    // "duration", "replies missing", "no client", "stopped"

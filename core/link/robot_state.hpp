@@ -49,6 +49,9 @@ struct RobotState {
   std::uint64_t cycle = 0;                             // count of exchanges since the session began
   JointVector q_rad = JointVector::Zero();             // Θ_m, measured
   JointVector q_commanded_rad = JointVector::Zero();   // Θ_c, as the controller last accepted it
+  // The link answered the last message with a command of its own, not the loop's (a late reply's
+  // hold, the first commanding reply's ipo): q_commanded_rad is what the robot took instead.
+  bool command_replaced = false;
   JointVector tau_measured_nm = JointVector::Zero();   // τ_m
   JointVector tau_commanded_nm = JointVector::Zero();  // τ_c, the controller's model (gravity + dynamics)
   JointVector tau_ext_nm = JointVector::Zero();        // τ_ext = τ_m − τ_c

@@ -448,6 +448,10 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     lowpass_.reset(Wrench::Zero());
     notch_.reset(Wrench::Zero());
   }
+  // The robot took another command than ours last (the link's hold for a late reply, or the
+  // interpolator's position as the first commanding reply): the next one is limited from that.
+  // From our own, it could be two steps at once: 1.08 v_max·T at 1 ms, which the robot refused.
+  if (state.command_replaced && state.q_commanded_rad.allFinite()) previous_command_ = state.q_commanded_rad;
   take_pending(state);
   if (stop_requested_.exchange(false)) supervisor_.software_stop();
   if (link_lost_.exchange(false)) supervisor_.link_lost();

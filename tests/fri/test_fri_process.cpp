@@ -449,20 +449,89 @@ TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
   std::filesystem::remove_all(dir);
 }
 
-// A robot whose FRI session runs at another period than the controller's (5 against 10 ms) is
-// refused once its session is commanding: nothing recorded, both periods in the one-line reason.
-TEST(CapekCli, RobotAtAnotherPeriodIsRefused) {
-  const std::string dir = temp_dir("period");
+// The loop follows the robot's FRI period (1, 2, 5, 10 ms) whatever its settings say (10 ms): the
+// record at the robot's period, meta.json saying it, and the experiment's figures right at it (the
+// filters sized for it). A line on stderr says it follows.
+class RobotPeriodTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(RobotPeriodTest, TheLoopFollowsTheRobotsPeriod) {
+  const int period_ms = GetParam();
+  const std::string dir = temp_dir("period-" + std::to_string(period_ms));
   const std::uint16_t port = free_udp_port();
-  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "5",
-                                   "--tool", "flange", "--idle-after-missed", "100"});
+  // 0.2 s of missed replies before FAIR, 0.5 s before the link counts as lost: what is tested is
+  // the period, on a machine that other tests load. 5 N rather than 25: a reply that reaches the
+// controller after its period is dropped there, and the next one is two steps on; at 25 N the
+// step response is fast enough for two steps to pass v_max·T, and the cell stops (1 run in ~8
+// beside other tests at 1–2 ms). At 5 N two steps stay well inside it.
+  const int fair = 200 / period_ms, idle = 500 / period_ms;
+  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms",
+                                   std::to_string(period_ms), "--tool", "flange", "--seed", "5", "--idle-after-missed",
+                                   std::to_string(idle), "--fair-after-missed", std::to_string(fair)});
   const auto f = capek::testing::run_process(
-      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--robot", "127.0.0.1:" + std::to_string(port),
-                  "--fri-timeout-periods", "100", "--out", dir});
+      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--param", "hold_s=0.8", "--param",
+                  "cases=robust-1000", "--param", "force_n=5", "--seed", "5", "--robot",
+                  "127.0.0.1:" + std::to_string(port), "--fri-timeout-periods", std::to_string(idle), "--out", dir});
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  const bool differs = period_ms != 10;
+  EXPECT_EQ(f.err.find("capek: the loop follows the robot's FRI period, " + std::to_string(period_ms) +
+                       " ms (the controller settings said 10 ms)\n") != std::string::npos,
+            differs)
+      << f.err;
+  std::ifstream meta_file(dir + "/meta.json");
+  const std::string meta_text((std::istreambuf_iterator<char>(meta_file)), std::istreambuf_iterator<char>());
+  std::string why;
+  const auto meta = parse_json(meta_text, "meta.json", &why);
+  ASSERT_TRUE(meta) << why;
+  EXPECT_DOUBLE_EQ(meta->at("period_s").get<double>(), period_ms * 1e-3);
+  const CsvTable t = read_csv_file(dir + "/samples.csv");
+  ASSERT_TRUE(t.ok()) << t.error;
+  std::vector<double> spacing;
+  const std::vector<double>& ts = *t.column("t_s");
+  for (std::size_t i = 1; i < ts.size(); ++i) spacing.push_back(ts[i] - ts[i - 1]);
+  ASSERT_GT(spacing.size(), 100u);
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  EXPECT_NEAR(spacing[spacing.size() / 2], period_ms * 1e-3, 1e-9);
+  const auto s = read_summary(dir);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(s->at("completed").get<bool>()) << f.out;
+  const nlohmann::ordered_json& steps = s->at("metrics").at("cases").at(0).at("steps");
+  ASSERT_EQ(steps.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE(steps.at(k).at("step").get<std::string>());
+    ASSERT_TRUE(steps.at(k).at("evaluable").get<bool>());
+    EXPECT_TRUE(steps.at(k).at("settled").get<bool>());
+    EXPECT_NEAR(steps.at(k).at("deflection_m").get<double>(), steps.at(k).at("expected_m").get<double>(), 0.5e-3);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Periods, RobotPeriodTest, ::testing::Values(1, 2, 5, 10),
+                         [](const ::testing::TestParamInfo<int>& p) { return std::to_string(p.param) + "ms"; });
+
+// A robot period at which the controller settings are not valid is refused, with the reason: a
+// 300 Hz low-pass is valid at 1 ms (Nyquist 500 Hz), not at the robot's 2 ms (250 Hz). Nothing is
+// recorded.
+TEST(CapekCli, RobotPeriodTheSettingsDoNotAllowIsRefused) {
+  const std::string dir = temp_dir("period-refused");
+  const std::string yaml = dir + ".yaml";
+  {
+    std::ofstream y(yaml);
+    y << "controller:\n  period_s: 0.001\n  lowpass_hz: 300\n";
+  }
+  const std::uint16_t port = free_udp_port();
+  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "2",
+                                   "--tool", "flange", "--idle-after-missed", "250", "--fair-after-missed", "100"});
+  const auto f = capek::testing::run_process(
+      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--settings", yaml, "--robot",
+                  "127.0.0.1:" + std::to_string(port), "--fri-timeout-periods", "250", "--out", dir});
   EXPECT_EQ(f.exit_code, 1) << f.err;
-  EXPECT_EQ(f.err, "capek: experiment: refused: the robot's FRI period is 5 ms, the loop's 10 ms\n");
+  EXPECT_EQ(f.err,
+            "capek: experiment: refused: the robot's FRI period is 2 ms, at which the controller settings are not "
+            "valid: lowpass_hz: must lie in [0, 250], got 300\n");
   EXPECT_FALSE(std::filesystem::exists(dir + "/samples.csv"));
-  EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  std::filesystem::remove(yaml);
   std::filesystem::remove_all(dir);
 }
 

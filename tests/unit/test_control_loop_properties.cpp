@@ -509,6 +509,41 @@ TEST(ControlLoopProperties, ResumeAfterAcknowledgeIsContinuousWithTheLastCommand
   }
 }
 
+// A link that sent the robot its own command instead of the loop's (a late reply's hold) says so:
+// the next command is limited from what the robot took, not from the loop's own last one. At
+// 0.9 v_max, a hold followed by the next command was 1.8 v_max·T from what the robot held.
+TEST(ControlLoopProperties, ALinksHoldIsWhereTheNextCommandIsLimitedFrom) {
+  const JointVector v_max = robot().velocity_max();
+  ControlLoop loop(robot(), ControllerSettings{}, SupervisorSettings{}, brush_tool());
+  double t = 0;
+  JointVector taken = loop.cycle(healthy(p3(), t)).q_rad;  // what the robot last accepted
+  JointVector target = p3();
+  target[0] += 1.0;
+  loop.move_to(target, JointTrajectory::Limits{0.9, 50.0});
+  bool replaced = false;
+  int holds = 0;
+  double fastest = 0;
+  for (int k = 0; k < 80; ++k) {
+    RobotState s = healthy(taken, t += 0.01);
+    s.q_commanded_rad = taken;
+    s.command_replaced = replaced;
+    const JointVector cmd = loop.cycle(s).q_rad;
+    ASSERT_FALSE(loop.supervisor().stopped()) << loop.supervisor().detail();
+    replaced = k % 7 == 6;  // every 7th reply is late: the link holds `taken` instead
+    if (replaced) {
+      ++holds;
+      continue;
+    }
+    for (int i = 0; i < kJoints; ++i) {
+      fastest = std::max(fastest, std::abs(cmd[i] - taken[i]) / (v_max[i] * 0.01));
+      EXPECT_LE(std::abs(cmd[i] - taken[i]), v_max[i] * 0.01 + 1e-12) << "cycle " << k << " joint " << i + 1;
+    }
+    taken = cmd;
+  }
+  EXPECT_EQ(holds, 11);
+  EXPECT_GT(fastest, 0.85);  // the move ran near the limit: a step lost would have shown
+}
+
 // ---------------------------------------------------------------------------------------------
 // No allocation in the cycle.
 
