@@ -26,6 +26,7 @@ add_executable(capek_unit_tests
   unit/test_shoe_regions.cpp
   unit/test_shoe_description.cpp
   unit/test_coverage.cpp
+  unit/test_connection_check.cpp
   tests_support/mesh_bytes.cpp
 )
 target_link_libraries(capek_unit_tests PRIVATE capek_core GTest::gtest_main)

@@ -4,6 +4,7 @@ add_executable(capek
   main.cpp
   cmd_bench.cpp
   cmd_calibrate.cpp
+  cmd_check.cpp
   cmd_clean.cpp
   cmd_experiment.cpp
   robot_link_options.cpp

@@ -13,6 +13,7 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line);
 int cmd_experiment(Args& args, const std::vector<std::string>& command_line);
 int cmd_calibrate(Args& args);
 int cmd_clean(Args& args, const std::vector<std::string>& command_line);
+int cmd_check(Args& args);
 int cmd_bench(int argc, char** argv);  // execs capek-bench
 // What every run's meta.json begins with: this program, its version and command line, the start
 // time, the seed, period, robot and tool.

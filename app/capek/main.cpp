@@ -51,6 +51,16 @@ Commands:
                                  strokes where it is found (--no-locate: where the file has it); on the simulated
                                  cell the shoe may be displaced (m, degrees about z) → DIR/samples.csv (with
                                  contact_n on the cell), meta.json, summary.json, report.md
+  check --robot HOST[:PORT] [--fri 1.15|2.7] [--seconds S] [--tool NAME|FILE] --out DIR [--fri-timeout-periods N]
+                                 the first check before anything moves: a monitor-only FRI session of S [5]
+                                 seconds that answers with the robot's own position and never commands motion
+                                 (nor the brush); judges the period and receive multiplier, quality, reply
+                                 latency and missed periods, safety state, operation mode, drives, control mode,
+                                 the joints' limit margins, τ_ext at rest against the tool (none, flange, brush
+                                 or a tool file; default brush) as a force at the flange, the e-stop circuits
+                                 and I/O box signals, and the controller's clock → DIR/report.md +
+                                 DIR/summary.json, each finding pass / warn / fail with its figure; exit 1 on
+                                 a fail, 0 on pass or warn (the verdict is in the JSON on stdout)
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   bench sim|loop [--json], bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json] …
@@ -98,6 +108,7 @@ int main(int argc, char** argv) {
     if (command == "ik") return cmd_ik(args);
     if (command == "sim") return cmd_sim(args, std::vector<std::string>(argv, argv + argc));
     if (command == "calibrate") return cmd_calibrate(args);
+    if (command == "check") return cmd_check(args);
     if (command == "clean") return cmd_clean(args, std::vector<std::string>(argv, argv + argc));
     if (command == "experiment") return cmd_experiment(args, std::vector<std::string>(argv, argv + argc));
     throw UsageError("unknown command '" + command + "' (see capek --help)");

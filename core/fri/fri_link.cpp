@@ -204,6 +204,8 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
   stats_.session = m.session;
   if (m.has_send_period && m.send_period_ms > 0) period_ms_ = m.send_period_ms;
   multiplier_ = m.has_receive_multiplier && m.receive_multiplier > 0 ? m.receive_multiplier : 1;
+  stats_.send_period_ms = period_ms_;
+  stats_.receive_multiplier = multiplier_;
   state_from_monitor(m, state_);
   // Θ_c once this link commands: what it sent last, which the controller took. ipoData is the
   // robot application's own interpolator (the held pose under a position hold) and does not follow

@@ -83,6 +83,8 @@ struct FriLinkStats {
   std::uint64_t answered_on_receiving_thread = 0;
   bool realtime = false;  // the keeper thread runs at SCHED_FIFO
   SessionState session = SessionState::Idle;
+  // As the controller last said them (0 before it has): sendPeriod [ms] and receiveMultiplier.
+  std::uint32_t send_period_ms = 0, receive_multiplier = 0;
   LatencyHistogram latency;  // arrival → reply sent
   LatencyHistogram cycle;    // receive() returned the state → send() called: the loop's cycle
 };

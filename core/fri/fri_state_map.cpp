@@ -1,5 +1,6 @@
 #include "fri/fri_state_map.hpp"
 
+#include <limits>
 #include <string_view>
 
 namespace capek::fri {
@@ -31,6 +32,13 @@ void state_from_monitor(const MonitorMessage& m, RobotState& s) {
     s.session = m.session;
     s.quality = m.quality;
   }
+  s.reported.safety = m.has_robot_info && m.has_safety;
+  s.reported.operation_mode = m.has_robot_info && m.has_operation_mode;
+  s.reported.control_mode = m.has_robot_info && m.has_control_mode;
+  s.reported.drives = m.has_robot_info && m.drive_count == kJointCount;
+  s.reported.tau_ext = m.external_tau.present;
+  s.controller_stamp_s = m.has_timestamp ? m.timestamp_sec + m.timestamp_nanosec * 1e-9
+                                         : std::numeric_limits<double>::quiet_NaN();
   if (m.has_robot_info) {
     if (m.has_safety) s.safety = m.safety;
     if (m.has_operation_mode) s.operation_mode = m.operation_mode;
@@ -52,24 +60,32 @@ void state_from_monitor(const MonitorMessage& m, RobotState& s) {
   else if (m.measured_q.present)
     copy(m.measured_q, s.q_commanded_rad);
   if (m.has_command_mode) s.command_mode = m.command_mode;
+  int estops = 0;
+  s.reported.io = false;
   for (int k = 0; k < m.io_count; ++k) {
     const IoValue& io = m.io[k];
     const std::string_view name = io.name_view();
     const bool on = io.has_digital && io.digital != 0;
     if (name == kIoTerminals && io.has_digital) {
       for (int i = 0; i < kIoSignals; ++i) s.io[i] = (io.digital >> i) & 1u;
+      s.reported.io = true;
     } else if (name == kIoEStopSmartPad) {
       s.estop.smartpad = on;
+      ++estops;
     } else if (name == kIoEStopExternalA) {
       s.estop.external_channel_a = on;
+      ++estops;
     } else if (name == kIoEStopExternalB) {
       s.estop.external_channel_b = on;
+      ++estops;
     } else if (name == kIoEStopPartner) {
       s.estop.partner = on;
+      ++estops;
     } else if (name == kIoBrush) {
       s.brush_output = on;
     }
   }
+  s.reported.estop = estops == 4;
 }
 
 void monitor_from_state(const RobotState& s, Version v, MonitorMessage& m) {

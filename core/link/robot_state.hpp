@@ -67,6 +67,17 @@ struct RobotState {
   // (and anything behind FRI, which does not carry it). Only the simulated cell fills it, for
   // records and tests to hold the controller's estimate against; no control path reads it.
   double contact_n = std::numeric_limits<double>::quiet_NaN();
+  // The controller's own clock: the monitoring message's timestamp, Unix time [s]; NaN when it
+  // carries none (and on the simulated cell's own link). Not a time base (time_s counts the
+  // controller's cycles): only the connection check reads it, for the clock's regularity.
+  double controller_stamp_s = std::numeric_limits<double>::quiet_NaN();
+  // Which optional fields the last FRI monitoring message carried, so the connection check can
+  // tell a value from a default the message left out. The simulated cell's link has them all.
+  struct Reported {
+    bool safety = true, operation_mode = true, control_mode = true, drives = true, tau_ext = true;
+    bool estop = true;  // all four EStop.* circuits
+    bool io = true;     // the I/O box terminals
+  } reported;
 
   bool drives_active() const {
     for (auto d : drives)

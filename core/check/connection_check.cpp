@@ -1,0 +1,763 @@
+#include "check/connection_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+
+#include "config/io_box.hpp"
+#include "control/controller_settings.hpp"
+#include "fri/fri_link.hpp"
+#include "model/forward_kinematics.hpp"
+#include "model/pseudo_inverse.hpp"
+#include "record/meta_json.hpp"
+
+namespace capek {
+namespace {
+
+std::string fmt(const char* f, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, f);
+  std::vsnprintf(buf, sizeof buf, f, ap);
+  va_end(ap);
+  return buf;
+}
+
+bool commanding(SessionState s) {
+  return s == SessionState::CommandingWait || s == SessionState::CommandingActive;
+}
+
+const char* mode_text(OperationMode m) {
+  switch (m) {
+    case OperationMode::Test1: return "T1";
+    case OperationMode::Test2: return "T2";
+    case OperationMode::Automatic: return "AUT";
+  }
+  return "?";
+}
+
+const char* control_text(ControlMode m) {
+  switch (m) {
+    case ControlMode::Position: return "POSITION";
+    case ControlMode::CartesianImpedance: return "CARTESIAN_IMPEDANCE";
+    case ControlMode::JointImpedance: return "JOINT_IMPEDANCE";
+    case ControlMode::None: return "NO_CONTROL";
+  }
+  return "?";
+}
+
+CheckFinding finding(std::string key, std::string title) {
+  CheckFinding f;
+  f.key = std::move(key);
+  f.title = std::move(title);
+  return f;
+}
+
+// The value at quantile p (0–1) of v (copied, sorted); NaN when empty.
+double quantile(std::vector<double> v, double p) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+}
+
+double local_unix_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Pass: return "pass";
+    case Verdict::Warn: return "warn";
+    case Verdict::Fail: return "fail";
+  }
+  return "?";
+}
+
+const CheckFinding* CheckReport::find(const std::string& key) const {
+  for (const auto& f : findings)
+    if (f.key == key) return &f;
+  return nullptr;
+}
+
+ConnectionCheck::ConnectionCheck(const RobotDescription& robot, CheckSettings settings)
+    : robot_(robot), settings_(std::move(settings)) {
+  samples_.reserve(static_cast<std::size_t>(std::clamp(settings_.seconds / 0.001, 16.0, 1e6)));
+}
+
+double ConnectionCheck::elapsed_s() const {
+  return samples_.empty() ? 0 : samples_.back().t_s - samples_.front().t_s;
+}
+
+void ConnectionCheck::observe(const RobotState& s, double local_s, double unix_s) {
+  CheckSample c;
+  c.t_s = s.time_s;
+  c.local_s = local_s;
+  c.unix_s = unix_s;
+  c.stamp_s = s.controller_stamp_s;
+  c.session = s.session;
+  c.quality = s.quality;
+  if (samples_.empty()) q_min_ = q_max_ = s.q_rad;
+  samples_.push_back(c);
+  q_min_ = q_min_.cwiseMin(s.q_rad);
+  q_max_ = q_max_.cwiseMax(s.q_rad);
+  if (s.safety != SafetyState::Normal) {
+    safety_abnormal_ = true;
+    worst_safety_ = std::max(worst_safety_, s.safety);
+  }
+  if (!s.drives_active()) drives_not_active_ = true;
+  safety_unreported_ |= !s.reported.safety;
+  mode_unreported_ |= !s.reported.operation_mode;
+  control_unreported_ |= !s.reported.control_mode;
+  drives_unreported_ |= !s.reported.drives;
+  tau_ext_unreported_ |= !s.reported.tau_ext;
+  estop_unreported_ |= !s.reported.estop;
+  io_unreported_ |= !s.reported.io;
+  if (samples_.size() > 1) {
+    operation_mode_changed_ |= s.operation_mode != last_.operation_mode;
+    control_mode_changed_ |= s.control_mode != last_.control_mode;
+  }
+  if (s.estop.any()) estop_active_ = true;
+  estop_seen_.smartpad |= s.estop.smartpad;
+  estop_seen_.external_channel_a |= s.estop.external_channel_a;
+  estop_seen_.external_channel_b |= s.estop.external_channel_b;
+  estop_seen_.partner |= s.estop.partner;
+  brush_on_ |= s.brush_output;
+  if (s.reported.io && s.reported.estop) {
+    // The I/O box's normally-closed circuits read 1 while whole: a circuit the terminals show open
+    // while its named e-stop says inactive (or the reverse) is a wiring or configuration fault.
+    const IoBox& box = IoBox::builtin();
+    const std::pair<IoRole, bool> circuits[] = {{IoRole::EStopExternalA, s.estop.external_channel_a},
+                                                {IoRole::EStopExternalB, s.estop.external_channel_b},
+                                                {IoRole::EStopPartner, s.estop.partner}};
+    for (const auto& [role, active] : circuits) {
+      bool open = false;
+      for (int i : box.indexes_of(role))
+        if (box.signals[static_cast<std::size_t>(i)].normally_closed && !s.io[static_cast<std::size_t>(i)]) open = true;
+      if (open != active) {
+        if (io_inconsistent_ == 0)
+          io_inconsistent_what_ = fmt("%s: terminals %s, named circuit %s", role == IoRole::EStopExternalA ? "external A"
+                                                                           : role == IoRole::EStopExternalB ? "external B"
+                                                                                                           : "partner",
+                                      open ? "open" : "closed", active ? "active" : "inactive");
+        ++io_inconsistent_;
+        break;
+      }
+    }
+  }
+  // τ_ext as the loop reads it: (Jᵀ)⁺ τ_ext at the flange point, base frame; against the tool.
+  const KinematicState fk = forward_kinematics(robot_, s.q_rad);
+  PseudoInverses pinv;
+  static const DampingSettings dls = ControllerSettings{}.dls;  // the loop's own
+  damped_pseudo_inverses(flange_jacobian(fk), dls, pinv);
+  const Wrench raw = pinv.jt_pinv * s.tau_ext_nm;
+  const Eigen::Matrix3d& r = fk.flange.linear();
+  const ToolCompensation tool(settings_.tool);
+  const Wrench expected = tool.gravity_wrench(r) + rotate_wrench(r, tool.wrench_offset());
+  tau_ext_sum_ += s.tau_ext_nm;
+  wrench_raw_sum_ += raw;
+  expected_sum_ += expected;
+  residual_flange_sum_ += r.transpose() * (raw - expected).head<3>();
+  last_ = s;
+}
+
+CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
+  CheckReport rep;
+  rep.link = link.description;
+  rep.tool = settings_.tool_label;
+  rep.robot_name = robot_.name;
+  rep.states = samples_.size();
+  rep.duration_s = elapsed_s();
+  const auto add = [&rep](CheckFinding f) {
+    rep.verdict = std::max(rep.verdict, f.verdict);
+    rep.findings.push_back(std::move(f));
+  };
+  if (samples_.empty()) {
+    CheckFinding f = finding("connection", "Connection");
+    f.verdict = Verdict::Fail;
+    f.figure = "no monitoring message";
+    f.detail = link.end_reason.empty() ? "the controller sent nothing" : link.end_reason;
+    f.hint = "Start the FRI application on the smartPAD with this PC as its client (IP and port), then check again.";
+    add(std::move(f));
+    return rep;
+  }
+  const std::size_t n = samples_.size();
+  for (const auto& c : samples_)
+    if (commanding(c.session) && !rep.commanding_seen) {
+      rep.commanding_seen = true;
+      rep.commanding_from_s = c.t_s - samples_.front().t_s;
+    }
+  rep.max_joint_motion_rad = (q_max_ - q_min_).maxCoeff();
+
+  // 1. The period.
+  const double send_period_s = link.send_period_ms * 1e-3;
+  const double period_s = send_period_s * std::max<std::uint32_t>(link.receive_multiplier, 1);
+  {
+    CheckFinding f = finding("period", "Period and receive multiplier");
+    f.values = {{"send_period_ms", link.send_period_ms},
+                {"receive_multiplier", link.receive_multiplier},
+                {"period_ms", period_s * 1e3},
+                {"loop_period_ms", settings_.loop_period_s * 1e3}};
+    if (link.send_period_ms == 0) {
+      f.verdict = Verdict::Fail;
+      f.figure = "sendPeriod not reported";
+      f.detail = "the controller's messages carry no sendPeriod";
+      f.hint = "Check the FRI configuration (setSendPeriodMilliSec) of the robot application.";
+    } else {
+      f.figure = fmt("sendPeriod %u ms × receiveMultiplier %u = %g ms (the controller's loop: %g ms)",
+                     link.send_period_ms, link.receive_multiplier, period_s * 1e3, settings_.loop_period_s * 1e3);
+      std::string why;
+      if (fri::session_period_matches(period_s, settings_.loop_period_s, &why)) {
+        f.detail = "the loop runs at the session's period";
+      } else {
+        f.verdict = Verdict::Fail;
+        f.detail = why + ": a commanding session would be refused";
+        f.hint = fmt("Set sendPeriod × receiveMultiplier to %g ms in the robot application, or the controller's period "
+                     "(period_s) to the session's.",
+                     settings_.loop_period_s * 1e3);
+      }
+    }
+    add(std::move(f));
+  }
+
+  // 2. Quality over the run.
+  {
+    CheckFinding f = finding("quality", "Connection quality");
+    std::array<std::size_t, 4> count{};
+    std::size_t below_after_good = 0;
+    double good_at = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& c : samples_) {
+      ++count[static_cast<std::size_t>(c.quality)];
+      if (std::isnan(good_at) && c.quality >= ConnectionQuality::Good) good_at = c.t_s - samples_.front().t_s;
+      if (!std::isnan(good_at) && c.quality < ConnectionQuality::Good) ++below_after_good;
+    }
+    const auto pct = [&](ConnectionQuality q) { return 100.0 * static_cast<double>(count[static_cast<int>(q)]) / n; };
+    f.values = {{"excellent_percent", pct(ConnectionQuality::Excellent)},
+                {"good_percent", pct(ConnectionQuality::Good)},
+                {"fair_percent", pct(ConnectionQuality::Fair)},
+                {"poor_percent", pct(ConnectionQuality::Poor)},
+                {"good_after_s", good_at},
+                {"below_good_after_good", below_after_good},
+                {"final", to_string(last_.quality)},
+                {"ended_early", link.ended_early}};
+    f.figure = fmt("EXCELLENT %.1f %%, GOOD %.1f %%, FAIR %.1f %%, POOR %.1f %% of %zu states; last %s",
+                   pct(ConnectionQuality::Excellent), pct(ConnectionQuality::Good), pct(ConnectionQuality::Fair),
+                   pct(ConnectionQuality::Poor), n, to_string(last_.quality));
+    if (link.ended_early) {
+      f.verdict = Verdict::Fail;
+      f.detail = "the session ended after " + fmt("%.2f s", rep.duration_s) + ": " + link.end_reason;
+      f.hint = "Look at the smartPAD's FRI messages; a session that ends by itself cannot be commanded.";
+    } else if (std::isnan(good_at)) {
+      f.verdict = Verdict::Fail;
+      f.detail = "the quality never reached GOOD: the controller would not allow commanding";
+      f.hint = "Check the network between this PC and the controller (a direct cable, no switch under load) and "
+               "this PC's load.";
+    } else if (below_after_good > 0) {
+      f.verdict = Verdict::Warn;
+      f.detail = fmt("reached GOOD after %.2f s, then fell below it in %zu states (a commanding session stops on it)",
+                     good_at, below_after_good);
+      f.hint = "Replies were missing: look at this PC's load and the network; run the check again.";
+    } else {
+      f.detail = fmt("GOOD or better from %.2f s on (the controller's own ramp-up before it)", good_at);
+    }
+    add(std::move(f));
+  }
+
+  // 3. Reply latency and missed periods.
+  {
+    CheckFinding f = finding("latency", "Reply latency and missed periods");
+    std::uint64_t lost = 0;
+    if (send_period_s > 0)
+      for (std::size_t k = 1; k < n; ++k) {
+        const double periods = std::round((samples_[k].t_s - samples_[k - 1].t_s) / send_period_s);
+        const double expected = std::max<std::uint32_t>(link.receive_multiplier, 1);
+        if (periods > expected) lost += static_cast<std::uint64_t>(periods - expected);
+      }
+    const bool p999_capped = link.latency_p999_us > link.latency_cap_us;
+    f.values = {{"p50_us", link.latency_p50_us},         {"p999_us", link.latency_p999_us},
+                {"p999_at_least", p999_capped},          {"late_replies", link.late_replies},
+                {"lost_messages", lost},                 {"received", link.received},
+                {"answered", link.answered}};
+    f.figure = fmt("p50 %.0f µs, p99.9 %s%.0f µs; %llu late replies (the hold sent instead), %llu messages lost; "
+                   "%llu answered of %llu received",
+                   link.latency_p50_us, p999_capped ? "≥ " : "", p999_capped ? link.latency_cap_us : link.latency_p999_us,
+                   static_cast<unsigned long long>(link.late_replies), static_cast<unsigned long long>(lost),
+                   static_cast<unsigned long long>(link.answered), static_cast<unsigned long long>(link.received));
+    const double limit_us = settings_.latency_warn_fraction * period_s * 1e6;
+    const bool slow = period_s > 0 && (p999_capped ? link.latency_cap_us >= limit_us : link.latency_p999_us > limit_us);
+    if (link.late_replies > 0 || lost > 0 || slow) {
+      f.verdict = Verdict::Warn;
+      f.detail = fmt("periods were missed or replies slow (p99.9 limit %.0f µs: %.0f %% of the period)", limit_us,
+                     100 * settings_.latency_warn_fraction);
+      f.hint = "Run the check on an idle PC, with the real-time priority allowed (ulimit -r), on a direct cable.";
+    } else {
+      f.detail = fmt("no period missed; p99.9 below %.0f %% of the period (%.0f µs)",
+                     100 * settings_.latency_warn_fraction, limit_us);
+    }
+    add(std::move(f));
+  }
+
+  // 4. The session: what the application did, and that nothing moved.
+  {
+    CheckFinding f = finding("session", "Session and motion");
+    std::string states;
+    std::array<bool, 5> seen{};
+    for (const auto& c : samples_) seen[static_cast<std::size_t>(c.session)] = true;
+    for (int k = 0; k < 5; ++k)
+      if (seen[static_cast<std::size_t>(k)]) states += std::string(states.empty() ? "" : ", ") + to_string(static_cast<SessionState>(k));
+    f.values = {{"states", states},
+                {"commanding_seen", rep.commanding_seen},
+                {"commanding_from_s", rep.commanding_from_s},
+                {"max_joint_motion_deg", rad_to_deg(rep.max_joint_motion_rad)}};
+    f.figure = fmt("%s; measured joints moved at most %.3f° over %.2f s", states.c_str(),
+                   rad_to_deg(rep.max_joint_motion_rad), rep.duration_s);
+    std::string answered = rep.commanding_seen
+                               ? fmt("The application entered commanding at %.2f s: the check answered with the held "
+                                     "position (the interpolator's pose), an overlay of zero. ",
+                                     rep.commanding_from_s)
+                               : std::string("Monitoring only: the check sent the monitoring reply. ");
+    if (rep.max_joint_motion_rad > settings_.rest_motion_rad) {
+      f.verdict = Verdict::Warn;
+      f.detail = answered + fmt("The robot moved more than %.1f° (its own application moved it): the figures at rest "
+                                "are not judged",
+                                rad_to_deg(settings_.rest_motion_rad));
+      f.hint = "Run the check while the robot application holds its position (positionHold).";
+    } else {
+      f.detail = answered + "The robot stood still";
+    }
+    add(std::move(f));
+  }
+
+  // 5. Safety, operation mode, drives, control mode.
+  {
+    CheckFinding f = finding("safety", "Safety state");
+    f.values = {{"state", to_string(worst_safety_)}, {"reported", !safety_unreported_}};
+    f.figure = safety_abnormal_ ? std::string(to_string(worst_safety_)) + " during the run" : to_string(last_.safety);
+    if (safety_abnormal_) {
+      f.verdict = Verdict::Fail;
+      f.detail = "the robot reported a safety stop";
+      f.hint = "Release the stop and acknowledge it on the smartPAD before commanding.";
+    } else if (safety_unreported_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the controller's messages did not carry the safety state";
+      f.hint = "Check the robot application's FRI configuration.";
+    } else {
+      f.detail = "normal operation throughout";
+    }
+    add(std::move(f));
+  }
+  {
+    CheckFinding f = finding("operation_mode", "Operation mode");
+    f.values = {{"mode", mode_text(last_.operation_mode)}, {"changed", operation_mode_changed_}};
+    f.figure = mode_text(last_.operation_mode);
+    if (mode_unreported_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the controller's messages did not carry the operation mode";
+    } else if (operation_mode_changed_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the operation mode changed during the check";
+      f.hint = "Keep the mode selector in one position while the cell runs.";
+    } else if (last_.operation_mode != OperationMode::Automatic) {
+      f.verdict = Verdict::Warn;
+      f.detail = last_.operation_mode == OperationMode::Test1
+                     ? "T1: the controller limits the speed to 250 mm/s and the enabling switch must be held; the "
+                       "cell's runs are made for AUT"
+                     : "T2: test mode at full speed with the enabling switch held; the cell's runs are made for AUT";
+      f.hint = "Switch to AUT for the cell's runs (T1 is fine for a first careful motion).";
+    } else {
+      f.detail = "automatic: the cell's runs are made for it";
+    }
+    add(std::move(f));
+  }
+  {
+    CheckFinding f = finding("drives", "Drives");
+    std::string d;
+    for (int i = 0; i < kJoints; ++i)
+      d += std::string(i ? " " : "") + "A" + std::to_string(i + 1) + " " + to_string(last_.drives[static_cast<std::size_t>(i)]);
+    f.values = {{"all_active", !drives_not_active_}};
+    f.figure = d;
+    if (drives_unreported_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the controller's messages did not carry the seven drive states";
+    } else if (drives_not_active_) {
+      f.verdict = Verdict::Fail;
+      f.detail = "a drive was not ACTIVE during the check: nothing can move";
+      f.hint = "Switch the drives on (the robot application's motion enables them) and check again.";
+    } else {
+      f.detail = "all seven ACTIVE throughout";
+    }
+    add(std::move(f));
+  }
+  {
+    CheckFinding f = finding("control_mode", "Control mode");
+    f.values = {{"mode", control_text(last_.control_mode)}, {"changed", control_mode_changed_}};
+    f.figure = control_text(last_.control_mode);
+    if (control_unreported_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the controller's messages did not carry the control mode";
+    } else if (last_.control_mode == ControlMode::Position) {
+      f.detail = "suitable: the admittance commands joint positions, which position control follows stiffly (the "
+                 "thesis's set-up)";
+    } else if (last_.control_mode == ControlMode::JointImpedance) {
+      f.detail = "suitable: joint positions through the robot's joint springs (also the mode a torque overlay needs); "
+                 "the springs add their compliance to the admittance's";
+    } else {
+      f.verdict = Verdict::Warn;
+      f.detail = last_.control_mode == ControlMode::CartesianImpedance
+                     ? "not suitable: a Cartesian spring between the commanded joints and the robot changes the "
+                       "admittance's stiffness"
+                     : "no control mode: the application's motion sets none";
+      f.hint = "Use positionHold with a PositionControlMode (or JointImpedanceControlMode) in the robot application.";
+    }
+    add(std::move(f));
+  }
+
+  // 6. Joints against the model's limits.
+  {
+    CheckFinding f = finding("joints", "Joints and limit margins");
+    double worst = std::numeric_limits<double>::infinity();
+    int worst_joint = 0;
+    nlohmann::ordered_json q = nlohmann::ordered_json::array(), margins = nlohmann::ordered_json::array();
+    std::string table;
+    for (int i = 0; i < kJoints; ++i) {
+      const JointSpec& j = robot_.joints[static_cast<std::size_t>(i)];
+      const double margin = std::min(q_min_[i] - j.position_min_rad, j.position_max_rad - q_max_[i]);
+      q.push_back(rad_to_deg(last_.q_rad[i]));
+      margins.push_back(rad_to_deg(margin));
+      if (margin < worst) {
+        worst = margin;
+        worst_joint = i;
+      }
+    }
+    f.values = {{"q_deg", q}, {"margin_deg", margins}, {"worst_joint", worst_joint + 1},
+                {"worst_margin_deg", rad_to_deg(worst)},
+                {"stop_margin_deg", rad_to_deg(settings_.joint_stop_margin_rad)},
+                {"warn_margin_deg", rad_to_deg(settings_.joint_warn_margin_rad)}};
+    f.figure = fmt("smallest margin A%d %.1f° (limits of %s)", worst_joint + 1, rad_to_deg(worst), robot_.name.c_str());
+    if (worst < settings_.joint_stop_margin_rad) {
+      f.verdict = Verdict::Fail;
+      f.detail = fmt("A%d is within the supervisor's %.0f° margin (or beyond its limit): the loop would stop at once",
+                     worst_joint + 1, rad_to_deg(settings_.joint_stop_margin_rad));
+      f.hint = "Move the robot away from the limit on the smartPAD (or with the console's limit recovery).";
+    } else if (worst < settings_.joint_warn_margin_rad) {
+      f.verdict = Verdict::Warn;
+      f.detail = fmt("A%d is within %.0f° of its limit: little room for the cleaning's motion",
+                     worst_joint + 1, rad_to_deg(settings_.joint_warn_margin_rad));
+      f.hint = "Start from a pose farther from the limits (the cell's P3).";
+    } else {
+      f.detail = fmt("every joint at least %.0f° inside its limits", rad_to_deg(settings_.joint_warn_margin_rad));
+    }
+    add(std::move(f));
+  }
+
+  // 7. τ_ext at rest against the tool file.
+  {
+    CheckFinding f = finding("payload", "Payload (τ_ext at rest against the tool file)");
+    const double k = 1.0 / static_cast<double>(n);
+    const Wrench raw = wrench_raw_sum_ * k, expected = expected_sum_ * k;
+    const Eigen::Vector3d residual_base = (raw - expected).head<3>();
+    const Eigen::Vector3d residual_flange = residual_flange_sum_ * k;
+    const double mismatch = residual_base.norm();
+    // A weight reads as f = m·g (down): extra mass on the flange makes the residual's z negative.
+    const double mass_kg = residual_base.z() / kGravityZ;
+    f.values = {{"tool", settings_.tool_label},
+                {"tool_mass_kg", settings_.tool.total_mass()},
+                {"measured_force_n", raw.head<3>().norm()},
+                {"expected_force_n", expected.head<3>().norm()},
+                {"mismatch_n", mismatch},
+                {"mismatch_flange_n", json_numbers(residual_flange)},
+                {"mass_mismatch_kg", mass_kg},
+                {"tau_ext_nm", json_numbers(JointVector(tau_ext_sum_ * k))},
+                {"threshold_n", settings_.payload_warn_n}};
+    f.figure = fmt("mismatch %.2f N at the flange (flange frame [%.2f, %.2f, %.2f] N; ≈ %+.3f kg): measured %.2f N, "
+                   "tool file '%s' %.2f N",
+                   mismatch, residual_flange.x(), residual_flange.y(), residual_flange.z(), mass_kg,
+                   raw.head<3>().norm(), settings_.tool_label.c_str(), expected.head<3>().norm());
+    if (tau_ext_unreported_) {
+      f.verdict = Verdict::Warn;
+      f.figure = "τ_ext not reported";
+      f.detail = "the controller's messages did not carry the external torques";
+    } else if (rep.max_joint_motion_rad > settings_.rest_motion_rad) {
+      f.verdict = Verdict::Warn;
+      f.detail = "not judged: the robot moved during the check";
+    } else if (mismatch > settings_.payload_warn_n) {
+      f.verdict = Verdict::Warn;
+      f.detail = fmt("above %.0f N: the tool file does not describe what is mounted (the cleaning presses 10 N)",
+                     settings_.payload_warn_n);
+      f.hint = "Check which tool is mounted, or run `capek calibrate --tool " + settings_.tool_label +
+               " --out FILE --robot HOST` and use the calibrated file.";
+    } else {
+      f.detail = fmt("within %.0f N of the tool file's weight", settings_.payload_warn_n);
+    }
+    add(std::move(f));
+  }
+
+  // 8. E-stop circuits and I/O box signals.
+  {
+    CheckFinding f = finding("estop", "E-stop circuits");
+    const EStopInputs& e = last_.estop;
+    f.values = {{"smartpad", e.smartpad},
+                {"external_a", e.external_channel_a},
+                {"external_b", e.external_channel_b},
+                {"partner", e.partner},
+                {"active_during_run", estop_active_}};
+    const auto word = [](bool active) { return active ? "ACTIVE" : "released"; };
+    f.figure = fmt("smartPAD %s, external A %s, external B %s, partner %s", word(e.smartpad),
+                   word(e.external_channel_a), word(e.external_channel_b), word(e.partner));
+    if (estop_unreported_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the controller's FRI I/O did not carry the four EStop.* circuits";
+      f.hint = "Add EStop.SmartPad, EStop.ExternalA/B and EStop.Partner to the FRI I/O configuration.";
+    } else if (estop_active_) {
+      f.verdict = Verdict::Fail;
+      std::string which;
+      if (estop_seen_.smartpad) which += " smartPAD";
+      if (estop_seen_.external_channel_a) which += " external-A";
+      if (estop_seen_.external_channel_b) which += " external-B";
+      if (estop_seen_.partner) which += " partner";
+      f.detail = "an e-stop was active during the check:" + which;
+      f.hint = "Release it (or fit the partner jumper plug) and acknowledge on the smartPAD.";
+    } else {
+      f.detail = "all four circuits released throughout";
+    }
+    add(std::move(f));
+  }
+  {
+    CheckFinding f = finding("io", "I/O box signals");
+    std::string set;
+    int count = 0;
+    for (int i = 0; i < kIoSignals; ++i)
+      if (last_.io[static_cast<std::size_t>(i)]) {
+        set += std::string(set.empty() ? "" : ",") + std::to_string(i + 1);
+        ++count;
+      }
+    f.values = {{"terminals_set", set}, {"count", count}, {"brush_output_on", brush_on_},
+                {"inconsistent_states", io_inconsistent_}};
+    f.figure = fmt("%d of %d terminals set (%s); brush output %s", count, kIoSignals, set.empty() ? "none" : set.c_str(),
+                   brush_on_ ? "ON" : "off");
+    if (io_unreported_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the controller's FRI I/O did not carry IOBox.Terminals";
+      f.hint = "Add IOBox.Terminals to the FRI I/O configuration.";
+    } else if (io_inconsistent_ > 0) {
+      f.verdict = Verdict::Warn;
+      f.detail = fmt("in %d states the terminals contradicted the e-stop circuits (%s)", io_inconsistent_,
+                     io_inconsistent_what_.c_str());
+      f.hint = "Check the I/O box's wiring against resources/io/io-box.yaml.";
+    } else if (brush_on_) {
+      f.verdict = Verdict::Warn;
+      f.detail = "the brush motor's output was on while nothing was commanded";
+      f.hint = "Switch the brush output off on the smartPAD.";
+    } else {
+      f.detail = "the e-stop terminals agree with the circuits; the brush output is off";
+    }
+    add(std::move(f));
+  }
+
+  // 9. The controller's clock.
+  {
+    CheckFinding f = finding("clock", "Clock and timestamp regularity");
+    std::vector<double> spacing_ms, deviation_ms;
+    std::size_t backwards = 0, stamps = 0;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, offset_sum = 0;
+    std::size_t m = 0, offsets = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const CheckSample& c = samples_[k];
+      if (std::isnan(c.stamp_s)) continue;
+      ++stamps;
+      const double x = c.local_s - samples_.front().local_s, y = c.stamp_s - c.local_s;
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+      ++m;
+      if (!std::isnan(c.unix_s)) {
+        offset_sum += c.stamp_s - c.unix_s;
+        ++offsets;
+      }
+      if (k == 0 || std::isnan(samples_[k - 1].stamp_s)) continue;
+      const double spacing = c.stamp_s - samples_[k - 1].stamp_s;
+      if (spacing <= 0) ++backwards;
+      spacing_ms.push_back(spacing * 1e3);
+      deviation_ms.push_back(std::abs(spacing - (c.t_s - samples_[k - 1].t_s)) * 1e3);
+    }
+    if (spacing_ms.size() < 2) {
+      f.verdict = Verdict::Warn;
+      f.figure = "no timestamps";
+      f.detail = "the controller's messages carried no (or too few) timestamps";
+      f.hint = "Check the robot application's FRI configuration.";
+      f.values = {{"stamps", stamps}};
+    } else {
+      const double den = static_cast<double>(m) * sxx - sx * sx;
+      const double drift_ppm = den > 0 ? 1e6 * (static_cast<double>(m) * sxy - sx * sy) / den : 0;
+      const double smin = *std::min_element(spacing_ms.begin(), spacing_ms.end());
+      const double smax = *std::max_element(spacing_ms.begin(), spacing_ms.end());
+      const double p99 = quantile(spacing_ms, 0.99);
+      const double dev_p99 = quantile(deviation_ms, 0.99);
+      const double dev_max = *std::max_element(deviation_ms.begin(), deviation_ms.end());
+      const double offset_s =
+          offsets ? offset_sum / static_cast<double>(offsets) : std::numeric_limits<double>::quiet_NaN();
+      f.values = {{"stamps", stamps},
+                  {"spacing_min_ms", smin},
+                  {"spacing_max_ms", smax},
+                  {"spacing_p99_ms", p99},
+                  {"deviation_p99_ms", dev_p99},
+                  {"deviation_max_ms", dev_max},
+                  {"period_ms", period_s * 1e3},
+                  {"backwards", backwards},
+                  {"drift_ppm", drift_ppm},
+                  {"offset_s", offset_s}};
+      f.figure = fmt("spacing %.3f–%.3f ms (p99 %.3f ms) against %g ms; from the cycles p99 %.3f ms, max %.3f ms; "
+                     "drift %+.0f ppm against this PC; offset %+.3f s",
+                     smin, smax, p99, period_s * 1e3, dev_p99, dev_max, drift_ppm, offset_s);
+      const double period_ms = period_s * 1e3;
+      std::string why;
+      if (backwards > 0) why += fmt("%zu stamps stood or ran back; ", backwards);
+      if (dev_p99 > settings_.stamp_p99_warn_fraction * period_ms)
+        why += fmt("p99 off the cycles above %.0f %% of the period; ", 100 * settings_.stamp_p99_warn_fraction);
+      if (dev_max > settings_.stamp_max_warn_fraction * period_ms)
+        why += fmt("worst off the cycles above %.0f %% of the period; ", 100 * settings_.stamp_max_warn_fraction);
+      if (std::abs(drift_ppm) > settings_.drift_warn_ppm)
+        why += fmt("drift beyond ±%.0f ppm; ", settings_.drift_warn_ppm);
+      if (!why.empty()) {
+        f.verdict = Verdict::Warn;
+        f.detail = "irregular: " + why.substr(0, why.size() - 2) +
+                   ". The loop's time runs on the controller's cycles (its sequence counter), not on these stamps, "
+                   "but records that use them will be irregular too";
+        f.hint = "Check the controller's time synchronisation (NTP) and its load; compare the smartPAD's FRI jitter.";
+      } else {
+        f.detail = fmt("regular: p99 within %.0f %% and worst within %.0f %% of the period, drift within ±%.0f ppm",
+                       100 * settings_.stamp_p99_warn_fraction, 100 * settings_.stamp_max_warn_fraction,
+                       settings_.drift_warn_ppm);
+      }
+    }
+    add(std::move(f));
+  }
+  return rep;
+}
+
+CheckLinkFigures link_figures(const fri::FriLink& link) {
+  return link_figures(link, fri::FriLinkStats{});
+}
+
+CheckLinkFigures link_figures(const fri::FriLink& link, const fri::FriLinkStats& before) {
+  fri::FriLinkStats s = link.stats();
+  s.received -= std::min(s.received, before.received);
+  s.answered -= std::min(s.answered, before.answered);
+  s.late_commands -= std::min(s.late_commands, before.late_commands);
+  for (std::size_t i = 0; i < s.latency.bins.size(); ++i)
+    s.latency.bins[i] -= std::min(s.latency.bins[i], before.latency.bins[i]);
+  s.latency.count -= std::min(s.latency.count, before.latency.count);
+  CheckLinkFigures f;
+  f.description = link.description();
+  f.send_period_ms = s.send_period_ms;
+  f.receive_multiplier = s.receive_multiplier;
+  f.received = s.received;
+  f.answered = s.answered;
+  f.late_replies = s.late_commands;
+  f.latency_p50_us = s.latency.percentile_us(0.5);
+  f.latency_p999_us = s.latency.percentile_us(0.999);
+  f.latency_cap_us = fri::LatencyHistogram::kBins;
+  return f;
+}
+
+CheckReport run_connection_check(fri::FriLink& link, const RobotDescription& robot, const CheckSettings& settings,
+                                 const std::function<bool()>& cancel, const std::function<void(double)>& progress) {
+  using Clock = std::chrono::steady_clock;
+  ConnectionCheck check(robot, settings);
+  RobotState state;
+  bool ended = false, cancelled = false;
+  double last_progress = -1;
+  while (!check.done()) {
+    if (cancel && cancel()) {
+      cancelled = true;
+      break;
+    }
+    if (!link.receive(state)) {
+      ended = true;
+      break;
+    }
+    // The robot's own position, at once: the monitoring reply while monitoring, the held pose
+    // (zero overlay) while commanding. Never a motion; the brush stays off.
+    link.send(RobotCommand{state.q_commanded_rad, false});
+    check.observe(state, std::chrono::duration<double>(Clock::now().time_since_epoch()).count(), local_unix_s());
+    if (progress && check.elapsed_s() - last_progress >= 0.1) {
+      last_progress = check.elapsed_s();
+      progress(std::min(1.0, last_progress / settings.seconds));
+    }
+  }
+  CheckLinkFigures figures = link_figures(link);
+  figures.ended_early = ended || cancelled;
+  figures.end_reason = cancelled ? "cancelled" : ended ? link.last_error() : "";
+  return check.evaluate(figures);
+}
+
+std::string check_report_md(const CheckReport& r, const CheckSettings& s) {
+  std::string md = "# Connection check: " + std::string(to_string(r.verdict)) + "\n\n";
+  md += "Link: " + r.link + ". Robot model: " + r.robot_name + ". Tool file: " + r.tool + ". " +
+        fmt("%.2f s of the controller's time (%llu states, asked for %g s).", r.duration_s,
+            static_cast<unsigned long long>(r.states), s.seconds) +
+        "\n\n";
+  md += "Monitor-only: every state was answered with the robot's own position; nothing was commanded to move";
+  md += r.commanding_seen ? fmt(" (the application entered commanding at %.2f s and was answered with its held "
+                                "position, an overlay of zero).\n\n",
+                                r.commanding_from_s)
+                          : ".\n\n";
+  md += "| finding | verdict | figure |\n|---|---|---|\n";
+  for (const auto& f : r.findings) md += "| " + f.title + " | **" + to_string(f.verdict) + "** | " + f.figure + " |\n";
+  md += "\n";
+  for (const auto& f : r.findings) {
+    md += "## " + f.title + ": " + to_string(f.verdict) + "\n\n" + f.figure + "\n\n" + f.detail + ".\n";
+    if (!f.hint.empty()) md += "\n*Hint:* " + f.hint + "\n";
+    if (f.key == "joints" && f.values.contains("q_deg")) {
+      md += "\n| joint | q [°] | margin [°] |\n|---|---|---|\n";
+      for (int i = 0; i < kJoints; ++i)
+        md += fmt("| A%d | %.2f | %.1f |\n", i + 1, f.values["q_deg"][static_cast<std::size_t>(i)].get<double>(),
+                  f.values["margin_deg"][static_cast<std::size_t>(i)].get<double>());
+    }
+    md += "\n";
+  }
+  md += "The figures as numbers: summary.json beside this file.\n";
+  return md;
+}
+
+nlohmann::ordered_json check_summary_json(const CheckReport& r, const CheckSettings& s) {
+  nlohmann::ordered_json findings = nlohmann::ordered_json::array();
+  for (const auto& f : r.findings)
+    findings.push_back({{"key", f.key},
+                        {"title", f.title},
+                        {"verdict", to_string(f.verdict)},
+                        {"figure", f.figure},
+                        {"detail", f.detail},
+                        {"hint", f.hint},
+                        {"values", f.values}});
+  return {{"verdict", to_string(r.verdict)},
+          {"link", r.link},
+          {"robot", r.robot_name},
+          {"tool", r.tool},
+          {"seconds", s.seconds},
+          {"duration_s", r.duration_s},
+          {"states", r.states},
+          {"commanding_seen", r.commanding_seen},
+          {"commanded_motion", false},
+          {"findings", std::move(findings)}};
+}
+
+bool write_check_report(const std::string& dir, const CheckReport& report, const CheckSettings& settings,
+                        std::string* error) {
+  if (!std::filesystem::is_directory(dir)) {
+    if (error) *error = "'" + dir + "' is not a directory";
+    return false;
+  }
+  return write_text_file_atomically(dir + "/summary.json", json_text(check_summary_json(report, settings)) + "\n",
+                                    error) &&
+         write_text_file_atomically(dir + "/report.md", check_report_md(report, settings), error);
+}
+
+}  // namespace capek
