@@ -282,10 +282,10 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     const bool p999_capped = link.latency_p999_us > link.latency_cap_us;
     f.values = {{"p50_us", link.latency_p50_us},         {"p999_us", link.latency_p999_us},
                 {"p999_at_least", p999_capped},          {"late_replies", link.late_replies},
-                {"lost_messages", lost},                 {"received", link.received},
+                {"missed_periods", lost},                 {"received", link.received},
                 {"answered", link.answered}};
-    f.figure = fmt("p50 %.0f µs, p99.9 %s%.0f µs; %llu late replies (the hold sent instead), %llu messages lost; "
-                   "%llu answered of %llu received",
+    f.figure = fmt("p50 %.0f µs, p99.9 %s%.0f µs; %llu late replies (the hold sent instead), %llu periods missed "
+                   "(lost, or held by the link while the check was late); %llu answered of %llu received",
                    link.latency_p50_us, p999_capped ? "≥ " : "", p999_capped ? link.latency_cap_us : link.latency_p999_us,
                    static_cast<unsigned long long>(link.late_replies), static_cast<unsigned long long>(lost),
                    static_cast<unsigned long long>(link.answered), static_cast<unsigned long long>(link.received));

@@ -384,6 +384,141 @@ TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
   }
 }
 
+// capek check (issue 15) against capek-sim: a monitor-only session of 3 s at the cell's 10 ms,
+// report.md and summary.json in DIR. The sim walks its session into COMMANDING_ACTIVE meanwhile,
+// which the check answers with the held position.
+struct CheckRun {
+  int exit_code = -1;
+  std::string out, err, report;
+  std::optional<nlohmann::ordered_json> summary;
+  std::string verdicts;  // "key=verdict (figure)" per line, for failure messages
+  std::string verdict(const std::string& key) const {
+    if (!summary) return "";
+    for (const auto& f : summary->at("findings"))
+      if (f.at("key").get<std::string>() == key) return f.at("verdict").get<std::string>();
+    return "";
+  }
+  double value(const std::string& key, const std::string& name) const {
+    for (const auto& f : summary->at("findings"))
+      if (f.at("key").get<std::string>() == key) return f.at("values").at(name).get<double>();
+    return NAN;
+  }
+};
+
+CheckRun run_check(const std::string& name, Version v, const std::string& sim_tool, const std::string& check_tool,
+                   const std::vector<std::string>& sim_extra = {}) {
+  const std::string dir = temp_dir("check-" + name);
+  const std::uint16_t port = free_udp_port();
+  const std::string fri = v == Version::V2_7 ? "2.7" : "1.15";
+  std::vector<std::string> sim_args = {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms",
+                                       "10", "--fri", fri, "--seed", "5", "--tool", sim_tool, "--pose", "P3",
+                                       "--idle-after-missed", "100"};
+  sim_args.insert(sim_args.end(), sim_extra.begin(), sim_extra.end());
+  ChildProcess sim(CAPEK_SIM_EXE, sim_args);
+  const auto r = capek::testing::run_process(
+      CAPEK_EXE, {"check", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
+                  "--seconds", "3", "--tool", check_tool, "--out", dir});
+  CheckRun c;
+  c.exit_code = r.exit_code;
+  c.out = r.out;
+  c.err = r.err;
+  EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
+  c.summary = read_summary(dir);
+  std::ifstream f(dir + "/report.md");
+  std::stringstream text;
+  text << f.rdbuf();
+  c.report = text.str();
+  if (c.summary)
+    for (const auto& x : c.summary->at("findings"))
+      c.verdicts += x.at("key").get<std::string>() + "=" + x.at("verdict").get<std::string>() + " (" +
+                    x.at("figure").get<std::string>() + "; " + x.at("detail").get<std::string>() + ")\n";
+  std::printf("%s", c.report.c_str());
+  std::filesystem::remove_all(dir);
+  return c;
+}
+
+// The figures of timing (quality, latency, the stamps against this PC's clock) are this machine's
+// as much as capek-sim's: when other builds stall either process for tens of milliseconds the
+// check rightly warns on them. So up to three runs, each with every other finding a pass; the last
+// must pass whole.
+TEST_P(FriProcessTest, CheckPassesOnCapekSim) {
+  CheckRun c;
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    c = run_check("pass", GetParam(), "flange", "flange");
+    ASSERT_TRUE(c.summary) << c.err;
+    for (const auto& f : c.summary->at("findings")) {
+      const std::string key = f.at("key").get<std::string>();
+      if (key != "quality" && key != "latency" && key != "clock") {
+        EXPECT_EQ(f.at("verdict").get<std::string>(), "pass") << key << "\n" << c.verdicts;
+      }
+    }
+    if (c.summary->at("verdict").get<std::string>() == "pass") break;
+    std::printf("attempt %d: %s (this machine's load), again\n%s", attempt,
+                c.summary->at("verdict").get<std::string>().c_str(), c.verdicts.c_str());
+  }
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  ASSERT_TRUE(c.summary) << c.err;
+  EXPECT_EQ(c.summary->at("verdict").get<std::string>(), "pass") << c.verdicts;
+  EXPECT_EQ(c.summary->at("findings").size(), 13u);
+  EXPECT_TRUE(c.summary->at("commanding_seen").get<bool>());
+  EXPECT_FALSE(c.summary->at("commanded_motion").get<bool>());
+  // Nothing moved: the measured joints within the sensor noise.
+  EXPECT_LT(c.value("session", "max_joint_motion_deg"), 0.05);
+  EXPECT_LT(c.value("payload", "mismatch_n"), 3);
+  EXPECT_NE(c.report.find("# Connection check: pass"), std::string::npos);
+  EXPECT_NE(c.out.find("\"verdict\":\"pass\""), std::string::npos) << c.out;
+}
+
+// The brush mounted, the flange's tool file: the weight of the brush motor (2.6 kg, 26 N) is the
+// mismatch, and the check says to calibrate.
+TEST(CapekCheck, WarnsWithAWrongToolFile) {
+  const CheckRun c = run_check("tool", Version::V1_15, "brush", "flange");
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  ASSERT_TRUE(c.summary) << c.err;
+  EXPECT_EQ(c.summary->at("verdict").get<std::string>(), "warn") << c.verdicts;
+  EXPECT_EQ(c.verdict("payload"), "warn") << c.verdicts;
+  EXPECT_GT(c.value("payload", "mismatch_n"), 20);
+  EXPECT_LT(c.value("payload", "mismatch_n"), 32);
+  EXPECT_NE(c.report.find("capek calibrate"), std::string::npos);
+}
+
+// The controller's timestamps spaced 10 ± 7 ms while it sends once a period: the clock warns.
+TEST(CapekCheck, WarnsWithAJitteryClock) {
+  const CheckRun c = run_check("jitter", Version::V1_15, "flange", "flange", {"--jitter-timestamps-ms", "7"});
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  ASSERT_TRUE(c.summary) << c.err;
+  EXPECT_EQ(c.summary->at("verdict").get<std::string>(), "warn") << c.verdicts;
+  EXPECT_EQ(c.verdict("clock"), "warn") << c.verdicts;
+  EXPECT_GT(c.value("clock", "spacing_max_ms"), 14);
+  EXPECT_LT(c.value("clock", "spacing_min_ms"), 6);
+  EXPECT_EQ(c.verdict("payload"), "pass") << c.verdicts;
+}
+
+// Bad usage: one line naming the argument, exit 2, nothing written (the link never opens).
+TEST(CapekCheck, BadArgumentsNameTheArgumentAndWriteNothing) {
+  const std::string dir = temp_dir("check-bad");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--robot", "127.0.0.1:30299", "--seconds", "-1", "--out", dir}, "--seconds"},
+      {{"--robot", "127.0.0.1:30299", "--seconds", "x", "--out", dir}, "--seconds"},
+      {{"--robot", "127.0.0.1:30299"}, "--out"},
+      {{"--robot", "127.0.0.1:30299", "--tool", "anvil", "--out", dir}, "--tool"},
+      {{"--out", dir}, "--robot"},
+      {{"--robot", "127.0.0.1:0", "--out", dir}, "--robot"},
+      {{"--robot", "127.0.0.1", "--fri", "9", "--out", dir}, "--fri"},
+      {{"--robot", "127.0.0.1", "--out", dir, "--frobnicate"}, "--frobnicate"},
+  };
+  for (const auto& [extra, named] : cases) {
+    std::vector<std::string> args = {"check"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = capek::testing::run_process(CAPEK_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << named << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("capek: check: " + named, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir)) << named;
+  }
+}
+
 TEST(CapekSimCli, BadArgumentsAreOneLineAndExit2) {
   for (const std::vector<std::string>& args : {std::vector<std::string>{"--period-ms", "0"},
                                                {"--fri", "3.0"},
