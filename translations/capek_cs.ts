@@ -781,6 +781,199 @@
     </message>
 </context>
 <context>
+    <name>capek::console::CheckDialog</name>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="94" />
+        <source>Folder for the check reports</source>
+        <translation>Složka pro zprávy z kontrol</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="121" />
+        <source>Choose a folder for the report.</source>
+        <translation>Vyberte složku pro zprávu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="124" />
+        <source>Not started: %1</source>
+        <translation>Nespuštěno: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="133" />
+        <source>Checking… the robot is answered with its own position; nothing moves.</source>
+        <translation>Kontroluje se… robotu se odpovídá jeho vlastní polohou; nic se nepohne.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="153" />
+        <source>Check connection</source>
+        <translation>Kontrola spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="154" />
+        <source>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</source>
+        <translation>Relace jen pro sledování, než se cokoli pohne: konzole odpovídá robotu jeho vlastní polohou a nikdy nepřikazuje pohyb; pak posoudí periodu, kvalitu a zpoždění spojení, stav a režimy robota, rezervy kloubů, zátěž proti souboru nástroje, nouzová zastavení a I/O a hodiny řídicí jednotky.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="158" />
+        <source>Duration</source>
+        <translation>Doba trvání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="159" />
+        <source>Report folder</source>
+        <translation>Složka pro zprávu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="160" />
+        <source>Choose…</source>
+        <translation>Vybrat…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="161" />
+        <source>Start check</source>
+        <translation>Spustit kontrolu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="162" />
+        <source>Close</source>
+        <translation>Zavřít</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <source>Finding</source>
+        <translation>Zjištění</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <source>Verdict</source>
+        <translation>Výsledek</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <source>Figure</source>
+        <translation>Hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="174" />
+        <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
+        <translation>Kontrola běží jen přes FRI: spusťte konzoli s --robot HOST[:PORT].</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="176" />
+        <source>Waiting for the robot's FRI session…</source>
+        <translation>Čeká se na relaci FRI robota…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="180" />
+        <source>Connection</source>
+        <translation>Spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="181" />
+        <source>Period and receive multiplier</source>
+        <translation>Perioda a násobitel příjmu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="182" />
+        <source>Connection quality</source>
+        <translation>Kvalita spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <source>Reply latency and missed periods</source>
+        <translation>Zpoždění odpovědí a vynechané periody</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <source>Session and motion</source>
+        <translation>Relace a pohyb</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <source>Safety state</source>
+        <translation>Stav bezpečnosti</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <source>Operation mode</source>
+        <translation>Provozní režim</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <source>Drives</source>
+        <translation>Pohony</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <source>Control mode</source>
+        <translation>Režim řízení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <source>Joints and limit margins</source>
+        <translation>Klouby a rezervy k mezím</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <source>Payload (τ_ext at rest against the tool file)</source>
+        <translation>Zátěž (τ_ext v klidu proti souboru nástroje)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <source>E-stop circuits</source>
+        <translation>Obvody nouzového zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <source>I/O box signals</source>
+        <translation>Signály I/O boxu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <source>Clock and timestamp regularity</source>
+        <translation>Hodiny a pravidelnost časových značek</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="205" />
+        <source>pass</source>
+        <translation>vyhovuje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <source>warn</source>
+        <translation>varování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="207" />
+        <source>fail</source>
+        <translation>nevyhovuje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="226" />
+        <source>PASS</source>
+        <translation>VYHOVUJE</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="227" />
+        <source>WARN</source>
+        <translation>VAROVÁNÍ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="228" />
+        <source>FAIL</source>
+        <translation>NEVYHOVUJE</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="229" />
+        <source>Result: %1. Report: %2</source>
+        <translation>Výsledek: %1. Zpráva: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="230" />
+        <source>Result: %1. The report could not be written: %2</source>
+        <translation>Výsledek: %1. Zprávu nelze zapsat: %2</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::CleanPanel</name>
     <message>
         <location filename="../widgets/clean_panel.cpp" line="72" />
@@ -1187,8 +1380,38 @@
     </message>
     <message>
         <location filename="../widgets/controller_facade.cpp" line="223" />
+        <source>the connection check is running</source>
+        <translation>probíhá kontrola spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="227" />
         <source>the target is outside the joint limits</source>
         <translation>cíl je mimo limity kloubů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="417" />
+        <source>the connection check runs over FRI only (start the console with --robot)</source>
+        <translation>kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="418" />
+        <source>an experiment, a calibration, a cleaning or a check is running</source>
+        <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="419" />
+        <source>the duration must be 0.5–3600 s</source>
+        <translation>doba trvání musí být 0,5–3600 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="420" />
+        <source>no folder for the report</source>
+        <translation>chybí složka pro zprávu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="421" />
+        <source>cannot make the folder %1</source>
+        <translation>složku %1 nelze vytvořit</translation>
     </message>
     <message>
         <location filename="../widgets/controller_facade_activities.cpp" line="18" />
@@ -1368,117 +1591,132 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Capek Console — %1</source>
         <translation>Konzole Čapek — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Main toolbar</source>
         <translation>Hlavní lišta</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Safety and I/O box</source>
         <translation>Bezpečnost a I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="171" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>3D view</source>
         <translation>3D pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>Stiffness and gains</source>
         <translation>Tuhost a zesílení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Motion and experiments</source>
         <translation>Pohyb a experimenty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>Clean shoe</source>
         <translation>Čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Brush motor</source>
         <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Recording</source>
         <translation>Záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Connection and timing</source>
         <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>&amp;Quit</source>
         <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Settings</source>
         <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="191" />
+        <source>Check connection…</source>
+        <translation>Zkontrolovat spojení…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="193" />
+        <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
+        <translation>Jen přes FRI (--robot): kontrola robota a spojení bez pohybu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="194" />
+        <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
+        <translation>Kontrola robota a spojení před prvním pohybem (nic se nepohne)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Settings %1</source>
         <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>

@@ -781,6 +781,199 @@
     </message>
 </context>
 <context>
+    <name>capek::console::CheckDialog</name>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="94" />
+        <source>Folder for the check reports</source>
+        <translation>Folder for the check reports</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="121" />
+        <source>Choose a folder for the report.</source>
+        <translation>Choose a folder for the report.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="124" />
+        <source>Not started: %1</source>
+        <translation>Not started: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="133" />
+        <source>Checking… the robot is answered with its own position; nothing moves.</source>
+        <translation>Checking… the robot is answered with its own position; nothing moves.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="153" />
+        <source>Check connection</source>
+        <translation>Check connection</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="154" />
+        <source>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</source>
+        <translation>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="158" />
+        <source>Duration</source>
+        <translation>Duration</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="159" />
+        <source>Report folder</source>
+        <translation>Report folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="160" />
+        <source>Choose…</source>
+        <translation>Choose…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="161" />
+        <source>Start check</source>
+        <translation>Start check</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="162" />
+        <source>Close</source>
+        <translation>Close</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <source>Finding</source>
+        <translation>Finding</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <source>Figure</source>
+        <translation>Figure</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="174" />
+        <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
+        <translation>The check runs over FRI only: start the console with --robot HOST[:PORT].</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="176" />
+        <source>Waiting for the robot's FRI session…</source>
+        <translation>Waiting for the robot's FRI session…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="180" />
+        <source>Connection</source>
+        <translation>Connection</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="181" />
+        <source>Period and receive multiplier</source>
+        <translation>Period and receive multiplier</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="182" />
+        <source>Connection quality</source>
+        <translation>Connection quality</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <source>Reply latency and missed periods</source>
+        <translation>Reply latency and missed periods</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <source>Session and motion</source>
+        <translation>Session and motion</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <source>Safety state</source>
+        <translation>Safety state</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <source>Operation mode</source>
+        <translation>Operation mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <source>Drives</source>
+        <translation>Drives</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <source>Control mode</source>
+        <translation>Control mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <source>Joints and limit margins</source>
+        <translation>Joints and limit margins</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <source>Payload (τ_ext at rest against the tool file)</source>
+        <translation>Payload (τ_ext at rest against the tool file)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <source>E-stop circuits</source>
+        <translation>E-stop circuits</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <source>I/O box signals</source>
+        <translation>I/O box signals</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <source>Clock and timestamp regularity</source>
+        <translation>Clock and timestamp regularity</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="205" />
+        <source>pass</source>
+        <translation>pass</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <source>warn</source>
+        <translation>warn</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="207" />
+        <source>fail</source>
+        <translation>fail</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="226" />
+        <source>PASS</source>
+        <translation>PASS</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="227" />
+        <source>WARN</source>
+        <translation>WARN</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="228" />
+        <source>FAIL</source>
+        <translation>FAIL</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="229" />
+        <source>Result: %1. Report: %2</source>
+        <translation>Result: %1. Report: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="230" />
+        <source>Result: %1. The report could not be written: %2</source>
+        <translation>Result: %1. The report could not be written: %2</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::CleanPanel</name>
     <message>
         <location filename="../widgets/clean_panel.cpp" line="72" />
@@ -1187,8 +1380,38 @@
     </message>
     <message>
         <location filename="../widgets/controller_facade.cpp" line="223" />
+        <source>the connection check is running</source>
+        <translation>the connection check is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="227" />
         <source>the target is outside the joint limits</source>
         <translation>the target is outside the joint limits</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="417" />
+        <source>the connection check runs over FRI only (start the console with --robot)</source>
+        <translation>the connection check runs over FRI only (start the console with --robot)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="418" />
+        <source>an experiment, a calibration, a cleaning or a check is running</source>
+        <translation>an experiment, a calibration, a cleaning or a check is running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="419" />
+        <source>the duration must be 0.5–3600 s</source>
+        <translation>the duration must be 0.5–3600 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="420" />
+        <source>no folder for the report</source>
+        <translation>no folder for the report</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="421" />
+        <source>cannot make the folder %1</source>
+        <translation>cannot make the folder %1</translation>
     </message>
     <message>
         <location filename="../widgets/controller_facade_activities.cpp" line="18" />
@@ -1368,117 +1591,132 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="165" />
+        <location filename="../widgets/main_window.cpp" line="172" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="166" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="167" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="168" />
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="169" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="170" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Safety and I/O box</source>
         <translation>Safety and I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="171" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>Stiffness and gains</source>
         <translation>Stiffness and gains</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Motion and experiments</source>
         <translation>Motion and experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>Clean shoe</source>
         <translation>Clean shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Connection and timing</source>
         <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="191" />
+        <source>Check connection…</source>
+        <translation>Check connection…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="193" />
+        <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
+        <translation>Over FRI only (--robot): a monitor-only check of the robot and its link</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="194" />
+        <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
+        <translation>A monitor-only check of the robot and its link before anything moves (nothing moves)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>

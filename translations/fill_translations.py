@@ -9,6 +9,61 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 CS = {
+    # Check connection (issue 15): the monitor-only check before anything moves
+    'Check connection…': 'Zkontrolovat spojení…',
+    'Over FRI only (--robot): a monitor-only check of the robot and its link':
+        'Jen přes FRI (--robot): kontrola robota a spojení bez pohybu',
+    'A monitor-only check of the robot and its link before anything moves (nothing moves)':
+        'Kontrola robota a spojení před prvním pohybem (nic se nepohne)',
+    'Check connection': 'Kontrola spojení',
+    'A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection\'s quality and latency, the robot\'s state and modes, the joints\' margins, the payload against the tool file, the e-stops and I/O, and the controller\'s clock.':
+        'Relace jen pro sledování, než se cokoli pohne: konzole odpovídá robotu jeho vlastní polohou a nikdy nepřikazuje pohyb; pak posoudí periodu, kvalitu a zpoždění spojení, stav a režimy robota, rezervy kloubů, zátěž proti souboru nástroje, nouzová zastavení a I/O a hodiny řídicí jednotky.',
+    'Duration': 'Doba trvání',
+    'Report folder': 'Složka pro zprávu',
+    'Choose…': 'Vybrat…',
+    'Start check': 'Spustit kontrolu',
+    'Close': 'Zavřít',
+    'Finding': 'Zjištění',
+    'Verdict': 'Výsledek',
+    'Figure': 'Hodnota',
+    'Folder for the check reports': 'Složka pro zprávy z kontrol',
+    'Choose a folder for the report.': 'Vyberte složku pro zprávu.',
+    'Not started: %1': 'Nespuštěno: %1',
+    'Checking… the robot is answered with its own position; nothing moves.':
+        'Kontroluje se… robotu se odpovídá jeho vlastní polohou; nic se nepohne.',
+    'The check runs over FRI only: start the console with --robot HOST[:PORT].':
+        'Kontrola běží jen přes FRI: spusťte konzoli s --robot HOST[:PORT].',
+    "Waiting for the robot's FRI session…": 'Čeká se na relaci FRI robota…',
+    'Connection': 'Spojení',
+    'Period and receive multiplier': 'Perioda a násobitel příjmu',
+    'Connection quality': 'Kvalita spojení',
+    'Reply latency and missed periods': 'Zpoždění odpovědí a vynechané periody',
+    'Session and motion': 'Relace a pohyb',
+    'Safety state': 'Bezpečnostní stav',
+    'Operation mode': 'Provozní režim',
+    'Drives': 'Pohony',
+    'Control mode': 'Režim řízení',
+    'Joints and limit margins': 'Klouby a rezervy k mezím',
+    'Payload (τ_ext at rest against the tool file)': 'Zátěž (τ_ext v klidu proti souboru nástroje)',
+    'E-stop circuits': 'Obvody nouzového zastavení',
+    'I/O box signals': 'Signály I/O boxu',
+    'Clock and timestamp regularity': 'Hodiny a pravidelnost časových značek',
+    'pass': 'vyhovuje',
+    'warn': 'varování',
+    'fail': 'nevyhovuje',
+    'PASS': 'VYHOVUJE',
+    'WARN': 'VAROVÁNÍ',
+    'FAIL': 'NEVYHOVUJE',
+    'Result: %1. Report: %2': 'Výsledek: %1. Zpráva: %2',
+    'Result: %1. The report could not be written: %2': 'Výsledek: %1. Zprávu nelze zapsat: %2',
+    'the connection check is running': 'probíhá kontrola spojení',
+    'the connection check runs over FRI only (start the console with --robot)':
+        'kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)',
+    'an experiment, a calibration, a cleaning or a check is running':
+        'probíhá experiment, kalibrace, čištění nebo kontrola',
+    'the duration must be 0.5–3600 s': 'doba trvání musí být 0,5–3600 s',
+    'no folder for the report': 'chybí složka pro zprávu',
+    'cannot make the folder %1': 'složku %1 nelze vytvořit',
     # Shoe cleaning: finding the shoe first
     'Finding the shoe: touch %1 of %2 (the brush still)': 'Hledání boty: dotyk %1 z %2 (kartáč stojí)',
     'Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.':

@@ -7,6 +7,7 @@ add_library(capek_widgets STATIC
   arm_view.cpp
   brush_panel.cpp
   calibration_wizard.cpp
+  check_dialog.cpp
   confirmation.cpp
   console_link.cpp
   controller_facade.cpp

@@ -36,8 +36,10 @@ bool ConsoleLink::receive(RobotState& state) {
     // console's settings': as the CLI does, a session at another period is refused, here by never
     // commanding it. The link knows the period from the session's first message.
     period_refused_ = !fri::session_period_matches(link_->period_s(), console_period_s_);
-    if (!period_refused_ && state.session == SessionState::CommandingActive) break;
+    const bool monitoring = static_cast<bool>(monitor_);
+    if (!monitoring && !period_refused_ && state.session == SessionState::CommandingActive) break;
     link_->send(RobotCommand{state.q_commanded_rad, false});
+    if (monitoring && !monitor_(state)) monitor_ = nullptr;
     have_last_ = false;
     if (held_) held_(state);
   }

@@ -39,6 +39,12 @@ class ConsoleLink : public RobotLink {
   double jitter_us() const { return jitter_us_; }
   // The time the last state given to the session arrived.
   std::chrono::steady_clock::time_point received() const { return received_; }
+  // Over FRI, the connection check (core/check): while set, every state is answered here with the
+  // robot's own position — also a commanding one, which the loop then never sees — and shown to
+  // `monitor`, after the answer; it returns false when it is done, and is dropped. Worker thread
+  // only (the facade sets it from `before_receive`).
+  void set_monitor(std::function<bool(const RobotState&)> monitor) { monitor_ = std::move(monitor); }
+  bool monitoring() const { return static_cast<bool>(monitor_); }
 
  private:
   std::unique_ptr<RobotLink> link_;
@@ -46,6 +52,7 @@ class ConsoleLink : public RobotLink {
   double console_period_s_;
   std::function<void()> before_receive_;
   std::function<void(const RobotState&)> held_;
+  std::function<bool(const RobotState&)> monitor_;
   bool period_refused_ = false;
   double time_offset_s_ = 0, last_time_s_ = 0;
   bool carry_time_ = false;

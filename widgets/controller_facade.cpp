@@ -219,6 +219,10 @@ bool ControllerFacade::move_to(const JointVector& q, QString* error) {
     if (error) *error = tr("a cleaning is running");
     return false;
   }
+  if (check_busy()) {
+    if (error) *error = tr("the connection check is running");
+    return false;
+  }
   if (!robot_.within_limits(q)) {
     if (error) *error = tr("the target is outside the joint limits");
     return false;
@@ -243,6 +247,7 @@ void ControllerFacade::stop_recording() {
 }
 
 void ControllerFacade::take_cell_requests() {
+  if (check_phase_.load() == ExperimentPhase::Pending) start_check_now();
   // try_lock: the cycle never waits for the GUI; what is queued now waits one more cycle.
   std::unique_lock<std::mutex> lock(requests_mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;
@@ -388,6 +393,10 @@ void ControllerFacade::link_lost() {
   ++link_losses_;
   const std::string why = session_->link_error();
   lost_reason_ = why;
+  if (check_) {
+    link_->set_monitor(nullptr);
+    finish_check(why.empty() ? "the link ended" : why);
+  }
   // Lost before the loop ever cycled on this session: it must latch the loss all the same.
   session_->loop().notify_link_lost();
   loss_pending_ = true;
@@ -398,6 +407,74 @@ void ControllerFacade::link_lost() {
   // and its empty sample would plot the arm at zero.
   publish(state, last_published_, true, StopReason::LinkLost, lost_reason_, 0, 0);
   fri_->reopen();
+}
+
+bool ControllerFacade::start_check(double seconds, const QString& out_dir, QString* error) {
+  const auto refuse = [error](const QString& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!fri_) return refuse(tr("the connection check runs over FRI only (start the console with --robot)"));
+  if (activity_busy()) return refuse(tr("an experiment, a calibration, a cleaning or a check is running"));
+  if (!(seconds >= 0.5 && seconds <= 3600)) return refuse(tr("the duration must be 0.5–3600 s"));
+  if (out_dir.isEmpty()) return refuse(tr("no folder for the report"));
+  if (!QDir().mkpath(out_dir)) return refuse(tr("cannot make the folder %1").arg(out_dir));
+  CheckSettings s;
+  s.seconds = seconds;
+  s.loop_period_s = period_s_;
+  s.tool = current_tool();
+  s.tool_label = s.tool.name.empty() ? std::string("none") : s.tool.name;
+  check_settings_ = s;
+  check_dir_ = out_dir.toStdString();
+  abort_check_ = false;
+  check_progress_ = 0;
+  check_phase_ = ExperimentPhase::Pending;  // the worker takes it before its next receive
+  return true;
+}
+
+ControllerFacade::CheckResult ControllerFacade::check_result() const {
+  std::lock_guard<std::mutex> lock(check_mutex_);
+  return check_result_;
+}
+
+void ControllerFacade::start_check_now() {
+  check_ = std::make_unique<ConnectionCheck>(robot_, check_settings_);
+  check_before_ = fri_->stats();
+  check_phase_ = ExperimentPhase::Running;
+  link_->set_monitor([this](const RobotState& state) { return observe_check(state); });
+}
+
+bool ControllerFacade::observe_check(const RobotState& state) {
+  const auto now = Clock::now();
+  const double unix_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  check_->observe(state, std::chrono::duration<double>(now.time_since_epoch()).count(), unix_s);
+  check_progress_ = std::min(1.0, check_->elapsed_s() / check_settings_.seconds);
+  if (abort_check_) {
+    finish_check("cancelled");
+    return false;
+  }
+  if (!check_->done()) return true;
+  finish_check({});
+  return false;
+}
+
+void ControllerFacade::finish_check(const std::string& ended) {
+  CheckLinkFigures figures = link_figures(*fri_, check_before_);
+  figures.ended_early = !ended.empty();
+  figures.end_reason = ended;
+  CheckResult r;
+  r.report = check_->evaluate(figures);
+  r.out_dir = QString::fromStdString(check_dir_);
+  std::string why;
+  if (!write_check_report(check_dir_, r.report, check_settings_, &why)) r.write_error = QString::fromStdString(why);
+  check_.reset();
+  {
+    std::lock_guard<std::mutex> lock(check_mutex_);
+    check_result_ = std::move(r);
+  }
+  check_phase_ = ExperimentPhase::None;
+  QMetaObject::invokeMethod(this, [this] { Q_EMIT checkFinished(); }, Qt::QueuedConnection);
 }
 
 void ControllerFacade::poll() {

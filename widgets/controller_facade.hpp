@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "calibration/calibration_run.hpp"
+#include "check/connection_check.hpp"
 #include "clean/cleaning_plan.hpp"
 #include "console_link.hpp"
 #include "console_status.hpp"
@@ -208,6 +209,23 @@ class ControllerFacade : public QObject {
   // A scanned shoe (no primitives) drawn as its mesh; null otherwise.
   std::shared_ptr<const TriangleMesh> shown_shoe_mesh() const { return shown_mesh_; }
 
+  // The connection check (issue 15, core/check) over FRI: a monitor-only run of `seconds` of the
+  // robot's time in which the console answers every state with the robot's own position (the loop
+  // does not cycle; nothing moves), judged against the active tool; report.md and summary.json go
+  // to out_dir (made if missing). Refused on the embedded cell and while an activity or a check
+  // runs. It starts with the next state (waiting for the robot's session, if there is none yet);
+  // its end (done, aborted, or the link lost) is checkFinished(), with check_result().
+  bool start_check(double seconds, const QString& out_dir, QString* error);
+  void abort_check() { abort_check_ = true; }
+  bool check_busy() const { return check_phase_.load() != ExperimentPhase::None; }
+  double check_progress() const { return check_progress_.load(); }
+  struct CheckResult {
+    CheckReport report;
+    QString out_dir;
+    QString write_error;  // empty when report.md and summary.json were written
+  };
+  CheckResult check_result() const;  // the last finished check (GUI thread, after checkFinished())
+
   // The tool the loop compensates (the cell's built-in one until apply_tool).
   ToolDescription active_tool() const;
   // Validated as a tool file is; the loop takes it at a cycle boundary (status().tool_mass_kg
@@ -225,6 +243,7 @@ class ControllerFacade : public QObject {
   void cleaningStarted();   // GUI thread: the run is confirmed or refused soon; the plan and cells are there
   void cleaningFinished();  // GUI thread: cleaning_result() has it
   void cellChanged();       // shown_cell() changed
+  void checkFinished();     // GUI thread: check_result() has it
 
  private:
   enum class ExperimentPhase { None, Pending, Running };
@@ -251,7 +270,10 @@ class ControllerFacade : public QObject {
   void rebuild_cell(CellSettings settings, const JointVector& q);
   void link_lost();
   void check_settings_taken();
-  bool activity_busy() const { return experiment_busy() || calibration_busy() || cleaning_busy(); }
+  bool activity_busy() const { return experiment_busy() || calibration_busy() || cleaning_busy() || check_busy(); }
+  void start_check_now();                  // worker, before a receive: the pending check begins
+  bool observe_check(const RobotState& s);  // worker: each state of the check; false once done
+  void finish_check(const std::string& ended);  // worker: evaluate, write, tell the GUI
 
   Options options_;
   const RobotDescription& robot_;
@@ -305,6 +327,17 @@ class ControllerFacade : public QObject {
   std::optional<ToolDescription> applied_tool_;       // under settings_mutex_
   std::vector<std::pair<EStopSource, bool>> estops_;  // worker: the cell's inputs, kept over a rebuild
   QString link_description_;
+
+  // The connection check, handed over with its phase like the experiment's.
+  std::atomic<ExperimentPhase> check_phase_{ExperimentPhase::None};
+  std::atomic<bool> abort_check_{false};
+  std::atomic<double> check_progress_{0};
+  CheckSettings check_settings_;
+  std::string check_dir_;
+  std::unique_ptr<ConnectionCheck> check_;  // worker, while it runs
+  fri::FriLinkStats check_before_;          // worker: the link's stats when it began
+  mutable std::mutex check_mutex_;
+  CheckResult check_result_;                // under check_mutex_
 
   // The cleaning, handed over with its phase like the experiment's.
   std::atomic<ExperimentPhase> cleaning_phase_{ExperimentPhase::None};

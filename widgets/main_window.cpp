@@ -16,6 +16,7 @@
 #include "arm_view.hpp"
 #include "brush_panel.hpp"
 #include "calibration_wizard.hpp"
+#include "check_dialog.hpp"
 #include "clean_panel.hpp"
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
@@ -61,6 +62,11 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   calibrate_ = toolbar_->addAction(QString());
   calibrate_->setObjectName(QStringLiteral("calibrateTool"));
   connect(calibrate_, &QAction::triggered, this, &MainWindow::openCalibrationWizard);
+  // Before the first commanding session: the monitor-only check of the robot and its link.
+  check_ = toolbar_->addAction(QString());
+  check_->setObjectName(QStringLiteral("checkConnection"));
+  check_->setEnabled(!facade_->simulated());
+  connect(check_, &QAction::triggered, this, &MainWindow::openCheckDialog);
 
   safety_ = new SafetyPanel(facade_);
   editor_ = new SettingsEditor(facade_);
@@ -108,6 +114,7 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   settings_menu_ = menuBar()->addMenu(QString());
   opengl_pref_ = settings_menu_->addAction(QString());
   settings_menu_->addAction(calibrate_);
+  settings_menu_->addAction(check_);
   opengl_pref_->setCheckable(true);
   opengl_pref_->setChecked(options_.opengl_series);
   connect(opengl_pref_, &QAction::toggled, this,
@@ -181,6 +188,10 @@ void MainWindow::retranslate() {
   language_menu_->setTitle(tr("&Language"));
   settings_menu_->setTitle(tr("&Settings"));
   opengl_pref_->setText(tr("OpenGL plot series (from the next start)"));
+  check_->setText(tr("Check connection…"));
+  check_->setToolTip(facade_->simulated()
+                         ? tr("Over FRI only (--robot): a monitor-only check of the robot and its link")
+                         : tr("A monitor-only check of the robot and its link before anything moves (nothing moves)"));
   calibrate_->setText(tr("Calibrate tool…"));
   calibrate_->setToolTip(tr("Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)"));
   refreshStatusBar();
@@ -228,6 +239,21 @@ CalibrationWizard* MainWindow::openCalibrationWizard() {
   wizard_->raise();
   wizard_->activateWindow();
   return wizard_;
+}
+
+CheckDialog* MainWindow::checkDialog() const {
+  return check_dialog_;
+}
+
+CheckDialog* MainWindow::openCheckDialog() {
+  if (!check_dialog_) {
+    check_dialog_ = new CheckDialog(facade_, this);
+    check_dialog_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  check_dialog_->show();
+  check_dialog_->raise();
+  check_dialog_->activateWindow();
+  return check_dialog_;
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -14,6 +14,7 @@ namespace capek::console {
 class ArmView;
 class BrushPanel;
 class CalibrationWizard;
+class CheckDialog;
 class CleanPanel;
 class ControllerFacade;
 class ExperimentsPanel;
@@ -49,6 +50,10 @@ class MainWindow : public QMainWindow {
   ArmView* armView() const { return arm_; }
   QAction* stopAction() const { return stop_; }
   QAction* calibrateAction() const { return calibrate_; }
+  QAction* checkAction() const { return check_; }
+  // "Check connection" (over FRI): the connection check's dialog, non-modal; one at a time.
+  CheckDialog* openCheckDialog();
+  CheckDialog* checkDialog() const;  // the open one, or null
   // The tool calibration wizard, non-modal (the stop button and the plots stay usable); one at a time.
   CalibrationWizard* openCalibrationWizard();
   CalibrationWizard* calibrationWizard() const;  // the open one, or null
@@ -86,7 +91,9 @@ class MainWindow : public QMainWindow {
   QLabel* clock_;
   QString last_settings_file_;
   QAction* calibrate_;
+  QAction* check_;
   QPointer<CalibrationWizard> wizard_;
+  QPointer<CheckDialog> check_dialog_;
 };
 
 }  // namespace capek::console

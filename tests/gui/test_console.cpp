@@ -90,6 +90,17 @@ class ConsoleTest : public QObject {
     Confirmation::set_answerer({});
   }
 
+  // On the embedded cell there is no robot to check: the action is off and the facade refuses.
+  void checkConnectionIsOverFriOnly() {
+    Console c;
+    QVERIFY(c.started);
+    QVERIFY(!c.window->checkAction()->isEnabled());
+    QString error;
+    QVERIFY(!c.facade->start_check(2, QDir::tempPath() + QStringLiteral("/capek-check-none"), &error));
+    QVERIFY2(error.contains(QStringLiteral("--robot")), qPrintable(error));
+    QVERIFY(!c.facade->check_busy());
+  }
+
   void editorRejectsBadValuesAndApplyReachesTheLoop() {
     Console c;
     QVERIFY(c.started);

@@ -6,14 +6,18 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <QAction>
 #include <QDeadlineTimer>
 #include <QLabel>
 #include <QPushButton>
+#include <QTableWidget>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "check_dialog.hpp"
 #include "child_process.hpp"
 #include "console_fixture.hpp"
 #include "fri/fri_session.hpp"
@@ -152,6 +156,56 @@ class ConsoleFriTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(facade.link_up() && facade.status().session == SessionState::CommandingActive, 60000);
     QCOMPARE(facade.status().reason, StopReason::LinkLost);
     QVERIFY(acknowledged_until_running(facade, 10000));
+    window.close();
+    facade.shutdown();
+  }
+
+  // "Check connection" before the first commanding session (issue 15): the dialog runs the core's
+  // monitor-only check on the console's link — the loop never cycles meanwhile, though capek-sim
+  // enters COMMANDING_ACTIVE — shows the 13 findings and writes report.md and summary.json.
+  void checkConnectionRunsMonitorOnlyAndWritesTheReport() {
+    const std::uint16_t port = free_udp_port();
+    QVERIFY(port != 0);
+    ControllerFacade::Options o;
+    std::string why;
+    QVERIFY2(robot_options(port, o, &why), why.c_str());
+    ControllerFacade facade(o);
+    QString error;
+    QVERIFY2(facade.start(&error), qPrintable(error));
+    MainWindowOptions wo;
+    wo.connection = QStringLiteral("robot 127.0.0.1:%1 over FRI 1.15").arg(port);
+    MainWindow window(&facade, wo);
+    window.show();
+    QVERIFY(window.checkAction()->isEnabled());
+    window.checkAction()->trigger();
+    CheckDialog* dialog = window.checkDialog();
+    QVERIFY(dialog && dialog->isVisible());
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    dialog->setFolder(dir.path());
+    dialog->setSeconds(2);
+    QVERIFY2(dialog->startCheck(&error), qPrintable(error));  // before the robot's session: it waits
+    QVERIFY(facade.check_busy());
+    QVERIFY(!facade.move_to(JointVector::Zero(), &error));  // no motion while it runs
+    ChildProcess sim(CAPEK_SIM_EXE, sim_args(port));
+    QTRY_VERIFY_WITH_TIMEOUT(!dialog->running(), 60000);
+    QVERIFY(!facade.check_busy());
+    const auto r = facade.check_result();
+    QVERIFY2(r.write_error.isEmpty(), qPrintable(r.write_error));
+    QCOMPARE(dialog->findingsTable()->rowCount(), 13);
+    QVERIFY(r.report.commanding_seen);  // answered with the held position, the loop kept out
+    QVERIFY2(r.report.max_joint_motion_rad < 1e-3, qPrintable(QString::number(r.report.max_joint_motion_rad)));
+    QVERIFY(r.report.find("payload") && r.report.find("payload")->verdict == Verdict::Pass);
+    QVERIFY(r.report.find("period") && r.report.find("period")->verdict == Verdict::Pass);
+    QVERIFY2(dialog->verdictText().contains(dialog->reportDir()), qPrintable(dialog->verdictText()));
+    QVERIFY(QFile::exists(dialog->reportDir() + QStringLiteral("/report.md")));
+    QVERIFY(QFile::exists(dialog->reportDir() + QStringLiteral("/summary.json")));
+    qInfo("check: %s", to_string(r.report.verdict));
+    // After the check the console's own session takes the commanding state, as without it.
+    QTRY_VERIFY_WITH_TIMEOUT(facade.history().size() > 0 && facade.history().latest().has_controller, 10000);
+    dialog->reject();
+    sim.signal(SIGTERM);
+    sim.wait();
     window.close();
     facade.shutdown();
   }
