@@ -783,192 +783,192 @@
 <context>
     <name>capek::console::CheckDialog</name>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="94" />
+        <location filename="../widgets/check_dialog.cpp" line="96" />
         <source>Folder for the check reports</source>
         <translation>Složka pro zprávy z kontrol</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="121" />
+        <location filename="../widgets/check_dialog.cpp" line="123" />
         <source>Choose a folder for the report.</source>
         <translation>Vyberte složku pro zprávu.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="124" />
+        <location filename="../widgets/check_dialog.cpp" line="126" />
         <source>Not started: %1</source>
         <translation>Nespuštěno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="133" />
+        <location filename="../widgets/check_dialog.cpp" line="135" />
         <source>Checking… the robot is answered with its own position; nothing moves.</source>
         <translation>Kontroluje se… robotu se odpovídá jeho vlastní polohou; nic se nepohne.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="153" />
+        <location filename="../widgets/check_dialog.cpp" line="155" />
         <source>Check connection</source>
         <translation>Kontrola spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="154" />
+        <location filename="../widgets/check_dialog.cpp" line="156" />
         <source>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</source>
         <translation>Relace jen pro sledování, než se cokoli pohne: konzole odpovídá robotu jeho vlastní polohou a nikdy nepřikazuje pohyb; pak posoudí periodu, kvalitu a zpoždění spojení, stav a režimy robota, rezervy kloubů, zátěž proti souboru nástroje, nouzová zastavení a I/O a hodiny řídicí jednotky.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="158" />
+        <location filename="../widgets/check_dialog.cpp" line="160" />
         <source>Duration</source>
         <translation>Doba trvání</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="159" />
+        <location filename="../widgets/check_dialog.cpp" line="161" />
         <source>Report folder</source>
         <translation>Složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="160" />
+        <location filename="../widgets/check_dialog.cpp" line="162" />
         <source>Choose…</source>
         <translation>Vybrat…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="161" />
+        <location filename="../widgets/check_dialog.cpp" line="163" />
         <source>Start check</source>
         <translation>Spustit kontrolu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="162" />
+        <location filename="../widgets/check_dialog.cpp" line="164" />
         <source>Close</source>
         <translation>Zavřít</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Finding</source>
         <translation>Zjištění</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Verdict</source>
         <translation>Výsledek</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Figure</source>
         <translation>Hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="174" />
+        <location filename="../widgets/check_dialog.cpp" line="176" />
         <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
         <translation>Kontrola běží jen přes FRI: spusťte konzoli s --robot HOST[:PORT].</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="176" />
+        <location filename="../widgets/check_dialog.cpp" line="178" />
         <source>Waiting for the robot's FRI session…</source>
         <translation>Čeká se na relaci FRI robota…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="180" />
+        <location filename="../widgets/check_dialog.cpp" line="182" />
         <source>Connection</source>
         <translation>Spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="181" />
+        <location filename="../widgets/check_dialog.cpp" line="183" />
         <source>Period and receive multiplier</source>
         <translation>Perioda a násobitel příjmu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="182" />
+        <location filename="../widgets/check_dialog.cpp" line="184" />
         <source>Connection quality</source>
         <translation>Kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <location filename="../widgets/check_dialog.cpp" line="185" />
         <source>Reply latency and missed periods</source>
         <translation>Zpoždění odpovědí a vynechané periody</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <location filename="../widgets/check_dialog.cpp" line="186" />
         <source>Session and motion</source>
         <translation>Relace a pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <location filename="../widgets/check_dialog.cpp" line="187" />
         <source>Safety state</source>
         <translation>Stav bezpečnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <location filename="../widgets/check_dialog.cpp" line="188" />
         <source>Operation mode</source>
         <translation>Provozní režim</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <location filename="../widgets/check_dialog.cpp" line="189" />
         <source>Drives</source>
         <translation>Pohony</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <location filename="../widgets/check_dialog.cpp" line="190" />
         <source>Control mode</source>
         <translation>Režim řízení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <location filename="../widgets/check_dialog.cpp" line="191" />
         <source>Joints and limit margins</source>
         <translation>Klouby a rezervy k mezím</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <location filename="../widgets/check_dialog.cpp" line="192" />
         <source>Payload (τ_ext at rest against the tool file)</source>
         <translation>Zátěž (τ_ext v klidu proti souboru nástroje)</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <location filename="../widgets/check_dialog.cpp" line="193" />
         <source>E-stop circuits</source>
         <translation>Obvody nouzového zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <location filename="../widgets/check_dialog.cpp" line="194" />
         <source>I/O box signals</source>
         <translation>Signály I/O boxu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <location filename="../widgets/check_dialog.cpp" line="195" />
         <source>Clock and timestamp regularity</source>
         <translation>Hodiny a pravidelnost časových značek</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="205" />
+        <location filename="../widgets/check_dialog.cpp" line="207" />
         <source>pass</source>
         <translation>vyhovuje</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <location filename="../widgets/check_dialog.cpp" line="208" />
         <source>warn</source>
         <translation>varování</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="207" />
+        <location filename="../widgets/check_dialog.cpp" line="209" />
         <source>fail</source>
         <translation>nevyhovuje</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="226" />
+        <location filename="../widgets/check_dialog.cpp" line="228" />
         <source>PASS</source>
         <translation>VYHOVUJE</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="227" />
+        <location filename="../widgets/check_dialog.cpp" line="229" />
         <source>WARN</source>
         <translation>VAROVÁNÍ</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="228" />
+        <location filename="../widgets/check_dialog.cpp" line="230" />
         <source>FAIL</source>
         <translation>NEVYHOVUJE</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="229" />
+        <location filename="../widgets/check_dialog.cpp" line="231" />
         <source>Result: %1. Report: %2</source>
         <translation>Výsledek: %1. Zpráva: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="230" />
+        <location filename="../widgets/check_dialog.cpp" line="232" />
         <source>Result: %1. The report could not be written: %2</source>
         <translation>Výsledek: %1. Zprávu nelze zapsat: %2</translation>
     </message>
@@ -1399,17 +1399,22 @@
         <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="419" />
+        <location filename="../widgets/controller_facade.cpp" line="421" />
+        <source>the robot is moving: start the check once it holds</source>
+        <translation>robot se pohybuje: kontrolu spusťte, až bude stát</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="422" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>doba trvání musí být 0,5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="420" />
+        <location filename="../widgets/controller_facade.cpp" line="423" />
         <source>no folder for the report</source>
         <translation>chybí složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="421" />
+        <location filename="../widgets/controller_facade.cpp" line="424" />
         <source>cannot make the folder %1</source>
         <translation>složku %1 nelze vytvořit</translation>
     </message>

@@ -783,192 +783,192 @@
 <context>
     <name>capek::console::CheckDialog</name>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="94" />
+        <location filename="../widgets/check_dialog.cpp" line="96" />
         <source>Folder for the check reports</source>
         <translation>Folder for the check reports</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="121" />
+        <location filename="../widgets/check_dialog.cpp" line="123" />
         <source>Choose a folder for the report.</source>
         <translation>Choose a folder for the report.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="124" />
+        <location filename="../widgets/check_dialog.cpp" line="126" />
         <source>Not started: %1</source>
         <translation>Not started: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="133" />
+        <location filename="../widgets/check_dialog.cpp" line="135" />
         <source>Checking… the robot is answered with its own position; nothing moves.</source>
         <translation>Checking… the robot is answered with its own position; nothing moves.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="153" />
+        <location filename="../widgets/check_dialog.cpp" line="155" />
         <source>Check connection</source>
         <translation>Check connection</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="154" />
+        <location filename="../widgets/check_dialog.cpp" line="156" />
         <source>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</source>
         <translation>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="158" />
+        <location filename="../widgets/check_dialog.cpp" line="160" />
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="159" />
+        <location filename="../widgets/check_dialog.cpp" line="161" />
         <source>Report folder</source>
         <translation>Report folder</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="160" />
+        <location filename="../widgets/check_dialog.cpp" line="162" />
         <source>Choose…</source>
         <translation>Choose…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="161" />
+        <location filename="../widgets/check_dialog.cpp" line="163" />
         <source>Start check</source>
         <translation>Start check</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="162" />
+        <location filename="../widgets/check_dialog.cpp" line="164" />
         <source>Close</source>
         <translation>Close</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Finding</source>
         <translation>Finding</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Verdict</source>
         <translation>Verdict</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Figure</source>
         <translation>Figure</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="174" />
+        <location filename="../widgets/check_dialog.cpp" line="176" />
         <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
         <translation>The check runs over FRI only: start the console with --robot HOST[:PORT].</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="176" />
+        <location filename="../widgets/check_dialog.cpp" line="178" />
         <source>Waiting for the robot's FRI session…</source>
         <translation>Waiting for the robot's FRI session…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="180" />
+        <location filename="../widgets/check_dialog.cpp" line="182" />
         <source>Connection</source>
         <translation>Connection</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="181" />
+        <location filename="../widgets/check_dialog.cpp" line="183" />
         <source>Period and receive multiplier</source>
         <translation>Period and receive multiplier</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="182" />
+        <location filename="../widgets/check_dialog.cpp" line="184" />
         <source>Connection quality</source>
         <translation>Connection quality</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <location filename="../widgets/check_dialog.cpp" line="185" />
         <source>Reply latency and missed periods</source>
         <translation>Reply latency and missed periods</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <location filename="../widgets/check_dialog.cpp" line="186" />
         <source>Session and motion</source>
         <translation>Session and motion</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <location filename="../widgets/check_dialog.cpp" line="187" />
         <source>Safety state</source>
         <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <location filename="../widgets/check_dialog.cpp" line="188" />
         <source>Operation mode</source>
         <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <location filename="../widgets/check_dialog.cpp" line="189" />
         <source>Drives</source>
         <translation>Drives</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <location filename="../widgets/check_dialog.cpp" line="190" />
         <source>Control mode</source>
         <translation>Control mode</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <location filename="../widgets/check_dialog.cpp" line="191" />
         <source>Joints and limit margins</source>
         <translation>Joints and limit margins</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <location filename="../widgets/check_dialog.cpp" line="192" />
         <source>Payload (τ_ext at rest against the tool file)</source>
         <translation>Payload (τ_ext at rest against the tool file)</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <location filename="../widgets/check_dialog.cpp" line="193" />
         <source>E-stop circuits</source>
         <translation>E-stop circuits</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <location filename="../widgets/check_dialog.cpp" line="194" />
         <source>I/O box signals</source>
         <translation>I/O box signals</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <location filename="../widgets/check_dialog.cpp" line="195" />
         <source>Clock and timestamp regularity</source>
         <translation>Clock and timestamp regularity</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="205" />
+        <location filename="../widgets/check_dialog.cpp" line="207" />
         <source>pass</source>
         <translation>pass</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <location filename="../widgets/check_dialog.cpp" line="208" />
         <source>warn</source>
         <translation>warn</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="207" />
+        <location filename="../widgets/check_dialog.cpp" line="209" />
         <source>fail</source>
         <translation>fail</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="226" />
+        <location filename="../widgets/check_dialog.cpp" line="228" />
         <source>PASS</source>
         <translation>PASS</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="227" />
+        <location filename="../widgets/check_dialog.cpp" line="229" />
         <source>WARN</source>
         <translation>WARN</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="228" />
+        <location filename="../widgets/check_dialog.cpp" line="230" />
         <source>FAIL</source>
         <translation>FAIL</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="229" />
+        <location filename="../widgets/check_dialog.cpp" line="231" />
         <source>Result: %1. Report: %2</source>
         <translation>Result: %1. Report: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="230" />
+        <location filename="../widgets/check_dialog.cpp" line="232" />
         <source>Result: %1. The report could not be written: %2</source>
         <translation>Result: %1. The report could not be written: %2</translation>
     </message>
@@ -1399,17 +1399,22 @@
         <translation>an experiment, a calibration, a cleaning or a check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="419" />
+        <location filename="../widgets/controller_facade.cpp" line="421" />
+        <source>the robot is moving: start the check once it holds</source>
+        <translation>the robot is moving: start the check once it holds</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controller_facade.cpp" line="422" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>the duration must be 0.5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="420" />
+        <location filename="../widgets/controller_facade.cpp" line="423" />
         <source>no folder for the report</source>
         <translation>no folder for the report</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="421" />
+        <location filename="../widgets/controller_facade.cpp" line="424" />
         <source>cannot make the folder %1</source>
         <translation>cannot make the folder %1</translation>
     </message>

@@ -63,6 +63,7 @@ CS = {
         'probíhá experiment, kalibrace, čištění nebo kontrola',
     'the duration must be 0.5–3600 s': 'doba trvání musí být 0,5–3600 s',
     'no folder for the report': 'chybí složka pro zprávu',
+    'the robot is moving: start the check once it holds': 'robot se pohybuje: kontrolu spusťte, až bude stát',
     'cannot make the folder %1': 'složku %1 nelze vytvořit',
     # Shoe cleaning: finding the shoe first
     'Finding the shoe: touch %1 of %2 (the brush still)': 'Hledání boty: dotyk %1 z %2 (kartáč stojí)',

@@ -416,6 +416,9 @@ bool ControllerFacade::start_check(double seconds, const QString& out_dir, QStri
   };
   if (!fri_) return refuse(tr("the connection check runs over FRI only (start the console with --robot)"));
   if (activity_busy()) return refuse(tr("an experiment, a calibration, a cleaning or a check is running"));
+  // The check holds the robot where the loop last commanded it: not in the middle of a move.
+  if (session_ && !session_->loop().trajectory_done())
+    return refuse(tr("the robot is moving: start the check once it holds"));
   if (!(seconds >= 0.5 && seconds <= 3600)) return refuse(tr("the duration must be 0.5–3600 s"));
   if (out_dir.isEmpty()) return refuse(tr("no folder for the report"));
   if (!QDir().mkpath(out_dir)) return refuse(tr("cannot make the folder %1").arg(out_dir));
