@@ -424,7 +424,7 @@ bool ControllerFacade::start_check(double seconds, const QString& out_dir, QStri
   if (!QDir().mkpath(out_dir)) return refuse(tr("cannot make the folder %1").arg(out_dir));
   CheckSettings s;
   s.seconds = seconds;
-  s.loop_period_s = period_s_;
+  s.controller = active_settings();
   s.tool = current_tool();
   s.tool_label = s.tool.name.empty() ? std::string("none") : s.tool.name;
   check_settings_ = s;

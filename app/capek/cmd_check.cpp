@@ -42,10 +42,10 @@ int cmd_check(Args& args) {
   if (std::filesystem::exists(*out) && !std::filesystem::is_directory(*out))
     args.fail("--out: '" + *out + "' exists and is not a directory");
   args.finish();
-  s.loop_period_s = ControllerSettings{}.period_s;
+  s.controller = ControllerSettings{};
 
   fri::FriLinkSettings fs = *robot_link;
-  fs.expected_period_s = s.loop_period_s;
+  fs.expected_period_s = s.controller.period_s;
   fs.await_s = 30;  // the operator starts the FRI application on the smartPAD
   // As every --robot command: the keeper above this thread, which answers.
   fs.realtime_priority = 80;

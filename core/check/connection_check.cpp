@@ -11,6 +11,7 @@
 #include "config/io_box.hpp"
 #include "control/controller_settings.hpp"
 #include "fri/fri_link.hpp"
+#include "fri/fri_session.hpp"
 #include "model/forward_kinematics.hpp"
 #include "model/pseudo_inverse.hpp"
 #include "record/meta_json.hpp"
@@ -203,24 +204,29 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     f.values = {{"send_period_ms", link.send_period_ms},
                 {"receive_multiplier", link.receive_multiplier},
                 {"period_ms", period_s * 1e3},
-                {"loop_period_ms", settings_.loop_period_s * 1e3}};
+                {"settings_period_ms", settings_.controller.period_s * 1e3}};
     if (link.send_period_ms == 0) {
       f.verdict = Verdict::Fail;
       f.figure = "sendPeriod not reported";
       f.detail = "the controller's messages carry no sendPeriod";
       f.hint = "Check the FRI configuration (setSendPeriodMilliSec) of the robot application.";
     } else {
-      f.figure = fmt("sendPeriod %u ms × receiveMultiplier %u = %g ms (the controller's loop: %g ms)",
-                     link.send_period_ms, link.receive_multiplier, period_s * 1e3, settings_.loop_period_s * 1e3);
+      const double settings_period_s = settings_.controller.period_s;
+      f.figure = fmt("sendPeriod %u ms × receiveMultiplier %u = %g ms (the controller settings' period: %g ms)",
+                     link.send_period_ms, link.receive_multiplier, period_s * 1e3, settings_period_s * 1e3);
+      ControllerSettings at = settings_.controller;
       std::string why;
-      if (fri::session_period_matches(period_s, settings_.loop_period_s, &why)) {
-        f.detail = "the loop runs at the session's period";
-      } else {
+      if (!fri::follow_robot_period(period_s, at, &why)) {
         f.verdict = Verdict::Fail;
         f.detail = why + ": a commanding session would be refused";
-        f.hint = fmt("Set sendPeriod × receiveMultiplier to %g ms in the robot application, or the controller's period "
-                     "(period_s) to the session's.",
-                     settings_.loop_period_s * 1e3);
+        f.hint = "Set sendPeriod × receiveMultiplier in the robot application to a period the controller settings "
+                 "allow, or correct the settings.";
+      } else if (fri::session_period_matches(period_s, settings_period_s)) {
+        f.detail = "the loop runs at the session's period";
+      } else {
+        f.detail = fmt("the loop follows the session's period (its settings say %g ms; the filters are sized for the "
+                       "session's)",
+                       settings_period_s * 1e3);
       }
     }
     add(std::move(f));

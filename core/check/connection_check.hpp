@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "control/controller_settings.hpp"
 #include "control/tool.hpp"
 #include "link/robot_state.hpp"
 #include "model/robot_description.hpp"
@@ -47,7 +48,9 @@ struct CheckFinding {
 
 struct CheckSettings {
   double seconds = 5;           // of the controller's time (its cycles), from the first state
-  double loop_period_s = 0.01;  // the controller's loop: a commanding session at another period is refused
+  // The controller's settings: the loop follows the session's period where they are valid at it,
+  // and a commanding session is refused where they are not.
+  ControllerSettings controller;
   ToolDescription tool = ToolDescription::none();
   std::string tool_label = "none";  // its name or file, for the report
   // The supervisor's joint-limit margin (a joint inside it stops the loop at once) and the margin

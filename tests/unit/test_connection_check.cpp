@@ -69,8 +69,10 @@ CheckLinkFigures healthy_link(const Synthetic& syn) {
 }
 
 CheckReport run(const Synthetic& syn, const std::string& tool = "flange",
-                const std::function<void(CheckLinkFigures&)>& link_edit = {}) {
+                const std::function<void(CheckLinkFigures&)>& link_edit = {},
+                const ControllerSettings& controller = {}) {
   CheckSettings s;
+  s.controller = controller;
   s.seconds = syn.seconds;
   s.tool = *builtin_tool(tool);
   s.tool_label = tool;
@@ -196,10 +198,21 @@ TEST(ConnectionCheck, JointMarginsWarnThenFail) {
 }
 
 TEST(ConnectionCheck, LinkFiguresJudgePeriodQualityAndLatency) {
-  // 5 ms against the loop's 10 ms: a commanding session would be refused.
+  // 5 ms against the settings' 10 ms: the loop follows it, which the finding says.
   Synthetic fast;
   fast.period_s = 0.005;
-  expect_only(run(fast), {{"period", Verdict::Fail}});
+  const CheckReport followed = run(fast);
+  expect_only(followed, {});
+  EXPECT_NE(followed.find("period")->detail.find("follows the session's period"), std::string::npos);
+  // Settings not valid at the session's period (a 300 Hz low-pass above 10 ms's Nyquist): fail.
+  ControllerSettings sharp;
+  sharp.period_s = 0.001;
+  sharp.lowpass_hz = 300;
+  Synthetic slow;
+  slow.period_s = 0.01;
+  const CheckReport refused = run(slow, "flange", {}, sharp);
+  expect_only(refused, {{"period", Verdict::Fail}});
+  EXPECT_NE(refused.find("period")->detail.find("lowpass_hz"), std::string::npos);
   // 5 ms × receive multiplier 2 is the loop's 10 ms.
   Synthetic doubled;
   doubled.period_s = 0.01;
