@@ -85,8 +85,11 @@ void FriLink::stop() {
   }
   keeper_cv_.notify_all();
   if (keeper_.joinable()) keeper_.join();
-  // The loop's receive() sees stopping_ within one wait slice; the socket closes after it.
+  // The loop's receive() sees stopping_ within one wait slice; the socket closes after it. It waits
+  // without io_mutex_: once this holds it, the loop is out of that wait within a slice, and reads
+  // nothing more (the socket closed).
   std::lock_guard io(io_mutex_);
+  while (loop_waiting_) std::this_thread::sleep_for(std::chrono::microseconds(200));
   std::lock_guard lock(mutex_);
   pending_ = false;
   socket_.close();
@@ -98,9 +101,10 @@ void FriLink::end(const std::string& why) {
     if (!ended_) error_ = why;
     ended_ = true;
     pending_ = false;
+    in_hand_.valid = false;
     stats_.session = SessionState::Idle;
+    in_session_ = false;  // under mutex_ too: the keeper reads it rescuing a message the loop holds
   }
-  in_session_ = false;
 }
 
 void FriLink::reopen() {
@@ -110,11 +114,11 @@ void FriLink::reopen() {
   error_.clear();
 }
 
-FriLink::Pumped FriLink::pump(bool for_loop) {
+FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
   std::array<std::uint8_t, kMaxDatagram + 1> buffer;
   while (true) {
     if (stopping_) return Pumped::Stopped;
-    if (!for_loop && loop_in_receive_) return Pumped::Yield;
+    if (!for_loop && !rescue && loop_in_receive_) return Pumped::Yield;
     std::int64_t period_ns = 0;
     {
       // reopen() clears the end at once; the session state here follows.
@@ -131,7 +135,9 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
     const std::int64_t deadline_ns = in_session_ ? last_rx_ns_ + settings_.receive_timeout_periods * period_ns
                                                  : wait_from_ns_ + static_cast<std::int64_t>(settings_.await_s * 1e9);
     const std::int64_t t = now_ns();
-    if (t >= deadline_ns) {
+    // A message waiting is no silence of the controller's: this thread was late to read it (a
+    // loaded machine; a 1 ms link's 5 periods are 5 ms), so it is read rather than the link ended.
+    if (t >= deadline_ns && !(in_session_ && socket_.wait(0) > 0)) {
       end(in_session_ ? "FRI: no monitoring message for " + std::to_string(settings_.receive_timeout_periods) +
                             " periods (link lost)"
                       : "FRI: no monitoring message within " + seconds_text(settings_.await_s) + " s");
@@ -151,7 +157,32 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
     }
     Endpoint from;
     std::int64_t arrival_ns = 0;
-    const long n = socket_.receive(buffer, from, timeout_us, &arrival_ns);
+    long n = 0;
+    if (for_loop) {
+      // The wait without io_mutex_ (receive() holds it otherwise): a thread woken for a message but
+      // not scheduled leaves the socket to the keeper, which answers what waits past its deadline.
+      loop_waiting_ = true;
+      io_mutex_.unlock();
+      const int ready = socket_.wait(timeout_us);
+      loop_waiting_ = false;
+      if (ready > 0 && stall_hook_) stall_hook_(StallPoint::Waiting);
+      io_mutex_.lock();
+      if (stopping_ || !socket_.is_open()) return Pumped::Stopped;
+      if (ready < 0) {
+        end("FRI: receive failed");
+        return Pumped::Ended;
+      }
+      if (ready == 0) continue;
+      n = socket_.receive(buffer, from, 0, &arrival_ns);  // 0: the keeper took it meanwhile
+    } else if (rescue) {
+      // Only what has waited past its deadline: a younger message is the loop's, which may yet run.
+      std::int64_t waiting_ns = 0;
+      const auto deadline = static_cast<std::int64_t>(settings_.reply_deadline_fraction * static_cast<double>(period_ns));
+      if (!socket_.peek(&waiting_ns) || waiting_ns == 0 || realtime_ns() - waiting_ns < deadline) return Pumped::Yield;
+      n = socket_.receive(buffer, from, 0, &arrival_ns);
+    } else {
+      n = socket_.receive(buffer, from, timeout_us, &arrival_ns);
+    }
     if (n == 0) continue;
     if (n < 0) {
       end("FRI: receive failed");
@@ -160,6 +191,17 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
     // The datagram's age when this thread got it: the latency counts from the kernel's arrival.
     const std::int64_t age_ns = arrival_ns > 0 ? std::max<std::int64_t>(0, realtime_ns() - arrival_ns) : 0;
     const std::int64_t rx_ns = now_ns() - age_ns;
+    if (for_loop) {
+      // Published before anything else is done with it, for the keeper should this thread stall.
+      std::lock_guard lock(mutex_);
+      in_hand_.valid = true;
+      in_hand_.claimed = in_hand_.answered = false;
+      in_hand_.rx_ns = rx_ns;
+      in_hand_.from = from;
+      in_hand_.size = static_cast<std::size_t>(std::min<long>(n, static_cast<long>(in_hand_.bytes.size())));
+      std::copy_n(buffer.data(), in_hand_.size, in_hand_.bytes.data());
+    }
+    if (for_loop && stall_hook_) stall_hook_(StallPoint::Read);
     if ((settings_.controller_address && from.address != settings_.controller_address) ||
         (in_session_ && !(from == peer_))) {
       std::lock_guard lock(mutex_);
@@ -186,12 +228,17 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
     if (for_loop) return Pumped::Cycle;
     // The keeper, for a loop that is away: the hold at once.
     std::lock_guard lock(mutex_);
+    if (pending_ && rescue) ++stats_.held_for_stalled_loop;
     if (pending_) hold_locked();
   }
 }
 
 bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t received_ns) {
   std::lock_guard lock(mutex_);
+  // The message the loop read, already answered by the keeper while the loop stalled with it: its
+  // state is taken as every message's, but there is no reply left for the loop to give.
+  const bool held_by_keeper = in_hand_.valid && in_hand_.answered && in_hand_.rx_ns == received_ns;
+  if (in_hand_.valid && in_hand_.rx_ns == received_ns) in_hand_.valid = false;
   const bool new_session = !in_session_;
   if (!in_session_) {
     in_session_ = true;
@@ -232,6 +279,10 @@ bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t
     return false;
   }
   send_counter_ = 0;
+  if (held_by_keeper) {
+    next_deadline_ns_ = received_ns + multiplier_ * period_ns + deadline_ns;
+    return false;
+  }
   if (pending_) hold_locked();  // the loop took this state without answering the previous one
   state_.cycle = exchanges_++;
   pending_ = true;
@@ -292,6 +343,31 @@ void FriLink::keep() {
     const std::int64_t period_ns = period_ns_locked();
     const auto deadline_ns =
         static_cast<std::int64_t>(settings_.reply_deadline_fraction * static_cast<double>(period_ns));
+    // In receive() but not running (woken and not scheduled, or stalled with the message read): a
+    // message past its deadline that nobody has answered gets the hold. The loop holds io_mutex_
+    // only while it reads and handles, so the keeper can read one that still waits.
+    std::int64_t rescue_wake = std::numeric_limits<std::int64_t>::max();
+    if (!pending_ && !ended_ && in_session_ && loop_in_receive_) {
+      if (rescue_in_hand_locked(t, deadline_ns)) continue;
+      if (in_hand_.valid && !in_hand_.claimed) rescue_wake = in_hand_.rx_ns + deadline_ns;
+      std::int64_t arrival_ns = 0;
+      if (socket_.peek(&arrival_ns) && arrival_ns > 0) {
+        const std::int64_t age_ns = realtime_ns() - arrival_ns;
+        if (age_ns < deadline_ns) {
+          rescue_wake = std::min(rescue_wake, t + deadline_ns - age_ns);
+        } else {
+          lock.unlock();
+          const bool took = io_mutex_.try_lock();  // fails while the loop reads and handles
+          if (took) {
+            if (socket_.is_open()) pump(false, true);
+            io_mutex_.unlock();
+          }
+          lock.lock();
+          if (took) continue;
+          rescue_wake = std::min(rescue_wake, t + std::max<std::int64_t>(period_ns / 20, 50000));
+        }
+      }
+    }
     // Away: a message has waited unread for half its deadline and the loop is not in receive()
     // to read it (the console's worker at a dialog). The keeper reads and holds until it is back.
     std::int64_t arrival_ns = 0;
@@ -315,10 +391,37 @@ void FriLink::keep() {
       wake = next_deadline_ns_ > t ? next_deadline_ns_ : t + deadline_ns;
     else
       wake = t + std::max<std::int64_t>(deadline_ns, 20000000);
+    wake = std::min(wake, rescue_wake);
     keeper_wake_ns_ = wake;
     keeper_cv_.wait_until(lock, Clock::time_point(std::chrono::nanoseconds(wake)));
     keeper_wake_ns_ = std::numeric_limits<std::int64_t>::max();
   }
+}
+
+bool FriLink::rescue_in_hand_locked(std::int64_t t, std::int64_t deadline_ns) {
+  if (!in_hand_.valid || in_hand_.claimed || t < in_hand_.rx_ns + deadline_ns) return false;
+  in_hand_.claimed = true;
+  // The loop's own checks (pump(), handle()) on a copy: only a message it would answer is held.
+  MonitorMessage m;
+  if (!decode(settings_.version, {in_hand_.bytes.data(), in_hand_.size}, m) || !m.has_connection ||
+      m.session == SessionState::Idle || !(in_hand_.from == peer_) ||
+      (settings_.controller_address && in_hand_.from.address != settings_.controller_address))
+    return false;
+  const std::uint32_t multiplier = m.has_receive_multiplier && m.receive_multiplier > 0 ? m.receive_multiplier : 1;
+  if (send_counter_ + 1 < multiplier) return false;
+  pending_ = true;
+  pending_m_ = m;
+  pending_from_ = in_hand_.from;
+  pending_rx_ns_ = in_hand_.rx_ns;
+  pending_deadline_ns_ = in_hand_.rx_ns + deadline_ns;
+  pending_first_commanding_ = commanding(m.session) && !commanding_started_;
+  pending_reader_ = std::this_thread::get_id();
+  // As handle() sets it: the commanded position, which is the last command sent once commanding.
+  pending_hold_q_ = commanding(m.session) && commanding_started_ ? last_sent_q_ : state_.q_commanded_rad;
+  ++stats_.held_for_stalled_loop;
+  hold_locked();
+  in_hand_.answered = true;
+  return true;
 }
 
 void FriLink::fill_reply(const MonitorMessage& m, const RobotCommand& cmd, bool first_commanding, CommandMessage& c) {

@@ -21,12 +21,20 @@
 //    dialog) the keeper reads the socket itself and answers every message with the hold, so the
 //    session survives. In the normal cycle it wakes once per period, after the loop's reply,
 //    and finds nothing to do: it is never between a message and its reply.
+//  - A loop in receive() but not running (woken for a message and not scheduled, or stalled
+//    with the message read): the loop waits for the socket without io_mutex_, and publishes each
+//    datagram it reads (in_hand_) before decoding it. At the message's deadline the keeper answers
+//    it with the hold: one still waiting it reads itself (io_mutex_ free while the loop waits), one
+//    the loop has read it decodes from in_hand_. Whoever answers does so under mutex_ and marks it,
+//    so a message is answered once; the loop then takes its state but does not cycle on it.
+//    Left open: the instants between the loop's taking io_mutex_ and publishing what it read.
 //  - Datagrams from anyone but the controller (the configured host, then the session's
 //    address) are dropped and counted; malformed ones are dropped and counted.
 #include <array>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -81,6 +89,9 @@ struct FriLinkStats {
   // Replies sent by send() on the thread that received and decoded the message: with no
   // hand-off between threads, every reply of the loop's.
   std::uint64_t answered_on_receiving_thread = 0;
+  // Of late_commands: held by the keeper for a loop in receive() that was not running (a message
+  // waiting unread, or read and not yet handled, at its deadline).
+  std::uint64_t held_for_stalled_loop = 0;
   bool realtime = false;  // the keeper thread runs at SCHED_FIFO
   SessionState session = SessionState::Idle;
   LatencyHistogram latency;  // arrival → reply sent
@@ -112,12 +123,19 @@ class FriLink : public RobotLink {
 
   FriLinkStats stats() const;
 
+  // Test hook, inert unless set (before start()): called on the loop's thread inside receive()
+  // with a datagram waiting unread (Waiting, before the loop takes io_mutex_ to read it) or just
+  // read (Read), so a test can stall the loop there as a descheduled thread would be.
+  enum class StallPoint { Waiting, Read };
+  void set_stall_hook_for_test(std::function<void(StallPoint)> hook) { stall_hook_ = std::move(hook); }
+
  private:
   enum class Pumped { Cycle, Ended, Stopped, Yield };
   // Reads the socket until a message for the loop's cycle (its reply then pending), the end, or
-  // stop. With io_mutex_ held. The keeper (for_loop false) answers each with the hold at once
-  // and yields as soon as the loop is back in receive().
-  Pumped pump(bool for_loop);
+  // stop. With io_mutex_ held (the loop's waits release it). The keeper (for_loop false) answers
+  // each with the hold at once and yields as soon as the loop is back in receive(); rescuing (for a
+  // loop in receive() that is not running) it reads only what has waited past its deadline.
+  Pumped pump(bool for_loop, bool rescue = false);
   // A monitoring message from the session's peer; true when it is one the loop must answer.
   bool handle(const MonitorMessage& m, const Endpoint& from, std::int64_t received_ns);
   void end(const std::string& why);
@@ -128,6 +146,9 @@ class FriLink : public RobotLink {
   double period_s_locked() const;
   std::int64_t period_ns_locked() const;
   void keep();  // the keeper thread
+  // The keeper, with mutex_ held: the hold for the message the loop has read and not yet handled,
+  // once it is past its deadline. True when it answered it.
+  bool rescue_in_hand_locked(std::int64_t now_ns, std::int64_t deadline_ns);
 
   FriLinkSettings settings_;
   UdpSocket socket_;
@@ -136,6 +157,9 @@ class FriLink : public RobotLink {
   // The loop is in receive(), or when it last left receive() or send() (steady clock, ns).
   std::atomic<bool> loop_in_receive_{false};
   std::atomic<std::int64_t> loop_seen_ns_{0};
+  // The loop waits for the socket without io_mutex_: stop() closes it only after that wait.
+  std::atomic<bool> loop_waiting_{false};
+  std::function<void(StallPoint)> stall_hook_;
 
   // Whoever reads the socket: the loop in receive(), or the keeper while the loop is away. The
   // session's own state below it is theirs. Taken before mutex_, never after.
@@ -172,6 +196,15 @@ class FriLink : public RobotLink {
   std::thread::id pending_reader_;
   JointVector pending_hold_q_ = JointVector::Zero();
   std::int64_t keeper_wake_ns_ = 0;  // when the keeper wakes next (max while awake)
+  // The datagram the loop has read and not yet handled (a copy), for the keeper to answer if the
+  // loop stalls with it; `claimed` once the keeper has looked at it, `answered` if it sent the hold.
+  struct InHand {
+    bool valid = false, claimed = false, answered = false;
+    std::int64_t rx_ns = 0;
+    Endpoint from{};
+    std::size_t size = 0;
+    std::array<std::uint8_t, kMaxDatagram> bytes{};
+  } in_hand_;
   RobotCommand last_command_;
   JointVector last_sent_q_ = JointVector::Zero();  // the joint positions of the last commanding reply
   // Holds sent in a row since the loop last answered; the brush survives only this many.

@@ -141,6 +141,15 @@ long UdpSocket::receive(std::span<std::uint8_t> buffer, Endpoint& from, long tim
   return static_cast<long>(n);
 }
 
+int UdpSocket::wait(long timeout_us) {
+  pollfd p{fd_, POLLIN, 0};
+  timespec ts{timeout_us / 1000000, (timeout_us % 1000000) * 1000};
+  const int r = ::ppoll(&p, 1, timeout_us < 0 ? nullptr : &ts, nullptr);
+  if (r < 0) return errno == EINTR ? 0 : -1;
+  if (r > 0 && (p.revents & POLLNVAL)) return -1;
+  return r > 0 ? 1 : 0;  // an error queued (ECONNREFUSED) is receive()'s to clear: it returns 0 for it
+}
+
 bool UdpSocket::peek(std::int64_t* arrival_ns) {
   std::uint8_t byte = 0;
   iovec iov{&byte, 1};

@@ -39,6 +39,9 @@ class UdpSocket {
   // `arrival_ns`, when given, is the kernel's arrival time of the datagram (CLOCK_REALTIME, ns),
   // so a latency measured from it includes the wait for this thread to be scheduled.
   long receive(std::span<std::uint8_t> buffer, Endpoint& from, long timeout_us, std::int64_t* arrival_ns = nullptr);
+  // Waits up to timeout_us (0: only looks; < 0: forever) until a datagram is waiting, without
+  // taking it: 1 when one is, 0 on timeout, −1 on error.
+  int wait(long timeout_us);
   bool send(std::span<const std::uint8_t> bytes, const Endpoint& to);
   // Whether a datagram is waiting, without taking it or waiting; `arrival_ns` as receive()'s.
   bool peek(std::int64_t* arrival_ns);

@@ -432,6 +432,53 @@ TEST_P(FriLinkTest, AnAwayLoopIsCoveredByHolds) {
   link.stop();
 }
 
+// The keeper's hole (issue 15): a loop thread in receive() that is not running when its message
+// comes (woken and not scheduled, or descheduled with the message read). The test hook stalls the
+// loop's thread there for longer than the reply deadline, as a loaded machine would; the keeper
+// must answer each of those messages with the hold before the controller's next message, and the
+// loop, back, answers the next one itself. The controller counts the messages not answered before
+// its next one, as capek-sim does.
+TEST_P(FriLinkTest, ALoopStalledInReceiveIsCoveredByTheKeeper) {
+  constexpr int kPeriodMs = 50, kMessages = 24, kStallMs = 65;  // the deadline: 40 ms
+  FriLink link(loopback_settings(GetParam()));
+  std::atomic<int> waiting{0}, read{0}, stalls{0};
+  link.set_stall_hook_for_test([&](FriLink::StallPoint where) {
+    // A few of each kind, apart, so the loop answers the messages between them itself.
+    const int k = where == FriLink::StallPoint::Waiting ? ++waiting : ++read;
+    const bool stall = where == FriLink::StallPoint::Waiting ? (k == 5 || k == 13) : (k == 9 || k == 17);
+    if (!stall) return;
+    ++stalls;
+    std::this_thread::sleep_for(std::chrono::milliseconds(kStallMs));
+  });
+  ASSERT_TRUE(link.start());
+  ScriptedController ctl(GetParam(), link.local_port());
+  std::vector<int> unanswered;
+  {
+    LoopThread loop(link);
+    auto tick = std::chrono::steady_clock::now();
+    for (int k = 0; k < kMessages; ++k) {
+      ctl.send(ctl.message(k < 3 ? SessionState::CommandingWait : SessionState::CommandingActive, 1, kPeriodMs));
+      tick += std::chrono::milliseconds(kPeriodMs);
+      bool answered = false;
+      CommandMessage c;
+      for (auto now = std::chrono::steady_clock::now(); now < tick; now = std::chrono::steady_clock::now()) {
+        const auto left = std::chrono::duration_cast<std::chrono::microseconds>(tick - now).count();
+        if (ctl.reply(c, std::max<long>(1, left)) && c.header.reflected_sequence == static_cast<std::uint32_t>(k))
+          answered = true;
+      }
+      if (!answered) unanswered.push_back(k);
+    }
+  }
+  EXPECT_EQ(stalls.load(), 4);
+  EXPECT_TRUE(unanswered.empty()) << unanswered.size() << " of " << kMessages
+                                  << " messages not answered before the next one, the first: message "
+                                  << (unanswered.empty() ? -1 : unanswered.front());
+  const FriLinkStats st = link.stats();
+  EXPECT_GE(st.held_for_stalled_loop, 4u);
+  EXPECT_EQ(st.answered, static_cast<std::uint64_t>(kMessages));  // each once: never both
+  EXPECT_GE(st.answered_on_receiving_thread, static_cast<std::uint64_t>(kMessages - 8));
+}
+
 // The hold cannot ask the loop's rule (requested, drives on, no stop), so it keeps a running brush
 // only over two late replies in a row with the robot healthy: a loop that stays away, or a robot
 // that reports its drives off, gets the brush switched off in the hold itself.
