@@ -81,7 +81,8 @@ bool ControllerFacade::start(QString* error) {
     fs.await_s = 1e6;
     fs.expected_period_s = period_s_;
     // As `capek --robot` does: the keeper, which holds for a late loop, above the worker (which
-    // does the exchange itself, see run()), where the system allows SCHED_FIFO.
+    // does the exchange itself, see run()), where the system allows SCHED_FIFO; both on fs.cpu
+    // (the last CPU unless the console's --no-pin).
     fs.realtime_priority = 80;
     auto fri = std::make_unique<fri::FriLink>(fs);
     if (!fri->start(&why)) {
@@ -324,8 +325,9 @@ void ControllerFacade::check_settings_taken() {
 // for, runs its cycles on this same session and returns here.
 void ControllerFacade::run() {
   // Over FRI this thread receives and answers the robot's datagrams itself: at normal priority a
-  // loaded desktop could delay a reply past the period. (The embedded cell needs no such thing.)
-  if (fri_) fri::try_realtime_priority(70);
+  // loaded desktop could delay a reply past the period: pinned (as bench fri --pin same) and at
+  // SCHED_FIFO where allowed. (The embedded cell needs no such thing.)
+  if (fri_) fri::place_loop_thread(options_.robot->cpu, 70);
   bool linked = session_->start();
   while (!quit_) {
     if (!linked) {

@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
       {QStringLiteral("fri"),
        QStringLiteral("With --robot: the FRI version, 1.15 (default; 1.14 and 1.16 alike) or 2.7."),
        QStringLiteral("VERSION")},
+      {QStringLiteral("no-pin"),
+       QStringLiteral("With --robot: leave the loop's thread and the FRI keeper on every CPU (default: the last "
+                      "CPU, as capek bench fri --pin same measures).")},
       {QStringLiteral("pose"), QStringLiteral("The simulated arm's start pose, P1…P5 (default P3)."),
        QStringLiteral("NAME"), QStringLiteral("P3")},
       {QStringLiteral("settings"), QStringLiteral("Controller settings YAML (as capek --settings) applied at start."),
@@ -101,6 +104,8 @@ int main(int argc, char** argv) {
   QString connection = QCoreApplication::translate("main", "embedded simulated cell");
   if (p.isSet(QStringLiteral("fri")) && !p.isSet(QStringLiteral("robot")))
     fail(QStringLiteral("--fri"), QStringLiteral("only with --robot"));
+  if (p.isSet(QStringLiteral("no-pin")) && !p.isSet(QStringLiteral("robot")))
+    fail(QStringLiteral("--no-pin"), QStringLiteral("only with --robot"));
   if (p.isSet(QStringLiteral("robot"))) {
     const QString target = p.value(QStringLiteral("robot"));
     static const QRegularExpression re(QStringLiteral("^([A-Za-z0-9.\\-]+)(:(\\d{1,5}))?$"));
@@ -116,6 +121,8 @@ int main(int argc, char** argv) {
     capek::fri::FriLinkSettings fs;
     if (!capek::fri::robot_link_settings(target.toStdString(), version, fs, &why))
       fail(QStringLiteral("--robot"), QString::fromStdString(why));
+    // The worker (which does the exchange) and the keeper on the last CPU unless --no-pin.
+    fs.cpu = p.isSet(QStringLiteral("no-pin")) ? -1 : capek::fri::last_cpu();
     robot = fs;
     connection = QCoreApplication::translate("main", "robot %1 over FRI %2")
                      .arg(target, QString::fromLatin1(capek::fri::to_string(version)));

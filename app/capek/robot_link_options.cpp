@@ -20,6 +20,10 @@ std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
     if (!robot) args.fail("--fri-timeout-periods: only with --robot");
     settings.receive_timeout_periods = static_cast<int>(*n);
   }
+  // The loop's thread and the keeper on the last CPU, as `capek bench fri --pin same` measures.
+  const bool no_pin = args.flag("--no-pin");
+  if (no_pin && !robot) args.fail("--no-pin: only with --robot");
+  settings.cpu = no_pin ? -1 : fri::last_cpu();
   if (!robot) return std::nullopt;
   std::string why;
   if (!fri::robot_link_settings(*robot, version, settings, &why)) args.fail("--robot: " + why);
@@ -29,9 +33,10 @@ std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
 std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, double period_s, RobotState* first) {
   settings.expected_period_s = period_s;
   // The loop (this thread: FriLink's exchange runs on it) above everything else, and the link's
-  // keeper, which holds for a late loop, above the loop, where allowed.
+  // keeper, which holds for a late loop, above the loop, where allowed; both on settings.cpu (the
+  // last CPU unless --no-pin). Threads started from here on go beside it (place_beside_loop()).
   settings.realtime_priority = 80;
-  fri::try_realtime_priority(70);
+  fri::place_loop_thread(settings.cpu, 70);
   auto link = std::make_unique<fri::FriLink>(settings);
   std::string error;
   if (!link->start(&error)) throw std::runtime_error(error);

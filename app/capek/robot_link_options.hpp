@@ -7,9 +7,10 @@
 
 namespace capek::cli {
 
-// --robot HOST[:PORT] [--fri 1.14|1.15|1.16|2.7] [--fri-timeout-periods N]: the robot (or capek-sim)
-// over FRI instead of the embedded cell, for every command that can drive it. Read with the other
-// options, before args.finish(); nothing when --robot is absent (--fri and the timeout then fail).
+// --robot HOST[:PORT] [--fri 1.14|1.15|1.16|2.7] [--fri-timeout-periods N] [--no-pin]: the robot (or
+// capek-sim) over FRI instead of the embedded cell, for every command that can drive it. Read with
+// the other options, before args.finish(); nothing when --robot is absent (--fri, the timeout and
+// --no-pin then fail). The settings' cpu is the loop's (the last CPU; -1 with --no-pin).
 std::optional<fri::FriLinkSettings> robot_link_options(Args& args);
 
 // Starts the link, holds the robot until COMMANDING_ACTIVE (its first commanding state in

@@ -8,6 +8,7 @@
 
 #include "analysis/spectrum.hpp"
 #include "clean/shoe_locating.hpp"
+#include "fri/realtime.hpp"
 #include "record/recorder.hpp"
 #include "util/text_file.hpp"
 
@@ -410,6 +411,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
       std::string why_not;               // why they cannot be planned there
     };
     auto work = std::async(std::launch::async, [&, found, contact] {
+      fri::place_beside_loop();  // 1.3 s of work: off the loop's CPU, below its priority
       Found r;
       r.fix = locate_shoe(SurfaceSamples(*plan.mesh), plan.expected_pose, found, contact, settings.locate_tolerance_m);
       if (r.fix.ok) r.plan = plan_cleaning_at(robot, plan, r.fix.pose, roller, settings, &r.why_not);

@@ -17,4 +17,20 @@ bool try_lock_memory();
 // The highest-numbered CPU this process may use (0 on a single CPU).
 int last_cpu();
 
+// The thread that does FRI's exchange (the loop's), placed as `capek bench fri --pin same`
+// measures it: on `cpu` (the last one; < 0 leaves it on every CPU) and at SCHED_FIFO `priority`,
+// each where allowed. The link's keeper goes on the same CPU (FriLinkSettings::cpu). What was
+// granted comes back; the CPU is remembered for place_beside_loop().
+struct Placement {
+  bool pinned = false;
+  bool realtime = false;
+};
+Placement place_loop_thread(int cpu, int priority);
+
+// A helper thread started from the loop's thread (the recorder, the cleaning's planning): threads
+// inherit their creator's CPU and scheduling, which would put such work on the loop's CPU at its
+// priority. This one goes back to normal priority and, when the loop is pinned, to every CPU the
+// process started with but the loop's (all of them if that leaves none).
+void place_beside_loop();
+
 }  // namespace capek::fri

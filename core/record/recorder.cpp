@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "fri/realtime.hpp"
+
 #if defined(__unix__) || defined(__APPLE__)
 #include <sys/stat.h>
 #include <unistd.h>
@@ -125,6 +127,7 @@ void Recorder::set_error(const std::string& what) {
 }
 
 void Recorder::run() {
+  fri::place_beside_loop();  // started from the loop's thread: not on its CPU, nor at its priority
   auto last_flush = std::chrono::steady_clock::now();
   for (;;) {
     // Read before draining: once stop() has set it, no push is in flight and the ring only
