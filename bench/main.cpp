@@ -24,6 +24,11 @@ Usage: capek-bench NAME [OPTIONS]
       [--baseline-seconds S] [--no-realtime] [--pin same|apart|none] [--busy-poll-us N] [--mlockall]
                                        FRI reply latency and missed periods on loopback (default 1 ms,
                                        60 s) vs a bare UDP responder
+  fri-session [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--no-pin] [--json]
+                                       the product's path: the simulated-force experiment over FRI
+                                       (default 1 ms, 20 s) against capek-sim's controller, placed as
+                                       `capek --robot` places it, beside the bare responder: missed
+                                       replies per 10 000, longest run of misses, quality stops
   help, --help                         this text
 
 --json prints exactly one JSON object. Exit codes: 0 success, 1 run-time failure, 2 bad arguments.
@@ -34,7 +39,7 @@ Usage: capek-bench NAME [OPTIONS]
 int main(int argc, char** argv) {
   using namespace capek::bench;
   if (argc < 2) {
-    std::fputs("capek-bench: missing benchmark name: ik, kinematics, sim, loop or fri (see capek-bench --help)\n",
+    std::fputs("capek-bench: missing benchmark name: ik, kinematics, sim, loop, fri or fri-session (see capek-bench --help)\n",
                stderr);
     return 2;
   }
@@ -50,7 +55,8 @@ int main(int argc, char** argv) {
     if (name == "sim") return run_sim(args);
     if (name == "loop") return run_loop(args);
     if (name == "fri") return run_fri(args);
-    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics, sim, loop or fri)");
+    if (name == "fri-session") return run_fri_session(args);
+    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics, sim, loop, fri or fri-session)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek-bench %s: %s\n", name.c_str(), e.what());
     return 2;

@@ -11,6 +11,7 @@
 
 #include "cli_args.hpp"
 #include "config/named_poses.hpp"
+#include "fri/realtime.hpp"
 #include "fri/simulated_controller.hpp"
 #include "util/json.hpp"
 
@@ -22,7 +23,7 @@ constexpr const char* kHelp =
 Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.15|2.7] [--seed N]
                  [--receive-multiplier N] [--pose NAME] [--tool none|flange|brush]
                  [--session-s S] [--drop-replies-after S] [--idle-after-missed N] [--await-s S]
-                 [--rt-priority N] [--jitter-timestamps-ms A]
+                 [--rt-priority N] [--cpu N|none] [--jitter-timestamps-ms A]
 
   --port N                 the controller's own UDP port (0: any free one)            [30200]
   --client HOST:PORT       the FRI client's address (FriLink's bound port)            [127.0.0.1:30200]
@@ -40,6 +41,9 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
                            the period); the messages still go out once a period      [0]
   --rt-priority N          SCHED_FIFO priority of the controller thread, 0 = normal    [80]
                            (used where the system allows it, else normal priority)
+  --cpu N|none             the CPU of the controller thread: on loopback the client's
+                           wake-up happens there, and `capek --robot` pins its loop to
+                           the last CPU, as capek bench fri --pin same     [the last CPU]
 Exit codes: 0 session ended, 1 run-time failure, 2 bad arguments.
 )";
 
@@ -90,6 +94,16 @@ int run(std::vector<std::string> argv) {
     s.jitter_timestamps_ms = *a;
   }
   if (const auto p = args.integer("--rt-priority", 0, 99)) s.realtime_priority = static_cast<int>(*p);
+  s.cpu = last_cpu();
+  if (const auto cpu = args.value("--cpu")) {
+    const auto n = cli::parse_number(*cpu);
+    if (*cpu == "none")
+      s.cpu = -1;
+    else if (n && *n >= 0 && *n <= last_cpu() && *n == static_cast<int>(*n))
+      s.cpu = static_cast<int>(*n);
+    else
+      args.fail("--cpu: expected a CPU number 0–" + std::to_string(last_cpu()) + " or none, got '" + *cpu + "'");
+  }
   if (const auto t = args.number("--await-s", 0.001, 86400)) s.await_s = *t;
   if (const auto n = args.integer("--idle-after-missed", 1, 1000000)) {
     s.idle_after_missed = static_cast<int>(*n);
@@ -125,6 +139,7 @@ int run(std::vector<std::string> argv) {
                                           {"replies", sum.replies},
                                           {"replies_ignored", sum.replies_ignored},
                                           {"missed", sum.missed},
+                                          {"longest_missed_run", sum.longest_missed_run},
                                           {"malformed", sum.malformed},
                                           {"overruns", sum.overruns},
                                           {"states", std::move(states)},

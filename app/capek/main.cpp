@@ -57,6 +57,9 @@ Commands:
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
   bench sim|loop [--json], bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json] …
                                  the cell, one control cycle, FRI on loopback (capek bench --help: all options)
+  bench fri-session [--period-ms N] [--seconds S] [--json] …
+                                 the simulated-force experiment over FRI (the product's path) beside the bare
+                                 responder: missed replies per 10 000, longest run of misses, quality stops
   help, --help, COMMAND --help   this text
   --version                      the version
 

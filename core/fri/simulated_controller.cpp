@@ -94,6 +94,7 @@ void SimulatedController::send_monitor(SessionState session, ConnectionQuality q
 
 SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
   SimSessionSummary sum;
+  if (settings_.cpu >= 0) try_pin_to_cpu(settings_.cpu);
   if (settings_.realtime_priority > 0) try_realtime_priority(settings_.realtime_priority);
   const double period_s = settings_.send_period_ms * 1e-3;
   const int rm = settings_.receive_multiplier;
@@ -164,6 +165,7 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
       } else if (sum.replies > 0) {  // before the client's first reply there is no session to lose
         ++missed;
         ++sum.missed;
+        sum.longest_missed_run = std::max<std::uint64_t>(sum.longest_missed_run, static_cast<std::uint64_t>(missed));
         if (missed >= settings_.fair_after_missed) good = 0;
       }
       awaiting = false;

@@ -35,6 +35,7 @@ struct SimControllerSettings {
   double await_s = 30;                 // for the client's first reply (missing ones count after it)
   double session_s = 0;                // > 0: the application ends the session after this long
   int realtime_priority = 0;           // > 0: run() asks for SCHED_FIFO at this priority
+  int cpu = -1;                        // ≥ 0: run() pins its thread to this CPU (where allowed)
   double drop_replies_after_s = -1;    // test switch: ≥ 0 ignores every reply after this long
   // Test switch: > 0 spaces the messages' timestamps period ± up to this many ms (a cabinet's
   // irregular stamps); the messages still go out once a period. Below the period, so they advance.
@@ -46,6 +47,7 @@ struct SimControllerSettings {
 
 struct SimSessionSummary {
   std::uint64_t messages = 0, replies = 0, replies_ignored = 0, malformed = 0, missed = 0;
+  std::uint64_t longest_missed_run = 0;  // missing replies in a row, the most (2 make the quality FAIR)
   std::uint64_t overruns = 0;         // periods this controller itself started late (its clock slipped)
   std::array<bool, 5> states_seen{};  // by SessionState value
   std::string end;                    // "duration", "replies missing", "no client", "stopped"
