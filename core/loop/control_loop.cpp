@@ -466,11 +466,23 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   // for every command, the held one too: the measured position a stop holds at can be farther
   // from the last command than v_max·T (tracking error, a bad measurement), and the robot would
   // refuse that jump; the hold is approached at v_max instead, within a cycle when it followed.
+  // And within v_max·T of what the robot accepted last (Θ_c) where the two can be met together:
+  // over FRI the link's keeper may have answered a late cycle with the hold, and the robot then
+  // stands a step behind this loop's own last command; a step from that one alone was up to
+  // 2·v_max·T for the robot, which refused it (issue 15: a safety stop on the move to the start
+  // pose at 1 ms). A Θ_c farther off than that is not a hold (a bad report, a robot moved under a
+  // stop): the loop's own last command bounds the step alone. On the cell the two are the same.
+  const JointVector& accepted = state.q_commanded_rad;
   auto limit = [&](JointVector& q) {
     for (int i = 0; i < kJoints; ++i) {
       const JointSpec& js = robot_.joints[i];
       const double step = step_limit_rad(js, settings_.period_s);
-      q[i] = std::clamp(q[i], previous_command_[i] - step, previous_command_[i] + step);
+      double lo = previous_command_[i] - step, hi = previous_command_[i] + step;
+      if (std::isfinite(accepted[i]) && std::abs(accepted[i] - previous_command_[i]) <= 2 * step) {
+        lo = std::max(lo, accepted[i] - step);
+        hi = std::min(hi, accepted[i] + step);
+      }
+      q[i] = std::clamp(q[i], lo, hi);
       q[i] = std::clamp(q[i], js.position_min_rad, js.position_max_rad);
     }
   };
