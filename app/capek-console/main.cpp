@@ -17,6 +17,7 @@
 
 #include "controller_facade.hpp"
 #include "fri/fri_session.hpp"
+#include "fri/realtime.hpp"
 #include "language.hpp"
 #include "main_window.hpp"
 #include "plot_panel.hpp"
