@@ -159,6 +159,7 @@ if(CAPEK_BUILD_CONSOLE)
   capek_console_cli_test(fri "^capek-console: --fri: expected 1.14, 1.15, 1.16 or 2.7, got '3.0'\nrc=2"
                          --robot 192.168.1.10:30200 --fri 3.0)
   capek_console_cli_test(fri_alone "^capek-console: --fri: only with --robot\nrc=2" --fri 2.7)
+  capek_console_cli_test(no_pin_alone "^capek-console: --no-pin: only with --robot\nrc=2" --no-pin)
   capek_console_cli_test(robot_bad "^capek-console: --robot: expected HOST\\[:PORT\\] with a port in 1…65535, got 'a:99999'\nrc=2"
                          --robot a:99999)
   capek_console_cli_test(redraw "^capek-console: --redraw-hz: expected a number in \\[25, 40\\], got '99'\nrc=2" --redraw-hz 99)

@@ -373,6 +373,7 @@ TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
       {{"--robot", "127.0.0.1", "--fri", "9"}, "--fri"},
       {{"--fri-timeout-periods", "10"}, "--fri-timeout-periods"},
       {{"--robot", "127.0.0.1", "--fri-timeout-periods", "0"}, "--fri-timeout-periods"},
+      {{"--no-pin"}, "--no-pin"},  // only with --robot
   };
   for (const auto& [extra, named] : cases) {
     std::vector<std::string> args = {"experiment", "simulated-force", "--out", "/nonexistent/x"};
@@ -392,6 +393,9 @@ TEST(CapekSimCli, BadArgumentsAreOneLineAndExit2) {
                                                {"--seed", "x"},
                                                {"--jitter-timestamps-ms", "-1"},
                                                {"--jitter-timestamps-ms", "10"},  // the period: stamps could stand
+                                               {"--cpu", "-1"},
+                                               {"--cpu", "1.5"},
+                                               {"--cpu", "4096"},
                                                {"--frobnicate", "1"}}) {
     const auto r = capek::testing::run_process(CAPEK_SIM_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << args[0];
