@@ -66,7 +66,7 @@ gtest_discover_tests(capek_clean_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 6
 
 # The FRI codec, FriLink and capek-sim (issue 5): byte-level, randomized and loopback tests.
 add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/test_fri_link.cpp fri/test_fri_session.cpp
-  fri/test_fri_options.cpp)
+  fri/test_fri_options.cpp fri/test_fri_version_detect.cpp)
 target_link_libraries(capek_fri_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_fri_tests PRIVATE fri)
 gtest_discover_tests(capek_fri_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -406,6 +406,20 @@ bool parse_version(std::string_view text, Version& out, std::string* error) {
   return false;
 }
 
+bool parse_client_version(std::string_view text, std::optional<Version>& out, std::string* error) {
+  if (text == "auto") {
+    out.reset();
+    return true;
+  }
+  Version v{};
+  if (!parse_version(text, v, nullptr)) {
+    if (error) *error = "expected auto, 1.14, 1.15, 1.16 or 2.7, got '" + std::string(text) + "'";
+    return false;
+  }
+  out = v;
+  return true;
+}
+
 std::string_view IoValue::name_view() const {
   return {name.data(), strnlen(name.data(), name.size())};
 }

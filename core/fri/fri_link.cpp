@@ -55,7 +55,8 @@ double LatencyHistogram::percentile_us(double p) const {
   return kBins + 1;
 }
 
-FriLink::FriLink(const FriLinkSettings& settings) : settings_(settings) {}
+FriLink::FriLink(const FriLinkSettings& settings)
+    : settings_(settings), version_(settings.version), version_known_(!settings.detect_version) {}
 
 FriLink::~FriLink() {
   stop();
@@ -73,6 +74,10 @@ bool FriLink::start(std::string* error) {
   }
   stopping_ = false;
   wait_from_ns_ = now_ns();
+  {
+    std::lock_guard lock(mutex_);
+    refused_ = {};
+  }
   loop_seen_ns_ = wait_from_ns_;
   keeper_ = std::thread([this] { keep(); });
   return true;
@@ -123,6 +128,7 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
         reopen_requested_ = false;
         in_session_ = false;
         wait_from_ns_ = now_ns();
+        refused_ = {};
       }
       if (ended_) return Pumped::Ended;
       period_ns = period_ms_ ? period_ms_ * 1000000LL : static_cast<std::int64_t>(settings_.expected_period_s * 1e9);
@@ -132,9 +138,13 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
                                                  : wait_from_ns_ + static_cast<std::int64_t>(settings_.await_s * 1e9);
     const std::int64_t t = now_ns();
     if (t >= deadline_ns) {
-      end(in_session_ ? "FRI: no monitoring message for " + std::to_string(settings_.receive_timeout_periods) +
-                            " periods (link lost)"
-                      : "FRI: no monitoring message within " + seconds_text(settings_.await_s) + " s");
+      // What came instead, if anything: a controller of another version is not silence.
+      std::string refused = refusals();
+      if (refused.empty() && !in_session_) refused = "nothing arrived on port " + std::to_string(local_port());
+      end((in_session_ ? "FRI: no monitoring message for " + std::to_string(settings_.receive_timeout_periods) +
+                             " periods (link lost)"
+                       : "FRI: no monitoring message within " + seconds_text(settings_.await_s) + " s") +
+          (refused.empty() ? "" : (in_session_ ? "; since the last one: " : ": ") + refused));
       return Pumped::Ended;
     }
     // Short slices so stop() and reopen() are seen within 20 ms, and the keeper gives the socket
@@ -164,21 +174,23 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
         (in_session_ && !(from == peer_))) {
       std::lock_guard lock(mutex_);
       ++stats_.dropped_foreign;
+      ++refused_.foreign;
+      refused_.foreign_from = from;
+      refused_.foreign_in_session = in_session_;
       continue;
     }
     MonitorMessage m;
-    if (!decode(settings_.version, {buffer.data(), static_cast<std::size_t>(std::min<long>(n, buffer.size()))}, m) ||
-        !m.has_connection) {
-      std::lock_guard lock(mutex_);
-      ++stats_.dropped_malformed;
+    if (!decode_datagram({buffer.data(), static_cast<std::size_t>(std::min<long>(n, buffer.size()))}, from, m))
       continue;
-    }
     if (m.session == SessionState::Idle) {
       // Never answered. After a session it is the session's end.
       if (in_session_) {
         end("FRI: the controller ended the session (IDLE)");
         return Pumped::Ended;
       }
+      std::lock_guard lock(mutex_);
+      refused_from_locked(from);
+      ++refused_.idle;
       continue;
     }
     last_rx_ns_ = rx_ns;
@@ -190,8 +202,127 @@ FriLink::Pumped FriLink::pump(bool for_loop) {
   }
 }
 
+bool FriLink::decode_datagram(std::span<const std::uint8_t> bytes, const Endpoint& from, MonitorMessage& m) {
+  constexpr std::array<Version, 2> kVersions = {Version::V1_15, Version::V2_7};
+  std::array<const char*, 2> why{};
+  std::array<bool, 2> decoded{};
+  const int current = static_cast<int>(version_);
+  if (version_known_) {
+    decoded[current] = decode(version_, bytes, m, &why[current]);
+    if (decoded[current] && m.has_connection) return true;  // the cycle's path: one decode
+  }
+  // Refused in the version, or none yet: the other version(s), to detect one (before a session) or
+  // to say what the datagram looks like.
+  MonitorMessage other;
+  int clean = 0, clean_k = -1;
+  for (int k = 0; k < 2; ++k) {
+    if (version_known_ && k == current) continue;
+    MonitorMessage attempt;
+    decoded[k] = decode(kVersions[k], bytes, attempt, &why[k]);
+    if (decoded[k] && attempt.has_connection) {
+      if (++clean == 1) other = attempt;
+      clean_k = k;
+    }
+  }
+  if (settings_.detect_version && !in_session_ && clean == 1) {
+    std::lock_guard lock(mutex_);
+    if (version_known_) {
+      detected_before_ = true;
+      version_before_ = version_;
+    }
+    version_ = kVersions[clean_k];
+    version_known_ = true;
+    detected_from_ = from;
+    m = other;
+    return true;
+  }
+  std::lock_guard lock(mutex_);
+  ++stats_.dropped_malformed;
+  refused_from_locked(from);
+  if (version_known_ && decoded[current]) {
+    ++refused_.no_connection;
+  } else if (!version_known_ && clean == 2) {
+    ++refused_.ambiguous;
+  } else if (!version_known_ && (decoded[0] || decoded[1])) {
+    ++refused_.no_connection;
+  } else {
+    ++refused_.undecodable;
+    for (int k = 0; k < 2; ++k)
+      if (why[k]) refused_.why[k] = why[k];
+    if (version_known_ && clean == 1) {
+      ++refused_.other_version;
+      refused_.other = kVersions[clean_k];
+      ++stats_.dropped_other_version;
+    }
+  }
+  return false;
+}
+
+void FriLink::refused_from_locked(const Endpoint& from) {
+  if (refused_.datagrams++ > 0 && !(from == refused_.from)) refused_.several_ports = true;
+  refused_.from = from;
+}
+
+namespace {
+std::string count_text(std::uint64_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+std::string address_text(std::uint32_t address) {
+  std::string a = Endpoint{address, 0}.to_string();
+  return a.substr(0, a.rfind(':'));
+}
+}  // namespace
+
+std::string FriLink::refusals_locked() const {
+  const Refused& r = refused_;
+  std::string t;
+  if (r.datagrams > 0) {
+    t = count_text(r.datagrams, "datagram", "datagrams") + " from " + r.from.to_string() +
+        (r.several_ports ? " (and other ports)" : "");
+    const std::string version = version_known_ ? std::string("FRI ") + to_string(version_) : "FRI 1.15 or 2.7";
+    const auto reasons = [&] {
+      std::string w;
+      for (int k = 0; k < 2; ++k) {
+        if (!r.why[k] || (version_known_ && k != static_cast<int>(version_))) continue;
+        if (!w.empty()) w += "; ";
+        if (!version_known_) w += std::string(to_string(static_cast<Version>(k))) + ": ";
+        w += r.why[k];
+      }
+      return w.empty() ? w : " (" + w + ")";
+    };
+    const auto part = [&](std::uint64_t n, const std::string& all, const std::string& some) {
+      if (n == 0) return;
+      t += ", " + (n == r.datagrams ? all : std::to_string(n) + " " + some);
+    };
+    part(r.undecodable, "none an " + version + " monitoring message" + reasons(),
+         "not an " + version + " monitoring message" + reasons());
+    part(r.ambiguous, "all decodable as both 1.15 and 2.7 (none taken)", "decodable as both 1.15 and 2.7 (not taken)");
+    part(r.no_connection, "all without connectionInfo", "without connectionInfo");
+    part(r.idle, "all IDLE (the controller's FRI session has not started)", "IDLE before a session");
+    if (r.other_version > 0) {
+      const bool framed = r.other == Version::V2_7;
+      t += std::string("; ") + (r.other_version == r.undecodable ? "they" : std::to_string(r.other_version) + " of them") +
+           (framed ? " look like FRI 2.7 (length + CRC-32 framing)" : " decode as FRI 1.15 (bare protobuf, no framing)");
+      if (!settings_.detect_version) t += std::string(": try --fri ") + to_string(r.other) + " or --fri auto";
+    }
+  }
+  if (r.foreign > 0) {
+    if (!t.empty()) t += "; ";
+    t += count_text(r.foreign, "datagram", "datagrams") + " from " + r.foreign_from.to_string() + " refused: " +
+         (r.foreign_in_session ? "not the session's controller " + peer_.to_string()
+                               : "not the controller " + address_text(settings_.controller_address));
+  }
+  return t;
+}
+
+std::string FriLink::refusals() const {
+  std::lock_guard lock(mutex_);
+  return refusals_locked();
+}
+
 bool FriLink::handle(const MonitorMessage& m, const Endpoint& from, std::int64_t received_ns) {
   std::lock_guard lock(mutex_);
+  if (refused_.datagrams > 0 || refused_.foreign > 0) refused_ = {};  // counted since the last one accepted
   const bool new_session = !in_session_;
   if (!in_session_) {
     in_session_ = true;
@@ -268,7 +399,7 @@ void FriLink::answer_locked(const RobotCommand& cmd) {
   CommandMessage c;
   fill_reply(pending_m_, cmd, pending_first_commanding_, c);
   std::array<std::uint8_t, kMaxDatagram> out;
-  const std::size_t size = encode(settings_.version, c, out);
+  const std::size_t size = encode(version_, c, out);
   if (size == 0) return;  // cannot happen for a command built here; never sends garbage
   ++stats_.answered;      // counted before it leaves, so whoever sees the reply sees the count
   const bool sent = socket_.send({out.data(), size}, pending_from_);
@@ -326,7 +457,7 @@ void FriLink::fill_reply(const MonitorMessage& m, const RobotCommand& cmd, bool 
   c.header = {kCommandMessageId, sequence_++, m.header.sequence};
   if (!commanding(m.session)) {
     // The monitoring reply: 1.x echoes the commanded position, 2.x is header only.
-    if (settings_.version == Version::V1_15 && m.commanded_q.present) {
+    if (version_ == Version::V1_15 && m.commanded_q.present) {
       c.has_command_data = true;
       c.q = m.commanded_q;
     }
@@ -403,18 +534,35 @@ bool session_period_matches(double robot_period_s, double loop_period_s, std::st
 }
 
 std::string FriLink::description() const {
-  std::string d =
-      std::string("KUKA FRI ") + to_string(settings_.version) + " client on port " + std::to_string(local_port());
+  std::lock_guard lock(mutex_);
+  std::string d = "KUKA FRI ";
+  if (!settings_.detect_version)
+    d += std::string(to_string(version_)) + " client";
+  else if (version_known_)
+    d += std::string(to_string(version_)) + " client (detected from " + detected_from_.to_string() + ")";
+  else
+    d += "client (version to be detected)";
+  d += " on port " + std::to_string(local_port());
   // The address the session came from once there is one (port included: a cabinet sends from its
   // own); before that the one configured, whose port is not known yet.
-  std::lock_guard lock(mutex_);
   if (session_peer_.address)
     d += ", controller " + session_peer_.to_string();
-  else if (settings_.controller_address) {
-    const std::string a = Endpoint{settings_.controller_address, 0}.to_string();
-    d += ", controller " + a.substr(0, a.rfind(':')) + " (no session yet)";
-  }
+  else if (settings_.controller_address)
+    d += ", controller " + address_text(settings_.controller_address) + " (no session yet)";
   return d;
+}
+
+std::optional<Version> FriLink::version() const {
+  std::lock_guard lock(mutex_);
+  if (!version_known_) return std::nullopt;
+  return version_;
+}
+
+std::string FriLink::version_note() const {
+  std::lock_guard lock(mutex_);
+  if (!settings_.detect_version || !version_known_) return {};
+  return std::string("FRI: detected ") + to_string(version_) + " from " + detected_from_.to_string() +
+         (detected_before_ ? std::string(", before ") + to_string(version_before_) : std::string());
 }
 
 std::string FriLink::last_error() const {

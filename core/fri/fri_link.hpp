@@ -23,11 +23,21 @@
 //    and finds nothing to do: it is never between a message and its reply.
 //  - Datagrams from anyone but the controller (the configured host, then the session's
 //    address) are dropped and counted; malformed ones are dropped and counted.
+//  - The version (detect_version, `--fri auto`): the first monitoring message from the controller
+//    that decodes cleanly (with connectionInfo) as exactly one of 1.15 (bare protobuf) and 2.7
+//    (length + CRC-32 framing) sets it; it is locked for the session and kept across reopen().
+//    Between sessions, a datagram that the kept version refuses and the other one decodes sets the
+//    other (a controller switched to another version is detected again). version_note() says it.
+//  - What was refused since the wait began or the last message accepted (how many datagrams, from
+//    where, why, and what version they look like) is counted without allocating, and said by
+//    refusals() and in the error when the await time or a session's silence ends the link.
 #include <array>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
+#include <optional>
+#include <span>
 #include <string>
 #include <thread>
 
@@ -39,6 +49,8 @@ namespace capek::fri {
 
 struct FriLinkSettings {
   Version version = Version::V1_15;
+  // --fri auto: `version` is not used; the controller's datagrams tell it (see above).
+  bool detect_version = false;
   std::uint32_t bind_address = 0;        // network byte order; 0 = every interface
   std::uint16_t port = 30200;            // 0 = ephemeral (tests)
   std::uint32_t controller_address = 0;  // network byte order; 0 = accept the first sender
@@ -75,7 +87,8 @@ struct FriLinkStats {
   std::uint64_t received = 0;         // monitoring messages accepted
   std::uint64_t answered = 0;         // replies sent
   std::uint64_t dropped_foreign = 0;  // from an unexpected address
-  std::uint64_t dropped_malformed = 0;
+  std::uint64_t dropped_malformed = 0;  // not a monitoring message of the version, or no connectionInfo
+  std::uint64_t dropped_other_version = 0;  // of those: a clean monitoring message of the other version
   std::uint64_t late_commands = 0;  // the loop missed the reply deadline, or was away: the hold was sent
   std::uint64_t sessions = 0;       // sessions seen (non-IDLE after IDLE or start)
   // Replies sent by send() on the thread that received and decoded the message: with no
@@ -103,6 +116,17 @@ class FriLink : public RobotLink {
   std::string description() const override;
   std::string last_error() const override;
 
+  // The version replies are sent in: the configured one, the detected one, or nullopt before
+  // detection (detect_version).
+  std::optional<Version> version() const;
+  // With detect_version, once detected: "FRI: detected 2.7 from 127.0.0.1:30201" (", before 1.15"
+  // when a later session detected another); "" otherwise.
+  std::string version_note() const;
+  // What arrived and was refused since the wait began or the last message accepted, "" when
+  // nothing was: "312 datagrams from 127.0.0.1:30201, none an FRI 1.15 message (…); they look like
+  // FRI 2.7 (length + CRC-32 framing): try --fri 2.7". Any thread.
+  std::string refusals() const;
+
   // Overlays for TORQUE and WRENCH command modes (sent with the joint position); any thread.
   void set_torque_overlay(const JointVector& tau_nm);
   void set_wrench_overlay(const Wrench& wrench);  // [Fx Fy Fz N, τA τB τC Nm], motion-centre axes
@@ -118,6 +142,12 @@ class FriLink : public RobotLink {
   // stop. With io_mutex_ held. The keeper (for_loop false) answers each with the hold at once
   // and yields as soon as the loop is back in receive().
   Pumped pump(bool for_loop);
+  // A datagram from the controller as a monitoring message with connectionInfo in the session's
+  // version (detecting it first, where it may); false when refused, counted in refused_. With
+  // io_mutex_ held. The accepted datagram in the known version costs one decode, no heap.
+  bool decode_datagram(std::span<const std::uint8_t> bytes, const Endpoint& from, MonitorMessage& m);
+  void refused_from_locked(const Endpoint& from);
+  std::string refusals_locked() const;
   // A monitoring message from the session's peer; true when it is one the loop must answer.
   bool handle(const MonitorMessage& m, const Endpoint& from, std::int64_t received_ns);
   void end(const std::string& why);
@@ -154,6 +184,30 @@ class FriLink : public RobotLink {
 
   // Shared with send(), the keeper and readers of stats() on any thread.
   mutable std::mutex mutex_;
+  // The version datagrams are decoded and replies encoded in: settings_.version, or the detected
+  // one. Written by the socket's reader with both mutexes held, so either one suffices to read it.
+  Version version_ = Version::V1_15;
+  bool version_known_ = true;  // false with detect_version until detected
+  Endpoint detected_from_{};
+  bool detected_before_ = false;  // a later session detected another version than the first
+  Version version_before_ = Version::V1_15;
+  // What was refused since the wait began or the last message accepted: counters and the last
+  // sender, nothing allocated (the codec's reasons are static strings).
+  struct Refused {
+    std::uint64_t datagrams = 0;  // from the controller (address), not accepted
+    Endpoint from{};
+    bool several_ports = false;
+    std::uint64_t undecodable = 0;    // not a monitoring message of the version (or either version)
+    std::array<const char*, 2> why{};  // by Version: the last reason the codec gave
+    std::uint64_t other_version = 0;  // of undecodable: clean monitoring messages of the other version
+    Version other = Version::V1_15;
+    std::uint64_t ambiguous = 0;      // before detection: both versions decode it
+    std::uint64_t no_connection = 0;  // decoded, without connectionInfo
+    std::uint64_t idle = 0;           // IDLE before a session
+    std::uint64_t foreign = 0;        // from another address (or, in a session, another port)
+    Endpoint foreign_from{};
+    bool foreign_in_session = false;
+  } refused_;
   std::condition_variable keeper_cv_;
   bool ended_ = false;
   bool reopen_requested_ = false;

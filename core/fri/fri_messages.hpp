@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -18,6 +19,10 @@ const char* to_string(Version v);  // "1.15", "2.7"
 // The versions as the command lines spell them (--fri): "1.14", "1.15" and "1.16" are V1_15,
 // "2.7" is V2_7. False otherwise, with "expected 1.14, 1.15, 1.16 or 2.7, got 'TEXT'" in *error.
 bool parse_version(std::string_view text, Version& out, std::string* error);
+// The client's --fri (capek, capek-console): "auto" (nullopt: detected from the controller's first
+// datagrams, FriLinkSettings::detect_version) or a version as parse_version spells it. False
+// otherwise, with "expected auto, 1.14, 1.15, 1.16 or 2.7, got 'TEXT'" in *error.
+bool parse_client_version(std::string_view text, std::optional<Version>& out, std::string* error);
 
 inline constexpr std::uint32_t kMonitorMessageId = 0x245142;  // LBRMONITORMESSAGEID
 inline constexpr std::uint32_t kCommandMessageId = 0x34001;   // LBRCOMMANDMESSAGEID

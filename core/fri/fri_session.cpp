@@ -13,10 +13,12 @@ inline std::string seconds_text(double s) {
 }
 }  // namespace
 
-bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& out, std::string* error) {
+bool robot_link_settings(const std::string& robot, std::optional<Version> v, FriLinkSettings& out,
+                         std::string* error) {
   Endpoint e;
   if (!parse_endpoint(robot, 30200, e, error)) return false;
-  out.version = v;
+  out.version = v.value_or(Version::V1_15);
+  out.detect_version = !v;
   out.controller_address = e.address;
   out.port = e.port;
   out.bind_address = 0;

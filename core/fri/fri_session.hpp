@@ -3,14 +3,17 @@
 // names the controller (datagrams from elsewhere are dropped) and the local port FriLink
 // binds; then the caller holds the robot until the session is commanding.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fri/fri_link.hpp"
 
 namespace capek::fri {
 
-// Parses HOST[:PORT] into link settings (the port defaults to 30200). False with the reason.
-bool robot_link_settings(const std::string& robot, Version v, FriLinkSettings& out, std::string* error);
+// Parses HOST[:PORT] into link settings (the port defaults to 30200), with the version `v` or, for
+// nullopt (--fri auto), the version detected from the controller's datagrams. False with the reason.
+bool robot_link_settings(const std::string& robot, std::optional<Version> v, FriLinkSettings& out,
+                         std::string* error);
 
 // Receives and answers with a hold (the controller's own commanded position) until the
 // session reaches COMMANDING_ACTIVE with quality GOOD or better (what the supervisor requires while
