@@ -134,6 +134,7 @@ int run(std::vector<std::string> argv) {
                                           {"replies_ignored", sum.replies_ignored},
                                           {"missed", sum.missed},
                                           {"malformed", sum.malformed},
+                                          {"other_version", sum.other_version},
                                           {"overruns", sum.overruns},
                                           {"states", std::move(states)},
                                           {"cell_stop", sum.cell_stop},
@@ -142,6 +143,15 @@ int run(std::vector<std::string> argv) {
                                            {1e3 * sum.stamp_spacing_min_s, 1e3 * sum.stamp_spacing_max_s}},
                                           {"q_rad", json_numbers(cell->state().q_rad)}};
   std::printf("%s\n", json_text(summary).c_str());
+  if (sum.other_version > 0)
+    std::fprintf(stderr,
+                 "capek-sim: %llu of %llu replies from %s refused: FRI %s command messages, not %s: start the "
+                 "client with --fri %s or --fri auto\n",
+                 static_cast<unsigned long long>(sum.other_version),
+                 static_cast<unsigned long long>(sum.replies + sum.malformed + sum.replies_ignored),
+                 sum.other_version_from.to_string().c_str(),
+                 to_string(s.version == Version::V2_7 ? Version::V1_15 : Version::V2_7), to_string(s.version),
+                 to_string(s.version));
   return 0;
 }
 

@@ -29,13 +29,15 @@ Commands:
                                  meta.json, summary.json, report.md; runs without asking (the command confirms)
       [--no-plots]               without the report's PNG plots (DIR/*.png, drawn offscreen, linked from report.md)
       [--progress]               the run's progress on stderr, a line per 10 % ("capek: experiment: progress 40 %")
-      [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
+      [--robot HOST[:PORT] [--fri auto|1.15|2.7] [--fri-timeout-periods N]]
   experiment simulated-force [--axis x|y|z] [--force N] [--stiffness K] [--mode thesis|robust] [--hold S] …
                                  the same as --param axes=…, force_n=…, cases=MODE-K, hold_s=…
                                  over FRI to the controller HOST (FriLink bound to PORT [30200]) instead of
-                                 the embedded cell; the link ends after N silent periods [5]
+                                 the embedded cell; the link ends after N silent periods [5]; --fri auto
+                                 (the default) takes the version from the controller's first datagrams and
+                                 says which on stderr ("capek: FRI: detected 2.7 from HOST:PORT")
   calibrate --tool NAME --out FILE [--poses N] [--brush off|on|both] [--baseline FILE]
-      [--flange-part FILE] [--mount none|flange|brush] [--seed N] [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
+      [--flange-part FILE] [--mount none|flange|brush] [--seed N] [--robot HOST[:PORT] [--fri auto|1.15|2.7] [--fri-timeout-periods N]]
                                  payload calibration (mass, centre of mass, wrench offset, brush-on shift) on
                                  the simulated cell (carrying --mount [brush]) or over FRI → the tool YAML in
                                  FILE and FILE's stem + .report.md; --mount none (no tool) is the baseline run
@@ -44,7 +46,7 @@ Commands:
                                  --brush on alone needs --baseline (the motor's shift is stored as brush-on offset)
   clean --shoe FILE --out DIR [--force N] [--force-limit N] [--speed M/S] [--spacing M] [--seed N]
       [--shoe-shift DX,DY,DZ[,YAW_DEG]] [--leather-stiffness N/M] [--settings CONTROLLER.yaml] [--no-plots]
-      [--no-locate] [--progress] [--robot HOST[:PORT] [--fri 1.15|2.7] [--fri-timeout-periods N]]
+      [--no-locate] [--progress] [--robot HOST[:PORT] [--fri auto|1.15|2.7] [--fri-timeout-periods N]]
                                  brush the shoe (resources/shoes/builtin.yaml: the built-in one) under force
                                  control: strokes over its upper pressing N [10] newtons along the normal, a stop
                                  above the force limit [30 N]; first touches the shoe at 6 points and plans the

@@ -1,5 +1,6 @@
 #include "robot_link_options.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -9,11 +10,11 @@ namespace capek::cli {
 
 std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
   const auto robot = args.value("--robot");
-  fri::Version version = fri::Version::V1_15;
+  std::optional<fri::Version> version;  // auto: detected from the controller's first datagrams
   if (const auto v = args.value("--fri")) {
     if (!robot) args.fail("--fri: only with --robot");
     std::string why;
-    if (!fri::parse_version(*v, version, &why)) args.fail("--fri: " + why);
+    if (!fri::parse_client_version(*v, version, &why)) args.fail("--fri: " + why);
   }
   fri::FriLinkSettings settings;
   if (const auto n = args.integer("--fri-timeout-periods", 1, 100000)) {
@@ -36,7 +37,10 @@ std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, dou
   std::string error;
   if (!link->start(&error)) throw std::runtime_error(error);
   RobotState state;
-  if (!fri::hold_until_commanding(*link, state, 60, &error)) throw std::runtime_error(error);
+  const bool held = fri::hold_until_commanding(*link, state, 60, &error);
+  // --fri auto: which version it took, and from where (stderr: stdout is the command's JSON).
+  if (const std::string note = link->version_note(); !note.empty()) std::fprintf(stderr, "capek: %s\n", note.c_str());
+  if (!held) throw std::runtime_error(error);
   if (!fri::session_period_matches(link->period_s(), period_s, &error)) throw std::runtime_error("refused: " + error);
   if (first) *first = state;
   return link;

@@ -128,8 +128,15 @@ SimSessionSummary SimulatedController::run(const std::atomic<bool>& stop) {
     if (n <= 0) return false;
     if (from.address != settings_.client.address) return true;  // only the configured client is heard
     CommandMessage c;
-    if (!decode(settings_.version, {buf.data(), static_cast<std::size_t>(std::min<long>(n, buf.size()))}, c)) {
+    const std::span<const std::uint8_t> bytes{buf.data(), static_cast<std::size_t>(std::min<long>(n, buf.size()))};
+    if (!decode(settings_.version, bytes, c)) {
       ++sum.malformed;
+      // A client of the other version is not silence: counted, so the summary can say so.
+      const Version other = settings_.version == Version::V2_7 ? Version::V1_15 : Version::V2_7;
+      if (decode(other, bytes, c)) {
+        ++sum.other_version;
+        sum.other_version_from = from;
+      }
       return true;
     }
     const double t = std::chrono::duration<double>(Clock::now() - start).count();

@@ -47,6 +47,10 @@ struct SimControllerSettings {
 
 struct SimSessionSummary {
   std::uint64_t messages = 0, replies = 0, replies_ignored = 0, malformed = 0, missed = 0;
+  // Of `malformed`: clean command messages of the other version (a client started with another
+  // --fri), the last from `other_version_from`.
+  std::uint64_t other_version = 0;
+  Endpoint other_version_from{};
   std::uint64_t overruns = 0;         // periods this controller itself started late (its clock slipped)
   std::array<bool, 5> states_seen{};  // by SessionState value
   std::string end;                    // "duration", "replies missing", "no client", "stopped"

@@ -12,7 +12,9 @@
 #include <fstream>
 #include <functional>
 #include <optional>
+#include <regex>
 #include <sstream>
+#include <thread>
 
 #include "child_process.hpp"
 #include "fri/fri_codec.hpp"
@@ -28,9 +30,11 @@ using testing::ChildProcess;
 
 constexpr std::uint32_t kLoopback = 0x0100007f;
 
-std::unique_ptr<FriLink> start_link(Version v) {
+// `detect`: --fri auto (the version from capek-sim's first datagrams; `v` unused).
+std::unique_ptr<FriLink> start_link(Version v, bool detect = false) {
   FriLinkSettings s;
   s.version = v;
+  s.detect_version = detect;
   s.bind_address = kLoopback;
   s.port = 0;
   s.controller_address = kLoopback;
@@ -303,6 +307,126 @@ TEST_P(FriProcessTest, SafetyStopEndsCommanding) {
   EXPECT_NE(summary->at("cell_stop").get<std::string>(), "");
 }
 
+Version other(Version v) {
+  return v == Version::V2_7 ? Version::V1_15 : Version::V2_7;
+}
+
+// --fri auto against capek-sim of either version: a whole session, the version detected and said.
+TEST_P(FriProcessTest, AutoDetectsCapekSimsVersion) {
+  auto link = start_link(other(GetParam()), true);  // the configured version is not used
+  EXPECT_EQ(link->version(), std::nullopt);
+  ChildProcess sim(CAPEK_SIM_EXE, sim_args(GetParam(), link->local_port(), {"--session-s", "1.5"}));
+  const auto order = hold_until_end(*link);
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  ASSERT_FALSE(order.empty());
+  EXPECT_EQ(order.back(), SessionState::CommandingActive);
+  EXPECT_EQ(link->version(), GetParam());
+  const std::string v = to_string(GetParam());
+  EXPECT_TRUE(std::regex_match(link->version_note(),
+                               std::regex("FRI: detected " + std::regex_replace(v, std::regex("\\."), "\\.") +
+                                          " from 127\\.0\\.0\\.1:[0-9]+")))
+      << link->version_note();
+  EXPECT_NE(link->description().find("KUKA FRI " + v + " client (detected from 127.0.0.1:"), std::string::npos)
+      << link->description();
+  std::printf("%s; %s\n", link->version_note().c_str(), link->description().c_str());
+  std::string why;
+  const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
+  ASSERT_TRUE(summary) << why;
+  EXPECT_EQ(summary->at("end").get<std::string>(), "duration");
+  EXPECT_EQ(summary->at("malformed").get<double>(), 0);  // every reply in capek-sim's version
+  EXPECT_EQ(summary->at("other_version").get<double>(), 0);
+}
+
+// capek-sim's own port, from its first line on stderr ("… controller on port N, …"); 0 if it does
+// not say so within 30 s (its start-up loads the MuJoCo model).
+std::uint16_t sim_port(const ChildProcess& sim) {
+  static const std::regex re("controller on port ([0-9]+)");
+  for (int k = 0; k < 600; ++k) {
+    std::smatch m;
+    const std::string err = sim.err();
+    if (std::regex_search(err, m, re)) return static_cast<std::uint16_t>(std::stoi(m[1]));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return 0;
+}
+
+// capek with an explicit --fri of the other version than capek-sim's (1.15 against 2.7 and the
+// reverse): not "no monitoring message" alone, but what arrived, from where, why it was refused,
+// and the version it looks like.
+TEST_P(FriProcessTest, CapekWithTheOtherVersionSaysWhatArrivedAndWhichVersionItLooksLike) {
+  const Version controller = GetParam(), client = other(controller);
+  const std::uint16_t port = free_udp_port();
+  ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--period-ms", "10",
+                                   "--fri", to_string(controller), "--tool", "flange", "--await-s", "120"});
+  const std::uint16_t from = sim_port(sim);
+  ASSERT_NE(from, 0) << sim.err();
+  const std::string dir = temp_dir("mismatch");
+  const auto f = capek::testing::run_process(
+      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--robot", "127.0.0.1:" + std::to_string(port),
+                  "--fri", to_string(client), "--out", dir});
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  EXPECT_EQ(f.exit_code, 1) << f.err;
+  std::printf("%s", f.err.c_str());
+  const auto esc = [](const std::string& t) { return std::regex_replace(t, std::regex("\\."), "\\."); };
+  const std::string c = esc(to_string(client)), o = esc(to_string(controller));
+  const std::string looks = controller == Version::V2_7 ? "they look like FRI 2\\.7 \\(length \\+ CRC-32 framing\\)"
+                                                        : "they decode as FRI 1\\.15 \\(bare protobuf, no framing\\)";
+  const std::regex expected("capek: experiment: FRI: no monitoring message within 10 s: ([0-9]+) datagrams from "
+                            "127\\.0\\.0\\.1:" +
+                            std::to_string(from) + ", none an FRI " + c + " monitoring message \\([^)]+\\); " + looks +
+                            ": try --fri " + o + " or --fri auto\n");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(f.err, m, expected)) << f.err;
+  EXPECT_GT(std::stoi(m[1]), 300) << "10 s at 10 ms, less capek's start-up";
+  EXPECT_FALSE(std::filesystem::exists(dir + "/samples.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// The reverse side: capek-sim answered in the other version (a raw client, since FriLink never
+// answers what it cannot decode) counts the replies and says which version they are.
+TEST_P(FriProcessTest, CapekSimCountsRepliesOfTheOtherVersion) {
+  const Version v = GetParam();
+  UdpSocket client;
+  std::string error;
+  ASSERT_TRUE(client.open({kLoopback, 0}, &error)) << error;
+  auto args = sim_args(v, client.local_port(), {"--await-s", "0.5"});
+  ChildProcess sim(CAPEK_SIM_EXE, args);
+  int answered = 0;
+  for (long timeout_us = 30000000;;) {
+    std::array<std::uint8_t, kMaxDatagram + 1> b{};
+    Endpoint from;
+    const long n = client.receive(b, from, timeout_us);
+    if (n <= 0) break;
+    timeout_us = 2000000;
+    MonitorMessage m;
+    ASSERT_TRUE(decode(v, {b.data(), static_cast<std::size_t>(n)}, m));
+    if (m.session == SessionState::Idle) break;
+    CommandMessage c;
+    c.header = {kCommandMessageId, static_cast<std::uint32_t>(answered), m.header.sequence};
+    std::array<std::uint8_t, kMaxDatagram> out{};
+    const std::size_t size = encode(other(v), c, out);
+    ASSERT_GT(size, 0u);
+    ASSERT_TRUE(client.send({out.data(), size}, from));
+    ++answered;
+  }
+  EXPECT_EQ(sim.wait(), 0) << sim.err();
+  ASSERT_GT(answered, 0);
+  std::string why;
+  const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
+  ASSERT_TRUE(summary) << why;
+  EXPECT_EQ(summary->at("end").get<std::string>(), "no client");
+  EXPECT_EQ(summary->at("replies").get<double>(), 0);
+  EXPECT_GT(summary->at("other_version").get<double>(), 0);
+  EXPECT_EQ(summary->at("other_version").get<double>(), summary->at("malformed").get<double>());
+  const std::string line = std::string("FRI ") + to_string(other(v)) + " command messages, not " + to_string(v) +
+                           ": start the client with --fri " + to_string(v) + " or --fri auto\n";
+  EXPECT_NE(sim.err().find(" replies from 127.0.0.1:" + std::to_string(client.local_port()) + " refused: " + line),
+            std::string::npos)
+      << sim.err();
+}
+
 // thesis 9.4 over FRI (capek-sim ↔ capek --robot) against the embedded cell: the same
 // deflections and time constants within the cell's noise.
 TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
@@ -460,7 +584,11 @@ TEST(CapekCli, RobotAtAnotherPeriodIsRefused) {
       CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--robot", "127.0.0.1:" + std::to_string(port),
                   "--fri-timeout-periods", "100", "--out", dir});
   EXPECT_EQ(f.exit_code, 1) << f.err;
-  EXPECT_EQ(f.err, "capek: experiment: refused: the robot's FRI period is 5 ms, the loop's 10 ms\n");
+  // --fri auto (the default) says what it detected first.
+  EXPECT_TRUE(std::regex_match(f.err, std::regex("capek: FRI: detected 1\\.15 from 127\\.0\\.0\\.1:[0-9]+\n"
+                                                 "capek: experiment: refused: the robot's FRI period is 5 ms, the "
+                                                 "loop's 10 ms\n")))
+      << f.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/samples.csv"));
   EXPECT_EQ(sim.wait(), 0) << sim.err();  // the client gone, the session ends by itself
   std::filesystem::remove_all(dir);
@@ -472,6 +600,7 @@ TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
       {{"--robot", ""}, "--robot"},
       {{"--fri", "2.7"}, "--fri"},  // only with --robot
       {{"--robot", "127.0.0.1", "--fri", "9"}, "--fri"},
+      {{"--robot", "127.0.0.1", "--fri", "3.0"}, "--fri"},
       {{"--fri-timeout-periods", "10"}, "--fri-timeout-periods"},
       {{"--robot", "127.0.0.1", "--fri-timeout-periods", "0"}, "--fri-timeout-periods"},
   };
@@ -483,6 +612,9 @@ TEST(CapekCli, RobotArgumentErrorsNameTheArgument) {
     EXPECT_EQ(r.err.rfind("capek: experiment: " + named + ": ", 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+  const auto r = capek::testing::run_process(CAPEK_EXE, {"experiment", "simulated-force", "--out", "/nonexistent/x",
+                                                         "--robot", "127.0.0.1", "--fri", "3.0"});
+  EXPECT_EQ(r.err, "capek: experiment: --fri: expected auto, 1.14, 1.15, 1.16 or 2.7, got '3.0'\n");
 }
 
 TEST(CapekSimCli, BadArgumentsAreOneLineAndExit2) {
