@@ -1923,6 +1923,11 @@
     </message>
     <message>
         <location filename="../widgets/stop_banner.cpp" line="77" />
+        <source>Datagrams refused: %1</source>
+        <translation>Odmítnuté datagramy: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="77" />
         <source>WAITING for the robot's FRI session</source>
         <translation>ČEKÁ na relaci FRI robotu</translation>
     </message>
@@ -2076,6 +2081,11 @@
         <location filename="../app/capek-console/main.cpp" line="120" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="123" />
+        <source>robot %1 over FRI</source>
+        <translation>robot %1 přes FRI</translation>
     </message>
 </context>
 </TS>

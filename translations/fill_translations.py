@@ -48,6 +48,8 @@ CS = {
     'Reply latency: — (no reply yet)': 'Latence odpovědi: — (zatím žádná odpověď)',
     'Session: embedded, always commanding': 'Relace: vestavěná, vždy řídí',
     'robot %1 over FRI %2': 'robot %1 přes FRI %2',
+    'robot %1 over FRI': 'robot %1 přes FRI',
+    'Datagrams refused: %1': 'Odmítnuté datagramy: %1',
     'no stop': 'bez zastavení',
     'software stop (console)': 'softwarové zastavení (konzole)',
     'smartPAD emergency stop': 'nouzové zastavení smartPADu',

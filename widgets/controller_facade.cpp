@@ -125,7 +125,13 @@ void ControllerFacade::shutdown() {
 }
 
 QString ControllerFacade::link_description() const {
+  // Over FRI the link's own, live: with --fri auto it names the version once detected.
+  if (fri_) return QString::fromStdString(fri_->description());
   return link_description_;  // the link may be rebuilt by the worker (a cell for an experiment's tool)
+}
+
+QString ControllerFacade::fri_refusals() const {
+  return fri_ ? QString::fromStdString(fri_->refusals()) : QString();
 }
 
 std::optional<fri::FriLinkStats> ControllerFacade::fri_stats() const {

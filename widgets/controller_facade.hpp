@@ -81,6 +81,9 @@ class ControllerFacade : public QObject {
   bool link_up() const { return link_up_.load(); }
   int link_losses() const { return link_losses_.load(); }
   std::optional<fri::FriLinkStats> fri_stats() const;
+  // Over FRI: what arrived and was refused since the wait or the last message accepted
+  // (FriLink::refusals(): count, sender, reason, the version it looks like); "" otherwise.
+  QString fri_refusals() const;
   // From the cycle in which the e-stop or stop state last changed to the drain that showed it, ms.
   double last_stop_change_latency_ms() const { return last_change_latency_ms_; }
   double period_s() const { return period_s_; }

@@ -24,6 +24,7 @@ StopBanner::StopBanner(ControllerFacade* facade, QWidget* parent) : QFrame(paren
   big.setBold(true);
   state_->setFont(big);
   detail_ = new QLabel(this);
+  detail_->setObjectName(QStringLiteral("stopDetail"));
   detail_->setWordWrap(true);
   hardware_ = new QLabel(this);
   hardware_->setObjectName(QStringLiteral("hardwareEStops"));
@@ -75,7 +76,11 @@ void StopBanner::refresh() {
                          .arg(1e3 * s.period_s, 0, 'g', 4));
   } else if (waiting) {
     state_->setText(tr("WAITING for the robot's FRI session"));
-    detail_->setText(tr("Start the FRI application on the smartPAD; nothing moves until it is commanding"));
+    QString d = tr("Start the FRI application on the smartPAD; nothing moves until it is commanding");
+    // What arrives meanwhile and is refused (another FRI version, another sender): not silence.
+    const QString refused = facade_->fri_refusals();
+    if (!refused.isEmpty()) d += QStringLiteral("\n") + tr("Datagrams refused: %1").arg(refused);
+    detail_->setText(d);
   } else if (stopped) {
     state_->setText(tr("STOPPED: %1").arg(Texts::reason(s.reason)));
     QString d = QString::fromUtf8(s.detail.data());

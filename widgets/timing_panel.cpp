@@ -29,6 +29,7 @@ TimingPanel::TimingPanel(ControllerFacade* facade, QString connection, QWidget* 
   box_ = new QGroupBox(this);
   auto* v = new QVBoxLayout(box_);
   link_ = new QLabel(box_);
+  link_->setObjectName(QStringLiteral("linkConnection"));
   link_->setWordWrap(true);
   period_ = new QLabel(box_);
   cost_ = new QLabel(box_);

@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
       {QStringLiteral("robot"), QStringLiteral("Connect to a robot over FRI at HOST[:PORT] (port 30200 by default)."),
        QStringLiteral("HOST[:PORT]")},
       {QStringLiteral("fri"),
-       QStringLiteral("With --robot: the FRI version, 1.15 (default; 1.14 and 1.16 alike) or 2.7."),
+       QStringLiteral("With --robot: the FRI version, auto (default: detected from the robot's first datagrams), "
+                      "1.15 (1.14 and 1.16 alike) or 2.7."),
        QStringLiteral("VERSION")},
       {QStringLiteral("pose"), QStringLiteral("The simulated arm's start pose, P1…P5 (default P3)."),
        QStringLiteral("NAME"), QStringLiteral("P3")},
@@ -108,17 +109,18 @@ int main(int argc, char** argv) {
     if (!m.hasMatch() || (m.captured(3).size() && (m.captured(3).toInt() < 1 || m.captured(3).toInt() > 65535)))
       fail(QStringLiteral("--robot"),
            QStringLiteral("expected HOST[:PORT] with a port in 1…65535, got '%1'").arg(target));
-    auto version = capek::fri::Version::V1_15;
+    std::optional<capek::fri::Version> version;  // auto
     std::string why;
     if (p.isSet(QStringLiteral("fri")) &&
-        !capek::fri::parse_version(p.value(QStringLiteral("fri")).toStdString(), version, &why))
+        !capek::fri::parse_client_version(p.value(QStringLiteral("fri")).toStdString(), version, &why))
       fail(QStringLiteral("--fri"), QString::fromStdString(why));
     capek::fri::FriLinkSettings fs;
     if (!capek::fri::robot_link_settings(target.toStdString(), version, fs, &why))
       fail(QStringLiteral("--robot"), QString::fromStdString(why));
     robot = fs;
-    connection = QCoreApplication::translate("main", "robot %1 over FRI %2")
-                     .arg(target, QString::fromLatin1(capek::fri::to_string(version)));
+    connection = version ? QCoreApplication::translate("main", "robot %1 over FRI %2")
+                               .arg(target, QString::fromLatin1(capek::fri::to_string(*version)))
+                         : QCoreApplication::translate("main", "robot %1 over FRI").arg(target);
   }
   const int redraw_hz = static_cast<int>(number(p, QStringLiteral("redraw-hz"), 25, 40));
   const double after_s = number(p, QStringLiteral("after"), 0, 3600);

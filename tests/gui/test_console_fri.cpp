@@ -60,9 +60,11 @@ std::vector<std::string> sim_args(std::uint16_t client_port, int period_ms = 10)
 
 // The console's FRI options for a controller on 127.0.0.1 sending to `port`; 1 s of silence
 // (100 periods) before the link ends, so only the test's SIGTERM ends a session.
-bool robot_options(std::uint16_t port, ControllerFacade::Options& o, std::string* why) {
+// `version`: the console's --fri (nullopt: auto).
+bool robot_options(std::uint16_t port, ControllerFacade::Options& o, std::string* why,
+                   std::optional<fri::Version> version = fri::Version::V1_15) {
   fri::FriLinkSettings fs;
-  if (!fri::robot_link_settings("127.0.0.1:" + std::to_string(port), fri::Version::V1_15, fs, why)) return false;
+  if (!fri::robot_link_settings("127.0.0.1:" + std::to_string(port), version, fs, why)) return false;
   fs.receive_timeout_periods = 100;
   o.robot = fs;
   return true;
@@ -205,6 +207,61 @@ class ConsoleFriTest : public QObject {
     QCOMPARE(facade.status().reason, StopReason::LinkLost);  // the loss stays latched until Acknowledge
     QVERIFY(acknowledged_until_running(facade, 10000));
     QTRY_VERIFY_WITH_TIMEOUT(facade.history().latest().has_controller, 5000);
+    window.close();
+    facade.shutdown();
+  }
+
+  // --fri 2.7 against a 1.15 robot: the console waits (its await is unbounded), and the banner
+  // says what arrives and why it is refused. Then --fri auto: the version detected, and shown.
+  void aVersionMismatchIsShownWhileWaitingAndAutoDetects() {
+    const std::uint16_t port = free_udp_port();
+    QVERIFY(port != 0);
+    {
+      ControllerFacade::Options o;
+      std::string why;
+      QVERIFY2(robot_options(port, o, &why, fri::Version::V2_7), why.c_str());
+      ControllerFacade facade(o);
+      QString error;
+      QVERIFY2(facade.start(&error), qPrintable(error));
+      MainWindowOptions wo;
+      MainWindow window(&facade, wo);
+      window.show();
+      auto* detail = window.findChild<QLabel*>(QStringLiteral("stopDetail"));
+      QVERIFY(detail);
+      ChildProcess sim(CAPEK_SIM_EXE, sim_args(port));
+      QTRY_VERIFY2_WITH_TIMEOUT(detail->text().contains(QStringLiteral("they decode as FRI 1.15")),
+                                qPrintable(detail->text()), 60000);
+      QVERIFY2(detail->text().contains(QStringLiteral("none an FRI 2.7 monitoring message")), qPrintable(detail->text()));
+      QVERIFY2(detail->text().contains(QStringLiteral("try --fri 1.15 or --fri auto")), qPrintable(detail->text()));
+      QVERIFY(!facade.link_up());
+      qInfo("%s", qPrintable(detail->text()));
+      sim.signal(SIGTERM);
+      sim.wait();
+      window.close();
+      facade.shutdown();
+    }
+    ControllerFacade::Options o;
+    std::string why;
+    QVERIFY2(robot_options(port, o, &why, std::nullopt), why.c_str());
+    ControllerFacade facade(o);
+    QString error;
+    QVERIFY2(facade.start(&error), qPrintable(error));
+    QVERIFY2(facade.link_description().contains(QStringLiteral("version to be detected")),
+             qPrintable(facade.link_description()));
+    MainWindowOptions wo;
+    MainWindow window(&facade, wo);
+    window.show();
+    auto* connection = window.findChild<QLabel*>(QStringLiteral("linkConnection"));
+    QVERIFY(connection);
+    ChildProcess sim(CAPEK_SIM_EXE, sim_args(port));
+    QTRY_VERIFY_WITH_TIMEOUT(facade.link_up() && facade.status().session == SessionState::CommandingActive, 60000);
+    QVERIFY2(facade.link_description().contains(QStringLiteral("KUKA FRI 1.15 client (detected from 127.0.0.1:")),
+             qPrintable(facade.link_description()));
+    QTRY_VERIFY2_WITH_TIMEOUT(connection->text().contains(QStringLiteral("detected from")), qPrintable(connection->text()),
+                              5000);
+    qInfo("%s", qPrintable(connection->text()));
+    sim.signal(SIGTERM);
+    sim.wait();
     window.close();
     facade.shutdown();
   }
