@@ -156,7 +156,7 @@ if(CAPEK_BUILD_CONSOLE)
     set_tests_properties(gui.cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=")
   endfunction()
   capek_console_cli_test(help "--screenshot <FILE>.*--bench <SECONDS>.*rc=0" --help)
-  capek_console_cli_test(fri "^capek-console: --fri: expected 1.14, 1.15, 1.16 or 2.7, got '3.0'\nrc=2"
+  capek_console_cli_test(fri "^capek-console: --fri: expected auto, 1.14, 1.15, 1.16 or 2.7, got '3.0'\nrc=2"
                          --robot 192.168.1.10:30200 --fri 3.0)
   capek_console_cli_test(fri_alone "^capek-console: --fri: only with --robot\nrc=2" --fri 2.7)
   capek_console_cli_test(robot_bad "^capek-console: --robot: expected HOST\\[:PORT\\] with a port in 1…65535, got 'a:99999'\nrc=2"
