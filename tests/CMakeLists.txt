@@ -67,7 +67,7 @@ gtest_discover_tests(capek_clean_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 6
 
 # The FRI codec, FriLink and capek-sim (issue 5): byte-level, randomized and loopback tests.
 add_executable(capek_fri_tests fri/test_fri_codec.cpp fri/test_fri_fuzz.cpp fri/test_fri_link.cpp fri/test_fri_session.cpp
-  fri/test_fri_options.cpp)
+  fri/test_fri_options.cpp fri/test_fri_version_detect.cpp)
 target_link_libraries(capek_fri_tests PRIVATE capek_core GTest::gtest_main)
 target_include_directories(capek_fri_tests PRIVATE fri)
 gtest_discover_tests(capek_fri_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -157,7 +157,7 @@ if(CAPEK_BUILD_CONSOLE)
     set_tests_properties(gui.cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=")
   endfunction()
   capek_console_cli_test(help "--screenshot <FILE>.*--bench <SECONDS>.*rc=0" --help)
-  capek_console_cli_test(fri "^capek-console: --fri: expected 1.14, 1.15, 1.16 or 2.7, got '3.0'\nrc=2"
+  capek_console_cli_test(fri "^capek-console: --fri: expected auto, 1.14, 1.15, 1.16 or 2.7, got '3.0'\nrc=2"
                          --robot 192.168.1.10:30200 --fri 3.0)
   capek_console_cli_test(fri_alone "^capek-console: --fri: only with --robot\nrc=2" --fri 2.7)
   capek_console_cli_test(no_pin_alone "^capek-console: --no-pin: only with --robot\nrc=2" --no-pin)

@@ -10,11 +10,11 @@ namespace capek::cli {
 
 std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
   const auto robot = args.value("--robot");
-  fri::Version version = fri::Version::V1_15;
+  std::optional<fri::Version> version;  // auto: detected from the controller's first datagrams
   if (const auto v = args.value("--fri")) {
     if (!robot) args.fail("--fri: only with --robot");
     std::string why;
-    if (!fri::parse_version(*v, version, &why)) args.fail("--fri: " + why);
+    if (!fri::parse_client_version(*v, version, &why)) args.fail("--fri: " + why);
   }
   fri::FriLinkSettings settings;
   if (const auto n = args.integer("--fri-timeout-periods", 1, 100000)) {
@@ -43,7 +43,10 @@ std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, Con
   std::string error;
   if (!link->start(&error)) throw std::runtime_error(error);
   RobotState state;
-  if (!fri::hold_until_commanding(*link, state, 60, &error)) throw std::runtime_error(error);
+  const bool held = fri::hold_until_commanding(*link, state, 60, &error);
+  // --fri auto: which version it took, and from where (stderr: stdout is the command's JSON).
+  if (const std::string note = link->version_note(); !note.empty()) std::fprintf(stderr, "capek: %s\n", note.c_str());
+  if (!held) throw std::runtime_error(error);
   const double said = loop_settings.period_s, robot = link->period_s();
   if (!fri::follow_robot_period(robot, loop_settings, &error)) throw std::runtime_error("refused: " + error);
   if (!fri::session_period_matches(robot, said))

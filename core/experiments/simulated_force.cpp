@@ -66,7 +66,9 @@ void evaluate_case(const ExperimentContext& ctx, ForceCase& c, const SimulatedFo
     r.expected_m = levels[step + 1] / k;
     // Recorded to its end, give or take a cycle (a message lost or a time stamped late); a window
     // that stops short is reported as not evaluable, not dropped (issue 15 lost "−F→0" so).
-    if (t.empty() || t.back() < t1 - 1.5 * ctx.period_s()) {
+    // Its last 5 % may be missing (a loop held up at the very end: its next state, periods later,
+    // is past the end): the settled value is judged over more than that.
+    if (t.empty() || t.back() < t1 - std::max(1.5 * ctx.period_s(), 0.05 * p.hold_s)) {
       r.deflection_m = r.time_constant_s = r.overshoot = NAN;
       r.settled = r.evaluable = false;
       c.steps.push_back(r);

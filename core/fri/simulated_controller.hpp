@@ -50,6 +50,10 @@ struct SimSessionSummary {
   std::uint64_t messages = 0, replies = 0, replies_ignored = 0, malformed = 0, missed = 0;
   std::uint64_t replies_late = 0;     // replies to an earlier message than the one awaiting: dropped
   std::uint64_t longest_missed_run = 0;  // missing replies in a row, the most (2 make the quality FAIR)
+  // Of `malformed`: clean command messages of the other version (a client started with another
+  // --fri), the last from `other_version_from`.
+  std::uint64_t other_version = 0;
+  Endpoint other_version_from{};
   std::uint64_t overruns = 0;         // periods this controller itself started late (its clock slipped)
   std::array<bool, 5> states_seen{};  // by SessionState value
   std::string end;                    // "duration", "replies missing", "no client", "stopped"
