@@ -1327,94 +1327,94 @@
 <context>
     <name>capek::console::ControllerFacade</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="66" />
+        <location filename="../widgets/controller_facade.cpp" line="67" />
         <source>unknown pose '%1'</source>
         <translation>neznámá poloha '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="71" />
+        <location filename="../widgets/controller_facade.cpp" line="72" />
         <source>no built-in tool for the cell's mount</source>
         <translation>pro nástroj buňky není vestavěný popis</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="147" />
+        <location filename="../widgets/controller_facade.cpp" line="156" />
         <source>period_s: must be the link's period, %1 s</source>
         <translation>period_s: musí být perioda spojení, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="152" />
+        <location filename="../widgets/controller_facade.cpp" line="161" />
         <source>an experiment, a calibration or a cleaning is running: apply the settings after it</source>
         <translation>probíhá experiment, kalibrace nebo čištění: nastavení použijte až po něm</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="181" />
+        <location filename="../widgets/controller_facade.cpp" line="219" />
         <source>no session with the robot: waiting for it</source>
         <translation>žádná relace s robotem: čeká se na ni</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="182" />
-        <source>the robot's session is refused: its period is not the console's</source>
-        <translation>relace robotu je odmítnuta: její perioda není periodou konzole</translation>
+        <location filename="../widgets/controller_facade.cpp" line="220" />
+        <source>the robot's session is refused: %1</source>
+        <translation>relace robotu je odmítnuta: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="198" />
-        <location filename="../widgets/controller_facade.cpp" line="207" />
+        <location filename="../widgets/controller_facade.cpp" line="236" />
+        <location filename="../widgets/controller_facade.cpp" line="245" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>robot stojí: nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="211" />
+        <location filename="../widgets/controller_facade.cpp" line="249" />
         <source>an experiment is running</source>
         <translation>běží experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="215" />
+        <location filename="../widgets/controller_facade.cpp" line="253" />
         <source>a calibration is running</source>
         <translation>probíhá kalibrace</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="219" />
+        <location filename="../widgets/controller_facade.cpp" line="257" />
         <source>a cleaning is running</source>
         <translation>probíhá čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="223" />
+        <location filename="../widgets/controller_facade.cpp" line="261" />
         <source>the connection check is running</source>
         <translation>probíhá kontrola spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="227" />
+        <location filename="../widgets/controller_facade.cpp" line="265" />
         <source>the target is outside the joint limits</source>
         <translation>cíl je mimo limity kloubů</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="417" />
+        <location filename="../widgets/controller_facade.cpp" line="456" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="418" />
+        <location filename="../widgets/controller_facade.cpp" line="457" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="421" />
+        <location filename="../widgets/controller_facade.cpp" line="460" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>robot se pohybuje: kontrolu spusťte, až bude stát</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="422" />
+        <location filename="../widgets/controller_facade.cpp" line="461" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>doba trvání musí být 0,5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="423" />
+        <location filename="../widgets/controller_facade.cpp" line="462" />
         <source>no folder for the report</source>
         <translation>chybí složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="424" />
+        <location filename="../widgets/controller_facade.cpp" line="463" />
         <source>cannot make the folder %1</source>
         <translation>složku %1 nelze vytvořit</translation>
     </message>
@@ -2145,107 +2145,107 @@
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="53" />
+        <location filename="../widgets/stop_banner.cpp" line="54" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="54" />
+        <location filename="../widgets/stop_banner.cpp" line="55" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Zruší zablokované zastavení, jakmile pomine příčina (nejprve resetuje rozvaděč)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="70" />
-        <source>REFUSED: the robot's FRI period is %1 ms, the console's %2 ms</source>
-        <translation>ODMÍTNUTO: perioda FRI robotu je %1 ms, konzole %2 ms</translation>
-    </message>
-    <message>
-        <location filename="../widgets/stop_banner.cpp" line="73" />
-        <source>Nothing is commanded: the robot is answered with its own position. Set the FRI application's send period to %1 ms and start it again.</source>
-        <translation>Nic se neřídí: robotu se odpovídá jeho vlastní polohou. Nastavte periodu odesílání aplikace FRI na %1 ms a spusťte ji znovu.</translation>
-    </message>
-    <message>
-        <location filename="../widgets/stop_banner.cpp" line="77" />
+        <location filename="../widgets/stop_banner.cpp" line="82" />
         <source>Datagrams refused: %1</source>
         <translation>Odmítnuté datagramy: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="77" />
+        <location filename="../widgets/stop_banner.cpp" line="78" />
         <source>WAITING for the robot's FRI session</source>
         <translation>ČEKÁ na relaci FRI robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="78" />
+        <location filename="../widgets/stop_banner.cpp" line="72" />
+        <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
+        <translation>ODMÍTNUTO: perioda FRI robotu je %1 ms a nastavení konzole pro ni neplatí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="74" />
+        <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
+        <translation>Nic se neřídí: robotu se odpovídá jeho vlastní polohou. %1. Změňte nastavení nebo periodu odesílání aplikace FRI a spusťte ji znovu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="79" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Spusťte aplikaci FRI na smartPADu; nic se nepohne, dokud neřídí</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="80" />
+        <location filename="../widgets/stop_banner.cpp" line="85" />
         <source>STOPPED: %1</source>
         <translation>ZASTAVENO: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="83" />
+        <location filename="../widgets/stop_banner.cpp" line="88" />
         <source>Acknowledge refused: %1</source>
         <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="86" />
+        <location filename="../widgets/stop_banner.cpp" line="91" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>BĚŽÍ — probíhá čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <location filename="../widgets/stop_banner.cpp" line="92" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="89" />
+        <location filename="../widgets/stop_banner.cpp" line="94" />
         <source>RUNNING — experiment in progress</source>
         <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="90" />
+        <location filename="../widgets/stop_banner.cpp" line="95" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="92" />
+        <location filename="../widgets/stop_banner.cpp" line="97" />
         <source>RUNNING — motion allowed</source>
         <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="93" />
+        <location filename="../widgets/stop_banner.cpp" line="98" />
         <source>No stop latched</source>
         <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="96" />
+        <location filename="../widgets/stop_banner.cpp" line="101" />
         <source>smartPAD e-stop pressed</source>
         <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="102" />
         <source>external e-stop open</source>
         <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <location filename="../widgets/stop_banner.cpp" line="103" />
         <source>partner circuit open</source>
         <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="99" />
+        <location filename="../widgets/stop_banner.cpp" line="104" />
         <source>cabinet: %1</source>
         <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="100" />
+        <location filename="../widgets/stop_banner.cpp" line="105" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="101" />
+        <location filename="../widgets/stop_banner.cpp" line="106" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
@@ -2253,62 +2253,67 @@
 <context>
     <name>capek::console::TimingPanel</name>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="55" />
+        <location filename="../widgets/timing_panel.cpp" line="57" />
         <source>Connection and timing</source>
         <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="61" />
+        <location filename="../widgets/timing_panel.cpp" line="63" />
         <source>Connected to: %1 (%2)</source>
         <translation>Připojeno k: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="62" />
+        <location filename="../widgets/timing_panel.cpp" line="65" />
         <source>Period: %1 ms</source>
         <translation>Perioda: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="63" />
+        <location filename="../widgets/timing_panel.cpp" line="66" />
+        <source>Period: %1 ms (the robot's FRI period, followed)</source>
+        <translation>Perioda: %1 ms (perioda FRI robotu, sledovaná)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="68" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
         <translation>Doba cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="66" />
+        <location filename="../widgets/timing_panel.cpp" line="71" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
         <translation>Kolísání cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="74" />
+        <location filename="../widgets/timing_panel.cpp" line="79" />
         <source>Session: %1, quality %2</source>
         <translation>Relace: %1, kvalita %2</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="75" />
+        <location filename="../widgets/timing_panel.cpp" line="80" />
         <source>Session: none — waiting for the robot (%1 lost so far)</source>
         <translation>Relace: žádná — čeká se na robot (dosud ztraceno %1×)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="77" />
+        <location filename="../widgets/timing_panel.cpp" line="82" />
         <source>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</source>
         <translation>Latence odpovědi: p50 %1 µs, p99,9 %2 µs (%3 odpovědí, %4 pozdě, %5 zahozeno)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="84" />
+        <location filename="../widgets/timing_panel.cpp" line="89" />
         <source>Reply latency: — (no reply yet)</source>
         <translation>Latence odpovědi: — (zatím žádná odpověď)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="86" />
+        <location filename="../widgets/timing_panel.cpp" line="91" />
         <source>Session: embedded, always commanding</source>
         <translation>Relace: vestavěná, vždy řídí</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="87" />
+        <location filename="../widgets/timing_panel.cpp" line="92" />
         <source>Link latency: — (embedded simulation, no network)</source>
         <translation>Zpoždění spojení: — (vestavěná simulace, bez sítě)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="89" />
+        <location filename="../widgets/timing_panel.cpp" line="94" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
         <translation>GUI: vybírá každých %1 ms, %2 vzorků ztraceno v kruhu GUI</translation>
     </message>
@@ -2316,17 +2321,17 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="101" />
+        <location filename="../app/capek-console/main.cpp" line="106" />
         <source>embedded simulated cell</source>
         <translation>vestavěná simulovaná buňka</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="120" />
+        <location filename="../app/capek-console/main.cpp" line="129" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="123" />
+        <location filename="../app/capek-console/main.cpp" line="131" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 přes FRI</translation>
     </message>

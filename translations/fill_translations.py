@@ -161,12 +161,14 @@ CS = {
     'Notch filter: active at %1 Hz, brush frequency not tracked yet; %2':
         'Pásmová zádrž: aktivní na %1 Hz, frekvence kartáče zatím nesledována; %2',
     '%1 %': '%1 %',
-    "the robot's session is refused: its period is not the console's":
-        'relace robotu je odmítnuta: její perioda není periodou konzole',
-    "REFUSED: the robot's FRI period is %1 ms, the console's %2 ms":
-        'ODMÍTNUTO: perioda FRI robotu je %1 ms, konzole %2 ms',
-    "Nothing is commanded: the robot is answered with its own position. Set the FRI application's send period to %1 ms and start it again.":
-        'Nic se neřídí: robotu se odpovídá jeho vlastní polohou. Nastavte periodu odesílání aplikace FRI na %1 ms a spusťte ji znovu.',
+    "the robot's session is refused: %1":
+        'relace robotu je odmítnuta: %1',
+    "REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid":
+        'ODMÍTNUTO: perioda FRI robotu je %1 ms a nastavení konzole pro ni neplatí',
+    "Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.":
+        'Nic se neřídí: robotu se odpovídá jeho vlastní polohou. %1. Změňte nastavení nebo periodu odesílání aplikace FRI a spusťte ji znovu.',
+    "Period: %1 ms (the robot's FRI period, followed)":
+        'Perioda: %1 ms (perioda FRI robotu, sledovaná)',
     'Simulated rotor speed (for comparison): %1 rpm': 'Simulované otáčky rotoru (pro srovnání): %1 ot/min',
     "unknown pose '%1'": "neznámá poloha '%1'",
     "no built-in tool for the cell's mount": 'pro nástroj buňky není vestavěný popis',

@@ -23,6 +23,7 @@ bool ConsoleLink::receive(RobotState& state) {
     if (!link_->receive(state)) {
       have_last_ = false;
       period_refused_ = false;  // the next session says its own period
+      refused_period_s_ = 0;
       return false;
     }
     if (carry_time_) {
@@ -32,10 +33,20 @@ bool ConsoleLink::receive(RobotState& state) {
     }
     state.time_s += time_offset_s_;
     if (!fri_) break;
-    // The robot's period is its session's (the FRI application's send period), the loop's is the
-    // console's settings': as the CLI does, a session at another period is refused, here by never
-    // commanding it. The link knows the period from the session's first message.
-    period_refused_ = !fri::session_period_matches(link_->period_s(), console_period_s_);
+    // The robot's period is its session's (the FRI application's send period): as the CLI does,
+    // the console follows it where its controller settings are valid at it, and refuses the
+    // session otherwise, here by never commanding it. The link knows the period from the
+    // session's first message.
+    const double robot_period_s = link_->period_s();
+    if (!fri::session_period_matches(robot_period_s, console_period_s_) && follow_ &&
+        !fri::session_period_matches(robot_period_s, refused_period_s_)) {
+      std::string why;
+      if (follow_(robot_period_s, &why))
+        console_period_s_ = robot_period_s;
+      else
+        refused_period_s_ = robot_period_s;
+    }
+    period_refused_ = !fri::session_period_matches(robot_period_s, console_period_s_);
     const bool monitoring = static_cast<bool>(monitor_);
     if (!monitoring && !period_refused_ && state.session == SessionState::CommandingActive) break;
     link_->send(RobotCommand{state.q_commanded_rad, false});

@@ -22,6 +22,13 @@ class ConsoleLink : public RobotLink {
   // `held`: a state answered here, not given to the loop (publish it with the loop's stop state).
   ConsoleLink(std::unique_ptr<RobotLink> link, fri::FriLink* fri, double console_period_s,
               std::function<void()> before_receive, std::function<void(const RobotState&)> held);
+  // Over FRI, a session at another period than the console's: `follow` is asked to take the
+  // robot's period (true) or says why it cannot (false, the reason in *why), once per period a
+  // session reports. Taken, the loop commands at it; refused, the session is answered, never
+  // commanded, as before (issue 15: the console follows the robot's period).
+  void set_period_follower(std::function<bool(double robot_period_s, std::string* why)> follow) {
+    follow_ = std::move(follow);
+  }
 
   bool receive(RobotState& state) override;
   void send(const RobotCommand& command) override { link_->send(command); }
@@ -33,7 +40,8 @@ class ConsoleLink : public RobotLink {
   // The embedded cell rebuilt (another tool): the next state comes from this link, its time
   // carried on from the last one the session saw.
   void replace(std::unique_ptr<RobotLink> link);
-  // Over FRI: the robot's period is not the console's (the session is answered, never commanded).
+  // Over FRI: the robot's period is not the console's and could not be followed (the session is
+  // answered, never commanded).
   bool period_refused() const { return period_refused_; }
   // |interval between the last two states − period|, µs (0 for the first).
   double jitter_us() const { return jitter_us_; }
@@ -53,6 +61,8 @@ class ConsoleLink : public RobotLink {
   std::function<void()> before_receive_;
   std::function<void(const RobotState&)> held_;
   std::function<bool(const RobotState&)> monitor_;
+  std::function<bool(double, std::string*)> follow_;
+  double refused_period_s_ = 0;  // the robot's period last refused (asked again only for another)
   bool period_refused_ = false;
   double time_offset_s_ = 0, last_time_s_ = 0;
   bool carry_time_ = false;

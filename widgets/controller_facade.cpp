@@ -14,6 +14,7 @@
 #include "calibration/payload_identification.hpp"
 #include "config/named_poses.hpp"
 #include "control/builtin_tools.hpp"
+#include "fri/fri_session.hpp"
 #include "fri/realtime.hpp"
 #include "link/state_sample.hpp"
 #include "record/meta_json.hpp"
@@ -102,6 +103,7 @@ bool ControllerFacade::start(QString* error) {
   link_ = std::make_unique<ConsoleLink>(
       std::move(link), fri_, period_s_, [this] { take_cell_requests(); },
       [this](const RobotState& state) { publish_held(state); });
+  link_->set_period_follower([this](double p, std::string* why) { return follow_period(p, why); });
   ControllerSettings s;
   s.period_s = period_s_;
   active_ = submitted_ = s;
@@ -151,7 +153,7 @@ QString ControllerFacade::active_fingerprint() const {
 
 bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* error) {
   if (s.period_s != period_s_) {
-    if (error) *error = tr("period_s: must be the link's period, %1 s").arg(period_s_);
+    if (error) *error = tr("period_s: must be the link's period, %1 s").arg(period_s_.load());
     return false;
   }
   // A running activity runs its own controller settings (a procedure's, the calibration's).
@@ -170,6 +172,35 @@ bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* erro
   return true;
 }
 
+// The worker (the loop's thread), in the link's receive: the loop takes the robot's period with
+// the settings it runs now, their filters built here, off the cycle, and taken at the next one.
+bool ControllerFacade::follow_period(double robot_period_s, std::string* why) {
+  ControllerSettings s = session_->loop().settings();
+  std::string reason;
+  if (!fri::follow_robot_period(robot_period_s, s, &reason) || !session_->loop().submit_settings(s, &reason)) {
+    std::lock_guard<std::mutex> lock(period_refusal_mutex_);
+    period_refusal_ = reason;
+    if (why) *why = reason;
+    return false;
+  }
+  {
+    std::lock_guard<std::mutex> lock(settings_mutex_);
+    submitted_ = s;
+    ++submitted_generation_;
+  }
+  {
+    std::lock_guard<std::mutex> lock(period_refusal_mutex_);
+    period_refusal_.clear();
+  }
+  period_s_ = robot_period_s;
+  return true;
+}
+
+QString ControllerFacade::period_refusal() const {
+  std::lock_guard<std::mutex> lock(period_refusal_mutex_);
+  return QString::fromStdString(period_refusal_);
+}
+
 void ControllerFacade::software_stop() {
   if (session_) session_->loop().request_stop();
 }
@@ -186,7 +217,7 @@ void ControllerFacade::acknowledge() {
 
 QString ControllerFacade::last_acknowledge_refusal() const {
   if (fri_ && !link_up_) return tr("no session with the robot: waiting for it");
-  if (period_refused_) return tr("the robot's session is refused: its period is not the console's");
+  if (period_refused_) return tr("the robot's session is refused: %1").arg(period_refusal());
   return session_ ? QString::fromStdString(session_->loop().last_acknowledge_refusal()) : QString();
 }
 

@@ -88,6 +88,8 @@ class ControllerFacade : public QObject {
   // From the cycle in which the e-stop or stop state last changed to the drain that showed it, ms.
   double last_stop_change_latency_ms() const { return last_change_latency_ms_; }
   double period_s() const { return period_s_; }
+  // Over FRI: why the robot's session is refused (its period, at which the settings are not valid).
+  QString period_refusal() const;
   int poll_interval_ms() const { return poll_.interval(); }
   // The last ~2 s of per-cycle timing, µs.
   const std::deque<double>& recent_cycle_cost_us() const { return cost_us_; }
@@ -282,7 +284,11 @@ class ControllerFacade : public QObject {
   const RobotDescription& robot_;
   CellSettings cell_settings_;
   const ToolDescription* tool_ = nullptr;
-  double period_s_ = 0.01;
+  bool follow_period(double robot_period_s, std::string* why);  // the worker, in the link's receive
+  // The loop's period: the cell's, or over FRI the robot's session's once followed (worker writes).
+  std::atomic<double> period_s_{0.01};
+  mutable std::mutex period_refusal_mutex_;
+  std::string period_refusal_;  // why the robot's period could not be followed
   std::unique_ptr<SimulatedCell> cell_;
   std::unique_ptr<ConsoleLink> link_;  // over SimLink on the cell, or over the FriLink
   fri::FriLink* fri_ = nullptr;        // under link_ when it is the FriLink

@@ -68,12 +68,12 @@ void StopBanner::refresh() {
   if (s.period_refused) {
     // Not a latched stop: nothing was commanded, so there is nothing to acknowledge; the robot's
     // side must change (or the console's settings), and a new session starts over.
-    state_->setText(tr("REFUSED: the robot's FRI period is %1 ms, the console's %2 ms")
-                        .arg(1e3 * s.robot_period_s, 0, 'g', 4)
-                        .arg(1e3 * s.period_s, 0, 'g', 4));
-    detail_->setText(tr("Nothing is commanded: the robot is answered with its own position. Set the FRI "
-                        "application's send period to %1 ms and start it again.")
-                         .arg(1e3 * s.period_s, 0, 'g', 4));
+    // The console follows the robot's period; it refuses one at which its settings are not valid.
+    state_->setText(tr("REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid")
+                        .arg(1e3 * s.robot_period_s, 0, 'g', 4));
+    detail_->setText(tr("Nothing is commanded: the robot is answered with its own position. %1. Change the "
+                        "settings, or the FRI application's send period, and start it again.")
+                         .arg(facade_->period_refusal()));
   } else if (waiting) {
     state_->setText(tr("WAITING for the robot's FRI session"));
     QString d = tr("Start the FRI application on the smartPAD; nothing moves until it is commanding");

@@ -32,6 +32,7 @@ TimingPanel::TimingPanel(ControllerFacade* facade, QString connection, QWidget* 
   link_->setObjectName(QStringLiteral("linkConnection"));
   link_->setWordWrap(true);
   period_ = new QLabel(box_);
+  period_->setObjectName(QStringLiteral("linkPeriod"));
   cost_ = new QLabel(box_);
   jitter_ = new QLabel(box_);
   latency_ = new QLabel(box_);
@@ -60,7 +61,10 @@ void TimingPanel::retranslate() {
 void TimingPanel::refresh() {
   if (ticks_++ % 8 != 0) return;  // a few times a second is enough to read
   link_->setText(tr("Connected to: %1 (%2)").arg(connection_, facade_->link_description()));
-  period_->setText(tr("Period: %1 ms").arg(1e3 * facade_->period_s(), 0, 'f', 1));
+  // Over FRI the loop runs at the robot's session's period, which it follows.
+  period_->setText(facade_->simulated() ? tr("Period: %1 ms").arg(1e3 * facade_->period_s(), 0, 'f', 1)
+                                        : tr("Period: %1 ms (the robot's FRI period, followed)")
+                                              .arg(1e3 * facade_->period_s(), 0, 'f', 1));
   cost_->setText(tr("Cycle cost: median %1 µs, p99 %2 µs")
                      .arg(percentile(facade_->recent_cycle_cost_us(), 0.5), 0, 'f', 0)
                      .arg(percentile(facade_->recent_cycle_cost_us(), 0.99), 0, 'f', 0));

@@ -45,8 +45,9 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
   --rt-priority N          SCHED_FIFO priority of the controller thread, 0 = normal    [80]
                            (used where the system allows it, else normal priority)
   --cpu N|none             the CPU of the controller thread: on loopback the client's
-                           wake-up happens there, and `capek --robot` pins its loop to
-                           the last CPU, as capek bench fri --pin same     [the last CPU]
+                           wake-up happens there; `capek --robot` pins its loop to the
+                           last CPU, so --cpu LAST pairs them as capek bench fri --pin
+                           same does (not the default: tests run several at once) [none]
 Exit codes: 0 session ended, 1 run-time failure, 2 bad arguments.
 )";
 
@@ -97,7 +98,7 @@ int run(std::vector<std::string> argv) {
     s.jitter_timestamps_ms = *a;
   }
   if (const auto p = args.integer("--rt-priority", 0, 99)) s.realtime_priority = static_cast<int>(*p);
-  s.cpu = last_cpu();
+  s.cpu = -1;
   if (const auto cpu = args.value("--cpu")) {
     const auto n = cli::parse_number(*cpu);
     if (*cpu == "none")

@@ -55,7 +55,7 @@ Commands:
                                  strokes where it is found (--no-locate: where the file has it); on the simulated
                                  cell the shoe may be displaced (m, degrees about z) → DIR/samples.csv (with
                                  contact_n on the cell), meta.json, summary.json, report.md
-  check --robot HOST[:PORT] [--fri 1.15|2.7] [--seconds S] [--tool NAME|FILE] --out DIR [--fri-timeout-periods N]
+  check --robot HOST[:PORT] [--fri auto|1.15|2.7] [--seconds S] [--tool NAME|FILE] --out DIR [--fri-timeout-periods N]
                                  the first check before anything moves: a monitor-only FRI session of S [5]
                                  seconds that answers with the robot's own position and never commands motion
                                  (nor the brush); judges the period and receive multiplier, quality, reply

@@ -363,7 +363,7 @@ TEST_P(FriProcessTest, CapekWithTheOtherVersionSaysWhatArrivedAndWhichVersionItL
   ASSERT_NE(from, 0) << sim.err();
   const std::string dir = temp_dir("mismatch");
   const auto f = capek::testing::run_process(
-      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--robot", "127.0.0.1:" + std::to_string(port),
+      CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--no-pin", "--robot", "127.0.0.1:" + std::to_string(port),
                   "--fri", to_string(client), "--out", dir});
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(), 0) << sim.err();
@@ -449,7 +449,7 @@ TEST_P(FriProcessTest, SimulatedForceOverFriMatchesTheEmbeddedCell) {
                     "--fair-after-missed", "20"});
   args = common;
   // 1 s of silence before the link counts as lost: other tests and builds share this machine.
-  args.insert(args.end(), {"--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
+  args.insert(args.end(), {"--no-pin", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
                            "--out", over_fri});
   const auto f = capek::testing::run_process(CAPEK_EXE, args);
   EXPECT_EQ(f.exit_code, 0) << f.err;
@@ -502,7 +502,7 @@ TEST_P(FriProcessTest, SimulatedForceOverFriWithJitteredTimestampsReportsEverySt
                                    "--jitter-timestamps-ms", "7"});
   const auto f = capek::testing::run_process(
       CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=y", "--param", "hold_s=1.5", "--param",
-                  "cases=robust-1000", "--seed", "5", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri,
+                  "cases=robust-1000", "--seed", "5", "--no-pin", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri,
                   "--fri-timeout-periods", "100", "--out", dir});
   EXPECT_EQ(f.exit_code, 0) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();
@@ -561,7 +561,7 @@ TEST_P(FriProcessTest, ExperimentStopsWhenRepliesAreLost) {
   const auto f = capek::testing::run_process(
       CAPEK_EXE,
       {"experiment", "simulated-force", "--param", "axes=x", "--param", "hold_s=2", "--param", "cases=robust-1000",
-       "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100", "--out", dir});
+       "--no-pin", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100", "--out", dir});
   EXPECT_EQ(f.exit_code, 1) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   const auto s = read_summary(dir);
@@ -593,8 +593,8 @@ TEST_P(RobotPeriodTest, TheLoopFollowsTheRobotsPeriod) {
                                    std::to_string(idle), "--fair-after-missed", std::to_string(fair)});
   const auto f = capek::testing::run_process(
       CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--param", "hold_s=0.8", "--param",
-                  "cases=robust-1000", "--param", "force_n=5", "--seed", "5", "--robot",
-                  "127.0.0.1:" + std::to_string(port), "--fri-timeout-periods", std::to_string(idle), "--out", dir});
+                  "cases=robust-1000", "--param", "force_n=5", "--seed", "5", "--no-pin",
+                  "--robot", "127.0.0.1:" + std::to_string(port), "--fri-timeout-periods", std::to_string(idle), "--out", dir});
   ASSERT_EQ(f.exit_code, 0) << f.err;
   EXPECT_EQ(sim.wait(), 0) << sim.err();
   const bool differs = period_ms != 10;
@@ -718,7 +718,7 @@ CheckRun run_check(const std::string& name, Version v, const std::string& sim_to
   sim_args.insert(sim_args.end(), sim_extra.begin(), sim_extra.end());
   ChildProcess sim(CAPEK_SIM_EXE, sim_args);
   const auto r = capek::testing::run_process(
-      CAPEK_EXE, {"check", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
+      CAPEK_EXE, {"check", "--no-pin", "--robot", "127.0.0.1:" + std::to_string(port), "--fri", fri, "--fri-timeout-periods", "100",
                   "--seconds", "3", "--tool", check_tool, "--out", dir});
   CheckRun c;
   c.exit_code = r.exit_code;

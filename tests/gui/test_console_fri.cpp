@@ -212,9 +212,11 @@ class ConsoleFriTest : public QObject {
     facade.shutdown();
   }
 
-  // A robot session at 5 ms against the console's 10 ms: refused in the console (not a crash,
-  // nothing commanded, nothing to acknowledge); a session at 10 ms afterwards is taken up.
-  void aSessionAtAnotherPeriodIsRefused() {
+  // A session at another period than the console's (2 against 10 ms) is followed: the loop
+  // commands at the robot's period, which the timing panel shows. Settings that are not valid at
+  // a later session's period (a 200 Hz low-pass, taken at 2 ms, at 10 ms: Nyquist 50 Hz) refuse
+  // that session, with the reason in the banner: nothing commanded, nothing to acknowledge.
+  void aSessionAtAnotherPeriodIsFollowedOrRefusedWithTheReason() {
     const std::uint16_t port = free_udp_port();
     QVERIFY(port != 0);
     ControllerFacade::Options o;
@@ -228,39 +230,41 @@ class ConsoleFriTest : public QObject {
     MainWindow window(&facade, wo);
     window.show();
     auto* state = window.findChild<QLabel*>(QStringLiteral("stopState"));
+    auto* detail = window.findChild<QLabel*>(QStringLiteral("stopDetail"));
+    auto* period = window.findChild<QLabel*>(QStringLiteral("linkPeriod"));
     auto* ack = window.findChild<QPushButton*>(QStringLiteral("acknowledge"));
-    QVERIFY(state && ack);
+    QVERIFY(state && detail && period && ack);
     {
-      ChildProcess sim(CAPEK_SIM_EXE, sim_args(port, 5));
-      QTRY_VERIFY_WITH_TIMEOUT(facade.link_up() && facade.period_refused(), 60000);
-      QTRY_VERIFY2_WITH_TIMEOUT(state->text().startsWith(QStringLiteral("REFUSED")), qPrintable(state->text()), 2000);
-      QVERIFY2(state->text().contains(QStringLiteral("5 ms")) && state->text().contains(QStringLiteral("10 ms")),
-               qPrintable(state->text()));
-      QCOMPARE(facade.status().robot_period_s, 0.005);
-      // The robot's session goes on to command (the console answers it with its own position),
-      // and still the console's loop never runs.
-      QTRY_VERIFY_WITH_TIMEOUT(facade.status().session == SessionState::CommandingActive, 30000);
-      QTest::qWait(500);
-      QVERIFY(facade.period_refused());
-      QVERIFY(facade.stopped());
-      QVERIFY(!ack->isEnabled());
-      QVERIFY(facade.history().size() > 0);
-      QVERIFY(!facade.history().latest().has_controller);
-      QString move_error;
-      QVERIFY(!facade.move_to(facade.history().latest().q_rad, &move_error));
-      facade.acknowledge();  // nothing to acknowledge: ignored, not kept for the next session
+      ChildProcess sim(CAPEK_SIM_EXE, sim_args(port, 2));
+      QTRY_VERIFY_WITH_TIMEOUT(facade.link_up() && facade.status().session == SessionState::CommandingActive, 60000);
+      QTRY_VERIFY_WITH_TIMEOUT(facade.history().size() > 0 && facade.history().latest().has_controller, 10000);
+      QVERIFY(!facade.period_refused());
+      QCOMPARE(facade.period_s(), 0.002);
+      QTRY_COMPARE_WITH_TIMEOUT(facade.active_settings().period_s, 0.002, 5000);
+      QTRY_VERIFY2_WITH_TIMEOUT(period->text().contains(QStringLiteral("2.0 ms (the robot's FRI period")),
+                                qPrintable(period->text()), 3000);
+      ControllerSettings sharp = facade.active_settings();
+      sharp.lowpass_hz = 200;
+      QVERIFY2(facade.apply_settings(sharp, &error), qPrintable(error));
+      QTRY_COMPARE_WITH_TIMEOUT(facade.active_settings().lowpass_hz, 200.0, 5000);
       sim.signal(SIGTERM);
       sim.wait();
     }
     QTRY_COMPARE_WITH_TIMEOUT(facade.status().reason, StopReason::LinkLost, 20000);
-    QVERIFY(!facade.period_refused());
     ChildProcess sim(CAPEK_SIM_EXE, sim_args(port, 10));
-    QTRY_VERIFY_WITH_TIMEOUT(facade.link_up() && facade.status().session == SessionState::CommandingActive, 60000);
-    QVERIFY(!facade.period_refused());
+    QTRY_VERIFY_WITH_TIMEOUT(facade.link_up() && facade.period_refused(), 60000);
+    QTRY_VERIFY2_WITH_TIMEOUT(state->text().startsWith(QStringLiteral("REFUSED")), qPrintable(state->text()), 2000);
+    QVERIFY2(state->text().contains(QStringLiteral("10 ms")), qPrintable(state->text()));
+    QVERIFY2(detail->text().contains(QStringLiteral("lowpass_hz")), qPrintable(detail->text()));
+    QVERIFY(facade.last_acknowledge_refusal().contains(QStringLiteral("lowpass_hz")));
+    QCOMPARE(facade.period_s(), 0.002);  // the loop stays at the period it followed
+    QTRY_VERIFY_WITH_TIMEOUT(facade.status().session == SessionState::CommandingActive, 30000);
     QTest::qWait(300);
-    QCOMPARE(facade.status().reason, StopReason::LinkLost);  // the loss stays latched until Acknowledge
-    QVERIFY(acknowledged_until_running(facade, 10000));
-    QTRY_VERIFY_WITH_TIMEOUT(facade.history().latest().has_controller, 5000);
+    QVERIFY(facade.period_refused());
+    QVERIFY(!ack->isEnabled());
+    QVERIFY(!facade.history().latest().has_controller);
+    sim.signal(SIGTERM);
+    sim.wait();
     window.close();
     facade.shutdown();
   }
