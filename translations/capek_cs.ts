@@ -2155,97 +2155,102 @@
         <translation>Zruší zablokované zastavení, jakmile pomine příčina (nejprve resetuje rozvaděč)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="82" />
+        <location filename="../widgets/stop_banner.cpp" line="87" />
         <source>Datagrams refused: %1</source>
         <translation>Odmítnuté datagramy: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="78" />
+        <location filename="../widgets/stop_banner.cpp" line="83" />
         <source>WAITING for the robot's FRI session</source>
         <translation>ČEKÁ na relaci FRI robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="72" />
+        <location filename="../widgets/stop_banner.cpp" line="70" />
+        <source>T1: the flange at most %1 mm/s</source>
+        <translation>T1: příruba nejvýše %1 mm/s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="77" />
         <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
         <translation>ODMÍTNUTO: perioda FRI robotu je %1 ms a nastavení konzole pro ni neplatí</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="74" />
+        <location filename="../widgets/stop_banner.cpp" line="79" />
         <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
         <translation>Nic se neřídí: robotu se odpovídá jeho vlastní polohou. %1. Změňte nastavení nebo periodu odesílání aplikace FRI a spusťte ji znovu.</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <location filename="../widgets/stop_banner.cpp" line="84" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Spusťte aplikaci FRI na smartPADu; nic se nepohne, dokud neřídí</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="85" />
+        <location filename="../widgets/stop_banner.cpp" line="90" />
         <source>STOPPED: %1</source>
         <translation>ZASTAVENO: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="88" />
+        <location filename="../widgets/stop_banner.cpp" line="93" />
         <source>Acknowledge refused: %1</source>
         <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="91" />
+        <location filename="../widgets/stop_banner.cpp" line="96" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>BĚŽÍ — probíhá čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="92" />
+        <location filename="../widgets/stop_banner.cpp" line="97" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="94" />
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>RUNNING — experiment in progress</source>
         <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="95" />
+        <location filename="../widgets/stop_banner.cpp" line="100" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="102" />
         <source>RUNNING — motion allowed</source>
         <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <location filename="../widgets/stop_banner.cpp" line="103" />
         <source>No stop latched</source>
         <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="101" />
+        <location filename="../widgets/stop_banner.cpp" line="106" />
         <source>smartPAD e-stop pressed</source>
         <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="102" />
+        <location filename="../widgets/stop_banner.cpp" line="107" />
         <source>external e-stop open</source>
         <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="103" />
+        <location filename="../widgets/stop_banner.cpp" line="108" />
         <source>partner circuit open</source>
         <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="104" />
+        <location filename="../widgets/stop_banner.cpp" line="109" />
         <source>cabinet: %1</source>
         <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="105" />
+        <location filename="../widgets/stop_banner.cpp" line="110" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <location filename="../widgets/stop_banner.cpp" line="111" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>

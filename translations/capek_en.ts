@@ -2155,97 +2155,102 @@
         <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="82" />
+        <location filename="../widgets/stop_banner.cpp" line="87" />
         <source>Datagrams refused: %1</source>
         <translation>Datagrams refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="78" />
+        <location filename="../widgets/stop_banner.cpp" line="83" />
         <source>WAITING for the robot's FRI session</source>
         <translation>WAITING for the robot's FRI session</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="72" />
+        <location filename="../widgets/stop_banner.cpp" line="70" />
+        <source>T1: the flange at most %1 mm/s</source>
+        <translation>T1: the flange at most %1 mm/s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="77" />
         <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
         <translation>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="74" />
+        <location filename="../widgets/stop_banner.cpp" line="79" />
         <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
         <translation>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <location filename="../widgets/stop_banner.cpp" line="84" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Start the FRI application on the smartPAD; nothing moves until it is commanding</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="85" />
+        <location filename="../widgets/stop_banner.cpp" line="90" />
         <source>STOPPED: %1</source>
         <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="88" />
+        <location filename="../widgets/stop_banner.cpp" line="93" />
         <source>Acknowledge refused: %1</source>
         <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="91" />
+        <location filename="../widgets/stop_banner.cpp" line="96" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>RUNNING — shoe cleaning in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="92" />
+        <location filename="../widgets/stop_banner.cpp" line="97" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="94" />
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="95" />
+        <location filename="../widgets/stop_banner.cpp" line="100" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="102" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <location filename="../widgets/stop_banner.cpp" line="103" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="101" />
+        <location filename="../widgets/stop_banner.cpp" line="106" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="102" />
+        <location filename="../widgets/stop_banner.cpp" line="107" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="103" />
+        <location filename="../widgets/stop_banner.cpp" line="108" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="104" />
+        <location filename="../widgets/stop_banner.cpp" line="109" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="105" />
+        <location filename="../widgets/stop_banner.cpp" line="110" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <location filename="../widgets/stop_banner.cpp" line="111" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>

@@ -167,6 +167,7 @@ CS = {
         'ODMÍTNUTO: perioda FRI robotu je %1 ms a nastavení konzole pro ni neplatí',
     "Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.":
         'Nic se neřídí: robotu se odpovídá jeho vlastní polohou. %1. Změňte nastavení nebo periodu odesílání aplikace FRI a spusťte ji znovu.',
+    'T1: the flange at most %1 mm/s': 'T1: příruba nejvýše %1 mm/s',
     "Period: %1 ms (the robot's FRI period, followed)":
         'Perioda: %1 ms (perioda FRI robotu, sledovaná)',
     'Simulated rotor speed (for comparison): %1 rpm': 'Simulované otáčky rotoru (pro srovnání): %1 ot/min',

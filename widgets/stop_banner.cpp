@@ -65,6 +65,11 @@ void StopBanner::refresh() {
   const bool waiting = !stopped && !facade_->simulated() && !facade_->link_up();
   if (waiting) pal.setColor(QPalette::Window, QColor(200, 130, 0));
   setPalette(pal);
+  // The robot in T1 (manual reduced speed): the loop keeps the flange within 250 mm/s.
+  const QString t1 = s.operation_mode == OperationMode::Test1
+                         ? QStringLiteral(" — ") + tr("T1: the flange at most %1 mm/s")
+                                                       .arg(1e3 * ControlLoop::kTest1FlangeSpeedMps, 0, 'f', 0)
+                         : QString();
   if (s.period_refused) {
     // Not a latched stop: nothing was commanded, so there is nothing to acknowledge; the robot's
     // side must change (or the console's settings), and a new session starts over.
@@ -88,13 +93,13 @@ void StopBanner::refresh() {
     if (!refusal.isEmpty()) d += QStringLiteral("\n") + tr("Acknowledge refused: %1").arg(refusal);
     detail_->setText(d);
   } else if (s.cleaning_running) {
-    state_->setText(tr("RUNNING — shoe cleaning in progress"));
+    state_->setText(tr("RUNNING — shoe cleaning in progress") + t1);
     detail_->setText(tr("Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume"));
   } else if (s.experiment_running) {
-    state_->setText(tr("RUNNING — experiment in progress"));
+    state_->setText(tr("RUNNING — experiment in progress") + t1);
     detail_->setText(tr("Software stop (Esc) aborts it"));
   } else {
-    state_->setText(tr("RUNNING — motion allowed"));
+    state_->setText(tr("RUNNING — motion allowed") + t1);
     detail_->setText(tr("No stop latched"));
   }
   QStringList hw;

@@ -25,6 +25,7 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
                  [--receive-multiplier N] [--pose NAME] [--tool none|flange|brush]
                  [--session-s S] [--drop-replies-after S] [--idle-after-missed N] [--await-s S]
                  [--fair-after-missed N] [--rt-priority N] [--cpu N|none] [--jitter-timestamps-ms A]
+                 [--operation-mode T1|T2|AUT]
 
   --port N                 the controller's own UDP port (0: any free one)            [30200]
   --client HOST:PORT       the FRI client's address (FriLink's bound port)            [127.0.0.1:30200]
@@ -33,6 +34,7 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
   --receive-multiplier N   the client answers every N-th message                      [1]
   --pose NAME              the start pose (resources/poses.yaml)                      [P3]
   --tool T                 what is mounted on the flange                              [flange]
+  --operation-mode M       the mode the cabinet reports: T1 (manual reduced speed), T2, AUT [AUT]
   --session-s S            end the session (IDLE) after S seconds; 0 = run until a signal
   --drop-replies-after S   test switch: ignore every reply after S seconds
   --idle-after-missed N    missing replies in a row that end the session             [10]
@@ -89,6 +91,8 @@ int run(std::vector<std::string> argv) {
     if (!named_pose(*v)) args.fail("--pose: unknown pose '" + *v + "'");
     pose = *v;
   }
+  if (const auto mode = args.choice("--operation-mode", {"T1", "T2", "AUT"}))
+    cell_settings.operation_mode = std::array{OperationMode::Test1, OperationMode::Test2, OperationMode::Automatic}[*mode];
   if (const auto tool = args.choice("--tool", {"none", "flange", "brush"}))
     cell_settings.tool = std::array{ToolMount::None, ToolMount::Flange, ToolMount::Brush}[*tool];
   if (const auto t = args.number("--session-s", 0, 86400)) s.session_s = *t;

@@ -477,7 +477,21 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
       q[i] = std::clamp(q[i], previous_command_[i] - step, previous_command_[i] + step);
       q[i] = std::clamp(q[i], js.position_min_rad, js.position_max_rad);
     }
+    // T1 (manual reduced speed): the flange no faster than 250 mm/s, which the robot itself
+    // monitors; the step is shortened along itself (the joint limits above still hold, a shorter
+    // step inside them). Linear in q to first order: a second pass catches the curvature.
+    if (state.operation_mode != OperationMode::Test1) return;
+    const double most = kTest1FlangeSpeedMps * settings_.period_s;
+    forward_kinematics(robot_, previous_command_, fk_t1_from_);
+    for (int pass = 0; pass < 2; ++pass) {
+      forward_kinematics(robot_, q, fk_t1_to_);
+      const double moved = (fk_t1_to_.F - fk_t1_from_.F).norm();
+      if (moved <= most) break;
+      q = previous_command_ + (q - previous_command_) * (0.999 * most / moved);
+      speed_limited_ = true;
+    }
   };
+  speed_limited_ = false;
   JointVector q_command;
   if (linear_ && linear_->done(state.time_s)) {
     trajectory_.hold(linear_->end());
@@ -535,7 +549,9 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
       limit(q_command);
     }
   }
-  trajectory_done_ = !linear_ && !path_ && trajectory_.done(state.time_s);
+  // A motion whose command the T1 limit held back is not done until the command got there.
+  trajectory_done_ = !linear_ && !path_ && trajectory_.done(state.time_s) && !speed_limited_;
+  speed_limited_flag_ = speed_limited_;
   recovering_flag_ = recovering_;
   // The brush, by its one rule: requested, the drives on, no stop latched; a stop drops the request.
   const bool stopped = supervisor_.stopped();

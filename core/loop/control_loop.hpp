@@ -110,6 +110,10 @@ class ControlLoop {
   // latched; afterwards acknowledge succeeds. Ignored in any other situation.
   void request_limit_recovery();
   bool recovering() const { return recovering_flag_.load(); }
+  // The robot reports T1 (manual reduced speed): every command keeps the flange within
+  // kTest1FlangeSpeedMps; true while that limit shortened the last cycle's command.
+  static constexpr double kTest1FlangeSpeedMps = 0.25;
+  bool speed_limited() const { return speed_limited_flag_.load(); }
   // Every motion requested so far has been taken by a cycle and has ended (or was refused).
   bool trajectory_done() const {
     const std::uint64_t taken = motions_taken_.load();
@@ -180,6 +184,8 @@ class ControlLoop {
   bool stepping_ = false;                      // the command is the trajectory's hold itself (step_to)
 
   KinematicState fk_measured_, fk_command_, fk_reference_;
+  KinematicState fk_t1_from_, fk_t1_to_;  // the T1 speed limit's scratch
+  bool speed_limited_ = false;            // this cycle's command was shortened by it
   PseudoInverses pinv_measured_, pinv_command_;
   Wrench wrench_raw_ = Wrench::Zero(), wrench_ = Wrench::Zero(), injected_ = Wrench::Zero();
   Wrench thesis_deflection_ = Wrench::Zero();
@@ -198,6 +204,7 @@ class ControlLoop {
   std::atomic<std::uint64_t> motions_requested_{0}, motions_taken_{0};
   std::atomic<bool> brush_requested_{false}, stopped_flag_{false}, restart_requested_{false};
   std::atomic<bool> recovery_requested_{false}, recovering_flag_{false}, move_refused_{false};
+  std::atomic<bool> speed_limited_flag_{false};
   std::atomic<bool> link_lost_{false};
   std::atomic<double> tool_mass_kg_{0}, force_limit_n_{0};
   mutable std::mutex refusal_mutex_;

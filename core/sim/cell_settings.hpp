@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/config_error.hpp"
+#include "link/robot_state.hpp"
 #include "model/types.hpp"
 #include "shoe/shoe_shape.hpp"
 
@@ -25,6 +26,8 @@ const char* to_string(ToolMount t);
 struct CellSettings {
   double timestep_s = 0.001;
   double period_s = 0.01;
+  // The mode the cabinet reports (its key switch): T1 makes the loop keep the flange at 250 mm/s.
+  OperationMode operation_mode = OperationMode::Automatic;
 
   double smoothing_s = 0.003;           // time constant of the reference chasing the interpolation ramp
   double acceleration_max_rad_s2 = 15;  // the reference's acceleration limit

@@ -544,6 +544,7 @@ void SimulatedCell::measure() {
   }
   s.q_commanded_rad = drives_on_ ? accepted_command_ : hold_q_;
   s.safety = drives_on_ ? SafetyState::Normal : SafetyState::StopLevel1;
+  s.operation_mode = settings_.operation_mode;
   s.drives.fill(drives_on_ ? DriveState::Active : DriveState::Off);
   s.estop = estop_;
   if (!partner_jumper_) s.estop.partner = true;

@@ -613,7 +613,7 @@ TEST(CliArgs, CapekSimHelpListsEveryOption) {
   for (const char* o :
        {"--port", "--client", "--period-ms", "--fri", "--seed", "--receive-multiplier", "--pose", "--tool",
         "--session-s", "--drop-replies-after", "--idle-after-missed", "--await-s", "--fair-after-missed",
-        "--rt-priority", "--jitter-timestamps-ms"})
+        "--rt-priority", "--jitter-timestamps-ms", "--operation-mode"})
     EXPECT_TRUE(names_option(r.out, std::string("  ") + o)) << o;
   EXPECT_EQ(capek_sim({"-h"}).out, r.out);
 }

@@ -19,6 +19,8 @@
 #include "child_process.hpp"
 #include "fri/fri_codec.hpp"
 #include "fri/fri_link.hpp"
+#include "model/forward_kinematics.hpp"
+#include "model/robot_description.hpp"
 #include "process.hpp"
 #include "record/csv_reader.hpp"
 #include "util/json.hpp"
@@ -632,6 +634,47 @@ TEST_P(RobotPeriodTest, TheLoopFollowsTheRobotsPeriod) {
 
 INSTANTIATE_TEST_SUITE_P(Periods, RobotPeriodTest, ::testing::Values(1, 2, 5, 10),
                          [](const ::testing::TestParamInfo<int>& p) { return std::to_string(p.param) + "ms"; });
+
+// The robot in T1 (capek-sim --operation-mode T1): every command keeps the flange within 250 mm/s
+// (computed from the record's commanded joints). The same experiment in AUT commands the flange
+// faster than that in its 25 N steps, so the limit is what holds it; the experiment still completes.
+TEST(CapekCli, InT1TheCommandedFlangeStaysBelow250MillimetresPerSecond) {
+  double fastest[2] = {0, 0};
+  const char* modes[2] = {"AUT", "T1"};
+  for (int m = 0; m < 2; ++m) {
+    SCOPED_TRACE(modes[m]);
+    const std::string dir = temp_dir(std::string("t1-") + modes[m]);
+    const std::uint16_t port = free_udp_port();
+    ChildProcess sim(CAPEK_SIM_EXE, {"--port", "0", "--client", "127.0.0.1:" + std::to_string(port), "--tool",
+                                     "flange", "--seed", "5", "--idle-after-missed", "100", "--fair-after-missed", "20",
+                                     "--operation-mode", modes[m]});
+    const auto f = capek::testing::run_process(
+        CAPEK_EXE, {"experiment", "simulated-force", "--param", "axes=x", "--param", "hold_s=0.6", "--param",
+                    "cases=robust-1000", "--seed", "5", "--no-pin", "--robot", "127.0.0.1:" + std::to_string(port),
+                    "--fri-timeout-periods", "100", "--out", dir});
+    ASSERT_EQ(f.exit_code, 0) << f.err;
+    EXPECT_EQ(sim.wait(), 0) << sim.err();
+    const CsvTable t = read_csv_file(dir + "/samples.csv");
+    ASSERT_TRUE(t.ok()) << t.error;
+    ASSERT_GT(t.rows(), 100u);
+    const capek::RobotDescription& robot = capek::RobotDescription::builtin();
+    Eigen::Vector3d before = Eigen::Vector3d::Zero();
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      capek::JointVector qc;
+      for (int i = 0; i < 7; ++i) qc[i] = t.column("qc" + std::to_string(i + 1) + "_rad")->at(r);
+      const Eigen::Vector3d flange = capek::forward_kinematics(robot, qc).F;
+      if (r > 0) {
+        const double dt = t.column("t_s")->at(r) - t.column("t_s")->at(r - 1);
+        fastest[m] = std::max(fastest[m], (flange - before).norm() / dt);
+      }
+      before = flange;
+    }
+    std::filesystem::remove_all(dir);
+  }
+  std::printf("commanded flange speed at most: AUT %.3f m/s, T1 %.3f m/s\n", fastest[0], fastest[1]);
+  EXPECT_GT(fastest[0], 0.3);
+  EXPECT_LE(fastest[1], 0.25 + 1e-9);
+}
 
 // A robot period at which the controller settings are not valid is refused, with the reason: a
 // 300 Hz low-pass is valid at 1 ms (Nyquist 500 Hz), not at the robot's 2 ms (250 Hz). Nothing is

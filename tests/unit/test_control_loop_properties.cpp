@@ -544,6 +544,49 @@ TEST(ControlLoopProperties, ALinksHoldIsWhereTheNextCommandIsLimitedFrom) {
   EXPECT_GT(fastest, 0.85);  // the move ran near the limit: a step lost would have shown
 }
 
+// T1 (manual reduced speed): every command keeps the flange within 250 mm/s of the one before,
+// and the move still gets there, later. In AUT the same move runs the flange above 0.5 m/s, so
+// the limit is what holds it.
+TEST(ControlLoopProperties, InT1TheFlangeStaysBelow250MillimetresPerSecond) {
+  for (const OperationMode mode : {OperationMode::Automatic, OperationMode::Test1}) {
+    SCOPED_TRACE(to_string(mode));
+    ControlLoop loop(robot(), ControllerSettings{}, SupervisorSettings{}, brush_tool());
+    double t = 0;
+    auto state = [&](const JointVector& q) {
+      RobotState s = healthy(q, t);
+      s.operation_mode = mode;
+      t += 0.01;
+      return s;
+    };
+    JointVector q = loop.cycle(state(p3())).q_rad;
+    JointVector target = p3();
+    target[0] += 1.0;
+    loop.move_to(target, JointTrajectory::Limits{0.9, 50.0});
+    double fastest = 0;
+    int cycles = 0, limited = 0;
+    Eigen::Vector3d flange = forward_kinematics(robot(), q).F;
+    for (; cycles < 800; ++cycles) {
+      const JointVector next = loop.cycle(state(q)).q_rad;
+      const Eigen::Vector3d f = forward_kinematics(robot(), next).F;
+      fastest = std::max(fastest, (f - flange).norm() / 0.01);
+      limited += loop.speed_limited();
+      flange = f;
+      q = next;
+    }
+    ASSERT_FALSE(loop.supervisor().stopped()) << loop.supervisor().detail();
+    EXPECT_TRUE(loop.trajectory_done());
+    EXPECT_NEAR((q - target).cwiseAbs().maxCoeff(), 0, 0.02);
+    if (mode == OperationMode::Test1) {
+      EXPECT_LE(fastest, ControlLoop::kTest1FlangeSpeedMps + 1e-9);
+      EXPECT_GT(fastest, 0.9 * ControlLoop::kTest1FlangeSpeedMps);
+      EXPECT_GT(limited, 50);
+    } else {
+      EXPECT_GT(fastest, 0.5);
+      EXPECT_EQ(limited, 0);
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // No allocation in the cycle.
 
