@@ -332,10 +332,21 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   loop.submit_tool(tool);
   loop.set_injected_wrench(Wrench::Zero());
   loop.request_brush(false);
+  // On a link where time passes meanwhile (a robot, a paced cell), one cycle before the run's
+  // first: the state is fresh again after the recorder's start (files, meta.json, its thread:
+  // 15–70 ms on the loop's thread, held by the link's keeper), and the record begins there. Its
+  // first two rows were that far apart (issue 15: 80–90 ms). An unpaced cell waited for us.
+  if (session.link().real_time()) session.cycle();
   ctx.t_start_ = state.time_s;
   ctx.period_s_ = session.period_s();
   ctx.planned_s_ = procedure.planned_s(params, robot) +
                    (at_start ? 0.0 : planned_move_s(robot, state.q_rad, start, 0.3, 0.5, ctx.period_s_));
+  // The cycles' samples kept for the metrics, room made for them now: a vector growing on the
+  // loop's thread copied all it held at each doubling, 30–40 ms at 2^13 and 2^14 samples of
+  // 504 bytes, and at 1 ms the keeper held the robot through 40 periods of it (issue 15).
+  const auto planned_cycles = static_cast<std::size_t>(1.25 * ctx.planned_s_ / ctx.period_s_) + 1000;
+  ctx.samples_.reserve(planned_cycles);
+  ctx.times_.reserve(planned_cycles);
   if (hooks.fraction) hooks.fraction(0);
 
   if (!at_start) {
