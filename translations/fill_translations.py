@@ -549,5 +549,14 @@ def fill(path: Path, czech: bool) -> int:
 
 
 here = Path(__file__).resolve().parent
+# More Czech texts in translations/cs_*.py (each defines CS = {...}), one file per area, so that
+# work on different panels does not edit the same dictionary.
+for extra in sorted(here.glob('cs_*.py')):
+    scope = {}
+    exec(extra.read_text(encoding='utf-8'), scope)
+    for src, text in scope['CS'].items():
+        if src in CS and CS[src] != text:
+            print(f'{extra.name}: {src!r} already translated differently', file=sys.stderr)
+        CS[src] = text
 m = fill(here / 'capek_cs.ts', True) + fill(here / 'capek_en.ts', False)
 sys.exit(1 if m else 0)
