@@ -5,7 +5,8 @@
 # line is build/bin/capek.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-bash "$here/build.sh"
+# Only what it starts: the console and the command line, not the test suite (test.sh builds that).
+bash "$here/build.sh" capek-console capek
 build_dir=${CAPEK_BUILD_DIR:-$here/../build}
 if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
   case " $* " in
