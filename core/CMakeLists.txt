@@ -31,6 +31,7 @@ add_library(capek_core STATIC
   calibration/calibration_poses.cpp
   calibration/calibration_run.cpp
   calibration/calibration_baseline.cpp
+  calibration/calibration_report.cpp
   check/connection_check.cpp
   record/csv_sample_writer.cpp
   record/csv_reader.cpp

@@ -125,6 +125,16 @@ if(CAPEK_BUILD_CONSOLE)
   add_test(NAME gui.fri COMMAND capek_gui_fri_tests)
   set_tests_properties(gui.fri PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
+  # No text cut short, and the console's own states and controls as the operator sees them (issue 16).
+  foreach(_t layout operator)
+    add_executable(capek_gui_${_t}_tests gui/test_${_t}.cpp)
+    target_compile_definitions(capek_gui_${_t}_tests PRIVATE QT_NO_KEYWORDS)
+    target_link_libraries(capek_gui_${_t}_tests PRIVATE capek_widgets Qt5::Test)
+    target_include_directories(capek_gui_${_t}_tests PRIVATE gui)
+    add_test(NAME gui.${_t} COMMAND capek_gui_${_t}_tests)
+    set_tests_properties(gui.${_t} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+  endforeach()
+
   # The screenshot needs a real X server with (software) OpenGL for the 3D view.
   add_executable(capek_gui_screenshot_tests gui/test_screenshot.cpp)
   target_compile_definitions(capek_gui_screenshot_tests PRIVATE QT_NO_KEYWORDS)

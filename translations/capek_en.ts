@@ -246,7 +246,7 @@
 <context>
     <name>capek::console::ArmView</name>
     <message>
-        <location filename="../widgets/arm_view.cpp" line="164" />
+        <location filename="../widgets/arm_view.cpp" line="193" />
         <source>3D view: no OpenGL on this display</source>
         <translation>3D view: no OpenGL on this display</translation>
     </message>
@@ -360,422 +360,471 @@
 <context>
     <name>capek::console::CalibrationWizard</name>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="141" />
+        <location filename="../widgets/calibration_wizard.cpp" line="151" />
         <source>Baseline file</source>
         <translation>Baseline file</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="142" />
+        <location filename="../widgets/calibration_wizard.cpp" line="152" />
         <source>Calibration baselines (*.json)</source>
         <translation>Calibration baselines (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="224" />
+        <location filename="../widgets/calibration_wizard.cpp" line="238" />
         <source>Tool calibration</source>
         <translation>Tool calibration</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="225" />
+        <location filename="../widgets/calibration_wizard.cpp" line="239" />
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="227" />
+        <location filename="../widgets/calibration_wizard.cpp" line="241" />
         <source>&lt; Back</source>
         <translation>&lt; Back</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="228" />
+        <location filename="../widgets/calibration_wizard.cpp" line="242" />
         <source>Next &gt;</source>
         <translation>Next &gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="229" />
+        <location filename="../widgets/calibration_wizard.cpp" line="243" />
         <source>Finish</source>
         <translation>Finish</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="230" />
+        <location filename="../widgets/calibration_wizard.cpp" line="244" />
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="231" />
+        <location filename="../widgets/calibration_wizard.cpp" line="245" />
         <source>Calibrate the tool's weight</source>
         <translation>Calibrate the tool's weight</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="232" />
+        <location filename="../widgets/calibration_wizard.cpp" line="246" />
         <source>Mass, centre of mass and wrench offset from the wrench at still poses</source>
         <translation>Mass, centre of mass and wrench offset from the wrench at still poses</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="233" />
+        <location filename="../widgets/calibration_wizard.cpp" line="247" />
         <source>Poses:</source>
         <translation>Poses:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="234" />
+        <location filename="../widgets/calibration_wizard.cpp" line="248" />
         <source>Brush motor:</source>
         <translation>Brush motor:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="235" />
+        <location filename="../widgets/calibration_wizard.cpp" line="249" />
         <source>off (the weight only)</source>
         <translation>off (the weight only)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="236" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>on (needs a baseline)</source>
         <translation>on (needs a baseline)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="237" />
+        <location filename="../widgets/calibration_wizard.cpp" line="251" />
         <source>off, then on (the weight and the motor's shift)</source>
         <translation>off, then on (the weight and the motor's shift)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="238" />
+        <location filename="../widgets/calibration_wizard.cpp" line="252" />
         <source>Baseline (optional):</source>
         <translation>Baseline (optional):</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="239" />
+        <location filename="../widgets/calibration_wizard.cpp" line="253" />
         <source>a file from capek calibrate --mount none</source>
         <translation>a file from capek calibrate --mount none</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="240" />
+        <location filename="../widgets/calibration_wizard.cpp" line="254" />
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="241" />
+        <location filename="../widgets/calibration_wizard.cpp" line="255" />
         <source>Keep the current tool's flange part; the rest is the brush motor</source>
         <translation>Keep the current tool's flange part; the rest is the brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="242" />
+        <location filename="../widgets/calibration_wizard.cpp" line="256" />
         <source>Calibrating</source>
         <translation>Calibrating</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="243" />
+        <location filename="../widgets/calibration_wizard.cpp" line="257" />
         <source>Every move is confirmed first; the estimate appears from the sixth pose</source>
         <translation>Every move is confirmed first; the estimate appears from the sixth pose</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="244" />
+        <location filename="../widgets/calibration_wizard.cpp" line="258" />
         <source>Abort (the robot holds)</source>
         <translation>Abort (the robot holds)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="260" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="260" />
         <source>Brush</source>
         <translation>Brush</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="260" />
         <source>State</source>
         <translation>State</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="260" />
         <source>Attempts</source>
         <translation>Attempts</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="260" />
         <source>Residual force [N]</source>
         <translation>Residual force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="260" />
         <source>Residual moment [N·m]</source>
         <translation>Residual moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="247" />
+        <location filename="../widgets/calibration_wizard.cpp" line="261" />
         <source>Result</source>
         <translation>Result</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="248" />
+        <location filename="../widgets/calibration_wizard.cpp" line="262" />
         <source>The calibrated tool beside the tool the controller uses now</source>
         <translation>The calibrated tool beside the tool the controller uses now</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="250" />
+        <location filename="../widgets/calibration_wizard.cpp" line="264" />
         <source>Current: %1</source>
         <translation>Current: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="250" />
+        <location filename="../widgets/calibration_wizard.cpp" line="264" />
         <source>Calibrated</source>
         <translation>Calibrated</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="251" />
+        <location filename="../widgets/calibration_wizard.cpp" line="265" />
         <source>Save tool file…</source>
         <translation>Save tool file…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="252" />
+        <location filename="../widgets/calibration_wizard.cpp" line="266" />
         <source>Apply to the controller</source>
         <translation>Apply to the controller</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="262" />
+        <location filename="../widgets/calibration_wizard.cpp" line="276" />
         <source>&lt;p&gt;The arm moves the tool to &lt;b&gt;%1 orientations&lt;/b&gt; around one point above the shoe stand, waits until it is still and records the wrench at each pose for a second. From these the console finds the tool's mass, centre of mass and the wrench offset, and, with the brush motor running, the motor's switch-on shift. This takes about &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The arm moves.&lt;/b&gt; Before every move the target pose is shown in blue in the 3D view and you are asked to confirm. Mount the tool and keep it &lt;b&gt;free&lt;/b&gt;: nothing may touch the tool, the brush or the cable during the recordings (a disturbed recording is repeated).&lt;/p&gt;&lt;p&gt;Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to continue).&lt;/p&gt;</source>
         <translation>&lt;p&gt;The arm moves the tool to &lt;b&gt;%1 orientations&lt;/b&gt; around one point above the shoe stand, waits until it is still and records the wrench at each pose for a second. From these the console finds the tool's mass, centre of mass and the wrench offset, and, with the brush motor running, the motor's switch-on shift. This takes about &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The arm moves.&lt;/b&gt; Before every move the target pose is shown in blue in the 3D view and you are asked to confirm. Mount the tool and keep it &lt;b&gt;free&lt;/b&gt;: nothing may touch the tool, the brush or the cable during the recordings (a disturbed recording is repeated).&lt;/p&gt;&lt;p&gt;Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to continue).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="313" />
+        <location filename="../widgets/calibration_wizard.cpp" line="327" />
         <source>A stop is latched: acknowledge it first</source>
         <translation>A stop is latched: acknowledge it first</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="314" />
+        <location filename="../widgets/calibration_wizard.cpp" line="328" />
         <source>An experiment is running</source>
         <translation>An experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="319" />
-        <location filename="../widgets/calibration_wizard.cpp" line="327" />
+        <location filename="../widgets/calibration_wizard.cpp" line="333" />
+        <location filename="../widgets/calibration_wizard.cpp" line="341" />
         <source>Baseline: %1</source>
         <translation>Baseline: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="324" />
+        <location filename="../widgets/calibration_wizard.cpp" line="338" />
         <source>No calibration poses from here: %1</source>
         <translation>No calibration poses from here: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="334" />
+        <location filename="../widgets/calibration_wizard.cpp" line="348" />
         <source>Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted</source>
         <translation>Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="338" />
+        <location filename="../widgets/calibration_wizard.cpp" line="352" />
         <source>No baseline: the arm's model error (about 1 % of the mass) stays in the result</source>
         <translation>No baseline: the arm's model error (about 1 % of the mass) stays in the result</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="358" />
-        <location filename="../widgets/calibration_wizard.cpp" line="396" />
-        <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="435" />
-        <location filename="../widgets/calibration_wizard.cpp" line="453" />
+        <location filename="../widgets/calibration_wizard.cpp" line="372" />
+        <location filename="../widgets/calibration_wizard.cpp" line="410" />
+        <location filename="../widgets/calibration_wizard.cpp" line="416" />
+        <location filename="../widgets/calibration_wizard.cpp" line="449" />
+        <location filename="../widgets/calibration_wizard.cpp" line="467" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="358" />
-        <location filename="../widgets/calibration_wizard.cpp" line="396" />
-        <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="435" />
-        <location filename="../widgets/calibration_wizard.cpp" line="453" />
+        <location filename="../widgets/calibration_wizard.cpp" line="372" />
+        <location filename="../widgets/calibration_wizard.cpp" line="410" />
+        <location filename="../widgets/calibration_wizard.cpp" line="416" />
+        <location filename="../widgets/calibration_wizard.cpp" line="449" />
+        <location filename="../widgets/calibration_wizard.cpp" line="467" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="363" />
+        <location filename="../widgets/calibration_wizard.cpp" line="377" />
         <source>Estimate: from the sixth recorded pose</source>
         <translation>Estimate: from the sixth recorded pose</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="375" />
+        <location filename="../widgets/calibration_wizard.cpp" line="389" />
         <source>Not started: %1</source>
         <translation>Not started: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="377" />
+        <location filename="../widgets/calibration_wizard.cpp" line="391" />
         <source>Waiting for the first confirmation</source>
         <translation>Waiting for the first confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="392" />
+        <location filename="../widgets/calibration_wizard.cpp" line="406" />
         <source>awaiting confirmation</source>
         <translation>awaiting confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="393" />
+        <location filename="../widgets/calibration_wizard.cpp" line="407" />
         <source>Pose %1 of %2 (brush %3): confirm the move (the target is shown in blue in the 3D view)</source>
         <translation>Pose %1 of %2 (brush %3): confirm the move (the target is shown in blue in the 3D view)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="398" />
+        <location filename="../widgets/calibration_wizard.cpp" line="412" />
         <source>Move the arm to calibration pose %1 of %2 (brush %3)? The target is shown in blue in the 3D view; the arm moves with compliance off. Keep clear of it.</source>
         <translation>Move the arm to calibration pose %1 of %2 (brush %3)? The target is shown in blue in the 3D view; the arm moves with compliance off. Keep clear of it.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="403" />
+        <location filename="../widgets/calibration_wizard.cpp" line="417" />
         <source>Calibration: move the arm?</source>
         <translation>Calibration: move the arm?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="420" />
         <source>not confirmed</source>
         <translation>not confirmed</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="413" />
+        <location filename="../widgets/calibration_wizard.cpp" line="427" />
         <source>moving</source>
         <translation>moving</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="414" />
+        <location filename="../widgets/calibration_wizard.cpp" line="428" />
         <source>settling</source>
         <translation>settling</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="415" />
+        <location filename="../widgets/calibration_wizard.cpp" line="429" />
         <source>recording</source>
         <translation>recording</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="416" />
+        <location filename="../widgets/calibration_wizard.cpp" line="430" />
         <source>disturbed: repeating</source>
         <translation>disturbed: repeating</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="417" />
+        <location filename="../widgets/calibration_wizard.cpp" line="431" />
         <source>brush spinning up</source>
         <translation>brush spinning up</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="432" />
+        <location filename="../widgets/calibration_wizard.cpp" line="446" />
         <source>Pose %1 of %2 (brush %3): %4</source>
         <translation>Pose %1 of %2 (brush %3): %4</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="440" />
+        <location filename="../widgets/calibration_wizard.cpp" line="454" />
         <source>recorded</source>
         <translation>recorded</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="451" />
+        <location filename="../widgets/calibration_wizard.cpp" line="465" />
         <source>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</source>
         <translation>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="461" />
+        <location filename="../widgets/calibration_wizard.cpp" line="475" />
         <source>Estimate: from the sixth recorded pose (%1 recorded)</source>
         <translation>Estimate: from the sixth recorded pose (%1 recorded)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="480" />
+        <location filename="../widgets/calibration_wizard.cpp" line="494" />
         <source>Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.</source>
         <translation>Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="495" />
+        <location filename="../widgets/calibration_wizard.cpp" line="509" />
         <source>Not completed: %1. The robot holds where it is; acknowledge the stop to continue.</source>
         <translation>Not completed: %1. The robot holds where it is; acknowledge the stop to continue.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="509" />
+        <location filename="../widgets/calibration_wizard.cpp" line="523" />
         <source>%1 poses, condition number %2 (refused above %3), largest residual %4 N, %5 recordings repeated; baseline %6.</source>
         <translation>%1 poses, condition number %2 (refused above %3), largest residual %4 N, %5 recordings repeated; baseline %6.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="516" />
+        <location filename="../widgets/calibration_wizard.cpp" line="530" />
         <source>subtracted</source>
         <translation>subtracted</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="516" />
+        <location filename="../widgets/calibration_wizard.cpp" line="530" />
         <source>none (the arm's model error is in the result)</source>
         <translation>none (the arm's model error is in the result)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="521" />
+        <location filename="../widgets/calibration_wizard.cpp" line="540" />
         <source>total mass [kg]</source>
         <translation>total mass [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="522" />
+        <location filename="../widgets/calibration_wizard.cpp" line="541" />
+        <location filename="../widgets/calibration_wizard.cpp" line="552" />
+        <source>kg</source>
+        <translation>kg</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="542" />
         <source>centre of mass [mm]</source>
         <translation>centre of mass [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="529" />
+        <location filename="../widgets/calibration_wizard.cpp" line="543" />
+        <location filename="../widgets/calibration_wizard.cpp" line="555" />
+        <location filename="../widgets/calibration_wizard.cpp" line="577" />
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="551" />
         <source>%1: mass [kg]</source>
         <translation>%1: mass [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="531" />
+        <location filename="../widgets/calibration_wizard.cpp" line="553" />
         <source>%1: centre of mass [mm]</source>
         <translation>%1: centre of mass [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="533" />
+        <location filename="../widgets/calibration_wizard.cpp" line="557" />
         <source>wrench offset, force [N]</source>
         <translation>wrench offset, force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="535" />
+        <location filename="../widgets/calibration_wizard.cpp" line="559" />
+        <location filename="../widgets/calibration_wizard.cpp" line="569" />
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="560" />
         <source>wrench offset, moment [N·m]</source>
         <translation>wrench offset, moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="537" />
+        <location filename="../widgets/calibration_wizard.cpp" line="563" />
+        <source>N·m</source>
+        <translation>N·m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="564" />
         <source>brush-on offset, force [N]</source>
         <translation>brush-on offset, force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="538" />
+        <location filename="../widgets/calibration_wizard.cpp" line="565" />
         <source>not measured (kept)</source>
         <translation>not measured (kept)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="568" />
-        <location filename="../widgets/calibration_wizard.cpp" line="594" />
+        <location filename="../widgets/calibration_wizard.cpp" line="580" />
+        <source>Changed by %1 (it matters from %2 %3): check the tool before applying it</source>
+        <translation>Changed by %1 (it matters from %2 %3): check the tool before applying it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="582" />
+        <source>%1 by %2</source>
+        <translation>%1 by %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="589" />
+        <source>No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).</source>
+        <translation>No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="593" />
+        <source>Differences that matter (highlighted): %1. Check the tool's mounting before applying it.</source>
+        <translation>Differences that matter (highlighted): %1. Check the tool's mounting before applying it.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="620" />
+        <location filename="../widgets/calibration_wizard.cpp" line="659" />
         <source>no calibrated tool</source>
         <translation>no calibrated tool</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="575" />
+        <location filename="../widgets/calibration_wizard.cpp" line="627" />
         <source>%1: cannot be written</source>
         <translation>%1: cannot be written</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="578" />
-        <source>Saved: %1</source>
-        <translation>Saved: %1</translation>
+        <location filename="../widgets/calibration_wizard.cpp" line="638" />
+        <source>%1 saved, but the report %2 cannot be written</source>
+        <translation>%1 saved, but the report %2 cannot be written</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="585" />
+        <location filename="../widgets/calibration_wizard.cpp" line="642" />
+        <source>Saved the tool file to %1 and the report to %2</source>
+        <translation>Saved the tool file to %1 and the report to %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="650" />
         <source>Save the tool file</source>
         <translation>Save the tool file</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="586" />
+        <location filename="../widgets/calibration_wizard.cpp" line="651" />
         <source>Tool files (*.yaml)</source>
         <translation>Tool files (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="598" />
+        <location filename="../widgets/calibration_wizard.cpp" line="663" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="606" />
+        <location filename="../widgets/calibration_wizard.cpp" line="671" />
         <source>Apply the calibrated tool?</source>
         <translation>Apply the calibrated tool?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="607" />
+        <location filename="../widgets/calibration_wizard.cpp" line="672" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="612" />
+        <location filename="../widgets/calibration_wizard.cpp" line="677" />
         <source>Not applied: %1</source>
         <translation>Not applied: %1</translation>
     </message>
@@ -1314,12 +1363,12 @@
 <context>
     <name>capek::console::Confirmation</name>
     <message>
-        <location filename="../widgets/confirmation.cpp" line="25" />
+        <location filename="../widgets/confirmation.cpp" line="44" />
         <source>&amp;Yes</source>
         <translation>&amp;Yes</translation>
     </message>
     <message>
-        <location filename="../widgets/confirmation.cpp" line="26" />
+        <location filename="../widgets/confirmation.cpp" line="45" />
         <source>&amp;No</source>
         <translation>&amp;No</translation>
     </message>
@@ -1389,32 +1438,32 @@
         <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="456" />
+        <location filename="../widgets/controller_facade.cpp" line="480" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>the connection check runs over FRI only (start the console with --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="457" />
+        <location filename="../widgets/controller_facade.cpp" line="481" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>an experiment, a calibration, a cleaning or a check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="460" />
+        <location filename="../widgets/controller_facade.cpp" line="484" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>the robot is moving: start the check once it holds</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="461" />
+        <location filename="../widgets/controller_facade.cpp" line="485" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>the duration must be 0.5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="462" />
+        <location filename="../widgets/controller_facade.cpp" line="486" />
         <source>no folder for the report</source>
         <translation>no folder for the report</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="463" />
+        <location filename="../widgets/controller_facade.cpp" line="487" />
         <source>cannot make the folder %1</source>
         <translation>cannot make the folder %1</translation>
     </message>
@@ -1567,28 +1616,28 @@
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="228" />
+        <location filename="../widgets/experiments_panel.cpp" line="231" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <source>waiting for confirmation</source>
         <translation>waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="236" />
         <source>Fix the marked parameter first</source>
         <translation>Fix the marked parameter first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <location filename="../widgets/experiments_panel.cpp" line="237" />
+        <location filename="../widgets/experiments_panel.cpp" line="240" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
@@ -1596,134 +1645,178 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
-        <source>Safety and I/O box</source>
-        <translation>Safety and I/O box</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="209" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
-        <source>Stiffness and gains</source>
-        <translation>Stiffness and gains</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
-        <source>Motion and experiments</source>
-        <translation>Motion and experiments</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
-        <source>Clean shoe</source>
-        <translation>Clean shoe</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
-        <source>Brush motor</source>
-        <translation>Brush motor</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
-        <source>Connection and timing</source>
-        <translation>Connection and timing</translation>
+        <location filename="../widgets/main_window.cpp" line="208" />
+        <source>Safety</source>
+        <translation>Safety</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="210" />
+        <source>Stiffness</source>
+        <translation>Stiffness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="211" />
+        <source>Experiments</source>
+        <translation>Experiments</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="212" />
+        <source>Cleaning</source>
+        <translation>Cleaning</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="213" />
+        <source>Brush</source>
+        <translation>Brush</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="215" />
+        <source>Connection</source>
+        <translation>Connection</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="216" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="219" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>Check connection…</source>
         <translation>Check connection…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Over FRI only (--robot): a monitor-only check of the robot and its link</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>A monitor-only check of the robot and its link before anything moves (nothing moves)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="227" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="234" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
-        <source>t = %1 s</source>
-        <translation>t = %1 s</translation>
+        <location filename="../widgets/main_window.cpp" line="237" />
+        <source>Session t = %1 s</source>
+        <translation>Session t = %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="238" />
+        <source>The console session's clock; a console recording's t_s column is the same clock</source>
+        <translation>The console session's clock; a console recording's t_s column is the same clock</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="242" />
+        <source>● REC %1:%2</source>
+        <translation>● REC %1:%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="261" />
+        <source>the recording to %1 is stopped</source>
+        <translation>the recording to %1 is stopped</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="262" />
+        <source>the experiment is aborted</source>
+        <translation>the experiment is aborted</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="263" />
+        <source>the tool calibration is aborted</source>
+        <translation>the tool calibration is aborted</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="264" />
+        <source>the shoe cleaning is aborted</source>
+        <translation>the shoe cleaning is aborted</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="343" />
+        <source>Quit Capek Console?</source>
+        <translation>Quit Capek Console?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="344" />
+        <source>Quitting now: %1. The arm holds where it is when the console ends.
+
+Quit anyway?</source>
+        <translation>Quitting now: %1. The arm holds where it is when the console ends.
+
+Quit anyway?</translation>
     </message>
 </context>
 <context>
@@ -1860,154 +1953,154 @@
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>Safety state</source>
         <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>smartPAD e-stop</source>
         <translation>smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>External e-stop, channel A (signals 1, 2)</source>
         <translation>External e-stop, channel A (signals 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>External e-stop, channel B (signals 10, 11)</source>
         <translation>External e-stop, channel B (signals 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <location filename="../widgets/safety_panel.cpp" line="119" />
         <source>Partner robot circuit</source>
         <translation>Partner robot circuit</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Robot safety state</source>
         <translation>Robot safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>Operation mode</source>
         <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Drives (A1…A7)</source>
         <translation>Drives (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Link session</source>
         <translation>Link session</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <location filename="../widgets/safety_panel.cpp" line="124" />
         <source>Link quality</source>
         <translation>Link quality</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <location filename="../widgets/safety_panel.cpp" line="125" />
         <source>Supervisor (latched)</source>
         <translation>Supervisor (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <location filename="../widgets/safety_panel.cpp" line="126" />
         <source>Simulated cell: hardware inputs</source>
         <translation>Simulated cell: hardware inputs</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <location filename="../widgets/safety_panel.cpp" line="127" />
         <source>Simulated cell: hardware inputs (not available over FRI)</source>
         <translation>Simulated cell: hardware inputs (not available over FRI)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <location filename="../widgets/safety_panel.cpp" line="128" />
         <source>Press smartPAD e-stop</source>
         <translation>Press smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <location filename="../widgets/safety_panel.cpp" line="129" />
         <source>Open external channel A</source>
         <translation>Open external channel A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="130" />
         <source>Open external channel B</source>
         <translation>Open external channel B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <location filename="../widgets/safety_panel.cpp" line="131" />
         <source>Press partner's e-stop</source>
         <translation>Press partner's e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="124" />
+        <location filename="../widgets/safety_panel.cpp" line="132" />
         <source>Jumper plug fitted (robots apart)</source>
         <translation>Jumper plug fitted (robots apart)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="125" />
+        <location filename="../widgets/safety_panel.cpp" line="133" />
         <source>I/O box (40 signals)</source>
         <translation>I/O box (40 signals)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="134" />
         <source>No.</source>
         <translation>No.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="134" />
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="134" />
         <source>Value</source>
         <translation>Value</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="132" />
+        <location filename="../widgets/safety_panel.cpp" line="140" />
         <source>PRESSED</source>
         <translation>PRESSED</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="132" />
+        <location filename="../widgets/safety_panel.cpp" line="140" />
         <source>released</source>
         <translation>released</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="134" />
-        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
+        <location filename="../widgets/safety_panel.cpp" line="148" />
         <source>OPEN (stop)</source>
         <translation>OPEN (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="134" />
-        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
+        <location filename="../widgets/safety_panel.cpp" line="148" />
         <source>closed</source>
         <translation>closed</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <location filename="../widgets/safety_panel.cpp" line="147" />
         <source>jumper plug</source>
         <translation>jumper plug</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <location filename="../widgets/safety_panel.cpp" line="147" />
         <source>cross-link</source>
         <translation>cross-link</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="150" />
+        <location filename="../widgets/safety_panel.cpp" line="158" />
         <source>all %1</source>
         <translation>all %1</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="161" />
+        <location filename="../widgets/safety_panel.cpp" line="169" />
         <source>none</source>
         <translation>none</translation>
     </message>
@@ -2145,114 +2238,145 @@
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="54" />
+        <location filename="../widgets/stop_banner.cpp" line="66" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="55" />
+        <location filename="../widgets/stop_banner.cpp" line="67" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <location filename="../widgets/stop_banner.cpp" line="102" />
         <source>Datagrams refused: %1</source>
         <translation>Datagrams refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="83" />
+        <location filename="../widgets/stop_banner.cpp" line="98" />
         <source>WAITING for the robot's FRI session</source>
         <translation>WAITING for the robot's FRI session</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="70" />
+        <location filename="../widgets/stop_banner.cpp" line="85" />
         <source>T1: the flange at most %1 mm/s</source>
         <translation>T1: the flange at most %1 mm/s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="77" />
+        <location filename="../widgets/stop_banner.cpp" line="92" />
         <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
         <translation>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <location filename="../widgets/stop_banner.cpp" line="94" />
         <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
         <translation>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="84" />
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Start the FRI application on the smartPAD; nothing moves until it is commanding</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="90" />
+        <location filename="../widgets/stop_banner.cpp" line="105" />
+        <source>WAITING FOR CONFIRMATION: %1</source>
+        <translation>WAITING FOR CONFIRMATION: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <source>Nothing starts until you answer the question; the arm holds where it is</source>
+        <translation>Nothing starts until you answer the question; the arm holds where it is</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="108" />
         <source>STOPPED: %1</source>
         <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="93" />
+        <location filename="../widgets/stop_banner.cpp" line="111" />
         <source>Acknowledge refused: %1</source>
         <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="96" />
+        <location filename="../widgets/stop_banner.cpp" line="114" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>RUNNING — shoe cleaning in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="115" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="99" />
+        <location filename="../widgets/stop_banner.cpp" line="117" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="100" />
+        <location filename="../widgets/stop_banner.cpp" line="118" />
+        <location filename="../widgets/stop_banner.cpp" line="121" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="102" />
+        <location filename="../widgets/stop_banner.cpp" line="120" />
+        <source>RUNNING — tool calibration in progress</source>
+        <translation>RUNNING — tool calibration in progress</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <source>RUNNING — moving to %1, %2 s left</source>
+        <translation>RUNNING — moving to %1, %2 s left</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="124" />
+        <source>Software stop (Esc) stops the arm where it is</source>
+        <translation>Software stop (Esc) stops the arm where it is</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="126" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="103" />
+        <location filename="../widgets/stop_banner.cpp" line="127" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <location filename="../widgets/stop_banner.cpp" line="130" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="107" />
+        <location filename="../widgets/stop_banner.cpp" line="131" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="108" />
+        <location filename="../widgets/stop_banner.cpp" line="132" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="109" />
+        <location filename="../widgets/stop_banner.cpp" line="133" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="110" />
+        <location filename="../widgets/stop_banner.cpp" line="134" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="111" />
+        <location filename="../widgets/stop_banner.cpp" line="135" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="143" />
+        <source>● Recording to %1 — %2:%3, %4 samples, %5 dropped</source>
+        <translation>● Recording to %1 — %2:%3, %4 samples, %5 dropped</translation>
     </message>
 </context>
 <context>

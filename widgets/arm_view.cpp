@@ -157,6 +157,35 @@ void ArmView::render() {
   update();
 }
 
+void ArmView::drawAxesMarker(QPainter& p) const {
+  // The base frame's axes as the camera turns them (the same rotations as paint_gl), in the lower
+  // left corner: which way x, y and z point, whatever the view.
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(pitch_deg_ * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(yaw_deg_ * M_PI / 180, Eigen::Vector3d::UnitZ()))
+                                .toRotationMatrix();
+  const QPointF origin(42, height() - 42);
+  const double length = 28;
+  const QColor colours[3] = {QColor(200, 30, 30), QColor(30, 150, 50), QColor(30, 70, 200)};
+  const char* names[3] = {"x", "y", "z"};
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing);
+  QFont f = font();
+  f.setBold(true);
+  p.setFont(f);
+  // The axis pointing most away from the viewer first, so the nearer ones are drawn over it.
+  int order[3] = {0, 1, 2};
+  std::sort(order, order + 3, [&](int a, int b) { return r(2, a) < r(2, b); });
+  for (int i : order) {
+    const QPointF tip = origin + length * QPointF(r(0, i), -r(1, i));
+    p.setPen(QPen(colours[i], 2.5));
+    p.drawLine(origin, tip);
+    p.drawText(QRectF(origin + 1.35 * (tip - origin) - QPointF(8, 8), QSizeF(16, 16)), Qt::AlignCenter,
+               QString::fromLatin1(names[i]));
+  }
+  p.restore();
+}
+
 void ArmView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   if (frame_.isNull()) {
@@ -165,6 +194,7 @@ void ArmView::paintEvent(QPaintEvent*) {
     return;
   }
   p.drawImage(QPoint(0, 0), frame_);
+  drawAxesMarker(p);
   // The strokes' numbers, in order, beside where each starts on the shoe.
   if (!labels_.empty()) {
     QFont f = font();
@@ -205,7 +235,24 @@ void ArmView::refresh() {
   flange_commanded_ = c.flange;
   force_ = s.wrench_ctrl.head<3>();
   reference_ = s.reference_p_m;
+  followTool();
   render();
+}
+
+void ArmView::followTool() {
+  // Until the operator pans or zooms (or a cleaning turns the view to the shoe), the view keeps
+  // the whole arm and its tool in sight: centred between the base and the tool, far enough back
+  // for both (P2 reaches out of the default framing). Eased, so a move does not jerk the view.
+  if (operator_framed_ || focused_on_shoe_) return;
+  const Eigen::Vector3d base(0, 0, 0.34);
+  const Eigen::Vector3d tool = flange_ * cell_.brush_centre_m;
+  const Eigen::Vector3d centre = 0.5 * (base + tool) + Eigen::Vector3d(0, 0, 0.05);
+  const double reach = std::max((tool - centre).norm(), (base - centre).norm()) + 0.25;
+  const double distance = std::clamp(reach / std::tan(0.5 * 34 * M_PI / 180), 1.7, 4.0);
+  const double ease = first_frame_ ? 1.0 : 0.3;
+  first_frame_ = false;
+  target_ += ease * (centre - target_);
+  distance_m_ += ease * (distance - distance_m_);
 }
 
 void ArmView::setTargetPose(const std::optional<JointVector>& q) {
@@ -546,12 +593,14 @@ void ArmView::mouseMoveEvent(QMouseEvent* e) {
     const Eigen::Vector3d up(std::sin(yaw) * std::sin(pitch), std::cos(yaw) * std::sin(pitch), std::cos(pitch));
     const double k = distance_m_ * 0.0015;
     target_ += k * (-d.x() * right + d.y() * up);
+    operator_framed_ = true;
   }
   render();
 }
 
 void ArmView::wheelEvent(QWheelEvent* e) {
   distance_m_ = std::clamp(distance_m_ * std::pow(0.9, e->angleDelta().y() / 120.0), 0.3, 10.0);
+  operator_framed_ = true;
   render();
 }
 

@@ -17,6 +17,8 @@
 
 class QOpenGLFramebufferObject;
 
+class QPainter;
+
 namespace capek::console {
 
 class ControllerFacade;
@@ -73,6 +75,8 @@ class ArmView : public QWidget {
  private:
   void refresh();
   void render();  // the scene into the framebuffer, then into frame_
+  void drawAxesMarker(QPainter& p) const;  // the base frame's axes, in a corner
+  void followTool();                       // frames the arm and its tool (until the operator does)
   void initialize_gl();
   void paint_gl(int w, int h);
   void drawArm(const std::vector<Eigen::Vector3d>& points, float alpha, bool target = false);
@@ -88,6 +92,8 @@ class ArmView : public QWidget {
   Pose flange_ = Pose::Identity(), flange_commanded_ = Pose::Identity();
   Eigen::Vector3d force_ = Eigen::Vector3d::Zero(), reference_ = Eigen::Vector3d::Zero();
   double yaw_deg_ = -50, pitch_deg_ = 20, distance_m_ = 1.7;
+  bool operator_framed_ = false;  // the operator panned or zoomed: the view stays where they put it
+  bool first_frame_ = true;
   Eigen::Vector3d target_{0.35, 0, 0.4};
   QPoint last_mouse_;
   QOpenGLContext context_;

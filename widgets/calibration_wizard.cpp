@@ -7,11 +7,13 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QDir>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
@@ -22,8 +24,10 @@
 #include <QWizardPage>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "arm_view.hpp"
+#include "calibration/calibration_report.hpp"
 #include "confirmation.hpp"
 #include "controller_facade.hpp"
 
@@ -53,6 +57,12 @@ QString vec(const Eigen::Vector3d& v, double scale, int decimals) {
 
 // Per pose: moving to it, settling, recording (the brush's pass spins up first): seconds, rough.
 constexpr double kSecondsPerPose = 5.0;
+// A calibrated value differs from the current tool file by enough to look at (decisions): a
+// centre of mass 5 mm off changes the compensated moment of a 1.2 kg tool by 0.06 N·m; half a
+// newton of offset is about what an operator's light touch reads.
+constexpr double kComThresholdMm = 5.0;
+constexpr double kForceThresholdN = 0.5;
+constexpr double kMomentThresholdNm = 0.05;
 
 }  // namespace
 
@@ -194,6 +204,10 @@ void CalibrationWizard::buildResult() {
   result_table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   result_table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   v->addWidget(result_table_, 1);
+  result_differences_ = new QLabel(result_page_);
+  result_differences_->setObjectName(QStringLiteral("calibrationDifferences"));
+  result_differences_->setWordWrap(true);
+  v->addWidget(result_differences_);
   auto* row = new QHBoxLayout;
   save_ = new QPushButton(result_page_);
   save_->setObjectName(QStringLiteral("calibrationSave"));
@@ -514,34 +528,72 @@ void CalibrationWizard::fillResult() {
           .arg(num(worst, 3))
           .arg(result_.repeats)
           .arg(started_settings_.baseline ? tr("subtracted") : tr("none (the arm's model error is in the result)")));
+  // Each row's difference against the current tool file, where it matters: the mass or centre of
+  // mass changes the gravity compensation by m·g·Δ, an offset the force the controller sees at once.
   struct Row {
     QString what, current, calibrated;
+    double change = 0, threshold = std::numeric_limits<double>::infinity();
+    QString unit;
   };
+  const double mass_threshold = std::max(0.02, 0.02 * current_.total_mass());
   std::vector<Row> rows;
-  rows.push_back({tr("total mass [kg]"), num(current_.total_mass(), 4), num(t.total_mass(), 4)});
-  rows.push_back({tr("centre of mass [mm]"), vec(current_.com(), 1e3, 1), vec(t.com(), 1e3, 1)});
+  rows.push_back({tr("total mass [kg]"), num(current_.total_mass(), 4), num(t.total_mass(), 4),
+                  std::abs(t.total_mass() - current_.total_mass()), mass_threshold, tr("kg")});
+  rows.push_back({tr("centre of mass [mm]"), vec(current_.com(), 1e3, 1), vec(t.com(), 1e3, 1),
+                  1e3 * (t.com() - current_.com()).norm(), kComThresholdMm, tr("mm")});
   const std::size_t parts = std::max(current_.parts.size(), t.parts.size());
   for (std::size_t i = 0; i < parts; ++i) {
     const ToolPartSpec* a = i < current_.parts.size() ? &current_.parts[i] : nullptr;
     const ToolPartSpec* b = i < t.parts.size() ? &t.parts[i] : nullptr;
     const QString name = QString::fromStdString(b ? b->name : a->name);
     const QString none = QStringLiteral("—");
-    rows.push_back({tr("%1: mass [kg]").arg(name), a ? num(a->mass_kg, 4) : none, b ? num(b->mass_kg, 4) : none});
-    rows.push_back(
-        {tr("%1: centre of mass [mm]").arg(name), a ? vec(a->com_m, 1e3, 1) : none, b ? vec(b->com_m, 1e3, 1) : none});
+    const bool both = a && b;
+    rows.push_back({tr("%1: mass [kg]").arg(name), a ? num(a->mass_kg, 4) : none, b ? num(b->mass_kg, 4) : none,
+                    both ? std::abs(b->mass_kg - a->mass_kg) : 0.0, mass_threshold, tr("kg")});
+    rows.push_back({tr("%1: centre of mass [mm]").arg(name), a ? vec(a->com_m, 1e3, 1) : none,
+                    b ? vec(b->com_m, 1e3, 1) : none, both ? 1e3 * (b->com_m - a->com_m).norm() : 0.0, kComThresholdMm,
+                    tr("mm")});
   }
   rows.push_back({tr("wrench offset, force [N]"), vec(current_.wrench_offset.head<3>(), 1, 3),
-                  vec(t.wrench_offset.head<3>(), 1, 3)});
+                  vec(t.wrench_offset.head<3>(), 1, 3),
+                  (t.wrench_offset.head<3>() - current_.wrench_offset.head<3>()).norm(), kForceThresholdN, tr("N")});
   rows.push_back({tr("wrench offset, moment [N·m]"), vec(current_.wrench_offset.tail<3>(), 1, 3),
-                  vec(t.wrench_offset.tail<3>(), 1, 3)});
+                  vec(t.wrench_offset.tail<3>(), 1, 3),
+                  (t.wrench_offset.tail<3>() - current_.wrench_offset.tail<3>()).norm(), kMomentThresholdNm,
+                  tr("N·m")});
   rows.push_back({tr("brush-on offset, force [N]"), vec(current_.brush_on_offset.head<3>(), 1, 3),
-                  result_.brush_on_offset ? vec(t.brush_on_offset.head<3>(), 1, 3) : tr("not measured (kept)")});
+                  result_.brush_on_offset ? vec(t.brush_on_offset.head<3>(), 1, 3) : tr("not measured (kept)"),
+                  result_.brush_on_offset
+                      ? (t.brush_on_offset.head<3>() - current_.brush_on_offset.head<3>()).norm()
+                      : 0.0,
+                  kForceThresholdN, tr("N")});
   result_table_->setRowCount(static_cast<int>(rows.size()));
+  QStringList matter;
   for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
     result_table_->setItem(r, 0, new QTableWidgetItem(rows[r].what));
     result_table_->setItem(r, 1, new QTableWidgetItem(rows[r].current));
-    result_table_->setItem(r, 2, new QTableWidgetItem(rows[r].calibrated));
+    auto* calibrated = new QTableWidgetItem(rows[r].calibrated);
+    if (rows[r].change >= rows[r].threshold) {
+      const QString by = QLocale().toString(rows[r].change, 'f', rows[r].unit == tr("mm") ? 1 : 3) +
+                         QLatin1Char(' ') + rows[r].unit;
+      calibrated->setBackground(QColor(255, 214, 102));
+      calibrated->setToolTip(tr("Changed by %1 (it matters from %2 %3): check the tool before applying it")
+                                 .arg(by, QLocale().toString(rows[r].threshold, 'g', 3), rows[r].unit));
+      matter << tr("%1 by %2").arg(rows[r].what, by);
+    }
+    result_table_->setItem(r, 2, calibrated);
   }
+  differences_ = matter;
+  result_differences_->setText(
+      matter.isEmpty()
+          ? tr("No difference that matters against the current tool file (mass within %1 kg, centre of mass within "
+               "%2 mm, offsets within %3 N and %4 N·m).")
+                .arg(QLocale().toString(mass_threshold, 'g', 3), QLocale().toString(kComThresholdMm, 'g', 3),
+                     QLocale().toString(kForceThresholdN, 'g', 3), QLocale().toString(kMomentThresholdNm, 'g', 3))
+          : tr("Differences that matter (highlighted): %1. Check the tool's mounting before applying it.")
+                .arg(matter.join(QStringLiteral("; "))));
+  result_differences_->setStyleSheet(matter.isEmpty() ? QString()
+                                                      : QStringLiteral("font-weight:bold;color:#8a5a00"));
 }
 
 QString CalibrationWizard::phaseText() const {
@@ -575,7 +627,20 @@ bool CalibrationWizard::saveTool(const QString& path, QString* error) {
     if (error) *error = tr("%1: cannot be written").arg(path);
     return false;
   }
-  save_state_->setText(tr("Saved: %1").arg(path));
+  // The same report as `capek calibrate` writes, beside the tool file.
+  const QFileInfo info(path);
+  const QString report = info.dir().filePath(info.completeBaseName() + QStringLiteral(".report.md"));
+  const std::string md = calibration_report_md(tool_->name, result_, started_settings_, &*tool_, &current_,
+                                               facade_->link_description().toStdString(), path.toStdString());
+  QFile r(report);
+  if (!r.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+      r.write(md.data(), static_cast<qint64>(md.size())) != static_cast<qint64>(md.size())) {
+    if (error) *error = tr("%1 saved, but the report %2 cannot be written").arg(path, report);
+    return false;
+  }
+  saved_report_ = report;
+  save_state_->setText(tr("Saved the tool file to %1 and the report to %2").arg(path, report));
+  save_state_->setStyleSheet(QStringLiteral("font-weight:bold;color:#1b6e2d"));
   return true;
 }
 

@@ -50,6 +50,10 @@ class CalibrationWizard : public QWizard {
   QString estimateText() const;
   QTableWidget* poseTable() const { return poses_table_; }
   QTableWidget* resultTable() const { return result_table_; }
+  // The result rows whose difference from the current tool file matters ("centre of mass [mm] by
+  // 22.0 mm"), highlighted in the table; and the report the last save wrote beside the tool file.
+  const QStringList& differencesThatMatter() const { return differences_; }
+  QString savedReport() const { return saved_report_; }
 
   void abortCalibration();
   bool saveTool(const QString& path, QString* error);  // the result as a tool file (no dialog)
@@ -99,7 +103,9 @@ class CalibrationWizard : public QWizard {
   QTableWidget* poses_table_;
   QPushButton* abort_;
   // Result.
-  QLabel *result_summary_, *save_state_;
+  QLabel *result_summary_, *save_state_, *result_differences_;
+  QStringList differences_;  // the rows whose change matters, in words
+  QString saved_report_;
   QTableWidget* result_table_;
   QPushButton *save_, *apply_;
 

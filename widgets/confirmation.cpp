@@ -14,10 +14,29 @@ QStringList& questions() {
   static QStringList q;
   return q;
 }
+// The titles of the questions open now, innermost last (a dialog's event loop may open another).
+QStringList& open_titles() {
+  static QStringList t;
+  return t;
+}
+struct OpenQuestion {
+  explicit OpenQuestion(const QString& title) { open_titles().append(title); }
+  ~OpenQuestion() { open_titles().removeLast(); }
+  OpenQuestion(const OpenQuestion&) = delete;
+  OpenQuestion& operator=(const OpenQuestion&) = delete;
+};
 }  // namespace
+
+bool Confirmation::open() {
+  return !open_titles().isEmpty();
+}
+QString Confirmation::open_title() {
+  return open_titles().isEmpty() ? QString() : open_titles().last();
+}
 
 bool Confirmation::ask(QWidget* parent, const QString& title, const QString& question) {
   questions().append(question);
+  const OpenQuestion asking(title);
   if (answerer()) return answerer()(question);
   // The buttons in the console's language (Qt's own translations of Yes and No are not loaded).
   QMessageBox box(QMessageBox::Question, title, question, QMessageBox::Yes | QMessageBox::No, parent);

@@ -16,6 +16,10 @@ class Confirmation {
   static bool ask(QWidget* parent, const QString& title, const QString& question);
   static void set_answerer(Answerer a);  // empty: the real dialog again
   static const QStringList& asked();     // every question so far, for tests
+  // A question is being asked now (its dialog is open, or a test's answerer runs): the banner
+  // says the console waits for the operator, with the question's title.
+  static bool open();
+  static QString open_title();
 };
 
 }  // namespace capek::console

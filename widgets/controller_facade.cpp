@@ -266,7 +266,30 @@ bool ControllerFacade::move_to(const JointVector& q, QString* error) {
     return false;
   }
   session_->loop().move_to(q);
+  move_name_.clear();
   return true;
+}
+
+bool ControllerFacade::move_to(const JointVector& q, const QString& name, QString* error) {
+  if (!move_to(q, error)) return false;
+  // The loop plans from the command it sent last, at its next cycle: the duration it will choose,
+  // from the GUI's last look at that command, and from now.
+  const JointVector from = last_sample_.qc_rad.allFinite() ? last_sample_.qc_rad : q;  // none yet: unknown
+  move_name_ = name;
+  move_end_s_ = status_.time_s + JointTrajectory::duration(from, q, robot_, JointTrajectory::Limits{});
+  move_started_cycle_ = status_.cycle;
+  return true;
+}
+
+std::optional<ControllerFacade::MoveInProgress> ControllerFacade::move_in_progress() const {
+  // A move planned at a later cycle than the last status: not yet shown as started.
+  if (move_name_.isEmpty() || stopped() || (status_.trajectory_done && status_.cycle > move_started_cycle_ + 2))
+    return std::nullopt;
+  return MoveInProgress{move_name_, std::max(0.0, move_end_s_ - status_.time_s)};
+}
+
+double ControllerFacade::recording_seconds() const {
+  return recording() ? std::max(0.0, status_.time_s - recording_started_s_) : 0.0;
 }
 
 bool ControllerFacade::start_recording(const QString& dir, QString* error) {
@@ -277,6 +300,7 @@ bool ControllerFacade::start_recording(const QString& dir, QString* error) {
     return false;
   }
   recording_dir_ = dir;
+  recording_started_s_ = status_.time_s;
   return true;
 }
 
@@ -520,7 +544,10 @@ void ControllerFacade::finish_check(const std::string& ended) {
 }
 
 void ControllerFacade::poll() {
-  samples_.drain([this](const Sample& s) { history_.append(s); });
+  samples_.drain([this](const Sample& s) {
+    history_.append(s);
+    last_sample_ = s;
+  });
   const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
   statuses_.drain([this, now](const CellStatus& s) {
     // How late the screen learns that the stop state changed: from the cycle that first shows the

@@ -117,12 +117,23 @@ class ControllerFacade : public QObject {
   // loop refuses it too, should a stop come between): never kept to act after Acknowledge.
   bool set_brush(bool on, QString* error = nullptr);
   bool move_to(const JointVector& q, QString* error);
+  // The same, named for the operator ("P3"): the banner says "moving to P3, 2.1 s left".
+  bool move_to(const JointVector& q, const QString& name, QString* error);
+  // The operator's move in progress (GUI thread, as of the last updated()): its name and the
+  // seconds left of its planned duration; nullopt when none runs (done, stopped, or replaced).
+  struct MoveInProgress {
+    QString name;
+    double seconds_left = 0;
+  };
+  std::optional<MoveInProgress> move_in_progress() const;
 
   bool start_recording(const QString& dir, QString* error);
   void stop_recording();
   bool recording() const { return recorder_.recording(); }
   const Recorder& recorder() const { return recorder_; }
   QString recording_dir() const { return recording_dir_; }
+  // Seconds the recording in progress has run (the session's clock), 0 when none runs.
+  double recording_seconds() const;
 
   // Runs a thesis procedure (experiment_names()) through the core's runner on the worker, as an
   // activity of the console's session (its one loop), while the plots, e-stops and recording stay
@@ -310,6 +321,13 @@ class ControllerFacade : public QObject {
   std::atomic<std::uint64_t> gui_drops_{0};
   Recorder recorder_;
   QString recording_dir_;
+  double recording_started_s_ = 0;  // GUI: the session's time when the recording started
+
+  // GUI: the operator's last named move and when (session time) its planned duration ends.
+  QString move_name_;
+  double move_end_s_ = 0;
+  std::uint64_t move_started_cycle_ = 0;
+  Sample last_sample_;  // GUI: the last sample drained
 
   std::mutex requests_mutex_;
   CellRequests requests_;

@@ -161,7 +161,7 @@ bool ExperimentsPanel::requestMove(const QString& pose, QString* error) {
   }
   if (!Confirmation::ask(this, tr("Move the robot"), tr("Move the arm to %1 now?").arg(pose))) return false;
   message_->clear();
-  return facade_->move_to(*q, error);
+  return facade_->move_to(*q, pose, error);
 }
 
 bool ExperimentsPanel::requestExperiment(QString* error) {
@@ -219,6 +219,9 @@ void ExperimentsPanel::refresh() {
   move_->setEnabled(!busy && !stopped && !other);
   run_->setEnabled(!busy && !stopped && !other && form_->valid());
   abort_->setEnabled(busy);
+  // The calibration moves the arm: not offered while stopped or while another activity runs (an
+  // open wizard has its own Abort).
+  calibrate_->setEnabled(!stopped && !busy && !facade_->cleaning_busy());
   choice_->setEnabled(!busy);
   form_->setEnabled(!busy);
   // The runner's fraction (the record's time against the procedure's plan), with its phase

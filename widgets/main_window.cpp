@@ -5,18 +5,23 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "arm_view.hpp"
 #include "brush_panel.hpp"
 #include "calibration_wizard.hpp"
 #include "check_dialog.hpp"
+#include "confirmation.hpp"
 #include "clean_panel.hpp"
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
@@ -81,21 +86,27 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   editor_dock_ = addPanel(editor_, "editorDock", Qt::RightDockWidgetArea);
   experiments_dock_ = addPanel(experiments_, "experimentsDock", Qt::RightDockWidgetArea);
   clean_dock_ = addPanel(clean_, "cleanDock", Qt::RightDockWidgetArea);
-  brush_dock_ = addPanel(brush_, "brushDock", Qt::RightDockWidgetArea);
+  brush_dock_ = addPanel(brush_, "brushDock", Qt::LeftDockWidgetArea);
   recording_dock_ = addPanel(recording_, "recordingDock", Qt::RightDockWidgetArea);
   timing_dock_ = addPanel(timing_, "timingDock", Qt::LeftDockWidgetArea);
   tabifyDockWidget(editor_dock_, experiments_dock_);
   tabifyDockWidget(experiments_dock_, clean_dock_);
-  tabifyDockWidget(clean_dock_, brush_dock_);
-  tabifyDockWidget(brush_dock_, recording_dock_);
+  tabifyDockWidget(clean_dock_, recording_dock_);
   tabifyDockWidget(safety_dock_, timing_dock_);
+  tabifyDockWidget(timing_dock_, brush_dock_);
   safety_dock_->raise();
   editor_dock_->raise();
   resizeDocks({safety_dock_, arm_dock_}, {430, 440}, Qt::Horizontal);
   resizeDocks({arm_dock_, editor_dock_}, {380, 420}, Qt::Vertical);
 
   file_menu_ = menuBar()->addMenu(QString());
-  quit_ = file_menu_->addAction(QString(), this, &QWidget::close);
+  quit_ = file_menu_->addAction(QString(), this, [this] {
+    quit_asked_ = true;
+    close();
+    quit_asked_ = false;
+  });
+  quit_->setObjectName(QStringLiteral("quit"));
+  quit_->setShortcut(QKeySequence::Quit);
   view_menu_ = menuBar()->addMenu(QString());
   for (QDockWidget* d :
        {safety_dock_, arm_dock_, editor_dock_, experiments_dock_, clean_dock_, brush_dock_, recording_dock_,
@@ -123,9 +134,15 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   fingerprint_ = new QLabel(this);
   fingerprint_->setObjectName(QStringLiteral("statusFingerprint"));
   clock_ = new QLabel(this);
+  clock_->setObjectName(QStringLiteral("statusClock"));
+  recording_status_ = new QLabel(this);
+  recording_status_->setObjectName(QStringLiteral("statusRecording"));
+  recording_status_->setStyleSheet(QStringLiteral("color:#c81e1e;font-weight:bold"));
+  statusBar()->addPermanentWidget(recording_status_);
   statusBar()->addPermanentWidget(clock_);
   statusBar()->addPermanentWidget(fingerprint_);
   connect(facade_, &ControllerFacade::updated, this, &MainWindow::refreshStatusBar);
+  connect(facade_, &ControllerFacade::updated, this, &MainWindow::refreshActions);
 
   connect(experiments_, &ExperimentsPanel::calibrateRequested, this, &MainWindow::openCalibrationWizard);
   connect(plots_, &PlotPanel::windowSecondsChanged, this,
@@ -149,11 +166,25 @@ QDockWidget* MainWindow::addPanel(QWidget* panel, const char* object_name, Qt::D
     auto* scroll = new QScrollArea(dock);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    // A panel scrolls down, never sideways: its labels wrap, and the dock is kept as wide as the
+    // panel needs (fitPanelWidths: the widths change with the language).
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    for (QLabel* label : panel->findChildren<QLabel*>()) label->setWordWrap(true);
     scroll->setWidget(panel);
     dock->setWidget(scroll);
+    panel_scrolls_.push_back(scroll);
   }
   addDockWidget(area, dock);
   return dock;
+}
+
+void MainWindow::fitPanelWidths() {
+  for (QScrollArea* scroll : panel_scrolls_) {
+    if (!scroll->widget()) continue;
+    scroll->widget()->adjustSize();
+    scroll->setMinimumWidth(scroll->widget()->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width() + 2);
+  }
 }
 
 void MainWindow::setLanguage(const QString& code) {
@@ -174,14 +205,14 @@ void MainWindow::retranslate() {
   stop_->setText(tr("SOFTWARE STOP (Esc)"));
   stop_->setToolTip(tr("Software stop: the console latches a stop; this is not the hardware emergency stop"));
   acknowledge_->setText(tr("Acknowledge"));
-  safety_dock_->setWindowTitle(tr("Safety and I/O box"));
+  safety_dock_->setWindowTitle(tr("Safety"));
   arm_dock_->setWindowTitle(tr("3D view"));
-  editor_dock_->setWindowTitle(tr("Stiffness and gains"));
-  experiments_dock_->setWindowTitle(tr("Motion and experiments"));
-  clean_dock_->setWindowTitle(tr("Clean shoe"));
-  brush_dock_->setWindowTitle(tr("Brush motor"));
+  editor_dock_->setWindowTitle(tr("Stiffness"));
+  experiments_dock_->setWindowTitle(tr("Experiments"));
+  clean_dock_->setWindowTitle(tr("Cleaning"));
+  brush_dock_->setWindowTitle(tr("Brush"));
   recording_dock_->setWindowTitle(tr("Recording"));
-  timing_dock_->setWindowTitle(tr("Connection and timing"));
+  timing_dock_->setWindowTitle(tr("Connection"));
   file_menu_->setTitle(tr("&File"));
   quit_->setText(tr("&Quit"));
   view_menu_->setTitle(tr("&View"));
@@ -195,11 +226,43 @@ void MainWindow::retranslate() {
   calibrate_->setText(tr("Calibrate tool…"));
   calibrate_->setToolTip(tr("Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)"));
   refreshStatusBar();
+  // After every panel has its new texts (the LanguageChange events reach them after this one).
+  QTimer::singleShot(0, this, &MainWindow::fitPanelWidths);
 }
 
 void MainWindow::refreshStatusBar() {
   fingerprint_->setText(tr("Settings %1").arg(facade_->active_fingerprint()));
-  clock_->setText(tr("t = %1 s").arg(facade_->status().time_s, 0, 'f', 1));
+  // The session's clock: the console's recordings' t_s is the same clock (an experiment's or a
+  // cleaning's record counts from its own start, and says so in its meta.json).
+  clock_->setText(tr("Session t = %1 s").arg(QLocale().toString(facade_->status().time_s, 'f', 1)));
+  clock_->setToolTip(tr("The console session's clock; a console recording's t_s column is the same clock"));
+  if (facade_->recording()) {
+    const long seconds = std::lround(facade_->recording_seconds());
+    recording_status_->setText(
+        tr("● REC %1:%2").arg(seconds / 60).arg(seconds % 60, 2, 10, QLatin1Char('0')));
+    recording_status_->setToolTip(facade_->recording_dir());
+    recording_status_->show();
+  } else {
+    recording_status_->hide();
+  }
+}
+
+void MainWindow::refreshActions() {
+  const CellStatus& s = facade_->status();
+  const bool latched = s.reason != StopReason::None;
+  acknowledge_->setEnabled(latched && !s.period_refused);
+  const bool busy = facade_->experiment_busy() || facade_->calibration_busy() || facade_->cleaning_busy();
+  // An open wizard keeps its own Abort; only a new one is not offered while stopped or busy.
+  calibrate_->setEnabled(!facade_->stopped() && (!busy || wizard_));
+}
+
+QStringList MainWindow::runningWork() const {
+  QStringList work;
+  if (facade_->recording()) work << tr("the recording to %1 is stopped").arg(facade_->recording_dir());
+  if (facade_->experiment_busy()) work << tr("the experiment is aborted");
+  if (facade_->calibration_busy()) work << tr("the tool calibration is aborted");
+  if (facade_->cleaning_busy()) work << tr("the shoe cleaning is aborted");
+  return work;
 }
 
 void MainWindow::restoreSettings() {
@@ -234,11 +297,27 @@ CalibrationWizard* MainWindow::openCalibrationWizard() {
   if (!wizard_) {
     wizard_ = new CalibrationWizard(facade_, arm_, this);
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
+    wizard_->show();
+    placeBelowBanner(wizard_);
   }
   wizard_->show();
   wizard_->raise();
   wizard_->activateWindow();
   return wizard_;
+}
+
+void MainWindow::placeBelowBanner(QWidget* dialog) const {
+  // The stop banner stays in view while a wizard is open: the dialog goes below it, at the
+  // window's right (over the docks, not the plots), no taller than the room left.
+  const QRect banner(banner_->mapToGlobal(QPoint(0, 0)), banner_->size());
+  const QRect window = frameGeometry();
+  const QRect frame = dialog->frameGeometry();
+  const int chrome_w = frame.width() - dialog->width(), chrome_h = frame.height() - dialog->height();
+  const int top = banner.bottom() + 12;
+  const int room = std::max(300, window.bottom() - top - chrome_h);
+  if (dialog->height() > room) dialog->resize(dialog->width(), room);
+  const int left = std::max(window.left(), window.right() - dialog->width() - chrome_w - 8);
+  dialog->move(left, top);
 }
 
 CheckDialog* MainWindow::checkDialog() const {
@@ -257,6 +336,16 @@ CheckDialog* MainWindow::openCheckDialog() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  // The operator's Quit (the menu, Ctrl+Q, the window's close button) asks when it would cut work
+  // short; a programmatic close (a test's teardown, --screenshot) does not.
+  const QStringList work = quit_asked_ || e->spontaneous() ? runningWork() : QStringList();
+  if (!work.isEmpty() &&
+      !Confirmation::ask(this, tr("Quit Capek Console?"),
+                         tr("Quitting now: %1. The arm holds where it is when the console ends.\n\nQuit anyway?")
+                             .arg(work.join(QStringLiteral("; "))))) {
+    e->ignore();
+    return;
+  }
   saveSettings();
   QMainWindow::closeEvent(e);
 }

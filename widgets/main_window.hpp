@@ -1,12 +1,14 @@
 #pragma once
 #include <QMainWindow>
 #include <QPointer>
+#include <vector>
 
 class QAction;
 class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QScrollArea;
 class QToolBar;
 
 namespace capek::console {
@@ -51,6 +53,9 @@ class MainWindow : public QMainWindow {
   QAction* stopAction() const { return stop_; }
   QAction* calibrateAction() const { return calibrate_; }
   QAction* checkAction() const { return check_; }
+  QAction* acknowledgeAction() const { return acknowledge_; }
+  QAction* quitAction() const { return quit_; }
+  QLabel* statusClock() const { return clock_; }
   // "Check connection" (over FRI): the connection check's dialog, non-modal; one at a time.
   CheckDialog* openCheckDialog();
   CheckDialog* checkDialog() const;  // the open one, or null
@@ -69,6 +74,14 @@ class MainWindow : public QMainWindow {
   void retranslate();
   void restoreSettings();
   void refreshStatusBar();
+  // Enabled only when they can act: Acknowledge with a stop to acknowledge, Calibrate when no
+  // stop is latched and no other activity runs.
+  void refreshActions();
+  void placeBelowBanner(QWidget* dialog) const;
+  void fitPanelWidths();  // each dock at least as wide as its panel needs, in this language
+  // What quitting now would cut short (a recording, an experiment, a calibration, a cleaning),
+  // in words; empty when nothing.
+  QStringList runningWork() const;
 
   ControllerFacade* facade_;
   MainWindowOptions options_;
@@ -89,6 +102,9 @@ class MainWindow : public QMainWindow {
   QMenu *file_menu_, *view_menu_, *language_menu_, *settings_menu_;
   QLabel* fingerprint_;
   QLabel* clock_;
+  QLabel* recording_status_;
+  std::vector<QScrollArea*> panel_scrolls_;
+  bool quit_asked_ = false;  // closing through the Quit action
   QString last_settings_file_;
   QAction* calibrate_;
   QAction* check_;

@@ -39,7 +39,6 @@ SafetyPanel::SafetyPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pa
     grid->addWidget(values_[r], r, 1);
   }
   grid->setColumnStretch(1, 1);
-  layout->addWidget(state_box_);
 
   sim_box_ = new QGroupBox(this);
   auto* sim = new QGridLayout(sim_box_);
@@ -55,7 +54,16 @@ SafetyPanel::SafetyPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pa
   sim->addWidget(open_ext_b_, 2, 0);
   sim->addWidget(press_partner_, 3, 0);
   sim->addWidget(jumper_, 4, 0);
-  layout->addWidget(sim_box_);
+  // On the simulated cell its buttons come first: the state box grows as the supervisor's text
+  // wraps, and the checkbox the operator is about to click must not move away under the mouse.
+  // Over FRI they mean nothing and go below.
+  if (facade_->simulated()) {
+    layout->addWidget(sim_box_);
+    layout->addWidget(state_box_);
+  } else {
+    layout->addWidget(state_box_);
+    layout->addWidget(sim_box_);
+  }
   // Over FRI the lab's real buttons are the inputs: the simulated ones would do nothing.
   sim_box_->setEnabled(facade_->simulated());
   connect(press_smartpad_, &QCheckBox::toggled, this,

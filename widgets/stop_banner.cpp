@@ -6,6 +6,10 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <QLocale>
+#include <cmath>
+
+#include "confirmation.hpp"
 #include "controller_facade.hpp"
 #include "texts.hpp"
 
@@ -31,6 +35,10 @@ StopBanner::StopBanner(ControllerFacade* facade, QWidget* parent) : QFrame(paren
   text->addWidget(state_);
   text->addWidget(detail_);
   text->addWidget(hardware_);
+  recording_ = new QLabel(this);
+  recording_->setObjectName(QStringLiteral("bannerRecording"));
+  recording_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  text->addWidget(recording_);
   row->addLayout(text, 1);
   acknowledge_ = new QPushButton(this);
   acknowledge_->setObjectName(QStringLiteral("acknowledge"));
@@ -43,6 +51,10 @@ StopBanner::StopBanner(ControllerFacade* facade, QWidget* parent) : QFrame(paren
 
 QString StopBanner::stateText() const {
   return state_->text();
+}
+
+QString StopBanner::recordingText() const {
+  return recording_->isVisible() ? recording_->text() : QString();
 }
 
 void StopBanner::changeEvent(QEvent* e) {
@@ -63,7 +75,10 @@ void StopBanner::refresh() {
   pal.setColor(QPalette::Window, stopped || s.period_refused ? QColor(200, 30, 30) : QColor(40, 140, 60));
   pal.setColor(QPalette::WindowText, Qt::white);
   const bool waiting = !stopped && !facade_->simulated() && !facade_->link_up();
-  if (waiting) pal.setColor(QPalette::Window, QColor(200, 130, 0));
+  // A question open (a move, an experiment, the brush…): the console waits for the operator.
+  const bool asking = !stopped && !s.period_refused && !waiting && Confirmation::open();
+  if (waiting || asking) pal.setColor(QPalette::Window, QColor(200, 130, 0));
+  const auto move = facade_->move_in_progress();
   setPalette(pal);
   // The robot in T1 (manual reduced speed): the loop keeps the flange within 250 mm/s.
   const QString t1 = s.operation_mode == OperationMode::Test1
@@ -86,6 +101,9 @@ void StopBanner::refresh() {
     const QString refused = facade_->fri_refusals();
     if (!refused.isEmpty()) d += QStringLiteral("\n") + tr("Datagrams refused: %1").arg(refused);
     detail_->setText(d);
+  } else if (asking) {
+    state_->setText(tr("WAITING FOR CONFIRMATION: %1").arg(Confirmation::open_title()));
+    detail_->setText(tr("Nothing starts until you answer the question; the arm holds where it is"));
   } else if (stopped) {
     state_->setText(tr("STOPPED: %1").arg(Texts::reason(s.reason)));
     QString d = QString::fromUtf8(s.detail.data());
@@ -98,6 +116,12 @@ void StopBanner::refresh() {
   } else if (s.experiment_running) {
     state_->setText(tr("RUNNING — experiment in progress") + t1);
     detail_->setText(tr("Software stop (Esc) aborts it"));
+  } else if (s.calibration_running) {
+    state_->setText(tr("RUNNING — tool calibration in progress") + t1);
+    detail_->setText(tr("Software stop (Esc) aborts it"));
+  } else if (move) {
+    state_->setText(tr("RUNNING — moving to %1, %2 s left").arg(move->name).arg(QLocale().toString(move->seconds_left, 'f', 1)) + t1);
+    detail_->setText(tr("Software stop (Esc) stops the arm where it is"));
   } else {
     state_->setText(tr("RUNNING — motion allowed") + t1);
     detail_->setText(tr("No stop latched"));
@@ -110,6 +134,19 @@ void StopBanner::refresh() {
   hardware_->setText(hw.isEmpty() ? tr("Hardware e-stops: all released")
                                   : tr("Hardware: %1").arg(hw.join(QStringLiteral("; "))));
   acknowledge_->setEnabled(stopped && !s.period_refused);
+  // A recording in progress, wherever the operator looks: not only in its own tab.
+  const bool recording = facade_->recording();
+  recording_->setVisible(recording);
+  if (recording) {
+    const Recorder& r = facade_->recorder();
+    const long seconds = std::lround(facade_->recording_seconds());
+    recording_->setText(tr("● Recording to %1 — %2:%3, %4 samples, %5 dropped")
+                            .arg(facade_->recording_dir())
+                            .arg(seconds / 60)
+                            .arg(seconds % 60, 2, 10, QLatin1Char('0'))
+                            .arg(QLocale().toString(static_cast<qulonglong>(r.samples_written())))
+                            .arg(QLocale().toString(static_cast<qulonglong>(r.drops()))));
+  }
 }
 
 }  // namespace capek::console

@@ -15,7 +15,8 @@ class StopBanner : public QFrame {
   Q_OBJECT
  public:
   explicit StopBanner(ControllerFacade* facade, QWidget* parent = nullptr);
-  QString stateText() const;  // for tests
+  QString stateText() const;      // for tests
+  QString recordingText() const;  // for tests: "" while nothing records
 
  protected:
   void changeEvent(QEvent* e) override;
@@ -28,6 +29,7 @@ class StopBanner : public QFrame {
   QLabel* state_;
   QLabel* detail_;
   QLabel* hardware_;
+  QLabel* recording_;  // a recording in progress: its folder, duration, samples and drops
   QPushButton* acknowledge_;
 };
 

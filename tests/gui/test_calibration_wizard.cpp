@@ -4,6 +4,7 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QDir>
+#include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -134,6 +135,12 @@ class CalibrationWizardTest : public QObject {
     w->next();  // the result page: current beside calibrated
     QVERIFY(w->resultTable()->rowCount() >= 8);
     QVERIFY(w->resultTable()->item(0, 2)->text().startsWith(QString::number(tool->total_mass(), 'f', 4)));
+    // The shipped brush file's masses are right to a fraction of a gram, but its centres of mass are
+    // first guesses on the flange axis: the cell's motor sits 36 mm off it, and that is highlighted.
+    const QStringList matter = w->differencesThatMatter();
+    QVERIFY2(matter.size() >= 1 && matter.first().startsWith(QStringLiteral("centre of mass [mm] by ")),
+             qPrintable(matter.join(QStringLiteral("; "))));
+    for (const QString& m : matter) QVERIFY2(!m.contains(QStringLiteral("mass [kg]")), qPrintable(m));
     save_grab(w, "capek-calibration-wizard-result.png");
     const QString file = dir_.filePath(QStringLiteral("brush_calibrated.yaml"));
     QVERIFY2(w->saveTool(file, &error), qPrintable(error));
@@ -302,6 +309,17 @@ class CalibrationWizardTest : public QObject {
         if (part.name == "flange") flange = part;
       const CalibrationRunResult& r = w->result();
       QCOMPARE(saved, calibrated_tool_yaml(calibrated_tool("brush", r, brush, flange), r));
+      // The same report as capek calibrate, beside the tool file, and the wizard says where both went.
+      const QString report = dir_.filePath(QStringLiteral("same_as_cli.report.md"));
+      QCOMPARE(w->savedReport(), report);
+      QFile md(report);
+      QVERIFY(md.open(QIODevice::ReadOnly));
+      const QString text = QString::fromUtf8(md.readAll());
+      QVERIFY(text.startsWith(QStringLiteral("# Tool calibration: brush\n")));
+      QVERIFY(text.contains(QStringLiteral("**Completed.** Written: `%1`").arg(file)));
+      QVERIFY(text.contains(QStringLiteral("## Residuals per pose")));
+      const QString state = w->findChild<QLabel*>(QStringLiteral("calibrationSaveState"))->text();
+      QVERIFY2(state.contains(file) && state.contains(report), qPrintable(state));
       if (mode == CalibrationWizard::Brush::Off) {  // not measured: the shipped file's, in both
         QVERIFY(!r.brush_on_offset.has_value());
         QVERIFY(w->calibratedTool()->brush_on_offset == brush.brush_on_offset);
@@ -310,6 +328,38 @@ class CalibrationWizardTest : public QObject {
       Confirmation::set_answerer({});
       w->reject();
     }
+  }
+
+  // The tool in use says the flange alone (0.4 kg) while the brush (2.99 kg) is mounted: the result
+  // page highlights the mass and the centre of mass, and names them; a matching tool (the test
+  // above) highlights nothing.
+  void differencesThatMatterAreHighlighted() {
+    Console c(unpaced());
+    QVERIFY(c.started);
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->history().size() > 10, 10000);
+    QString error;
+    QVERIFY2(c.facade->apply_tool(*builtin_tool("flange"), &error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->active_tool().name == "flange", 5000);
+    Confirmation::set_answerer([](const QString&) { return true; });
+    CalibrationWizard* w = c.window->openCalibrationWizard();
+    w->setPoses(kPoses);
+    w->setBrush(CalibrationWizard::Brush::Off);
+    QTRY_VERIFY2(w->problemText().isEmpty(), qPrintable(w->problemText()));
+    w->next();
+    QTRY_VERIFY_WITH_TIMEOUT(w->finished(), 240000);
+    QVERIFY2(w->result().completed, w->result().error.c_str());
+    w->next();  // the result page
+    const QStringList matter = w->differencesThatMatter();
+    QVERIFY2(matter.size() >= 2, qPrintable(matter.join(QStringLiteral("; "))));
+    QVERIFY(matter.first().startsWith(QStringLiteral("total mass [kg] by ")));
+    QVERIFY(matter.at(1).startsWith(QStringLiteral("centre of mass [mm] by ")));
+    QTableWidget* t = w->resultTable();
+    QVERIFY(t->item(0, 2)->background().color() != QColor() && !t->item(0, 2)->toolTip().isEmpty());
+    QVERIFY(t->item(0, 1)->toolTip().isEmpty());  // the current value is not the one marked
+    const QString said = w->findChild<QLabel*>(QStringLiteral("calibrationDifferences"))->text();
+    QVERIFY2(said.startsWith(QStringLiteral("Differences that matter (highlighted): total mass")), qPrintable(said));
+    Confirmation::set_answerer({});
+    w->reject();
   }
 
   void impossibleChoicesDisableStart() {

@@ -1,0 +1,39 @@
+# The console's own states, controls and layout (issue 16): the banner, the status bar, Quit,
+# the dock titles, the calibration result's guidance.
+CS = {
+    'Safety': 'Bezpečnost',
+    'Stiffness': 'Tuhost',
+    'Experiments': 'Experimenty',
+    'Cleaning': 'Čištění',
+    'Session t = %1 s': 'Relace t = %1 s',
+    "The console session's clock; a console recording's t_s column is the same clock":
+        'Hodiny relace konzole; sloupec t_s záznamu z konzole běží podle týchž hodin',
+    '● REC %1:%2': '● ZÁZNAM %1:%2',
+    '● Recording to %1 — %2:%3, %4 samples, %5 dropped': '● Záznam do %1 — %2:%3, %4 vzorků, %5 ztracených',
+    'WAITING FOR CONFIRMATION: %1': 'ČEKÁ SE NA POTVRZENÍ: %1',
+    'Nothing starts until you answer the question; the arm holds where it is':
+        'Dokud na otázku neodpovíte, nic se nespustí; rameno stojí, kde je',
+    'RUNNING — moving to %1, %2 s left': 'CHOD — přesun do %1, zbývá %2 s',
+    'RUNNING — tool calibration in progress': 'CHOD — probíhá kalibrace nástroje',
+    'Software stop (Esc) stops the arm where it is': 'Softwarové zastavení (Esc) zastaví rameno, kde je',
+    'Quit Capek Console?': 'Ukončit Capek Console?',
+    'Quitting now: %1. The arm holds where it is when the console ends.\n\nQuit anyway?':
+        'Ukončení teď: %1. Po ukončení konzole rameno zůstane stát, kde je.\n\nPřesto ukončit?',
+    'the recording to %1 is stopped': 'záznam do %1 se zastaví',
+    'the experiment is aborted': 'experiment se přeruší',
+    'the tool calibration is aborted': 'kalibrace nástroje se přeruší',
+    'the shoe cleaning is aborted': 'čištění boty se přeruší',
+    '%1 by %2': '%1 o %2',
+    'kg': 'kg',
+    'mm': 'mm',
+    'N': 'N',
+    'N·m': 'N·m',
+    'Changed by %1 (it matters from %2 %3): check the tool before applying it':
+        'Změna o %1 (podstatná od %2 %3): před použitím nástroj zkontrolujte',
+    'No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).':
+        'Proti současnému souboru nástroje žádný podstatný rozdíl (hmotnost do %1 kg, těžiště do %2 mm, offsety do %3 N a %4 N·m).',
+    "Differences that matter (highlighted): %1. Check the tool's mounting before applying it.":
+        'Podstatné rozdíly (zvýrazněné): %1. Před použitím zkontrolujte upevnění nástroje.',
+    'Saved the tool file to %1 and the report to %2': 'Soubor nástroje uložen do %1 a zpráva do %2',
+    '%1 saved, but the report %2 cannot be written': '%1 uložen, ale zprávu %2 nelze zapsat',
+}
