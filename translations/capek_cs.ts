@@ -395,436 +395,443 @@
         <translation>Dokončit</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="244" />
+        <location filename="../widgets/calibration_wizard.cpp" line="245" />
         <source>Cancel</source>
         <translation>Zrušit</translation>
     </message>
     <message>
         <location filename="../widgets/calibration_wizard.cpp" line="245" />
+        <location filename="../widgets/calibration_wizard.cpp" line="392" />
+        <location filename="../widgets/calibration_wizard.cpp" line="490" />
+        <source>Close</source>
+        <translation>Zavřít</translation>
+    </message>
+    <message>
+        <location filename="../widgets/calibration_wizard.cpp" line="246" />
         <source>Calibrate the tool's weight</source>
         <translation>Kalibrace hmotnosti nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="247" />
         <source>Mass, centre of mass and wrench offset from the wrench at still poses</source>
         <translation>Hmotnost, těžiště a offset silového vektoru z měření v klidových polohách</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="247" />
+        <location filename="../widgets/calibration_wizard.cpp" line="248" />
         <source>Poses:</source>
         <translation>Polohy:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="248" />
+        <location filename="../widgets/calibration_wizard.cpp" line="249" />
         <source>Brush motor:</source>
         <translation>Motor kartáče:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="249" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>off (the weight only)</source>
         <translation>vypnutý (jen hmotnost)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="250" />
+        <location filename="../widgets/calibration_wizard.cpp" line="251" />
         <source>on (needs a baseline)</source>
         <translation>zapnutý (vyžaduje referenční měření)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="251" />
+        <location filename="../widgets/calibration_wizard.cpp" line="252" />
         <source>off, then on (the weight and the motor's shift)</source>
         <translation>vypnutý, pak zapnutý (hmotnost i posun od motoru)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="252" />
+        <location filename="../widgets/calibration_wizard.cpp" line="253" />
         <source>Baseline (optional):</source>
         <translation>Referenční měření (volitelné):</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="253" />
+        <location filename="../widgets/calibration_wizard.cpp" line="254" />
         <source>a file from capek calibrate --mount none</source>
         <translation>soubor z capek calibrate --mount none</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="254" />
+        <location filename="../widgets/calibration_wizard.cpp" line="255" />
         <source>Browse…</source>
         <translation>Procházet…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="255" />
+        <location filename="../widgets/calibration_wizard.cpp" line="256" />
         <source>Keep the current tool's flange part; the rest is the brush motor</source>
         <translation>Ponechat přírubu současného nástroje; zbytek je motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="256" />
+        <location filename="../widgets/calibration_wizard.cpp" line="257" />
         <source>Calibrating</source>
         <translation>Kalibrace probíhá</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="257" />
+        <location filename="../widgets/calibration_wizard.cpp" line="258" />
         <source>Every move is confirmed first; the estimate appears from the sixth pose</source>
         <translation>Každý pohyb se nejprve potvrzuje; odhad se objeví od šesté polohy</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="258" />
+        <location filename="../widgets/calibration_wizard.cpp" line="259" />
         <source>Abort (the robot holds)</source>
         <translation>Přerušit (robot zastaví)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="260" />
+        <location filename="../widgets/calibration_wizard.cpp" line="261" />
         <source>Pose</source>
         <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="260" />
+        <location filename="../widgets/calibration_wizard.cpp" line="261" />
         <source>Brush</source>
         <translation>Kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="260" />
+        <location filename="../widgets/calibration_wizard.cpp" line="261" />
         <source>State</source>
         <translation>Stav</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="260" />
+        <location filename="../widgets/calibration_wizard.cpp" line="261" />
         <source>Attempts</source>
         <translation>Pokusy</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="260" />
+        <location filename="../widgets/calibration_wizard.cpp" line="261" />
         <source>Residual force [N]</source>
         <translation>Zbytková síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="260" />
+        <location filename="../widgets/calibration_wizard.cpp" line="261" />
         <source>Residual moment [N·m]</source>
         <translation>Zbytkový moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="261" />
+        <location filename="../widgets/calibration_wizard.cpp" line="262" />
         <source>Result</source>
         <translation>Výsledek</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="262" />
+        <location filename="../widgets/calibration_wizard.cpp" line="263" />
         <source>The calibrated tool beside the tool the controller uses now</source>
         <translation>Kalibrovaný nástroj vedle nástroje, který řízení používá nyní</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="264" />
+        <location filename="../widgets/calibration_wizard.cpp" line="265" />
         <source>Current: %1</source>
         <translation>Současný: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="264" />
+        <location filename="../widgets/calibration_wizard.cpp" line="265" />
         <source>Calibrated</source>
         <translation>Kalibrovaný</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="265" />
+        <location filename="../widgets/calibration_wizard.cpp" line="266" />
         <source>Save tool file…</source>
         <translation>Uložit soubor nástroje…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="266" />
+        <location filename="../widgets/calibration_wizard.cpp" line="267" />
         <source>Apply to the controller</source>
         <translation>Použít v řízení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="276" />
+        <location filename="../widgets/calibration_wizard.cpp" line="277" />
         <source>&lt;p&gt;The arm moves the tool to &lt;b&gt;%1 orientations&lt;/b&gt; around one point above the shoe stand, waits until it is still and records the wrench at each pose for a second. From these the console finds the tool's mass, centre of mass and the wrench offset, and, with the brush motor running, the motor's switch-on shift. This takes about &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The arm moves.&lt;/b&gt; Before every move the target pose is shown in blue in the 3D view and you are asked to confirm. Mount the tool and keep it &lt;b&gt;free&lt;/b&gt;: nothing may touch the tool, the brush or the cable during the recordings (a disturbed recording is repeated).&lt;/p&gt;&lt;p&gt;Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to continue).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Rameno natočí nástroj do &lt;b&gt;%1 orientací&lt;/b&gt; kolem jednoho bodu nad stojanem boty, počká, až se ustálí, a v každé poloze sekundu zaznamenává silový vektor. Z toho konzole určí hmotnost nástroje, jeho těžiště a offset silového vektoru a při běžícím motoru kartáče i posun po jeho zapnutí. Trvá to asi &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rameno se pohybuje.&lt;/b&gt; Před každým pohybem se cílová poloha zobrazí modře ve 3D pohledu a budete požádáni o potvrzení. Namontujte nástroj a nechte jej &lt;b&gt;volný&lt;/b&gt;: během záznamu se nástroje, kartáče ani kabelu nesmí nic dotýkat (narušený záznam se opakuje).&lt;/p&gt;&lt;p&gt;Přerušit nebo zrušit lze v kterémkoli kroku: robot zůstane stát na místě se zablokovaným zastavením (pokračujte potvrzením).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="327" />
+        <location filename="../widgets/calibration_wizard.cpp" line="328" />
         <source>A stop is latched: acknowledge it first</source>
         <translation>Zastavení je zablokováno: nejprve je potvrďte</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="328" />
+        <location filename="../widgets/calibration_wizard.cpp" line="329" />
         <source>An experiment is running</source>
         <translation>Probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="333" />
-        <location filename="../widgets/calibration_wizard.cpp" line="341" />
+        <location filename="../widgets/calibration_wizard.cpp" line="334" />
+        <location filename="../widgets/calibration_wizard.cpp" line="342" />
         <source>Baseline: %1</source>
         <translation>Referenční měření: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="338" />
+        <location filename="../widgets/calibration_wizard.cpp" line="339" />
         <source>No calibration poses from here: %1</source>
         <translation>Odsud nejsou kalibrační polohy: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="348" />
+        <location filename="../widgets/calibration_wizard.cpp" line="349" />
         <source>Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted</source>
         <translation>Referenční měření: %1 poloh, zdánlivá hmotnost %2 kg (chyba modelu ramene), odečte se</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="352" />
+        <location filename="../widgets/calibration_wizard.cpp" line="353" />
         <source>No baseline: the arm's model error (about 1 % of the mass) stays in the result</source>
         <translation>Bez referenčního měření: chyba modelu ramene (asi 1 % hmotnosti) zůstane ve výsledku</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="372" />
-        <location filename="../widgets/calibration_wizard.cpp" line="410" />
-        <location filename="../widgets/calibration_wizard.cpp" line="416" />
-        <location filename="../widgets/calibration_wizard.cpp" line="449" />
-        <location filename="../widgets/calibration_wizard.cpp" line="467" />
+        <location filename="../widgets/calibration_wizard.cpp" line="373" />
+        <location filename="../widgets/calibration_wizard.cpp" line="413" />
+        <location filename="../widgets/calibration_wizard.cpp" line="419" />
+        <location filename="../widgets/calibration_wizard.cpp" line="452" />
+        <location filename="../widgets/calibration_wizard.cpp" line="470" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="372" />
-        <location filename="../widgets/calibration_wizard.cpp" line="410" />
-        <location filename="../widgets/calibration_wizard.cpp" line="416" />
-        <location filename="../widgets/calibration_wizard.cpp" line="449" />
-        <location filename="../widgets/calibration_wizard.cpp" line="467" />
+        <location filename="../widgets/calibration_wizard.cpp" line="373" />
+        <location filename="../widgets/calibration_wizard.cpp" line="413" />
+        <location filename="../widgets/calibration_wizard.cpp" line="419" />
+        <location filename="../widgets/calibration_wizard.cpp" line="452" />
+        <location filename="../widgets/calibration_wizard.cpp" line="470" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="377" />
+        <location filename="../widgets/calibration_wizard.cpp" line="378" />
         <source>Estimate: from the sixth recorded pose</source>
         <translation>Odhad: od šesté zaznamenané polohy</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="389" />
+        <location filename="../widgets/calibration_wizard.cpp" line="390" />
         <source>Not started: %1</source>
         <translation>Nespuštěno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="391" />
+        <location filename="../widgets/calibration_wizard.cpp" line="394" />
         <source>Waiting for the first confirmation</source>
         <translation>Čeká se na první potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="409" />
         <source>awaiting confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="407" />
+        <location filename="../widgets/calibration_wizard.cpp" line="410" />
         <source>Pose %1 of %2 (brush %3): confirm the move (the target is shown in blue in the 3D view)</source>
         <translation>Poloha %1 z %2 (kartáč %3): potvrďte pohyb (cíl je modře ve 3D pohledu)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="412" />
+        <location filename="../widgets/calibration_wizard.cpp" line="415" />
         <source>Move the arm to calibration pose %1 of %2 (brush %3)? The target is shown in blue in the 3D view; the arm moves with compliance off. Keep clear of it.</source>
         <translation>Přesunout rameno do kalibrační polohy %1 z %2 (kartáč %3)? Cíl je modře ve 3D pohledu; rameno se pohybuje s vypnutou poddajností. Nezdržujte se v jeho dosahu.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="417" />
+        <location filename="../widgets/calibration_wizard.cpp" line="420" />
         <source>Calibration: move the arm?</source>
         <translation>Kalibrace: pohnout ramenem?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="420" />
+        <location filename="../widgets/calibration_wizard.cpp" line="423" />
         <source>not confirmed</source>
         <translation>nepotvrzeno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="427" />
+        <location filename="../widgets/calibration_wizard.cpp" line="430" />
         <source>moving</source>
         <translation>pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="428" />
+        <location filename="../widgets/calibration_wizard.cpp" line="431" />
         <source>settling</source>
         <translation>ustalování</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="429" />
+        <location filename="../widgets/calibration_wizard.cpp" line="432" />
         <source>recording</source>
         <translation>záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="430" />
+        <location filename="../widgets/calibration_wizard.cpp" line="433" />
         <source>disturbed: repeating</source>
         <translation>narušeno: opakuje se</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="431" />
+        <location filename="../widgets/calibration_wizard.cpp" line="434" />
         <source>brush spinning up</source>
         <translation>kartáč se roztáčí</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="446" />
+        <location filename="../widgets/calibration_wizard.cpp" line="449" />
         <source>Pose %1 of %2 (brush %3): %4</source>
         <translation>Poloha %1 z %2 (kartáč %3): %4</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="454" />
+        <location filename="../widgets/calibration_wizard.cpp" line="457" />
         <source>recorded</source>
         <translation>zaznamenáno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="465" />
+        <location filename="../widgets/calibration_wizard.cpp" line="468" />
         <source>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</source>
         <translation>Odhad (kartáč %1, %2 poloh): hmotnost %3 kg, těžiště %4 mm, offset f %5 N, m %6 N·m; číslo podmíněnosti %7</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="475" />
+        <location filename="../widgets/calibration_wizard.cpp" line="478" />
         <source>Estimate: from the sixth recorded pose (%1 recorded)</source>
         <translation>Odhad: od šesté zaznamenané polohy (zaznamenáno %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="494" />
+        <location filename="../widgets/calibration_wizard.cpp" line="499" />
         <source>Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.</source>
         <translation>Dokončeno: %1 záznamů, %2 opakováno po narušení. Dále: výsledek.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="509" />
+        <location filename="../widgets/calibration_wizard.cpp" line="514" />
         <source>Not completed: %1. The robot holds where it is; acknowledge the stop to continue.</source>
         <translation>Nedokončeno: %1. Robot stojí na místě; pro pokračování potvrďte zastavení.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="523" />
+        <location filename="../widgets/calibration_wizard.cpp" line="528" />
         <source>%1 poses, condition number %2 (refused above %3), largest residual %4 N, %5 recordings repeated; baseline %6.</source>
         <translation>%1 poloh, číslo podmíněnosti %2 (odmítá se nad %3), největší zbytek %4 N, opakováno %5 záznamů; referenční měření %6.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="530" />
+        <location filename="../widgets/calibration_wizard.cpp" line="535" />
         <source>subtracted</source>
         <translation>odečteno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="530" />
+        <location filename="../widgets/calibration_wizard.cpp" line="535" />
         <source>none (the arm's model error is in the result)</source>
         <translation>žádné (chyba modelu ramene je ve výsledku)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="540" />
+        <location filename="../widgets/calibration_wizard.cpp" line="545" />
         <source>total mass [kg]</source>
         <translation>celková hmotnost [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="541" />
-        <location filename="../widgets/calibration_wizard.cpp" line="552" />
+        <location filename="../widgets/calibration_wizard.cpp" line="546" />
+        <location filename="../widgets/calibration_wizard.cpp" line="557" />
         <source>kg</source>
         <translation>kg</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="542" />
+        <location filename="../widgets/calibration_wizard.cpp" line="547" />
         <source>centre of mass [mm]</source>
         <translation>těžiště [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="543" />
-        <location filename="../widgets/calibration_wizard.cpp" line="555" />
-        <location filename="../widgets/calibration_wizard.cpp" line="577" />
+        <location filename="../widgets/calibration_wizard.cpp" line="548" />
+        <location filename="../widgets/calibration_wizard.cpp" line="560" />
+        <location filename="../widgets/calibration_wizard.cpp" line="582" />
         <source>mm</source>
         <translation>mm</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="551" />
+        <location filename="../widgets/calibration_wizard.cpp" line="556" />
         <source>%1: mass [kg]</source>
         <translation>%1: hmotnost [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="553" />
+        <location filename="../widgets/calibration_wizard.cpp" line="558" />
         <source>%1: centre of mass [mm]</source>
         <translation>%1: těžiště [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="557" />
+        <location filename="../widgets/calibration_wizard.cpp" line="562" />
         <source>wrench offset, force [N]</source>
         <translation>offset, síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="559" />
-        <location filename="../widgets/calibration_wizard.cpp" line="569" />
+        <location filename="../widgets/calibration_wizard.cpp" line="564" />
+        <location filename="../widgets/calibration_wizard.cpp" line="574" />
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="560" />
+        <location filename="../widgets/calibration_wizard.cpp" line="565" />
         <source>wrench offset, moment [N·m]</source>
         <translation>offset, moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="563" />
+        <location filename="../widgets/calibration_wizard.cpp" line="568" />
         <source>N·m</source>
         <translation>N·m</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="564" />
+        <location filename="../widgets/calibration_wizard.cpp" line="569" />
         <source>brush-on offset, force [N]</source>
         <translation>offset při zapnutém kartáči, síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="565" />
+        <location filename="../widgets/calibration_wizard.cpp" line="570" />
         <source>not measured (kept)</source>
         <translation>neměřeno (ponecháno)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="580" />
+        <location filename="../widgets/calibration_wizard.cpp" line="585" />
         <source>Changed by %1 (it matters from %2 %3): check the tool before applying it</source>
         <translation>Změna o %1 (podstatná od %2 %3): před použitím nástroj zkontrolujte</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="582" />
+        <location filename="../widgets/calibration_wizard.cpp" line="587" />
         <source>%1 by %2</source>
         <translation>%1 o %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="589" />
+        <location filename="../widgets/calibration_wizard.cpp" line="594" />
         <source>No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).</source>
         <translation>Proti současnému souboru nástroje žádný podstatný rozdíl (hmotnost do %1 kg, těžiště do %2 mm, offsety do %3 N a %4 N·m).</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="593" />
+        <location filename="../widgets/calibration_wizard.cpp" line="598" />
         <source>Differences that matter (highlighted): %1. Check the tool's mounting before applying it.</source>
         <translation>Podstatné rozdíly (zvýrazněné): %1. Před použitím zkontrolujte upevnění nástroje.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="620" />
-        <location filename="../widgets/calibration_wizard.cpp" line="659" />
+        <location filename="../widgets/calibration_wizard.cpp" line="625" />
+        <location filename="../widgets/calibration_wizard.cpp" line="664" />
         <source>no calibrated tool</source>
         <translation>žádný kalibrovaný nástroj</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="627" />
+        <location filename="../widgets/calibration_wizard.cpp" line="632" />
         <source>%1: cannot be written</source>
         <translation>%1: nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="638" />
+        <location filename="../widgets/calibration_wizard.cpp" line="643" />
         <source>%1 saved, but the report %2 cannot be written</source>
         <translation>%1 uložen, ale zprávu %2 nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="642" />
+        <location filename="../widgets/calibration_wizard.cpp" line="647" />
         <source>Saved the tool file to %1 and the report to %2</source>
         <translation>Soubor nástroje uložen do %1 a zpráva do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="650" />
+        <location filename="../widgets/calibration_wizard.cpp" line="655" />
         <source>Save the tool file</source>
         <translation>Uložit soubor nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="651" />
+        <location filename="../widgets/calibration_wizard.cpp" line="656" />
         <source>Tool files (*.yaml)</source>
         <translation>Soubory nástrojů (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="663" />
+        <location filename="../widgets/calibration_wizard.cpp" line="668" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Použito: řízení kompenzuje kalibrovaný nástroj (%1 kg) od příštího cyklu</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="671" />
+        <location filename="../widgets/calibration_wizard.cpp" line="676" />
         <source>Apply the calibrated tool?</source>
         <translation>Použít kalibrovaný nástroj?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="672" />
+        <location filename="../widgets/calibration_wizard.cpp" line="677" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Použít kalibrovaný nástroj (%1 kg) v řízení? Kompenzovaná síla se změní okamžitě; se zapnutou poddajností se rameno může o rozdíl pohnout.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="677" />
+        <location filename="../widgets/calibration_wizard.cpp" line="682" />
         <source>Not applied: %1</source>
         <translation>Nepoužito: %1</translation>
     </message>
@@ -1822,67 +1829,72 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="198" />
+        <location filename="../widgets/plot_panel.cpp" line="206" />
         <source>Window</source>
         <translation>Okno</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="199" />
+        <location filename="../widgets/plot_panel.cpp" line="207" />
         <source>Resume</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="199" />
+        <location filename="../widgets/plot_panel.cpp" line="207" />
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="200" />
+        <location filename="../widgets/plot_panel.cpp" line="208" />
+        <source>PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live</source>
+        <translation>POZASTAVENO — grafy stojí na t = %1 s, robot ale běží dál; Pokračovat je opět ukáže živě</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="211" />
         <source>Scroll back</source>
         <translation>Posun zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="201" />
+        <location filename="../widgets/plot_panel.cpp" line="212" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="202" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="203" />
+        <location filename="../widgets/plot_panel.cpp" line="214" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="203" />
+        <location filename="../widgets/plot_panel.cpp" line="214" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="215" />
         <source>Wrench</source>
         <translation>Síly</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="215" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="215" />
         <source>Deflection</source>
         <translation>Výchylka</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="215" />
         <source>Joints</source>
         <translation>Klouby</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="207" />
+        <location filename="../widgets/plot_panel.cpp" line="218" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
     </message>

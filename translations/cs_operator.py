@@ -36,4 +36,6 @@ CS = {
         'Podstatné rozdíly (zvýrazněné): %1. Před použitím zkontrolujte upevnění nástroje.',
     'Saved the tool file to %1 and the report to %2': 'Soubor nástroje uložen do %1 a zpráva do %2',
     '%1 saved, but the report %2 cannot be written': '%1 uložen, ale zprávu %2 nelze zapsat',
+    'PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live':
+        'POZASTAVENO — grafy stojí na t = %1 s, robot ale běží dál; Pokračovat je opět ukáže živě',
 }

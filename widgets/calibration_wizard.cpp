@@ -241,7 +241,8 @@ void CalibrationWizard::retranslate() {
   setButtonText(QWizard::BackButton, tr("< Back"));
   setButtonText(QWizard::NextButton, tr("Next >"));
   setButtonText(QWizard::FinishButton, tr("Finish"));
-  setButtonText(QWizard::CancelButton, tr("Cancel"));
+  // Once the run has ended there is nothing left to cancel or abort: the button closes.
+  setButtonText(QWizard::CancelButton, finished_ ? tr("Close") : tr("Cancel"));
   intro_->setTitle(tr("Calibrate the tool's weight"));
   intro_->setSubTitle(tr("Mass, centre of mass and wrench offset from the wrench at still poses"));
   poses_label_->setText(tr("Poses:"));
@@ -387,6 +388,8 @@ void CalibrationWizard::startRun() {
     finished_ = true;
     result_.error = error.toStdString();
     phase_->setText(tr("Not started: %1").arg(error));
+    abort_->hide();
+    setButtonText(QWizard::CancelButton, tr("Close"));
   } else {
     phase_->setText(tr("Waiting for the first confirmation"));
   }
@@ -483,6 +486,8 @@ void CalibrationWizard::onFinished(const CalibrationRunResult& r) {
   finished_ = true;
   result_ = r;
   abort_->setEnabled(false);
+  abort_->hide();  // an ended calibration offers no Abort
+  setButtonText(QWizard::CancelButton, tr("Close"));
   if (arm_) arm_->setTargetPose(std::nullopt);
   if (r.completed) {
     std::optional<ToolPartSpec> flange;

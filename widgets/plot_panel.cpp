@@ -7,6 +7,7 @@
 #include <QGraphicsLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QLineSeries>
 #include <QMenu>
 #include <QPushButton>
@@ -58,6 +59,13 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
   controls->addWidget(scroll_label_);
   controls->addWidget(scroll_, 1);
   layout->addLayout(controls);
+  // Paused plots are marked as such, above the plots: a frozen curve is not mistaken for a still arm.
+  paused_mark_ = new QLabel(this);
+  paused_mark_->setObjectName(QStringLiteral("plotsPaused"));
+  paused_mark_->setStyleSheet(QStringLiteral("QLabel{background:#ffd666;color:#3a2a00;font-weight:bold;padding:2px 6px}"));
+  paused_mark_->setWordWrap(true);
+  paused_mark_->hide();
+  layout->addWidget(paused_mark_);
 
   auto* splitter = new QSplitter(Qt::Vertical, this);
   charts_area_ = splitter;
@@ -197,6 +205,9 @@ void PlotPanel::changeEvent(QEvent* e) {
 void PlotPanel::retranslate() {
   window_label_->setText(tr("Window"));
   pause_->setText(paused_ ? tr("Resume") : tr("Pause"));
+  paused_mark_->setText(tr("PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live")
+                            .arg(QLocale().toString(paused_end_, 'f', 1)));
+  paused_mark_->setVisible(paused_);
   scroll_label_->setText(tr("Scroll back"));
   const QString titles[4] = {tr("Wrench at the flange (tool-compensated) [N, Nm]"),
                              tr("External joint torques τ_ext [Nm]"),

@@ -80,6 +80,7 @@ class PlotPanel : public QWidget {
   std::vector<int> shown_points_;
   QComboBox* window_;
   QPushButton* pause_;
+  QLabel* paused_mark_;
   QScrollBar* scroll_;
   QLabel* window_label_;
   QLabel* scroll_label_;

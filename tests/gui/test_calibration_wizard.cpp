@@ -122,6 +122,9 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(ghost_shown, 2 * kPoses);  // each target shown before it was asked
     QVERIFY(!c.window->armView()->hasTargetPose());
     QVERIFY(w->button(QWizard::NextButton)->isEnabled());
+    // Ended: no Abort offered, and the wizard's last button closes.
+    QVERIFY(!w->findChild<QPushButton*>(QStringLiteral("calibrationAbort"))->isVisible());
+    QCOMPARE(w->button(QWizard::CancelButton)->text(), QStringLiteral("Close"));
     for (int r = 0; r < w->poseTable()->rowCount(); ++r)
       QCOMPARE(w->poseTable()->item(r, 2)->text(), QStringLiteral("recorded"));
     QVERIFY(w->result().brush_on_offset.has_value());

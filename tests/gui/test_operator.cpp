@@ -13,6 +13,7 @@
 #include "confirmation.hpp"
 #include "console_fixture.hpp"
 #include "experiments_panel.hpp"
+#include "plot_panel.hpp"
 #include "record/csv_reader.hpp"
 #include "recording_panel.hpp"
 #include "stop_banner.hpp"
@@ -66,6 +67,19 @@ class OperatorTest : public QObject {
     QVERIFY2(later.hasMatch(), qPrintable(banner->stateText()));
     QVERIFY2(later.captured(1).toDouble() < first - 0.2, qPrintable(banner->stateText()));
     QTRY_VERIFY_WITH_TIMEOUT(banner->stateText().startsWith(QStringLiteral("RUNNING — motion allowed")), 30000);
+  }
+
+  // Paused plots say so, above the plots; resumed, the mark goes.
+  void pausedPlotsAreMarked() {
+    Console c;
+    QVERIFY(c.started);
+    auto* mark = c.window->findChild<QLabel*>(QStringLiteral("plotsPaused"));
+    QVERIFY(mark && !mark->isVisible());
+    c.window->plotPanel()->setPaused(true);
+    QVERIFY(mark->isVisible());
+    QVERIFY2(mark->text().startsWith(QStringLiteral("PAUSED — the plots stand still at t = ")), qPrintable(mark->text()));
+    c.window->plotPanel()->setPaused(false);
+    QVERIFY(!mark->isVisible());
   }
 
   // Acknowledge only with a stop to acknowledge; Calibrate and the brush not while stopped.
