@@ -38,6 +38,11 @@ StopBanner::StopBanner(ControllerFacade* facade, QWidget* parent) : QFrame(paren
   recording_ = new QLabel(this);
   recording_->setObjectName(QStringLiteral("bannerRecording"));
   recording_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // Long texts (a recording's path, a state with T1) wrap: they must not widen the central area
+  // and squeeze the docks beside it.
+  recording_->setWordWrap(true);
+  hardware_->setWordWrap(true);
+  state_->setWordWrap(true);
   text->addWidget(recording_);
   row->addLayout(text, 1);
   acknowledge_ = new QPushButton(this);
