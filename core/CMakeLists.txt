@@ -34,6 +34,9 @@ add_library(capek_core STATIC
   check/connection_check.cpp
   record/csv_sample_writer.cpp
   record/csv_reader.cpp
+  record/csv_cut.cpp
+  record/recording.cpp
+  record/run_meta_reader.cpp
   record/meta_json.cpp
   record/recorder.cpp
   shoe/coverage.cpp

@@ -12,6 +12,7 @@ add_executable(capek_unit_tests
   unit/test_admittance.cpp
   unit/test_analysis.cpp
   unit/test_csv_record.cpp
+  unit/test_recording.cpp
   unit/test_recorder.cpp
   unit/test_control_filters.cpp
   unit/test_tool.cpp

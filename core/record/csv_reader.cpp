@@ -11,6 +11,8 @@
 namespace capek {
 namespace {
 
+constexpr std::size_t kLongestLine = std::size_t{64} << 20;
+
 bool is_space(char c) {
   return c == ' ' || c == '\t';
 }
@@ -98,13 +100,24 @@ std::string describe(const RowStatus& st, std::size_t expected) {
   return {};
 }
 
+// The character offset of field `index` (0-based) in `line`.
+std::size_t field_offset(std::string_view line, std::size_t index) {
+  std::size_t pos = 0;
+  for (std::size_t i = 0; i < index; ++i) {
+    const std::size_t comma = line.find(',', pos);
+    if (comma == std::string_view::npos) return pos;
+    pos = comma + 1;
+  }
+  return pos;
+}
+
 // Takes the input one line at a time, so that a file can be streamed through a fixed
-// buffer instead of being held whole beside its table.
+// buffer instead of being held whole beside its table; each good row goes to the sink.
 class Parser {
  public:
   // `size_hint`: the input's length in bytes, for reserving the columns; 0 if unknown.
-  Parser(std::string_view source, std::size_t size_hint, const CsvReadOptions& options)
-      : source_(source), size_hint_(size_hint), options_(options) {}
+  Parser(std::string_view source, std::size_t size_hint, const CsvReadOptions& options, CsvRowSink& sink)
+      : source_(source), size_hint_(size_hint), options_(options), sink_(sink) {}
 
   // `line` without its '\n' (a '\r' before it is dropped here); `terminated` is false only
   // for a last line without a newline. Returns false once parsing is over.
@@ -127,25 +140,37 @@ class Parser {
       const bool cut =
           !terminated && (st.kind == RowStatus::kTooFew || (st.kind == RowStatus::kBadNumber && st.field_reaches_end));
       if (!cut) return fail(msg);
-      t_.truncated_last_line = true;
-      t_.warning = msg + " (truncated last line, ignored)";
+      r_.truncated_last_line = true;
+      r_.warning = msg + " (truncated last line, ignored)";
       done_ = true;
       return false;
     }
     if (line_no_ == 2 && size_hint_ > consumed_) {
       // Rows are about as long as the first one; this saves the vectors' regrowth copies.
       const std::size_t estimate = (size_hint_ - consumed_) / raw_bytes + 1;
-      for (auto& c : t_.columns) c.reserve(estimate + estimate / 8);
+      sink_.reserve(estimate + estimate / 8);
     }
-    for (std::size_t i = 0; i < kept_.size(); ++i) t_.columns[i].push_back(row_[kept_[i]]);
-    ++t_.row_count;
+    for (std::size_t i = 0; i < kept_.size(); ++i) kept_values_[i] = row_[kept_[i]];
+    std::string why;
+    std::size_t bad = 0;
+    if (!sink_.row(kept_values_, &why, &bad)) {
+      const std::size_t column = bad < kept_.size() ? field_offset(line, kept_[bad]) : 0;
+      return fail(where(source_, line_no_, column) + why);
+    }
+    ++r_.rows;
     consumed_ += raw_bytes;
     return true;
   }
 
-  CsvTable finish() {
+  CsvStreamResult finish() {
     if (line_no_ == 0 && !done_) fail(where(source_, 1, 0) + "no header line");
-    return std::move(t_);
+    return std::move(r_);
+  }
+
+  bool fail(std::string msg) {
+    r_.error = std::move(msg);
+    done_ = true;
+    return false;
   }
 
  private:
@@ -153,6 +178,7 @@ class Parser {
     consumed_ = line.size() + 1;
     if (trim(line).empty()) return fail(where(source_, 1, 0) + "no header line");
     std::set<std::string_view> seen;
+    std::vector<std::string> names;
     for (std::size_t start = 0;;) {
       const std::size_t comma = line.find(',', start);
       const std::string_view name =
@@ -162,14 +188,16 @@ class Parser {
         return fail(where(source_, 1, start) + "duplicate column '" + std::string(name) + "'");
       }
       if (wanted(name)) {
-        t_.names.emplace_back(name);
+        names.emplace_back(name);
         kept_.push_back(seen.size() - 1);
       }
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
-    t_.columns.resize(t_.names.size());
     row_.resize(seen.size());
+    kept_values_.resize(kept_.size());
+    std::string why;
+    if (!sink_.header(names, &why)) return fail(where(source_, 1, 0) + why);
     return true;
   }
   bool wanted(std::string_view name) const {
@@ -177,11 +205,6 @@ class Parser {
     for (const auto& c : options_.only_columns) {
       if (c == name) return true;
     }
-    return false;
-  }
-  bool fail(std::string msg) {
-    t_.error = std::move(msg);
-    done_ = true;
     return false;
   }
 
@@ -192,9 +215,38 @@ class Parser {
   std::size_t blank_line_ = 0;
   bool done_ = false;
   const CsvReadOptions& options_;
-  std::vector<double> row_;        // every field of the line
-  std::vector<std::size_t> kept_;  // the file's column of each of the table's columns
-  CsvTable t_;
+  CsvRowSink& sink_;
+  std::vector<double> row_;          // every field of the line
+  std::vector<std::size_t> kept_;    // the file's column of each of the kept columns
+  std::vector<double> kept_values_;  // the kept columns of the line, for the sink
+  CsvStreamResult r_;
+};
+
+// CsvTable's store: every kept column as doubles.
+class TableSink : public CsvRowSink {
+ public:
+  bool header(const std::vector<std::string>& names, std::string*) override {
+    t.names = names;
+    t.columns.resize(names.size());
+    return true;
+  }
+  void reserve(std::size_t rows) override {
+    for (auto& c : t.columns) c.reserve(rows);
+  }
+  bool row(std::span<const double> values, std::string*, std::size_t*) override {
+    for (std::size_t i = 0; i < values.size(); ++i) t.columns[i].push_back(values[i]);
+    ++t.row_count;
+    return true;
+  }
+  CsvTable take(CsvStreamResult r) {
+    t.error = std::move(r.error);
+    t.warning = std::move(r.warning);
+    t.truncated_last_line = r.truncated_last_line;
+    return std::move(t);
+  }
+
+ private:
+  CsvTable t;
 };
 
 }  // namespace
@@ -212,21 +264,28 @@ const std::vector<double>* CsvTable::column(std::string_view name) const {
 }
 
 CsvTable read_csv_text(std::string_view text, std::string_view source, const CsvReadOptions& options) {
-  Parser parser(source, text.size(), options);
+  TableSink sink;
+  Parser parser(source, text.size(), options, sink);
   std::size_t pos = 0;
   while (pos < text.size()) {
     const Line l = next_line(text, pos);
     if (!parser.line(l.text, l.terminated)) break;
   }
-  return parser.finish();
+  return sink.take(parser.finish());
 }
 
 CsvTable read_csv_file(const std::string& path, const CsvReadOptions& options) {
+  TableSink sink;
+  return sink.take(stream_csv_file(path, options, sink));
+}
+
+CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
+                                const CsvProgress& progress) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) {
-    CsvTable t;
-    t.error = path + ": cannot open: " + std::strerror(errno);
-    return t;
+    CsvStreamResult r;
+    r.error = path + ": cannot open: " + std::strerror(errno);
+    return r;
   }
   std::size_t size = 0;
   if (std::fseek(f, 0, SEEK_END) == 0) {
@@ -235,19 +294,30 @@ CsvTable read_csv_file(const std::string& path, const CsvReadOptions& options) {
     std::rewind(f);
   }
   // Streamed through one buffer: recordings reach gigabytes, and the table is big enough.
-  Parser parser(path, size, options);
+  Parser parser(path, size, options, sink);
   std::string buffer(std::size_t{1} << 20, '\0');
   std::size_t filled = 0;  // bytes of buffer in use; [0, filled) starts at a line
+  std::size_t read_total = 0;
   bool more = true;
   bool failed = false;
   while (more) {
-    if (filled == buffer.size()) buffer.resize(buffer.size() * 2);  // a line longer than the buffer
+    if (filled == buffer.size()) {
+      // A line longer than the buffer; beyond 64 MiB it is no CSV line (a binary file has no
+      // newline for gigabytes) and is not held whole.
+      if (buffer.size() >= kLongestLine) {
+        parser.fail(path + ": a line longer than 64 MiB: not a CSV file");
+        more = false;
+        break;
+      }
+      buffer.resize(buffer.size() * 2);
+    }
     const std::size_t got = std::fread(buffer.data() + filled, 1, buffer.size() - filled, f);
     if (got == 0) {
       failed = std::ferror(f) != 0;
       break;
     }
     filled += got;
+    read_total += got;
     const std::string_view data(buffer.data(), filled);
     std::size_t pos = 0;
     for (std::size_t nl; more && (nl = data.find('\n', pos)) != std::string_view::npos; pos = nl + 1) {
@@ -255,13 +325,17 @@ CsvTable read_csv_file(const std::string& path, const CsvReadOptions& options) {
     }
     filled -= pos;
     std::memmove(buffer.data(), buffer.data() + pos, filled);
+    if (more && progress && !progress(read_total, size)) {
+      more = false;
+      parser.fail(path + ": cancelled");
+    }
   }
   const int errnum = errno;
   std::fclose(f);
   if (failed) {
-    CsvTable t;
-    t.error = path + ": read error: " + std::strerror(errnum);
-    return t;
+    CsvStreamResult r;
+    r.error = path + ": read error: " + std::strerror(errnum);
+    return r;
   }
   if (more && filled > 0) parser.line(std::string_view(buffer.data(), filled), false);
   return parser.finish();

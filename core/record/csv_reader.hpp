@@ -1,5 +1,7 @@
 #pragma once
 #include <cstddef>
+#include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,5 +45,33 @@ struct CsvReadOptions {
 CsvTable read_csv_file(const std::string& path, const CsvReadOptions& options = {});
 // The same for text in memory; `source` names it in messages.
 CsvTable read_csv_text(std::string_view text, std::string_view source = "<text>", const CsvReadOptions& options = {});
+
+// For a reader that keeps its own store (the replay's compact columns): the same parser and the
+// same checks as read_csv_file, each good row handed over instead of kept as doubles.
+class CsvRowSink {
+ public:
+  virtual ~CsvRowSink() = default;
+  // The kept columns, in file order. False refuses the file; `why` says why (the header's line 1).
+  virtual bool header(const std::vector<std::string>& names, std::string* why) = 0;
+  // About how many rows will follow, from the file's size and the first row's length.
+  virtual void reserve(std::size_t /*rows*/) {}
+  // One good row, the kept columns' values. False stops here: the row is not kept, `why` says
+  // why and `*bad_column` (an index into the kept columns) where, for the line:column message.
+  virtual bool row(std::span<const double> values, std::string* why, std::size_t* bad_column) = 0;
+};
+
+struct CsvStreamResult {
+  std::string error, warning;  // as CsvTable's
+  bool truncated_last_line = false;
+  std::size_t rows = 0;  // handed to the sink and accepted
+  bool ok() const { return error.empty(); }
+};
+
+// Called after each buffer of the file with the bytes read so far and the file's size (0 if
+// unknown); false cancels (the result's error says so).
+using CsvProgress = std::function<bool(std::size_t done, std::size_t total)>;
+
+CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
+                                const CsvProgress& progress = {});
 
 }  // namespace capek
