@@ -102,6 +102,15 @@ if(CAPEK_BUILD_CONSOLE)
   set(_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp")
   set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
+  # File → Open recording: replay, bad files, export, overlay (issue 16).
+  add_executable(capek_gui_replay_tests gui/test_replay.cpp)
+  target_compile_definitions(capek_gui_replay_tests PRIVATE QT_NO_KEYWORDS CAPEK_EXE="$<TARGET_FILE:capek>")
+  target_link_libraries(capek_gui_replay_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_replay_tests PRIVATE gui)
+  add_dependencies(capek_gui_replay_tests capek)
+  add_test(NAME gui.replay COMMAND capek_gui_replay_tests)
+  set_tests_properties(gui.replay PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
+
   # The tool calibration wizard end to end on the unpaced simulated cell (issue 8).
   add_executable(capek_gui_calibration_tests gui/test_calibration_wizard.cpp)
   target_compile_definitions(capek_gui_calibration_tests PRIVATE QT_NO_KEYWORDS)

@@ -1,6 +1,132 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="cs_CZ">
 <context>
+    <name>Replay</name>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="36" />
+        <source>%1: no samples.csv in this folder</source>
+        <translation>%1: v této složce není samples.csv</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="37" />
+        <source>%1: no samples.csv, and %2 other CSV files: open one of them</source>
+        <translation>%1: není tu samples.csv, ale %2 jiné soubory CSV: otevřete jeden z nich</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="47" />
+        <source>%1: no such file or folder</source>
+        <translation>%1: takový soubor ani složka neexistuje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="71" />
+        <source>no meta.json beside the CSV: settings, tool and fault codes unknown</source>
+        <translation>vedle CSV není meta.json: nastavení, nástroj a kódy poruch nejsou známy</translation>
+    </message>
+</context>
+<context>
+    <name>ReplayInfo</name>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="31" />
+        <source>File</source>
+        <translation>Soubor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="32" />
+        <source>CSV</source>
+        <translation>CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="33" />
+        <source>Rows</source>
+        <translation>Řádky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>Time</source>
+        <translation>Čas</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>%1 s to %2 s</source>
+        <translation>%1 s až %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="35" />
+        <source>Columns</source>
+        <translation>Sloupce</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="37" />
+        <source>meta.json</source>
+        <translation>meta.json</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="45" />
+        <source>Program</source>
+        <translation>Program</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="46" />
+        <source>Started (UTC)</source>
+        <translation>Začátek (UTC)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="49" />
+        <source>Command line</source>
+        <translation>Příkazový řádek</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>Period</source>
+        <translation>Perioda</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="51" />
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="52" />
+        <source>Tool</source>
+        <translation>Nástroj</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>Controller mode</source>
+        <translation>Režim regulátoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="54" />
+        <source>Random seed</source>
+        <translation>Náhodné semínko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="57" />
+        <source>Parameters</source>
+        <translation>Parametry</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="66" />
+        <source>Fault codes</source>
+        <translation>Kódy poruch</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="72" />
+        <source>Settings</source>
+        <translation>Nastavení</translation>
+    </message>
+</context>
+<context>
     <name>Texts</name>
     <message>
         <location filename="../widgets/texts.cpp" line="9" />
@@ -1596,132 +1722,147 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="101" />
+        <source>Open recording</source>
+        <translation>Otevřít záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="102" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Záznamy vzorků (*.csv);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Capek Console — %1</source>
         <translation>Konzole Čapek — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Main toolbar</source>
         <translation>Hlavní lišta</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Safety and I/O box</source>
         <translation>Bezpečnost a I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>3D view</source>
         <translation>3D pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>Stiffness and gains</source>
         <translation>Tuhost a zesílení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Motion and experiments</source>
         <translation>Pohyb a experimenty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Clean shoe</source>
         <translation>Čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Brush motor</source>
         <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>Recording</source>
         <translation>Záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Connection and timing</source>
         <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="196" />
+        <source>&amp;Open recording…</source>
+        <translation>&amp;Otevřít záznam…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>&amp;Quit</source>
         <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>&amp;Settings</source>
         <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>Check connection…</source>
         <translation>Zkontrolovat spojení…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Jen přes FRI (--robot): kontrola robota a spojení bez pohybu</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>Kontrola robota a spojení před prvním pohybem (nic se nepohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>Settings %1</source>
         <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -1855,6 +1996,280 @@
         <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>File size: %1</source>
         <translation>Velikost souboru: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayPlots</name>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="105" />
+        <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
+        <translation>Síla a moment na přírubě (surové, bez sloupců regulátoru) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="106" />
+        <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
+        <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="107" />
+        <source>External joint torques τ_ext [Nm]</source>
+        <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Joint positions [°]</source>
+        <translation>Polohy kloubů [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="111" />
+        <source>time [s]</source>
+        <translation>čas [s]</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayWindow</name>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="170" />
+        <source>Replay — %1</source>
+        <translation>Přehrávání — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="173" />
+        <location filename="../widgets/replay_window.cpp" line="179" />
+        <source>Opening %1…</source>
+        <translation>Otevírá se %1…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1 has no rows</source>
+        <translation>Neotevřeno: %1 nemá žádné řádky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1</source>
+        <translation>Neotevřeno: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="192" />
+        <source>Opened up to the last good line (%1 rows kept): %2</source>
+        <translation>Otevřeno po poslední dobrý řádek (ponecháno řádků: %1): %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="194" />
+        <source>The last line was cut off and is left out: %1</source>
+        <translation>Poslední řádek je useknutý a je vynechán: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="220" />
+        <source>Second recording not opened: %1</source>
+        <translation>Druhý záznam neotevřen: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="228" />
+        <source>Second recording opened up to the last good line: %1</source>
+        <translation>Druhý záznam otevřen po poslední dobrý řádek: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="255" />
+        <source>(a recording lacks this mark: at t = 0)</source>
+        <translation>(jeden ze záznamů tuto značku nemá: v t = 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="257" />
+        <source>second: %1, shifted %2 s %3</source>
+        <translation>druhý: %1, posunut o %2 s %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="329" />
+        <source>t = %1 s / %2 s</source>
+        <translation>t = %1 s / %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="333" />
+        <source>row %1</source>
+        <translation>řádek %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush on</source>
+        <translation>kartáč zapnut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush off</source>
+        <translation>kartáč vypnut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="335" />
+        <source>E-STOP</source>
+        <translation>NOUZOVÉ ZASTAVENÍ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>fault %1</source>
+        <translation>porucha %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>no fault</source>
+        <translation>bez poruchy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="374" />
+        <location filename="../widgets/replay_window.cpp" line="386" />
+        <source>nothing to export</source>
+        <translation>není co exportovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="378" />
+        <source>cannot write %1</source>
+        <translation>nelze zapsat %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="398" />
+        <source>Second recording</source>
+        <translation>Druhý záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="399" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Záznamy vzorků (*.csv);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="404" />
+        <source>Export the visible range as PNG</source>
+        <translation>Export viditelného úseku do PNG</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="405" />
+        <source>PNG images (*.png)</source>
+        <translation>Obrázky PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <source>Saved %1</source>
+        <translation>Uloženo %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <location filename="../widgets/replay_window.cpp" line="418" />
+        <source>Not saved: %1</source>
+        <translation>Neuloženo: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="412" />
+        <source>Export the visible range as CSV</source>
+        <translation>Export viditelného úseku do CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="413" />
+        <source>Sample records (*.csv)</source>
+        <translation>Záznamy vzorků (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="417" />
+        <source>Saved %1 rows to %2</source>
+        <translation>Uloženo řádků: %1 do %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Pause</source>
+        <translation>Pozastavit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Play</source>
+        <translation>Přehrát</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="440" />
+        <source>Speed</source>
+        <translation>Rychlost</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="441" />
+        <source>Window</source>
+        <translation>Okno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="446" />
+        <source>whole</source>
+        <translation>celý</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="449" />
+        <source>Second recording…</source>
+        <translation>Druhý záznam…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="450" />
+        <source>aligned</source>
+        <translation>zarovnat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at t = 0</source>
+        <translation>v t = 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at brush on</source>
+        <translation>na zapnutí kartáče</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first fault</source>
+        <translation>na první poruchu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first e-stop</source>
+        <translation>na první nouzové zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="453" />
+        <source>3D view (replay)</source>
+        <translation>3D pohled (přehrávání)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="454" />
+        <source>Recording</source>
+        <translation>Záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="455" />
+        <source>Report</source>
+        <translation>Zpráva</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="456" />
+        <source>&amp;File</source>
+        <translation>&amp;Soubor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="457" />
+        <source>Open a second recording…</source>
+        <translation>Otevřít druhý záznam…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="458" />
+        <source>Export the visible range as PNG…</source>
+        <translation>Exportovat viditelný úsek do PNG…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="459" />
+        <source>Export the visible range as CSV…</source>
+        <translation>Exportovat viditelný úsek do CSV…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="460" />
+        <source>&amp;Close</source>
+        <translation>&amp;Zavřít</translation>
     </message>
 </context>
 <context>
@@ -2326,17 +2741,17 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="106" />
+        <location filename="../app/capek-console/main.cpp" line="110" />
         <source>embedded simulated cell</source>
         <translation>vestavěná simulovaná buňka</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="129" />
+        <location filename="../app/capek-console/main.cpp" line="133" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="131" />
+        <location filename="../app/capek-console/main.cpp" line="135" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 přes FRI</translation>
     </message>

@@ -1,6 +1,132 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>Replay</name>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="36" />
+        <source>%1: no samples.csv in this folder</source>
+        <translation>%1: no samples.csv in this folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="37" />
+        <source>%1: no samples.csv, and %2 other CSV files: open one of them</source>
+        <translation>%1: no samples.csv, and %2 other CSV files: open one of them</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="47" />
+        <source>%1: no such file or folder</source>
+        <translation>%1: no such file or folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="71" />
+        <source>no meta.json beside the CSV: settings, tool and fault codes unknown</source>
+        <translation>no meta.json beside the CSV: settings, tool and fault codes unknown</translation>
+    </message>
+</context>
+<context>
+    <name>ReplayInfo</name>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="31" />
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="32" />
+        <source>CSV</source>
+        <translation>CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="33" />
+        <source>Rows</source>
+        <translation>Rows</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>Time</source>
+        <translation>Time</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>%1 s to %2 s</source>
+        <translation>%1 s to %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="35" />
+        <source>Columns</source>
+        <translation>Columns</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="37" />
+        <source>meta.json</source>
+        <translation>meta.json</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="45" />
+        <source>Program</source>
+        <translation>Program</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="46" />
+        <source>Started (UTC)</source>
+        <translation>Started (UTC)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="49" />
+        <source>Command line</source>
+        <translation>Command line</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>Period</source>
+        <translation>Period</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="51" />
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="52" />
+        <source>Tool</source>
+        <translation>Tool</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>Controller mode</source>
+        <translation>Controller mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="54" />
+        <source>Random seed</source>
+        <translation>Random seed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="57" />
+        <source>Parameters</source>
+        <translation>Parameters</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="66" />
+        <source>Fault codes</source>
+        <translation>Fault codes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="72" />
+        <source>Settings</source>
+        <translation>Settings</translation>
+    </message>
+</context>
+<context>
     <name>Texts</name>
     <message>
         <location filename="../widgets/texts.cpp" line="9" />
@@ -1596,132 +1722,147 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="101" />
+        <source>Open recording</source>
+        <translation>Open recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="102" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Sample records (*.csv);;All files (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Safety and I/O box</source>
         <translation>Safety and I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>Stiffness and gains</source>
         <translation>Stiffness and gains</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>Motion and experiments</source>
         <translation>Motion and experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>Clean shoe</source>
         <translation>Clean shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Connection and timing</source>
         <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="196" />
+        <source>&amp;Open recording…</source>
+        <translation>&amp;Open recording…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>Check connection…</source>
         <translation>Check connection…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="204" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Over FRI only (--robot): a monitor-only check of the robot and its link</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="205" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>A monitor-only check of the robot and its link before anything moves (nothing moves)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="212" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -1855,6 +1996,280 @@
         <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>File size: %1</source>
         <translation>File size: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayPlots</name>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="105" />
+        <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
+        <translation>Wrench at the flange (raw, no controller columns) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="106" />
+        <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
+        <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="107" />
+        <source>External joint torques τ_ext [Nm]</source>
+        <translation>External joint torques τ_ext [Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Joint positions [°]</source>
+        <translation>Joint positions [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="111" />
+        <source>time [s]</source>
+        <translation>time [s]</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayWindow</name>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="170" />
+        <source>Replay — %1</source>
+        <translation>Replay — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="173" />
+        <location filename="../widgets/replay_window.cpp" line="179" />
+        <source>Opening %1…</source>
+        <translation>Opening %1…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1 has no rows</source>
+        <translation>Not opened: %1 has no rows</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1</source>
+        <translation>Not opened: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="192" />
+        <source>Opened up to the last good line (%1 rows kept): %2</source>
+        <translation>Opened up to the last good line (%1 rows kept): %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="194" />
+        <source>The last line was cut off and is left out: %1</source>
+        <translation>The last line was cut off and is left out: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="220" />
+        <source>Second recording not opened: %1</source>
+        <translation>Second recording not opened: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="228" />
+        <source>Second recording opened up to the last good line: %1</source>
+        <translation>Second recording opened up to the last good line: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="255" />
+        <source>(a recording lacks this mark: at t = 0)</source>
+        <translation>(a recording lacks this mark: at t = 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="257" />
+        <source>second: %1, shifted %2 s %3</source>
+        <translation>second: %1, shifted %2 s %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="329" />
+        <source>t = %1 s / %2 s</source>
+        <translation>t = %1 s / %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="333" />
+        <source>row %1</source>
+        <translation>row %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush on</source>
+        <translation>brush on</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush off</source>
+        <translation>brush off</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="335" />
+        <source>E-STOP</source>
+        <translation>E-STOP</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>fault %1</source>
+        <translation>fault %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>no fault</source>
+        <translation>no fault</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="374" />
+        <location filename="../widgets/replay_window.cpp" line="386" />
+        <source>nothing to export</source>
+        <translation>nothing to export</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="378" />
+        <source>cannot write %1</source>
+        <translation>cannot write %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="398" />
+        <source>Second recording</source>
+        <translation>Second recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="399" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Sample records (*.csv);;All files (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="404" />
+        <source>Export the visible range as PNG</source>
+        <translation>Export the visible range as PNG</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="405" />
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <location filename="../widgets/replay_window.cpp" line="418" />
+        <source>Not saved: %1</source>
+        <translation>Not saved: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="412" />
+        <source>Export the visible range as CSV</source>
+        <translation>Export the visible range as CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="413" />
+        <source>Sample records (*.csv)</source>
+        <translation>Sample records (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="417" />
+        <source>Saved %1 rows to %2</source>
+        <translation>Saved %1 rows to %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Play</source>
+        <translation>Play</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="440" />
+        <source>Speed</source>
+        <translation>Speed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="441" />
+        <source>Window</source>
+        <translation>Window</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="446" />
+        <source>whole</source>
+        <translation>whole</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="449" />
+        <source>Second recording…</source>
+        <translation>Second recording…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="450" />
+        <source>aligned</source>
+        <translation>aligned</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at t = 0</source>
+        <translation>at t = 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at brush on</source>
+        <translation>at brush on</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first fault</source>
+        <translation>at the first fault</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first e-stop</source>
+        <translation>at the first e-stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="453" />
+        <source>3D view (replay)</source>
+        <translation>3D view (replay)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="454" />
+        <source>Recording</source>
+        <translation>Recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="455" />
+        <source>Report</source>
+        <translation>Report</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="456" />
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="457" />
+        <source>Open a second recording…</source>
+        <translation>Open a second recording…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="458" />
+        <source>Export the visible range as PNG…</source>
+        <translation>Export the visible range as PNG…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="459" />
+        <source>Export the visible range as CSV…</source>
+        <translation>Export the visible range as CSV…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="460" />
+        <source>&amp;Close</source>
+        <translation>&amp;Close</translation>
     </message>
 </context>
 <context>
@@ -2326,17 +2741,17 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="106" />
+        <location filename="../app/capek-console/main.cpp" line="110" />
         <source>embedded simulated cell</source>
         <translation>embedded simulated cell</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="129" />
+        <location filename="../app/capek-console/main.cpp" line="133" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 over FRI %2</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="131" />
+        <location filename="../app/capek-console/main.cpp" line="135" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 over FRI</translation>
     </message>

@@ -23,6 +23,11 @@ add_library(capek_widgets STATIC
   main_window.cpp
   plot_panel.cpp
   recording_panel.cpp
+  replay_data.cpp
+  replay_info.cpp
+  replay_loader.cpp
+  replay_plots.cpp
+  replay_window.cpp
   safety_panel.cpp
   sample_history.cpp
   series_layer.cpp

@@ -190,12 +190,18 @@ void ArmView::resizeEvent(QResizeEvent* e) {
 }
 
 void ArmView::refresh() {
+  if (!follows_loop_) return;
   const SampleHistory& h = facade_->history();
   if (h.size() == 0) return;
   const Sample& s = h.latest();
   // 10 Hz is smooth enough for a schematic, and with software OpenGL every frame costs.
   if (s.t_s == last_t_ || (s.t_s > last_t_ && s.t_s - last_t_ < 0.1)) return;
   last_t_ = s.t_s;
+  showSample(s);
+}
+
+void ArmView::showSample(const Sample& s) {
+  shown_q_ = s.q_rad;
   const RobotDescription& robot = RobotDescription::builtin();
   const KinematicState m = forward_kinematics(robot, s.q_rad);
   const KinematicState c = forward_kinematics(robot, s.qc_rad);

@@ -60,6 +60,11 @@ class ArmView : public QWidget {
   bool coverageShown() const { return coverage_shown_; }
   int coverageCellsDrawn() const { return cells_drawn_; }
   int brushedCellsDrawn() const { return brushed_drawn_; }
+  // The replay's source (widgets/replay_window): the view stops following the loop and draws the
+  // joints it is given, so a replay never shows itself as the live arm. The live view keeps its source.
+  void setFollowsLoop(bool follows) { follows_loop_ = follows; }
+  void showSample(const Sample& s);
+  const JointVector& shownJoints() const { return shown_q_; }
   // The stroke numbers as last drawn, in widget coordinates (for tests and people).
   const std::vector<std::pair<QPointF, QString>>& labels() const { return labels_; }
 
@@ -103,6 +108,8 @@ class ArmView : public QWidget {
   bool coverage_shown_ = false, focused_on_shoe_ = false;
   int cells_drawn_ = 0, brushed_drawn_ = 0;
   std::vector<std::pair<QPointF, QString>> labels_;
+  bool follows_loop_ = true;
+  JointVector shown_q_ = JointVector::Zero();
 };
 
 }  // namespace capek::console

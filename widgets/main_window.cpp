@@ -4,6 +4,7 @@
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -23,6 +24,7 @@
 #include "language.hpp"
 #include "plot_panel.hpp"
 #include "recording_panel.hpp"
+#include "replay_window.hpp"
 #include "safety_panel.hpp"
 #include "settings_editor.hpp"
 #include "stop_banner.hpp"
@@ -95,6 +97,14 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   resizeDocks({arm_dock_, editor_dock_}, {380, 420}, Qt::Vertical);
 
   file_menu_ = menuBar()->addMenu(QString());
+  open_recording_ = file_menu_->addAction(QString(), this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open recording"), recording_->folder(),
+                                                   tr("Sample records (*.csv);;All files (*)"));
+    if (!f.isEmpty()) openRecording(f);
+  });
+  open_recording_->setObjectName(QStringLiteral("openRecording"));
+  open_recording_->setShortcut(QKeySequence::Open);
+  file_menu_->addSeparator();
   quit_ = file_menu_->addAction(QString(), this, &QWidget::close);
   view_menu_ = menuBar()->addMenu(QString());
   for (QDockWidget* d :
@@ -183,6 +193,7 @@ void MainWindow::retranslate() {
   recording_dock_->setWindowTitle(tr("Recording"));
   timing_dock_->setWindowTitle(tr("Connection and timing"));
   file_menu_->setTitle(tr("&File"));
+  open_recording_->setText(tr("&Open recording…"));
   quit_->setText(tr("&Quit"));
   view_menu_->setTitle(tr("&View"));
   language_menu_->setTitle(tr("&Language"));
@@ -224,6 +235,14 @@ void MainWindow::saveSettings() const {
   s.setValue(QStringLiteral("plots/window_s"), plots_->windowSeconds());
   s.setValue(QStringLiteral("recording/folder"), recording_->folder());
   s.setValue(QStringLiteral("ui/language"), Language::current());
+}
+
+ReplayWindow* MainWindow::openRecording(const QString& path) {
+  auto* replay = new ReplayWindow(facade_, this);
+  replay->setAttribute(Qt::WA_DeleteOnClose);
+  replay->show();
+  replay->open(path);
+  return replay;
 }
 
 CalibrationWizard* MainWindow::calibrationWizard() const {

@@ -20,6 +20,7 @@ class ControllerFacade;
 class ExperimentsPanel;
 class PlotPanel;
 class RecordingPanel;
+class ReplayWindow;
 class SafetyPanel;
 class SettingsEditor;
 class StopBanner;
@@ -57,6 +58,8 @@ class MainWindow : public QMainWindow {
   // The tool calibration wizard, non-modal (the stop button and the plots stay usable); one at a time.
   CalibrationWizard* openCalibrationWizard();
   CalibrationWizard* calibrationWizard() const;  // the open one, or null
+  // A recording (a samples.csv, or a folder holding one) replayed in a window of its own (issue 16).
+  ReplayWindow* openRecording(const QString& path);
   void setLanguage(const QString& code);
   void saveSettings() const;
 
@@ -85,6 +88,7 @@ class MainWindow : public QMainWindow {
   QDockWidget *safety_dock_, *editor_dock_, *recording_dock_, *brush_dock_, *experiments_dock_, *clean_dock_, *timing_dock_,
       *arm_dock_;
   QToolBar* toolbar_;
+  QAction* open_recording_;
   QAction *stop_, *acknowledge_, *quit_, *english_, *czech_, *opengl_pref_;
   QMenu *file_menu_, *view_menu_, *language_menu_, *settings_menu_;
   QLabel* fingerprint_;

@@ -97,6 +97,10 @@ int main(int argc, char** argv) {
        QStringLiteral("Run for SECONDS, then print CPU use, redraw rate and loop jitter, and quit."),
        QStringLiteral("SECONDS")},
       {QStringLiteral("json"), QStringLiteral("With --bench: print one JSON object.")},
+      {QStringLiteral("open"),
+       QStringLiteral("Replay a recording: a samples.csv with its meta.json, or a folder holding one (a recording, "
+                      "an experiment's output, a capek sim or capek clean run)."),
+       QStringLiteral("DIR|FILE")},
   });
   p.process(*pre);
   if (!p.positionalArguments().isEmpty())
@@ -171,6 +175,7 @@ int main(int argc, char** argv) {
     if (!facade.apply_settings(s, &error)) fail(QStringLiteral("--settings"), error);
   }
   if (!bench) window.show();
+  if (p.isSet(QStringLiteral("open"))) window.openRecording(p.value(QStringLiteral("open")));
 
   if (p.isSet(QStringLiteral("screenshot"))) {
     const QString file = p.value(QStringLiteral("screenshot"));

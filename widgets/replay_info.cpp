@@ -1,0 +1,77 @@
+#include "replay_info.hpp"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+#include "util/json.hpp"
+
+namespace capek::console {
+namespace {
+
+QString row(const QString& key, const QString& value) {
+  return QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>").arg(key.toHtmlEscaped(), value.toHtmlEscaped());
+}
+
+QString q(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+}  // namespace
+
+QString ReplayInfo::fault(const LoadedRecording& r, unsigned code) {
+  if (r.meta) {
+    const auto it = r.meta->fault_codes.find(static_cast<std::uint16_t>(code));
+    if (it != r.meta->fault_codes.end()) return QStringLiteral("%1: %2").arg(code).arg(q(it->second));
+  }
+  return QString::number(code);
+}
+
+QString ReplayInfo::html(const LoadedRecording& r) {
+  QString h;
+  h += QStringLiteral("<h3>%1</h3><table>").arg(tr("File").toHtmlEscaped());
+  h += row(tr("CSV"), r.files.csv);
+  h += row(tr("Rows"), QString::number(r.rec.rows()));
+  h += row(tr("Time"), tr("%1 s to %2 s").arg(r.rec.first_time(), 0, 'f', 3).arg(r.rec.last_time(), 0, 'f', 3));
+  h += row(tr("Columns"), QString::number(r.rec.file_columns.size()));
+  h += QStringLiteral("</table>");
+  h += QStringLiteral("<h3>%1</h3>").arg(tr("meta.json").toHtmlEscaped());
+  if (!r.meta) {
+    h += QStringLiteral("<p style='color:#a00'>%1</p>").arg(r.meta_error.toHtmlEscaped());
+    return h;
+  }
+  const RunMeta& m = *r.meta;
+  if (!r.meta_warning.isEmpty()) h += QStringLiteral("<p style='color:#a60'>%1</p>").arg(r.meta_warning.toHtmlEscaped());
+  h += QStringLiteral("<table>");
+  h += row(tr("Program"), q(m.program_name + " " + m.program_version));
+  h += row(tr("Started (UTC)"), q(m.start_time_utc));
+  QStringList args;
+  for (const auto& a : m.command_line) args << q(a);
+  if (!args.isEmpty()) h += row(tr("Command line"), args.join(QLatin1Char(' ')));
+  h += row(tr("Period"), tr("%1 ms").arg(1e3 * m.period_s));
+  h += row(tr("Robot"), q(m.robot));
+  h += row(tr("Tool"), q(m.tool));
+  h += row(tr("Controller mode"), m.controller_mode.empty() ? tr("none") : q(m.controller_mode));
+  if (m.random_seed) h += row(tr("Random seed"), QString::number(*m.random_seed));
+  h += QStringLiteral("</table>");
+  if (!m.parameters.empty()) {
+    h += QStringLiteral("<h4>%1</h4><table>").arg(tr("Parameters").toHtmlEscaped());
+    for (const auto& p : m.parameters) {
+      const QString v = std::holds_alternative<double>(p.value) ? QString::number(std::get<double>(p.value), 'g', 12)
+                                                                : q(std::get<std::string>(p.value));
+      h += row(q(p.key), v);
+    }
+    h += QStringLiteral("</table>");
+  }
+  if (!m.fault_codes.empty()) {
+    h += QStringLiteral("<h4>%1</h4><table>").arg(tr("Fault codes").toHtmlEscaped());
+    for (const auto& [code, text] : m.fault_codes) h += row(QString::number(code), q(text));
+    h += QStringLiteral("</table>");
+  }
+  if (!m.settings.is_null()) {
+    h += QStringLiteral("<h4>%1</h4><pre>%2</pre>")
+             .arg(tr("Settings").toHtmlEscaped(), q(m.settings.dump(2)).toHtmlEscaped());
+  }
+  return h;
+}
+
+}  // namespace capek::console
