@@ -11,6 +11,7 @@ add_executable(capek-bench
   bench_loop.cpp
   bench_sim.cpp
   bench_fri.cpp
+  bench_open.cpp
   ${PROJECT_SOURCE_DIR}/tests/tests_support/kdl_chain.cpp
 )
 target_include_directories(capek-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests/tests_support)

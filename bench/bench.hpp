@@ -12,5 +12,6 @@ int run_sim(const std::vector<std::string>& args);
 int run_loop(const std::vector<std::string>& args);
 int run_fri(const std::vector<std::string>& args);
 int run_fri_session(const std::vector<std::string>& args);
+int run_open(const std::vector<std::string>& args);
 
 }  // namespace capek::bench

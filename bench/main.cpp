@@ -29,6 +29,10 @@ Usage: capek-bench NAME [OPTIONS]
                                        (default 1 ms, 20 s) against capek-sim's controller, placed as
                                        `capek --robot` places it, beside the bare responder: missed
                                        replies per 10 000, longest run of misses, quality stops
+  open [--rows N] [--dir D] [--keep] [--json]
+                                       the replay's opening of a one-hour record (3.6 M rows at 1 kHz,
+                                       the full column set) vs a plain read of the whole table as
+                                       doubles: seconds and peak RSS, each in a child of its own
   help, --help                         this text
 
 --json prints exactly one JSON object. Exit codes: 0 success, 1 run-time failure, 2 bad arguments.
@@ -39,7 +43,7 @@ Usage: capek-bench NAME [OPTIONS]
 int main(int argc, char** argv) {
   using namespace capek::bench;
   if (argc < 2) {
-    std::fputs("capek-bench: missing benchmark name: ik, kinematics, sim, loop, fri or fri-session (see capek-bench --help)\n",
+    std::fputs("capek-bench: missing benchmark name: ik, kinematics, sim, loop, fri, fri-session or open (see capek-bench --help)\n",
                stderr);
     return 2;
   }
@@ -56,7 +60,8 @@ int main(int argc, char** argv) {
     if (name == "loop") return run_loop(args);
     if (name == "fri") return run_fri(args);
     if (name == "fri-session") return run_fri_session(args);
-    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics, sim, loop, fri or fri-session)");
+    if (name == "open") return run_open(args);
+    throw UsageError("unknown benchmark '" + name + "' (expected ik, kinematics, sim, loop, fri, fri-session or open)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek-bench %s: %s\n", name.c_str(), e.what());
     return 2;
