@@ -1,6 +1,7 @@
 // capek-bench open: the replay's reading of a one-hour record (issue 16). Writes a 1 kHz record
 // of the full column set, then opens it in child processes, each measured alone (its own peak RSS
-// from wait4): the replay's path (load_recording: streamed, the drawn columns as floats) against
+// from wait4): the replay's path (load_recording: streamed, the drawn columns as floats, in parts
+// on the machine's cores, and in one thread) against
 // a plain read of the whole table as doubles (read_csv_file) and a bare scan of the bytes.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <thread>
 
 #include "bench.hpp"
 #include "bench_common.hpp"
@@ -119,7 +121,8 @@ int run_open(const std::vector<std::string>& args) {
     std::string buffer(std::size_t{1} << 20, '\0');
     double lines = 0;
     for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0;)
-      for (std::size_t k = 0; k < n; ++k) lines += buffer[k] == '\n';
+      for (const char* p = buffer.data(); (p = static_cast<const char*>(std::memchr(p, '\n', n - (p - buffer.data()))));)
+        ++lines, ++p;
     std::fclose(f);
     return lines - 1;
   });
@@ -127,6 +130,13 @@ int run_open(const std::vector<std::string>& args) {
     const CsvTable t = read_csv_file(path);
     if (!t.ok()) throw std::runtime_error(t.error);
     return static_cast<double>(t.rows());
+  });
+  const Measured replay_one = in_child([&] {
+    RecordingLoadOptions o;
+    o.threads = 1;
+    const Recording r = load_recording(path, o);
+    if (!r.error.empty()) throw std::runtime_error(r.error);
+    return static_cast<double>(r.rows());
   });
   const Measured replay = in_child([&] {
     RecordingLoadOptions o;
@@ -150,6 +160,9 @@ int run_open(const std::vector<std::string>& args) {
                                    {"write_s", round_to(write_s, 2)},
                                    {"replay_open_s", round_to(replay.seconds, 2)},
                                    {"replay_peak_rss_mb", round_to(replay.peak_rss_mb, 0)},
+                                   {"replay_one_thread_s", round_to(replay_one.seconds, 2)},
+                                   {"replay_one_thread_peak_rss_mb", round_to(replay_one.peak_rss_mb, 0)},
+                                   {"threads", std::min(4u, std::thread::hardware_concurrency())},
                                    {"plain_read_s", round_to(plain.seconds, 2)},
                                    {"plain_read_peak_rss_mb", round_to(plain.peak_rss_mb, 0)},
                                    {"scan_s", round_to(scan.seconds, 2)},
@@ -160,11 +173,13 @@ int run_open(const std::vector<std::string>& args) {
   } else {
     std::printf(
         "record: %lld rows, %.0f MB of CSV (written in %.1f s; read back from the page cache)\n"
-        "replay open (load_recording): %.2f s, peak RSS %.0f MB\n"
+        "replay open (load_recording, %u threads): %.2f s, peak RSS %.0f MB\n"
+        "replay open in one thread: %.2f s, peak RSS %.0f MB\n"
         "plain read (read_csv_file, all columns as doubles): %.2f s, peak RSS %.0f MB\n"
         "bare scan of the bytes: %.2f s; an idle child: %.0f MB\n"
         "replay / plain read: time %.2f, peak RSS %.3f\n",
-        static_cast<long long>(rows), file_mb, write_s, replay.seconds, replay.peak_rss_mb, plain.seconds,
+        static_cast<long long>(rows), file_mb, write_s, std::min(4u, std::thread::hardware_concurrency()), replay.seconds,
+        replay.peak_rss_mb, replay_one.seconds, replay_one.peak_rss_mb, plain.seconds,
         plain.peak_rss_mb, scan.seconds, idle.peak_rss_mb, time_ratio, rss_ratio);
   }
   return 0;

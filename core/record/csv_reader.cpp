@@ -1,8 +1,10 @@
 #include "record/csv_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <set>
 #include <system_error>
@@ -132,16 +134,16 @@ class Parser {
       if (blank_line_ == 0) blank_line_ = line_no_;
       return true;
     }
-    if (blank_line_ != 0) return fail(where(source_, blank_line_, 0) + "blank line");
+    if (blank_line_ != 0) return fail_at(blank_line_, 0, "blank line");
     const RowStatus st = parse_row(line, row_);
     if (st.kind != RowStatus::kOk) {
-      const std::string msg = where(source_, line_no_, st.column) + describe(st, row_.size());
       // What a crash leaves: an unterminated last line cut inside a field or before its end.
       const bool cut =
           !terminated && (st.kind == RowStatus::kTooFew || (st.kind == RowStatus::kBadNumber && st.field_reaches_end));
-      if (!cut) return fail(msg);
+      if (!cut) return fail_at(line_no_, st.column, describe(st, row_.size()));
       r_.truncated_last_line = true;
-      r_.warning = msg + " (truncated last line, ignored)";
+      r_.at = {line_no_, st.column, describe(st, row_.size()) + " (truncated last line, ignored)"};
+      r_.warning = where(source_, line_no_, st.column) + r_.at.what;
       done_ = true;
       return false;
     }
@@ -155,7 +157,7 @@ class Parser {
     std::size_t bad = 0;
     if (!sink_.row(kept_values_, &why, &bad)) {
       const std::size_t column = bad < kept_.size() ? field_offset(line, kept_[bad]) : 0;
-      return fail(where(source_, line_no_, column) + why);
+      return fail_at(line_no_, column, why);
     }
     ++r_.rows;
     consumed_ += raw_bytes;
@@ -163,7 +165,9 @@ class Parser {
   }
 
   CsvStreamResult finish() {
-    if (line_no_ == 0 && !done_) fail(where(source_, 1, 0) + "no header line");
+    if (line_no_ == 0 && !done_) fail_at(1, 0, "no header line");
+    r_.lines = line_no_;
+    r_.trailing_blank_line = blank_line_;
     return std::move(r_);
   }
 
@@ -172,20 +176,24 @@ class Parser {
     done_ = true;
     return false;
   }
+  bool fail_at(std::size_t line, std::size_t column, std::string what) {
+    r_.at = {line, column, what};
+    return fail(where(source_, line, column) + what);
+  }
 
  private:
   bool header(std::string_view line) {
     consumed_ = line.size() + 1;
-    if (trim(line).empty()) return fail(where(source_, 1, 0) + "no header line");
+    if (trim(line).empty()) return fail_at(1, 0, "no header line");
     std::set<std::string_view> seen;
     std::vector<std::string> names;
     for (std::size_t start = 0;;) {
       const std::size_t comma = line.find(',', start);
       const std::string_view name =
           trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-      if (name.empty()) return fail(where(source_, 1, start) + "empty column name");
+      if (name.empty()) return fail_at(1, start, "empty column name");
       if (!seen.insert(name).second) {
-        return fail(where(source_, 1, start) + "duplicate column '" + std::string(name) + "'");
+        return fail_at(1, start, "duplicate column '" + std::string(name) + "'");
       }
       if (wanted(name)) {
         names.emplace_back(name);
@@ -197,7 +205,7 @@ class Parser {
     row_.resize(seen.size());
     kept_values_.resize(kept_.size());
     std::string why;
-    if (!sink_.header(names, &why)) return fail(where(source_, 1, 0) + why);
+    if (!sink_.header(names, &why)) return fail_at(1, 0, why);
     return true;
   }
   bool wanted(std::string_view name) const {
@@ -279,8 +287,12 @@ CsvTable read_csv_file(const std::string& path, const CsvReadOptions& options) {
   return sink.take(stream_csv_file(path, options, sink));
 }
 
-CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
-                                const CsvProgress& progress) {
+namespace {
+
+// The file's bytes [begin, end) through one buffer, after its header line (the first line of the
+// file, read first when begin > 0): what both the whole-file and the part readers do.
+CsvStreamResult stream_range(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
+                             const CsvProgress& progress, std::size_t begin, std::size_t end, bool whole) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) {
     CsvStreamResult r;
@@ -289,18 +301,27 @@ CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& o
   }
   std::size_t size = 0;
   if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long end = std::ftell(f);
-    if (end > 0) size = static_cast<std::size_t>(end);
+    const long e = std::ftell(f);
+    if (e > 0) size = static_cast<std::size_t>(e);
     std::rewind(f);
   }
+  if (whole) end = size;
   // Streamed through one buffer: recordings reach gigabytes, and the table is big enough.
-  Parser parser(path, size, options, sink);
+  Parser parser(path, whole ? size : end - begin, options, sink);
   std::string buffer(std::size_t{1} << 20, '\0');
   std::size_t filled = 0;  // bytes of buffer in use; [0, filled) starts at a line
   std::size_t read_total = 0;
   bool more = true;
   bool failed = false;
-  while (more) {
+  if (!whole) {
+    // The header first, then the part.
+    std::string header;
+    for (int c; (c = std::fgetc(f)) != EOF && c != '\n' && header.size() < kLongestLine;) header += static_cast<char>(c);
+    more = parser.line(header, true);
+    if (std::fseek(f, static_cast<long>(begin), SEEK_SET) != 0) more = false;
+  }
+  std::size_t left = whole ? SIZE_MAX : end - begin;  // bytes of the range still to read
+  while (more && left > 0) {
     if (filled == buffer.size()) {
       // A line longer than the buffer; beyond 64 MiB it is no CSV line (a binary file has no
       // newline for gigabytes) and is not held whole.
@@ -311,13 +332,14 @@ CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& o
       }
       buffer.resize(buffer.size() * 2);
     }
-    const std::size_t got = std::fread(buffer.data() + filled, 1, buffer.size() - filled, f);
+    const std::size_t got = std::fread(buffer.data() + filled, 1, std::min(buffer.size() - filled, left), f);
     if (got == 0) {
       failed = std::ferror(f) != 0;
       break;
     }
     filled += got;
     read_total += got;
+    left -= got;
     const std::string_view data(buffer.data(), filled);
     std::size_t pos = 0;
     for (std::size_t nl; more && (nl = data.find('\n', pos)) != std::string_view::npos; pos = nl + 1) {
@@ -325,7 +347,7 @@ CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& o
     }
     filled -= pos;
     std::memmove(buffer.data(), buffer.data() + pos, filled);
-    if (more && progress && !progress(read_total, size)) {
+    if (more && progress && !progress(read_total, whole ? size : end - begin)) {
       more = false;
       parser.fail(path + ": cancelled");
     }
@@ -339,6 +361,18 @@ CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& o
   }
   if (more && filled > 0) parser.line(std::string_view(buffer.data(), filled), false);
   return parser.finish();
+}
+
+}  // namespace
+
+CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
+                                const CsvProgress& progress) {
+  return stream_range(path, options, sink, progress, 0, 0, true);
+}
+
+CsvStreamResult stream_csv_part(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
+                                std::size_t begin, std::size_t end, const CsvProgress& progress) {
+  return stream_range(path, options, sink, progress, begin, end, false);
 }
 
 }  // namespace capek

@@ -64,6 +64,14 @@ struct CsvStreamResult {
   std::string error, warning;  // as CsvTable's
   bool truncated_last_line = false;
   std::size_t rows = 0;  // handed to the sink and accepted
+  // Where the error (or else the warning) is, as numbers, for a reader of parts that renumbers
+  // the lines; line 0: none. `what`: the message without "SOURCE:LINE:COLUMN: ".
+  struct At {
+    std::size_t line = 0, column = 0;
+    std::string what;
+  } at;
+  std::size_t lines = 0;                // lines seen, the header included
+  std::size_t trailing_blank_line = 0;  // the first of the blank lines at the end, 0 if none
   bool ok() const { return error.empty(); }
 };
 
@@ -73,5 +81,10 @@ using CsvProgress = std::function<bool(std::size_t done, std::size_t total)>;
 
 CsvStreamResult stream_csv_file(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
                                 const CsvProgress& progress = {});
+// One part of the file, for reading parts in parallel: the header (the file's first line), then
+// the lines in bytes [begin, end) — `begin` at a line's start, `end` after a '\n' or at the file's
+// end. Line numbers count the header as line 1 and the part's first line as line 2.
+CsvStreamResult stream_csv_part(const std::string& path, const CsvReadOptions& options, CsvRowSink& sink,
+                                std::size_t begin, std::size_t end, const CsvProgress& progress = {});
 
 }  // namespace capek

@@ -42,11 +42,16 @@ const std::vector<std::string>& replay_columns();
 
 struct RecordingLoadOptions {
   std::vector<std::string> columns = replay_columns();  // besides t_s, which is always kept
-  // Fraction done in [0, 1], after every MiB; false cancels.
+  // Fraction done in [0, 1], after every MiB (a few times a second when read in parts); false cancels.
   std::function<bool(double fraction)> progress;
+  // A file this long or longer is read in parts, one thread each (at most 4, no more than the
+  // machine has cores): parsing is what costs, and the parts' lines are independent.
+  std::size_t parallel_min_bytes = std::size_t{64} << 20;
+  unsigned threads = 0;  // 0: the machine's cores, at most 4
 };
 
-// Reads `csv_path` streamed (core/record/csv_reader) into a Recording. Refused (no rows, an
+// Reads `csv_path` streamed (core/record/csv_reader) into a Recording; the same rows, messages
+// and line numbers whether it is read whole or in parts. Refused (no rows, an
 // error): no header, no t_s column. Stopped at a line (rows before kept, an error naming the line
 // and column): a malformed line, a time that is not a number or goes back.
 Recording load_recording(const std::string& csv_path, const RecordingLoadOptions& options = {});

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -151,6 +152,58 @@ TEST(Recording, ProgressReachesTheEndAndCanCancel) {
   const Recording cancelled = load_recording(dir.file("long.csv"), o);
   EXPECT_TRUE(cancelled.cancelled);
   EXPECT_LT(cancelled.rows(), 200000u);
+}
+
+// Read in parts (one thread each) or whole: the same rows, the same messages, the same line
+// numbers — wherever the fault falls, inside a part or at a join.
+TEST(Recording, ReadInPartsIsReadWhole) {
+  TempDir dir;
+  std::vector<std::string> lines;
+  for (int i = 0; i < 400; ++i) lines.push_back(std::to_string(i * 1e-3) + "," + std::to_string(0.5 + i) + ",7");
+  auto write = [&](const std::vector<std::string>& body, const std::string& tail) {
+    std::string text = "t_s,q1_rad,fault\n";
+    for (const auto& l : body) text += l + "\n";
+    write_text(dir.file("p.csv"), text + tail);
+  };
+  auto compare = [&](const std::string& what) {
+    RecordingLoadOptions whole;
+    whole.parallel_min_bytes = SIZE_MAX;
+    const Recording a = load_recording(dir.file("p.csv"), whole);
+    for (unsigned threads : {2u, 3u, 4u}) {
+      RecordingLoadOptions parts;
+      parts.parallel_min_bytes = 0;
+      parts.threads = threads;
+      const Recording b = load_recording(dir.file("p.csv"), parts);
+      EXPECT_EQ(a.error, b.error) << what << ", " << threads << " parts";
+      EXPECT_EQ(a.warning, b.warning) << what << ", " << threads << " parts";
+      EXPECT_EQ(a.t_s, b.t_s) << what << ", " << threads << " parts";
+      EXPECT_EQ(a.names, b.names) << what;
+      EXPECT_EQ(a.columns, b.columns) << what << ", " << threads << " parts";
+    }
+    return a;
+  };
+  write(lines, "");
+  EXPECT_EQ(compare("good").rows(), 400u);
+  write(lines, "0.4,1");  // cut off
+  EXPECT_FALSE(compare("cut off").warning.empty());
+  write(lines, "\n\n");  // blank lines at the end: fine
+  EXPECT_TRUE(compare("blank end").error.empty());
+  for (const int bad : {1, 99, 100, 101, 199, 200, 250, 399}) {
+    auto broken = lines;
+    broken[static_cast<std::size_t>(bad)] = "0.5,x,7";
+    write(broken, "");
+    EXPECT_EQ(compare("bad " + std::to_string(bad)).rows(), static_cast<std::size_t>(bad));
+    broken = lines;
+    broken[static_cast<std::size_t>(bad)] = "-1,1,7";  // the time goes back
+    write(broken, "");
+    EXPECT_NE(compare("back " + std::to_string(bad)).error.find("goes back"), std::string::npos) << bad;
+    broken = lines;
+    broken[static_cast<std::size_t>(bad)] = "";  // a blank line inside
+    write(broken, "");
+    if (bad != 399) {
+      EXPECT_NE(compare("blank " + std::to_string(bad)).error.find("blank line"), std::string::npos) << bad;
+    }
+  }
 }
 
 TEST(CsvCut, CopiesTheHeaderAndExactlyTheRowsInRangeAsTheyAre) {
