@@ -36,6 +36,7 @@ add_library(capek_core STATIC
   record/csv_reader.cpp
   record/csv_cut.cpp
   record/recording.cpp
+  record/recording_parts.cpp
   record/run_meta_reader.cpp
   record/meta_json.cpp
   record/recorder.cpp
