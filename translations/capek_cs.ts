@@ -1,6 +1,132 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="cs_CZ">
 <context>
+    <name>Replay</name>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="36" />
+        <source>%1: no samples.csv in this folder</source>
+        <translation>%1: v této složce není samples.csv</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="37" />
+        <source>%1: no samples.csv, and %2 other CSV files: open one of them</source>
+        <translation>%1: není tu samples.csv, ale %2 jiné soubory CSV: otevřete jeden z nich</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="47" />
+        <source>%1: no such file or folder</source>
+        <translation>%1: takový soubor ani složka neexistuje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="71" />
+        <source>no meta.json beside the CSV: settings, tool and fault codes unknown</source>
+        <translation>vedle CSV není meta.json: nastavení, nástroj a kódy poruch nejsou známy</translation>
+    </message>
+</context>
+<context>
+    <name>ReplayInfo</name>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="31" />
+        <source>File</source>
+        <translation>Soubor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="32" />
+        <source>CSV</source>
+        <translation>CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="33" />
+        <source>Rows</source>
+        <translation>Řádky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>Time</source>
+        <translation>Čas</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>%1 s to %2 s</source>
+        <translation>%1 s až %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="35" />
+        <source>Columns</source>
+        <translation>Sloupce</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="37" />
+        <source>meta.json</source>
+        <translation>meta.json</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="45" />
+        <source>Program</source>
+        <translation>Program</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="46" />
+        <source>Started (UTC)</source>
+        <translation>Začátek (UTC)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="49" />
+        <source>Command line</source>
+        <translation>Příkazový řádek</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>Period</source>
+        <translation>Perioda</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="51" />
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="52" />
+        <source>Tool</source>
+        <translation>Nástroj</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>Controller mode</source>
+        <translation>Režim regulátoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="54" />
+        <source>Random seed</source>
+        <translation>Náhodné semínko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="57" />
+        <source>Parameters</source>
+        <translation>Parametry</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="66" />
+        <source>Fault codes</source>
+        <translation>Kódy poruch</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="72" />
+        <source>Settings</source>
+        <translation>Nastavení</translation>
+    </message>
+</context>
+<context>
     <name>Texts</name>
     <message>
         <location filename="../widgets/texts.cpp" line="9" />
@@ -1652,172 +1778,187 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="106" />
+        <source>Open recording</source>
+        <translation>Otevřít záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="107" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Záznamy vzorků (*.csv);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>Capek Console — %1</source>
         <translation>Konzole Čapek — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>Main toolbar</source>
         <translation>Hlavní lišta</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="216" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="209" />
+        <location filename="../widgets/main_window.cpp" line="219" />
         <source>3D view</source>
         <translation>3D pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>Recording</source>
         <translation>Záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>Safety</source>
         <translation>Bezpečnost</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>Stiffness</source>
         <translation>Tuhost</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>Experiments</source>
         <translation>Experimenty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>Cleaning</source>
         <translation>Čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Brush</source>
         <translation>Kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>Connection</source>
         <translation>Spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="227" />
+        <source>&amp;Open recording…</source>
+        <translation>&amp;Otevřít záznam…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>&amp;Quit</source>
         <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="219" />
+        <location filename="../widgets/main_window.cpp" line="230" />
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>&amp;Settings</source>
         <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>Check connection…</source>
         <translation>Zkontrolovat spojení…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="235" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Jen přes FRI (--robot): kontrola robota a spojení bez pohybu</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>Kontrola robota a spojení před prvním pohybem (nic se nepohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="226" />
+        <location filename="../widgets/main_window.cpp" line="237" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="234" />
+        <location filename="../widgets/main_window.cpp" line="245" />
         <source>Settings %1</source>
         <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="237" />
+        <location filename="../widgets/main_window.cpp" line="248" />
         <source>Session t = %1 s</source>
         <translation>Relace t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="249" />
         <source>The console session's clock; a console recording's t_s column is the same clock</source>
         <translation>Hodiny relace konzole; sloupec t_s záznamu z konzole běží podle týchž hodin</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="253" />
         <source>● REC %1:%2</source>
         <translation>● ZÁZNAM %1:%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="261" />
+        <location filename="../widgets/main_window.cpp" line="272" />
         <source>the recording to %1 is stopped</source>
         <translation>záznam do %1 se zastaví</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="262" />
+        <location filename="../widgets/main_window.cpp" line="273" />
         <source>the experiment is aborted</source>
         <translation>experiment se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="263" />
+        <location filename="../widgets/main_window.cpp" line="274" />
         <source>the tool calibration is aborted</source>
         <translation>kalibrace nástroje se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="264" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>the shoe cleaning is aborted</source>
         <translation>čištění boty se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="362" />
         <source>Quit Capek Console?</source>
         <translation>Ukončit Capek Console?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="344" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>Quitting now: %1. The arm holds where it is when the console ends.
 
 Quit anyway?</source>
@@ -1960,6 +2101,280 @@ Přesto ukončit?</translation>
         <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>File size: %1</source>
         <translation>Velikost souboru: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayPlots</name>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="105" />
+        <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
+        <translation>Síla a moment na přírubě (surové, bez sloupců regulátoru) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="106" />
+        <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
+        <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="107" />
+        <source>External joint torques τ_ext [Nm]</source>
+        <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Joint positions [°]</source>
+        <translation>Polohy kloubů [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="111" />
+        <source>time [s]</source>
+        <translation>čas [s]</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayWindow</name>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="170" />
+        <source>Replay — %1</source>
+        <translation>Přehrávání — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="173" />
+        <location filename="../widgets/replay_window.cpp" line="179" />
+        <source>Opening %1…</source>
+        <translation>Otevírá se %1…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1 has no rows</source>
+        <translation>Neotevřeno: %1 nemá žádné řádky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1</source>
+        <translation>Neotevřeno: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="192" />
+        <source>Opened up to the last good line (%1 rows kept): %2</source>
+        <translation>Otevřeno po poslední dobrý řádek (ponecháno řádků: %1): %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="194" />
+        <source>The last line was cut off and is left out: %1</source>
+        <translation>Poslední řádek je useknutý a je vynechán: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="220" />
+        <source>Second recording not opened: %1</source>
+        <translation>Druhý záznam neotevřen: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="228" />
+        <source>Second recording opened up to the last good line: %1</source>
+        <translation>Druhý záznam otevřen po poslední dobrý řádek: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="255" />
+        <source>(a recording lacks this mark: at t = 0)</source>
+        <translation>(jeden ze záznamů tuto značku nemá: v t = 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="257" />
+        <source>second: %1, shifted %2 s %3</source>
+        <translation>druhý: %1, posunut o %2 s %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="329" />
+        <source>t = %1 s / %2 s</source>
+        <translation>t = %1 s / %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="333" />
+        <source>row %1</source>
+        <translation>řádek %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush on</source>
+        <translation>kartáč zapnut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush off</source>
+        <translation>kartáč vypnut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="335" />
+        <source>E-STOP</source>
+        <translation>NOUZOVÉ ZASTAVENÍ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>fault %1</source>
+        <translation>porucha %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>no fault</source>
+        <translation>bez poruchy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="374" />
+        <location filename="../widgets/replay_window.cpp" line="386" />
+        <source>nothing to export</source>
+        <translation>není co exportovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="378" />
+        <source>cannot write %1</source>
+        <translation>nelze zapsat %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="398" />
+        <source>Second recording</source>
+        <translation>Druhý záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="399" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Záznamy vzorků (*.csv);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="404" />
+        <source>Export the visible range as PNG</source>
+        <translation>Export viditelného úseku do PNG</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="405" />
+        <source>PNG images (*.png)</source>
+        <translation>Obrázky PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <source>Saved %1</source>
+        <translation>Uloženo %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <location filename="../widgets/replay_window.cpp" line="418" />
+        <source>Not saved: %1</source>
+        <translation>Neuloženo: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="412" />
+        <source>Export the visible range as CSV</source>
+        <translation>Export viditelného úseku do CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="413" />
+        <source>Sample records (*.csv)</source>
+        <translation>Záznamy vzorků (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="417" />
+        <source>Saved %1 rows to %2</source>
+        <translation>Uloženo řádků: %1 do %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Pause</source>
+        <translation>Pozastavit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Play</source>
+        <translation>Přehrát</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="440" />
+        <source>Speed</source>
+        <translation>Rychlost</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="441" />
+        <source>Window</source>
+        <translation>Okno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="446" />
+        <source>whole</source>
+        <translation>celý</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="449" />
+        <source>Second recording…</source>
+        <translation>Druhý záznam…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="450" />
+        <source>aligned</source>
+        <translation>zarovnat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at t = 0</source>
+        <translation>v t = 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at brush on</source>
+        <translation>na zapnutí kartáče</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first fault</source>
+        <translation>na první poruchu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first e-stop</source>
+        <translation>na první nouzové zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="453" />
+        <source>3D view (replay)</source>
+        <translation>3D pohled (přehrávání)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="454" />
+        <source>Recording</source>
+        <translation>Záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="455" />
+        <source>Report</source>
+        <translation>Zpráva</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="456" />
+        <source>&amp;File</source>
+        <translation>&amp;Soubor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="457" />
+        <source>Open a second recording…</source>
+        <translation>Otevřít druhý záznam…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="458" />
+        <source>Export the visible range as PNG…</source>
+        <translation>Exportovat viditelný úsek do PNG…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="459" />
+        <source>Export the visible range as CSV…</source>
+        <translation>Exportovat viditelný úsek do CSV…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="460" />
+        <source>&amp;Close</source>
+        <translation>&amp;Zavřít</translation>
     </message>
 </context>
 <context>
@@ -2250,143 +2665,143 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="66" />
+        <location filename="../widgets/stop_banner.cpp" line="71" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="67" />
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Zruší zablokované zastavení, jakmile pomine příčina (nejprve resetuje rozvaděč)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="102" />
+        <location filename="../widgets/stop_banner.cpp" line="107" />
         <source>Datagrams refused: %1</source>
         <translation>Odmítnuté datagramy: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <location filename="../widgets/stop_banner.cpp" line="103" />
         <source>WAITING for the robot's FRI session</source>
         <translation>ČEKÁ na relaci FRI robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="85" />
+        <location filename="../widgets/stop_banner.cpp" line="90" />
         <source>T1: the flange at most %1 mm/s</source>
         <translation>T1: příruba nejvýše %1 mm/s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="92" />
+        <location filename="../widgets/stop_banner.cpp" line="97" />
         <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
         <translation>ODMÍTNUTO: perioda FRI robotu je %1 ms a nastavení konzole pro ni neplatí</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="94" />
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
         <translation>Nic se neřídí: robotu se odpovídá jeho vlastní polohou. %1. Změňte nastavení nebo periodu odesílání aplikace FRI a spusťte ji znovu.</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="99" />
+        <location filename="../widgets/stop_banner.cpp" line="104" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Spusťte aplikaci FRI na smartPADu; nic se nepohne, dokud neřídí</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="105" />
+        <location filename="../widgets/stop_banner.cpp" line="110" />
         <source>WAITING FOR CONFIRMATION: %1</source>
         <translation>ČEKÁ SE NA POTVRZENÍ: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <location filename="../widgets/stop_banner.cpp" line="111" />
         <source>Nothing starts until you answer the question; the arm holds where it is</source>
         <translation>Dokud na otázku neodpovíte, nic se nespustí; rameno stojí, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="108" />
+        <location filename="../widgets/stop_banner.cpp" line="113" />
         <source>STOPPED: %1</source>
         <translation>ZASTAVENO: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="111" />
+        <location filename="../widgets/stop_banner.cpp" line="116" />
         <source>Acknowledge refused: %1</source>
         <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="114" />
+        <location filename="../widgets/stop_banner.cpp" line="119" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>BĚŽÍ — probíhá čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="115" />
+        <location filename="../widgets/stop_banner.cpp" line="120" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="117" />
+        <location filename="../widgets/stop_banner.cpp" line="122" />
         <source>RUNNING — experiment in progress</source>
         <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="118" />
-        <location filename="../widgets/stop_banner.cpp" line="121" />
+        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <location filename="../widgets/stop_banner.cpp" line="126" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="120" />
+        <location filename="../widgets/stop_banner.cpp" line="125" />
         <source>RUNNING — tool calibration in progress</source>
         <translation>CHOD — probíhá kalibrace nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <location filename="../widgets/stop_banner.cpp" line="128" />
         <source>RUNNING — moving to %1, %2 s left</source>
         <translation>CHOD — přesun do %1, zbývá %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="124" />
+        <location filename="../widgets/stop_banner.cpp" line="129" />
         <source>Software stop (Esc) stops the arm where it is</source>
         <translation>Softwarové zastavení (Esc) zastaví rameno, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="126" />
+        <location filename="../widgets/stop_banner.cpp" line="131" />
         <source>RUNNING — motion allowed</source>
         <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="127" />
+        <location filename="../widgets/stop_banner.cpp" line="132" />
         <source>No stop latched</source>
         <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="130" />
+        <location filename="../widgets/stop_banner.cpp" line="135" />
         <source>smartPAD e-stop pressed</source>
         <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="131" />
+        <location filename="../widgets/stop_banner.cpp" line="136" />
         <source>external e-stop open</source>
         <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="132" />
+        <location filename="../widgets/stop_banner.cpp" line="137" />
         <source>partner circuit open</source>
         <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="133" />
+        <location filename="../widgets/stop_banner.cpp" line="138" />
         <source>cabinet: %1</source>
         <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="134" />
+        <location filename="../widgets/stop_banner.cpp" line="139" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="135" />
+        <location filename="../widgets/stop_banner.cpp" line="140" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="143" />
+        <location filename="../widgets/stop_banner.cpp" line="148" />
         <source>● Recording to %1 — %2:%3, %4 samples, %5 dropped</source>
         <translation>● Záznam do %1 — %2:%3, %4 vzorků, %5 ztracených</translation>
     </message>
@@ -2462,17 +2877,17 @@ Přesto ukončit?</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="106" />
+        <location filename="../app/capek-console/main.cpp" line="110" />
         <source>embedded simulated cell</source>
         <translation>vestavěná simulovaná buňka</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="129" />
+        <location filename="../app/capek-console/main.cpp" line="133" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="131" />
+        <location filename="../app/capek-console/main.cpp" line="135" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 přes FRI</translation>
     </message>

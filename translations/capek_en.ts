@@ -1,6 +1,132 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>Replay</name>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="36" />
+        <source>%1: no samples.csv in this folder</source>
+        <translation>%1: no samples.csv in this folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="37" />
+        <source>%1: no samples.csv, and %2 other CSV files: open one of them</source>
+        <translation>%1: no samples.csv, and %2 other CSV files: open one of them</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="47" />
+        <source>%1: no such file or folder</source>
+        <translation>%1: no such file or folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_data.cpp" line="71" />
+        <source>no meta.json beside the CSV: settings, tool and fault codes unknown</source>
+        <translation>no meta.json beside the CSV: settings, tool and fault codes unknown</translation>
+    </message>
+</context>
+<context>
+    <name>ReplayInfo</name>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="31" />
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="32" />
+        <source>CSV</source>
+        <translation>CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="33" />
+        <source>Rows</source>
+        <translation>Rows</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>Time</source>
+        <translation>Time</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="34" />
+        <source>%1 s to %2 s</source>
+        <translation>%1 s to %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="35" />
+        <source>Columns</source>
+        <translation>Columns</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="37" />
+        <source>meta.json</source>
+        <translation>meta.json</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="45" />
+        <source>Program</source>
+        <translation>Program</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="46" />
+        <source>Started (UTC)</source>
+        <translation>Started (UTC)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="49" />
+        <source>Command line</source>
+        <translation>Command line</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>Period</source>
+        <translation>Period</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="50" />
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="51" />
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="52" />
+        <source>Tool</source>
+        <translation>Tool</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>Controller mode</source>
+        <translation>Controller mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="53" />
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="54" />
+        <source>Random seed</source>
+        <translation>Random seed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="57" />
+        <source>Parameters</source>
+        <translation>Parameters</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="66" />
+        <source>Fault codes</source>
+        <translation>Fault codes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_info.cpp" line="72" />
+        <source>Settings</source>
+        <translation>Settings</translation>
+    </message>
+</context>
+<context>
     <name>Texts</name>
     <message>
         <location filename="../widgets/texts.cpp" line="9" />
@@ -1652,172 +1778,187 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="203" />
+        <location filename="../widgets/main_window.cpp" line="106" />
+        <source>Open recording</source>
+        <translation>Open recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="107" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Sample records (*.csv);;All files (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="213" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="204" />
+        <location filename="../widgets/main_window.cpp" line="214" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="205" />
+        <location filename="../widgets/main_window.cpp" line="215" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="206" />
+        <location filename="../widgets/main_window.cpp" line="216" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="207" />
+        <location filename="../widgets/main_window.cpp" line="217" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="209" />
+        <location filename="../widgets/main_window.cpp" line="219" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="208" />
+        <location filename="../widgets/main_window.cpp" line="218" />
         <source>Safety</source>
         <translation>Safety</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="210" />
+        <location filename="../widgets/main_window.cpp" line="220" />
         <source>Stiffness</source>
         <translation>Stiffness</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="211" />
+        <location filename="../widgets/main_window.cpp" line="221" />
         <source>Experiments</source>
         <translation>Experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="212" />
+        <location filename="../widgets/main_window.cpp" line="222" />
         <source>Cleaning</source>
         <translation>Cleaning</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="213" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Brush</source>
         <translation>Brush</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>Connection</source>
         <translation>Connection</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
+        <location filename="../widgets/main_window.cpp" line="227" />
+        <source>&amp;Open recording…</source>
+        <translation>&amp;Open recording…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="219" />
+        <location filename="../widgets/main_window.cpp" line="230" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>Check connection…</source>
         <translation>Check connection…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="235" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Over FRI only (--robot): a monitor-only check of the robot and its link</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>A monitor-only check of the robot and its link before anything moves (nothing moves)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="226" />
+        <location filename="../widgets/main_window.cpp" line="237" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="234" />
+        <location filename="../widgets/main_window.cpp" line="245" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="237" />
+        <location filename="../widgets/main_window.cpp" line="248" />
         <source>Session t = %1 s</source>
         <translation>Session t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="249" />
         <source>The console session's clock; a console recording's t_s column is the same clock</source>
         <translation>The console session's clock; a console recording's t_s column is the same clock</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="253" />
         <source>● REC %1:%2</source>
         <translation>● REC %1:%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="261" />
+        <location filename="../widgets/main_window.cpp" line="272" />
         <source>the recording to %1 is stopped</source>
         <translation>the recording to %1 is stopped</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="262" />
+        <location filename="../widgets/main_window.cpp" line="273" />
         <source>the experiment is aborted</source>
         <translation>the experiment is aborted</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="263" />
+        <location filename="../widgets/main_window.cpp" line="274" />
         <source>the tool calibration is aborted</source>
         <translation>the tool calibration is aborted</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="264" />
+        <location filename="../widgets/main_window.cpp" line="275" />
         <source>the shoe cleaning is aborted</source>
         <translation>the shoe cleaning is aborted</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="343" />
+        <location filename="../widgets/main_window.cpp" line="362" />
         <source>Quit Capek Console?</source>
         <translation>Quit Capek Console?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="344" />
+        <location filename="../widgets/main_window.cpp" line="363" />
         <source>Quitting now: %1. The arm holds where it is when the console ends.
 
 Quit anyway?</source>
@@ -1960,6 +2101,280 @@ Quit anyway?</translation>
         <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>File size: %1</source>
         <translation>File size: %1</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayPlots</name>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="105" />
+        <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
+        <translation>Wrench at the flange (raw, no controller columns) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="106" />
+        <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
+        <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="107" />
+        <source>External joint torques τ_ext [Nm]</source>
+        <translation>External joint torques τ_ext [Nm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Deflection x_d (light) and p − r (dark) [mm]</source>
+        <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <source>Joint positions [°]</source>
+        <translation>Joint positions [°]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_plots.cpp" line="111" />
+        <source>time [s]</source>
+        <translation>time [s]</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::ReplayWindow</name>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="170" />
+        <source>Replay — %1</source>
+        <translation>Replay — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="173" />
+        <location filename="../widgets/replay_window.cpp" line="179" />
+        <source>Opening %1…</source>
+        <translation>Opening %1…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1 has no rows</source>
+        <translation>Not opened: %1 has no rows</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="190" />
+        <source>Not opened: %1</source>
+        <translation>Not opened: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="192" />
+        <source>Opened up to the last good line (%1 rows kept): %2</source>
+        <translation>Opened up to the last good line (%1 rows kept): %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="194" />
+        <source>The last line was cut off and is left out: %1</source>
+        <translation>The last line was cut off and is left out: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="220" />
+        <source>Second recording not opened: %1</source>
+        <translation>Second recording not opened: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="228" />
+        <source>Second recording opened up to the last good line: %1</source>
+        <translation>Second recording opened up to the last good line: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="255" />
+        <source>(a recording lacks this mark: at t = 0)</source>
+        <translation>(a recording lacks this mark: at t = 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="257" />
+        <source>second: %1, shifted %2 s %3</source>
+        <translation>second: %1, shifted %2 s %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="329" />
+        <source>t = %1 s / %2 s</source>
+        <translation>t = %1 s / %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="333" />
+        <source>row %1</source>
+        <translation>row %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush on</source>
+        <translation>brush on</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="334" />
+        <source>brush off</source>
+        <translation>brush off</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="335" />
+        <source>E-STOP</source>
+        <translation>E-STOP</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>fault %1</source>
+        <translation>fault %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="336" />
+        <source>no fault</source>
+        <translation>no fault</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="374" />
+        <location filename="../widgets/replay_window.cpp" line="386" />
+        <source>nothing to export</source>
+        <translation>nothing to export</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="378" />
+        <source>cannot write %1</source>
+        <translation>cannot write %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="398" />
+        <source>Second recording</source>
+        <translation>Second recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="399" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Sample records (*.csv);;All files (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="404" />
+        <source>Export the visible range as PNG</source>
+        <translation>Export the visible range as PNG</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="405" />
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="408" />
+        <location filename="../widgets/replay_window.cpp" line="418" />
+        <source>Not saved: %1</source>
+        <translation>Not saved: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="412" />
+        <source>Export the visible range as CSV</source>
+        <translation>Export the visible range as CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="413" />
+        <source>Sample records (*.csv)</source>
+        <translation>Sample records (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="417" />
+        <source>Saved %1 rows to %2</source>
+        <translation>Saved %1 rows to %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="439" />
+        <source>Play</source>
+        <translation>Play</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="440" />
+        <source>Speed</source>
+        <translation>Speed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="441" />
+        <source>Window</source>
+        <translation>Window</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="446" />
+        <source>whole</source>
+        <translation>whole</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="449" />
+        <source>Second recording…</source>
+        <translation>Second recording…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="450" />
+        <source>aligned</source>
+        <translation>aligned</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at t = 0</source>
+        <translation>at t = 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at brush on</source>
+        <translation>at brush on</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first fault</source>
+        <translation>at the first fault</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="451" />
+        <source>at the first e-stop</source>
+        <translation>at the first e-stop</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="453" />
+        <source>3D view (replay)</source>
+        <translation>3D view (replay)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="454" />
+        <source>Recording</source>
+        <translation>Recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="455" />
+        <source>Report</source>
+        <translation>Report</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="456" />
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="457" />
+        <source>Open a second recording…</source>
+        <translation>Open a second recording…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="458" />
+        <source>Export the visible range as PNG…</source>
+        <translation>Export the visible range as PNG…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="459" />
+        <source>Export the visible range as CSV…</source>
+        <translation>Export the visible range as CSV…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/replay_window.cpp" line="460" />
+        <source>&amp;Close</source>
+        <translation>&amp;Close</translation>
     </message>
 </context>
 <context>
@@ -2250,143 +2665,143 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="66" />
+        <location filename="../widgets/stop_banner.cpp" line="71" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="67" />
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="102" />
+        <location filename="../widgets/stop_banner.cpp" line="107" />
         <source>Datagrams refused: %1</source>
         <translation>Datagrams refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <location filename="../widgets/stop_banner.cpp" line="103" />
         <source>WAITING for the robot's FRI session</source>
         <translation>WAITING for the robot's FRI session</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="85" />
+        <location filename="../widgets/stop_banner.cpp" line="90" />
         <source>T1: the flange at most %1 mm/s</source>
         <translation>T1: the flange at most %1 mm/s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="92" />
+        <location filename="../widgets/stop_banner.cpp" line="97" />
         <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
         <translation>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="94" />
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
         <translation>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="99" />
+        <location filename="../widgets/stop_banner.cpp" line="104" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Start the FRI application on the smartPAD; nothing moves until it is commanding</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="105" />
+        <location filename="../widgets/stop_banner.cpp" line="110" />
         <source>WAITING FOR CONFIRMATION: %1</source>
         <translation>WAITING FOR CONFIRMATION: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <location filename="../widgets/stop_banner.cpp" line="111" />
         <source>Nothing starts until you answer the question; the arm holds where it is</source>
         <translation>Nothing starts until you answer the question; the arm holds where it is</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="108" />
+        <location filename="../widgets/stop_banner.cpp" line="113" />
         <source>STOPPED: %1</source>
         <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="111" />
+        <location filename="../widgets/stop_banner.cpp" line="116" />
         <source>Acknowledge refused: %1</source>
         <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="114" />
+        <location filename="../widgets/stop_banner.cpp" line="119" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>RUNNING — shoe cleaning in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="115" />
+        <location filename="../widgets/stop_banner.cpp" line="120" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="117" />
+        <location filename="../widgets/stop_banner.cpp" line="122" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="118" />
-        <location filename="../widgets/stop_banner.cpp" line="121" />
+        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <location filename="../widgets/stop_banner.cpp" line="126" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="120" />
+        <location filename="../widgets/stop_banner.cpp" line="125" />
         <source>RUNNING — tool calibration in progress</source>
         <translation>RUNNING — tool calibration in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <location filename="../widgets/stop_banner.cpp" line="128" />
         <source>RUNNING — moving to %1, %2 s left</source>
         <translation>RUNNING — moving to %1, %2 s left</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="124" />
+        <location filename="../widgets/stop_banner.cpp" line="129" />
         <source>Software stop (Esc) stops the arm where it is</source>
         <translation>Software stop (Esc) stops the arm where it is</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="126" />
+        <location filename="../widgets/stop_banner.cpp" line="131" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="127" />
+        <location filename="../widgets/stop_banner.cpp" line="132" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="130" />
+        <location filename="../widgets/stop_banner.cpp" line="135" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="131" />
+        <location filename="../widgets/stop_banner.cpp" line="136" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="132" />
+        <location filename="../widgets/stop_banner.cpp" line="137" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="133" />
+        <location filename="../widgets/stop_banner.cpp" line="138" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="134" />
+        <location filename="../widgets/stop_banner.cpp" line="139" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="135" />
+        <location filename="../widgets/stop_banner.cpp" line="140" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="143" />
+        <location filename="../widgets/stop_banner.cpp" line="148" />
         <source>● Recording to %1 — %2:%3, %4 samples, %5 dropped</source>
         <translation>● Recording to %1 — %2:%3, %4 samples, %5 dropped</translation>
     </message>
@@ -2462,17 +2877,17 @@ Quit anyway?</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="106" />
+        <location filename="../app/capek-console/main.cpp" line="110" />
         <source>embedded simulated cell</source>
         <translation>embedded simulated cell</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="129" />
+        <location filename="../app/capek-console/main.cpp" line="133" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 over FRI %2</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="131" />
+        <location filename="../app/capek-console/main.cpp" line="135" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 over FRI</translation>
     </message>
