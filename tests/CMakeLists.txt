@@ -17,6 +17,7 @@ add_executable(capek_unit_tests
   unit/test_tool.cpp
   tests_support/allocation_counter.cpp
   unit/test_supervisor.cpp
+  unit/test_stop_causes.cpp
   unit/test_control_loop_properties.cpp
   unit/test_cartesian_trajectory.cpp
   unit/test_payload_identification.cpp

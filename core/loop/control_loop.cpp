@@ -180,6 +180,11 @@ std::string ControlLoop::last_acknowledge_refusal() const {
   return refusal_;
 }
 
+StopCauses ControlLoop::last_acknowledge_refusal_causes() const {
+  std::lock_guard<std::mutex> lock(refusal_mutex_);
+  return refusal_causes_;
+}
+
 void ControlLoop::take_pending(const RobotState& state) {
   // try_lock: a cycle never waits for another thread; what is pending now waits one more cycle.
   std::unique_lock<std::mutex> lock(pending_mutex_, std::try_to_lock);
@@ -459,11 +464,15 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
   supervisor_.check_state(state, wrench_);
   if (acknowledge_requested_.exchange(false)) {
     std::string why;
-    const bool accepted = supervisor_.acknowledge(state, &why);
+    StopCauses still;
+    const bool accepted = supervisor_.acknowledge(state, &why, &still);
     // try_lock: a reader of the refusal (the console) must never hold the cycle up; the next
     // acknowledge says it again. An accepted acknowledge clears the old refusal.
     std::unique_lock<std::mutex> lock(refusal_mutex_, std::try_to_lock);
-    if (lock.owns_lock()) refusal_ = accepted ? std::string() : why;
+    if (lock.owns_lock()) {
+      refusal_ = accepted ? std::string() : why;
+      refusal_causes_ = still;  // empty when accepted
+    }
   }
 
   // Limits: never faster than v_max from the command sent last, never beyond a joint limit —

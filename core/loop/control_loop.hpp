@@ -122,6 +122,8 @@ class ControlLoop {
   // The last move_to arrived while the loop was stopped and was dropped: acknowledge first.
   bool last_move_refused() const { return move_refused_.load(); }
   std::string last_acknowledge_refusal() const;
+  // The same refusal as figures: every cause that persisted (empty after an accepted acknowledge).
+  StopCauses last_acknowledge_refusal_causes() const;
 
  private:
   struct Pending {
@@ -209,6 +211,7 @@ class ControlLoop {
   std::atomic<double> tool_mass_kg_{0}, force_limit_n_{0};
   mutable std::mutex refusal_mutex_;
   std::string refusal_, move_refusal_, brush_refusal_;
+  StopCauses refusal_causes_;
 };
 
 }  // namespace capek

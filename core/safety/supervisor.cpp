@@ -30,6 +30,23 @@ bool commanding(SessionState s) {
 
 }  // namespace
 
+const char* to_string(CauseField f) {
+  switch (f) {
+    case CauseField::None: return "";
+    case CauseField::TimeS: return "time_s";
+    case CauseField::QRad: return "q_rad";
+    case CauseField::QCommandedRad: return "q_commanded_rad";
+    case CauseField::TauMeasuredNm: return "tau_measured_nm";
+    case CauseField::TauCommandedNm: return "tau_commanded_nm";
+    case CauseField::TauExtNm: return "tau_ext_nm";
+    case CauseField::ControllerWrench: return "controller wrench";
+    case CauseField::Command: return "command";
+    case CauseField::PreviousCommand: return "previous command";
+    case CauseField::PeriodS: return "period_s";
+  }
+  return "";
+}
+
 const char* code_name(StopReason r) {
   switch (r) {
     case StopReason::None: return "none";
@@ -121,31 +138,32 @@ Supervisor::Supervisor(const RobotDescription& robot, SupervisorSettings s)
   }
 }
 
-int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Violations& out) const {
-  int n = 0;
-  auto add = [&](StopReason r) -> Violation& {
-    out[n] = Violation{};
-    out[n].reason = r;
-    return out[n++];
+void Supervisor::state_violations(const RobotState& s, const Wrench& wrench, StopCauses& out) const {
+  out.count = 0;
+  auto add = [&](StopReason r) -> StopCause& {
+    StopCause& c = out.items[out.count++];
+    c = StopCause{};
+    c.reason = r;
+    return c;
   };
 
   // E-stops first: they also switch the drives off and the controller into a safety stop, and
   // the e-stop is the cause the operator has to act on.
   if (s.estop.smartpad) add(StopReason::EStopSmartPad);
   if (s.estop.external_channel_a || s.estop.external_channel_b) {
-    add(StopReason::EStopExternal).what = s.estop.external_channel_a && s.estop.external_channel_b ? "channels A and B"
-                                          : s.estop.external_channel_a                             ? "channel A only"
-                                                                                                   : "channel B only";
+    StopCause& c = add(StopReason::EStopExternal);
+    c.channel_a = s.estop.external_channel_a;
+    c.channel_b = s.estop.external_channel_b;
   }
   if (s.estop.partner) add(StopReason::EStopPartner);
 
-  if (s.safety != SafetyState::Normal) add(StopReason::RobotSafetyStop).what = to_string(s.safety);
+  if (s.safety != SafetyState::Normal) add(StopReason::RobotSafetyStop).safety = s.safety;
 
   for (int i = 0; i < kJoints; ++i) {
     if (s.drives[i] != DriveState::Active) {
-      Violation& v = add(StopReason::DrivesOff);
-      v.label = names_[i].c_str();
-      v.what = to_string(s.drives[i]);
+      StopCause& c = add(StopReason::DrivesOff);
+      c.index = i;
+      c.drive = s.drives[i];
       break;
     }
   }
@@ -155,29 +173,30 @@ int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Viol
   {
     const JointVector* fields[] = {&s.q_rad, &s.q_commanded_rad, &s.tau_measured_nm, &s.tau_commanded_nm,
                                    &s.tau_ext_nm};
-    const char* field_names[] = {"q_rad", "q_commanded_rad", "tau_measured_nm", "tau_commanded_nm", "tau_ext_nm"};
+    const CauseField field_names[] = {CauseField::QRad, CauseField::QCommandedRad, CauseField::TauMeasuredNm,
+                                      CauseField::TauCommandedNm, CauseField::TauExtNm};
     bool found = false;
     if (!std::isfinite(s.time_s)) {  // the cycle's clock: trajectories are sampled at it
-      Violation& v = add(StopReason::NonFiniteState);
-      v.what = "time_s";
-      v.value = s.time_s;
+      StopCause& c = add(StopReason::NonFiniteState);
+      c.field = CauseField::TimeS;
+      c.value = s.time_s;
       found = true;
     }
     for (int f = 0; f < 5 && !found; ++f) {
       const int i = first_non_finite(*fields[f]);
       if (i < 0) continue;
-      Violation& v = add(StopReason::NonFiniteState);
-      v.what = field_names[f];
-      v.label = names_[i].c_str();
-      v.value = (*fields[f])[i];
+      StopCause& c = add(StopReason::NonFiniteState);
+      c.field = field_names[f];
+      c.index = i;
+      c.value = (*fields[f])[i];
       found = true;
     }
     for (int i = 0; i < 6 && !found; ++i) {
       if (std::isfinite(wrench[i])) continue;
-      Violation& v = add(StopReason::NonFiniteState);
-      v.what = "controller wrench";
-      v.label = kWrenchComponents[i];
-      v.value = wrench[i];
+      StopCause& c = add(StopReason::NonFiniteState);
+      c.field = CauseField::ControllerWrench;
+      c.index = i;
+      c.value = wrench[i];
       found = true;
     }
   }
@@ -189,11 +208,11 @@ int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Viol
     if (!std::isfinite(q)) continue;
     const bool low = q - q_min_[i] < margin, high = q_max_[i] - q < margin;
     if (low || high) {
-      Violation& v = add(StopReason::JointLimitMargin);
-      v.label = names_[i].c_str();
-      v.value = q;
-      v.limit = low ? q_min_[i] : q_max_[i];
-      v.extra = margin;
+      StopCause& c = add(StopReason::JointLimitMargin);
+      c.index = i;
+      c.value = q;
+      c.limit = low ? q_min_[i] : q_max_[i];
+      c.extra = margin;
       break;
     }
   }
@@ -201,17 +220,14 @@ int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Viol
   if (wrench.allFinite()) {
     const double f = wrench.head<3>().norm(), m = wrench.tail<3>().norm();
     if (f > settings_.wrench_force_limit_n) {
-      Violation& v = add(StopReason::WrenchLimit);
-      v.what = "force";
-      v.label = "N";
-      v.value = f;
-      v.limit = settings_.wrench_force_limit_n;
+      StopCause& c = add(StopReason::WrenchLimit);
+      c.value = f;
+      c.limit = settings_.wrench_force_limit_n;
     } else if (m > settings_.wrench_torque_limit_nm) {
-      Violation& v = add(StopReason::WrenchLimit);
-      v.what = "torque";
-      v.label = "N m";
-      v.value = m;
-      v.limit = settings_.wrench_torque_limit_nm;
+      StopCause& c = add(StopReason::WrenchLimit);
+      c.torque = true;
+      c.value = m;
+      c.limit = settings_.wrench_torque_limit_nm;
     }
   }
 
@@ -219,15 +235,15 @@ int Supervisor::state_violations(const RobotState& s, const Wrench& wrench, Viol
   // simulated link reports EXCELLENT, so this never fires there.
   if (settings_.require_quality_good && commanding(s.session) &&
       static_cast<int>(s.quality) < static_cast<int>(ConnectionQuality::Good)) {
-    Violation& v = add(StopReason::ConnectionQuality);
-    v.what = to_string(s.quality);
-    v.label = to_string(s.session);
+    StopCause& c = add(StopReason::ConnectionQuality);
+    c.quality = s.quality;
+    c.session = s.session;
   }
-  return n;
 }
 
-std::size_t Supervisor::format(const Violation& v, char* buf, std::size_t size) const {
+std::size_t Supervisor::format(const StopCause& v, char* buf, std::size_t size) const {
   int n = 0;
+  const char* joint = joint_name(v.index);
   switch (v.reason) {
     case StopReason::None:
     case StopReason::LinkSilent:  // retired: nothing latches it
@@ -235,55 +251,70 @@ std::size_t Supervisor::format(const Violation& v, char* buf, std::size_t size) 
       break;
     case StopReason::SoftwareStop: n = std::snprintf(buf, size, "software stop requested by the operator"); break;
     case StopReason::EStopSmartPad: n = std::snprintf(buf, size, "smartPAD emergency stop active"); break;
-    case StopReason::EStopExternal: n = std::snprintf(buf, size, "external emergency stop active (%s)", v.what); break;
+    case StopReason::EStopExternal:
+      n = std::snprintf(buf, size, "external emergency stop active (%s)",
+                        v.channel_a && v.channel_b ? "channels A and B"
+                        : v.channel_a              ? "channel A only"
+                                                   : "channel B only");
+      break;
     case StopReason::EStopPartner:
       n = std::snprintf(buf, size, "partner e-stop circuit open (partner robot's e-stop, or jumper plug removed)");
       break;
-    case StopReason::RobotSafetyStop: n = std::snprintf(buf, size, "robot controller reports %s", v.what); break;
-    case StopReason::DrivesOff: n = std::snprintf(buf, size, "drive of %s is %s", v.label, v.what); break;
+    case StopReason::RobotSafetyStop:
+      n = std::snprintf(buf, size, "robot controller reports %s", to_string(v.safety));
+      break;
+    case StopReason::DrivesOff: n = std::snprintf(buf, size, "drive of %s is %s", joint, to_string(v.drive)); break;
     case StopReason::LinkLost: n = std::snprintf(buf, size, "session ended; no state received since"); break;
     case StopReason::NonFiniteState:
-      n = *v.label ? std::snprintf(buf, size, "%s %s = %g", v.what, v.label, v.value)
-                   : std::snprintf(buf, size, "%s = %g", v.what, v.value);
+    case StopReason::NonFiniteCommand: {
+      const char* label = v.field == CauseField::ControllerWrench ? (v.index >= 0 && v.index < 6 ? kWrenchComponents[v.index] : "")
+                                                                  : joint;
+      n = *label ? std::snprintf(buf, size, "%s %s = %g", to_string(v.field), label, v.value)
+                 : std::snprintf(buf, size, "%s = %g", to_string(v.field), v.value);
       break;
-    case StopReason::NonFiniteCommand:
-      if (*v.label)
-        n = std::snprintf(buf, size, "%s %s = %g", v.what, v.label, v.value);
-      else
-        n = std::snprintf(buf, size, "%s = %g", v.what, v.value);
-      break;
+    }
     case StopReason::CommandStepTooLarge:
-      if (*v.label)
+      if (v.field != CauseField::PeriodS)
         n = std::snprintf(buf, size, "%s command step %.6g rad exceeds v_max*T = %.6g rad (%.1f deg/s * %.4g s)",
-                          v.label, v.value, v.limit, rad_to_deg(v.extra), v.limit / v.extra);
+                          joint, v.value, v.limit, rad_to_deg(v.extra), v.limit / v.extra);
       else
         n = std::snprintf(buf, size, "period_s = %g is not a positive finite control period", v.value);
       break;
     case StopReason::JointLimitMargin:
       if (v.command)
-        n = std::snprintf(buf, size, "%s commanded to %.6g deg, outside its range [%.2f, %.2f] deg", v.label,
+        n = std::snprintf(buf, size, "%s commanded to %.6g deg, outside its range [%.2f, %.2f] deg", joint,
                           rad_to_deg(v.value), rad_to_deg(v.limit), rad_to_deg(v.extra));
       else
-        n = std::snprintf(buf, size, "%s at %.6g deg, within %.2f deg of its limit %.2f deg", v.label,
+        n = std::snprintf(buf, size, "%s at %.6g deg, within %.2f deg of its limit %.2f deg", joint,
                           rad_to_deg(v.value), rad_to_deg(v.extra), rad_to_deg(v.limit));
       break;
-    case StopReason::WrenchLimit:
-      n = std::snprintf(buf, size, "%s %.1f %s exceeds the limit %.1f %s", v.what, v.value, v.label, v.limit, v.label);
+    case StopReason::WrenchLimit: {
+      const char* unit = v.torque ? "N m" : "N";
+      n = std::snprintf(buf, size, "%s %.1f %s exceeds the limit %.1f %s", v.torque ? "torque" : "force", v.value, unit,
+                        v.limit, unit);
       break;
+    }
     case StopReason::ConnectionQuality:
-      n = std::snprintf(buf, size, "FRI connection quality %s in %s; GOOD or better required", v.what, v.label);
+      n = std::snprintf(buf, size, "FRI connection quality %s in %s; GOOD or better required", to_string(v.quality),
+                        to_string(v.session));
       break;
   }
   if (n < 0) n = 0;
   return static_cast<std::size_t>(n) < size ? static_cast<std::size_t>(n) : size - 1;
 }
 
-void Supervisor::trip(const Violation& v) {
+std::string Supervisor::describe_cause(const StopCause& c) const {
+  std::array<char, 160> buf{};
+  return std::string(buf.data(), format(c, buf.data(), buf.size()));
+}
+
+void Supervisor::trip(const StopCause& v) {
   if (stopped()) {
     if (v.reason != reason_) further_causes_ |= bit(v.reason);
     return;
   }
   reason_ = v.reason;
+  latched_ = v;
   detail_length_ = format(v, detail_.data(), detail_.size());
   stopped_at_s_ = last_time_s_;
 }
@@ -294,32 +325,41 @@ bool Supervisor::check_state(const RobotState& state, const Wrench& controller_w
   if (std::isfinite(state.time_s)) last_time_s_ = state.time_s;
   last_wrench_ = controller_wrench;
 
-  Violations v;
-  const int n = state_violations(state, controller_wrench, v);
-  for (int i = 0; i < n; ++i) trip(v[i]);
+  StopCauses v;
+  state_violations(state, controller_wrench, v);
+  for (const StopCause& c : v) trip(c);
   return !stopped();
 }
 
 bool Supervisor::check_command(const JointVector& command, const JointVector& previous_command, double period_s) {
-  Violation v;
+  StopCause v;
+  auto set = [&v](StopReason r, CauseField f, int index, double value, double limit = 0, double extra = 0) {
+    v.reason = r;
+    v.field = f;
+    v.index = index;
+    v.value = value;
+    v.limit = limit;
+    v.extra = extra;
+  };
   if (const int i = first_non_finite(command); i >= 0) {
-    v = {StopReason::NonFiniteCommand, "command", names_[i].c_str(), command[i]};
+    set(StopReason::NonFiniteCommand, CauseField::Command, i, command[i]);
   } else if (const int j = first_non_finite(previous_command); j >= 0) {
-    v = {StopReason::NonFiniteCommand, "previous command", names_[j].c_str(), previous_command[j]};
+    set(StopReason::NonFiniteCommand, CauseField::PreviousCommand, j, previous_command[j]);
   } else if (!finite_positive(period_s)) {
-    v = {StopReason::CommandStepTooLarge, "period_s", "", period_s};
+    set(StopReason::CommandStepTooLarge, CauseField::PeriodS, -1, period_s);
   } else {
     for (int k = 0; k < kJoints; ++k) {
       const double step = std::abs(command[k] - previous_command[k]), max_step = v_max_[k] * period_s;
       if (step > max_step + kStepToleranceRad) {
-        v = {StopReason::CommandStepTooLarge, "", names_[k].c_str(), step, max_step, v_max_[k]};
+        set(StopReason::CommandStepTooLarge, CauseField::None, k, step, max_step, v_max_[k]);
         break;
       }
     }
     if (v.reason == StopReason::None) {
       for (int k = 0; k < kJoints; ++k) {
         if (command[k] < q_min_[k] || command[k] > q_max_[k]) {
-          v = {StopReason::JointLimitMargin, "", names_[k].c_str(), command[k], q_min_[k], q_max_[k], true};
+          set(StopReason::JointLimitMargin, CauseField::None, k, command[k], q_min_[k], q_max_[k]);
+          v.command = true;
           break;
         }
       }
@@ -333,46 +373,55 @@ bool Supervisor::check_command(const JointVector& command, const JointVector& pr
 }
 
 void Supervisor::software_stop() {
-  trip({StopReason::SoftwareStop});
+  StopCause c;
+  c.reason = StopReason::SoftwareStop;
+  trip(c);
 }
 
 void Supervisor::link_lost() {
   link_lost_ = true;
-  trip({StopReason::LinkLost});
+  StopCause c;
+  c.reason = StopReason::LinkLost;
+  trip(c);
+}
+
+StopCauses Supervisor::present_causes(const RobotState& current) const {
+  StopCauses v;
+  state_violations(current, last_wrench_, v);
+  return v;
 }
 
 bool Supervisor::only_joint_margin_persists(const RobotState& current) const {
   if (reason_ != StopReason::JointLimitMargin) return false;
-  Violations v;
-  const int n = state_violations(current, last_wrench_, v);
-  return n == 1 && v[0].reason == StopReason::JointLimitMargin && !v[0].command;
+  const StopCauses v = present_causes(current);
+  return v.count == 1 && v.items[0].reason == StopReason::JointLimitMargin && !v.items[0].command;
 }
 
 bool Supervisor::causes_besides_joint_margin(const RobotState& current) const {
-  Violations v;
-  const int n = state_violations(current, last_wrench_, v);
-  for (int i = 0; i < n; ++i)
-    if (v[i].reason != StopReason::JointLimitMargin || v[i].command) return true;
+  for (const StopCause& c : present_causes(current))
+    if (c.reason != StopReason::JointLimitMargin || c.command) return true;
   return false;
 }
 
-bool Supervisor::acknowledge(const RobotState& current, std::string* why) {
+bool Supervisor::acknowledge(const RobotState& current, std::string* why, StopCauses* still) {
   if (why) why->clear();
+  if (still) still->count = 0;
   if (!stopped()) return true;
 
-  Violations v;
-  const int n = state_violations(current, last_wrench_, v);
-  if (n > 0) {
-    if (why) {
-      std::array<char, 160> buf{};
-      const std::size_t len = format(v[0], buf.data(), buf.size());
-      *why = std::string(code_name(v[0].reason)) + ": " + std::string(buf.data(), len);
-      if (n > 1) *why += " (and " + std::to_string(n - 1) + " more)";
-    }
+  const StopCauses v = present_causes(current);
+  if (!v.empty()) {
+    if (still) *still = v;
+    // Every cause, not the first and a count: the operator has to clear each one.
+    if (why)
+      for (const StopCause& c : v) {
+        if (!why->empty()) *why += "; ";
+        *why += std::string(code_name(c.reason)) + ": " + describe_cause(c);
+      }
     return false;
   }
 
   reason_ = StopReason::None;
+  latched_ = StopCause{};
   detail_length_ = 0;
   detail_[0] = '\0';
   stopped_at_s_ = kNaN;

@@ -10,29 +10,10 @@
 #include "link/robot_state.hpp"
 #include "model/robot_description.hpp"
 #include "model/types.hpp"
+#include "safety/stop_cause.hpp"
 
 namespace capek {
 
-// Why motion stopped. The numeric value is the `fault` code in every recorded sample
-// (shared/docs/sample-format.md), so values are never renumbered; new reasons go at the end.
-enum class StopReason : std::uint16_t {
-  None = 0,
-  SoftwareStop = 1,
-  EStopSmartPad = 2,
-  EStopExternal = 3,
-  EStopPartner = 4,
-  RobotSafetyStop = 5,
-  DrivesOff = 6,
-  LinkSilent = 7,  // retired, never latched: silence ends the link itself, which latches LinkLost
-  NonFiniteState = 8,
-  NonFiniteCommand = 9,
-  CommandStepTooLarge = 10,
-  JointLimitMargin = 11,
-  WrenchLimit = 12,
-  ConnectionQuality = 13,
-  LinkLost = 14
-};
-inline constexpr int kStopReasonCount = 15;  // None included
 
 const char* code_name(StopReason r);  // "estop_external", …; "unknown" for a value outside the enum
 const char* describe(StopReason r);   // one sentence for operators
@@ -80,13 +61,19 @@ class Supervisor {
   // after receive_timeout_periods without a message). ControlLoop::notify_link_lost() calls it.
   void link_lost();
 
-  // Explicit acknowledge. Refused (false, the blocking condition in `why`) while any stop
-  // condition holds: every state condition on `current` (not only the latched one), the last
-  // controller wrench check_state() saw and a lost link (which ends only when check_state()
-  // receives a state). Otherwise clears the latch; command defects and the
-  // software stop do not persist, so they clear once the state is clean.
-  // True, and nothing changes, when no stop is latched.
-  bool acknowledge(const RobotState& current, std::string* why = nullptr);
+  // Explicit acknowledge. Refused (false) while any stop condition holds: every state condition
+  // on `current` (not only the latched one), the last controller wrench check_state() saw and a
+  // lost link (which ends only when check_state() receives a state). `why` then has every
+  // persisting cause in English ("code: detail; code: detail"), `still` the same as figures.
+  // Otherwise clears the latch; command defects and the software stop do not persist, so they
+  // clear once the state is clean. True, and nothing changes, when no stop is latched.
+  bool acknowledge(const RobotState& current, std::string* why = nullptr, StopCauses* still = nullptr);
+
+  // Every stop condition holding now on `current`, the last controller wrench and a lost link:
+  // what acknowledge() would refuse for. Neither allocates nor throws (the cycle may call it).
+  StopCauses present_causes(const RobotState& current) const;
+  // One cause in English, as detail() words the latched one ("drive of A5 is TRANSITIONING").
+  std::string describe_cause(const StopCause& c) const;
 
   // A stop latched for the joint-limit margin whose only remaining cause is a measured joint
   // still inside the margin: acknowledge is refused (the cause persists), but the loop may then
@@ -102,6 +89,8 @@ class Supervisor {
   // Names the joint and value of the latched cause; empty when not stopped. Points into the
   // supervisor's own buffer: valid until the next latch or acknowledge, copy it to keep it.
   std::string_view detail() const { return {detail_.data(), detail_length_}; }
+  // The latched cause as figures (reason None when not stopped): detail() is its English wording.
+  const StopCause& latched_cause() const { return latched_; }
   // Controller time (RobotState::time_s) of the last state seen when the stop latched;
   // NaN when not stopped.
   double stopped_at_s() const { return stopped_at_s_; }
@@ -119,28 +108,19 @@ class Supervisor {
   static constexpr double kStepToleranceRad = 1e-12;
 
  private:
-  // One failed condition, with what its detail needs; formatted only if it latches or blocks.
-  struct Violation {
-    StopReason reason = StopReason::None;
-    const char* what = "";   // the field, circuit, state name or component
-    const char* label = "";  // the joint's name, when there is one
-    double value = 0, limit = 0, extra = 0;
-    bool command = false;  // JointLimitMargin: a command outside the range, not a measured joint
-  };
-  // At most one violation per reason: the first joint or field that fails it.
-  using Violations = std::array<Violation, kStopReasonCount>;
-
   // The state conditions in priority order (e-stops, safety state, drives, link, non-finite,
-  // limits, wrench, quality); returns how many of `out` it filled.
-  int state_violations(const RobotState& s, const Wrench& wrench, Violations& out) const;
-  void trip(const Violation& v);
-  std::size_t format(const Violation& v, char* buf, std::size_t size) const;
+  // limits, wrench, quality), at most one per reason: the first joint or field that fails it.
+  void state_violations(const RobotState& s, const Wrench& wrench, StopCauses& out) const;
+  void trip(const StopCause& v);
+  std::size_t format(const StopCause& v, char* buf, std::size_t size) const;
+  const char* joint_name(int i) const { return i >= 0 && i < kJoints ? names_[i].c_str() : ""; }
 
   SupervisorSettings settings_;
   JointVector q_min_, q_max_, v_max_;
   std::array<std::string, kJoints> names_;  // c_str() in the cycle: no allocation
 
   StopReason reason_ = StopReason::None;
+  StopCause latched_;
   std::array<char, 160> detail_{};
   std::size_t detail_length_ = 0;
   double stopped_at_s_;

@@ -354,14 +354,14 @@ TEST(Supervisor, AcknowledgeChecksEveryConditionNotOnlyTheLatchedOne) {
   EXPECT_FALSE(sup.acknowledge(fair, &why));
   EXPECT_TRUE(contains(why, "connection_quality")) << why;
 
-  // Several at once: the first in check order, and how many more.
+  // Several at once: every one, in check order (issue 16: not the first and a count).
   RobotState many = nominal();
   many.estop.smartpad = true;
   many.drives.fill(DriveState::Off);
   many.safety = SafetyState::StopLevel0;
   EXPECT_FALSE(sup.acknowledge(many, &why));
-  EXPECT_EQ(why.rfind("estop_smartpad", 0), 0u) << why;
-  EXPECT_TRUE(contains(why, "and 2 more")) << why;
+  EXPECT_EQ(why, "estop_smartpad: smartPAD emergency stop active; "
+                 "robot_safety_stop: robot controller reports SAFETY_STOP_LEVEL_0; drives_off: drive of A1 is OFF");
 
   EXPECT_EQ(sup.reason(), StopReason::SoftwareStop);
   EXPECT_TRUE(sup.acknowledge(nominal(), &why)) << why;
