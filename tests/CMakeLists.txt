@@ -102,6 +102,14 @@ if(CAPEK_BUILD_CONSOLE)
   set(_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp")
   set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
+  # Issue 16: every stop cause in words, nothing left English in Czech, numbers in the language.
+  add_executable(capek_gui_texts_tests gui/test_texts.cpp)
+  target_compile_definitions(capek_gui_texts_tests PRIVATE QT_NO_KEYWORDS)
+  target_link_libraries(capek_gui_texts_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_texts_tests PRIVATE gui)
+  add_test(NAME gui.texts COMMAND capek_gui_texts_tests)
+  set_tests_properties(gui.texts PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+
   # The tool calibration wizard end to end on the unpaced simulated cell (issue 8).
   add_executable(capek_gui_calibration_tests gui/test_calibration_wizard.cpp)
   target_compile_definitions(capek_gui_calibration_tests PRIVATE QT_NO_KEYWORDS)

@@ -3,244 +3,756 @@
 <context>
     <name>Texts</name>
     <message>
-        <location filename="../widgets/texts.cpp" line="9" />
+        <location filename="../widgets/cause_texts.cpp" line="39" />
+        <location filename="../widgets/texts.cpp" line="10" />
         <source>no stop</source>
         <translation>bez zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="10" />
+        <location filename="../widgets/cause_texts.cpp" line="40" />
+        <source>software stop pressed on the console</source>
+        <translation>na konzoli stisknuto softwarové zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="41" />
+        <source>smartPAD e-stop pressed</source>
+        <translation>nouzové zastavení smartPADu stisknuto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="43" />
+        <source>external e-stop channels A and B open</source>
+        <translation>externí nouzové zastavení: rozpojeny kanály A i B</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="44" />
+        <source>external channel A open</source>
+        <translation>externí kanál A rozpojen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="44" />
+        <source>external channel B open</source>
+        <translation>externí kanál B rozpojen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="45" />
+        <source>partner robot's e-stop pressed, or the jumper plug removed</source>
+        <translation>stisknuto nouzové zastavení partnerského robota, nebo vytažena propojka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="46" />
+        <source>robot controller in %1</source>
+        <translation>řídicí jednotka robota: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="48" />
+        <source>drives not all on (%1 %2)</source>
+        <translation>pohony nejsou všechny zapnuté (%1 %2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="50" />
+        <source>link to the robot lost: no state since the session ended</source>
+        <translation>spojení s robotem ztraceno: od konce relace nepřišel žádný stav</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="51" />
+        <source>invalid measurement %1</source>
+        <translation>neplatné měření %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="52" />
+        <source>the controller computed an invalid command %1</source>
+        <translation>regulátor vypočítal neplatný povel %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="54" />
+        <source>control period %1 s is not valid</source>
+        <translation>perioda řízení %1 s není platná</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="55" />
+        <source>command step of %1 is %2, more than its velocity limit allows (%3)</source>
+        <translation>krok povelu kloubu %1 je %2, víc, než dovoluje jeho mez rychlosti (%3)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="59" />
+        <source>%1 commanded to %2, outside its range %3 to %4</source>
+        <translation>%1 má povel na %2, mimo svůj rozsah %3 až %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="61" />
+        <source>%1 at %2, within %3 of its limit %4</source>
+        <translation>%1 je na %2, blíž než %3 ke své mezi %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="64" />
+        <source>torque %1 N m over the limit %2 N m</source>
+        <translation>moment %1 N m nad mezí %2 N m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="65" />
+        <source>force %1 N over the limit %2 N</source>
+        <translation>síla %1 N nad mezí %2 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="67" />
+        <source>FRI link quality %1 while %2; good or better is needed</source>
+        <translation>kvalita spojení FRI %1 ve stavu %2; je potřeba alespoň dobrá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="11" />
         <source>software stop (console)</source>
         <translation>softwarové zastavení (konzole)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="11" />
+        <location filename="../widgets/texts.cpp" line="12" />
         <source>smartPAD emergency stop</source>
         <translation>nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="12" />
+        <location filename="../widgets/texts.cpp" line="13" />
         <source>external emergency stop</source>
         <translation>externí nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="13" />
+        <location filename="../widgets/texts.cpp" line="14" />
         <source>partner robot's emergency stop</source>
         <translation>nouzové zastavení partnerského robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="14" />
+        <location filename="../widgets/texts.cpp" line="15" />
         <source>robot safety stop</source>
         <translation>bezpečnostní zastavení robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="15" />
+        <location filename="../widgets/texts.cpp" line="16" />
         <source>drives off</source>
         <translation>pohony vypnuty</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="16" />
+        <location filename="../widgets/cause_texts.cpp" line="49" />
+        <location filename="../widgets/texts.cpp" line="17" />
         <source>link silent</source>
         <translation>spojení mlčí</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="17" />
+        <location filename="../widgets/texts.cpp" line="18" />
         <source>non-finite measurement</source>
         <translation>nekonečné nebo neplatné měření</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="18" />
+        <location filename="../widgets/texts.cpp" line="19" />
         <source>non-finite command</source>
         <translation>nekonečný nebo neplatný příkaz</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="19" />
+        <location filename="../widgets/texts.cpp" line="20" />
         <source>command step too large</source>
         <translation>příliš velký krok příkazu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="20" />
+        <location filename="../widgets/texts.cpp" line="21" />
         <source>joint limit margin</source>
         <translation>rezerva u limitu kloubu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="21" />
+        <location filename="../widgets/texts.cpp" line="22" />
         <source>force/torque limit</source>
         <translation>limit síly/momentu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="22" />
+        <location filename="../widgets/texts.cpp" line="23" />
         <source>connection quality too low</source>
         <translation>příliš nízká kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="23" />
+        <location filename="../widgets/texts.cpp" line="24" />
         <source>link lost</source>
         <translation>spojení ztraceno</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="25" />
+        <location filename="../widgets/texts.cpp" line="26" />
         <source>unknown (%1)</source>
         <translation>neznámý (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="30" />
+        <location filename="../widgets/texts.cpp" line="31" />
         <source>normal</source>
         <translation>normální</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="31" />
+        <location filename="../widgets/texts.cpp" line="32" />
         <source>safety stop 0</source>
         <translation>bezpečnostní zastavení 0</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="32" />
+        <location filename="../widgets/texts.cpp" line="33" />
         <source>safety stop 1</source>
         <translation>bezpečnostní zastavení 1</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="33" />
+        <location filename="../widgets/texts.cpp" line="34" />
         <source>safety stop 2</source>
         <translation>bezpečnostní zastavení 2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="40" />
+        <location filename="../widgets/texts.cpp" line="41" />
         <source>T1 (reduced speed)</source>
         <translation>T1 (snížená rychlost)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="41" />
+        <location filename="../widgets/texts.cpp" line="42" />
         <source>T2</source>
         <translation>T2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="42" />
+        <location filename="../widgets/texts.cpp" line="43" />
         <source>automatic</source>
         <translation>automatický</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="49" />
+        <location filename="../widgets/texts.cpp" line="50" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="50" />
+        <location filename="../widgets/texts.cpp" line="51" />
         <source>switching</source>
         <translation>přepíná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="51" />
+        <location filename="../widgets/texts.cpp" line="52" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="58" />
+        <location filename="../widgets/texts.cpp" line="59" />
         <source>idle</source>
         <translation>nečinné</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="59" />
+        <location filename="../widgets/texts.cpp" line="60" />
         <source>monitoring (wait)</source>
         <translation>sledování (čeká)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="60" />
+        <location filename="../widgets/texts.cpp" line="61" />
         <source>monitoring (ready)</source>
         <translation>sledování (připraveno)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="61" />
+        <location filename="../widgets/texts.cpp" line="62" />
         <source>commanding (wait)</source>
         <translation>řízení (čeká)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="62" />
+        <location filename="../widgets/texts.cpp" line="63" />
         <source>commanding (active)</source>
         <translation>řízení (aktivní)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="69" />
+        <location filename="../widgets/texts.cpp" line="70" />
         <source>poor</source>
         <translation>špatná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="70" />
+        <location filename="../widgets/texts.cpp" line="71" />
         <source>fair</source>
         <translation>slušná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="71" />
+        <location filename="../widgets/texts.cpp" line="72" />
         <source>good</source>
         <translation>dobrá</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="72" />
+        <location filename="../widgets/texts.cpp" line="73" />
         <source>excellent</source>
         <translation>výborná</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="83" />
+        <location filename="../widgets/texts.cpp" line="84" />
         <source>sole</source>
         <translation>podešev</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="84" />
+        <location filename="../widgets/texts.cpp" line="85" />
         <source>toe</source>
         <translation>špička</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="85" />
+        <location filename="../widgets/texts.cpp" line="86" />
         <source>vamp</source>
         <translation>nárt</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="86" />
+        <location filename="../widgets/texts.cpp" line="87" />
         <source>quarters</source>
         <translation>boky</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="87" />
+        <location filename="../widgets/texts.cpp" line="88" />
         <source>heel</source>
         <translation>pata</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="94" />
+        <location filename="../widgets/texts.cpp" line="95" />
         <source>about %1 s</source>
         <translation>asi %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="95" />
+        <location filename="../widgets/texts.cpp" line="96" />
         <source>about %1 min</source>
         <translation>asi %1 min</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="96" />
+        <location filename="../widgets/texts.cpp" line="97" />
         <source>about %1 min %2 s</source>
         <translation>asi %1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="100" />
+        <location filename="../widgets/texts.cpp" line="101" />
         <source>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</source>
         <translation>První cíl ramene je modře ve 3D pohledu. Nevstupujte do dosahu ramene.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="102" />
+        <location filename="../widgets/texts.cpp" line="103" />
         <source>Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.</source>
         <translation>Pokračovat v hledání boty od dotyku %1 z %2? Kartáč stojí až do tahů.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="107" />
+        <location filename="../widgets/texts.cpp" line="108" />
         <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
         <translation>Pokračovat od tahu %1 z %2 (%3)? Kartáč se znovu rozběhne, přítlak %4 N.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="114" />
+        <location filename="../widgets/texts.cpp" line="115" />
         <source>Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.</source>
         <translation>Najít botu dotykem v %1 bodech a pak ji kartáčovat tam, kde je: %2 tahů, %3, přítlak %4 N, kartáč běží.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="121" />
+        <location filename="../widgets/texts.cpp" line="122" />
         <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
         <translation>Kartáčovat botu: počet tahů %1, %2, přítlak %3 N, kartáč běží.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="140" />
+        <source>across x = %1 mm</source>
+        <translation>napříč x = %1 mm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="141" />
+        <source>toe front y = %1 mm</source>
+        <translation>špička zepředu y = %1 mm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="142" />
+        <source>heel back y = %1 mm</source>
+        <translation>pata zezadu y = %1 mm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="143" />
+        <source>%1, first half</source>
+        <translation>%1, první polovina</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="144" />
+        <source>%1, second half</source>
+        <translation>%1, druhá polovina</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="147" />
+        <source>touch: heel back</source>
+        <translation>dotyk: pata zezadu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="148" />
+        <source>touch: side +y, behind</source>
+        <translation>dotyk: bok +y, vzadu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="149" />
+        <source>touch: side +y, in front</source>
+        <translation>dotyk: bok +y, vpředu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="150" />
+        <source>touch: top</source>
+        <translation>dotyk: shora</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="151" />
+        <source>touch: toe front</source>
+        <translation>dotyk: špička zepředu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="152" />
+        <source>touch: side -y</source>
+        <translation>dotyk: bok -y</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="9" />
+        <source>Jacobian check</source>
+        <translation>Ověření jakobiánu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="10" />
+        <source>Torque model error</source>
+        <translation>Chyba modelu momentů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="11" />
+        <source>Joint step response</source>
+        <translation>Odezva kloubu na skok</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="12" />
+        <source>Simulated force</source>
+        <translation>Simulovaná síla</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="13" />
+        <source>Real force</source>
+        <translation>Skutečná síla</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="14" />
+        <source>Brush noise</source>
+        <translation>Šum kartáče</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="20" />
+        <source>Thesis 9.1: deflections x_d in steps along each axis through J⁺; the error of the measured deflection against |x_d|.</source>
+        <translation>Práce 9.1: výchylky x_d po krocích podél každé osy přes J⁺; chyba změřené výchylky vůči |x_d|.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="23" />
+        <source>Thesis 9.2: trajectory T1 without a tool; τ_ext of each joint at rest and in motion, and its spectral peaks.</source>
+        <translation>Práce 9.2: trajektorie T1 bez nástroje; τ_ext každého kloubu v klidu a v pohybu a jeho spektrální špičky.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="26" />
+        <source>Thesis 9.3: a 0.017 rad step of one joint at P1 and P2; rise and settling time, overshoot, oscillation, model order.</source>
+        <translation>Práce 9.3: skok 0,017 rad jednoho kloubu v P1 a P2; doba náběhu a ustálení, překmit, kmitání, řád modelu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="29" />
+        <source>Thesis 9.4: ±F simulated along each axis at P3, K = 1000 and 500 (halved gains), both modes; 63 % time constants.</source>
+        <translation>Práce 9.4: ±F simulovaná podél každé osy v P3, K = 1000 a 500 (poloviční zesílení), oba režimy; časové konstanty 63 %.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="32" />
+        <source>Thesis 9.5: pushes on the flange along each axis, both ways (scripted on the simulated cell); the deflection following the wrench.</source>
+        <translation>Práce 9.5: tlaky na přírubu podél každé osy, oběma směry (na simulované buňce podle skriptu); výchylka sledující sílu a moment.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="35" />
+        <source>Thesis 9.6: the brush motor on and off at P5; noise frequency, mean and deviation per axis, offset shift; then contact with the shoe.</source>
+        <translation>Práce 9.6: motor kartáče zapnutý a vypnutý v P5; frekvence šumu, průměr a odchylka v každé ose, posun nulové úrovně; pak kontakt s botou.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="45" />
+        <source>Axes</source>
+        <translation>Osy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="46" />
+        <source>Deflections [m]</source>
+        <translation>Výchylky [m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="47" />
+        <source>Controller mode</source>
+        <translation>Režim regulátoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="48" />
+        <source>Stiffness K [N/m]</source>
+        <translation>Tuhost K [N/m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="49" />
+        <source>Each level [s]</source>
+        <translation>Každá úroveň [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="50" />
+        <source>Averaged [s]</source>
+        <translation>Průměrováno [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="51" />
+        <source>Poses</source>
+        <translation>Polohy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="52" />
+        <source>Joint</source>
+        <translation>Kloub</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="53" />
+        <source>Step [rad]</source>
+        <translation>Skok [rad]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="54" />
+        <source>Before the step [s]</source>
+        <translation>Před skokem [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="55" />
+        <source>After the step [s]</source>
+        <translation>Po skoku [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="56" />
+        <source>Highest model order</source>
+        <translation>Nejvyšší řád modelu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="57" />
+        <source>Push [N]</source>
+        <translation>Tlak [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="58" />
+        <source>Rise and fall [s]</source>
+        <translation>Náběh a doběh [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="59" />
+        <source>Push held [s]</source>
+        <translation>Držení tlaku [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="60" />
+        <source>Between pushes [s]</source>
+        <translation>Mezi tlaky [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="61" />
+        <source>Cases</source>
+        <translation>Případy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="62" />
+        <source>Force [N]</source>
+        <translation>Síla [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="63" />
+        <source>Before the first step [s]</source>
+        <translation>Před prvním skokem [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="64" />
+        <source>Rests [rad]</source>
+        <translation>Zastávky [rad]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="65" />
+        <source>Speed (fraction of v_max)</source>
+        <translation>Rychlost (podíl v_max)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="66" />
+        <source>Each rest [s]</source>
+        <translation>Každá zastávka [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="67" />
+        <source>Settling left out [s]</source>
+        <translation>Vynechané ustalování [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="68" />
+        <source>Spectral peaks</source>
+        <translation>Spektrální špičky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="69" />
+        <source>Motor on at [s]</source>
+        <translation>Zapnutí motoru v [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="70" />
+        <source>Motor off at [s]</source>
+        <translation>Vypnutí motoru v [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="71" />
+        <source>Recorded after off [s]</source>
+        <translation>Záznam po vypnutí [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="72" />
+        <source>Spin-up left out [s]</source>
+        <translation>Vynechaný rozběh [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="73" />
+        <source>Contact pose [rad]</source>
+        <translation>Poloha kontaktu [rad]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="74" />
+        <source>On the shoe [s]</source>
+        <translation>Na botě [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="84" />
+        <source>K of the translations (K_p scaled by K/1000)</source>
+        <translation>K pro posuny (K_p škálováno poměrem K/1000)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="89" />
+        <source>the axes, in turn</source>
+        <translation>osy, postupně</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="90" />
+        <source>the steps of x_d along each axis [m]</source>
+        <translation>kroky x_d podél každé osy [m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="91" />
+        <source>the controller mode</source>
+        <translation>režim regulátoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="92" />
+        <source>K of the translations</source>
+        <translation>K pro posuny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="93" />
+        <source>each level [s]</source>
+        <translation>každá úroveň [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="94" />
+        <source>the last part of each level, averaged [s]</source>
+        <translation>poslední část každé úrovně, zprůměrovaná [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="95" />
+        <source>the poses, in turn</source>
+        <translation>polohy, postupně</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="96" />
+        <source>the stepped joint, 1–7</source>
+        <translation>kloub, který skočí, 1–7</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="97" />
+        <source>the step: at most one period's travel at v_max</source>
+        <translation>skok: nejvýš dráha jedné periody při v_max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="98" />
+        <source>holding before the step [s]</source>
+        <translation>držení před skokem [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="99" />
+        <source>recorded after the step [s]</source>
+        <translation>záznam po skoku [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="100" />
+        <source>the highest model order tried</source>
+        <translation>nejvyšší zkoušený řád modelu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="101" />
+        <source>the scripted push's force [N]</source>
+        <translation>síla tlaku podle skriptu [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="102" />
+        <source>the push's rise and fall [s]</source>
+        <translation>náběh a doběh tlaku [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="103" />
+        <source>the push held [s]</source>
+        <translation>doba držení tlaku [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="104" />
+        <source>released, between pushes [s]</source>
+        <translation>uvolněno, mezi tlaky [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="105" />
+        <source>mode-K: translational stiffness K [N/m]; the thesis mode's K_p scaled by K/1000</source>
+        <translation>režim-K: translační tuhost K [N/m]; K_p režimu thesis škálováno poměrem K/1000</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="106" />
+        <source>the simulated force [N]</source>
+        <translation>simulovaná síla [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="107" />
+        <source>before the first step [s]</source>
+        <translation>před prvním skokem [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="108" />
+        <source>T1's rests, 7 joints each, in order</source>
+        <translation>zastávky trajektorie T1, po 7 kloubech, v pořadí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="109" />
+        <source>of v_max, every move</source>
+        <translation>podíl v_max, při každém pohybu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="110" />
+        <source>each rest [s]</source>
+        <translation>každá zastávka [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="111" />
+        <source>left out of the rest statistics after arriving [s]</source>
+        <translation>po příjezdu vynecháno ze statistiky zastávky [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="112" />
+        <source>spectral peaks reported per joint</source>
+        <translation>počet hlášených spektrálních špiček na kloub</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="113" />
+        <source>motor on at [s]</source>
+        <translation>zapnutí motoru v čase [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="114" />
+        <source>motor off at [s], after on_s + 1</source>
+        <translation>vypnutí motoru v čase [s], nejdříve on_s + 1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="115" />
+        <source>recorded after switching off [s]</source>
+        <translation>záznam po vypnutí [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="116" />
+        <source>left out after switching on [s]</source>
+        <translation>vynecháno po zapnutí [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="117" />
+        <source>the brush on the shoe's vamp</source>
+        <translation>kartáč na nártu boty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="118" />
+        <source>the brush running on the shoe [s]; 0 skips the contact</source>
+        <translation>kartáč běží na botě [s]; 0 kontakt vynechá</translation>
     </message>
 </context>
 <context>
@@ -254,105 +766,140 @@
 <context>
     <name>capek::console::BrushPanel</name>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="41" />
-        <location filename="../widgets/brush_panel.cpp" line="68" />
+        <location filename="../widgets/brush_panel.cpp" line="42" />
+        <location filename="../widgets/brush_panel.cpp" line="69" />
         <source>Brush motor</source>
         <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="41" />
+        <location filename="../widgets/brush_panel.cpp" line="42" />
         <source>Start the brush motor?</source>
         <translation>Spustit motor kartáče?</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="49" />
+        <location filename="../widgets/brush_panel.cpp" line="50" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="80" />
+        <location filename="../widgets/brush_panel.cpp" line="70" />
+        <source>The brush motor's output on the robot; switching on asks first and is refused while stopped</source>
+        <translation>Výstup motoru kartáče na robotu; před zapnutím se konzole zeptá a při zastavení zapnutí odmítne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="71" />
+        <source>What the console asks of the output</source>
+        <translation>Co konzole na výstupu požaduje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="72" />
+        <source>What the robot reports on the output</source>
+        <translation>Co robot na výstupu hlásí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="73" />
+        <source>From the strongest line of the force spectrum: the brush's unbalance shakes fx</source>
+        <translation>Z nejsilnější čáry spektra síly: nevyváženost kartáče rozkmitává fx</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="74" />
+        <source>The spread of the measured fx over the last 2 s</source>
+        <translation>Rozptyl změřené fx za poslední 2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="75" />
+        <source>The loop's notch filter on the wrench, at the brush's frequency</source>
+        <translation>Pásmová zádrž smyčky na síle a momentu, na frekvenci kartáče</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="76" />
+        <source>The simulation's own rotor speed, to compare the estimate with</source>
+        <translation>Skutečné otáčky rotoru v simulaci, pro srovnání s odhadem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
         <source>Speed from the force spectrum: —</source>
         <translation>Otáčky ze spektra síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="81" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>Force noise: —</source>
         <translation>Šum síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="92" />
+        <location filename="../widgets/brush_panel.cpp" line="101" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
         <translation>Otáčky ze spektra síly: %1 ot/min (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="97" />
+        <location filename="../widgets/brush_panel.cpp" line="106" />
         <source>Speed from the force spectrum: no brush line</source>
         <translation>Otáčky ze spektra síly: kartáč ve spektru není</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="98" />
+        <location filename="../widgets/brush_panel.cpp" line="107" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
         <translation>Šum síly (fx, σ za 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="104" />
+        <location filename="../widgets/brush_panel.cpp" line="113" />
         <source>Switch brush OFF</source>
         <translation>Vypnout kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="104" />
+        <location filename="../widgets/brush_panel.cpp" line="113" />
         <source>Switch brush ON…</source>
         <translation>Zapnout kartáč…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
+        <location filename="../widgets/brush_panel.cpp" line="117" />
         <source>Commanded output: %1</source>
         <translation>Povelový výstup: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="117" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="117" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>Reported by the robot: %1</source>
         <translation>Hlášeno robotem: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="114" />
+        <location filename="../widgets/brush_panel.cpp" line="123" />
         <source>stated delay %1 ms</source>
         <translation>udávané zpoždění %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="116" />
+        <location filename="../widgets/brush_panel.cpp" line="125" />
         <source>Notch filter: — (the console's loop is not running)</source>
         <translation>Pásmová zádrž: — (smyčka konzole neběží)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="118" />
+        <location filename="../widgets/brush_panel.cpp" line="127" />
         <source>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</source>
         <translation>Pásmová zádrž: neaktivní (kartáč vypnut nebo zádrž zakázána); střed %1 Hz, %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="122" />
+        <location filename="../widgets/brush_panel.cpp" line="131" />
         <source>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</source>
         <translation>Pásmová zádrž: aktivní na %1 Hz, sleduje kartáč na %2 Hz (%3 N); %4</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="128" />
+        <location filename="../widgets/brush_panel.cpp" line="137" />
         <source>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</source>
         <translation>Pásmová zádrž: aktivní na %1 Hz, frekvence kartáče zatím nesledována; %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="131" />
+        <location filename="../widgets/brush_panel.cpp" line="140" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
         <translation>Simulované otáčky rotoru (pro srovnání): %1 ot/min</translation>
     </message>
@@ -360,422 +907,422 @@
 <context>
     <name>capek::console::CalibrationWizard</name>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="141" />
+        <location filename="../widgets/calibration_wizard.cpp" line="145" />
         <source>Baseline file</source>
         <translation>Soubor referenčního měření</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="142" />
+        <location filename="../widgets/calibration_wizard.cpp" line="146" />
         <source>Calibration baselines (*.json)</source>
         <translation>Referenční měření kalibrace (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="224" />
+        <location filename="../widgets/calibration_wizard.cpp" line="228" />
         <source>Tool calibration</source>
         <translation>Kalibrace nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="225" />
+        <location filename="../widgets/calibration_wizard.cpp" line="229" />
         <source>Start</source>
         <translation>Spustit</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="227" />
+        <location filename="../widgets/calibration_wizard.cpp" line="231" />
         <source>&lt; Back</source>
         <translation>&lt; Zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="228" />
+        <location filename="../widgets/calibration_wizard.cpp" line="232" />
         <source>Next &gt;</source>
         <translation>Další &gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="229" />
+        <location filename="../widgets/calibration_wizard.cpp" line="233" />
         <source>Finish</source>
         <translation>Dokončit</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="230" />
+        <location filename="../widgets/calibration_wizard.cpp" line="234" />
         <source>Cancel</source>
         <translation>Zrušit</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="231" />
+        <location filename="../widgets/calibration_wizard.cpp" line="235" />
         <source>Calibrate the tool's weight</source>
         <translation>Kalibrace hmotnosti nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="232" />
+        <location filename="../widgets/calibration_wizard.cpp" line="236" />
         <source>Mass, centre of mass and wrench offset from the wrench at still poses</source>
         <translation>Hmotnost, těžiště a offset silového vektoru z měření v klidových polohách</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="233" />
+        <location filename="../widgets/calibration_wizard.cpp" line="237" />
         <source>Poses:</source>
         <translation>Polohy:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="234" />
+        <location filename="../widgets/calibration_wizard.cpp" line="238" />
         <source>Brush motor:</source>
         <translation>Motor kartáče:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="235" />
+        <location filename="../widgets/calibration_wizard.cpp" line="239" />
         <source>off (the weight only)</source>
         <translation>vypnutý (jen hmotnost)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="236" />
+        <location filename="../widgets/calibration_wizard.cpp" line="240" />
         <source>on (needs a baseline)</source>
         <translation>zapnutý (vyžaduje referenční měření)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="237" />
+        <location filename="../widgets/calibration_wizard.cpp" line="241" />
         <source>off, then on (the weight and the motor's shift)</source>
         <translation>vypnutý, pak zapnutý (hmotnost i posun od motoru)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="238" />
+        <location filename="../widgets/calibration_wizard.cpp" line="242" />
         <source>Baseline (optional):</source>
         <translation>Referenční měření (volitelné):</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="239" />
+        <location filename="../widgets/calibration_wizard.cpp" line="243" />
         <source>a file from capek calibrate --mount none</source>
         <translation>soubor z capek calibrate --mount none</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="240" />
+        <location filename="../widgets/calibration_wizard.cpp" line="244" />
         <source>Browse…</source>
         <translation>Procházet…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="241" />
+        <location filename="../widgets/calibration_wizard.cpp" line="245" />
         <source>Keep the current tool's flange part; the rest is the brush motor</source>
         <translation>Ponechat přírubu současného nástroje; zbytek je motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="242" />
+        <location filename="../widgets/calibration_wizard.cpp" line="246" />
         <source>Calibrating</source>
         <translation>Kalibrace probíhá</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="243" />
+        <location filename="../widgets/calibration_wizard.cpp" line="247" />
         <source>Every move is confirmed first; the estimate appears from the sixth pose</source>
         <translation>Každý pohyb se nejprve potvrzuje; odhad se objeví od šesté polohy</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="244" />
+        <location filename="../widgets/calibration_wizard.cpp" line="248" />
         <source>Abort (the robot holds)</source>
         <translation>Přerušit (robot zastaví)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Pose</source>
         <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Brush</source>
         <translation>Kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>State</source>
         <translation>Stav</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Attempts</source>
         <translation>Pokusy</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Residual force [N]</source>
         <translation>Zbytková síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Residual moment [N·m]</source>
         <translation>Zbytkový moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="247" />
+        <location filename="../widgets/calibration_wizard.cpp" line="251" />
         <source>Result</source>
         <translation>Výsledek</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="248" />
+        <location filename="../widgets/calibration_wizard.cpp" line="252" />
         <source>The calibrated tool beside the tool the controller uses now</source>
         <translation>Kalibrovaný nástroj vedle nástroje, který řízení používá nyní</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="250" />
+        <location filename="../widgets/calibration_wizard.cpp" line="254" />
         <source>Current: %1</source>
         <translation>Současný: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="250" />
+        <location filename="../widgets/calibration_wizard.cpp" line="254" />
         <source>Calibrated</source>
         <translation>Kalibrovaný</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="251" />
+        <location filename="../widgets/calibration_wizard.cpp" line="255" />
         <source>Save tool file…</source>
         <translation>Uložit soubor nástroje…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="252" />
+        <location filename="../widgets/calibration_wizard.cpp" line="256" />
         <source>Apply to the controller</source>
         <translation>Použít v řízení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="262" />
+        <location filename="../widgets/calibration_wizard.cpp" line="266" />
         <source>&lt;p&gt;The arm moves the tool to &lt;b&gt;%1 orientations&lt;/b&gt; around one point above the shoe stand, waits until it is still and records the wrench at each pose for a second. From these the console finds the tool's mass, centre of mass and the wrench offset, and, with the brush motor running, the motor's switch-on shift. This takes about &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The arm moves.&lt;/b&gt; Before every move the target pose is shown in blue in the 3D view and you are asked to confirm. Mount the tool and keep it &lt;b&gt;free&lt;/b&gt;: nothing may touch the tool, the brush or the cable during the recordings (a disturbed recording is repeated).&lt;/p&gt;&lt;p&gt;Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to continue).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Rameno natočí nástroj do &lt;b&gt;%1 orientací&lt;/b&gt; kolem jednoho bodu nad stojanem boty, počká, až se ustálí, a v každé poloze sekundu zaznamenává silový vektor. Z toho konzole určí hmotnost nástroje, jeho těžiště a offset silového vektoru a při běžícím motoru kartáče i posun po jeho zapnutí. Trvá to asi &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Rameno se pohybuje.&lt;/b&gt; Před každým pohybem se cílová poloha zobrazí modře ve 3D pohledu a budete požádáni o potvrzení. Namontujte nástroj a nechte jej &lt;b&gt;volný&lt;/b&gt;: během záznamu se nástroje, kartáče ani kabelu nesmí nic dotýkat (narušený záznam se opakuje).&lt;/p&gt;&lt;p&gt;Přerušit nebo zrušit lze v kterémkoli kroku: robot zůstane stát na místě se zablokovaným zastavením (pokračujte potvrzením).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="313" />
+        <location filename="../widgets/calibration_wizard.cpp" line="317" />
         <source>A stop is latched: acknowledge it first</source>
         <translation>Zastavení je zablokováno: nejprve je potvrďte</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="314" />
+        <location filename="../widgets/calibration_wizard.cpp" line="318" />
         <source>An experiment is running</source>
         <translation>Probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="319" />
-        <location filename="../widgets/calibration_wizard.cpp" line="327" />
+        <location filename="../widgets/calibration_wizard.cpp" line="323" />
+        <location filename="../widgets/calibration_wizard.cpp" line="331" />
         <source>Baseline: %1</source>
         <translation>Referenční měření: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="324" />
+        <location filename="../widgets/calibration_wizard.cpp" line="328" />
         <source>No calibration poses from here: %1</source>
         <translation>Odsud nejsou kalibrační polohy: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="334" />
+        <location filename="../widgets/calibration_wizard.cpp" line="338" />
         <source>Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted</source>
         <translation>Referenční měření: %1 poloh, zdánlivá hmotnost %2 kg (chyba modelu ramene), odečte se</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="338" />
+        <location filename="../widgets/calibration_wizard.cpp" line="342" />
         <source>No baseline: the arm's model error (about 1 % of the mass) stays in the result</source>
         <translation>Bez referenčního měření: chyba modelu ramene (asi 1 % hmotnosti) zůstane ve výsledku</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="358" />
-        <location filename="../widgets/calibration_wizard.cpp" line="396" />
-        <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="435" />
-        <location filename="../widgets/calibration_wizard.cpp" line="453" />
+        <location filename="../widgets/calibration_wizard.cpp" line="362" />
+        <location filename="../widgets/calibration_wizard.cpp" line="400" />
+        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="439" />
+        <location filename="../widgets/calibration_wizard.cpp" line="457" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="358" />
-        <location filename="../widgets/calibration_wizard.cpp" line="396" />
-        <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="435" />
-        <location filename="../widgets/calibration_wizard.cpp" line="453" />
+        <location filename="../widgets/calibration_wizard.cpp" line="362" />
+        <location filename="../widgets/calibration_wizard.cpp" line="400" />
+        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="439" />
+        <location filename="../widgets/calibration_wizard.cpp" line="457" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="363" />
+        <location filename="../widgets/calibration_wizard.cpp" line="367" />
         <source>Estimate: from the sixth recorded pose</source>
         <translation>Odhad: od šesté zaznamenané polohy</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="375" />
+        <location filename="../widgets/calibration_wizard.cpp" line="379" />
         <source>Not started: %1</source>
         <translation>Nespuštěno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="377" />
+        <location filename="../widgets/calibration_wizard.cpp" line="381" />
         <source>Waiting for the first confirmation</source>
         <translation>Čeká se na první potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="392" />
+        <location filename="../widgets/calibration_wizard.cpp" line="396" />
         <source>awaiting confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="393" />
+        <location filename="../widgets/calibration_wizard.cpp" line="397" />
         <source>Pose %1 of %2 (brush %3): confirm the move (the target is shown in blue in the 3D view)</source>
         <translation>Poloha %1 z %2 (kartáč %3): potvrďte pohyb (cíl je modře ve 3D pohledu)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="398" />
+        <location filename="../widgets/calibration_wizard.cpp" line="402" />
         <source>Move the arm to calibration pose %1 of %2 (brush %3)? The target is shown in blue in the 3D view; the arm moves with compliance off. Keep clear of it.</source>
         <translation>Přesunout rameno do kalibrační polohy %1 z %2 (kartáč %3)? Cíl je modře ve 3D pohledu; rameno se pohybuje s vypnutou poddajností. Nezdržujte se v jeho dosahu.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="403" />
+        <location filename="../widgets/calibration_wizard.cpp" line="407" />
         <source>Calibration: move the arm?</source>
         <translation>Kalibrace: pohnout ramenem?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="410" />
         <source>not confirmed</source>
         <translation>nepotvrzeno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="413" />
+        <location filename="../widgets/calibration_wizard.cpp" line="417" />
         <source>moving</source>
         <translation>pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="414" />
+        <location filename="../widgets/calibration_wizard.cpp" line="418" />
         <source>settling</source>
         <translation>ustalování</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="415" />
+        <location filename="../widgets/calibration_wizard.cpp" line="419" />
         <source>recording</source>
         <translation>záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="416" />
+        <location filename="../widgets/calibration_wizard.cpp" line="420" />
         <source>disturbed: repeating</source>
         <translation>narušeno: opakuje se</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="417" />
+        <location filename="../widgets/calibration_wizard.cpp" line="421" />
         <source>brush spinning up</source>
         <translation>kartáč se roztáčí</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="432" />
+        <location filename="../widgets/calibration_wizard.cpp" line="436" />
         <source>Pose %1 of %2 (brush %3): %4</source>
         <translation>Poloha %1 z %2 (kartáč %3): %4</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="440" />
+        <location filename="../widgets/calibration_wizard.cpp" line="444" />
         <source>recorded</source>
         <translation>zaznamenáno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="451" />
+        <location filename="../widgets/calibration_wizard.cpp" line="455" />
         <source>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</source>
         <translation>Odhad (kartáč %1, %2 poloh): hmotnost %3 kg, těžiště %4 mm, offset f %5 N, m %6 N·m; číslo podmíněnosti %7</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="461" />
+        <location filename="../widgets/calibration_wizard.cpp" line="465" />
         <source>Estimate: from the sixth recorded pose (%1 recorded)</source>
         <translation>Odhad: od šesté zaznamenané polohy (zaznamenáno %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="480" />
+        <location filename="../widgets/calibration_wizard.cpp" line="484" />
         <source>Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.</source>
         <translation>Dokončeno: %1 záznamů, %2 opakováno po narušení. Dále: výsledek.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="495" />
+        <location filename="../widgets/calibration_wizard.cpp" line="499" />
         <source>Not completed: %1. The robot holds where it is; acknowledge the stop to continue.</source>
         <translation>Nedokončeno: %1. Robot stojí na místě; pro pokračování potvrďte zastavení.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="509" />
+        <location filename="../widgets/calibration_wizard.cpp" line="513" />
         <source>%1 poses, condition number %2 (refused above %3), largest residual %4 N, %5 recordings repeated; baseline %6.</source>
         <translation>%1 poloh, číslo podmíněnosti %2 (odmítá se nad %3), největší zbytek %4 N, opakováno %5 záznamů; referenční měření %6.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="516" />
+        <location filename="../widgets/calibration_wizard.cpp" line="520" />
         <source>subtracted</source>
         <translation>odečteno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="516" />
+        <location filename="../widgets/calibration_wizard.cpp" line="520" />
         <source>none (the arm's model error is in the result)</source>
         <translation>žádné (chyba modelu ramene je ve výsledku)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="521" />
+        <location filename="../widgets/calibration_wizard.cpp" line="525" />
         <source>total mass [kg]</source>
         <translation>celková hmotnost [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="522" />
+        <location filename="../widgets/calibration_wizard.cpp" line="526" />
         <source>centre of mass [mm]</source>
         <translation>těžiště [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="529" />
+        <location filename="../widgets/calibration_wizard.cpp" line="533" />
         <source>%1: mass [kg]</source>
         <translation>%1: hmotnost [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="531" />
+        <location filename="../widgets/calibration_wizard.cpp" line="535" />
         <source>%1: centre of mass [mm]</source>
         <translation>%1: těžiště [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="533" />
+        <location filename="../widgets/calibration_wizard.cpp" line="537" />
         <source>wrench offset, force [N]</source>
         <translation>offset, síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="535" />
+        <location filename="../widgets/calibration_wizard.cpp" line="539" />
         <source>wrench offset, moment [N·m]</source>
         <translation>offset, moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="537" />
+        <location filename="../widgets/calibration_wizard.cpp" line="541" />
         <source>brush-on offset, force [N]</source>
         <translation>offset při zapnutém kartáči, síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="538" />
+        <location filename="../widgets/calibration_wizard.cpp" line="542" />
         <source>not measured (kept)</source>
         <translation>neměřeno (ponecháno)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="568" />
-        <location filename="../widgets/calibration_wizard.cpp" line="594" />
+        <location filename="../widgets/calibration_wizard.cpp" line="572" />
+        <location filename="../widgets/calibration_wizard.cpp" line="598" />
         <source>no calibrated tool</source>
         <translation>žádný kalibrovaný nástroj</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="575" />
+        <location filename="../widgets/calibration_wizard.cpp" line="579" />
         <source>%1: cannot be written</source>
         <translation>%1: nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="578" />
+        <location filename="../widgets/calibration_wizard.cpp" line="582" />
         <source>Saved: %1</source>
         <translation>Uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="585" />
+        <location filename="../widgets/calibration_wizard.cpp" line="589" />
         <source>Save the tool file</source>
         <translation>Uložit soubor nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="586" />
+        <location filename="../widgets/calibration_wizard.cpp" line="590" />
         <source>Tool files (*.yaml)</source>
         <translation>Soubory nástrojů (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="598" />
+        <location filename="../widgets/calibration_wizard.cpp" line="602" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Použito: řízení kompenzuje kalibrovaný nástroj (%1 kg) od příštího cyklu</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="606" />
+        <location filename="../widgets/calibration_wizard.cpp" line="610" />
         <source>Apply the calibrated tool?</source>
         <translation>Použít kalibrovaný nástroj?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="607" />
+        <location filename="../widgets/calibration_wizard.cpp" line="611" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Použít kalibrovaný nástroj (%1 kg) v řízení? Kompenzovaná síla se změní okamžitě; se zapnutou poddajností se rameno může o rozdíl pohnout.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="612" />
+        <location filename="../widgets/calibration_wizard.cpp" line="616" />
         <source>Not applied: %1</source>
         <translation>Nepoužito: %1</translation>
     </message>
@@ -853,122 +1400,177 @@
         <translation>Hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="176" />
+        <location filename="../widgets/check_dialog.cpp" line="177" />
         <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
         <translation>Kontrola běží jen přes FRI: spusťte konzoli s --robot HOST[:PORT].</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="178" />
+        <location filename="../widgets/check_dialog.cpp" line="179" />
         <source>Waiting for the robot's FRI session…</source>
         <translation>Čeká se na relaci FRI robota…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="182" />
+        <location filename="../widgets/check_dialog.cpp" line="183" />
         <source>Connection</source>
         <translation>Spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <location filename="../widgets/check_dialog.cpp" line="184" />
         <source>Period and receive multiplier</source>
         <translation>Perioda a násobitel příjmu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <location filename="../widgets/check_dialog.cpp" line="185" />
         <source>Connection quality</source>
         <translation>Kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <location filename="../widgets/check_dialog.cpp" line="186" />
         <source>Reply latency and missed periods</source>
         <translation>Zpoždění odpovědí a vynechané periody</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <location filename="../widgets/check_dialog.cpp" line="187" />
         <source>Session and motion</source>
         <translation>Relace a pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <location filename="../widgets/check_dialog.cpp" line="188" />
         <source>Safety state</source>
         <translation>Stav bezpečnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <location filename="../widgets/check_dialog.cpp" line="189" />
         <source>Operation mode</source>
         <translation>Provozní režim</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <location filename="../widgets/check_dialog.cpp" line="190" />
         <source>Drives</source>
         <translation>Pohony</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <location filename="../widgets/check_dialog.cpp" line="191" />
         <source>Control mode</source>
         <translation>Režim řízení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <location filename="../widgets/check_dialog.cpp" line="192" />
         <source>Joints and limit margins</source>
         <translation>Klouby a rezervy k mezím</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <location filename="../widgets/check_dialog.cpp" line="193" />
         <source>Payload (τ_ext at rest against the tool file)</source>
         <translation>Zátěž (τ_ext v klidu proti souboru nástroje)</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <location filename="../widgets/check_dialog.cpp" line="194" />
         <source>E-stop circuits</source>
         <translation>Obvody nouzového zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="194" />
+        <location filename="../widgets/check_dialog.cpp" line="195" />
         <source>I/O box signals</source>
         <translation>Signály I/O boxu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="195" />
+        <location filename="../widgets/check_dialog.cpp" line="196" />
         <source>Clock and timestamp regularity</source>
         <translation>Hodiny a pravidelnost časových značek</translation>
     </message>
     <message>
+        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <source>ACTIVE</source>
+        <translation>AKTIVNÍ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <source>released</source>
+        <translation>uvolněno</translation>
+    </message>
+    <message>
         <location filename="../widgets/check_dialog.cpp" line="207" />
+        <source>smartPAD %1, external A %2, external B %3, partner %4</source>
+        <translation>smartPAD %1, externí A %2, externí B %3, partner %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="214" />
+        <source>%1 of %2 terminals set (%3); brush output %4</source>
+        <translation>nastaveno %1 z %2 svorek (%3); výstup kartáče %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="217" />
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <source>ON</source>
+        <translation>ZAP.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <source>off</source>
+        <translation>vyp.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="220" />
+        <source>no monitoring message</source>
+        <translation>žádná zpráva sledování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="221" />
+        <source>sendPeriod not reported</source>
+        <translation>sendPeriod nehlášena</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="222" />
+        <source>τ_ext not reported</source>
+        <translation>τ_ext nehlášen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="223" />
+        <source>no timestamps</source>
+        <translation>žádná časová razítka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="235" />
         <source>pass</source>
         <translation>vyhovuje</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="208" />
+        <location filename="../widgets/check_dialog.cpp" line="236" />
         <source>warn</source>
         <translation>varování</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="209" />
+        <location filename="../widgets/check_dialog.cpp" line="237" />
         <source>fail</source>
         <translation>nevyhovuje</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="228" />
+        <location filename="../widgets/check_dialog.cpp" line="256" />
         <source>PASS</source>
         <translation>VYHOVUJE</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="229" />
+        <location filename="../widgets/check_dialog.cpp" line="257" />
         <source>WARN</source>
         <translation>VAROVÁNÍ</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="230" />
+        <location filename="../widgets/check_dialog.cpp" line="258" />
         <source>FAIL</source>
         <translation>NEVYHOVUJE</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="231" />
+        <location filename="../widgets/check_dialog.cpp" line="259" />
         <source>Result: %1. Report: %2</source>
         <translation>Výsledek: %1. Zpráva: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="232" />
+        <location filename="../widgets/check_dialog.cpp" line="260" />
         <source>Result: %1. The report could not be written: %2</source>
         <translation>Výsledek: %1. Zprávu nelze zapsat: %2</translation>
     </message>
@@ -1146,7 +1748,7 @@
     <message>
         <location filename="../widgets/clean_panel.cpp" line="555" />
         <source>Limit [N]</source>
-        <translation>Limit [N]</translation>
+        <translation>Mez [N]</translation>
     </message>
     <message>
         <location filename="../widgets/clean_panel.cpp" line="556" />
@@ -1230,52 +1832,82 @@
     </message>
     <message>
         <location filename="../widgets/clean_panel.cpp" line="575" />
+        <source>The built-in test shoe</source>
+        <translation>Vestavěná zkušební bota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="576" />
+        <source>A shoe description (YAML) or a scanned mesh</source>
+        <translation>Popis boty (YAML) nebo naskenovaná síť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="577" />
+        <source>Each cleaning writes a new subfolder here</source>
+        <translation>Každé čištění sem zapíše novou podsložku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="578" />
+        <source>Ends the cleaning; the arm holds where it is</source>
+        <translation>Ukončí čištění; rameno zůstane stát, kde je</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="580" />
+        <source>Moves the simulated shoe away from where the plan expects it</source>
+        <translation>Posune simulovanou botu z místa, kde ji plán čeká</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="581" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="576" />
+        <location filename="../widgets/clean_panel.cpp" line="582" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="577" />
+        <location filename="../widgets/clean_panel.cpp" line="583" />
         <source>Overall</source>
         <translation>Celkem</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="579" />
+        <location filename="../widgets/clean_panel.cpp" line="585" />
         <source>The plan cannot be made: %1</source>
         <translation>Plán nelze sestavit: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="583" />
+        <location filename="../widgets/clean_panel.cpp" line="589" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Náhled naplánuje tahy (nic se nepohne).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="598" />
+        <location filename="../widgets/clean_panel.cpp" line="604" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="612" />
+        <location filename="../widgets/clean_panel.cpp" line="604" />
+        <source>Brushes the shoe (asks first)</source>
+        <translation>Vykartáčuje botu (nejdřív se zeptá)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="618" />
         <source>Finding the shoe: touch %1 of %2 (the brush still)</source>
         <translation>Hledání boty: dotyk %1 z %2 (kartáč stojí)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="616" />
+        <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Waiting for confirmation</source>
         <translation>Čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="621" />
+        <location filename="../widgets/clean_panel.cpp" line="627" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Tah %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="613" />
-        <location filename="../widgets/clean_panel.cpp" line="622" />
+        <location filename="../widgets/clean_panel.cpp" line="619" />
+        <location filename="../widgets/clean_panel.cpp" line="628" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
     </message>
@@ -1285,28 +1917,28 @@
         <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná; botu najdou dotyky a její povrch síla.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="626" />
-        <location filename="../widgets/clean_panel.cpp" line="628" />
+        <location filename="../widgets/clean_panel.cpp" line="632" />
+        <location filename="../widgets/clean_panel.cpp" line="634" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="630" />
+        <location filename="../widgets/clean_panel.cpp" line="636" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normálová síla: %1 N (požadovaná %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="633" />
+        <location filename="../widgets/clean_panel.cpp" line="639" />
         <source>the simulated contact force</source>
         <translation>simulovaná kontaktní síla</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="633" />
+        <location filename="../widgets/clean_panel.cpp" line="639" />
         <source>the controller's estimate</source>
         <translation>odhad regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="642" />
+        <location filename="../widgets/clean_panel.cpp" line="648" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
     </message>
@@ -1347,74 +1979,74 @@
         <translation>probíhá experiment, kalibrace nebo čištění: nastavení použijte až po něm</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="219" />
+        <location filename="../widgets/controller_facade.cpp" line="223" />
         <source>no session with the robot: waiting for it</source>
         <translation>žádná relace s robotem: čeká se na ni</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="220" />
+        <location filename="../widgets/controller_facade.cpp" line="224" />
         <source>the robot's session is refused: %1</source>
         <translation>relace robotu je odmítnuta: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="236" />
-        <location filename="../widgets/controller_facade.cpp" line="245" />
+        <location filename="../widgets/controller_facade.cpp" line="240" />
+        <location filename="../widgets/controller_facade.cpp" line="249" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>robot stojí: nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="249" />
+        <location filename="../widgets/controller_facade.cpp" line="253" />
         <source>an experiment is running</source>
         <translation>běží experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="253" />
+        <location filename="../widgets/controller_facade.cpp" line="257" />
         <source>a calibration is running</source>
         <translation>probíhá kalibrace</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="257" />
+        <location filename="../widgets/controller_facade.cpp" line="261" />
         <source>a cleaning is running</source>
         <translation>probíhá čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="261" />
+        <location filename="../widgets/controller_facade.cpp" line="265" />
         <source>the connection check is running</source>
         <translation>probíhá kontrola spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="265" />
+        <location filename="../widgets/controller_facade.cpp" line="269" />
         <source>the target is outside the joint limits</source>
         <translation>cíl je mimo limity kloubů</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="456" />
+        <location filename="../widgets/controller_facade.cpp" line="472" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="457" />
+        <location filename="../widgets/controller_facade.cpp" line="473" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="460" />
+        <location filename="../widgets/controller_facade.cpp" line="476" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>robot se pohybuje: kontrolu spusťte, až bude stát</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="461" />
+        <location filename="../widgets/controller_facade.cpp" line="477" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>doba trvání musí být 0,5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="462" />
+        <location filename="../widgets/controller_facade.cpp" line="478" />
         <source>no folder for the report</source>
         <translation>chybí složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="463" />
+        <location filename="../widgets/controller_facade.cpp" line="479" />
         <source>cannot make the folder %1</source>
         <translation>složku %1 nelze vytvořit</translation>
     </message>
@@ -1479,7 +2111,7 @@
 <context>
     <name>capek::console::ExperimentForm</name>
     <message>
-        <location filename="../widgets/experiment_form.cpp" line="108" />
+        <location filename="../widgets/experiment_form.cpp" line="123" />
         <source>unknown experiment</source>
         <translation>neznámý experiment</translation>
     </message>
@@ -1487,241 +2119,281 @@
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <location filename="../widgets/experiments_panel.cpp" line="155" />
         <source>unknown pose %1</source>
         <translation>neznámá poloha %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="158" />
         <source>Move the robot</source>
         <translation>Pohyb robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="158" />
         <source>Move the arm to %1 now?</source>
         <translation>Přesunout rameno nyní do %1?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="184" />
+        <location filename="../widgets/experiments_panel.cpp" line="180" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="201" />
+        <location filename="../widgets/experiments_panel.cpp" line="198" />
         <source>Motion</source>
         <translation>Pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="202" />
+        <location filename="../widgets/experiments_panel.cpp" line="199" />
         <source>Pose</source>
         <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="203" />
+        <location filename="../widgets/experiments_panel.cpp" line="200" />
         <source>Move…</source>
         <translation>Přesunout…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="178" />
+        <location filename="../widgets/experiments_panel.cpp" line="174" />
         <source>Run an experiment</source>
         <translation>Spustit experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="178" />
+        <location filename="../widgets/experiments_panel.cpp" line="174" />
         <source>Start?</source>
         <translation>Spustit?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="204" />
+        <location filename="../widgets/experiments_panel.cpp" line="201" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="205" />
+        <location filename="../widgets/experiments_panel.cpp" line="202" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experimenty (kapitola 9 práce)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="206" />
+        <location filename="../widgets/experiments_panel.cpp" line="203" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="207" />
+        <location filename="../widgets/experiments_panel.cpp" line="211" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="208" />
+        <location filename="../widgets/experiments_panel.cpp" line="212" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="209" />
+        <location filename="../widgets/experiments_panel.cpp" line="213" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="210" />
+        <location filename="../widgets/experiments_panel.cpp" line="214" />
         <source>Open output folder</source>
         <translation>Otevřít výstupní složku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="228" />
+        <location filename="../widgets/experiments_panel.cpp" line="215" />
+        <source>The named poses (resources/poses.yaml)</source>
+        <translation>Pojmenované polohy (resources/poses.yaml)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="216" />
+        <source>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</source>
+        <translation>Změří hmotnost a těžiště nástroje (rameno se po potvrzení pohne)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="217" />
+        <source>The procedures of the thesis's chapter 9</source>
+        <translation>Postupy z 9. kapitoly práce</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="218" />
+        <source>Each run writes a new subfolder here</source>
+        <translation>Každý běh sem zapíše novou podsložku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="219" />
+        <source>Shows the experiment's plan and asks before anything moves</source>
+        <translation>Ukáže plán experimentu a zeptá se, než se cokoli pohne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="220" />
+        <source>Ends the experiment; the arm holds where it is</source>
+        <translation>Ukončí experiment; rameno zůstane stát, kde je</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="221" />
+        <source>The last run's folder</source>
+        <translation>Složka posledního běhu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="239" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>waiting for confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>Phase: %1</source>
         <translation>Fáze: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="244" />
         <source>Fix the marked parameter first</source>
         <translation>Nejprve opravte označený parametr</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
-        <location filename="../widgets/experiments_panel.cpp" line="237" />
+        <location filename="../widgets/experiments_panel.cpp" line="245" />
+        <location filename="../widgets/experiments_panel.cpp" line="248" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="248" />
+        <source>Moves the arm to the pose (asks first)</source>
+        <translation>Přesune rameno do polohy (nejdřív se zeptá)</translation>
     </message>
 </context>
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Capek Console — %1</source>
         <translation>Konzole Čapek — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Main toolbar</source>
         <translation>Hlavní lišta</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Safety and I/O box</source>
         <translation>Bezpečnost a I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>3D view</source>
         <translation>3D pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Stiffness and gains</source>
         <translation>Tuhost a zesílení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>Motion and experiments</source>
         <translation>Pohyb a experimenty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Clean shoe</source>
         <translation>Čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Brush motor</source>
         <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Recording</source>
         <translation>Záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Connection and timing</source>
         <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&amp;Quit</source>
         <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>&amp;Settings</source>
         <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Check connection…</source>
         <translation>Zkontrolovat spojení…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Jen přes FRI (--robot): kontrola robota a spojení bez pohybu</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>Kontrola robota a spojení před prvním pohybem (nic se nepohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>Settings %1</source>
         <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -1729,69 +2401,89 @@
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="198" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Window</source>
         <translation>Okno</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="199" />
+        <location filename="../widgets/plot_panel.cpp" line="205" />
         <source>Resume</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="199" />
+        <location filename="../widgets/plot_panel.cpp" line="205" />
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="200" />
+        <location filename="../widgets/plot_panel.cpp" line="206" />
         <source>Scroll back</source>
         <translation>Posun zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="201" />
+        <location filename="../widgets/plot_panel.cpp" line="207" />
+        <source>How many seconds the plots show</source>
+        <translation>Kolik sekund grafy ukazují</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="208" />
+        <source>Freezes the plots (control and recording go on); then scroll back</source>
+        <translation>Zastaví grafy (řízení i záznam běží dál); pak se dá posouvat zpět</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="209" />
+        <source>Back in time while paused, in 0.1 s steps</source>
+        <translation>Zpět v čase při pozastavení, po 0,1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="210" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="202" />
+        <location filename="../widgets/plot_panel.cpp" line="211" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="203" />
+        <location filename="../widgets/plot_panel.cpp" line="212" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="203" />
+        <location filename="../widgets/plot_panel.cpp" line="212" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Wrench</source>
         <translation>Síly</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Deflection</source>
         <translation>Výchylka</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Joints</source>
         <translation>Klouby</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="207" />
+        <location filename="../widgets/plot_panel.cpp" line="216" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="219" />
+        <source>The curves this plot shows</source>
+        <translation>Křivky, které tento graf ukazuje</translation>
     </message>
 </context>
 <context>
@@ -1817,42 +2509,62 @@
         <translation>Procházet…</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <location filename="../widgets/recording_panel.cpp" line="104" />
+        <source>Each recording goes into a new subfolder of this one</source>
+        <translation>Každý záznam jde do nové podsložky této složky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="105" />
+        <source>Choose the folder</source>
+        <translation>Vybrat složku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="106" />
+        <source>Every sample into samples.csv, the run's settings into meta.json</source>
+        <translation>Každý vzorek do samples.csv, nastavení běhu do meta.json</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="107" />
+        <source>Samples the recorder could not keep; anything but 0 means a gap in the file</source>
+        <translation>Vzorky, které záznam nestihl uložit; cokoli jiného než 0 znamená mezeru v souboru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="114" />
         <source>Stop recording</source>
         <translation>Zastavit záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <location filename="../widgets/recording_panel.cpp" line="114" />
         <source>Start recording</source>
         <translation>Spustit záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="111" />
+        <location filename="../widgets/recording_panel.cpp" line="115" />
         <source>Recording to %1</source>
         <translation>Zaznamenává se do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>Not recording</source>
         <translation>Nezaznamenává se</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>Last recording: %1</source>
         <translation>Poslední záznam: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="113" />
+        <location filename="../widgets/recording_panel.cpp" line="117" />
         <source>Samples: %1</source>
         <translation>Vzorky: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="114" />
+        <location filename="../widgets/recording_panel.cpp" line="118" />
         <source>Drops: %1</source>
         <translation>Ztracené: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="116" />
+        <location filename="../widgets/recording_panel.cpp" line="120" />
         <source>File size: %1</source>
         <translation>Velikost souboru: %1</translation>
     </message>
@@ -1860,154 +2572,200 @@
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <location filename="../widgets/safety_panel.cpp" line="114" />
         <source>Safety state</source>
         <translation>Stav bezpečnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>smartPAD e-stop</source>
         <translation>Nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>External e-stop, channel A (signals 1, 2)</source>
         <translation>Externí nouzové zastavení, kanál A (signály 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>External e-stop, channel B (signals 10, 11)</source>
         <translation>Externí nouzové zastavení, kanál B (signály 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>Partner robot circuit</source>
         <translation>Okruh partnerského robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <location filename="../widgets/safety_panel.cpp" line="119" />
         <source>Robot safety state</source>
         <translation>Bezpečnostní stav robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Operation mode</source>
         <translation>Provozní režim</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>Drives (A1…A7)</source>
         <translation>Pohony (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Link session</source>
         <translation>Relace spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Link quality</source>
         <translation>Kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <location filename="../widgets/safety_panel.cpp" line="124" />
         <source>Supervisor (latched)</source>
         <translation>Dohled (zablokováno)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <location filename="../widgets/safety_panel.cpp" line="125" />
+        <source>Stop causes now</source>
+        <translation>Příčiny zastavení nyní</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="126" />
         <source>Simulated cell: hardware inputs</source>
         <translation>Simulovaná buňka: hardwarové vstupy</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <location filename="../widgets/safety_panel.cpp" line="127" />
         <source>Simulated cell: hardware inputs (not available over FRI)</source>
         <translation>Simulovaná buňka: hardwarové vstupy (přes FRI nedostupné)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <location filename="../widgets/safety_panel.cpp" line="128" />
         <source>Press smartPAD e-stop</source>
         <translation>Stisknout nouzové zastavení smartPADu</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <location filename="../widgets/safety_panel.cpp" line="129" />
         <source>Open external channel A</source>
         <translation>Rozpojit externí kanál A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="130" />
         <source>Open external channel B</source>
         <translation>Rozpojit externí kanál B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <location filename="../widgets/safety_panel.cpp" line="131" />
         <source>Press partner's e-stop</source>
         <translation>Stisknout nouzové zastavení partnera</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="124" />
+        <location filename="../widgets/safety_panel.cpp" line="132" />
         <source>Jumper plug fitted (robots apart)</source>
         <translation>Propojka zasunuta (roboty odděleně)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="125" />
+        <location filename="../widgets/safety_panel.cpp" line="133" />
+        <source>The stop's first cause, kept until Acknowledge</source>
+        <translation>První příčina zastavení, drží se až do potvrzení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="134" />
+        <source>What still stops the arm: Acknowledge succeeds once this is none</source>
+        <translation>Co rameno stále zastavuje: potvrzení projde, až tu nebude nic</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="135" />
+        <source>As if the smartPAD's emergency stop were pressed</source>
+        <translation>Jako by bylo stisknuto nouzové zastavení smartPADu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <source>As if the external e-stop's first circuit were open</source>
+        <translation>Jako by byl rozpojen první okruh externího nouzového zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <source>As if the external e-stop's second circuit were open</source>
+        <translation>Jako by byl rozpojen druhý okruh externího nouzového zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="138" />
+        <source>As if the partner robot's emergency stop were pressed</source>
+        <translation>Jako by bylo stisknuto nouzové zastavení partnerského robota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <source>Without the plug and without the cross-link the partner circuit is open</source>
+        <translation>Bez propojky a bez vzájemného propojení robotů je okruh partnera rozpojen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <source>The I/O box's signals as the robot reports them, live</source>
+        <translation>Signály I/O boxu, jak je robot právě hlásí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="141" />
         <source>I/O box (40 signals)</source>
         <translation>I/O box (40 signálů)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
         <source>No.</source>
         <translation>Č.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
         <source>Signal</source>
         <translation>Signál</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
         <source>Value</source>
         <translation>Hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="132" />
+        <location filename="../widgets/safety_panel.cpp" line="148" />
         <source>PRESSED</source>
         <translation>STISKNUTO</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="132" />
+        <location filename="../widgets/safety_panel.cpp" line="148" />
         <source>released</source>
         <translation>uvolněno</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="134" />
-        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <location filename="../widgets/safety_panel.cpp" line="150" />
+        <location filename="../widgets/safety_panel.cpp" line="156" />
         <source>OPEN (stop)</source>
         <translation>ROZPOJENO (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="134" />
-        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <location filename="../widgets/safety_panel.cpp" line="150" />
+        <location filename="../widgets/safety_panel.cpp" line="156" />
         <source>closed</source>
         <translation>sepnuto</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <location filename="../widgets/safety_panel.cpp" line="155" />
         <source>jumper plug</source>
         <translation>propojka</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <location filename="../widgets/safety_panel.cpp" line="155" />
         <source>cross-link</source>
         <translation>křížové propojení</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="150" />
+        <location filename="../widgets/safety_panel.cpp" line="166" />
         <source>all %1</source>
         <translation>všechny %1</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="161" />
+        <location filename="../widgets/safety_panel.cpp" line="177" />
+        <location filename="../widgets/safety_panel.cpp" line="178" />
         <source>none</source>
         <translation>žádné</translation>
     </message>
@@ -2145,112 +2903,137 @@
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="54" />
+        <location filename="../widgets/stop_banner.cpp" line="56" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="55" />
+        <location filename="../widgets/stop_banner.cpp" line="57" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Zruší zablokované zastavení, jakmile pomine příčina (nejprve resetuje rozvaděč)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <location filename="../widgets/stop_banner.cpp" line="89" />
         <source>Datagrams refused: %1</source>
         <translation>Odmítnuté datagramy: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="83" />
+        <location filename="../widgets/stop_banner.cpp" line="85" />
         <source>WAITING for the robot's FRI session</source>
         <translation>ČEKÁ na relaci FRI robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="70" />
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>T1: the flange at most %1 mm/s</source>
         <translation>T1: příruba nejvýše %1 mm/s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="77" />
+        <location filename="../widgets/stop_banner.cpp" line="79" />
         <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
         <translation>ODMÍTNUTO: perioda FRI robotu je %1 ms a nastavení konzole pro ni neplatí</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <location filename="../widgets/stop_banner.cpp" line="81" />
         <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
         <translation>Nic se neřídí: robotu se odpovídá jeho vlastní polohou. %1. Změňte nastavení nebo periodu odesílání aplikace FRI a spusťte ji znovu.</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="84" />
+        <location filename="../widgets/stop_banner.cpp" line="86" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Spusťte aplikaci FRI na smartPADu; nic se nepohne, dokud neřídí</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="90" />
+        <location filename="../widgets/stop_banner.cpp" line="94" />
         <source>STOPPED: %1</source>
         <translation>ZASTAVENO: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="93" />
+        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <source>No cause remains: Acknowledge lets motion resume</source>
+        <translation>Žádná příčina nezbývá: po potvrzení se lze znovu pohybovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="100" />
+        <source>Present now: %1</source>
+        <translation>Nyní trvá: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <source>the simulated cabinet's stop, which Acknowledge resets first</source>
+        <translation>zastavení simulovaného rozvaděče, které potvrzení nejdřív zruší</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="108" />
+        <source>Latched at %1 s: %2</source>
+        <translation>Zablokováno v %1 s: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="110" />
+        <source>Latched: %1</source>
+        <translation>Zablokováno: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>Acknowledge refused: %1</source>
         <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="96" />
+        <location filename="../widgets/stop_banner.cpp" line="113" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>BĚŽÍ — probíhá čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="114" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="99" />
+        <location filename="../widgets/stop_banner.cpp" line="116" />
         <source>RUNNING — experiment in progress</source>
         <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="100" />
+        <location filename="../widgets/stop_banner.cpp" line="117" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="102" />
+        <location filename="../widgets/stop_banner.cpp" line="119" />
         <source>RUNNING — motion allowed</source>
         <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="103" />
+        <location filename="../widgets/stop_banner.cpp" line="120" />
         <source>No stop latched</source>
         <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <location filename="../widgets/stop_banner.cpp" line="123" />
         <source>smartPAD e-stop pressed</source>
         <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="107" />
+        <location filename="../widgets/stop_banner.cpp" line="124" />
         <source>external e-stop open</source>
         <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="108" />
+        <location filename="../widgets/stop_banner.cpp" line="125" />
         <source>partner circuit open</source>
         <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="109" />
+        <location filename="../widgets/stop_banner.cpp" line="129" />
         <source>cabinet: %1</source>
         <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="110" />
+        <location filename="../widgets/stop_banner.cpp" line="130" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="111" />
+        <location filename="../widgets/stop_banner.cpp" line="131" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
@@ -2263,62 +3046,92 @@
         <translation>Spojení a časování</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="63" />
+        <location filename="../widgets/timing_panel.cpp" line="58" />
+        <source>The time the console takes for one cycle: control and publishing</source>
+        <translation>Čas, který konzole potřebuje na jeden cyklus: řízení a předání dat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="59" />
+        <source>How far the interval between two states is from the period</source>
+        <translation>O kolik se interval mezi dvěma stavy liší od periody</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="60" />
+        <source>From a datagram's arrival to the reply sent</source>
+        <translation>Od příchodu datagramu po odeslání odpovědi</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="61" />
+        <source>The display's own copy: its drops affect neither control nor recording</source>
+        <translation>Vlastní kopie pro zobrazení: její ztráty neovlivní řízení ani záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="70" />
+        <source>simulated cell, paced to the wall clock</source>
+        <translation>simulovaná buňka, v reálném čase</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="71" />
+        <source>simulated cell, as fast as it runs</source>
+        <translation>simulovaná buňka, tak rychle, jak stíhá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="72" />
         <source>Connected to: %1 (%2)</source>
         <translation>Připojeno k: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="65" />
+        <location filename="../widgets/timing_panel.cpp" line="74" />
         <source>Period: %1 ms</source>
         <translation>Perioda: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="66" />
+        <location filename="../widgets/timing_panel.cpp" line="75" />
         <source>Period: %1 ms (the robot's FRI period, followed)</source>
         <translation>Perioda: %1 ms (perioda FRI robotu, sledovaná)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="68" />
+        <location filename="../widgets/timing_panel.cpp" line="77" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
         <translation>Doba cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="71" />
+        <location filename="../widgets/timing_panel.cpp" line="80" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
         <translation>Kolísání cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="79" />
+        <location filename="../widgets/timing_panel.cpp" line="88" />
         <source>Session: %1, quality %2</source>
         <translation>Relace: %1, kvalita %2</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="80" />
+        <location filename="../widgets/timing_panel.cpp" line="89" />
         <source>Session: none — waiting for the robot (%1 lost so far)</source>
         <translation>Relace: žádná — čeká se na robot (dosud ztraceno %1×)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="82" />
+        <location filename="../widgets/timing_panel.cpp" line="91" />
         <source>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</source>
         <translation>Latence odpovědi: p50 %1 µs, p99,9 %2 µs (%3 odpovědí, %4 pozdě, %5 zahozeno)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="89" />
+        <location filename="../widgets/timing_panel.cpp" line="98" />
         <source>Reply latency: — (no reply yet)</source>
         <translation>Latence odpovědi: — (zatím žádná odpověď)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="91" />
+        <location filename="../widgets/timing_panel.cpp" line="100" />
         <source>Session: embedded, always commanding</source>
         <translation>Relace: vestavěná, vždy řídí</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="92" />
+        <location filename="../widgets/timing_panel.cpp" line="101" />
         <source>Link latency: — (embedded simulation, no network)</source>
         <translation>Zpoždění spojení: — (vestavěná simulace, bez sítě)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="94" />
+        <location filename="../widgets/timing_panel.cpp" line="103" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
         <translation>GUI: vybírá každých %1 ms, %2 vzorků ztraceno v kruhu GUI</translation>
     </message>
@@ -2331,11 +3144,13 @@
         <translation>vestavěná simulovaná buňka</translation>
     </message>
     <message>
+        <location filename="../widgets/texts.cpp" line="163" />
         <location filename="../app/capek-console/main.cpp" line="129" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>
     <message>
+        <location filename="../widgets/texts.cpp" line="162" />
         <location filename="../app/capek-console/main.cpp" line="131" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 přes FRI</translation>

@@ -3,244 +3,756 @@
 <context>
     <name>Texts</name>
     <message>
-        <location filename="../widgets/texts.cpp" line="9" />
+        <location filename="../widgets/cause_texts.cpp" line="39" />
+        <location filename="../widgets/texts.cpp" line="10" />
         <source>no stop</source>
         <translation>no stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="10" />
+        <location filename="../widgets/cause_texts.cpp" line="40" />
+        <source>software stop pressed on the console</source>
+        <translation>software stop pressed on the console</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="41" />
+        <source>smartPAD e-stop pressed</source>
+        <translation>smartPAD e-stop pressed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="43" />
+        <source>external e-stop channels A and B open</source>
+        <translation>external e-stop channels A and B open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="44" />
+        <source>external channel A open</source>
+        <translation>external channel A open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="44" />
+        <source>external channel B open</source>
+        <translation>external channel B open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="45" />
+        <source>partner robot's e-stop pressed, or the jumper plug removed</source>
+        <translation>partner robot's e-stop pressed, or the jumper plug removed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="46" />
+        <source>robot controller in %1</source>
+        <translation>robot controller in %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="48" />
+        <source>drives not all on (%1 %2)</source>
+        <translation>drives not all on (%1 %2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="50" />
+        <source>link to the robot lost: no state since the session ended</source>
+        <translation>link to the robot lost: no state since the session ended</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="51" />
+        <source>invalid measurement %1</source>
+        <translation>invalid measurement %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="52" />
+        <source>the controller computed an invalid command %1</source>
+        <translation>the controller computed an invalid command %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="54" />
+        <source>control period %1 s is not valid</source>
+        <translation>control period %1 s is not valid</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="55" />
+        <source>command step of %1 is %2, more than its velocity limit allows (%3)</source>
+        <translation>command step of %1 is %2, more than its velocity limit allows (%3)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="59" />
+        <source>%1 commanded to %2, outside its range %3 to %4</source>
+        <translation>%1 commanded to %2, outside its range %3 to %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="61" />
+        <source>%1 at %2, within %3 of its limit %4</source>
+        <translation>%1 at %2, within %3 of its limit %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="64" />
+        <source>torque %1 N m over the limit %2 N m</source>
+        <translation>torque %1 N m over the limit %2 N m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="65" />
+        <source>force %1 N over the limit %2 N</source>
+        <translation>force %1 N over the limit %2 N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/cause_texts.cpp" line="67" />
+        <source>FRI link quality %1 while %2; good or better is needed</source>
+        <translation>FRI link quality %1 while %2; good or better is needed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="11" />
         <source>software stop (console)</source>
         <translation>software stop (console)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="11" />
+        <location filename="../widgets/texts.cpp" line="12" />
         <source>smartPAD emergency stop</source>
         <translation>smartPAD emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="12" />
+        <location filename="../widgets/texts.cpp" line="13" />
         <source>external emergency stop</source>
         <translation>external emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="13" />
+        <location filename="../widgets/texts.cpp" line="14" />
         <source>partner robot's emergency stop</source>
         <translation>partner robot's emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="14" />
+        <location filename="../widgets/texts.cpp" line="15" />
         <source>robot safety stop</source>
         <translation>robot safety stop</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="15" />
+        <location filename="../widgets/texts.cpp" line="16" />
         <source>drives off</source>
         <translation>drives off</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="16" />
+        <location filename="../widgets/cause_texts.cpp" line="49" />
+        <location filename="../widgets/texts.cpp" line="17" />
         <source>link silent</source>
         <translation>link silent</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="17" />
+        <location filename="../widgets/texts.cpp" line="18" />
         <source>non-finite measurement</source>
         <translation>non-finite measurement</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="18" />
+        <location filename="../widgets/texts.cpp" line="19" />
         <source>non-finite command</source>
         <translation>non-finite command</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="19" />
+        <location filename="../widgets/texts.cpp" line="20" />
         <source>command step too large</source>
         <translation>command step too large</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="20" />
+        <location filename="../widgets/texts.cpp" line="21" />
         <source>joint limit margin</source>
         <translation>joint limit margin</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="21" />
+        <location filename="../widgets/texts.cpp" line="22" />
         <source>force/torque limit</source>
         <translation>force/torque limit</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="22" />
+        <location filename="../widgets/texts.cpp" line="23" />
         <source>connection quality too low</source>
         <translation>connection quality too low</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="23" />
+        <location filename="../widgets/texts.cpp" line="24" />
         <source>link lost</source>
         <translation>link lost</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="25" />
+        <location filename="../widgets/texts.cpp" line="26" />
         <source>unknown (%1)</source>
         <translation>unknown (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="30" />
+        <location filename="../widgets/texts.cpp" line="31" />
         <source>normal</source>
         <translation>normal</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="31" />
+        <location filename="../widgets/texts.cpp" line="32" />
         <source>safety stop 0</source>
         <translation>safety stop 0</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="32" />
+        <location filename="../widgets/texts.cpp" line="33" />
         <source>safety stop 1</source>
         <translation>safety stop 1</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="33" />
+        <location filename="../widgets/texts.cpp" line="34" />
         <source>safety stop 2</source>
         <translation>safety stop 2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="40" />
+        <location filename="../widgets/texts.cpp" line="41" />
         <source>T1 (reduced speed)</source>
         <translation>T1 (reduced speed)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="41" />
+        <location filename="../widgets/texts.cpp" line="42" />
         <source>T2</source>
         <translation>T2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="42" />
+        <location filename="../widgets/texts.cpp" line="43" />
         <source>automatic</source>
         <translation>automatic</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="49" />
+        <location filename="../widgets/texts.cpp" line="50" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="50" />
+        <location filename="../widgets/texts.cpp" line="51" />
         <source>switching</source>
         <translation>switching</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="51" />
+        <location filename="../widgets/texts.cpp" line="52" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="58" />
+        <location filename="../widgets/texts.cpp" line="59" />
         <source>idle</source>
         <translation>idle</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="59" />
+        <location filename="../widgets/texts.cpp" line="60" />
         <source>monitoring (wait)</source>
         <translation>monitoring (wait)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="60" />
+        <location filename="../widgets/texts.cpp" line="61" />
         <source>monitoring (ready)</source>
         <translation>monitoring (ready)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="61" />
+        <location filename="../widgets/texts.cpp" line="62" />
         <source>commanding (wait)</source>
         <translation>commanding (wait)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="62" />
+        <location filename="../widgets/texts.cpp" line="63" />
         <source>commanding (active)</source>
         <translation>commanding (active)</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="69" />
+        <location filename="../widgets/texts.cpp" line="70" />
         <source>poor</source>
         <translation>poor</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="70" />
+        <location filename="../widgets/texts.cpp" line="71" />
         <source>fair</source>
         <translation>fair</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="71" />
+        <location filename="../widgets/texts.cpp" line="72" />
         <source>good</source>
         <translation>good</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="72" />
+        <location filename="../widgets/texts.cpp" line="73" />
         <source>excellent</source>
         <translation>excellent</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="83" />
+        <location filename="../widgets/texts.cpp" line="84" />
         <source>sole</source>
         <translation>sole</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="84" />
+        <location filename="../widgets/texts.cpp" line="85" />
         <source>toe</source>
         <translation>toe</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="85" />
+        <location filename="../widgets/texts.cpp" line="86" />
         <source>vamp</source>
         <translation>vamp</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="86" />
+        <location filename="../widgets/texts.cpp" line="87" />
         <source>quarters</source>
         <translation>quarters</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="87" />
+        <location filename="../widgets/texts.cpp" line="88" />
         <source>heel</source>
         <translation>heel</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="94" />
+        <location filename="../widgets/texts.cpp" line="95" />
         <source>about %1 s</source>
         <translation>about %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="95" />
+        <location filename="../widgets/texts.cpp" line="96" />
         <source>about %1 min</source>
         <translation>about %1 min</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="96" />
+        <location filename="../widgets/texts.cpp" line="97" />
         <source>about %1 min %2 s</source>
         <translation>about %1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="100" />
+        <location filename="../widgets/texts.cpp" line="101" />
         <source>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</source>
         <translation>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="102" />
+        <location filename="../widgets/texts.cpp" line="103" />
         <source>Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.</source>
         <translation>Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="107" />
+        <location filename="../widgets/texts.cpp" line="108" />
         <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
         <translation>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="114" />
+        <location filename="../widgets/texts.cpp" line="115" />
         <source>Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.</source>
         <translation>Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="121" />
+        <location filename="../widgets/texts.cpp" line="122" />
         <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
         <translation>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="140" />
+        <source>across x = %1 mm</source>
+        <translation>across x = %1 mm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="141" />
+        <source>toe front y = %1 mm</source>
+        <translation>toe front y = %1 mm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="142" />
+        <source>heel back y = %1 mm</source>
+        <translation>heel back y = %1 mm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="143" />
+        <source>%1, first half</source>
+        <translation>%1, first half</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="144" />
+        <source>%1, second half</source>
+        <translation>%1, second half</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="147" />
+        <source>touch: heel back</source>
+        <translation>touch: heel back</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="148" />
+        <source>touch: side +y, behind</source>
+        <translation>touch: side +y, behind</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="149" />
+        <source>touch: side +y, in front</source>
+        <translation>touch: side +y, in front</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="150" />
+        <source>touch: top</source>
+        <translation>touch: top</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="151" />
+        <source>touch: toe front</source>
+        <translation>touch: toe front</translation>
+    </message>
+    <message>
+        <location filename="../widgets/texts.cpp" line="152" />
+        <source>touch: side -y</source>
+        <translation>touch: side -y</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="9" />
+        <source>Jacobian check</source>
+        <translation>Jacobian check</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="10" />
+        <source>Torque model error</source>
+        <translation>Torque model error</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="11" />
+        <source>Joint step response</source>
+        <translation>Joint step response</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="12" />
+        <source>Simulated force</source>
+        <translation>Simulated force</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="13" />
+        <source>Real force</source>
+        <translation>Real force</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="14" />
+        <source>Brush noise</source>
+        <translation>Brush noise</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="20" />
+        <source>Thesis 9.1: deflections x_d in steps along each axis through J⁺; the error of the measured deflection against |x_d|.</source>
+        <translation>Thesis 9.1: deflections x_d in steps along each axis through J⁺; the error of the measured deflection against |x_d|.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="23" />
+        <source>Thesis 9.2: trajectory T1 without a tool; τ_ext of each joint at rest and in motion, and its spectral peaks.</source>
+        <translation>Thesis 9.2: trajectory T1 without a tool; τ_ext of each joint at rest and in motion, and its spectral peaks.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="26" />
+        <source>Thesis 9.3: a 0.017 rad step of one joint at P1 and P2; rise and settling time, overshoot, oscillation, model order.</source>
+        <translation>Thesis 9.3: a 0.017 rad step of one joint at P1 and P2; rise and settling time, overshoot, oscillation, model order.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="29" />
+        <source>Thesis 9.4: ±F simulated along each axis at P3, K = 1000 and 500 (halved gains), both modes; 63 % time constants.</source>
+        <translation>Thesis 9.4: ±F simulated along each axis at P3, K = 1000 and 500 (halved gains), both modes; 63 % time constants.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="32" />
+        <source>Thesis 9.5: pushes on the flange along each axis, both ways (scripted on the simulated cell); the deflection following the wrench.</source>
+        <translation>Thesis 9.5: pushes on the flange along each axis, both ways (scripted on the simulated cell); the deflection following the wrench.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="35" />
+        <source>Thesis 9.6: the brush motor on and off at P5; noise frequency, mean and deviation per axis, offset shift; then contact with the shoe.</source>
+        <translation>Thesis 9.6: the brush motor on and off at P5; noise frequency, mean and deviation per axis, offset shift; then contact with the shoe.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="45" />
+        <source>Axes</source>
+        <translation>Axes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="46" />
+        <source>Deflections [m]</source>
+        <translation>Deflections [m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="47" />
+        <source>Controller mode</source>
+        <translation>Controller mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="48" />
+        <source>Stiffness K [N/m]</source>
+        <translation>Stiffness K [N/m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="49" />
+        <source>Each level [s]</source>
+        <translation>Each level [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="50" />
+        <source>Averaged [s]</source>
+        <translation>Averaged [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="51" />
+        <source>Poses</source>
+        <translation>Poses</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="52" />
+        <source>Joint</source>
+        <translation>Joint</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="53" />
+        <source>Step [rad]</source>
+        <translation>Step [rad]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="54" />
+        <source>Before the step [s]</source>
+        <translation>Before the step [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="55" />
+        <source>After the step [s]</source>
+        <translation>After the step [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="56" />
+        <source>Highest model order</source>
+        <translation>Highest model order</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="57" />
+        <source>Push [N]</source>
+        <translation>Push [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="58" />
+        <source>Rise and fall [s]</source>
+        <translation>Rise and fall [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="59" />
+        <source>Push held [s]</source>
+        <translation>Push held [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="60" />
+        <source>Between pushes [s]</source>
+        <translation>Between pushes [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="61" />
+        <source>Cases</source>
+        <translation>Cases</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="62" />
+        <source>Force [N]</source>
+        <translation>Force [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="63" />
+        <source>Before the first step [s]</source>
+        <translation>Before the first step [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="64" />
+        <source>Rests [rad]</source>
+        <translation>Rests [rad]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="65" />
+        <source>Speed (fraction of v_max)</source>
+        <translation>Speed (fraction of v_max)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="66" />
+        <source>Each rest [s]</source>
+        <translation>Each rest [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="67" />
+        <source>Settling left out [s]</source>
+        <translation>Settling left out [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="68" />
+        <source>Spectral peaks</source>
+        <translation>Spectral peaks</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="69" />
+        <source>Motor on at [s]</source>
+        <translation>Motor on at [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="70" />
+        <source>Motor off at [s]</source>
+        <translation>Motor off at [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="71" />
+        <source>Recorded after off [s]</source>
+        <translation>Recorded after off [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="72" />
+        <source>Spin-up left out [s]</source>
+        <translation>Spin-up left out [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="73" />
+        <source>Contact pose [rad]</source>
+        <translation>Contact pose [rad]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="74" />
+        <source>On the shoe [s]</source>
+        <translation>On the shoe [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="84" />
+        <source>K of the translations (K_p scaled by K/1000)</source>
+        <translation>K of the translations (K_p scaled by K/1000)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="89" />
+        <source>the axes, in turn</source>
+        <translation>the axes, in turn</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="90" />
+        <source>the steps of x_d along each axis [m]</source>
+        <translation>the steps of x_d along each axis [m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="91" />
+        <source>the controller mode</source>
+        <translation>the controller mode</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="92" />
+        <source>K of the translations</source>
+        <translation>K of the translations</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="93" />
+        <source>each level [s]</source>
+        <translation>each level [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="94" />
+        <source>the last part of each level, averaged [s]</source>
+        <translation>the last part of each level, averaged [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="95" />
+        <source>the poses, in turn</source>
+        <translation>the poses, in turn</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="96" />
+        <source>the stepped joint, 1–7</source>
+        <translation>the stepped joint, 1–7</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="97" />
+        <source>the step: at most one period's travel at v_max</source>
+        <translation>the step: at most one period's travel at v_max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="98" />
+        <source>holding before the step [s]</source>
+        <translation>holding before the step [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="99" />
+        <source>recorded after the step [s]</source>
+        <translation>recorded after the step [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="100" />
+        <source>the highest model order tried</source>
+        <translation>the highest model order tried</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="101" />
+        <source>the scripted push's force [N]</source>
+        <translation>the scripted push's force [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="102" />
+        <source>the push's rise and fall [s]</source>
+        <translation>the push's rise and fall [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="103" />
+        <source>the push held [s]</source>
+        <translation>the push held [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="104" />
+        <source>released, between pushes [s]</source>
+        <translation>released, between pushes [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="105" />
+        <source>mode-K: translational stiffness K [N/m]; the thesis mode's K_p scaled by K/1000</source>
+        <translation>mode-K: translational stiffness K [N/m]; the thesis mode's K_p scaled by K/1000</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="106" />
+        <source>the simulated force [N]</source>
+        <translation>the simulated force [N]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="107" />
+        <source>before the first step [s]</source>
+        <translation>before the first step [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="108" />
+        <source>T1's rests, 7 joints each, in order</source>
+        <translation>T1's rests, 7 joints each, in order</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="109" />
+        <source>of v_max, every move</source>
+        <translation>of v_max, every move</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="110" />
+        <source>each rest [s]</source>
+        <translation>each rest [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="111" />
+        <source>left out of the rest statistics after arriving [s]</source>
+        <translation>left out of the rest statistics after arriving [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="112" />
+        <source>spectral peaks reported per joint</source>
+        <translation>spectral peaks reported per joint</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="113" />
+        <source>motor on at [s]</source>
+        <translation>motor on at [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="114" />
+        <source>motor off at [s], after on_s + 1</source>
+        <translation>motor off at [s], after on_s + 1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="115" />
+        <source>recorded after switching off [s]</source>
+        <translation>recorded after switching off [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="116" />
+        <source>left out after switching on [s]</source>
+        <translation>left out after switching on [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="117" />
+        <source>the brush on the shoe's vamp</source>
+        <translation>the brush on the shoe's vamp</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiment_texts.cpp" line="118" />
+        <source>the brush running on the shoe [s]; 0 skips the contact</source>
+        <translation>the brush running on the shoe [s]; 0 skips the contact</translation>
     </message>
 </context>
 <context>
@@ -254,105 +766,140 @@
 <context>
     <name>capek::console::BrushPanel</name>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="41" />
-        <location filename="../widgets/brush_panel.cpp" line="68" />
+        <location filename="../widgets/brush_panel.cpp" line="42" />
+        <location filename="../widgets/brush_panel.cpp" line="69" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="41" />
+        <location filename="../widgets/brush_panel.cpp" line="42" />
         <source>Start the brush motor?</source>
         <translation>Start the brush motor?</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="49" />
+        <location filename="../widgets/brush_panel.cpp" line="50" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="80" />
+        <location filename="../widgets/brush_panel.cpp" line="70" />
+        <source>The brush motor's output on the robot; switching on asks first and is refused while stopped</source>
+        <translation>The brush motor's output on the robot; switching on asks first and is refused while stopped</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="71" />
+        <source>What the console asks of the output</source>
+        <translation>What the console asks of the output</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="72" />
+        <source>What the robot reports on the output</source>
+        <translation>What the robot reports on the output</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="73" />
+        <source>From the strongest line of the force spectrum: the brush's unbalance shakes fx</source>
+        <translation>From the strongest line of the force spectrum: the brush's unbalance shakes fx</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="74" />
+        <source>The spread of the measured fx over the last 2 s</source>
+        <translation>The spread of the measured fx over the last 2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="75" />
+        <source>The loop's notch filter on the wrench, at the brush's frequency</source>
+        <translation>The loop's notch filter on the wrench, at the brush's frequency</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="76" />
+        <source>The simulation's own rotor speed, to compare the estimate with</source>
+        <translation>The simulation's own rotor speed, to compare the estimate with</translation>
+    </message>
+    <message>
+        <location filename="../widgets/brush_panel.cpp" line="89" />
         <source>Speed from the force spectrum: —</source>
         <translation>Speed from the force spectrum: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="81" />
+        <location filename="../widgets/brush_panel.cpp" line="90" />
         <source>Force noise: —</source>
         <translation>Force noise: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="92" />
+        <location filename="../widgets/brush_panel.cpp" line="101" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
         <translation>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="97" />
+        <location filename="../widgets/brush_panel.cpp" line="106" />
         <source>Speed from the force spectrum: no brush line</source>
         <translation>Speed from the force spectrum: no brush line</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="98" />
+        <location filename="../widgets/brush_panel.cpp" line="107" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
         <translation>Force noise (fx, σ over 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="104" />
+        <location filename="../widgets/brush_panel.cpp" line="113" />
         <source>Switch brush OFF</source>
         <translation>Switch brush OFF</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="104" />
+        <location filename="../widgets/brush_panel.cpp" line="113" />
         <source>Switch brush ON…</source>
         <translation>Switch brush ON…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
+        <location filename="../widgets/brush_panel.cpp" line="117" />
         <source>Commanded output: %1</source>
         <translation>Commanded output: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="117" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="117" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>Reported by the robot: %1</source>
         <translation>Reported by the robot: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="114" />
+        <location filename="../widgets/brush_panel.cpp" line="123" />
         <source>stated delay %1 ms</source>
         <translation>stated delay %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="116" />
+        <location filename="../widgets/brush_panel.cpp" line="125" />
         <source>Notch filter: — (the console's loop is not running)</source>
         <translation>Notch filter: — (the console's loop is not running)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="118" />
+        <location filename="../widgets/brush_panel.cpp" line="127" />
         <source>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</source>
         <translation>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="122" />
+        <location filename="../widgets/brush_panel.cpp" line="131" />
         <source>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</source>
         <translation>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="128" />
+        <location filename="../widgets/brush_panel.cpp" line="137" />
         <source>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</source>
         <translation>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="131" />
+        <location filename="../widgets/brush_panel.cpp" line="140" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
         <translation>Simulated rotor speed (for comparison): %1 rpm</translation>
     </message>
@@ -360,422 +907,422 @@
 <context>
     <name>capek::console::CalibrationWizard</name>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="141" />
+        <location filename="../widgets/calibration_wizard.cpp" line="145" />
         <source>Baseline file</source>
         <translation>Baseline file</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="142" />
+        <location filename="../widgets/calibration_wizard.cpp" line="146" />
         <source>Calibration baselines (*.json)</source>
         <translation>Calibration baselines (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="224" />
+        <location filename="../widgets/calibration_wizard.cpp" line="228" />
         <source>Tool calibration</source>
         <translation>Tool calibration</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="225" />
+        <location filename="../widgets/calibration_wizard.cpp" line="229" />
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="227" />
+        <location filename="../widgets/calibration_wizard.cpp" line="231" />
         <source>&lt; Back</source>
         <translation>&lt; Back</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="228" />
+        <location filename="../widgets/calibration_wizard.cpp" line="232" />
         <source>Next &gt;</source>
         <translation>Next &gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="229" />
+        <location filename="../widgets/calibration_wizard.cpp" line="233" />
         <source>Finish</source>
         <translation>Finish</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="230" />
+        <location filename="../widgets/calibration_wizard.cpp" line="234" />
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="231" />
+        <location filename="../widgets/calibration_wizard.cpp" line="235" />
         <source>Calibrate the tool's weight</source>
         <translation>Calibrate the tool's weight</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="232" />
+        <location filename="../widgets/calibration_wizard.cpp" line="236" />
         <source>Mass, centre of mass and wrench offset from the wrench at still poses</source>
         <translation>Mass, centre of mass and wrench offset from the wrench at still poses</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="233" />
+        <location filename="../widgets/calibration_wizard.cpp" line="237" />
         <source>Poses:</source>
         <translation>Poses:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="234" />
+        <location filename="../widgets/calibration_wizard.cpp" line="238" />
         <source>Brush motor:</source>
         <translation>Brush motor:</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="235" />
+        <location filename="../widgets/calibration_wizard.cpp" line="239" />
         <source>off (the weight only)</source>
         <translation>off (the weight only)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="236" />
+        <location filename="../widgets/calibration_wizard.cpp" line="240" />
         <source>on (needs a baseline)</source>
         <translation>on (needs a baseline)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="237" />
+        <location filename="../widgets/calibration_wizard.cpp" line="241" />
         <source>off, then on (the weight and the motor's shift)</source>
         <translation>off, then on (the weight and the motor's shift)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="238" />
+        <location filename="../widgets/calibration_wizard.cpp" line="242" />
         <source>Baseline (optional):</source>
         <translation>Baseline (optional):</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="239" />
+        <location filename="../widgets/calibration_wizard.cpp" line="243" />
         <source>a file from capek calibrate --mount none</source>
         <translation>a file from capek calibrate --mount none</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="240" />
+        <location filename="../widgets/calibration_wizard.cpp" line="244" />
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="241" />
+        <location filename="../widgets/calibration_wizard.cpp" line="245" />
         <source>Keep the current tool's flange part; the rest is the brush motor</source>
         <translation>Keep the current tool's flange part; the rest is the brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="242" />
+        <location filename="../widgets/calibration_wizard.cpp" line="246" />
         <source>Calibrating</source>
         <translation>Calibrating</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="243" />
+        <location filename="../widgets/calibration_wizard.cpp" line="247" />
         <source>Every move is confirmed first; the estimate appears from the sixth pose</source>
         <translation>Every move is confirmed first; the estimate appears from the sixth pose</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="244" />
+        <location filename="../widgets/calibration_wizard.cpp" line="248" />
         <source>Abort (the robot holds)</source>
         <translation>Abort (the robot holds)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Brush</source>
         <translation>Brush</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>State</source>
         <translation>State</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Attempts</source>
         <translation>Attempts</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Residual force [N]</source>
         <translation>Residual force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="246" />
+        <location filename="../widgets/calibration_wizard.cpp" line="250" />
         <source>Residual moment [N·m]</source>
         <translation>Residual moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="247" />
+        <location filename="../widgets/calibration_wizard.cpp" line="251" />
         <source>Result</source>
         <translation>Result</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="248" />
+        <location filename="../widgets/calibration_wizard.cpp" line="252" />
         <source>The calibrated tool beside the tool the controller uses now</source>
         <translation>The calibrated tool beside the tool the controller uses now</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="250" />
+        <location filename="../widgets/calibration_wizard.cpp" line="254" />
         <source>Current: %1</source>
         <translation>Current: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="250" />
+        <location filename="../widgets/calibration_wizard.cpp" line="254" />
         <source>Calibrated</source>
         <translation>Calibrated</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="251" />
+        <location filename="../widgets/calibration_wizard.cpp" line="255" />
         <source>Save tool file…</source>
         <translation>Save tool file…</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="252" />
+        <location filename="../widgets/calibration_wizard.cpp" line="256" />
         <source>Apply to the controller</source>
         <translation>Apply to the controller</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="262" />
+        <location filename="../widgets/calibration_wizard.cpp" line="266" />
         <source>&lt;p&gt;The arm moves the tool to &lt;b&gt;%1 orientations&lt;/b&gt; around one point above the shoe stand, waits until it is still and records the wrench at each pose for a second. From these the console finds the tool's mass, centre of mass and the wrench offset, and, with the brush motor running, the motor's switch-on shift. This takes about &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The arm moves.&lt;/b&gt; Before every move the target pose is shown in blue in the 3D view and you are asked to confirm. Mount the tool and keep it &lt;b&gt;free&lt;/b&gt;: nothing may touch the tool, the brush or the cable during the recordings (a disturbed recording is repeated).&lt;/p&gt;&lt;p&gt;Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to continue).&lt;/p&gt;</source>
         <translation>&lt;p&gt;The arm moves the tool to &lt;b&gt;%1 orientations&lt;/b&gt; around one point above the shoe stand, waits until it is still and records the wrench at each pose for a second. From these the console finds the tool's mass, centre of mass and the wrench offset, and, with the brush motor running, the motor's switch-on shift. This takes about &lt;b&gt;%2 min&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The arm moves.&lt;/b&gt; Before every move the target pose is shown in blue in the 3D view and you are asked to confirm. Mount the tool and keep it &lt;b&gt;free&lt;/b&gt;: nothing may touch the tool, the brush or the cable during the recordings (a disturbed recording is repeated).&lt;/p&gt;&lt;p&gt;Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to continue).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="313" />
+        <location filename="../widgets/calibration_wizard.cpp" line="317" />
         <source>A stop is latched: acknowledge it first</source>
         <translation>A stop is latched: acknowledge it first</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="314" />
+        <location filename="../widgets/calibration_wizard.cpp" line="318" />
         <source>An experiment is running</source>
         <translation>An experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="319" />
-        <location filename="../widgets/calibration_wizard.cpp" line="327" />
+        <location filename="../widgets/calibration_wizard.cpp" line="323" />
+        <location filename="../widgets/calibration_wizard.cpp" line="331" />
         <source>Baseline: %1</source>
         <translation>Baseline: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="324" />
+        <location filename="../widgets/calibration_wizard.cpp" line="328" />
         <source>No calibration poses from here: %1</source>
         <translation>No calibration poses from here: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="334" />
+        <location filename="../widgets/calibration_wizard.cpp" line="338" />
         <source>Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted</source>
         <translation>Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="338" />
+        <location filename="../widgets/calibration_wizard.cpp" line="342" />
         <source>No baseline: the arm's model error (about 1 % of the mass) stays in the result</source>
         <translation>No baseline: the arm's model error (about 1 % of the mass) stays in the result</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="358" />
-        <location filename="../widgets/calibration_wizard.cpp" line="396" />
-        <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="435" />
-        <location filename="../widgets/calibration_wizard.cpp" line="453" />
+        <location filename="../widgets/calibration_wizard.cpp" line="362" />
+        <location filename="../widgets/calibration_wizard.cpp" line="400" />
+        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="439" />
+        <location filename="../widgets/calibration_wizard.cpp" line="457" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="358" />
-        <location filename="../widgets/calibration_wizard.cpp" line="396" />
-        <location filename="../widgets/calibration_wizard.cpp" line="402" />
-        <location filename="../widgets/calibration_wizard.cpp" line="435" />
-        <location filename="../widgets/calibration_wizard.cpp" line="453" />
+        <location filename="../widgets/calibration_wizard.cpp" line="362" />
+        <location filename="../widgets/calibration_wizard.cpp" line="400" />
+        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="439" />
+        <location filename="../widgets/calibration_wizard.cpp" line="457" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="363" />
+        <location filename="../widgets/calibration_wizard.cpp" line="367" />
         <source>Estimate: from the sixth recorded pose</source>
         <translation>Estimate: from the sixth recorded pose</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="375" />
+        <location filename="../widgets/calibration_wizard.cpp" line="379" />
         <source>Not started: %1</source>
         <translation>Not started: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="377" />
+        <location filename="../widgets/calibration_wizard.cpp" line="381" />
         <source>Waiting for the first confirmation</source>
         <translation>Waiting for the first confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="392" />
+        <location filename="../widgets/calibration_wizard.cpp" line="396" />
         <source>awaiting confirmation</source>
         <translation>awaiting confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="393" />
+        <location filename="../widgets/calibration_wizard.cpp" line="397" />
         <source>Pose %1 of %2 (brush %3): confirm the move (the target is shown in blue in the 3D view)</source>
         <translation>Pose %1 of %2 (brush %3): confirm the move (the target is shown in blue in the 3D view)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="398" />
+        <location filename="../widgets/calibration_wizard.cpp" line="402" />
         <source>Move the arm to calibration pose %1 of %2 (brush %3)? The target is shown in blue in the 3D view; the arm moves with compliance off. Keep clear of it.</source>
         <translation>Move the arm to calibration pose %1 of %2 (brush %3)? The target is shown in blue in the 3D view; the arm moves with compliance off. Keep clear of it.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="403" />
+        <location filename="../widgets/calibration_wizard.cpp" line="407" />
         <source>Calibration: move the arm?</source>
         <translation>Calibration: move the arm?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="406" />
+        <location filename="../widgets/calibration_wizard.cpp" line="410" />
         <source>not confirmed</source>
         <translation>not confirmed</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="413" />
+        <location filename="../widgets/calibration_wizard.cpp" line="417" />
         <source>moving</source>
         <translation>moving</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="414" />
+        <location filename="../widgets/calibration_wizard.cpp" line="418" />
         <source>settling</source>
         <translation>settling</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="415" />
+        <location filename="../widgets/calibration_wizard.cpp" line="419" />
         <source>recording</source>
         <translation>recording</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="416" />
+        <location filename="../widgets/calibration_wizard.cpp" line="420" />
         <source>disturbed: repeating</source>
         <translation>disturbed: repeating</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="417" />
+        <location filename="../widgets/calibration_wizard.cpp" line="421" />
         <source>brush spinning up</source>
         <translation>brush spinning up</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="432" />
+        <location filename="../widgets/calibration_wizard.cpp" line="436" />
         <source>Pose %1 of %2 (brush %3): %4</source>
         <translation>Pose %1 of %2 (brush %3): %4</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="440" />
+        <location filename="../widgets/calibration_wizard.cpp" line="444" />
         <source>recorded</source>
         <translation>recorded</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="451" />
+        <location filename="../widgets/calibration_wizard.cpp" line="455" />
         <source>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</source>
         <translation>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="461" />
+        <location filename="../widgets/calibration_wizard.cpp" line="465" />
         <source>Estimate: from the sixth recorded pose (%1 recorded)</source>
         <translation>Estimate: from the sixth recorded pose (%1 recorded)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="480" />
+        <location filename="../widgets/calibration_wizard.cpp" line="484" />
         <source>Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.</source>
         <translation>Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="495" />
+        <location filename="../widgets/calibration_wizard.cpp" line="499" />
         <source>Not completed: %1. The robot holds where it is; acknowledge the stop to continue.</source>
         <translation>Not completed: %1. The robot holds where it is; acknowledge the stop to continue.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="509" />
+        <location filename="../widgets/calibration_wizard.cpp" line="513" />
         <source>%1 poses, condition number %2 (refused above %3), largest residual %4 N, %5 recordings repeated; baseline %6.</source>
         <translation>%1 poses, condition number %2 (refused above %3), largest residual %4 N, %5 recordings repeated; baseline %6.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="516" />
+        <location filename="../widgets/calibration_wizard.cpp" line="520" />
         <source>subtracted</source>
         <translation>subtracted</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="516" />
+        <location filename="../widgets/calibration_wizard.cpp" line="520" />
         <source>none (the arm's model error is in the result)</source>
         <translation>none (the arm's model error is in the result)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="521" />
+        <location filename="../widgets/calibration_wizard.cpp" line="525" />
         <source>total mass [kg]</source>
         <translation>total mass [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="522" />
+        <location filename="../widgets/calibration_wizard.cpp" line="526" />
         <source>centre of mass [mm]</source>
         <translation>centre of mass [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="529" />
+        <location filename="../widgets/calibration_wizard.cpp" line="533" />
         <source>%1: mass [kg]</source>
         <translation>%1: mass [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="531" />
+        <location filename="../widgets/calibration_wizard.cpp" line="535" />
         <source>%1: centre of mass [mm]</source>
         <translation>%1: centre of mass [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="533" />
+        <location filename="../widgets/calibration_wizard.cpp" line="537" />
         <source>wrench offset, force [N]</source>
         <translation>wrench offset, force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="535" />
+        <location filename="../widgets/calibration_wizard.cpp" line="539" />
         <source>wrench offset, moment [N·m]</source>
         <translation>wrench offset, moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="537" />
+        <location filename="../widgets/calibration_wizard.cpp" line="541" />
         <source>brush-on offset, force [N]</source>
         <translation>brush-on offset, force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="538" />
+        <location filename="../widgets/calibration_wizard.cpp" line="542" />
         <source>not measured (kept)</source>
         <translation>not measured (kept)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="568" />
-        <location filename="../widgets/calibration_wizard.cpp" line="594" />
+        <location filename="../widgets/calibration_wizard.cpp" line="572" />
+        <location filename="../widgets/calibration_wizard.cpp" line="598" />
         <source>no calibrated tool</source>
         <translation>no calibrated tool</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="575" />
+        <location filename="../widgets/calibration_wizard.cpp" line="579" />
         <source>%1: cannot be written</source>
         <translation>%1: cannot be written</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="578" />
+        <location filename="../widgets/calibration_wizard.cpp" line="582" />
         <source>Saved: %1</source>
         <translation>Saved: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="585" />
+        <location filename="../widgets/calibration_wizard.cpp" line="589" />
         <source>Save the tool file</source>
         <translation>Save the tool file</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="586" />
+        <location filename="../widgets/calibration_wizard.cpp" line="590" />
         <source>Tool files (*.yaml)</source>
         <translation>Tool files (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="598" />
+        <location filename="../widgets/calibration_wizard.cpp" line="602" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="606" />
+        <location filename="../widgets/calibration_wizard.cpp" line="610" />
         <source>Apply the calibrated tool?</source>
         <translation>Apply the calibrated tool?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="607" />
+        <location filename="../widgets/calibration_wizard.cpp" line="611" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="612" />
+        <location filename="../widgets/calibration_wizard.cpp" line="616" />
         <source>Not applied: %1</source>
         <translation>Not applied: %1</translation>
     </message>
@@ -853,122 +1400,177 @@
         <translation>Figure</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="176" />
+        <location filename="../widgets/check_dialog.cpp" line="177" />
         <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
         <translation>The check runs over FRI only: start the console with --robot HOST[:PORT].</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="178" />
+        <location filename="../widgets/check_dialog.cpp" line="179" />
         <source>Waiting for the robot's FRI session…</source>
         <translation>Waiting for the robot's FRI session…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="182" />
+        <location filename="../widgets/check_dialog.cpp" line="183" />
         <source>Connection</source>
         <translation>Connection</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <location filename="../widgets/check_dialog.cpp" line="184" />
         <source>Period and receive multiplier</source>
         <translation>Period and receive multiplier</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <location filename="../widgets/check_dialog.cpp" line="185" />
         <source>Connection quality</source>
         <translation>Connection quality</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <location filename="../widgets/check_dialog.cpp" line="186" />
         <source>Reply latency and missed periods</source>
         <translation>Reply latency and missed periods</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <location filename="../widgets/check_dialog.cpp" line="187" />
         <source>Session and motion</source>
         <translation>Session and motion</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <location filename="../widgets/check_dialog.cpp" line="188" />
         <source>Safety state</source>
         <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <location filename="../widgets/check_dialog.cpp" line="189" />
         <source>Operation mode</source>
         <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <location filename="../widgets/check_dialog.cpp" line="190" />
         <source>Drives</source>
         <translation>Drives</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <location filename="../widgets/check_dialog.cpp" line="191" />
         <source>Control mode</source>
         <translation>Control mode</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <location filename="../widgets/check_dialog.cpp" line="192" />
         <source>Joints and limit margins</source>
         <translation>Joints and limit margins</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <location filename="../widgets/check_dialog.cpp" line="193" />
         <source>Payload (τ_ext at rest against the tool file)</source>
         <translation>Payload (τ_ext at rest against the tool file)</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <location filename="../widgets/check_dialog.cpp" line="194" />
         <source>E-stop circuits</source>
         <translation>E-stop circuits</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="194" />
+        <location filename="../widgets/check_dialog.cpp" line="195" />
         <source>I/O box signals</source>
         <translation>I/O box signals</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="195" />
+        <location filename="../widgets/check_dialog.cpp" line="196" />
         <source>Clock and timestamp regularity</source>
         <translation>Clock and timestamp regularity</translation>
     </message>
     <message>
+        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <source>ACTIVE</source>
+        <translation>ACTIVE</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <source>released</source>
+        <translation>released</translation>
+    </message>
+    <message>
         <location filename="../widgets/check_dialog.cpp" line="207" />
+        <source>smartPAD %1, external A %2, external B %3, partner %4</source>
+        <translation>smartPAD %1, external A %2, external B %3, partner %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="214" />
+        <source>%1 of %2 terminals set (%3); brush output %4</source>
+        <translation>%1 of %2 terminals set (%3); brush output %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="217" />
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <source>ON</source>
+        <translation>ON</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <source>off</source>
+        <translation>off</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="220" />
+        <source>no monitoring message</source>
+        <translation>no monitoring message</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="221" />
+        <source>sendPeriod not reported</source>
+        <translation>sendPeriod not reported</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="222" />
+        <source>τ_ext not reported</source>
+        <translation>τ_ext not reported</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="223" />
+        <source>no timestamps</source>
+        <translation>no timestamps</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_dialog.cpp" line="235" />
         <source>pass</source>
         <translation>pass</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="208" />
+        <location filename="../widgets/check_dialog.cpp" line="236" />
         <source>warn</source>
         <translation>warn</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="209" />
+        <location filename="../widgets/check_dialog.cpp" line="237" />
         <source>fail</source>
         <translation>fail</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="228" />
+        <location filename="../widgets/check_dialog.cpp" line="256" />
         <source>PASS</source>
         <translation>PASS</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="229" />
+        <location filename="../widgets/check_dialog.cpp" line="257" />
         <source>WARN</source>
         <translation>WARN</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="230" />
+        <location filename="../widgets/check_dialog.cpp" line="258" />
         <source>FAIL</source>
         <translation>FAIL</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="231" />
+        <location filename="../widgets/check_dialog.cpp" line="259" />
         <source>Result: %1. Report: %2</source>
         <translation>Result: %1. Report: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="232" />
+        <location filename="../widgets/check_dialog.cpp" line="260" />
         <source>Result: %1. The report could not be written: %2</source>
         <translation>Result: %1. The report could not be written: %2</translation>
     </message>
@@ -1230,52 +1832,82 @@
     </message>
     <message>
         <location filename="../widgets/clean_panel.cpp" line="575" />
+        <source>The built-in test shoe</source>
+        <translation>The built-in test shoe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="576" />
+        <source>A shoe description (YAML) or a scanned mesh</source>
+        <translation>A shoe description (YAML) or a scanned mesh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="577" />
+        <source>Each cleaning writes a new subfolder here</source>
+        <translation>Each cleaning writes a new subfolder here</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="578" />
+        <source>Ends the cleaning; the arm holds where it is</source>
+        <translation>Ends the cleaning; the arm holds where it is</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="580" />
+        <source>Moves the simulated shoe away from where the plan expects it</source>
+        <translation>Moves the simulated shoe away from where the plan expects it</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="581" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="576" />
+        <location filename="../widgets/clean_panel.cpp" line="582" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="577" />
+        <location filename="../widgets/clean_panel.cpp" line="583" />
         <source>Overall</source>
         <translation>Overall</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="579" />
+        <location filename="../widgets/clean_panel.cpp" line="585" />
         <source>The plan cannot be made: %1</source>
         <translation>The plan cannot be made: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="583" />
+        <location filename="../widgets/clean_panel.cpp" line="589" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Preview plans the strokes (nothing moves).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="598" />
+        <location filename="../widgets/clean_panel.cpp" line="604" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="612" />
+        <location filename="../widgets/clean_panel.cpp" line="604" />
+        <source>Brushes the shoe (asks first)</source>
+        <translation>Brushes the shoe (asks first)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="618" />
         <source>Finding the shoe: touch %1 of %2 (the brush still)</source>
         <translation>Finding the shoe: touch %1 of %2 (the brush still)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="616" />
+        <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Waiting for confirmation</source>
         <translation>Waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="621" />
+        <location filename="../widgets/clean_panel.cpp" line="627" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="613" />
-        <location filename="../widgets/clean_panel.cpp" line="622" />
+        <location filename="../widgets/clean_panel.cpp" line="619" />
+        <location filename="../widgets/clean_panel.cpp" line="628" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Stopped: acknowledge to be asked whether to resume from it</translation>
     </message>
@@ -1285,28 +1917,28 @@
         <translation>Where the shoe really stands against where the plan expects it: the plan does not know the shift; the touches find the shoe and the force its surface.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="626" />
-        <location filename="../widgets/clean_panel.cpp" line="628" />
+        <location filename="../widgets/clean_panel.cpp" line="632" />
+        <location filename="../widgets/clean_panel.cpp" line="634" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="630" />
+        <location filename="../widgets/clean_panel.cpp" line="636" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normal force: %1 N (reference %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="633" />
+        <location filename="../widgets/clean_panel.cpp" line="639" />
         <source>the simulated contact force</source>
         <translation>the simulated contact force</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="633" />
+        <location filename="../widgets/clean_panel.cpp" line="639" />
         <source>the controller's estimate</source>
         <translation>the controller's estimate</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="642" />
+        <location filename="../widgets/clean_panel.cpp" line="648" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
     </message>
@@ -1347,74 +1979,74 @@
         <translation>an experiment, a calibration or a cleaning is running: apply the settings after it</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="219" />
+        <location filename="../widgets/controller_facade.cpp" line="223" />
         <source>no session with the robot: waiting for it</source>
         <translation>no session with the robot: waiting for it</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="220" />
+        <location filename="../widgets/controller_facade.cpp" line="224" />
         <source>the robot's session is refused: %1</source>
         <translation>the robot's session is refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="236" />
-        <location filename="../widgets/controller_facade.cpp" line="245" />
+        <location filename="../widgets/controller_facade.cpp" line="240" />
+        <location filename="../widgets/controller_facade.cpp" line="249" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>the robot is stopped: acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="249" />
+        <location filename="../widgets/controller_facade.cpp" line="253" />
         <source>an experiment is running</source>
         <translation>an experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="253" />
+        <location filename="../widgets/controller_facade.cpp" line="257" />
         <source>a calibration is running</source>
         <translation>a calibration is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="257" />
+        <location filename="../widgets/controller_facade.cpp" line="261" />
         <source>a cleaning is running</source>
         <translation>a cleaning is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="261" />
+        <location filename="../widgets/controller_facade.cpp" line="265" />
         <source>the connection check is running</source>
         <translation>the connection check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="265" />
+        <location filename="../widgets/controller_facade.cpp" line="269" />
         <source>the target is outside the joint limits</source>
         <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="456" />
+        <location filename="../widgets/controller_facade.cpp" line="472" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>the connection check runs over FRI only (start the console with --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="457" />
+        <location filename="../widgets/controller_facade.cpp" line="473" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>an experiment, a calibration, a cleaning or a check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="460" />
+        <location filename="../widgets/controller_facade.cpp" line="476" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>the robot is moving: start the check once it holds</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="461" />
+        <location filename="../widgets/controller_facade.cpp" line="477" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>the duration must be 0.5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="462" />
+        <location filename="../widgets/controller_facade.cpp" line="478" />
         <source>no folder for the report</source>
         <translation>no folder for the report</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="463" />
+        <location filename="../widgets/controller_facade.cpp" line="479" />
         <source>cannot make the folder %1</source>
         <translation>cannot make the folder %1</translation>
     </message>
@@ -1479,7 +2111,7 @@
 <context>
     <name>capek::console::ExperimentForm</name>
     <message>
-        <location filename="../widgets/experiment_form.cpp" line="108" />
+        <location filename="../widgets/experiment_form.cpp" line="123" />
         <source>unknown experiment</source>
         <translation>unknown experiment</translation>
     </message>
@@ -1487,241 +2119,281 @@
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <location filename="../widgets/experiments_panel.cpp" line="155" />
         <source>unknown pose %1</source>
         <translation>unknown pose %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="158" />
         <source>Move the robot</source>
         <translation>Move the robot</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="158" />
         <source>Move the arm to %1 now?</source>
         <translation>Move the arm to %1 now?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="184" />
+        <location filename="../widgets/experiments_panel.cpp" line="180" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="201" />
+        <location filename="../widgets/experiments_panel.cpp" line="198" />
         <source>Motion</source>
         <translation>Motion</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="202" />
+        <location filename="../widgets/experiments_panel.cpp" line="199" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="203" />
+        <location filename="../widgets/experiments_panel.cpp" line="200" />
         <source>Move…</source>
         <translation>Move…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="178" />
+        <location filename="../widgets/experiments_panel.cpp" line="174" />
         <source>Run an experiment</source>
         <translation>Run an experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="178" />
+        <location filename="../widgets/experiments_panel.cpp" line="174" />
         <source>Start?</source>
         <translation>Start?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="204" />
+        <location filename="../widgets/experiments_panel.cpp" line="201" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="205" />
+        <location filename="../widgets/experiments_panel.cpp" line="202" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experiments (thesis chapter 9)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="206" />
+        <location filename="../widgets/experiments_panel.cpp" line="203" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="207" />
+        <location filename="../widgets/experiments_panel.cpp" line="211" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="208" />
+        <location filename="../widgets/experiments_panel.cpp" line="212" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="209" />
+        <location filename="../widgets/experiments_panel.cpp" line="213" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="210" />
+        <location filename="../widgets/experiments_panel.cpp" line="214" />
         <source>Open output folder</source>
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="228" />
+        <location filename="../widgets/experiments_panel.cpp" line="215" />
+        <source>The named poses (resources/poses.yaml)</source>
+        <translation>The named poses (resources/poses.yaml)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="216" />
+        <source>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</source>
+        <translation>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="217" />
+        <source>The procedures of the thesis's chapter 9</source>
+        <translation>The procedures of the thesis's chapter 9</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="218" />
+        <source>Each run writes a new subfolder here</source>
+        <translation>Each run writes a new subfolder here</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="219" />
+        <source>Shows the experiment's plan and asks before anything moves</source>
+        <translation>Shows the experiment's plan and asks before anything moves</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="220" />
+        <source>Ends the experiment; the arm holds where it is</source>
+        <translation>Ends the experiment; the arm holds where it is</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="221" />
+        <source>The last run's folder</source>
+        <translation>The last run's folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="239" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>waiting for confirmation</source>
         <translation>waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="244" />
         <source>Fix the marked parameter first</source>
         <translation>Fix the marked parameter first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
-        <location filename="../widgets/experiments_panel.cpp" line="237" />
+        <location filename="../widgets/experiments_panel.cpp" line="245" />
+        <location filename="../widgets/experiments_panel.cpp" line="248" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="248" />
+        <source>Moves the arm to the pose (asks first)</source>
+        <translation>Moves the arm to the pose (asks first)</translation>
     </message>
 </context>
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="173" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="174" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="175" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="176" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Safety and I/O box</source>
         <translation>Safety and I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Stiffness and gains</source>
         <translation>Stiffness and gains</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>Motion and experiments</source>
         <translation>Motion and experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Clean shoe</source>
         <translation>Clean shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Connection and timing</source>
         <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>Check connection…</source>
         <translation>Check connection…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Over FRI only (--robot): a monitor-only check of the robot and its link</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>A monitor-only check of the robot and its link before anything moves (nothing moves)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="197" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="202" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="203" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -1729,69 +2401,89 @@
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="198" />
+        <location filename="../widgets/plot_panel.cpp" line="204" />
         <source>Window</source>
         <translation>Window</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="199" />
+        <location filename="../widgets/plot_panel.cpp" line="205" />
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="199" />
+        <location filename="../widgets/plot_panel.cpp" line="205" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="200" />
+        <location filename="../widgets/plot_panel.cpp" line="206" />
         <source>Scroll back</source>
         <translation>Scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="201" />
+        <location filename="../widgets/plot_panel.cpp" line="207" />
+        <source>How many seconds the plots show</source>
+        <translation>How many seconds the plots show</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="208" />
+        <source>Freezes the plots (control and recording go on); then scroll back</source>
+        <translation>Freezes the plots (control and recording go on); then scroll back</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="209" />
+        <source>Back in time while paused, in 0.1 s steps</source>
+        <translation>Back in time while paused, in 0.1 s steps</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="210" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="202" />
+        <location filename="../widgets/plot_panel.cpp" line="211" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="203" />
+        <location filename="../widgets/plot_panel.cpp" line="212" />
         <source>Joint positions [°]</source>
         <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="203" />
+        <location filename="../widgets/plot_panel.cpp" line="212" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Wrench</source>
         <translation>Wrench</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Deflection</source>
         <translation>Deflection</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="204" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Joints</source>
         <translation>Joints</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="207" />
+        <location filename="../widgets/plot_panel.cpp" line="216" />
         <source>time [s]</source>
         <translation>time [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/plot_panel.cpp" line="219" />
+        <source>The curves this plot shows</source>
+        <translation>The curves this plot shows</translation>
     </message>
 </context>
 <context>
@@ -1817,42 +2509,62 @@
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <location filename="../widgets/recording_panel.cpp" line="104" />
+        <source>Each recording goes into a new subfolder of this one</source>
+        <translation>Each recording goes into a new subfolder of this one</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="105" />
+        <source>Choose the folder</source>
+        <translation>Choose the folder</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="106" />
+        <source>Every sample into samples.csv, the run's settings into meta.json</source>
+        <translation>Every sample into samples.csv, the run's settings into meta.json</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="107" />
+        <source>Samples the recorder could not keep; anything but 0 means a gap in the file</source>
+        <translation>Samples the recorder could not keep; anything but 0 means a gap in the file</translation>
+    </message>
+    <message>
+        <location filename="../widgets/recording_panel.cpp" line="114" />
         <source>Stop recording</source>
         <translation>Stop recording</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="110" />
+        <location filename="../widgets/recording_panel.cpp" line="114" />
         <source>Start recording</source>
         <translation>Start recording</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="111" />
+        <location filename="../widgets/recording_panel.cpp" line="115" />
         <source>Recording to %1</source>
         <translation>Recording to %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>Not recording</source>
         <translation>Not recording</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="112" />
+        <location filename="../widgets/recording_panel.cpp" line="116" />
         <source>Last recording: %1</source>
         <translation>Last recording: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="113" />
+        <location filename="../widgets/recording_panel.cpp" line="117" />
         <source>Samples: %1</source>
         <translation>Samples: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="114" />
+        <location filename="../widgets/recording_panel.cpp" line="118" />
         <source>Drops: %1</source>
         <translation>Drops: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/recording_panel.cpp" line="116" />
+        <location filename="../widgets/recording_panel.cpp" line="120" />
         <source>File size: %1</source>
         <translation>File size: %1</translation>
     </message>
@@ -1860,154 +2572,200 @@
 <context>
     <name>capek::console::SafetyPanel</name>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="107" />
+        <location filename="../widgets/safety_panel.cpp" line="114" />
         <source>Safety state</source>
         <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="108" />
+        <location filename="../widgets/safety_panel.cpp" line="115" />
         <source>smartPAD e-stop</source>
         <translation>smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="109" />
+        <location filename="../widgets/safety_panel.cpp" line="116" />
         <source>External e-stop, channel A (signals 1, 2)</source>
         <translation>External e-stop, channel A (signals 1, 2)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="110" />
+        <location filename="../widgets/safety_panel.cpp" line="117" />
         <source>External e-stop, channel B (signals 10, 11)</source>
         <translation>External e-stop, channel B (signals 10, 11)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="111" />
+        <location filename="../widgets/safety_panel.cpp" line="118" />
         <source>Partner robot circuit</source>
         <translation>Partner robot circuit</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="112" />
+        <location filename="../widgets/safety_panel.cpp" line="119" />
         <source>Robot safety state</source>
         <translation>Robot safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="113" />
+        <location filename="../widgets/safety_panel.cpp" line="120" />
         <source>Operation mode</source>
         <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="114" />
+        <location filename="../widgets/safety_panel.cpp" line="121" />
         <source>Drives (A1…A7)</source>
         <translation>Drives (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="115" />
+        <location filename="../widgets/safety_panel.cpp" line="122" />
         <source>Link session</source>
         <translation>Link session</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="116" />
+        <location filename="../widgets/safety_panel.cpp" line="123" />
         <source>Link quality</source>
         <translation>Link quality</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="117" />
+        <location filename="../widgets/safety_panel.cpp" line="124" />
         <source>Supervisor (latched)</source>
         <translation>Supervisor (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="118" />
+        <location filename="../widgets/safety_panel.cpp" line="125" />
+        <source>Stop causes now</source>
+        <translation>Stop causes now</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="126" />
         <source>Simulated cell: hardware inputs</source>
         <translation>Simulated cell: hardware inputs</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="119" />
+        <location filename="../widgets/safety_panel.cpp" line="127" />
         <source>Simulated cell: hardware inputs (not available over FRI)</source>
         <translation>Simulated cell: hardware inputs (not available over FRI)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="120" />
+        <location filename="../widgets/safety_panel.cpp" line="128" />
         <source>Press smartPAD e-stop</source>
         <translation>Press smartPAD e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="121" />
+        <location filename="../widgets/safety_panel.cpp" line="129" />
         <source>Open external channel A</source>
         <translation>Open external channel A</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="122" />
+        <location filename="../widgets/safety_panel.cpp" line="130" />
         <source>Open external channel B</source>
         <translation>Open external channel B</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="123" />
+        <location filename="../widgets/safety_panel.cpp" line="131" />
         <source>Press partner's e-stop</source>
         <translation>Press partner's e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="124" />
+        <location filename="../widgets/safety_panel.cpp" line="132" />
         <source>Jumper plug fitted (robots apart)</source>
         <translation>Jumper plug fitted (robots apart)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="125" />
+        <location filename="../widgets/safety_panel.cpp" line="133" />
+        <source>The stop's first cause, kept until Acknowledge</source>
+        <translation>The stop's first cause, kept until Acknowledge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="134" />
+        <source>What still stops the arm: Acknowledge succeeds once this is none</source>
+        <translation>What still stops the arm: Acknowledge succeeds once this is none</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="135" />
+        <source>As if the smartPAD's emergency stop were pressed</source>
+        <translation>As if the smartPAD's emergency stop were pressed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="136" />
+        <source>As if the external e-stop's first circuit were open</source>
+        <translation>As if the external e-stop's first circuit were open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="137" />
+        <source>As if the external e-stop's second circuit were open</source>
+        <translation>As if the external e-stop's second circuit were open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="138" />
+        <source>As if the partner robot's emergency stop were pressed</source>
+        <translation>As if the partner robot's emergency stop were pressed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <source>Without the plug and without the cross-link the partner circuit is open</source>
+        <translation>Without the plug and without the cross-link the partner circuit is open</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <source>The I/O box's signals as the robot reports them, live</source>
+        <translation>The I/O box's signals as the robot reports them, live</translation>
+    </message>
+    <message>
+        <location filename="../widgets/safety_panel.cpp" line="141" />
         <source>I/O box (40 signals)</source>
         <translation>I/O box (40 signals)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
         <source>No.</source>
         <translation>No.</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="126" />
+        <location filename="../widgets/safety_panel.cpp" line="142" />
         <source>Value</source>
         <translation>Value</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="132" />
+        <location filename="../widgets/safety_panel.cpp" line="148" />
         <source>PRESSED</source>
         <translation>PRESSED</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="132" />
+        <location filename="../widgets/safety_panel.cpp" line="148" />
         <source>released</source>
         <translation>released</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="134" />
-        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <location filename="../widgets/safety_panel.cpp" line="150" />
+        <location filename="../widgets/safety_panel.cpp" line="156" />
         <source>OPEN (stop)</source>
         <translation>OPEN (stop)</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="134" />
-        <location filename="../widgets/safety_panel.cpp" line="140" />
+        <location filename="../widgets/safety_panel.cpp" line="150" />
+        <location filename="../widgets/safety_panel.cpp" line="156" />
         <source>closed</source>
         <translation>closed</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <location filename="../widgets/safety_panel.cpp" line="155" />
         <source>jumper plug</source>
         <translation>jumper plug</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="139" />
+        <location filename="../widgets/safety_panel.cpp" line="155" />
         <source>cross-link</source>
         <translation>cross-link</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="150" />
+        <location filename="../widgets/safety_panel.cpp" line="166" />
         <source>all %1</source>
         <translation>all %1</translation>
     </message>
     <message>
-        <location filename="../widgets/safety_panel.cpp" line="161" />
+        <location filename="../widgets/safety_panel.cpp" line="177" />
+        <location filename="../widgets/safety_panel.cpp" line="178" />
         <source>none</source>
         <translation>none</translation>
     </message>
@@ -2145,112 +2903,137 @@
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="54" />
+        <location filename="../widgets/stop_banner.cpp" line="56" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="55" />
+        <location filename="../widgets/stop_banner.cpp" line="57" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="87" />
+        <location filename="../widgets/stop_banner.cpp" line="89" />
         <source>Datagrams refused: %1</source>
         <translation>Datagrams refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="83" />
+        <location filename="../widgets/stop_banner.cpp" line="85" />
         <source>WAITING for the robot's FRI session</source>
         <translation>WAITING for the robot's FRI session</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="70" />
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>T1: the flange at most %1 mm/s</source>
         <translation>T1: the flange at most %1 mm/s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="77" />
+        <location filename="../widgets/stop_banner.cpp" line="79" />
         <source>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</source>
         <translation>REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="79" />
+        <location filename="../widgets/stop_banner.cpp" line="81" />
         <source>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</source>
         <translation>Nothing is commanded: the robot is answered with its own position. %1. Change the settings, or the FRI application's send period, and start it again.</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="84" />
+        <location filename="../widgets/stop_banner.cpp" line="86" />
         <source>Start the FRI application on the smartPAD; nothing moves until it is commanding</source>
         <translation>Start the FRI application on the smartPAD; nothing moves until it is commanding</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="90" />
+        <location filename="../widgets/stop_banner.cpp" line="94" />
         <source>STOPPED: %1</source>
         <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="93" />
+        <location filename="../widgets/stop_banner.cpp" line="98" />
+        <source>No cause remains: Acknowledge lets motion resume</source>
+        <translation>No cause remains: Acknowledge lets motion resume</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="100" />
+        <source>Present now: %1</source>
+        <translation>Present now: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <source>the simulated cabinet's stop, which Acknowledge resets first</source>
+        <translation>the simulated cabinet's stop, which Acknowledge resets first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="108" />
+        <source>Latched at %1 s: %2</source>
+        <translation>Latched at %1 s: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="110" />
+        <source>Latched: %1</source>
+        <translation>Latched: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="99" />
         <source>Acknowledge refused: %1</source>
         <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="96" />
+        <location filename="../widgets/stop_banner.cpp" line="113" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>RUNNING — shoe cleaning in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="97" />
+        <location filename="../widgets/stop_banner.cpp" line="114" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="99" />
+        <location filename="../widgets/stop_banner.cpp" line="116" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="100" />
+        <location filename="../widgets/stop_banner.cpp" line="117" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="102" />
+        <location filename="../widgets/stop_banner.cpp" line="119" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="103" />
+        <location filename="../widgets/stop_banner.cpp" line="120" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="106" />
+        <location filename="../widgets/stop_banner.cpp" line="123" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="107" />
+        <location filename="../widgets/stop_banner.cpp" line="124" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="108" />
+        <location filename="../widgets/stop_banner.cpp" line="125" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="109" />
+        <location filename="../widgets/stop_banner.cpp" line="129" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="110" />
+        <location filename="../widgets/stop_banner.cpp" line="130" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="111" />
+        <location filename="../widgets/stop_banner.cpp" line="131" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
@@ -2263,62 +3046,92 @@
         <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="63" />
+        <location filename="../widgets/timing_panel.cpp" line="58" />
+        <source>The time the console takes for one cycle: control and publishing</source>
+        <translation>The time the console takes for one cycle: control and publishing</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="59" />
+        <source>How far the interval between two states is from the period</source>
+        <translation>How far the interval between two states is from the period</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="60" />
+        <source>From a datagram's arrival to the reply sent</source>
+        <translation>From a datagram's arrival to the reply sent</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="61" />
+        <source>The display's own copy: its drops affect neither control nor recording</source>
+        <translation>The display's own copy: its drops affect neither control nor recording</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="70" />
+        <source>simulated cell, paced to the wall clock</source>
+        <translation>simulated cell, paced to the wall clock</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="71" />
+        <source>simulated cell, as fast as it runs</source>
+        <translation>simulated cell, as fast as it runs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timing_panel.cpp" line="72" />
         <source>Connected to: %1 (%2)</source>
         <translation>Connected to: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="65" />
+        <location filename="../widgets/timing_panel.cpp" line="74" />
         <source>Period: %1 ms</source>
         <translation>Period: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="66" />
+        <location filename="../widgets/timing_panel.cpp" line="75" />
         <source>Period: %1 ms (the robot's FRI period, followed)</source>
         <translation>Period: %1 ms (the robot's FRI period, followed)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="68" />
+        <location filename="../widgets/timing_panel.cpp" line="77" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
         <translation>Cycle cost: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="71" />
+        <location filename="../widgets/timing_panel.cpp" line="80" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
         <translation>Cycle jitter: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="79" />
+        <location filename="../widgets/timing_panel.cpp" line="88" />
         <source>Session: %1, quality %2</source>
         <translation>Session: %1, quality %2</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="80" />
+        <location filename="../widgets/timing_panel.cpp" line="89" />
         <source>Session: none — waiting for the robot (%1 lost so far)</source>
         <translation>Session: none — waiting for the robot (%1 lost so far)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="82" />
+        <location filename="../widgets/timing_panel.cpp" line="91" />
         <source>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</source>
         <translation>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="89" />
+        <location filename="../widgets/timing_panel.cpp" line="98" />
         <source>Reply latency: — (no reply yet)</source>
         <translation>Reply latency: — (no reply yet)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="91" />
+        <location filename="../widgets/timing_panel.cpp" line="100" />
         <source>Session: embedded, always commanding</source>
         <translation>Session: embedded, always commanding</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="92" />
+        <location filename="../widgets/timing_panel.cpp" line="101" />
         <source>Link latency: — (embedded simulation, no network)</source>
         <translation>Link latency: — (embedded simulation, no network)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="94" />
+        <location filename="../widgets/timing_panel.cpp" line="103" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
         <translation>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</translation>
     </message>
@@ -2331,11 +3144,13 @@
         <translation>embedded simulated cell</translation>
     </message>
     <message>
+        <location filename="../widgets/texts.cpp" line="163" />
         <location filename="../app/capek-console/main.cpp" line="129" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 over FRI %2</translation>
     </message>
     <message>
+        <location filename="../widgets/texts.cpp" line="162" />
         <location filename="../app/capek-console/main.cpp" line="131" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 over FRI</translation>

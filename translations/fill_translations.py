@@ -497,7 +497,7 @@ CS = {
     'Open…': 'Otevřít…',
     'Brushing': 'Kartáčování',
     'Force [N]': 'Síla [N]',
-    'Limit [N]': 'Limit [N]',
+    'Limit [N]': 'Mez [N]',
     'Speed [mm/s]': 'Rychlost [mm/s]',
     'Spacing [mm]': 'Rozteč [mm]',
     'The normal force the brush presses with, 1–30 N': 'Normálová síla, kterou kartáč tlačí, 1–30 N',

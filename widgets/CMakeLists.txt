@@ -7,6 +7,7 @@ add_library(capek_widgets STATIC
   arm_view.cpp
   brush_panel.cpp
   calibration_wizard.cpp
+  cause_texts.cpp
   check_dialog.cpp
   confirmation.cpp
   console_link.cpp
@@ -18,9 +19,11 @@ add_library(capek_widgets STATIC
   result_text.cpp
   run_meta.cpp
   experiment_form.cpp
+  experiment_texts.cpp
   experiments_panel.cpp
   language.cpp
   main_window.cpp
+  plot_axis.cpp
   plot_panel.cpp
   recording_panel.cpp
   safety_panel.cpp

@@ -10,6 +10,7 @@
 #include "analysis/spectrum.hpp"
 #include "confirmation.hpp"
 #include "controller_facade.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 
@@ -66,6 +67,14 @@ void BrushPanel::changeEvent(QEvent* e) {
 
 void BrushPanel::retranslate() {
   box_->setTitle(tr("Brush motor"));
+  switch_->setToolTip(tr("The brush motor's output on the robot; switching on asks first and is refused while stopped"));
+  commanded_->setToolTip(tr("What the console asks of the output"));
+  measured_->setToolTip(tr("What the robot reports on the output"));
+  speed_->setToolTip(tr("From the strongest line of the force spectrum: the brush's unbalance shakes fx"));
+  noise_->setToolTip(tr("The spread of the measured fx over the last 2 s"));
+  notch_->setToolTip(tr("The loop's notch filter on the wrench, at the brush's frequency"));
+  truth_->setToolTip(tr("The simulation's own rotor speed, to compare the estimate with"));
+  speed_text_.clear();  // estimated (and worded) again by this refresh
   refresh();
 }
 
@@ -91,11 +100,11 @@ void BrushPanel::estimate() {
   if (line)
     speed_text_ = tr("Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)")
                       .arg(60 * p.frequency_hz, 0, 'f', 0)
-                      .arg(p.frequency_hz, 0, 'f', 2)
-                      .arg(p.amplitude, 0, 'f', 2);
+                      .arg(Texts::number(p.frequency_hz, 2))
+                      .arg(Texts::number(p.amplitude, 2));
   else
     speed_text_ = tr("Speed from the force spectrum: no brush line");
-  noise_text_ = tr("Force noise (fx, σ over 2 s): %1 N").arg(sd, 0, 'f', 3);
+  noise_text_ = tr("Force noise (fx, σ over 2 s): %1 N").arg(Texts::number(sd, 3));
 }
 
 void BrushPanel::refresh() {
@@ -111,22 +120,22 @@ void BrushPanel::refresh() {
   noise_->setText(noise_text_);
   // The loop's own notch, as its last cycle ran it (not inferred here from the settings).
   const NotchStatus& n = s.notch;
-  const QString delay = tr("stated delay %1 ms").arg(1e3 * n.delay_s, 0, 'f', 2);
+  const QString delay = tr("stated delay %1 ms").arg(Texts::number(1e3 * n.delay_s, 2));
   if (!n.running)
     notch_->setText(tr("Notch filter: — (the console's loop is not running)"));
   else if (!n.active)
     notch_->setText(tr("Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2")
-                        .arg(n.centre_hz, 0, 'f', 2)
+                        .arg(Texts::number(n.centre_hz, 2))
                         .arg(delay));
   else if (n.tracking)
     notch_->setText(tr("Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4")
-                        .arg(n.centre_hz, 0, 'f', 2)
-                        .arg(n.tracked_hz, 0, 'f', 2)
-                        .arg(n.tracked_amplitude, 0, 'f', 2)
+                        .arg(Texts::number(n.centre_hz, 2))
+                        .arg(Texts::number(n.tracked_hz, 2))
+                        .arg(Texts::number(n.tracked_amplitude, 2))
                         .arg(delay));
   else
     notch_->setText(tr("Notch filter: active at %1 Hz, brush frequency not tracked yet; %2")
-                        .arg(n.centre_hz, 0, 'f', 2)
+                        .arg(Texts::number(n.centre_hz, 2))
                         .arg(delay));
   truth_->setText(tr("Simulated rotor speed (for comparison): %1 rpm").arg(60 * s.brush_speed_hz, 0, 'f', 0));
 }

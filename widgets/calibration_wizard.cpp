@@ -26,6 +26,8 @@
 #include "arm_view.hpp"
 #include "confirmation.hpp"
 #include "controller_facade.hpp"
+#include "language.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -44,10 +46,12 @@ Page* as_page(QWizardPage* p) {
 }
 
 QString num(double v, int decimals) {
-  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—");
+  return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
 }
 QString vec(const Eigen::Vector3d& v, double scale, int decimals) {
-  return QStringLiteral("[%1, %2, %3]")
+  // With a decimal comma (Czech) the components are parted by semicolons, so each reads whole.
+  const bool comma = Language::locale().decimalPoint() == QLatin1Char(',');
+  return (comma ? QStringLiteral("[%1; %2; %3]") : QStringLiteral("[%1, %2, %3]"))
       .arg(num(scale * v.x(), decimals), num(scale * v.y(), decimals), num(scale * v.z(), decimals));
 }
 
@@ -269,7 +273,7 @@ void CalibrationWizard::explain() {
          "<p>Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to "
          "continue).</p>")
           .arg(n)
-          .arg(minutes, 0, 'f', 1));
+          .arg(Texts::number(minutes, 1)));
 }
 
 void CalibrationWizard::setPoses(int n) {
@@ -333,7 +337,7 @@ void CalibrationWizard::checkChoices() {
   if (baseline_)
     baseline_state_->setText(tr("Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted")
                                  .arg(baseline_->poses.size())
-                                 .arg(baseline_->estimate.mass_kg, 0, 'f', 4));
+                                 .arg(Texts::number(baseline_->estimate.mass_kg, 4)));
   else
     baseline_state_->setText(tr("No baseline: the arm's model error (about 1 % of the mass) stays in the result"));
   const bool has_flange = std::any_of(current_.parts.begin(), current_.parts.end(),
@@ -596,7 +600,7 @@ bool CalibrationWizard::applyTool(QString* error) {
   }
   if (!facade_->apply_tool(*tool_, error)) return false;
   save_state_->setText(tr("Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle")
-                           .arg(tool_->total_mass(), 0, 'f', 4));
+                           .arg(Texts::number(tool_->total_mass(), 4)));
   return true;
 }
 
@@ -606,7 +610,7 @@ void CalibrationWizard::applyWithConfirmation() {
   if (!tool_ || !Confirmation::ask(this, tr("Apply the calibrated tool?"),
                                    tr("Apply the calibrated tool (%1 kg) to the controller? The compensated force "
                                       "changes at once; with compliance on the arm may move by the difference.")
-                                       .arg(tool_->total_mass(), 0, 'f', 4)))
+                                       .arg(Texts::number(tool_->total_mass(), 4))))
     return;
   QString error;
   if (!applyTool(&error)) save_state_->setText(tr("Not applied: %1").arg(error));

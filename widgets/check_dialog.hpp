@@ -8,6 +8,10 @@ class QProgressBar;
 class QPushButton;
 class QTableWidget;
 
+namespace capek {
+struct CheckFinding;
+}
+
 namespace capek::console {
 
 class ControllerFacade;
@@ -43,6 +47,7 @@ class CheckDialog : public QDialog {
   void refresh();
   void finished();
   QString findingTitle(const QString& key, const QString& english) const;
+  static QString figureText(const CheckFinding& f);
 
   ControllerFacade* facade_;
   QLabel *intro_, *seconds_label_, *folder_label_, *verdict_, *hints_;

@@ -420,7 +420,7 @@ void CleanPanel::showPlan(const CleaningPlan& plan) {
     const Stroke& st = plan.strokes[k];
     lines << tr("%1. %2 (%3, %4 s)")
                  .arg(k + 1)
-                 .arg(QString::fromStdString(st.name), Texts::region(st.region))
+                 .arg(Texts::stroke(st.name), Texts::region(st.region))
                  .arg(st.duration_s(), 0, 'f', 0);
   }
   strokes_list_->setPlainText(lines.join(QLatin1Char('\n')));
@@ -464,7 +464,7 @@ void CleanPanel::requestAbort() {
 bool CleanPanel::ask(const Question& q, double force_n) {
   QString stroke_name;
   if (const auto plan = facade_->cleaning_plan(); plan && q.pose >= 0 && q.pose < static_cast<int>(plan->strokes.size()))
-    stroke_name = QString::fromStdString(plan->strokes[static_cast<std::size_t>(q.pose)].name);
+    stroke_name = Texts::stroke(plan->strokes[static_cast<std::size_t>(q.pose)].name);
   if (arm_) arm_->setTargetPose(q.target);
   const QString title =
       q.kind == Question::Kind::ResumeCleaning ? tr("Resume the cleaning?") : tr("Clean the shoe?");
@@ -485,7 +485,7 @@ QString CleanPanel::resultText() const {
   const auto& r = facade_->cleaning_result();
   if (r.refused) return tr("Refused: %1").arg(r.reason);
   auto number = [](double v, int decimals) {
-    return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—");
+    return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
   };
   QStringList lines;
   if (r.completed)
@@ -572,6 +572,12 @@ void CleanPanel::retranslate() {
   out_label_->setText(tr("Output folder"));
   preview_button_->setText(tr("Preview"));
   preview_button_->setToolTip(tr("Plan the strokes and show them in the 3D view; nothing moves"));
+  builtin_->setToolTip(tr("The built-in test shoe"));
+  open_->setToolTip(tr("A shoe description (YAML) or a scanned mesh"));
+  out_->setToolTip(tr("Each cleaning writes a new subfolder here"));
+  abort_->setToolTip(tr("Ends the cleaning; the arm holds where it is"));
+  for (QLabel* l : {dx_label_, dy_label_, dz_label_, yaw_label_})
+    l->setToolTip(tr("Moves the simulated shoe away from where the plan expects it"));
   run_->setText(tr("Run…"));
   abort_->setText(tr("Abort"));
   overall_label_->setText(tr("Overall"));
@@ -595,7 +601,7 @@ void CleanPanel::refresh() {
   for (QWidget* w : std::initializer_list<QWidget*>{dx_, dy_, dz_, yaw_}) w->setEnabled(facade_->simulated());
   preview_button_->setEnabled(!busy);
   run_->setEnabled(!busy && !stopped && !other);
-  run_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : QString());
+  run_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : tr("Brushes the shoe (asks first)"));
   abort_->setEnabled(busy);
   message_->setVisible(!message_->text().isEmpty());
   const auto& p = facade_->cleaning_progress();
@@ -616,7 +622,7 @@ void CleanPanel::refresh() {
     stroke_->setText(tr("Waiting for confirmation"));
   } else if (k >= 0) {
     const QString name = plan && k < static_cast<int>(plan->strokes.size())
-                             ? QString::fromStdString(plan->strokes[static_cast<std::size_t>(k)].name)
+                             ? Texts::stroke(plan->strokes[static_cast<std::size_t>(k)].name)
                              : QString();
     QString text = tr("Stroke %1 of %2: %3").arg(k + 1).arg(p.strokes).arg(name);
     if (busy && stopped) text += QStringLiteral("\n") + tr("Stopped: acknowledge to be asked whether to resume from it");
@@ -625,10 +631,10 @@ void CleanPanel::refresh() {
   stroke_bar_->setValue(static_cast<int>(std::lround(std::clamp(p.stroke_fraction, 0.0, 1.0) * kSteps)));
   stroke_bar_->setFormat(tr("%1 %").arg(100 * p.stroke_fraction, 0, 'f', 0));
   overall_bar_->setValue(static_cast<int>(std::lround(std::clamp(p.overall, 0.0, 1.0) * kSteps)));
-  overall_bar_->setFormat(tr("%1 %").arg(100 * p.overall, 0, 'f', 1));
+  overall_bar_->setFormat(tr("%1 %").arg(Texts::number(100 * p.overall, 1)));
   if (std::isfinite(p.normal_force_n))
     force_now_->setText(tr("Normal force: %1 N (reference %2 N; %3)")
-                            .arg(p.normal_force_n, 0, 'f', 1)
+                            .arg(Texts::number(p.normal_force_n, 1))
                             .arg(run_force_n_, 0, 'f', 0)
                             .arg(p.force_truth ? tr("the simulated contact force") : tr("the controller's estimate")));
   const int cells = static_cast<int>(facade_->coverage_cells().size());
@@ -640,7 +646,7 @@ void CleanPanel::refresh() {
     if (i < b.size() && b[i]) brushed += c[i].area_m2;
   }
   coverage_->setText(tr("Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)")
-                         .arg(area > 0 ? 100 * brushed / area : 0.0, 0, 'f', 1)
+                         .arg(Texts::number(area > 0 ? 100 * brushed / area : 0.0, 1))
                          .arg(facade_->coverage_brushed_count())
                          .arg(cells));
   strip_->update();

@@ -32,7 +32,10 @@ struct CellStatus {
   double robot_period_s = 0;  // the link's period (the robot's, once its session has said it)
 
   StopReason reason = StopReason::None;
-  std::array<char, 160> detail{};         // the supervisor's detail, NUL-terminated
+  std::array<char, 160> detail{};         // the supervisor's detail (English, for logs), NUL-terminated
+  StopCause latched;                      // the latched cause as figures (Texts::cause words it)
+  double stopped_at_s = 0;                // controller time the stop latched (NaN: not known yet)
+  StopCauses present;                     // every stop condition holding now (what Acknowledge waits for)
   std::array<char, 96> cabinet_reason{};  // the (simulated) cabinet's own stop, "" when running
   bool trajectory_done = true;
 

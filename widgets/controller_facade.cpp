@@ -215,6 +215,10 @@ void ControllerFacade::acknowledge() {
   requests_.acknowledge = true;
 }
 
+StopCauses ControllerFacade::last_acknowledge_refusal_causes() const {
+  return session_ ? session_->loop().last_acknowledge_refusal_causes() : StopCauses{};
+}
+
 QString ControllerFacade::last_acknowledge_refusal() const {
   if (fri_ && !link_up_) return tr("no session with the robot: waiting for it");
   if (period_refused_) return tr("the robot's session is refused: %1").arg(period_refusal());
@@ -336,6 +340,18 @@ void ControllerFacade::publish(const RobotState& state, const Sample& sample, bo
   st.robot_period_s = link_->period_s();
   st.reason = stopped ? reason : StopReason::None;
   copy_text(st.detail, detail);
+  // The causes as figures, for the operator's language; the present ones on this very state, so a
+  // released button is gone from the display at once (the latch keeps only the first cause).
+  const Supervisor& sv = session_->loop().supervisor();
+  st.present = sv.present_causes(state);
+  if (stopped) {
+    st.latched = sv.reason() == reason ? sv.latched_cause() : StopCause{};
+    st.latched.reason = reason;
+    st.stopped_at_s = sv.reason() == reason ? sv.stopped_at_s() : std::numeric_limits<double>::quiet_NaN();
+  }
+  if (stopped && reason == StopReason::LinkLost && !st.present.has(StopReason::LinkLost) &&
+      st.present.count < kStopReasonCount)  // a loss the loop has not cycled yet
+    st.present.items[st.present.count++].reason = StopReason::LinkLost;
   copy_text(st.cabinet_reason, cell_ ? cell_->stop_reason() : std::string());
   st.trajectory_done = session_->loop().trajectory_done();
   st.cycle_cost_us = cost_us;

@@ -78,6 +78,7 @@ class ControllerFacade : public QObject {
   QString link_description() const;
   // False over FRI: the simulated cell's inputs (e-stop buttons, jumper) do not exist there.
   bool simulated() const { return fri_ == nullptr; }
+  bool paced() const { return options_.realtime; }  // the embedded cell paced to the wall clock
   // Over FRI: a session is delivering states (false before the first and after a loss).
   bool link_up() const { return link_up_.load(); }
   int link_losses() const { return link_losses_.load(); }
@@ -109,7 +110,8 @@ class ControllerFacade : public QObject {
 
   void software_stop();  // the operator's software Stop (latched like every stop)
   void acknowledge();    // resets the (simulated) cabinet, then asks the supervisor
-  QString last_acknowledge_refusal() const;
+  QString last_acknowledge_refusal() const;  // English (the core's words), or why the session is refused
+  StopCauses last_acknowledge_refusal_causes() const;  // the same causes as figures (Texts::causes)
   // The simulated cell's inputs (the lab's buttons and plugs).
   void set_estop(EStopSource source, bool pressed);
   void set_partner_jumper(bool fitted);

@@ -1,5 +1,6 @@
 #include "experiment_form.hpp"
 
+#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -7,6 +8,7 @@
 #include <QVBoxLayout>
 
 #include "experiments/runner.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -57,14 +59,8 @@ void ExperimentForm::setProcedure(const std::string& name) {
   const auto defaults = experiment_params(*procedure_, {}, &why);
   if (!defaults) return;  // the compiled-in file is checked by the core's tests
   for (const ParamSpec& s : procedure_->spec()) {
-    Field f{s.key,
-            new QLabel(QString::fromStdString(s.key), this),
-            new QLineEdit(value_text(*defaults, s), this),
-            new QLabel(this),
-            {}};
+    Field f{s.key, s.help, new QLabel(this), new QLineEdit(value_text(*defaults, s), this), new QLabel(this), {}};
     f.edit->setObjectName(QStringLiteral("param_") + QString::fromStdString(s.key));
-    f.edit->setToolTip(QString::fromStdString(s.help));
-    f.label->setToolTip(QString::fromStdString(s.help));
     f.error->setObjectName(QStringLiteral("paramError_") + QString::fromStdString(s.key));
     f.error->setStyleSheet(QStringLiteral("color:#b00000"));
     f.error->setWordWrap(true);
@@ -78,6 +74,7 @@ void ExperimentForm::setProcedure(const std::string& name) {
     form_->addRow(f.label, column);
     fields_.push_back(f);
   }
+  retranslate();
   for (std::size_t i = 0; i < fields_.size(); ++i)
     connect(fields_[i].edit, &QLineEdit::textChanged, this, [this, i] {
       const bool before = valid();
@@ -85,6 +82,24 @@ void ExperimentForm::setProcedure(const std::string& name) {
       if (valid() != before) Q_EMIT validityChanged(valid());
     });
   Q_EMIT validityChanged(valid());
+}
+
+void ExperimentForm::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+void ExperimentForm::retranslate() {
+  const QString experiment = QString::fromStdString(name_);
+  for (Field& f : fields_) {
+    const QString key = QString::fromStdString(f.key);
+    // The key too: it is what `capek experiment … key=value` and the files call the parameter.
+    const QString tip = Texts::parameter_help(experiment, key, QString::fromStdString(f.help)) +
+                        QStringLiteral(" (") + key + QLatin1Char(')');
+    f.label->setText(Texts::parameter_name(key));
+    f.label->setToolTip(tip);
+    f.edit->setToolTip(tip);
+  }
 }
 
 void ExperimentForm::check(Field& f) {

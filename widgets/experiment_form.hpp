@@ -35,15 +35,20 @@ class ExperimentForm : public QWidget {
  Q_SIGNALS:
   void validityChanged(bool valid);
 
+ protected:
+  void changeEvent(QEvent* e) override;
+
  private:
   struct Field {
     std::string key;
+    std::string help;  // the core's English, for a key texts.cpp does not know
     QLabel* label;
     QLineEdit* edit;
     QLabel* error;
     QString message;
   };
   void check(Field& f);
+  void retranslate();  // the labels and tooltips, by the parameter's key (Texts::parameter_name)
 
   std::string name_;
   std::unique_ptr<Procedure> procedure_;

@@ -24,6 +24,7 @@
 #include "controller_facade.hpp"
 #include "experiment_form.hpp"
 #include "experiments/runner.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -52,12 +53,7 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
   choice_label_ = new QLabel(experiment_box_);
   choice_ = new QComboBox(experiment_box_);
   choice_->setObjectName(QStringLiteral("experimentChoice"));
-  for (const std::string& name : experiment_names()) {
-    const auto p = make_procedure(name);
-    choice_->addItem(
-        QStringLiteral("%1 (%2)").arg(QString::fromStdString(name), QString::fromStdString(p->thesis_section())),
-        QString::fromStdString(name));
-  }
+  for (const std::string& name : experiment_names()) choice_->addItem(QString(), QString::fromStdString(name));
   about_ = new QLabel(experiment_box_);
   about_->setWordWrap(true);
   form_ = new ExperimentForm(experiment_box_);
@@ -194,7 +190,8 @@ void ExperimentsPanel::describe() {
   // The procedure's own one-line description (the core's, as `capek experiment --list` prints it;
   // it names its thesis section itself).
   const auto p = make_procedure(choice_->currentData().toString().toStdString());
-  about_->setText(p ? QString::fromStdString(p->summary()) : QString());
+  const QString name = choice_->currentData().toString();
+  about_->setText(p ? Texts::experiment_summary(name, QString::fromStdString(p->summary())) : QString());
 }
 
 void ExperimentsPanel::retranslate() {
@@ -204,10 +201,24 @@ void ExperimentsPanel::retranslate() {
   calibrate_->setText(tr("Calibrate tool…"));
   experiment_box_->setTitle(tr("Experiments (thesis chapter 9)"));
   choice_label_->setText(tr("Experiment"));
+  // The title in the operator's language, the id and thesis section as `capek experiment` knows it.
+  for (int i = 0; i < choice_->count(); ++i) {
+    const QString name = choice_->itemData(i).toString();
+    const auto p = make_procedure(name.toStdString());
+    choice_->setItemText(i, QStringLiteral("%1 — %2 (%3)").arg(Texts::experiment_title(name), name,
+                                                            p ? QString::fromStdString(p->thesis_section()) : QString()));
+  }
   out_label_->setText(tr("Output folder"));
   run_->setText(tr("Run…"));
   abort_->setText(tr("Abort"));
   open_->setText(tr("Open output folder"));
+  pose_->setToolTip(tr("The named poses (resources/poses.yaml)"));
+  calibrate_->setToolTip(tr("Measure the tool's mass and centre of mass (the arm moves, after confirmation)"));
+  choice_->setToolTip(tr("The procedures of the thesis's chapter 9"));
+  out_->setToolTip(tr("Each run writes a new subfolder here"));
+  run_->setToolTip(tr("Shows the experiment's plan and asks before anything moves"));
+  abort_->setToolTip(tr("Ends the experiment; the arm holds where it is"));
+  open_->setToolTip(tr("The last run's folder"));
   describe();
   refresh();
 }
@@ -225,7 +236,7 @@ void ExperimentsPanel::refresh() {
   // beside it; an aborted run keeps the bar where it stopped, a completed one is full.
   const double fraction = busy || finished_ ? facade_->experiment_progress() : 0.0;
   progress_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * kProgressSteps)));
-  progress_->setFormat(tr("%1 %").arg(100 * fraction, 0, 'f', 1));
+  progress_->setFormat(tr("%1 %").arg(Texts::number(100 * fraction, 1)));
   if (busy) {
     const QString phase = facade_->experiment_phase_text();
     phase_->setText(phase.isEmpty() ? tr("waiting for confirmation") : tr("Phase: %1").arg(phase));
@@ -234,7 +245,7 @@ void ExperimentsPanel::refresh() {
                     : stopped       ? tr("Acknowledge the stop first")
                                     : QString());
   }
-  move_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : QString());
+  move_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : tr("Moves the arm to the pose (asks first)"));
 }
 
 }  // namespace capek::console

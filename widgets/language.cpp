@@ -28,18 +28,26 @@ bool Language::set(const QString& c) {
   (void)resources;
   auto next = std::make_unique<QTranslator>();
   if (!next->load(QStringLiteral(":/i18n/capek_%1.qm").arg(c))) return false;
+  // The code first: the widgets' retranslate() on the LanguageChange below formats numbers in it.
+  code() = c;
   if (translator()) QCoreApplication::removeTranslator(translator().get());
   translator() = std::move(next);
   QCoreApplication::installTranslator(translator().get());
   // installTranslator() posts the LanguageChange events; deliver them now, so every label has
   // changed when this returns (and the application-level event reaches each widget).
   QCoreApplication::sendPostedEvents(nullptr, QEvent::LanguageChange);
-  code() = c;
   return true;
 }
 
 QString Language::current() {
   return code();
+}
+
+QLocale Language::locale() {
+  QLocale l = code() == QLatin1String("cs") ? QLocale(QLocale::Czech, QLocale::CzechRepublic)
+                                            : QLocale(QLocale::English, QLocale::UnitedStates);
+  l.setNumberOptions(QLocale::OmitGroupSeparator);
+  return l;
 }
 
 }  // namespace capek::console

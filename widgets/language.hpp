@@ -1,4 +1,5 @@
 #pragma once
+#include <QLocale>
 #include <QString>
 
 namespace capek::console {
@@ -9,6 +10,9 @@ class Language {
  public:
   static bool set(const QString& code);  // "en" or "cs"; false (nothing changes) otherwise
   static QString current();
+  // The current language's number format ("1,3" in Czech), without digit grouping (figures in
+  // panels read like the settings typed in). Files (CSV, JSON) never use it: they keep '.'.
+  static QLocale locale();
 };
 
 }  // namespace capek::console

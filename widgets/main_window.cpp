@@ -21,6 +21,7 @@
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
 #include "language.hpp"
+#include "texts.hpp"
 #include "plot_panel.hpp"
 #include "recording_panel.hpp"
 #include "safety_panel.hpp"
@@ -169,7 +170,7 @@ void MainWindow::changeEvent(QEvent* e) {
 }
 
 void MainWindow::retranslate() {
-  setWindowTitle(tr("Capek Console — %1").arg(options_.connection));
+  setWindowTitle(tr("Capek Console — %1").arg(Texts::connection(options_.connection)));
   toolbar_->setWindowTitle(tr("Main toolbar"));
   stop_->setText(tr("SOFTWARE STOP (Esc)"));
   stop_->setToolTip(tr("Software stop: the console latches a stop; this is not the hardware emergency stop"));
@@ -199,7 +200,7 @@ void MainWindow::retranslate() {
 
 void MainWindow::refreshStatusBar() {
   fingerprint_->setText(tr("Settings %1").arg(facade_->active_fingerprint()));
-  clock_->setText(tr("t = %1 s").arg(facade_->status().time_s, 0, 'f', 1));
+  clock_->setText(tr("t = %1 s").arg(Texts::number(facade_->status().time_s, 1)));
 }
 
 void MainWindow::restoreSettings() {

@@ -1,5 +1,6 @@
 #include "plot_panel.hpp"
 
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -19,6 +20,7 @@
 #include <cmath>
 
 #include "controller_facade.hpp"
+#include "plot_axis.hpp"
 #include "sample_history.hpp"
 #include "series_layer.hpp"
 
@@ -77,9 +79,9 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
     ch.chart->layout()->setContentsMargins(0, 0, 0, 0);
     ch.chart->setBackgroundRoundness(0);
     ch.x = new QValueAxis;
-    ch.y = new QValueAxis;
-    ch.x->setLabelFormat(QStringLiteral("%.0f"));
-    ch.y->setLabelFormat(QStringLiteral("%.3g"));
+    ch.y = new QCategoryAxis;
+    ch.x->setLabelFormat(QStringLiteral("%.0f"));  // whole seconds, the same in every language
+    apply_ticks(ch.y, nice_ticks(-1, 1));
     ch.chart->addAxis(ch.x, Qt::AlignBottom);
     ch.chart->addAxis(ch.y, Qt::AlignLeft);
     for (int k = 0; k < ch.count; ++k) {
@@ -189,6 +191,10 @@ QPolygonF PlotPanel::drawnPoints(int channel) const {
   return {};
 }
 
+QStringList PlotPanel::valueAxisLabels(int chart) const {
+  return charts_[chart].y->categoriesLabels();
+}
+
 void PlotPanel::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) retranslate();
   QWidget::changeEvent(e);
@@ -198,6 +204,9 @@ void PlotPanel::retranslate() {
   window_label_->setText(tr("Window"));
   pause_->setText(paused_ ? tr("Resume") : tr("Pause"));
   scroll_label_->setText(tr("Scroll back"));
+  window_->setToolTip(tr("How many seconds the plots show"));
+  pause_->setToolTip(tr("Freezes the plots (control and recording go on); then scroll back"));
+  scroll_->setToolTip(tr("Back in time while paused, in 0.1 s steps"));
   const QString titles[4] = {tr("Wrench at the flange (tool-compensated) [N, Nm]"),
                              tr("External joint torques τ_ext [Nm]"),
                              tr("Deflection x_d (light) and p − r (dark) [mm]"), tr("Joint positions [°]")};
@@ -205,7 +214,10 @@ void PlotPanel::retranslate() {
   for (int c = 0; c < 4; ++c) {
     charts_[c].chart->setTitle(titles[c]);
     charts_[c].x->setTitleText(tr("time [s]"));
+    // The labels again in the new language's numbers (decimal comma); the ticks at the next redraw.
+    apply_ticks(charts_[c].y, nice_ticks(charts_[c].y->min(), charts_[c].y->max(), std::max(3, charts_[c].ticks)));
     charts_[c].channels->setText(menus[c] + QStringLiteral(" ▾"));
+    charts_[c].channels->setToolTip(tr("The curves this plot shows"));
   }
   rebuild_channel_menus();
 }
@@ -264,10 +276,11 @@ void PlotPanel::redraw() {
     // Rescale only when the data leaves the range or fills less than a third of it: every new
     // range lays the axis labels out again, which costs more than drawing the curves.
     const double span = ch.y->max() - ch.y->min();
-    if (lo < ch.y->min() || hi > ch.y->max() || (hi - lo) < span / 3) {
+    const int ticks = std::clamp(static_cast<int>(ch.chart->plotArea().height() / 30), 3, 6);
+    if (lo < ch.y->min() || hi > ch.y->max() || (hi - lo) < span / 3 || ticks != ch.ticks) {
       const double pad = std::max(1e-3, 0.08 * (hi - lo));
-      ch.y->setRange(lo - pad, hi + pad);
-      ch.y->applyNiceNumbers();
+      ch.ticks = ticks;
+      apply_ticks(ch.y, nice_ticks(lo - pad, hi + pad, ticks));
     }
     if (ch.x->min() != -window_s_) {
       ch.x->setRange(-window_s_, 0);

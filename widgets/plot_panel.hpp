@@ -1,5 +1,6 @@
 #pragma once
 #include <QPolygonF>
+#include <QStringList>
 #include <QTimer>
 #include <QVector>
 #include <QWidget>
@@ -12,6 +13,7 @@ namespace QtCharts {
 class QChart;
 class QChartView;
 class QLineSeries;
+class QCategoryAxis;
 class QValueAxis;
 }  // namespace QtCharts
 
@@ -50,6 +52,7 @@ class PlotPanel : public QWidget {
   // viewport pixels. Empty for a hidden channel, and with OpenGL series (Qt Charts draws those).
   QPolygonF drawnPoints(int channel) const;
   QWidget* chartArea() const { return charts_area_; }
+  QStringList valueAxisLabels(int chart) const;  // the y axis's tick labels, for tests
 
  Q_SIGNALS:
   void windowSecondsChanged(int seconds);
@@ -62,10 +65,11 @@ class PlotPanel : public QWidget {
     QtCharts::QChart* chart = nullptr;
     QtCharts::QChartView* view = nullptr;
     QtCharts::QValueAxis* x = nullptr;
-    QtCharts::QValueAxis* y = nullptr;
+    QtCharts::QCategoryAxis* y = nullptr;  // labels at round ticks (plot_axis.hpp)
     QToolButton* channels = nullptr;
     SeriesLayer* layer = nullptr;  // the curves, unless OpenGL series are used
     int first = 0, count = 0;
+    int ticks = 0;  // the y ticks aimed at for the plot's height (fewer on a short plot, else elided)
   };
   void retranslate();
   void redraw();

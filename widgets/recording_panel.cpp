@@ -101,6 +101,10 @@ void RecordingPanel::retranslate() {
   box_->setTitle(tr("Recording (CSV + meta.json)"));
   folder_label_->setText(tr("Folder"));
   browse_->setText(tr("Browse…"));
+  folder_->setToolTip(tr("Each recording goes into a new subfolder of this one"));
+  browse_->setToolTip(tr("Choose the folder"));
+  toggle_->setToolTip(tr("Every sample into samples.csv, the run's settings into meta.json"));
+  drops_->setToolTip(tr("Samples the recorder could not keep; anything but 0 means a gap in the file"));
   refresh();
 }
 

@@ -50,6 +50,10 @@ SafetyPanel::SafetyPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pa
   jumper_ = new QCheckBox(sim_box_);
   jumper_->setChecked(true);
   press_smartpad_->setObjectName(QStringLiteral("simSmartPad"));
+  open_ext_a_->setObjectName(QStringLiteral("simExternalA"));
+  open_ext_b_->setObjectName(QStringLiteral("simExternalB"));
+  press_partner_->setObjectName(QStringLiteral("simPartner"));
+  jumper_->setObjectName(QStringLiteral("simJumper"));
   sim->addWidget(press_smartpad_, 0, 0);
   sim->addWidget(open_ext_a_, 1, 0);
   sim->addWidget(open_ext_b_, 2, 0);
@@ -94,6 +98,9 @@ QString SafetyPanel::smartPadText() const {
 QString SafetyPanel::reasonText() const {
   return values_[kReason]->text();
 }
+QString SafetyPanel::presentText() const {
+  return values_[kPresent]->text();
+}
 QString SafetyPanel::ioValue(int signal) const {
   return io_->item(signal - 1, 2)->text();
 }
@@ -115,6 +122,7 @@ void SafetyPanel::retranslate() {
   names_[kSession]->setText(tr("Link session"));
   names_[kQuality]->setText(tr("Link quality"));
   names_[kReason]->setText(tr("Supervisor (latched)"));
+  names_[kPresent]->setText(tr("Stop causes now"));
   sim_box_->setTitle(facade_->simulated() ? tr("Simulated cell: hardware inputs")
                                           : tr("Simulated cell: hardware inputs (not available over FRI)"));
   press_smartpad_->setText(tr("Press smartPAD e-stop"));
@@ -122,6 +130,14 @@ void SafetyPanel::retranslate() {
   open_ext_b_->setText(tr("Open external channel B"));
   press_partner_->setText(tr("Press partner's e-stop"));
   jumper_->setText(tr("Jumper plug fitted (robots apart)"));
+  names_[kReason]->setToolTip(tr("The stop's first cause, kept until Acknowledge"));
+  names_[kPresent]->setToolTip(tr("What still stops the arm: Acknowledge succeeds once this is none"));
+  press_smartpad_->setToolTip(tr("As if the smartPAD's emergency stop were pressed"));
+  open_ext_a_->setToolTip(tr("As if the external e-stop's first circuit were open"));
+  open_ext_b_->setToolTip(tr("As if the external e-stop's second circuit were open"));
+  press_partner_->setToolTip(tr("As if the partner robot's emergency stop were pressed"));
+  jumper_->setToolTip(tr("Without the plug and without the cross-link the partner circuit is open"));
+  io_->setToolTip(tr("The I/O box's signals as the robot reports them, live"));
   io_box_->setTitle(tr("I/O box (40 signals)"));
   io_->setHorizontalHeaderLabels({tr("No."), tr("Signal"), tr("Value")});
   refresh();
@@ -157,9 +173,9 @@ void SafetyPanel::refresh() {
   set_state(values_[kSession], Texts::session(s.session), false);
   set_state(values_[kQuality], Texts::quality(s.quality), s.quality < ConnectionQuality::Good);
   const bool stopped = s.reason != StopReason::None;
-  set_state(values_[kReason],
-            stopped ? Texts::reason(s.reason) + QStringLiteral(": ") + QString::fromUtf8(s.detail.data()) : tr("none"),
-            stopped);
+  // The latch keeps its first cause; what holds now is a row of its own (what Acknowledge waits for).
+  set_state(values_[kReason], stopped ? Texts::cause(s.latched) : tr("none"), stopped);
+  set_state(values_[kPresent], s.present.empty() ? tr("none") : Texts::causes(s.present), !s.present.empty());
   for (int i = 0; i < kIoSignals; ++i) {
     const int v = s.io[i] ? 1 : 0;
     if (v == shown_[i]) continue;

@@ -21,14 +21,15 @@ class SafetyPanel : public QWidget {
  public:
   explicit SafetyPanel(ControllerFacade* facade, QWidget* parent = nullptr);
   QString smartPadText() const;  // for tests
-  QString reasonText() const;
+  QString reasonText() const;   // the latched reason and its cause
+  QString presentText() const;  // the stop conditions holding now
   QString ioValue(int signal) const;  // "1"/"0" of signal 1…40
 
  protected:
   void changeEvent(QEvent* e) override;
 
  private:
-  enum Row { kSmartPad, kExtA, kExtB, kPartner, kSafety, kMode, kDrives, kSession, kQuality, kReason, kRows };
+  enum Row { kSmartPad, kExtA, kExtB, kPartner, kSafety, kMode, kDrives, kSession, kQuality, kReason, kPresent, kRows };
   void retranslate();
   void refresh();
 

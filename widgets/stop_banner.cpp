@@ -5,8 +5,10 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "controller_facade.hpp"
+#include "language.hpp"
 #include "texts.hpp"
 
 namespace capek::console {
@@ -75,7 +77,7 @@ void StopBanner::refresh() {
     // side must change (or the console's settings), and a new session starts over.
     // The console follows the robot's period; it refuses one at which its settings are not valid.
     state_->setText(tr("REFUSED: the robot's FRI period is %1 ms, at which the console's settings are not valid")
-                        .arg(1e3 * s.robot_period_s, 0, 'g', 4));
+                        .arg(Language::locale().toString(1e3 * s.robot_period_s, 'g', 4)));
     detail_->setText(tr("Nothing is commanded: the robot is answered with its own position. %1. Change the "
                         "settings, or the FRI application's send period, and start it again.")
                          .arg(facade_->period_refusal()));
@@ -87,10 +89,25 @@ void StopBanner::refresh() {
     if (!refused.isEmpty()) d += QStringLiteral("\n") + tr("Datagrams refused: %1").arg(refused);
     detail_->setText(d);
   } else if (stopped) {
+    // The latched reason in the title; below, what holds now (a released button is gone at once)
+    // — as the refusal, while a refused Acknowledge's causes still hold — then what latched it.
     state_->setText(tr("STOPPED: %1").arg(Texts::reason(s.reason)));
-    QString d = QString::fromUtf8(s.detail.data());
-    const QString refusal = facade_->last_acknowledge_refusal();
-    if (!refusal.isEmpty()) d += QStringLiteral("\n") + tr("Acknowledge refused: %1").arg(refusal);
+    const StopCauses refused = facade_->last_acknowledge_refusal_causes();
+    bool refusal = !refused.empty() && refused.count == s.present.count;
+    for (int i = 0; refusal && i < refused.count; ++i) refusal = refused.items[i].reason == s.present.items[i].reason;
+    QString d = s.present.empty() ? tr("No cause remains: Acknowledge lets motion resume")
+                : refusal         ? tr("Acknowledge refused: %1").arg(Texts::causes(s.present))
+                                  : tr("Present now: %1").arg(Texts::causes(s.present));
+    // The simulated cabinet keeps its safety stop (drives off) after the buttons are released, as
+    // a controller does, until the console's Acknowledge resets it first.
+    const bool estop = s.present.has(StopReason::EStopSmartPad) || s.present.has(StopReason::EStopExternal) ||
+                       s.present.has(StopReason::EStopPartner);
+    if (!s.present.empty() && !estop && s.cabinet_reason[0] != '\0')
+      d += QStringLiteral(" — ") + tr("the simulated cabinet's stop, which Acknowledge resets first");
+    d += QStringLiteral("\n") + (std::isfinite(s.stopped_at_s)
+                                      ? tr("Latched at %1 s: %2").arg(Texts::number(s.stopped_at_s, 2),
+                                                                      Texts::cause(s.latched))
+                                      : tr("Latched: %1").arg(Texts::cause(s.latched)));
     detail_->setText(d);
   } else if (s.cleaning_running) {
     state_->setText(tr("RUNNING — shoe cleaning in progress") + t1);
@@ -106,9 +123,15 @@ void StopBanner::refresh() {
   if (s.estop.smartpad) hw << tr("smartPAD e-stop pressed");
   if (s.estop.external_channel_a || s.estop.external_channel_b) hw << tr("external e-stop open");
   if (s.estop.partner) hw << tr("partner circuit open");
-  if (s.cabinet_reason[0] != '\0') hw << tr("cabinet: %1").arg(QString::fromUtf8(s.cabinet_reason.data()));
+  // The cabinet's e-stop is the e-stop named above; its other stops (a command it refused) are
+  // the simulation's English, shown as they are.
+  const QString cabinet = QString::fromUtf8(s.cabinet_reason.data());
+  if (!cabinet.isEmpty() && !cabinet.startsWith(QLatin1String("emergency stop"))) hw << tr("cabinet: %1").arg(cabinet);
   hardware_->setText(hw.isEmpty() ? tr("Hardware e-stops: all released")
                                   : tr("Hardware: %1").arg(hw.join(QStringLiteral("; "))));
+  // While stopped, the causes above name the hardware already: the line only when it adds something.
+  const bool cabinet_other = !cabinet.isEmpty() && !cabinet.startsWith(QLatin1String("emergency stop"));
+  hardware_->setVisible(!stopped || s.present.empty() || cabinet_other);
   acknowledge_->setEnabled(stopped && !s.period_refused);
 }
 

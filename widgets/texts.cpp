@@ -1,5 +1,6 @@
 #include "texts.hpp"
 
+#include <QRegularExpression>
 #include <cmath>
 
 namespace capek::console {
@@ -123,6 +124,45 @@ QString Texts::cleaning_question(const Question& q, double force_n, const QStrin
              .arg(about_duration(q.duration_s))
              .arg(force_n, 0, 'f', 0) +
          QStringLiteral("\n\n") + keep_clear;
+}
+
+}  // namespace capek::console
+
+namespace capek::console {
+
+QString Texts::stroke(const std::string& core_name) {
+  // The core's names are built in core/clean/cleaning_plan.cpp (the specs and kProbes).
+  const QString name = QString::fromStdString(core_name);
+  static const QRegularExpression re(
+      QStringLiteral("^(across x|toe front y|heel back y)=([+-]?\\d+) mm(, first half|, second half)?$"));
+  if (const auto m = re.match(name); m.hasMatch()) {
+    const QString where = m.captured(1), mm = m.captured(2), half = m.captured(3);
+    QString t = where == QLatin1String("across x")    ? tr("across x = %1 mm").arg(mm)
+                : where == QLatin1String("toe front y") ? tr("toe front y = %1 mm").arg(mm)
+                                                        : tr("heel back y = %1 mm").arg(mm);
+    if (half == QLatin1String(", first half")) t = tr("%1, first half").arg(t);
+    if (half == QLatin1String(", second half")) t = tr("%1, second half").arg(t);
+    return t;
+  }
+  if (name == QLatin1String("touch heel back")) return tr("touch: heel back");
+  if (name == QLatin1String("touch side +y, behind")) return tr("touch: side +y, behind");
+  if (name == QLatin1String("touch side +y, in front")) return tr("touch: side +y, in front");
+  if (name == QLatin1String("touch top")) return tr("touch: top");
+  if (name == QLatin1String("touch toe front")) return tr("touch: toe front");
+  if (name == QLatin1String("touch side -y")) return tr("touch: side -y");
+  return name;
+}
+
+QString Texts::connection(const QString& english) {
+  const QByteArray source = english.toUtf8();
+  const QString exact = QCoreApplication::translate("main", source.constData());
+  if (exact != english) return exact;
+  static const QRegularExpression robot(QStringLiteral("^robot (\\S+) over FRI(?: (\\S+))?$"));
+  if (const auto m = robot.match(english); m.hasMatch())
+    return m.captured(2).isEmpty() ? QCoreApplication::translate("main", "robot %1 over FRI").arg(m.captured(1))
+                                   : QCoreApplication::translate("main", "robot %1 over FRI %2")
+                                         .arg(m.captured(1), m.captured(2));
+  return english;
 }
 
 }  // namespace capek::console

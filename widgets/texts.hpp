@@ -1,6 +1,7 @@
 #pragma once
 #include <QCoreApplication>
 #include <QString>
+#include <QStringList>
 
 #include "link/robot_state.hpp"
 #include "session/session.hpp"
@@ -21,6 +22,25 @@ class Texts {
   static QString session(SessionState s);
   static QString quality(ConnectionQuality q);
   static QString region(ShoeRegion r);
+  // One stop cause in words, present tense ("smartPAD e-stop pressed", "A3 at 168,2 °, within
+  // 2,0 ° of its limit 170,0 °"); every cause joined with "; " (cause_texts.cpp).
+  static QString cause(const StopCause& c);
+  static QString causes(const StopCauses& all);
+  // The thesis procedures by id ("joint-step"): title, description and parameters (experiment_texts.cpp);
+  // an unknown id shows the core's English (`english`) or the id itself.
+  static QString experiment_title(const QString& name);
+  static QString experiment_summary(const QString& name, const QString& english);
+  static QString parameter_name(const QString& key);
+  static QString parameter_help(const QString& experiment, const QString& key, const QString& english);
+  // A figure in the current language's format (decimal comma in Czech).
+  static QString number(double value, int decimals);
+  // A cleaning stroke or touch by the core's name ("across x=+35 mm", "toe front y=-10 mm",
+  // "touch heel back", with ", first half"/", second half"), in the operator's language; a name of
+  // another form as the core gives it.
+  static QString stroke(const std::string& core_name);
+  // What the console is connected to, as app/capek-console words it (context "main", before the
+  // translator is installed, so in English): translated here, when shown.
+  static QString connection(const QString& english);
   // "about 2 min 40 s", "about 45 s".
   static QString about_duration(double seconds);
   // A cleaning's question (Question::Kind::StartCleaning or ResumeCleaning) as the operator reads it:

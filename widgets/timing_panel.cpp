@@ -55,16 +55,25 @@ void TimingPanel::changeEvent(QEvent* e) {
 
 void TimingPanel::retranslate() {
   box_->setTitle(tr("Connection and timing"));
+  cost_->setToolTip(tr("The time the console takes for one cycle: control and publishing"));
+  jitter_->setToolTip(tr("How far the interval between two states is from the period"));
+  latency_->setToolTip(tr("From a datagram's arrival to the reply sent"));
+  gui_->setToolTip(tr("The display's own copy: its drops affect neither control nor recording"));
+  ticks_ = 0;  // now, not at the next of every eighth update
   refresh();
 }
 
 void TimingPanel::refresh() {
   if (ticks_++ % 8 != 0) return;  // a few times a second is enough to read
-  link_->setText(tr("Connected to: %1 (%2)").arg(connection_, facade_->link_description()));
+  // The embedded cell's link in words here; over FRI the link's own (technical) description.
+  const QString link = !facade_->simulated()   ? facade_->link_description()
+                       : facade_->paced()      ? tr("simulated cell, paced to the wall clock")
+                                               : tr("simulated cell, as fast as it runs");
+  link_->setText(tr("Connected to: %1 (%2)").arg(Texts::connection(connection_), link));
   // Over FRI the loop runs at the robot's session's period, which it follows.
-  period_->setText(facade_->simulated() ? tr("Period: %1 ms").arg(1e3 * facade_->period_s(), 0, 'f', 1)
+  period_->setText(facade_->simulated() ? tr("Period: %1 ms").arg(Texts::number(1e3 * facade_->period_s(), 1))
                                         : tr("Period: %1 ms (the robot's FRI period, followed)")
-                                              .arg(1e3 * facade_->period_s(), 0, 'f', 1));
+                                              .arg(Texts::number(1e3 * facade_->period_s(), 1)));
   cost_->setText(tr("Cycle cost: median %1 µs, p99 %2 µs")
                      .arg(percentile(facade_->recent_cycle_cost_us(), 0.5), 0, 'f', 0)
                      .arg(percentile(facade_->recent_cycle_cost_us(), 0.99), 0, 'f', 0));
