@@ -110,7 +110,9 @@ class CleanPanelTest : public QObject {
              qPrintable(panel->planText()));
     auto* list = panel->findChild<QPlainTextEdit*>(QStringLiteral("cleanStrokes"));
     QCOMPARE(list->toPlainText().split(QLatin1Char('\n')).size(), n);
-    QVERIFY(list->toPlainText().startsWith(QStringLiteral("1. ") + QString::fromStdString(plan->strokes[0].name)));
+    // The core's stroke name in the operator's words ("across x=-105 mm" → "across x = -105 mm").
+    QVERIFY2(list->toPlainText().startsWith(QStringLiteral("1. ") + Texts::stroke(plan->strokes[0].name)),
+             qPrintable(list->toPlainText().left(80)));
     qInfo("%s", qPrintable(panel->planText()));
     ArmView* view = c.window->armView();
     QCOMPARE(view->cleaningStrokesShown(), n);
