@@ -18,6 +18,7 @@ add_executable(capek_unit_tests
   unit/test_tool.cpp
   tests_support/allocation_counter.cpp
   unit/test_supervisor.cpp
+  unit/test_stop_causes.cpp
   unit/test_control_loop_properties.cpp
   unit/test_cartesian_trajectory.cpp
   unit/test_payload_identification.cpp
@@ -110,6 +111,14 @@ if(CAPEK_BUILD_CONSOLE)
   add_dependencies(capek_gui_replay_tests capek)
   add_test(NAME gui.replay COMMAND capek_gui_replay_tests)
   set_tests_properties(gui.replay PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
+
+  # Issue 16: every stop cause in words, nothing left English in Czech, numbers in the language.
+  add_executable(capek_gui_texts_tests gui/test_texts.cpp)
+  target_compile_definitions(capek_gui_texts_tests PRIVATE QT_NO_KEYWORDS)
+  target_link_libraries(capek_gui_texts_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_texts_tests PRIVATE gui)
+  add_test(NAME gui.texts COMMAND capek_gui_texts_tests)
+  set_tests_properties(gui.texts PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
   # The tool calibration wizard end to end on the unpaced simulated cell (issue 8).
   add_executable(capek_gui_calibration_tests gui/test_calibration_wizard.cpp)

@@ -30,6 +30,8 @@
 #include "calibration/calibration_report.hpp"
 #include "confirmation.hpp"
 #include "controller_facade.hpp"
+#include "language.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -48,10 +50,12 @@ Page* as_page(QWizardPage* p) {
 }
 
 QString num(double v, int decimals) {
-  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—");
+  return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
 }
 QString vec(const Eigen::Vector3d& v, double scale, int decimals) {
-  return QStringLiteral("[%1, %2, %3]")
+  // With a decimal comma (Czech) the components are parted by semicolons, so each reads whole.
+  const bool comma = Language::locale().decimalPoint() == QLatin1Char(',');
+  return (comma ? QStringLiteral("[%1; %2; %3]") : QStringLiteral("[%1, %2, %3]"))
       .arg(num(scale * v.x(), decimals), num(scale * v.y(), decimals), num(scale * v.z(), decimals));
 }
 
@@ -284,7 +288,7 @@ void CalibrationWizard::explain() {
          "<p>Abort or Cancel at any step: the robot holds where it is under a latched stop (Acknowledge to "
          "continue).</p>")
           .arg(n)
-          .arg(minutes, 0, 'f', 1));
+          .arg(Texts::number(minutes, 1)));
 }
 
 void CalibrationWizard::setPoses(int n) {
@@ -348,7 +352,7 @@ void CalibrationWizard::checkChoices() {
   if (baseline_)
     baseline_state_->setText(tr("Baseline: %1 poses, apparent mass %2 kg (the arm's model error), subtracted")
                                  .arg(baseline_->poses.size())
-                                 .arg(baseline_->estimate.mass_kg, 0, 'f', 4));
+                                 .arg(Texts::number(baseline_->estimate.mass_kg, 4)));
   else
     baseline_state_->setText(tr("No baseline: the arm's model error (about 1 % of the mass) stays in the result"));
   const bool has_flange = std::any_of(current_.parts.begin(), current_.parts.end(),
@@ -579,11 +583,11 @@ void CalibrationWizard::fillResult() {
     result_table_->setItem(r, 1, new QTableWidgetItem(rows[r].current));
     auto* calibrated = new QTableWidgetItem(rows[r].calibrated);
     if (rows[r].change >= rows[r].threshold) {
-      const QString by = QLocale().toString(rows[r].change, 'f', rows[r].unit == tr("mm") ? 1 : 3) +
+      const QString by = Language::locale().toString(rows[r].change, 'f', rows[r].unit == tr("mm") ? 1 : 3) +
                          QLatin1Char(' ') + rows[r].unit;
       calibrated->setBackground(QColor(255, 214, 102));
       calibrated->setToolTip(tr("Changed by %1 (it matters from %2 %3): check the tool before applying it")
-                                 .arg(by, QLocale().toString(rows[r].threshold, 'g', 3), rows[r].unit));
+                                 .arg(by, Language::locale().toString(rows[r].threshold, 'g', 3), rows[r].unit));
       matter << tr("%1 by %2").arg(rows[r].what, by);
     }
     result_table_->setItem(r, 2, calibrated);
@@ -593,8 +597,8 @@ void CalibrationWizard::fillResult() {
       matter.isEmpty()
           ? tr("No difference that matters against the current tool file (mass within %1 kg, centre of mass within "
                "%2 mm, offsets within %3 N and %4 N·m).")
-                .arg(QLocale().toString(mass_threshold, 'g', 3), QLocale().toString(kComThresholdMm, 'g', 3),
-                     QLocale().toString(kForceThresholdN, 'g', 3), QLocale().toString(kMomentThresholdNm, 'g', 3))
+                .arg(Language::locale().toString(mass_threshold, 'g', 3), Language::locale().toString(kComThresholdMm, 'g', 3),
+                     Language::locale().toString(kForceThresholdN, 'g', 3), Language::locale().toString(kMomentThresholdNm, 'g', 3))
           : tr("Differences that matter (highlighted): %1. Check the tool's mounting before applying it.")
                 .arg(matter.join(QStringLiteral("; "))));
   result_differences_->setStyleSheet(matter.isEmpty() ? QString()
@@ -666,7 +670,7 @@ bool CalibrationWizard::applyTool(QString* error) {
   }
   if (!facade_->apply_tool(*tool_, error)) return false;
   save_state_->setText(tr("Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle")
-                           .arg(tool_->total_mass(), 0, 'f', 4));
+                           .arg(Texts::number(tool_->total_mass(), 4)));
   return true;
 }
 
@@ -676,7 +680,7 @@ void CalibrationWizard::applyWithConfirmation() {
   if (!tool_ || !Confirmation::ask(this, tr("Apply the calibrated tool?"),
                                    tr("Apply the calibrated tool (%1 kg) to the controller? The compensated force "
                                       "changes at once; with compliance on the arm may move by the difference.")
-                                       .arg(tool_->total_mass(), 0, 'f', 4)))
+                                       .arg(Texts::number(tool_->total_mass(), 4))))
     return;
   QString error;
   if (!applyTool(&error)) save_state_->setText(tr("Not applied: %1").arg(error));

@@ -27,6 +27,7 @@
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
 #include "language.hpp"
+#include "texts.hpp"
 #include "plot_panel.hpp"
 #include "recording_panel.hpp"
 #include "replay_window.hpp"
@@ -210,7 +211,7 @@ void MainWindow::changeEvent(QEvent* e) {
 }
 
 void MainWindow::retranslate() {
-  setWindowTitle(tr("Capek Console — %1").arg(options_.connection));
+  setWindowTitle(tr("Capek Console — %1").arg(Texts::connection(options_.connection)));
   toolbar_->setWindowTitle(tr("Main toolbar"));
   stop_->setText(tr("SOFTWARE STOP (Esc)"));
   stop_->setToolTip(tr("Software stop: the console latches a stop; this is not the hardware emergency stop"));
@@ -245,7 +246,7 @@ void MainWindow::refreshStatusBar() {
   fingerprint_->setText(tr("Settings %1").arg(facade_->active_fingerprint()));
   // The session's clock: the console's recordings' t_s is the same clock (an experiment's or a
   // cleaning's record counts from its own start, and says so in its meta.json).
-  clock_->setText(tr("Session t = %1 s").arg(QLocale().toString(facade_->status().time_s, 'f', 1)));
+  clock_->setText(tr("Session t = %1 s").arg(Texts::number(facade_->status().time_s, 1)));
   clock_->setToolTip(tr("The console session's clock; a console recording's t_s column is the same clock"));
   if (facade_->recording()) {
     const long seconds = std::lround(facade_->recording_seconds());

@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <QVBoxLayout>
 
+#include "language.hpp"
 #include "controller_facade.hpp"
 
 namespace capek::console {
@@ -101,6 +102,10 @@ void RecordingPanel::retranslate() {
   box_->setTitle(tr("Recording (CSV + meta.json)"));
   folder_label_->setText(tr("Folder"));
   browse_->setText(tr("Browse…"));
+  folder_->setToolTip(tr("Each recording goes into a new subfolder of this one"));
+  browse_->setToolTip(tr("Choose the folder"));
+  toggle_->setToolTip(tr("Every sample into samples.csv, the run's settings into meta.json"));
+  drops_->setToolTip(tr("Samples the recorder could not keep; anything but 0 means a gap in the file"));
   refresh();
 }
 
@@ -113,7 +118,7 @@ void RecordingPanel::refresh() {
   samples_->setText(tr("Samples: %1").arg(r.samples_written()));
   drops_->setText(tr("Drops: %1").arg(r.drops()));
   drops_->setStyleSheet(r.drops() ? QStringLiteral("color:white;background:#c81e1e") : QString());
-  size_->setText(tr("File size: %1").arg(QLocale().formattedDataSize(static_cast<qint64>(r.bytes_written()))));
+  size_->setText(tr("File size: %1").arg(Language::locale().formattedDataSize(static_cast<qint64>(r.bytes_written()))));
 }
 
 }  // namespace capek::console
