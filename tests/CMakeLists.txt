@@ -48,6 +48,9 @@ target_link_libraries(capek_cli_tests PRIVATE capek_core capek_test_support GTes
 target_compile_definitions(capek_cli_tests PRIVATE CAPEK_EXE="$<TARGET_FILE:capek>" CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>"
                                                    CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(capek_cli_tests capek capek-sim)
+if(CAPEK_BUILD_BENCH)
+  add_dependencies(capek_cli_tests capek-bench)  # `capek bench`'s list of benchmarks is checked against the help
+endif()
 gtest_discover_tests(capek_cli_tests DISCOVERY_TIMEOUT 60)
 
 # Closed loop on the simulated cell (core + MuJoCo).
@@ -117,6 +120,14 @@ if(CAPEK_BUILD_CONSOLE)
   add_test(NAME gui.clean COMMAND capek_gui_clean_tests)
   set_tests_properties(gui.clean PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
 
+  # Issue 16: the stiffness editor's errors and last file, confirmations with their ghost, Help.
+  add_executable(capek_gui_editor_tests gui/test_editor_help.cpp)
+  target_compile_definitions(capek_gui_editor_tests PRIVATE QT_NO_KEYWORDS CAPEK_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(capek_gui_editor_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_editor_tests PRIVATE gui)
+  add_test(NAME gui.editor COMMAND capek_gui_editor_tests)
+  set_tests_properties(gui.editor PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+
   add_executable(capek_gui_fri_tests gui/test_console_fri.cpp)
   target_compile_definitions(capek_gui_fri_tests PRIVATE QT_NO_KEYWORDS CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>")
   target_link_libraries(capek_gui_fri_tests PRIVATE capek_widgets Qt5::Test)
@@ -165,4 +176,7 @@ if(CAPEK_BUILD_CONSOLE)
                          --robot a:99999)
   capek_console_cli_test(redraw "^capek-console: --redraw-hz: expected a number in \\[25, 40\\], got '99'\nrc=2" --redraw-hz 99)
   capek_console_cli_test(settings "^capek-console: --settings: [^\n]*nowhere.yaml[^\n]*\nrc=2" --settings /nowhere.yaml)
+  # Checked before any window (with a display each also gets a dialog; not here: no display).
+  capek_console_cli_test(pose "^capek-console: --pose: expected one of P1, P2, P3, P4, P5, got 'P9'\nrc=2" --pose P9)
+  capek_console_cli_test(language "^capek-console: --language: expected en or cs, got 'de'\nrc=2" --language de)
 endif()

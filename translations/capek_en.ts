@@ -1,6 +1,29 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>TargetText</name>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="26" />
+        <source>Target: %1</source>
+        <translation>Target: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="27" />
+        <source>Target: %1 — %2</source>
+        <translation>Target: %1 — %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="29" />
+        <source>Duration: %1</source>
+        <translation>Duration: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="30" />
+        <source>The target is shown in blue in the 3D view.</source>
+        <translation>The target is shown in blue in the 3D view.</translation>
+    </message>
+</context>
+<context>
     <name>Texts</name>
     <message>
         <location filename="../widgets/texts.cpp" line="9" />
@@ -255,104 +278,104 @@
     <name>capek::console::BrushPanel</name>
     <message>
         <location filename="../widgets/brush_panel.cpp" line="41" />
-        <location filename="../widgets/brush_panel.cpp" line="68" />
+        <location filename="../widgets/brush_panel.cpp" line="70" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="41" />
-        <source>Start the brush motor?</source>
-        <translation>Start the brush motor?</translation>
+        <location filename="../widgets/brush_panel.cpp" line="42" />
+        <source>Start the brush motor? It runs until you switch it off (or a stop switches it off); the arm does not move. Keep clear of the brush.</source>
+        <translation>Start the brush motor? It runs until you switch it off (or a stop switches it off); the arm does not move. Keep clear of the brush.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="49" />
+        <location filename="../widgets/brush_panel.cpp" line="51" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="80" />
+        <location filename="../widgets/brush_panel.cpp" line="82" />
         <source>Speed from the force spectrum: —</source>
         <translation>Speed from the force spectrum: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="81" />
+        <location filename="../widgets/brush_panel.cpp" line="83" />
         <source>Force noise: —</source>
         <translation>Force noise: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="92" />
+        <location filename="../widgets/brush_panel.cpp" line="94" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
         <translation>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="97" />
+        <location filename="../widgets/brush_panel.cpp" line="99" />
         <source>Speed from the force spectrum: no brush line</source>
         <translation>Speed from the force spectrum: no brush line</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="98" />
+        <location filename="../widgets/brush_panel.cpp" line="100" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
         <translation>Force noise (fx, σ over 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="104" />
+        <location filename="../widgets/brush_panel.cpp" line="106" />
         <source>Switch brush OFF</source>
         <translation>Switch brush OFF</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="104" />
+        <location filename="../widgets/brush_panel.cpp" line="106" />
         <source>Switch brush ON…</source>
         <translation>Switch brush ON…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
+        <location filename="../widgets/brush_panel.cpp" line="110" />
         <source>Commanded output: %1</source>
         <translation>Commanded output: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="110" />
+        <location filename="../widgets/brush_panel.cpp" line="111" />
         <source>on</source>
         <translation>on</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="108" />
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="110" />
+        <location filename="../widgets/brush_panel.cpp" line="111" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="109" />
+        <location filename="../widgets/brush_panel.cpp" line="111" />
         <source>Reported by the robot: %1</source>
         <translation>Reported by the robot: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="114" />
+        <location filename="../widgets/brush_panel.cpp" line="116" />
         <source>stated delay %1 ms</source>
         <translation>stated delay %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="116" />
+        <location filename="../widgets/brush_panel.cpp" line="118" />
         <source>Notch filter: — (the console's loop is not running)</source>
         <translation>Notch filter: — (the console's loop is not running)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="118" />
+        <location filename="../widgets/brush_panel.cpp" line="120" />
         <source>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</source>
         <translation>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="122" />
+        <location filename="../widgets/brush_panel.cpp" line="124" />
         <source>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</source>
         <translation>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="128" />
+        <location filename="../widgets/brush_panel.cpp" line="130" />
         <source>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</source>
         <translation>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="131" />
+        <location filename="../widgets/brush_panel.cpp" line="133" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
         <translation>Simulated rotor speed (for comparison): %1 rpm</translation>
     </message>
@@ -976,337 +999,342 @@
 <context>
     <name>capek::console::CleanPanel</name>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="72" />
+        <location filename="../widgets/clean_panel.cpp" line="73" />
         <source>N, last %1 s</source>
         <translation>N, last %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="276" />
+        <location filename="../widgets/clean_panel.cpp" line="277" />
         <source>Open a shoe file</source>
         <translation>Open a shoe file</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="277" />
+        <location filename="../widgets/clean_panel.cpp" line="278" />
         <source>Shoe files (*.yaml *.yml);;All files (*)</source>
         <translation>Shoe files (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="321" />
+        <location filename="../widgets/clean_panel.cpp" line="322" />
         <source>Cannot use %1:
 %2</source>
         <translation>Cannot use %1:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="407" />
+        <location filename="../widgets/clean_panel.cpp" line="408" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>%1 strokes, %2 (estimated), on %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="411" />
+        <location filename="../widgets/clean_panel.cpp" line="412" />
         <source>Planned where the touches found the shoe.</source>
         <translation>Planned where the touches found the shoe.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="413" />
+        <location filename="../widgets/clean_panel.cpp" line="414" />
         <source>First %1 touches find where the shoe really is; the strokes are then planned there.</source>
         <translation>First %1 touches find where the shoe really is; the strokes are then planned there.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="416" />
+        <location filename="../widgets/clean_panel.cpp" line="417" />
         <source>The shoe is set down where it is shown in blue when the run starts.</source>
         <translation>The shoe is set down where it is shown in blue when the run starts.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="421" />
+        <location filename="../widgets/clean_panel.cpp" line="422" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="446" />
+        <location filename="../widgets/clean_panel.cpp" line="447" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="470" />
+        <location filename="../widgets/clean_panel.cpp" line="471" />
         <source>Resume the cleaning?</source>
         <translation>Resume the cleaning?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="470" />
+        <location filename="../widgets/clean_panel.cpp" line="471" />
         <source>Clean the shoe?</source>
         <translation>Clean the shoe?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <location filename="../widgets/clean_panel.cpp" line="474" />
+        <source>First target: %1</source>
+        <translation>First target: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="490" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <location filename="../widgets/clean_panel.cpp" line="496" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Completed: %1 of %2 strokes brushed.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="494" />
+        <location filename="../widgets/clean_panel.cpp" line="498" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Aborted in stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="496" />
+        <location filename="../widgets/clean_panel.cpp" line="500" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Not completed (stroke %1 of %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="497" />
+        <location filename="../widgets/clean_panel.cpp" line="501" />
         <source>Resumed after a stop: %1×</source>
         <translation>Resumed after a stop: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="499" />
+        <location filename="../widgets/clean_panel.cpp" line="503" />
         <source>Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.</source>
         <translation>Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="502" />
+        <location filename="../widgets/clean_panel.cpp" line="506" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>Normal-force RMS error: %1 N (target ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="503" />
+        <location filename="../widgets/clean_panel.cpp" line="507" />
         <source>Largest contact force: %1 N</source>
         <translation>Largest contact force: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="504" />
+        <location filename="../widgets/clean_panel.cpp" line="508" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Upper brushed: %1 % (target ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="505" />
+        <location filename="../widgets/clean_panel.cpp" line="509" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Duration: %1 s (estimated %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="506" />
+        <location filename="../widgets/clean_panel.cpp" line="510" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Forces from the physics (the simulated contact force).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="507" />
+        <location filename="../widgets/clean_panel.cpp" line="511" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Forces from the controller's estimate (its wrench along the planned normal).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="508" />
+        <location filename="../widgets/clean_panel.cpp" line="512" />
         <source>Files in %1: %2</source>
         <translation>Files in %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="509" />
+        <location filename="../widgets/clean_panel.cpp" line="513" />
         <source>Figures: %1</source>
         <translation>Figures: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="544" />
-        <location filename="../widgets/clean_panel.cpp" line="545" />
+        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>Shoe</source>
         <translation>Shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="552" />
         <source>built-in (%1)</source>
         <translation>built-in (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="549" />
+        <location filename="../widgets/clean_panel.cpp" line="553" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="551" />
+        <location filename="../widgets/clean_panel.cpp" line="555" />
         <source>Built-in</source>
         <translation>Built-in</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="552" />
+        <location filename="../widgets/clean_panel.cpp" line="556" />
         <source>Open…</source>
         <translation>Open…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="553" />
+        <location filename="../widgets/clean_panel.cpp" line="557" />
         <source>Brushing</source>
         <translation>Brushing</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <location filename="../widgets/clean_panel.cpp" line="558" />
         <source>Force [N]</source>
         <translation>Force [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="555" />
+        <location filename="../widgets/clean_panel.cpp" line="559" />
         <source>Limit [N]</source>
         <translation>Limit [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <location filename="../widgets/clean_panel.cpp" line="560" />
         <source>Speed [mm/s]</source>
         <translation>Speed [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="557" />
+        <location filename="../widgets/clean_panel.cpp" line="561" />
         <source>Spacing [mm]</source>
         <translation>Spacing [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="558" />
+        <location filename="../widgets/clean_panel.cpp" line="562" />
         <source>The normal force the brush presses with, 1–30 N</source>
         <translation>The normal force the brush presses with, 1–30 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="563" />
         <source>Above this force the arm stops (latched)</source>
         <translation>Above this force the arm stops (latched)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="560" />
+        <location filename="../widgets/clean_panel.cpp" line="564" />
         <source>The roller's speed along a stroke</source>
         <translation>The roller's speed along a stroke</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="561" />
+        <location filename="../widgets/clean_panel.cpp" line="565" />
         <source>The distance between neighbouring strokes</source>
         <translation>The distance between neighbouring strokes</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="562" />
+        <location filename="../widgets/clean_panel.cpp" line="566" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Shoe shift (simulated cell)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="563" />
+        <location filename="../widgets/clean_panel.cpp" line="567" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="564" />
+        <location filename="../widgets/clean_panel.cpp" line="568" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="565" />
+        <location filename="../widgets/clean_panel.cpp" line="569" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="566" />
+        <location filename="../widgets/clean_panel.cpp" line="570" />
         <source>yaw [°]</source>
         <translation>yaw [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="570" />
+        <location filename="../widgets/clean_panel.cpp" line="574" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Only with the embedded simulated cell: on the robot the shoe is where it stands.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="571" />
+        <location filename="../widgets/clean_panel.cpp" line="575" />
         <source>Clean the shoe</source>
         <translation>Clean the shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="572" />
+        <location filename="../widgets/clean_panel.cpp" line="576" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="573" />
+        <location filename="../widgets/clean_panel.cpp" line="577" />
         <source>Preview</source>
         <translation>Preview</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="574" />
+        <location filename="../widgets/clean_panel.cpp" line="578" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Plan the strokes and show them in the 3D view; nothing moves</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="575" />
+        <location filename="../widgets/clean_panel.cpp" line="579" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="576" />
+        <location filename="../widgets/clean_panel.cpp" line="580" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="577" />
+        <location filename="../widgets/clean_panel.cpp" line="581" />
         <source>Overall</source>
         <translation>Overall</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="579" />
+        <location filename="../widgets/clean_panel.cpp" line="583" />
         <source>The plan cannot be made: %1</source>
         <translation>The plan cannot be made: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="583" />
+        <location filename="../widgets/clean_panel.cpp" line="587" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Preview plans the strokes (nothing moves).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="598" />
+        <location filename="../widgets/clean_panel.cpp" line="602" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="612" />
+        <location filename="../widgets/clean_panel.cpp" line="616" />
         <source>Finding the shoe: touch %1 of %2 (the brush still)</source>
         <translation>Finding the shoe: touch %1 of %2 (the brush still)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="616" />
+        <location filename="../widgets/clean_panel.cpp" line="620" />
         <source>Waiting for confirmation</source>
         <translation>Waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="621" />
+        <location filename="../widgets/clean_panel.cpp" line="625" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Stroke %1 of %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="613" />
-        <location filename="../widgets/clean_panel.cpp" line="622" />
+        <location filename="../widgets/clean_panel.cpp" line="617" />
+        <location filename="../widgets/clean_panel.cpp" line="626" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Stopped: acknowledge to be asked whether to resume from it</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="568" />
+        <location filename="../widgets/clean_panel.cpp" line="572" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift; the touches find the shoe and the force its surface.</source>
         <translation>Where the shoe really stands against where the plan expects it: the plan does not know the shift; the touches find the shoe and the force its surface.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="626" />
-        <location filename="../widgets/clean_panel.cpp" line="628" />
+        <location filename="../widgets/clean_panel.cpp" line="630" />
+        <location filename="../widgets/clean_panel.cpp" line="632" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="630" />
+        <location filename="../widgets/clean_panel.cpp" line="634" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normal force: %1 N (reference %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="633" />
+        <location filename="../widgets/clean_panel.cpp" line="637" />
         <source>the simulated contact force</source>
         <translation>the simulated contact force</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="633" />
+        <location filename="../widgets/clean_panel.cpp" line="637" />
         <source>the controller's estimate</source>
         <translation>the controller's estimate</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="642" />
+        <location filename="../widgets/clean_panel.cpp" line="646" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
     </message>
@@ -1314,12 +1342,12 @@
 <context>
     <name>capek::console::Confirmation</name>
     <message>
-        <location filename="../widgets/confirmation.cpp" line="25" />
+        <location filename="../widgets/confirmation.cpp" line="32" />
         <source>&amp;Yes</source>
         <translation>&amp;Yes</translation>
     </message>
     <message>
-        <location filename="../widgets/confirmation.cpp" line="26" />
+        <location filename="../widgets/confirmation.cpp" line="33" />
         <source>&amp;No</source>
         <translation>&amp;No</translation>
     </message>
@@ -1389,32 +1417,32 @@
         <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="456" />
+        <location filename="../widgets/controller_facade.cpp" line="460" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>the connection check runs over FRI only (start the console with --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="457" />
+        <location filename="../widgets/controller_facade.cpp" line="461" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>an experiment, a calibration, a cleaning or a check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="460" />
+        <location filename="../widgets/controller_facade.cpp" line="464" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>the robot is moving: start the check once it holds</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="461" />
+        <location filename="../widgets/controller_facade.cpp" line="465" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>the duration must be 0.5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="462" />
+        <location filename="../widgets/controller_facade.cpp" line="466" />
         <source>no folder for the report</source>
         <translation>no folder for the report</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="463" />
+        <location filename="../widgets/controller_facade.cpp" line="467" />
         <source>cannot make the folder %1</source>
         <translation>cannot make the folder %1</translation>
     </message>
@@ -1487,241 +1515,459 @@
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="159" />
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
         <source>unknown pose %1</source>
         <translation>unknown pose %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="166" />
         <source>Move the robot</source>
         <translation>Move the robot</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="164" />
         <source>Move the arm to %1 now?</source>
         <translation>Move the arm to %1 now?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="184" />
+        <location filename="../widgets/experiments_panel.cpp" line="199" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="201" />
+        <location filename="../widgets/experiments_panel.cpp" line="216" />
         <source>Motion</source>
         <translation>Motion</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="202" />
+        <location filename="../widgets/experiments_panel.cpp" line="217" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="203" />
+        <location filename="../widgets/experiments_panel.cpp" line="218" />
         <source>Move…</source>
         <translation>Move…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="178" />
+        <location filename="../widgets/experiments_panel.cpp" line="193" />
         <source>Run an experiment</source>
         <translation>Run an experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="178" />
+        <location filename="../widgets/experiments_panel.cpp" line="192" />
+        <source>The brush motor runs during the experiment.</source>
+        <translation>The brush motor runs during the experiment.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="193" />
         <source>Start?</source>
         <translation>Start?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="204" />
+        <location filename="../widgets/experiments_panel.cpp" line="219" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="205" />
+        <location filename="../widgets/experiments_panel.cpp" line="220" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experiments (thesis chapter 9)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="206" />
+        <location filename="../widgets/experiments_panel.cpp" line="221" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="207" />
+        <location filename="../widgets/experiments_panel.cpp" line="222" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="208" />
+        <location filename="../widgets/experiments_panel.cpp" line="223" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="209" />
+        <location filename="../widgets/experiments_panel.cpp" line="224" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="210" />
+        <location filename="../widgets/experiments_panel.cpp" line="225" />
         <source>Open output folder</source>
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="228" />
+        <location filename="../widgets/experiments_panel.cpp" line="243" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="246" />
         <source>waiting for confirmation</source>
         <translation>waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="246" />
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="248" />
         <source>Fix the marked parameter first</source>
         <translation>Fix the marked parameter first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
-        <location filename="../widgets/experiments_panel.cpp" line="237" />
+        <location filename="../widgets/experiments_panel.cpp" line="249" />
+        <location filename="../widgets/experiments_panel.cpp" line="252" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
 </context>
 <context>
+    <name>capek::console::HelpMenu</name>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="45" />
+        <source>About Capek Console</source>
+        <translation>About Capek Console</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="46" />
+        <source>Keyboard shortcuts</source>
+        <translation>Keyboard shortcuts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="47" />
+        <source>Operator guide</source>
+        <translation>Operator guide</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="48" />
+        <source>3D view: mouse controls</source>
+        <translation>3D view: mouse controls</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="57" />
+        <source>&lt;p&gt;The operator console of the KUKA LBR iiwa 7 shoe-cleaning cell.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;The operator console of the KUKA LBR iiwa 7 shoe-cleaning cell.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="58" />
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="59" />
+        <source>Build</source>
+        <translation>Build</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="59" />
+        <source>%1, built %2 %3</source>
+        <translation>%1, built %2 %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="61" />
+        <source>Qt</source>
+        <translation>Qt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="61" />
+        <source>%1 (built with %2)</source>
+        <translation>%1 (built with %2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="62" />
+        <source>Connection</source>
+        <translation>Connection</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="65" />
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="65" />
+        <source>Software stop, from any window of the console (not the hardware emergency stop)</source>
+        <translation>Software stop, from any window of the console (not the hardware emergency stop)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="66" />
+        <source>F1</source>
+        <translation>F1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="66" />
+        <source>This operator guide</source>
+        <translation>This operator guide</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="67" />
+        <source>Alt+F, Alt+V, Alt+L, Alt+S, Alt+H</source>
+        <translation>Alt+F, Alt+V, Alt+L, Alt+S, Alt+H</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="67" />
+        <source>The menus: File, View, Language, Settings, Help</source>
+        <translation>The menus: File, View, Language, Settings, Help</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="68" />
+        <source>Tab, Shift+Tab</source>
+        <translation>Tab, Shift+Tab</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="68" />
+        <source>The next or previous field or button</source>
+        <translation>The next or previous field or button</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="69" />
+        <source>Space</source>
+        <translation>Space</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="69" />
+        <source>Presses the focused button</source>
+        <translation>Presses the focused button</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="70" />
+        <source>Y, N (in a confirmation)</source>
+        <translation>Y, N (in a confirmation)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="70" />
+        <source>Yes, No; Esc or Enter answers No (the default)</source>
+        <translation>Yes, No; Esc or Enter answers No (the default)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="73" />
+        <source>&lt;h3&gt;Start&lt;/h3&gt;&lt;p&gt;The console starts on the embedded simulated cell, or on the robot with &lt;tt&gt;--robot HOST[:PORT]&lt;/tt&gt;. The banner at the top says whether the robot runs or is stopped. On the robot, run &lt;b&gt;Settings → Check connection…&lt;/b&gt; before the first move: nothing moves during the check. The stiffness editor offers the settings file used last; nothing is applied until you press Apply.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Start&lt;/h3&gt;&lt;p&gt;The console starts on the embedded simulated cell, or on the robot with &lt;tt&gt;--robot HOST[:PORT]&lt;/tt&gt;. The banner at the top says whether the robot runs or is stopped. On the robot, run &lt;b&gt;Settings → Check connection…&lt;/b&gt; before the first move: nothing moves during the check. The stiffness editor offers the settings file used last; nothing is applied until you press Apply.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="78" />
+        <source>&lt;h3&gt;Stop and acknowledge&lt;/h3&gt;&lt;p&gt;&lt;b&gt;SOFTWARE STOP (Esc)&lt;/b&gt; latches a stop: the arm holds. It is not the emergency stop: in danger use the smartPAD's or the cell's emergency stop. After any stop, release and reset the emergency stop, then press &lt;b&gt;Acknowledge&lt;/b&gt;. Nothing asked before the stop continues by itself.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Stop and acknowledge&lt;/h3&gt;&lt;p&gt;&lt;b&gt;SOFTWARE STOP (Esc)&lt;/b&gt; latches a stop: the arm holds. It is not the emergency stop: in danger use the smartPAD's or the cell's emergency stop. After any stop, release and reset the emergency stop, then press &lt;b&gt;Acknowledge&lt;/b&gt;. Nothing asked before the stop continues by itself.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="82" />
+        <source>&lt;h3&gt;Experiments&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Motion and experiments&lt;/b&gt; choose a pose or an experiment. Parameters are checked as you type (a red field is out of range). &lt;b&gt;Move…&lt;/b&gt; and &lt;b&gt;Run…&lt;/b&gt; ask first, naming the target pose, its joints and the duration, and show the target in blue in the 3D view. &lt;b&gt;Abort&lt;/b&gt; holds the arm; the results go to the output folder (report.md, summary.json, samples.csv).&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Experiments&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Motion and experiments&lt;/b&gt; choose a pose or an experiment. Parameters are checked as you type (a red field is out of range). &lt;b&gt;Move…&lt;/b&gt; and &lt;b&gt;Run…&lt;/b&gt; ask first, naming the target pose, its joints and the duration, and show the target in blue in the 3D view. &lt;b&gt;Abort&lt;/b&gt; holds the arm; the results go to the output folder (report.md, summary.json, samples.csv).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="87" />
+        <source>&lt;h3&gt;Calibration&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Calibrate tool…&lt;/b&gt; measures the tool's mass, centre of mass and offsets. The wizard moves the arm pose by pose, each move confirmed with its target shown in blue. Keep the tool free: nothing may touch it. Save or Apply the result at the end.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Calibration&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Calibrate tool…&lt;/b&gt; measures the tool's mass, centre of mass and offsets. The wizard moves the arm pose by pose, each move confirmed with its target shown in blue. Keep the tool free: nothing may touch it. Save or Apply the result at the end.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="91" />
+        <source>&lt;h3&gt;Cleaning&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Clean shoe&lt;/b&gt;, &lt;b&gt;Preview&lt;/b&gt; plans the strokes over the shoe (nothing moves). Starting asks with the strokes, the time and the force; the brush runs while the arm presses the shoe. The coverage is drawn green (brushed) and red. After a stop, acknowledge it and the console asks whether to resume.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Cleaning&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Clean shoe&lt;/b&gt;, &lt;b&gt;Preview&lt;/b&gt; plans the strokes over the shoe (nothing moves). Starting asks with the strokes, the time and the force; the brush runs while the arm presses the shoe. The coverage is drawn green (brushed) and red. After a stop, acknowledge it and the console asks whether to resume.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="95" />
+        <source>&lt;h3&gt;Recording&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Recording&lt;/b&gt; choose a folder and start: every control cycle goes to samples.csv, with meta.json beside it. Experiments and cleanings record their own runs as well.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Recording&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Recording&lt;/b&gt; choose a folder and start: every control cycle goes to samples.csv, with meta.json beside it. Experiments and cleanings record their own runs as well.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="99" />
+        <source>Left drag</source>
+        <translation>Left drag</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="99" />
+        <source>Orbits the view around its centre</source>
+        <translation>Orbits the view around its centre</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Right or middle drag</source>
+        <translation>Right or middle drag</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Pans the view</source>
+        <translation>Pans the view</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Wheel</source>
+        <translation>Wheel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Zooms in and out</source>
+        <translation>Zooms in and out</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="102" />
+        <source>&lt;p&gt;The arm is drawn from the measured joints, the commanded arm as a translucent ghost, a target the console asks about in blue, and the external force as an arrow at the flange.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;The arm is drawn from the measured joints, the commanded arm as a translucent ghost, a target the console asks about in blue, and the external force as an arrow at the flange.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="126" />
+        <source>Close</source>
+        <translation>Close</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="138" />
+        <source>&amp;Help</source>
+        <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="139" />
+        <source>Operator &amp;guide</source>
+        <translation>Operator &amp;guide</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="140" />
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Keyboard shortcuts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="141" />
+        <source>3D view: &amp;mouse controls</source>
+        <translation>3D view: &amp;mouse controls</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="142" />
+        <source>&amp;About Capek Console</source>
+        <translation>&amp;About Capek Console</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="172" />
+        <location filename="../widgets/main_window.cpp" line="177" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="173" />
+        <location filename="../widgets/main_window.cpp" line="178" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="174" />
+        <location filename="../widgets/main_window.cpp" line="179" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="175" />
+        <location filename="../widgets/main_window.cpp" line="180" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="176" />
+        <location filename="../widgets/main_window.cpp" line="181" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="177" />
+        <location filename="../widgets/main_window.cpp" line="182" />
         <source>Safety and I/O box</source>
         <translation>Safety and I/O box</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="178" />
+        <location filename="../widgets/main_window.cpp" line="183" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="179" />
+        <location filename="../widgets/main_window.cpp" line="184" />
         <source>Stiffness and gains</source>
         <translation>Stiffness and gains</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="180" />
+        <location filename="../widgets/main_window.cpp" line="185" />
         <source>Motion and experiments</source>
         <translation>Motion and experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="181" />
+        <location filename="../widgets/main_window.cpp" line="186" />
         <source>Clean shoe</source>
         <translation>Clean shoe</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="182" />
+        <location filename="../widgets/main_window.cpp" line="187" />
         <source>Brush motor</source>
         <translation>Brush motor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="183" />
+        <location filename="../widgets/main_window.cpp" line="188" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="184" />
+        <location filename="../widgets/main_window.cpp" line="189" />
         <source>Connection and timing</source>
         <translation>Connection and timing</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="185" />
+        <location filename="../widgets/main_window.cpp" line="190" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="186" />
+        <location filename="../widgets/main_window.cpp" line="191" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="187" />
+        <location filename="../widgets/main_window.cpp" line="192" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="188" />
+        <location filename="../widgets/main_window.cpp" line="193" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="189" />
+        <location filename="../widgets/main_window.cpp" line="194" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="190" />
+        <location filename="../widgets/main_window.cpp" line="195" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="191" />
+        <location filename="../widgets/main_window.cpp" line="196" />
         <source>Check connection…</source>
         <translation>Check connection…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="193" />
+        <location filename="../widgets/main_window.cpp" line="198" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Over FRI only (--robot): a monitor-only check of the robot and its link</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="194" />
+        <location filename="../widgets/main_window.cpp" line="199" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>A monitor-only check of the robot and its link before anything moves (nothing moves)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="195" />
+        <location filename="../widgets/main_window.cpp" line="200" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="196" />
+        <location filename="../widgets/main_window.cpp" line="201" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="201" />
+        <location filename="../widgets/main_window.cpp" line="206" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="202" />
+        <location filename="../widgets/main_window.cpp" line="207" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -2015,129 +2261,241 @@
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="86" />
-        <location filename="../widgets/settings_editor.cpp" line="89" />
+        <location filename="../widgets/settings_editor.cpp" line="130" />
+        <location filename="../widgets/settings_editor.cpp" line="133" />
+        <location filename="../widgets/settings_editor.cpp" line="144" />
         <source>Load controller settings</source>
         <translation>Load controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="87" />
+        <location filename="../widgets/settings_editor.cpp" line="131" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
         <translation>YAML (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="92" />
-        <location filename="../widgets/settings_editor.cpp" line="95" />
+        <location filename="../widgets/settings_editor.cpp" line="136" />
+        <location filename="../widgets/settings_editor.cpp" line="139" />
         <source>Save controller settings</source>
         <translation>Save controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="93" />
+        <location filename="../widgets/settings_editor.cpp" line="137" />
         <source>YAML (*.yaml *.yml)</source>
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="142" />
+        <location filename="../widgets/settings_editor.cpp" line="215" />
         <source>Compliance controller</source>
         <translation>Compliance controller</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="143" />
+        <location filename="../widgets/settings_editor.cpp" line="216" />
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="144" />
+        <location filename="../widgets/settings_editor.cpp" line="217" />
         <source>thesis (joint P regulator)</source>
         <translation>thesis (joint P regulator)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145" />
+        <location filename="../widgets/settings_editor.cpp" line="218" />
         <source>robust (Cartesian admittance)</source>
         <translation>robust (Cartesian admittance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="219" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Stiffness K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="219" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Joint gains K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="220" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtual mass M (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="220" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Damping ratio ζ (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <location filename="../widgets/settings_editor.cpp" line="221" />
         <source>Force reference F_ref</source>
         <translation>Force reference F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="222" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="222" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="222" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="222" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <location filename="../widgets/settings_editor.cpp" line="225" />
         <source>Apply</source>
         <translation>Apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="226" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="154" />
+        <location filename="../widgets/settings_editor.cpp" line="227" />
         <source>Load…</source>
         <translation>Load…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="155" />
+        <location filename="../widgets/settings_editor.cpp" line="228" />
         <source>Save…</source>
         <translation>Save…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="178" />
-        <source>%1[%2]: not a number</source>
-        <translation>%1[%2]: not a number</translation>
+        <location filename="../widgets/settings_editor.cpp" line="229" />
+        <source>Last used: %1</source>
+        <translation>Last used: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="217" />
+        <location filename="../widgets/settings_editor.cpp" line="231" />
+        <source>Load</source>
+        <translation>Load</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="232" />
+        <source>Load it into the editor; the loop keeps its settings until Apply</source>
+        <translation>Load it into the editor; the loop keeps its settings until Apply</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="233" />
+        <source>Dismiss</source>
+        <translation>Dismiss</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="234" />
+        <location filename="../widgets/settings_editor.cpp" line="345" />
+        <source>Applied at t = %1 s</source>
+        <translation>Applied at t = %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="240" />
+        <source>stiffness %1</source>
+        <translation>stiffness %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="241" />
+        <source>joint gain K_p A%1</source>
+        <translation>joint gain K_p A%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="242" />
+        <source>virtual mass %1</source>
+        <translation>virtual mass %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="243" />
+        <source>damping ratio %1</source>
+        <translation>damping ratio %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="244" />
+        <source>force reference %1</source>
+        <translation>force reference %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="250" />
+        <source>Nm/rad</source>
+        <translation>Nm/rad</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="250" />
+        <source>N/m</source>
+        <translation>N/m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="251" />
+        <source>kg·m²</source>
+        <translation>kg·m²</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="251" />
+        <source>kg</source>
+        <translation>kg</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="252" />
+        <source>Nm</source>
+        <translation>Nm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="252" />
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="260" />
+        <source>%1: must be a finite number</source>
+        <translation>%1: must be a finite number</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="262" />
+        <source>%1: %2 is above the maximum %3</source>
+        <translation>%1: %2 is above the maximum %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="263" />
+        <source>%1: %2 is below the minimum %3</source>
+        <translation>%1: %2 is below the minimum %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="288" />
+        <source>%1: '%2' is not a number</source>
+        <translation>%1: '%2' is not a number</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="314" />
+        <source>Problems (%1): fix them to apply</source>
+        <translation>Problems (%1): fix them to apply</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="329" />
+        <source>Not applied</source>
+        <translation>Not applied</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="335" />
+        <source>Applying…</source>
+        <translation>Applying…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="349" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Active settings: %1 — edited: %2 (not applied)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="218" />
+        <location filename="../widgets/settings_editor.cpp" line="350" />
         <source>Active settings: %1</source>
         <translation>Active settings: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <location filename="../widgets/settings_editor.cpp" line="369" />
         <source>the edited settings are not valid: %1</source>
         <translation>the edited settings are not valid: %1</translation>
     </message>
@@ -2326,19 +2684,60 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="106" />
+        <location filename="../app/capek-console/main.cpp" line="74" />
+        <source>Capek Console cannot start</source>
+        <translation>Capek Console cannot start</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="76" />
+        <source>The start options are listed by capek-console --help.</source>
+        <translation>The start options are listed by capek-console --help.</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="92" />
+        <source>expected a number in [%1, %2], got '%3'</source>
+        <translation>expected a number in [%1, %2], got '%3'</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="147" />
+        <source>unexpected argument (see --help)</source>
+        <translation>unexpected argument (see --help)</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="150" />
         <source>embedded simulated cell</source>
         <translation>embedded simulated cell</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="129" />
+        <location filename="../app/capek-console/main.cpp" line="152" />
+        <location filename="../app/capek-console/main.cpp" line="154" />
+        <source>only with --robot</source>
+        <translation>only with --robot</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="160" />
+        <source>expected HOST[:PORT] with a port in 1…65535, got '%1'</source>
+        <translation>expected HOST[:PORT] with a port in 1…65535, got '%1'</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="173" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 over FRI %2</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="131" />
+        <location filename="../app/capek-console/main.cpp" line="175" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 over FRI</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="184" />
+        <source>expected en or cs, got '%1'</source>
+        <translation>expected en or cs, got '%1'</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="192" />
+        <source>expected one of %1, got '%2'</source>
+        <translation>expected one of %1, got '%2'</translation>
     </message>
 </context>
 </TS>

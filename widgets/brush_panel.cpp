@@ -38,7 +38,9 @@ BrushPanel::BrushPanel(ControllerFacade* facade, QWidget* parent) : QWidget(pare
   layout->addWidget(box_);
   layout->addStretch(1);
   connect(switch_, &QPushButton::clicked, this, [this](bool on) {
-    if (on && !Confirmation::ask(this, tr("Brush motor"), tr("Start the brush motor?"))) {
+    if (on && !Confirmation::ask(this, tr("Brush motor"),
+                                   tr("Start the brush motor? It runs until you switch it off (or a stop "
+                                      "switches it off); the arm does not move. Keep clear of the brush."))) {
       switch_->setChecked(false);
       return;
     }

@@ -29,6 +29,7 @@
 
 #include "arm_view.hpp"
 #include "confirmation.hpp"
+#include "target_text.hpp"
 #include "texts.hpp"
 
 namespace capek::console {
@@ -468,7 +469,10 @@ bool CleanPanel::ask(const Question& q, double force_n) {
   if (arm_) arm_->setTargetPose(q.target);
   const QString title =
       q.kind == Question::Kind::ResumeCleaning ? tr("Resume the cleaning?") : tr("Clean the shoe?");
-  const bool yes = Confirmation::ask(this, title, Texts::cleaning_question(q, force_n, stroke_name));
+  QString question = Texts::cleaning_question(q, force_n, stroke_name);
+  // The first target's joints too (the cleaning's wording names the time already).
+  if (q.target) question += QLatin1Char('\n') + tr("First target: %1").arg(TargetText::joints_deg(*q.target));
+  const bool yes = Confirmation::ask(this, title, question);
   if (arm_) arm_->setTargetPose(std::nullopt);
   return yes;
 }

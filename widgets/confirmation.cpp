@@ -3,6 +3,9 @@
 #include <QAbstractButton>
 #include <QCoreApplication>
 #include <QMessageBox>
+#include <QPointer>
+
+#include "arm_view.hpp"
 
 namespace capek::console {
 namespace {
@@ -13,6 +16,10 @@ Confirmation::Answerer& answerer() {
 QStringList& questions() {
   static QStringList q;
   return q;
+}
+QPointer<ArmView>& view() {
+  static QPointer<ArmView> v;
+  return v;
 }
 }  // namespace
 
@@ -27,11 +34,24 @@ bool Confirmation::ask(QWidget* parent, const QString& title, const QString& que
   return box.exec() == QMessageBox::Yes;
 }
 
+bool Confirmation::ask(QWidget* parent, const QString& title, const QString& question,
+                       const std::optional<JointVector>& target) {
+  // The calibration wizard's mechanism: ArmView's target pose, drawn until cleared.
+  const QPointer<ArmView> v = view();
+  if (v && target) v->setTargetPose(target);
+  const bool yes = ask(parent, title, question);
+  if (v && target) v->setTargetPose(std::nullopt);
+  return yes;
+}
+
 void Confirmation::set_answerer(Answerer a) {
   answerer() = std::move(a);
 }
 const QStringList& Confirmation::asked() {
   return questions();
+}
+void Confirmation::set_view(ArmView* v) {
+  view() = v;
 }
 
 }  // namespace capek::console

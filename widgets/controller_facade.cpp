@@ -269,6 +269,10 @@ bool ControllerFacade::move_to(const JointVector& q, QString* error) {
   return true;
 }
 
+double ControllerFacade::move_duration_s(const JointVector& q) const {
+  return JointTrajectory::duration(history_.latest().q_rad, q, robot_, {});
+}
+
 bool ControllerFacade::start_recording(const QString& dir, QString* error) {
   std::string why;
   const RunMeta meta = console_meta("capek-console", robot_, current_tool(), active_settings(), cell_settings_.seed);

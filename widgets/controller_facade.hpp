@@ -117,6 +117,8 @@ class ControllerFacade : public QObject {
   // loop refuses it too, should a stop come between): never kept to act after Acknowledge.
   bool set_brush(bool on, QString* error = nullptr);
   bool move_to(const JointVector& q, QString* error);
+  // How long move_to(q) takes from where the arm is now (its trajectory at the loop's limits), s.
+  double move_duration_s(const JointVector& q) const;
 
   bool start_recording(const QString& dir, QString* error);
   void stop_recording();
@@ -126,11 +128,12 @@ class ControllerFacade : public QObject {
 
   // Runs a thesis procedure (experiment_names()) through the core's runner on the worker, as an
   // activity of the console's session (its one loop), while the plots, e-stops and recording stay
-  // live. The runner asks `confirm` with its plan before anything moves, on the GUI thread, and
-  // the loop keeps cycling (holding) until the answer.
+  // live. The runner asks `confirm` with its question (its plan in English, the start pose, the
+  // planned duration) before anything moves, on the GUI thread, and the loop keeps cycling
+  // (holding) until the answer.
   // False (nothing started) when busy or the parameters are invalid; everything else —
   // a latched stop, no confirmation — is the runner's refusal, reported by experimentFinished().
-  using Confirm = std::function<bool(const QString& plan)>;
+  using Confirm = std::function<bool(const Question& q)>;
   bool start_experiment(const QString& name, const std::vector<std::string>& overrides, const QString& out_dir,
                         Confirm confirm, QString* error);
   void abort_experiment() { abort_experiment_ = true; }

@@ -93,7 +93,7 @@ void ControllerFacade::run_experiment_now() {
   hooks.fraction = [this](double f) { experiment_progress_ = f; };
   hooks.render_plots = report::render_plots;  // the same files as `capek experiment`
   const Confirm confirm = confirm_;
-  GuiAsker asker(this, [confirm](const Question& q) { return confirm && confirm(QString::fromStdString(q.text)); });
+  GuiAsker asker(this, [confirm](const Question& q) { return confirm && confirm(q); });
   session_->set_asker(&asker);
   const ExperimentOutcome r = capek::run_experiment(*procedure, params, *session_, tool, experiment_dir_, meta, hooks);
   session_->set_asker(nullptr);

@@ -24,6 +24,7 @@
 #include "controller_facade.hpp"
 #include "experiment_form.hpp"
 #include "experiments/runner.hpp"
+#include "target_text.hpp"
 
 namespace capek::console {
 namespace {
@@ -159,7 +160,10 @@ bool ExperimentsPanel::requestMove(const QString& pose, QString* error) {
     if (error) *error = tr("unknown pose %1").arg(pose);
     return false;
   }
-  if (!Confirmation::ask(this, tr("Move the robot"), tr("Move the arm to %1 now?").arg(pose))) return false;
+  // Where, how long, and the target as a ghost in the 3D view while the question is open.
+  const QString question = tr("Move the arm to %1 now?").arg(pose) + QStringLiteral("\n\n") +
+                           TargetText::describe(*q, facade_->move_duration_s(*q), pose);
+  if (!Confirmation::ask(this, tr("Move the robot"), question, *q)) return false;
   message_->clear();
   return facade_->move_to(*q, error);
 }
@@ -173,9 +177,20 @@ bool ExperimentsPanel::requestExperiment(QString* error) {
   const QString dir = QDir(out_->text())
                           .filePath(QStringLiteral("%1-%2").arg(
                               name, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
-  // The runner says what it will do (its plan, in English from the core); the operator answers.
-  auto confirm = [this](const QString& plan) {
-    return Confirmation::ask(this, tr("Run an experiment"), plan + QStringLiteral("\n\n") + tr("Start?"));
+  // The runner says what it will do (its plan, in English from the core, with the start pose and
+  // the planned duration); the start pose is the ghost even when the arm is there already.
+  std::optional<JointVector> start;
+  if (const auto procedure = make_procedure(name.toStdString())) {
+    std::string why;
+    if (const auto params = experiment_params(*procedure, form_->overrides(), &why))
+      start = procedure->start_pose(*params);
+  }
+  auto confirm = [this, start](const Question& q) {
+    const std::optional<JointVector> target = q.target ? q.target : start;
+    QString question = QString::fromStdString(q.text);
+    if (target) question += QStringLiteral("\n\n") + TargetText::describe(*target, q.duration_s);
+    if (q.brush_on) question += QLatin1Char('\n') + tr("The brush motor runs during the experiment.");
+    return Confirmation::ask(this, tr("Run an experiment"), question + QStringLiteral("\n\n") + tr("Start?"), target);
   };
   if (!facade_->start_experiment(name, form_->overrides(), dir, confirm, error)) return false;
   last_dir_ = dir;

@@ -18,8 +18,10 @@
 #include "calibration_wizard.hpp"
 #include "check_dialog.hpp"
 #include "clean_panel.hpp"
+#include "confirmation.hpp"
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
+#include "help_menu.hpp"
 #include "language.hpp"
 #include "plot_panel.hpp"
 #include "recording_panel.hpp"
@@ -76,6 +78,7 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   timing_ = new TimingPanel(facade_, options_.connection);
   arm_ = new ArmView(facade_, facade_->shown_cell());
   clean_ = new CleanPanel(facade_, arm_);
+  Confirmation::set_view(arm_);  // every confirmation's target as a ghost there
   safety_dock_ = addPanel(safety_, "safetyDock", Qt::LeftDockWidgetArea);
   arm_dock_ = addPanel(arm_, "armDock", Qt::RightDockWidgetArea);
   editor_dock_ = addPanel(editor_, "editorDock", Qt::RightDockWidgetArea);
@@ -115,6 +118,8 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   opengl_pref_ = settings_menu_->addAction(QString());
   settings_menu_->addAction(calibrate_);
   settings_menu_->addAction(check_);
+  help_menu_ = new HelpMenu(options_.connection, this);
+  menuBar()->addMenu(help_menu_);
   opengl_pref_->setCheckable(true);
   opengl_pref_->setChecked(options_.opengl_series);
   connect(opengl_pref_, &QAction::toggled, this,
@@ -209,10 +214,8 @@ void MainWindow::restoreSettings() {
   const QString folder = s.value(QStringLiteral("recording/folder")).toString();
   if (!folder.isEmpty()) recording_->setFolder(folder);
   last_settings_file_ = s.value(QStringLiteral("settings/last_file")).toString();
-  if (!last_settings_file_.isEmpty()) {
-    QString error;
-    editor_->loadFile(last_settings_file_, &error);  // shown in the editor; the active settings stay until Apply
-  }
+  // Offered, not loaded: the operator decides (and the loop keeps its settings until Apply).
+  editor_->offerLastFile(last_settings_file_);
   if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) resize(1600, 1000);
   restoreState(s.value(QStringLiteral("window/state")).toByteArray());
 }

@@ -18,6 +18,7 @@ class CheckDialog;
 class CleanPanel;
 class ControllerFacade;
 class ExperimentsPanel;
+class HelpMenu;
 class PlotPanel;
 class RecordingPanel;
 class SafetyPanel;
@@ -49,6 +50,7 @@ class MainWindow : public QMainWindow {
   PlotPanel* plotPanel() const { return plots_; }
   ArmView* armView() const { return arm_; }
   QAction* stopAction() const { return stop_; }
+  HelpMenu* helpMenu() const { return help_menu_; }
   QAction* calibrateAction() const { return calibrate_; }
   QAction* checkAction() const { return check_; }
   // "Check connection" (over FRI): the connection check's dialog, non-modal; one at a time.
@@ -94,6 +96,7 @@ class MainWindow : public QMainWindow {
   QAction* check_;
   QPointer<CalibrationWizard> wizard_;
   QPointer<CheckDialog> check_dialog_;
+  HelpMenu* help_menu_;
 };
 
 }  // namespace capek::console

@@ -3,13 +3,17 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QFrame>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -21,6 +25,7 @@ namespace {
 
 const char* const kRows[] = {"stiffness", "kp", "virtual_mass", "damping_ratio", "force_reference"};
 constexpr int kCounts[] = {6, 7, 6, 6, 6};
+const char* const kAxes[] = {"x", "y", "z", "rx", "ry", "rz"};
 
 double* value_of(ControllerSettings& s, const QString& key, int i) {
   if (key == QLatin1String("stiffness")) return &s.stiffness[i];
@@ -30,23 +35,52 @@ double* value_of(ControllerSettings& s, const QString& key, int i) {
   return &s.force_reference[i];
 }
 
-// validate() names the field as "stiffness (rotation)[1]: …"; map it back to (key, index).
-bool field_of(const std::string& problem, QString& key, int& index) {
-  const auto bracket = problem.find('[');
-  if (bracket == std::string::npos) return false;
-  std::string name = problem.substr(0, bracket);
-  index = std::atoi(problem.c_str() + bracket + 1);
-  if (name == "stiffness (translation)") name = "stiffness";
-  if (name == "stiffness (rotation)") name = "stiffness", index += 3;
-  key = QString::fromStdString(name);
-  return true;
+// A number as the operator reads it: no exponent below 10^9, thousands apart ("1 000 000") with
+// a no-break space (a list line never breaks inside a number).
+QString operator_number(double v) {
+  QString t = std::abs(v) < 1e9 && v == std::round(v) ? QString::number(v, 'f', 0) : QString::number(v, 'g', 6);
+  if (t.contains(QLatin1Char('e'))) return t;
+  const int sign = t.startsWith(QLatin1Char('-')) ? 1 : 0;
+  int end = t.indexOf(QLatin1Char('.'));
+  if (end < 0) end = t.size();
+  if (end - sign >= 5)
+    for (int at = end - 3; at > sign; at -= 3) t.insert(at, QChar(0x00A0));
+  return t;
 }
 
 }  // namespace
 
 SettingsEditor::SettingsEditor(ControllerFacade* facade, QWidget* parent) : QWidget(parent), facade_(facade) {
   auto* layout = new QVBoxLayout(this);
-  box_ = new QGroupBox(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+
+  // The previous session's file, offered, never loaded by itself.
+  offer_ = new QFrame(this);
+  offer_->setObjectName(QStringLiteral("lastFileOffer"));
+  offer_->setFrameShape(QFrame::StyledPanel);
+  offer_->setStyleSheet(QStringLiteral("QFrame#lastFileOffer{background:#fff6d6;border:1px solid #d8c070}"));
+  auto* offer_row = new QHBoxLayout(offer_);
+  offer_row->setContentsMargins(6, 3, 6, 3);
+  offer_label_ = new QLabel(offer_);
+  // No word wrap outside the fields' scroll area: a height-for-width layout makes the dock's
+  // scroll area size the editor to its whole preferred height, and the buttons scroll away.
+  offer_load_ = new QPushButton(offer_);
+  offer_load_->setObjectName(QStringLiteral("offerLoad"));
+  offer_dismiss_ = new QPushButton(offer_);
+  offer_dismiss_->setObjectName(QStringLiteral("offerDismiss"));
+  offer_row->addWidget(offer_label_, 1);
+  offer_row->addWidget(offer_load_);
+  offer_row->addWidget(offer_dismiss_);
+  offer_->hide();
+  layout->addWidget(offer_);
+
+  // The fields scroll on their own: whatever the dock's height, the buttons below stay in view.
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName(QStringLiteral("editorFields"));
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setMinimumHeight(120);
+  box_ = new QGroupBox;
   auto* grid = new QGridLayout(box_);
   grid->setHorizontalSpacing(3);
   mode_label_ = new QLabel(box_);
@@ -57,27 +91,45 @@ SettingsEditor::SettingsEditor(ControllerFacade* facade, QWidget* parent) : QWid
   grid->addWidget(mode_label_, 0, 0);
   grid->addWidget(mode_, 0, 1, 1, 6);
   for (int r = 0; r < 5; ++r) addRow(grid, r + 1, QString::fromLatin1(kRows[r]), kCounts[r]);
-  layout->addWidget(box_);
-  problem_ = new QLabel(this);
-  problem_->setObjectName(QStringLiteral("problem"));
-  problem_->setWordWrap(true);
-  problem_->setStyleSheet(QStringLiteral("color:#b00000"));
-  layout->addWidget(problem_);
-  fingerprint_ = new QLabel(this);
+  auto* inner = new QWidget;
+  auto* inner_layout = new QVBoxLayout(inner);
+  inner_layout->setContentsMargins(0, 0, 0, 0);
+  inner_layout->addWidget(box_);
+  fingerprint_ = new QLabel(inner);  // wraps: in the scroll area, where that costs nothing
   fingerprint_->setObjectName(QStringLiteral("fingerprint"));
-  layout->addWidget(fingerprint_);
-  auto* buttons = new QGridLayout;
+  fingerprint_->setWordWrap(true);
+  inner_layout->addWidget(fingerprint_);
+  inner_layout->addStretch(1);
+  scroll->setWidget(inner);
+  layout->addWidget(scroll, 1);
+
+  problems_title_ = new QLabel(this);
+  problems_title_->setStyleSheet(QStringLiteral("color:#b00000;font-weight:bold"));
+  problems_ = new QListWidget(this);
+  problems_->setObjectName(QStringLiteral("problemList"));
+  problems_->setStyleSheet(QStringLiteral("QListWidget{color:#b00000}"));
+  problems_->setWordWrap(true);
+  problems_->setMaximumHeight(84);  // four lines; more scroll in the list
+  problems_->setSelectionMode(QAbstractItemView::NoSelection);
+  layout->addWidget(problems_title_);
+  layout->addWidget(problems_);
+  applied_ = new QLabel(this);
+  applied_->setObjectName(QStringLiteral("appliedAt"));
+  layout->addWidget(applied_);
+  auto* buttons = new QGridLayout;  // two by two: the dock may be narrow (1280 px windows)
   apply_ = new QPushButton(this);
   apply_->setObjectName(QStringLiteral("apply"));
   revert_ = new QPushButton(this);
+  revert_->setObjectName(QStringLiteral("revert"));
   load_ = new QPushButton(this);
+  load_->setObjectName(QStringLiteral("load"));
   save_ = new QPushButton(this);
+  save_->setObjectName(QStringLiteral("save"));
   buttons->addWidget(apply_, 0, 0);
   buttons->addWidget(revert_, 0, 1);
   buttons->addWidget(load_, 1, 0);
   buttons->addWidget(save_, 1, 1);
   layout->addLayout(buttons);
-  layout->addStretch(1);
 
   connect(mode_, qOverload<int>(&QComboBox::currentIndexChanged), this, &SettingsEditor::revalidate);
   connect(apply_, &QPushButton::clicked, this, &SettingsEditor::apply);
@@ -93,6 +145,15 @@ SettingsEditor::SettingsEditor(ControllerFacade* facade, QWidget* parent) : QWid
                                                       QStringLiteral("controller.yaml"), tr("YAML (*.yaml *.yml)"));
     QString error;
     if (!path.isEmpty() && !saveFile(path, &error)) QMessageBox::warning(this, tr("Save controller settings"), error);
+  });
+  connect(offer_load_, &QPushButton::clicked, this, [this] {
+    QString error;
+    const QString path = offered_;
+    if (!loadFile(path, &error)) QMessageBox::warning(this, tr("Load controller settings"), error);
+  });
+  connect(offer_dismiss_, &QPushButton::clicked, this, [this] {
+    offered_.clear();
+    offer_->hide();
   });
   connect(facade_, &ControllerFacade::updated, this, &SettingsEditor::refreshFingerprint);
   showSettings(facade_->active_settings());
@@ -119,8 +180,28 @@ QLineEdit* SettingsEditor::field(const QString& key, int index) const {
   return nullptr;
 }
 
+QStringList SettingsEditor::problems() const {
+  QStringList out;
+  for (int i = 0; i < problems_->count(); ++i) out << problems_->item(i)->text();
+  return out;
+}
+
 QString SettingsEditor::problemText() const {
-  return problem_->text();
+  return problems().join(QLatin1Char('\n'));
+}
+
+QString SettingsEditor::appliedText() const {
+  return applied_->text();
+}
+
+void SettingsEditor::offerLastFile(const QString& path) {
+  offered_ = path;
+  offer_->setVisible(!path.isEmpty());
+  retranslate();
+}
+
+QString SettingsEditor::offeredFile() const {
+  return offered_;
 }
 
 void SettingsEditor::showSettings(const ControllerSettings& s) {
@@ -153,7 +234,41 @@ void SettingsEditor::retranslate() {
   revert_->setText(tr("Revert"));
   load_->setText(tr("Load…"));
   save_->setText(tr("Save…"));
+  offer_label_->setText(tr("Last used: %1").arg(QFileInfo(offered_).fileName()));
+  offer_label_->setToolTip(offered_);
+  offer_load_->setText(tr("Load"));
+  offer_load_->setToolTip(tr("Load it into the editor; the loop keeps its settings until Apply"));
+  offer_dismiss_->setText(tr("Dismiss"));
+  if (applied_t_ >= 0) applied_->setText(tr("Applied at t = %1 s").arg(applied_t_, 0, 'f', 1));
   revalidate();
+}
+
+QString SettingsEditor::fieldName(const QString& key, int index) const {
+  const QString axis = index >= 0 && index < 6 ? QString::fromLatin1(kAxes[index]) : QString();
+  if (key == QLatin1String("stiffness")) return tr("stiffness %1").arg(axis);
+  if (key == QLatin1String("kp")) return tr("joint gain K_p A%1").arg(index + 1);
+  if (key == QLatin1String("virtual_mass")) return tr("virtual mass %1").arg(axis);
+  if (key == QLatin1String("damping_ratio")) return tr("damping ratio %1").arg(axis);
+  return tr("force reference %1").arg(axis);
+}
+
+QString SettingsEditor::valueText(const QString& key, int index, double v) const {
+  const bool rotation = index >= 3;
+  QString unit;
+  if (key == QLatin1String("stiffness")) unit = rotation ? tr("Nm/rad") : tr("N/m");
+  if (key == QLatin1String("virtual_mass")) unit = rotation ? tr("kg·m²") : tr("kg");
+  if (key == QLatin1String("force_reference")) unit = rotation ? tr("Nm") : tr("N");
+  const QString n = operator_number(v);
+  return unit.isEmpty() ? n : n + QChar(0x00A0) + unit;
+}
+
+QString SettingsEditor::rangeProblem(const SettingsProblem& p) const {
+  const QString key = QString::fromStdString(p.key);
+  const QString name = fieldName(key, p.index);
+  if (!std::isfinite(p.value)) return tr("%1: must be a finite number").arg(name);
+  if (p.value > p.max)
+    return tr("%1: %2 is above the maximum %3").arg(name, valueText(key, p.index, p.value), valueText(key, p.index, p.max));
+  return tr("%1: %2 is below the minimum %3").arg(name, valueText(key, p.index, p.value), valueText(key, p.index, p.min));
 }
 
 void SettingsEditor::revalidate() {
@@ -169,37 +284,46 @@ void SettingsEditor::revalidate() {
   s.contact_force_n = edited_.contact_force_n;
   s.environment_stiffness_n_per_m = edited_.environment_stiffness_n_per_m;
   s.approach_speed_m_s = edited_.approach_speed_m_s;
-  QStringList problems;
+  // Every field's problem at once: one that is not a number keeps the active value for the
+  // core's range check of the others, and is reported as what it is.
   std::vector<QString> field_problem(fields_.size());
+  bool any = false;
   for (std::size_t i = 0; i < fields_.size(); ++i) {
     bool ok = false;
-    const double v = QLocale::c().toDouble(fields_[i].edit->text().trimmed(), &ok);
+    const QString text = fields_[i].edit->text().trimmed();
+    const double v = QLocale::c().toDouble(text, &ok);
     if (!ok || !std::isfinite(v)) {
-      field_problem[i] = tr("%1[%2]: not a number").arg(fields_[i].key).arg(fields_[i].index);
-      problems << field_problem[i];
+      field_problem[i] = tr("%1: '%2' is not a number").arg(fieldName(fields_[i].key, fields_[i].index), text);
+      any = true;
       continue;
     }
     *value_of(s, fields_[i].key, fields_[i].index) = v;
   }
-  if (problems.isEmpty()) {
-    for (const std::string& p : s.validate()) {
-      QString key;
-      int index = 0;
-      problems << QString::fromStdString(p);
-      if (!field_of(p, key, index)) continue;
-      for (std::size_t i = 0; i < fields_.size(); ++i)
-        if (fields_[i].key == key && fields_[i].index == index) field_problem[i] = QString::fromStdString(p);
-    }
+  QStringList others;  // what the editor does not show (a loaded file's scalars)
+  for (const SettingsProblem& p : s.problems()) {
+    any = true;
+    bool shown = false;
+    for (std::size_t i = 0; i < fields_.size(); ++i)
+      if (fields_[i].key.toStdString() == p.key && fields_[i].index == p.index) {
+        if (field_problem[i].isEmpty()) field_problem[i] = rangeProblem(p);
+        shown = true;
+      }
+    if (!shown) others << QString::fromStdString(p.text);
   }
+  problems_->clear();
   for (std::size_t i = 0; i < fields_.size(); ++i) {
     QLineEdit* e = fields_[i].edit;
     e->setStyleSheet(
         field_problem[i].isEmpty() ? QString() : QStringLiteral("QLineEdit{background:#ffc8c8;border:1px solid #c00}"));
     e->setToolTip(field_problem[i]);
+    if (!field_problem[i].isEmpty()) problems_->addItem(field_problem[i]);
   }
-  edited_valid_ = problems.isEmpty();
+  problems_->addItems(others);
+  problems_title_->setText(tr("Problems (%1): fix them to apply").arg(problems_->count()));
+  problems_title_->setVisible(any);
+  problems_->setVisible(any);
+  edited_valid_ = !any;
   if (edited_valid_) edited_ = s;
-  problem_->setText(problems.isEmpty() ? QString() : problems.first());
   apply_->setEnabled(edited_valid_);
   refreshFingerprint();
 }
@@ -207,11 +331,27 @@ void SettingsEditor::revalidate() {
 void SettingsEditor::apply() {
   if (!edited_valid_) return;
   QString error;
-  if (!facade_->apply_settings(edited_, &error)) problem_->setText(error);
+  if (!facade_->apply_settings(edited_, &error)) {
+    problems_->clear();
+    problems_->addItem(error);
+    problems_title_->setText(tr("Not applied"));
+    problems_title_->show();
+    problems_->show();
+    return;
+  }
+  applying_ = QString::fromStdString(edited_.fingerprint());
+  applied_->setText(tr("Applying…"));
+  refreshFingerprint();
 }
 
 void SettingsEditor::refreshFingerprint() {
   const QString active = facade_->active_fingerprint();
+  // The loop has taken the Apply: the controller's time of the drain that shows it.
+  if (!applying_.isEmpty() && active == applying_) {
+    applying_.clear();
+    applied_t_ = facade_->status().time_s;
+    applied_->setText(tr("Applied at t = %1 s").arg(applied_t_, 0, 'f', 1));
+  }
   const QString edited = QString::fromStdString(edited_.fingerprint());
   fingerprint_->setText(edited_valid_ && edited != active
                             ? tr("Active settings: %1 — edited: %2 (not applied)").arg(active, edited)
@@ -227,13 +367,14 @@ bool SettingsEditor::loadFile(const QString& path, QString* error) {
   ControllerSettings s = *loaded.value;
   s.period_s = facade_->period_s();  // the link's period, whatever the file says
   showSettings(s);
+  if (!offered_.isEmpty()) offerLastFile(QString());  // a file is in the editor now
   Q_EMIT fileUsed(path);
   return true;
 }
 
 bool SettingsEditor::saveFile(const QString& path, QString* error) {
   if (!edited_valid_) {
-    if (error) *error = tr("the edited settings are not valid: %1").arg(problem_->text());
+    if (error) *error = tr("the edited settings are not valid: %1").arg(problems().value(0));
     return false;
   }
   std::string why;

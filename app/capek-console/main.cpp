@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QTimer>
@@ -15,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "config/named_poses.hpp"
 #include "controller_facade.hpp"
 #include "fri/fri_session.hpp"
 #include "fri/realtime.hpp"
@@ -27,8 +29,53 @@
 
 namespace {
 
-[[noreturn]] void fail(const QString& option, const QString& message) {
-  std::fprintf(stderr, "capek-console: %s: %s\n", qPrintable(option), qPrintable(message));
+// What fail() needs to show a dialog: the arguments for a QApplication of its own, the
+// application checking them (which must go first), the language asked for.
+int g_argc = 0;
+char** g_argv = nullptr;
+std::unique_ptr<QCoreApplication>* g_pre = nullptr;
+QString g_language;
+
+void set_names() {
+  QCoreApplication::setOrganizationName(QStringLiteral("Capek"));
+  QCoreApplication::setApplicationName(QStringLiteral("capek-console"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(CAPEK_VERSION));
+}
+
+// Whether a QApplication would open a window: not in a terminal without X, over ssh without a
+// forwarded display, or offscreen (the tests): there stderr and the exit code are all.
+bool display_available() {
+  const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+  if (platform == "offscreen" || platform == "minimal") return false;
+  return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+}
+
+// A bad start option: one line on stderr (English, for scripts) and exit 2; with a display also a
+// dialog with the same text in the console's language (the one asked for, else the last used),
+// since an operator who started the console from a launcher never sees stderr. `message` is a
+// QT_TRANSLATE_NOOP("main", …) source with %1… for `args` (the core's reasons stay English).
+[[noreturn]] void fail(const QString& option, const char* message, const QStringList& args = {}) {
+  QString english = QString::fromUtf8(message);
+  QString translated;
+  for (const QString& a : args) english = english.arg(a);
+  std::fprintf(stderr, "capek-console: %s: %s\n", qPrintable(option), qPrintable(english));
+  if (display_available()) {
+    const QString language =
+        g_language.isEmpty() ? QSettings().value(QStringLiteral("ui/language")).toString() : g_language;
+    std::unique_ptr<QApplication> own;
+    if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
+      if (g_pre) g_pre->reset();
+      own = std::make_unique<QApplication>(g_argc, g_argv);
+      set_names();
+    }
+    if (language != capek::console::Language::current()) capek::console::Language::set(language);
+    translated = QCoreApplication::translate("main", message);
+    for (const QString& a : args) translated = translated.arg(a);
+    QMessageBox box(QMessageBox::Critical, QCoreApplication::translate("main", "Capek Console cannot start"),
+                    QStringLiteral("capek-console: %1: %2").arg(option, translated));
+    box.setInformativeText(QCoreApplication::translate("main", "The start options are listed by capek-console --help."));
+    box.exec();
+  }
   std::exit(2);
 }
 
@@ -42,24 +89,21 @@ double number(const QCommandLineParser& p, const QString& name, double lo, doubl
   bool ok = false;
   const double v = p.value(name).toDouble(&ok);
   if (!ok || !(v >= lo && v <= hi))
-    fail(QStringLiteral("--") + name,
-         QStringLiteral("expected a number in [%1, %2], got '%3'").arg(lo).arg(hi).arg(p.value(name)));
+    fail(QStringLiteral("--") + name, QT_TRANSLATE_NOOP("main", "expected a number in [%1, %2], got '%3'"),
+         {QString::number(lo), QString::number(hi), p.value(name)});
   return v;
 }
 
 }  // namespace
-
-void set_names() {
-  QCoreApplication::setOrganizationName(QStringLiteral("Capek"));
-  QCoreApplication::setApplicationName(QStringLiteral("capek-console"));
-  QCoreApplication::setApplicationVersion(QStringLiteral(CAPEK_VERSION));
-}
 
 int main(int argc, char** argv) {
   // The arguments are checked before any window system is touched, so --help, --version and
   // every argument error work without a display.
   auto pre = std::make_unique<QCoreApplication>(argc, argv);
   set_names();
+  g_argc = argc;
+  g_argv = argv;
+  g_pre = &pre;
 
   QCommandLineParser p;
   p.setApplicationDescription(QStringLiteral(
@@ -100,29 +144,29 @@ int main(int argc, char** argv) {
   });
   p.process(*pre);
   if (!p.positionalArguments().isEmpty())
-    fail(p.positionalArguments().first(), QStringLiteral("unexpected argument (see --help)"));
+    fail(p.positionalArguments().first(), QT_TRANSLATE_NOOP("main", "unexpected argument (see --help)"));
 
   std::optional<capek::fri::FriLinkSettings> robot;
   QString connection = QCoreApplication::translate("main", "embedded simulated cell");
   if (p.isSet(QStringLiteral("fri")) && !p.isSet(QStringLiteral("robot")))
-    fail(QStringLiteral("--fri"), QStringLiteral("only with --robot"));
+    fail(QStringLiteral("--fri"), QT_TRANSLATE_NOOP("main", "only with --robot"));
   if (p.isSet(QStringLiteral("no-pin")) && !p.isSet(QStringLiteral("robot")))
-    fail(QStringLiteral("--no-pin"), QStringLiteral("only with --robot"));
+    fail(QStringLiteral("--no-pin"), QT_TRANSLATE_NOOP("main", "only with --robot"));
   if (p.isSet(QStringLiteral("robot"))) {
     const QString target = p.value(QStringLiteral("robot"));
     static const QRegularExpression re(QStringLiteral("^([A-Za-z0-9.\\-]+)(:(\\d{1,5}))?$"));
     const auto m = re.match(target);
     if (!m.hasMatch() || (m.captured(3).size() && (m.captured(3).toInt() < 1 || m.captured(3).toInt() > 65535)))
-      fail(QStringLiteral("--robot"),
-           QStringLiteral("expected HOST[:PORT] with a port in 1…65535, got '%1'").arg(target));
+      fail(QStringLiteral("--robot"), QT_TRANSLATE_NOOP("main", "expected HOST[:PORT] with a port in 1…65535, got '%1'"),
+           {target});
     std::optional<capek::fri::Version> version;  // auto
     std::string why;
     if (p.isSet(QStringLiteral("fri")) &&
         !capek::fri::parse_client_version(p.value(QStringLiteral("fri")).toStdString(), version, &why))
-      fail(QStringLiteral("--fri"), QString::fromStdString(why));
+      fail(QStringLiteral("--fri"), "%1", {QString::fromStdString(why)});
     capek::fri::FriLinkSettings fs;
     if (!capek::fri::robot_link_settings(target.toStdString(), version, fs, &why))
-      fail(QStringLiteral("--robot"), QString::fromStdString(why));
+      fail(QStringLiteral("--robot"), "%1", {QString::fromStdString(why)});
     // The worker (which does the exchange) and the keeper on the last CPU unless --no-pin.
     fs.cpu = p.isSet(QStringLiteral("no-pin")) ? -1 : capek::fri::last_cpu();
     robot = fs;
@@ -137,12 +181,20 @@ int main(int argc, char** argv) {
   if (p.isSet(QStringLiteral("language"))) {
     const QString code = p.value(QStringLiteral("language"));
     if (code != QLatin1String("en") && code != QLatin1String("cs"))
-      fail(QStringLiteral("--language"), QStringLiteral("expected en or cs, got '%1'").arg(code));
+      fail(QStringLiteral("--language"), QT_TRANSLATE_NOOP("main", "expected en or cs, got '%1'"), {code});
     QSettings().setValue(QStringLiteral("ui/language"), code);
+    g_language = code;
+  }
+  // The start pose before any window: a name the facade would refuse after the display opened.
+  if (const QString pose = p.value(QStringLiteral("pose")); !capek::named_pose(pose.toStdString())) {
+    QStringList names;
+    for (const auto& [name, q] : capek::named_poses()) names << QString::fromStdString(name);
+    fail(QStringLiteral("--pose"), QT_TRANSLATE_NOOP("main", "expected one of %1, got '%2'"),
+         {names.join(QStringLiteral(", ")), pose});
   }
   if (p.isSet(QStringLiteral("settings"))) {
     const auto loaded = capek::load_controller_yaml_file(p.value(QStringLiteral("settings")).toStdString());
-    if (!loaded.ok()) fail(QStringLiteral("--settings"), QString::fromStdString(loaded.errors.front().to_string()));
+    if (!loaded.ok()) fail(QStringLiteral("--settings"), "%1", {QString::fromStdString(loaded.errors.front().to_string())});
   }
   pre.reset();
   QApplication app(argc, argv);
@@ -153,7 +205,7 @@ int main(int argc, char** argv) {
   fo.robot = robot;
   capek::console::ControllerFacade facade(fo);
   QString error;
-  if (!facade.start(&error)) fail(robot ? QStringLiteral("--robot") : QStringLiteral("--pose"), error);
+  if (!facade.start(&error)) fail(robot ? QStringLiteral("--robot") : QStringLiteral("--pose"), "%1", {error});
 
   capek::console::MainWindowOptions wo;
   wo.redraw_hz = redraw_hz;
@@ -164,11 +216,11 @@ int main(int argc, char** argv) {
   capek::console::MainWindow window(&facade, wo);
   if (p.isSet(QStringLiteral("settings"))) {
     const QString file = p.value(QStringLiteral("settings"));
-    if (!window.settingsEditor()->loadFile(file, &error)) fail(QStringLiteral("--settings"), error);
+    if (!window.settingsEditor()->loadFile(file, &error)) fail(QStringLiteral("--settings"), "%1", {error});
     auto loaded = capek::load_controller_yaml_file(file.toStdString());
     capek::ControllerSettings s = *loaded.value;
     s.period_s = facade.period_s();
-    if (!facade.apply_settings(s, &error)) fail(QStringLiteral("--settings"), error);
+    if (!facade.apply_settings(s, &error)) fail(QStringLiteral("--settings"), "%1", {error});
   }
   if (!bench) window.show();
 

@@ -9,11 +9,74 @@
 #include "sim/sim_link.hpp"
 #include "sim/simulated_cell.hpp"
 #include "util/json.hpp"
+#include "util/number_text.hpp"
 #ifdef CAPEK_HAVE_REPORT
 #include "report_plots.hpp"
 #endif
 
 namespace capek::cli {
+namespace {
+
+// A parameter's compiled-in default as --param takes it ("P1,P2", "0.017"). Appended piece by
+// piece: GCC 12's -Wrestrict misfires on `"literal" + std::string` (as in parameters.cpp).
+std::string default_text(const Params& p, const ParamSpec& s) {
+  std::string out;
+  auto add = [&out](const std::string& t) {
+    if (!out.empty()) out.append(",");
+    out.append(t);
+  };
+  switch (s.kind) {
+    case ParamSpec::Kind::Number: return number_text(p.number(s.key));
+    case ParamSpec::Kind::Text: return p.text(s.key);
+    case ParamSpec::Kind::Numbers:
+      for (double v : p.numbers(s.key)) add(number_text(v));
+      break;
+    case ParamSpec::Kind::Texts:
+      for (const auto& t : p.texts(s.key)) add(t);
+      break;
+  }
+  return out;
+}
+
+// What values the runner accepts (parameters.cpp's checks, in words).
+std::string accepted_text(const ParamSpec& s, const std::string& unit) {
+  std::string out;
+  if (s.kind == ParamSpec::Kind::Number || s.kind == ParamSpec::Kind::Numbers) {
+    out.append(s.kind == ParamSpec::Kind::Numbers ? "numbers, each in [" : "in [");
+    out.append(number_text(s.min)).append(", ").append(number_text(s.max)).append("]");
+    if (!unit.empty()) out.append(" ").append(unit);
+  } else if (s.choices.empty()) {
+    out.append("any text");
+  } else {
+    out.append(s.kind == ParamSpec::Kind::Texts ? "one or more of " : "one of ");
+    for (std::size_t i = 0; i < s.choices.size(); ++i) out.append(i ? ", " : "").append(s.choices[i]);
+  }
+  if (s.multiple > 1) out.append(", ").append(std::to_string(s.multiple)).append(" values per entry");
+  return out;
+}
+
+}  // namespace
+
+int cmd_experiment_help(const std::string& name) {
+  const auto procedure = make_procedure(name);
+  if (!procedure) throw UsageError("experiment: unknown experiment '" + name + "' (see capek experiment --list)");
+  std::string error;
+  const auto defaults = experiment_params(*procedure, {}, &error);
+  if (!defaults) throw std::runtime_error(error);  // the compiled-in file: the core's tests check it
+  std::printf("capek experiment %s: %s\n\n", name.c_str(), procedure->summary().c_str());
+  std::printf("Usage: capek experiment %s [--param KEY=VALUE ...] --out DIR [options: capek --help]\n\n",
+              name.c_str());
+  std::printf("Parameters (a list as a,b,c; defaults from resources/experiments/%s.yaml):\n", name.c_str());
+  // Everything from the procedure's own spec: the runner checks exactly these.
+  for (const ParamSpec& s : procedure->spec()) {
+    const std::string unit = param_unit(s.key);
+    std::string def = default_text(*defaults, s);
+    if (!unit.empty()) def.append(" ").append(unit);
+    std::printf("  %-20s default %s; %s\n", s.key.c_str(), def.c_str(), accepted_text(s, unit).c_str());
+    std::printf("  %-20s %s\n", "", s.help.c_str());
+  }
+  return 0;
+}
 
 int cmd_experiment(Args& args, const std::vector<std::string>& command_line) {
   if (args.flag("--list")) {

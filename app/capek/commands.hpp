@@ -11,6 +11,8 @@ int cmd_fk(Args& args);
 int cmd_ik(Args& args);
 int cmd_sim(Args& args, const std::vector<std::string>& command_line);
 int cmd_experiment(Args& args, const std::vector<std::string>& command_line);
+// capek experiment NAME --help: its parameters from the procedure's spec, defaults, units, ranges.
+int cmd_experiment_help(const std::string& name);
 int cmd_calibrate(Args& args);
 int cmd_clean(Args& args, const std::vector<std::string>& command_line);
 int cmd_check(Args& args);

@@ -1,6 +1,7 @@
 // capek: the headless command line of Capek Console, for scripts. Output is JSON or CSV,
 // errors are one line on stderr naming the argument, and bad usage exits with 2.
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ Commands:
       [--settings CELL.yaml]     hold a pose on the simulated cell → DIR/samples.csv + DIR/meta.json
                                  (SOURCE: smartpad, external, external-a, external-b, partner; released at T2)
   experiment --list              the experiments, one line each
+  experiment NAME --help         that experiment's parameters: defaults, units and accepted ranges
   experiment NAME [--param KEY=VALUE ...] [--settings CONTROLLER.yaml] [--seed N] --out DIR
                                  a thesis experiment on the simulated cell (jacobian-check, torque-model-error,
                                  joint-step, simulated-force, real-force, brush-noise; defaults from
@@ -65,10 +67,14 @@ Commands:
                                  and I/O box signals, and the controller's clock → DIR/report.md +
                                  DIR/summary.json, each finding pass / warn / fail with its figure; exit 1 on
                                  a fail, 0 on pass or warn (the verdict is in the JSON on stdout)
+  bench NAME [OPTIONS]           the benchmarks (capek-bench, built beside capek; capek bench --help: all options):
   bench ik [--poses N] [--json]  analytic IK against KDL on the same poses
   bench kinematics [--json]      FK + Jacobian + pseudo-inverses
-  bench sim|loop [--json], bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json] …
-                                 the cell, one control cycle, FRI on loopback (capek bench --help: all options)
+  bench sim [--seconds S] [--json]
+                                 the simulated cell free-running, brush on the shoe, vs bare MuJoCo
+  bench loop [--json]            one control cycle, robust mode, beside the thesis mode
+  bench fri [--period-ms N] [--seconds S] [--fri 1.15|2.7] [--json] …
+                                 FRI reply latency and missed periods on loopback vs a bare UDP responder
   bench fri-session [--period-ms N] [--seconds S] [--json] …
                                  the simulated-force experiment over FRI (the product's path) beside the bare
                                  responder: missed replies per 10 000, longest run of misses, quality stops
@@ -104,21 +110,38 @@ int main(int argc, char** argv) {
   try {
     if (command == "bench") return cmd_bench(argc, argv);  // capek-bench reads its own options
     const std::vector<std::string> rest(argv + 2, argv + argc);
-    // "capek COMMAND --help": the same text, which lists every command's options.
+    // "capek experiment NAME --help": that experiment's parameters; "capek COMMAND --help": the
+    // same text as capek --help, which lists every command's options.
     for (const auto& a : rest)
       if (a == "--help" || a == "-h") {
+        if (command == "experiment" && !rest.empty() && !rest.front().empty() && rest.front()[0] != '-')
+          return cmd_experiment_help(rest.front());
         std::fputs(kHelp, stdout);
         return 0;
       }
+    const std::vector<std::string> command_line(argv, argv + argc);
+    // The dispatcher's one list: an unknown command's error names them all (the CLI tests check
+    // every one against the help text from there).
+    struct Command {
+      const char* name;
+      std::function<int(Args&)> run;
+    };
+    const Command commands[] = {
+        {"fk", [](Args& a) { return cmd_fk(a); }},
+        {"ik", [](Args& a) { return cmd_ik(a); }},
+        {"sim", [&](Args& a) { return cmd_sim(a, command_line); }},
+        {"experiment", [&](Args& a) { return cmd_experiment(a, command_line); }},
+        {"calibrate", [](Args& a) { return cmd_calibrate(a); }},
+        {"clean", [&](Args& a) { return cmd_clean(a, command_line); }},
+        {"check", [](Args& a) { return cmd_check(a); }},
+    };
     Args args(command, rest, "capek --help");
-    if (command == "fk") return cmd_fk(args);
-    if (command == "ik") return cmd_ik(args);
-    if (command == "sim") return cmd_sim(args, std::vector<std::string>(argv, argv + argc));
-    if (command == "calibrate") return cmd_calibrate(args);
-    if (command == "check") return cmd_check(args);
-    if (command == "clean") return cmd_clean(args, std::vector<std::string>(argv, argv + argc));
-    if (command == "experiment") return cmd_experiment(args, std::vector<std::string>(argv, argv + argc));
-    throw UsageError("unknown command '" + command + "' (see capek --help)");
+    std::string names;
+    for (const Command& c : commands) {
+      if (command == c.name) return c.run(args);
+      names += std::string(c.name) + ", ";
+    }
+    throw UsageError("unknown command '" + command + "' (expected " + names + "bench, help or --version; see capek --help)");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "capek: %s\n", e.what());
     return 2;

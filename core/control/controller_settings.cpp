@@ -30,18 +30,23 @@ constexpr const char* kKeys[] = {"mode",
                                  "approach_speed_m_s",
                                  "contact_lever_m"};
 
-template <std::size_t N>
-void check_all(std::vector<std::string>& e, const char* name, const std::array<double, N>& v, double lo, double hi) {
-  for (std::size_t i = 0; i < N; ++i)
-    if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
-      e.push_back(std::string(name) + "[" + std::to_string(i) + "]: must lie in [" + number_text(lo) + ", " +
-                  number_text(hi) + "], got " + number_text(v[i]));
+std::string range_problem(const std::string& name, double v, double lo, double hi) {
+  return name + ": must lie in [" + number_text(lo) + ", " + number_text(hi) + "], got " + number_text(v);
 }
 
-void check(std::vector<std::string>& e, const char* name, double v, double lo, double hi) {
-  if (!std::isfinite(v) || v < lo || v > hi)
-    e.push_back(std::string(name) + ": must lie in [" + number_text(lo) + ", " + number_text(hi) + "], got " +
-                number_text(v));
+// `first`: the index of v[0] in the key's list (the rotations are stiffness[3..5]); the text
+// keeps validate()'s names, "stiffness (rotation)[1]".
+template <std::size_t N>
+void check_all(std::vector<SettingsProblem>& e, const char* key, const char* name, const std::array<double, N>& v,
+               double lo, double hi, int first = 0) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
+      e.push_back({key, first + static_cast<int>(i), lo, hi, v[i],
+                   range_problem(std::string(name) + "[" + std::to_string(i) + "]", v[i], lo, hi)});
+}
+
+void check(std::vector<SettingsProblem>& e, const char* name, double v, double lo, double hi) {
+  if (!std::isfinite(v) || v < lo || v > hi) e.push_back({name, -1, lo, hi, v, range_problem(name, v, lo, hi)});
 }
 
 }  // namespace
@@ -52,16 +57,22 @@ const char* to_string(ComplianceMode m) {
 
 std::vector<std::string> ControllerSettings::validate() const {
   std::vector<std::string> e;
+  for (const SettingsProblem& p : problems()) e.push_back(p.text);
+  return e;
+}
+
+std::vector<SettingsProblem> ControllerSettings::problems() const {
+  std::vector<SettingsProblem> e;
   std::array<double, 3> kt{stiffness[0], stiffness[1], stiffness[2]}, kr{stiffness[3], stiffness[4], stiffness[5]};
-  check_all(e, "stiffness (translation)", kt, 1, 1e6);
-  check_all(e, "stiffness (rotation)", kr, 0.1, 1e5);
+  check_all(e, "stiffness", "stiffness (translation)", kt, 1, 1e6);
+  check_all(e, "stiffness", "stiffness (rotation)", kr, 0.1, 1e5, 3);
   std::array<double, kJoints> kp_a;
   for (int i = 0; i < kJoints; ++i) kp_a[i] = kp[i];
-  check_all(e, "kp", kp_a, 0, 1);
-  check_all(e, "virtual_mass", virtual_mass, 1e-3, 1e3);
-  check_all(e, "damping_ratio", damping_ratio, 0.1, 10);
-  check_all(e, "force_reference", force_reference, -200, 200);
-  check_all(e, "dead_band", dead_band, 0, 50);
+  check_all(e, "kp", "kp", kp_a, 0, 1);
+  check_all(e, "virtual_mass", "virtual_mass", virtual_mass, 1e-3, 1e3);
+  check_all(e, "damping_ratio", "damping_ratio", damping_ratio, 0.1, 10);
+  check_all(e, "force_reference", "force_reference", force_reference, -200, 200);
+  check_all(e, "dead_band", "dead_band", dead_band, 0, 50);
   check(e, "max_bandwidth_rad_s", max_bandwidth_rad_s, 1, 1000);
   check(e, "nullspace_gain", nullspace_gain, 0, 1);
   check(e, "lowpass_hz", lowpass_hz, 0, 0.5 / period_s);

@@ -13,6 +13,16 @@ namespace capek {
 enum class ComplianceMode { Thesis, Robust };
 const char* to_string(ComplianceMode m);
 
+// One value outside its range, as validate() finds it: the YAML key, the element of a list key
+// (stiffness 0–5: x y z rx ry rz; kp 0–6; -1: a scalar), the range and the value. Front ends
+// name it in their own words (the console: "stiffness y: … is above the maximum …").
+struct SettingsProblem {
+  std::string key;  // "stiffness", "kp", "lowpass_hz", "dls.max_damping"
+  int index = -1;
+  double min = 0, max = 0, value = 0;
+  std::string text;  // validate()'s line for it
+};
+
 // Everything the compliance laws use. Validated whole (validate()) and swapped into the loop at
 // a cycle boundary, all of it or none. Axes are [x, y, z, rx, ry, rz] in the base frame:
 // translations in N/m, kg, N; rotations in Nm/rad, kg·m², Nm.
@@ -46,6 +56,7 @@ struct ControllerSettings {
 
   // Every problem, "stiffness[3]: must be positive", empty when the settings can be used.
   std::vector<std::string> validate() const;
+  std::vector<SettingsProblem> problems() const;  // the same, each as data
   std::string fingerprint() const;  // 8 hex digits over every value: the console shows it
 };
 

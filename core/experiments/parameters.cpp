@@ -108,6 +108,19 @@ const ParamsBuilder::Value& get(const Params& p, const std::string& key, ParamSp
 
 }  // namespace
 
+std::string param_unit(const std::string& key) {
+  auto ends = [&key](const char* suffix) {
+    const std::string t(suffix);
+    return key.size() > t.size() && key.compare(key.size() - t.size(), t.size(), t) == 0;
+  };
+  if (ends("_n_per_m")) return "N/m";
+  if (ends("_rad")) return "rad";
+  if (ends("_s")) return "s";
+  if (ends("_n")) return "N";
+  if (ends("_m")) return "m";
+  return {};
+}
+
 double Params::number(const std::string& key) const {
   return get(*this, key, ParamSpec::Kind::Number).number;
 }

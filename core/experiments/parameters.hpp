@@ -22,6 +22,10 @@ struct ParamSpec {
   std::size_t multiple = 1;  // Numbers, Texts: the count must be a multiple of this (7: joint vectors)
 };
 
+// A parameter's unit, from its key's suffix, the procedures' naming rule: "_rad" rad, "_s" s,
+// "_n" N, "_m" m, "_n_per_m" N/m; empty for the others (counts, fractions, names).
+std::string param_unit(const std::string& key);
+
 // A procedure's parameter values, every key of its spec present and valid.
 class Params {
  public:

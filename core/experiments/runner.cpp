@@ -315,6 +315,9 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
                   "; the robot moves under the procedure's control.";
   if (!at_start) question.target = start;
   question.brush_on = procedure.uses_brush(params);
+  // The run as planned, the start move included (what the progress fraction is measured against).
+  question.duration_s = procedure.planned_s(params, robot) +
+                        (at_start ? 0.0 : planned_move_s(robot, state.q_rad, start, 0.3, 0.5, session.period_s()));
   std::string why;
   if (!session.ask(question, hooks.should_abort, &why)) return refuse(why);
   if (hooks.confirmed) hooks.confirmed();

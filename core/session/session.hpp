@@ -27,7 +27,7 @@ struct Question {
                                       // cleaning: the stroke it starts from (0-based) of `poses`
   int touch = -1, touches = 0;        // cleaning: the touch finding the shoe it resumes from (0-based)
                                       // of `touches` (-1: a stroke); a start: how many touches first
-  double duration_s = 0;              // what is asked takes about this long (cleaning), 0: not said
+  double duration_s = 0;              // what is asked takes about this long (cleaning, experiment), 0: not said
 };
 
 // The one way an activity asks. Neither call blocks: the session keeps cycling (the robot holds,

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -12,12 +13,14 @@
 #include <sstream>
 
 #include "control/tool.hpp"
+#include "experiments/runner.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "model/forward_kinematics.hpp"
 #include "process.hpp"
 #include "record/csv_reader.hpp"
 #include "record/csv_sample_writer.hpp"
 #include "util/json.hpp"
+#include "util/number_text.hpp"
 #include "util/text_file.hpp"
 
 namespace capek {
@@ -638,6 +641,86 @@ TEST(Cli, HelpListsTheCommands) {
     EXPECT_EQ(c.exit_code, 0) << command << ": " << c.err;
     EXPECT_EQ(c.out, r.out) << command;
   }
+}
+
+// The names between "expected " and the next ';' or ')' of a usage error: "a, b, c or d".
+std::vector<std::string> expected_names(const std::string& err) {
+  const auto from = err.find("expected ");
+  if (from == std::string::npos) return {};
+  const auto to = err.find_first_of(";)", from);
+  std::string list = err.substr(from + 9, to - from - 9);
+  for (auto at = list.find(" or "); at != std::string::npos; at = list.find(" or ")) list.replace(at, 4, ", ");
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    item.erase(0, item.find_first_not_of(' '));
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+// Every command the dispatcher accepts (its own list, from an unknown command's error) is in the
+// help, as a line of its own, and is accepted with --help.
+TEST(Cli, HelpNamesEveryCommandTheDispatcherAccepts) {
+  const auto unknown = capek({"no-such-command"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  const auto commands = expected_names(unknown.err);
+  ASSERT_GE(commands.size(), 8u) << unknown.err;
+  const std::string help = capek({"--help"}).out;
+  for (const auto& c : commands) {
+    EXPECT_TRUE(names_option(help, std::string("\n  ").append(c))) << c << " is not in capek --help";
+    if (c == "bench") continue;  // capek-bench has its own help
+    EXPECT_EQ(capek({c, "--help"}).exit_code, 0) << c;
+  }
+  for (const char* c : {"fk", "ik", "sim", "experiment", "calibrate", "clean", "check", "bench"})
+    EXPECT_NE(std::find(commands.begin(), commands.end(), c), commands.end()) << c;
+}
+
+// capek bench's benchmarks, from capek-bench's own list, each a line of capek --help.
+TEST(Cli, HelpNamesEveryBenchmark) {
+  const auto unknown = capek({"bench", "no-such-bench"});
+  if (unknown.err.find("is not built") != std::string::npos) GTEST_SKIP() << unknown.err;
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
+  const auto benches = expected_names(unknown.err);
+  ASSERT_GE(benches.size(), 6u) << unknown.err;
+  const std::string help = capek({"--help"}).out;
+  for (const auto& b : benches) EXPECT_TRUE(names_option(help, std::string("\n  bench ").append(b))) << "bench " << b;
+}
+
+// capek experiment NAME --help: each parameter of the procedure's spec on a line of its own with
+// its compiled-in default, its unit and the range (or choices) the runner accepts, and its help.
+TEST(CliExperiment, HelpListsEveryParameterWithDefaultUnitAndRange) {
+  for (const std::string& name : experiment_names()) {
+    const auto r = capek({"experiment", name, "--help"});
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    const auto procedure = make_procedure(name);
+    std::string error;
+    const auto defaults = experiment_params(*procedure, {}, &error);
+    ASSERT_TRUE(defaults) << error;
+    EXPECT_NE(r.out.find(procedure->summary()), std::string::npos) << name;
+    for (const ParamSpec& s : procedure->spec()) {
+      const auto at = r.out.find(std::string("\n  ").append(s.key).append(" "));
+      ASSERT_NE(at, std::string::npos) << name << ": " << s.key << " missing in:\n" << r.out;
+      const std::string line = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+      // Built by appending: GCC 12's -Wrestrict misfires on `"literal" + std::string`.
+      std::string unit;
+      if (const std::string u = param_unit(s.key); !u.empty()) unit.append(" ").append(u);
+      const std::string range = std::string("[").append(number_text(s.min)).append(", ").append(number_text(s.max)).append("]");
+      if (s.kind == ParamSpec::Kind::Number) {
+        const std::string def = std::string("default ").append(number_text(defaults->number(s.key))).append(unit);
+        EXPECT_NE(line.find(def), std::string::npos) << line;
+        EXPECT_NE(line.find(std::string(range).append(unit)), std::string::npos) << line;
+      } else if (s.kind == ParamSpec::Kind::Numbers) {
+        EXPECT_NE(line.find(range), std::string::npos) << line;
+      } else {
+        for (const auto& c : s.choices) EXPECT_NE(line.find(c), std::string::npos) << line;
+      }
+      EXPECT_NE(r.out.find(s.help, at), std::string::npos) << name << ": " << s.key << "'s help";
+    }
+  }
+  // Without a name, --help is capek's own text; an unknown name is a usage error.
+  EXPECT_EQ(capek({"experiment", "--help"}).out, capek({"--help"}).out);
+  expect_usage_error({"experiment", "no-such", "--help"}, "no-such");
 }
 
 }  // namespace

@@ -113,12 +113,13 @@ class ConsoleTest : public QObject {
     type_into(k0, QStringLiteral("abc"));
     QVERIFY(!ed->applyButton()->isEnabled());
     QVERIFY(k0->styleSheet().contains(QStringLiteral("ffc8c8")));
-    QVERIFY(ed->problemText().contains(QStringLiteral("stiffness[0]")));
+    QVERIFY2(ed->problemText().contains(QStringLiteral("stiffness x: 'abc' is not a number")), qPrintable(ed->problemText()));
 
     type_into(k0, QStringLiteral("-5"));  // a number, out of the core's range
     QVERIFY(!ed->applyButton()->isEnabled());
     QVERIFY(k0->styleSheet().contains(QStringLiteral("ffc8c8")));
-    QVERIFY(ed->problemText().contains(QStringLiteral("stiffness (translation)[0]")));
+    QVERIFY2(ed->problemText().replace(QChar(0x00A0), QLatin1Char(' ')).contains(QStringLiteral("stiffness x: -5 N/m is below the minimum 1 N/m")),
+             qPrintable(ed->problemText()));
 
     type_into(k0, QStringLiteral("1500"));
     QVERIFY(ed->applyButton()->isEnabled());
