@@ -118,7 +118,10 @@ QDialog* HelpMenu::open(Page p) {
     connect(buttons, &QDialogButtonBox::rejected, dialog_, &QDialog::close);
     v->addWidget(buttons);
     dialog_->resize(560, 480);
+    shown_ = Page::Guide;
   }
+  if (p == Page::About && shown_ != Page::About) dialog_->resize(480, 300);  // a few lines
+  if (p != Page::About && shown_ == Page::About) dialog_->resize(560, 480);
   shown_ = p;
   dialog_->setWindowTitle(pageTitle(p));
   browser_->setHtml(text(p));

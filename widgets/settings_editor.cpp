@@ -15,6 +15,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "controller_facade.hpp"
@@ -109,7 +110,6 @@ SettingsEditor::SettingsEditor(ControllerFacade* facade, QWidget* parent) : QWid
   problems_->setObjectName(QStringLiteral("problemList"));
   problems_->setStyleSheet(QStringLiteral("QListWidget{color:#b00000}"));
   problems_->setWordWrap(true);
-  problems_->setMaximumHeight(84);  // four lines; more scroll in the list
   problems_->setSelectionMode(QAbstractItemView::NoSelection);
   layout->addWidget(problems_title_);
   layout->addWidget(problems_);
@@ -320,6 +320,10 @@ void SettingsEditor::revalidate() {
   }
   problems_->addItems(others);
   problems_title_->setText(tr("Problems (%1): fix them to apply").arg(problems_->count()));
+  // As tall as its lines, four at most (more scroll in the list): the fields keep the room.
+  int height = 2 * problems_->frameWidth() + 2;
+  for (int i = 0; i < std::min(4, problems_->count()); ++i) height += problems_->sizeHintForRow(i);
+  problems_->setFixedHeight(height);
   problems_title_->setVisible(any);
   problems_->setVisible(any);
   edited_valid_ = !any;

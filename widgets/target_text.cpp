@@ -17,8 +17,8 @@ QString TargetText::pose_name(const JointVector& q) {
 QString TargetText::joints_deg(const JointVector& q) {
   QStringList parts;
   for (int i = 0; i < kJoints; ++i)
-    parts << QStringLiteral("A%1 %2°").arg(i + 1).arg(q[i] * 180.0 / M_PI, 0, 'f', 1);
-  return parts.join(QStringLiteral(", "));
+    parts << QStringLiteral("A%1\u00A0%2°").arg(i + 1).arg(q[i] * 180.0 / M_PI, 0, 'f', 1);
+  return parts.join(QStringLiteral(", "));  // a no-break space in each: lines break between joints only
 }
 
 QString TargetText::describe(const JointVector& q, double duration_s, const QString& name) {

@@ -12,7 +12,7 @@ class TargetText {
   Q_DECLARE_TR_FUNCTIONS(TargetText)
  public:
   static QString pose_name(const JointVector& q);   // "P2", or empty when it is none of them
-  static QString joints_deg(const JointVector& q);  // "A1 0.0°, A2 22.5°, …, A7 90.0°"
+  static QString joints_deg(const JointVector& q);  // "A1 0.0°, A2 22.5°, …, A7 90.0°" (no-break spaces)
   // "Target: P2 — A1 0.0°, …\nDuration: about 4 s\nThe target is shown in blue in the 3D view."
   static QString describe(const JointVector& q, double duration_s, const QString& name = {});
 };

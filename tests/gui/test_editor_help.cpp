@@ -45,6 +45,7 @@ QString plain(QString s) {
 QString joints_in_degrees(const JointVector& q) {
   QStringList parts;
   for (int i = 0; i < kJoints; ++i) parts << QStringLiteral("A%1 %2°").arg(i + 1).arg(q[i] * 180 / M_PI, 0, 'f', 1);
+  // (compared with plain(): the question has no-break spaces inside each joint)
   return parts.join(QStringLiteral(", "));
 }
 
@@ -185,7 +186,7 @@ class EditorHelpTest : public QObject {
     QString question;
     bool ghost_while_asking = false;
     Confirmation::set_answerer([&](const QString& q) {
-      question = q;
+      question = plain(q);
       ghost_while_asking = arm->hasTargetPose();
       return false;
     });
@@ -210,7 +211,7 @@ class EditorHelpTest : public QObject {
     QString question;
     bool ghost_while_asking = false;
     Confirmation::set_answerer([&](const QString& q) {
-      question = q;
+      question = plain(q);
       ghost_while_asking = arm->hasTargetPose();
       return false;
     });
