@@ -1809,32 +1809,32 @@
         <translation>&lt;p&gt;Rameno je kresleno podle změřených kloubů, přikázané rameno jako průsvitný duch, cíl, na který se konzole ptá, modře a vnější síla jako šipka u příruby.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="126" />
+        <location filename="../widgets/help_menu.cpp" line="129" />
         <source>Close</source>
         <translation>Zavřít</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="138" />
+        <location filename="../widgets/help_menu.cpp" line="141" />
         <source>&amp;Help</source>
         <translation>Nápo&amp;věda</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="139" />
+        <location filename="../widgets/help_menu.cpp" line="142" />
         <source>Operator &amp;guide</source>
         <translation>&amp;Příručka operátora</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="140" />
+        <location filename="../widgets/help_menu.cpp" line="143" />
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="141" />
+        <location filename="../widgets/help_menu.cpp" line="144" />
         <source>3D view: &amp;mouse controls</source>
         <translation>3D pohled: ovládání &amp;myší</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="142" />
+        <location filename="../widgets/help_menu.cpp" line="145" />
         <source>&amp;About Capek Console</source>
         <translation>&amp;O programu Capek Console</translation>
     </message>
@@ -2261,241 +2261,241 @@
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="130" />
-        <location filename="../widgets/settings_editor.cpp" line="133" />
-        <location filename="../widgets/settings_editor.cpp" line="144" />
+        <location filename="../widgets/settings_editor.cpp" line="145" />
+        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <location filename="../widgets/settings_editor.cpp" line="159" />
         <source>Load controller settings</source>
         <translation>Načíst nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="131" />
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
         <translation>YAML (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="136" />
-        <location filename="../widgets/settings_editor.cpp" line="139" />
+        <location filename="../widgets/settings_editor.cpp" line="151" />
+        <location filename="../widgets/settings_editor.cpp" line="154" />
         <source>Save controller settings</source>
         <translation>Uložit nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="137" />
+        <location filename="../widgets/settings_editor.cpp" line="152" />
         <source>YAML (*.yaml *.yml)</source>
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="215" />
+        <location filename="../widgets/settings_editor.cpp" line="230" />
         <source>Compliance controller</source>
         <translation>Regulátor poddajnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="216" />
+        <location filename="../widgets/settings_editor.cpp" line="231" />
         <source>Mode</source>
         <translation>Režim</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="217" />
+        <location filename="../widgets/settings_editor.cpp" line="232" />
         <source>thesis (joint P regulator)</source>
         <translation>podle práce (P regulátor kloubů)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="218" />
+        <location filename="../widgets/settings_editor.cpp" line="233" />
         <source>robust (Cartesian admittance)</source>
         <translation>robustní (kartézská admitance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="219" />
+        <location filename="../widgets/settings_editor.cpp" line="234" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Tuhost K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="219" />
+        <location filename="../widgets/settings_editor.cpp" line="234" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Zesílení kloubů K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="220" />
+        <location filename="../widgets/settings_editor.cpp" line="235" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtuální hmotnost M (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="220" />
+        <location filename="../widgets/settings_editor.cpp" line="235" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Poměrný útlum ζ (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="221" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>Force reference F_ref</source>
         <translation>Žádaná síla F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="222" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="222" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="222" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="222" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="225" />
+        <location filename="../widgets/settings_editor.cpp" line="240" />
         <source>Apply</source>
         <translation>Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="226" />
+        <location filename="../widgets/settings_editor.cpp" line="241" />
         <source>Revert</source>
         <translation>Vrátit</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="227" />
+        <location filename="../widgets/settings_editor.cpp" line="242" />
         <source>Load…</source>
         <translation>Načíst…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="228" />
+        <location filename="../widgets/settings_editor.cpp" line="243" />
         <source>Save…</source>
         <translation>Uložit…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="229" />
+        <location filename="../widgets/settings_editor.cpp" line="244" />
         <source>Last used: %1</source>
         <translation>Naposledy použito: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="231" />
+        <location filename="../widgets/settings_editor.cpp" line="246" />
         <source>Load</source>
         <translation>Načíst</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="232" />
+        <location filename="../widgets/settings_editor.cpp" line="247" />
         <source>Load it into the editor; the loop keeps its settings until Apply</source>
         <translation>Načte ho do editoru; smyčka si ponechá své nastavení až do Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="233" />
+        <location filename="../widgets/settings_editor.cpp" line="248" />
         <source>Dismiss</source>
         <translation>Zavřít nabídku</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="234" />
-        <location filename="../widgets/settings_editor.cpp" line="345" />
+        <location filename="../widgets/settings_editor.cpp" line="249" />
+        <location filename="../widgets/settings_editor.cpp" line="364" />
         <source>Applied at t = %1 s</source>
         <translation>Použito v čase t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="240" />
+        <location filename="../widgets/settings_editor.cpp" line="255" />
         <source>stiffness %1</source>
         <translation>tuhost %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="241" />
+        <location filename="../widgets/settings_editor.cpp" line="256" />
         <source>joint gain K_p A%1</source>
         <translation>zesílení kloubu K_p A%1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="242" />
+        <location filename="../widgets/settings_editor.cpp" line="257" />
         <source>virtual mass %1</source>
         <translation>virtuální hmotnost %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="243" />
+        <location filename="../widgets/settings_editor.cpp" line="258" />
         <source>damping ratio %1</source>
         <translation>poměrné tlumení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="244" />
+        <location filename="../widgets/settings_editor.cpp" line="259" />
         <source>force reference %1</source>
         <translation>požadovaná síla %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="250" />
+        <location filename="../widgets/settings_editor.cpp" line="265" />
         <source>Nm/rad</source>
         <translation>Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="250" />
+        <location filename="../widgets/settings_editor.cpp" line="265" />
         <source>N/m</source>
         <translation>N/m</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="251" />
+        <location filename="../widgets/settings_editor.cpp" line="266" />
         <source>kg·m²</source>
         <translation>kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="251" />
+        <location filename="../widgets/settings_editor.cpp" line="266" />
         <source>kg</source>
         <translation>kg</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="252" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>Nm</source>
         <translation>Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="252" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="260" />
+        <location filename="../widgets/settings_editor.cpp" line="275" />
         <source>%1: must be a finite number</source>
         <translation>%1: musí být konečné číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="262" />
+        <location filename="../widgets/settings_editor.cpp" line="277" />
         <source>%1: %2 is above the maximum %3</source>
         <translation>%1: %2 je nad maximem %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="263" />
+        <location filename="../widgets/settings_editor.cpp" line="278" />
         <source>%1: %2 is below the minimum %3</source>
         <translation>%1: %2 je pod minimem %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="288" />
+        <location filename="../widgets/settings_editor.cpp" line="303" />
         <source>%1: '%2' is not a number</source>
         <translation>%1: „%2“ není číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="314" />
+        <location filename="../widgets/settings_editor.cpp" line="329" />
         <source>Problems (%1): fix them to apply</source>
         <translation>Chyby (%1): opravte je, pak lze použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="329" />
+        <location filename="../widgets/settings_editor.cpp" line="348" />
         <source>Not applied</source>
         <translation>Nepoužito</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="335" />
+        <location filename="../widgets/settings_editor.cpp" line="354" />
         <source>Applying…</source>
         <translation>Používá se…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="349" />
+        <location filename="../widgets/settings_editor.cpp" line="368" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Aktivní nastavení: %1 — upravené: %2 (nepoužito)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="350" />
+        <location filename="../widgets/settings_editor.cpp" line="369" />
         <source>Active settings: %1</source>
         <translation>Aktivní nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="369" />
+        <location filename="../widgets/settings_editor.cpp" line="388" />
         <source>the edited settings are not valid: %1</source>
         <translation>upravené nastavení není platné: %1</translation>
     </message>

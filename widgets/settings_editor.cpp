@@ -60,18 +60,25 @@ SettingsEditor::SettingsEditor(ControllerFacade* facade, QWidget* parent) : QWid
   offer_->setObjectName(QStringLiteral("lastFileOffer"));
   offer_->setFrameShape(QFrame::StyledPanel);
   offer_->setStyleSheet(QStringLiteral("QFrame#lastFileOffer{background:#fff6d6;border:1px solid #d8c070}"));
-  auto* offer_row = new QHBoxLayout(offer_);
-  offer_row->setContentsMargins(6, 3, 6, 3);
+  // The name above its buttons, and never wider than the dock: a long name is cut (the tooltip
+  // has the whole path) rather than widen the editor past a narrow dock.
+  auto* offer_column = new QVBoxLayout(offer_);
+  offer_column->setContentsMargins(6, 3, 6, 3);
+  offer_column->setSpacing(2);
+  auto* offer_row = new QHBoxLayout;
   offer_label_ = new QLabel(offer_);
+  offer_label_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   // No word wrap outside the fields' scroll area: a height-for-width layout makes the dock's
   // scroll area size the editor to its whole preferred height, and the buttons scroll away.
   offer_load_ = new QPushButton(offer_);
   offer_load_->setObjectName(QStringLiteral("offerLoad"));
   offer_dismiss_ = new QPushButton(offer_);
   offer_dismiss_->setObjectName(QStringLiteral("offerDismiss"));
-  offer_row->addWidget(offer_label_, 1);
+  offer_column->addWidget(offer_label_);
+  offer_row->addStretch(1);
   offer_row->addWidget(offer_load_);
   offer_row->addWidget(offer_dismiss_);
+  offer_column->addLayout(offer_row);
   offer_->hide();
   layout->addWidget(offer_);
 

@@ -121,6 +121,8 @@ class EditorHelpTest : public QObject {
   void loadAndSaveAreInViewAtBothWindowSizes() {
     for (const QSize size : {QSize(1280, 800), QSize(1600, 1000)}) {
       QSettings().clear();
+      // With the last file's offer shown too, which takes room above the fields.
+      QSettings().setValue(QStringLiteral("settings/last_file"), QStringLiteral("/some/where/a-long-settings-file-name.yaml"));
       Console c;
       c.window->resize(size);
       c.window->findChild<QDockWidget*>(QStringLiteral("editorDock"))->raise();
@@ -135,6 +137,9 @@ class EditorHelpTest : public QObject {
       QVERIFY2(fully_visible(ed->loadButton()), qPrintable(QStringLiteral("Load… at %1×%2").arg(size.width()).arg(size.height())));
       QVERIFY2(fully_visible(ed->saveButton()), qPrintable(QStringLiteral("Save… at %1×%2").arg(size.width()).arg(size.height())));
       QVERIFY(fully_visible(ed->applyButton()));
+      QVERIFY(fully_visible(ed->findChild<QPushButton*>(QStringLiteral("revert"))));
+      QVERIFY(fully_visible(ed->offerLoadButton()));
+      QVERIFY(fully_visible(ed->offerDismissButton()));
     }
   }
 
