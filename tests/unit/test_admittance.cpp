@@ -151,6 +151,30 @@ TEST(ControllerSettings, ValidationNamesTheField) {
   EXPECT_NE(e[1].find("virtual_mass[4]"), std::string::npos) << e[1];
 }
 
+// The same problems as data, for front ends to word (the console: "stiffness ry: … is above …"):
+// the YAML key, the element across the whole list (the rotations are stiffness[3..5]), the range.
+TEST(ControllerSettings, ProblemsAsDataMatchTheText) {
+  ControllerSettings s;
+  s.stiffness[4] = 2e5;
+  s.kp[2] = -1;
+  s.lowpass_hz = 1e4;
+  const auto p = s.problems();
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].key, "stiffness");
+  EXPECT_EQ(p[0].index, 4);
+  EXPECT_EQ(p[0].min, 0.1);
+  EXPECT_EQ(p[0].max, 1e5);
+  EXPECT_EQ(p[0].value, 2e5);
+  EXPECT_NE(p[0].text.find("stiffness (rotation)[1]"), std::string::npos) << p[0].text;
+  EXPECT_EQ(p[1].key, "kp");
+  EXPECT_EQ(p[1].index, 2);
+  EXPECT_EQ(p[2].key, "lowpass_hz");
+  EXPECT_EQ(p[2].index, -1);
+  const auto text = s.validate();
+  ASSERT_EQ(text.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(text[i], p[i].text);
+}
+
 TEST(ControllerSettings, YamlRoundTripAndErrors) {
   ControllerSettings s;
   s.mode = ComplianceMode::Thesis;
