@@ -127,6 +127,29 @@
     </message>
 </context>
 <context>
+    <name>TargetText</name>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="26" />
+        <source>Target: %1</source>
+        <translation>Cíl: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="27" />
+        <source>Target: %1 — %2</source>
+        <translation>Cíl: %1 — %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="29" />
+        <source>Duration: %1</source>
+        <translation>Doba: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/target_text.cpp" line="30" />
+        <source>The target is shown in blue in the 3D view.</source>
+        <translation>Cíl je modře zobrazen ve 3D pohledu.</translation>
+    </message>
+</context>
+<context>
     <name>Texts</name>
     <message>
         <location filename="../widgets/cause_texts.cpp" line="39" />
@@ -893,139 +916,139 @@
     <name>capek::console::BrushPanel</name>
     <message>
         <location filename="../widgets/brush_panel.cpp" line="42" />
-        <location filename="../widgets/brush_panel.cpp" line="69" />
+        <location filename="../widgets/brush_panel.cpp" line="71" />
         <source>Brush motor</source>
         <translation>Motor kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="42" />
-        <source>Start the brush motor?</source>
-        <translation>Spustit motor kartáče?</translation>
+        <location filename="../widgets/brush_panel.cpp" line="43" />
+        <source>Start the brush motor? It runs until you switch it off (or a stop switches it off); the arm does not move. Keep clear of the brush.</source>
+        <translation>Spustit motor kartáče? Poběží, dokud ho nevypnete (nebo ho nevypne zastavení); rameno se nepohne. Nepřibližujte se ke kartáči.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="50" />
+        <location filename="../widgets/brush_panel.cpp" line="52" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="70" />
+        <location filename="../widgets/brush_panel.cpp" line="72" />
         <source>The brush motor's output on the robot; switching on asks first and is refused while stopped</source>
         <translation>Výstup motoru kartáče na robotu; před zapnutím se konzole zeptá a při zastavení zapnutí odmítne</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="71" />
+        <location filename="../widgets/brush_panel.cpp" line="73" />
         <source>What the console asks of the output</source>
         <translation>Co konzole na výstupu požaduje</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="72" />
+        <location filename="../widgets/brush_panel.cpp" line="74" />
         <source>What the robot reports on the output</source>
         <translation>Co robot na výstupu hlásí</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="73" />
+        <location filename="../widgets/brush_panel.cpp" line="75" />
         <source>From the strongest line of the force spectrum: the brush's unbalance shakes fx</source>
         <translation>Z nejsilnější čáry spektra síly: nevyváženost kartáče rozkmitává fx</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="74" />
+        <location filename="../widgets/brush_panel.cpp" line="76" />
         <source>The spread of the measured fx over the last 2 s</source>
         <translation>Rozptyl změřené fx za poslední 2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="75" />
+        <location filename="../widgets/brush_panel.cpp" line="77" />
         <source>The loop's notch filter on the wrench, at the brush's frequency</source>
         <translation>Pásmová zádrž smyčky na síle a momentu, na frekvenci kartáče</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="76" />
+        <location filename="../widgets/brush_panel.cpp" line="78" />
         <source>The simulation's own rotor speed, to compare the estimate with</source>
         <translation>Skutečné otáčky rotoru v simulaci, pro srovnání s odhadem</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="89" />
+        <location filename="../widgets/brush_panel.cpp" line="91" />
         <source>Speed from the force spectrum: —</source>
         <translation>Otáčky ze spektra síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="90" />
+        <location filename="../widgets/brush_panel.cpp" line="92" />
         <source>Force noise: —</source>
         <translation>Šum síly: —</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="101" />
+        <location filename="../widgets/brush_panel.cpp" line="103" />
         <source>Speed from the force spectrum: %1 rpm (%2 Hz, %3 N)</source>
         <translation>Otáčky ze spektra síly: %1 ot/min (%2 Hz, %3 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="106" />
+        <location filename="../widgets/brush_panel.cpp" line="108" />
         <source>Speed from the force spectrum: no brush line</source>
         <translation>Otáčky ze spektra síly: kartáč ve spektru není</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="107" />
+        <location filename="../widgets/brush_panel.cpp" line="109" />
         <source>Force noise (fx, σ over 2 s): %1 N</source>
         <translation>Šum síly (fx, σ za 2 s): %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="113" />
+        <location filename="../widgets/brush_panel.cpp" line="115" />
         <source>Switch brush OFF</source>
         <translation>Vypnout kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="113" />
+        <location filename="../widgets/brush_panel.cpp" line="115" />
         <source>Switch brush ON…</source>
         <translation>Zapnout kartáč…</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="117" />
+        <location filename="../widgets/brush_panel.cpp" line="119" />
         <source>Commanded output: %1</source>
         <translation>Povelový výstup: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="117" />
-        <location filename="../widgets/brush_panel.cpp" line="118" />
+        <location filename="../widgets/brush_panel.cpp" line="119" />
+        <location filename="../widgets/brush_panel.cpp" line="120" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="117" />
-        <location filename="../widgets/brush_panel.cpp" line="118" />
+        <location filename="../widgets/brush_panel.cpp" line="119" />
+        <location filename="../widgets/brush_panel.cpp" line="120" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="118" />
+        <location filename="../widgets/brush_panel.cpp" line="120" />
         <source>Reported by the robot: %1</source>
         <translation>Hlášeno robotem: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="123" />
+        <location filename="../widgets/brush_panel.cpp" line="125" />
         <source>stated delay %1 ms</source>
         <translation>udávané zpoždění %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="125" />
+        <location filename="../widgets/brush_panel.cpp" line="127" />
         <source>Notch filter: — (the console's loop is not running)</source>
         <translation>Pásmová zádrž: — (smyčka konzole neběží)</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="127" />
+        <location filename="../widgets/brush_panel.cpp" line="129" />
         <source>Notch filter: inactive (brush off or notch disabled); centre %1 Hz, %2</source>
         <translation>Pásmová zádrž: neaktivní (kartáč vypnut nebo zádrž zakázána); střed %1 Hz, %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="131" />
+        <location filename="../widgets/brush_panel.cpp" line="133" />
         <source>Notch filter: active at %1 Hz, tracking the brush at %2 Hz (%3 N); %4</source>
         <translation>Pásmová zádrž: aktivní na %1 Hz, sleduje kartáč na %2 Hz (%3 N); %4</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="137" />
+        <location filename="../widgets/brush_panel.cpp" line="139" />
         <source>Notch filter: active at %1 Hz, brush frequency not tracked yet; %2</source>
         <translation>Pásmová zádrž: aktivní na %1 Hz, frekvence kartáče zatím nesledována; %2</translation>
     </message>
     <message>
-        <location filename="../widgets/brush_panel.cpp" line="140" />
+        <location filename="../widgets/brush_panel.cpp" line="142" />
         <source>Simulated rotor speed (for comparison): %1 rpm</source>
         <translation>Simulované otáčky rotoru (pro srovnání): %1 ot/min</translation>
     </message>
@@ -1760,367 +1783,372 @@
 <context>
     <name>capek::console::CleanPanel</name>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="72" />
+        <location filename="../widgets/clean_panel.cpp" line="73" />
         <source>N, last %1 s</source>
         <translation>N, posledních %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="276" />
+        <location filename="../widgets/clean_panel.cpp" line="277" />
         <source>Open a shoe file</source>
         <translation>Otevřít soubor boty</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="277" />
+        <location filename="../widgets/clean_panel.cpp" line="278" />
         <source>Shoe files (*.yaml *.yml);;All files (*)</source>
         <translation>Soubory bot (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="321" />
+        <location filename="../widgets/clean_panel.cpp" line="322" />
         <source>Cannot use %1:
 %2</source>
         <translation>%1 nelze použít:
 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="407" />
+        <location filename="../widgets/clean_panel.cpp" line="408" />
         <source>%1 strokes, %2 (estimated), on %3</source>
         <translation>Počet tahů %1, %2 (odhad), bota %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="411" />
+        <location filename="../widgets/clean_panel.cpp" line="412" />
         <source>Planned where the touches found the shoe.</source>
         <translation>Naplánováno tam, kde dotyky botu našly.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="413" />
+        <location filename="../widgets/clean_panel.cpp" line="414" />
         <source>First %1 touches find where the shoe really is; the strokes are then planned there.</source>
         <translation>Nejprve %1 dotyků zjistí, kde bota skutečně je; tahy se pak naplánují tam.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="416" />
+        <location filename="../widgets/clean_panel.cpp" line="417" />
         <source>The shoe is set down where it is shown in blue when the run starts.</source>
         <translation>Po spuštění se bota postaví tam, kde je zobrazena modře.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="421" />
+        <location filename="../widgets/clean_panel.cpp" line="422" />
         <source>%1. %2 (%3, %4 s)</source>
         <translation>%1. %2 (%3, %4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="446" />
+        <location filename="../widgets/clean_panel.cpp" line="447" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="470" />
+        <location filename="../widgets/clean_panel.cpp" line="471" />
         <source>Resume the cleaning?</source>
         <translation>Pokračovat v čištění?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="470" />
+        <location filename="../widgets/clean_panel.cpp" line="471" />
         <source>Clean the shoe?</source>
         <translation>Vyčistit botu?</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="486" />
+        <location filename="../widgets/clean_panel.cpp" line="474" />
+        <source>First target: %1</source>
+        <translation>První cíl: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/clean_panel.cpp" line="490" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="492" />
+        <location filename="../widgets/clean_panel.cpp" line="496" />
         <source>Completed: %1 of %2 strokes brushed.</source>
         <translation>Dokončeno: vykartáčováno %1 z %2 tahů.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="494" />
+        <location filename="../widgets/clean_panel.cpp" line="498" />
         <source>Aborted in stroke %1 of %2: %3</source>
         <translation>Přerušeno v tahu %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="496" />
+        <location filename="../widgets/clean_panel.cpp" line="500" />
         <source>Not completed (stroke %1 of %2): %3</source>
         <translation>Nedokončeno (tah %1 z %2): %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="497" />
+        <location filename="../widgets/clean_panel.cpp" line="501" />
         <source>Resumed after a stop: %1×</source>
         <translation>Pokračování po zastavení: %1×</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="499" />
+        <location filename="../widgets/clean_panel.cpp" line="503" />
         <source>Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.</source>
         <translation>Bota nalezena %1, %2, %3 mm a %4° od očekávané polohy (shoda %5 mm RMS); tahy naplánovány tam.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="502" />
+        <location filename="../widgets/clean_panel.cpp" line="506" />
         <source>Normal-force RMS error: %1 N (target ≤ 1 N)</source>
         <translation>RMS chyba normálové síly: %1 N (cíl ≤ 1 N)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="503" />
+        <location filename="../widgets/clean_panel.cpp" line="507" />
         <source>Largest contact force: %1 N</source>
         <translation>Největší kontaktní síla: %1 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="504" />
+        <location filename="../widgets/clean_panel.cpp" line="508" />
         <source>Upper brushed: %1 % (target ≥ 95 %)</source>
         <translation>Vykartáčovaný svršek: %1 % (cíl ≥ 95 %)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="505" />
+        <location filename="../widgets/clean_panel.cpp" line="509" />
         <source>Duration: %1 s (estimated %2 s)</source>
         <translation>Doba: %1 s (odhad %2 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="506" />
+        <location filename="../widgets/clean_panel.cpp" line="510" />
         <source>Forces from the physics (the simulated contact force).</source>
         <translation>Síly z fyziky (simulovaná kontaktní síla).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="507" />
+        <location filename="../widgets/clean_panel.cpp" line="511" />
         <source>Forces from the controller's estimate (its wrench along the planned normal).</source>
         <translation>Síly z odhadu regulátoru (jeho síla podél plánované normály).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="508" />
+        <location filename="../widgets/clean_panel.cpp" line="512" />
         <source>Files in %1: %2</source>
         <translation>Soubory v %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="509" />
+        <location filename="../widgets/clean_panel.cpp" line="513" />
         <source>Figures: %1</source>
         <translation>Obrázky: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="544" />
-        <location filename="../widgets/clean_panel.cpp" line="545" />
+        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="549" />
         <source>Shoe</source>
         <translation>Bota</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="548" />
+        <location filename="../widgets/clean_panel.cpp" line="552" />
         <source>built-in (%1)</source>
         <translation>vestavěná (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="549" />
+        <location filename="../widgets/clean_panel.cpp" line="553" />
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="551" />
+        <location filename="../widgets/clean_panel.cpp" line="555" />
         <source>Built-in</source>
         <translation>Vestavěná</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="552" />
+        <location filename="../widgets/clean_panel.cpp" line="556" />
         <source>Open…</source>
         <translation>Otevřít…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="553" />
+        <location filename="../widgets/clean_panel.cpp" line="557" />
         <source>Brushing</source>
         <translation>Kartáčování</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="554" />
+        <location filename="../widgets/clean_panel.cpp" line="558" />
         <source>Force [N]</source>
         <translation>Síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="555" />
+        <location filename="../widgets/clean_panel.cpp" line="559" />
         <source>Limit [N]</source>
         <translation>Mez [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="556" />
+        <location filename="../widgets/clean_panel.cpp" line="560" />
         <source>Speed [mm/s]</source>
         <translation>Rychlost [mm/s]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="557" />
+        <location filename="../widgets/clean_panel.cpp" line="561" />
         <source>Spacing [mm]</source>
         <translation>Rozteč [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="558" />
+        <location filename="../widgets/clean_panel.cpp" line="562" />
         <source>The normal force the brush presses with, 1–30 N</source>
         <translation>Normálová síla, kterou kartáč tlačí, 1–30 N</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="559" />
+        <location filename="../widgets/clean_panel.cpp" line="563" />
         <source>Above this force the arm stops (latched)</source>
         <translation>Nad touto silou se rameno zastaví (s blokováním)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="560" />
+        <location filename="../widgets/clean_panel.cpp" line="564" />
         <source>The roller's speed along a stroke</source>
         <translation>Rychlost válce podél tahu</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="561" />
+        <location filename="../widgets/clean_panel.cpp" line="565" />
         <source>The distance between neighbouring strokes</source>
         <translation>Vzdálenost sousedních tahů</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="562" />
+        <location filename="../widgets/clean_panel.cpp" line="566" />
         <source>Shoe shift (simulated cell)</source>
         <translation>Posun boty (simulovaná buňka)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="563" />
+        <location filename="../widgets/clean_panel.cpp" line="567" />
         <source>dx [mm]</source>
         <translation>dx [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="564" />
+        <location filename="../widgets/clean_panel.cpp" line="568" />
         <source>dy [mm]</source>
         <translation>dy [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="565" />
+        <location filename="../widgets/clean_panel.cpp" line="569" />
         <source>dz [mm]</source>
         <translation>dz [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="566" />
+        <location filename="../widgets/clean_panel.cpp" line="570" />
         <source>yaw [°]</source>
         <translation>natočení [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="570" />
+        <location filename="../widgets/clean_panel.cpp" line="574" />
         <source>Only with the embedded simulated cell: on the robot the shoe is where it stands.</source>
         <translation>Jen u vestavěné simulované buňky: u robotu stojí bota tam, kde stojí.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="571" />
+        <location filename="../widgets/clean_panel.cpp" line="575" />
         <source>Clean the shoe</source>
         <translation>Vyčistit botu</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="572" />
+        <location filename="../widgets/clean_panel.cpp" line="576" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="573" />
+        <location filename="../widgets/clean_panel.cpp" line="577" />
         <source>Preview</source>
         <translation>Náhled</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="574" />
+        <location filename="../widgets/clean_panel.cpp" line="578" />
         <source>Plan the strokes and show them in the 3D view; nothing moves</source>
         <translation>Naplánuje tahy a ukáže je ve 3D pohledu; nic se nepohne</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="575" />
+        <location filename="../widgets/clean_panel.cpp" line="579" />
         <source>The built-in test shoe</source>
         <translation>Vestavěná zkušební bota</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="576" />
+        <location filename="../widgets/clean_panel.cpp" line="580" />
         <source>A shoe description (YAML) or a scanned mesh</source>
         <translation>Popis boty (YAML) nebo naskenovaná síť</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="577" />
+        <location filename="../widgets/clean_panel.cpp" line="581" />
         <source>Each cleaning writes a new subfolder here</source>
         <translation>Každé čištění sem zapíše novou podsložku</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="578" />
+        <location filename="../widgets/clean_panel.cpp" line="582" />
         <source>Ends the cleaning; the arm holds where it is</source>
         <translation>Ukončí čištění; rameno zůstane stát, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="580" />
+        <location filename="../widgets/clean_panel.cpp" line="584" />
         <source>Moves the simulated shoe away from where the plan expects it</source>
         <translation>Posune simulovanou botu z místa, kde ji plán čeká</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="581" />
+        <location filename="../widgets/clean_panel.cpp" line="585" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="582" />
+        <location filename="../widgets/clean_panel.cpp" line="586" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="583" />
+        <location filename="../widgets/clean_panel.cpp" line="587" />
         <source>Overall</source>
         <translation>Celkem</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="585" />
+        <location filename="../widgets/clean_panel.cpp" line="589" />
         <source>The plan cannot be made: %1</source>
         <translation>Plán nelze sestavit: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="589" />
+        <location filename="../widgets/clean_panel.cpp" line="593" />
         <source>Preview plans the strokes (nothing moves).</source>
         <translation>Náhled naplánuje tahy (nic se nepohne).</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="604" />
+        <location filename="../widgets/clean_panel.cpp" line="608" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="604" />
+        <location filename="../widgets/clean_panel.cpp" line="608" />
         <source>Brushes the shoe (asks first)</source>
         <translation>Vykartáčuje botu (nejdřív se zeptá)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="618" />
+        <location filename="../widgets/clean_panel.cpp" line="622" />
         <source>Finding the shoe: touch %1 of %2 (the brush still)</source>
         <translation>Hledání boty: dotyk %1 z %2 (kartáč stojí)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="622" />
+        <location filename="../widgets/clean_panel.cpp" line="626" />
         <source>Waiting for confirmation</source>
         <translation>Čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="627" />
+        <location filename="../widgets/clean_panel.cpp" line="631" />
         <source>Stroke %1 of %2: %3</source>
         <translation>Tah %1 z %2: %3</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="619" />
-        <location filename="../widgets/clean_panel.cpp" line="628" />
+        <location filename="../widgets/clean_panel.cpp" line="623" />
+        <location filename="../widgets/clean_panel.cpp" line="632" />
         <source>Stopped: acknowledge to be asked whether to resume from it</source>
         <translation>Zastaveno: po potvrzení zastavení přijde dotaz, zda od něj pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="568" />
+        <location filename="../widgets/clean_panel.cpp" line="572" />
         <source>Where the shoe really stands against where the plan expects it: the plan does not know the shift; the touches find the shoe and the force its surface.</source>
         <translation>Kde bota skutečně stojí oproti tomu, kde ji čeká plán: plán posun nezná; botu najdou dotyky a její povrch síla.</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="632" />
-        <location filename="../widgets/clean_panel.cpp" line="634" />
+        <location filename="../widgets/clean_panel.cpp" line="636" />
+        <location filename="../widgets/clean_panel.cpp" line="638" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="636" />
+        <location filename="../widgets/clean_panel.cpp" line="640" />
         <source>Normal force: %1 N (reference %2 N; %3)</source>
         <translation>Normálová síla: %1 N (požadovaná %2 N; %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="639" />
+        <location filename="../widgets/clean_panel.cpp" line="643" />
         <source>the simulated contact force</source>
         <translation>simulovaná kontaktní síla</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="639" />
+        <location filename="../widgets/clean_panel.cpp" line="643" />
         <source>the controller's estimate</source>
         <translation>odhad regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/clean_panel.cpp" line="648" />
+        <location filename="../widgets/clean_panel.cpp" line="652" />
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
     </message>
@@ -2128,12 +2156,12 @@
 <context>
     <name>capek::console::Confirmation</name>
     <message>
-        <location filename="../widgets/confirmation.cpp" line="44" />
+        <location filename="../widgets/confirmation.cpp" line="52" />
         <source>&amp;Yes</source>
         <translation>&amp;Ano</translation>
     </message>
     <message>
-        <location filename="../widgets/confirmation.cpp" line="45" />
+        <location filename="../widgets/confirmation.cpp" line="53" />
         <source>&amp;No</source>
         <translation>&amp;Ne</translation>
     </message>
@@ -2203,32 +2231,32 @@
         <translation>cíl je mimo limity kloubů</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="496" />
+        <location filename="../widgets/controller_facade.cpp" line="500" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="497" />
+        <location filename="../widgets/controller_facade.cpp" line="501" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="500" />
+        <location filename="../widgets/controller_facade.cpp" line="504" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>robot se pohybuje: kontrolu spusťte, až bude stát</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="501" />
+        <location filename="../widgets/controller_facade.cpp" line="505" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>doba trvání musí být 0,5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="502" />
+        <location filename="../widgets/controller_facade.cpp" line="506" />
         <source>no folder for the report</source>
         <translation>chybí složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="503" />
+        <location filename="../widgets/controller_facade.cpp" line="507" />
         <source>cannot make the folder %1</source>
         <translation>složku %1 nelze vytvořit</translation>
     </message>
@@ -2301,336 +2329,554 @@
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="155" />
+        <location filename="../widgets/experiments_panel.cpp" line="156" />
         <source>unknown pose %1</source>
         <translation>neznámá poloha %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="158" />
+        <location filename="../widgets/experiments_panel.cpp" line="162" />
         <source>Move the robot</source>
         <translation>Pohyb robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="158" />
+        <location filename="../widgets/experiments_panel.cpp" line="160" />
         <source>Move the arm to %1 now?</source>
         <translation>Přesunout rameno nyní do %1?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="180" />
+        <location filename="../widgets/experiments_panel.cpp" line="195" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="198" />
+        <location filename="../widgets/experiments_panel.cpp" line="213" />
         <source>Motion</source>
         <translation>Pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="199" />
+        <location filename="../widgets/experiments_panel.cpp" line="214" />
         <source>Pose</source>
         <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="200" />
+        <location filename="../widgets/experiments_panel.cpp" line="215" />
         <source>Move…</source>
         <translation>Přesunout…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="174" />
+        <location filename="../widgets/experiments_panel.cpp" line="189" />
         <source>Run an experiment</source>
         <translation>Spustit experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="174" />
+        <location filename="../widgets/experiments_panel.cpp" line="188" />
+        <source>The brush motor runs during the experiment.</source>
+        <translation>Během experimentu běží motor kartáče.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experiments_panel.cpp" line="189" />
         <source>Start?</source>
         <translation>Spustit?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="201" />
+        <location filename="../widgets/experiments_panel.cpp" line="216" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="202" />
+        <location filename="../widgets/experiments_panel.cpp" line="217" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experimenty (kapitola 9 práce)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="203" />
+        <location filename="../widgets/experiments_panel.cpp" line="218" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="211" />
+        <location filename="../widgets/experiments_panel.cpp" line="226" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="212" />
+        <location filename="../widgets/experiments_panel.cpp" line="227" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="213" />
+        <location filename="../widgets/experiments_panel.cpp" line="228" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="214" />
+        <location filename="../widgets/experiments_panel.cpp" line="229" />
         <source>Open output folder</source>
         <translation>Otevřít výstupní složku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="215" />
+        <location filename="../widgets/experiments_panel.cpp" line="230" />
         <source>The named poses (resources/poses.yaml)</source>
         <translation>Pojmenované polohy (resources/poses.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="216" />
+        <location filename="../widgets/experiments_panel.cpp" line="231" />
         <source>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</source>
         <translation>Změří hmotnost a těžiště nástroje (rameno se po potvrzení pohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="217" />
+        <location filename="../widgets/experiments_panel.cpp" line="232" />
         <source>The procedures of the thesis's chapter 9</source>
         <translation>Postupy z 9. kapitoly práce</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="218" />
+        <location filename="../widgets/experiments_panel.cpp" line="233" />
         <source>Each run writes a new subfolder here</source>
         <translation>Každý běh sem zapíše novou podsložku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="219" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <source>Shows the experiment's plan and asks before anything moves</source>
         <translation>Ukáže plán experimentu a zeptá se, než se cokoli pohne</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="220" />
+        <location filename="../widgets/experiments_panel.cpp" line="235" />
         <source>Ends the experiment; the arm holds where it is</source>
         <translation>Ukončí experiment; rameno zůstane stát, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="221" />
+        <location filename="../widgets/experiments_panel.cpp" line="236" />
         <source>The last run's folder</source>
         <translation>Složka posledního běhu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="242" />
+        <location filename="../widgets/experiments_panel.cpp" line="257" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="245" />
+        <location filename="../widgets/experiments_panel.cpp" line="260" />
         <source>waiting for confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="245" />
+        <location filename="../widgets/experiments_panel.cpp" line="260" />
         <source>Phase: %1</source>
         <translation>Fáze: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="247" />
+        <location filename="../widgets/experiments_panel.cpp" line="262" />
         <source>Fix the marked parameter first</source>
         <translation>Nejprve opravte označený parametr</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="248" />
-        <location filename="../widgets/experiments_panel.cpp" line="251" />
+        <location filename="../widgets/experiments_panel.cpp" line="263" />
+        <location filename="../widgets/experiments_panel.cpp" line="266" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="251" />
+        <location filename="../widgets/experiments_panel.cpp" line="266" />
         <source>Moves the arm to the pose (asks first)</source>
         <translation>Přesune rameno do polohy (nejdřív se zeptá)</translation>
     </message>
 </context>
 <context>
-    <name>capek::console::MainWindow</name>
+    <name>capek::console::HelpMenu</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="214" />
-        <source>Capek Console — %1</source>
-        <translation>Konzole Čapek — %1</translation>
+        <location filename="../widgets/help_menu.cpp" line="45" />
+        <source>About Capek Console</source>
+        <translation>O programu Capek Console</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="215" />
-        <source>Main toolbar</source>
-        <translation>Hlavní lišta</translation>
+        <location filename="../widgets/help_menu.cpp" line="46" />
+        <source>Keyboard shortcuts</source>
+        <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="216" />
-        <source>SOFTWARE STOP (Esc)</source>
-        <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
+        <location filename="../widgets/help_menu.cpp" line="47" />
+        <source>Operator guide</source>
+        <translation>Příručka operátora</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="217" />
-        <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
-        <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
+        <location filename="../widgets/help_menu.cpp" line="48" />
+        <source>3D view: mouse controls</source>
+        <translation>3D pohled: ovládání myší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="218" />
-        <source>Acknowledge</source>
-        <translation>Potvrdit</translation>
+        <location filename="../widgets/help_menu.cpp" line="57" />
+        <source>&lt;p&gt;The operator console of the KUKA LBR iiwa 7 shoe-cleaning cell.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Operátorská konzole buňky pro čištění bot s robotem KUKA LBR iiwa 7.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
-        <source>3D view</source>
-        <translation>3D pohled</translation>
+        <location filename="../widgets/help_menu.cpp" line="58" />
+        <source>Version</source>
+        <translation>Verze</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
-        <source>Recording</source>
-        <translation>Záznam</translation>
+        <location filename="../widgets/help_menu.cpp" line="59" />
+        <source>Build</source>
+        <translation>Sestavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="107" />
-        <source>Open recording</source>
-        <translation>Otevřít záznam</translation>
+        <location filename="../widgets/help_menu.cpp" line="59" />
+        <source>%1, built %2 %3</source>
+        <translation>%1, sestaveno %2 %3</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="108" />
-        <source>Sample records (*.csv);;All files (*)</source>
-        <translation>Záznamy vzorků (*.csv);;Všechny soubory (*)</translation>
+        <location filename="../widgets/help_menu.cpp" line="61" />
+        <source>Qt</source>
+        <translation>Qt</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="219" />
-        <source>Safety</source>
-        <translation>Bezpečnost</translation>
+        <location filename="../widgets/help_menu.cpp" line="61" />
+        <source>%1 (built with %2)</source>
+        <translation>%1 (sestaveno s %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
-        <source>Stiffness</source>
-        <translation>Tuhost</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
-        <source>Experiments</source>
-        <translation>Experimenty</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="223" />
-        <source>Cleaning</source>
-        <translation>Čištění</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
-        <source>Brush</source>
-        <translation>Kartáč</translation>
-    </message>
-    <message>
-        <location filename="../widgets/main_window.cpp" line="226" />
+        <location filename="../widgets/help_menu.cpp" line="62" />
         <source>Connection</source>
         <translation>Spojení</translation>
     </message>
     <message>
+        <location filename="../widgets/help_menu.cpp" line="65" />
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="65" />
+        <source>Software stop, from any window of the console (not the hardware emergency stop)</source>
+        <translation>Softwarové zastavení z kteréhokoli okna konzole (není to hardwarové nouzové zastavení)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="66" />
+        <source>F1</source>
+        <translation>F1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="66" />
+        <source>This operator guide</source>
+        <translation>Tato příručka operátora</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="67" />
+        <source>Alt+F, Alt+V, Alt+L, Alt+S, Alt+H</source>
+        <translation>Alt+S, Alt+Z, Alt+J, Alt+N, Alt+V</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="67" />
+        <source>The menus: File, View, Language, Settings, Help</source>
+        <translation>Nabídky: Soubor, Zobrazit, Jazyk, Nastavení, Nápověda</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="68" />
+        <source>Tab, Shift+Tab</source>
+        <translation>Tab, Shift+Tab</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="68" />
+        <source>The next or previous field or button</source>
+        <translation>Další nebo předchozí pole či tlačítko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="69" />
+        <source>Space</source>
+        <translation>Mezerník</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="69" />
+        <source>Presses the focused button</source>
+        <translation>Stiskne vybrané tlačítko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="70" />
+        <source>Y, N (in a confirmation)</source>
+        <translation>A, N (v potvrzení)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="70" />
+        <source>Yes, No; Esc or Enter answers No (the default)</source>
+        <translation>Ano, Ne; Esc nebo Enter odpoví Ne (výchozí)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="73" />
+        <source>&lt;h3&gt;Start&lt;/h3&gt;&lt;p&gt;The console starts on the embedded simulated cell, or on the robot with &lt;tt&gt;--robot HOST[:PORT]&lt;/tt&gt;. The banner at the top says whether the robot runs or is stopped. On the robot, run &lt;b&gt;Settings → Check connection…&lt;/b&gt; before the first move: nothing moves during the check. The stiffness editor offers the settings file used last; nothing is applied until you press Apply.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Spuštění&lt;/h3&gt;&lt;p&gt;Konzole se spouští s vestavěnou simulovanou buňkou, nebo s robotem pomocí &lt;tt&gt;--robot HOST[:PORT]&lt;/tt&gt;. Pruh nahoře ukazuje, zda robot běží, nebo je zastaven. U robotu před prvním pohybem spusťte &lt;b&gt;Nastavení → Zkontrolovat spojení…&lt;/b&gt;: během kontroly se nic nepohne. Editor tuhosti nabídne naposledy použitý soubor nastavení; nic se nepoužije, dokud nestisknete Použít.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="78" />
+        <source>&lt;h3&gt;Stop and acknowledge&lt;/h3&gt;&lt;p&gt;&lt;b&gt;SOFTWARE STOP (Esc)&lt;/b&gt; latches a stop: the arm holds. It is not the emergency stop: in danger use the smartPAD's or the cell's emergency stop. After any stop, release and reset the emergency stop, then press &lt;b&gt;Acknowledge&lt;/b&gt;. Nothing asked before the stop continues by itself.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Zastavení a potvrzení&lt;/h3&gt;&lt;p&gt;&lt;b&gt;SOFTWAROVÉ ZASTAVENÍ (Esc)&lt;/b&gt; zastaví a zastavení drží: rameno stojí. Není to nouzové zastavení: v nebezpečí použijte nouzové zastavení na smartPADu nebo v buňce. Po každém zastavení uvolněte a resetujte nouzové zastavení a stiskněte &lt;b&gt;Potvrdit&lt;/b&gt;. Nic, co bylo požadováno před zastavením, samo nepokračuje.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="82" />
+        <source>&lt;h3&gt;Experiments&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Motion and experiments&lt;/b&gt; choose a pose or an experiment. Parameters are checked as you type (a red field is out of range). &lt;b&gt;Move…&lt;/b&gt; and &lt;b&gt;Run…&lt;/b&gt; ask first, naming the target pose, its joints and the duration, and show the target in blue in the 3D view. &lt;b&gt;Abort&lt;/b&gt; holds the arm; the results go to the output folder (report.md, summary.json, samples.csv).&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Experimenty&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Pohyb a experimenty&lt;/b&gt; zvolte polohu nebo experiment. Parametry se kontrolují při psaní (červené pole je mimo rozsah). &lt;b&gt;Přesunout…&lt;/b&gt; a &lt;b&gt;Spustit…&lt;/b&gt; se nejdřív zeptají, uvedou cílovou polohu, její klouby a dobu trvání a cíl ukážou modře ve 3D pohledu. &lt;b&gt;Přerušit&lt;/b&gt; rameno zastaví; výsledky jsou ve výstupní složce (report.md, summary.json, samples.csv).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="87" />
+        <source>&lt;h3&gt;Calibration&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Calibrate tool…&lt;/b&gt; measures the tool's mass, centre of mass and offsets. The wizard moves the arm pose by pose, each move confirmed with its target shown in blue. Keep the tool free: nothing may touch it. Save or Apply the result at the end.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Kalibrace&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Kalibrovat nástroj…&lt;/b&gt; změří hmotnost nástroje, jeho těžiště a posuny. Průvodce přesouvá rameno z polohy do polohy, každý přesun potvrdíte a jeho cíl je zobrazen modře. Nástroj musí být volný: nic se ho nesmí dotýkat. Na konci výsledek uložte nebo použijte.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="91" />
+        <source>&lt;h3&gt;Cleaning&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Clean shoe&lt;/b&gt;, &lt;b&gt;Preview&lt;/b&gt; plans the strokes over the shoe (nothing moves). Starting asks with the strokes, the time and the force; the brush runs while the arm presses the shoe. The coverage is drawn green (brushed) and red. After a stop, acknowledge it and the console asks whether to resume.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Čištění&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Čištění boty&lt;/b&gt; &lt;b&gt;Náhled&lt;/b&gt; naplánuje tahy po botě (nic se nepohne). Spuštění se zeptá s počtem tahů, dobou a silou; kartáč běží, zatímco rameno tlačí na botu. Pokrytí je vykresleno zeleně (vykartáčováno) a červeně. Po zastavení ho potvrďte a konzole se zeptá, zda pokračovat.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="95" />
+        <source>&lt;h3&gt;Recording&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Recording&lt;/b&gt; choose a folder and start: every control cycle goes to samples.csv, with meta.json beside it. Experiments and cleanings record their own runs as well.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Záznam&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Záznam&lt;/b&gt; zvolte složku a spusťte: každý řídicí cyklus se zapíše do samples.csv, vedle něj meta.json. Experimenty a čištění zaznamenávají své běhy také samy.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="99" />
+        <source>Left drag</source>
+        <translation>Tažení levým tlačítkem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="99" />
+        <source>Orbits the view around its centre</source>
+        <translation>Otáčí pohledem kolem jeho středu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Right or middle drag</source>
+        <translation>Tažení pravým nebo prostředním tlačítkem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Pans the view</source>
+        <translation>Posouvá pohled</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Wheel</source>
+        <translation>Kolečko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="100" />
+        <source>Zooms in and out</source>
+        <translation>Přibližuje a oddaluje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="102" />
+        <source>&lt;p&gt;The arm is drawn from the measured joints, the commanded arm as a translucent ghost, a target the console asks about in blue, and the external force as an arrow at the flange.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Rameno je kresleno podle změřených kloubů, přikázané rameno jako průsvitný duch, cíl, na který se konzole ptá, modře a vnější síla jako šipka u příruby.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="129" />
+        <source>Close</source>
+        <translation>Zavřít</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="141" />
+        <source>&amp;Help</source>
+        <translation>Nápo&amp;věda</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="142" />
+        <source>Operator &amp;guide</source>
+        <translation>&amp;Příručka operátora</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="143" />
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Klávesové zkratky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="144" />
+        <source>3D view: &amp;mouse controls</source>
+        <translation>3D pohled: ovládání &amp;myší</translation>
+    </message>
+    <message>
+        <location filename="../widgets/help_menu.cpp" line="145" />
+        <source>&amp;About Capek Console</source>
+        <translation>&amp;O programu Capek Console</translation>
+    </message>
+</context>
+<context>
+    <name>capek::console::MainWindow</name>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="219" />
+        <source>Capek Console — %1</source>
+        <translation>Konzole Čapek — %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="220" />
+        <source>Main toolbar</source>
+        <translation>Hlavní lišta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="221" />
+        <source>SOFTWARE STOP (Esc)</source>
+        <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="222" />
+        <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
+        <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="223" />
+        <source>Acknowledge</source>
+        <translation>Potvrdit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="225" />
+        <source>3D view</source>
+        <translation>3D pohled</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="230" />
+        <source>Recording</source>
+        <translation>Záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="110" />
+        <source>Open recording</source>
+        <translation>Otevřít záznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="111" />
+        <source>Sample records (*.csv);;All files (*)</source>
+        <translation>Záznamy vzorků (*.csv);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="224" />
+        <source>Safety</source>
+        <translation>Bezpečnost</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="226" />
+        <source>Stiffness</source>
+        <translation>Tuhost</translation>
+    </message>
+    <message>
         <location filename="../widgets/main_window.cpp" line="227" />
+        <source>Experiments</source>
+        <translation>Experimenty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="228" />
+        <source>Cleaning</source>
+        <translation>Čištění</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="229" />
+        <source>Brush</source>
+        <translation>Kartáč</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="231" />
+        <source>Connection</source>
+        <translation>Spojení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>&amp;Open recording…</source>
         <translation>&amp;Otevřít záznam…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="229" />
+        <location filename="../widgets/main_window.cpp" line="234" />
         <source>&amp;Quit</source>
         <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="230" />
+        <location filename="../widgets/main_window.cpp" line="235" />
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="231" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="237" />
         <source>&amp;Settings</source>
         <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="233" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="234" />
+        <location filename="../widgets/main_window.cpp" line="239" />
         <source>Check connection…</source>
         <translation>Zkontrolovat spojení…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="236" />
+        <location filename="../widgets/main_window.cpp" line="241" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Jen přes FRI (--robot): kontrola robota a spojení bez pohybu</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="237" />
+        <location filename="../widgets/main_window.cpp" line="242" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>Kontrola robota a spojení před prvním pohybem (nic se nepohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="243" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="244" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="246" />
+        <location filename="../widgets/main_window.cpp" line="251" />
         <source>Settings %1</source>
         <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="249" />
+        <location filename="../widgets/main_window.cpp" line="254" />
         <source>Session t = %1 s</source>
         <translation>Relace t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="250" />
+        <location filename="../widgets/main_window.cpp" line="255" />
         <source>The console session's clock; a console recording's t_s column is the same clock</source>
         <translation>Hodiny relace konzole; sloupec t_s záznamu z konzole běží podle týchž hodin</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="254" />
+        <location filename="../widgets/main_window.cpp" line="259" />
         <source>● REC %1:%2</source>
         <translation>● ZÁZNAM %1:%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="273" />
+        <location filename="../widgets/main_window.cpp" line="278" />
         <source>the recording to %1 is stopped</source>
         <translation>záznam do %1 se zastaví</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="274" />
+        <location filename="../widgets/main_window.cpp" line="279" />
         <source>the experiment is aborted</source>
         <translation>experiment se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="275" />
+        <location filename="../widgets/main_window.cpp" line="280" />
         <source>the tool calibration is aborted</source>
         <translation>kalibrace nástroje se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="276" />
+        <location filename="../widgets/main_window.cpp" line="281" />
         <source>the shoe cleaning is aborted</source>
         <translation>čištění boty se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="363" />
+        <location filename="../widgets/main_window.cpp" line="366" />
         <source>Quit Capek Console?</source>
         <translation>Ukončit Capek Console?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="364" />
+        <location filename="../widgets/main_window.cpp" line="367" />
         <source>Quitting now: %1. The arm holds where it is when the console ends.
 
 Quit anyway?</source>
@@ -3293,129 +3539,241 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="86" />
-        <location filename="../widgets/settings_editor.cpp" line="89" />
+        <location filename="../widgets/settings_editor.cpp" line="145" />
+        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <location filename="../widgets/settings_editor.cpp" line="159" />
         <source>Load controller settings</source>
         <translation>Načíst nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="87" />
+        <location filename="../widgets/settings_editor.cpp" line="146" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
         <translation>YAML (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="92" />
-        <location filename="../widgets/settings_editor.cpp" line="95" />
+        <location filename="../widgets/settings_editor.cpp" line="151" />
+        <location filename="../widgets/settings_editor.cpp" line="154" />
         <source>Save controller settings</source>
         <translation>Uložit nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="93" />
+        <location filename="../widgets/settings_editor.cpp" line="152" />
         <source>YAML (*.yaml *.yml)</source>
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="142" />
+        <location filename="../widgets/settings_editor.cpp" line="230" />
         <source>Compliance controller</source>
         <translation>Regulátor poddajnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="143" />
+        <location filename="../widgets/settings_editor.cpp" line="231" />
         <source>Mode</source>
         <translation>Režim</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="144" />
+        <location filename="../widgets/settings_editor.cpp" line="232" />
         <source>thesis (joint P regulator)</source>
         <translation>podle práce (P regulátor kloubů)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145" />
+        <location filename="../widgets/settings_editor.cpp" line="233" />
         <source>robust (Cartesian admittance)</source>
         <translation>robustní (kartézská admitance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="234" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Tuhost K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="234" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Zesílení kloubů K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="235" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtuální hmotnost M (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="235" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Poměrný útlum ζ (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>Force reference F_ref</source>
         <translation>Žádaná síla F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="149" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <location filename="../widgets/settings_editor.cpp" line="240" />
         <source>Apply</source>
         <translation>Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="241" />
         <source>Revert</source>
         <translation>Vrátit</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="154" />
+        <location filename="../widgets/settings_editor.cpp" line="242" />
         <source>Load…</source>
         <translation>Načíst…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="155" />
+        <location filename="../widgets/settings_editor.cpp" line="243" />
         <source>Save…</source>
         <translation>Uložit…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="178" />
-        <source>%1[%2]: not a number</source>
-        <translation>%1[%2]: není číslo</translation>
+        <location filename="../widgets/settings_editor.cpp" line="244" />
+        <source>Last used: %1</source>
+        <translation>Naposledy použito: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="217" />
+        <location filename="../widgets/settings_editor.cpp" line="246" />
+        <source>Load</source>
+        <translation>Načíst</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="247" />
+        <source>Load it into the editor; the loop keeps its settings until Apply</source>
+        <translation>Načte ho do editoru; smyčka si ponechá své nastavení až do Použít</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="248" />
+        <source>Dismiss</source>
+        <translation>Zavřít nabídku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="249" />
+        <location filename="../widgets/settings_editor.cpp" line="364" />
+        <source>Applied at t = %1 s</source>
+        <translation>Použito v čase t = %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="255" />
+        <source>stiffness %1</source>
+        <translation>tuhost %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="256" />
+        <source>joint gain K_p A%1</source>
+        <translation>zesílení kloubu K_p A%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="257" />
+        <source>virtual mass %1</source>
+        <translation>virtuální hmotnost %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="258" />
+        <source>damping ratio %1</source>
+        <translation>poměrné tlumení %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="259" />
+        <source>force reference %1</source>
+        <translation>požadovaná síla %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="265" />
+        <source>Nm/rad</source>
+        <translation>Nm/rad</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="265" />
+        <source>N/m</source>
+        <translation>N/m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="266" />
+        <source>kg·m²</source>
+        <translation>kg·m²</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="266" />
+        <source>kg</source>
+        <translation>kg</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <source>Nm</source>
+        <translation>Nm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="275" />
+        <source>%1: must be a finite number</source>
+        <translation>%1: musí být konečné číslo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="277" />
+        <source>%1: %2 is above the maximum %3</source>
+        <translation>%1: %2 je nad maximem %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="278" />
+        <source>%1: %2 is below the minimum %3</source>
+        <translation>%1: %2 je pod minimem %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="303" />
+        <source>%1: '%2' is not a number</source>
+        <translation>%1: „%2“ není číslo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="329" />
+        <source>Problems (%1): fix them to apply</source>
+        <translation>Chyby (%1): opravte je, pak lze použít</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="348" />
+        <source>Not applied</source>
+        <translation>Nepoužito</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="354" />
+        <source>Applying…</source>
+        <translation>Používá se…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="368" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Aktivní nastavení: %1 — upravené: %2 (nepoužito)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="218" />
+        <location filename="../widgets/settings_editor.cpp" line="369" />
         <source>Active settings: %1</source>
         <translation>Aktivní nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <location filename="../widgets/settings_editor.cpp" line="388" />
         <source>the edited settings are not valid: %1</source>
         <translation>upravené nastavení není platné: %1</translation>
     </message>
@@ -3463,6 +3821,16 @@ Přesto ukončit?</translation>
         <translation>Spusťte aplikaci FRI na smartPADu; nic se nepohne, dokud neřídí</translation>
     </message>
     <message>
+        <location filename="../widgets/stop_banner.cpp" line="112" />
+        <source>WAITING FOR CONFIRMATION: %1</source>
+        <translation>ČEKÁ SE NA POTVRZENÍ: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="113" />
+        <source>Nothing starts until you answer the question; the arm holds where it is</source>
+        <translation>Dokud na otázku neodpovíte, nic se nespustí; rameno stojí, kde je</translation>
+    </message>
+    <message>
         <location filename="../widgets/stop_banner.cpp" line="117" />
         <source>STOPPED: %1</source>
         <translation>ZASTAVENO: %1</translation>
@@ -3471,6 +3839,11 @@ Přesto ukončit?</translation>
         <location filename="../widgets/stop_banner.cpp" line="121" />
         <source>No cause remains: Acknowledge lets motion resume</source>
         <translation>Žádná příčina nezbývá: po potvrzení se lze znovu pohybovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="122" />
+        <source>Acknowledge refused: %1</source>
+        <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
         <location filename="../widgets/stop_banner.cpp" line="123" />
@@ -3491,21 +3864,6 @@ Přesto ukončit?</translation>
         <location filename="../widgets/stop_banner.cpp" line="133" />
         <source>Latched: %1</source>
         <translation>Zablokováno: %1</translation>
-    </message>
-    <message>
-        <location filename="../widgets/stop_banner.cpp" line="122" />
-        <source>Acknowledge refused: %1</source>
-        <translation>Potvrzení odmítnuto: %1</translation>
-    </message>
-    <message>
-        <location filename="../widgets/stop_banner.cpp" line="112" />
-        <source>WAITING FOR CONFIRMATION: %1</source>
-        <translation>ČEKÁ SE NA POTVRZENÍ: %1</translation>
-    </message>
-    <message>
-        <location filename="../widgets/stop_banner.cpp" line="113" />
-        <source>Nothing starts until you answer the question; the arm holds where it is</source>
-        <translation>Dokud na otázku neodpovíte, nic se nespustí; rameno stojí, kde je</translation>
     </message>
     <message>
         <location filename="../widgets/stop_banner.cpp" line="136" />
@@ -3690,21 +4048,62 @@ Přesto ukončit?</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="110" />
+        <location filename="../app/capek-console/main.cpp" line="74" />
+        <source>Capek Console cannot start</source>
+        <translation>Capek Console nelze spustit</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="76" />
+        <source>The start options are listed by capek-console --help.</source>
+        <translation>Volby spuštění vypíše capek-console --help.</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="92" />
+        <source>expected a number in [%1, %2], got '%3'</source>
+        <translation>očekáváno číslo v rozsahu [%1, %2], zadáno „%3“</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="151" />
+        <source>unexpected argument (see --help)</source>
+        <translation>nečekaný argument (viz --help)</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="154" />
         <source>embedded simulated cell</source>
         <translation>vestavěná simulovaná buňka</translation>
     </message>
     <message>
+        <location filename="../app/capek-console/main.cpp" line="156" />
+        <location filename="../app/capek-console/main.cpp" line="158" />
+        <source>only with --robot</source>
+        <translation>jen s --robot</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="164" />
+        <source>expected HOST[:PORT] with a port in 1…65535, got '%1'</source>
+        <translation>očekáváno HOST[:PORT] s portem 1…65535, zadáno „%1“</translation>
+    </message>
+    <message>
         <location filename="../widgets/texts.cpp" line="163" />
-        <location filename="../app/capek-console/main.cpp" line="133" />
+        <location filename="../app/capek-console/main.cpp" line="177" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>
     <message>
         <location filename="../widgets/texts.cpp" line="162" />
-        <location filename="../app/capek-console/main.cpp" line="135" />
+        <location filename="../app/capek-console/main.cpp" line="179" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 přes FRI</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="188" />
+        <source>expected en or cs, got '%1'</source>
+        <translation>očekáváno en nebo cs, zadáno „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/capek-console/main.cpp" line="196" />
+        <source>expected one of %1, got '%2'</source>
+        <translation>očekáváno jedno z %1, zadáno „%2“</translation>
     </message>
 </context>
 </TS>

@@ -276,11 +276,8 @@ bool ControllerFacade::move_to(const JointVector& q, QString* error) {
 
 bool ControllerFacade::move_to(const JointVector& q, const QString& name, QString* error) {
   if (!move_to(q, error)) return false;
-  // The loop plans from the command it sent last, at its next cycle: the duration it will choose,
-  // from the GUI's last look at that command, and from now.
-  const JointVector from = last_sample_.qc_rad.allFinite() ? last_sample_.qc_rad : q;  // none yet: unknown
   move_name_ = name;
-  move_end_s_ = status_.time_s + JointTrajectory::duration(from, q, robot_, JointTrajectory::Limits{});
+  move_end_s_ = status_.time_s + move_duration_s(q);
   move_started_cycle_ = status_.cycle;
   return true;
 }
@@ -294,6 +291,13 @@ std::optional<ControllerFacade::MoveInProgress> ControllerFacade::move_in_progre
 
 double ControllerFacade::recording_seconds() const {
   return recording() ? std::max(0.0, status_.time_s - recording_started_s_) : 0.0;
+}
+
+double ControllerFacade::move_duration_s(const JointVector& q) const {
+  // The loop plans from the command it sent last, at its next cycle: the duration it will choose,
+  // from the GUI's last look at that command (no sample yet: nothing known, 0).
+  const JointVector from = history_.size() > 0 ? last_sample_.qc_rad : q;
+  return JointTrajectory::duration(from, q, robot_, JointTrajectory::Limits{});
 }
 
 bool ControllerFacade::start_recording(const QString& dir, QString* error) {

@@ -25,6 +25,7 @@
 #include "experiment_form.hpp"
 #include "experiments/runner.hpp"
 #include "texts.hpp"
+#include "target_text.hpp"
 
 namespace capek::console {
 namespace {
@@ -34,7 +35,10 @@ constexpr int kProgressSteps = 1000;  // the bar's resolution: 0.1 %
 ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : QWidget(parent), facade_(facade) {
   auto* layout = new QVBoxLayout(this);
   motion_box_ = new QGroupBox(this);
-  auto* m = new QHBoxLayout(motion_box_);
+  // Two rows, so the dock need not be as wide as all four side by side (1280 px screens).
+  auto* motion_rows = new QVBoxLayout(motion_box_);
+  auto* m = new QHBoxLayout;
+  motion_rows->addLayout(m);
   pose_label_ = new QLabel(motion_box_);
   pose_ = new QComboBox(motion_box_);
   for (const auto& [name, q] : named_poses()) pose_->addItem(QString::fromStdString(name));
@@ -45,7 +49,7 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
   m->addWidget(move_);
   calibrate_ = new QPushButton(motion_box_);
   calibrate_->setObjectName(QStringLiteral("openCalibration"));
-  m->addWidget(calibrate_);
+  motion_rows->addWidget(calibrate_, 0, Qt::AlignLeft);
   layout->addWidget(motion_box_);
 
   experiment_box_ = new QGroupBox(this);
@@ -53,6 +57,10 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
   choice_label_ = new QLabel(experiment_box_);
   choice_ = new QComboBox(experiment_box_);
   choice_->setObjectName(QStringLiteral("experimentChoice"));
+  // The titles are long sentences: the list shows them whole when open, the closed box need not
+  // widen the dock to the longest one.
+  choice_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  choice_->setMinimumContentsLength(16);
   for (const std::string& name : experiment_names()) choice_->addItem(QString(), QString::fromStdString(name));
   about_ = new QLabel(experiment_box_);
   about_->setWordWrap(true);
@@ -155,7 +163,10 @@ bool ExperimentsPanel::requestMove(const QString& pose, QString* error) {
     if (error) *error = tr("unknown pose %1").arg(pose);
     return false;
   }
-  if (!Confirmation::ask(this, tr("Move the robot"), tr("Move the arm to %1 now?").arg(pose))) return false;
+  // Where, how long, and the target as a ghost in the 3D view while the question is open.
+  const QString question = tr("Move the arm to %1 now?").arg(pose) + QStringLiteral("\n\n") +
+                           TargetText::describe(*q, facade_->move_duration_s(*q), pose);
+  if (!Confirmation::ask(this, tr("Move the robot"), question, *q)) return false;
   message_->clear();
   return facade_->move_to(*q, pose, error);
 }
@@ -169,9 +180,20 @@ bool ExperimentsPanel::requestExperiment(QString* error) {
   const QString dir = QDir(out_->text())
                           .filePath(QStringLiteral("%1-%2").arg(
                               name, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
-  // The runner says what it will do (its plan, in English from the core); the operator answers.
-  auto confirm = [this](const QString& plan) {
-    return Confirmation::ask(this, tr("Run an experiment"), plan + QStringLiteral("\n\n") + tr("Start?"));
+  // The runner says what it will do (its plan, in English from the core, with the start pose and
+  // the planned duration); the start pose is the ghost even when the arm is there already.
+  std::optional<JointVector> start;
+  if (const auto procedure = make_procedure(name.toStdString())) {
+    std::string why;
+    if (const auto params = experiment_params(*procedure, form_->overrides(), &why))
+      start = procedure->start_pose(*params);
+  }
+  auto confirm = [this, start](const Question& q) {
+    const std::optional<JointVector> target = q.target ? q.target : start;
+    QString question = QString::fromStdString(q.text);
+    if (target) question += QStringLiteral("\n\n") + TargetText::describe(*target, q.duration_s);
+    if (q.brush_on) question += QLatin1Char('\n') + tr("The brush motor runs during the experiment.");
+    return Confirmation::ask(this, tr("Run an experiment"), question + QStringLiteral("\n\n") + tr("Start?"), target);
   };
   if (!facade_->start_experiment(name, form_->overrides(), dir, confirm, error)) return false;
   last_dir_ = dir;

@@ -4,6 +4,7 @@
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFormLayout>
 #include <QFileDialog>
 #include <QLabel>
 #include <QLocale>
@@ -24,8 +25,10 @@
 #include "check_dialog.hpp"
 #include "confirmation.hpp"
 #include "clean_panel.hpp"
+#include "confirmation.hpp"
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
+#include "help_menu.hpp"
 #include "language.hpp"
 #include "texts.hpp"
 #include "plot_panel.hpp"
@@ -84,6 +87,7 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   timing_ = new TimingPanel(facade_, options_.connection);
   arm_ = new ArmView(facade_, facade_->shown_cell());
   clean_ = new CleanPanel(facade_, arm_);
+  Confirmation::set_view(arm_);  // every confirmation's target as a ghost there
   safety_dock_ = addPanel(safety_, "safetyDock", Qt::LeftDockWidgetArea);
   arm_dock_ = addPanel(arm_, "armDock", Qt::RightDockWidgetArea);
   editor_dock_ = addPanel(editor_, "editorDock", Qt::RightDockWidgetArea);
@@ -137,6 +141,8 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
   opengl_pref_ = settings_menu_->addAction(QString());
   settings_menu_->addAction(calibrate_);
   settings_menu_->addAction(check_);
+  help_menu_ = new HelpMenu(options_.connection, this);
+  menuBar()->addMenu(help_menu_);
   opengl_pref_->setCheckable(true);
   opengl_pref_->setChecked(options_.opengl_series);
   connect(opengl_pref_, &QAction::toggled, this,
@@ -171,7 +177,8 @@ MainWindow::MainWindow(ControllerFacade* facade, MainWindowOptions options, QWid
 QDockWidget* MainWindow::addPanel(QWidget* panel, const char* object_name, Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(this);
   dock->setObjectName(QString::fromLatin1(object_name));
-  if (qobject_cast<ArmView*>(panel)) {
+  // The 3D view fills its dock; the editor scrolls its fields itself and keeps its buttons in view.
+  if (qobject_cast<ArmView*>(panel) || qobject_cast<SettingsEditor*>(panel)) {
     dock->setWidget(panel);
   } else {
     auto* scroll = new QScrollArea(dock);
@@ -181,6 +188,7 @@ QDockWidget* MainWindow::addPanel(QWidget* panel, const char* object_name, Qt::D
     // panel needs (fitPanelWidths: the widths change with the language).
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     for (QLabel* label : panel->findChildren<QLabel*>()) label->setWordWrap(true);
+    for (QFormLayout* form : panel->findChildren<QFormLayout*>()) form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     scroll->setWidget(panel);
     dock->setWidget(scroll);
     panel_scrolls_.push_back(scroll);
@@ -284,10 +292,8 @@ void MainWindow::restoreSettings() {
   const QString folder = s.value(QStringLiteral("recording/folder")).toString();
   if (!folder.isEmpty()) recording_->setFolder(folder);
   last_settings_file_ = s.value(QStringLiteral("settings/last_file")).toString();
-  if (!last_settings_file_.isEmpty()) {
-    QString error;
-    editor_->loadFile(last_settings_file_, &error);  // shown in the editor; the active settings stay until Apply
-  }
+  // Offered, not loaded: the operator decides (and the loop keeps its settings until Apply).
+  editor_->offerLastFile(last_settings_file_);
   if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) resize(1600, 1000);
   restoreState(s.value(QStringLiteral("window/state")).toByteArray());
 }

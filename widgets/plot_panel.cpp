@@ -62,6 +62,10 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
   controls->addWidget(scroll_label_);
   controls->addWidget(scroll_, 1);
   layout->addLayout(controls);
+  // The channel menus in a row of their own: one row of everything would make the plots, and so
+  // the window, wider than a 1280 px screen leaves them beside the docks.
+  auto* channel_row = new QHBoxLayout;
+  layout->addLayout(channel_row);
   // Paused plots are marked as such, above the plots: a frozen curve is not mistaken for a still arm.
   paused_mark_ = new QLabel(this);
   paused_mark_->setObjectName(QStringLiteral("plotsPaused"));
@@ -121,7 +125,7 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
     ch.channels = new QToolButton(this);
     ch.channels->setPopupMode(QToolButton::InstantPopup);
     ch.channels->setMenu(new QMenu(ch.channels));
-    controls->addWidget(ch.channels);
+    channel_row->addWidget(ch.channels);
     splitter->addWidget(ch.view);
   }
   connect(window_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {

@@ -143,6 +143,8 @@ class LayoutTest : public QObject {
     c.window->setLanguage(language);
     c.window->resize(size);
     QTest::qWait(300);  // a few updates: every live label has its text
+    // The docks' widths leave the window the size asked for (their minimums add up to less).
+    QCOMPARE(c.window->size(), size);
     QStringList problems;
     // Each tab of each dock group in turn: the panels behind a tab are checked when raised.
     const auto tabs = c.window->findChildren<QTabBar*>();
