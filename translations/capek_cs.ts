@@ -3410,7 +3410,7 @@ Přesto ukončit?</translation>
     <message>
         <location filename="../widgets/safety_panel.cpp" line="136" />
         <source>Press smartPAD e-stop</source>
-        <translation>Stisknout nouzové zastavení smartPADu</translation>
+        <translation>Stisknout e-stop smartPADu</translation>
     </message>
     <message>
         <location filename="../widgets/safety_panel.cpp" line="137" />
@@ -3425,12 +3425,12 @@ Přesto ukončit?</translation>
     <message>
         <location filename="../widgets/safety_panel.cpp" line="139" />
         <source>Press partner's e-stop</source>
-        <translation>Stisknout nouzové zastavení partnera</translation>
+        <translation>Stisknout e-stop partnera</translation>
     </message>
     <message>
         <location filename="../widgets/safety_panel.cpp" line="140" />
         <source>Jumper plug fitted (robots apart)</source>
-        <translation>Propojka zasunuta (roboty odděleně)</translation>
+        <translation>Propojka zasunuta (bez partnera)</translation>
     </message>
     <message>
         <location filename="../widgets/safety_panel.cpp" line="141" />

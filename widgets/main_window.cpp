@@ -10,6 +10,8 @@
 #include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -295,6 +297,14 @@ void MainWindow::restoreSettings() {
   // Offered, not loaded: the operator decides (and the loop keeps its settings until Apply).
   editor_->offerLastFile(last_settings_file_);
   if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) resize(1600, 1000);
+  // Never larger than the screen it opens on (a layout kept from a bigger screen, or the default
+  // on a 1280×800 one): the banner and the docks' edges must be in view.
+  // (The offscreen platform's nominal 800×600 screen is no screen: nothing to fit there.)
+  if (const QScreen* screen = this->screen(); screen && QGuiApplication::platformName() != QLatin1String("offscreen")) {
+    const QSize room = screen->availableGeometry().size();
+    if (width() > room.width() || height() > room.height())
+      resize(std::min(width(), room.width()), std::min(height(), room.height()));
+  }
   restoreState(s.value(QStringLiteral("window/state")).toByteArray());
 }
 
@@ -325,6 +335,10 @@ CalibrationWizard* MainWindow::openCalibrationWizard() {
     wizard_->setAttribute(Qt::WA_DeleteOnClose);
     wizard_->show();
     placeBelowBanner(wizard_);
+    // Again once the window has laid out anew (a banner that wraps grows after a resize).
+    QTimer::singleShot(0, wizard_, [this] {
+      if (wizard_) placeBelowBanner(wizard_);
+    });
   }
   wizard_->show();
   wizard_->raise();

@@ -12,6 +12,7 @@
 #include <QLineSeries>
 #include <QMenu>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QSplitter>
 #include <QToolButton>
@@ -29,6 +30,10 @@
 using namespace QtCharts;
 
 namespace capek::console {
+namespace {
+// The height at which a plot still shows its title, legend, tick labels and axis title whole.
+constexpr int kMinimumPlotHeight = 175;
+}  // namespace
 namespace {
 
 const QColor kColors[7] = {QColor(214, 39, 40),   QColor(44, 160, 44), QColor(31, 119, 180), QColor(255, 127, 14),
@@ -76,7 +81,15 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
 
   auto* splitter = new QSplitter(Qt::Vertical, this);
   charts_area_ = splitter;
-  layout->addWidget(splitter, 1);
+  // Each plot keeps the height its title, legend and axis labels need; on a short screen (1280×800)
+  // the plots scroll instead of being squeezed until Qt Charts draws their labels as "…".
+  auto* charts_scroll = new QScrollArea(this);
+  charts_scroll->setObjectName(QStringLiteral("plotsScroll"));
+  charts_scroll->setWidgetResizable(true);
+  charts_scroll->setFrameShape(QFrame::NoFrame);
+  charts_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  charts_scroll->setWidget(splitter);
+  layout->addWidget(charts_scroll, 1);
   series_.resize(kChannelCount, nullptr);
   visible_.assign(kChannelCount, true);
   shown_points_.assign(kChannelCount, 0);
@@ -126,6 +139,7 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
     ch.channels->setPopupMode(QToolButton::InstantPopup);
     ch.channels->setMenu(new QMenu(ch.channels));
     channel_row->addWidget(ch.channels);
+    ch.view->setMinimumHeight(kMinimumPlotHeight);
     splitter->addWidget(ch.view);
   }
   connect(window_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
@@ -298,9 +312,17 @@ void PlotPanel::redraw() {
       ch.ticks = ticks;
       apply_ticks(ch.y, nice_ticks(lo - pad, hi + pad, ticks));
     }
-    if (ch.x->min() != -window_s_) {
+    // As many whole-second ticks as the width has room for (a narrow plot on a 1280 px screen
+    // would otherwise draw its labels as "…"): steps of window/10, /6, /3 or /2.
+    int x_ticks = 3;
+    for (const int n : {11, 7, 4, 3})
+      if ((window_s_ % (n - 1)) == 0 && ch.chart->plotArea().width() / (n - 1) >= 48) {
+        x_ticks = n;
+        break;
+      }
+    if (ch.x->min() != -window_s_ || ch.x->tickCount() != x_ticks) {
       ch.x->setRange(-window_s_, 0);
-      ch.x->setTickCount(window_s_ == 10 ? 11 : 7);
+      ch.x->setTickCount(x_ticks);
     }
     if (ch.layer) {
       // Scene coordinates of the plot area at the axes' (nice) ranges.
