@@ -32,7 +32,7 @@ using namespace QtCharts;
 namespace capek::console {
 namespace {
 // The height at which a plot still shows its title, legend, tick labels and axis title whole.
-constexpr int kMinimumPlotHeight = 175;
+constexpr int kMinimumPlotHeight = 200;
 }  // namespace
 namespace {
 
