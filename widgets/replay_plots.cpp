@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plot_axis.hpp"
 #include "series_layer.hpp"
 
 using namespace QtCharts;
@@ -213,6 +214,12 @@ void ReplayPlots::redraw() {
         ch.y->setRange(lo - pad, hi + pad);
         ch.y->applyNiceNumbers();
         ch.x->setRange(t0_, t1_);
+        // Round time ticks (0, 2, 4 … s), whatever the record's length.
+        const AxisTicks t = nice_ticks(t0_, t1_, 7);
+        ch.x->setTickType(QValueAxis::TicksDynamic);
+        ch.x->setTickAnchor(0);
+        ch.x->setTickInterval(t.step);
+        ch.x->setLabelFormat(QStringLiteral("%.") + QString::number(t.decimals) + QStringLiteral("f"));
       }
     }
     ch.layer->setArea(ch.chart->plotArea());
