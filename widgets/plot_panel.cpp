@@ -312,14 +312,17 @@ void PlotPanel::redraw() {
       ch.ticks = ticks;
       apply_ticks(ch.y, nice_ticks(lo - pad, hi + pad, ticks));
     }
-    // As many whole-second ticks as the width has room for (a narrow plot on a 1280 px screen
-    // would otherwise draw its labels as "…"): steps of window/10, /6, /3 or /2.
+    // As many round time ticks as the width has room for (a narrow plot on a 1280 px screen
+    // would otherwise draw its labels as "…"): the smallest step of 1, 2, 5, 10, 15, 20 or 30 s
+    // that divides the window, gives at most 10 intervals, and leaves 48 px between labels.
     int x_ticks = 3;
-    for (const int n : {11, 7, 4, 3})
-      if ((window_s_ % (n - 1)) == 0 && ch.chart->plotArea().width() / (n - 1) >= 48) {
-        x_ticks = n;
+    for (const int step : {1, 2, 5, 10, 15, 20, 30}) {
+      const int intervals = window_s_ / step;
+      if (window_s_ % step == 0 && intervals <= 10 && ch.chart->plotArea().width() / intervals >= 48) {
+        x_ticks = intervals + 1;
         break;
       }
+    }
     if (ch.x->min() != -window_s_ || ch.x->tickCount() != x_ticks) {
       ch.x->setRange(-window_s_, 0);
       ch.x->setTickCount(x_ticks);
