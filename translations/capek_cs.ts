@@ -1415,7 +1415,6 @@
     <message>
         <location filename="../widgets/calibration_wizard.cpp" line="552" />
         <location filename="../widgets/calibration_wizard.cpp" line="564" />
-        <location filename="../widgets/calibration_wizard.cpp" line="586" />
         <source>mm</source>
         <translation>mm</translation>
     </message>
@@ -1461,73 +1460,73 @@
         <translation>neměřeno (ponecháno)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="589" />
+        <location filename="../widgets/calibration_wizard.cpp" line="590" />
         <source>Changed by %1 (it matters from %2 %3): check the tool before applying it</source>
         <translation>Změna o %1 (podstatná od %2 %3): před použitím nástroj zkontrolujte</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="591" />
+        <location filename="../widgets/calibration_wizard.cpp" line="592" />
         <source>%1 by %2</source>
         <translation>%1 o %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="598" />
+        <location filename="../widgets/calibration_wizard.cpp" line="599" />
         <source>No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).</source>
         <translation>Proti současnému souboru nástroje žádný podstatný rozdíl (hmotnost do %1 kg, těžiště do %2 mm, offsety do %3 N a %4 N·m).</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="602" />
+        <location filename="../widgets/calibration_wizard.cpp" line="603" />
         <source>Differences that matter (highlighted): %1. Check the tool's mounting before applying it.</source>
         <translation>Podstatné rozdíly (zvýrazněné): %1. Před použitím zkontrolujte upevnění nástroje.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="629" />
-        <location filename="../widgets/calibration_wizard.cpp" line="668" />
+        <location filename="../widgets/calibration_wizard.cpp" line="630" />
+        <location filename="../widgets/calibration_wizard.cpp" line="669" />
         <source>no calibrated tool</source>
         <translation>žádný kalibrovaný nástroj</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="636" />
+        <location filename="../widgets/calibration_wizard.cpp" line="637" />
         <source>%1: cannot be written</source>
         <translation>%1: nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="647" />
+        <location filename="../widgets/calibration_wizard.cpp" line="648" />
         <source>%1 saved, but the report %2 cannot be written</source>
         <translation>%1 uložen, ale zprávu %2 nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="651" />
+        <location filename="../widgets/calibration_wizard.cpp" line="652" />
         <source>Saved the tool file to %1 and the report to %2</source>
         <translation>Soubor nástroje uložen do %1 a zpráva do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="659" />
+        <location filename="../widgets/calibration_wizard.cpp" line="660" />
         <source>Save the tool file</source>
         <translation>Uložit soubor nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="660" />
+        <location filename="../widgets/calibration_wizard.cpp" line="661" />
         <source>Tool files (*.yaml)</source>
         <translation>Soubory nástrojů (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="672" />
+        <location filename="../widgets/calibration_wizard.cpp" line="673" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Použito: řízení kompenzuje kalibrovaný nástroj (%1 kg) od příštího cyklu</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="680" />
+        <location filename="../widgets/calibration_wizard.cpp" line="681" />
         <source>Apply the calibrated tool?</source>
         <translation>Použít kalibrovaný nástroj?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="681" />
+        <location filename="../widgets/calibration_wizard.cpp" line="682" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Použít kalibrovaný nástroj (%1 kg) v řízení? Kompenzovaná síla se změní okamžitě; se zapnutou poddajností se rameno může o rozdíl pohnout.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="686" />
+        <location filename="../widgets/calibration_wizard.cpp" line="687" />
         <source>Not applied: %1</source>
         <translation>Nepoužito: %1</translation>
     </message>
@@ -2329,153 +2328,153 @@
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="156" />
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
         <source>unknown pose %1</source>
         <translation>neznámá poloha %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="169" />
         <source>Move the robot</source>
         <translation>Pohyb robotu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="160" />
+        <location filename="../widgets/experiments_panel.cpp" line="167" />
         <source>Move the arm to %1 now?</source>
         <translation>Přesunout rameno nyní do %1?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="195" />
+        <location filename="../widgets/experiments_panel.cpp" line="202" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="213" />
+        <location filename="../widgets/experiments_panel.cpp" line="220" />
         <source>Motion</source>
         <translation>Pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="214" />
+        <location filename="../widgets/experiments_panel.cpp" line="221" />
         <source>Pose</source>
         <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="215" />
+        <location filename="../widgets/experiments_panel.cpp" line="222" />
         <source>Move…</source>
         <translation>Přesunout…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="189" />
+        <location filename="../widgets/experiments_panel.cpp" line="196" />
         <source>Run an experiment</source>
         <translation>Spustit experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="188" />
+        <location filename="../widgets/experiments_panel.cpp" line="195" />
         <source>The brush motor runs during the experiment.</source>
         <translation>Během experimentu běží motor kartáče.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="189" />
+        <location filename="../widgets/experiments_panel.cpp" line="196" />
         <source>Start?</source>
         <translation>Spustit?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="216" />
+        <location filename="../widgets/experiments_panel.cpp" line="223" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="217" />
+        <location filename="../widgets/experiments_panel.cpp" line="224" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experimenty (kapitola 9 práce)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="218" />
+        <location filename="../widgets/experiments_panel.cpp" line="225" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="226" />
+        <location filename="../widgets/experiments_panel.cpp" line="233" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="227" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="228" />
+        <location filename="../widgets/experiments_panel.cpp" line="235" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="229" />
+        <location filename="../widgets/experiments_panel.cpp" line="236" />
         <source>Open output folder</source>
         <translation>Otevřít výstupní složku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="230" />
+        <location filename="../widgets/experiments_panel.cpp" line="237" />
         <source>The named poses (resources/poses.yaml)</source>
         <translation>Pojmenované polohy (resources/poses.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="238" />
         <source>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</source>
         <translation>Změří hmotnost a těžiště nástroje (rameno se po potvrzení pohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="232" />
+        <location filename="../widgets/experiments_panel.cpp" line="239" />
         <source>The procedures of the thesis's chapter 9</source>
         <translation>Postupy z 9. kapitoly práce</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="240" />
         <source>Each run writes a new subfolder here</source>
         <translation>Každý běh sem zapíše novou podsložku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
+        <location filename="../widgets/experiments_panel.cpp" line="241" />
         <source>Shows the experiment's plan and asks before anything moves</source>
         <translation>Ukáže plán experimentu a zeptá se, než se cokoli pohne</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="235" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>Ends the experiment; the arm holds where it is</source>
         <translation>Ukončí experiment; rameno zůstane stát, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="236" />
+        <location filename="../widgets/experiments_panel.cpp" line="243" />
         <source>The last run's folder</source>
         <translation>Složka posledního běhu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="257" />
+        <location filename="../widgets/experiments_panel.cpp" line="264" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="260" />
+        <location filename="../widgets/experiments_panel.cpp" line="267" />
         <source>waiting for confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="260" />
+        <location filename="../widgets/experiments_panel.cpp" line="267" />
         <source>Phase: %1</source>
         <translation>Fáze: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="262" />
+        <location filename="../widgets/experiments_panel.cpp" line="269" />
         <source>Fix the marked parameter first</source>
         <translation>Nejprve opravte označený parametr</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="263" />
-        <location filename="../widgets/experiments_panel.cpp" line="266" />
+        <location filename="../widgets/experiments_panel.cpp" line="270" />
+        <location filename="../widgets/experiments_panel.cpp" line="273" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="266" />
+        <location filename="../widgets/experiments_panel.cpp" line="273" />
         <source>Moves the arm to the pose (asks first)</source>
         <translation>Přesune rameno do polohy (nejdřív se zeptá)</translation>
     </message>
@@ -2696,187 +2695,187 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="219" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Capek Console — %1</source>
         <translation>Konzole Čapek — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>Main toolbar</source>
         <translation>Hlavní lišta</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWAROVÉ ZASTAVENÍ (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Softwarové zastavení: konzole zastaví a zablokuje pohyb; nejde o hardwarové nouzové zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="223" />
+        <location filename="../widgets/main_window.cpp" line="227" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>3D view</source>
         <translation>3D pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="230" />
+        <location filename="../widgets/main_window.cpp" line="234" />
         <source>Recording</source>
         <translation>Záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="110" />
+        <location filename="../widgets/main_window.cpp" line="112" />
         <source>Open recording</source>
         <translation>Otevřít záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="111" />
+        <location filename="../widgets/main_window.cpp" line="113" />
         <source>Sample records (*.csv);;All files (*)</source>
         <translation>Záznamy vzorků (*.csv);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>Safety</source>
         <translation>Bezpečnost</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="226" />
+        <location filename="../widgets/main_window.cpp" line="230" />
         <source>Stiffness</source>
         <translation>Tuhost</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>Experiments</source>
         <translation>Experimenty</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>Cleaning</source>
         <translation>Čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="229" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>Brush</source>
         <translation>Kartáč</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="231" />
+        <location filename="../widgets/main_window.cpp" line="235" />
         <source>Connection</source>
         <translation>Spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="233" />
+        <location filename="../widgets/main_window.cpp" line="237" />
         <source>&amp;Open recording…</source>
         <translation>&amp;Otevřít záznam…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="234" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>&amp;Quit</source>
         <translation>&amp;Konec</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="235" />
+        <location filename="../widgets/main_window.cpp" line="239" />
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="236" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>&amp;Language</source>
         <translation>&amp;Jazyk</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="237" />
+        <location filename="../widgets/main_window.cpp" line="241" />
         <source>&amp;Settings</source>
         <translation>&amp;Nastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="242" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>Grafy přes OpenGL (od příštího spuštění)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="243" />
         <source>Check connection…</source>
         <translation>Zkontrolovat spojení…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="241" />
+        <location filename="../widgets/main_window.cpp" line="245" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Jen přes FRI (--robot): kontrola robota a spojení bez pohybu</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="246" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>Kontrola robota a spojení před prvním pohybem (nic se nepohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="243" />
+        <location filename="../widgets/main_window.cpp" line="247" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="244" />
+        <location filename="../widgets/main_window.cpp" line="248" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Změřit hmotnost, těžiště a offsety nástroje (rameno se pohybuje, po potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="255" />
         <source>Settings %1</source>
         <translation>Nastavení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="254" />
+        <location filename="../widgets/main_window.cpp" line="258" />
         <source>Session t = %1 s</source>
         <translation>Relace t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="255" />
+        <location filename="../widgets/main_window.cpp" line="259" />
         <source>The console session's clock; a console recording's t_s column is the same clock</source>
         <translation>Hodiny relace konzole; sloupec t_s záznamu z konzole běží podle týchž hodin</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="259" />
+        <location filename="../widgets/main_window.cpp" line="263" />
         <source>● REC %1:%2</source>
         <translation>● ZÁZNAM %1:%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="278" />
+        <location filename="../widgets/main_window.cpp" line="282" />
         <source>the recording to %1 is stopped</source>
         <translation>záznam do %1 se zastaví</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="279" />
+        <location filename="../widgets/main_window.cpp" line="283" />
         <source>the experiment is aborted</source>
         <translation>experiment se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="280" />
+        <location filename="../widgets/main_window.cpp" line="284" />
         <source>the tool calibration is aborted</source>
         <translation>kalibrace nástroje se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="281" />
+        <location filename="../widgets/main_window.cpp" line="285" />
         <source>the shoe cleaning is aborted</source>
         <translation>čištění boty se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="366" />
+        <location filename="../widgets/main_window.cpp" line="382" />
         <source>Quit Capek Console?</source>
         <translation>Ukončit Capek Console?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="367" />
+        <location filename="../widgets/main_window.cpp" line="383" />
         <source>Quitting now: %1. The arm holds where it is when the console ends.
 
 Quit anyway?</source>
@@ -2888,92 +2887,92 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="213" />
+        <location filename="../widgets/plot_panel.cpp" line="231" />
         <source>Window</source>
         <translation>Okno</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="214" />
+        <location filename="../widgets/plot_panel.cpp" line="232" />
         <source>Resume</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="214" />
+        <location filename="../widgets/plot_panel.cpp" line="232" />
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="215" />
+        <location filename="../widgets/plot_panel.cpp" line="233" />
         <source>PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live</source>
         <translation>POZASTAVENO — grafy stojí na t = %1 s, robot ale běží dál; Pokračovat je opět ukáže živě</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="218" />
+        <location filename="../widgets/plot_panel.cpp" line="236" />
         <source>Scroll back</source>
         <translation>Posun zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="219" />
+        <location filename="../widgets/plot_panel.cpp" line="237" />
         <source>How many seconds the plots show</source>
         <translation>Kolik sekund grafy ukazují</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="220" />
+        <location filename="../widgets/plot_panel.cpp" line="238" />
         <source>Freezes the plots (control and recording go on); then scroll back</source>
         <translation>Zastaví grafy (řízení i záznam běží dál); pak se dá posouvat zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="221" />
+        <location filename="../widgets/plot_panel.cpp" line="239" />
         <source>Back in time while paused, in 0.1 s steps</source>
         <translation>Zpět v čase při pozastavení, po 0,1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="222" />
+        <location filename="../widgets/plot_panel.cpp" line="240" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="223" />
+        <location filename="../widgets/plot_panel.cpp" line="241" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="224" />
+        <location filename="../widgets/plot_panel.cpp" line="242" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="224" />
+        <location filename="../widgets/plot_panel.cpp" line="242" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>Wrench</source>
         <translation>Síly</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>Deflection</source>
         <translation>Výchylka</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>Joints</source>
         <translation>Klouby</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="228" />
+        <location filename="../widgets/plot_panel.cpp" line="246" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="232" />
+        <location filename="../widgets/plot_panel.cpp" line="250" />
         <source>The curves this plot shows</source>
         <translation>Křivky, které tento graf ukazuje</translation>
     </message>
@@ -3064,32 +3063,32 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::ReplayPlots</name>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="105" />
+        <location filename="../widgets/replay_plots.cpp" line="106" />
         <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
         <translation>Síla a moment na přírubě (surové, bez sloupců regulátoru) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="106" />
+        <location filename="../widgets/replay_plots.cpp" line="107" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="107" />
+        <location filename="../widgets/replay_plots.cpp" line="108" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <location filename="../widgets/replay_plots.cpp" line="109" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <location filename="../widgets/replay_plots.cpp" line="109" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="111" />
+        <location filename="../widgets/replay_plots.cpp" line="112" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
     </message>
@@ -3539,241 +3538,241 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145" />
-        <location filename="../widgets/settings_editor.cpp" line="148" />
-        <location filename="../widgets/settings_editor.cpp" line="159" />
+        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="150" />
+        <location filename="../widgets/settings_editor.cpp" line="161" />
         <source>Load controller settings</source>
         <translation>Načíst nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="148" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
         <translation>YAML (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="151" />
-        <location filename="../widgets/settings_editor.cpp" line="154" />
+        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="156" />
         <source>Save controller settings</source>
         <translation>Uložit nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <location filename="../widgets/settings_editor.cpp" line="154" />
         <source>YAML (*.yaml *.yml)</source>
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="230" />
+        <location filename="../widgets/settings_editor.cpp" line="232" />
         <source>Compliance controller</source>
         <translation>Regulátor poddajnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="231" />
+        <location filename="../widgets/settings_editor.cpp" line="233" />
         <source>Mode</source>
         <translation>Režim</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="232" />
+        <location filename="../widgets/settings_editor.cpp" line="234" />
         <source>thesis (joint P regulator)</source>
         <translation>podle práce (P regulátor kloubů)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="233" />
+        <location filename="../widgets/settings_editor.cpp" line="235" />
         <source>robust (Cartesian admittance)</source>
         <translation>robustní (kartézská admitance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="234" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Tuhost K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="234" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Zesílení kloubů K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="235" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtuální hmotnost M (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="235" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Poměrný útlum ζ (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <location filename="../widgets/settings_editor.cpp" line="238" />
         <source>Force reference F_ref</source>
         <translation>Žádaná síla F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="240" />
+        <location filename="../widgets/settings_editor.cpp" line="242" />
         <source>Apply</source>
         <translation>Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="241" />
+        <location filename="../widgets/settings_editor.cpp" line="243" />
         <source>Revert</source>
         <translation>Vrátit</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="242" />
+        <location filename="../widgets/settings_editor.cpp" line="244" />
         <source>Load…</source>
         <translation>Načíst…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="243" />
+        <location filename="../widgets/settings_editor.cpp" line="245" />
         <source>Save…</source>
         <translation>Uložit…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="244" />
+        <location filename="../widgets/settings_editor.cpp" line="246" />
         <source>Last used: %1</source>
         <translation>Naposledy použito: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="246" />
+        <location filename="../widgets/settings_editor.cpp" line="248" />
         <source>Load</source>
         <translation>Načíst</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="247" />
+        <location filename="../widgets/settings_editor.cpp" line="249" />
         <source>Load it into the editor; the loop keeps its settings until Apply</source>
         <translation>Načte ho do editoru; smyčka si ponechá své nastavení až do Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="248" />
+        <location filename="../widgets/settings_editor.cpp" line="250" />
         <source>Dismiss</source>
         <translation>Zavřít nabídku</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="249" />
-        <location filename="../widgets/settings_editor.cpp" line="364" />
+        <location filename="../widgets/settings_editor.cpp" line="251" />
+        <location filename="../widgets/settings_editor.cpp" line="366" />
         <source>Applied at t = %1 s</source>
         <translation>Použito v čase t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="255" />
+        <location filename="../widgets/settings_editor.cpp" line="257" />
         <source>stiffness %1</source>
         <translation>tuhost %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="256" />
+        <location filename="../widgets/settings_editor.cpp" line="258" />
         <source>joint gain K_p A%1</source>
         <translation>zesílení kloubu K_p A%1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="257" />
+        <location filename="../widgets/settings_editor.cpp" line="259" />
         <source>virtual mass %1</source>
         <translation>virtuální hmotnost %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="258" />
+        <location filename="../widgets/settings_editor.cpp" line="260" />
         <source>damping ratio %1</source>
         <translation>poměrné tlumení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="259" />
+        <location filename="../widgets/settings_editor.cpp" line="261" />
         <source>force reference %1</source>
         <translation>požadovaná síla %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="265" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>Nm/rad</source>
         <translation>Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="265" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>N/m</source>
         <translation>N/m</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="266" />
+        <location filename="../widgets/settings_editor.cpp" line="268" />
         <source>kg·m²</source>
         <translation>kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="266" />
+        <location filename="../widgets/settings_editor.cpp" line="268" />
         <source>kg</source>
         <translation>kg</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>Nm</source>
         <translation>Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="275" />
+        <location filename="../widgets/settings_editor.cpp" line="277" />
         <source>%1: must be a finite number</source>
         <translation>%1: musí být konečné číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="277" />
+        <location filename="../widgets/settings_editor.cpp" line="279" />
         <source>%1: %2 is above the maximum %3</source>
         <translation>%1: %2 je nad maximem %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="278" />
+        <location filename="../widgets/settings_editor.cpp" line="280" />
         <source>%1: %2 is below the minimum %3</source>
         <translation>%1: %2 je pod minimem %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="303" />
+        <location filename="../widgets/settings_editor.cpp" line="305" />
         <source>%1: '%2' is not a number</source>
         <translation>%1: „%2“ není číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="329" />
+        <location filename="../widgets/settings_editor.cpp" line="331" />
         <source>Problems (%1): fix them to apply</source>
         <translation>Chyby (%1): opravte je, pak lze použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="348" />
+        <location filename="../widgets/settings_editor.cpp" line="350" />
         <source>Not applied</source>
         <translation>Nepoužito</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="354" />
+        <location filename="../widgets/settings_editor.cpp" line="356" />
         <source>Applying…</source>
         <translation>Používá se…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="368" />
+        <location filename="../widgets/settings_editor.cpp" line="370" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Aktivní nastavení: %1 — upravené: %2 (nepoužito)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="369" />
+        <location filename="../widgets/settings_editor.cpp" line="371" />
         <source>Active settings: %1</source>
         <translation>Aktivní nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="388" />
+        <location filename="../widgets/settings_editor.cpp" line="390" />
         <source>the edited settings are not valid: %1</source>
         <translation>upravené nastavení není platné: %1</translation>
     </message>
@@ -3781,12 +3780,12 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="73" />
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>Acknowledge</source>
         <translation>Potvrdit</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="74" />
+        <location filename="../widgets/stop_banner.cpp" line="73" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Zruší zablokované zastavení, jakmile pomine příčina (nejprve resetuje rozvaděč)</translation>
     </message>
@@ -3826,123 +3825,128 @@ Přesto ukončit?</translation>
         <translation>ČEKÁ SE NA POTVRZENÍ: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="113" />
-        <source>Nothing starts until you answer the question; the arm holds where it is</source>
-        <translation>Dokud na otázku neodpovíte, nic se nespustí; rameno stojí, kde je</translation>
+        <location filename="../widgets/stop_banner.cpp" line="115" />
+        <source>Nothing new starts until you answer the question; what runs goes on meanwhile</source>
+        <translation>Dokud na otázku neodpovíte, nic nového se nespustí; co běží, běží dál</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="117" />
+        <location filename="../widgets/stop_banner.cpp" line="119" />
         <source>STOPPED: %1</source>
         <translation>ZASTAVENO: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="121" />
+        <location filename="../widgets/stop_banner.cpp" line="123" />
         <source>No cause remains: Acknowledge lets motion resume</source>
         <translation>Žádná příčina nezbývá: po potvrzení se lze znovu pohybovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="122" />
+        <location filename="../widgets/stop_banner.cpp" line="124" />
         <source>Acknowledge refused: %1</source>
         <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <location filename="../widgets/stop_banner.cpp" line="125" />
         <source>Present now: %1</source>
         <translation>Nyní trvá: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="129" />
+        <location filename="../widgets/stop_banner.cpp" line="131" />
         <source>the simulated cabinet's stop, which Acknowledge resets first</source>
         <translation>zastavení simulovaného rozvaděče, které potvrzení nejdřív zruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="131" />
+        <location filename="../widgets/stop_banner.cpp" line="133" />
         <source>Latched at %1 s: %2</source>
         <translation>Zablokováno v %1 s: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="133" />
+        <location filename="../widgets/stop_banner.cpp" line="135" />
         <source>Latched: %1</source>
         <translation>Zablokováno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="136" />
+        <location filename="../widgets/stop_banner.cpp" line="138" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>BĚŽÍ — probíhá čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="137" />
+        <location filename="../widgets/stop_banner.cpp" line="139" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="139" />
+        <location filename="../widgets/stop_banner.cpp" line="141" />
         <source>RUNNING — experiment in progress</source>
         <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="140" />
-        <location filename="../widgets/stop_banner.cpp" line="143" />
+        <location filename="../widgets/stop_banner.cpp" line="142" />
+        <location filename="../widgets/stop_banner.cpp" line="145" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="142" />
+        <location filename="../widgets/stop_banner.cpp" line="144" />
         <source>RUNNING — tool calibration in progress</source>
         <translation>CHOD — probíhá kalibrace nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="145" />
+        <location filename="../widgets/stop_banner.cpp" line="147" />
         <source>RUNNING — moving to %1, %2 s left</source>
         <translation>CHOD — přesun do %1, zbývá %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="146" />
+        <location filename="../widgets/stop_banner.cpp" line="148" />
         <source>Software stop (Esc) stops the arm where it is</source>
         <translation>Softwarové zastavení (Esc) zastaví rameno, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="148" />
+        <location filename="../widgets/stop_banner.cpp" line="149" />
+        <source>A question is open: %1</source>
+        <translation>Otevřená otázka: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="152" />
         <source>RUNNING — motion allowed</source>
         <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="149" />
+        <location filename="../widgets/stop_banner.cpp" line="153" />
         <source>No stop latched</source>
         <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="152" />
+        <location filename="../widgets/stop_banner.cpp" line="156" />
         <source>smartPAD e-stop pressed</source>
         <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="153" />
+        <location filename="../widgets/stop_banner.cpp" line="157" />
         <source>external e-stop open</source>
         <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="154" />
+        <location filename="../widgets/stop_banner.cpp" line="158" />
         <source>partner circuit open</source>
         <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="158" />
+        <location filename="../widgets/stop_banner.cpp" line="162" />
         <source>cabinet: %1</source>
         <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="159" />
+        <location filename="../widgets/stop_banner.cpp" line="163" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="160" />
+        <location filename="../widgets/stop_banner.cpp" line="164" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="171" />
+        <location filename="../widgets/stop_banner.cpp" line="175" />
         <source>● Recording to %1 — %2:%3, %4 samples, %5 dropped</source>
         <translation>● Záznam do %1 — %2:%3, %4 vzorků, %5 ztracených</translation>
     </message>

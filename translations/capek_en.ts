@@ -1415,7 +1415,6 @@
     <message>
         <location filename="../widgets/calibration_wizard.cpp" line="552" />
         <location filename="../widgets/calibration_wizard.cpp" line="564" />
-        <location filename="../widgets/calibration_wizard.cpp" line="586" />
         <source>mm</source>
         <translation>mm</translation>
     </message>
@@ -1461,73 +1460,73 @@
         <translation>not measured (kept)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="589" />
+        <location filename="../widgets/calibration_wizard.cpp" line="590" />
         <source>Changed by %1 (it matters from %2 %3): check the tool before applying it</source>
         <translation>Changed by %1 (it matters from %2 %3): check the tool before applying it</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="591" />
+        <location filename="../widgets/calibration_wizard.cpp" line="592" />
         <source>%1 by %2</source>
         <translation>%1 by %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="598" />
+        <location filename="../widgets/calibration_wizard.cpp" line="599" />
         <source>No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).</source>
         <translation>No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="602" />
+        <location filename="../widgets/calibration_wizard.cpp" line="603" />
         <source>Differences that matter (highlighted): %1. Check the tool's mounting before applying it.</source>
         <translation>Differences that matter (highlighted): %1. Check the tool's mounting before applying it.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="629" />
-        <location filename="../widgets/calibration_wizard.cpp" line="668" />
+        <location filename="../widgets/calibration_wizard.cpp" line="630" />
+        <location filename="../widgets/calibration_wizard.cpp" line="669" />
         <source>no calibrated tool</source>
         <translation>no calibrated tool</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="636" />
+        <location filename="../widgets/calibration_wizard.cpp" line="637" />
         <source>%1: cannot be written</source>
         <translation>%1: cannot be written</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="647" />
+        <location filename="../widgets/calibration_wizard.cpp" line="648" />
         <source>%1 saved, but the report %2 cannot be written</source>
         <translation>%1 saved, but the report %2 cannot be written</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="651" />
+        <location filename="../widgets/calibration_wizard.cpp" line="652" />
         <source>Saved the tool file to %1 and the report to %2</source>
         <translation>Saved the tool file to %1 and the report to %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="659" />
+        <location filename="../widgets/calibration_wizard.cpp" line="660" />
         <source>Save the tool file</source>
         <translation>Save the tool file</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="660" />
+        <location filename="../widgets/calibration_wizard.cpp" line="661" />
         <source>Tool files (*.yaml)</source>
         <translation>Tool files (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="672" />
+        <location filename="../widgets/calibration_wizard.cpp" line="673" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="680" />
+        <location filename="../widgets/calibration_wizard.cpp" line="681" />
         <source>Apply the calibrated tool?</source>
         <translation>Apply the calibrated tool?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="681" />
+        <location filename="../widgets/calibration_wizard.cpp" line="682" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="686" />
+        <location filename="../widgets/calibration_wizard.cpp" line="687" />
         <source>Not applied: %1</source>
         <translation>Not applied: %1</translation>
     </message>
@@ -2329,153 +2328,153 @@
 <context>
     <name>capek::console::ExperimentsPanel</name>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="156" />
+        <location filename="../widgets/experiments_panel.cpp" line="163" />
         <source>unknown pose %1</source>
         <translation>unknown pose %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="162" />
+        <location filename="../widgets/experiments_panel.cpp" line="169" />
         <source>Move the robot</source>
         <translation>Move the robot</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="160" />
+        <location filename="../widgets/experiments_panel.cpp" line="167" />
         <source>Move the arm to %1 now?</source>
         <translation>Move the arm to %1 now?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="195" />
+        <location filename="../widgets/experiments_panel.cpp" line="202" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="213" />
+        <location filename="../widgets/experiments_panel.cpp" line="220" />
         <source>Motion</source>
         <translation>Motion</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="214" />
+        <location filename="../widgets/experiments_panel.cpp" line="221" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="215" />
+        <location filename="../widgets/experiments_panel.cpp" line="222" />
         <source>Move…</source>
         <translation>Move…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="189" />
+        <location filename="../widgets/experiments_panel.cpp" line="196" />
         <source>Run an experiment</source>
         <translation>Run an experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="188" />
+        <location filename="../widgets/experiments_panel.cpp" line="195" />
         <source>The brush motor runs during the experiment.</source>
         <translation>The brush motor runs during the experiment.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="189" />
+        <location filename="../widgets/experiments_panel.cpp" line="196" />
         <source>Start?</source>
         <translation>Start?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="216" />
+        <location filename="../widgets/experiments_panel.cpp" line="223" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="217" />
+        <location filename="../widgets/experiments_panel.cpp" line="224" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experiments (thesis chapter 9)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="218" />
+        <location filename="../widgets/experiments_panel.cpp" line="225" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="226" />
+        <location filename="../widgets/experiments_panel.cpp" line="233" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="227" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="228" />
+        <location filename="../widgets/experiments_panel.cpp" line="235" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="229" />
+        <location filename="../widgets/experiments_panel.cpp" line="236" />
         <source>Open output folder</source>
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="230" />
+        <location filename="../widgets/experiments_panel.cpp" line="237" />
         <source>The named poses (resources/poses.yaml)</source>
         <translation>The named poses (resources/poses.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="231" />
+        <location filename="../widgets/experiments_panel.cpp" line="238" />
         <source>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="232" />
+        <location filename="../widgets/experiments_panel.cpp" line="239" />
         <source>The procedures of the thesis's chapter 9</source>
         <translation>The procedures of the thesis's chapter 9</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="240" />
         <source>Each run writes a new subfolder here</source>
         <translation>Each run writes a new subfolder here</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
+        <location filename="../widgets/experiments_panel.cpp" line="241" />
         <source>Shows the experiment's plan and asks before anything moves</source>
         <translation>Shows the experiment's plan and asks before anything moves</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="235" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>Ends the experiment; the arm holds where it is</source>
         <translation>Ends the experiment; the arm holds where it is</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="236" />
+        <location filename="../widgets/experiments_panel.cpp" line="243" />
         <source>The last run's folder</source>
         <translation>The last run's folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="257" />
+        <location filename="../widgets/experiments_panel.cpp" line="264" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="260" />
+        <location filename="../widgets/experiments_panel.cpp" line="267" />
         <source>waiting for confirmation</source>
         <translation>waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="260" />
+        <location filename="../widgets/experiments_panel.cpp" line="267" />
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="262" />
+        <location filename="../widgets/experiments_panel.cpp" line="269" />
         <source>Fix the marked parameter first</source>
         <translation>Fix the marked parameter first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="263" />
-        <location filename="../widgets/experiments_panel.cpp" line="266" />
+        <location filename="../widgets/experiments_panel.cpp" line="270" />
+        <location filename="../widgets/experiments_panel.cpp" line="273" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="266" />
+        <location filename="../widgets/experiments_panel.cpp" line="273" />
         <source>Moves the arm to the pose (asks first)</source>
         <translation>Moves the arm to the pose (asks first)</translation>
     </message>
@@ -2696,187 +2695,187 @@
 <context>
     <name>capek::console::MainWindow</name>
     <message>
-        <location filename="../widgets/main_window.cpp" line="219" />
+        <location filename="../widgets/main_window.cpp" line="223" />
         <source>Capek Console — %1</source>
         <translation>Capek Console — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="220" />
+        <location filename="../widgets/main_window.cpp" line="224" />
         <source>Main toolbar</source>
         <translation>Main toolbar</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="221" />
+        <location filename="../widgets/main_window.cpp" line="225" />
         <source>SOFTWARE STOP (Esc)</source>
         <translation>SOFTWARE STOP (Esc)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="222" />
+        <location filename="../widgets/main_window.cpp" line="226" />
         <source>Software stop: the console latches a stop; this is not the hardware emergency stop</source>
         <translation>Software stop: the console latches a stop; this is not the hardware emergency stop</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="223" />
+        <location filename="../widgets/main_window.cpp" line="227" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="225" />
+        <location filename="../widgets/main_window.cpp" line="229" />
         <source>3D view</source>
         <translation>3D view</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="230" />
+        <location filename="../widgets/main_window.cpp" line="234" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="110" />
+        <location filename="../widgets/main_window.cpp" line="112" />
         <source>Open recording</source>
         <translation>Open recording</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="111" />
+        <location filename="../widgets/main_window.cpp" line="113" />
         <source>Sample records (*.csv);;All files (*)</source>
         <translation>Sample records (*.csv);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="224" />
+        <location filename="../widgets/main_window.cpp" line="228" />
         <source>Safety</source>
         <translation>Safety</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="226" />
+        <location filename="../widgets/main_window.cpp" line="230" />
         <source>Stiffness</source>
         <translation>Stiffness</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="227" />
+        <location filename="../widgets/main_window.cpp" line="231" />
         <source>Experiments</source>
         <translation>Experiments</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="228" />
+        <location filename="../widgets/main_window.cpp" line="232" />
         <source>Cleaning</source>
         <translation>Cleaning</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="229" />
+        <location filename="../widgets/main_window.cpp" line="233" />
         <source>Brush</source>
         <translation>Brush</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="231" />
+        <location filename="../widgets/main_window.cpp" line="235" />
         <source>Connection</source>
         <translation>Connection</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="232" />
+        <location filename="../widgets/main_window.cpp" line="236" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="233" />
+        <location filename="../widgets/main_window.cpp" line="237" />
         <source>&amp;Open recording…</source>
         <translation>&amp;Open recording…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="234" />
+        <location filename="../widgets/main_window.cpp" line="238" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="235" />
+        <location filename="../widgets/main_window.cpp" line="239" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="236" />
+        <location filename="../widgets/main_window.cpp" line="240" />
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="237" />
+        <location filename="../widgets/main_window.cpp" line="241" />
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="238" />
+        <location filename="../widgets/main_window.cpp" line="242" />
         <source>OpenGL plot series (from the next start)</source>
         <translation>OpenGL plot series (from the next start)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="239" />
+        <location filename="../widgets/main_window.cpp" line="243" />
         <source>Check connection…</source>
         <translation>Check connection…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="241" />
+        <location filename="../widgets/main_window.cpp" line="245" />
         <source>Over FRI only (--robot): a monitor-only check of the robot and its link</source>
         <translation>Over FRI only (--robot): a monitor-only check of the robot and its link</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="242" />
+        <location filename="../widgets/main_window.cpp" line="246" />
         <source>A monitor-only check of the robot and its link before anything moves (nothing moves)</source>
         <translation>A monitor-only check of the robot and its link before anything moves (nothing moves)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="243" />
+        <location filename="../widgets/main_window.cpp" line="247" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="244" />
+        <location filename="../widgets/main_window.cpp" line="248" />
         <source>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass, centre of mass and offsets (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="251" />
+        <location filename="../widgets/main_window.cpp" line="255" />
         <source>Settings %1</source>
         <translation>Settings %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="254" />
+        <location filename="../widgets/main_window.cpp" line="258" />
         <source>Session t = %1 s</source>
         <translation>Session t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="255" />
+        <location filename="../widgets/main_window.cpp" line="259" />
         <source>The console session's clock; a console recording's t_s column is the same clock</source>
         <translation>The console session's clock; a console recording's t_s column is the same clock</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="259" />
+        <location filename="../widgets/main_window.cpp" line="263" />
         <source>● REC %1:%2</source>
         <translation>● REC %1:%2</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="278" />
+        <location filename="../widgets/main_window.cpp" line="282" />
         <source>the recording to %1 is stopped</source>
         <translation>the recording to %1 is stopped</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="279" />
+        <location filename="../widgets/main_window.cpp" line="283" />
         <source>the experiment is aborted</source>
         <translation>the experiment is aborted</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="280" />
+        <location filename="../widgets/main_window.cpp" line="284" />
         <source>the tool calibration is aborted</source>
         <translation>the tool calibration is aborted</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="281" />
+        <location filename="../widgets/main_window.cpp" line="285" />
         <source>the shoe cleaning is aborted</source>
         <translation>the shoe cleaning is aborted</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="366" />
+        <location filename="../widgets/main_window.cpp" line="382" />
         <source>Quit Capek Console?</source>
         <translation>Quit Capek Console?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="367" />
+        <location filename="../widgets/main_window.cpp" line="383" />
         <source>Quitting now: %1. The arm holds where it is when the console ends.
 
 Quit anyway?</source>
@@ -2888,92 +2887,92 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="213" />
+        <location filename="../widgets/plot_panel.cpp" line="231" />
         <source>Window</source>
         <translation>Window</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="214" />
+        <location filename="../widgets/plot_panel.cpp" line="232" />
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="214" />
+        <location filename="../widgets/plot_panel.cpp" line="232" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="215" />
+        <location filename="../widgets/plot_panel.cpp" line="233" />
         <source>PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live</source>
         <translation>PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="218" />
+        <location filename="../widgets/plot_panel.cpp" line="236" />
         <source>Scroll back</source>
         <translation>Scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="219" />
+        <location filename="../widgets/plot_panel.cpp" line="237" />
         <source>How many seconds the plots show</source>
         <translation>How many seconds the plots show</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="220" />
+        <location filename="../widgets/plot_panel.cpp" line="238" />
         <source>Freezes the plots (control and recording go on); then scroll back</source>
         <translation>Freezes the plots (control and recording go on); then scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="221" />
+        <location filename="../widgets/plot_panel.cpp" line="239" />
         <source>Back in time while paused, in 0.1 s steps</source>
         <translation>Back in time while paused, in 0.1 s steps</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="222" />
+        <location filename="../widgets/plot_panel.cpp" line="240" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="223" />
+        <location filename="../widgets/plot_panel.cpp" line="241" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="224" />
+        <location filename="../widgets/plot_panel.cpp" line="242" />
         <source>Joint positions [°]</source>
         <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="224" />
+        <location filename="../widgets/plot_panel.cpp" line="242" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>Wrench</source>
         <translation>Wrench</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>Deflection</source>
         <translation>Deflection</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="243" />
         <source>Joints</source>
         <translation>Joints</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="228" />
+        <location filename="../widgets/plot_panel.cpp" line="246" />
         <source>time [s]</source>
         <translation>time [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="232" />
+        <location filename="../widgets/plot_panel.cpp" line="250" />
         <source>The curves this plot shows</source>
         <translation>The curves this plot shows</translation>
     </message>
@@ -3064,32 +3063,32 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::ReplayPlots</name>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="105" />
+        <location filename="../widgets/replay_plots.cpp" line="106" />
         <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
         <translation>Wrench at the flange (raw, no controller columns) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="106" />
+        <location filename="../widgets/replay_plots.cpp" line="107" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="107" />
+        <location filename="../widgets/replay_plots.cpp" line="108" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <location filename="../widgets/replay_plots.cpp" line="109" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <location filename="../widgets/replay_plots.cpp" line="109" />
         <source>Joint positions [°]</source>
         <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="111" />
+        <location filename="../widgets/replay_plots.cpp" line="112" />
         <source>time [s]</source>
         <translation>time [s]</translation>
     </message>
@@ -3539,241 +3538,241 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="145" />
-        <location filename="../widgets/settings_editor.cpp" line="148" />
-        <location filename="../widgets/settings_editor.cpp" line="159" />
+        <location filename="../widgets/settings_editor.cpp" line="147" />
+        <location filename="../widgets/settings_editor.cpp" line="150" />
+        <location filename="../widgets/settings_editor.cpp" line="161" />
         <source>Load controller settings</source>
         <translation>Load controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="146" />
+        <location filename="../widgets/settings_editor.cpp" line="148" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
         <translation>YAML (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="151" />
-        <location filename="../widgets/settings_editor.cpp" line="154" />
+        <location filename="../widgets/settings_editor.cpp" line="153" />
+        <location filename="../widgets/settings_editor.cpp" line="156" />
         <source>Save controller settings</source>
         <translation>Save controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="152" />
+        <location filename="../widgets/settings_editor.cpp" line="154" />
         <source>YAML (*.yaml *.yml)</source>
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="230" />
+        <location filename="../widgets/settings_editor.cpp" line="232" />
         <source>Compliance controller</source>
         <translation>Compliance controller</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="231" />
+        <location filename="../widgets/settings_editor.cpp" line="233" />
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="232" />
+        <location filename="../widgets/settings_editor.cpp" line="234" />
         <source>thesis (joint P regulator)</source>
         <translation>thesis (joint P regulator)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="233" />
+        <location filename="../widgets/settings_editor.cpp" line="235" />
         <source>robust (Cartesian admittance)</source>
         <translation>robust (Cartesian admittance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="234" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Stiffness K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="234" />
+        <location filename="../widgets/settings_editor.cpp" line="236" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Joint gains K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="235" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtual mass M (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="235" />
+        <location filename="../widgets/settings_editor.cpp" line="237" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Damping ratio ζ (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <location filename="../widgets/settings_editor.cpp" line="238" />
         <source>Force reference F_ref</source>
         <translation>Force reference F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="239" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="240" />
+        <location filename="../widgets/settings_editor.cpp" line="242" />
         <source>Apply</source>
         <translation>Apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="241" />
+        <location filename="../widgets/settings_editor.cpp" line="243" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="242" />
+        <location filename="../widgets/settings_editor.cpp" line="244" />
         <source>Load…</source>
         <translation>Load…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="243" />
+        <location filename="../widgets/settings_editor.cpp" line="245" />
         <source>Save…</source>
         <translation>Save…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="244" />
+        <location filename="../widgets/settings_editor.cpp" line="246" />
         <source>Last used: %1</source>
         <translation>Last used: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="246" />
+        <location filename="../widgets/settings_editor.cpp" line="248" />
         <source>Load</source>
         <translation>Load</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="247" />
+        <location filename="../widgets/settings_editor.cpp" line="249" />
         <source>Load it into the editor; the loop keeps its settings until Apply</source>
         <translation>Load it into the editor; the loop keeps its settings until Apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="248" />
+        <location filename="../widgets/settings_editor.cpp" line="250" />
         <source>Dismiss</source>
         <translation>Dismiss</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="249" />
-        <location filename="../widgets/settings_editor.cpp" line="364" />
+        <location filename="../widgets/settings_editor.cpp" line="251" />
+        <location filename="../widgets/settings_editor.cpp" line="366" />
         <source>Applied at t = %1 s</source>
         <translation>Applied at t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="255" />
+        <location filename="../widgets/settings_editor.cpp" line="257" />
         <source>stiffness %1</source>
         <translation>stiffness %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="256" />
+        <location filename="../widgets/settings_editor.cpp" line="258" />
         <source>joint gain K_p A%1</source>
         <translation>joint gain K_p A%1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="257" />
+        <location filename="../widgets/settings_editor.cpp" line="259" />
         <source>virtual mass %1</source>
         <translation>virtual mass %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="258" />
+        <location filename="../widgets/settings_editor.cpp" line="260" />
         <source>damping ratio %1</source>
         <translation>damping ratio %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="259" />
+        <location filename="../widgets/settings_editor.cpp" line="261" />
         <source>force reference %1</source>
         <translation>force reference %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="265" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>Nm/rad</source>
         <translation>Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="265" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>N/m</source>
         <translation>N/m</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="266" />
+        <location filename="../widgets/settings_editor.cpp" line="268" />
         <source>kg·m²</source>
         <translation>kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="266" />
+        <location filename="../widgets/settings_editor.cpp" line="268" />
         <source>kg</source>
         <translation>kg</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>Nm</source>
         <translation>Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="275" />
+        <location filename="../widgets/settings_editor.cpp" line="277" />
         <source>%1: must be a finite number</source>
         <translation>%1: must be a finite number</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="277" />
+        <location filename="../widgets/settings_editor.cpp" line="279" />
         <source>%1: %2 is above the maximum %3</source>
         <translation>%1: %2 is above the maximum %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="278" />
+        <location filename="../widgets/settings_editor.cpp" line="280" />
         <source>%1: %2 is below the minimum %3</source>
         <translation>%1: %2 is below the minimum %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="303" />
+        <location filename="../widgets/settings_editor.cpp" line="305" />
         <source>%1: '%2' is not a number</source>
         <translation>%1: '%2' is not a number</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="329" />
+        <location filename="../widgets/settings_editor.cpp" line="331" />
         <source>Problems (%1): fix them to apply</source>
         <translation>Problems (%1): fix them to apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="348" />
+        <location filename="../widgets/settings_editor.cpp" line="350" />
         <source>Not applied</source>
         <translation>Not applied</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="354" />
+        <location filename="../widgets/settings_editor.cpp" line="356" />
         <source>Applying…</source>
         <translation>Applying…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="368" />
+        <location filename="../widgets/settings_editor.cpp" line="370" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Active settings: %1 — edited: %2 (not applied)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="369" />
+        <location filename="../widgets/settings_editor.cpp" line="371" />
         <source>Active settings: %1</source>
         <translation>Active settings: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="388" />
+        <location filename="../widgets/settings_editor.cpp" line="390" />
         <source>the edited settings are not valid: %1</source>
         <translation>the edited settings are not valid: %1</translation>
     </message>
@@ -3781,12 +3780,12 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::StopBanner</name>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="73" />
+        <location filename="../widgets/stop_banner.cpp" line="72" />
         <source>Acknowledge</source>
         <translation>Acknowledge</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="74" />
+        <location filename="../widgets/stop_banner.cpp" line="73" />
         <source>Clears a latched stop once its cause is gone (resets the cabinet first)</source>
         <translation>Clears a latched stop once its cause is gone (resets the cabinet first)</translation>
     </message>
@@ -3826,123 +3825,128 @@ Quit anyway?</translation>
         <translation>WAITING FOR CONFIRMATION: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="113" />
-        <source>Nothing starts until you answer the question; the arm holds where it is</source>
-        <translation>Nothing starts until you answer the question; the arm holds where it is</translation>
+        <location filename="../widgets/stop_banner.cpp" line="115" />
+        <source>Nothing new starts until you answer the question; what runs goes on meanwhile</source>
+        <translation>Nothing new starts until you answer the question; what runs goes on meanwhile</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="117" />
+        <location filename="../widgets/stop_banner.cpp" line="119" />
         <source>STOPPED: %1</source>
         <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="121" />
+        <location filename="../widgets/stop_banner.cpp" line="123" />
         <source>No cause remains: Acknowledge lets motion resume</source>
         <translation>No cause remains: Acknowledge lets motion resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="122" />
+        <location filename="../widgets/stop_banner.cpp" line="124" />
         <source>Acknowledge refused: %1</source>
         <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <location filename="../widgets/stop_banner.cpp" line="125" />
         <source>Present now: %1</source>
         <translation>Present now: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="129" />
+        <location filename="../widgets/stop_banner.cpp" line="131" />
         <source>the simulated cabinet's stop, which Acknowledge resets first</source>
         <translation>the simulated cabinet's stop, which Acknowledge resets first</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="131" />
+        <location filename="../widgets/stop_banner.cpp" line="133" />
         <source>Latched at %1 s: %2</source>
         <translation>Latched at %1 s: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="133" />
+        <location filename="../widgets/stop_banner.cpp" line="135" />
         <source>Latched: %1</source>
         <translation>Latched: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="136" />
+        <location filename="../widgets/stop_banner.cpp" line="138" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>RUNNING — shoe cleaning in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="137" />
+        <location filename="../widgets/stop_banner.cpp" line="139" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="139" />
+        <location filename="../widgets/stop_banner.cpp" line="141" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="140" />
-        <location filename="../widgets/stop_banner.cpp" line="143" />
+        <location filename="../widgets/stop_banner.cpp" line="142" />
+        <location filename="../widgets/stop_banner.cpp" line="145" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="142" />
+        <location filename="../widgets/stop_banner.cpp" line="144" />
         <source>RUNNING — tool calibration in progress</source>
         <translation>RUNNING — tool calibration in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="145" />
+        <location filename="../widgets/stop_banner.cpp" line="147" />
         <source>RUNNING — moving to %1, %2 s left</source>
         <translation>RUNNING — moving to %1, %2 s left</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="146" />
+        <location filename="../widgets/stop_banner.cpp" line="148" />
         <source>Software stop (Esc) stops the arm where it is</source>
         <translation>Software stop (Esc) stops the arm where it is</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="148" />
+        <location filename="../widgets/stop_banner.cpp" line="149" />
+        <source>A question is open: %1</source>
+        <translation>A question is open: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/stop_banner.cpp" line="152" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="149" />
+        <location filename="../widgets/stop_banner.cpp" line="153" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="152" />
+        <location filename="../widgets/stop_banner.cpp" line="156" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="153" />
+        <location filename="../widgets/stop_banner.cpp" line="157" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="154" />
+        <location filename="../widgets/stop_banner.cpp" line="158" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="158" />
+        <location filename="../widgets/stop_banner.cpp" line="162" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="159" />
+        <location filename="../widgets/stop_banner.cpp" line="163" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="160" />
+        <location filename="../widgets/stop_banner.cpp" line="164" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="171" />
+        <location filename="../widgets/stop_banner.cpp" line="175" />
         <source>● Recording to %1 — %2:%3, %4 samples, %5 dropped</source>
         <translation>● Recording to %1 — %2:%3, %4 samples, %5 dropped</translation>
     </message>

@@ -11,8 +11,9 @@ CS = {
     '● REC %1:%2': '● ZÁZNAM %1:%2',
     '● Recording to %1 — %2:%3, %4 samples, %5 dropped': '● Záznam do %1 — %2:%3, %4 vzorků, %5 ztracených',
     'WAITING FOR CONFIRMATION: %1': 'ČEKÁ SE NA POTVRZENÍ: %1',
-    'Nothing starts until you answer the question; the arm holds where it is':
-        'Dokud na otázku neodpovíte, nic se nespustí; rameno stojí, kde je',
+    'Nothing new starts until you answer the question; what runs goes on meanwhile':
+        'Dokud na otázku neodpovíte, nic nového se nespustí; co běží, běží dál',
+    'A question is open: %1': 'Otevřená otázka: %1',
     'RUNNING — moving to %1, %2 s left': 'CHOD — přesun do %1, zbývá %2 s',
     'RUNNING — tool calibration in progress': 'CHOD — probíhá kalibrace nástroje',
     'Software stop (Esc) stops the arm where it is': 'Softwarové zastavení (Esc) zastaví rameno, kde je',

@@ -582,8 +582,9 @@ void CalibrationWizard::fillResult() {
     result_table_->setItem(r, 0, new QTableWidgetItem(rows[r].what));
     result_table_->setItem(r, 1, new QTableWidgetItem(rows[r].current));
     auto* calibrated = new QTableWidgetItem(rows[r].calibrated);
-    if (rows[r].change >= rows[r].threshold) {
-      const QString by = Language::locale().toString(rows[r].change, 'f', rows[r].unit == tr("mm") ? 1 : 3) +
+    // A value that is not a number matters most: it must never read as "no difference".
+    if (!std::isfinite(rows[r].change) || rows[r].change >= rows[r].threshold) {
+      const QString by = Language::locale().toString(rows[r].change, 'f', rows[r].threshold >= 1 ? 1 : 3) +
                          QLatin1Char(' ') + rows[r].unit;
       calibrated->setBackground(QColor(255, 214, 102));
       calibrated->setToolTip(tr("Changed by %1 (it matters from %2 %3): check the tool before applying it")

@@ -51,7 +51,7 @@ QString Texts::cause(const StopCause& c) {
     case StopReason::NonFiniteState: return tr("invalid measurement %1").arg(field_value(c));
     case StopReason::NonFiniteCommand: return tr("the controller computed an invalid command %1").arg(field_value(c));
     case StopReason::CommandStepTooLarge:
-      if (c.field == CauseField::PeriodS) return tr("control period %1 s is not valid").arg(QString::number(c.value));
+      if (c.field == CauseField::PeriodS) return tr("control period %1 s is not valid").arg(Language::locale().toString(c.value, 'g', 4));
       return tr("command step of %1 is %2, more than its velocity limit allows (%3)")
           .arg(joint(c.index), degrees(c.value, 3), degrees(c.limit, 3));
     case StopReason::JointLimitMargin:

@@ -27,7 +27,6 @@
 #include "check_dialog.hpp"
 #include "confirmation.hpp"
 #include "clean_panel.hpp"
-#include "confirmation.hpp"
 #include "controller_facade.hpp"
 #include "experiments_panel.hpp"
 #include "help_menu.hpp"

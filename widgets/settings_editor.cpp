@@ -1,5 +1,7 @@
 #include "settings_editor.hpp"
 
+#include "texts.hpp"
+
 #include <QComboBox>
 #include <QEvent>
 #include <QFileDialog>
@@ -246,7 +248,7 @@ void SettingsEditor::retranslate() {
   offer_load_->setText(tr("Load"));
   offer_load_->setToolTip(tr("Load it into the editor; the loop keeps its settings until Apply"));
   offer_dismiss_->setText(tr("Dismiss"));
-  if (applied_t_ >= 0) applied_->setText(tr("Applied at t = %1 s").arg(applied_t_, 0, 'f', 1));
+  if (applied_t_ >= 0) applied_->setText(tr("Applied at t = %1 s").arg(Texts::number(applied_t_, 1)));
   revalidate();
 }
 
@@ -361,7 +363,7 @@ void SettingsEditor::refreshFingerprint() {
   if (!applying_.isEmpty() && active == applying_) {
     applying_.clear();
     applied_t_ = facade_->status().time_s;
-    applied_->setText(tr("Applied at t = %1 s").arg(applied_t_, 0, 'f', 1));
+    applied_->setText(tr("Applied at t = %1 s").arg(Texts::number(applied_t_, 1)));
   }
   const QString edited = QString::fromStdString(edited_.fingerprint());
   fingerprint_->setText(edited_valid_ && edited != active

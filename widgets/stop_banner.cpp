@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include <QLocale>
-#include <cmath>
 
 #include "confirmation.hpp"
 #include "controller_facade.hpp"
@@ -83,9 +82,10 @@ void StopBanner::refresh() {
   pal.setColor(QPalette::WindowText, Qt::white);
   const bool waiting = !stopped && !facade_->simulated() && !facade_->link_up();
   // A question open (a move, an experiment, the brush…): the console waits for the operator.
-  const bool asking = !stopped && !s.period_refused && !waiting && Confirmation::open();
-  if (waiting || asking) pal.setColor(QPalette::Window, QColor(200, 130, 0));
+  // A move in progress keeps its own state (it goes on while, say, the brush is asked about).
   const auto move = facade_->move_in_progress();
+  const bool asking = !stopped && !s.period_refused && !waiting && !move && Confirmation::open();
+  if (waiting || asking) pal.setColor(QPalette::Window, QColor(200, 130, 0));
   setPalette(pal);
   // The robot in T1 (manual reduced speed): the loop keeps the flange within 250 mm/s.
   const QString t1 = s.operation_mode == OperationMode::Test1
@@ -110,7 +110,9 @@ void StopBanner::refresh() {
     detail_->setText(d);
   } else if (asking) {
     state_->setText(tr("WAITING FOR CONFIRMATION: %1").arg(Confirmation::open_title()));
-    detail_->setText(tr("Nothing starts until you answer the question; the arm holds where it is"));
+    // Not "the arm holds": the operator's own question (Quit, the brush) may be asked while an
+    // activity moves the arm; an activity's question holds it, but the banner cannot tell which.
+    detail_->setText(tr("Nothing new starts until you answer the question; what runs goes on meanwhile"));
   } else if (stopped) {
     // The latched reason in the title; below, what holds now (a released button is gone at once)
     // — as the refusal, while a refused Acknowledge's causes still hold — then what latched it.
@@ -143,7 +145,9 @@ void StopBanner::refresh() {
     detail_->setText(tr("Software stop (Esc) aborts it"));
   } else if (move) {
     state_->setText(tr("RUNNING — moving to %1, %2 s left").arg(move->name).arg(Language::locale().toString(move->seconds_left, 'f', 1)) + t1);
-    detail_->setText(tr("Software stop (Esc) stops the arm where it is"));
+    QString d = tr("Software stop (Esc) stops the arm where it is");
+    if (Confirmation::open()) d += QStringLiteral("\n") + tr("A question is open: %1").arg(Confirmation::open_title());
+    detail_->setText(d);
   } else {
     state_->setText(tr("RUNNING — motion allowed") + t1);
     detail_->setText(tr("No stop latched"));

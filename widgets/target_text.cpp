@@ -17,7 +17,7 @@ QString TargetText::pose_name(const JointVector& q) {
 QString TargetText::joints_deg(const JointVector& q) {
   QStringList parts;
   for (int i = 0; i < kJoints; ++i)
-    parts << QStringLiteral("A%1\u00A0%2°").arg(i + 1).arg(q[i] * 180.0 / M_PI, 0, 'f', 1);
+    parts << QStringLiteral("A%1\u00A0%2°").arg(i + 1).arg(Texts::number(q[i] * 180.0 / M_PI, 1));
   return parts.join(QStringLiteral(", "));  // a no-break space in each: lines break between joints only
 }
 

@@ -1,6 +1,7 @@
 // What the operator sees of the console's own state (issue 16): every state in the banner, the
 // controls enabled only when they can act, one clock, a recording shown everywhere, Quit asking.
 // Offscreen, on the real facade and simulated cell.
+#include <QAbstractButton>
 #include <QAction>
 #include <QCheckBox>
 #include <QLabel>
@@ -66,6 +67,17 @@ class OperatorTest : public QObject {
     const auto later = moving.match(banner->stateText());
     QVERIFY2(later.hasMatch(), qPrintable(banner->stateText()));
     QVERIFY2(later.captured(1).toDouble() < first - 0.2, qPrintable(banner->stateText()));
+    // A question asked while the arm moves (the brush) does not hide the move or say it holds.
+    QString state_during, detail_during;
+    Confirmation::set_answerer([&](const QString&) {
+      QTest::qWait(100);
+      state_during = banner->stateText();
+      detail_during = c.window->findChild<QLabel*>(QStringLiteral("stopDetail"))->text();
+      return false;
+    });
+    c.window->findChild<QAbstractButton*>(QStringLiteral("brushSwitch"))->click();
+    QVERIFY2(moving.match(state_during).hasMatch(), qPrintable(state_during));
+    QVERIFY2(detail_during.contains(QStringLiteral("A question is open: Brush motor")), qPrintable(detail_during));
     QTRY_VERIFY_WITH_TIMEOUT(banner->stateText().startsWith(QStringLiteral("RUNNING — motion allowed")), 30000);
   }
 
