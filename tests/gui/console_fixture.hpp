@@ -2,9 +2,12 @@
 #include <QFileInfo>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QtTest>
 #include <memory>
 
+#include "confirmation.hpp"
 #include "controller_facade.hpp"
+#include "language.hpp"
 #include "main_window.hpp"
 
 // One console as the program builds it: the facade on the embedded simulated cell (real time
@@ -37,4 +40,18 @@ inline void use_test_settings() {
   QCoreApplication::setOrganizationName(QStringLiteral("CapekTest"));
   QCoreApplication::setApplicationName(QStringLiteral("capek-console-test-") +
                                        QFileInfo(QCoreApplication::applicationFilePath()).baseName());
+}
+
+// Each test from the same start: no settings kept, English, the real confirmation dialog again
+// (a test installs its own answerer).
+inline void fresh_test_state() {
+  QSettings().clear();
+  capek::console::Language::set(QStringLiteral("en"));
+  capek::console::Confirmation::set_answerer({});
+}
+
+// Waits until the controller's clock has advanced by `seconds` (the loop runs in real time).
+inline void wait_controller_time(const capek::console::ControllerFacade& f, double seconds) {
+  const double until = f.status().time_s + seconds;
+  QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
 }

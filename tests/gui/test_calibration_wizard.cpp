@@ -46,11 +46,6 @@ JointVector latest_q(const ControllerFacade& f) {
   return f.history().latest().q_rad;
 }
 
-void wait_controller_time(const ControllerFacade& f, double seconds) {
-  const double until = f.status().time_s + seconds;
-  QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
-}
-
 void save_grab(QWidget* w, const char* name) {
   QTest::qWait(50);  // the page's layout after its last change
   w->grab().save(QDir::temp().filePath(QString::fromLatin1(name)));
@@ -81,11 +76,7 @@ class CalibrationWizardTest : public QObject {
     baseline_ = dir_.filePath(QStringLiteral("baseline.json"));
     std::ofstream(baseline_.toStdString()) << baseline_json(r, s.poses);
   }
-  void init() {
-    QSettings().clear();
-    Language::set(QStringLiteral("en"));
-    Confirmation::set_answerer({});
-  }
+  void init() { fresh_test_state(); }
   void cleanup() { Confirmation::set_answerer({}); }
 
   // Brush off then on, a baseline: every move confirmed with the target in the 3D view first; the

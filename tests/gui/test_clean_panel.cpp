@@ -48,11 +48,6 @@ ControllerFacade::Options unpaced() {
   return o;
 }
 
-void wait_controller_time(const ControllerFacade& f, double seconds) {
-  const double until = f.status().time_s + seconds;
-  QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
-}
-
 double moved_since(const ControllerFacade& f, const JointVector& q0) {
   return (f.history().latest().q_rad - q0).cwiseAbs().maxCoeff();
 }
@@ -81,11 +76,7 @@ class CleanPanelTest : public QObject {
   Q_OBJECT
  private Q_SLOTS:
   void initTestCase() { use_test_settings(); }
-  void init() {
-    QSettings().clear();
-    Language::set(QStringLiteral("en"));
-    Confirmation::set_answerer({});
-  }
+  void init() { fresh_test_state(); }
 
   // Preview: the plan in the panel (its strokes listed, the estimate) and in the 3D view (the
   // strokes numbered over the shoe); nothing asked, nothing moves.

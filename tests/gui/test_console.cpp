@@ -40,12 +40,6 @@ using namespace capek::console;
 
 namespace {
 
-// Waits until the controller's clock has advanced by `seconds` (the loop runs in real time).
-void wait_controller_time(const ControllerFacade& f, double seconds) {
-  const double until = f.status().time_s + seconds;
-  QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
-}
-
 // Every curve the plots draw: at most 2 vertices of its polyline in any pixel column of the screen.
 void expect_at_most_two_points_per_pixel_column(const PlotPanel& plots) {
   int curves = 0;
@@ -84,11 +78,7 @@ class ConsoleTest : public QObject {
     // Never the operator's own settings: test mode puts them under ~/.qttest.
     QVERIFY2(QSettings().fileName().contains(QStringLiteral("qttest")), qPrintable(QSettings().fileName()));
   }
-  void init() {
-    QSettings().clear();
-    Language::set(QStringLiteral("en"));
-    Confirmation::set_answerer({});
-  }
+  void init() { fresh_test_state(); }
 
   // On the embedded cell there is no robot to check: the action is off and the facade refuses.
   void checkConnectionIsOverFriOnly() {

@@ -60,11 +60,7 @@ class EditorHelpTest : public QObject {
   Q_OBJECT
  private Q_SLOTS:
   void initTestCase() { use_test_settings(); }
-  void init() {
-    QSettings().clear();
-    Language::set(QStringLiteral("en"));
-    Confirmation::set_answerer({});
-  }
+  void init() { fresh_test_state(); }
   void cleanup() { Confirmation::set_answerer({}); }
 
   void everyErrorAtOnceNamedAsTheOperatorSeesIt() {

@@ -26,10 +26,7 @@ class OperatorTest : public QObject {
   Q_OBJECT
  private Q_SLOTS:
   void initTestCase() { use_test_settings(); }
-  void init() {
-    QSettings().clear();
-    Confirmation::set_answerer({});
-  }
+  void init() { fresh_test_state(); }
   void cleanup() { Confirmation::set_answerer({}); }
   // While a question is open the banner says so, with the question's title; after the answer it
   // is back to what runs.

@@ -69,10 +69,7 @@ class ReplayTest : public QObject {
   Q_OBJECT
  private Q_SLOTS:
   void initTestCase() { use_test_settings(); }
-  void init() {
-    QSettings().clear();
-    Language::set(QStringLiteral("en"));
-  }
+  void init() { fresh_test_state(); }
 
   // `capek experiment joint-step` writes samples.csv, meta.json, report.md and PNGs; the console
   // replays them while its own loop keeps running.

@@ -37,11 +37,6 @@ using namespace capek::console;
 
 namespace {
 
-void wait_controller_time(const ControllerFacade& f, double seconds) {
-  const double until = f.status().time_s + seconds;
-  QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
-}
-
 QCheckBox* input(const Console& c, const char* name) {
   return c.window->findChild<QCheckBox*>(QString::fromLatin1(name));
 }
@@ -175,11 +170,7 @@ class TextsTest : public QObject {
   Q_OBJECT
  private Q_SLOTS:
   void initTestCase() { use_test_settings(); }
-  void init() {
-    QSettings().clear();
-    Language::set(QStringLiteral("en"));
-    Confirmation::set_answerer({});
-  }
+  void init() { fresh_test_state(); }
 
   // Two hardware e-stops: both named in words, in English and in Czech; one released, it is gone
   // from the text at once (the latch still says what stopped it); Acknowledge refused names the one
