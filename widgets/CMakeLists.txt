@@ -25,6 +25,7 @@ add_library(capek_widgets STATIC
   main_window.cpp
   plot_axis.cpp
   plot_panel.cpp
+  plot_style.cpp
   recording_panel.cpp
   replay_data.cpp
   replay_info.cpp

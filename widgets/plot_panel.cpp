@@ -5,7 +5,6 @@
 #include <QChartView>
 #include <QComboBox>
 #include <QEvent>
-#include <QGraphicsLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
@@ -24,6 +23,7 @@
 #include "language.hpp"
 #include "controller_facade.hpp"
 #include "plot_axis.hpp"
+#include "plot_style.hpp"
 #include "sample_history.hpp"
 #include "series_layer.hpp"
 
@@ -33,17 +33,6 @@ namespace capek::console {
 namespace {
 // The height at which a plot still shows its title, legend, tick labels and axis title whole.
 constexpr int kMinimumPlotHeight = 200;
-}  // namespace
-namespace {
-
-const QColor kColors[7] = {QColor(214, 39, 40),   QColor(44, 160, 44), QColor(31, 119, 180), QColor(255, 127, 14),
-                           QColor(148, 103, 189), QColor(140, 86, 75), QColor(23, 190, 207)};
-
-// Channel names are symbols (fx, τ1, q1): the same in every language.
-const char* const kNames[kChannelCount] = {"fx",    "fy", "fz", "mx", "my",    "mz",    "τ1",    "τ2",    "τ3",
-                                           "τ4",    "τ5", "τ6", "τ7", "x_d,x", "x_d,y", "x_d,z", "p−r x", "p−r y",
-                                           "p−r z", "q1", "q2", "q3", "q4",    "q5",    "q6",    "q7",    "fx raw"};
-
 }  // namespace
 
 PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series, QWidget* parent)
@@ -93,17 +82,12 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
   series_.resize(kChannelCount, nullptr);
   visible_.assign(kChannelCount, true);
   shown_points_.assign(kChannelCount, 0);
-  const int firsts[4] = {kFx, kTau1, kXdX, kQ1};
-  const int counts[4] = {6, 7, 6, 7};
   for (int c = 0; c < 4; ++c) {
     Chart& ch = charts_[c];
-    ch.first = firsts[c];
-    ch.count = counts[c];
+    ch.first = kPlotGroups[c].first;
+    ch.count = kPlotGroups[c].count;
     ch.chart = new QChart;
-    ch.chart->legend()->setAlignment(Qt::AlignTop);
-    ch.chart->setMargins(QMargins(2, 2, 2, 2));
-    ch.chart->layout()->setContentsMargins(0, 0, 0, 0);
-    ch.chart->setBackgroundRoundness(0);
+    style_plot_chart(ch.chart);
     ch.x = new QValueAxis;
     ch.y = new QCategoryAxis;
     ch.x->setLabelFormat(QStringLiteral("%.0f"));  // whole seconds, the same in every language
@@ -112,13 +96,8 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
     ch.chart->addAxis(ch.y, Qt::AlignLeft);
     for (int k = 0; k < ch.count; ++k) {
       auto* s = new QLineSeries;
-      s->setName(QString::fromUtf8(kNames[ch.first + k]));
-      // Width 1, solid, cosmetic: Qt's fast line path. A wider or dashed pen goes through the
-      // general stroker and costs several times more per point.
-      QPen pen(kColors[k % 7], 1);
-      pen.setCosmetic(true);
-      // x_d lighter than the measured p − r, same hue per axis.
-      if (c == 2) pen.setColor(k < 3 ? kColors[k].lighter(160) : kColors[k - 3]);
+      s->setName(QString::fromUtf8(channel_name(ch.first + k)));
+      const QPen pen = curve_pen(c, k);
       s->setPen(pen);
       s->setUseOpenGL(opengl_series);
       if (!opengl_series) {

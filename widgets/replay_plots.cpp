@@ -3,7 +3,6 @@
 #include <QChart>
 #include <QChartView>
 #include <QEvent>
-#include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -14,28 +13,12 @@
 #include <cmath>
 
 #include "plot_axis.hpp"
+#include "plot_style.hpp"
 #include "series_layer.hpp"
 
 using namespace QtCharts;
 
 namespace capek::console {
-namespace {
-
-// As the live plots (plot_panel.cpp) draw them, so a replay reads like the console did.
-const QColor kColors[7] = {QColor(214, 39, 40),   QColor(44, 160, 44), QColor(31, 119, 180), QColor(255, 127, 14),
-                           QColor(148, 103, 189), QColor(140, 86, 75), QColor(23, 190, 207)};
-const char* const kNames[kChannelCount] = {"fx",    "fy", "fz", "mx", "my",    "mz",    "τ1",    "τ2",    "τ3",
-                                           "τ4",    "τ5", "τ6", "τ7", "x_d,x", "x_d,y", "x_d,z", "p−r x", "p−r y",
-                                           "p−r z", "q1", "q2", "q3", "q4",    "q5",    "q6",    "q7",    "fx raw"};
-
-QPen curve_pen(int chart, int k) {
-  QPen pen(kColors[k % 7], 1);
-  pen.setCosmetic(true);
-  if (chart == 2) pen.setColor(k < 3 ? kColors[k].lighter(160) : kColors[k - 3]);
-  return pen;
-}
-
-}  // namespace
 
 ReplayPlots::ReplayPlots(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
@@ -43,17 +26,12 @@ ReplayPlots::ReplayPlots(QWidget* parent) : QWidget(parent) {
   auto* splitter = new QSplitter(Qt::Vertical, this);
   charts_area_ = splitter;
   layout->addWidget(splitter);
-  const int firsts[4] = {kFx, kTau1, kXdX, kQ1};
-  const int counts[4] = {6, 7, 6, 7};
   for (int c = 0; c < 4; ++c) {
     Chart& ch = charts_[c];
-    ch.first = firsts[c];
-    ch.count = counts[c];
+    ch.first = kPlotGroups[c].first;
+    ch.count = kPlotGroups[c].count;
     ch.chart = new QChart;
-    ch.chart->legend()->setAlignment(Qt::AlignTop);
-    ch.chart->setMargins(QMargins(2, 2, 2, 2));
-    ch.chart->layout()->setContentsMargins(0, 0, 0, 0);
-    ch.chart->setBackgroundRoundness(0);
+    style_plot_chart(ch.chart);
     ch.x = new QValueAxis;
     ch.y = new QValueAxis;
     ch.x->setLabelFormat(QStringLiteral("%.1f"));
@@ -64,7 +42,7 @@ ReplayPlots::ReplayPlots(QWidget* parent) : QWidget(parent) {
     // Empty series only for the legend; the layer draws the curves (series_layer.hpp says why).
     for (int k = 0; k < ch.count; ++k) {
       auto* s = new QLineSeries;
-      s->setName(QString::fromUtf8(kNames[ch.first + k]));
+      s->setName(QString::fromUtf8(channel_name(ch.first + k)));
       s->setPen(curve_pen(c, k));
       ch.chart->addSeries(s);
       s->attachAxis(ch.x);
