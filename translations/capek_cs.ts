@@ -444,97 +444,97 @@
         <translation>pata</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="95" />
+        <location filename="../widgets/texts.cpp" line="100" />
         <source>about %1 s</source>
         <translation>asi %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="96" />
+        <location filename="../widgets/texts.cpp" line="101" />
         <source>about %1 min</source>
         <translation>asi %1 min</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="97" />
+        <location filename="../widgets/texts.cpp" line="102" />
         <source>about %1 min %2 s</source>
         <translation>asi %1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="101" />
+        <location filename="../widgets/texts.cpp" line="106" />
         <source>The arm's first target is shown in blue in the 3D view. Keep clear of the arm.</source>
         <translation>První cíl ramene je modře ve 3D pohledu. Nevstupujte do dosahu ramene.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="103" />
+        <location filename="../widgets/texts.cpp" line="108" />
         <source>Resume finding the shoe from touch %1 of %2? The brush stays still until the strokes.</source>
         <translation>Pokračovat v hledání boty od dotyku %1 z %2? Kartáč stojí až do tahů.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="108" />
+        <location filename="../widgets/texts.cpp" line="113" />
         <source>Resume from stroke %1 of %2 (%3)? The brush runs again, pressing %4 N.</source>
         <translation>Pokračovat od tahu %1 z %2 (%3)? Kartáč se znovu rozběhne, přítlak %4 N.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="115" />
+        <location filename="../widgets/texts.cpp" line="120" />
         <source>Find the shoe by touching it at %1 points, then brush it where it is: %2 strokes, %3, pressing %4 N, the brush running.</source>
         <translation>Najít botu dotykem v %1 bodech a pak ji kartáčovat tam, kde je: %2 tahů, %3, přítlak %4 N, kartáč běží.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="122" />
+        <location filename="../widgets/texts.cpp" line="127" />
         <source>Brush the shoe: %1 strokes, %2, pressing %3 N, the brush running.</source>
         <translation>Kartáčovat botu: počet tahů %1, %2, přítlak %3 N, kartáč běží.</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="140" />
+        <location filename="../widgets/texts.cpp" line="145" />
         <source>across x = %1 mm</source>
         <translation>napříč x = %1 mm</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="141" />
+        <location filename="../widgets/texts.cpp" line="146" />
         <source>toe front y = %1 mm</source>
         <translation>špička zepředu y = %1 mm</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="142" />
+        <location filename="../widgets/texts.cpp" line="147" />
         <source>heel back y = %1 mm</source>
         <translation>pata zezadu y = %1 mm</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="143" />
+        <location filename="../widgets/texts.cpp" line="148" />
         <source>%1, first half</source>
         <translation>%1, první polovina</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="144" />
+        <location filename="../widgets/texts.cpp" line="149" />
         <source>%1, second half</source>
         <translation>%1, druhá polovina</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="147" />
+        <location filename="../widgets/texts.cpp" line="152" />
         <source>touch: heel back</source>
         <translation>dotyk: pata zezadu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="148" />
+        <location filename="../widgets/texts.cpp" line="153" />
         <source>touch: side +y, behind</source>
         <translation>dotyk: bok +y, vzadu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="149" />
+        <location filename="../widgets/texts.cpp" line="154" />
         <source>touch: side +y, in front</source>
         <translation>dotyk: bok +y, vpředu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="150" />
+        <location filename="../widgets/texts.cpp" line="155" />
         <source>touch: top</source>
         <translation>dotyk: shora</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="151" />
+        <location filename="../widgets/texts.cpp" line="156" />
         <source>touch: toe front</source>
         <translation>dotyk: špička zepředu</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="152" />
+        <location filename="../widgets/texts.cpp" line="157" />
         <source>touch: side -y</source>
         <translation>dotyk: bok -y</translation>
     </message>
@@ -2845,37 +2845,37 @@
         <translation>Hodiny relace konzole; sloupec t_s záznamu z konzole běží podle týchž hodin</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="263" />
-        <source>● REC %1:%2</source>
-        <translation>● ZÁZNAM %1:%2</translation>
+        <location filename="../widgets/main_window.cpp" line="261" />
+        <source>● REC %1</source>
+        <translation>● ZÁZNAM %1</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="282" />
+        <location filename="../widgets/main_window.cpp" line="280" />
         <source>the recording to %1 is stopped</source>
         <translation>záznam do %1 se zastaví</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="283" />
+        <location filename="../widgets/main_window.cpp" line="281" />
         <source>the experiment is aborted</source>
         <translation>experiment se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="284" />
+        <location filename="../widgets/main_window.cpp" line="282" />
         <source>the tool calibration is aborted</source>
         <translation>kalibrace nástroje se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="285" />
+        <location filename="../widgets/main_window.cpp" line="283" />
         <source>the shoe cleaning is aborted</source>
         <translation>čištění boty se přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="382" />
+        <location filename="../widgets/main_window.cpp" line="380" />
         <source>Quit Capek Console?</source>
         <translation>Ukončit Capek Console?</translation>
     </message>
     <message>
-        <location filename="../widgets/main_window.cpp" line="383" />
+        <location filename="../widgets/main_window.cpp" line="381" />
         <source>Quitting now: %1. The arm holds where it is when the console ends.
 
 Quit anyway?</source>
@@ -2887,92 +2887,92 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="231" />
+        <location filename="../widgets/plot_panel.cpp" line="210" />
         <source>Window</source>
         <translation>Okno</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="232" />
+        <location filename="../widgets/plot_panel.cpp" line="211" />
         <source>Resume</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="232" />
+        <location filename="../widgets/plot_panel.cpp" line="211" />
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="233" />
+        <location filename="../widgets/plot_panel.cpp" line="212" />
         <source>PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live</source>
         <translation>POZASTAVENO — grafy stojí na t = %1 s, robot ale běží dál; Pokračovat je opět ukáže živě</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="236" />
+        <location filename="../widgets/plot_panel.cpp" line="215" />
         <source>Scroll back</source>
         <translation>Posun zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="237" />
+        <location filename="../widgets/plot_panel.cpp" line="216" />
         <source>How many seconds the plots show</source>
         <translation>Kolik sekund grafy ukazují</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="238" />
+        <location filename="../widgets/plot_panel.cpp" line="217" />
         <source>Freezes the plots (control and recording go on); then scroll back</source>
         <translation>Zastaví grafy (řízení i záznam běží dál); pak se dá posouvat zpět</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="239" />
+        <location filename="../widgets/plot_panel.cpp" line="218" />
         <source>Back in time while paused, in 0.1 s steps</source>
         <translation>Zpět v čase při pozastavení, po 0,1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="240" />
+        <location filename="../widgets/plot_panel.cpp" line="219" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="241" />
+        <location filename="../widgets/plot_panel.cpp" line="220" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="242" />
+        <location filename="../widgets/plot_panel.cpp" line="221" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="242" />
+        <location filename="../widgets/plot_panel.cpp" line="221" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="243" />
+        <location filename="../widgets/plot_panel.cpp" line="222" />
         <source>Wrench</source>
         <translation>Síly</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="243" />
+        <location filename="../widgets/plot_panel.cpp" line="222" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="243" />
+        <location filename="../widgets/plot_panel.cpp" line="222" />
         <source>Deflection</source>
         <translation>Výchylka</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="243" />
+        <location filename="../widgets/plot_panel.cpp" line="222" />
         <source>Joints</source>
         <translation>Klouby</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="246" />
+        <location filename="../widgets/plot_panel.cpp" line="225" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="250" />
+        <location filename="../widgets/plot_panel.cpp" line="229" />
         <source>The curves this plot shows</source>
         <translation>Křivky, které tento graf ukazuje</translation>
     </message>
@@ -3063,32 +3063,32 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::ReplayPlots</name>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="106" />
+        <location filename="../widgets/replay_plots.cpp" line="84" />
         <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
         <translation>Síla a moment na přírubě (surové, bez sloupců regulátoru) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="107" />
+        <location filename="../widgets/replay_plots.cpp" line="85" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Síly a momenty na přírubě (kompenzace nástroje) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="108" />
+        <location filename="../widgets/replay_plots.cpp" line="86" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>Vnější momenty v kloubech τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="109" />
+        <location filename="../widgets/replay_plots.cpp" line="87" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Výchylka x_d (světle) a p − r (tmavě) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="109" />
+        <location filename="../widgets/replay_plots.cpp" line="87" />
         <source>Joint positions [°]</source>
         <translation>Polohy kloubů [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="112" />
+        <location filename="../widgets/replay_plots.cpp" line="90" />
         <source>time [s]</source>
         <translation>čas [s]</translation>
     </message>
@@ -3946,9 +3946,9 @@ Přesto ukončit?</translation>
         <translation>Hardware: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="175" />
-        <source>● Recording to %1 — %2:%3, %4 samples, %5 dropped</source>
-        <translation>● Záznam do %1 — %2:%3, %4 vzorků, %5 ztracených</translation>
+        <location filename="../widgets/stop_banner.cpp" line="174" />
+        <source>● Recording to %1 — %2, %3 samples, %4 dropped</source>
+        <translation>● Záznam do %1 — %2, %3 vzorků, %4 ztracených</translation>
     </message>
 </context>
 <context>
@@ -4088,13 +4088,13 @@ Přesto ukončit?</translation>
         <translation>očekáváno HOST[:PORT] s portem 1…65535, zadáno „%1“</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="163" />
+        <location filename="../widgets/texts.cpp" line="168" />
         <location filename="../app/capek-console/main.cpp" line="177" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>
     <message>
-        <location filename="../widgets/texts.cpp" line="162" />
+        <location filename="../widgets/texts.cpp" line="167" />
         <location filename="../app/capek-console/main.cpp" line="179" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 přes FRI</translation>

@@ -8,8 +8,8 @@ CS = {
     'Session t = %1 s': 'Relace t = %1 s',
     "The console session's clock; a console recording's t_s column is the same clock":
         'Hodiny relace konzole; sloupec t_s záznamu z konzole běží podle týchž hodin',
-    '● REC %1:%2': '● ZÁZNAM %1:%2',
-    '● Recording to %1 — %2:%3, %4 samples, %5 dropped': '● Záznam do %1 — %2:%3, %4 vzorků, %5 ztracených',
+    '● REC %1': '● ZÁZNAM %1',
+    '● Recording to %1 — %2, %3 samples, %4 dropped': '● Záznam do %1 — %2, %3 vzorků, %4 ztracených',
     'WAITING FOR CONFIRMATION: %1': 'ČEKÁ SE NA POTVRZENÍ: %1',
     'Nothing new starts until you answer the question; what runs goes on meanwhile':
         'Dokud na otázku neodpovíte, nic nového se nespustí; co běží, běží dál',

@@ -19,7 +19,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
-#include <cmath>
+#include <algorithm>
 
 #include "arm_view.hpp"
 #include "brush_panel.hpp"
@@ -258,9 +258,7 @@ void MainWindow::refreshStatusBar() {
   clock_->setText(tr("Session t = %1 s").arg(Texts::number(facade_->status().time_s, 1)));
   clock_->setToolTip(tr("The console session's clock; a console recording's t_s column is the same clock"));
   if (facade_->recording()) {
-    const long seconds = std::lround(facade_->recording_seconds());
-    recording_status_->setText(
-        tr("● REC %1:%2").arg(seconds / 60).arg(seconds % 60, 2, 10, QLatin1Char('0')));
+    recording_status_->setText(tr("● REC %1").arg(Texts::minutes_seconds(facade_->recording_seconds())));
     recording_status_->setToolTip(facade_->recording_dir());
     recording_status_->show();
   } else {

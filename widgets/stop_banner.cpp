@@ -171,11 +171,9 @@ void StopBanner::refresh() {
   recording_->setVisible(recording);
   if (recording) {
     const Recorder& r = facade_->recorder();
-    const long seconds = std::lround(facade_->recording_seconds());
-    recording_->setText(tr("● Recording to %1 — %2:%3, %4 samples, %5 dropped")
+    recording_->setText(tr("● Recording to %1 — %2, %3 samples, %4 dropped")
                             .arg(facade_->recording_dir())
-                            .arg(seconds / 60)
-                            .arg(seconds % 60, 2, 10, QLatin1Char('0'))
+                            .arg(Texts::minutes_seconds(facade_->recording_seconds()))
                             .arg(Language::locale().toString(static_cast<qulonglong>(r.samples_written())))
                             .arg(Language::locale().toString(static_cast<qulonglong>(r.drops()))));
   }

@@ -90,6 +90,11 @@ QString Texts::region(ShoeRegion r) {
   return QStringLiteral("?");
 }
 
+QString Texts::minutes_seconds(double seconds) {
+  const long s = std::max(0L, std::lround(seconds));
+  return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
 QString Texts::about_duration(double seconds) {
   const long s = std::max(0L, std::lround(seconds));
   if (s < 60) return tr("about %1 s").arg(s);

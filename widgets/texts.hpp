@@ -34,6 +34,8 @@ class Texts {
   static QString parameter_help(const QString& experiment, const QString& key, const QString& english);
   // A figure in the current language's format (decimal comma in Czech).
   static QString number(double value, int decimals);
+  // A duration as minutes and seconds, "2:05" (a recording's length).
+  static QString minutes_seconds(double seconds);
   // A cleaning stroke or touch by the core's name ("across x=+35 mm", "toe front y=-10 mm",
   // "touch heel back", with ", first half"/", second half"), in the operator's language; a name of
   // another form as the core gives it.
