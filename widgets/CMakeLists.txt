@@ -24,6 +24,7 @@ add_library(capek_widgets STATIC
   language.cpp
   main_window.cpp
   plot_axis.cpp
+  plot_frame.cpp
   plot_panel.cpp
   plot_style.cpp
   recording_panel.cpp

@@ -23,6 +23,7 @@
 #include "language.hpp"
 #include "controller_facade.hpp"
 #include "plot_axis.hpp"
+#include "plot_frame.hpp"
 #include "plot_style.hpp"
 #include "sample_history.hpp"
 #include "series_layer.hpp"
@@ -31,8 +32,9 @@ using namespace QtCharts;
 
 namespace capek::console {
 namespace {
-// The height at which a plot still shows its title, legend, tick labels and axis title whole.
-constexpr int kMinimumPlotHeight = 200;
+// The height at which a chart still shows its tick labels and axis title whole (its title and
+// legend are above it, in its frame).
+constexpr int kMinimumChartHeight = 160;
 }  // namespace
 
 PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series, QWidget* parent)
@@ -113,13 +115,13 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
     }
     ch.view = new QChartView(ch.chart);
     ch.view->setRenderHint(QPainter::Antialiasing, false);
-    ch.view->setMinimumHeight(120);
     ch.channels = new QToolButton(this);
     ch.channels->setPopupMode(QToolButton::InstantPopup);
     ch.channels->setMenu(new QMenu(ch.channels));
     channel_row->addWidget(ch.channels);
-    ch.view->setMinimumHeight(kMinimumPlotHeight);
-    splitter->addWidget(ch.view);
+    ch.view->setMinimumHeight(kMinimumChartHeight);
+    ch.frame = new PlotFrame(ch.view, splitter);
+    splitter->addWidget(ch.frame);
   }
   connect(window_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
     window_s_ = window_->currentData().toInt();
@@ -172,14 +174,14 @@ bool PlotPanel::channelVisible(int channel) const {
 }
 
 void PlotPanel::setChartVisible(int chart, bool visible) {
-  charts_[chart].view->setVisible(visible);
+  charts_[chart].frame->setVisible(visible);
   charts_[chart].channels->setVisible(visible);
 }
 
 int PlotPanel::visibleChannels() const {
   int n = 0;
   for (const Chart& ch : charts_)
-    if (!ch.view->isHidden())
+    if (!ch.frame->isHidden())
       for (int k = 0; k < ch.count; ++k) n += visible_[ch.first + k] ? 1 : 0;
   return n;
 }
@@ -221,7 +223,7 @@ void PlotPanel::retranslate() {
                              tr("Deflection x_d (light) and p − r (dark) [mm]"), tr("Joint positions [°]")};
   const QString menus[4] = {tr("Wrench"), tr("τ_ext"), tr("Deflection"), tr("Joints")};
   for (int c = 0; c < 4; ++c) {
-    charts_[c].chart->setTitle(titles[c]);
+    charts_[c].frame->setTitle(titles[c]);
     charts_[c].x->setTitleText(tr("time [s]"));
     // The labels again in the new language's numbers (decimal comma); the ticks at the next redraw.
     apply_ticks(charts_[c].y, nice_ticks(charts_[c].y->min(), charts_[c].y->max(), std::max(3, charts_[c].ticks)));
@@ -232,7 +234,12 @@ void PlotPanel::retranslate() {
 }
 
 void PlotPanel::rebuild_channel_menus() {
-  for (Chart& ch : charts_) {
+  for (int c = 0; c < 4; ++c) {
+    Chart& ch = charts_[c];
+    QVector<PlotFrame::LegendEntry> legend;
+    for (int k = 0; k < ch.count; ++k)
+      if (visible_[ch.first + k]) legend.push_back({series_[ch.first + k]->name(), curve_pen(c, k).color()});
+    ch.frame->setLegend(legend);
     QMenu* m = ch.channels->menu();
     m->clear();
     for (int k = 0; k < ch.count; ++k) {
@@ -253,7 +260,7 @@ void PlotPanel::redraw() {
   const double t0 = t_end - window_s_;
   shown_end_ = t_end;
   for (Chart& ch : charts_) {
-    if (ch.view->isHidden()) continue;
+    if (ch.frame->isHidden()) continue;
     // The decimation's columns are the screen's pixel columns under the plot area (its edges
     // fall inside pixels): column c is x in [x_first + c, x_first + c + 1), so each column's
     // minimum and maximum land in one pixel column, not astride two. The first and the last

@@ -26,6 +26,7 @@ class QToolButton;
 namespace capek::console {
 
 class ControllerFacade;
+class PlotFrame;
 class SeriesLayer;
 
 // Live plots: wrench, τ_ext, deflection against the reference, joint positions. The data comes
@@ -64,6 +65,7 @@ class PlotPanel : public QWidget {
   struct Chart {
     QtCharts::QChart* chart = nullptr;
     QtCharts::QChartView* view = nullptr;
+    PlotFrame* frame = nullptr;  // the view with its title and legend
     QtCharts::QValueAxis* x = nullptr;
     QtCharts::QCategoryAxis* y = nullptr;  // labels at round ticks (plot_axis.hpp)
     QToolButton* channels = nullptr;

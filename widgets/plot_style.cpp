@@ -2,7 +2,6 @@
 
 #include <QChart>
 #include <QGraphicsLayout>
-#include <QLegend>
 
 namespace capek::console {
 namespace {
@@ -28,7 +27,6 @@ QPen curve_pen(int plot, int k) {
 }
 
 void style_plot_chart(QtCharts::QChart* chart) {
-  chart->legend()->setAlignment(Qt::AlignTop);
   chart->setMargins(QMargins(2, 2, 2, 2));
   chart->layout()->setContentsMargins(0, 0, 0, 0);
   chart->setBackgroundRoundness(0);

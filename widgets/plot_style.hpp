@@ -23,7 +23,7 @@ const char* channel_name(int channel);
 // dashed pen goes through the general stroker and costs several times more per point); in the
 // deflection plot x_d lighter than the measured p − r, the same hue per axis.
 QPen curve_pen(int plot, int k);
-// Legend at the top, thin margins, square corners.
+// Thin margins, square corners (the title and legend are the frame's: plot_frame.hpp).
 void style_plot_chart(QtCharts::QChart* chart);
 
 }  // namespace capek::console

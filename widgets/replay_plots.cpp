@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "language.hpp"
 #include "plot_axis.hpp"
+#include "plot_frame.hpp"
 #include "plot_style.hpp"
 #include "series_layer.hpp"
 
@@ -39,7 +41,7 @@ ReplayPlots::ReplayPlots(QWidget* parent) : QWidget(parent) {
     ch.chart->addAxis(ch.x, Qt::AlignBottom);
     ch.chart->addAxis(ch.y, Qt::AlignLeft);
     ch.layer = new SeriesLayer(ch.chart);
-    // Empty series only for the legend; the layer draws the curves (series_layer.hpp says why).
+    // Empty series on the axes; the layer draws the curves (series_layer.hpp says why).
     for (int k = 0; k < ch.count; ++k) {
       auto* s = new QLineSeries;
       s->setName(QString::fromUtf8(channel_name(ch.first + k)));
@@ -64,7 +66,11 @@ ReplayPlots::ReplayPlots(QWidget* parent) : QWidget(parent) {
     ch.view = new QChartView(ch.chart);
     ch.view->setRenderHint(QPainter::Antialiasing, false);
     ch.view->setMinimumHeight(110);
-    splitter->addWidget(ch.view);
+    ch.frame = new PlotFrame(ch.view, splitter);
+    QVector<PlotFrame::LegendEntry> legend;
+    for (int k = 0; k < ch.count; ++k) legend.push_back({QString::fromUtf8(channel_name(ch.first + k)), curve_pen(c, k).color()});
+    ch.frame->setLegend(legend);
+    splitter->addWidget(ch.frame);
   }
   retranslate();
 }
@@ -86,7 +92,10 @@ void ReplayPlots::retranslate() {
                              tr("External joint torques τ_ext [Nm]"),
                              tr("Deflection x_d (light) and p − r (dark) [mm]"), tr("Joint positions [°]")};
   for (int c = 0; c < 4; ++c) {
-    charts_[c].chart->setTitle(titles[c]);
+    // Tick labels in the language's numbers ("0,5" in Czech), as the live plots' are.
+    charts_[c].chart->setLocalizeNumbers(true);
+    charts_[c].chart->setLocale(Language::locale());
+    charts_[c].frame->setTitle(titles[c]);
     charts_[c].x->setTitleText(tr("time [s]"));
   }
 }

@@ -17,6 +17,7 @@ class QGraphicsLineItem;
 
 namespace capek::console {
 
+class PlotFrame;
 class SeriesLayer;
 
 // The live console's four plots over a recording: the same channels (sample_history's Channel),
@@ -55,6 +56,7 @@ class ReplayPlots : public QWidget {
   struct Chart {
     QtCharts::QChart* chart = nullptr;
     QtCharts::QChartView* view = nullptr;
+    PlotFrame* frame = nullptr;  // the view with its title and legend
     QtCharts::QValueAxis *x = nullptr, *y = nullptr;
     SeriesLayer* layer = nullptr;  // first the recording's curves, then the overlay's
     QGraphicsLineItem* cursor = nullptr;

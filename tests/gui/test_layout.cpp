@@ -2,12 +2,16 @@
 // two window sizes of the lab's screens (1280×800, 1600×1000). Offscreen, on the real window.
 #include <QAbstractButton>
 #include <QAbstractScrollArea>
+#include <QChart>
+#include <QChartView>
 #include <QCheckBox>
+#include <QLegend>
 #include <QDockWidget>
 #include <QGroupBox>
 #include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QSplitter>
 #include <QStyleOptionButton>
 #include <QStyle>
 #include <QTabBar>
@@ -19,6 +23,7 @@
 #include "console_fixture.hpp"
 #include "language.hpp"
 #include "main_window.hpp"
+#include "plot_frame.hpp"
 #include "stop_banner.hpp"
 
 using namespace capek;
@@ -107,6 +112,15 @@ QStringList clipped(QWidget* root) {
     for (int i = 0; i < t->count(); ++i)
       report(t, t->tabText(i), t->fontMetrics().horizontalAdvance(plain(t->tabText(i))) + pad, t->tabRect(i).width());
   }
+  // Qt Charts elides its own title and legend on one line ("x_…"), out of the label walk's sight:
+  // the plots' titles and legends are labels above them (plot_frame.hpp), and each chart gets at
+  // least the height its tick labels and axis title take.
+  for (QtCharts::QChartView* v : root->findChildren<QtCharts::QChartView*>()) {
+    if (!shown(v)) continue;
+    if (!v->chart()->title().isEmpty()) report(v, v->chart()->title(), 1, -1);
+    if (v->chart()->legend()->isVisible()) report(v, QStringLiteral("(the chart's own legend)"), 1, -1);
+    report(v, QStringLiteral("(the chart's height)"), v->minimumHeight(), v->height());
+  }
   // A panel wider than its dock scrolls sideways: part of it is out of view.
   for (QScrollArea* s : root->findChildren<QScrollArea*>()) {
     if (!shown(s) || !s->widget() || !qobject_cast<QDockWidget*>(s->parentWidget())) continue;
@@ -160,6 +174,31 @@ class LayoutTest : public QObject {
     problems.removeDuplicates();
     if (!problems.isEmpty()) qWarning().noquote() << problems.join(QLatin1Char('\n'));
     QCOMPARE(problems.size(), 0);
+  }
+
+  // A plot whose title wraps to three lines in a narrow column still gives its chart the height
+  // the chart needs: the splitter that stacks the plots sees the wrapped title's height.
+  void aWrappedPlotTitleDoesNotSqueezeItsChart() {
+    QScrollArea area;
+    area.setWidgetResizable(true);
+    auto* splitter = new QSplitter(Qt::Vertical);
+    QtCharts::QChartView* views[2];
+    for (auto*& v : views) {
+      v = new QtCharts::QChartView(new QtCharts::QChart);
+      v->setMinimumHeight(160);
+      auto* f = new capek::console::PlotFrame(v, splitter);
+      f->setTitle(QStringLiteral("Síly a momenty na přírubě (kompenzace nástroje) [N, N·m]"));
+      f->setLegend({{QStringLiteral("x_d,x"), Qt::red}, {QStringLiteral("p−r x"), Qt::blue}});
+      splitter->addWidget(f);
+    }
+    area.setWidget(splitter);
+    area.resize(160, 300);  // narrower than the title: it wraps; shorter than the plots: they scroll
+    area.show();
+    QTest::qWait(100);
+    const QStringList problems = clipped(&area);
+    if (!problems.isEmpty()) qWarning().noquote() << problems.join(QLatin1Char('\n'));
+    QCOMPARE(problems.size(), 0);
+    for (auto* v : views) QVERIFY2(v->height() >= 160, qPrintable(QString::number(v->height())));
   }
 
   void theCalibrationWizardFitsItsText_data() {

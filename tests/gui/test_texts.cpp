@@ -18,6 +18,7 @@
 #include <QTabBar>
 #include <QWizard>
 #include <QWizardPage>
+#include <QTextDocument>
 #include <QtTest>
 #include <map>
 
@@ -47,7 +48,18 @@ QString detail(const Console& c) {
 
 // Texts that are the same in both languages by nature: units, names, symbols.
 bool allowed(const QString& raw) {
-  const QString t = raw.trimmed();
+  QString t = raw.trimmed();
+  if (Qt::mightBeRichText(t)) {
+    QTextDocument doc;
+    doc.setHtml(t);
+    t = doc.toPlainText().replace(QChar(0x00A0), QLatin1Char(' ')).trimmed();
+  }
+  // A plot's legend, "■ fx   ■ fy …": each of its names allowed.
+  if (t.contains(QChar(0x25A0))) {
+    for (const QString& part : t.split(QChar(0x25A0), Qt::SkipEmptyParts))
+      if (!allowed(part)) return false;
+    return true;
+  }
   if (!t.contains(QRegularExpression(QStringLiteral("[A-Za-zÀ-ž]")))) return true;  // figures, symbols
   static const QSet<QString> names = {
       // The product, the robot and its parts, protocols, the languages' own names.
