@@ -232,6 +232,7 @@ void ArmView::refresh() {
 
 void ArmView::showSample(const Sample& s) {
   shown_q_ = s.q_rad;
+  shown_qc_ = s.qc_rad;
   const RobotDescription& robot = RobotDescription::builtin();
   const KinematicState m = forward_kinematics(robot, s.q_rad);
   const KinematicState c = forward_kinematics(robot, s.qc_rad);

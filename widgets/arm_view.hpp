@@ -67,6 +67,7 @@ class ArmView : public QWidget {
   void setFollowsLoop(bool follows) { follows_loop_ = follows; }
   void showSample(const Sample& s);
   const JointVector& shownJoints() const { return shown_q_; }
+  const JointVector& shownCommandedJoints() const { return shown_qc_; }  // the ghost's
   // The stroke numbers as last drawn, in widget coordinates (for tests and people).
   const std::vector<std::pair<QPointF, QString>>& labels() const { return labels_; }
 
@@ -93,6 +94,7 @@ class ArmView : public QWidget {
   ControllerFacade* facade_;
   CellSettings cell_;
   std::vector<Eigen::Vector3d> measured_, commanded_, target_points_;
+  JointVector shown_qc_ = JointVector::Zero();
   Pose target_flange_ = Pose::Identity();
   Pose flange_ = Pose::Identity(), flange_commanded_ = Pose::Identity();
   Eigen::Vector3d force_ = Eigen::Vector3d::Zero(), reference_ = Eigen::Vector3d::Zero();

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
+#include "language.hpp"
 #include "util/json.hpp"
 
 namespace capek::console {
@@ -31,7 +32,7 @@ QString ReplayInfo::html(const LoadedRecording& r) {
   h += QStringLiteral("<h3>%1</h3><table>").arg(tr("File").toHtmlEscaped());
   h += row(tr("CSV"), r.files.csv);
   h += row(tr("Rows"), QString::number(r.rec.rows()));
-  h += row(tr("Time"), tr("%1 s to %2 s").arg(r.rec.first_time(), 0, 'f', 3).arg(r.rec.last_time(), 0, 'f', 3));
+  h += row(tr("Time"), tr("%1 s to %2 s").arg(Language::locale().toString(r.rec.first_time(), 'f', 3), Language::locale().toString(r.rec.last_time(), 'f', 3)));
   h += row(tr("Columns"), QString::number(r.rec.file_columns.size()));
   h += QStringLiteral("</table>");
   h += QStringLiteral("<h3>%1</h3>").arg(tr("meta.json").toHtmlEscaped());
@@ -47,7 +48,7 @@ QString ReplayInfo::html(const LoadedRecording& r) {
   QStringList args;
   for (const auto& a : m.command_line) args << q(a);
   if (!args.isEmpty()) h += row(tr("Command line"), args.join(QLatin1Char(' ')));
-  h += row(tr("Period"), tr("%1 ms").arg(1e3 * m.period_s));
+  h += row(tr("Period"), tr("%1 ms").arg(Language::locale().toString(1e3 * m.period_s)));
   h += row(tr("Robot"), q(m.robot));
   h += row(tr("Tool"), q(m.tool));
   h += row(tr("Controller mode"), m.controller_mode.empty() ? tr("none") : q(m.controller_mode));
@@ -56,7 +57,7 @@ QString ReplayInfo::html(const LoadedRecording& r) {
   if (!m.parameters.empty()) {
     h += QStringLiteral("<h4>%1</h4><table>").arg(tr("Parameters").toHtmlEscaped());
     for (const auto& p : m.parameters) {
-      const QString v = std::holds_alternative<double>(p.value) ? QString::number(std::get<double>(p.value), 'g', 12)
+      const QString v = std::holds_alternative<double>(p.value) ? Language::locale().toString(std::get<double>(p.value), 'g', 12)
                                                                 : q(std::get<std::string>(p.value));
       h += row(q(p.key), v);
     }

@@ -27,6 +27,7 @@
 
 #include "arm_view.hpp"
 #include "controller_facade.hpp"
+#include "language.hpp"
 #include "record/csv_cut.hpp"
 #include "replay_info.hpp"
 #include "replay_loader.hpp"
@@ -63,7 +64,7 @@ ReplayWindow::ReplayWindow(ControllerFacade* facade, QWidget* parent) : QMainWin
   play_->setCheckable(true);
   speed_label_ = new QLabel(central);
   speed_combo_ = new QComboBox(central);
-  for (double s : kSpeeds) speed_combo_->addItem(QStringLiteral("×%1").arg(s), s);
+  for (double s : kSpeeds) speed_combo_->addItem(QString(), s);  // "×0,5": worded by retranslate()
   speed_combo_->setCurrentIndex(3);
   slider_ = new QSlider(Qt::Horizontal, central);
   slider_->setObjectName(QStringLiteral("replaySlider"));
@@ -185,19 +186,7 @@ void ReplayWindow::shown(std::shared_ptr<LoadedRecording> r) {
   progress_->hide();
   statusBar()->clearMessage();
   const Recording& rec = r->rec;
-  const QString error = QString::fromStdString(rec.error);
-  if (!rec.has_rows()) {
-    message_ = error.isEmpty() ? tr("Not opened: %1 has no rows").arg(r->files.csv) : tr("Not opened: %1").arg(error);
-  } else if (!error.isEmpty()) {
-    message_ = tr("Opened up to the last good line (%1 rows kept): %2").arg(rec.rows()).arg(error);
-  } else if (!rec.warning.empty()) {
-    message_ = tr("The last line was cut off and is left out: %1").arg(QString::fromStdString(rec.warning));
-  } else {
-    message_.clear();
-  }
-  if (!r->meta_error.isEmpty()) message_ += (message_.isEmpty() ? QString() : QStringLiteral("\n")) + r->meta_error;
-  message_label_->setText(message_);
-  message_label_->setVisible(!message_.isEmpty());
+  showMessage();
   info_->setHtml(ReplayInfo::html(*r));
   showReport();
   plots_->setRecording(rec.has_rows() ? rec_ : nullptr);
@@ -210,6 +199,26 @@ void ReplayWindow::shown(std::shared_ptr<LoadedRecording> r) {
   last_arm_t_ = -1;
   updateView(true);
   Q_EMIT opened(rec.has_rows());
+}
+
+// What went wrong with the file, in the current language (again after a switch): the file's own
+// location and reason ("cut.csv:501:…") verbatim, the sentence around them translated.
+void ReplayWindow::showMessage() {
+  message_.clear();
+  if (rec_) {
+    const Recording& rec = rec_->rec;
+    const QString error = QString::fromStdString(rec.error);
+    if (!rec.has_rows())
+      message_ = error.isEmpty() ? tr("Not opened: %1 has no rows").arg(rec_->files.csv) : tr("Not opened: %1").arg(error);
+    else if (!error.isEmpty())
+      message_ = tr("Opened up to the last good line (%1 rows kept): %2").arg(Language::locale().toString(qulonglong(rec.rows()))).arg(error);
+    else if (!rec.warning.empty())
+      message_ = tr("The last line was cut off and is left out: %1").arg(QString::fromStdString(rec.warning));
+    if (!rec_->meta_error.isEmpty())
+      message_ += (message_.isEmpty() ? QString() : QStringLiteral("\n")) + rec_->meta_error;
+  }
+  message_label_->setText(message_);
+  message_label_->setVisible(!message_.isEmpty());
 }
 
 void ReplayWindow::overlayShown(std::shared_ptr<LoadedRecording> r) {
@@ -256,7 +265,7 @@ void ReplayWindow::applyOverlayOffset() {
   }
   overlay_label_->setText(tr("second: %1, shifted %2 s %3")
                               .arg(QFileInfo(overlay_->files.csv).dir().dirName())
-                              .arg(offset, 0, 'f', 3)
+                              .arg(Language::locale().toString(offset, 'f', 3))
                               .arg(note));
   plots_->setOverlay(overlay_, offset);
 }
@@ -326,7 +335,8 @@ void ReplayWindow::updateView(bool arm_now) {
     const QSignalBlocker b(slider_);
     slider_->setValue(static_cast<int>(std::round((cursor_ - first) * 1e3)));
   }
-  time_label_->setText(tr("t = %1 s / %2 s").arg(cursor_, 0, 'f', 3).arg(last, 0, 'f', 1));
+  time_label_->setText(tr("t = %1 s / %2 s")
+                           .arg(Language::locale().toString(cursor_, 'f', 3), Language::locale().toString(last, 'f', 1)));
   const std::size_t row = rec.row_at(cursor_);
   const Sample s = rec_->sample_at(row);
   QStringList state;
@@ -430,6 +440,14 @@ QString ReplayWindow::stateText() const {
   return state_label_->text();
 }
 
+QString ReplayWindow::timeText() const {
+  return time_label_->text();
+}
+
+QString ReplayWindow::speedText() const {
+  return speed_combo_->currentText();
+}
+
 void ReplayWindow::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) retranslate();
   QMainWindow::changeEvent(e);
@@ -446,6 +464,8 @@ void ReplayWindow::retranslate() {
     for (double w : kWindows) window_combo_->addItem(w > 0 ? QStringLiteral("%1 s").arg(w) : tr("whole"));
     window_combo_->setCurrentIndex(i < 0 ? 1 : i);
   }
+  for (int i = 0; i < speed_combo_->count(); ++i)
+    speed_combo_->setItemText(i, QStringLiteral("×") + Language::locale().toString(kSpeeds[i]));
   overlay_button_->setText(tr("Second recording…"));
   align_label_->setText(tr("aligned"));
   const QString aligns[4] = {tr("at t = 0"), tr("at brush on"), tr("at the first fault"), tr("at the first e-stop")};
@@ -462,6 +482,7 @@ void ReplayWindow::retranslate() {
     info_->setHtml(ReplayInfo::html(*rec_));
     updateView(false);
   }
+  showMessage();
   applyOverlayOffset();
 }
 

@@ -63,6 +63,8 @@ class ReplayWindow : public QMainWindow {
   QString message() const;   // what went wrong with the file, or its warning; empty if none
   QString infoText() const;  // the information panel, as plain text
   QString stateText() const;  // the line under the slider: time, brush, e-stop, fault
+  QString timeText() const;   // "t = 1,234 s / 2,0 s"
+  QString speedText() const;  // the speed chosen, as the list shows it
   ReplayPlots* plots() const { return plots_; }
   ArmView* armView() const { return arm_; }
   QTabWidget* reportTabs() const { return report_tabs_; }
@@ -80,6 +82,7 @@ class ReplayWindow : public QMainWindow {
   void overlayShown(std::shared_ptr<LoadedRecording> r);
   void applyOverlayOffset();
   void updateView(bool arm_now);
+  void showMessage();
   void showReport();
   void chooseOverlay();
   void chooseExportPng();

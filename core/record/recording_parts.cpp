@@ -99,15 +99,16 @@ class PlacedSink : public CsvRowSink {
   std::vector<std::size_t> slot_;
 };
 
-// The lines in bytes [begin, end) (a last line without a newline counts).
-std::size_t count_lines(const std::string& path, std::size_t begin, std::size_t end) {
+// The lines in bytes [begin, end) (a last line without a newline counts); stops early, with a
+// count that means nothing, once `stop` is set.
+std::size_t count_lines(const std::string& path, std::size_t begin, std::size_t end, const std::atomic<bool>& stop) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return 0;
   std::size_t lines = 0, left = end - begin;
   char last = '\n';
   if (std::fseek(f, static_cast<long>(begin), SEEK_SET) == 0) {
     std::vector<char> buffer(std::size_t{1} << 20);
-    for (std::size_t n; left > 0 && (n = std::fread(buffer.data(), 1, std::min(buffer.size(), left), f)) > 0;) {
+    for (std::size_t n; left > 0 && !stop.load() && (n = std::fread(buffer.data(), 1, std::min(buffer.size(), left), f)) > 0;) {
       left -= n;
       for (const char* p = buffer.data(); (p = static_cast<const char*>(std::memchr(p, '\n', n - static_cast<std::size_t>(p - buffer.data()))));) {
         ++lines;
@@ -141,14 +142,32 @@ void load_recording_in_parts(Recording& r, const std::string& path, const CsvRea
     std::fclose(f);
   }
   const std::size_t n = bounds.size() - 1;
+  std::atomic<bool> cancel{false};
+  // Asked every 20 ms while threads work: the caller may cancel (a replay window closed while it
+  // opens an hour-long file must not wait for the whole pass).
+  const auto keep_going = [&](double fraction) {
+    if (progress && !cancel && !progress(fraction)) {
+      cancel = true;
+      r.cancelled = true;
+    }
+  };
   // First the lines of each part (memchr: a fraction of the parsing's time), for their places.
   std::vector<std::size_t> base(n + 1, 0);
   {
     std::vector<std::size_t> lines(n, 0);
+    std::atomic<std::size_t> counted_parts{0};
     std::vector<std::thread> counters;
     for (std::size_t k = 0; k < n; ++k)
-      counters.emplace_back([&, k] { lines[k] = count_lines(path, bounds[k], bounds[k + 1]); });
+      counters.emplace_back([&, k] {
+        lines[k] = count_lines(path, bounds[k], bounds[k + 1], cancel);
+        ++counted_parts;
+      });
+    do {  // asked at least once before the parsing, which the fraction is of
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      keep_going(0);
+    } while (counted_parts.load() < n);
     for (auto& t : counters) t.join();
+    if (cancel) return;
     for (std::size_t k = 0; k < n; ++k) base[k + 1] = base[k] + lines[k];
   }
   for (const std::string& name : r.file_columns)
@@ -161,7 +180,6 @@ void load_recording_in_parts(Recording& r, const std::string& path, const CsvRea
   for (std::size_t k = 0; k < n; ++k) sinks.push_back(std::make_unique<PlacedSink>(r, base[k], base[k + 1]));
   std::vector<CsvStreamResult> res(n);
   std::atomic<std::size_t> done_bytes{0}, finished{0};
-  std::atomic<bool> cancel{false};
   std::vector<std::thread> threads;
   for (std::size_t k = 0; k < n; ++k) {
     threads.emplace_back([&, k] {
@@ -176,11 +194,7 @@ void load_recording_in_parts(Recording& r, const std::string& path, const CsvRea
   }
   while (finished.load() < n) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (progress && !cancel &&
-        !progress(static_cast<double>(done_bytes.load()) / static_cast<double>(size))) {
-      cancel = true;
-      r.cancelled = true;
-    }
+    keep_going(static_cast<double>(done_bytes.load()) / static_cast<double>(size));
   }
   for (auto& t : threads) t.join();
   if (progress && !cancel) progress(1);

@@ -113,6 +113,19 @@ class ReplayTest : public QObject {
     QVERIFY(q1.size() > 10);
     const double x = r->plots()->cursorX(kQ1);
     QVERIFY(x > q1.first().x() && x < q1.last().x());
+    // The 3D view's ghost is the commanded arm of the row: found where a step leads the measured one.
+    std::size_t lead = 0;
+    double most = 0;
+    for (std::size_t i = 0; i < table.rows(); ++i) {
+      double d = 0;
+      for (int j = 0; j < 7; ++j)
+        d = std::max(d, std::abs((*table.column(column("qc", j + 1, "_rad")))[i] - (*table.column(column("q", j + 1, "_rad")))[i]));
+      if (d > most) most = d, lead = i;
+    }
+    QVERIFY2(most > 1e-3, qPrintable(QString::number(most)));
+    r->setCursorTime(t[lead]);
+    for (int j = 0; j < 7; ++j)
+      QVERIFY(std::abs(r->armView()->shownCommandedJoints()[j] - (*table.column(column("qc", j + 1, "_rad")))[lead]) < 1e-6);
     // Another cursor moves the 3D view with it; the live view keeps following the loop.
     r->setCursorTime(t[row / 4]);
     QVERIFY(std::abs(r->armView()->shownJoints()[0] - (*table.column("q1_rad"))[row / 4]) < 1e-6);
@@ -220,6 +233,22 @@ class ReplayTest : public QObject {
     QVERIFY2(r->message().contains(QStringLiteral("(99 rows kept)")) &&
                  r->message().contains(QStringLiteral("damaged.csv:101:1: ")),
              qPrintable(r->message()));
+
+    // In Czech the open replay says it again in Czech, the file's place verbatim, and its numbers
+    // have a decimal comma; back in English, as before.
+    r->setSpeed(0.5);
+    r->setCursorTime(0.05);
+    c.window->setLanguage(QStringLiteral("cs"));
+    QVERIFY2(r->message().contains(QStringLiteral("Otevřeno po poslední dobrý řádek (ponecháno řádků: 99)")) &&
+                 r->message().contains(QStringLiteral("damaged.csv:101:1: ")),
+             qPrintable(r->message()));
+    QVERIFY2(r->timeText().contains(QStringLiteral("0,050 s")), qPrintable(r->timeText()));
+    QCOMPARE(r->speedText(), QStringLiteral("×0,5"));
+    QVERIFY2(r->infoText().contains(QStringLiteral("0,000 s")), qPrintable(r->infoText()));
+    c.window->setLanguage(QStringLiteral("en"));
+    QVERIFY2(r->message().contains(QStringLiteral("(99 rows kept)")), qPrintable(r->message()));
+    QVERIFY2(r->timeText().contains(QStringLiteral("0.050 s")), qPrintable(r->timeText()));
+    QCOMPARE(r->speedText(), QStringLiteral("×0.5"));
     r->close();
   }
 

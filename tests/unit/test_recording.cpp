@@ -154,6 +154,28 @@ TEST(Recording, ProgressReachesTheEndAndCanCancel) {
   EXPECT_LT(cancelled.rows(), 200000u);
 }
 
+// Read in parts, the caller is asked before the parts are parsed, while their lines are counted:
+// a replay window closed during that first pass over an hour-long file does not wait for it.
+TEST(Recording, ReadInPartsCanCancelWhileCountingLines) {
+  TempDir dir;
+  std::string text = "t_s,q1_rad\n";
+  for (int i = 0; i < 200000; ++i) text += std::to_string(i * 1e-3) + ",0.123456789\n";
+  write_text(dir.file("long.csv"), text);
+  RecordingLoadOptions o;
+  o.parallel_min_bytes = 1 << 20;
+  o.threads = 2;
+  std::vector<double> asked;
+  o.progress = [&](double f) {
+    asked.push_back(f);
+    return false;
+  };
+  const Recording r = load_recording(dir.file("long.csv"), o);
+  EXPECT_TRUE(r.cancelled);
+  ASSERT_EQ(asked.size(), 1u);
+  EXPECT_EQ(asked[0], 0.0);
+  EXPECT_EQ(r.rows(), 0u);  // nothing parsed
+}
+
 // Read in parts (one thread each) or whole: the same rows, the same messages, the same line
 // numbers — wherever the fault falls, inside a part or at a join.
 TEST(Recording, ReadInPartsIsReadWhole) {
