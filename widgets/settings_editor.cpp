@@ -13,18 +13,41 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "controller_facade.hpp"
+#include "language.hpp"
 #include "record/meta_json.hpp"
 
 namespace capek::console {
 namespace {
+
+// A field's number as the operator types it: a decimal point always, and in Czech the decimal
+// comma too ("0,5"); never a thousands separator ("1,000" is not a number, rather than 1 or 1000).
+std::optional<double> parse_field(const QString& text, bool comma_too) {
+  QLocale c = QLocale::c();
+  c.setNumberOptions(QLocale::RejectGroupSeparator);
+  bool ok = false;
+  double v = c.toDouble(text, &ok);
+  if (!ok && comma_too && !text.contains(QLatin1Char('.'))) v = c.toDouble(QString(text).replace(QLatin1Char(','), QLatin1Char('.')), &ok);
+  if (!ok || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+bool language_writes_comma() {
+  return Language::locale().decimalPoint() == QLatin1Char(',');
+}
+
+QString field_text(double v) {
+  return Language::locale().toString(v, 'g', 6);
+}
 
 const char* const kRows[] = {"stiffness", "kp", "virtual_mass", "damping_ratio", "force_reference"};
 constexpr int kCounts[] = {6, 7, 6, 6, 6};
@@ -219,12 +242,19 @@ void SettingsEditor::showSettings(const ControllerSettings& s) {
   mode_->setCurrentIndex(s.mode == ComplianceMode::Thesis ? 0 : 1);
   mode_->blockSignals(false);
   ControllerSettings copy = s;
-  for (Field& f : fields_) f.edit->setText(QString::number(*value_of(copy, f.key, f.index), 'g', 6));
+  for (Field& f : fields_) f.edit->setText(field_text(*value_of(copy, f.key, f.index)));
   revalidate();
 }
 
 void SettingsEditor::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) retranslate();
+  if (e->type() == QEvent::LanguageChange) {
+    // The fields' numbers in the new language's form ("0,035" in Czech); an edit that is not a
+    // number in either form is kept as typed.
+    for (Field& f : fields_)
+      if (const std::optional<double> v = parse_field(f.edit->text().trimmed(), true)) f.edit->setText(field_text(*v));
+    retranslate();
+    revalidate();
+  }
   QWidget::changeEvent(e);
 }
 
@@ -298,15 +328,14 @@ void SettingsEditor::revalidate() {
   std::vector<QString> field_problem(fields_.size());
   bool any = false;
   for (std::size_t i = 0; i < fields_.size(); ++i) {
-    bool ok = false;
     const QString text = fields_[i].edit->text().trimmed();
-    const double v = QLocale::c().toDouble(text, &ok);
-    if (!ok || !std::isfinite(v)) {
+    const std::optional<double> v = parse_field(text, language_writes_comma());
+    if (!v) {
       field_problem[i] = tr("%1: '%2' is not a number").arg(fieldName(fields_[i].key, fields_[i].index), text);
       any = true;
       continue;
     }
-    *value_of(s, fields_[i].key, fields_[i].index) = v;
+    *value_of(s, fields_[i].key, fields_[i].index) = *v;
   }
   QStringList others;  // what the editor does not show (a loaded file's scalars)
   for (const SettingsProblem& p : s.problems()) {

@@ -114,6 +114,34 @@ class EditorHelpTest : public QObject {
     QVERIFY2(t > 0 && t <= c.facade->status().time_s + 0.05, qPrintable(ed->appliedText()));
   }
 
+  // In Czech the fields show a decimal comma and take "0,04" as well as "0.04"; never a thousands
+  // separator ("1,000" in English is not a number). A switch back shows points again.
+  void czechFieldsTakeADecimalComma() {
+    Console c;
+    QVERIFY(c.started);
+    SettingsEditor* ed = c.window->settingsEditor();
+    QLineEdit* kp3 = ed->field(QStringLiteral("kp"), 2);
+    QLineEdit* ky = ed->field(QStringLiteral("stiffness"), 1);
+    QVERIFY(kp3 && ky);
+    type_into(ky, QStringLiteral("1,000"));
+    QVERIFY2(ed->problemText().contains(QStringLiteral("'1,000' is not a number")), qPrintable(ed->problemText()));
+    type_into(ky, QStringLiteral("1000"));
+    const QString shown = kp3->text();  // "0.05"
+    QVERIFY2(shown.contains(QLatin1Char('.')), qPrintable(shown));
+    c.window->setLanguage(QStringLiteral("cs"));
+    QCOMPARE(kp3->text(), QString(shown).replace(QLatin1Char('.'), QLatin1Char(',')));
+    type_into(kp3, QStringLiteral("0,04"));
+    QVERIFY2(ed->problems().isEmpty(), qPrintable(ed->problemText()));
+    ed->applyButton()->click();
+    QTRY_COMPARE_WITH_TIMEOUT(c.facade->active_settings().kp[2], 0.04, 5000);
+    type_into(kp3, QStringLiteral("0.045"));  // a point is still a decimal point
+    QVERIFY2(ed->problems().isEmpty(), qPrintable(ed->problemText()));
+    c.window->setLanguage(QStringLiteral("en"));
+    QCOMPARE(kp3->text(), QStringLiteral("0.045"));
+    type_into(kp3, QStringLiteral("0,045"));  // English has no decimal comma
+    QVERIFY2(ed->problemText().contains(QStringLiteral("is not a number")), qPrintable(ed->problemText()));
+  }
+
   void loadAndSaveAreInViewAtBothWindowSizes() {
     for (const QSize size : {QSize(1280, 800), QSize(1600, 1000)}) {
       QSettings().clear();
