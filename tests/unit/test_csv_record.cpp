@@ -20,6 +20,7 @@
 #include "record/sample.hpp"
 #include "util/json.hpp"
 #include "util/text_file.hpp"
+#include "temp_dir.hpp"
 
 namespace capek {
 namespace {
@@ -27,25 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A fresh directory per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ =
-        fs::temp_directory_path() / ("capek_csv_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                                     std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 // The spec's columns (shared/docs/sample-format.md), written out rather than generated so
 // that the test checks the writer against the document, not against itself.

@@ -19,6 +19,7 @@
 #include "record/spsc_ring.hpp"
 #include "util/json.hpp"
 #include "util/text_file.hpp"
+#include "temp_dir.hpp"
 
 namespace capek {
 namespace {
@@ -189,24 +190,7 @@ TEST(SpscRing, TwoThreadsTenMillionInOrder) {
 // Recorder
 
 // A fresh directory per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("capek_rec_" + std::string(info->test_suite_name()) + "_" + info->name() +
-                                         "_" + std::to_string(Clock::now().time_since_epoch().count()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string str() const { return path_.string(); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 std::string header_line(bool controller_columns) {
   std::string line;

@@ -11,6 +11,7 @@
 #include "shoe/shoe_description.hpp"
 #include "shoe/tessellation.hpp"
 #include "util/text_file.hpp"
+#include "temp_dir.hpp"
 
 namespace capek {
 namespace {
@@ -69,15 +70,7 @@ bool has_error(const Loaded<ShoeDescription>& l, const std::string& path, const 
 }
 
 // A folder of its own for files a test writes, removed afterwards.
-struct TempDir {
-  std::filesystem::path path = std::filesystem::temp_directory_path() / ("capek_shoe_" + std::to_string(::getpid()));
-  TempDir() { std::filesystem::create_directories(path); }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  void write(const std::string& name, const std::string& bytes) const {
-    std::ofstream out(path / name, std::ios::binary);
-    out << bytes;
-  }
-};
+using test::TempDir;
 
 TEST(ShoeDescription, TheBuiltinIsTheCellsPrimitives) {
   const ShoeDescription& s = builtin_shoe();
@@ -115,12 +108,12 @@ TEST(ShoeDescription, AScannedShoeLoadsRelativeToItsFileWithRegions) {
   TriangleMesh mm = test::closed_box({140, 50, 50}, {0, 0, 50});  // a shoe-sized box in millimetres
   dir.write("scan.ply", test::ply_binary(mm, false));
   dir.write("shoe.yaml", kMeshShoe);
-  const auto l = load_shoe_yaml_file((dir.path / "shoe.yaml").string());
+  const auto l = load_shoe_yaml_file((dir.path() / "shoe.yaml").string());
   ASSERT_TRUE(l.ok()) << l.error_text();
   const ShoeDescription& s = *l.value;
   EXPECT_EQ(s.name, "scan");
   EXPECT_TRUE(s.primitives.empty());
-  EXPECT_EQ(s.mesh_file, (dir.path / "scan.ply").string());
+  EXPECT_EQ(s.mesh_file, (dir.path() / "scan.ply").string());
   EXPECT_NEAR(s.mesh.total_area(), 2 * (0.28 * 0.1 + 0.28 * 0.1 + 0.1 * 0.1), 1e-6) << "scaled to metres";
   ASSERT_EQ(s.mesh.regions.size(), s.mesh.triangles.size());
   EXPECT_NE(std::find(s.mesh.regions.begin(), s.mesh.regions.end(), ShoeRegion::Sole), s.mesh.regions.end());
@@ -133,24 +126,24 @@ TEST(ShoeDescription, ABadMeshFileIsNamedAtTheFileKey) {
   const std::string yaml = kMeshShoe;
   const int line = line_of(yaml, "file:");
   // Missing.
-  auto l = load(yaml, dir.path.string());
-  expect_error(l, "shoe.mesh.file", line, (dir.path / "scan.ply").string() + ": file not found");
+  auto l = load(yaml, dir.str());
+  expect_error(l, "shoe.mesh.file", line, (dir.path() / "scan.ply").string() + ": file not found");
   // Broken: the mesh loader's message, with the mesh file and its line.
   dir.write("scan.ply", "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nend_header\n");
-  l = load(yaml, dir.path.string());
+  l = load(yaml, dir.str());
   expect_error(l, "shoe.mesh.file", line,
-               (dir.path / "scan.ply").string() + ":3: bad header: the vertex element has no scalar property 'y'");
+               (dir.path() / "scan.ply").string() + ":3: bad header: the vertex element has no scalar property 'y'");
   EXPECT_EQ(l.errors[0].to_string().rfind("shoe.yaml:" + std::to_string(line) + ":", 0), 0u) << l.error_text();
   // Wrong units: the loader's problem and the scale to write.
   dir.write("scan.ply", test::ply_ascii(test::closed_box({140, 50, 50}, {0, 0, 50})));
   l = load("shoe:\n  name: scan\n  pose: {xyz_m: [0.6, 0, 0.2], rpy_deg: [0, 0, 0]}\n  mesh: {file: scan.ply}\n",
-           dir.path.string());
+           dir.str());
   expect_error(l, "shoe.mesh.file", 4, "scale: 0.001 would make it 0.28 m long");
-  expect_error(load(mesh_edited("scale: 0.001", "scale: -1"), dir.path.string()), "shoe.mesh.scale", line,
+  expect_error(load(mesh_edited("scale: 0.001", "scale: -1"), dir.str()), "shoe.mesh.scale", line,
                "must be positive, got -1");
-  expect_error(load(mesh_edited("scale: 0.001", "scale: 0.001, units: mm"), dir.path.string()), "shoe.mesh.units", line,
+  expect_error(load(mesh_edited("scale: 0.001", "scale: 0.001, units: mm"), dir.str()), "shoe.mesh.units", line,
                "unknown key");
-  expect_error(load(mesh_edited("file: scan.ply", "file: ''"), dir.path.string()), "shoe.mesh.file", line,
+  expect_error(load(mesh_edited("file: scan.ply", "file: ''"), dir.str()), "shoe.mesh.file", line,
                "must not be empty");
 }
 
