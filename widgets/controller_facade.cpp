@@ -213,6 +213,7 @@ void ControllerFacade::acknowledge() {
   if (fri_ && (!link_up_ || period_refused_)) return;
   std::lock_guard<std::mutex> lock(requests_mutex_);
   requests_.acknowledge = true;
+  ++acknowledge_requests_;
 }
 
 StopCauses ControllerFacade::last_acknowledge_refusal_causes() const {

@@ -118,8 +118,10 @@ void StopBanner::refresh() {
     // — as the refusal, while a refused Acknowledge's causes still hold — then what latched it.
     state_->setText(tr("STOPPED: %1").arg(Texts::reason(s.reason)));
     const StopCauses refused = facade_->last_acknowledge_refusal_causes();
-    bool refusal = !refused.empty() && refused.count == s.present.count;
-    for (int i = 0; refusal && i < refused.count; ++i) refusal = refused.items[i].reason == s.present.items[i].reason;
+    bool same = !refused.empty() && refused.count == s.present.count;
+    for (int i = 0; same && i < refused.count; ++i) same = refused.items[i].reason == s.present.items[i].reason;
+    if (!refused.empty() && !same) refusal_outdated_at_ = facade_->acknowledge_requests();
+    const bool refusal = same && facade_->acknowledge_requests() > refusal_outdated_at_;
     QString d = s.present.empty() ? tr("No cause remains: Acknowledge lets motion resume")
                 : refusal         ? tr("Acknowledge refused: %1").arg(Texts::causes(s.present))
                                   : tr("Present now: %1").arg(Texts::causes(s.present));

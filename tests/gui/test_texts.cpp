@@ -229,6 +229,15 @@ class TextsTest : public QObject {
     QTRY_VERIFY2(detail(c).split(QLatin1Char('\n')).first().indexOf(QStringLiteral("smartPAD")) < 0, qPrintable(detail(c)));
     QVERIFY2(detail(c).contains(QStringLiteral(": smartPAD e-stop pressed")), qPrintable(detail(c)));  // the latch
     QVERIFY2(!detail(c).contains(QStringLiteral("Acknowledge refused")), qPrintable(detail(c)));
+    // Pressed again: the same cause, but no Acknowledge was refused since; the next one is.
+    input(c, "simSmartPad")->click();
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->status().present.has(StopReason::EStopSmartPad), 5000);
+    QTRY_VERIFY2(detail(c).contains(QStringLiteral("Present now: smartPAD e-stop pressed")), qPrintable(detail(c)));
+    QVERIFY2(!detail(c).contains(QStringLiteral("Acknowledge refused")), qPrintable(detail(c)));
+    ack->click();
+    QTRY_VERIFY_WITH_TIMEOUT(detail(c).contains(QStringLiteral("Acknowledge refused: smartPAD e-stop pressed")), 5000);
+    input(c, "simSmartPad")->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->status().present.has(StopReason::EStopSmartPad), 5000);
     ack->click();
     QTRY_VERIFY_WITH_TIMEOUT(!c.facade->stopped(), 5000);
   }
