@@ -176,6 +176,11 @@ if(CAPEK_BUILD_CONSOLE)
                                          $<TARGET_FILE:capek_gui_screenshot_tests>)
     # A real X server: test.sh exports QT_QPA_PLATFORM=offscreen for the other GUI tests.
     set_tests_properties(gui.screenshot PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb;${_lsan}")
+    # On a 1280×800 screen the 1600×1000 default shrinks to fit it (issue 16).
+    add_test(NAME gui.small_screen COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                                           $<TARGET_FILE:capek_gui_screenshot_tests> theWindowNeverOpensLargerThanItsScreen)
+    set_tests_properties(gui.small_screen PROPERTIES TIMEOUT 120
+                         ENVIRONMENT "QT_QPA_PLATFORM=xcb;CAPEK_TEST_SCREEN=1280x800;${_lsan}")
   else()
     message(STATUS "xvfb-run not found: the console's screenshot test is not registered (scripts/install-deps.sh installs it)")
   endif()

@@ -226,6 +226,11 @@ class EditorHelpTest : public QObject {
     QVERIFY2(question.contains(QStringLiteral("Duration: about ")), qPrintable(question));
     QVERIFY(ghost_while_asking);
     QVERIFY(!arm->hasTargetPose());  // removed with the answer
+    // In Czech the joints have a decimal comma.
+    c.window->setLanguage(QStringLiteral("cs"));
+    QVERIFY(!c.window->experimentsPanel()->requestMove(QStringLiteral("P2"), &error));
+    QVERIFY2(question.contains(QStringLiteral("A2 90,0°")) && !question.contains(QStringLiteral("90.0")), qPrintable(question));
+    c.window->setLanguage(QStringLiteral("en"));
   }
 
   void anExperimentQuestionNamesItsStartPoseAndShowsItsGhost() {

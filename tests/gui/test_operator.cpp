@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QWindow>
 #include <QtTest>
 
 #include "confirmation.hpp"
@@ -167,6 +168,20 @@ class OperatorTest : public QObject {
              qPrintable(asked.first()));
     QVERIFY(c.window->isVisible());
     QVERIFY(c.facade->recording());
+    // The window's own close button: the window system's close (QWindow::close, a spontaneous
+    // event, as a click on the title bar's ×) asks too.
+    QVERIFY(c.window->windowHandle());
+    QVERIFY(!c.window->windowHandle()->close());
+    QCOMPARE(asked.size(), 2);
+    QVERIFY(asked.last().contains(QStringLiteral("the recording")));
+    QVERIFY(c.window->isVisible());
+    QVERIFY(c.facade->recording());
+    // A programmatic close (a test's teardown, --screenshot) never waits on a question.
+    QVERIFY(c.window->close());
+    QCOMPARE(asked.size(), 2);
+    c.window->show();
+    QVERIFY(c.facade->recording());
+    asked.removeLast();
     answer = true;
     c.window->quitAction()->trigger();
     QCOMPARE(asked.size(), 2);

@@ -2,6 +2,7 @@
 // has live plots and a drawn arm — not blank regions.
 #include <QImage>
 #include <QOpenGLWidget>
+#include <QScreen>
 #include <QtTest>
 #include <cmath>
 #include <set>
@@ -50,6 +51,22 @@ class ScreenshotTest : public QObject {
   void initTestCase() {
     use_test_settings();
     QSettings().clear();
+  }
+
+  // The window never opens larger than its screen (the default 1600×1000, or a layout kept from a
+  // bigger one): run once on a 1280×800 screen (CAPEK_TEST_SCREEN says so), where it must shrink.
+  void theWindowNeverOpensLargerThanItsScreen() {
+    QSettings().clear();
+    Console c;
+    QVERIFY(c.started);
+    QVERIFY(c.window->screen());
+    const QSize room = c.window->screen()->availableGeometry().size();
+    const QString expected = qEnvironmentVariable("CAPEK_TEST_SCREEN");
+    if (!expected.isEmpty())
+      QCOMPARE(QStringLiteral("%1x%2").arg(room.width()).arg(room.height()), expected);
+    QVERIFY2(c.window->width() <= room.width() && c.window->height() <= room.height(),
+             qPrintable(QStringLiteral("window %1x%2 on a screen of %3x%4")
+                            .arg(c.window->width()).arg(c.window->height()).arg(room.width()).arg(room.height())));
   }
 
   void mainWindowWithPlotsAndArmIsNotBlank() {
