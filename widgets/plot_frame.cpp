@@ -33,6 +33,11 @@ PlotFrame::PlotFrame(QtCharts::QChartView* view, QWidget* parent) : QWidget(pare
   layout->addWidget(view, 1);
   view->chart()->setTitle(QString());
   view->chart()->legend()->hide();
+  // Without a title or legend above the plot area, the top tick label (centred on its tick) needs
+  // half a line of room, or it is cut in half at the chart's edge.
+  QMargins m = view->chart()->margins();
+  m.setTop(view->fontMetrics().height() / 2 + 2);
+  view->chart()->setMargins(m);
 }
 
 void PlotFrame::setTitle(const QString& title) {
