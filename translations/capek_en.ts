@@ -26,102 +26,102 @@
 <context>
     <name>ReplayInfo</name>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="31" />
+        <location filename="../widgets/replay_info.cpp" line="32" />
         <source>File</source>
         <translation>File</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="32" />
+        <location filename="../widgets/replay_info.cpp" line="33" />
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="33" />
+        <location filename="../widgets/replay_info.cpp" line="34" />
         <source>Rows</source>
         <translation>Rows</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="34" />
+        <location filename="../widgets/replay_info.cpp" line="35" />
         <source>Time</source>
         <translation>Time</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="34" />
+        <location filename="../widgets/replay_info.cpp" line="35" />
         <source>%1 s to %2 s</source>
         <translation>%1 s to %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="35" />
+        <location filename="../widgets/replay_info.cpp" line="36" />
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="37" />
+        <location filename="../widgets/replay_info.cpp" line="38" />
         <source>meta.json</source>
         <translation>meta.json</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="45" />
+        <location filename="../widgets/replay_info.cpp" line="46" />
         <source>Program</source>
         <translation>Program</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="46" />
+        <location filename="../widgets/replay_info.cpp" line="47" />
         <source>Started (UTC)</source>
         <translation>Started (UTC)</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="49" />
+        <location filename="../widgets/replay_info.cpp" line="50" />
         <source>Command line</source>
         <translation>Command line</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="50" />
+        <location filename="../widgets/replay_info.cpp" line="51" />
         <source>Period</source>
         <translation>Period</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="50" />
+        <location filename="../widgets/replay_info.cpp" line="51" />
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="51" />
+        <location filename="../widgets/replay_info.cpp" line="52" />
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="52" />
+        <location filename="../widgets/replay_info.cpp" line="53" />
         <source>Tool</source>
         <translation>Tool</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="53" />
+        <location filename="../widgets/replay_info.cpp" line="54" />
         <source>Controller mode</source>
         <translation>Controller mode</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="53" />
+        <location filename="../widgets/replay_info.cpp" line="54" />
         <source>none</source>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="54" />
+        <location filename="../widgets/replay_info.cpp" line="55" />
         <source>Random seed</source>
         <translation>Random seed</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="57" />
+        <location filename="../widgets/replay_info.cpp" line="58" />
         <source>Parameters</source>
         <translation>Parameters</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="66" />
+        <location filename="../widgets/replay_info.cpp" line="67" />
         <source>Fault codes</source>
         <translation>Fault codes</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_info.cpp" line="72" />
+        <location filename="../widgets/replay_info.cpp" line="73" />
         <source>Settings</source>
         <translation>Settings</translation>
     </message>
@@ -2188,74 +2188,74 @@
         <translation>an experiment, a calibration or a cleaning is running: apply the settings after it</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="223" />
+        <location filename="../widgets/controller_facade.cpp" line="224" />
         <source>no session with the robot: waiting for it</source>
         <translation>no session with the robot: waiting for it</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="224" />
+        <location filename="../widgets/controller_facade.cpp" line="225" />
         <source>the robot's session is refused: %1</source>
         <translation>the robot's session is refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="240" />
-        <location filename="../widgets/controller_facade.cpp" line="249" />
+        <location filename="../widgets/controller_facade.cpp" line="241" />
+        <location filename="../widgets/controller_facade.cpp" line="250" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>the robot is stopped: acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="253" />
+        <location filename="../widgets/controller_facade.cpp" line="254" />
         <source>an experiment is running</source>
         <translation>an experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="257" />
+        <location filename="../widgets/controller_facade.cpp" line="258" />
         <source>a calibration is running</source>
         <translation>a calibration is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="261" />
+        <location filename="../widgets/controller_facade.cpp" line="262" />
         <source>a cleaning is running</source>
         <translation>a cleaning is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="265" />
+        <location filename="../widgets/controller_facade.cpp" line="266" />
         <source>the connection check is running</source>
         <translation>the connection check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="269" />
+        <location filename="../widgets/controller_facade.cpp" line="270" />
         <source>the target is outside the joint limits</source>
         <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="500" />
+        <location filename="../widgets/controller_facade.cpp" line="501" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>the connection check runs over FRI only (start the console with --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="501" />
+        <location filename="../widgets/controller_facade.cpp" line="502" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>an experiment, a calibration, a cleaning or a check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="504" />
+        <location filename="../widgets/controller_facade.cpp" line="505" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>the robot is moving: start the check once it holds</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="505" />
+        <location filename="../widgets/controller_facade.cpp" line="506" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>the duration must be 0.5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="506" />
+        <location filename="../widgets/controller_facade.cpp" line="507" />
         <source>no folder for the report</source>
         <translation>no folder for the report</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="507" />
+        <location filename="../widgets/controller_facade.cpp" line="508" />
         <source>cannot make the folder %1</source>
         <translation>cannot make the folder %1</translation>
     </message>
@@ -2887,92 +2887,92 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::PlotPanel</name>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="210" />
+        <location filename="../widgets/plot_panel.cpp" line="212" />
         <source>Window</source>
         <translation>Window</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="211" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="211" />
+        <location filename="../widgets/plot_panel.cpp" line="213" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="212" />
+        <location filename="../widgets/plot_panel.cpp" line="214" />
         <source>PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live</source>
         <translation>PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="215" />
+        <location filename="../widgets/plot_panel.cpp" line="217" />
         <source>Scroll back</source>
         <translation>Scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="216" />
+        <location filename="../widgets/plot_panel.cpp" line="218" />
         <source>How many seconds the plots show</source>
         <translation>How many seconds the plots show</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="217" />
+        <location filename="../widgets/plot_panel.cpp" line="219" />
         <source>Freezes the plots (control and recording go on); then scroll back</source>
         <translation>Freezes the plots (control and recording go on); then scroll back</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="218" />
+        <location filename="../widgets/plot_panel.cpp" line="220" />
         <source>Back in time while paused, in 0.1 s steps</source>
         <translation>Back in time while paused, in 0.1 s steps</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="219" />
+        <location filename="../widgets/plot_panel.cpp" line="221" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="220" />
+        <location filename="../widgets/plot_panel.cpp" line="222" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="221" />
+        <location filename="../widgets/plot_panel.cpp" line="223" />
         <source>Joint positions [°]</source>
         <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="221" />
+        <location filename="../widgets/plot_panel.cpp" line="223" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="222" />
+        <location filename="../widgets/plot_panel.cpp" line="224" />
         <source>Wrench</source>
         <translation>Wrench</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="222" />
+        <location filename="../widgets/plot_panel.cpp" line="224" />
         <source>τ_ext</source>
         <translation>τ_ext</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="222" />
+        <location filename="../widgets/plot_panel.cpp" line="224" />
         <source>Deflection</source>
         <translation>Deflection</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="222" />
+        <location filename="../widgets/plot_panel.cpp" line="224" />
         <source>Joints</source>
         <translation>Joints</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="225" />
+        <location filename="../widgets/plot_panel.cpp" line="227" />
         <source>time [s]</source>
         <translation>time [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/plot_panel.cpp" line="229" />
+        <location filename="../widgets/plot_panel.cpp" line="231" />
         <source>The curves this plot shows</source>
         <translation>The curves this plot shows</translation>
     </message>
@@ -3063,32 +3063,32 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::ReplayPlots</name>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="84" />
+        <location filename="../widgets/replay_plots.cpp" line="90" />
         <source>Wrench at the flange (raw, no controller columns) [N, Nm]</source>
         <translation>Wrench at the flange (raw, no controller columns) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="85" />
+        <location filename="../widgets/replay_plots.cpp" line="91" />
         <source>Wrench at the flange (tool-compensated) [N, Nm]</source>
         <translation>Wrench at the flange (tool-compensated) [N, Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="86" />
+        <location filename="../widgets/replay_plots.cpp" line="92" />
         <source>External joint torques τ_ext [Nm]</source>
         <translation>External joint torques τ_ext [Nm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="87" />
+        <location filename="../widgets/replay_plots.cpp" line="93" />
         <source>Deflection x_d (light) and p − r (dark) [mm]</source>
         <translation>Deflection x_d (light) and p − r (dark) [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="87" />
+        <location filename="../widgets/replay_plots.cpp" line="93" />
         <source>Joint positions [°]</source>
         <translation>Joint positions [°]</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_plots.cpp" line="90" />
+        <location filename="../widgets/replay_plots.cpp" line="99" />
         <source>time [s]</source>
         <translation>time [s]</translation>
     </message>
@@ -3096,240 +3096,240 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::ReplayWindow</name>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="170" />
+        <location filename="../widgets/replay_window.cpp" line="171" />
         <source>Replay — %1</source>
         <translation>Replay — %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="173" />
-        <location filename="../widgets/replay_window.cpp" line="179" />
+        <location filename="../widgets/replay_window.cpp" line="174" />
+        <location filename="../widgets/replay_window.cpp" line="180" />
         <source>Opening %1…</source>
         <translation>Opening %1…</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="190" />
+        <location filename="../widgets/replay_window.cpp" line="212" />
         <source>Not opened: %1 has no rows</source>
         <translation>Not opened: %1 has no rows</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="190" />
+        <location filename="../widgets/replay_window.cpp" line="212" />
         <source>Not opened: %1</source>
         <translation>Not opened: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="192" />
+        <location filename="../widgets/replay_window.cpp" line="214" />
         <source>Opened up to the last good line (%1 rows kept): %2</source>
         <translation>Opened up to the last good line (%1 rows kept): %2</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="194" />
+        <location filename="../widgets/replay_window.cpp" line="216" />
         <source>The last line was cut off and is left out: %1</source>
         <translation>The last line was cut off and is left out: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="220" />
+        <location filename="../widgets/replay_window.cpp" line="229" />
         <source>Second recording not opened: %1</source>
         <translation>Second recording not opened: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="228" />
+        <location filename="../widgets/replay_window.cpp" line="237" />
         <source>Second recording opened up to the last good line: %1</source>
         <translation>Second recording opened up to the last good line: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="255" />
+        <location filename="../widgets/replay_window.cpp" line="264" />
         <source>(a recording lacks this mark: at t = 0)</source>
         <translation>(a recording lacks this mark: at t = 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="257" />
+        <location filename="../widgets/replay_window.cpp" line="266" />
         <source>second: %1, shifted %2 s %3</source>
         <translation>second: %1, shifted %2 s %3</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="329" />
+        <location filename="../widgets/replay_window.cpp" line="338" />
         <source>t = %1 s / %2 s</source>
         <translation>t = %1 s / %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="333" />
+        <location filename="../widgets/replay_window.cpp" line="343" />
         <source>row %1</source>
         <translation>row %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="334" />
+        <location filename="../widgets/replay_window.cpp" line="344" />
         <source>brush on</source>
         <translation>brush on</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="334" />
+        <location filename="../widgets/replay_window.cpp" line="344" />
         <source>brush off</source>
         <translation>brush off</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="335" />
+        <location filename="../widgets/replay_window.cpp" line="345" />
         <source>E-STOP</source>
         <translation>E-STOP</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="336" />
+        <location filename="../widgets/replay_window.cpp" line="346" />
         <source>fault %1</source>
         <translation>fault %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="336" />
+        <location filename="../widgets/replay_window.cpp" line="346" />
         <source>no fault</source>
         <translation>no fault</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="374" />
-        <location filename="../widgets/replay_window.cpp" line="386" />
+        <location filename="../widgets/replay_window.cpp" line="384" />
+        <location filename="../widgets/replay_window.cpp" line="396" />
         <source>nothing to export</source>
         <translation>nothing to export</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="378" />
+        <location filename="../widgets/replay_window.cpp" line="388" />
         <source>cannot write %1</source>
         <translation>cannot write %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="398" />
+        <location filename="../widgets/replay_window.cpp" line="408" />
         <source>Second recording</source>
         <translation>Second recording</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="399" />
+        <location filename="../widgets/replay_window.cpp" line="409" />
         <source>Sample records (*.csv);;All files (*)</source>
         <translation>Sample records (*.csv);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="404" />
+        <location filename="../widgets/replay_window.cpp" line="414" />
         <source>Export the visible range as PNG</source>
         <translation>Export the visible range as PNG</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="405" />
+        <location filename="../widgets/replay_window.cpp" line="415" />
         <source>PNG images (*.png)</source>
         <translation>PNG images (*.png)</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="408" />
+        <location filename="../widgets/replay_window.cpp" line="418" />
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="408" />
         <location filename="../widgets/replay_window.cpp" line="418" />
+        <location filename="../widgets/replay_window.cpp" line="428" />
         <source>Not saved: %1</source>
         <translation>Not saved: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="412" />
+        <location filename="../widgets/replay_window.cpp" line="422" />
         <source>Export the visible range as CSV</source>
         <translation>Export the visible range as CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="413" />
+        <location filename="../widgets/replay_window.cpp" line="423" />
         <source>Sample records (*.csv)</source>
         <translation>Sample records (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="417" />
+        <location filename="../widgets/replay_window.cpp" line="427" />
         <source>Saved %1 rows to %2</source>
         <translation>Saved %1 rows to %2</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="439" />
+        <location filename="../widgets/replay_window.cpp" line="457" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="439" />
+        <location filename="../widgets/replay_window.cpp" line="457" />
         <source>Play</source>
         <translation>Play</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="440" />
+        <location filename="../widgets/replay_window.cpp" line="458" />
         <source>Speed</source>
         <translation>Speed</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="441" />
+        <location filename="../widgets/replay_window.cpp" line="459" />
         <source>Window</source>
         <translation>Window</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="446" />
+        <location filename="../widgets/replay_window.cpp" line="464" />
         <source>whole</source>
         <translation>whole</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="449" />
+        <location filename="../widgets/replay_window.cpp" line="469" />
         <source>Second recording…</source>
         <translation>Second recording…</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="450" />
+        <location filename="../widgets/replay_window.cpp" line="470" />
         <source>aligned</source>
         <translation>aligned</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="451" />
+        <location filename="../widgets/replay_window.cpp" line="471" />
         <source>at t = 0</source>
         <translation>at t = 0</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="451" />
+        <location filename="../widgets/replay_window.cpp" line="471" />
         <source>at brush on</source>
         <translation>at brush on</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="451" />
+        <location filename="../widgets/replay_window.cpp" line="471" />
         <source>at the first fault</source>
         <translation>at the first fault</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="451" />
+        <location filename="../widgets/replay_window.cpp" line="471" />
         <source>at the first e-stop</source>
         <translation>at the first e-stop</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="453" />
+        <location filename="../widgets/replay_window.cpp" line="473" />
         <source>3D view (replay)</source>
         <translation>3D view (replay)</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="454" />
+        <location filename="../widgets/replay_window.cpp" line="474" />
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="455" />
+        <location filename="../widgets/replay_window.cpp" line="475" />
         <source>Report</source>
         <translation>Report</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="456" />
+        <location filename="../widgets/replay_window.cpp" line="476" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="457" />
+        <location filename="../widgets/replay_window.cpp" line="477" />
         <source>Open a second recording…</source>
         <translation>Open a second recording…</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="458" />
+        <location filename="../widgets/replay_window.cpp" line="478" />
         <source>Export the visible range as PNG…</source>
         <translation>Export the visible range as PNG…</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="459" />
+        <location filename="../widgets/replay_window.cpp" line="479" />
         <source>Export the visible range as CSV…</source>
         <translation>Export the visible range as CSV…</translation>
     </message>
     <message>
-        <location filename="../widgets/replay_window.cpp" line="460" />
+        <location filename="../widgets/replay_window.cpp" line="480" />
         <source>&amp;Close</source>
         <translation>&amp;Close</translation>
     </message>
@@ -3538,241 +3538,291 @@ Quit anyway?</translation>
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="147" />
-        <location filename="../widgets/settings_editor.cpp" line="150" />
-        <location filename="../widgets/settings_editor.cpp" line="161" />
+        <location filename="../widgets/settings_editor.cpp" line="170" />
+        <location filename="../widgets/settings_editor.cpp" line="173" />
+        <location filename="../widgets/settings_editor.cpp" line="184" />
         <source>Load controller settings</source>
         <translation>Load controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="148" />
+        <location filename="../widgets/settings_editor.cpp" line="171" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
         <translation>YAML (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="153" />
-        <location filename="../widgets/settings_editor.cpp" line="156" />
+        <location filename="../widgets/settings_editor.cpp" line="176" />
+        <location filename="../widgets/settings_editor.cpp" line="179" />
         <source>Save controller settings</source>
         <translation>Save controller settings</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="154" />
+        <location filename="../widgets/settings_editor.cpp" line="177" />
         <source>YAML (*.yaml *.yml)</source>
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="232" />
+        <location filename="../widgets/settings_editor.cpp" line="262" />
         <source>Compliance controller</source>
         <translation>Compliance controller</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="233" />
+        <location filename="../widgets/settings_editor.cpp" line="263" />
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="234" />
+        <location filename="../widgets/settings_editor.cpp" line="264" />
         <source>thesis (joint P regulator)</source>
         <translation>thesis (joint P regulator)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="235" />
+        <location filename="../widgets/settings_editor.cpp" line="265" />
         <source>robust (Cartesian admittance)</source>
         <translation>robust (Cartesian admittance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <location filename="../widgets/settings_editor.cpp" line="266" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Stiffness K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="236" />
+        <location filename="../widgets/settings_editor.cpp" line="266" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Joint gains K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtual mass M (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="237" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Damping ratio ζ (robust mode)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="238" />
+        <location filename="../widgets/settings_editor.cpp" line="268" />
         <source>Force reference F_ref</source>
         <translation>Force reference F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="239" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="239" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="239" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="239" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="242" />
+        <location filename="../widgets/settings_editor.cpp" line="272" />
+        <source>thesis: the thesis's joint P regulator; robust: the Cartesian admittance, stable at any stiffness</source>
+        <translation>thesis: the thesis's joint P regulator; robust: the Cartesian admittance, stable at any stiffness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="273" />
+        <source>Send these settings to the control loop, which takes them at its next cycle</source>
+        <translation>Send these settings to the control loop, which takes them at its next cycle</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="274" />
+        <source>Back to the settings the loop runs with</source>
+        <translation>Back to the settings the loop runs with</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="275" />
+        <source>Read settings from a YAML file into the editor; nothing is applied until Apply</source>
+        <translation>Read settings from a YAML file into the editor; nothing is applied until Apply</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="276" />
+        <source>Write the editor's settings to a YAML file</source>
+        <translation>Write the editor's settings to a YAML file</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="277" />
         <source>Apply</source>
         <translation>Apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="243" />
+        <location filename="../widgets/settings_editor.cpp" line="278" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="244" />
+        <location filename="../widgets/settings_editor.cpp" line="279" />
         <source>Load…</source>
         <translation>Load…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="245" />
+        <location filename="../widgets/settings_editor.cpp" line="280" />
         <source>Save…</source>
         <translation>Save…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="246" />
+        <location filename="../widgets/settings_editor.cpp" line="281" />
         <source>Last used: %1</source>
         <translation>Last used: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="248" />
+        <location filename="../widgets/settings_editor.cpp" line="283" />
         <source>Load</source>
         <translation>Load</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="249" />
+        <location filename="../widgets/settings_editor.cpp" line="284" />
         <source>Load it into the editor; the loop keeps its settings until Apply</source>
         <translation>Load it into the editor; the loop keeps its settings until Apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="250" />
+        <location filename="../widgets/settings_editor.cpp" line="285" />
         <source>Dismiss</source>
         <translation>Dismiss</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="251" />
-        <location filename="../widgets/settings_editor.cpp" line="366" />
+        <location filename="../widgets/settings_editor.cpp" line="286" />
+        <location filename="../widgets/settings_editor.cpp" line="416" />
         <source>Applied at t = %1 s</source>
         <translation>Applied at t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="257" />
+        <location filename="../widgets/settings_editor.cpp" line="292" />
         <source>stiffness %1</source>
         <translation>stiffness %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="258" />
+        <location filename="../widgets/settings_editor.cpp" line="293" />
         <source>joint gain K_p A%1</source>
         <translation>joint gain K_p A%1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="259" />
+        <location filename="../widgets/settings_editor.cpp" line="294" />
         <source>virtual mass %1</source>
         <translation>virtual mass %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="260" />
+        <location filename="../widgets/settings_editor.cpp" line="295" />
         <source>damping ratio %1</source>
         <translation>damping ratio %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="261" />
+        <location filename="../widgets/settings_editor.cpp" line="296" />
         <source>force reference %1</source>
         <translation>force reference %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <location filename="../widgets/settings_editor.cpp" line="303" />
+        <source>How hard the tool resists being pushed on this axis (robust mode): lower is softer</source>
+        <translation>How hard the tool resists being pushed on this axis (robust mode): lower is softer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="305" />
+        <source>The joint's position gain in the thesis's regulator (thesis mode): higher follows the force faster</source>
+        <translation>The joint's position gain in the thesis's regulator (thesis mode): higher follows the force faster</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="307" />
+        <source>The admittance's virtual mass on this axis (robust mode): lower reacts faster</source>
+        <translation>The admittance's virtual mass on this axis (robust mode): lower reacts faster</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="309" />
+        <source>The damping ratio on this axis (robust mode): 1 settles without overshoot</source>
+        <translation>The damping ratio on this axis (robust mode): 1 settles without overshoot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="311" />
+        <source>The force or torque the tool is held at on this axis</source>
+        <translation>The force or torque the tool is held at on this axis</translation>
+    </message>
+    <message>
+        <location filename="../widgets/settings_editor.cpp" line="318" />
         <source>Nm/rad</source>
         <translation>Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <location filename="../widgets/settings_editor.cpp" line="318" />
         <source>N/m</source>
         <translation>N/m</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="268" />
+        <location filename="../widgets/settings_editor.cpp" line="319" />
         <source>kg·m²</source>
         <translation>kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="268" />
+        <location filename="../widgets/settings_editor.cpp" line="319" />
         <source>kg</source>
         <translation>kg</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="269" />
+        <location filename="../widgets/settings_editor.cpp" line="320" />
         <source>Nm</source>
         <translation>Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="269" />
+        <location filename="../widgets/settings_editor.cpp" line="320" />
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="277" />
+        <location filename="../widgets/settings_editor.cpp" line="328" />
         <source>%1: must be a finite number</source>
         <translation>%1: must be a finite number</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="279" />
+        <location filename="../widgets/settings_editor.cpp" line="330" />
         <source>%1: %2 is above the maximum %3</source>
         <translation>%1: %2 is above the maximum %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="280" />
+        <location filename="../widgets/settings_editor.cpp" line="331" />
         <source>%1: %2 is below the minimum %3</source>
         <translation>%1: %2 is below the minimum %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="305" />
+        <location filename="../widgets/settings_editor.cpp" line="355" />
         <source>%1: '%2' is not a number</source>
         <translation>%1: '%2' is not a number</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="331" />
+        <location filename="../widgets/settings_editor.cpp" line="381" />
         <source>Problems (%1): fix them to apply</source>
         <translation>Problems (%1): fix them to apply</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="350" />
+        <location filename="../widgets/settings_editor.cpp" line="400" />
         <source>Not applied</source>
         <translation>Not applied</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="356" />
+        <location filename="../widgets/settings_editor.cpp" line="406" />
         <source>Applying…</source>
         <translation>Applying…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="370" />
+        <location filename="../widgets/settings_editor.cpp" line="420" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Active settings: %1 — edited: %2 (not applied)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="371" />
+        <location filename="../widgets/settings_editor.cpp" line="421" />
         <source>Active settings: %1</source>
         <translation>Active settings: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="390" />
+        <location filename="../widgets/settings_editor.cpp" line="440" />
         <source>the edited settings are not valid: %1</source>
         <translation>the edited settings are not valid: %1</translation>
     </message>
@@ -3835,118 +3885,118 @@ Quit anyway?</translation>
         <translation>STOPPED: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="123" />
+        <location filename="../widgets/stop_banner.cpp" line="125" />
         <source>No cause remains: Acknowledge lets motion resume</source>
         <translation>No cause remains: Acknowledge lets motion resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="124" />
+        <location filename="../widgets/stop_banner.cpp" line="126" />
         <source>Acknowledge refused: %1</source>
         <translation>Acknowledge refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="125" />
+        <location filename="../widgets/stop_banner.cpp" line="127" />
         <source>Present now: %1</source>
         <translation>Present now: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="131" />
+        <location filename="../widgets/stop_banner.cpp" line="133" />
         <source>the simulated cabinet's stop, which Acknowledge resets first</source>
         <translation>the simulated cabinet's stop, which Acknowledge resets first</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="133" />
+        <location filename="../widgets/stop_banner.cpp" line="135" />
         <source>Latched at %1 s: %2</source>
         <translation>Latched at %1 s: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="135" />
+        <location filename="../widgets/stop_banner.cpp" line="137" />
         <source>Latched: %1</source>
         <translation>Latched: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="138" />
+        <location filename="../widgets/stop_banner.cpp" line="140" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>RUNNING — shoe cleaning in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="139" />
+        <location filename="../widgets/stop_banner.cpp" line="141" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="141" />
+        <location filename="../widgets/stop_banner.cpp" line="143" />
         <source>RUNNING — experiment in progress</source>
         <translation>RUNNING — experiment in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="142" />
-        <location filename="../widgets/stop_banner.cpp" line="145" />
+        <location filename="../widgets/stop_banner.cpp" line="144" />
+        <location filename="../widgets/stop_banner.cpp" line="147" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Software stop (Esc) aborts it</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="144" />
+        <location filename="../widgets/stop_banner.cpp" line="146" />
         <source>RUNNING — tool calibration in progress</source>
         <translation>RUNNING — tool calibration in progress</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="147" />
+        <location filename="../widgets/stop_banner.cpp" line="149" />
         <source>RUNNING — moving to %1, %2 s left</source>
         <translation>RUNNING — moving to %1, %2 s left</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="148" />
+        <location filename="../widgets/stop_banner.cpp" line="150" />
         <source>Software stop (Esc) stops the arm where it is</source>
         <translation>Software stop (Esc) stops the arm where it is</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="149" />
+        <location filename="../widgets/stop_banner.cpp" line="151" />
         <source>A question is open: %1</source>
         <translation>A question is open: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="152" />
+        <location filename="../widgets/stop_banner.cpp" line="154" />
         <source>RUNNING — motion allowed</source>
         <translation>RUNNING — motion allowed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="153" />
+        <location filename="../widgets/stop_banner.cpp" line="155" />
         <source>No stop latched</source>
         <translation>No stop latched</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="156" />
+        <location filename="../widgets/stop_banner.cpp" line="158" />
         <source>smartPAD e-stop pressed</source>
         <translation>smartPAD e-stop pressed</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="157" />
+        <location filename="../widgets/stop_banner.cpp" line="159" />
         <source>external e-stop open</source>
         <translation>external e-stop open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="158" />
+        <location filename="../widgets/stop_banner.cpp" line="160" />
         <source>partner circuit open</source>
         <translation>partner circuit open</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="162" />
+        <location filename="../widgets/stop_banner.cpp" line="164" />
         <source>cabinet: %1</source>
         <translation>cabinet: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="163" />
+        <location filename="../widgets/stop_banner.cpp" line="165" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardware e-stops: all released</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="164" />
+        <location filename="../widgets/stop_banner.cpp" line="166" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="174" />
+        <location filename="../widgets/stop_banner.cpp" line="176" />
         <source>● Recording to %1 — %2, %3 samples, %4 dropped</source>
         <translation>● Recording to %1 — %2, %3 samples, %4 dropped</translation>
     </message>

@@ -39,4 +39,21 @@ CS = {
     '%1 saved, but the report %2 cannot be written': '%1 uložen, ale zprávu %2 nelze zapsat',
     'PAUSED — the plots stand still at t = %1 s while the robot runs on; Resume follows it live':
         'POZASTAVENO — grafy stojí na t = %1 s, robot ale běží dál; Pokračovat je opět ukáže živě',
+    'How hard the tool resists being pushed on this axis (robust mode): lower is softer':
+        'Jak silně se nástroj brání zatlačení v této ose (robustní režim): nižší je poddajnější',
+    "The joint's position gain in the thesis's regulator (thesis mode): higher follows the force faster":
+        'Polohové zesílení kloubu v regulátoru z práce (režim práce): vyšší sleduje sílu rychleji',
+    "The admittance's virtual mass on this axis (robust mode): lower reacts faster":
+        'Virtuální hmotnost admitance v této ose (robustní režim): nižší reaguje rychleji',
+    'The damping ratio on this axis (robust mode): 1 settles without overshoot':
+        'Poměrný útlum v této ose (robustní režim): 1 se ustálí bez překmitu',
+    'The force or torque the tool is held at on this axis': 'Síla nebo moment, na kterém je nástroj v této ose držen',
+    "thesis: the thesis's joint P regulator; robust: the Cartesian admittance, stable at any stiffness":
+        'práce: P regulátor kloubů z bakalářské práce; robustní: kartézská admitance, stabilní při jakékoli tuhosti',
+    'Send these settings to the control loop, which takes them at its next cycle':
+        'Pošle toto nastavení řídicí smyčce, která ho převezme v příštím cyklu',
+    'Back to the settings the loop runs with': 'Zpět na nastavení, se kterým smyčka běží',
+    'Read settings from a YAML file into the editor; nothing is applied until Apply':
+        'Načte nastavení ze souboru YAML do editoru; nic se nepoužije, dokud nestisknete Použít',
+    "Write the editor's settings to a YAML file": 'Zapíše nastavení z editoru do souboru YAML',
 }

@@ -269,6 +269,11 @@ void SettingsEditor::retranslate() {
   const QString units[5] = {tr("N/m | Nm/rad"), tr("1"), tr("kg | kg·m²"), tr("1"), tr("N | Nm")};
   // The units on the row's title, so the fields get the whole width.
   for (int r = 0; r < 5; ++r) row_labels_[r]->setText(QStringLiteral("%1   [%2]").arg(rows[r], units[r]));
+  mode_->setToolTip(tr("thesis: the thesis's joint P regulator; robust: the Cartesian admittance, stable at any stiffness"));
+  apply_->setToolTip(tr("Send these settings to the control loop, which takes them at its next cycle"));
+  revert_->setToolTip(tr("Back to the settings the loop runs with"));
+  load_->setToolTip(tr("Read settings from a YAML file into the editor; nothing is applied until Apply"));
+  save_->setToolTip(tr("Write the editor's settings to a YAML file"));
   apply_->setText(tr("Apply"));
   revert_->setText(tr("Revert"));
   load_->setText(tr("Load…"));
@@ -289,6 +294,22 @@ QString SettingsEditor::fieldName(const QString& key, int index) const {
   if (key == QLatin1String("virtual_mass")) return tr("virtual mass %1").arg(axis);
   if (key == QLatin1String("damping_ratio")) return tr("damping ratio %1").arg(axis);
   return tr("force reference %1").arg(axis);
+}
+
+// What a field does, for its tooltip while it has no problem.
+QString SettingsEditor::fieldHelp(const QString& key, int index) const {
+  QString what;
+  if (key == QLatin1String("stiffness"))
+    what = tr("How hard the tool resists being pushed on this axis (robust mode): lower is softer");
+  else if (key == QLatin1String("kp"))
+    what = tr("The joint's position gain in the thesis's regulator (thesis mode): higher follows the force faster");
+  else if (key == QLatin1String("virtual_mass"))
+    what = tr("The admittance's virtual mass on this axis (robust mode): lower reacts faster");
+  else if (key == QLatin1String("damping_ratio"))
+    what = tr("The damping ratio on this axis (robust mode): 1 settles without overshoot");
+  else
+    what = tr("The force or torque the tool is held at on this axis");
+  return fieldName(key, index) + QStringLiteral(": ") + what;
 }
 
 QString SettingsEditor::valueText(const QString& key, int index, double v) const {
@@ -353,7 +374,7 @@ void SettingsEditor::revalidate() {
     QLineEdit* e = fields_[i].edit;
     e->setStyleSheet(
         field_problem[i].isEmpty() ? QString() : QStringLiteral("QLineEdit{background:#ffc8c8;border:1px solid #c00}"));
-    e->setToolTip(field_problem[i]);
+    e->setToolTip(field_problem[i].isEmpty() ? fieldHelp(fields_[i].key, fields_[i].index) : field_problem[i]);
     if (!field_problem[i].isEmpty()) problems_->addItem(field_problem[i]);
   }
   problems_->addItems(others);

@@ -64,6 +64,7 @@ class SettingsEditor : public QWidget {
   void refreshFingerprint();
   void addRow(QGridLayout* grid, int row, const QString& key, int count);
   QString fieldName(const QString& key, int index) const;  // "stiffness y", "joint gain K_p A3"
+  QString fieldHelp(const QString& key, int index) const;  // the field's tooltip without a problem
   QString valueText(const QString& key, int index, double v) const;  // "1 000 000 N/m"
   QString rangeProblem(const SettingsProblem& p) const;
 
