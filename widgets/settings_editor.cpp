@@ -243,15 +243,18 @@ void SettingsEditor::showSettings(const ControllerSettings& s) {
   mode_->blockSignals(false);
   ControllerSettings copy = s;
   for (Field& f : fields_) f.edit->setText(field_text(*value_of(copy, f.key, f.index)));
+  fields_comma_ = language_writes_comma();
   revalidate();
 }
 
 void SettingsEditor::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) {
-    // The fields' numbers in the new language's form ("0,035" in Czech); an edit that is not a
-    // number in either form is kept as typed.
+    // The fields' numbers in the new language's form ("0,035" in Czech), read as the language they
+    // were typed in reads them; an edit that is no number there stays as typed ("1,000" in English
+    // does not become 1 in Czech).
     for (Field& f : fields_)
-      if (const std::optional<double> v = parse_field(f.edit->text().trimmed(), true)) f.edit->setText(field_text(*v));
+      if (const std::optional<double> v = parse_field(f.edit->text().trimmed(), fields_comma_)) f.edit->setText(field_text(*v));
+    fields_comma_ = language_writes_comma();
     retranslate();
     revalidate();
   }

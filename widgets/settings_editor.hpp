@@ -83,6 +83,7 @@ class SettingsEditor : public QWidget {
   QLabel* mode_label_;
   std::vector<QLabel*> row_labels_;
   QLabel* problems_title_;
+  bool fields_comma_ = false;  // the fields' language writes a decimal comma (it read them last)
   QListWidget* problems_;
   QLabel* applied_;
   QLabel* fingerprint_;

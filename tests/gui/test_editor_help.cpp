@@ -125,6 +125,9 @@ class EditorHelpTest : public QObject {
     QVERIFY(kp3 && ky);
     type_into(ky, QStringLiteral("1,000"));
     QVERIFY2(ed->problemText().contains(QStringLiteral("'1,000' is not a number")), qPrintable(ed->problemText()));
+    c.window->setLanguage(QStringLiteral("cs"));  // not read as Czech's 1,000 = 1 on the way
+    QCOMPARE(ky->text(), QStringLiteral("1,000"));
+    c.window->setLanguage(QStringLiteral("en"));
     type_into(ky, QStringLiteral("1000"));
     const QString shown = kp3->text();  // "0.05"
     QVERIFY2(shown.contains(QLatin1Char('.')), qPrintable(shown));
