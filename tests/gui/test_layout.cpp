@@ -17,13 +17,18 @@
 #include <QTabBar>
 #include <QTextDocument>
 #include <QToolButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 
 #include "calibration_wizard.hpp"
 #include "console_fixture.hpp"
 #include "language.hpp"
 #include "main_window.hpp"
 #include "plot_frame.hpp"
+#include "record/csv_sample_writer.hpp"
+#include "replay_window.hpp"
 #include "stop_banner.hpp"
 
 using namespace capek;
@@ -199,6 +204,39 @@ class LayoutTest : public QObject {
     if (!problems.isEmpty()) qWarning().noquote() << problems.join(QLatin1Char('\n'));
     QCOMPARE(problems.size(), 0);
     for (auto* v : views) QVERIFY2(v->height() >= 160, qPrintable(QString::number(v->height())));
+  }
+
+  // The replay window too, with a recording in it, at both sizes and in both languages.
+  void theReplayWindowFitsItsText_data() { noTextIsCutShort_data(); }
+  void theReplayWindowFitsItsText() {
+    QFETCH(QString, language);
+    QFETCH(QSize, size);
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("samples.csv"));
+    {
+      capek::CsvSampleWriter w(csv.toStdString(), true);
+      for (int i = 0; i < 3000; ++i) {
+        capek::Sample s;
+        s.t_s = i * 1e-3;
+        s.q_rad[1] = 0.3 * std::sin(s.t_s);
+        s.qc_rad = s.q_rad;
+        w.write(s);
+      }
+      QVERIFY(w.close());
+    }
+    Console c;
+    QVERIFY(c.started);
+    c.window->setLanguage(language);
+    capek::console::ReplayWindow* r = c.window->openRecording(csv);
+    QSignalSpy opened(r, &capek::console::ReplayWindow::opened);
+    QVERIFY(opened.wait(30000));
+    r->resize(size);
+    QTest::qWait(200);
+    QCOMPARE(r->size(), size);
+    const QStringList problems = clipped(r);
+    if (!problems.isEmpty()) qWarning().noquote() << problems.join(QLatin1Char('\n'));
+    QCOMPARE(problems.size(), 0);
+    r->close();
   }
 
   void theCalibrationWizardFitsItsText_data() {
