@@ -71,6 +71,7 @@ add_library(capek_core STATIC
   experiments/parameters.cpp
   experiments/real_force.cpp
   experiments/runner.cpp
+  experiments/run_phase.cpp
   experiments/simulated_force.cpp
   experiments/torque_model_error.cpp
   fri/fri_codec.cpp
@@ -95,6 +96,7 @@ add_library(capek_core STATIC
   plot/decimation.cpp
   safety/supervisor.cpp
   session/session.cpp
+  session/activity_note.cpp
   util/json.cpp
   util/number_text.cpp
   util/text_file.cpp

@@ -19,6 +19,7 @@ add_executable(capek_unit_tests
   tests_support/allocation_counter.cpp
   unit/test_supervisor.cpp
   unit/test_stop_causes.cpp
+  unit/test_core_notes.cpp
   unit/test_control_loop_properties.cpp
   unit/test_cartesian_trajectory.cpp
   unit/test_payload_identification.cpp
@@ -122,6 +123,15 @@ if(CAPEK_BUILD_CONSOLE)
   target_include_directories(capek_gui_texts_tests PRIVATE gui)
   add_test(NAME gui.texts COMMAND capek_gui_texts_tests)
   set_tests_properties(gui.texts PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+
+  # Issue 16: what the core reports as data (plans, phases, validation errors, reasons), in words
+  # of both languages.
+  add_executable(capek_gui_core_texts_tests gui/test_core_texts.cpp)
+  target_compile_definitions(capek_gui_core_texts_tests PRIVATE QT_NO_KEYWORDS)
+  target_link_libraries(capek_gui_core_texts_tests PRIVATE capek_widgets Qt5::Test)
+  target_include_directories(capek_gui_core_texts_tests PRIVATE gui)
+  add_test(NAME gui.core_texts COMMAND capek_gui_core_texts_tests)
+  set_tests_properties(gui.core_texts PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
   # The tool calibration wizard end to end on the unpaced simulated cell (issue 8).
   add_executable(capek_gui_calibration_tests gui/test_calibration_wizard.cpp)

@@ -903,6 +903,406 @@
         <source>the brush running on the shoe [s]; 0 skips the contact</source>
         <translation>kartáč běží na botě [s]; 0 kontakt vynechá</translation>
     </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="11" />
+        <source>KUKA FRI client (version to be detected)</source>
+        <translation>klient KUKA FRI (verze se teprve zjistí)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="12" />
+        <source>KUKA FRI %1 client (detected from %2)</source>
+        <translation>klient KUKA FRI %1 (zjištěno z %2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="14" />
+        <source>KUKA FRI %1 client</source>
+        <translation>klient KUKA FRI %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="15" />
+        <source>%1 on port %2</source>
+        <translation>%1 na portu %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="18" />
+        <source>, controller %1 (no session yet)</source>
+        <translation>, řídicí jednotka %1 (zatím bez relace)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="19" />
+        <source>, controller %1</source>
+        <translation>, řídicí jednotka %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="32" />
+        <source>a stop is latched (emergency stop or drives off): release and reset it first</source>
+        <translation>zastavení je zablokováno (nouzové zastavení nebo vypnuté pohony): nejprve je uvolněte a resetujte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="33" />
+        <source>a stop is latched (%1): acknowledge it first</source>
+        <translation>zastavení je zablokováno (%1): nejprve je potvrďte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="34" />
+        <source>no one to confirm it (a move must be confirmed before the robot moves)</source>
+        <translation>není, kdo by to potvrdil (pohyb musí být potvrzen dřív, než se robot pohne)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="35" />
+        <source>not confirmed</source>
+        <translation>nepotvrzeno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="36" />
+        <source>a stop was latched while the question was open: %1</source>
+        <translation>během otevřeného dotazu se zablokovalo zastavení: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="37" />
+        <source>aborted by the operator</source>
+        <translation>přerušeno obsluhou</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="38" />
+        <source>the link ended: %1</source>
+        <translation>spojení s robotem skončilo: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="39" />
+        <source>link ended: %1</source>
+        <translation>spojení s robotem skončilo: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="40" />
+        <source>stopped: %1</source>
+        <translation>zastaveno: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="41" />
+        <source>cannot record: %1</source>
+        <translation>nelze nahrávat: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="42" />
+        <source>recording failed: %1</source>
+        <translation>nahrávání selhalo: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="43" />
+        <source>settings: %1</source>
+        <translation>nastavení regulátoru není platné: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="44" />
+        <source>settings refused: %1</source>
+        <translation>regulátor nastavení odmítl: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="45" />
+        <source>move refused: %1</source>
+        <translation>pohyb odmítnut: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="46" />
+        <source>motion refused: %1</source>
+        <translation>pohyb odmítnut: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="47" />
+        <source>the plan has no strokes</source>
+        <translation>plán nemá žádné tahy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="48" />
+        <source>the plan was made for another period</source>
+        <translation>plán byl vytvořen pro jinou periodu řízení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="49" />
+        <source>cleaning settings: %1</source>
+        <translation>nastavení čištění není platné: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="50" />
+        <source>controller: %1</source>
+        <translation>regulátor pro čištění není platný: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="51" />
+        <source>not resumed: %1</source>
+        <translation>nepokračovalo se: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="52" />
+        <source>the shoe was not found where its description has it: %1</source>
+        <translation>bota nebyla nalezena tam, kde ji uvádí její popis: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="53" />
+        <source>ended</source>
+        <translation>ukončeno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="54" />
+        <source>refused: a stop is latched (%1): acknowledge first</source>
+        <translation>odmítnuto: zastavení je zablokováno (%1): nejprve je potvrďte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="56" />
+        <source>the move to pose %1: %2</source>
+        <translation>přesun do polohy %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="57" />
+        <source>the arm did not come to rest at pose %1</source>
+        <translation>rameno se v poloze %1 neustálilo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="59" />
+        <source>pose %1 was disturbed in %2 recordings in a row (its force changed by up to %3 N)</source>
+        <translation>poloha %1 byla rušena v %2 záznamech po sobě (síla se změnila až o %3 N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="63" />
+        <source>timed out</source>
+        <translation>vypršel časový limit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="71" />
+        <source>moving to the start pose</source>
+        <translation>přesun do výchozí polohy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="72" />
+        <source>running</source>
+        <translation>probíhá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="73" />
+        <source>plots</source>
+        <translation>kreslení grafů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="74" />
+        <source>motor off</source>
+        <translation>motor kartáče vypnut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="75" />
+        <source>motor on</source>
+        <translation>motor kartáče zapnut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="76" />
+        <source>onto the shoe</source>
+        <translation>přesun na botu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="77" />
+        <source>brushing the shoe</source>
+        <translation>kartáčování boty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="78" />
+        <source>axis %1</source>
+        <translation>osa %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="79" />
+        <source>to %1</source>
+        <translation>přesun do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="81" />
+        <source>push the flange along %1</source>
+        <translation>zatlačte na přírubu ve směru %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="82" />
+        <source>case %1, axis %2</source>
+        <translation>případ %1, osa %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="83" />
+        <source>T1: move %1</source>
+        <translation>trajektorie T1: přesun %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="94" />
+        <source>the parameters file: %1</source>
+        <translation>soubor parametrů: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="95" />
+        <source>expected key=value, got '%1'</source>
+        <translation>očekáváno klíč=hodnota, zadáno „%1“</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="96" />
+        <source>unknown parameter (expected one of: %1)</source>
+        <translation>neznámý parametr (očekáván jeden z: %1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="97" />
+        <source>expected one value, not a list</source>
+        <translation>očekávána jedna hodnota, ne seznam</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="98" />
+        <source>expected at least one value</source>
+        <translation>očekávána alespoň jedna hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="100" />
+        <source>expected a multiple of %1 values, got %2</source>
+        <translation>očekáván násobek %1 hodnot, zadáno %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="102" />
+        <source>expected a finite number, got '%1'</source>
+        <translation>očekáváno konečné číslo, zadáno „%1“</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="104" />
+        <source>must be within [%1, %2], got %3</source>
+        <translation>musí být v rozsahu %1 až %2, zadáno %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="106" />
+        <source>expected a non-empty text</source>
+        <translation>očekáván neprázdný text</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="107" />
+        <source>expected one of %1, got '%2'</source>
+        <translation>očekáváno jedno z %1, zadáno „%2“</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="118" />
+        <source>Run %1 (thesis %2), moving the robot to its start pose first; the robot moves under the procedure's control.</source>
+        <translation>Spustí se %1 (práce %2): robot se nejprve přesune do výchozí polohy a pak se pohybuje podle procedury.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="121" />
+        <source>Run %1 (thesis %2); the robot moves under the procedure's control.</source>
+        <translation>Spustí se %1 (práce %2): robot se pohybuje podle procedury.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="12" />
+        <source>Start the FRI application on the smartPAD with this PC as its client (IP and port), then check again.</source>
+        <translation>Spusťte na smartPADu aplikaci FRI s tímto počítačem jako klientem (IP adresa a port) a pak kontrolu zopakujte.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="14" />
+        <source>Check the FRI configuration (setSendPeriodMilliSec) of the robot application.</source>
+        <translation>Zkontrolujte konfiguraci FRI (setSendPeriodMilliSec) v aplikaci robota.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="16" />
+        <source>Set sendPeriod × receiveMultiplier in the robot application to a period the controller settings allow, or correct the settings.</source>
+        <translation>Nastavte v aplikaci robota sendPeriod × receiveMultiplier na periodu, kterou nastavení regulátoru dovoluje, nebo nastavení opravte.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="18" />
+        <source>Look at the smartPAD's FRI messages; a session that ends by itself cannot be commanded.</source>
+        <translation>Podívejte se na hlášení FRI na smartPADu; relaci, která sama končí, nelze řídit.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="20" />
+        <source>Check the network between this PC and the controller (a direct cable, no switch under load) and this PC's load.</source>
+        <translation>Zkontrolujte síť mezi tímto počítačem a řídicí jednotkou (přímý kabel, žádný vytížený switch) a vytížení tohoto počítače.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="22" />
+        <source>Replies were missing: look at this PC's load and the network; run the check again.</source>
+        <translation>Chyběly odpovědi: zkontrolujte vytížení tohoto počítače a síť a spusťte kontrolu znovu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="24" />
+        <source>Run the check on an idle PC, with the real-time priority allowed (ulimit -r), on a direct cable.</source>
+        <translation>Spusťte kontrolu na nevytíženém počítači s povolenou prioritou reálného času (ulimit -r) a na přímém kabelu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="26" />
+        <source>Run the check while the robot application holds its position (positionHold).</source>
+        <translation>Spusťte kontrolu, zatímco aplikace robota drží polohu (positionHold).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="28" />
+        <source>Release the stop and acknowledge it on the smartPAD before commanding.</source>
+        <translation>Před řízením zastavení uvolněte a potvrďte je na smartPADu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="30" />
+        <source>Check the robot application's FRI configuration.</source>
+        <translation>Zkontrolujte konfiguraci FRI v aplikaci robota.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="32" />
+        <source>Keep the mode selector in one position while the cell runs.</source>
+        <translation>Během provozu buňky nechte přepínač režimů v jedné poloze.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="34" />
+        <source>Switch to AUT for the cell's runs (T1 is fine for a first careful motion).</source>
+        <translation>Pro provoz buňky přepněte do AUT (pro první opatrný pohyb stačí T1).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="36" />
+        <source>Switch the drives on (the robot application's motion enables them) and check again.</source>
+        <translation>Zapněte pohony (zapne je pohyb aplikace robota) a kontrolu zopakujte.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="38" />
+        <source>Use positionHold with a PositionControlMode (or JointImpedanceControlMode) in the robot application.</source>
+        <translation>V aplikaci robota použijte positionHold s PositionControlMode (nebo JointImpedanceControlMode).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="40" />
+        <source>Move the robot away from the limit on the smartPAD (or with the console's limit recovery).</source>
+        <translation>Odjeďte robotem od meze pomocí smartPADu (nebo funkcí konzole pro návrat od meze).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="42" />
+        <source>Start from a pose farther from the limits (the cell's P3).</source>
+        <translation>Začněte z polohy dál od mezí (poloha P3 buňky).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="44" />
+        <source>Add EStop.SmartPad, EStop.ExternalA/B and EStop.Partner to the FRI I/O configuration.</source>
+        <translation>Přidejte EStop.SmartPad, EStop.ExternalA/B a EStop.Partner do konfigurace I/O pro FRI.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="46" />
+        <source>Release it (or fit the partner jumper plug) and acknowledge on the smartPAD.</source>
+        <translation>Uvolněte je (nebo zasuňte propojku partnera) a potvrďte na smartPADu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="48" />
+        <source>Add IOBox.Terminals to the FRI I/O configuration.</source>
+        <translation>Přidejte IOBox.Terminals do konfigurace I/O pro FRI.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="50" />
+        <source>Check the I/O box's wiring against resources/io/io-box.yaml.</source>
+        <translation>Zkontrolujte zapojení I/O boxu podle resources/io/io-box.yaml.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="52" />
+        <source>Switch the brush output off on the smartPAD.</source>
+        <translation>Vypněte na smartPADu výstup kartáče.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="54" />
+        <source>Check the controller's time synchronisation (NTP) and its load; compare the smartPAD's FRI jitter.</source>
+        <translation>Zkontrolujte synchronizaci času řídicí jednotky (NTP) a její vytížení; porovnejte s kolísáním FRI na smartPADu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="56" />
+        <source>Check which tool is mounted, or run `capek calibrate --tool %1 --out FILE --robot HOST` and use the calibrated file.</source>
+        <translation>Zkontrolujte, který nástroj je namontován, nebo spusťte `capek calibrate --tool %1 --out FILE --robot HOST` a použijte zkalibrovaný soubor.</translation>
+    </message>
 </context>
 <context>
     <name>capek::console::ArmView</name>
@@ -1534,222 +1934,222 @@
 <context>
     <name>capek::console::CheckDialog</name>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="96" />
+        <location filename="../widgets/check_dialog.cpp" line="97" />
         <source>Folder for the check reports</source>
         <translation>Složka pro zprávy z kontrol</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="123" />
+        <location filename="../widgets/check_dialog.cpp" line="124" />
         <source>Choose a folder for the report.</source>
         <translation>Vyberte složku pro zprávu.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="126" />
+        <location filename="../widgets/check_dialog.cpp" line="127" />
         <source>Not started: %1</source>
         <translation>Nespuštěno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="135" />
+        <location filename="../widgets/check_dialog.cpp" line="136" />
         <source>Checking… the robot is answered with its own position; nothing moves.</source>
         <translation>Kontroluje se… robotu se odpovídá jeho vlastní polohou; nic se nepohne.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="155" />
+        <location filename="../widgets/check_dialog.cpp" line="156" />
         <source>Check connection</source>
         <translation>Kontrola spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="156" />
+        <location filename="../widgets/check_dialog.cpp" line="157" />
         <source>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</source>
         <translation>Relace jen pro sledování, než se cokoli pohne: konzole odpovídá robotu jeho vlastní polohou a nikdy nepřikazuje pohyb; pak posoudí periodu, kvalitu a zpoždění spojení, stav a režimy robota, rezervy kloubů, zátěž proti souboru nástroje, nouzová zastavení a I/O a hodiny řídicí jednotky.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="160" />
+        <location filename="../widgets/check_dialog.cpp" line="161" />
         <source>Duration</source>
         <translation>Doba trvání</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="161" />
+        <location filename="../widgets/check_dialog.cpp" line="162" />
         <source>Report folder</source>
         <translation>Složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="162" />
+        <location filename="../widgets/check_dialog.cpp" line="163" />
         <source>Choose…</source>
         <translation>Vybrat…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="164" />
         <source>Start check</source>
         <translation>Spustit kontrolu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="164" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Close</source>
         <translation>Zavřít</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="165" />
+        <location filename="../widgets/check_dialog.cpp" line="166" />
         <source>Finding</source>
         <translation>Zjištění</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="165" />
+        <location filename="../widgets/check_dialog.cpp" line="166" />
         <source>Verdict</source>
         <translation>Výsledek</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="165" />
+        <location filename="../widgets/check_dialog.cpp" line="166" />
         <source>Figure</source>
         <translation>Hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="177" />
+        <location filename="../widgets/check_dialog.cpp" line="178" />
         <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
         <translation>Kontrola běží jen přes FRI: spusťte konzoli s --robot HOST[:PORT].</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="179" />
+        <location filename="../widgets/check_dialog.cpp" line="180" />
         <source>Waiting for the robot's FRI session…</source>
         <translation>Čeká se na relaci FRI robota…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <location filename="../widgets/check_dialog.cpp" line="184" />
         <source>Connection</source>
         <translation>Spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <location filename="../widgets/check_dialog.cpp" line="185" />
         <source>Period and receive multiplier</source>
         <translation>Perioda a násobitel příjmu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <location filename="../widgets/check_dialog.cpp" line="186" />
         <source>Connection quality</source>
         <translation>Kvalita spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <location filename="../widgets/check_dialog.cpp" line="187" />
         <source>Reply latency and missed periods</source>
         <translation>Zpoždění odpovědí a vynechané periody</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <location filename="../widgets/check_dialog.cpp" line="188" />
         <source>Session and motion</source>
         <translation>Relace a pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <location filename="../widgets/check_dialog.cpp" line="189" />
         <source>Safety state</source>
         <translation>Stav bezpečnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <location filename="../widgets/check_dialog.cpp" line="190" />
         <source>Operation mode</source>
         <translation>Provozní režim</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <location filename="../widgets/check_dialog.cpp" line="191" />
         <source>Drives</source>
         <translation>Pohony</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <location filename="../widgets/check_dialog.cpp" line="192" />
         <source>Control mode</source>
         <translation>Režim řízení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <location filename="../widgets/check_dialog.cpp" line="193" />
         <source>Joints and limit margins</source>
         <translation>Klouby a rezervy k mezím</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <location filename="../widgets/check_dialog.cpp" line="194" />
         <source>Payload (τ_ext at rest against the tool file)</source>
         <translation>Zátěž (τ_ext v klidu proti souboru nástroje)</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="194" />
+        <location filename="../widgets/check_dialog.cpp" line="195" />
         <source>E-stop circuits</source>
         <translation>Obvody nouzového zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="195" />
+        <location filename="../widgets/check_dialog.cpp" line="196" />
         <source>I/O box signals</source>
         <translation>Signály I/O boxu</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="196" />
+        <location filename="../widgets/check_dialog.cpp" line="197" />
         <source>Clock and timestamp regularity</source>
         <translation>Hodiny a pravidelnost časových značek</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <location filename="../widgets/check_dialog.cpp" line="207" />
         <source>ACTIVE</source>
         <translation>AKTIVNÍ</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <location filename="../widgets/check_dialog.cpp" line="207" />
         <source>released</source>
         <translation>uvolněno</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="207" />
+        <location filename="../widgets/check_dialog.cpp" line="208" />
         <source>smartPAD %1, external A %2, external B %3, partner %4</source>
         <translation>smartPAD %1, externí A %2, externí B %3, partner %4</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="214" />
+        <location filename="../widgets/check_dialog.cpp" line="215" />
         <source>%1 of %2 terminals set (%3); brush output %4</source>
         <translation>nastaveno %1 z %2 svorek (%3); výstup kartáče %4</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="217" />
+        <location filename="../widgets/check_dialog.cpp" line="218" />
         <source>none</source>
         <translation>žádné</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <location filename="../widgets/check_dialog.cpp" line="219" />
         <source>ON</source>
         <translation>ZAP.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <location filename="../widgets/check_dialog.cpp" line="219" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="220" />
+        <location filename="../widgets/check_dialog.cpp" line="221" />
         <source>no monitoring message</source>
         <translation>žádná zpráva sledování</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="221" />
+        <location filename="../widgets/check_dialog.cpp" line="222" />
         <source>sendPeriod not reported</source>
         <translation>sendPeriod nehlášena</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="222" />
+        <location filename="../widgets/check_dialog.cpp" line="223" />
         <source>τ_ext not reported</source>
         <translation>τ_ext nehlášen</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="223" />
+        <location filename="../widgets/check_dialog.cpp" line="224" />
         <source>no timestamps</source>
         <translation>žádná časová razítka</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="235" />
+        <location filename="../widgets/check_dialog.cpp" line="236" />
         <source>pass</source>
         <translation>vyhovuje</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="236" />
+        <location filename="../widgets/check_dialog.cpp" line="237" />
         <source>warn</source>
         <translation>varování</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="237" />
+        <location filename="../widgets/check_dialog.cpp" line="238" />
         <source>fail</source>
         <translation>nevyhovuje</translation>
     </message>
@@ -2178,121 +2578,121 @@
         <translation>pro nástroj buňky není vestavěný popis</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="156" />
+        <location filename="../widgets/controller_facade.cpp" line="161" />
         <source>period_s: must be the link's period, %1 s</source>
         <translation>period_s: musí být perioda spojení, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="161" />
+        <location filename="../widgets/controller_facade.cpp" line="166" />
         <source>an experiment, a calibration or a cleaning is running: apply the settings after it</source>
         <translation>probíhá experiment, kalibrace nebo čištění: nastavení použijte až po něm</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="223" />
+        <location filename="../widgets/controller_facade.cpp" line="228" />
         <source>no session with the robot: waiting for it</source>
         <translation>žádná relace s robotem: čeká se na ni</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="224" />
+        <location filename="../widgets/controller_facade.cpp" line="229" />
         <source>the robot's session is refused: %1</source>
         <translation>relace robotu je odmítnuta: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="240" />
-        <location filename="../widgets/controller_facade.cpp" line="249" />
+        <location filename="../widgets/controller_facade.cpp" line="245" />
+        <location filename="../widgets/controller_facade.cpp" line="254" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>robot stojí: nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="253" />
+        <location filename="../widgets/controller_facade.cpp" line="258" />
         <source>an experiment is running</source>
         <translation>běží experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="257" />
+        <location filename="../widgets/controller_facade.cpp" line="262" />
         <source>a calibration is running</source>
         <translation>probíhá kalibrace</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="261" />
+        <location filename="../widgets/controller_facade.cpp" line="266" />
         <source>a cleaning is running</source>
         <translation>probíhá čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="265" />
+        <location filename="../widgets/controller_facade.cpp" line="270" />
         <source>the connection check is running</source>
         <translation>probíhá kontrola spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="269" />
+        <location filename="../widgets/controller_facade.cpp" line="274" />
         <source>the target is outside the joint limits</source>
         <translation>cíl je mimo limity kloubů</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="500" />
+        <location filename="../widgets/controller_facade.cpp" line="505" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="501" />
+        <location filename="../widgets/controller_facade.cpp" line="506" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="504" />
+        <location filename="../widgets/controller_facade.cpp" line="509" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>robot se pohybuje: kontrolu spusťte, až bude stát</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="505" />
+        <location filename="../widgets/controller_facade.cpp" line="510" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>doba trvání musí být 0,5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="506" />
+        <location filename="../widgets/controller_facade.cpp" line="511" />
         <source>no folder for the report</source>
         <translation>chybí složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="507" />
+        <location filename="../widgets/controller_facade.cpp" line="512" />
         <source>cannot make the folder %1</source>
         <translation>složku %1 nelze vytvořit</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="18" />
-        <location filename="../widgets/controller_facade_activities.cpp" line="155" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="19" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="156" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="66" />
         <source>an experiment, a calibration or a cleaning is already running</source>
         <translation>již probíhá experiment, kalibrace nebo čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="23" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="24" />
         <source>unknown experiment '%1'</source>
         <translation>neznámý experiment '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="127" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="128" />
         <source>an experiment, a calibration or a cleaning is running</source>
         <translation>probíhá experiment, kalibrace nebo čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="15" />
+        <location filename="../widgets/result_text.cpp" line="16" />
         <source>Refused: %1</source>
         <translation>Odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="17" />
+        <location filename="../widgets/result_text.cpp" line="18" />
         <source>Completed.</source>
         <translation>Dokončeno.</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="18" />
+        <location filename="../widgets/result_text.cpp" line="19" />
         <source>Aborted: %1</source>
         <translation>Přerušeno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="21" />
+        <location filename="../widgets/result_text.cpp" line="22" />
         <source>%1 samples, %2 drops</source>
         <translation>%1 vzorků, %2 ztracených</translation>
     </message>
@@ -2320,7 +2720,7 @@
 <context>
     <name>capek::console::ExperimentForm</name>
     <message>
-        <location filename="../widgets/experiment_form.cpp" line="123" />
+        <location filename="../widgets/experiment_form.cpp" line="125" />
         <source>unknown experiment</source>
         <translation>neznámý experiment</translation>
     </message>
@@ -2343,138 +2743,138 @@
         <translation>Přesunout rameno nyní do %1?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="202" />
+        <location filename="../widgets/experiments_panel.cpp" line="203" />
         <source>Running…</source>
         <translation>Běží…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="220" />
+        <location filename="../widgets/experiments_panel.cpp" line="221" />
         <source>Motion</source>
         <translation>Pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="221" />
+        <location filename="../widgets/experiments_panel.cpp" line="222" />
         <source>Pose</source>
         <translation>Poloha</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="222" />
+        <location filename="../widgets/experiments_panel.cpp" line="223" />
         <source>Move…</source>
         <translation>Přesunout…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="196" />
+        <location filename="../widgets/experiments_panel.cpp" line="197" />
         <source>Run an experiment</source>
         <translation>Spustit experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="195" />
+        <location filename="../widgets/experiments_panel.cpp" line="196" />
         <source>The brush motor runs during the experiment.</source>
         <translation>Během experimentu běží motor kartáče.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="196" />
+        <location filename="../widgets/experiments_panel.cpp" line="197" />
         <source>Start?</source>
         <translation>Spustit?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="223" />
+        <location filename="../widgets/experiments_panel.cpp" line="224" />
         <source>Calibrate tool…</source>
         <translation>Kalibrovat nástroj…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="224" />
+        <location filename="../widgets/experiments_panel.cpp" line="225" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experimenty (kapitola 9 práce)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="225" />
+        <location filename="../widgets/experiments_panel.cpp" line="226" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <source>Output folder</source>
         <translation>Výstupní složka</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
+        <location filename="../widgets/experiments_panel.cpp" line="235" />
         <source>Run…</source>
         <translation>Spustit…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="235" />
+        <location filename="../widgets/experiments_panel.cpp" line="236" />
         <source>Abort</source>
         <translation>Přerušit</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="236" />
+        <location filename="../widgets/experiments_panel.cpp" line="237" />
         <source>Open output folder</source>
         <translation>Otevřít výstupní složku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="237" />
+        <location filename="../widgets/experiments_panel.cpp" line="238" />
         <source>The named poses (resources/poses.yaml)</source>
         <translation>Pojmenované polohy (resources/poses.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="238" />
+        <location filename="../widgets/experiments_panel.cpp" line="239" />
         <source>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</source>
         <translation>Změří hmotnost a těžiště nástroje (rameno se po potvrzení pohne)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="239" />
+        <location filename="../widgets/experiments_panel.cpp" line="240" />
         <source>The procedures of the thesis's chapter 9</source>
         <translation>Postupy z 9. kapitoly práce</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="240" />
+        <location filename="../widgets/experiments_panel.cpp" line="241" />
         <source>Each run writes a new subfolder here</source>
         <translation>Každý běh sem zapíše novou podsložku</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="241" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>Shows the experiment's plan and asks before anything moves</source>
         <translation>Ukáže plán experimentu a zeptá se, než se cokoli pohne</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="242" />
+        <location filename="../widgets/experiments_panel.cpp" line="243" />
         <source>Ends the experiment; the arm holds where it is</source>
         <translation>Ukončí experiment; rameno zůstane stát, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="243" />
+        <location filename="../widgets/experiments_panel.cpp" line="244" />
         <source>The last run's folder</source>
         <translation>Složka posledního běhu</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="264" />
+        <location filename="../widgets/experiments_panel.cpp" line="265" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="267" />
+        <location filename="../widgets/experiments_panel.cpp" line="268" />
         <source>waiting for confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="267" />
+        <location filename="../widgets/experiments_panel.cpp" line="268" />
         <source>Phase: %1</source>
         <translation>Fáze: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="269" />
+        <location filename="../widgets/experiments_panel.cpp" line="270" />
         <source>Fix the marked parameter first</source>
         <translation>Nejprve opravte označený parametr</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="270" />
-        <location filename="../widgets/experiments_panel.cpp" line="273" />
+        <location filename="../widgets/experiments_panel.cpp" line="271" />
+        <location filename="../widgets/experiments_panel.cpp" line="274" />
         <source>Acknowledge the stop first</source>
         <translation>Nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="273" />
+        <location filename="../widgets/experiments_panel.cpp" line="274" />
         <source>Moves the arm to the pose (asks first)</source>
         <translation>Přesune rameno do polohy (nejdřív se zeptá)</translation>
     </message>
@@ -3979,72 +4379,72 @@ Přesto ukončit?</translation>
         <translation>Vlastní kopie pro zobrazení: její ztráty neovlivní řízení ani záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="70" />
+        <location filename="../widgets/timing_panel.cpp" line="72" />
         <source>simulated cell, paced to the wall clock</source>
         <translation>simulovaná buňka, v reálném čase</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="71" />
+        <location filename="../widgets/timing_panel.cpp" line="73" />
         <source>simulated cell, as fast as it runs</source>
         <translation>simulovaná buňka, tak rychle, jak stíhá</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="72" />
+        <location filename="../widgets/timing_panel.cpp" line="74" />
         <source>Connected to: %1 (%2)</source>
         <translation>Připojeno k: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="74" />
+        <location filename="../widgets/timing_panel.cpp" line="76" />
         <source>Period: %1 ms</source>
         <translation>Perioda: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="75" />
+        <location filename="../widgets/timing_panel.cpp" line="77" />
         <source>Period: %1 ms (the robot's FRI period, followed)</source>
         <translation>Perioda: %1 ms (perioda FRI robotu, sledovaná)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="77" />
+        <location filename="../widgets/timing_panel.cpp" line="79" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
         <translation>Doba cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="80" />
+        <location filename="../widgets/timing_panel.cpp" line="82" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
         <translation>Kolísání cyklu: medián %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="88" />
+        <location filename="../widgets/timing_panel.cpp" line="90" />
         <source>Session: %1, quality %2</source>
         <translation>Relace: %1, kvalita %2</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="89" />
+        <location filename="../widgets/timing_panel.cpp" line="91" />
         <source>Session: none — waiting for the robot (%1 lost so far)</source>
         <translation>Relace: žádná — čeká se na robot (dosud ztraceno %1×)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="91" />
+        <location filename="../widgets/timing_panel.cpp" line="93" />
         <source>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</source>
         <translation>Latence odpovědi: p50 %1 µs, p99,9 %2 µs (%3 odpovědí, %4 pozdě, %5 zahozeno)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="98" />
+        <location filename="../widgets/timing_panel.cpp" line="100" />
         <source>Reply latency: — (no reply yet)</source>
         <translation>Latence odpovědi: — (zatím žádná odpověď)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="100" />
+        <location filename="../widgets/timing_panel.cpp" line="102" />
         <source>Session: embedded, always commanding</source>
         <translation>Relace: vestavěná, vždy řídí</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="101" />
+        <location filename="../widgets/timing_panel.cpp" line="103" />
         <source>Link latency: — (embedded simulation, no network)</source>
         <translation>Zpoždění spojení: — (vestavěná simulace, bez sítě)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="103" />
+        <location filename="../widgets/timing_panel.cpp" line="105" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
         <translation>GUI: vybírá každých %1 ms, %2 vzorků ztraceno v kruhu GUI</translation>
     </message>

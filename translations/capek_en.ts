@@ -903,6 +903,406 @@
         <source>the brush running on the shoe [s]; 0 skips the contact</source>
         <translation>the brush running on the shoe [s]; 0 skips the contact</translation>
     </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="11" />
+        <source>KUKA FRI client (version to be detected)</source>
+        <translation>KUKA FRI client (version to be detected)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="12" />
+        <source>KUKA FRI %1 client (detected from %2)</source>
+        <translation>KUKA FRI %1 client (detected from %2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="14" />
+        <source>KUKA FRI %1 client</source>
+        <translation>KUKA FRI %1 client</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="15" />
+        <source>%1 on port %2</source>
+        <translation>%1 on port %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="18" />
+        <source>, controller %1 (no session yet)</source>
+        <translation>, controller %1 (no session yet)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="19" />
+        <source>, controller %1</source>
+        <translation>, controller %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="32" />
+        <source>a stop is latched (emergency stop or drives off): release and reset it first</source>
+        <translation>a stop is latched (emergency stop or drives off): release and reset it first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="33" />
+        <source>a stop is latched (%1): acknowledge it first</source>
+        <translation>a stop is latched (%1): acknowledge it first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="34" />
+        <source>no one to confirm it (a move must be confirmed before the robot moves)</source>
+        <translation>no one to confirm it (a move must be confirmed before the robot moves)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="35" />
+        <source>not confirmed</source>
+        <translation>not confirmed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="36" />
+        <source>a stop was latched while the question was open: %1</source>
+        <translation>a stop was latched while the question was open: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="37" />
+        <source>aborted by the operator</source>
+        <translation>aborted by the operator</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="38" />
+        <source>the link ended: %1</source>
+        <translation>the link ended: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="39" />
+        <source>link ended: %1</source>
+        <translation>link ended: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="40" />
+        <source>stopped: %1</source>
+        <translation>stopped: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="41" />
+        <source>cannot record: %1</source>
+        <translation>cannot record: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="42" />
+        <source>recording failed: %1</source>
+        <translation>recording failed: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="43" />
+        <source>settings: %1</source>
+        <translation>settings: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="44" />
+        <source>settings refused: %1</source>
+        <translation>settings refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="45" />
+        <source>move refused: %1</source>
+        <translation>move refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="46" />
+        <source>motion refused: %1</source>
+        <translation>motion refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="47" />
+        <source>the plan has no strokes</source>
+        <translation>the plan has no strokes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="48" />
+        <source>the plan was made for another period</source>
+        <translation>the plan was made for another period</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="49" />
+        <source>cleaning settings: %1</source>
+        <translation>cleaning settings: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="50" />
+        <source>controller: %1</source>
+        <translation>controller: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="51" />
+        <source>not resumed: %1</source>
+        <translation>not resumed: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="52" />
+        <source>the shoe was not found where its description has it: %1</source>
+        <translation>the shoe was not found where its description has it: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="53" />
+        <source>ended</source>
+        <translation>ended</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="54" />
+        <source>refused: a stop is latched (%1): acknowledge first</source>
+        <translation>refused: a stop is latched (%1): acknowledge first</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="56" />
+        <source>the move to pose %1: %2</source>
+        <translation>the move to pose %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="57" />
+        <source>the arm did not come to rest at pose %1</source>
+        <translation>the arm did not come to rest at pose %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="59" />
+        <source>pose %1 was disturbed in %2 recordings in a row (its force changed by up to %3 N)</source>
+        <translation>pose %1 was disturbed in %2 recordings in a row (its force changed by up to %3 N)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="63" />
+        <source>timed out</source>
+        <translation>timed out</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="71" />
+        <source>moving to the start pose</source>
+        <translation>moving to the start pose</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="72" />
+        <source>running</source>
+        <translation>running</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="73" />
+        <source>plots</source>
+        <translation>plots</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="74" />
+        <source>motor off</source>
+        <translation>motor off</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="75" />
+        <source>motor on</source>
+        <translation>motor on</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="76" />
+        <source>onto the shoe</source>
+        <translation>onto the shoe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="77" />
+        <source>brushing the shoe</source>
+        <translation>brushing the shoe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="78" />
+        <source>axis %1</source>
+        <translation>axis %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="79" />
+        <source>to %1</source>
+        <translation>to %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="81" />
+        <source>push the flange along %1</source>
+        <translation>push the flange along %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="82" />
+        <source>case %1, axis %2</source>
+        <translation>case %1, axis %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="83" />
+        <source>T1: move %1</source>
+        <translation>T1: move %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="94" />
+        <source>the parameters file: %1</source>
+        <translation>the parameters file: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="95" />
+        <source>expected key=value, got '%1'</source>
+        <translation>expected key=value, got '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="96" />
+        <source>unknown parameter (expected one of: %1)</source>
+        <translation>unknown parameter (expected one of: %1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="97" />
+        <source>expected one value, not a list</source>
+        <translation>expected one value, not a list</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="98" />
+        <source>expected at least one value</source>
+        <translation>expected at least one value</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="100" />
+        <source>expected a multiple of %1 values, got %2</source>
+        <translation>expected a multiple of %1 values, got %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="102" />
+        <source>expected a finite number, got '%1'</source>
+        <translation>expected a finite number, got '%1'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="104" />
+        <source>must be within [%1, %2], got %3</source>
+        <translation>must be within [%1, %2], got %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="106" />
+        <source>expected a non-empty text</source>
+        <translation>expected a non-empty text</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="107" />
+        <source>expected one of %1, got '%2'</source>
+        <translation>expected one of %1, got '%2'</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="118" />
+        <source>Run %1 (thesis %2), moving the robot to its start pose first; the robot moves under the procedure's control.</source>
+        <translation>Run %1 (thesis %2), moving the robot to its start pose first; the robot moves under the procedure's control.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/run_texts.cpp" line="121" />
+        <source>Run %1 (thesis %2); the robot moves under the procedure's control.</source>
+        <translation>Run %1 (thesis %2); the robot moves under the procedure's control.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="12" />
+        <source>Start the FRI application on the smartPAD with this PC as its client (IP and port), then check again.</source>
+        <translation>Start the FRI application on the smartPAD with this PC as its client (IP and port), then check again.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="14" />
+        <source>Check the FRI configuration (setSendPeriodMilliSec) of the robot application.</source>
+        <translation>Check the FRI configuration (setSendPeriodMilliSec) of the robot application.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="16" />
+        <source>Set sendPeriod × receiveMultiplier in the robot application to a period the controller settings allow, or correct the settings.</source>
+        <translation>Set sendPeriod × receiveMultiplier in the robot application to a period the controller settings allow, or correct the settings.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="18" />
+        <source>Look at the smartPAD's FRI messages; a session that ends by itself cannot be commanded.</source>
+        <translation>Look at the smartPAD's FRI messages; a session that ends by itself cannot be commanded.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="20" />
+        <source>Check the network between this PC and the controller (a direct cable, no switch under load) and this PC's load.</source>
+        <translation>Check the network between this PC and the controller (a direct cable, no switch under load) and this PC's load.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="22" />
+        <source>Replies were missing: look at this PC's load and the network; run the check again.</source>
+        <translation>Replies were missing: look at this PC's load and the network; run the check again.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="24" />
+        <source>Run the check on an idle PC, with the real-time priority allowed (ulimit -r), on a direct cable.</source>
+        <translation>Run the check on an idle PC, with the real-time priority allowed (ulimit -r), on a direct cable.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="26" />
+        <source>Run the check while the robot application holds its position (positionHold).</source>
+        <translation>Run the check while the robot application holds its position (positionHold).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="28" />
+        <source>Release the stop and acknowledge it on the smartPAD before commanding.</source>
+        <translation>Release the stop and acknowledge it on the smartPAD before commanding.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="30" />
+        <source>Check the robot application's FRI configuration.</source>
+        <translation>Check the robot application's FRI configuration.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="32" />
+        <source>Keep the mode selector in one position while the cell runs.</source>
+        <translation>Keep the mode selector in one position while the cell runs.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="34" />
+        <source>Switch to AUT for the cell's runs (T1 is fine for a first careful motion).</source>
+        <translation>Switch to AUT for the cell's runs (T1 is fine for a first careful motion).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="36" />
+        <source>Switch the drives on (the robot application's motion enables them) and check again.</source>
+        <translation>Switch the drives on (the robot application's motion enables them) and check again.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="38" />
+        <source>Use positionHold with a PositionControlMode (or JointImpedanceControlMode) in the robot application.</source>
+        <translation>Use positionHold with a PositionControlMode (or JointImpedanceControlMode) in the robot application.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="40" />
+        <source>Move the robot away from the limit on the smartPAD (or with the console's limit recovery).</source>
+        <translation>Move the robot away from the limit on the smartPAD (or with the console's limit recovery).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="42" />
+        <source>Start from a pose farther from the limits (the cell's P3).</source>
+        <translation>Start from a pose farther from the limits (the cell's P3).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="44" />
+        <source>Add EStop.SmartPad, EStop.ExternalA/B and EStop.Partner to the FRI I/O configuration.</source>
+        <translation>Add EStop.SmartPad, EStop.ExternalA/B and EStop.Partner to the FRI I/O configuration.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="46" />
+        <source>Release it (or fit the partner jumper plug) and acknowledge on the smartPAD.</source>
+        <translation>Release it (or fit the partner jumper plug) and acknowledge on the smartPAD.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="48" />
+        <source>Add IOBox.Terminals to the FRI I/O configuration.</source>
+        <translation>Add IOBox.Terminals to the FRI I/O configuration.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="50" />
+        <source>Check the I/O box's wiring against resources/io/io-box.yaml.</source>
+        <translation>Check the I/O box's wiring against resources/io/io-box.yaml.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="52" />
+        <source>Switch the brush output off on the smartPAD.</source>
+        <translation>Switch the brush output off on the smartPAD.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="54" />
+        <source>Check the controller's time synchronisation (NTP) and its load; compare the smartPAD's FRI jitter.</source>
+        <translation>Check the controller's time synchronisation (NTP) and its load; compare the smartPAD's FRI jitter.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/check_texts.cpp" line="56" />
+        <source>Check which tool is mounted, or run `capek calibrate --tool %1 --out FILE --robot HOST` and use the calibrated file.</source>
+        <translation>Check which tool is mounted, or run `capek calibrate --tool %1 --out FILE --robot HOST` and use the calibrated file.</translation>
+    </message>
 </context>
 <context>
     <name>capek::console::ArmView</name>
@@ -1534,222 +1934,222 @@
 <context>
     <name>capek::console::CheckDialog</name>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="96" />
+        <location filename="../widgets/check_dialog.cpp" line="97" />
         <source>Folder for the check reports</source>
         <translation>Folder for the check reports</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="123" />
+        <location filename="../widgets/check_dialog.cpp" line="124" />
         <source>Choose a folder for the report.</source>
         <translation>Choose a folder for the report.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="126" />
+        <location filename="../widgets/check_dialog.cpp" line="127" />
         <source>Not started: %1</source>
         <translation>Not started: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="135" />
+        <location filename="../widgets/check_dialog.cpp" line="136" />
         <source>Checking… the robot is answered with its own position; nothing moves.</source>
         <translation>Checking… the robot is answered with its own position; nothing moves.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="155" />
+        <location filename="../widgets/check_dialog.cpp" line="156" />
         <source>Check connection</source>
         <translation>Check connection</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="156" />
+        <location filename="../widgets/check_dialog.cpp" line="157" />
         <source>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</source>
         <translation>A monitor-only session before anything moves: the console answers the robot with its own position and never commands motion, then judges the period, the connection's quality and latency, the robot's state and modes, the joints' margins, the payload against the tool file, the e-stops and I/O, and the controller's clock.</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="160" />
+        <location filename="../widgets/check_dialog.cpp" line="161" />
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="161" />
+        <location filename="../widgets/check_dialog.cpp" line="162" />
         <source>Report folder</source>
         <translation>Report folder</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="162" />
+        <location filename="../widgets/check_dialog.cpp" line="163" />
         <source>Choose…</source>
         <translation>Choose…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="163" />
+        <location filename="../widgets/check_dialog.cpp" line="164" />
         <source>Start check</source>
         <translation>Start check</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="164" />
+        <location filename="../widgets/check_dialog.cpp" line="165" />
         <source>Close</source>
         <translation>Close</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="165" />
+        <location filename="../widgets/check_dialog.cpp" line="166" />
         <source>Finding</source>
         <translation>Finding</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="165" />
+        <location filename="../widgets/check_dialog.cpp" line="166" />
         <source>Verdict</source>
         <translation>Verdict</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="165" />
+        <location filename="../widgets/check_dialog.cpp" line="166" />
         <source>Figure</source>
         <translation>Figure</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="177" />
+        <location filename="../widgets/check_dialog.cpp" line="178" />
         <source>The check runs over FRI only: start the console with --robot HOST[:PORT].</source>
         <translation>The check runs over FRI only: start the console with --robot HOST[:PORT].</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="179" />
+        <location filename="../widgets/check_dialog.cpp" line="180" />
         <source>Waiting for the robot's FRI session…</source>
         <translation>Waiting for the robot's FRI session…</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="183" />
+        <location filename="../widgets/check_dialog.cpp" line="184" />
         <source>Connection</source>
         <translation>Connection</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="184" />
+        <location filename="../widgets/check_dialog.cpp" line="185" />
         <source>Period and receive multiplier</source>
         <translation>Period and receive multiplier</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="185" />
+        <location filename="../widgets/check_dialog.cpp" line="186" />
         <source>Connection quality</source>
         <translation>Connection quality</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="186" />
+        <location filename="../widgets/check_dialog.cpp" line="187" />
         <source>Reply latency and missed periods</source>
         <translation>Reply latency and missed periods</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="187" />
+        <location filename="../widgets/check_dialog.cpp" line="188" />
         <source>Session and motion</source>
         <translation>Session and motion</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="188" />
+        <location filename="../widgets/check_dialog.cpp" line="189" />
         <source>Safety state</source>
         <translation>Safety state</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="189" />
+        <location filename="../widgets/check_dialog.cpp" line="190" />
         <source>Operation mode</source>
         <translation>Operation mode</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="190" />
+        <location filename="../widgets/check_dialog.cpp" line="191" />
         <source>Drives</source>
         <translation>Drives</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="191" />
+        <location filename="../widgets/check_dialog.cpp" line="192" />
         <source>Control mode</source>
         <translation>Control mode</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="192" />
+        <location filename="../widgets/check_dialog.cpp" line="193" />
         <source>Joints and limit margins</source>
         <translation>Joints and limit margins</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="193" />
+        <location filename="../widgets/check_dialog.cpp" line="194" />
         <source>Payload (τ_ext at rest against the tool file)</source>
         <translation>Payload (τ_ext at rest against the tool file)</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="194" />
+        <location filename="../widgets/check_dialog.cpp" line="195" />
         <source>E-stop circuits</source>
         <translation>E-stop circuits</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="195" />
+        <location filename="../widgets/check_dialog.cpp" line="196" />
         <source>I/O box signals</source>
         <translation>I/O box signals</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="196" />
+        <location filename="../widgets/check_dialog.cpp" line="197" />
         <source>Clock and timestamp regularity</source>
         <translation>Clock and timestamp regularity</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <location filename="../widgets/check_dialog.cpp" line="207" />
         <source>ACTIVE</source>
         <translation>ACTIVE</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="206" />
+        <location filename="../widgets/check_dialog.cpp" line="207" />
         <source>released</source>
         <translation>released</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="207" />
+        <location filename="../widgets/check_dialog.cpp" line="208" />
         <source>smartPAD %1, external A %2, external B %3, partner %4</source>
         <translation>smartPAD %1, external A %2, external B %3, partner %4</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="214" />
+        <location filename="../widgets/check_dialog.cpp" line="215" />
         <source>%1 of %2 terminals set (%3); brush output %4</source>
         <translation>%1 of %2 terminals set (%3); brush output %4</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="217" />
+        <location filename="../widgets/check_dialog.cpp" line="218" />
         <source>none</source>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <location filename="../widgets/check_dialog.cpp" line="219" />
         <source>ON</source>
         <translation>ON</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="218" />
+        <location filename="../widgets/check_dialog.cpp" line="219" />
         <source>off</source>
         <translation>off</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="220" />
+        <location filename="../widgets/check_dialog.cpp" line="221" />
         <source>no monitoring message</source>
         <translation>no monitoring message</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="221" />
+        <location filename="../widgets/check_dialog.cpp" line="222" />
         <source>sendPeriod not reported</source>
         <translation>sendPeriod not reported</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="222" />
+        <location filename="../widgets/check_dialog.cpp" line="223" />
         <source>τ_ext not reported</source>
         <translation>τ_ext not reported</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="223" />
+        <location filename="../widgets/check_dialog.cpp" line="224" />
         <source>no timestamps</source>
         <translation>no timestamps</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="235" />
+        <location filename="../widgets/check_dialog.cpp" line="236" />
         <source>pass</source>
         <translation>pass</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="236" />
+        <location filename="../widgets/check_dialog.cpp" line="237" />
         <source>warn</source>
         <translation>warn</translation>
     </message>
     <message>
-        <location filename="../widgets/check_dialog.cpp" line="237" />
+        <location filename="../widgets/check_dialog.cpp" line="238" />
         <source>fail</source>
         <translation>fail</translation>
     </message>
@@ -2178,121 +2578,121 @@
         <translation>no built-in tool for the cell's mount</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="156" />
+        <location filename="../widgets/controller_facade.cpp" line="161" />
         <source>period_s: must be the link's period, %1 s</source>
         <translation>period_s: must be the link's period, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="161" />
+        <location filename="../widgets/controller_facade.cpp" line="166" />
         <source>an experiment, a calibration or a cleaning is running: apply the settings after it</source>
         <translation>an experiment, a calibration or a cleaning is running: apply the settings after it</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="223" />
+        <location filename="../widgets/controller_facade.cpp" line="228" />
         <source>no session with the robot: waiting for it</source>
         <translation>no session with the robot: waiting for it</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="224" />
+        <location filename="../widgets/controller_facade.cpp" line="229" />
         <source>the robot's session is refused: %1</source>
         <translation>the robot's session is refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="240" />
-        <location filename="../widgets/controller_facade.cpp" line="249" />
+        <location filename="../widgets/controller_facade.cpp" line="245" />
+        <location filename="../widgets/controller_facade.cpp" line="254" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>the robot is stopped: acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="253" />
+        <location filename="../widgets/controller_facade.cpp" line="258" />
         <source>an experiment is running</source>
         <translation>an experiment is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="257" />
+        <location filename="../widgets/controller_facade.cpp" line="262" />
         <source>a calibration is running</source>
         <translation>a calibration is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="261" />
+        <location filename="../widgets/controller_facade.cpp" line="266" />
         <source>a cleaning is running</source>
         <translation>a cleaning is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="265" />
+        <location filename="../widgets/controller_facade.cpp" line="270" />
         <source>the connection check is running</source>
         <translation>the connection check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="269" />
+        <location filename="../widgets/controller_facade.cpp" line="274" />
         <source>the target is outside the joint limits</source>
         <translation>the target is outside the joint limits</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="500" />
+        <location filename="../widgets/controller_facade.cpp" line="505" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>the connection check runs over FRI only (start the console with --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="501" />
+        <location filename="../widgets/controller_facade.cpp" line="506" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>an experiment, a calibration, a cleaning or a check is running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="504" />
+        <location filename="../widgets/controller_facade.cpp" line="509" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>the robot is moving: start the check once it holds</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="505" />
+        <location filename="../widgets/controller_facade.cpp" line="510" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>the duration must be 0.5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="506" />
+        <location filename="../widgets/controller_facade.cpp" line="511" />
         <source>no folder for the report</source>
         <translation>no folder for the report</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="507" />
+        <location filename="../widgets/controller_facade.cpp" line="512" />
         <source>cannot make the folder %1</source>
         <translation>cannot make the folder %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="18" />
-        <location filename="../widgets/controller_facade_activities.cpp" line="155" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="19" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="156" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="66" />
         <source>an experiment, a calibration or a cleaning is already running</source>
         <translation>an experiment, a calibration or a cleaning is already running</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="23" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="24" />
         <source>unknown experiment '%1'</source>
         <translation>unknown experiment '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade_activities.cpp" line="127" />
+        <location filename="../widgets/controller_facade_activities.cpp" line="128" />
         <source>an experiment, a calibration or a cleaning is running</source>
         <translation>an experiment, a calibration or a cleaning is running</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="15" />
+        <location filename="../widgets/result_text.cpp" line="16" />
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="17" />
+        <location filename="../widgets/result_text.cpp" line="18" />
         <source>Completed.</source>
         <translation>Completed.</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="18" />
+        <location filename="../widgets/result_text.cpp" line="19" />
         <source>Aborted: %1</source>
         <translation>Aborted: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/result_text.cpp" line="21" />
+        <location filename="../widgets/result_text.cpp" line="22" />
         <source>%1 samples, %2 drops</source>
         <translation>%1 samples, %2 drops</translation>
     </message>
@@ -2320,7 +2720,7 @@
 <context>
     <name>capek::console::ExperimentForm</name>
     <message>
-        <location filename="../widgets/experiment_form.cpp" line="123" />
+        <location filename="../widgets/experiment_form.cpp" line="125" />
         <source>unknown experiment</source>
         <translation>unknown experiment</translation>
     </message>
@@ -2343,138 +2743,138 @@
         <translation>Move the arm to %1 now?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="202" />
+        <location filename="../widgets/experiments_panel.cpp" line="203" />
         <source>Running…</source>
         <translation>Running…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="220" />
+        <location filename="../widgets/experiments_panel.cpp" line="221" />
         <source>Motion</source>
         <translation>Motion</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="221" />
+        <location filename="../widgets/experiments_panel.cpp" line="222" />
         <source>Pose</source>
         <translation>Pose</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="222" />
+        <location filename="../widgets/experiments_panel.cpp" line="223" />
         <source>Move…</source>
         <translation>Move…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="196" />
+        <location filename="../widgets/experiments_panel.cpp" line="197" />
         <source>Run an experiment</source>
         <translation>Run an experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="195" />
+        <location filename="../widgets/experiments_panel.cpp" line="196" />
         <source>The brush motor runs during the experiment.</source>
         <translation>The brush motor runs during the experiment.</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="196" />
+        <location filename="../widgets/experiments_panel.cpp" line="197" />
         <source>Start?</source>
         <translation>Start?</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="223" />
+        <location filename="../widgets/experiments_panel.cpp" line="224" />
         <source>Calibrate tool…</source>
         <translation>Calibrate tool…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="224" />
+        <location filename="../widgets/experiments_panel.cpp" line="225" />
         <source>Experiments (thesis chapter 9)</source>
         <translation>Experiments (thesis chapter 9)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="225" />
+        <location filename="../widgets/experiments_panel.cpp" line="226" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="233" />
+        <location filename="../widgets/experiments_panel.cpp" line="234" />
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="234" />
+        <location filename="../widgets/experiments_panel.cpp" line="235" />
         <source>Run…</source>
         <translation>Run…</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="235" />
+        <location filename="../widgets/experiments_panel.cpp" line="236" />
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="236" />
+        <location filename="../widgets/experiments_panel.cpp" line="237" />
         <source>Open output folder</source>
         <translation>Open output folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="237" />
+        <location filename="../widgets/experiments_panel.cpp" line="238" />
         <source>The named poses (resources/poses.yaml)</source>
         <translation>The named poses (resources/poses.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="238" />
+        <location filename="../widgets/experiments_panel.cpp" line="239" />
         <source>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</source>
         <translation>Measure the tool's mass and centre of mass (the arm moves, after confirmation)</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="239" />
+        <location filename="../widgets/experiments_panel.cpp" line="240" />
         <source>The procedures of the thesis's chapter 9</source>
         <translation>The procedures of the thesis's chapter 9</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="240" />
+        <location filename="../widgets/experiments_panel.cpp" line="241" />
         <source>Each run writes a new subfolder here</source>
         <translation>Each run writes a new subfolder here</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="241" />
+        <location filename="../widgets/experiments_panel.cpp" line="242" />
         <source>Shows the experiment's plan and asks before anything moves</source>
         <translation>Shows the experiment's plan and asks before anything moves</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="242" />
+        <location filename="../widgets/experiments_panel.cpp" line="243" />
         <source>Ends the experiment; the arm holds where it is</source>
         <translation>Ends the experiment; the arm holds where it is</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="243" />
+        <location filename="../widgets/experiments_panel.cpp" line="244" />
         <source>The last run's folder</source>
         <translation>The last run's folder</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="264" />
+        <location filename="../widgets/experiments_panel.cpp" line="265" />
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="267" />
+        <location filename="../widgets/experiments_panel.cpp" line="268" />
         <source>waiting for confirmation</source>
         <translation>waiting for confirmation</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="267" />
+        <location filename="../widgets/experiments_panel.cpp" line="268" />
         <source>Phase: %1</source>
         <translation>Phase: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="269" />
+        <location filename="../widgets/experiments_panel.cpp" line="270" />
         <source>Fix the marked parameter first</source>
         <translation>Fix the marked parameter first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="270" />
-        <location filename="../widgets/experiments_panel.cpp" line="273" />
+        <location filename="../widgets/experiments_panel.cpp" line="271" />
+        <location filename="../widgets/experiments_panel.cpp" line="274" />
         <source>Acknowledge the stop first</source>
         <translation>Acknowledge the stop first</translation>
     </message>
     <message>
-        <location filename="../widgets/experiments_panel.cpp" line="273" />
+        <location filename="../widgets/experiments_panel.cpp" line="274" />
         <source>Moves the arm to the pose (asks first)</source>
         <translation>Moves the arm to the pose (asks first)</translation>
     </message>
@@ -3979,72 +4379,72 @@ Quit anyway?</translation>
         <translation>The display's own copy: its drops affect neither control nor recording</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="70" />
+        <location filename="../widgets/timing_panel.cpp" line="72" />
         <source>simulated cell, paced to the wall clock</source>
         <translation>simulated cell, paced to the wall clock</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="71" />
+        <location filename="../widgets/timing_panel.cpp" line="73" />
         <source>simulated cell, as fast as it runs</source>
         <translation>simulated cell, as fast as it runs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="72" />
+        <location filename="../widgets/timing_panel.cpp" line="74" />
         <source>Connected to: %1 (%2)</source>
         <translation>Connected to: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="74" />
+        <location filename="../widgets/timing_panel.cpp" line="76" />
         <source>Period: %1 ms</source>
         <translation>Period: %1 ms</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="75" />
+        <location filename="../widgets/timing_panel.cpp" line="77" />
         <source>Period: %1 ms (the robot's FRI period, followed)</source>
         <translation>Period: %1 ms (the robot's FRI period, followed)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="77" />
+        <location filename="../widgets/timing_panel.cpp" line="79" />
         <source>Cycle cost: median %1 µs, p99 %2 µs</source>
         <translation>Cycle cost: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="80" />
+        <location filename="../widgets/timing_panel.cpp" line="82" />
         <source>Cycle jitter: median %1 µs, p99 %2 µs</source>
         <translation>Cycle jitter: median %1 µs, p99 %2 µs</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="88" />
+        <location filename="../widgets/timing_panel.cpp" line="90" />
         <source>Session: %1, quality %2</source>
         <translation>Session: %1, quality %2</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="89" />
+        <location filename="../widgets/timing_panel.cpp" line="91" />
         <source>Session: none — waiting for the robot (%1 lost so far)</source>
         <translation>Session: none — waiting for the robot (%1 lost so far)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="91" />
+        <location filename="../widgets/timing_panel.cpp" line="93" />
         <source>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</source>
         <translation>Reply latency: p50 %1 µs, p99.9 %2 µs (%3 replies, %4 late, %5 dropped)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="98" />
+        <location filename="../widgets/timing_panel.cpp" line="100" />
         <source>Reply latency: — (no reply yet)</source>
         <translation>Reply latency: — (no reply yet)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="100" />
+        <location filename="../widgets/timing_panel.cpp" line="102" />
         <source>Session: embedded, always commanding</source>
         <translation>Session: embedded, always commanding</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="101" />
+        <location filename="../widgets/timing_panel.cpp" line="103" />
         <source>Link latency: — (embedded simulation, no network)</source>
         <translation>Link latency: — (embedded simulation, no network)</translation>
     </message>
     <message>
-        <location filename="../widgets/timing_panel.cpp" line="103" />
+        <location filename="../widgets/timing_panel.cpp" line="105" />
         <source>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</source>
         <translation>GUI: drains every %1 ms, %2 samples dropped by the GUI ring</translation>
     </message>

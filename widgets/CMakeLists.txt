@@ -17,6 +17,9 @@ add_library(capek_widgets STATIC
   clean_panel.cpp
   gui_asker.cpp
   result_text.cpp
+  run_texts.cpp
+  link_texts.cpp
+  check_texts.cpp
   run_meta.cpp
   experiment_form.cpp
   experiment_texts.cpp

@@ -516,7 +516,7 @@ void CalibrationWizard::onFinished(const CalibrationRunResult& r) {
         item->setText(QString::number(rec.attempts));
   } else {
     phase_->setText(tr("Not completed: %1. The robot holds where it is; acknowledge the stop to continue.")
-                        .arg(QString::fromStdString(r.error)));
+                        .arg(Texts::activity_note(r.why)));
     phase_->setStyleSheet(QStringLiteral("font-weight:bold;color:#b00020"));
   }
   as_page(run_)->changed();

@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 
 #include "controller_facade.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -236,8 +237,8 @@ void CheckDialog::finished() {
                             : f.verdict == Verdict::Warn ? tr("warn")
                                                          : tr("fail");
     const QString title = findingTitle(QString::fromStdString(f.key), QString::fromStdString(f.title));
-    const QString tip = QString::fromStdString(f.detail) + (f.hint.empty() ? QString() : QStringLiteral("\n") +
-                                                                                           QString::fromStdString(f.hint));
+    const QString hint = Texts::check_hint(f.hint_code, f.hint_tool);
+    const QString tip = QString::fromStdString(f.detail) + (hint.isEmpty() ? QString() : QStringLiteral("\n") + hint);
     const QStringList cells = {title, verdict, figureText(f)};
     for (int c = 0; c < 3; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
@@ -246,8 +247,7 @@ void CheckDialog::finished() {
       item->setData(Qt::UserRole, QString::fromStdString(f.key));
       table_->setItem(row, c, item);
     }
-    if (f.verdict != Verdict::Pass && !f.hint.empty())
-      hints << QStringLiteral("%1 — %2").arg(title, QString::fromStdString(f.hint));
+    if (f.verdict != Verdict::Pass && !hint.isEmpty()) hints << QStringLiteral("%1 — %2").arg(title, hint);
     ++row;
   }
   table_->resizeColumnsToContents();

@@ -487,7 +487,7 @@ void CleanPanel::finished() {
 
 QString CleanPanel::resultText() const {
   const auto& r = facade_->cleaning_result();
-  if (r.refused) return tr("Refused: %1").arg(r.reason);
+  if (r.refused) return tr("Refused: %1").arg(Texts::activity_note(r.why));
   auto number = [](double v, int decimals) {
     return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
   };
@@ -495,9 +495,9 @@ QString CleanPanel::resultText() const {
   if (r.completed)
     lines << tr("Completed: %1 of %2 strokes brushed.").arg(r.strokes_completed).arg(r.strokes);
   else if (r.aborted)
-    lines << tr("Aborted in stroke %1 of %2: %3").arg(r.stopped_in + 1).arg(r.strokes).arg(r.reason);
+    lines << tr("Aborted in stroke %1 of %2: %3").arg(r.stopped_in + 1).arg(r.strokes).arg(Texts::activity_note(r.why));
   else
-    lines << tr("Not completed (stroke %1 of %2): %3").arg(r.stopped_in + 1).arg(r.strokes).arg(r.reason);
+    lines << tr("Not completed (stroke %1 of %2): %3").arg(r.stopped_in + 1).arg(r.strokes).arg(Texts::activity_note(r.why));
   if (r.resumes > 0) lines << tr("Resumed after a stop: %1×").arg(r.resumes);
   if (r.located)
     lines << tr("Shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS); the strokes planned there.")

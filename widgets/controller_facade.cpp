@@ -133,6 +133,11 @@ QString ControllerFacade::link_description() const {
   return link_description_;  // the link may be rebuilt by the worker (a cell for an experiment's tool)
 }
 
+std::optional<fri::LinkDescription> ControllerFacade::fri_link_description() const {
+  if (!fri_) return std::nullopt;
+  return fri_->describe();
+}
+
 QString ControllerFacade::fri_refusals() const {
   return fri_ ? QString::fromStdString(fri_->refusals()) : QString();
 }

@@ -75,7 +75,9 @@ class ControllerFacade : public QObject {
   bool period_refused() const { return status_.period_refused; }
   std::uint64_t cycles_seen() const { return statuses_seen_; }
   std::uint64_t gui_drops() const { return gui_drops_.load(); }
-  QString link_description() const;
+  QString link_description() const;  // the link's own English (files, logs)
+  // Over FRI the link's description as data, for the console to word (Texts::fri_link); none otherwise.
+  std::optional<fri::LinkDescription> fri_link_description() const;
   // False over FRI: the simulated cell's inputs (e-stop buttons, jumper) do not exist there.
   bool simulated() const { return fri_ == nullptr; }
   bool paced() const { return options_.realtime; }  // the embedded cell paced to the wall clock
@@ -151,7 +153,7 @@ class ControllerFacade : public QObject {
                         Confirm confirm, QString* error);
   void abort_experiment() { abort_experiment_ = true; }
   bool experiment_busy() const { return experiment_phase_.load() != ExperimentPhase::None; }
-  QString experiment_phase_text() const;  // the runner's last progress message
+  QString experiment_phase_text() const;  // the runner's last phase, in the current language
   // The running (or last) experiment's progress, 0–1, as the runner reports it: 1 only once a run
   // has completed; an aborted run keeps where it got to.
   double experiment_progress() const { return experiment_progress_.load(); }
@@ -198,7 +200,7 @@ class ControllerFacade : public QObject {
     double overall = 0;              // of the plan's strokes, 0–1 (1 once completed)
     double normal_force_n = std::numeric_limits<double>::quiet_NaN();  // the last cycle's
     bool force_truth = false;        // the physics' contact_n (else the controller's wrench along the normal)
-    QString phase;                   // the run's last progress message
+    QString phase;                   // the run's last progress message (the core's English: only whether one came is used)
   };
   const CleaningProgress& cleaning_progress() const { return cleaning_progress_; }
   // The running (or last) cleaning's plan (null before the first start).
@@ -212,7 +214,7 @@ class ControllerFacade : public QObject {
   const std::deque<std::pair<double, double>>& normal_force_history() const { return normal_force_; }
   struct CleaningResult {
     bool refused = false, completed = false, aborted = false;
-    QString reason;
+    ActivityNote why;  // why refused or not completed, worded when shown (Texts::activity_note)
     int stopped_in = -1, resumes = 0, strokes = 0, strokes_completed = 0;
     double rms_error_n = 0, max_force_n = 0, coverage = 0, duration_s = 0, estimated_s = 0;
     bool truth = false;
@@ -351,7 +353,10 @@ class ControllerFacade : public QObject {
   std::unique_ptr<Params> experiment_params_;
   Confirm confirm_;
   mutable std::mutex phase_mutex_;
-  std::string phase_text_;
+  std::optional<RunPhase> phase_;  // the runner's last phase, worded when shown
+  // The cleaning's last progress message, the core's English for `capek clean --progress`: the
+  // panel words the stroke and touch from their numbers and uses this only to know one came.
+  std::string cleaning_phase_text_;
   std::atomic<ExperimentPhase> calibration_phase_{ExperimentPhase::None};
   std::atomic<bool> abort_calibration_{false};
   CalibrationRunSettings calibration_settings_;  // handed over with the phase, like the experiment's

@@ -9,6 +9,7 @@
 #include "report_plots.hpp"
 #include "result_text.hpp"
 #include "run_meta.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 
@@ -23,10 +24,10 @@ bool ControllerFacade::start_experiment(const QString& name, const std::vector<s
     if (error) *error = tr("unknown experiment '%1'").arg(name);
     return false;
   }
-  std::string why;
-  auto params = experiment_params(*procedure, overrides, &why);
+  ParamProblem why;
+  auto params = experiment_params(*procedure, overrides, nullptr, &why);
   if (!params) {
-    if (error) *error = QString::fromStdString(why);
+    if (error) *error = Texts::param_problem(why);
     return false;
   }
   experiment_name_ = name.toStdString();
@@ -37,7 +38,7 @@ bool ControllerFacade::start_experiment(const QString& name, const std::vector<s
   experiment_progress_ = 0;
   {
     std::lock_guard<std::mutex> lock(phase_mutex_);
-    phase_text_.clear();
+    phase_.reset();
   }
   experiment_phase_ = ExperimentPhase::Pending;  // the worker takes it from here
   return true;
@@ -45,7 +46,7 @@ bool ControllerFacade::start_experiment(const QString& name, const std::vector<s
 
 QString ControllerFacade::experiment_phase_text() const {
   std::lock_guard<std::mutex> lock(phase_mutex_);
-  return QString::fromStdString(phase_text_);
+  return phase_ ? Texts::run_phase(*phase_) : QString();
 }
 
 // A procedure's tool (none, the extended flange, the brush) is mounted on the simulated cell by
@@ -86,9 +87,9 @@ void ControllerFacade::run_experiment_now() {
     rebuild_cell(experiment_cell_settings(*procedure, params, cell_settings_), session_->state().q_rad);
     remounted = true;
   };
-  hooks.progress = [this](const std::string& what) {
+  hooks.phase = [this](const RunPhase& phase) {
     std::lock_guard<std::mutex> lock(phase_mutex_);
-    phase_text_ = what;
+    phase_ = phase;
   };
   hooks.fraction = [this](double f) { experiment_progress_ = f; };
   hooks.render_plots = report::render_plots;  // the same files as `capek experiment`

@@ -113,7 +113,7 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
   coverage_overflow_ = false;
   {
     std::lock_guard<std::mutex> lock(phase_mutex_);
-    phase_text_.clear();
+    cleaning_phase_text_.clear();
   }
   cleaning_job_ = std::move(job);
   abort_cleaning_ = false;
@@ -196,7 +196,7 @@ void ControllerFacade::run_cleaning_now() {
   hooks.should_abort = [this] { return abort_cleaning_.load() || quit_.load(); };
   hooks.progress = [this](const std::string& what) {
     std::lock_guard<std::mutex> lock(phase_mutex_);
-    phase_text_ = what;
+    cleaning_phase_text_ = what;
   };
   hooks.fraction = [this, &plan, &before](int stroke, double f, double) {
     const auto k = static_cast<std::size_t>(std::clamp(stroke, 0, static_cast<int>(plan.strokes.size()) - 1));
@@ -243,7 +243,7 @@ void ControllerFacade::run_cleaning_now() {
   out.refused = r.refused;
   out.completed = r.completed;
   out.aborted = r.aborted;
-  out.reason = QString::fromStdString(r.reason);
+  out.why = r.why;
   out.stopped_in = r.stopped_in;
   out.resumes = r.resumes;
   out.strokes = static_cast<int>(plan.strokes.size());
@@ -338,7 +338,7 @@ void ControllerFacade::drain_cleaning() {
     cleaning_progress_.stroke_fraction = cleaning_stroke_fraction_.load();
     cleaning_progress_.overall = cleaning_overall_.load();
     std::lock_guard<std::mutex> lock(phase_mutex_);
-    cleaning_progress_.phase = QString::fromStdString(phase_text_);
+    cleaning_progress_.phase = QString::fromStdString(cleaning_phase_text_);
   }
 }
 

@@ -99,15 +99,17 @@ void ExperimentForm::retranslate() {
     f.label->setText(Texts::parameter_name(key));
     f.label->setToolTip(tip);
     f.edit->setToolTip(tip);
+    f.error->setText(Texts::param_problem(f.problem));
   }
 }
 
 void ExperimentForm::check(Field& f) {
   // The field alone over the defaults: its message names it, whatever the others hold.
-  std::string why;
-  const bool ok = experiment_params(*procedure_, {assignment(f.key, f.edit).toStdString()}, &why).has_value();
-  f.message = ok ? QString() : QString::fromStdString(why);
-  f.error->setText(f.message);
+  ParamProblem why;
+  const bool ok =
+      experiment_params(*procedure_, {assignment(f.key, f.edit).toStdString()}, nullptr, &why).has_value();
+  f.problem = ok ? ParamProblem{} : why;
+  f.error->setText(Texts::param_problem(f.problem));
   f.error->setVisible(!ok);
   f.edit->setStyleSheet(ok ? QString() : QStringLiteral("background:#ffd6d6"));
 }
@@ -115,14 +117,14 @@ void ExperimentForm::check(Field& f) {
 bool ExperimentForm::valid() const {
   if (!procedure_) return false;
   for (const Field& f : fields_)
-    if (!f.message.isEmpty()) return false;
+    if (f.problem.code != ParamProblem::Code::None) return false;
   return true;
 }
 
 QString ExperimentForm::firstError() const {
   if (!procedure_) return tr("unknown experiment");
   for (const Field& f : fields_)
-    if (!f.message.isEmpty()) return f.message;
+    if (f.problem.code != ParamProblem::Code::None) return Texts::param_problem(f.problem);
   return {};
 }
 

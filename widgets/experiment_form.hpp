@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "experiments/parameters.hpp"
+
 class QFormLayout;
 class QLabel;
 class QLineEdit;
@@ -45,10 +47,10 @@ class ExperimentForm : public QWidget {
     QLabel* label;
     QLineEdit* edit;
     QLabel* error;
-    QString message;
+    ParamProblem problem;  // the core's reason, worded in the current language when shown
   };
   void check(Field& f);
-  void retranslate();  // the labels and tooltips, by the parameter's key (Texts::parameter_name)
+  void retranslate();  // the labels, tooltips and errors, by the parameter's key (Texts::parameter_name)
 
   std::string name_;
   std::unique_ptr<Procedure> procedure_;

@@ -180,8 +180,9 @@ bool ExperimentsPanel::requestExperiment(QString* error) {
   const QString dir = QDir(out_->text())
                           .filePath(QStringLiteral("%1-%2").arg(
                               name, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
-  // The runner says what it will do (its plan, in English from the core, with the start pose and
-  // the planned duration); the start pose is the ghost even when the arm is there already.
+  // The runner says what it will do (its plan as data: the procedure, whether it moves to its start
+  // pose first, the planned duration), worded here; the start pose is the ghost even when the arm
+  // is there already.
   std::optional<JointVector> start;
   if (const auto procedure = make_procedure(name.toStdString())) {
     std::string why;
@@ -190,7 +191,7 @@ bool ExperimentsPanel::requestExperiment(QString* error) {
   }
   auto confirm = [this, start](const Question& q) {
     const std::optional<JointVector> target = q.target ? q.target : start;
-    QString question = QString::fromStdString(q.text);
+    QString question = Texts::experiment_question(q);
     if (target) question += QStringLiteral("\n\n") + TargetText::describe(*target, q.duration_s);
     if (q.brush_on) question += QLatin1Char('\n') + tr("The brush motor runs during the experiment.");
     return Confirmation::ask(this, tr("Run an experiment"), question + QStringLiteral("\n\n") + tr("Start?"), target);

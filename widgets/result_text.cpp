@@ -4,6 +4,7 @@
 #include <QStringList>
 #include <functional>
 
+#include "texts.hpp"
 #include "util/json.hpp"
 
 namespace capek::console {
@@ -13,10 +14,10 @@ namespace capek::console {
 QString experiment_summary_text(const ExperimentOutcome& r) {
   if (r.refused)
     return QCoreApplication::translate("capek::console::ControllerFacade", "Refused: %1")
-        .arg(QString::fromStdString(r.reason));
+        .arg(Texts::activity_note(r.why));
   QString summary = r.completed ? QCoreApplication::translate("capek::console::ControllerFacade", "Completed.")
                                 : QCoreApplication::translate("capek::console::ControllerFacade", "Aborted: %1")
-                                      .arg(QString::fromStdString(r.reason));
+                                      .arg(Texts::activity_note(r.why));
   summary +=
       QStringLiteral("\n") + QCoreApplication::translate("capek::console::ControllerFacade", "%1 samples, %2 drops")
                                  .arg(r.samples)

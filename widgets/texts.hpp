@@ -2,11 +2,23 @@
 #include <QCoreApplication>
 #include <QString>
 #include <QStringList>
+#include <cstdint>
+#include <string>
 
+#include "experiments/parameters.hpp"
+#include "experiments/run_phase.hpp"
 #include "link/robot_state.hpp"
+#include "session/activity_note.hpp"
 #include "session/session.hpp"
 #include "shoe/shoe_shape.hpp"
 #include "safety/supervisor.hpp"
+
+namespace capek::fri {
+struct LinkDescription;
+}
+namespace capek {
+enum class CheckHint : std::uint8_t;
+}
 
 namespace capek::console {
 
@@ -32,6 +44,18 @@ class Texts {
   static QString experiment_summary(const QString& name, const QString& english);
   static QString parameter_name(const QString& key);
   static QString parameter_help(const QString& experiment, const QString& key, const QString& english);
+  // The experiment runner's texts as the core reports them, as data (run_texts.cpp): why an activity
+  // was refused or ended, a run's phase, why a parameter value is not accepted ("step_rad: must be
+  // within [0, 0,1], got 3"), and the question that starts an experiment (its plan).
+  static QString activity_note(const ActivityNote& n);
+  static QString run_phase(const RunPhase& p);
+  static QString param_problem(const ParamProblem& p);
+  static QString experiment_question(const Question& q);
+  // The FRI link as the timing panel names it ("KUKA FRI 1.15 client on port 30200, controller …"),
+  // from FriLink::describe() (link_texts.cpp).
+  static QString fri_link(const fri::LinkDescription& d);
+  // What to do about a connection check's warn or fail (check_texts.cpp); `tool` for Calibrate.
+  static QString check_hint(CheckHint h, const std::string& tool);
   // A figure in the current language's format (decimal comma in Czech).
   static QString number(double value, int decimals);
   // A duration as minutes and seconds, "2:05" (a recording's length).

@@ -65,8 +65,10 @@ void TimingPanel::retranslate() {
 
 void TimingPanel::refresh() {
   if (ticks_++ % 8 != 0) return;  // a few times a second is enough to read
-  // The embedded cell's link in words here; over FRI the link's own (technical) description.
-  const QString link = !facade_->simulated()   ? facade_->link_description()
+  // The embedded cell's link in words here; over FRI the link's description (its version, port and
+  // controller) worded from its figures.
+  const auto fri = facade_->fri_link_description();
+  const QString link = fri                     ? Texts::fri_link(*fri)
                        : facade_->paced()      ? tr("simulated cell, paced to the wall clock")
                                                : tr("simulated cell, as fast as it runs");
   link_->setText(tr("Connected to: %1 (%2)").arg(Texts::connection(connection_), link));

@@ -17,11 +17,11 @@ class Driver {
   // One cycle; false when the link ended or the loop stopped.
   bool cycle() {
     if (!session_.cycle()) {
-      error_ = "the link ended: " + session_.link_error();
+      error_ = ActivityNote::with(ActivityNote::Code::AskLinkEnded, session_.link_error());
       return false;
     }
     if (session_.loop().stopped()) {
-      error_ = "stopped: " + latched_stop_text(session_.loop());
+      error_ = ActivityNote::latched(ActivityNote::Code::Stopped, session_.loop());
       return false;
     }
     return true;
@@ -30,7 +30,7 @@ class Driver {
   const RobotState& state() const { return session_.state(); }
   const Sample& sample() const { return session_.sample(); }
   double period() const { return session_.period_s(); }
-  std::string error_;
+  ActivityNote error_;
 
   // Holds where it is after an abort: the software stop, a few cycles for it to take.
   void hold() {
@@ -68,16 +68,19 @@ std::string check_calibration_settings(const CalibrationRunSettings& s) {
 CalibrationRunResult run_calibration(Session& session, const CalibrationRunSettings& s, const CalibrationHooks& hooks) {
   CalibrationRunResult out;
   out.origin = session.cell() ? "the simulated cell" : session.link().description();
-  out.error = check_calibration_settings(s);
-  if (!out.error.empty()) return out;
-  if (session.loop().stopped()) {
-    out.error = "refused: a stop is latched (" + latched_stop_text(session.loop()) + "): acknowledge first";
+  using C = ActivityNote::Code;
+  auto fail = [&out](ActivityNote why) {
+    out.error = to_string(why);
+    out.why = std::move(why);
     return out;
-  }
+  };
+  if (std::string why = check_calibration_settings(s); !why.empty()) return fail(ActivityNote::text(std::move(why)));
+  if (session.loop().stopped()) return fail(ActivityNote::latched(C::RefusedStopLatched, session.loop()));
   const RobotDescription& robot = session.robot();
   Driver d(session);
-  out.poses = calibration_poses(robot, s.poses, d.state().q_rad, &out.error);
-  if (out.poses.empty()) return out;
+  std::string no_poses;
+  out.poses = calibration_poses(robot, s.poses, d.state().q_rad, &no_poses);
+  if (out.poses.empty()) return fail(ActivityNote::text(std::move(no_poses)));
   // A joint-position robot: the calibration must not move with the wrench it measures.
   session.loop().set_compliance(false);
   struct Restore {  // however it ends: compliance back on, the motor off
@@ -95,22 +98,22 @@ CalibrationRunResult run_calibration(Session& session, const CalibrationRunSetti
     if (hooks.progress) hooks.progress({pose, static_cast<int>(out.poses.size()), pass_on, phase});
   };
   auto aborted = [&] { return hooks.should_abort && hooks.should_abort(); };
-  auto give_up = [&](const std::string& why, bool abort) {
-    out.error = why;
+  auto give_up = [&](ActivityNote why, bool abort) {
     out.aborted = abort;
     if (moved) d.hold();
-    return out;
+    return fail(std::move(why));
   };
+  auto by_operator = [](const ActivityNote& why) { return why.code == C::AbortedByOperator; };
   const int per_second = static_cast<int>(std::lround(1.0 / d.period()));
   // Cycles until `done` holds; false (with the reason) on an abort, a stop or the timeout.
-  auto run_until = [&](const std::function<bool()>& done, double timeout_s, std::string* why) {
+  auto run_until = [&](const std::function<bool()>& done, double timeout_s, ActivityNote* why) {
     const int limit = static_cast<int>(std::lround(timeout_s * per_second));
     for (int k = 0; k < limit; ++k) {
-      if (aborted()) return *why = "aborted by the operator", false;
+      if (aborted()) return *why = ActivityNote::with(C::AbortedByOperator), false;
       if (!d.cycle()) return *why = d.error_, false;
       if (done()) return true;
     }
-    return *why = "timed out", false;
+    return *why = ActivityNote::with(C::TimedOut), false;
   };
 
   std::vector<bool> passes;
@@ -129,22 +132,20 @@ CalibrationRunResult run_calibration(Session& session, const CalibrationRunSetti
       question.brush_on = brush;
       question.pose = i;
       question.poses = static_cast<int>(out.poses.size());
-      std::string asked;
-      if (!session.ask(question, aborted, &asked))
-        return give_up("the move to pose " + std::to_string(i + 1) + ": " + asked, true);
+      ActivityNote asked;
+      if (!session.ask(question, aborted, &asked)) return give_up(ActivityNote::pose_not_confirmed(i + 1, asked), true);
       progress(i, CalibrationPhase::Moving);
       d.loop().move_to(q);
       moved = true;
-      std::string why;
-      if (!run_until([&] { return d.loop().trajectory_done(); }, 60, &why))
-        return give_up(why, why.rfind("aborted", 0) == 0);
+      ActivityNote why;
+      if (!run_until([&] { return d.loop().trajectory_done(); }, 60, &why)) return give_up(why, by_operator(why));
       if (brush && !brush_running) {
         brush_running = true;
         d.loop().request_brush(true);
         progress(i, CalibrationPhase::SpinningUp);
         int spun = 0;
         if (!run_until([&] { return ++spun >= s.spinup_s * per_second; }, s.spinup_s + 1, &why))
-          return give_up(why, why.rfind("aborted", 0) == 0);
+          return give_up(why, by_operator(why));
       }
       CalibrationPoseRecord rec;
       rec.pose = i;
@@ -167,8 +168,8 @@ CalibrationRunResult run_calibration(Session& session, const CalibrationRunSetti
           return moved < s.still_rad;
         };
         if (!run_until(still, s.settle_timeout_s, &why))
-          return give_up(why == "timed out" ? "the arm did not come to rest at pose " + std::to_string(i + 1) : why,
-                         why.rfind("aborted", 0) == 0);
+          return give_up(why.code == C::TimedOut ? ActivityNote(C::NotAtRest, {}, {}, C::None, i + 1) : why,
+                         by_operator(why));
         Eigen::Vector3d before = Eigen::Vector3d::Zero();
         for (const auto& f : recent_f) before += f / static_cast<double>(recent_f.size());
         // Record: the mean raw wrench, the force's spread, the two halves' means, the arm's motion.
@@ -179,7 +180,7 @@ CalibrationRunResult run_calibration(Session& session, const CalibrationRunSetti
         double sum_f = 0, sum_f2 = 0, moved = 0;
         const JointVector q0 = d.state().q_rad;
         for (int k = 0; k < n; ++k) {
-          if (aborted()) return give_up("aborted by the operator", true);
+          if (aborted()) return give_up(ActivityNote::with(C::AbortedByOperator), true);
           if (!d.cycle()) return give_up(d.error_, false);
           const Wrench& w = d.sample().wrench_raw;
           sum += w;
@@ -207,9 +208,12 @@ CalibrationRunResult run_calibration(Session& session, const CalibrationRunSetti
         // Disturbed (someone leaned on the tool, the arm was knocked): this recording is worth nothing.
         ++out.repeats;
         if (rec.attempts >= s.max_attempts)
-          return give_up("pose " + std::to_string(i + 1) + " was disturbed in " + std::to_string(rec.attempts) +
-                             " recordings in a row (its force changed by up to " + std::to_string(level_change) + " N)",
-                         false);
+        {
+          ActivityNote disturbed(C::Disturbed, {}, {}, C::None, i + 1);
+          disturbed.count = rec.attempts;
+          disturbed.value = level_change;
+          return give_up(std::move(disturbed), false);
+        }
       }
       out.records.push_back(rec);
       if (hooks.recorded) hooks.recorded(rec);
@@ -223,10 +227,7 @@ CalibrationRunResult run_calibration(Session& session, const CalibrationRunSetti
   // The weight from the motor-off pass; with only the motor-on pass, from that (offset and all).
   const PayloadEstimate raw = identify_payload(off.empty() ? on : off, s.no_tool);
   out.estimate = s.baseline && raw.ok ? subtract_baseline(raw, *s.baseline) : raw;
-  if (!out.estimate.ok) {
-    out.error = out.estimate.error;
-    return out;
-  }
+  if (!out.estimate.ok) return fail(ActivityNote::text(out.estimate.error));
   if (!off.empty() && !on.empty()) {
     // The motor's shift: the running pass's offset less the still pass's, both with the arm's
     // error in them (it cancels), the weight from the still pass.

@@ -64,7 +64,8 @@ struct CalibrationPoseRecord {
 
 struct CalibrationRunResult {
   bool completed = false, aborted = false;
-  std::string error;  // why it did not complete
+  std::string error;  // why it did not complete: to_string(why)
+  ActivityNote why;   // the same as data
   std::vector<JointVector> poses;
   std::vector<CalibrationPoseRecord> records;
   PayloadEstimate estimate;

@@ -51,6 +51,13 @@ const char* control_text(ControlMode m) {
   return "?";
 }
 
+// The hint as data and in English, the one way each finding gets one.
+void set_hint(CheckFinding& f, CheckHint h, const std::string& tool = {}) {
+  f.hint_code = h;
+  f.hint_tool = tool;
+  f.hint = to_string(h, tool);
+}
+
 CheckFinding finding(std::string key, std::string title) {
   CheckFinding f;
   f.key = std::move(key);
@@ -71,6 +78,60 @@ double local_unix_s() {
 }
 
 }  // namespace
+
+std::string to_string(CheckHint h, const std::string& tool) {
+  switch (h) {
+    case CheckHint::None: return {};
+    case CheckHint::StartFri:
+      return "Start the FRI application on the smartPAD with this PC as its client (IP and port), then check again.";
+    case CheckHint::SendPeriodConfig:
+      return "Check the FRI configuration (setSendPeriodMilliSec) of the robot application.";
+    case CheckHint::PeriodNotAllowed:
+      return "Set sendPeriod × receiveMultiplier in the robot application to a period the controller settings allow, or correct the settings.";
+    case CheckHint::SessionEnds:
+      return "Look at the smartPAD's FRI messages; a session that ends by itself cannot be commanded.";
+    case CheckHint::Network:
+      return "Check the network between this PC and the controller (a direct cable, no switch under load) and this PC's load.";
+    case CheckHint::RepliesMissing:
+      return "Replies were missing: look at this PC's load and the network; run the check again.";
+    case CheckHint::IdlePc:
+      return "Run the check on an idle PC, with the real-time priority allowed (ulimit -r), on a direct cable.";
+    case CheckHint::HoldPosition:
+      return "Run the check while the robot application holds its position (positionHold).";
+    case CheckHint::ReleaseStop:
+      return "Release the stop and acknowledge it on the smartPAD before commanding.";
+    case CheckHint::FriConfig:
+      return "Check the robot application's FRI configuration.";
+    case CheckHint::KeepMode:
+      return "Keep the mode selector in one position while the cell runs.";
+    case CheckHint::SwitchToAut:
+      return "Switch to AUT for the cell's runs (T1 is fine for a first careful motion).";
+    case CheckHint::DrivesOn:
+      return "Switch the drives on (the robot application's motion enables them) and check again.";
+    case CheckHint::PositionHold:
+      return "Use positionHold with a PositionControlMode (or JointImpedanceControlMode) in the robot application.";
+    case CheckHint::AwayFromLimit:
+      return "Move the robot away from the limit on the smartPAD (or with the console's limit recovery).";
+    case CheckHint::FartherFromLimits:
+      return "Start from a pose farther from the limits (the cell's P3).";
+    case CheckHint::EStopIo:
+      return "Add EStop.SmartPad, EStop.ExternalA/B and EStop.Partner to the FRI I/O configuration.";
+    case CheckHint::ReleaseEStop:
+      return "Release it (or fit the partner jumper plug) and acknowledge on the smartPAD.";
+    case CheckHint::IoBoxIo:
+      return "Add IOBox.Terminals to the FRI I/O configuration.";
+    case CheckHint::IoWiring:
+      return "Check the I/O box's wiring against resources/io/io-box.yaml.";
+    case CheckHint::BrushOff:
+      return "Switch the brush output off on the smartPAD.";
+    case CheckHint::ClockSync:
+      return "Check the controller's time synchronisation (NTP) and its load; compare the smartPAD's FRI jitter.";
+    case CheckHint::Calibrate:
+      return "Check which tool is mounted, or run `capek calibrate --tool " + tool +
+             " --out FILE --robot HOST` and use the calibrated file.";
+  }
+  return {};
+}
 
 const char* to_string(Verdict v) {
   switch (v) {
@@ -184,7 +245,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     f.verdict = Verdict::Fail;
     f.figure = "no monitoring message";
     f.detail = link.end_reason.empty() ? "the controller sent nothing" : link.end_reason;
-    f.hint = "Start the FRI application on the smartPAD with this PC as its client (IP and port), then check again.";
+    set_hint(f, CheckHint::StartFri);
     add(std::move(f));
     return rep;
   }
@@ -209,7 +270,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       f.verdict = Verdict::Fail;
       f.figure = "sendPeriod not reported";
       f.detail = "the controller's messages carry no sendPeriod";
-      f.hint = "Check the FRI configuration (setSendPeriodMilliSec) of the robot application.";
+      set_hint(f, CheckHint::SendPeriodConfig);
     } else {
       const double settings_period_s = settings_.controller.period_s;
       f.figure = fmt("sendPeriod %u ms × receiveMultiplier %u = %g ms (the controller settings' period: %g ms)",
@@ -219,8 +280,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       if (!fri::follow_robot_period(period_s, at, &why)) {
         f.verdict = Verdict::Fail;
         f.detail = why + ": a commanding session would be refused";
-        f.hint = "Set sendPeriod × receiveMultiplier in the robot application to a period the controller settings "
-                 "allow, or correct the settings.";
+        set_hint(f, CheckHint::PeriodNotAllowed);
       } else if (fri::session_period_matches(period_s, settings_period_s)) {
         f.detail = "the loop runs at the session's period";
       } else {
@@ -258,17 +318,16 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     if (link.ended_early) {
       f.verdict = Verdict::Fail;
       f.detail = "the session ended after " + fmt("%.2f s", rep.duration_s) + ": " + link.end_reason;
-      f.hint = "Look at the smartPAD's FRI messages; a session that ends by itself cannot be commanded.";
+      set_hint(f, CheckHint::SessionEnds);
     } else if (std::isnan(good_at)) {
       f.verdict = Verdict::Fail;
       f.detail = "the quality never reached GOOD: the controller would not allow commanding";
-      f.hint = "Check the network between this PC and the controller (a direct cable, no switch under load) and "
-               "this PC's load.";
+      set_hint(f, CheckHint::Network);
     } else if (below_after_good > 0) {
       f.verdict = Verdict::Warn;
       f.detail = fmt("reached GOOD after %.2f s, then fell below it in %zu states (a commanding session stops on it)",
                      good_at, below_after_good);
-      f.hint = "Replies were missing: look at this PC's load and the network; run the check again.";
+      set_hint(f, CheckHint::RepliesMissing);
     } else {
       f.detail = fmt("GOOD or better from %.2f s on (the controller's own ramp-up before it)", good_at);
     }
@@ -301,7 +360,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       f.verdict = Verdict::Warn;
       f.detail = fmt("periods were missed or replies slow (p99.9 limit %.0f µs: %.0f %% of the period)", limit_us,
                      100 * settings_.latency_warn_fraction);
-      f.hint = "Run the check on an idle PC, with the real-time priority allowed (ulimit -r), on a direct cable.";
+      set_hint(f, CheckHint::IdlePc);
     } else {
       f.detail = fmt("no period missed; p99.9 below %.0f %% of the period (%.0f µs)",
                      100 * settings_.latency_warn_fraction, limit_us);
@@ -333,7 +392,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       f.detail = answered + fmt("The robot moved more than %.1f° (its own application moved it): the figures at rest "
                                 "are not judged",
                                 rad_to_deg(settings_.rest_motion_rad));
-      f.hint = "Run the check while the robot application holds its position (positionHold).";
+      set_hint(f, CheckHint::HoldPosition);
     } else {
       f.detail = answered + "The robot stood still";
     }
@@ -348,11 +407,11 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     if (safety_abnormal_) {
       f.verdict = Verdict::Fail;
       f.detail = "the robot reported a safety stop";
-      f.hint = "Release the stop and acknowledge it on the smartPAD before commanding.";
+      set_hint(f, CheckHint::ReleaseStop);
     } else if (safety_unreported_) {
       f.verdict = Verdict::Warn;
       f.detail = "the controller's messages did not carry the safety state";
-      f.hint = "Check the robot application's FRI configuration.";
+      set_hint(f, CheckHint::FriConfig);
     } else {
       f.detail = "normal operation throughout";
     }
@@ -368,14 +427,14 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     } else if (operation_mode_changed_) {
       f.verdict = Verdict::Warn;
       f.detail = "the operation mode changed during the check";
-      f.hint = "Keep the mode selector in one position while the cell runs.";
+      set_hint(f, CheckHint::KeepMode);
     } else if (last_.operation_mode != OperationMode::Automatic) {
       f.verdict = Verdict::Warn;
       f.detail = last_.operation_mode == OperationMode::Test1
                      ? "T1: the controller limits the speed to 250 mm/s and the enabling switch must be held; the "
                        "cell's runs are made for AUT"
                      : "T2: test mode at full speed with the enabling switch held; the cell's runs are made for AUT";
-      f.hint = "Switch to AUT for the cell's runs (T1 is fine for a first careful motion).";
+      set_hint(f, CheckHint::SwitchToAut);
     } else {
       f.detail = "automatic: the cell's runs are made for it";
     }
@@ -394,7 +453,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     } else if (drives_not_active_) {
       f.verdict = Verdict::Fail;
       f.detail = "a drive was not ACTIVE during the check: nothing can move";
-      f.hint = "Switch the drives on (the robot application's motion enables them) and check again.";
+      set_hint(f, CheckHint::DrivesOn);
     } else {
       f.detail = "all seven ACTIVE throughout";
     }
@@ -419,7 +478,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                      ? "not suitable: a Cartesian spring between the commanded joints and the robot changes the "
                        "admittance's stiffness"
                      : "no control mode: the application's motion sets none";
-      f.hint = "Use positionHold with a PositionControlMode (or JointImpedanceControlMode) in the robot application.";
+      set_hint(f, CheckHint::PositionHold);
     }
     add(std::move(f));
   }
@@ -450,12 +509,12 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       f.verdict = Verdict::Fail;
       f.detail = fmt("A%d is within the supervisor's %.0f° margin (or beyond its limit): the loop would stop at once",
                      worst_joint + 1, rad_to_deg(settings_.joint_stop_margin_rad));
-      f.hint = "Move the robot away from the limit on the smartPAD (or with the console's limit recovery).";
+      set_hint(f, CheckHint::AwayFromLimit);
     } else if (worst < settings_.joint_warn_margin_rad) {
       f.verdict = Verdict::Warn;
       f.detail = fmt("A%d is within %.0f° of its limit: little room for the cleaning's motion",
                      worst_joint + 1, rad_to_deg(settings_.joint_warn_margin_rad));
-      f.hint = "Start from a pose farther from the limits (the cell's P3).";
+      set_hint(f, CheckHint::FartherFromLimits);
     } else {
       f.detail = fmt("every joint at least %.0f° inside its limits", rad_to_deg(settings_.joint_warn_margin_rad));
     }
@@ -496,8 +555,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       f.verdict = Verdict::Warn;
       f.detail = fmt("above %.0f N: the tool file does not describe what is mounted (the cleaning presses 10 N)",
                      settings_.payload_warn_n);
-      f.hint = "Check which tool is mounted, or run `capek calibrate --tool " + settings_.tool_label +
-               " --out FILE --robot HOST` and use the calibrated file.";
+      set_hint(f, CheckHint::Calibrate, settings_.tool_label);
     } else {
       f.detail = fmt("within %.0f N of the tool file's weight", settings_.payload_warn_n);
     }
@@ -519,7 +577,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     if (estop_unreported_) {
       f.verdict = Verdict::Warn;
       f.detail = "the controller's FRI I/O did not carry the four EStop.* circuits";
-      f.hint = "Add EStop.SmartPad, EStop.ExternalA/B and EStop.Partner to the FRI I/O configuration.";
+      set_hint(f, CheckHint::EStopIo);
     } else if (estop_active_) {
       f.verdict = Verdict::Fail;
       std::string which;
@@ -528,7 +586,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       if (estop_seen_.external_channel_b) which += " external-B";
       if (estop_seen_.partner) which += " partner";
       f.detail = "an e-stop was active during the check:" + which;
-      f.hint = "Release it (or fit the partner jumper plug) and acknowledge on the smartPAD.";
+      set_hint(f, CheckHint::ReleaseEStop);
     } else {
       f.detail = "all four circuits released throughout";
     }
@@ -550,16 +608,16 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     if (io_unreported_) {
       f.verdict = Verdict::Warn;
       f.detail = "the controller's FRI I/O did not carry IOBox.Terminals";
-      f.hint = "Add IOBox.Terminals to the FRI I/O configuration.";
+      set_hint(f, CheckHint::IoBoxIo);
     } else if (io_inconsistent_ > 0) {
       f.verdict = Verdict::Warn;
       f.detail = fmt("in %d states the terminals contradicted the e-stop circuits (%s)", io_inconsistent_,
                      io_inconsistent_what_.c_str());
-      f.hint = "Check the I/O box's wiring against resources/io/io-box.yaml.";
+      set_hint(f, CheckHint::IoWiring);
     } else if (brush_on_) {
       f.verdict = Verdict::Warn;
       f.detail = "the brush motor's output was on while nothing was commanded";
-      f.hint = "Switch the brush output off on the smartPAD.";
+      set_hint(f, CheckHint::BrushOff);
     } else {
       f.detail = "the e-stop terminals agree with the circuits; the brush output is off";
     }
@@ -597,7 +655,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       f.verdict = Verdict::Warn;
       f.figure = "no timestamps";
       f.detail = "the controller's messages carried no (or too few) timestamps";
-      f.hint = "Check the robot application's FRI configuration.";
+      set_hint(f, CheckHint::FriConfig);
       f.values = {{"stamps", stamps}};
     } else {
       const double den = static_cast<double>(m) * sxx - sx * sx;
@@ -636,7 +694,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
         f.detail = "irregular: " + why.substr(0, why.size() - 2) +
                    ". The loop's time runs on the controller's cycles (its sequence counter), not on these stamps, "
                    "but records that use them will be irregular too";
-        f.hint = "Check the controller's time synchronisation (NTP) and its load; compare the smartPAD's FRI jitter.";
+        set_hint(f, CheckHint::ClockSync);
       } else {
         f.detail = fmt("regular: p99 within %.0f %% and worst within %.0f %% of the period, drift within ±%.0f ppm",
                        100 * settings_.stamp_p99_warn_fraction, 100 * settings_.stamp_max_warn_fraction,

@@ -36,13 +36,46 @@ struct FriLinkStats;
 enum class Verdict : std::uint8_t { Pass = 0, Warn = 1, Fail = 2 };
 const char* to_string(Verdict v);  // "pass", "warn", "fail"
 
+// What to do about a warn or a fail, as data (issue 16): to_string() words it in English for the
+// report and the command line, the console's check dialog in the operator's language. `tool` is
+// the tool's name or file (Calibrate only).
+enum class CheckHint : std::uint8_t {
+  None,
+  StartFri,
+  SendPeriodConfig,
+  PeriodNotAllowed,
+  SessionEnds,
+  Network,
+  RepliesMissing,
+  IdlePc,
+  HoldPosition,
+  ReleaseStop,
+  FriConfig,
+  KeepMode,
+  SwitchToAut,
+  DrivesOn,
+  PositionHold,
+  AwayFromLimit,
+  FartherFromLimits,
+  Calibrate,
+  EStopIo,
+  ReleaseEStop,
+  IoBoxIo,
+  IoWiring,
+  BrushOff,
+  ClockSync
+};
+std::string to_string(CheckHint h, const std::string& tool = {});
+
 struct CheckFinding {
   std::string key;      // stable, for summary.json and tests: "period", "quality", …
   std::string title;    // "Period and receive multiplier"
   Verdict verdict = Verdict::Pass;
   std::string figure;   // the measured figure in one line, with units
   std::string detail;   // why this verdict (the threshold), or what was not reported
-  std::string hint;     // what to do about a warn or fail ("" for a pass)
+  std::string hint;     // what to do about a warn or fail ("" for a pass): to_string(hint_code, hint_tool)
+  CheckHint hint_code = CheckHint::None;
+  std::string hint_tool;  // Calibrate: the tool's name or file
   nlohmann::ordered_json values = nlohmann::ordered_json::object();  // the figures as numbers
 };
 

@@ -53,11 +53,11 @@ class Run {
     }
     const bool linked = record_cycle();
     if (!linked) {
-      reason_ = "link ended: " + session_.link_error();
+      reason_ = ActivityNote::with(ActivityNote::Code::LinkEnded, session_.link_error());
       return false;
     }
     if (session_.loop().stopped()) {
-      if (reason_.empty()) reason_ = "stopped: " + latched_stop_text(session_.loop());
+      if (reason_.empty()) reason_ = ActivityNote::latched(ActivityNote::Code::Stopped, session_.loop());
       return false;
     }
     return true;
@@ -71,7 +71,7 @@ class Run {
   bool until_done() {
     if (!cycle()) return false;  // the request is taken at this cycle's start
     if (session_.loop().last_move_refused()) {
-      reason_ = "motion refused: " + session_.loop().last_move_refusal();
+      reason_ = ActivityNote::with(ActivityNote::Code::MotionRefused, session_.loop().last_move_refusal());
       return false;
     }
     while (!session_.loop().trajectory_done())
@@ -94,8 +94,8 @@ class Run {
 
   double t() const { return t_; }
   bool aborted() const { return aborted_; }
-  const std::string& reason() const { return reason_; }
-  void clear_reason() { reason_.clear(); }
+  const ActivityNote& reason() const { return reason_; }
+  void clear_reason() { reason_ = {}; }
   bool truth() const { return truth_; }
   double max_force() const { return max_force_; }
   double rms_error() const { return contact_n_ > 0 ? std::sqrt(sq_error_ / contact_n_) : std::nan(""); }
@@ -164,7 +164,7 @@ class Run {
   double force_n_;
   double t_ = 0;
   bool aborted_ = false, truth_ = false;
-  std::string reason_;
+  ActivityNote reason_;
   StrokeOutcome* brushing_ = nullptr;
   double max_force_ = 0, sq_error_ = 0, last_force_ = 0, last_raw_force_ = 0, stroke_sq_ = 0;
   std::vector<double> forces_;  // this stroke's brushing, for its spectral lines
@@ -230,19 +230,21 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
                              CoverageGrid& coverage, const Pose& shoe_in_base, const RollerGeometry& roller,
                              const std::string& out_dir, RunMeta meta, const CleaningHooks& hooks) {
   CleaningOutcome out;
-  auto refuse = [&](const std::string& why) {
+  using C = ActivityNote::Code;
+  auto refuse = [&](ActivityNote why) {
     out.refused = true;
-    out.reason = why;
+    out.reason = to_string(why);
+    out.why = std::move(why);
     return out;
   };
   ControlLoop& loop = session.loop();
   const RobotState& state = session.state();
   if (state.estop.any() || !state.drives_active() || state.safety != SafetyState::Normal)
-    return refuse("a stop is latched (emergency stop or drives off): release and reset it first");
-  if (loop.stopped()) return refuse("a stop is latched (" + latched_stop_text(loop) + "): acknowledge it first");
-  if (plan.strokes.empty()) return refuse("the plan has no strokes");
-  if (std::abs(plan.period_s - session.period_s()) > 1e-9) return refuse("the plan was made for another period");
-  if (const auto p = settings.validate(); !p.empty()) return refuse("cleaning settings: " + p.front());
+    return refuse(ActivityNote::with(C::StopsPending));
+  if (loop.stopped()) return refuse(ActivityNote::latched(C::StopLatched, loop));
+  if (plan.strokes.empty()) return refuse(ActivityNote::with(C::NoStrokes));
+  if (std::abs(plan.period_s - session.period_s()) > 1e-9) return refuse(ActivityNote::with(C::OtherPeriod));
+  if (const auto p = settings.validate(); !p.empty()) return refuse(ActivityNote::with(C::CleaningSettings, p.front()));
   const ControllerSettings before = loop.settings();
   const double limit_before = loop.force_limit();
   const ControllerSettings free = cleaning_controller(before, settings, false);
@@ -260,7 +262,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     return t;
   }();
   for (const ControllerSettings* c : {&press, &touching})
-    if (const auto p = c->validate(); !p.empty()) return refuse("controller: " + p.front());
+    if (const auto p = c->validate(); !p.empty()) return refuse(ActivityNote::with(C::Controller, p.front()));
 
   Question q;
   q.kind = Question::Kind::StartCleaning;
@@ -281,8 +283,8 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
                   "the brush running",
                   plan.probes.size(), plan.strokes.size(), plan.estimated_s, settings.force_n);
   q.text = text;
-  std::string why;
-  if (!session.ask(q, hooks.should_abort, &why)) return refuse(why);
+  ActivityNote why;
+  if (!session.ask(q, hooks.should_abort, &why)) return refuse(std::move(why));
 
   Recorder recorder;
   meta.fault_codes = fault_code_table();
@@ -293,7 +295,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   meta.parameters.push_back({"strokes", static_cast<double>(plan.strokes.size())});
   meta.extra.emplace_back("activity", "clean-shoe");
   std::string error;
-  if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
+  if (!recorder.start(out_dir, true, meta, &error)) return refuse(ActivityNote::with(C::CannotRecord, error));
 
   Run run(session, hooks, recorder, coverage, shoe_in_base, roller, settings.force_n);
   auto say = [&](const std::string& what) {
@@ -426,14 +428,14 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     Found result = work.get();
     const ShoeFix& fix = result.fix;
     if (session.ended()) {
-      out.reason = run.reason();
+      out.why = run.reason();
       return false;
     }
     out.locate_tried = true;
     out.fix = fix;
     out.touches_found = static_cast<int>(found.size());
     if (!fix.ok) {
-      out.reason = "the shoe was not found where its description has it: " + fix.why;
+      out.why = ActivityNote::with(C::ShoeNotFound, fix.why);
       return false;
     }
     char b[200];
@@ -443,8 +445,8 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     say(b);
     located = std::move(result.plan);
     if (!located || located->strokes.size() != plan.strokes.size()) {
-      out.reason = std::string(b) + ", where it cannot be brushed: " +
-                   (located ? "its strokes differ from the plan's" : result.why_not);
+      out.why = ActivityNote::text(std::string(b) + ", where it cannot be brushed: " +
+                                   (located ? "its strokes differ from the plan's" : result.why_not));
       located.reset();
       return false;
     }
@@ -540,7 +542,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     // asked whether to resume from this touch or stroke. A request made while stopped is never kept.
     const std::string where = probing ? "touch " + std::to_string(k + 1) + " locating the shoe"
                                       : "stroke " + std::to_string(k - probes + 1);
-    say("stopped in " + where + ": " + run.reason() + "; acknowledge to resume");
+    say("stopped in " + where + ": " + to_string(run.reason()) + "; acknowledge to resume");
     bool acknowledged = false;
     while (!acknowledged) {
       if (hooks.should_abort && hooks.should_abort()) break;
@@ -561,7 +563,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     resume.text = "Resume the cleaning from " + where + " (" + item.name + ")";
     if (!session.ask(resume, hooks.should_abort, &why)) {
       run.clear_reason();
-      out.reason = "not resumed: " + why;
+      out.why = ActivityNote::not_resumed(why);
       break;
     }
     run.clear_reason();
@@ -591,7 +593,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
       }
       if (!left) {
         if (loop.stopped() && !session.ended()) continue;  // stopped again: acknowledge, asked again
-        out.reason = run.reason();  // the way out refused (or the link gone): the run ends here
+        out.why = run.reason();  // the way out refused (or the link gone): the run ends here
         break;
       }
     }
@@ -599,7 +601,8 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   }
   out.completed = k == items;
   out.aborted = run.aborted();
-  if (!out.completed && out.reason.empty()) out.reason = run.reason().empty() ? "ended" : run.reason();
+  if (!out.completed && out.why.empty()) out.why = run.reason().empty() ? ActivityNote::with(C::Ended) : run.reason();
+  out.reason = to_string(out.why);
   if (out.completed) out.stopped_in = -1;
 
   // Back to what the session ran before.

@@ -48,7 +48,8 @@ struct StrokeOutcome {
 
 struct CleaningOutcome {
   bool refused = false, completed = false, aborted = false;
-  std::string reason;  // why refused, aborted or stopped
+  std::string reason;  // why refused, aborted or stopped: to_string(why)
+  ActivityNote why;    // the same as data
   int stopped_in = -1;  // the stroke a stop interrupted (the one a resume starts from)
   int resumes = 0;
   bool locate_tried = false;  // the touches were all made and the shoe's pose fitted to them

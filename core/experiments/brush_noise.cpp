@@ -57,23 +57,23 @@ class BrushNoise : public Procedure {
     on_ = p.number("on_s");
     off_ = std::max(p.number("off_s"), on_ + 1);
     t_begin_ = ctx.now();
-    ctx.progress("motor off");
+    ctx.progress({RunPhase::Code::MotorOff});
     if (!ctx.run_for(on_)) return;
-    ctx.progress("motor on");
+    ctx.progress({RunPhase::Code::MotorOn});
     ctx.set_brush(true);
     if (!ctx.run_for(off_ - on_)) return;
     ctx.set_brush(false);
-    ctx.progress("motor off");
+    ctx.progress({RunPhase::Code::MotorOff});
     if (!ctx.run_for(p.number("after_s"))) return;
     noise_done_ = true;
     if (p.number("contact_s") <= 0) return;
     JointVector q;
     for (int j = 0; j < kJoints; ++j) q[j] = p.numbers("contact_pose_rad")[j];
-    ctx.progress("onto the shoe");
+    ctx.progress({RunPhase::Code::OntoShoe});
     if (!ctx.move_to(q, 0.05, 0.5)) return;
     ctx.set_brush(true);
     contact_t0_ = ctx.now() + 0.5;  // after the spin-up
-    ctx.progress("brushing the shoe");
+    ctx.progress({RunPhase::Code::BrushingShoe});
     if (!ctx.run_for(p.number("contact_s"), [&](double t) {
           if (ctx.cell() && t >= contact_t0_) contact_force_.push_back(ctx.cell()->brush_contact_force().norm());
         }))

@@ -50,7 +50,7 @@ class JacobianCheck : public Procedure {
     const double k = p.number("stiffness_n_per_m"), hold = p.number("hold_s");
     for (const auto& a : p.texts("axes")) {
       const int axis = a[0] - 'x';
-      ctx.progress("axis " + a);
+      ctx.progress({RunPhase::Code::Axis, a});
       for (double xd : p.numbers("deflections_m")) {
         Wrench w = Wrench::Zero();
         w[axis] = k * xd;

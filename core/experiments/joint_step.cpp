@@ -68,7 +68,7 @@ class JointStep : public Procedure {
     ctx.loop().set_compliance(false);  // the servo alone, as in the thesis
     for (const auto& pose : p.texts("poses")) {
       const JointVector q0 = pose_or_throw(pose);
-      ctx.progress("to " + pose);
+      ctx.progress({RunPhase::Code::ToPose, pose});
       if (!ctx.move_to(q0)) return;
       PoseStep s;
       s.pose = pose;

@@ -42,12 +42,6 @@ std::string joined(const std::vector<std::string>& items, const char* separator)
   return out;
 }
 
-std::string range_text(const ParamSpec& s) {
-  std::string out("[");
-  out.append(number_text(s.min)).append(", ").append(number_text(s.max)).append("]");
-  return out;
-}
-
 std::string choices_text(const ParamSpec& s) {
   return joined(s.choices, ", ");
 }
@@ -58,31 +52,47 @@ std::string keys_text(const std::vector<ParamSpec>& spec) {
   return joined(keys, ", ");
 }
 
-// The one check of a value, from its tokens (a scalar is one token). Empty on success.
-std::string parse_value(const ParamSpec& spec, const std::vector<std::string>& tokens, bool is_list,
-                        ParamsBuilder::Value& out) {
+// The one check of a value, from its tokens (a scalar is one token). Code None on success.
+ParamProblem parse_value(const ParamSpec& spec, const std::vector<std::string>& tokens, bool is_list,
+                         ParamsBuilder::Value& out) {
+  using C = ParamProblem::Code;
   out = {};
   out.kind = spec.kind;
+  ParamProblem problem;
+  problem.key = spec.key;
+  auto fail = [&problem](C code, std::string got = {}) {
+    problem.code = code;
+    problem.got = std::move(got);
+    return problem;
+  };
   const bool wants_list = spec.kind == ParamSpec::Kind::Numbers || spec.kind == ParamSpec::Kind::Texts;
-  if (!wants_list && is_list) return "expected one value, not a list";
-  if (tokens.empty()) return "expected at least one value";
-  if (wants_list && tokens.size() % spec.multiple != 0)
-    return "expected a multiple of " + std::to_string(spec.multiple) + " values, got " + std::to_string(tokens.size());
+  if (!wants_list && is_list) return fail(C::OneValue);
+  if (tokens.empty()) return fail(C::NoValue);
+  if (wants_list && tokens.size() % spec.multiple != 0) {
+    problem.multiple = spec.multiple;
+    problem.count = tokens.size();
+    return fail(C::NotMultiple);
+  }
   for (const auto& t : tokens) {
     if (spec.kind == ParamSpec::Kind::Number || spec.kind == ParamSpec::Kind::Numbers) {
       const auto v = strict_number(t);
-      if (!v) return "expected a finite number, got '" + t + "'";
-      if (*v < spec.min || *v > spec.max) return "must be within " + range_text(spec) + ", got " + t;
+      if (!v) return fail(C::NotNumber, t);
+      if (*v < spec.min || *v > spec.max) {
+        problem.min = spec.min;
+        problem.max = spec.max;
+        return fail(C::OutOfRange, t);
+      }
       if (spec.kind == ParamSpec::Kind::Number)
         out.number = *v;
       else
         out.numbers.push_back(*v);
     } else {
-      if (t.empty()) return "expected a non-empty text";
+      if (t.empty()) return fail(C::EmptyText);
       if (!spec.choices.empty()) {
         bool known = false;
         for (const auto& c : spec.choices) known = known || c == t;
-        if (!known) return "expected one of " + choices_text(spec) + ", got '" + t + "'";
+        problem.allowed = choices_text(spec);
+        if (!known) return fail(C::NotAChoice, t);
       }
       if (spec.kind == ParamSpec::Kind::Text)
         out.text = t;
@@ -107,6 +117,37 @@ const ParamsBuilder::Value& get(const Params& p, const std::string& key, ParamSp
 }
 
 }  // namespace
+
+std::string range_text(double min, double max) {
+  std::string out("[");
+  out.append(number_text(min)).append(", ").append(number_text(max)).append("]");
+  return out;
+}
+
+std::string problem_text(const ParamProblem& p) {
+  using C = ParamProblem::Code;
+  switch (p.code) {
+    case C::None: return {};
+    case C::NotKeyValue: return "expected key=value, got '" + p.got + "'";
+    case C::UnknownKey: return "unknown parameter (expected one of: " + p.allowed + ")";
+    case C::OneValue: return "expected one value, not a list";
+    case C::NoValue: return "expected at least one value";
+    case C::NotMultiple:
+      return "expected a multiple of " + std::to_string(p.multiple) + " values, got " + std::to_string(p.count);
+    case C::NotNumber: return "expected a finite number, got '" + p.got + "'";
+    case C::OutOfRange: return "must be within " + range_text(p.min, p.max) + ", got " + p.got;
+    case C::EmptyText: return "expected a non-empty text";
+    case C::NotAChoice: return "expected one of " + p.allowed + ", got '" + p.got + "'";
+    case C::File: return p.got;
+  }
+  return {};
+}
+
+std::string to_string(const ParamProblem& p) {
+  const std::string text = problem_text(p);
+  if (p.key.empty() || p.code == ParamProblem::Code::None) return text;
+  return p.key + ": " + text;
+}
 
 std::string param_unit(const std::string& key) {
   auto ends = [&key](const char* suffix) {
@@ -179,7 +220,8 @@ Loaded<Params> load_params_yaml(std::string_view text, const std::string& label,
       const std::string path = YamlReader::join(procedure, key);
       const ParamSpec* s = find_spec(spec, key);
       if (!s) {
-        r.error(it->first, path, "unknown parameter (expected one of: " + keys_text(spec) + ")");
+        ParamProblem unknown{ParamProblem::Code::UnknownKey, key, {}, keys_text(spec)};
+        r.error(it->first, path, problem_text(unknown));
         continue;
       }
       std::vector<std::string> tokens;
@@ -199,9 +241,9 @@ Loaded<Params> load_params_yaml(std::string_view text, const std::string& label,
         continue;
       }
       ParamsBuilder::Value v;
-      const std::string problem = parse_value(*s, tokens, node.IsSequence(), v);
-      if (!problem.empty())
-        r.error(node, path, problem);
+      const ParamProblem problem = parse_value(*s, tokens, node.IsSequence(), v);
+      if (problem.code != ParamProblem::Code::None)
+        r.error(node, path, problem_text(problem));
       else
         ParamsBuilder::set(params, key, std::move(v));
     }
@@ -221,14 +263,19 @@ Loaded<Params> load_params_yaml(std::string_view text, const std::string& label,
 
 std::optional<std::string> apply_param_override(Params& params, const std::vector<ParamSpec>& spec,
                                                 std::string_view assignment) {
+  if (const auto problem = param_override_problem(params, spec, assignment)) return to_string(*problem);
+  return std::nullopt;
+}
+
+std::optional<ParamProblem> param_override_problem(Params& params, const std::vector<ParamSpec>& spec,
+                                                   std::string_view assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos || eq == 0) return "expected key=value, got '" + std::string(assignment) + "'";
+  if (eq == std::string_view::npos || eq == 0)
+    return ParamProblem{ParamProblem::Code::NotKeyValue, {}, std::string(assignment)};
   const std::string key(assignment.substr(0, eq));
   const std::string value(assignment.substr(eq + 1));
   const ParamSpec* s = find_spec(spec, key);
-  if (!s) {
-    return key + ": unknown parameter (expected one of: " + keys_text(spec) + ")";
-  }
+  if (!s) return ParamProblem{ParamProblem::Code::UnknownKey, key, {}, keys_text(spec)};
   std::vector<std::string> tokens;
   std::size_t start = 0;
   while (true) {
@@ -238,8 +285,8 @@ std::optional<std::string> apply_param_override(Params& params, const std::vecto
     start = comma + 1;
   }
   ParamsBuilder::Value v;
-  const std::string problem = parse_value(*s, tokens, tokens.size() > 1, v);
-  if (!problem.empty()) return key + ": " + problem;
+  const ParamProblem problem = parse_value(*s, tokens, tokens.size() > 1, v);
+  if (problem.code != ParamProblem::Code::None) return problem;
   ParamsBuilder::set(params, key, std::move(v));
   return std::nullopt;
 }

@@ -56,9 +56,34 @@ class Params {
 Loaded<Params> load_params_yaml(std::string_view text, const std::string& label, const std::string& procedure,
                                 const std::vector<ParamSpec>& spec);
 
+// Why a value is not accepted, as data (issue 16): to_string() words it in English for the command
+// line and the files' errors, the console in the operator's language. `key` is the parameter (empty
+// for NotKeyValue and File), `got` the value as given (NotKeyValue: the whole assignment; File: the
+// parameters file's error whole, "file:line:column: key.path: msg"), `allowed` the keys (UnknownKey)
+// or choices (NotAChoice) joined with ", ", [min, max] the range (OutOfRange), `multiple` and
+// `count` the list's (NotMultiple).
+struct ParamProblem {
+  enum class Code { None, NotKeyValue, UnknownKey, OneValue, NoValue, NotMultiple, NotNumber, OutOfRange,
+                    EmptyText, NotAChoice, File };
+  ParamProblem(Code c = Code::None, std::string k = {}, std::string g = {}, std::string a = {})
+      : code(c), key(std::move(k)), got(std::move(g)), allowed(std::move(a)) {}
+  Code code;
+  std::string key, got, allowed;
+  double min = 0, max = 0;
+  std::size_t multiple = 0, count = 0;
+};
+// "step_rad: must be within [0, 0.1], got 0.2"; problem_text() without the key ("must be within …").
+std::string to_string(const ParamProblem& p);
+std::string problem_text(const ParamProblem& p);
+// A range as the messages give it: "[0.001, 0.1]".
+std::string range_text(double min, double max);
+
 // Applies one `key=value` override (a list as comma-separated values). On error returns the reason
 // ("step_rad: must be within [0.001, 0.1], got 3") and leaves `params` unchanged.
 std::optional<std::string> apply_param_override(Params& params, const std::vector<ParamSpec>& spec,
                                                 std::string_view assignment);
+// The same, the reason as data.
+std::optional<ParamProblem> param_override_problem(Params& params, const std::vector<ParamSpec>& spec,
+                                                   std::string_view assignment);
 
 }  // namespace capek

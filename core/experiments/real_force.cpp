@@ -56,7 +56,7 @@ class RealForce : public Procedure {
     for (const auto& a : p.texts("axes"))
       for (double sign : {1.0, -1.0}) {
         const int axis = a[0] - 'x';
-        ctx.progress(std::string("push the flange along ") + (sign > 0 ? "+" : "−") + a);
+        ctx.progress({RunPhase::Code::PushFlange, a, {}, sign > 0 ? 1 : -1});
         const double t0 = ctx.now();
         const bool ok = ctx.run_for(2 * ramp + hold, [&](double t) {
           if (!ctx.cell()) return;

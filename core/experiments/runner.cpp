@@ -74,19 +74,18 @@ std::unique_ptr<Procedure> make_procedure(const std::string& name) {
 }
 
 std::optional<Params> experiment_params(const Procedure& p, const std::vector<std::string>& overrides,
-                                        std::string* error) {
+                                        std::string* error, ParamProblem* problem) {
+  auto fail = [&](const ParamProblem& why) {
+    if (error) *error = to_string(why);
+    if (problem) *problem = why;
+    return std::nullopt;
+  };
   auto loaded =
       load_params_yaml(p.default_yaml(), "<built-in resources/experiments/" + p.name() + ".yaml>", p.name(), p.spec());
-  if (!loaded.ok()) {
-    if (error) *error = loaded.errors.front().to_string();
-    return std::nullopt;
-  }
+  if (!loaded.ok()) return fail({ParamProblem::Code::File, {}, loaded.errors.front().to_string()});
   Params params = *loaded.value;
   for (const auto& o : overrides)
-    if (const auto problem = apply_param_override(params, p.spec(), o)) {
-      if (error) *error = *problem;
-      return std::nullopt;
-    }
+    if (const auto why = param_override_problem(params, p.spec(), o)) return fail(*why);
   return params;
 }
 
@@ -158,8 +157,9 @@ double ExperimentContext::now() const {
   return session_.state().time_s - t_start_;
 }
 
-void ExperimentContext::progress(const std::string& what) const {
-  if (hooks_.progress) hooks_.progress(what);
+void ExperimentContext::progress(const RunPhase& phase) const {
+  if (hooks_.progress) hooks_.progress(to_string(phase));
+  if (hooks_.phase) hooks_.phase(phase);
 }
 
 void ExperimentContext::mark(const std::string& name) {
@@ -175,7 +175,7 @@ std::optional<double> ExperimentContext::mark_time(const std::string& name) cons
 bool ExperimentContext::submit_settings(const ControllerSettings& s) {
   std::string error;
   if (session_.loop().submit_settings(s, &error)) return true;
-  end("settings refused: " + error);
+  end(ActivityNote::with(ActivityNote::Code::SettingsRefused, error));
   return false;
 }
 
@@ -189,10 +189,10 @@ void ExperimentContext::report_fraction() {
   }
 }
 
-void ExperimentContext::end(const std::string& reason) {
+void ExperimentContext::end(ActivityNote reason) {
   if (!ended_) {
     ended_ = aborted_ = true;
-    reason_ = reason;
+    reason_ = std::move(reason);
   }
 }
 
@@ -207,7 +207,7 @@ void ExperimentContext::record() {
 bool ExperimentContext::cycle_once() {
   if (ended_) return false;
   if (hooks_.should_abort && hooks_.should_abort()) {
-    end("aborted by the operator");
+    end(ActivityNote::with(ActivityNote::Code::AbortedByOperator));
     session_.loop().request_stop();
   }
   times_.push_back(now());
@@ -215,7 +215,7 @@ bool ExperimentContext::cycle_once() {
   record();
   report_fraction();
   if (session_.loop().stopped()) {
-    end("stopped: " + latched_stop_text(session_.loop()));
+    end(ActivityNote::latched(ActivityNote::Code::Stopped, session_.loop()));
     // Hold a moment so the record shows the stop, then end.
     for (int k = 0; k < 10 && linked; ++k) {
       times_.push_back(now());
@@ -225,7 +225,7 @@ bool ExperimentContext::cycle_once() {
     return false;
   }
   if (!linked) {
-    end("link ended: " + session_.link_error());
+    end(ActivityNote::with(ActivityNote::Code::LinkEnded, session_.link_error()));
     return false;
   }
   return true;
@@ -247,7 +247,7 @@ bool ExperimentContext::move_to(const JointVector& q, double velocity_fraction, 
   session_.loop().move_to(q, limits);
   if (!cycle_once()) return false;  // the move is planned at this cycle's start
   if (session_.loop().last_move_refused()) {
-    end("move refused: " + session_.loop().last_move_refusal());
+    end(ActivityNote::with(ActivityNote::Code::MoveRefused, session_.loop().last_move_refusal()));
     return false;
   }
   while (!session_.loop().trajectory_done())
@@ -259,7 +259,7 @@ bool ExperimentContext::step_to(const JointVector& q) {
   session_.loop().step_to(q);
   if (!cycle_once()) return false;  // the step is taken at this cycle's start
   if (session_.loop().last_move_refused()) {
-    end(session_.loop().last_move_refusal());
+    end(ActivityNote::text(session_.loop().last_move_refusal()));
     return false;
   }
   return true;
@@ -286,9 +286,11 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
                                  const ToolDescription& tool, const std::string& out_dir, RunMeta meta,
                                  const ExperimentHooks& hooks) {
   ExperimentOutcome out;
-  auto refuse = [&](const std::string& why) {
+  using C = ActivityNote::Code;
+  auto refuse = [&](ActivityNote why) {
     out.refused = true;
-    out.reason = why;
+    out.reason = to_string(why);
+    out.why = std::move(why);
     return out;
   };
   ExperimentContext ctx(session, params, hooks);
@@ -296,15 +298,16 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   const RobotDescription& robot = session.robot();
   const RobotState& state = session.state();
   if (state.estop.any() || !state.drives_active() || state.safety != SafetyState::Normal)
-    return refuse("a stop is latched (emergency stop or drives off): release and reset it first");
-  if (loop.stopped()) return refuse("a stop is latched (" + latched_stop_text(loop) + "): acknowledge it first");
+    return refuse(ActivityNote::with(C::StopsPending));
+  if (loop.stopped()) return refuse(ActivityNote::latched(C::StopLatched, loop));
   const ControllerSettings before = loop.settings();
   const ControllerSettings settings = procedure.settings(params, before);
-  if (const auto problems = settings.validate(); !problems.empty()) return refuse("settings: " + problems.front());
+  if (const auto problems = settings.validate(); !problems.empty()) return refuse(ActivityNote::with(C::Settings, problems.front()));
   // The one session-period rule (core/fri), as capek --robot, capek-sim and the console apply it.
   if (std::string why; !fri::session_period_matches(session.period_s(), settings.period_s, &why))
-    return refuse("settings: " + why);
-  if (const std::string why = procedure.check(params, robot, session.period_s()); !why.empty()) return refuse(why);
+    return refuse(ActivityNote::with(C::Settings, why));
+  if (std::string why = procedure.check(params, robot, session.period_s()); !why.empty())
+    return refuse(ActivityNote::text(std::move(why)));
   const JointVector start = procedure.start_pose(params);
   const bool at_start = (state.q_rad - start).cwiseAbs().maxCoeff() < 1e-3;
   Question question;
@@ -318,8 +321,7 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   // The run as planned, the start move included (what the progress fraction is measured against).
   question.duration_s = procedure.planned_s(params, robot) +
                         (at_start ? 0.0 : planned_move_s(robot, state.q_rad, start, 0.3, 0.5, session.period_s()));
-  std::string why;
-  if (!session.ask(question, hooks.should_abort, &why)) return refuse(why);
+  if (ActivityNote why; !session.ask(question, hooks.should_abort, &why)) return refuse(std::move(why));
   if (hooks.confirmed) hooks.confirmed();
 
   Recorder recorder;
@@ -328,7 +330,7 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   for (auto& p : params.for_meta()) meta.parameters.push_back(p);
   meta.extra.emplace_back("experiment", procedure.name());
   std::string error;
-  if (!recorder.start(out_dir, true, meta, &error)) return refuse("cannot record: " + error);
+  if (!recorder.start(out_dir, true, meta, &error)) return refuse(ActivityNote::with(C::CannotRecord, error));
   ctx.recorder_ = &recorder;
   // The run's own controller and tool, taken by the session's loop at its next cycle boundary.
   loop.submit_settings(settings);
@@ -353,13 +355,13 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   if (hooks.fraction) hooks.fraction(0);
 
   if (!at_start) {
-    ctx.progress("moving to the start pose");
+    ctx.progress({RunPhase::Code::StartMove});
     loop.set_compliance(false);
     if (ctx.move_to(start)) loop.set_compliance(true);
     ctx.mark("start");
   }
   if (!ctx.ended_) {
-    ctx.progress("running");
+    ctx.progress({RunPhase::Code::Running});
     loop.set_compliance(true);
     procedure.run(ctx);
   }
@@ -370,15 +372,16 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   loop.submit_settings(before);
   out.aborted = ctx.aborted_;
   out.completed = !ctx.aborted_;
-  out.reason = ctx.reason_;
+  out.why = ctx.reason_;
   recorder.stop();
   out.samples = recorder.samples_written();
   out.drops = recorder.drops();
   if (!recorder.error().empty() && out.completed) {
     out.completed = false;
     out.aborted = true;
-    out.reason = "recording failed: " + recorder.error();
+    out.why = ActivityNote::with(C::RecordingFailed, recorder.error());
   }
+  out.reason = to_string(out.why);
 
   std::vector<ReportRow> rows;
   out.metrics = nlohmann::ordered_json::object();
@@ -387,7 +390,7 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
                              &error);
   std::vector<std::pair<std::string, std::string>> linked;
   if (hooks.render_plots) {
-    ctx.progress("plots");
+    ctx.progress({RunPhase::Code::Plots});
     const std::vector<PlotSpec> specs = procedure.plots(ctx);
     out.plots = hooks.render_plots(out_dir, specs, &out.plot_error);
     for (const auto& file : out.plots)

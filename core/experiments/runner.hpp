@@ -10,11 +10,13 @@
 #include "control/tool.hpp"
 #include "experiments/parameters.hpp"
 #include "experiments/plot_spec.hpp"
+#include "experiments/run_phase.hpp"
 #include "link/robot_link.hpp"
 #include "loop/control_loop.hpp"
 #include "model/robot_description.hpp"
 #include "record/meta_json.hpp"
 #include "record/sample.hpp"
+#include "session/activity_note.hpp"
 #include "session/session.hpp"
 #include "sim/cell_settings.hpp"
 #include "util/json.hpp"
@@ -71,9 +73,9 @@ class Procedure {
 std::vector<std::string> experiment_names();
 std::unique_ptr<Procedure> make_procedure(const std::string& name);  // null when unknown
 // Parameters: the compiled-in defaults, then each "key=value" override in order. The first
-// error, as "file:line:column: key.path: msg" or "key: msg", in `error`.
+// error, as "file:line:column: key.path: msg" or "key: msg", in `error`, and as data in `problem`.
 std::optional<Params> experiment_params(const Procedure& p, const std::vector<std::string>& overrides,
-                                        std::string* error);
+                                        std::string* error, ParamProblem* problem = nullptr);
 
 // The cell a procedure needs, from `base` (tool mount set; the shoe stays where base puts it).
 CellSettings experiment_cell_settings(const Procedure& p, const Params& params, CellSettings base);
@@ -87,6 +89,7 @@ struct ExperimentHooks {
   // question: the loop keeps cycling while it is open, compensating the tool it has).
   std::function<void()> confirmed;
   std::function<void(const std::string&)> progress;  // phase by phase, for a panel or a log
+  std::function<void(const RunPhase&)> phase;         // the same as data, for a display to word
   // The run's progress, 0–1, non-decreasing: the record's time against the procedure's plan
   // (the start move included), called when it has grown by 0.5 % or more; 1 once a run has
   // completed (its summary and report written), never for a refused or aborted one.
@@ -103,7 +106,8 @@ struct ExperimentOutcome {
   bool refused = false;  // nothing moved and nothing was written
   bool completed = false;
   bool aborted = false;
-  std::string reason;  // why refused or aborted
+  std::string reason;  // why refused or aborted: to_string(why)
+  ActivityNote why;    // the same as data
   std::uint64_t samples = 0, drops = 0;
   std::vector<std::string> plots;  // the PNG files written in out_dir
   std::string plot_error;          // why some plots are missing, or empty
@@ -148,7 +152,7 @@ class ExperimentContext {
   bool step_to(const JointVector& q);
   void set_brush(bool on) { session_.loop().request_brush(on); }
   bool submit_settings(const ControllerSettings& s);
-  void progress(const std::string& what) const;
+  void progress(const RunPhase& phase) const;
   // A named instant (the record's time now), for evaluate().
   void mark(const std::string& name);
   std::optional<double> mark_time(const std::string& name) const;
@@ -168,7 +172,7 @@ class ExperimentContext {
       : session_(session), params_(params), hooks_(hooks) {}
   bool cycle_once();
   void record();
-  void end(const std::string& reason);
+  void end(ActivityNote reason);
   void report_fraction();
 
   Session& session_;
@@ -178,7 +182,7 @@ class ExperimentContext {
   double t_start_ = 0, period_s_ = 0.01;
   double planned_s_ = 0, reported_fraction_ = 0;  // the whole run's plan; the fraction last reported
   bool ended_ = false, aborted_ = false;
-  std::string reason_;
+  ActivityNote reason_;
   std::vector<Sample> samples_;
   std::vector<double> times_;
   std::vector<std::pair<std::string, double>> marks_;

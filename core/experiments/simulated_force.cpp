@@ -157,7 +157,7 @@ class SimulatedForce : public Procedure {
       for (const auto& axis : ctx.params().texts("axes")) {
         ForceCase c{name, case_settings(name, base), axis[0] - 'x', 0, {}};
         if (!ctx.submit_settings(c.settings)) return;
-        ctx.progress("case " + name + ", axis " + axis);
+        ctx.progress({RunPhase::Code::Case, name, axis});
         cases_.push_back(c);
         if (!run_case(ctx, cases_.back(), p)) return;
       }

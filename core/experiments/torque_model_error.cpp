@@ -52,7 +52,7 @@ class TorqueModelError : public Procedure {
     for (std::size_t i = 0; i < n; ++i) {
       if (i > 0) {
         const double t0 = ctx.now();
-        ctx.progress("T1: move " + std::to_string(i));
+        ctx.progress({RunPhase::Code::TrajectoryMove, {}, {}, 1, static_cast<int>(i)});
         if (!ctx.move_to(waypoint(p, i), p.number("velocity_fraction"), 0)) return;
         windows_.push_back({false, t0, ctx.now()});
       }

@@ -641,22 +641,37 @@ bool session_period_matches(double robot_period_s, double loop_period_s, std::st
   return false;
 }
 
-std::string FriLink::description() const {
-  std::lock_guard lock(mutex_);
+std::string to_string(const LinkDescription& l) {
   std::string d = "KUKA FRI ";
-  if (!settings_.detect_version)
-    d += std::string(to_string(version_)) + " client";
-  else if (version_known_)
-    d += std::string(to_string(version_)) + " client (detected from " + detected_from_.to_string() + ")";
-  else
+  if (l.version.empty())
     d += "client (version to be detected)";
-  d += " on port " + std::to_string(local_port());
+  else if (!l.detected_from.empty())
+    d += l.version + " client (detected from " + l.detected_from + ")";
+  else
+    d += l.version + " client";
+  d += " on port " + std::to_string(l.port);
+  if (!l.controller.empty()) d += ", controller " + l.controller + (l.no_session_yet ? " (no session yet)" : "");
+  return d;
+}
+
+std::string FriLink::description() const {
+  return to_string(describe());
+}
+
+LinkDescription FriLink::describe() const {
+  std::lock_guard lock(mutex_);
+  LinkDescription d;
+  if (!settings_.detect_version || version_known_) d.version = to_string(version_);
+  if (settings_.detect_version && version_known_) d.detected_from = detected_from_.to_string();
+  d.port = local_port();
   // The address the session came from once there is one (port included: a cabinet sends from its
   // own); before that the one configured, whose port is not known yet.
-  if (session_peer_.address)
-    d += ", controller " + session_peer_.to_string();
-  else if (settings_.controller_address)
-    d += ", controller " + address_text(settings_.controller_address) + " (no session yet)";
+  if (session_peer_.address) {
+    d.controller = session_peer_.to_string();
+  } else if (settings_.controller_address) {
+    d.controller = address_text(settings_.controller_address);
+    d.no_session_yet = true;
+  }
   return d;
 }
 

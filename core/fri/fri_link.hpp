@@ -55,6 +55,18 @@
 
 namespace capek::fri {
 
+// What description() says, as data (issue 16), so that the console words it in the operator's
+// language: the version (empty while to be detected; `detected_from` the address it was detected
+// from, when it was), the local port, and the controller: the session's address, or the one
+// configured before any session (`no_session_yet`), or empty.
+struct LinkDescription {
+  std::string version, detected_from, controller;
+  int port = 0;
+  bool no_session_yet = false;
+};
+// "KUKA FRI 1.15 client (detected from 10.0.0.2:30200) on port 30200, controller 10.0.0.2:30200".
+std::string to_string(const LinkDescription& d);
+
 struct FriLinkSettings {
   Version version = Version::V1_15;
   // --fri auto: `version` is not used; the controller's datagrams tell it (see above).
@@ -126,7 +138,8 @@ class FriLink : public RobotLink {
   bool receive(RobotState& state) override;
   void send(const RobotCommand& command) override;
   double period_s() const override;
-  std::string description() const override;
+  std::string description() const override;  // to_string(describe())
+  LinkDescription describe() const;
   std::string last_error() const override;
 
   // The version replies are sent in: the configured one, the detected one, or nullopt before

@@ -34,22 +34,30 @@ bool Session::cycle() {
 }
 
 bool Session::ask(const Question& q, const std::function<bool()>& should_abort, std::string* why) {
-  auto fail = [&](const std::string& reason) {
+  ActivityNote note;
+  const bool yes = ask(q, should_abort, &note);
+  if (why && !yes) *why = to_string(note);
+  return yes;
+}
+
+bool Session::ask(const Question& q, const std::function<bool()>& should_abort, ActivityNote* why) {
+  using C = ActivityNote::Code;
+  auto fail = [&](ActivityNote reason) {
     if (asker_) asker_->withdraw();
-    if (why) *why = reason;
+    if (why) *why = std::move(reason);
     return false;
   };
-  if (!asker_) return fail("no one to confirm it (a move must be confirmed before the robot moves)");
+  if (!asker_) return fail(ActivityNote::with(C::NoAsker));
   asker_->ask(q);
   for (;;) {
     if (const auto a = asker_->answer()) {
-      if (!*a) return fail("not confirmed");
+      if (!*a) return fail(ActivityNote::with(C::NotConfirmed));
       // The answer counts only if nothing stopped meanwhile: the robot must still be as it was asked about.
-      if (loop_.stopped()) return fail("a stop was latched while the question was open: " + latched_stop_text(loop_));
+      if (loop_.stopped()) return fail(ActivityNote::latched(C::StopWhileAsked, loop_));
       return true;
     }
-    if (should_abort && should_abort()) return fail("aborted by the operator");
-    if (!cycle()) return fail("the link ended: " + link_error_);
+    if (should_abort && should_abort()) return fail(ActivityNote::with(C::AbortedByOperator));
+    if (!cycle()) return fail(ActivityNote::with(C::AskLinkEnded, link_error_));
   }
 }
 

@@ -9,6 +9,7 @@
 #include "link/robot_link.hpp"
 #include "loop/control_loop.hpp"
 #include "model/robot_description.hpp"
+#include "session/activity_note.hpp"
 
 namespace capek {
 
@@ -97,6 +98,8 @@ class Session {
   // a yes given while stopped is refused, never kept for after the Acknowledge.
   void set_asker(Asker* asker) { asker_ = asker; }
   bool ask(const Question& q, const std::function<bool()>& should_abort, std::string* why);
+  // The same, `why` as data (its English: to_string).
+  bool ask(const Question& q, const std::function<bool()>& should_abort, ActivityNote* why);
 
  private:
   RobotLink& link_;

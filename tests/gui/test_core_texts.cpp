@@ -1,0 +1,230 @@
+// Issue 16, what the core reports as data, worded by the console in the operator's language:
+// an experiment's start question (its plan), a parameter's validation error and the run's phase,
+// a cleaning's and the calibration's reasons. Offscreen on the real facade and simulated cell; in
+// English each reads as the core words it for the command line, in Czech it is Czech.
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "calibration_wizard.hpp"
+#include "check/connection_check.hpp"
+#include "clean_panel.hpp"
+#include "confirmation.hpp"
+#include "console_fixture.hpp"
+#include "experiment_form.hpp"
+#include "experiments_panel.hpp"
+#include "fri/fri_link.hpp"
+#include "texts.hpp"
+
+using namespace capek;
+using namespace capek::console;
+
+namespace {
+
+QString phase_of(const QLabel* label, const QString& prefix) {
+  return label->text().startsWith(prefix) ? label->text().mid(prefix.size()) : QString();
+}
+
+}  // namespace
+
+class CoreTextsTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { use_test_settings(); }
+  void init() { fresh_test_state(); }
+
+  // Every phase and every reason without a stop cause: in English the console's words are the
+  // core's own (to_string), in Czech they are other words.
+  void englishAsTheCoreWordsItCzechOtherwise() {
+    using P = RunPhase::Code;
+    const std::vector<RunPhase> phases = {
+        {P::StartMove}, {P::Running}, {P::Plots}, {P::MotorOff}, {P::MotorOn}, {P::OntoShoe}, {P::BrushingShoe},
+        {P::Axis, "y"}, {P::ToPose, "P2"}, {P::PushFlange, "z", {}, -1}, {P::Case, "thesis-1000", "x"},
+        {P::TrajectoryMove, {}, {}, 1, 3}};
+    using C = ActivityNote::Code;
+    std::vector<ActivityNote> notes;
+    for (C c : {C::StopsPending, C::NoAsker, C::NotConfirmed, C::AbortedByOperator, C::AskLinkEnded, C::LinkEnded,
+                C::CannotRecord, C::RecordingFailed, C::Settings, C::SettingsRefused, C::MoveRefused, C::NoStrokes,
+                C::OtherPeriod, C::CleaningSettings, C::Controller, C::MotionRefused, C::ShoeNotFound, C::Ended,
+                C::NotAtRest, C::TimedOut})
+      notes.emplace_back(c, "no reply", StopCause{}, C::None, 4);
+    notes.push_back(ActivityNote::not_resumed(ActivityNote::with(C::NotConfirmed)));
+    notes.push_back(ActivityNote::pose_not_confirmed(2, ActivityNote::with(C::AbortedByOperator)));
+    std::vector<QString> english;
+    for (const auto& p : phases) {
+      QCOMPARE(Texts::run_phase(p), QString::fromStdString(to_string(p)));
+      english.push_back(Texts::run_phase(p));
+    }
+    for (const auto& n : notes) {
+      QCOMPARE(Texts::activity_note(n), QString::fromStdString(to_string(n)));
+      english.push_back(Texts::activity_note(n));
+    }
+    Language::set(QStringLiteral("cs"));
+    std::vector<QString> czech;
+    for (const auto& p : phases) czech.push_back(Texts::run_phase(p));
+    for (const auto& n : notes) czech.push_back(Texts::activity_note(n));
+    Language::set(QStringLiteral("en"));
+    for (std::size_t i = 0; i < english.size(); ++i) QVERIFY2(czech[i] != english[i], qPrintable(english[i]));
+    QCOMPARE(czech[9], QStringLiteral("zatlačte na přírubu ve směru −z"));
+    QCOMPARE(czech[english.size() - 1], QStringLiteral("přesun do polohy 2: přerušeno obsluhou"));
+  }
+
+  // The FRI link as the timing panel names it: the core's English, and Czech around the addresses.
+  void friLinkDescriptionInBothLanguages() {
+    std::vector<fri::LinkDescription> links(4);
+    links[0].port = 30200;
+    links[1] = {"1.15", {}, "10.0.0.2", 30200, true};
+    links[2] = {"2.7", "10.0.0.2:30201", "10.0.0.2:30201", 30200, false};
+    links[3] = {"1.15", {}, {}, 30205, false};
+    for (const auto& l : links) QCOMPARE(Texts::fri_link(l), QString::fromStdString(to_string(l)));
+    Language::set(QStringLiteral("cs"));
+    QCOMPARE(Texts::fri_link(links[0]), QStringLiteral("klient KUKA FRI (verze se teprve zjistí) na portu 30200"));
+    QCOMPARE(Texts::fri_link(links[1]),
+             QStringLiteral("klient KUKA FRI 1.15 na portu 30200, řídicí jednotka 10.0.0.2 (zatím bez relace)"));
+    QCOMPARE(Texts::fri_link(links[2]), QStringLiteral("klient KUKA FRI 2.7 (zjištěno z 10.0.0.2:30201) na portu 30200, "
+                                                       "řídicí jednotka 10.0.0.2:30201"));
+    Language::set(QStringLiteral("en"));
+  }
+
+  // Every hint of the connection check: the core's English, and Czech.
+  void checkHintsInBothLanguages() {
+    const int last = static_cast<int>(CheckHint::ClockSync);  // the enumeration's last
+    QStringList english;
+    for (int h = 1; h <= last; ++h) {
+      const auto hint = static_cast<CheckHint>(h);
+      english << Texts::check_hint(hint, "brush");
+      QCOMPARE(english.last(), QString::fromStdString(to_string(hint, "brush")));
+    }
+    Language::set(QStringLiteral("cs"));
+    for (int h = 1; h <= last; ++h) {
+      const QString czech = Texts::check_hint(static_cast<CheckHint>(h), "brush");
+      QVERIFY2(!czech.isEmpty() && czech != english[h - 1], qPrintable(english[h - 1]));
+    }
+    QCOMPARE(Texts::check_hint(CheckHint::BrushOff, {}), QStringLiteral("Vypněte na smartPADu výstup kartáče."));
+    QVERIFY(Texts::check_hint(CheckHint::Calibrate, "brush").contains(QStringLiteral("capek calibrate --tool brush")));
+    Language::set(QStringLiteral("en"));
+    QVERIFY(Texts::check_hint(CheckHint::None, {}).isEmpty());
+  }
+
+  // A parameter out of range: the core's English at the field; in Czech, Czech with the bounds in
+  // its number format; back to English, as before.
+  void validationErrorInBothLanguages() {
+    Console c;
+    ExperimentsPanel* ex = c.window->experimentsPanel();
+    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
+    auto* step = ex->findChild<QLineEdit*>(QStringLiteral("param_step_rad"));
+    auto* error = ex->findChild<QLabel*>(QStringLiteral("paramError_step_rad"));
+    QVERIFY(step && error);
+    step->setText(QStringLiteral("3"));  // checked as it changes, as when typed
+    QCOMPARE(error->text(), QStringLiteral("step_rad: must be within [-0.0171, 0.0171], got 3"));
+    QString why;
+    QVERIFY(!ex->requestExperiment(&why));
+    QCOMPARE(why, error->text());
+    c.window->setLanguage(QStringLiteral("cs"));
+    QTRY_COMPARE(error->text(), QStringLiteral("step_rad: musí být v rozsahu -0,0171 až 0,0171, zadáno 3"));
+    step->setText(QStringLiteral("x"));
+    QCOMPARE(error->text(), QStringLiteral("step_rad: očekáváno konečné číslo, zadáno „x“"));
+    c.window->setLanguage(QStringLiteral("en"));
+    QTRY_COMPARE(error->text(), QStringLiteral("step_rad: expected a finite number, got 'x'"));
+  }
+
+  // The start question (the plan) in Czech, answered no: refused in Czech; then in English, as the
+  // core words it, answered yes: the phases as the core names them, in Czech once switched.
+  void experimentPlanRefusalAndPhasesInBothLanguages() {
+    Console c;
+    QTemporaryDir dir;
+    ExperimentsPanel* ex = c.window->experimentsPanel();
+    ex->setOutputRoot(dir.path());
+    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
+    QVERIFY(ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1")));
+    QStringList plans;
+    bool yes = false;
+    Confirmation::set_answerer([&](const QString& q) {
+      plans << q;
+      return yes;
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::experimentFinished);
+    c.window->setLanguage(QStringLiteral("cs"));
+    QString error;
+    QVERIFY2(ex->requestExperiment(&error), qPrintable(error));
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(plans.size(), 1);
+    QVERIFY2(plans.last().startsWith(QStringLiteral("Spustí se joint-step (práce 9.3): robot se nejprve přesune do "
+                                                    "výchozí polohy a pak se pohybuje podle procedury.")),
+             qPrintable(plans.last()));
+    QCOMPARE(ex->summary(), QStringLiteral("Odmítnuto: nepotvrzeno"));
+
+    c.window->setLanguage(QStringLiteral("en"));
+    yes = true;
+    auto* phase = ex->findChild<QLabel*>(QStringLiteral("experimentPhase"));
+    QVERIFY2(ex->requestExperiment(&error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(!phase_of(phase, QStringLiteral("Phase: ")).isEmpty(), 20000);
+    QCOMPARE(plans.size(), 2);
+    QVERIFY2(plans.last().startsWith(QStringLiteral("Run joint-step (thesis 9.3), moving the robot to its start pose "
+                                                    "first; the robot moves under the procedure's control.")),
+             qPrintable(plans.last()));
+    const QStringList en = {QStringLiteral("moving to the start pose"), QStringLiteral("running"),
+                            QStringLiteral("to P1"), QStringLiteral("plots")};
+    QVERIFY2(en.contains(phase_of(phase, QStringLiteral("Phase: "))), qPrintable(phase->text()));
+    c.window->setLanguage(QStringLiteral("cs"));
+    const QStringList cs = {QStringLiteral("přesun do výchozí polohy"), QStringLiteral("probíhá"),
+                            QStringLiteral("přesun do P1"), QStringLiteral("kreslení grafů")};
+    QTRY_VERIFY2(cs.contains(phase_of(phase, QStringLiteral("Fáze: "))), qPrintable(phase->text()));
+    // Aborted in the middle, in Czech: why, in Czech.
+    ex->findChild<QPushButton*>(QStringLiteral("abortExperiment"))->click();
+    QVERIFY(finished.wait(60000));
+    Confirmation::set_answerer({});
+    QVERIFY2(ex->summary().startsWith(QStringLiteral("Přerušeno: přerušeno obsluhou")), qPrintable(ex->summary()));
+    c.window->setLanguage(QStringLiteral("en"));
+  }
+
+  // A cleaning answered no: its refusal in the panel is the core's English, in Czech Czech.
+  void cleaningRefusalInBothLanguages() {
+    Console c;
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    CleaningSettings quick;
+    quick.stroke_spacing_m = 0.09;
+    panel->setSettings(quick);
+    wait_controller_time(*c.facade, 0.3);
+    Confirmation::set_answerer([](const QString&) { return false; });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
+    QString error;
+    QVERIFY2(panel->requestRun(&error), qPrintable(error));
+    QVERIFY(finished.wait(60000));
+    Confirmation::set_answerer({});
+    QCOMPARE(panel->summary().section(QLatin1Char('\n'), 0, 0), QStringLiteral("Refused: not confirmed"));
+    c.window->setLanguage(QStringLiteral("cs"));
+    QTRY_COMPARE(panel->summary().section(QLatin1Char('\n'), 0, 0), QStringLiteral("Odmítnuto: nepotvrzeno"));
+    c.window->setLanguage(QStringLiteral("en"));
+  }
+
+  // The calibration's first move answered no, in Czech: why it did not complete, in Czech.
+  void calibrationReasonInCzech() {
+    ControllerFacade::Options unpaced;
+    unpaced.realtime = false;
+    Console c(unpaced);
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->history().size() > 10, 10000);
+    c.window->setLanguage(QStringLiteral("cs"));
+    Confirmation::set_answerer([](const QString&) { return false; });
+    CalibrationWizard* w = c.window->openCalibrationWizard();
+    w->setPoses(6);
+    w->setBrush(CalibrationWizard::Brush::Off);
+    QTRY_VERIFY2(w->problemText().isEmpty(), qPrintable(w->problemText()));
+    w->next();
+    QTRY_VERIFY_WITH_TIMEOUT(w->finished(), 60000);
+    Confirmation::set_answerer({});
+    QCOMPARE(QString::fromStdString(w->result().error), QStringLiteral("the move to pose 1: not confirmed"));
+    QVERIFY2(w->phaseText().startsWith(QStringLiteral("Nedokončeno: přesun do polohy 1: nepotvrzeno.")),
+             qPrintable(w->phaseText()));
+    w->reject();
+    c.window->setLanguage(QStringLiteral("en"));
+  }
+};
+
+QTEST_MAIN(CoreTextsTest)
+#include "test_core_texts.moc"
