@@ -7,6 +7,8 @@
 
 #include "confirmation.hpp"
 #include "controller_facade.hpp"
+#include "experiment_form.hpp"
+#include "experiments_panel.hpp"
 #include "language.hpp"
 #include "main_window.hpp"
 
@@ -54,4 +56,12 @@ inline void fresh_test_state() {
 inline void wait_controller_time(const capek::console::ControllerFacade& f, double seconds) {
   const double until = f.status().time_s + seconds;
   QTRY_VERIFY_WITH_TIMEOUT(f.status().time_s >= until, 20000);
+}
+
+// The experiments panel set for a short joint-step run (one pose, P1) writing into `dir`; false
+// when the panel does not know the procedure or its parameter.
+inline bool short_joint_step(capek::console::ExperimentsPanel* ex, const QString& dir) {
+  ex->setOutputRoot(dir);
+  return ex->setExperiment(QStringLiteral("joint-step")) &&
+         ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1"));
 }

@@ -327,9 +327,7 @@ class ConsoleTest : public QObject {
     Console c;
     QTemporaryDir dir;
     ExperimentsPanel* ex = c.window->experimentsPanel();
-    ex->setOutputRoot(dir.path());
-    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
-    QVERIFY(ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1")));  // one pose: a shorter run
+    QVERIFY(short_joint_step(ex, dir.path()));  // one pose: a shorter run
     QStringList plans;
     Confirmation::set_answerer([&plans](const QString& q) {
       plans << q;
@@ -403,9 +401,7 @@ class ConsoleTest : public QObject {
     Console c;
     QTemporaryDir dir;
     ExperimentsPanel* ex = c.window->experimentsPanel();
-    ex->setOutputRoot(dir.path());
-    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
-    QVERIFY(ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1")));
+    QVERIFY(short_joint_step(ex, dir.path()));
     wait_controller_time(*c.facade, 1.0);  // past the start's settling
     QElapsedTimer wall;
     double controller_time_while_open = 0;

@@ -137,9 +137,7 @@ class CoreTextsTest : public QObject {
     Console c;
     QTemporaryDir dir;
     ExperimentsPanel* ex = c.window->experimentsPanel();
-    ex->setOutputRoot(dir.path());
-    QVERIFY(ex->setExperiment(QStringLiteral("joint-step")));
-    QVERIFY(ex->form()->setValue(QStringLiteral("poses"), QStringLiteral("P1")));
+    QVERIFY(short_joint_step(ex, dir.path()));
     QStringList plans;
     bool yes = false;
     Confirmation::set_answerer([&](const QString& q) {
