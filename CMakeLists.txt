@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
-project(CapekConsole VERSION 0.1.0 LANGUAGES CXX)
+# The release number lives in VERSION alone (cmake/CapekVersion.cmake adds git's part to it).
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" _capek_release LIMIT_COUNT 1)
+project(CapekConsole VERSION ${_capek_release} LANGUAGES CXX)
+include(GNUInstallDirs)
+include(cmake/CapekVersion.cmake)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -46,6 +50,12 @@ if(CAPEK_BUILD_REPORT_PLOTS)
   # The report plots need Qt5 Gui only (qtbase5-dev), none of the console's Widgets, Charts or OpenGL.
   find_package(Qt5 5.15 REQUIRED COMPONENTS Gui)
 endif()
+
+# capek_version.hpp: CAPEK_VERSION for every program and library that prints or records it, one
+# header so that a new version recompiles the few files that include it, not whole targets.
+configure_file(cmake/capek_version.hpp.in ${PROJECT_BINARY_DIR}/generated/capek_version.hpp @ONLY)
+add_library(capek_version INTERFACE)
+target_include_directories(capek_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
 add_subdirectory(resources)
 add_subdirectory(core)

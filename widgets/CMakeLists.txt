@@ -43,7 +43,8 @@ add_library(capek_widgets STATIC
   timing_panel.cpp
 )
 target_include_directories(capek_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(capek_widgets PRIVATE CAPEK_VERSION="${PROJECT_VERSION}" CAPEK_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(capek_widgets PRIVATE CAPEK_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(capek_widgets PRIVATE capek_version)  # capek_version.hpp
 target_sources(capek_widgets PRIVATE $<TARGET_OBJECTS:capek_translations>)
 target_link_libraries(capek_widgets PUBLIC capek_core capek_report Qt5::Widgets Qt5::Charts Qt5::OpenGL OpenGL::GL)
 add_dependencies(capek_widgets capek_translations)

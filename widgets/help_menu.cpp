@@ -9,6 +9,8 @@
 #include <QVBoxLayout>
 #include <QtGlobal>
 
+#include "capek_version.hpp"
+
 namespace capek::console {
 namespace {
 

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 
+#include "capek_version.hpp"
 #include "safety/supervisor.hpp"
 
 namespace capek::console {

@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "capek_version.hpp"
 #include "config/named_poses.hpp"
 #include "controller_facade.hpp"
 #include "fri/fri_session.hpp"

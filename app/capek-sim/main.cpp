@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "capek_version.hpp"
 #include "cli_args.hpp"
 #include "config/named_poses.hpp"
 #include "fri/realtime.hpp"
@@ -21,12 +22,10 @@ namespace {
 constexpr const char* kHelp =
     R"(capek-sim — the simulated cell served over KUKA FRI (a cabinet with a joint-overlay app)
 
-Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.15|2.7] [--seed N]
-                 [--receive-multiplier N] [--pose NAME] [--tool none|flange|brush]
-                 [--session-s S] [--drop-replies-after S] [--idle-after-missed N] [--await-s S]
-                 [--fair-after-missed N] [--rt-priority N] [--cpu N|none] [--jitter-timestamps-ms A]
-                 [--operation-mode T1|T2|AUT]
+Usage: capek-sim [OPTIONS]
+       capek-sim --help | --version
 
+Options (each at most once; the default in brackets):
   --port N                 the controller's own UDP port (0: any free one)            [30200]
   --client HOST:PORT       the FRI client's address (FriLink's bound port)            [127.0.0.1:30200]
   --period-ms N            sendPeriod, 1–10 ms                                        [10]
@@ -50,6 +49,8 @@ Usage: capek-sim [--port 30200] [--client HOST:PORT] [--period-ms 10] [--fri 1.1
                            wake-up happens there; `capek --robot` pins its loop to the
                            last CPU, so --cpu LAST pairs them as capek bench fri --pin
                            same does (not the default: tests run several at once) [none]
+  --help                   this text
+  --version                the version
 Exit codes: 0 session ended, 1 run-time failure, 2 bad arguments.
 )";
 
@@ -70,6 +71,10 @@ int run(std::vector<std::string> argv) {
   Args args("", std::move(argv), "capek-sim --help");
   if (args.flag("--help") || args.flag("-h")) {
     std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (args.flag("--version")) {
+    std::printf("capek-sim %s\n", CAPEK_VERSION);
     return 0;
   }
   if (const auto port = args.integer("--port", 0, 65535)) s.local.port = static_cast<std::uint16_t>(*port);

@@ -12,8 +12,7 @@ add_executable(capek
   cmd_sim.cpp
   run_meta.cpp
 )
-target_link_libraries(capek PRIVATE capek_core capek_cli_args)
-target_compile_definitions(capek PRIVATE CAPEK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(capek PRIVATE capek_core capek_cli_args capek_version)
 set_target_properties(capek PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # The experiments' PNG plots (report/, Qt5 Gui offscreen), unless CAPEK_BUILD_REPORT_PLOTS is off.
 if(TARGET capek_report)

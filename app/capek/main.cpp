@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "capek_version.hpp"
 #include "commands.hpp"
 
 namespace {

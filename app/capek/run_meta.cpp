@@ -1,3 +1,4 @@
+#include "capek_version.hpp"
 #include "commands.hpp"
 
 namespace capek::cli {

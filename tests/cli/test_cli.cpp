@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "capek_version.hpp"
 #include "control/tool.hpp"
 #include "experiments/runner.hpp"
 #include "kinematics/inverse_kinematics.hpp"
@@ -281,7 +282,7 @@ TEST(CliExperiment, RunsSimulatedForceWithParams) {
   // settings (robot, tool, controller mode and gains, period), the seed, the start time, the fault
   // codes and, for an experiment, its parameters.
   EXPECT_TRUE(meta.at("program").is_string());
-  EXPECT_FALSE(meta.at("program_version").get<std::string>().empty());
+  EXPECT_EQ(meta.at("program_version").get<std::string>(), CAPEK_VERSION);  // the build's one version (issue 17)
   EXPECT_TRUE(meta.at("command_line").is_array());
   EXPECT_EQ(meta.at("robot").get<std::string>(), RobotDescription::builtin().name);
   EXPECT_FALSE(meta.at("tool").get<std::string>().empty());

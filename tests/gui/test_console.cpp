@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "brush_panel.hpp"
+#include "capek_version.hpp"
 #include "confirmation.hpp"
 #include "console_fixture.hpp"
 #include "experiment_form.hpp"
@@ -254,6 +255,10 @@ class ConsoleTest : public QObject {
     QVERIFY(meta.open(QIODevice::ReadOnly));
     const QByteArray m = meta.readAll();
     QVERIFY(m.contains("\"drops\": 0") || m.contains("\"drops\":0"));
+    // The build's one version, as capek's and the man pages' (issue 17).
+    QVERIFY2(m.contains("\"program_version\": \"" CAPEK_VERSION "\"") ||
+                 m.contains("\"program_version\":\"" CAPEK_VERSION "\""),
+             m.constData());
     auto* drops = c.window->findChild<QLabel*>(QStringLiteral("recordDrops"));
     QTRY_COMPARE(drops->text(), QStringLiteral("Drops: 0"));
   }

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "arm_view.hpp"
+#include "capek_version.hpp"
 #include "config/named_poses.hpp"
 #include "confirmation.hpp"
 #include "console_fixture.hpp"
