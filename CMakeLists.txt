@@ -68,6 +68,8 @@ if(CAPEK_BUILD_CONSOLE)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+# What `cmake --install` and the Debian package add around the programs (issue 17).
+add_subdirectory(desktop)
 
 if(CAPEK_BUILD_TESTS OR CAPEK_BUILD_BENCH)
   # KDL is a test oracle and a benchmark baseline only: it is never linked into the product.

@@ -26,3 +26,9 @@ capek_embed(experiments/real-force.yaml builtin_experiment_real_force_yaml)
 capek_embed(experiments/brush-noise.yaml builtin_experiment_brush_noise_yaml)
 add_library(capek_resources STATIC ${_embedded})
 target_include_directories(capek_resources PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# The same files installed (issue 17), for the options that take one (capek clean --shoe
+# share/capek/shoes/builtin.yaml, --settings, --description): the programs never look for them,
+# their defaults stay compiled in, so an installed program needs neither the source nor this folder.
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/capek
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "include" EXCLUDE)

@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QIcon>
 #include <QMessageBox>
 #include <QRegularExpression>
 #include <QSettings>
@@ -43,6 +44,15 @@ void set_names() {
   QCoreApplication::setApplicationVersion(QStringLiteral(CAPEK_VERSION));
 }
 
+// The project's icon (desktop/capek-console.svg) on every window, as the menu shows it: the PNGs
+// rendered from it at build time and embedded (desktop/CMakeLists.txt), no SVG plugin needed.
+void set_window_icon() {
+  QIcon icon;
+  for (const int size : {16, 22, 24, 32, 48, 64, 128, 256})
+    icon.addFile(QStringLiteral(":/icons/%1/capek-console.png").arg(size), QSize(size, size));
+  QApplication::setWindowIcon(icon);
+}
+
 // Whether a QApplication would open a window: not in a terminal without X, over ssh without a
 // forwarded display, or offscreen (the tests): there stderr and the exit code are all.
 bool display_available() {
@@ -68,6 +78,7 @@ bool display_available() {
       if (g_pre) g_pre->reset();
       own = std::make_unique<QApplication>(g_argc, g_argv);
       set_names();
+      set_window_icon();
     }
     if (language != capek::console::Language::current()) capek::console::Language::set(language);
     translated = QCoreApplication::translate("main", message);
@@ -204,6 +215,7 @@ int main(int argc, char** argv) {
   pre.reset();
   QApplication app(argc, argv);
   set_names();
+  set_window_icon();
 
   capek::console::ControllerFacade::Options fo;
   fo.pose = p.value(QStringLiteral("pose"));

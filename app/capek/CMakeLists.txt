@@ -14,6 +14,7 @@ add_executable(capek
 )
 target_link_libraries(capek PRIVATE capek_core capek_cli_args capek_version)
 set_target_properties(capek PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS capek RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The experiments' PNG plots (report/, Qt5 Gui offscreen), unless CAPEK_BUILD_REPORT_PLOTS is off.
 if(TARGET capek_report)
   target_link_libraries(capek PRIVATE capek_report)

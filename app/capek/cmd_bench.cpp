@@ -18,7 +18,9 @@ int cmd_bench(int argc, char** argv) {
   if (ec) self = argv[0];
   const std::string bench = (self.parent_path() / "capek-bench").string();
   if (!std::filesystem::exists(bench))
-    throw UsageError("bench: " + bench + " is not built (configure with -DCAPEK_BUILD_BENCH=ON)");
+    throw UsageError("bench: " + bench +
+                     " is not built (configure with -DCAPEK_BUILD_BENCH=ON; the benchmarks run "
+                     "from the build folder and are never installed)");
   std::vector<char*> child{const_cast<char*>(bench.c_str())};
   for (int i = 2; i < argc; ++i) child.push_back(argv[i]);
   child.push_back(nullptr);
