@@ -71,6 +71,7 @@ add_subdirectory(app)
 # What `cmake --install` and the Debian package add around the programs (issue 17).
 add_subdirectory(desktop)
 add_subdirectory(man)
+add_subdirectory(packaging)
 
 if(CAPEK_BUILD_TESTS OR CAPEK_BUILD_BENCH)
   # KDL is a test oracle and a benchmark baseline only: it is never linked into the product.
