@@ -11,6 +11,8 @@ packages=(
   libmujoco-dev libqhull-dev
   nanopb libnanopb-dev
   xvfb xauth fonts-dejavu-core
+  # Issue 17: the icon's PNGs, the Debian package (dpkg-shlibdeps, file) and its checks.
+  librsvg2-bin dpkg-dev file desktop-file-utils lintian
 )
 
 missing=()

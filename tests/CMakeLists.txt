@@ -209,3 +209,6 @@ if(CAPEK_BUILD_CONSOLE)
   capek_console_cli_test(pose "^capek-console: --pose: expected one of P1, P2, P3, P4, P5, got 'P9'\nrc=2" --pose P9)
   capek_console_cli_test(language "^capek-console: --language: expected en or cs, got 'de'\nrc=2" --language de)
 endif()
+
+# Issue 17: cmake --install into a temporary prefix and the Debian package, run from there.
+add_subdirectory(install)
