@@ -30,6 +30,11 @@ if(CAPEK_BUILD_CONSOLE)
   capek_install_test(desktop_entry capek_installed desktop_entry.sh ${_prefix})
 endif()
 
+# The package is made from a Release build: a sanitizer build's programs need the sanitizers'
+# run-time libraries and are no product (its install tests above still run).
+if(CAPEK_SANITIZE)
+  return()
+endif()
 capek_install_test(deb setup:capek_deb deb_build.sh ${PROJECT_BINARY_DIR} ${_debs} ${CAPEK_VERSION})
 capek_install_test(deb_contents "capek_deb;capek_installed" deb_contents.sh ${_debs} ${CAPEK_VERSION} ${_prefix}
                    ${_console})

@@ -21,8 +21,10 @@ run_clean() {
   return $rc
 }
 
-# unman FILE.gz: a man page's text with the roff escapes of man/help_to_man.sh (\- \e \&) and
-# font changes taken out, so that "--port" and "fk" are found as --help has them.
+# unman FILE.gz: a man page's text without its comment lines, with the roff escapes of
+# man/help_to_man.sh (\- \e \&) and font changes taken out, so that "--port" and "fk" are found
+# as --help has them. (The tests match in variables, never with grep -q at a pipe's end: with
+# pipefail, grep leaving early would fail the writer with SIGPIPE.)
 unman() {
-  gzip -dc "$1" | sed -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' -e 's/\\&//g' -e 's/\\e/\\/g'
+  gzip -dc "$1" | sed -e '/^\.\\"/d' -e 's/\\-/-/g' -e 's/\\f[BIRP]//g' -e 's/\\&//g' -e 's/\\e/\\/g'
 }

@@ -19,11 +19,11 @@ depends=$(field Depends)
 # One package name a line, the version constraints and alternatives' bars dropped.
 names=$(printf '%s\n' "$depends" | tr ',|' '\n\n' | sed -e 's/(.*)//' -e 's/ //g' | sed '/^$/d' | sort -u)
 for lib in libc6 libstdc++6 libyaml-cpp0.7 libmujoco2.2.2; do
-  printf '%s\n' "$names" | grep -qx "$lib" || fail "Depends lacks $lib: $depends"
+  grep -qx "$lib" <<<"$names" || fail "Depends lacks $lib: $depends"
 done
 if [ "$console" = 1 ]; then
   for lib in libqt5core5a libqt5gui5 libqt5widgets5 libqt5charts5; do
-    printf '%s\n' "$names" | grep -qx "$lib" || fail "Depends lacks $lib: $depends"
+    grep -qx "$lib" <<<"$names" || fail "Depends lacks $lib: $depends"
   done
 fi
 if printf '%s\n' "$names" | grep -E -- '-dev$|gtest|gmock|benchmark|kdl|nanopb' ; then
@@ -40,7 +40,8 @@ for p in $packaged; do
   out=$(run_clean "$root/usr/bin" "$p" --version) || fail "packaged $p --version exited $?"
   [ "$out" = "$p $version" ] || fail "packaged $p --version printed '$out'"
   # Stripped (lintian's unstripped-binary-or-object): no symbol table left.
-  if readelf -S "$root/usr/bin/$p" | grep -q '\.symtab'; then fail "usr/bin/$p is not stripped"; fi
+  sections=$(readelf -S "$root/usr/bin/$p") || fail "readelf -S usr/bin/$p"
+  if grep -q '\.symtab' <<<"$sections"; then fail "usr/bin/$p is not stripped"; fi
 done
 joints=(0 0.39 0 -1.18 0 1.57 0)
 [ "$(run_clean "$root/usr/bin" capek fk --joints "${joints[@]}")" = "$(run_clean "$prefix/bin" capek fk --joints "${joints[@]}")" ] ||

@@ -32,7 +32,6 @@ if [ "$console" = 1 ]; then
   done
 fi
 # Nothing from the build's other targets: no test runner, no benchmark, no static library.
-if find "$prefix" -name '*test*' -o -name '*bench*' -o -name '*.a' | grep -q .; then
-  fail "test or bench files installed: $(find "$prefix" -name '*test*' -o -name '*bench*' -o -name '*.a')"
-fi
+stray=$(find "$prefix" -name '*test*' -o -name '*bench*' -o -name '*.a')
+[ -z "$stray" ] || fail "test or bench files installed: $stray"
 echo "installed $(find "$prefix" -type f | wc -l) files into $prefix"

@@ -33,6 +33,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 run_clean "$bin" capek sim --pose P3 --duration 0.05 --settings "$share/sim/cell.yaml" --out "$out/run" >/dev/null ||
   fail "capek sim --settings $share/sim/cell.yaml exited $?"
-tr -d ' ' <"$out/run/meta.json" | grep -qF "\"program_version\":\"$version\"" ||
+meta=$(tr -d ' ' <"$out/run/meta.json")
+grep -qF "\"program_version\":\"$version\"" <<<"$meta" ||
   fail "meta.json does not record version $version: $(grep program_version "$out/run/meta.json")"
 echo "ok: $programs report $version; fk and sim work from $bin"

@@ -15,7 +15,7 @@ commands=$(printf '%s\n' "$help" | sed -n '/^Commands:/,/^$/p' | sed -n 's/^  \(
 [ "$(printf '%s\n' "$commands" | wc -l)" -ge 8 ] || fail "found only these commands in capek --help: $commands"
 text=$(unman "$man/capek.1.gz")
 for c in $commands; do
-  printf '%s\n' "$text" | grep -qE "(^|[^a-z-])$c([^a-z-]|$)" || fail "capek.1 does not name the command '$c'"
+  grep -qE "(^|[^a-z-])$c([^a-z-]|$)" <<<"$text" || fail "capek.1 does not name the command '$c'"
 done
 
 # The options: every --name that --help shows.
@@ -28,10 +28,10 @@ for p in $programs; do
   options=$(run_clean "$bin" "$p" --help | grep -oE -- '--[a-z][a-z-]*' | sort -u)
   [ -n "$options" ] || fail "$p --help shows no option"
   for o in $options; do
-    printf '%s\n' "$text" | grep -qF -- "$o" || fail "$p.1 does not name $o"
+    grep -qF -- "$o" <<<"$text" || fail "$p.1 does not name $o"
   done
   version=$(run_clean "$bin" "$p" --version)
-  printf '%s\n' "$text" | grep -qF -- "${version#"$p "}" || fail "$p.1 does not carry the version of '$version'"
+  grep -qF -- "${version#"$p "}" <<<"$text" || fail "$p.1 does not carry the version of '$version'"
   echo "ok: $p.1 names $(printf '%s\n' "$options" | wc -l) options"
 done
 echo "ok: capek.1 names the $(printf '%s\n' "$commands" | wc -l) commands: $(echo $commands)"
