@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QIcon>
 #include <QMessageBox>
 #include <QRegularExpression>
 #include <QSettings>
@@ -16,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "capek_version.hpp"
 #include "config/named_poses.hpp"
 #include "controller_facade.hpp"
 #include "fri/fri_session.hpp"
@@ -40,6 +42,15 @@ void set_names() {
   QCoreApplication::setOrganizationName(QStringLiteral("Capek"));
   QCoreApplication::setApplicationName(QStringLiteral("capek-console"));
   QCoreApplication::setApplicationVersion(QStringLiteral(CAPEK_VERSION));
+}
+
+// The project's icon (desktop/capek-console.svg) on every window, as the menu shows it: the PNGs
+// rendered from it at build time and embedded (desktop/CMakeLists.txt), no SVG plugin needed.
+void set_window_icon() {
+  QIcon icon;
+  for (const int size : {16, 22, 24, 32, 48, 64, 128, 256})
+    icon.addFile(QStringLiteral(":/icons/%1/capek-console.png").arg(size), QSize(size, size));
+  QApplication::setWindowIcon(icon);
 }
 
 // Whether a QApplication would open a window: not in a terminal without X, over ssh without a
@@ -67,6 +78,7 @@ bool display_available() {
       if (g_pre) g_pre->reset();
       own = std::make_unique<QApplication>(g_argc, g_argv);
       set_names();
+      set_window_icon();
     }
     if (language != capek::console::Language::current()) capek::console::Language::set(language);
     translated = QCoreApplication::translate("main", message);
@@ -203,6 +215,7 @@ int main(int argc, char** argv) {
   pre.reset();
   QApplication app(argc, argv);
   set_names();
+  set_window_icon();
 
   capek::console::ControllerFacade::Options fo;
   fo.pose = p.value(QStringLiteral("pose"));
