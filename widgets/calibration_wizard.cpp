@@ -381,6 +381,7 @@ void CalibrationWizard::startRun() {
   progress_->setValue(0);
   estimate_->setText(tr("Estimate: from the sixth recorded pose"));
   QString error;
+  abort_pressed_ = false;
   running_ = facade_->start_calibration(
       s,
       // The facade calls this on the GUI thread, possibly after the wizard was closed: a guarded pointer.
@@ -407,7 +408,9 @@ int CalibrationWizard::rowOf(int pose, bool brush_on) const {
 }
 
 bool CalibrationWizard::confirmPose(int pose, int poses, bool brush_on, const JointVector& q) {
-  if (!running_) return false;
+  // After Abort, no further question: one the run asked before it saw the abort (a fast,
+  // unpaced cell can reach the next pose first) is answered no, not put to the operator.
+  if (!running_ || abort_pressed_) return false;
   if (arm_) arm_->setTargetPose(q);
   const int row = rowOf(pose, brush_on);
   if (QTableWidgetItem* item = poses_table_->item(row, 2)) item->setText(tr("awaiting confirmation"));
@@ -614,7 +617,9 @@ QString CalibrationWizard::estimateText() const {
 }
 
 void CalibrationWizard::abortCalibration() {
-  if (running_) facade_->abort_calibration();
+  if (!running_) return;
+  abort_pressed_ = true;
+  facade_->abort_calibration();
 }
 
 void CalibrationWizard::reject() {

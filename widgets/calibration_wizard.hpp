@@ -110,6 +110,7 @@ class CalibrationWizard : public QWizard {
   QPushButton *save_, *apply_;
 
   bool running_ = false, finished_ = false, started_ = false;
+  bool abort_pressed_ = false;  // Abort pressed during this run: no question is asked any more
   CalibrationRunSettings started_settings_;
   CalibrationProgress last_progress_;
   QString off_estimate_;  // the motor-off pass's last estimate, shown on during the running pass

@@ -162,9 +162,11 @@ class CalibrationWizardTest : public QObject {
     int asked = 0;
     CalibrationWizard* w = c.window->openCalibrationWizard();
     QPushButton* abort = w->findChild<QPushButton*>(QStringLiteral("calibrationAbort"));
-    // The third move confirmed, and Abort pressed as soon as the GUI runs again: while it moves.
+    // The third move confirmed with Abort pressed at once, so the run sees it at the move's first
+    // cycle. (Pressed "as soon as the GUI runs again", a starved GUI thread let the unpaced cell
+    // finish that pose first: asked 4, three recorded.)
     Confirmation::set_answerer([&](const QString&) {
-      if (++asked == 3) QTimer::singleShot(0, abort, &QPushButton::click);
+      if (++asked == 3) abort->click();
       return true;
     });
     w->setPoses(kPoses);
