@@ -904,34 +904,129 @@
         <translation>kartáč běží na botě [s]; 0 kontakt vynechá</translation>
     </message>
     <message>
-        <location filename="../widgets/link_texts.cpp" line="11" />
+        <location filename="../widgets/link_texts.cpp" line="12" />
         <source>KUKA FRI client (version to be detected)</source>
         <translation>klient KUKA FRI (verze se teprve zjistí)</translation>
     </message>
     <message>
-        <location filename="../widgets/link_texts.cpp" line="12" />
+        <location filename="../widgets/link_texts.cpp" line="13" />
         <source>KUKA FRI %1 client (detected from %2)</source>
         <translation>klient KUKA FRI %1 (zjištěno z %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/link_texts.cpp" line="14" />
+        <location filename="../widgets/link_texts.cpp" line="15" />
         <source>KUKA FRI %1 client</source>
         <translation>klient KUKA FRI %1</translation>
     </message>
     <message>
-        <location filename="../widgets/link_texts.cpp" line="15" />
+        <location filename="../widgets/link_texts.cpp" line="16" />
         <source>%1 on port %2</source>
         <translation>%1 na portu %2</translation>
     </message>
     <message>
-        <location filename="../widgets/link_texts.cpp" line="18" />
+        <location filename="../widgets/link_texts.cpp" line="19" />
         <source>, controller %1 (no session yet)</source>
         <translation>, řídicí jednotka %1 (zatím bez relace)</translation>
     </message>
     <message>
-        <location filename="../widgets/link_texts.cpp" line="19" />
+        <location filename="../widgets/link_texts.cpp" line="20" />
         <source>, controller %1</source>
         <translation>, řídicí jednotka %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="35" />
+        <source>1 datagram from %1</source>
+        <translation>1 datagram z %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="35" />
+        <source>%1 datagrams from %2</source>
+        <translation>datagramy z %2: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="40" />
+        <source> (and other ports)</source>
+        <translation> (i z dalších portů)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="42" />
+        <source>FRI 1.15 or 2.7</source>
+        <translation>FRI 1.15 nebo 2.7</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="52" />
+        <source>none an %1 monitoring message</source>
+        <translation>žádný není monitorovací zprávou %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="53" />
+        <source>%1 not an %2 monitoring message</source>
+        <translation>%1 z nich není monitorovací zprávou %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="54" />
+        <source>all decodable as both 1.15 and 2.7 (none taken)</source>
+        <translation>všechny čitelné jako 1.15 i 2.7 (žádný nepřijat)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="55" />
+        <source>%1 decodable as both 1.15 and 2.7 (not taken)</source>
+        <translation>%1 z nich čitelných jako 1.15 i 2.7 (nepřijaty)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="56" />
+        <source>all without connectionInfo</source>
+        <translation>všechny bez connectionInfo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="56" />
+        <source>%1 without connectionInfo</source>
+        <translation>%1 z nich bez connectionInfo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="57" />
+        <source>all IDLE (the controller's FRI session has not started)</source>
+        <translation>všechny IDLE (relace FRI řídicí jednotky nezačala)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="57" />
+        <source>%1 IDLE before a session</source>
+        <translation>%1 z nich IDLE před relací</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="60" />
+        <source>they look like FRI 2.7 (length + CRC-32 framing)</source>
+        <translation>vypadají jako FRI 2.7 (rámec s délkou a CRC-32)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="61" />
+        <source>%1 of them look like FRI 2.7 (length + CRC-32 framing)</source>
+        <translation>%1 z nich vypadá jako FRI 2.7 (rámec s délkou a CRC-32)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="62" />
+        <source>they decode as FRI 1.15 (bare protobuf, no framing)</source>
+        <translation>dekódují se jako FRI 1.15 (čistý protobuf bez rámce)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="63" />
+        <source>%1 of them decode as FRI 1.15 (bare protobuf, no framing)</source>
+        <translation>%1 z nich se dekóduje jako FRI 1.15 (čistý protobuf bez rámce)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="65" />
+        <source>: try --fri %1 or --fri auto</source>
+        <translation>: zkuste --fri %1 nebo --fri auto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="73" />
+        <source> refused: not the session's controller %1</source>
+        <translation> odmítnuty: nejsou od řídicí jednotky relace %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/link_texts.cpp" line="74" />
+        <source> refused: not the controller %1</source>
+        <translation> odmítnuty: nejsou od řídicí jednotky %1</translation>
     </message>
     <message>
         <location filename="../widgets/run_texts.cpp" line="32" />
@@ -1497,8 +1592,8 @@
     </message>
     <message>
         <location filename="../widgets/calibration_wizard.cpp" line="249" />
-        <location filename="../widgets/calibration_wizard.cpp" line="396" />
-        <location filename="../widgets/calibration_wizard.cpp" line="494" />
+        <location filename="../widgets/calibration_wizard.cpp" line="397" />
+        <location filename="../widgets/calibration_wizard.cpp" line="497" />
         <source>Close</source>
         <translation>Zavřít</translation>
     </message>
@@ -1670,19 +1765,19 @@
     </message>
     <message>
         <location filename="../widgets/calibration_wizard.cpp" line="377" />
-        <location filename="../widgets/calibration_wizard.cpp" line="417" />
-        <location filename="../widgets/calibration_wizard.cpp" line="423" />
-        <location filename="../widgets/calibration_wizard.cpp" line="456" />
-        <location filename="../widgets/calibration_wizard.cpp" line="474" />
+        <location filename="../widgets/calibration_wizard.cpp" line="420" />
+        <location filename="../widgets/calibration_wizard.cpp" line="426" />
+        <location filename="../widgets/calibration_wizard.cpp" line="459" />
+        <location filename="../widgets/calibration_wizard.cpp" line="477" />
         <source>on</source>
         <translation>zap.</translation>
     </message>
     <message>
         <location filename="../widgets/calibration_wizard.cpp" line="377" />
-        <location filename="../widgets/calibration_wizard.cpp" line="417" />
-        <location filename="../widgets/calibration_wizard.cpp" line="423" />
-        <location filename="../widgets/calibration_wizard.cpp" line="456" />
-        <location filename="../widgets/calibration_wizard.cpp" line="474" />
+        <location filename="../widgets/calibration_wizard.cpp" line="420" />
+        <location filename="../widgets/calibration_wizard.cpp" line="426" />
+        <location filename="../widgets/calibration_wizard.cpp" line="459" />
+        <location filename="../widgets/calibration_wizard.cpp" line="477" />
         <source>off</source>
         <translation>vyp.</translation>
     </message>
@@ -1692,241 +1787,241 @@
         <translation>Odhad: od šesté zaznamenané polohy</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="394" />
+        <location filename="../widgets/calibration_wizard.cpp" line="395" />
         <source>Not started: %1</source>
         <translation>Nespuštěno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="398" />
+        <location filename="../widgets/calibration_wizard.cpp" line="399" />
         <source>Waiting for the first confirmation</source>
         <translation>Čeká se na první potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="413" />
+        <location filename="../widgets/calibration_wizard.cpp" line="416" />
         <source>awaiting confirmation</source>
         <translation>čeká na potvrzení</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="414" />
+        <location filename="../widgets/calibration_wizard.cpp" line="417" />
         <source>Pose %1 of %2 (brush %3): confirm the move (the target is shown in blue in the 3D view)</source>
         <translation>Poloha %1 z %2 (kartáč %3): potvrďte pohyb (cíl je modře ve 3D pohledu)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="419" />
+        <location filename="../widgets/calibration_wizard.cpp" line="422" />
         <source>Move the arm to calibration pose %1 of %2 (brush %3)? The target is shown in blue in the 3D view; the arm moves with compliance off. Keep clear of it.</source>
         <translation>Přesunout rameno do kalibrační polohy %1 z %2 (kartáč %3)? Cíl je modře ve 3D pohledu; rameno se pohybuje s vypnutou poddajností. Nezdržujte se v jeho dosahu.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="424" />
+        <location filename="../widgets/calibration_wizard.cpp" line="427" />
         <source>Calibration: move the arm?</source>
         <translation>Kalibrace: pohnout ramenem?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="427" />
+        <location filename="../widgets/calibration_wizard.cpp" line="430" />
         <source>not confirmed</source>
         <translation>nepotvrzeno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="434" />
+        <location filename="../widgets/calibration_wizard.cpp" line="437" />
         <source>moving</source>
         <translation>pohyb</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="435" />
+        <location filename="../widgets/calibration_wizard.cpp" line="438" />
         <source>settling</source>
         <translation>ustalování</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="436" />
+        <location filename="../widgets/calibration_wizard.cpp" line="439" />
         <source>recording</source>
         <translation>záznam</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="437" />
+        <location filename="../widgets/calibration_wizard.cpp" line="440" />
         <source>disturbed: repeating</source>
         <translation>narušeno: opakuje se</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="438" />
+        <location filename="../widgets/calibration_wizard.cpp" line="441" />
         <source>brush spinning up</source>
         <translation>kartáč se roztáčí</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="453" />
+        <location filename="../widgets/calibration_wizard.cpp" line="456" />
         <source>Pose %1 of %2 (brush %3): %4</source>
         <translation>Poloha %1 z %2 (kartáč %3): %4</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="461" />
+        <location filename="../widgets/calibration_wizard.cpp" line="464" />
         <source>recorded</source>
         <translation>zaznamenáno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="472" />
+        <location filename="../widgets/calibration_wizard.cpp" line="475" />
         <source>Estimate (brush %1, %2 poses): mass %3 kg, centre of mass %4 mm, offset f %5 N, m %6 N·m; condition number %7</source>
         <translation>Odhad (kartáč %1, %2 poloh): hmotnost %3 kg, těžiště %4 mm, offset f %5 N, m %6 N·m; číslo podmíněnosti %7</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="482" />
+        <location filename="../widgets/calibration_wizard.cpp" line="485" />
         <source>Estimate: from the sixth recorded pose (%1 recorded)</source>
         <translation>Odhad: od šesté zaznamenané polohy (zaznamenáno %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="503" />
+        <location filename="../widgets/calibration_wizard.cpp" line="506" />
         <source>Completed: %1 recordings, %2 repeated after a disturbance. Next: the result.</source>
         <translation>Dokončeno: %1 záznamů, %2 opakováno po narušení. Dále: výsledek.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="518" />
+        <location filename="../widgets/calibration_wizard.cpp" line="521" />
         <source>Not completed: %1. The robot holds where it is; acknowledge the stop to continue.</source>
         <translation>Nedokončeno: %1. Robot stojí na místě; pro pokračování potvrďte zastavení.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="532" />
+        <location filename="../widgets/calibration_wizard.cpp" line="535" />
         <source>%1 poses, condition number %2 (refused above %3), largest residual %4 N, %5 recordings repeated; baseline %6.</source>
         <translation>%1 poloh, číslo podmíněnosti %2 (odmítá se nad %3), největší zbytek %4 N, opakováno %5 záznamů; referenční měření %6.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="539" />
+        <location filename="../widgets/calibration_wizard.cpp" line="542" />
         <source>subtracted</source>
         <translation>odečteno</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="539" />
+        <location filename="../widgets/calibration_wizard.cpp" line="542" />
         <source>none (the arm's model error is in the result)</source>
         <translation>žádné (chyba modelu ramene je ve výsledku)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="549" />
+        <location filename="../widgets/calibration_wizard.cpp" line="552" />
         <source>total mass [kg]</source>
         <translation>celková hmotnost [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="550" />
-        <location filename="../widgets/calibration_wizard.cpp" line="561" />
+        <location filename="../widgets/calibration_wizard.cpp" line="553" />
+        <location filename="../widgets/calibration_wizard.cpp" line="564" />
         <source>kg</source>
         <translation>kg</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="551" />
+        <location filename="../widgets/calibration_wizard.cpp" line="554" />
         <source>centre of mass [mm]</source>
         <translation>těžiště [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="552" />
-        <location filename="../widgets/calibration_wizard.cpp" line="564" />
+        <location filename="../widgets/calibration_wizard.cpp" line="555" />
+        <location filename="../widgets/calibration_wizard.cpp" line="567" />
         <source>mm</source>
         <translation>mm</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="560" />
+        <location filename="../widgets/calibration_wizard.cpp" line="563" />
         <source>%1: mass [kg]</source>
         <translation>%1: hmotnost [kg]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="562" />
+        <location filename="../widgets/calibration_wizard.cpp" line="565" />
         <source>%1: centre of mass [mm]</source>
         <translation>%1: těžiště [mm]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="566" />
+        <location filename="../widgets/calibration_wizard.cpp" line="569" />
         <source>wrench offset, force [N]</source>
         <translation>offset, síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="568" />
-        <location filename="../widgets/calibration_wizard.cpp" line="578" />
+        <location filename="../widgets/calibration_wizard.cpp" line="571" />
+        <location filename="../widgets/calibration_wizard.cpp" line="581" />
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="569" />
+        <location filename="../widgets/calibration_wizard.cpp" line="572" />
         <source>wrench offset, moment [N·m]</source>
         <translation>offset, moment [N·m]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="572" />
+        <location filename="../widgets/calibration_wizard.cpp" line="575" />
         <source>N·m</source>
         <translation>N·m</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="573" />
+        <location filename="../widgets/calibration_wizard.cpp" line="576" />
         <source>brush-on offset, force [N]</source>
         <translation>offset při zapnutém kartáči, síla [N]</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="574" />
+        <location filename="../widgets/calibration_wizard.cpp" line="577" />
         <source>not measured (kept)</source>
         <translation>neměřeno (ponecháno)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="590" />
+        <location filename="../widgets/calibration_wizard.cpp" line="593" />
         <source>Changed by %1 (it matters from %2 %3): check the tool before applying it</source>
         <translation>Změna o %1 (podstatná od %2 %3): před použitím nástroj zkontrolujte</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="592" />
+        <location filename="../widgets/calibration_wizard.cpp" line="595" />
         <source>%1 by %2</source>
         <translation>%1 o %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="599" />
+        <location filename="../widgets/calibration_wizard.cpp" line="602" />
         <source>No difference that matters against the current tool file (mass within %1 kg, centre of mass within %2 mm, offsets within %3 N and %4 N·m).</source>
         <translation>Proti současnému souboru nástroje žádný podstatný rozdíl (hmotnost do %1 kg, těžiště do %2 mm, offsety do %3 N a %4 N·m).</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="603" />
+        <location filename="../widgets/calibration_wizard.cpp" line="606" />
         <source>Differences that matter (highlighted): %1. Check the tool's mounting before applying it.</source>
         <translation>Podstatné rozdíly (zvýrazněné): %1. Před použitím zkontrolujte upevnění nástroje.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="630" />
-        <location filename="../widgets/calibration_wizard.cpp" line="669" />
+        <location filename="../widgets/calibration_wizard.cpp" line="635" />
+        <location filename="../widgets/calibration_wizard.cpp" line="674" />
         <source>no calibrated tool</source>
         <translation>žádný kalibrovaný nástroj</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="637" />
+        <location filename="../widgets/calibration_wizard.cpp" line="642" />
         <source>%1: cannot be written</source>
         <translation>%1: nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="648" />
+        <location filename="../widgets/calibration_wizard.cpp" line="653" />
         <source>%1 saved, but the report %2 cannot be written</source>
         <translation>%1 uložen, ale zprávu %2 nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="652" />
+        <location filename="../widgets/calibration_wizard.cpp" line="657" />
         <source>Saved the tool file to %1 and the report to %2</source>
         <translation>Soubor nástroje uložen do %1 a zpráva do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="660" />
+        <location filename="../widgets/calibration_wizard.cpp" line="665" />
         <source>Save the tool file</source>
         <translation>Uložit soubor nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="661" />
+        <location filename="../widgets/calibration_wizard.cpp" line="666" />
         <source>Tool files (*.yaml)</source>
         <translation>Soubory nástrojů (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="673" />
+        <location filename="../widgets/calibration_wizard.cpp" line="678" />
         <source>Applied: the controller compensates the calibrated tool (%1 kg) from its next cycle</source>
         <translation>Použito: řízení kompenzuje kalibrovaný nástroj (%1 kg) od příštího cyklu</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="681" />
+        <location filename="../widgets/calibration_wizard.cpp" line="686" />
         <source>Apply the calibrated tool?</source>
         <translation>Použít kalibrovaný nástroj?</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="682" />
+        <location filename="../widgets/calibration_wizard.cpp" line="687" />
         <source>Apply the calibrated tool (%1 kg) to the controller? The compensated force changes at once; with compliance on the arm may move by the difference.</source>
         <translation>Použít kalibrovaný nástroj (%1 kg) v řízení? Kompenzovaná síla se změní okamžitě; se zapnutou poddajností se rameno může o rozdíl pohnout.</translation>
     </message>
     <message>
-        <location filename="../widgets/calibration_wizard.cpp" line="687" />
+        <location filename="../widgets/calibration_wizard.cpp" line="692" />
         <source>Not applied: %1</source>
         <translation>Nepoužito: %1</translation>
     </message>
@@ -2568,94 +2663,94 @@
 <context>
     <name>capek::console::ControllerFacade</name>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="67" />
+        <location filename="../widgets/controller_facade.cpp" line="68" />
         <source>unknown pose '%1'</source>
         <translation>neznámá poloha '%1'</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="72" />
+        <location filename="../widgets/controller_facade.cpp" line="73" />
         <source>no built-in tool for the cell's mount</source>
         <translation>pro nástroj buňky není vestavěný popis</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="161" />
+        <location filename="../widgets/controller_facade.cpp" line="162" />
         <source>period_s: must be the link's period, %1 s</source>
         <translation>period_s: musí být perioda spojení, %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="166" />
+        <location filename="../widgets/controller_facade.cpp" line="167" />
         <source>an experiment, a calibration or a cleaning is running: apply the settings after it</source>
         <translation>probíhá experiment, kalibrace nebo čištění: nastavení použijte až po něm</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="229" />
+        <location filename="../widgets/controller_facade.cpp" line="230" />
         <source>no session with the robot: waiting for it</source>
         <translation>žádná relace s robotem: čeká se na ni</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="230" />
+        <location filename="../widgets/controller_facade.cpp" line="231" />
         <source>the robot's session is refused: %1</source>
         <translation>relace robotu je odmítnuta: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="246" />
-        <location filename="../widgets/controller_facade.cpp" line="255" />
+        <location filename="../widgets/controller_facade.cpp" line="247" />
+        <location filename="../widgets/controller_facade.cpp" line="256" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>robot stojí: nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="259" />
+        <location filename="../widgets/controller_facade.cpp" line="260" />
         <source>an experiment is running</source>
         <translation>běží experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="263" />
+        <location filename="../widgets/controller_facade.cpp" line="264" />
         <source>a calibration is running</source>
         <translation>probíhá kalibrace</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="267" />
+        <location filename="../widgets/controller_facade.cpp" line="268" />
         <source>a cleaning is running</source>
         <translation>probíhá čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="271" />
+        <location filename="../widgets/controller_facade.cpp" line="272" />
         <source>the connection check is running</source>
         <translation>probíhá kontrola spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="275" />
+        <location filename="../widgets/controller_facade.cpp" line="276" />
         <source>the target is outside the joint limits</source>
         <translation>cíl je mimo limity kloubů</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="506" />
+        <location filename="../widgets/controller_facade.cpp" line="507" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="507" />
+        <location filename="../widgets/controller_facade.cpp" line="508" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="510" />
+        <location filename="../widgets/controller_facade.cpp" line="511" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>robot se pohybuje: kontrolu spusťte, až bude stát</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="511" />
+        <location filename="../widgets/controller_facade.cpp" line="512" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>doba trvání musí být 0,5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="512" />
+        <location filename="../widgets/controller_facade.cpp" line="513" />
         <source>no folder for the report</source>
         <translation>chybí složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="513" />
+        <location filename="../widgets/controller_facade.cpp" line="514" />
         <source>cannot make the folder %1</source>
         <translation>složku %1 nelze vytvořit</translation>
     </message>
@@ -2882,212 +2977,212 @@
 <context>
     <name>capek::console::HelpMenu</name>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="45" />
+        <location filename="../widgets/help_menu.cpp" line="47" />
         <source>About Capek Console</source>
         <translation>O programu Capek Console</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="46" />
+        <location filename="../widgets/help_menu.cpp" line="48" />
         <source>Keyboard shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="47" />
+        <location filename="../widgets/help_menu.cpp" line="49" />
         <source>Operator guide</source>
         <translation>Příručka operátora</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="48" />
+        <location filename="../widgets/help_menu.cpp" line="50" />
         <source>3D view: mouse controls</source>
         <translation>3D pohled: ovládání myší</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="57" />
+        <location filename="../widgets/help_menu.cpp" line="59" />
         <source>&lt;p&gt;The operator console of the KUKA LBR iiwa 7 shoe-cleaning cell.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Operátorská konzole buňky pro čištění bot s robotem KUKA LBR iiwa 7.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="58" />
+        <location filename="../widgets/help_menu.cpp" line="60" />
         <source>Version</source>
         <translation>Verze</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="59" />
+        <location filename="../widgets/help_menu.cpp" line="61" />
         <source>Build</source>
         <translation>Sestavení</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="59" />
+        <location filename="../widgets/help_menu.cpp" line="61" />
         <source>%1, built %2 %3</source>
         <translation>%1, sestaveno %2 %3</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="61" />
+        <location filename="../widgets/help_menu.cpp" line="63" />
         <source>Qt</source>
         <translation>Qt</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="61" />
+        <location filename="../widgets/help_menu.cpp" line="63" />
         <source>%1 (built with %2)</source>
         <translation>%1 (sestaveno s %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="62" />
+        <location filename="../widgets/help_menu.cpp" line="64" />
         <source>Connection</source>
         <translation>Spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="65" />
+        <location filename="../widgets/help_menu.cpp" line="67" />
         <source>Esc</source>
         <translation>Esc</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="65" />
+        <location filename="../widgets/help_menu.cpp" line="67" />
         <source>Software stop, from any window of the console (not the hardware emergency stop)</source>
         <translation>Softwarové zastavení z kteréhokoli okna konzole (není to hardwarové nouzové zastavení)</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="66" />
+        <location filename="../widgets/help_menu.cpp" line="68" />
         <source>F1</source>
         <translation>F1</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="66" />
+        <location filename="../widgets/help_menu.cpp" line="68" />
         <source>This operator guide</source>
         <translation>Tato příručka operátora</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="67" />
+        <location filename="../widgets/help_menu.cpp" line="69" />
         <source>Alt+F, Alt+V, Alt+L, Alt+S, Alt+H</source>
         <translation>Alt+S, Alt+Z, Alt+J, Alt+N, Alt+V</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="67" />
+        <location filename="../widgets/help_menu.cpp" line="69" />
         <source>The menus: File, View, Language, Settings, Help</source>
         <translation>Nabídky: Soubor, Zobrazit, Jazyk, Nastavení, Nápověda</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="68" />
+        <location filename="../widgets/help_menu.cpp" line="70" />
         <source>Tab, Shift+Tab</source>
         <translation>Tab, Shift+Tab</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="68" />
+        <location filename="../widgets/help_menu.cpp" line="70" />
         <source>The next or previous field or button</source>
         <translation>Další nebo předchozí pole či tlačítko</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="69" />
+        <location filename="../widgets/help_menu.cpp" line="71" />
         <source>Space</source>
         <translation>Mezerník</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="69" />
+        <location filename="../widgets/help_menu.cpp" line="71" />
         <source>Presses the focused button</source>
         <translation>Stiskne vybrané tlačítko</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="70" />
+        <location filename="../widgets/help_menu.cpp" line="72" />
         <source>Y, N (in a confirmation)</source>
         <translation>A, N (v potvrzení)</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="70" />
+        <location filename="../widgets/help_menu.cpp" line="72" />
         <source>Yes, No; Esc or Enter answers No (the default)</source>
         <translation>Ano, Ne; Esc nebo Enter odpoví Ne (výchozí)</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="73" />
+        <location filename="../widgets/help_menu.cpp" line="75" />
         <source>&lt;h3&gt;Start&lt;/h3&gt;&lt;p&gt;The console starts on the embedded simulated cell, or on the robot with &lt;tt&gt;--robot HOST[:PORT]&lt;/tt&gt;. The banner at the top says whether the robot runs or is stopped. On the robot, run &lt;b&gt;Settings → Check connection…&lt;/b&gt; before the first move: nothing moves during the check. The stiffness editor offers the settings file used last; nothing is applied until you press Apply.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Spuštění&lt;/h3&gt;&lt;p&gt;Konzole se spouští s vestavěnou simulovanou buňkou, nebo s robotem pomocí &lt;tt&gt;--robot HOST[:PORT]&lt;/tt&gt;. Pruh nahoře ukazuje, zda robot běží, nebo je zastaven. U robotu před prvním pohybem spusťte &lt;b&gt;Nastavení → Zkontrolovat spojení…&lt;/b&gt;: během kontroly se nic nepohne. Editor tuhosti nabídne naposledy použitý soubor nastavení; nic se nepoužije, dokud nestisknete Použít.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="78" />
+        <location filename="../widgets/help_menu.cpp" line="80" />
         <source>&lt;h3&gt;Stop and acknowledge&lt;/h3&gt;&lt;p&gt;&lt;b&gt;SOFTWARE STOP (Esc)&lt;/b&gt; latches a stop: the arm holds. It is not the emergency stop: in danger use the smartPAD's or the cell's emergency stop. After any stop, release and reset the emergency stop, then press &lt;b&gt;Acknowledge&lt;/b&gt;. Nothing asked before the stop continues by itself.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Zastavení a potvrzení&lt;/h3&gt;&lt;p&gt;&lt;b&gt;SOFTWAROVÉ ZASTAVENÍ (Esc)&lt;/b&gt; zastaví a zastavení drží: rameno stojí. Není to nouzové zastavení: v nebezpečí použijte nouzové zastavení na smartPADu nebo v buňce. Po každém zastavení uvolněte a resetujte nouzové zastavení a stiskněte &lt;b&gt;Potvrdit&lt;/b&gt;. Nic, co bylo požadováno před zastavením, samo nepokračuje.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="82" />
+        <location filename="../widgets/help_menu.cpp" line="84" />
         <source>&lt;h3&gt;Experiments&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Motion and experiments&lt;/b&gt; choose a pose or an experiment. Parameters are checked as you type (a red field is out of range). &lt;b&gt;Move…&lt;/b&gt; and &lt;b&gt;Run…&lt;/b&gt; ask first, naming the target pose, its joints and the duration, and show the target in blue in the 3D view. &lt;b&gt;Abort&lt;/b&gt; holds the arm; the results go to the output folder (report.md, summary.json, samples.csv).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Experimenty&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Pohyb a experimenty&lt;/b&gt; zvolte polohu nebo experiment. Parametry se kontrolují při psaní (červené pole je mimo rozsah). &lt;b&gt;Přesunout…&lt;/b&gt; a &lt;b&gt;Spustit…&lt;/b&gt; se nejdřív zeptají, uvedou cílovou polohu, její klouby a dobu trvání a cíl ukážou modře ve 3D pohledu. &lt;b&gt;Přerušit&lt;/b&gt; rameno zastaví; výsledky jsou ve výstupní složce (report.md, summary.json, samples.csv).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="87" />
+        <location filename="../widgets/help_menu.cpp" line="89" />
         <source>&lt;h3&gt;Calibration&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Calibrate tool…&lt;/b&gt; measures the tool's mass, centre of mass and offsets. The wizard moves the arm pose by pose, each move confirmed with its target shown in blue. Keep the tool free: nothing may touch it. Save or Apply the result at the end.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Kalibrace&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Kalibrovat nástroj…&lt;/b&gt; změří hmotnost nástroje, jeho těžiště a posuny. Průvodce přesouvá rameno z polohy do polohy, každý přesun potvrdíte a jeho cíl je zobrazen modře. Nástroj musí být volný: nic se ho nesmí dotýkat. Na konci výsledek uložte nebo použijte.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="91" />
+        <location filename="../widgets/help_menu.cpp" line="93" />
         <source>&lt;h3&gt;Cleaning&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Clean shoe&lt;/b&gt;, &lt;b&gt;Preview&lt;/b&gt; plans the strokes over the shoe (nothing moves). Starting asks with the strokes, the time and the force; the brush runs while the arm presses the shoe. The coverage is drawn green (brushed) and red. After a stop, acknowledge it and the console asks whether to resume.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Čištění&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Čištění boty&lt;/b&gt; &lt;b&gt;Náhled&lt;/b&gt; naplánuje tahy po botě (nic se nepohne). Spuštění se zeptá s počtem tahů, dobou a silou; kartáč běží, zatímco rameno tlačí na botu. Pokrytí je vykresleno zeleně (vykartáčováno) a červeně. Po zastavení ho potvrďte a konzole se zeptá, zda pokračovat.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="95" />
+        <location filename="../widgets/help_menu.cpp" line="97" />
         <source>&lt;h3&gt;Recording&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Recording&lt;/b&gt; choose a folder and start: every control cycle goes to samples.csv, with meta.json beside it. Experiments and cleanings record their own runs as well.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Záznam&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Záznam&lt;/b&gt; zvolte složku a spusťte: každý řídicí cyklus se zapíše do samples.csv, vedle něj meta.json. Experimenty a čištění zaznamenávají své běhy také samy.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="99" />
+        <location filename="../widgets/help_menu.cpp" line="101" />
         <source>Left drag</source>
         <translation>Tažení levým tlačítkem</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="99" />
+        <location filename="../widgets/help_menu.cpp" line="101" />
         <source>Orbits the view around its centre</source>
         <translation>Otáčí pohledem kolem jeho středu</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="100" />
+        <location filename="../widgets/help_menu.cpp" line="102" />
         <source>Right or middle drag</source>
         <translation>Tažení pravým nebo prostředním tlačítkem</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="100" />
+        <location filename="../widgets/help_menu.cpp" line="102" />
         <source>Pans the view</source>
         <translation>Posouvá pohled</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="100" />
+        <location filename="../widgets/help_menu.cpp" line="102" />
         <source>Wheel</source>
         <translation>Kolečko</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="100" />
+        <location filename="../widgets/help_menu.cpp" line="102" />
         <source>Zooms in and out</source>
         <translation>Přibližuje a oddaluje</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="102" />
+        <location filename="../widgets/help_menu.cpp" line="104" />
         <source>&lt;p&gt;The arm is drawn from the measured joints, the commanded arm as a translucent ghost, a target the console asks about in blue, and the external force as an arrow at the flange.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Rameno je kresleno podle změřených kloubů, přikázané rameno jako průsvitný duch, cíl, na který se konzole ptá, modře a vnější síla jako šipka u příruby.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="129" />
+        <location filename="../widgets/help_menu.cpp" line="131" />
         <source>Close</source>
         <translation>Zavřít</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="141" />
+        <location filename="../widgets/help_menu.cpp" line="143" />
         <source>&amp;Help</source>
         <translation>Nápo&amp;věda</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="142" />
+        <location filename="../widgets/help_menu.cpp" line="144" />
         <source>Operator &amp;guide</source>
         <translation>&amp;Příručka operátora</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="143" />
+        <location filename="../widgets/help_menu.cpp" line="145" />
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="144" />
+        <location filename="../widgets/help_menu.cpp" line="146" />
         <source>3D view: &amp;mouse controls</source>
         <translation>3D pohled: ovládání &amp;myší</translation>
     </message>
     <message>
-        <location filename="../widgets/help_menu.cpp" line="145" />
+        <location filename="../widgets/help_menu.cpp" line="147" />
         <source>&amp;About Capek Console</source>
         <translation>&amp;O programu Capek Console</translation>
     </message>
@@ -4502,60 +4597,60 @@ Přesto ukončit?</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="74" />
+        <location filename="../app/capek-console/main.cpp" line="86" />
         <source>Capek Console cannot start</source>
         <translation>Capek Console nelze spustit</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="76" />
+        <location filename="../app/capek-console/main.cpp" line="88" />
         <source>The start options are listed by capek-console --help.</source>
         <translation>Volby spuštění vypíše capek-console --help.</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="92" />
+        <location filename="../app/capek-console/main.cpp" line="104" />
         <source>expected a number in [%1, %2], got '%3'</source>
         <translation>očekáváno číslo v rozsahu [%1, %2], zadáno „%3“</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="151" />
+        <location filename="../app/capek-console/main.cpp" line="163" />
         <source>unexpected argument (see --help)</source>
         <translation>nečekaný argument (viz --help)</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="154" />
+        <location filename="../app/capek-console/main.cpp" line="166" />
         <source>embedded simulated cell</source>
         <translation>vestavěná simulovaná buňka</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="156" />
-        <location filename="../app/capek-console/main.cpp" line="158" />
+        <location filename="../app/capek-console/main.cpp" line="168" />
+        <location filename="../app/capek-console/main.cpp" line="170" />
         <source>only with --robot</source>
         <translation>jen s --robot</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="164" />
+        <location filename="../app/capek-console/main.cpp" line="176" />
         <source>expected HOST[:PORT] with a port in 1…65535, got '%1'</source>
         <translation>očekáváno HOST[:PORT] s portem 1…65535, zadáno „%1“</translation>
     </message>
     <message>
         <location filename="../widgets/texts.cpp" line="168" />
-        <location filename="../app/capek-console/main.cpp" line="177" />
+        <location filename="../app/capek-console/main.cpp" line="189" />
         <source>robot %1 over FRI %2</source>
         <translation>robot %1 přes FRI %2</translation>
     </message>
     <message>
         <location filename="../widgets/texts.cpp" line="167" />
-        <location filename="../app/capek-console/main.cpp" line="179" />
+        <location filename="../app/capek-console/main.cpp" line="191" />
         <source>robot %1 over FRI</source>
         <translation>robot %1 přes FRI</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="188" />
+        <location filename="../app/capek-console/main.cpp" line="200" />
         <source>expected en or cs, got '%1'</source>
         <translation>očekáváno en nebo cs, zadáno „%1“</translation>
     </message>
     <message>
-        <location filename="../app/capek-console/main.cpp" line="196" />
+        <location filename="../app/capek-console/main.cpp" line="208" />
         <source>expected one of %1, got '%2'</source>
         <translation>očekáváno jedno z %1, zadáno „%2“</translation>
     </message>

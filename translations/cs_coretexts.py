@@ -114,4 +114,26 @@ CS = {
         'Zkontrolujte synchronizaci času řídicí jednotky (NTP) a její vytížení; porovnejte s kolísáním FRI na smartPADu.',
     'Check which tool is mounted, or run `capek calibrate --tool %1 --out FILE --robot HOST` and use the calibrated file.':
         'Zkontrolujte, který nástroj je namontován, nebo spusťte `capek calibrate --tool %1 --out FILE --robot HOST` a použijte zkalibrovaný soubor.',
+    # What the FRI link refused (widgets/link_texts.cpp: Texts::fri_refusals); counts after a colon
+    # or as "N z nich", so that no Czech plural form is needed.
+    '1 datagram from %1': '1 datagram z %1',
+    '%1 datagrams from %2': 'datagramy z %2: %1',
+    ' (and other ports)': ' (i z dalších portů)',
+    'FRI 1.15 or 2.7': 'FRI 1.15 nebo 2.7',
+    'none an %1 monitoring message': 'žádný není monitorovací zprávou %1',
+    '%1 not an %2 monitoring message': '%1 z nich není monitorovací zprávou %2',
+    'all decodable as both 1.15 and 2.7 (none taken)': 'všechny čitelné jako 1.15 i 2.7 (žádný nepřijat)',
+    '%1 decodable as both 1.15 and 2.7 (not taken)': '%1 z nich čitelných jako 1.15 i 2.7 (nepřijaty)',
+    'all without connectionInfo': 'všechny bez connectionInfo',
+    '%1 without connectionInfo': '%1 z nich bez connectionInfo',
+    "all IDLE (the controller's FRI session has not started)": 'všechny IDLE (relace FRI řídicí jednotky nezačala)',
+    '%1 IDLE before a session': '%1 z nich IDLE před relací',
+    'they look like FRI 2.7 (length + CRC-32 framing)': 'vypadají jako FRI 2.7 (rámec s délkou a CRC-32)',
+    '%1 of them look like FRI 2.7 (length + CRC-32 framing)': '%1 z nich vypadá jako FRI 2.7 (rámec s délkou a CRC-32)',
+    'they decode as FRI 1.15 (bare protobuf, no framing)': 'dekódují se jako FRI 1.15 (čistý protobuf bez rámce)',
+    '%1 of them decode as FRI 1.15 (bare protobuf, no framing)':
+        '%1 z nich se dekóduje jako FRI 1.15 (čistý protobuf bez rámce)',
+    ': try --fri %1 or --fri auto': ': zkuste --fri %1 nebo --fri auto',
+    " refused: not the session's controller %1": ' odmítnuty: nejsou od řídicí jednotky relace %1',
+    ' refused: not the controller %1': ' odmítnuty: nejsou od řídicí jednotky %1',
 }

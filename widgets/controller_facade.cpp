@@ -1,6 +1,7 @@
 #include "controller_facade.hpp"
 
 #include "run_meta.hpp"
+#include "texts.hpp"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -139,7 +140,7 @@ std::optional<fri::LinkDescription> ControllerFacade::fri_link_description() con
 }
 
 QString ControllerFacade::fri_refusals() const {
-  return fri_ ? QString::fromStdString(fri_->refusals()) : QString();
+  return fri_ ? Texts::fri_refusals(fri_->refusal_report()) : QString();
 }
 
 std::optional<fri::FriLinkStats> ControllerFacade::fri_stats() const {

@@ -15,6 +15,7 @@
 
 namespace capek::fri {
 struct LinkDescription;
+struct LinkRefusals;
 }
 namespace capek {
 enum class CheckHint : std::uint8_t;
@@ -54,6 +55,8 @@ class Texts {
   // The FRI link as the timing panel names it ("KUKA FRI 1.15 client on port 30200, controller …"),
   // from FriLink::describe() (link_texts.cpp).
   static QString fri_link(const fri::LinkDescription& d);
+  // What the FRI link refused since the last accepted message (link_texts.cpp), "" when nothing.
+  static QString fri_refusals(const fri::LinkRefusals& r);
   // What to do about a connection check's warn or fail (check_texts.cpp); `tool` for Calibrate.
   static QString check_hint(CheckHint h, const std::string& tool);
   // A figure in the current language's format (decimal comma in Czech).

@@ -316,20 +316,41 @@ std::string address_text(std::uint32_t address) {
 }
 }  // namespace
 
-std::string FriLink::refusals_locked() const {
+LinkRefusals FriLink::refusals_locked() const {
   const Refused& r = refused_;
+  LinkRefusals out;
+  out.datagrams = r.datagrams;
+  out.from = r.from.to_string();
+  out.several_ports = r.several_ports;
+  out.version = version_known_ ? to_string(version_) : "";
+  out.undecodable = r.undecodable;
+  for (int k = 0; k < 2; ++k)
+    if (!version_known_ || k == static_cast<int>(version_)) out.why[static_cast<std::size_t>(k)] = r.why[static_cast<std::size_t>(k)];
+  out.other_version = r.other_version;
+  out.other = to_string(r.other);
+  out.suggest_other = !settings_.detect_version;
+  out.ambiguous = r.ambiguous;
+  out.no_connection = r.no_connection;
+  out.idle = r.idle;
+  out.foreign = r.foreign;
+  out.foreign_from = r.foreign_from.to_string();
+  out.foreign_in_session = r.foreign_in_session;
+  out.expected = r.foreign_in_session ? peer_.to_string() : address_text(settings_.controller_address);
+  return out;
+}
+
+std::string to_string(const LinkRefusals& r) {
   std::string t;
   if (r.datagrams > 0) {
-    t = count_text(r.datagrams, "datagram", "datagrams") + " from " + r.from.to_string() +
-        (r.several_ports ? " (and other ports)" : "");
-    const std::string version = version_known_ ? std::string("FRI ") + to_string(version_) : "FRI 1.15 or 2.7";
+    t = count_text(r.datagrams, "datagram", "datagrams") + " from " + r.from + (r.several_ports ? " (and other ports)" : "");
+    const std::string version = !r.version.empty() ? "FRI " + r.version : "FRI 1.15 or 2.7";
     const auto reasons = [&] {
       std::string w;
       for (int k = 0; k < 2; ++k) {
-        if (!r.why[k] || (version_known_ && k != static_cast<int>(version_))) continue;
+        if (!r.why[static_cast<std::size_t>(k)]) continue;
         if (!w.empty()) w += "; ";
-        if (!version_known_) w += std::string(to_string(static_cast<Version>(k))) + ": ";
-        w += r.why[k];
+        if (r.version.empty()) w += std::string(to_string(static_cast<Version>(k))) + ": ";
+        w += r.why[static_cast<std::size_t>(k)];
       }
       return w.empty() ? w : " (" + w + ")";
     };
@@ -343,22 +364,25 @@ std::string FriLink::refusals_locked() const {
     part(r.no_connection, "all without connectionInfo", "without connectionInfo");
     part(r.idle, "all IDLE (the controller's FRI session has not started)", "IDLE before a session");
     if (r.other_version > 0) {
-      const bool framed = r.other == Version::V2_7;
+      const bool framed = r.other == "2.7";
       t += std::string("; ") + (r.other_version == r.undecodable ? "they" : std::to_string(r.other_version) + " of them") +
            (framed ? " look like FRI 2.7 (length + CRC-32 framing)" : " decode as FRI 1.15 (bare protobuf, no framing)");
-      if (!settings_.detect_version) t += std::string(": try --fri ") + to_string(r.other) + " or --fri auto";
+      if (r.suggest_other) t += ": try --fri " + r.other + " or --fri auto";
     }
   }
   if (r.foreign > 0) {
     if (!t.empty()) t += "; ";
-    t += count_text(r.foreign, "datagram", "datagrams") + " from " + r.foreign_from.to_string() + " refused: " +
-         (r.foreign_in_session ? "not the session's controller " + peer_.to_string()
-                               : "not the controller " + address_text(settings_.controller_address));
+    t += count_text(r.foreign, "datagram", "datagrams") + " from " + r.foreign_from + " refused: " +
+         (r.foreign_in_session ? "not the session's controller " : "not the controller ") + r.expected;
   }
   return t;
 }
 
 std::string FriLink::refusals() const {
+  return to_string(refusal_report());
+}
+
+LinkRefusals FriLink::refusal_report() const {
   std::lock_guard lock(mutex_);
   return refusals_locked();
 }

@@ -67,6 +67,30 @@ struct LinkDescription {
 // "KUKA FRI 1.15 client (detected from 10.0.0.2:30200) on port 30200, controller 10.0.0.2:30200".
 std::string to_string(const LinkDescription& d);
 
+// What refusals() says, as data (issue 16), so that the console words it in the operator's
+// language: the datagrams from the controller's address that were not accepted and why, by count
+// (the codec's last reason per version, `why`, a static English string shown as it is), and those
+// from elsewhere. Addresses as text ("10.0.0.2:30200").
+struct LinkRefusals {
+  std::uint64_t datagrams = 0;
+  std::string from;                 // the last sender of those
+  bool several_ports = false;
+  std::string version;              // "1.15", "2.7", or "" while to be detected
+  std::uint64_t undecodable = 0;    // not a monitoring message of the version (either version)
+  std::array<const char*, 2> why{};  // by version (1.15, 2.7): the codec's last reason, or null
+  std::uint64_t other_version = 0;  // of undecodable: clean monitoring messages of `other`
+  std::string other;                // "1.15" or "2.7"
+  bool suggest_other = false;       // the version is fixed (no --fri auto): try --fri OTHER
+  std::uint64_t ambiguous = 0, no_connection = 0, idle = 0;
+  std::uint64_t foreign = 0;
+  std::string foreign_from;
+  bool foreign_in_session = false;
+  std::string expected;             // the session's controller, or the configured one
+  bool empty() const { return datagrams == 0 && foreign == 0; }
+};
+// "312 datagrams from 127.0.0.1:30201, none an FRI 1.15 monitoring message (…); …", "" when empty.
+std::string to_string(const LinkRefusals& r);
+
 struct FriLinkSettings {
   Version version = Version::V1_15;
   // --fri auto: `version` is not used; the controller's datagrams tell it (see above).
@@ -151,7 +175,8 @@ class FriLink : public RobotLink {
   // What arrived and was refused since the wait began or the last message accepted, "" when
   // nothing was: "312 datagrams from 127.0.0.1:30201, none an FRI 1.15 message (…); they look like
   // FRI 2.7 (length + CRC-32 framing): try --fri 2.7". Any thread.
-  std::string refusals() const;
+  std::string refusals() const;  // to_string(refusal_report())
+  LinkRefusals refusal_report() const;
 
   // Overlays for TORQUE and WRENCH command modes (sent with the joint position); any thread.
   void set_torque_overlay(const JointVector& tau_nm);
@@ -180,7 +205,7 @@ class FriLink : public RobotLink {
   // io_mutex_ held. The accepted datagram in the known version costs one decode, no heap.
   bool decode_datagram(std::span<const std::uint8_t> bytes, const Endpoint& from, MonitorMessage& m);
   void refused_from_locked(const Endpoint& from);
-  std::string refusals_locked() const;
+  LinkRefusals refusals_locked() const;
   // A monitoring message from the session's peer; true when it is one the loop must answer.
   bool handle(const MonitorMessage& m, const Endpoint& from, std::int64_t received_ns);
   void end(const std::string& why);

@@ -89,6 +89,59 @@ class CoreTextsTest : public QObject {
     Language::set(QStringLiteral("en"));
   }
 
+  // What the FRI link refused, as the banner says it: the core's English, Czech around the figures
+  // and the addresses.
+  void friRefusalsInBothLanguages() {
+    std::vector<fri::LinkRefusals> cases(4);
+    cases[0].datagrams = 12;
+    cases[0].from = "127.0.0.1:30201";
+    cases[0].version = "1.15";
+    cases[0].undecodable = 12;
+    cases[0].why[0] = "not a monitoring message";
+    cases[0].other_version = 12;
+    cases[0].other = "2.7";
+    cases[0].suggest_other = true;
+    cases[1] = cases[0];
+    cases[1].datagrams = 1;
+    cases[1].undecodable = cases[1].other_version = 1;
+    cases[1].several_ports = true;
+    cases[1].version.clear();
+    cases[1].why[1] = "frame length does not match the datagram";
+    cases[2].datagrams = 40;
+    cases[2].from = "10.0.0.2:30200";
+    cases[2].version = "2.7";
+    cases[2].idle = 30;
+    cases[2].no_connection = 4;
+    cases[2].ambiguous = 6;
+    cases[2].undecodable = 10;
+    cases[2].other_version = 3;
+    cases[2].other = "1.15";
+    cases[2].foreign = 2;
+    cases[2].foreign_from = "10.0.0.9:5000";
+    cases[2].foreign_in_session = true;
+    cases[2].expected = "10.0.0.2:30200";
+    cases[3].foreign = 1;
+    cases[3].foreign_from = "10.0.0.9:5000";
+    cases[3].expected = "10.0.0.2";
+    QStringList english;
+    for (const auto& r : cases) {
+      english << Texts::fri_refusals(r);
+      QCOMPARE(english.last(), QString::fromStdString(to_string(r)));
+    }
+    QVERIFY(Texts::fri_refusals(fri::LinkRefusals{}).isEmpty());
+    Language::set(QStringLiteral("cs"));
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const QString cs = Texts::fri_refusals(cases[k]);
+      QVERIFY2(cs != english[static_cast<int>(k)], qPrintable(cs));
+      qInfo("%s", qPrintable(cs));
+    }
+    QVERIFY2(Texts::fri_refusals(cases[0]).contains(QStringLiteral("127.0.0.1:30201")) &&
+                 Texts::fri_refusals(cases[0]).contains(QStringLiteral("12")) &&
+                 Texts::fri_refusals(cases[0]).contains(QStringLiteral("--fri 2.7")),
+             qPrintable(Texts::fri_refusals(cases[0])));
+    Language::set(QStringLiteral("en"));
+  }
+
   // Every hint of the connection check: the core's English, and Czech.
   void checkHintsInBothLanguages() {
     const int last = static_cast<int>(CheckHint::ClockSync);  // the enumeration's last
