@@ -1,13 +1,15 @@
 # The one version of Capek (issue 17): what `--version` prints, Help → About shows, every meta.json
 # records and the Debian package is called. Fixed at configure time, in CAPEK_VERSION:
-#   - VERSION (the top file) holds the release number X.Y.Z; without git it is the version;
+#   - VERSION (the top file) holds the release number X.Y.Z being worked towards; without git it
+#     is the version;
 #   - in a git checkout whose HEAD is the tag vX.Y.Z (and clean) it is X.Y.Z as well;
-#   - any other commit is a snapshot after it: X.Y.Z+gitYYYYMMDD.HASH, the commit's date and short
-#     hash, with .dirty when the tree had uncommitted changes at configure time.
-# Every form starts with a digit and sorts as Debian compares versions (a snapshot above X.Y.Z,
-# later commit dates above earlier ones). HEAD and the branch's ref are configure dependencies, so
-# a commit or a checkout re-runs cmake at the next build; edits after configuring do not (a
-# `.dirty` is as of the last configure).
+#   - any other commit is a snapshot on the way to it: X.Y.Z~gitYYYYMMDDhhmmss.HASH, the commit's
+#     time (UTC) and short hash, with .dirty when the tree had uncommitted changes at configure time.
+# Every form starts with a digit and sorts as Debian compares versions: a snapshot below the
+# release X.Y.Z it leads to (so installing the release over it is an upgrade), a later commit above
+# an earlier one, to the second. HEAD, the branch's ref, packed-refs and the tags are configure
+# dependencies, so a commit, a checkout or a new tag re-runs cmake at the next build; edits after
+# configuring do not (a `.dirty` is as of the last configure). After a release, VERSION is raised.
 file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../VERSION" _capek_release LIMIT_COUNT 1)
 string(STRIP "${_capek_release}" CAPEK_RELEASE_VERSION)
 if(NOT CAPEK_RELEASE_VERSION MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$")
@@ -37,7 +39,7 @@ function(capek_git_version source_dir out_version)
   # packed-refs (a ref packed by git gc). Worktrees keep HEAD apart from the refs, hence --git-path.
   _capek_git(_ref rev-parse --symbolic-full-name HEAD)
   set(_watch)
-  foreach(_p HEAD packed-refs ${_ref})
+  foreach(_p HEAD packed-refs refs/tags ${_ref})
     _capek_git(_file rev-parse --path-format=absolute --git-path ${_p})
     if(_rc EQUAL 0 AND EXISTS "${_file}")
       list(APPEND _watch "${_file}")
@@ -57,8 +59,10 @@ function(capek_git_version source_dir out_version)
     return()  # the release itself, clean
   endif()
   _capek_git(_hash rev-parse --short=7 HEAD)
-  _capek_git(_date log -1 --format=%cd --date=format:%Y%m%d HEAD)
-  set(_v "${CAPEK_RELEASE_VERSION}+git${_date}.${_hash}")
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env TZ=UTC "${GIT_EXECUTABLE}" log -1 --format=%cd
+                          --date=format-local:%Y%m%d%H%M%S HEAD
+                  WORKING_DIRECTORY "${source_dir}" OUTPUT_VARIABLE _time ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(_v "${CAPEK_RELEASE_VERSION}~git${_time}.${_hash}")
   if(_describe MATCHES "-dirty$")
     string(APPEND _v ".dirty")
   endif()

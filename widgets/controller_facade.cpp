@@ -219,11 +219,14 @@ void ControllerFacade::acknowledge() {
   if (fri_ && (!link_up_ || period_refused_)) return;
   std::lock_guard<std::mutex> lock(requests_mutex_);
   requests_.acknowledge = true;
-  ++acknowledge_requests_;
 }
 
 StopCauses ControllerFacade::last_acknowledge_refusal_causes() const {
   return session_ ? session_->loop().last_acknowledge_refusal_causes() : StopCauses{};
+}
+
+unsigned ControllerFacade::acknowledge_refusal_count() const {
+  return session_ ? session_->loop().acknowledge_refusal_count() : 0;
 }
 
 QString ControllerFacade::last_acknowledge_refusal() const {

@@ -114,9 +114,8 @@ class ControllerFacade : public QObject {
   void acknowledge();    // resets the (simulated) cabinet, then asks the supervisor
   QString last_acknowledge_refusal() const;  // English (the core's words), or why the session is refused
   StopCauses last_acknowledge_refusal_causes() const;  // the same causes as figures (Texts::causes)
-  // How many times Acknowledge was asked for (GUI thread): a display tells an old refusal from
-  // one made since it last saw the causes change.
-  int acknowledge_requests() const { return acknowledge_requests_; }
+  // How many Acknowledges the loop refused so far (ControlLoop::acknowledge_refusal_count).
+  unsigned acknowledge_refusal_count() const;
   // The simulated cell's inputs (the lab's buttons and plugs).
   void set_estop(EStopSource source, bool pressed);
   void set_partner_jumper(bool fitted);
@@ -340,7 +339,6 @@ class ControllerFacade : public QObject {
   Sample last_sample_;  // GUI: the last sample drained
 
   std::mutex requests_mutex_;
-  int acknowledge_requests_ = 0;  // GUI thread only
   CellRequests requests_;
   bool partner_jumper_ = true;  // worker
 

@@ -45,8 +45,10 @@ bool language_writes_comma() {
   return Language::locale().decimalPoint() == QLatin1Char(',');
 }
 
+// The shortest text that reads back as the same double: what Apply sends is what the loop runs
+// with, and a language switch never rounds what the operator typed (1234.5678 stays so).
 QString field_text(double v) {
-  return Language::locale().toString(v, 'g', 6);
+  return Language::locale().toString(v, 'g', QLocale::FloatingPointShortest);
 }
 
 const char* const kRows[] = {"stiffness", "kp", "virtual_mass", "damping_ratio", "force_reference"};

@@ -120,8 +120,10 @@ void StopBanner::refresh() {
     const StopCauses refused = facade_->last_acknowledge_refusal_causes();
     bool same = !refused.empty() && refused.count == s.present.count;
     for (int i = 0; same && i < refused.count; ++i) same = refused.items[i].reason == s.present.items[i].reason;
-    if (!refused.empty() && !same) refusal_outdated_at_ = facade_->acknowledge_requests();
-    const bool refusal = same && facade_->acknowledge_requests() > refusal_outdated_at_;
+    const unsigned refusals = facade_->acknowledge_refusal_count();
+    if (refusal_outdated_at_ && refusals < *refusal_outdated_at_) refusal_outdated_at_.reset();  // a new session's loop
+    if (!refused.empty() && !same) refusal_outdated_at_ = refusals;
+    const bool refusal = same && (!refusal_outdated_at_ || refusals > *refusal_outdated_at_);
     QString d = s.present.empty() ? tr("No cause remains: Acknowledge lets motion resume")
                 : refusal         ? tr("Acknowledge refused: %1").arg(Texts::causes(s.present))
                                   : tr("Present now: %1").arg(Texts::causes(s.present));

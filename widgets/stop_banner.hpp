@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <QFrame>
 
 class QLabel;
@@ -31,9 +32,9 @@ class StopBanner : public QFrame {
   QLabel* hardware_;
   QLabel* recording_;  // a recording in progress: its folder, duration, samples and drops
   QPushButton* acknowledge_;
-  // The Acknowledge request count when the last refusal's causes were last seen to differ from
-  // the present ones: the same causes back later (a button pressed again) are no new refusal.
-  int refusal_outdated_at_ = -1;
+  // The loop's refusal count when the last refusal's causes were last seen to differ from the
+  // present ones: the same causes back later (a button pressed again) are no new refusal.
+  std::optional<unsigned> refusal_outdated_at_;
 };
 
 }  // namespace capek::console

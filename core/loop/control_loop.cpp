@@ -472,6 +472,7 @@ const RobotCommand& ControlLoop::cycle(const RobotState& state) {
     if (lock.owns_lock()) {
       refusal_ = accepted ? std::string() : why;
       refusal_causes_ = still;  // empty when accepted
+      if (!accepted) acknowledge_refusals_.fetch_add(1, std::memory_order_relaxed);
     }
   }
 

@@ -124,6 +124,9 @@ class ControlLoop {
   std::string last_acknowledge_refusal() const;
   // The same refusal as figures: every cause that persisted (empty after an accepted acknowledge).
   StopCauses last_acknowledge_refusal_causes() const;
+  // How many Acknowledges were refused so far: a display tells a refusal made since it last saw
+  // the causes change from an old one whose causes are back. Any thread.
+  unsigned acknowledge_refusal_count() const { return acknowledge_refusals_.load(std::memory_order_relaxed); }
 
  private:
   struct Pending {
@@ -212,6 +215,7 @@ class ControlLoop {
   mutable std::mutex refusal_mutex_;
   std::string refusal_, move_refusal_, brush_refusal_;
   StopCauses refusal_causes_;
+  std::atomic<unsigned> acknowledge_refusals_{0};  // raised with refusal_causes_, under refusal_mutex_
 };
 
 }  // namespace capek

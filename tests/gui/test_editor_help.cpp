@@ -140,8 +140,10 @@ class EditorHelpTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(c.facade->active_settings().kp[2], 0.04, 5000);
     type_into(kp3, QStringLiteral("0.045"));  // a point is still a decimal point
     QVERIFY2(ed->problems().isEmpty(), qPrintable(ed->problemText()));
+    type_into(ky, QStringLiteral("1234,5678"));  // not rounded by the switch below
     c.window->setLanguage(QStringLiteral("en"));
     QCOMPARE(kp3->text(), QStringLiteral("0.045"));
+    QCOMPARE(ky->text(), QStringLiteral("1234.5678"));
     type_into(kp3, QStringLiteral("0,045"));  // English has no decimal comma
     QVERIFY2(ed->problemText().contains(QStringLiteral("is not a number")), qPrintable(ed->problemText()));
   }

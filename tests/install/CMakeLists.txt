@@ -23,6 +23,9 @@ function(capek_install_test name fixture script)
 endfunction()
 
 capek_install_test(tree setup:capek_installed install_tree.sh ${PROJECT_BINARY_DIR} ${_prefix} ${_console})
+# The install and cpack both run the build's install script, which writes install_manifest.txt
+# in the build folder: never both at once (ctest -j).
+set_tests_properties(install.tree PROPERTIES RESOURCE_LOCK capek_build_install)
 capek_install_test(programs capek_installed installed_programs.sh ${_prefix}/bin $<TARGET_FILE:capek> ${CAPEK_VERSION}
                    ${_console})
 capek_install_test(man_pages capek_installed man_pages.sh ${_prefix} ${_console})
@@ -36,6 +39,7 @@ if(CAPEK_SANITIZE)
   return()
 endif()
 capek_install_test(deb setup:capek_deb deb_build.sh ${PROJECT_BINARY_DIR} ${_debs} ${CAPEK_VERSION})
+set_tests_properties(install.deb PROPERTIES RESOURCE_LOCK capek_build_install)
 capek_install_test(deb_contents "capek_deb;capek_installed" deb_contents.sh ${_debs} ${CAPEK_VERSION} ${_prefix}
                    ${_console})
 # Lintian, Debian's package checker: no error and no warning (its informational tags and why
