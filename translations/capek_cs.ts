@@ -1021,12 +1021,12 @@
     <message>
         <location filename="../widgets/link_texts.cpp" line="73" />
         <source> refused: not the session's controller %1</source>
-        <translation> odmítnuty: nejsou od řídicí jednotky relace %1</translation>
+        <translation> — odmítnuto, nepochází od řídicí jednotky relace %1</translation>
     </message>
     <message>
         <location filename="../widgets/link_texts.cpp" line="74" />
         <source> refused: not the controller %1</source>
-        <translation> odmítnuty: nejsou od řídicí jednotky %1</translation>
+        <translation> — odmítnuto, nepochází od řídicí jednotky %1</translation>
     </message>
     <message>
         <location filename="../widgets/run_texts.cpp" line="32" />
@@ -1380,8 +1380,8 @@
     </message>
     <message>
         <location filename="../widgets/check_texts.cpp" line="50" />
-        <source>Check the I/O box's wiring against resources/io/io-box.yaml.</source>
-        <translation>Zkontrolujte zapojení I/O boxu podle resources/io/io-box.yaml.</translation>
+        <source>Check the I/O box's wiring against io/io-box.yaml of the resources (resources/ in the source tree, /usr/share/capek/ installed).</source>
+        <translation>Zkontrolujte zapojení I/O boxu podle io/io-box.yaml mezi zdroji (resources/ ve zdrojovém stromu, /usr/share/capek/ po instalaci).</translation>
     </message>
     <message>
         <location filename="../widgets/check_texts.cpp" line="52" />
@@ -2683,74 +2683,74 @@
         <translation>probíhá experiment, kalibrace nebo čištění: nastavení použijte až po něm</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="230" />
+        <location filename="../widgets/controller_facade.cpp" line="233" />
         <source>no session with the robot: waiting for it</source>
         <translation>žádná relace s robotem: čeká se na ni</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="231" />
+        <location filename="../widgets/controller_facade.cpp" line="234" />
         <source>the robot's session is refused: %1</source>
         <translation>relace robotu je odmítnuta: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="247" />
-        <location filename="../widgets/controller_facade.cpp" line="256" />
+        <location filename="../widgets/controller_facade.cpp" line="250" />
+        <location filename="../widgets/controller_facade.cpp" line="259" />
         <location filename="../widgets/controller_facade_cleaning.cpp" line="67" />
         <source>the robot is stopped: acknowledge the stop first</source>
         <translation>robot stojí: nejprve potvrďte zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="260" />
+        <location filename="../widgets/controller_facade.cpp" line="263" />
         <source>an experiment is running</source>
         <translation>běží experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="264" />
+        <location filename="../widgets/controller_facade.cpp" line="267" />
         <source>a calibration is running</source>
         <translation>probíhá kalibrace</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="268" />
+        <location filename="../widgets/controller_facade.cpp" line="271" />
         <source>a cleaning is running</source>
         <translation>probíhá čištění</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="272" />
+        <location filename="../widgets/controller_facade.cpp" line="275" />
         <source>the connection check is running</source>
         <translation>probíhá kontrola spojení</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="276" />
+        <location filename="../widgets/controller_facade.cpp" line="279" />
         <source>the target is outside the joint limits</source>
         <translation>cíl je mimo limity kloubů</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="507" />
+        <location filename="../widgets/controller_facade.cpp" line="510" />
         <source>the connection check runs over FRI only (start the console with --robot)</source>
         <translation>kontrola spojení běží jen přes FRI (spusťte konzoli s --robot)</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="508" />
+        <location filename="../widgets/controller_facade.cpp" line="511" />
         <source>an experiment, a calibration, a cleaning or a check is running</source>
         <translation>probíhá experiment, kalibrace, čištění nebo kontrola</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="511" />
+        <location filename="../widgets/controller_facade.cpp" line="514" />
         <source>the robot is moving: start the check once it holds</source>
         <translation>robot se pohybuje: kontrolu spusťte, až bude stát</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="512" />
+        <location filename="../widgets/controller_facade.cpp" line="515" />
         <source>the duration must be 0.5–3600 s</source>
         <translation>doba trvání musí být 0,5–3600 s</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="513" />
+        <location filename="../widgets/controller_facade.cpp" line="516" />
         <source>no folder for the report</source>
         <translation>chybí složka pro zprávu</translation>
     </message>
     <message>
-        <location filename="../widgets/controller_facade.cpp" line="514" />
+        <location filename="../widgets/controller_facade.cpp" line="517" />
         <source>cannot make the folder %1</source>
         <translation>složku %1 nelze vytvořit</translation>
     </message>
@@ -4033,291 +4033,291 @@ Přesto ukončit?</translation>
 <context>
     <name>capek::console::SettingsEditor</name>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="170" />
-        <location filename="../widgets/settings_editor.cpp" line="173" />
-        <location filename="../widgets/settings_editor.cpp" line="184" />
+        <location filename="../widgets/settings_editor.cpp" line="172" />
+        <location filename="../widgets/settings_editor.cpp" line="175" />
+        <location filename="../widgets/settings_editor.cpp" line="186" />
         <source>Load controller settings</source>
         <translation>Načíst nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="171" />
+        <location filename="../widgets/settings_editor.cpp" line="173" />
         <source>YAML (*.yaml *.yml);;All files (*)</source>
         <translation>YAML (*.yaml *.yml);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="176" />
-        <location filename="../widgets/settings_editor.cpp" line="179" />
+        <location filename="../widgets/settings_editor.cpp" line="178" />
+        <location filename="../widgets/settings_editor.cpp" line="181" />
         <source>Save controller settings</source>
         <translation>Uložit nastavení regulátoru</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="177" />
+        <location filename="../widgets/settings_editor.cpp" line="179" />
         <source>YAML (*.yaml *.yml)</source>
         <translation>YAML (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="265" />
+        <location filename="../widgets/settings_editor.cpp" line="267" />
         <source>Compliance controller</source>
         <translation>Regulátor poddajnosti</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="266" />
+        <location filename="../widgets/settings_editor.cpp" line="268" />
         <source>Mode</source>
         <translation>Režim</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="267" />
+        <location filename="../widgets/settings_editor.cpp" line="269" />
         <source>thesis (joint P regulator)</source>
         <translation>podle práce (P regulátor kloubů)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="268" />
+        <location filename="../widgets/settings_editor.cpp" line="270" />
         <source>robust (Cartesian admittance)</source>
         <translation>robustní (kartézská admitance)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="269" />
+        <location filename="../widgets/settings_editor.cpp" line="271" />
         <source>Stiffness K (x y z | rx ry rz)</source>
         <translation>Tuhost K (x y z | rx ry rz)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="269" />
+        <location filename="../widgets/settings_editor.cpp" line="271" />
         <source>Joint gains K_p (A1…A7)</source>
         <translation>Zesílení kloubů K_p (A1…A7)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="270" />
+        <location filename="../widgets/settings_editor.cpp" line="272" />
         <source>Virtual mass M (robust mode)</source>
         <translation>Virtuální hmotnost M (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="270" />
+        <location filename="../widgets/settings_editor.cpp" line="272" />
         <source>Damping ratio ζ (robust mode)</source>
         <translation>Poměrný útlum ζ (robustní režim)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="271" />
+        <location filename="../widgets/settings_editor.cpp" line="273" />
         <source>Force reference F_ref</source>
         <translation>Žádaná síla F_ref</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="272" />
+        <location filename="../widgets/settings_editor.cpp" line="274" />
         <source>N/m | Nm/rad</source>
         <translation>N/m | Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="272" />
+        <location filename="../widgets/settings_editor.cpp" line="274" />
         <source>1</source>
         <translation>1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="272" />
+        <location filename="../widgets/settings_editor.cpp" line="274" />
         <source>kg | kg·m²</source>
         <translation>kg | kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="272" />
+        <location filename="../widgets/settings_editor.cpp" line="274" />
         <source>N | Nm</source>
         <translation>N | Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="275" />
+        <location filename="../widgets/settings_editor.cpp" line="277" />
         <source>thesis: the thesis's joint P regulator; robust: the Cartesian admittance, stable at any stiffness</source>
         <translation>práce: P regulátor kloubů z bakalářské práce; robustní: kartézská admitance, stabilní při jakékoli tuhosti</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="276" />
+        <location filename="../widgets/settings_editor.cpp" line="278" />
         <source>Send these settings to the control loop, which takes them at its next cycle</source>
         <translation>Pošle toto nastavení řídicí smyčce, která ho převezme v příštím cyklu</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="277" />
+        <location filename="../widgets/settings_editor.cpp" line="279" />
         <source>Back to the settings the loop runs with</source>
         <translation>Zpět na nastavení, se kterým smyčka běží</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="278" />
+        <location filename="../widgets/settings_editor.cpp" line="280" />
         <source>Read settings from a YAML file into the editor; nothing is applied until Apply</source>
         <translation>Načte nastavení ze souboru YAML do editoru; nic se nepoužije, dokud nestisknete Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="279" />
+        <location filename="../widgets/settings_editor.cpp" line="281" />
         <source>Write the editor's settings to a YAML file</source>
         <translation>Zapíše nastavení z editoru do souboru YAML</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="280" />
+        <location filename="../widgets/settings_editor.cpp" line="282" />
         <source>Apply</source>
         <translation>Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="281" />
+        <location filename="../widgets/settings_editor.cpp" line="283" />
         <source>Revert</source>
         <translation>Vrátit</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="282" />
+        <location filename="../widgets/settings_editor.cpp" line="284" />
         <source>Load…</source>
         <translation>Načíst…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="283" />
+        <location filename="../widgets/settings_editor.cpp" line="285" />
         <source>Save…</source>
         <translation>Uložit…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="284" />
+        <location filename="../widgets/settings_editor.cpp" line="286" />
         <source>Last used: %1</source>
         <translation>Naposledy použito: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="286" />
+        <location filename="../widgets/settings_editor.cpp" line="288" />
         <source>Load</source>
         <translation>Načíst</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="287" />
+        <location filename="../widgets/settings_editor.cpp" line="289" />
         <source>Load it into the editor; the loop keeps its settings until Apply</source>
         <translation>Načte ho do editoru; smyčka si ponechá své nastavení až do Použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="288" />
+        <location filename="../widgets/settings_editor.cpp" line="290" />
         <source>Dismiss</source>
         <translation>Zavřít nabídku</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="289" />
-        <location filename="../widgets/settings_editor.cpp" line="419" />
+        <location filename="../widgets/settings_editor.cpp" line="291" />
+        <location filename="../widgets/settings_editor.cpp" line="421" />
         <source>Applied at t = %1 s</source>
         <translation>Použito v čase t = %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="295" />
+        <location filename="../widgets/settings_editor.cpp" line="297" />
         <source>stiffness %1</source>
         <translation>tuhost %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="296" />
+        <location filename="../widgets/settings_editor.cpp" line="298" />
         <source>joint gain K_p A%1</source>
         <translation>zesílení kloubu K_p A%1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="297" />
+        <location filename="../widgets/settings_editor.cpp" line="299" />
         <source>virtual mass %1</source>
         <translation>virtuální hmotnost %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="298" />
+        <location filename="../widgets/settings_editor.cpp" line="300" />
         <source>damping ratio %1</source>
         <translation>poměrné tlumení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="299" />
+        <location filename="../widgets/settings_editor.cpp" line="301" />
         <source>force reference %1</source>
         <translation>požadovaná síla %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="306" />
+        <location filename="../widgets/settings_editor.cpp" line="308" />
         <source>How hard the tool resists being pushed on this axis (robust mode): lower is softer</source>
         <translation>Jak silně se nástroj brání zatlačení v této ose (robustní režim): nižší je poddajnější</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="308" />
+        <location filename="../widgets/settings_editor.cpp" line="310" />
         <source>The joint's position gain in the thesis's regulator (thesis mode): higher follows the force faster</source>
         <translation>Polohové zesílení kloubu v regulátoru z práce (režim práce): vyšší sleduje sílu rychleji</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="310" />
+        <location filename="../widgets/settings_editor.cpp" line="312" />
         <source>The admittance's virtual mass on this axis (robust mode): lower reacts faster</source>
         <translation>Virtuální hmotnost admitance v této ose (robustní režim): nižší reaguje rychleji</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="312" />
+        <location filename="../widgets/settings_editor.cpp" line="314" />
         <source>The damping ratio on this axis (robust mode): 1 settles without overshoot</source>
         <translation>Poměrný útlum v této ose (robustní režim): 1 se ustálí bez překmitu</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="314" />
+        <location filename="../widgets/settings_editor.cpp" line="316" />
         <source>The force or torque the tool is held at on this axis</source>
         <translation>Síla nebo moment, na kterém je nástroj v této ose držen</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="321" />
+        <location filename="../widgets/settings_editor.cpp" line="323" />
         <source>Nm/rad</source>
         <translation>Nm/rad</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="321" />
+        <location filename="../widgets/settings_editor.cpp" line="323" />
         <source>N/m</source>
         <translation>N/m</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="322" />
+        <location filename="../widgets/settings_editor.cpp" line="324" />
         <source>kg·m²</source>
         <translation>kg·m²</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="322" />
+        <location filename="../widgets/settings_editor.cpp" line="324" />
         <source>kg</source>
         <translation>kg</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="323" />
+        <location filename="../widgets/settings_editor.cpp" line="325" />
         <source>Nm</source>
         <translation>Nm</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="323" />
+        <location filename="../widgets/settings_editor.cpp" line="325" />
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="331" />
+        <location filename="../widgets/settings_editor.cpp" line="333" />
         <source>%1: must be a finite number</source>
         <translation>%1: musí být konečné číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="333" />
+        <location filename="../widgets/settings_editor.cpp" line="335" />
         <source>%1: %2 is above the maximum %3</source>
         <translation>%1: %2 je nad maximem %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="334" />
+        <location filename="../widgets/settings_editor.cpp" line="336" />
         <source>%1: %2 is below the minimum %3</source>
         <translation>%1: %2 je pod minimem %3</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="358" />
+        <location filename="../widgets/settings_editor.cpp" line="360" />
         <source>%1: '%2' is not a number</source>
         <translation>%1: „%2“ není číslo</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="384" />
+        <location filename="../widgets/settings_editor.cpp" line="386" />
         <source>Problems (%1): fix them to apply</source>
         <translation>Chyby (%1): opravte je, pak lze použít</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="403" />
+        <location filename="../widgets/settings_editor.cpp" line="405" />
         <source>Not applied</source>
         <translation>Nepoužito</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="409" />
+        <location filename="../widgets/settings_editor.cpp" line="411" />
         <source>Applying…</source>
         <translation>Používá se…</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="423" />
+        <location filename="../widgets/settings_editor.cpp" line="425" />
         <source>Active settings: %1 — edited: %2 (not applied)</source>
         <translation>Aktivní nastavení: %1 — upravené: %2 (nepoužito)</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="424" />
+        <location filename="../widgets/settings_editor.cpp" line="426" />
         <source>Active settings: %1</source>
         <translation>Aktivní nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/settings_editor.cpp" line="443" />
+        <location filename="../widgets/settings_editor.cpp" line="445" />
         <source>the edited settings are not valid: %1</source>
         <translation>upravené nastavení není platné: %1</translation>
     </message>
@@ -4380,118 +4380,118 @@ Přesto ukončit?</translation>
         <translation>ZASTAVENO: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="125" />
+        <location filename="../widgets/stop_banner.cpp" line="127" />
         <source>No cause remains: Acknowledge lets motion resume</source>
         <translation>Žádná příčina nezbývá: po potvrzení se lze znovu pohybovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="126" />
+        <location filename="../widgets/stop_banner.cpp" line="128" />
         <source>Acknowledge refused: %1</source>
         <translation>Potvrzení odmítnuto: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="127" />
+        <location filename="../widgets/stop_banner.cpp" line="129" />
         <source>Present now: %1</source>
         <translation>Nyní trvá: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="133" />
+        <location filename="../widgets/stop_banner.cpp" line="135" />
         <source>the simulated cabinet's stop, which Acknowledge resets first</source>
         <translation>zastavení simulovaného rozvaděče, které potvrzení nejdřív zruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="135" />
+        <location filename="../widgets/stop_banner.cpp" line="137" />
         <source>Latched at %1 s: %2</source>
         <translation>Zablokováno v %1 s: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="137" />
+        <location filename="../widgets/stop_banner.cpp" line="139" />
         <source>Latched: %1</source>
         <translation>Zablokováno: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="140" />
+        <location filename="../widgets/stop_banner.cpp" line="142" />
         <source>RUNNING — shoe cleaning in progress</source>
         <translation>BĚŽÍ — probíhá čištění boty</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="141" />
+        <location filename="../widgets/stop_banner.cpp" line="143" />
         <source>Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume</source>
         <translation>Softwarové zastavení (Esc) je zastaví; po potvrzení zastavení přijde dotaz, zda pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="143" />
+        <location filename="../widgets/stop_banner.cpp" line="145" />
         <source>RUNNING — experiment in progress</source>
         <translation>CHOD — probíhá experiment</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="144" />
-        <location filename="../widgets/stop_banner.cpp" line="147" />
+        <location filename="../widgets/stop_banner.cpp" line="146" />
+        <location filename="../widgets/stop_banner.cpp" line="149" />
         <source>Software stop (Esc) aborts it</source>
         <translation>Softwarové zastavení (Esc) jej přeruší</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="146" />
+        <location filename="../widgets/stop_banner.cpp" line="148" />
         <source>RUNNING — tool calibration in progress</source>
         <translation>CHOD — probíhá kalibrace nástroje</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="149" />
+        <location filename="../widgets/stop_banner.cpp" line="151" />
         <source>RUNNING — moving to %1, %2 s left</source>
         <translation>CHOD — přesun do %1, zbývá %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="150" />
+        <location filename="../widgets/stop_banner.cpp" line="152" />
         <source>Software stop (Esc) stops the arm where it is</source>
         <translation>Softwarové zastavení (Esc) zastaví rameno, kde je</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="151" />
+        <location filename="../widgets/stop_banner.cpp" line="153" />
         <source>A question is open: %1</source>
         <translation>Otevřená otázka: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="154" />
+        <location filename="../widgets/stop_banner.cpp" line="156" />
         <source>RUNNING — motion allowed</source>
         <translation>CHOD — pohyb povolen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="155" />
+        <location filename="../widgets/stop_banner.cpp" line="157" />
         <source>No stop latched</source>
         <translation>Žádné zablokované zastavení</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="158" />
+        <location filename="../widgets/stop_banner.cpp" line="160" />
         <source>smartPAD e-stop pressed</source>
         <translation>nouzové zastavení smartPADu stisknuto</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="159" />
+        <location filename="../widgets/stop_banner.cpp" line="161" />
         <source>external e-stop open</source>
         <translation>externí nouzové zastavení rozpojeno</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="160" />
+        <location filename="../widgets/stop_banner.cpp" line="162" />
         <source>partner circuit open</source>
         <translation>okruh partnera rozpojen</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="164" />
+        <location filename="../widgets/stop_banner.cpp" line="166" />
         <source>cabinet: %1</source>
         <translation>rozvaděč: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="165" />
+        <location filename="../widgets/stop_banner.cpp" line="167" />
         <source>Hardware e-stops: all released</source>
         <translation>Hardwarová nouzová zastavení: všechna uvolněna</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="166" />
+        <location filename="../widgets/stop_banner.cpp" line="168" />
         <source>Hardware: %1</source>
         <translation>Hardware: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/stop_banner.cpp" line="176" />
+        <location filename="../widgets/stop_banner.cpp" line="178" />
         <source>● Recording to %1 — %2, %3 samples, %4 dropped</source>
         <translation>● Záznam do %1 — %2, %3 vzorků, %4 ztracených</translation>
     </message>

@@ -107,8 +107,8 @@ CS = {
     'Release it (or fit the partner jumper plug) and acknowledge on the smartPAD.':
         'Uvolněte je (nebo zasuňte propojku partnera) a potvrďte na smartPADu.',
     'Add IOBox.Terminals to the FRI I/O configuration.': 'Přidejte IOBox.Terminals do konfigurace I/O pro FRI.',
-    "Check the I/O box's wiring against resources/io/io-box.yaml.":
-        'Zkontrolujte zapojení I/O boxu podle resources/io/io-box.yaml.',
+    "Check the I/O box's wiring against io/io-box.yaml of the resources (resources/ in the source tree, /usr/share/capek/ installed).":
+        'Zkontrolujte zapojení I/O boxu podle io/io-box.yaml mezi zdroji (resources/ ve zdrojovém stromu, /usr/share/capek/ po instalaci).',
     'Switch the brush output off on the smartPAD.': 'Vypněte na smartPADu výstup kartáče.',
     "Check the controller's time synchronisation (NTP) and its load; compare the smartPAD's FRI jitter.":
         'Zkontrolujte synchronizaci času řídicí jednotky (NTP) a její vytížení; porovnejte s kolísáním FRI na smartPADu.',
@@ -134,6 +134,6 @@ CS = {
     '%1 of them decode as FRI 1.15 (bare protobuf, no framing)':
         '%1 z nich se dekóduje jako FRI 1.15 (čistý protobuf bez rámce)',
     ': try --fri %1 or --fri auto': ': zkuste --fri %1 nebo --fri auto',
-    " refused: not the session's controller %1": ' odmítnuty: nejsou od řídicí jednotky relace %1',
-    ' refused: not the controller %1': ' odmítnuty: nejsou od řídicí jednotky %1',
+    " refused: not the session's controller %1": ' — odmítnuto, nepochází od řídicí jednotky relace %1',
+    ' refused: not the controller %1': ' — odmítnuto, nepochází od řídicí jednotky %1',
 }

@@ -47,7 +47,7 @@ QString Texts::check_hint(CheckHint h, const std::string& tool) {
     case CheckHint::IoBoxIo:
       return tr("Add IOBox.Terminals to the FRI I/O configuration.");
     case CheckHint::IoWiring:
-      return tr("Check the I/O box's wiring against resources/io/io-box.yaml.");
+      return tr("Check the I/O box's wiring against io/io-box.yaml of the resources (resources/ in the source tree, /usr/share/capek/ installed).");
     case CheckHint::BrushOff:
       return tr("Switch the brush output off on the smartPAD.");
     case CheckHint::ClockSync:

@@ -121,7 +121,7 @@ std::string to_string(CheckHint h, const std::string& tool) {
     case CheckHint::IoBoxIo:
       return "Add IOBox.Terminals to the FRI I/O configuration.";
     case CheckHint::IoWiring:
-      return "Check the I/O box's wiring against resources/io/io-box.yaml.";
+      return "Check the I/O box's wiring against io/io-box.yaml of the resources (resources/ in the source tree, /usr/share/capek/ installed).";
     case CheckHint::BrushOff:
       return "Switch the brush output off on the smartPAD.";
     case CheckHint::ClockSync:
