@@ -99,6 +99,7 @@ add_library(capek_core STATIC
   session/activity_note.cpp
   util/json.cpp
   util/number_text.cpp
+  util/phrase.cpp
   util/text_file.cpp
 )
 target_include_directories(capek_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -133,6 +133,11 @@ if(CAPEK_BUILD_CONSOLE)
   add_test(NAME gui.core_texts COMMAND capek_gui_core_texts_tests)
   set_tests_properties(gui.core_texts PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
 
+  # Every text of the console and every phrase of the core is in the catalogue, with its Czech
+  # (translations/update.sh --check runs lupdate into a temporary folder and compares).
+  add_test(NAME translations.current COMMAND bash ${PROJECT_SOURCE_DIR}/translations/update.sh --check)
+  set_tests_properties(translations.current PROPERTIES TIMEOUT 120 ENVIRONMENT "LUPDATE=$<TARGET_FILE:Qt5::lupdate>")
+
   # The tool calibration wizard end to end on the unpaced simulated cell (issue 8).
   add_executable(capek_gui_calibration_tests gui/test_calibration_wizard.cpp)
   target_compile_definitions(capek_gui_calibration_tests PRIVATE QT_NO_KEYWORDS)

@@ -1,5 +1,4 @@
-# capek_cs.ts and capek_en.ts are kept in the repository (refresh them with
-# `lupdate widgets app/capek-console -ts translations/capek_cs.ts translations/capek_en.ts`);
+# capek_cs.ts and capek_en.ts are kept in the repository (refresh them with translations/update.sh);
 # the build compiles them to .qm with lrelease and embeds them as :/i18n/*.qm.
 set(_ts ${CMAKE_CURRENT_SOURCE_DIR}/capek_cs.ts ${CMAKE_CURRENT_SOURCE_DIR}/capek_en.ts)
 set_source_files_properties(${_ts} PROPERTIES OUTPUT_LOCATION ${CMAKE_CURRENT_BINARY_DIR})

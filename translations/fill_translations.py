@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
 """Fills capek_cs.ts with the Czech texts below and capek_en.ts with the English sources.
 
-Run after `lupdate -no-obsolete widgets app/capek-console -ts translations/capek_cs.ts
-translations/capek_en.ts`; a source text without a Czech entry here is reported and left
+translations/update.sh runs it after lupdate; a source text without a Czech entry here is reported and left
 unfinished (Qt then shows the English text)."""
 import sys
 import xml.etree.ElementTree as ET

@@ -18,6 +18,7 @@ add_library(capek_widgets STATIC
   gui_asker.cpp
   result_text.cpp
   run_texts.cpp
+  phrase_texts.cpp
   link_texts.cpp
   check_texts.cpp
   run_meta.cpp

@@ -24,7 +24,7 @@ QString figure(double v) {
 
 QString Texts::activity_note(const ActivityNote& n) {
   using C = ActivityNote::Code;
-  const QString d = text(n.detail);
+  const QString d = phrase(n.detail);
   switch (n.code) {
     case C::None: return {};
     case C::Text: return d;

@@ -12,6 +12,7 @@
 #include "session/session.hpp"
 #include "shoe/shoe_shape.hpp"
 #include "safety/supervisor.hpp"
+#include "util/phrase.hpp"
 
 namespace capek::fri {
 struct LinkDescription;
@@ -59,6 +60,9 @@ class Texts {
   static QString fri_refusals(const fri::LinkRefusals& r);
   // What to do about a connection check's warn or fail (check_texts.cpp); `tool` for Calibrate.
   static QString check_hint(CheckHint h, const std::string& tool);
+  // A phrase of the core (an error's detail: a refused move, a settings problem, a plan's reason) in
+  // the operator's language, its numbers in the language's format (phrase_texts.cpp).
+  static QString phrase(const Phrase& p);
   // A figure in the current language's format (decimal comma in Czech).
   static QString number(double value, int decimals);
   // A duration as minutes and seconds, "2:05" (a recording's length).

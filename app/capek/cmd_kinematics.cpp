@@ -32,7 +32,7 @@ std::string ik_json(const IkResult& r) {
     const ArmConfiguration cfg = ArmConfiguration::from_column(c);
     solutions.push_back({{"q", s.has_q ? json_numbers(s.q) : nlohmann::ordered_json::array()},
                          {"valid", s.valid()},
-                         {"reason", s.reason()},
+                         {"reason", to_string(s.reason())},
                          {"configuration", {{"shoulder", cfg.shoulder}, {"elbow", cfg.elbow}, {"wrist", cfg.wrist}}}});
   }
   return json_text({{"solutions", std::move(solutions)}});

@@ -546,7 +546,7 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
       f.translation() = c - rf * roller.centre_m;
       const IkSolution sol = solve_ik(robot, f, best.delta).in_configuration(config);
       if (!sol.valid()) {
-        problem = sol.reason();
+        problem = to_string(sol.reason());
         return std::nullopt;
       }
       return sol.q;

@@ -189,18 +189,21 @@ IkSolution solve_column(const RobotDescription& robot, const BaseAngles& b, cons
 
 }  // namespace
 
-std::string IkSolution::reason() const {
+Phrase IkSolution::reason() const {
   switch (status) {
-    case IkStatus::Valid: return "";
-    case IkStatus::JointLimit: return "joint " + std::to_string(joint + 1) + " outside its limits";
-    case IkStatus::ShoulderSingular: return "shoulder singularity (joints 1 and 3 aligned, or W on the base axis)";
-    case IkStatus::ElbowSingular: return "elbow singularity (arm stretched)";
-    case IkStatus::WristSingular: return "wrist singularity (joints 5 and 7 aligned)";
-    case IkStatus::Unreachable: return "unreachable: the wrist point is out of the arm's reach";
-    case IkStatus::InvalidPose: return "invalid pose: NaN/Inf, or the rotation is not orthonormal";
-    case IkStatus::UnsupportedRobot: return "the robot description is not of the iiwa's structure";
+    case IkStatus::Valid: return {};
+    case IkStatus::JointLimit: return {CAPEK_PHRASE("ik", "joint %1 outside its limits"), {joint + 1}};
+    case IkStatus::ShoulderSingular:
+      return {CAPEK_PHRASE("ik", "shoulder singularity (joints 1 and 3 aligned, or W on the base axis)")};
+    case IkStatus::ElbowSingular: return {CAPEK_PHRASE("ik", "elbow singularity (arm stretched)")};
+    case IkStatus::WristSingular: return {CAPEK_PHRASE("ik", "wrist singularity (joints 5 and 7 aligned)")};
+    case IkStatus::Unreachable: return {CAPEK_PHRASE("ik", "unreachable: the wrist point is out of the arm's reach")};
+    case IkStatus::InvalidPose:
+      return {CAPEK_PHRASE("ik", "invalid pose: NaN/Inf, or the rotation is not orthonormal")};
+    case IkStatus::UnsupportedRobot:
+      return {CAPEK_PHRASE("ik", "the robot description is not of the iiwa's structure")};
   }
-  return "unknown";
+  return {CAPEK_PHRASE("ik", "unknown")};
 }
 
 ArmConfiguration ArmConfiguration::from_column(int column) {

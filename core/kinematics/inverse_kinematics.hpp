@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "model/robot_description.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -26,7 +27,7 @@ struct IkSolution {
   IkStatus status = IkStatus::InvalidPose;
   int joint = -1;  // the offending joint for JointLimit
   bool valid() const { return status == IkStatus::Valid; }
-  std::string reason() const;  // "" when valid
+  Phrase reason() const;  // empty when valid
 };
 
 // The configuration signs: shoulder = sign θ2, elbow = sign θ4, wrist = sign θ6 (zero counts +).

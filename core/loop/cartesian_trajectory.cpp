@@ -18,13 +18,13 @@ double minimum_jerk(double tau) {
 
 std::optional<CartesianTrajectory> CartesianTrajectory::plan(const RobotDescription& robot, const JointVector& start,
                                                              const Pose& target, std::optional<double> delta,
-                                                             double t0_s, const Limits& limits, std::string* why) {
-  auto refuse = [&](const std::string& reason) -> std::optional<CartesianTrajectory> {
-    if (why) *why = reason;
+                                                             double t0_s, const Limits& limits, Phrase* why) {
+  auto refuse = [&](Phrase reason) -> std::optional<CartesianTrajectory> {
+    if (why) *why = std::move(reason);
     return std::nullopt;
   };
-  if (!target.matrix().allFinite()) return refuse("the target pose is not finite");
-  if (!analytic_ik_supported(robot)) return refuse("the robot is not of the iiwa's structure: no analytic IK");
+  if (!target.matrix().allFinite()) return refuse({CAPEK_PHRASE("line", "the target pose is not finite")});
+  if (!analytic_ik_supported(robot)) return refuse({CAPEK_PHRASE("line", "the robot is not of the iiwa's structure: no analytic IK")});
   CartesianTrajectory c;
   c.robot_ = &robot;
   KinematicState fk;
@@ -35,9 +35,10 @@ std::optional<CartesianTrajectory> CartesianTrajectory::plan(const RobotDescript
   c.q_target_ = Eigen::Quaterniond(target.linear());
   c.delta_start_ = arm_angle(robot, start);
   if (!std::isfinite(c.delta_start_))
-    return refuse("the elbow angle is undefined at the start (arm stretched or wrist on the base axis)");
+    return refuse({CAPEK_PHRASE("line",
+                                "the elbow angle is undefined at the start (arm stretched or wrist on the base axis)")});
   c.delta_end_ = delta.value_or(c.delta_start_);
-  if (!std::isfinite(c.delta_end_)) return refuse("the target elbow angle is not finite");
+  if (!std::isfinite(c.delta_end_)) return refuse({CAPEK_PHRASE("line", "the target elbow angle is not finite")});
   c.configuration_ = configuration_of(robot, start);
   c.start_ = c.last_ = start;
   c.t0_ = t0_s;
@@ -56,8 +57,13 @@ std::optional<CartesianTrajectory> CartesianTrajectory::plan(const RobotDescript
     if (!sol) {
       const IkResult all = solve_ik(robot, c.pose_at_fraction(s), c.delta_start_ + s * (c.delta_end_ - c.delta_start_));
       const IkSolution& col = all.in_configuration(c.configuration_);
-      return refuse("the line leaves the reachable space at " + std::to_string(static_cast<int>(100 * s)) +
-                    " % of its length: " + (col.valid() ? "configuration changes" : col.reason()));
+      const int percent = static_cast<int>(100 * s);
+      return refuse(col.valid() ? Phrase(CAPEK_PHRASE("line", "the line leaves the reachable space at %1 % of its "
+                                                              "length: configuration changes"),
+                                         {percent})
+                                : Phrase(CAPEK_PHRASE("line", "the line leaves the reachable space at %1 % of its "
+                                                              "length: %2"),
+                                         {percent, col.reason()}));
     }
     q[k] = *sol;
   }

@@ -2,6 +2,7 @@
 #include <optional>
 #include <string>
 
+#include "util/phrase.hpp"
 #include "kinematics/inverse_kinematics.hpp"
 #include "model/robot_description.hpp"
 
@@ -30,7 +31,7 @@ class CartesianTrajectory {
   // the workspace, a joint limit or the configuration, or δ is undefined at the start.
   static std::optional<CartesianTrajectory> plan(const RobotDescription& robot, const JointVector& start,
                                                  const Pose& target, std::optional<double> delta, double t0_s,
-                                                 const Limits& limits, std::string* why = nullptr);
+                                                 const Limits& limits, Phrase* why = nullptr);
 
   // The joints at time t (the start before t0, the end after it). A sample the IK cannot solve
   // (not possible between checks that all passed, short of rounding) repeats the last good one.

@@ -157,7 +157,7 @@ void ControlLoop::restart() {
   restart_requested_ = true;
 }
 
-std::string ControlLoop::last_move_refusal() const {
+Phrase ControlLoop::last_move_refusal() const {
   std::lock_guard<std::mutex> lock(refusal_mutex_);
   return move_refusal_;
 }
@@ -241,26 +241,23 @@ void ControlLoop::take_pending(const RobotState& state) {
 
 // A step that one cycle cannot travel within v_max·T is refused whole, the joint and the limit named
 // (the limit would otherwise turn it into a ramp, which is no step).
-std::string ControlLoop::step_refusal(const JointVector& target) const {
+Phrase ControlLoop::step_refusal(const JointVector& target) const {
   for (int i = 0; i < kJoints; ++i) {
     const JointSpec& js = robot_.joints[i];
     const double travel = std::abs(target[i] - previous_command_[i]);
-    if (!std::isfinite(target[i])) return "step: A" + std::to_string(i + 1) + " is not a number";
+    if (!std::isfinite(target[i])) return {CAPEK_PHRASE("loop", "step: A%1 is not a number"), {i + 1}};
     if (target[i] < js.position_min_rad || target[i] > js.position_max_rad)
-      return "step: A" + std::to_string(i + 1) + " beyond its joint limit";
+      return {CAPEK_PHRASE("loop", "step: A%1 beyond its joint limit"), {i + 1}};
     const double limit = step_limit_rad(js, settings_.period_s);
-    if (travel > limit) {
-      char b[200];
-      std::snprintf(b, sizeof b,
-                    "step: A%d would travel %.4g rad in one cycle, above v_max·T = %.4g rad (%.4g rad/s × %.4g s)",
-                    i + 1, travel, limit, js.velocity_max_rad_s, settings_.period_s);
-      return b;
-    }
+    if (travel > limit)
+      return {CAPEK_PHRASE("loop", "step: A%1 would travel %2 rad in one cycle, above v_max·T = %3 rad (%4 rad/s × %5 s)"),
+              {i + 1, Phrase::Arg::g(travel, 4), Phrase::Arg::g(limit, 4), Phrase::Arg::g(js.velocity_max_rad_s, 4),
+               Phrase::Arg::g(settings_.period_s, 4)}};
   }
   return {};
 }
 
-void ControlLoop::refuse_motion(const std::string& why) {
+void ControlLoop::refuse_motion(const Phrase& why) {
   move_refused_ = !why.empty();
   // Only a refusal builds text (an operator's request that failed, not the cycle's own work).
   std::unique_lock<std::mutex> refusal(refusal_mutex_, std::try_to_lock);
@@ -271,8 +268,8 @@ void ControlLoop::refuse_motion(const std::string& why) {
 // stopped loop refuses new motion until acknowledged; the refusal is reported, not silent.
 void ControlLoop::take_motion(const RobotState& state) {
   if (pending_.motion == motions_taken_.load()) return;
-  std::string why;
-  if (supervisor_.stopped()) why = "stopped: acknowledge first";
+  Phrase why;
+  if (supervisor_.stopped()) why = Phrase(CAPEK_PHRASE("loop", "stopped: acknowledge first"));
   bool moving = false;
   if (pending_.move) {
     if (why.empty()) {
@@ -308,7 +305,8 @@ void ControlLoop::take_motion(const RobotState& state) {
                                       : trajectory_.at(state.time_s);
       for (int i = 0; i < kJoints && why.empty(); ++i)
         if (std::abs(pending_.path->front()[i] - now[i]) > step_limit_rad(robot_.joints[i], settings_.period_s))
-          why = "path: A" + std::to_string(i + 1) + " starts away from the present reference: move to its start first";
+          why = Phrase(CAPEK_PHRASE("loop", "path: A%1 starts away from the present reference: move to its start first"),
+                       {i + 1});
     }
     if (why.empty()) {
       // The requester keeps its own reference to every path (follow_path), so dropping one here

@@ -82,7 +82,7 @@ class ControlLoop {
   // that cannot be followed is refused as a whole (last_move_refused(), last_move_refusal()).
   void move_linear(const Pose& target, std::optional<double> delta = std::nullopt,
                    const CartesianTrajectory::Limits& limits = {});
-  std::string last_move_refusal() const;
+  Phrase last_move_refusal() const;
   // A sampled joint path (a brushing stroke), followed from the next cycle with the compliance law
   // on it and the admittance's axes in the path's task frame (JointPath::frame_at), which stays in
   // force after the path has ended until the next move, line or step. It must start where the
@@ -163,8 +163,8 @@ class ControlLoop {
   void hold_here(const RobotState& state);
   void start_limit_recovery(const RobotState& state);
   void take_motion(const RobotState& state);
-  void refuse_motion(const std::string& why);
-  std::string step_refusal(const JointVector& target) const;
+  void refuse_motion(const Phrase& why);
+  Phrase step_refusal(const JointVector& target) const;
 
   const RobotDescription& robot_;
   ControllerSettings settings_;
@@ -213,7 +213,8 @@ class ControlLoop {
   std::atomic<bool> link_lost_{false};
   std::atomic<double> tool_mass_kg_{0}, force_limit_n_{0};
   mutable std::mutex refusal_mutex_;
-  std::string refusal_, move_refusal_, brush_refusal_;
+  std::string refusal_, brush_refusal_;
+  Phrase move_refusal_;
   StopCauses refusal_causes_;
   std::atomic<unsigned> acknowledge_refusals_{0};  // raised with refusal_causes_, under refusal_mutex_
 };

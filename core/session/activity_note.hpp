@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "safety/stop_cause.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -10,9 +11,9 @@ class ControlLoop;
 
 // Why an activity (an experiment, the calibration, a cleaning) was refused or ended, as data (issue
 // 16): the runners report it so, to_string() words it in English for the command line, summary.json
-// and logs, and the console words the same data in the operator's language. `detail` is a text the
-// code cannot type (another part's English: a settings problem, the link's error, a file's error),
-// shown as it is inside the translated sentence. A latched stop carries its cause as figures too:
+// and logs, and the console words the same data in the operator's language. `detail` is another
+// part's report inside the sentence (a settings problem, the link's error, a file's error): a Phrase,
+// translated too where that part words it as one, shown as it is where it is verbatim. A latched stop carries its cause as figures too:
 // `detail` is then latched_stop_text(), the English the console does not show.
 struct ActivityNote {
   enum class Code {
@@ -48,18 +49,18 @@ struct ActivityNote {
     Disturbed,           // pose `index` disturbed in `count` recordings in a row, its force changing by `value` N
     TimedOut,
   };
-  ActivityNote(Code c = Code::None, std::string d = {}, const StopCause& s = {}, Code in = Code::None, int i = 0)
+  ActivityNote(Code c = Code::None, Phrase d = {}, const StopCause& s = {}, Code in = Code::None, int i = 0)
       : code(c), detail(std::move(d)), cause(s), inner(in), index(i) {}
   Code code;
-  std::string detail;
+  Phrase detail;
   StopCause cause;  // StopLatched, StopWhileAsked, Stopped, RefusedStopLatched: the latched cause
   Code inner;       // NotResumed, PoseNotConfirmed: the question's answer (NotConfirmed, StopWhileAsked …)
   int index;        // the calibration's: the pose (1-based)
   int count = 0;    // Disturbed: the recordings
   double value = 0;  // Disturbed: the force's change [N]
 
-  static ActivityNote text(std::string s) { return {Code::Text, std::move(s), {}, Code::None}; }
-  static ActivityNote with(Code c, std::string d = {}) { return {c, std::move(d), {}, Code::None}; }
+  static ActivityNote text(Phrase s) { return {Code::Text, std::move(s), {}, Code::None}; }
+  static ActivityNote with(Code c, Phrase d = {}) { return {c, std::move(d), {}, Code::None}; }
   // NotResumed for the question's answer `why`; inner_note() gives that answer back.
   static ActivityNote not_resumed(const ActivityNote& why) { return {Code::NotResumed, why.detail, why.cause, why.code}; }
   static ActivityNote pose_not_confirmed(int pose, const ActivityNote& why) {

@@ -13,10 +13,12 @@
 #include "check/connection_check.hpp"
 #include "clean_panel.hpp"
 #include "confirmation.hpp"
+#include "control/builtin_tools.hpp"
 #include "console_fixture.hpp"
 #include "experiment_form.hpp"
 #include "experiments_panel.hpp"
 #include "fri/fri_link.hpp"
+#include "loop/control_loop.hpp"
 #include "texts.hpp"
 
 using namespace capek;
@@ -70,6 +72,56 @@ class CoreTextsTest : public QObject {
     for (std::size_t i = 0; i < english.size(); ++i) QVERIFY2(czech[i] != english[i], qPrintable(english[i]));
     QCOMPARE(czech[9], QStringLiteral("zatlačte na přírubu ve směru −z"));
     QCOMPARE(czech[english.size() - 1], QStringLiteral("přesun do polohy 2: přerušeno obsluhou"));
+  }
+
+  // The core's phrases (the details inside its reports): a step the loop refused, a line the IK
+  // cannot follow with the IK's own reason inside it. English as the core words it, Czech with the
+  // figures in Czech format; the same detail inside an activity's reason.
+  void phrasesInBothLanguages() {
+    const RobotDescription& robot = RobotDescription::builtin();
+    ControllerSettings settings;
+    settings.period_s = 0.005;
+    ControlLoop loop(robot, settings, SupervisorSettings{}, *builtin_tool("brush"));
+    const JointVector p3 = (JointVector() << 0, 0.3928, 0, -1.1781, 0, 1.5709, 0).finished();
+    RobotState s;
+    s.q_rad = s.q_commanded_rad = p3;
+    s.session = SessionState::CommandingActive;
+    s.quality = ConnectionQuality::Excellent;
+    s.safety = SafetyState::Normal;
+    s.drives.fill(DriveState::Active);
+    loop.cycle(s);
+    JointVector far = p3;
+    far[2] += 0.05;
+    loop.step_to(far);
+    s.time_s += settings.period_s;
+    loop.cycle(s);
+    QVERIFY(loop.last_move_refused());
+    const Phrase step = loop.last_move_refusal();
+    QCOMPARE(QString::fromStdString(to_string(step)),
+             QStringLiteral("step: A3 would travel 0.05 rad in one cycle, above v_max·T = 0.008718 rad (1.745 rad/s × "
+                            "0.005 s)"));
+    QCOMPARE(Texts::phrase(step), QString::fromStdString(to_string(step)));
+    const ActivityNote note = ActivityNote::with(ActivityNote::Code::MoveRefused, step);
+    QCOMPARE(Texts::activity_note(note), QString::fromStdString(to_string(note)));
+
+    Phrase line;
+    Pose away = Pose::Identity();
+    away.translation() << 2.0, 0, 0.5;
+    QVERIFY(!CartesianTrajectory::plan(robot, p3, away, std::nullopt, 0, {}, &line));
+    QCOMPARE(Texts::phrase(line), QString::fromStdString(to_string(line)));
+
+    Language::set(QStringLiteral("cs"));
+    const QString czech_step = Texts::phrase(step);
+    const QString czech_line = Texts::phrase(line);
+    const QString czech_note = Texts::activity_note(note);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech_step, QStringLiteral("skok: A3 by za jeden cyklus urazil 0,05 rad, více než v_max·T = 0,008718 rad "
+                                        "(1,745 rad/s × 0,005 s)"));
+    QVERIFY2(czech_note.endsWith(czech_step), qPrintable(czech_note));
+    QVERIFY2(!czech_note.startsWith(QStringLiteral("move refused")), qPrintable(czech_note));
+    // The IK's reason is a phrase inside the line's: both in Czech.
+    QVERIFY2(czech_line.startsWith(QStringLiteral("přímka opouští dosažitelný prostor")), qPrintable(czech_line));
+    QVERIFY2(!czech_line.contains(QStringLiteral("reach")), qPrintable(czech_line));
   }
 
   // The FRI link as the timing panel names it: the core's English, and Czech around the addresses.

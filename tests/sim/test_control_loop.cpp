@@ -186,7 +186,7 @@ TEST(ControlLoop, LinearMoveKeepsTheFlangeOnTheLine) {
   const Eigen::Vector3d b = target.translation();
   loop.move_linear(target);
   cycle();
-  ASSERT_FALSE(loop.last_move_refused()) << loop.last_move_refusal();
+  ASSERT_FALSE(loop.last_move_refused()) << to_string(loop.last_move_refusal());
   double worst = 0;
   int cycles = 0;
   while (!loop.trajectory_done() && cycles++ < 1000) {
@@ -208,7 +208,7 @@ TEST(ControlLoop, LinearMoveKeepsTheFlangeOnTheLine) {
   loop.move_linear(fk.flange);
   cycle();
   EXPECT_TRUE(loop.last_move_refused());
-  EXPECT_NE(loop.last_move_refusal().find("acknowledge"), std::string::npos) << loop.last_move_refusal();
+  EXPECT_NE(to_string(loop.last_move_refusal()).find("acknowledge"), std::string::npos) << to_string(loop.last_move_refusal());
 }
 
 }  // namespace

@@ -37,9 +37,9 @@ TEST(CartesianTrajectory, FollowsTheLineInOneConfigurationWithinTheJointLimits) 
   target.translation() += Eigen::Vector3d(0.05, 0.15, -0.1);
   target.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.linear();
   const double t0 = 2.0, period = 0.01;
-  std::string why;
+  Phrase why;
   const auto c = CartesianTrajectory::plan(robot(), p3, target, 0.4, t0, {}, &why);
-  ASSERT_TRUE(c) << why;
+  ASSERT_TRUE(c) << to_string(why);
   const double length = (target.translation() - start.translation()).norm();
   EXPECT_GE(c->duration_s(), 1.875 * length / 0.1 - 1e-9) << "at least what 0.1 m/s (peak) allows";
   const ArmConfiguration config = configuration_of(robot(), p3);
@@ -86,18 +86,24 @@ TEST(CartesianTrajectory, KeepsTheStartsElbowAngleWhenNoneIsGivenAndSamplesWitho
 
 TEST(CartesianTrajectory, AnUnreachableOrLimitBreakingLineIsRefusedWithItsReason) {
   const JointVector p3 = named_pose("P3").value();
+  Phrase phrase;
   std::string why;
+  auto plan = [&](const JointVector& start, const Pose& target) {
+    const bool planned = CartesianTrajectory::plan(robot(), start, target, std::nullopt, 0, {}, &phrase).has_value();
+    why = to_string(phrase);
+    return planned;
+  };
   Pose far = flange_of(p3);
   far.translation().x() += 1.0;  // beyond the arm's reach part way along
-  EXPECT_FALSE(CartesianTrajectory::plan(robot(), p3, far, std::nullopt, 0, {}, &why));
+  EXPECT_FALSE(plan(p3, far));
   EXPECT_NE(why.find("leaves the reachable space"), std::string::npos) << why;
   EXPECT_NE(why.find("%"), std::string::npos) << why;
   Pose nan_pose = flange_of(p3);
   nan_pose.translation().y() = NAN;
-  EXPECT_FALSE(CartesianTrajectory::plan(robot(), p3, nan_pose, std::nullopt, 0, {}, &why));
+  EXPECT_FALSE(plan(p3, nan_pose));
   EXPECT_NE(why.find("not finite"), std::string::npos) << why;
   // P1: the arm stretched up, δ undefined.
-  EXPECT_FALSE(CartesianTrajectory::plan(robot(), JointVector::Zero(), flange_of(p3), std::nullopt, 0, {}, &why));
+  EXPECT_FALSE(plan(JointVector::Zero(), flange_of(p3)));
   EXPECT_NE(why.find("elbow angle is undefined"), std::string::npos) << why;
 }
 

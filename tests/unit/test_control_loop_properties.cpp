@@ -922,15 +922,15 @@ TEST(ControlLoopProperties, AStepBeyondOnePeriodsTravelIsRefusedAndOneWithinIsCo
     loop.step_to(beyond);
     const RobotCommand& refused = loop.cycle(healthy(q, t += period));
     EXPECT_TRUE(loop.last_move_refused()) << period;
-    EXPECT_NE(loop.last_move_refusal().find("A1"), std::string::npos) << loop.last_move_refusal();
-    EXPECT_NE(loop.last_move_refusal().find("v_max·T"), std::string::npos) << loop.last_move_refusal();
+    EXPECT_NE(to_string(loop.last_move_refusal()).find("A1"), std::string::npos) << to_string(loop.last_move_refusal());
+    EXPECT_NE(to_string(loop.last_move_refusal()).find("v_max·T"), std::string::npos) << to_string(loop.last_move_refusal());
     EXPECT_LT(std::abs(refused.q_rad[0] - q[0]), 1e-9) << period;
     EXPECT_FALSE(loop.supervisor().stopped());
     JointVector within = q;
     within[0] += 0.9 * limit;
     loop.step_to(within);
     const RobotCommand& stepped = loop.cycle(healthy(q, t += period));
-    EXPECT_FALSE(loop.last_move_refused()) << loop.last_move_refusal();
+    EXPECT_FALSE(loop.last_move_refused()) << to_string(loop.last_move_refusal());
     EXPECT_DOUBLE_EQ(stepped.q_rad[0], within[0]) << period;
     EXPECT_FALSE(loop.supervisor().stopped()) << loop.supervisor().detail();
     // Held there (the robot following), until a move gives the loop its trajectory back.

@@ -80,5 +80,17 @@ TEST(CoreNotes, ParameterProblemsAsDataAndInEnglish) {
   EXPECT_EQ(p.number("step_rad"), 0.05);
 }
 
+// A phrase fills its pattern in one pass: an argument's own "%2" is not filled again, a %N without
+// an argument stays, numbers as printf writes them, a nested phrase filled too; a verbatim one as is.
+TEST(Phrase, FillsItsPatternOnceInEnglish) {
+  const Phrase inner(CAPEK_PHRASE("test", "joint %1 at %2 rad"), {3, Phrase::Arg::f(0.5, 2)});
+  const Phrase p(CAPEK_PHRASE("test", "%1 (%2): %3, %4 %%5"), {"100%2", Phrase::Arg::g(1234567.0, 4), inner});
+  EXPECT_EQ(to_string(p), "100%2 (1.235e+06): joint 3 at 0.50 rad, %4 %%5");
+  EXPECT_EQ(to_string(Phrase("a file's 50% text")), "a file's 50% text");
+  EXPECT_TRUE(Phrase().empty());
+  EXPECT_FALSE(Phrase(CAPEK_PHRASE("test", "")).verbatim());
+  EXPECT_EQ(fill_pattern("%1%1%2", {"a", "b"}), "aab");
+}
+
 }  // namespace
 }  // namespace capek

@@ -36,7 +36,7 @@ TEST(IkProperties, EveryComputedColumnReproducesThePoseAndDelta) {
       EXPECT_LT(pose_error(forward_kinematics(robot, s.q).flange, t), 1e-9) << "column " << c;
       EXPECT_NEAR(std::remainder(arm_angle(robot, s.q) - delta, 2 * kPi), 0, 1e-9) << "column " << c;
       EXPECT_EQ(configuration_of(robot, s.q).column(), c);
-      EXPECT_EQ(robot.within_limits(s.q), s.valid()) << "column " << c << ": " << s.reason();
+      EXPECT_EQ(robot.within_limits(s.q), s.valid()) << "column " << c << ": " << to_string(s.reason());
     }
   }
   EXPECT_GT(columns, 20000);
@@ -144,7 +144,7 @@ TEST(IkProperties, JointLimitColumnsNameTheJoint) {
     ++limit_columns;
     EXPECT_TRUE(c.has_q);
     EXPECT_GE(c.joint, 0);
-    EXPECT_NE(c.reason().find("joint " + std::to_string(c.joint + 1)), std::string::npos);
+    EXPECT_NE(to_string(c.reason()).find("joint " + std::to_string(c.joint + 1)), std::string::npos);
   }
   EXPECT_GT(limit_columns, 0);
   EXPECT_TRUE(ik.in_configuration(configuration_of(robot, p3)).valid());
