@@ -2104,6 +2104,14 @@
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Pokrytí: %1 % svršku (vykartáčováno %2 z %3 buněk; zeleně ve 3D pohledu)</translation>
     </message>
+    <message>
+        <source>Planning the strokes…</source>
+        <translation>Plánují se tahy…</translation>
+    </message>
+    <message>
+        <source>Aborted before it started: %1</source>
+        <translation>Přerušeno před začátkem: %1</translation>
+    </message>
 </context>
 <context>
     <name>capek::console::Confirmation</name>
@@ -2233,6 +2241,10 @@
     <message>
         <source>the plan cannot be made: %1</source>
         <translation>plán nelze sestavit: %1</translation>
+    </message>
+    <message>
+        <source>a plan is being made: wait for it</source>
+        <translation>plán se právě připravuje: počkejte na něj</translation>
     </message>
 </context>
 <context>

@@ -2104,6 +2104,14 @@
         <source>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</source>
         <translation>Coverage: %1 % of the upper (%2 of %3 cells brushed; green in the 3D view)</translation>
     </message>
+    <message>
+        <source>Planning the strokes…</source>
+        <translation>Planning the strokes…</translation>
+    </message>
+    <message>
+        <source>Aborted before it started: %1</source>
+        <translation>Aborted before it started: %1</translation>
+    </message>
 </context>
 <context>
     <name>capek::console::Confirmation</name>
@@ -2233,6 +2241,10 @@
     <message>
         <source>the plan cannot be made: %1</source>
         <translation>the plan cannot be made: %1</translation>
+    </message>
+    <message>
+        <source>a plan is being made: wait for it</source>
+        <translation>a plan is being made: wait for it</translation>
     </message>
 </context>
 <context>

@@ -291,6 +291,15 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
   connect(abort_, &QPushButton::clicked, this, &CleanPanel::requestAbort);
   connect(facade_, &ControllerFacade::updated, this, &CleanPanel::refresh);
   connect(facade_, &ControllerFacade::cleaningFinished, this, &CleanPanel::finished);
+  // The run's plan is made: its strokes in the list and the 3D view, the coverage from here.
+  connect(facade_, &ControllerFacade::cleaningStarted, this, [this] {
+    if (const auto plan = facade_->cleaning_plan()) {
+      showPlan(*plan);
+      if (arm_) arm_->setCleaningPlan(plan);
+    }
+    if (arm_) arm_->setCoverageShown(true);
+    refresh();
+  });
   // The touches found the shoe: its strokes where it is, in the list and the 3D view.
   connect(facade_, &ControllerFacade::cleaningReplanned, this, [this] {
     if (const auto plan = facade_->cleaning_plan()) {
@@ -369,10 +378,27 @@ void CleanPanel::setOutputRoot(const QString& dir) {
   out_->setText(dir);
 }
 
+// The plan is made off the GUI thread; showPreview() shows it when it is there.
 bool CleanPanel::requestPreview(QString* error) {
-  QString why;
-  auto plan = facade_->plan_cleaning(*shoe_, settings(), &why);
+  QPointer<CleanPanel> self(this);
+  const bool planning = facade_->plan_cleaning_async(
+      *shoe_, settings(),
+      [self](std::optional<CleaningPlan> plan, const QString& why) {
+        if (self) self->showPreview(std::move(plan), why);
+      },
+      error);
+  if (!planning) {
+    if (error) message_->setText(*error);
+    refresh();
+    return false;
+  }
   message_->clear();
+  plan_->setText(tr("Planning the strokes…"));
+  refresh();
+  return true;
+}
+
+void CleanPanel::showPreview(std::optional<CleaningPlan> plan, const QString& why) {
   if (arm_) {
     // Where the shoe will stand once the run starts (the cell gets it then), when not there already.
     CellSettings incoming = facade_->shown_cell();
@@ -390,8 +416,8 @@ bool CleanPanel::requestPreview(QString* error) {
     if (arm_) arm_->setCleaningPlan(nullptr);
     retranslate();
     bring_into_view(this, preview_button_);
-    if (error) *error = why;
-    return false;
+    Q_EMIT previewShown(false);
+    return;
   }
   plan_reason_.clear();
   preview_ = std::make_shared<const CleaningPlan>(std::move(*plan));
@@ -400,8 +426,9 @@ bool CleanPanel::requestPreview(QString* error) {
     arm_->setCoverageShown(false);
   }
   showPlan(*preview_);
+  refresh();
   bring_into_view(this, preview_button_);
-  return true;
+  Q_EMIT previewShown(true);
 }
 
 void CleanPanel::showPlan(const CleaningPlan& plan) {
@@ -444,13 +471,9 @@ bool CleanPanel::requestRun(QString* error) {
   last_dir_ = dir;
   has_result_ = false;
   message_->clear();
+  plan_->setText(tr("Planning the strokes…"));
   summary_->setPlainText(tr("Running…"));
   strip_->setLines(s.force_n, s.force_limit_n);
-  if (auto plan = facade_->cleaning_plan()) {
-    showPlan(*plan);
-    if (arm_) arm_->setCleaningPlan(plan);
-  }
-  if (arm_) arm_->setCoverageShown(true);
   refresh();
   bring_into_view(this, stroke_);
   return true;
@@ -488,6 +511,7 @@ void CleanPanel::finished() {
 QString CleanPanel::resultText() const {
   const auto& r = facade_->cleaning_result();
   if (r.refused) return tr("Refused: %1").arg(Texts::activity_note(r.why));
+  if (r.aborted && r.strokes == 0) return tr("Aborted before it started: %1").arg(Texts::activity_note(r.why));
   auto number = [](double v, int decimals) {
     return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
   };
@@ -603,8 +627,9 @@ void CleanPanel::refresh() {
     w->setEnabled(!busy);
   shift_box_->setEnabled(!busy && facade_->simulated());
   for (QWidget* w : std::initializer_list<QWidget*>{dx_, dy_, dz_, yaw_}) w->setEnabled(facade_->simulated());
-  preview_button_->setEnabled(!busy);
-  run_->setEnabled(!busy && !stopped && !other);
+  const bool planning = facade_->cleaning_planning();
+  preview_button_->setEnabled(!busy && !planning);
+  run_->setEnabled(!busy && !stopped && !other && !planning);
   run_->setToolTip(stopped && !busy ? tr("Acknowledge the stop first") : tr("Brushes the shoe (asks first)"));
   abort_->setEnabled(busy);
   message_->setVisible(!message_->text().isEmpty());
@@ -618,7 +643,9 @@ void CleanPanel::refresh() {
   const auto plan = facade_->cleaning_plan();
   // Confirmed once the run reports a phase; until its first stroke's fraction it is on the way to it.
   const int k = p.stroke >= 0 ? p.stroke : (p.phase.isEmpty() ? -1 : 0);
-  if (busy && p.touch >= 0 && p.stroke < 0) {
+  if (busy && planning) {
+    stroke_->setText(tr("Planning the strokes…"));
+  } else if (busy && p.touch >= 0 && p.stroke < 0) {
     QString text = tr("Finding the shoe: touch %1 of %2 (the brush still)").arg(p.touch + 1).arg(p.touches);
     if (stopped) text += QStringLiteral("\n") + tr("Stopped: acknowledge to be asked whether to resume from it");
     stroke_->setText(text);

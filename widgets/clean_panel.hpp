@@ -45,8 +45,11 @@ class CleanPanel : public QWidget {
   void setOutputRoot(const QString& dir);
   QString lastOutputDir() const { return last_dir_; }
 
-  bool requestPreview(QString* error);  // the plan in the panel and the 3D view; nothing moves
-  bool requestRun(QString* error);      // refused with the reason, or started (the run confirms)
+  // The plan in the panel and the 3D view, nothing moves: made off the GUI thread, shown with
+  // previewShown(). False (with the reason) when it cannot be started: while a plan is being made.
+  bool requestPreview(QString* error);
+  // Refused with the reason, or started (the plan is made, then the run confirms).
+  bool requestRun(QString* error);
   void requestAbort();
 
   // As shown, for tests and people.
@@ -59,6 +62,9 @@ class CleanPanel : public QWidget {
   QString forceText() const;
   QString coverageText() const;
 
+ Q_SIGNALS:
+  void previewShown(bool planned);  // requestPreview's plan (or its reason) is in the panel
+
  protected:
   void changeEvent(QEvent* e) override;
 
@@ -67,6 +73,7 @@ class CleanPanel : public QWidget {
   void refresh();
   void finished();
   void showPlan(const CleaningPlan& plan);
+  void showPreview(std::optional<CleaningPlan> plan, const QString& why);
   bool ask(const Question& q, double force_n);
   QString resultText() const;
 

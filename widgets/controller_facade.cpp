@@ -125,6 +125,7 @@ void ControllerFacade::shutdown() {
   quit_ = true;
   if (fri_) fri_->stop();  // wakes the worker out of receive()
   if (worker_.joinable()) worker_.join();
+  if (planner_.joinable()) planner_.join();  // its plan's callback is then dropped with the facade
   recorder_.stop();
 }
 

@@ -175,14 +175,21 @@ class ControllerFacade : public QObject {
   std::vector<JointVector> plan_calibration(const CalibrationPoseSettings& s, QString* why) const;
 
   // Shoe cleaning (issue 14) through the core's plan_cleaning and run_cleaning, an activity of the
-  // console's session like an experiment. plan_cleaning: the plan alone, nothing moves (GUI thread;
-  // empty with the stroke and the reason). start_cleaning: refused with its reason while stopped,
-  // while another activity runs, or when the shoe or the settings cannot be run; on the worker the
-  // embedded cell gets the shoe (its primitives at its pose, displaced by `shift`) when it has
-  // another, the plan is made and run, asking through `ask` (the StartCleaning question, and
-  // ResumeCleaning after a stop once it is acknowledged), recording into out_dir. `shift` is the
-  // embedded cell's only (refused over FRI). Progress: cleaning_progress(), the coverage and the
-  // normal force below, each updated(); the end: cleaningFinished() with cleaning_result().
+  // console's session like an experiment.
+  // - plan_cleaning: the plan alone, nothing moves, made where it is called (empty with the reason).
+  // - plan_cleaning_async: the same on a thread of its own, so that the window stays live (the
+  //   built-in shoe's plan takes about 1.4 s); `done` is called on the GUI thread. One plan at a
+  //   time: refused with the reason while one is being made (cleaning_planning()).
+  // - start_cleaning: refused at once with its reason while stopped, while another activity runs or
+  //   a plan is being made, or when the shoe or the shift cannot be run. Otherwise the cleaning is
+  //   busy from here: the plan is made off the GUI thread, and one that cannot be made (or an Abort
+  //   meanwhile) ends it as refused, through cleaningFinished(). With the plan, cleaningStarted(),
+  //   and on the worker the embedded cell gets the shoe (its primitives at its pose, displaced by
+  //   `shift`) when it has another, and the plan is run, asking through `ask` (the StartCleaning
+  //   question, and ResumeCleaning after a stop once it is acknowledged), recording into out_dir.
+  //   `shift` is the embedded cell's only (refused over FRI). Progress: cleaning_progress(), the
+  //   coverage and the normal force below, each updated(); the end: cleaningFinished() with
+  //   cleaning_result().
   struct ShoeShift {
     Eigen::Vector3d m = Eigen::Vector3d::Zero();
     double yaw_rad = 0;
@@ -190,6 +197,9 @@ class ControllerFacade : public QObject {
   using Ask = std::function<bool(const Question& q)>;  // GUI thread; true: yes
   std::optional<CleaningPlan> plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
                                             QString* why) const;
+  using PlanDone = std::function<void(std::optional<CleaningPlan> plan, const QString& why)>;
+  bool plan_cleaning_async(const ShoeDescription& shoe, const CleaningSettings& s, PlanDone done, QString* why);
+  bool cleaning_planning() const { return planner_.joinable(); }
   bool start_cleaning(const ShoeDescription& shoe, const CleaningSettings& s, const std::optional<ShoeShift>& shift,
                       const QString& out_dir, Ask ask, QString* error);
   void abort_cleaning() { abort_cleaning_ = true; }
@@ -271,7 +281,8 @@ class ControllerFacade : public QObject {
   void checkFinished();     // GUI thread: check_result() has it
 
  private:
-  enum class ExperimentPhase { None, Pending, Running };
+  // Planning: the cleaning's plan is being made (GUI thread's; the worker takes Pending only).
+  enum class ExperimentPhase { None, Planning, Pending, Running };
   struct CellRequests {
     std::vector<std::pair<EStopSource, bool>> estops;
     std::optional<bool> jumper;
@@ -391,6 +402,11 @@ class ControllerFacade : public QObject {
     std::unique_ptr<CoverageGrid> coverage;
   };
   std::unique_ptr<CleaningJob> cleaning_job_;
+  // The thread making a plan (plan_cleaning_async): joined on the GUI thread when its plan is handed
+  // over, or at shutdown.
+  std::thread planner_;
+  void begin_cleaning(std::unique_ptr<CleaningJob> job, std::optional<CleaningPlan> plan, const QString& why);
+  void end_cleaning_unstarted(ActivityNote why);
   // Worker, while a cleaning runs: what publish_cleaning() reads.
   const CleaningJob* cleaning_running_ = nullptr;
   std::vector<unsigned char> coverage_published_;

@@ -32,22 +32,52 @@ bool same_parts(const std::vector<ShoePrimitive>& a, const std::vector<ShoePrimi
 
 constexpr double kForceHistoryS = 30;  // the normal force the GUI keeps
 
-}  // namespace
-
-std::optional<CleaningPlan> ControllerFacade::plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
-                                                            QString* why) const {
+// Any thread: the robot description is immutable; the roller and the period are the caller's.
+std::optional<CleaningPlan> make_plan(const RobotDescription& robot, const ShoeDescription& shoe,
+                                      const CleaningSettings& s, const RollerGeometry& roller, double period_s,
+                                      QString* why) {
   if (const auto p = s.validate(); !p.empty()) {
     if (why) *why = QString::fromStdString(p.front());
     return std::nullopt;
   }
   if (shoe.mesh.triangles.empty()) {
-    if (why) *why = tr("the shoe has no surface to brush");
+    if (why) *why = ControllerFacade::tr("the shoe has no surface to brush");
     return std::nullopt;
   }
   std::string reason;
-  auto plan = capek::plan_cleaning(robot_, shoe.mesh, shoe.pose, roller_of(current_tool()), s, period_s_, &reason);
+  auto plan = capek::plan_cleaning(robot, shoe.mesh, shoe.pose, roller, s, period_s, &reason);
   if (!plan && why) *why = QString::fromStdString(reason);
   return plan;
+}
+
+}  // namespace
+
+std::optional<CleaningPlan> ControllerFacade::plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
+                                                            QString* why) const {
+  return make_plan(robot_, shoe, s, roller_of(current_tool()), period_s_, why);
+}
+
+bool ControllerFacade::plan_cleaning_async(const ShoeDescription& shoe, const CleaningSettings& s, PlanDone done,
+                                           QString* why) {
+  if (planner_.joinable()) {
+    if (why) *why = tr("a plan is being made: wait for it");
+    return false;
+  }
+  planner_ = std::thread([this, shoe, s, roller = roller_of(current_tool()), period = period_s_.load(),
+                          done = std::move(done)] {
+    auto reason = std::make_shared<QString>();
+    auto plan = std::make_shared<std::optional<CleaningPlan>>(make_plan(robot_, shoe, s, roller, period, reason.get()));
+    // Dropped if the facade is gone; shutdown() joins this thread first, so `this` outlives it.
+    QMetaObject::invokeMethod(
+        this,
+        [this, plan, reason, done] {
+          if (planner_.joinable())
+            planner_.join();  // it has nothing left to do but return (shutdown may have joined it)
+          done(std::move(*plan), *reason);
+        },
+        Qt::QueuedConnection);
+  });
+  return true;
 }
 
 bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
@@ -64,6 +94,7 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
                      "robot")
                       .arg(QString::fromStdString(shoe.source)));
   if (activity_busy()) return refuse(tr("an experiment, a calibration or a cleaning is already running"));
+  if (planner_.joinable()) return refuse(tr("a plan is being made: wait for it"));
   if (stopped()) return refuse(tr("the robot is stopped: acknowledge the stop first"));
   if (shift) {
     CellSettings c = cell_settings_;
@@ -71,21 +102,55 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
     c.shoe_shift_yaw_rad = shift->yaw_rad;
     if (const auto p = validate(c); !p.empty()) return refuse(QString::fromStdString(p.front()));
   }
-  QString why;
-  auto plan = plan_cleaning(shoe, s, &why);
-  if (!plan) return refuse(tr("the plan cannot be made: %1").arg(why));
   auto job = std::make_unique<CleaningJob>();
   job->shoe = shoe;
   job->settings = s;
   job->shift = simulated() ? shift : std::nullopt;
   job->out_dir = out_dir.toStdString();
   job->ask = std::move(ask);
+  // Busy from here: no other activity starts while the plan is being made.
+  abort_cleaning_ = false;
+  cleaning_phase_ = ExperimentPhase::Planning;
+  // Shared: std::function wants a copyable functor.
+  std::shared_ptr<CleaningJob> handed = std::move(job);
+  QString why;
+  const bool planning = plan_cleaning_async(
+      shoe, s,
+      [this, handed](std::optional<CleaningPlan> plan, const QString& reason) {
+        begin_cleaning(std::make_unique<CleaningJob>(std::move(*handed)), std::move(plan), reason);
+      },
+      &why);
+  if (!planning) {
+    cleaning_phase_ = ExperimentPhase::None;
+    return refuse(why);
+  }
+  return true;
+}
+
+// A cleaning that ends before it starts: no plan, an Abort while it was being made, no coverage grid.
+void ControllerFacade::end_cleaning_unstarted(ActivityNote why) {
+  cleaning_result_ = CleaningResult{};
+  cleaning_result_.refused = why.code != ActivityNote::Code::AbortedByOperator;
+  cleaning_result_.aborted = !cleaning_result_.refused;
+  cleaning_result_.why = std::move(why);
+  cleaning_phase_ = ExperimentPhase::None;
+  Q_EMIT cleaningFinished();
+}
+
+// GUI thread, with the plan made off it: the run is handed to the worker (or ends here).
+void ControllerFacade::begin_cleaning(std::unique_ptr<CleaningJob> job, std::optional<CleaningPlan> plan,
+                                      const QString& why) {
+  if (abort_cleaning_ || quit_)
+    return end_cleaning_unstarted(ActivityNote::with(ActivityNote::Code::AbortedByOperator));
+  if (!plan)
+    return end_cleaning_unstarted(ActivityNote::text(tr("the plan cannot be made: %1").arg(why).toStdString()));
   job->plan = std::make_shared<const CleaningPlan>(std::move(*plan));
   try {
-    job->coverage = std::make_unique<CoverageGrid>(shoe.mesh);
+    job->coverage = std::make_unique<CoverageGrid>(job->shoe.mesh);
   } catch (const std::exception& e) {
-    return refuse(QString::fromStdString(e.what()));
+    return end_cleaning_unstarted(ActivityNote::text(e.what()));
   }
+  const ShoeDescription& shoe = job->shoe;
   // The GUI's own copies: the plan (shared, immutable), the cells (the grid's brushed flags are the
   // worker's; their changes come through the ring).
   cleaning_plan_gui_ = job->plan;
@@ -116,10 +181,8 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
     cleaning_phase_text_.clear();
   }
   cleaning_job_ = std::move(job);
-  abort_cleaning_ = false;
   cleaning_phase_ = ExperimentPhase::Pending;  // the worker takes it from here
   Q_EMIT cleaningStarted();
-  return true;
 }
 
 // The cleaning as an activity of the console's session: the cell gets the shoe first (nothing

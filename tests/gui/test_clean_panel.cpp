@@ -14,6 +14,7 @@
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
@@ -65,6 +66,19 @@ std::uint16_t free_udp_port() {
   return ok ? ntohs(a.sin_port) : 0;
 }
 
+// Preview, and the wait for its plan (made off the GUI thread): whether a plan was made.
+bool preview(CleanPanel* panel, QString* error) {
+  QSignalSpy shown(panel, &CleanPanel::previewShown);
+  if (!panel->requestPreview(error)) return false;
+  if (!shown.wait(60000)) {
+    if (error) *error = QStringLiteral("no plan within 60 s");
+    return false;
+  }
+  const bool planned = shown.front().front().toBool();
+  if (!planned && error) *error = panel->planText();
+  return planned;
+}
+
 bool write_file(const QString& path, const QByteArray& text) {
   QFile f(path);
   return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
@@ -90,7 +104,7 @@ class CleanPanelTest : public QObject {
     const JointVector q0 = c.facade->history().latest().q_rad;
     const int asked = static_cast<int>(Confirmation::asked().size());
     QString error;
-    QVERIFY2(panel->requestPreview(&error), qPrintable(error));
+    QVERIFY2(preview(panel, &error), qPrintable(error));
     QString why;
     const auto plan = c.facade->plan_cleaning(builtin_shoe(), quick(), &why);
     QVERIFY2(plan, qPrintable(why));
@@ -136,10 +150,9 @@ class CleanPanelTest : public QObject {
     QVERIFY(write_file(far_file, far));
     QString error;
     QVERIFY2(panel->openShoeFile(far_file, &error), qPrintable(error));
-    QVERIFY(!panel->requestPreview(&error));
-    QVERIFY(!error.isEmpty());
+    QVERIFY(!preview(panel, &error));
     QVERIFY2(panel->planText().startsWith(QStringLiteral("The plan cannot be made: ")), qPrintable(panel->planText()));
-    QVERIFY2(panel->planText().contains(error), qPrintable(panel->planText()));
+    QVERIFY2(panel->planText().length() > 30, qPrintable(panel->planText()));
     qInfo("%s", qPrintable(panel->planText()));
     QCOMPARE(c.window->armView()->cleaningStrokesShown(), 0);
     QVERIFY(!c.facade->cleaning_busy());
@@ -155,6 +168,91 @@ class CleanPanelTest : public QObject {
     QCOMPARE(QString::fromStdString(panel->shoe().source), far_file);
     // The view draws the cell's own shoe parts where the shoe stands.
     QCOMPARE(c.window->armView()->cell().shoe_parts.size(), CellSettings::builtin().shoe_parts.size());
+  }
+
+  // The plan is made off the GUI thread: while it is being made the window keeps its events (a
+  // 10 ms timer fires), Preview and Run wait for it, a second plan is refused with its reason, and
+  // the cleaning counts as busy from Run on, so that no other activity starts meanwhile.
+  void planningKeepsTheWindowLive() {
+    Console c(unpaced());
+    CleanPanel* panel = c.window->cleanPanel();
+    auto* preview_button = panel->findChild<QPushButton*>(QStringLiteral("cleanPreview"));
+    auto* run = panel->findChild<QPushButton*>(QStringLiteral("cleanRun"));
+    QSignalSpy shown(panel, &CleanPanel::previewShown);
+    int ticks = 0;
+    QTimer tick;
+    QObject::connect(&tick, &QTimer::timeout, [&ticks] { ++ticks; });
+    tick.start(10);
+    QElapsedTimer clock;
+    clock.start();
+    QString error;
+    QVERIFY2(panel->requestPreview(&error), qPrintable(error));
+    QVERIFY(c.facade->cleaning_planning());
+    QCOMPARE(panel->planText(), QStringLiteral("Planning the strokes…"));
+    QVERIFY(!preview_button->isEnabled());
+    QVERIFY(!run->isEnabled());
+    QString again;
+    QVERIFY(!panel->requestPreview(&again));
+    QCOMPARE(again, QStringLiteral("a plan is being made: wait for it"));
+    QVERIFY(shown.wait(60000));
+    const qint64 took_ms = clock.elapsed();
+    qInfo("plan made in %lld ms off the GUI thread; the 10 ms timer fired %d times meanwhile", took_ms, ticks);
+    // A GUI thread busy planning would fire it once, after the plan.
+    QVERIFY2(ticks >= 3, qPrintable(QStringLiteral("%1 ticks in %2 ms").arg(ticks).arg(took_ms)));
+    QVERIFY(shown.front().front().toBool());
+    QVERIFY(!c.facade->cleaning_planning());
+    QTRY_VERIFY(preview_button->isEnabled());
+
+    // Run: busy while its plan is made (an experiment is refused meanwhile); Abort then ends it
+    // before anything is asked or moves.
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    int asked = 0;
+    Confirmation::set_answerer([&asked](const QString&) {
+      ++asked;
+      return true;
+    });
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
+    QVERIFY2(panel->requestRun(&error), qPrintable(error));
+    QVERIFY(c.facade->cleaning_busy());
+    QVERIFY(c.facade->cleaning_planning());
+    QVERIFY2(panel->strokeText() == QStringLiteral("Planning the strokes…"), qPrintable(panel->strokeText()));
+    QString refused;
+    QVERIFY(!c.facade->start_experiment(QStringLiteral("joint-step"), {}, dir.path(), {}, &refused));
+    QVERIFY2(!refused.isEmpty(), "an experiment while the cleaning's plan is made");
+    panel->requestAbort();
+    QVERIFY(finished.wait(60000));
+    Confirmation::set_answerer({});
+    QCOMPARE(asked, 0);
+    QVERIFY(!c.facade->cleaning_busy());
+    QVERIFY(c.facade->cleaning_result().aborted);
+    QCOMPARE(panel->summary(), QStringLiteral("Aborted before it started: aborted by the operator"));
+    QVERIFY2(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty(), "nothing written");
+  }
+
+  // A run whose plan cannot be made ends refused, with the plan's reason, through cleaningFinished.
+  void aRunWhosePlanCannotBeMadeIsRefused() {
+    Console c;
+    CleanPanel* panel = c.window->cleanPanel();
+    QTemporaryDir dir;
+    panel->setOutputRoot(dir.path());
+    CleaningSettings s = quick();
+    panel->setSettings(s);
+    // The built-in shoe lifted out of reach, as above.
+    QFile builtin(QStringLiteral(CAPEK_SOURCE_DIR "/resources/shoes/builtin.yaml"));
+    QVERIFY(builtin.open(QIODevice::ReadOnly));
+    QByteArray far = builtin.readAll();
+    far.replace("xyz_m: [0.58, 0.0, 0.20]", "xyz_m: [0.58, 0.0, 1.10]");
+    const QString far_file = dir.filePath(QStringLiteral("far.yaml"));
+    QVERIFY(write_file(far_file, far));
+    QString error;
+    QVERIFY2(panel->openShoeFile(far_file, &error), qPrintable(error));
+    QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
+    QVERIFY2(panel->requestRun(&error), qPrintable(error));
+    QVERIFY(finished.wait(60000));
+    QVERIFY(c.facade->cleaning_result().refused);
+    QVERIFY2(panel->summary().startsWith(QStringLiteral("Refused: the plan cannot be made: ")), qPrintable(panel->summary()));
+    QVERIFY(!c.facade->cleaning_busy());
   }
 
   // A run asked while a stop is latched is refused with its reason; nothing is asked or written.
@@ -447,7 +545,7 @@ class CleanPanelTest : public QObject {
     QVERIFY(!c.facade->cleaning_busy());
     // The plan itself needs no robot: Preview works over FRI too.
     panel->setSettings(quick());
-    QVERIFY2(panel->requestPreview(&error), qPrintable(error));
+    QVERIFY2(preview(panel, &error), qPrintable(error));
   }
 
   // The panel and the questions in Czech.
@@ -456,8 +554,8 @@ class CleanPanelTest : public QObject {
     CleanPanel* panel = c.window->cleanPanel();
     QVERIFY(Language::set(QStringLiteral("cs")));
     auto* run = panel->findChild<QPushButton*>(QStringLiteral("cleanRun"));
-    auto* preview = panel->findChild<QPushButton*>(QStringLiteral("cleanPreview"));
-    QCOMPARE(preview->text(), QStringLiteral("Náhled"));
+    auto* preview_button = panel->findChild<QPushButton*>(QStringLiteral("cleanPreview"));
+    QCOMPARE(preview_button->text(), QStringLiteral("Náhled"));
     QCOMPARE(run->text(), QStringLiteral("Spustit…"));
     Question q;
     q.kind = Question::Kind::StartCleaning;
@@ -471,7 +569,7 @@ class CleanPanelTest : public QObject {
     const QString resume = Texts::cleaning_question(q, 10, QStringLiteral("toe front"));
     QVERIFY2(resume.startsWith(QStringLiteral("Pokračovat od tahu 4 z 10 (toe front)?")), qPrintable(resume));
     QString error;
-    QVERIFY(panel->requestPreview(&error) || !error.isEmpty());
+    QVERIFY(preview(panel, &error) || !error.isEmpty());
     QVERIFY2(panel->planText().contains(QStringLiteral("tahů")) || panel->planText().contains(QStringLiteral("plán")),
              qPrintable(panel->planText()));
     Language::set(QStringLiteral("en"));
