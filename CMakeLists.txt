@@ -4,6 +4,7 @@ file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" _capek_release LIMIT_COUNT 1)
 project(CapekConsole VERSION ${_capek_release} LANGUAGES CXX)
 include(GNUInstallDirs)
 include(cmake/CapekVersion.cmake)
+include(cmake/EmbedQtResources.cmake)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

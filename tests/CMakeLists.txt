@@ -98,87 +98,50 @@ endif()
 # The console's widgets (QtTest), offscreen, on the real facade and simulated cell.
 if(CAPEK_BUILD_CONSOLE)
   set(CMAKE_AUTOMOC ON)
-  add_executable(capek_gui_tests gui/test_console.cpp)
-  target_compile_definitions(capek_gui_tests PRIVATE QT_NO_KEYWORDS CAPEK_EXE="$<TARGET_FILE:capek>")
-  target_link_libraries(capek_gui_tests PRIVATE capek_widgets Qt5::Test capek_version)
-  target_include_directories(capek_gui_tests PRIVATE gui)
-  add_dependencies(capek_gui_tests capek)  # the panel's experiment is compared with capek's own
-  add_test(NAME gui.console COMMAND capek_gui_tests)
   set(_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/gui/lsan.supp")
-  set_tests_properties(gui.console PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+  # capek_gui_test(NAME SOURCE TIMEOUT [DEFINES …] [LIBS …] [INCLUDES …] [DEPENDS …]): the QtTest
+  # program capek_gui_NAME_tests on the console's widgets, run offscreen as the ctest gui.NAME.
+  function(capek_gui_test name source timeout)
+    cmake_parse_arguments(G "" "" "DEFINES;LIBS;INCLUDES;DEPENDS" ${ARGN})
+    set(exe capek_gui_${name}_tests)
+    add_executable(${exe} ${source})
+    target_compile_definitions(${exe} PRIVATE QT_NO_KEYWORDS ${G_DEFINES})
+    target_link_libraries(${exe} PRIVATE capek_widgets Qt5::Test ${G_LIBS})
+    target_include_directories(${exe} PRIVATE gui ${G_INCLUDES})
+    if(G_DEPENDS)
+      add_dependencies(${exe} ${G_DEPENDS})
+    endif()
+    add_test(NAME gui.${name} COMMAND ${exe})
+    set_tests_properties(gui.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT ${timeout})
+  endfunction()
 
+  # The console's panels end to end; the panel's experiment is compared with capek's own.
+  capek_gui_test(console gui/test_console.cpp 300 DEFINES CAPEK_EXE="$<TARGET_FILE:capek>" LIBS capek_version
+                 DEPENDS capek)
   # File → Open recording: replay, bad files, export, overlay (issue 16).
-  add_executable(capek_gui_replay_tests gui/test_replay.cpp)
-  target_compile_definitions(capek_gui_replay_tests PRIVATE QT_NO_KEYWORDS CAPEK_EXE="$<TARGET_FILE:capek>")
-  target_link_libraries(capek_gui_replay_tests PRIVATE capek_widgets Qt5::Test)
-  target_include_directories(capek_gui_replay_tests PRIVATE gui)
-  add_dependencies(capek_gui_replay_tests capek)
-  add_test(NAME gui.replay COMMAND capek_gui_replay_tests)
-  set_tests_properties(gui.replay PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
-
+  capek_gui_test(replay gui/test_replay.cpp 600 DEFINES CAPEK_EXE="$<TARGET_FILE:capek>" DEPENDS capek)
   # Issue 16: every stop cause in words, nothing left English in Czech, numbers in the language.
-  add_executable(capek_gui_texts_tests gui/test_texts.cpp)
-  target_compile_definitions(capek_gui_texts_tests PRIVATE QT_NO_KEYWORDS)
-  target_link_libraries(capek_gui_texts_tests PRIVATE capek_widgets Qt5::Test)
-  target_include_directories(capek_gui_texts_tests PRIVATE gui)
-  add_test(NAME gui.texts COMMAND capek_gui_texts_tests)
-  set_tests_properties(gui.texts PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
-
-  # Issue 16: what the core reports as data (plans, phases, validation errors, reasons), in words
-  # of both languages.
-  add_executable(capek_gui_core_texts_tests gui/test_core_texts.cpp)
-  target_compile_definitions(capek_gui_core_texts_tests PRIVATE QT_NO_KEYWORDS)
-  target_link_libraries(capek_gui_core_texts_tests PRIVATE capek_widgets Qt5::Test)
-  target_include_directories(capek_gui_core_texts_tests PRIVATE gui)
-  add_test(NAME gui.core_texts COMMAND capek_gui_core_texts_tests)
-  set_tests_properties(gui.core_texts PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
+  capek_gui_test(texts gui/test_texts.cpp 300)
+  # Issue 16: what the core reports as data (plans, phases, validation errors, reasons, the details'
+  # phrases), in words of both languages.
+  capek_gui_test(core_texts gui/test_core_texts.cpp 300)
+  # The tool calibration wizard end to end on the unpaced simulated cell (issue 8).
+  capek_gui_test(calibration gui/test_calibration_wizard.cpp 600 INCLUDES tests_support)
+  # The shoe cleaning panel end to end (issue 14), its plan made off the GUI thread.
+  capek_gui_test(clean gui/test_clean_panel.cpp 600 DEFINES CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Issue 16: the stiffness editor's errors and last file, confirmations with their ghost, Help.
+  capek_gui_test(editor gui/test_editor_help.cpp 300 LIBS capek_version)
+  # The console over FRI against capek-sim as a separate process.
+  capek_gui_test(fri gui/test_console_fri.cpp 300 DEFINES CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>" INCLUDES fri
+                 DEPENDS capek-sim)
+  # No text cut short, and the console's own states and controls as the operator sees them (issue 16).
+  capek_gui_test(layout gui/test_layout.cpp 300)
+  capek_gui_test(operator gui/test_operator.cpp 300)
 
   # Every text of the console and every phrase of the core is in the catalogue, with its Czech
   # (translations/update.sh --check runs lupdate into a temporary folder and compares).
   add_test(NAME translations.current COMMAND bash ${PROJECT_SOURCE_DIR}/translations/update.sh --check)
   set_tests_properties(translations.current PROPERTIES TIMEOUT 120 ENVIRONMENT "LUPDATE=$<TARGET_FILE:Qt5::lupdate>")
-
-  # The tool calibration wizard end to end on the unpaced simulated cell (issue 8).
-  add_executable(capek_gui_calibration_tests gui/test_calibration_wizard.cpp)
-  target_compile_definitions(capek_gui_calibration_tests PRIVATE QT_NO_KEYWORDS)
-  target_link_libraries(capek_gui_calibration_tests PRIVATE capek_widgets Qt5::Test)
-  target_include_directories(capek_gui_calibration_tests PRIVATE gui tests_support)
-  add_test(NAME gui.calibration COMMAND capek_gui_calibration_tests)
-  set_tests_properties(gui.calibration PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
-
-  # The console over FRI against capek-sim as a separate process.
-  add_executable(capek_gui_clean_tests gui/test_clean_panel.cpp)
-  target_compile_definitions(capek_gui_clean_tests PRIVATE QT_NO_KEYWORDS CAPEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(capek_gui_clean_tests PRIVATE capek_widgets Qt5::Test)
-  target_include_directories(capek_gui_clean_tests PRIVATE gui)
-  add_test(NAME gui.clean COMMAND capek_gui_clean_tests)
-  set_tests_properties(gui.clean PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 600)
-
-  # Issue 16: the stiffness editor's errors and last file, confirmations with their ghost, Help.
-  add_executable(capek_gui_editor_tests gui/test_editor_help.cpp)
-  target_compile_definitions(capek_gui_editor_tests PRIVATE QT_NO_KEYWORDS)
-  target_link_libraries(capek_gui_editor_tests PRIVATE capek_widgets Qt5::Test capek_version)
-  target_include_directories(capek_gui_editor_tests PRIVATE gui)
-  add_test(NAME gui.editor COMMAND capek_gui_editor_tests)
-  set_tests_properties(gui.editor PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
-
-  add_executable(capek_gui_fri_tests gui/test_console_fri.cpp)
-  target_compile_definitions(capek_gui_fri_tests PRIVATE QT_NO_KEYWORDS CAPEK_SIM_EXE="$<TARGET_FILE:capek-sim>")
-  target_link_libraries(capek_gui_fri_tests PRIVATE capek_widgets Qt5::Test)
-  target_include_directories(capek_gui_fri_tests PRIVATE gui fri)
-  add_dependencies(capek_gui_fri_tests capek-sim)
-  add_test(NAME gui.fri COMMAND capek_gui_fri_tests)
-  set_tests_properties(gui.fri PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
-
-  # No text cut short, and the console's own states and controls as the operator sees them (issue 16).
-  foreach(_t layout operator)
-    add_executable(capek_gui_${_t}_tests gui/test_${_t}.cpp)
-    target_compile_definitions(capek_gui_${_t}_tests PRIVATE QT_NO_KEYWORDS)
-    target_link_libraries(capek_gui_${_t}_tests PRIVATE capek_widgets Qt5::Test)
-    target_include_directories(capek_gui_${_t}_tests PRIVATE gui)
-    add_test(NAME gui.${_t} COMMAND capek_gui_${_t}_tests)
-    set_tests_properties(gui.${_t} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_lsan}" TIMEOUT 300)
-  endforeach()
 
   # The screenshot needs a real X server with (software) OpenGL for the 3D view.
   add_executable(capek_gui_screenshot_tests gui/test_screenshot.cpp)

@@ -24,7 +24,8 @@ std::optional<CartesianTrajectory> CartesianTrajectory::plan(const RobotDescript
     return std::nullopt;
   };
   if (!target.matrix().allFinite()) return refuse({CAPEK_PHRASE("line", "the target pose is not finite")});
-  if (!analytic_ik_supported(robot)) return refuse({CAPEK_PHRASE("line", "the robot is not of the iiwa's structure: no analytic IK")});
+  if (!analytic_ik_supported(robot))
+    return refuse({CAPEK_PHRASE("line", "the robot is not of the iiwa's structure: no analytic IK")});
   CartesianTrajectory c;
   c.robot_ = &robot;
   KinematicState fk;
@@ -35,8 +36,8 @@ std::optional<CartesianTrajectory> CartesianTrajectory::plan(const RobotDescript
   c.q_target_ = Eigen::Quaterniond(target.linear());
   c.delta_start_ = arm_angle(robot, start);
   if (!std::isfinite(c.delta_start_))
-    return refuse({CAPEK_PHRASE("line",
-                                "the elbow angle is undefined at the start (arm stretched or wrist on the base axis)")});
+    return refuse(
+        {CAPEK_PHRASE("line", "the elbow angle is undefined at the start (arm stretched or wrist on the base axis)")});
   c.delta_end_ = delta.value_or(c.delta_start_);
   if (!std::isfinite(c.delta_end_)) return refuse({CAPEK_PHRASE("line", "the target elbow angle is not finite")});
   c.configuration_ = configuration_of(robot, start);

@@ -250,9 +250,10 @@ Phrase ControlLoop::step_refusal(const JointVector& target) const {
       return {CAPEK_PHRASE("loop", "step: A%1 beyond its joint limit"), {i + 1}};
     const double limit = step_limit_rad(js, settings_.period_s);
     if (travel > limit)
-      return {CAPEK_PHRASE("loop", "step: A%1 would travel %2 rad in one cycle, above v_max·T = %3 rad (%4 rad/s × %5 s)"),
-              {i + 1, Phrase::Arg::g(travel, 4), Phrase::Arg::g(limit, 4), Phrase::Arg::g(js.velocity_max_rad_s, 4),
-               Phrase::Arg::g(settings_.period_s, 4)}};
+      return {
+          CAPEK_PHRASE("loop", "step: A%1 would travel %2 rad in one cycle, above v_max·T = %3 rad (%4 rad/s × %5 s)"),
+          {i + 1, Phrase::Arg::g(travel, 4), Phrase::Arg::g(limit, 4), Phrase::Arg::g(js.velocity_max_rad_s, 4),
+           Phrase::Arg::g(settings_.period_s, 4)}};
   }
   return {};
 }
@@ -305,8 +306,9 @@ void ControlLoop::take_motion(const RobotState& state) {
                                       : trajectory_.at(state.time_s);
       for (int i = 0; i < kJoints && why.empty(); ++i)
         if (std::abs(pending_.path->front()[i] - now[i]) > step_limit_rad(robot_.joints[i], settings_.period_s))
-          why = Phrase(CAPEK_PHRASE("loop", "path: A%1 starts away from the present reference: move to its start first"),
-                       {i + 1});
+          why =
+              Phrase(CAPEK_PHRASE("loop", "path: A%1 starts away from the present reference: move to its start first"),
+                     {i + 1});
     }
     if (why.empty()) {
       // The requester keeps its own reference to every path (follow_path), so dropping one here

@@ -49,7 +49,8 @@ class Phrase {
     const Phrase& phrase() const { return *phrase_; }
 
    private:
-    Arg(double v, char format, int precision) : kind_(Kind::Number), value_(v), format_(format), precision_(precision) {}
+    Arg(double v, char format, int precision)
+        : kind_(Kind::Number), value_(v), format_(format), precision_(precision) {}
     Kind kind_;
     std::string text_;
     double value_ = 0;
