@@ -1,8 +1,11 @@
 #include "language.hpp"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QEvent>
+#include <QLocale>
 #include <QTranslator>
+#include <QWidget>
 #include <memory>
 
 // The .qm files live in a static library: this reference keeps the linker from dropping them.
@@ -30,6 +33,11 @@ bool Language::set(const QString& c) {
   if (!next->load(QStringLiteral(":/i18n/capek_%1.qm").arg(c))) return false;
   // The code first: the widgets' retranslate() on the LanguageChange below formats numbers in it.
   code() = c;
+  // Spin boxes show and take numbers in their widget's locale: the language's ("10,0" in Czech), in
+  // every window open now (a window's children follow it) and in those opened later (the default).
+  // Files are never written through it: QString's own number conversions stay in the C locale.
+  QLocale::setDefault(locale());
+  for (QWidget* w : QApplication::topLevelWidgets()) w->setLocale(locale());
   if (translator()) QCoreApplication::removeTranslator(translator().get());
   translator() = std::move(next);
   QCoreApplication::installTranslator(translator().get());

@@ -556,6 +556,11 @@ class CleanPanelTest : public QObject {
     auto* run = panel->findChild<QPushButton*>(QStringLiteral("cleanRun"));
     auto* preview_button = panel->findChild<QPushButton*>(QStringLiteral("cleanPreview"));
     QCOMPARE(preview_button->text(), QStringLiteral("Náhled"));
+    // The fields' numbers with a decimal comma, as the language writes them; English again after.
+    auto* force = panel->findChild<QDoubleSpinBox*>(QStringLiteral("cleanForce"));
+    QVERIFY(force);
+    force->setValue(12.5);
+    QCOMPARE(force->text(), QStringLiteral("12,5"));
     QCOMPARE(run->text(), QStringLiteral("Spustit…"));
     Question q;
     q.kind = Question::Kind::StartCleaning;
@@ -574,6 +579,7 @@ class CleanPanelTest : public QObject {
              qPrintable(panel->planText()));
     Language::set(QStringLiteral("en"));
     QCOMPARE(run->text(), QStringLiteral("Run…"));
+    QCOMPARE(force->text(), QStringLiteral("12.5"));
     QVERIFY2(Texts::cleaning_question(q, 10, QStringLiteral("toe front")).startsWith(QStringLiteral("Resume from stroke 4 of 10 (toe front)?")),
              "English again");
   }
