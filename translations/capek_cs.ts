@@ -1732,50 +1732,6 @@
         <translation>Hodiny a pravidelnost časových značek</translation>
     </message>
     <message>
-        <source>ACTIVE</source>
-        <translation>AKTIVNÍ</translation>
-    </message>
-    <message>
-        <source>released</source>
-        <translation>uvolněno</translation>
-    </message>
-    <message>
-        <source>smartPAD %1, external A %2, external B %3, partner %4</source>
-        <translation>smartPAD %1, externí A %2, externí B %3, partner %4</translation>
-    </message>
-    <message>
-        <source>%1 of %2 terminals set (%3); brush output %4</source>
-        <translation>nastaveno %1 z %2 svorek (%3); výstup kartáče %4</translation>
-    </message>
-    <message>
-        <source>none</source>
-        <translation>žádné</translation>
-    </message>
-    <message>
-        <source>ON</source>
-        <translation>ZAP.</translation>
-    </message>
-    <message>
-        <source>off</source>
-        <translation>vyp.</translation>
-    </message>
-    <message>
-        <source>no monitoring message</source>
-        <translation>žádná zpráva sledování</translation>
-    </message>
-    <message>
-        <source>sendPeriod not reported</source>
-        <translation>sendPeriod nehlášena</translation>
-    </message>
-    <message>
-        <source>τ_ext not reported</source>
-        <translation>τ_ext nehlášen</translation>
-    </message>
-    <message>
-        <source>no timestamps</source>
-        <translation>žádná časová razítka</translation>
-    </message>
-    <message>
         <source>pass</source>
         <translation>vyhovuje</translation>
     </message>
@@ -3660,6 +3616,337 @@ Přesto ukončit?</translation>
     </message>
 </context>
 <context>
+    <name>check</name>
+    <message>
+        <source>+%1</source>
+        <translation>+%1</translation>
+    </message>
+    <message>
+        <source>%1: terminals %2, named circuit %3</source>
+        <translation>%1: svorky: %2, pojmenovaný obvod: %3</translation>
+    </message>
+    <message>
+        <source>external A</source>
+        <translation>externí A</translation>
+    </message>
+    <message>
+        <source>external B</source>
+        <translation>externí B</translation>
+    </message>
+    <message>
+        <source>partner</source>
+        <translation>partner</translation>
+    </message>
+    <message>
+        <source>open</source>
+        <translation>rozpojeno</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>sepnuto</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>aktivní</translation>
+    </message>
+    <message>
+        <source>inactive</source>
+        <translation>neaktivní</translation>
+    </message>
+    <message>
+        <source>no monitoring message</source>
+        <translation>žádná zpráva sledování</translation>
+    </message>
+    <message>
+        <source>the controller sent nothing</source>
+        <translation>řídicí jednotka nic neposlala</translation>
+    </message>
+    <message>
+        <source>sendPeriod not reported</source>
+        <translation>sendPeriod nehlášena</translation>
+    </message>
+    <message>
+        <source>the controller's messages carry no sendPeriod</source>
+        <translation>zprávy řídicí jednotky neobsahují sendPeriod</translation>
+    </message>
+    <message>
+        <source>sendPeriod %1 ms × receiveMultiplier %2 = %3 ms (the controller settings' period: %4 ms)</source>
+        <translation>sendPeriod %1 ms × receiveMultiplier %2 = %3 ms (perioda v nastavení regulátoru: %4 ms)</translation>
+    </message>
+    <message>
+        <source>%1: a commanding session would be refused</source>
+        <translation>%1: relace s řízením by byla odmítnuta</translation>
+    </message>
+    <message>
+        <source>the loop runs at the session's period</source>
+        <translation>smyčka běží s periodou relace</translation>
+    </message>
+    <message>
+        <source>the loop follows the session's period (its settings say %1 ms; the filters are sized for the session's)</source>
+        <translation>smyčka se řídí periodou relace (její nastavení uvádí %1 ms; filtry jsou navrženy pro periodu relace)</translation>
+    </message>
+    <message>
+        <source>EXCELLENT %1 %, GOOD %2 %, FAIR %3 %, POOR %4 % of %5 states; last %6</source>
+        <translation>EXCELLENT %1 %, GOOD %2 %, FAIR %3 %, POOR %4 % (počet stavů: %5); poslední %6</translation>
+    </message>
+    <message>
+        <source>the session ended after %1 s: %2</source>
+        <translation>relace skončila po %1 s: %2</translation>
+    </message>
+    <message>
+        <source>the quality never reached GOOD: the controller would not allow commanding</source>
+        <translation>kvalita nikdy nedosáhla GOOD: řídicí jednotka by řízení nepovolila</translation>
+    </message>
+    <message>
+        <source>reached GOOD after %1 s, then fell below it in %2 states (a commanding session stops on it)</source>
+        <translation>GOOD dosaženo po %1 s, pak kvalita klesla níž (počet stavů: %2; relace s řízením by se tím zastavila)</translation>
+    </message>
+    <message>
+        <source>GOOD or better from %1 s on (the controller's own ramp-up before it)</source>
+        <translation>GOOD nebo lepší od %1 s (předtím vlastní náběh řídicí jednotky)</translation>
+    </message>
+    <message>
+        <source>≥ %1</source>
+        <translation>≥ %1</translation>
+    </message>
+    <message>
+        <source>p50 %1 µs, p99.9 %2 µs; %3 late replies (the hold sent instead), %4 periods missed (lost, or held by the link while the check was late); %5 answered of %6 received</source>
+        <translation>p50 %1 µs, p99.9 %2 µs; pozdní odpovědi: %3 (místo nich odeslána držená poloha), vynechané periody: %4 (ztracené, nebo pozdržené spojením, když kontrola nestihla odpovědět); přijato: %6, zodpovězeno: %5</translation>
+    </message>
+    <message>
+        <source>periods were missed or replies slow (p99.9 limit %1 µs: %2 % of the period)</source>
+        <translation>periody byly vynechány nebo odpovědi pomalé (mez p99.9 %1 µs: %2 % periody)</translation>
+    </message>
+    <message>
+        <source>no period missed; p99.9 below %1 % of the period (%2 µs)</source>
+        <translation>žádná perioda nevynechána; p99.9 pod %1 % periody (%2 µs)</translation>
+    </message>
+    <message>
+        <source>%1; measured joints moved at most %2° over %3 s</source>
+        <translation>%1; změřené klouby se za %3 s pohnuly nejvýše o %2°</translation>
+    </message>
+    <message>
+        <source>The application entered commanding at %1 s: the check answered with the held position (the interpolator's pose), an overlay of zero.</source>
+        <translation>Aplikace přešla do řízení v %1 s: kontrola odpovídala drženou polohou (polohou interpolátoru), s nulovým překryvem.</translation>
+    </message>
+    <message>
+        <source>Monitoring only: the check sent the monitoring reply.</source>
+        <translation>Jen sledování: kontrola posílala odpověď pro sledování.</translation>
+    </message>
+    <message>
+        <source>%1 The robot moved more than %2° (its own application moved it): the figures at rest are not judged</source>
+        <translation>%1 Robot se pohnul o více než %2° (pohnula jím jeho vlastní aplikace): hodnoty v klidu se neposuzují</translation>
+    </message>
+    <message>
+        <source>%1 The robot stood still</source>
+        <translation>%1 Robot stál v klidu</translation>
+    </message>
+    <message>
+        <source>%1 during the run</source>
+        <translation>%1 během kontroly</translation>
+    </message>
+    <message>
+        <source>the robot reported a safety stop</source>
+        <translation>robot hlásil bezpečnostní zastavení</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the safety state</source>
+        <translation>zprávy řídicí jednotky neobsahovaly bezpečnostní stav</translation>
+    </message>
+    <message>
+        <source>normal operation throughout</source>
+        <translation>po celou dobu normální provoz</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the operation mode</source>
+        <translation>zprávy řídicí jednotky neobsahovaly provozní režim</translation>
+    </message>
+    <message>
+        <source>the operation mode changed during the check</source>
+        <translation>provozní režim se během kontroly změnil</translation>
+    </message>
+    <message>
+        <source>T1: the controller limits the speed to 250 mm/s and the enabling switch must be held; the cell's runs are made for AUT</source>
+        <translation>T1: řídicí jednotka omezuje rychlost na 250 mm/s a musí se držet povolovací tlačítko; běhy buňky jsou určeny pro AUT</translation>
+    </message>
+    <message>
+        <source>T2: test mode at full speed with the enabling switch held; the cell's runs are made for AUT</source>
+        <translation>T2: testovací režim v plné rychlosti s drženým povolovacím tlačítkem; běhy buňky jsou určeny pro AUT</translation>
+    </message>
+    <message>
+        <source>automatic: the cell's runs are made for it</source>
+        <translation>automatický: běhy buňky jsou určeny pro něj</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the seven drive states</source>
+        <translation>zprávy řídicí jednotky neobsahovaly stavy sedmi pohonů</translation>
+    </message>
+    <message>
+        <source>a drive was not ACTIVE during the check: nothing can move</source>
+        <translation>některý pohon nebyl během kontroly ACTIVE: nic se nemůže pohnout</translation>
+    </message>
+    <message>
+        <source>all seven ACTIVE throughout</source>
+        <translation>všech sedm po celou dobu ACTIVE</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the control mode</source>
+        <translation>zprávy řídicí jednotky neobsahovaly režim řízení</translation>
+    </message>
+    <message>
+        <source>suitable: the admittance commands joint positions, which position control follows stiffly (the thesis's set-up)</source>
+        <translation>vhodný: admitance přikazuje polohy kloubů a polohové řízení je tuze sleduje (uspořádání z diplomové práce)</translation>
+    </message>
+    <message>
+        <source>suitable: joint positions through the robot's joint springs (also the mode a torque overlay needs); the springs add their compliance to the admittance's</source>
+        <translation>vhodný: polohy kloubů přes kloubové pružiny robota (tento režim potřebuje i překryv momentů); pružiny přidávají svou poddajnost k poddajnosti admitance</translation>
+    </message>
+    <message>
+        <source>not suitable: a Cartesian spring between the commanded joints and the robot changes the admittance's stiffness</source>
+        <translation>nevhodný: kartézská pružina mezi přikázanými klouby a robotem mění tuhost admitance</translation>
+    </message>
+    <message>
+        <source>no control mode: the application's motion sets none</source>
+        <translation>žádný režim řízení: pohyb aplikace žádný nenastavuje</translation>
+    </message>
+    <message>
+        <source>smallest margin A%1 %2° (limits of %3)</source>
+        <translation>nejmenší rezerva A%1 %2° (meze robota %3)</translation>
+    </message>
+    <message>
+        <source>A%1 is within the supervisor's %2° margin (or beyond its limit): the loop would stop at once</source>
+        <translation>A%1 je v rezervě dohledu %2° (nebo za svou mezí): smyčka by se ihned zastavila</translation>
+    </message>
+    <message>
+        <source>A%1 is within %2° of its limit: little room for the cleaning's motion</source>
+        <translation>A%1 je méně než %2° od své meze: málo místa pro pohyb čištění</translation>
+    </message>
+    <message>
+        <source>every joint at least %1° inside its limits</source>
+        <translation>každý kloub alespoň %1° uvnitř svých mezí</translation>
+    </message>
+    <message>
+        <source>mismatch %1 N at the flange (flange frame [%2, %3, %4] N; ≈ %5 kg): measured %6 N, tool file '%7' %8 N</source>
+        <translation>rozdíl %1 N na přírubě (v souřadnicích příruby [%2; %3; %4] N; ≈ %5 kg): změřeno %6 N, soubor nástroje „%7“ %8 N</translation>
+    </message>
+    <message>
+        <source>τ_ext not reported</source>
+        <translation>τ_ext nehlášen</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the external torques</source>
+        <translation>zprávy řídicí jednotky neobsahovaly vnější momenty</translation>
+    </message>
+    <message>
+        <source>not judged: the robot moved during the check</source>
+        <translation>neposuzuje se: robot se během kontroly pohnul</translation>
+    </message>
+    <message>
+        <source>above %1 N: the tool file does not describe what is mounted (the cleaning presses 10 N)</source>
+        <translation>více než %1 N: soubor nástroje nepopisuje, co je namontováno (čištění přitlačuje 10 N)</translation>
+    </message>
+    <message>
+        <source>within %1 N of the tool file's weight</source>
+        <translation>do %1 N od tíhy podle souboru nástroje</translation>
+    </message>
+    <message>
+        <source>ACTIVE</source>
+        <translation>AKTIVNÍ</translation>
+    </message>
+    <message>
+        <source>released</source>
+        <translation>uvolněno</translation>
+    </message>
+    <message>
+        <source>smartPAD %1, external A %2, external B %3, partner %4</source>
+        <translation>smartPAD %1, externí A %2, externí B %3, partner %4</translation>
+    </message>
+    <message>
+        <source>the controller's FRI I/O did not carry the four EStop.* circuits</source>
+        <translation>FRI I/O řídicí jednotky neobsahovalo čtyři obvody EStop.*</translation>
+    </message>
+    <message>
+        <source>an e-stop was active during the check:%1</source>
+        <translation>během kontroly bylo aktivní nouzové zastavení:%1</translation>
+    </message>
+    <message>
+        <source>all four circuits released throughout</source>
+        <translation>všechny čtyři obvody po celou dobu uvolněny</translation>
+    </message>
+    <message>
+        <source>%1 of %2 terminals set (%3); brush output %4</source>
+        <translation>nastaveno %1 z %2 svorek (%3); výstup kartáče %4</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+    <message>
+        <source>ON</source>
+        <translation>ZAP.</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>vyp.</translation>
+    </message>
+    <message>
+        <source>the controller's FRI I/O did not carry IOBox.Terminals</source>
+        <translation>FRI I/O řídicí jednotky neobsahovalo IOBox.Terminals</translation>
+    </message>
+    <message>
+        <source>in %1 states the terminals contradicted the e-stop circuits (%2)</source>
+        <translation>svorky odporovaly obvodům nouzového zastavení (počet stavů: %1; %2)</translation>
+    </message>
+    <message>
+        <source>the brush motor's output was on while nothing was commanded</source>
+        <translation>výstup motoru kartáče byl zapnutý, ačkoli nic nebylo přikázáno</translation>
+    </message>
+    <message>
+        <source>the e-stop terminals agree with the circuits; the brush output is off</source>
+        <translation>svorky nouzového zastavení souhlasí s obvody; výstup kartáče je vypnutý</translation>
+    </message>
+    <message>
+        <source>no timestamps</source>
+        <translation>žádná časová razítka</translation>
+    </message>
+    <message>
+        <source>the controller's messages carried no (or too few) timestamps</source>
+        <translation>zprávy řídicí jednotky neobsahovaly žádná (nebo příliš málo) časových razítek</translation>
+    </message>
+    <message>
+        <source>spacing %1–%2 ms (p99 %3 ms) against %4 ms; from the cycles p99 %5 ms, max %6 ms; drift %7 ppm against this PC; offset %8 s</source>
+        <translation>rozestup %1–%2 ms (p99 %3 ms) proti %4 ms; odchylka od cyklů p99 %5 ms, max. %6 ms; drift %7 ppm proti tomuto PC; posun %8 s</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <source>%1 stamps stood or ran back</source>
+        <translation>razítka stála nebo běžela zpět (počet: %1)</translation>
+    </message>
+    <message>
+        <source>p99 off the cycles above %1 % of the period</source>
+        <translation>odchylka p99 od cyklů nad %1 % periody</translation>
+    </message>
+    <message>
+        <source>worst off the cycles above %1 % of the period</source>
+        <translation>největší odchylka od cyklů nad %1 % periody</translation>
+    </message>
+    <message>
+        <source>drift beyond ±%1 ppm</source>
+        <translation>drift mimo ±%1 ppm</translation>
+    </message>
+    <message>
+        <source>irregular: %1. The loop's time runs on the controller's cycles (its sequence counter), not on these stamps, but records that use them will be irregular too</source>
+        <translation>nepravidelné: %1. Čas smyčky se řídí cykly řídicí jednotky (jejím pořadovým čítačem), ne těmito razítky, ale záznamy, které je používají, budou nepravidelné také</translation>
+    </message>
+    <message>
+        <source>regular: p99 within %1 % and worst within %2 % of the period, drift within ±%3 ppm</source>
+        <translation>pravidelné: p99 do %1 % a nejhorší do %2 % periody, drift do ±%3 ppm</translation>
+    </message>
+</context>
+<context>
     <name>ik</name>
     <message>
         <source>joint %1 outside its limits</source>
@@ -3789,6 +4076,135 @@ Přesto ukončit?</translation>
     <message>
         <source>expected one of %1, got '%2'</source>
         <translation>očekáváno jedno z %1, zadáno „%2“</translation>
+    </message>
+</context>
+<context>
+    <name>settings</name>
+    <message>
+        <source>must lie in [%1, %2], got %3</source>
+        <translation>musí být v rozsahu %1 až %2, zadáno %3</translation>
+    </message>
+    <message>
+        <source>expected thesis or robust, got '%1'</source>
+        <translation>očekáváno thesis nebo robust, zadáno „%1“</translation>
+    </message>
+</context>
+<context>
+    <name>tool</name>
+    <message>
+        <source>must lie within %1 m of the flange (metres, not millimetres)</source>
+        <translation>musí ležet nejvýše %1 m od příruby (v metrech, ne v milimetrech)</translation>
+    </message>
+    <message>
+        <source>must not be empty</source>
+        <translation>nesmí být prázdné</translation>
+    </message>
+    <message>
+        <source>must be positive, got %1</source>
+        <translation>musí být kladné, zadáno %1</translation>
+    </message>
+    <message>
+        <source>must be within ±360°</source>
+        <translation>musí být v rozsahu ±360°</translation>
+    </message>
+    <message>
+        <source>must be positive and at most 0.5 m, got %1</source>
+        <translation>musí být kladné a nejvýše 0,5 m, zadáno %1</translation>
+    </message>
+    <message>
+        <source>expected a list of parts (empty for no tool)</source>
+        <translation>očekáván seznam částí (bez nástroje prázdný)</translation>
+    </message>
+    <message>
+        <source>at most %1 parts, got %2</source>
+        <translation>počet částí: nejvýše %1, zadáno %2</translation>
+    </message>
+    <message>
+        <source>duplicate part name '%1' (also %2)</source>
+        <translation>opakovaný název části „%1“ (také %2)</translation>
+    </message>
+    <message>
+        <source>total mass %1 kg exceeds the iiwa 7's payload of %2 kg</source>
+        <translation>celková hmotnost %1 kg překračuje nosnost iiwa 7 (%2 kg)</translation>
+    </message>
+</context>
+<context>
+    <name>yaml</name>
+    <message>
+        <source>cannot open the file</source>
+        <translation>soubor nelze otevřít</translation>
+    </message>
+    <message>
+        <source>must be %1 (signals in order)</source>
+        <translation>musí být %1 (signály v pořadí)</translation>
+    </message>
+    <message>
+        <source>unknown role '%1' (none, estop_external_a, estop_external_b, estop_partner, brush_output)</source>
+        <translation>neznámá role „%1“ (none, estop_external_a, estop_external_b, estop_partner, brush_output)</translation>
+    </message>
+    <message>
+        <source>expected true or false</source>
+        <translation>očekáváno true nebo false</translation>
+    </message>
+    <message>
+        <source>expected a map of named poses</source>
+        <translation>očekávána mapa pojmenovaných poloh</translation>
+    </message>
+    <message>
+        <source>must be greater than position_min_deg</source>
+        <translation>musí být větší než position_min_deg</translation>
+    </message>
+    <message>
+        <source>must lie within ±360°</source>
+        <translation>musí ležet v rozsahu ±360°</translation>
+    </message>
+    <message>
+        <source>must be positive</source>
+        <translation>musí být kladné</translation>
+    </message>
+    <message>
+        <source>not a physical inertia (must be positive definite, principal moments obeying the triangle inequality)</source>
+        <translation>nefyzikální setrvačnost (musí být pozitivně definitní a hlavní momenty musí splňovat trojúhelníkovou nerovnost)</translation>
+    </message>
+    <message>
+        <source>YAML syntax error: %1</source>
+        <translation>chyba syntaxe YAML: %1</translation>
+    </message>
+    <message>
+        <source>expected a map of keys</source>
+        <translation>očekávána mapa klíčů</translation>
+    </message>
+    <message>
+        <source>unknown key (expected one of: %1)</source>
+        <translation>neznámý klíč (očekáván jeden z: %1)</translation>
+    </message>
+    <message>
+        <source>missing required key</source>
+        <translation>chybí povinný klíč</translation>
+    </message>
+    <message>
+        <source>expected a list</source>
+        <translation>očekáván seznam</translation>
+    </message>
+    <message>
+        <source>expected exactly %1 entries, got %2</source>
+        <translation>počet položek má být přesně %1, zadáno %2</translation>
+    </message>
+    <message>
+        <source>expected a number</source>
+        <translation>očekáváno číslo</translation>
+    </message>
+    <message>
+        <source>expected a number, got '%1'</source>
+        <translation>očekáváno číslo, zadáno „%1“</translation>
+    </message>
+    <message>
+        <source>must be a finite number, got '%1'</source>
+        <translation>musí být konečné číslo, zadáno „%1“</translation>
+    </message>
+    <message>
+        <source>expected a string</source>
+        <translation>očekáván text</translation>
     </message>
 </context>
 </TS>

@@ -1732,50 +1732,6 @@
         <translation>Clock and timestamp regularity</translation>
     </message>
     <message>
-        <source>ACTIVE</source>
-        <translation>ACTIVE</translation>
-    </message>
-    <message>
-        <source>released</source>
-        <translation>released</translation>
-    </message>
-    <message>
-        <source>smartPAD %1, external A %2, external B %3, partner %4</source>
-        <translation>smartPAD %1, external A %2, external B %3, partner %4</translation>
-    </message>
-    <message>
-        <source>%1 of %2 terminals set (%3); brush output %4</source>
-        <translation>%1 of %2 terminals set (%3); brush output %4</translation>
-    </message>
-    <message>
-        <source>none</source>
-        <translation>none</translation>
-    </message>
-    <message>
-        <source>ON</source>
-        <translation>ON</translation>
-    </message>
-    <message>
-        <source>off</source>
-        <translation>off</translation>
-    </message>
-    <message>
-        <source>no monitoring message</source>
-        <translation>no monitoring message</translation>
-    </message>
-    <message>
-        <source>sendPeriod not reported</source>
-        <translation>sendPeriod not reported</translation>
-    </message>
-    <message>
-        <source>τ_ext not reported</source>
-        <translation>τ_ext not reported</translation>
-    </message>
-    <message>
-        <source>no timestamps</source>
-        <translation>no timestamps</translation>
-    </message>
-    <message>
         <source>pass</source>
         <translation>pass</translation>
     </message>
@@ -3660,6 +3616,337 @@ Quit anyway?</translation>
     </message>
 </context>
 <context>
+    <name>check</name>
+    <message>
+        <source>+%1</source>
+        <translation>+%1</translation>
+    </message>
+    <message>
+        <source>%1: terminals %2, named circuit %3</source>
+        <translation>%1: terminals %2, named circuit %3</translation>
+    </message>
+    <message>
+        <source>external A</source>
+        <translation>external A</translation>
+    </message>
+    <message>
+        <source>external B</source>
+        <translation>external B</translation>
+    </message>
+    <message>
+        <source>partner</source>
+        <translation>partner</translation>
+    </message>
+    <message>
+        <source>open</source>
+        <translation>open</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>closed</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>active</translation>
+    </message>
+    <message>
+        <source>inactive</source>
+        <translation>inactive</translation>
+    </message>
+    <message>
+        <source>no monitoring message</source>
+        <translation>no monitoring message</translation>
+    </message>
+    <message>
+        <source>the controller sent nothing</source>
+        <translation>the controller sent nothing</translation>
+    </message>
+    <message>
+        <source>sendPeriod not reported</source>
+        <translation>sendPeriod not reported</translation>
+    </message>
+    <message>
+        <source>the controller's messages carry no sendPeriod</source>
+        <translation>the controller's messages carry no sendPeriod</translation>
+    </message>
+    <message>
+        <source>sendPeriod %1 ms × receiveMultiplier %2 = %3 ms (the controller settings' period: %4 ms)</source>
+        <translation>sendPeriod %1 ms × receiveMultiplier %2 = %3 ms (the controller settings' period: %4 ms)</translation>
+    </message>
+    <message>
+        <source>%1: a commanding session would be refused</source>
+        <translation>%1: a commanding session would be refused</translation>
+    </message>
+    <message>
+        <source>the loop runs at the session's period</source>
+        <translation>the loop runs at the session's period</translation>
+    </message>
+    <message>
+        <source>the loop follows the session's period (its settings say %1 ms; the filters are sized for the session's)</source>
+        <translation>the loop follows the session's period (its settings say %1 ms; the filters are sized for the session's)</translation>
+    </message>
+    <message>
+        <source>EXCELLENT %1 %, GOOD %2 %, FAIR %3 %, POOR %4 % of %5 states; last %6</source>
+        <translation>EXCELLENT %1 %, GOOD %2 %, FAIR %3 %, POOR %4 % of %5 states; last %6</translation>
+    </message>
+    <message>
+        <source>the session ended after %1 s: %2</source>
+        <translation>the session ended after %1 s: %2</translation>
+    </message>
+    <message>
+        <source>the quality never reached GOOD: the controller would not allow commanding</source>
+        <translation>the quality never reached GOOD: the controller would not allow commanding</translation>
+    </message>
+    <message>
+        <source>reached GOOD after %1 s, then fell below it in %2 states (a commanding session stops on it)</source>
+        <translation>reached GOOD after %1 s, then fell below it in %2 states (a commanding session stops on it)</translation>
+    </message>
+    <message>
+        <source>GOOD or better from %1 s on (the controller's own ramp-up before it)</source>
+        <translation>GOOD or better from %1 s on (the controller's own ramp-up before it)</translation>
+    </message>
+    <message>
+        <source>≥ %1</source>
+        <translation>≥ %1</translation>
+    </message>
+    <message>
+        <source>p50 %1 µs, p99.9 %2 µs; %3 late replies (the hold sent instead), %4 periods missed (lost, or held by the link while the check was late); %5 answered of %6 received</source>
+        <translation>p50 %1 µs, p99.9 %2 µs; %3 late replies (the hold sent instead), %4 periods missed (lost, or held by the link while the check was late); %5 answered of %6 received</translation>
+    </message>
+    <message>
+        <source>periods were missed or replies slow (p99.9 limit %1 µs: %2 % of the period)</source>
+        <translation>periods were missed or replies slow (p99.9 limit %1 µs: %2 % of the period)</translation>
+    </message>
+    <message>
+        <source>no period missed; p99.9 below %1 % of the period (%2 µs)</source>
+        <translation>no period missed; p99.9 below %1 % of the period (%2 µs)</translation>
+    </message>
+    <message>
+        <source>%1; measured joints moved at most %2° over %3 s</source>
+        <translation>%1; measured joints moved at most %2° over %3 s</translation>
+    </message>
+    <message>
+        <source>The application entered commanding at %1 s: the check answered with the held position (the interpolator's pose), an overlay of zero.</source>
+        <translation>The application entered commanding at %1 s: the check answered with the held position (the interpolator's pose), an overlay of zero.</translation>
+    </message>
+    <message>
+        <source>Monitoring only: the check sent the monitoring reply.</source>
+        <translation>Monitoring only: the check sent the monitoring reply.</translation>
+    </message>
+    <message>
+        <source>%1 The robot moved more than %2° (its own application moved it): the figures at rest are not judged</source>
+        <translation>%1 The robot moved more than %2° (its own application moved it): the figures at rest are not judged</translation>
+    </message>
+    <message>
+        <source>%1 The robot stood still</source>
+        <translation>%1 The robot stood still</translation>
+    </message>
+    <message>
+        <source>%1 during the run</source>
+        <translation>%1 during the run</translation>
+    </message>
+    <message>
+        <source>the robot reported a safety stop</source>
+        <translation>the robot reported a safety stop</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the safety state</source>
+        <translation>the controller's messages did not carry the safety state</translation>
+    </message>
+    <message>
+        <source>normal operation throughout</source>
+        <translation>normal operation throughout</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the operation mode</source>
+        <translation>the controller's messages did not carry the operation mode</translation>
+    </message>
+    <message>
+        <source>the operation mode changed during the check</source>
+        <translation>the operation mode changed during the check</translation>
+    </message>
+    <message>
+        <source>T1: the controller limits the speed to 250 mm/s and the enabling switch must be held; the cell's runs are made for AUT</source>
+        <translation>T1: the controller limits the speed to 250 mm/s and the enabling switch must be held; the cell's runs are made for AUT</translation>
+    </message>
+    <message>
+        <source>T2: test mode at full speed with the enabling switch held; the cell's runs are made for AUT</source>
+        <translation>T2: test mode at full speed with the enabling switch held; the cell's runs are made for AUT</translation>
+    </message>
+    <message>
+        <source>automatic: the cell's runs are made for it</source>
+        <translation>automatic: the cell's runs are made for it</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the seven drive states</source>
+        <translation>the controller's messages did not carry the seven drive states</translation>
+    </message>
+    <message>
+        <source>a drive was not ACTIVE during the check: nothing can move</source>
+        <translation>a drive was not ACTIVE during the check: nothing can move</translation>
+    </message>
+    <message>
+        <source>all seven ACTIVE throughout</source>
+        <translation>all seven ACTIVE throughout</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the control mode</source>
+        <translation>the controller's messages did not carry the control mode</translation>
+    </message>
+    <message>
+        <source>suitable: the admittance commands joint positions, which position control follows stiffly (the thesis's set-up)</source>
+        <translation>suitable: the admittance commands joint positions, which position control follows stiffly (the thesis's set-up)</translation>
+    </message>
+    <message>
+        <source>suitable: joint positions through the robot's joint springs (also the mode a torque overlay needs); the springs add their compliance to the admittance's</source>
+        <translation>suitable: joint positions through the robot's joint springs (also the mode a torque overlay needs); the springs add their compliance to the admittance's</translation>
+    </message>
+    <message>
+        <source>not suitable: a Cartesian spring between the commanded joints and the robot changes the admittance's stiffness</source>
+        <translation>not suitable: a Cartesian spring between the commanded joints and the robot changes the admittance's stiffness</translation>
+    </message>
+    <message>
+        <source>no control mode: the application's motion sets none</source>
+        <translation>no control mode: the application's motion sets none</translation>
+    </message>
+    <message>
+        <source>smallest margin A%1 %2° (limits of %3)</source>
+        <translation>smallest margin A%1 %2° (limits of %3)</translation>
+    </message>
+    <message>
+        <source>A%1 is within the supervisor's %2° margin (or beyond its limit): the loop would stop at once</source>
+        <translation>A%1 is within the supervisor's %2° margin (or beyond its limit): the loop would stop at once</translation>
+    </message>
+    <message>
+        <source>A%1 is within %2° of its limit: little room for the cleaning's motion</source>
+        <translation>A%1 is within %2° of its limit: little room for the cleaning's motion</translation>
+    </message>
+    <message>
+        <source>every joint at least %1° inside its limits</source>
+        <translation>every joint at least %1° inside its limits</translation>
+    </message>
+    <message>
+        <source>mismatch %1 N at the flange (flange frame [%2, %3, %4] N; ≈ %5 kg): measured %6 N, tool file '%7' %8 N</source>
+        <translation>mismatch %1 N at the flange (flange frame [%2, %3, %4] N; ≈ %5 kg): measured %6 N, tool file '%7' %8 N</translation>
+    </message>
+    <message>
+        <source>τ_ext not reported</source>
+        <translation>τ_ext not reported</translation>
+    </message>
+    <message>
+        <source>the controller's messages did not carry the external torques</source>
+        <translation>the controller's messages did not carry the external torques</translation>
+    </message>
+    <message>
+        <source>not judged: the robot moved during the check</source>
+        <translation>not judged: the robot moved during the check</translation>
+    </message>
+    <message>
+        <source>above %1 N: the tool file does not describe what is mounted (the cleaning presses 10 N)</source>
+        <translation>above %1 N: the tool file does not describe what is mounted (the cleaning presses 10 N)</translation>
+    </message>
+    <message>
+        <source>within %1 N of the tool file's weight</source>
+        <translation>within %1 N of the tool file's weight</translation>
+    </message>
+    <message>
+        <source>ACTIVE</source>
+        <translation>ACTIVE</translation>
+    </message>
+    <message>
+        <source>released</source>
+        <translation>released</translation>
+    </message>
+    <message>
+        <source>smartPAD %1, external A %2, external B %3, partner %4</source>
+        <translation>smartPAD %1, external A %2, external B %3, partner %4</translation>
+    </message>
+    <message>
+        <source>the controller's FRI I/O did not carry the four EStop.* circuits</source>
+        <translation>the controller's FRI I/O did not carry the four EStop.* circuits</translation>
+    </message>
+    <message>
+        <source>an e-stop was active during the check:%1</source>
+        <translation>an e-stop was active during the check:%1</translation>
+    </message>
+    <message>
+        <source>all four circuits released throughout</source>
+        <translation>all four circuits released throughout</translation>
+    </message>
+    <message>
+        <source>%1 of %2 terminals set (%3); brush output %4</source>
+        <translation>%1 of %2 terminals set (%3); brush output %4</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>ON</source>
+        <translation>ON</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>off</translation>
+    </message>
+    <message>
+        <source>the controller's FRI I/O did not carry IOBox.Terminals</source>
+        <translation>the controller's FRI I/O did not carry IOBox.Terminals</translation>
+    </message>
+    <message>
+        <source>in %1 states the terminals contradicted the e-stop circuits (%2)</source>
+        <translation>in %1 states the terminals contradicted the e-stop circuits (%2)</translation>
+    </message>
+    <message>
+        <source>the brush motor's output was on while nothing was commanded</source>
+        <translation>the brush motor's output was on while nothing was commanded</translation>
+    </message>
+    <message>
+        <source>the e-stop terminals agree with the circuits; the brush output is off</source>
+        <translation>the e-stop terminals agree with the circuits; the brush output is off</translation>
+    </message>
+    <message>
+        <source>no timestamps</source>
+        <translation>no timestamps</translation>
+    </message>
+    <message>
+        <source>the controller's messages carried no (or too few) timestamps</source>
+        <translation>the controller's messages carried no (or too few) timestamps</translation>
+    </message>
+    <message>
+        <source>spacing %1–%2 ms (p99 %3 ms) against %4 ms; from the cycles p99 %5 ms, max %6 ms; drift %7 ppm against this PC; offset %8 s</source>
+        <translation>spacing %1–%2 ms (p99 %3 ms) against %4 ms; from the cycles p99 %5 ms, max %6 ms; drift %7 ppm against this PC; offset %8 s</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <source>%1 stamps stood or ran back</source>
+        <translation>%1 stamps stood or ran back</translation>
+    </message>
+    <message>
+        <source>p99 off the cycles above %1 % of the period</source>
+        <translation>p99 off the cycles above %1 % of the period</translation>
+    </message>
+    <message>
+        <source>worst off the cycles above %1 % of the period</source>
+        <translation>worst off the cycles above %1 % of the period</translation>
+    </message>
+    <message>
+        <source>drift beyond ±%1 ppm</source>
+        <translation>drift beyond ±%1 ppm</translation>
+    </message>
+    <message>
+        <source>irregular: %1. The loop's time runs on the controller's cycles (its sequence counter), not on these stamps, but records that use them will be irregular too</source>
+        <translation>irregular: %1. The loop's time runs on the controller's cycles (its sequence counter), not on these stamps, but records that use them will be irregular too</translation>
+    </message>
+    <message>
+        <source>regular: p99 within %1 % and worst within %2 % of the period, drift within ±%3 ppm</source>
+        <translation>regular: p99 within %1 % and worst within %2 % of the period, drift within ±%3 ppm</translation>
+    </message>
+</context>
+<context>
     <name>ik</name>
     <message>
         <source>joint %1 outside its limits</source>
@@ -3789,6 +4076,135 @@ Quit anyway?</translation>
     <message>
         <source>expected one of %1, got '%2'</source>
         <translation>expected one of %1, got '%2'</translation>
+    </message>
+</context>
+<context>
+    <name>settings</name>
+    <message>
+        <source>must lie in [%1, %2], got %3</source>
+        <translation>must lie in [%1, %2], got %3</translation>
+    </message>
+    <message>
+        <source>expected thesis or robust, got '%1'</source>
+        <translation>expected thesis or robust, got '%1'</translation>
+    </message>
+</context>
+<context>
+    <name>tool</name>
+    <message>
+        <source>must lie within %1 m of the flange (metres, not millimetres)</source>
+        <translation>must lie within %1 m of the flange (metres, not millimetres)</translation>
+    </message>
+    <message>
+        <source>must not be empty</source>
+        <translation>must not be empty</translation>
+    </message>
+    <message>
+        <source>must be positive, got %1</source>
+        <translation>must be positive, got %1</translation>
+    </message>
+    <message>
+        <source>must be within ±360°</source>
+        <translation>must be within ±360°</translation>
+    </message>
+    <message>
+        <source>must be positive and at most 0.5 m, got %1</source>
+        <translation>must be positive and at most 0.5 m, got %1</translation>
+    </message>
+    <message>
+        <source>expected a list of parts (empty for no tool)</source>
+        <translation>expected a list of parts (empty for no tool)</translation>
+    </message>
+    <message>
+        <source>at most %1 parts, got %2</source>
+        <translation>at most %1 parts, got %2</translation>
+    </message>
+    <message>
+        <source>duplicate part name '%1' (also %2)</source>
+        <translation>duplicate part name '%1' (also %2)</translation>
+    </message>
+    <message>
+        <source>total mass %1 kg exceeds the iiwa 7's payload of %2 kg</source>
+        <translation>total mass %1 kg exceeds the iiwa 7's payload of %2 kg</translation>
+    </message>
+</context>
+<context>
+    <name>yaml</name>
+    <message>
+        <source>cannot open the file</source>
+        <translation>cannot open the file</translation>
+    </message>
+    <message>
+        <source>must be %1 (signals in order)</source>
+        <translation>must be %1 (signals in order)</translation>
+    </message>
+    <message>
+        <source>unknown role '%1' (none, estop_external_a, estop_external_b, estop_partner, brush_output)</source>
+        <translation>unknown role '%1' (none, estop_external_a, estop_external_b, estop_partner, brush_output)</translation>
+    </message>
+    <message>
+        <source>expected true or false</source>
+        <translation>expected true or false</translation>
+    </message>
+    <message>
+        <source>expected a map of named poses</source>
+        <translation>expected a map of named poses</translation>
+    </message>
+    <message>
+        <source>must be greater than position_min_deg</source>
+        <translation>must be greater than position_min_deg</translation>
+    </message>
+    <message>
+        <source>must lie within ±360°</source>
+        <translation>must lie within ±360°</translation>
+    </message>
+    <message>
+        <source>must be positive</source>
+        <translation>must be positive</translation>
+    </message>
+    <message>
+        <source>not a physical inertia (must be positive definite, principal moments obeying the triangle inequality)</source>
+        <translation>not a physical inertia (must be positive definite, principal moments obeying the triangle inequality)</translation>
+    </message>
+    <message>
+        <source>YAML syntax error: %1</source>
+        <translation>YAML syntax error: %1</translation>
+    </message>
+    <message>
+        <source>expected a map of keys</source>
+        <translation>expected a map of keys</translation>
+    </message>
+    <message>
+        <source>unknown key (expected one of: %1)</source>
+        <translation>unknown key (expected one of: %1)</translation>
+    </message>
+    <message>
+        <source>missing required key</source>
+        <translation>missing required key</translation>
+    </message>
+    <message>
+        <source>expected a list</source>
+        <translation>expected a list</translation>
+    </message>
+    <message>
+        <source>expected exactly %1 entries, got %2</source>
+        <translation>expected exactly %1 entries, got %2</translation>
+    </message>
+    <message>
+        <source>expected a number</source>
+        <translation>expected a number</translation>
+    </message>
+    <message>
+        <source>expected a number, got '%1'</source>
+        <translation>expected a number, got '%1'</translation>
+    </message>
+    <message>
+        <source>must be a finite number, got '%1'</source>
+        <translation>must be a finite number, got '%1'</translation>
+    </message>
+    <message>
+        <source>expected a string</source>
+        <translation>expected a string</translation>
     </message>
 </context>
 </TS>

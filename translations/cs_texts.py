@@ -188,7 +188,7 @@ CS = {
     "From a datagram's arrival to the reply sent": 'Od příchodu datagramu po odeslání odpovědi',
     "The display's own copy: its drops affect neither control nor recording":
         'Vlastní kopie pro zobrazení: její ztráty neovlivní řízení ani záznam',
-    # The connection check's figures worded by the dialog (widgets/check_dialog.cpp)
+    # The connection check's figures (core/check/connection_check.cpp, context check)
     'ACTIVE': 'AKTIVNÍ',
     'ON': 'ZAP.',
     'smartPAD %1, external A %2, external B %3, partner %4': 'smartPAD %1, externí A %2, externí B %3, partner %4',

@@ -21,6 +21,7 @@ add_library(capek_widgets STATIC
   phrase_texts.cpp
   link_texts.cpp
   check_texts.cpp
+  config_texts.cpp
   run_meta.cpp
   experiment_form.cpp
   experiment_texts.cpp

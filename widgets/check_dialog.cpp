@@ -198,31 +198,10 @@ QString CheckDialog::findingTitle(const QString& key, const QString& english) co
   return english;
 }
 
-// The figures the core words as sentences, worded here from their values (the report files keep the
-// core's English); the others are numbers with the protocol's own names (sendPeriod, EXCELLENT…).
+// The core's figure (a phrase) in the operator's language, its numbers in the language's format; the
+// protocol's own names in it (sendPeriod, EXCELLENT, ACTIVE drives…) stay as the robot writes them.
 QString CheckDialog::figureText(const CheckFinding& f) {
-  const QString figure = QString::fromStdString(f.figure);
-  const auto flag = [&](const char* k) { return f.values.contains(k) && f.values[k].is_boolean() && f.values[k].get<bool>(); };
-  if (f.key == "estop" && f.values.contains("smartpad")) {
-    const auto word = [&](const char* k) { return flag(k) ? tr("ACTIVE") : tr("released"); };
-    return tr("smartPAD %1, external A %2, external B %3, partner %4")
-        .arg(word("smartpad"), word("external_a"), word("external_b"), word("partner"));
-  }
-  if (f.key == "io" && f.values.contains("count") && f.values["count"].is_number()) {
-    const std::string set = f.values.contains("terminals_set") && f.values["terminals_set"].is_string()
-                                ? f.values["terminals_set"].get<std::string>()
-                                : std::string();
-    return tr("%1 of %2 terminals set (%3); brush output %4")
-        .arg(f.values["count"].get<int>())
-        .arg(kIoSignals)
-        .arg(set.empty() ? tr("none") : QString::fromStdString(set))
-        .arg(flag("brush_output_on") ? tr("ON") : tr("off"));
-  }
-  if (figure == QLatin1String("no monitoring message")) return tr("no monitoring message");
-  if (figure == QLatin1String("sendPeriod not reported")) return tr("sendPeriod not reported");
-  if (figure == QLatin1String("τ_ext not reported")) return tr("τ_ext not reported");
-  if (figure == QLatin1String("no timestamps")) return tr("no timestamps");
-  return figure;
+  return Texts::phrase(f.figure);
 }
 
 void CheckDialog::finished() {
@@ -238,7 +217,7 @@ void CheckDialog::finished() {
                                                          : tr("fail");
     const QString title = findingTitle(QString::fromStdString(f.key), QString::fromStdString(f.title));
     const QString hint = Texts::check_hint(f.hint_code, f.hint_tool);
-    const QString tip = QString::fromStdString(f.detail) + (hint.isEmpty() ? QString() : QStringLiteral("\n") + hint);
+    const QString tip = Texts::phrase(f.detail) + (hint.isEmpty() ? QString() : QStringLiteral("\n") + hint);
     const QStringList cells = {title, verdict, figureText(f)};
     for (int c = 0; c < 3; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);

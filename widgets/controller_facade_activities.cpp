@@ -132,7 +132,7 @@ bool ControllerFacade::apply_tool(const ToolDescription& tool, QString* error) {
   // loop takes is one that could have been loaded.
   const auto checked = load_tool_yaml_text(tool_yaml(tool), tool.name + ".yaml");
   if (!checked.ok()) {
-    if (error) *error = QString::fromStdString(checked.error_text()).trimmed();
+    if (error) *error = Texts::config_errors(checked.errors);
     return false;
   }
   {

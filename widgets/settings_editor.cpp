@@ -372,7 +372,8 @@ void SettingsEditor::revalidate() {
         if (field_problem[i].isEmpty()) field_problem[i] = rangeProblem(p);
         shown = true;
       }
-    if (!shown) others << QString::fromStdString(p.text);
+    // The YAML key as the file names it, the core's words for what is wrong with it translated.
+    if (!shown) others << QString::fromStdString(p.name) + QStringLiteral(": ") + Texts::phrase(p.message);
   }
   problems_->clear();
   for (std::size_t i = 0; i < fields_.size(); ++i) {
@@ -429,7 +430,7 @@ void SettingsEditor::refreshFingerprint() {
 bool SettingsEditor::loadFile(const QString& path, QString* error) {
   const auto loaded = load_controller_yaml_file(path.toStdString());
   if (!loaded.ok()) {
-    if (error) *error = QString::fromStdString(loaded.errors.front().to_string());
+    if (error) *error = Texts::config_error(loaded.errors.front());
     return false;
   }
   ControllerSettings s = *loaded.value;

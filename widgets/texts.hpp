@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "config/config_error.hpp"
 #include "experiments/parameters.hpp"
 #include "experiments/run_phase.hpp"
 #include "link/robot_state.hpp"
@@ -63,6 +64,11 @@ class Texts {
   // A phrase of the core (an error's detail: a refused move, a settings problem, a plan's reason) in
   // the operator's language, its numbers in the language's format (phrase_texts.cpp).
   static QString phrase(const Phrase& p);
+  // A configuration file's error (config_texts.cpp): "file:12:5: controller.kp[2]: " as the core
+  // writes it (the file's own words), then what is wrong in the operator's language; every error of
+  // a file, one a line.
+  static QString config_error(const ConfigError& e);
+  static QString config_errors(const std::vector<ConfigError>& errors);
   // A figure in the current language's format (decimal comma in Czech).
   static QString number(double value, int decimals);
   // A duration as minutes and seconds, "2:05" (a recording's length).

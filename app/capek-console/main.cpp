@@ -13,6 +13,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "plot_panel.hpp"
 #include "sample_history.hpp"
 #include "settings_editor.hpp"
+#include "texts.hpp"
 #include "util/json.hpp"
 
 namespace {
@@ -65,10 +67,8 @@ bool display_available() {
 // dialog with the same text in the console's language (the one asked for, else the last used),
 // since an operator who started the console from a launcher never sees stderr. `message` is a
 // QT_TRANSLATE_NOOP("main", …) source with %1… for `args` (the core's reasons stay English).
-[[noreturn]] void fail(const QString& option, const char* message, const QStringList& args = {}) {
-  QString english = QString::fromUtf8(message);
-  QString translated;
-  for (const QString& a : args) english = english.arg(a);
+// `translated` words it once the console's language is set (a dialog only).
+[[noreturn]] void fail_with(const QString& option, const QString& english, const std::function<QString()>& translated) {
   std::fprintf(stderr, "capek-console: %s: %s\n", qPrintable(option), qPrintable(english));
   if (display_available()) {
     const QString language =
@@ -81,14 +81,32 @@ bool display_available() {
       set_window_icon();
     }
     if (language != capek::console::Language::current()) capek::console::Language::set(language);
-    translated = QCoreApplication::translate("main", message);
-    for (const QString& a : args) translated = translated.arg(a);
     QMessageBox box(QMessageBox::Critical, QCoreApplication::translate("main", "Capek Console cannot start"),
-                    QStringLiteral("capek-console: %1: %2").arg(option, translated));
+                    QStringLiteral("capek-console: %1: %2").arg(option, translated()));
     box.setInformativeText(QCoreApplication::translate("main", "The start options are listed by capek-console --help."));
     box.exec();
   }
   std::exit(2);
+}
+
+// A bad start option: one line on stderr (English, for scripts) and exit 2; with a display also a
+// dialog with the same text in the console's language (the one asked for, else the last used),
+// since an operator who started the console from a launcher never sees stderr. `message` is a
+// QT_TRANSLATE_NOOP("main", …) source with %1… for `args` (the core's reasons stay English).
+[[noreturn]] void fail(const QString& option, const char* message, const QStringList& args = {}) {
+  QString english = QString::fromUtf8(message);
+  for (const QString& a : args) english = english.arg(a);
+  fail_with(option, english, [&] {
+    QString translated = QCoreApplication::translate("main", message);
+    for (const QString& a : args) translated = translated.arg(a);
+    return translated;
+  });
+}
+
+// A settings file that cannot be used: its file:line:column and key path as they are, what is wrong
+// in the console's language (Texts::config_error), in English on stderr.
+[[noreturn]] void fail(const QString& option, const capek::ConfigError& e) {
+  fail_with(option, QString::fromStdString(e.to_string()), [&] { return capek::console::Texts::config_error(e); });
 }
 
 double cpu_seconds() {
@@ -210,7 +228,7 @@ int main(int argc, char** argv) {
   }
   if (p.isSet(QStringLiteral("settings"))) {
     const auto loaded = capek::load_controller_yaml_file(p.value(QStringLiteral("settings")).toStdString());
-    if (!loaded.ok()) fail(QStringLiteral("--settings"), "%1", {QString::fromStdString(loaded.errors.front().to_string())});
+    if (!loaded.ok()) fail(QStringLiteral("--settings"), loaded.errors.front());
   }
   pre.reset();
   QApplication app(argc, argv);
@@ -233,8 +251,10 @@ int main(int argc, char** argv) {
   capek::console::MainWindow window(&facade, wo);
   if (p.isSet(QStringLiteral("settings"))) {
     const QString file = p.value(QStringLiteral("settings"));
-    if (!window.settingsEditor()->loadFile(file, &error)) fail(QStringLiteral("--settings"), "%1", {error});
+    // Read again (checked before the window): a file changed since is told in English on stderr too.
     auto loaded = capek::load_controller_yaml_file(file.toStdString());
+    if (!loaded.ok()) fail(QStringLiteral("--settings"), loaded.errors.front());
+    if (!window.settingsEditor()->loadFile(file, &error)) fail(QStringLiteral("--settings"), "%1", {error});
     capek::ControllerSettings s = *loaded.value;
     s.period_s = facade.period_s();
     if (!facade.apply_settings(s, &error)) fail(QStringLiteral("--settings"), "%1", {error});

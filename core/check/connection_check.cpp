@@ -28,6 +28,14 @@ std::string fmt(const char* f, ...) {
   return buf;
 }
 
+using A = Phrase::Arg;
+
+// printf's %+.*f: a figure whose sign matters (a drift, an offset), "+" written for a positive one.
+A signed_f(double v, int decimals) {
+  if (std::signbit(v)) return A::f(v, decimals);
+  return Phrase(CAPEK_PHRASE("check", "+%1"), {A::f(v, decimals)});
+}
+
 bool commanding(SessionState s) {
   return s == SessionState::CommandingWait || s == SessionState::CommandingActive;
 }
@@ -204,10 +212,13 @@ void ConnectionCheck::observe(const RobotState& s, double local_s, double unix_s
         if (box.signals[static_cast<std::size_t>(i)].normally_closed && !s.io[static_cast<std::size_t>(i)]) open = true;
       if (open != active) {
         if (io_inconsistent_ == 0)
-          io_inconsistent_what_ = fmt("%s: terminals %s, named circuit %s", role == IoRole::EStopExternalA ? "external A"
-                                                                           : role == IoRole::EStopExternalB ? "external B"
-                                                                                                           : "partner",
-                                      open ? "open" : "closed", active ? "active" : "inactive");
+          io_inconsistent_what_ =
+              Phrase(CAPEK_PHRASE("check", "%1: terminals %2, named circuit %3"),
+                     {role == IoRole::EStopExternalA   ? Phrase(CAPEK_PHRASE("check", "external A"))
+                      : role == IoRole::EStopExternalB ? Phrase(CAPEK_PHRASE("check", "external B"))
+                                                       : Phrase(CAPEK_PHRASE("check", "partner")),
+                      open ? Phrase(CAPEK_PHRASE("check", "open")) : Phrase(CAPEK_PHRASE("check", "closed")),
+                      active ? Phrase(CAPEK_PHRASE("check", "active")) : Phrase(CAPEK_PHRASE("check", "inactive"))});
         ++io_inconsistent_;
         break;
       }
@@ -243,8 +254,9 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
   if (samples_.empty()) {
     CheckFinding f = finding("connection", "Connection");
     f.verdict = Verdict::Fail;
-    f.figure = "no monitoring message";
-    f.detail = link.end_reason.empty() ? "the controller sent nothing" : link.end_reason;
+    f.figure = Phrase(CAPEK_PHRASE("check", "no monitoring message"));
+    // The link's own reason as the link gave it.
+    f.detail = link.end_reason.empty() ? Phrase(CAPEK_PHRASE("check", "the controller sent nothing")) : Phrase(link.end_reason);
     set_hint(f, CheckHint::StartFri);
     add(std::move(f));
     return rep;
@@ -268,25 +280,25 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                 {"settings_period_ms", settings_.controller.period_s * 1e3}};
     if (link.send_period_ms == 0) {
       f.verdict = Verdict::Fail;
-      f.figure = "sendPeriod not reported";
-      f.detail = "the controller's messages carry no sendPeriod";
+      f.figure = Phrase(CAPEK_PHRASE("check", "sendPeriod not reported"));
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's messages carry no sendPeriod"));
       set_hint(f, CheckHint::SendPeriodConfig);
     } else {
       const double settings_period_s = settings_.controller.period_s;
-      f.figure = fmt("sendPeriod %u ms × receiveMultiplier %u = %g ms (the controller settings' period: %g ms)",
-                     link.send_period_ms, link.receive_multiplier, period_s * 1e3, settings_period_s * 1e3);
+      f.figure = Phrase(
+          CAPEK_PHRASE("check", "sendPeriod %1 ms × receiveMultiplier %2 = %3 ms (the controller settings' period: %4 ms)"),
+          {link.send_period_ms, link.receive_multiplier, A::g(period_s * 1e3), A::g(settings_period_s * 1e3)});
       ControllerSettings at = settings_.controller;
       std::string why;
       if (!fri::follow_robot_period(period_s, at, &why)) {
         f.verdict = Verdict::Fail;
-        f.detail = why + ": a commanding session would be refused";
+        f.detail = Phrase(CAPEK_PHRASE("check", "%1: a commanding session would be refused"), {why});
         set_hint(f, CheckHint::PeriodNotAllowed);
       } else if (fri::session_period_matches(period_s, settings_period_s)) {
-        f.detail = "the loop runs at the session's period";
+        f.detail = Phrase(CAPEK_PHRASE("check", "the loop runs at the session's period"));
       } else {
-        f.detail = fmt("the loop follows the session's period (its settings say %g ms; the filters are sized for the "
-                       "session's)",
-                       settings_period_s * 1e3);
+        f.detail = Phrase(CAPEK_PHRASE("check", "the loop follows the session's period (its settings say %1 ms; the filters are sized for the session's)"),
+                          {A::g(settings_period_s * 1e3)});
       }
     }
     add(std::move(f));
@@ -312,24 +324,25 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                 {"below_good_after_good", below_after_good},
                 {"final", to_string(last_.quality)},
                 {"ended_early", link.ended_early}};
-    f.figure = fmt("EXCELLENT %.1f %%, GOOD %.1f %%, FAIR %.1f %%, POOR %.1f %% of %zu states; last %s",
-                   pct(ConnectionQuality::Excellent), pct(ConnectionQuality::Good), pct(ConnectionQuality::Fair),
-                   pct(ConnectionQuality::Poor), n, to_string(last_.quality));
+    f.figure = Phrase(CAPEK_PHRASE("check", "EXCELLENT %1 %, GOOD %2 %, FAIR %3 %, POOR %4 % of %5 states; last %6"),
+                      {A::f(pct(ConnectionQuality::Excellent), 1), A::f(pct(ConnectionQuality::Good), 1),
+                       A::f(pct(ConnectionQuality::Fair), 1), A::f(pct(ConnectionQuality::Poor), 1), n,
+                       to_string(last_.quality)});
     if (link.ended_early) {
       f.verdict = Verdict::Fail;
-      f.detail = "the session ended after " + fmt("%.2f s", rep.duration_s) + ": " + link.end_reason;
+      f.detail = Phrase(CAPEK_PHRASE("check", "the session ended after %1 s: %2"), {A::f(rep.duration_s, 2), link.end_reason});
       set_hint(f, CheckHint::SessionEnds);
     } else if (std::isnan(good_at)) {
       f.verdict = Verdict::Fail;
-      f.detail = "the quality never reached GOOD: the controller would not allow commanding";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the quality never reached GOOD: the controller would not allow commanding"));
       set_hint(f, CheckHint::Network);
     } else if (below_after_good > 0) {
       f.verdict = Verdict::Warn;
-      f.detail = fmt("reached GOOD after %.2f s, then fell below it in %zu states (a commanding session stops on it)",
-                     good_at, below_after_good);
+      f.detail = Phrase(CAPEK_PHRASE("check", "reached GOOD after %1 s, then fell below it in %2 states (a commanding session stops on it)"),
+                        {A::f(good_at, 2), below_after_good});
       set_hint(f, CheckHint::RepliesMissing);
     } else {
-      f.detail = fmt("GOOD or better from %.2f s on (the controller's own ramp-up before it)", good_at);
+      f.detail = Phrase(CAPEK_PHRASE("check", "GOOD or better from %1 s on (the controller's own ramp-up before it)"), {A::f(good_at, 2)});
     }
     add(std::move(f));
   }
@@ -349,21 +362,21 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                 {"p999_at_least", p999_capped},          {"late_replies", link.late_replies},
                 {"missed_periods", lost},                 {"received", link.received},
                 {"answered", link.answered}};
-    f.figure = fmt("p50 %.0f µs, p99.9 %s%.0f µs; %llu late replies (the hold sent instead), %llu periods missed "
-                   "(lost, or held by the link while the check was late); %llu answered of %llu received",
-                   link.latency_p50_us, p999_capped ? "≥ " : "", p999_capped ? link.latency_cap_us : link.latency_p999_us,
-                   static_cast<unsigned long long>(link.late_replies), static_cast<unsigned long long>(lost),
-                   static_cast<unsigned long long>(link.answered), static_cast<unsigned long long>(link.received));
+    // A p99.9 in the histogram's last bin is known only as at least its start.
+    const A p999 = p999_capped ? A(Phrase(CAPEK_PHRASE("check", "≥ %1"), {A::f(link.latency_cap_us, 0)}))
+                               : A::f(link.latency_p999_us, 0);
+    f.figure = Phrase(CAPEK_PHRASE("check", "p50 %1 µs, p99.9 %2 µs; %3 late replies (the hold sent instead), %4 periods missed (lost, or held by the link while the check was late); %5 answered of %6 received"),
+                      {A::f(link.latency_p50_us, 0), p999, link.late_replies, lost, link.answered, link.received});
     const double limit_us = settings_.latency_warn_fraction * period_s * 1e6;
     const bool slow = period_s > 0 && (p999_capped ? link.latency_cap_us >= limit_us : link.latency_p999_us > limit_us);
     if (link.late_replies > 0 || lost > 0 || slow) {
       f.verdict = Verdict::Warn;
-      f.detail = fmt("periods were missed or replies slow (p99.9 limit %.0f µs: %.0f %% of the period)", limit_us,
-                     100 * settings_.latency_warn_fraction);
+      f.detail = Phrase(CAPEK_PHRASE("check", "periods were missed or replies slow (p99.9 limit %1 µs: %2 % of the period)"),
+                        {A::f(limit_us, 0), A::f(100 * settings_.latency_warn_fraction, 0)});
       set_hint(f, CheckHint::IdlePc);
     } else {
-      f.detail = fmt("no period missed; p99.9 below %.0f %% of the period (%.0f µs)",
-                     100 * settings_.latency_warn_fraction, limit_us);
+      f.detail = Phrase(CAPEK_PHRASE("check", "no period missed; p99.9 below %1 % of the period (%2 µs)"),
+                        {A::f(100 * settings_.latency_warn_fraction, 0), A::f(limit_us, 0)});
     }
     add(std::move(f));
   }
@@ -380,21 +393,20 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                 {"commanding_seen", rep.commanding_seen},
                 {"commanding_from_s", rep.commanding_from_s},
                 {"max_joint_motion_deg", rad_to_deg(rep.max_joint_motion_rad)}};
-    f.figure = fmt("%s; measured joints moved at most %.3f° over %.2f s", states.c_str(),
-                   rad_to_deg(rep.max_joint_motion_rad), rep.duration_s);
-    std::string answered = rep.commanding_seen
-                               ? fmt("The application entered commanding at %.2f s: the check answered with the held "
-                                     "position (the interpolator's pose), an overlay of zero. ",
-                                     rep.commanding_from_s)
-                               : std::string("Monitoring only: the check sent the monitoring reply. ");
+    f.figure = Phrase(CAPEK_PHRASE("check", "%1; measured joints moved at most %2° over %3 s"),
+                      {states, A::f(rad_to_deg(rep.max_joint_motion_rad), 3), A::f(rep.duration_s, 2)});
+    const Phrase answered =
+        rep.commanding_seen
+            ? Phrase(CAPEK_PHRASE("check", "The application entered commanding at %1 s: the check answered with the held position (the interpolator's pose), an overlay of zero."),
+                     {A::f(rep.commanding_from_s, 2)})
+            : Phrase(CAPEK_PHRASE("check", "Monitoring only: the check sent the monitoring reply."));
     if (rep.max_joint_motion_rad > settings_.rest_motion_rad) {
       f.verdict = Verdict::Warn;
-      f.detail = answered + fmt("The robot moved more than %.1f° (its own application moved it): the figures at rest "
-                                "are not judged",
-                                rad_to_deg(settings_.rest_motion_rad));
+      f.detail = Phrase(CAPEK_PHRASE("check", "%1 The robot moved more than %2° (its own application moved it): the figures at rest are not judged"),
+                        {answered, A::f(rad_to_deg(settings_.rest_motion_rad), 1)});
       set_hint(f, CheckHint::HoldPosition);
     } else {
-      f.detail = answered + "The robot stood still";
+      f.detail = Phrase(CAPEK_PHRASE("check", "%1 The robot stood still"), {answered});
     }
     add(std::move(f));
   }
@@ -403,40 +415,41 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
   {
     CheckFinding f = finding("safety", "Safety state");
     f.values = {{"state", to_string(worst_safety_)}, {"reported", !safety_unreported_}};
-    f.figure = safety_abnormal_ ? std::string(to_string(worst_safety_)) + " during the run" : to_string(last_.safety);
+    // The protocol's names of the states (ESTOP…, NORMAL) as they are.
+    f.figure = safety_abnormal_ ? Phrase(CAPEK_PHRASE("check", "%1 during the run"), {to_string(worst_safety_)})
+                                : Phrase(to_string(last_.safety));
     if (safety_abnormal_) {
       f.verdict = Verdict::Fail;
-      f.detail = "the robot reported a safety stop";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the robot reported a safety stop"));
       set_hint(f, CheckHint::ReleaseStop);
     } else if (safety_unreported_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the controller's messages did not carry the safety state";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's messages did not carry the safety state"));
       set_hint(f, CheckHint::FriConfig);
     } else {
-      f.detail = "normal operation throughout";
+      f.detail = Phrase(CAPEK_PHRASE("check", "normal operation throughout"));
     }
     add(std::move(f));
   }
   {
     CheckFinding f = finding("operation_mode", "Operation mode");
     f.values = {{"mode", mode_text(last_.operation_mode)}, {"changed", operation_mode_changed_}};
-    f.figure = mode_text(last_.operation_mode);
+    f.figure = Phrase(mode_text(last_.operation_mode));  // the protocol's name
     if (mode_unreported_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the controller's messages did not carry the operation mode";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's messages did not carry the operation mode"));
     } else if (operation_mode_changed_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the operation mode changed during the check";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the operation mode changed during the check"));
       set_hint(f, CheckHint::KeepMode);
     } else if (last_.operation_mode != OperationMode::Automatic) {
       f.verdict = Verdict::Warn;
       f.detail = last_.operation_mode == OperationMode::Test1
-                     ? "T1: the controller limits the speed to 250 mm/s and the enabling switch must be held; the "
-                       "cell's runs are made for AUT"
-                     : "T2: test mode at full speed with the enabling switch held; the cell's runs are made for AUT";
+                     ? Phrase(CAPEK_PHRASE("check", "T1: the controller limits the speed to 250 mm/s and the enabling switch must be held; the cell's runs are made for AUT"))
+                     : Phrase(CAPEK_PHRASE("check", "T2: test mode at full speed with the enabling switch held; the cell's runs are made for AUT"));
       set_hint(f, CheckHint::SwitchToAut);
     } else {
-      f.detail = "automatic: the cell's runs are made for it";
+      f.detail = Phrase(CAPEK_PHRASE("check", "automatic: the cell's runs are made for it"));
     }
     add(std::move(f));
   }
@@ -446,38 +459,35 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     for (int i = 0; i < kJoints; ++i)
       d += std::string(i ? " " : "") + "A" + std::to_string(i + 1) + " " + to_string(last_.drives[static_cast<std::size_t>(i)]);
     f.values = {{"all_active", !drives_not_active_}};
-    f.figure = d;
+    f.figure = Phrase(d);  // the protocol's names of the drive states
     if (drives_unreported_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the controller's messages did not carry the seven drive states";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's messages did not carry the seven drive states"));
     } else if (drives_not_active_) {
       f.verdict = Verdict::Fail;
-      f.detail = "a drive was not ACTIVE during the check: nothing can move";
+      f.detail = Phrase(CAPEK_PHRASE("check", "a drive was not ACTIVE during the check: nothing can move"));
       set_hint(f, CheckHint::DrivesOn);
     } else {
-      f.detail = "all seven ACTIVE throughout";
+      f.detail = Phrase(CAPEK_PHRASE("check", "all seven ACTIVE throughout"));
     }
     add(std::move(f));
   }
   {
     CheckFinding f = finding("control_mode", "Control mode");
     f.values = {{"mode", control_text(last_.control_mode)}, {"changed", control_mode_changed_}};
-    f.figure = control_text(last_.control_mode);
+    f.figure = Phrase(control_text(last_.control_mode));  // the protocol's name
     if (control_unreported_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the controller's messages did not carry the control mode";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's messages did not carry the control mode"));
     } else if (last_.control_mode == ControlMode::Position) {
-      f.detail = "suitable: the admittance commands joint positions, which position control follows stiffly (the "
-                 "thesis's set-up)";
+      f.detail = Phrase(CAPEK_PHRASE("check", "suitable: the admittance commands joint positions, which position control follows stiffly (the thesis's set-up)"));
     } else if (last_.control_mode == ControlMode::JointImpedance) {
-      f.detail = "suitable: joint positions through the robot's joint springs (also the mode a torque overlay needs); "
-                 "the springs add their compliance to the admittance's";
+      f.detail = Phrase(CAPEK_PHRASE("check", "suitable: joint positions through the robot's joint springs (also the mode a torque overlay needs); the springs add their compliance to the admittance's"));
     } else {
       f.verdict = Verdict::Warn;
       f.detail = last_.control_mode == ControlMode::CartesianImpedance
-                     ? "not suitable: a Cartesian spring between the commanded joints and the robot changes the "
-                       "admittance's stiffness"
-                     : "no control mode: the application's motion sets none";
+                     ? Phrase(CAPEK_PHRASE("check", "not suitable: a Cartesian spring between the commanded joints and the robot changes the admittance's stiffness"))
+                     : Phrase(CAPEK_PHRASE("check", "no control mode: the application's motion sets none"));
       set_hint(f, CheckHint::PositionHold);
     }
     add(std::move(f));
@@ -504,19 +514,21 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                 {"worst_margin_deg", rad_to_deg(worst)},
                 {"stop_margin_deg", rad_to_deg(settings_.joint_stop_margin_rad)},
                 {"warn_margin_deg", rad_to_deg(settings_.joint_warn_margin_rad)}};
-    f.figure = fmt("smallest margin A%d %.1f° (limits of %s)", worst_joint + 1, rad_to_deg(worst), robot_.name.c_str());
+    f.figure = Phrase(CAPEK_PHRASE("check", "smallest margin A%1 %2° (limits of %3)"),
+                      {worst_joint + 1, A::f(rad_to_deg(worst), 1), robot_.name});
     if (worst < settings_.joint_stop_margin_rad) {
       f.verdict = Verdict::Fail;
-      f.detail = fmt("A%d is within the supervisor's %.0f° margin (or beyond its limit): the loop would stop at once",
-                     worst_joint + 1, rad_to_deg(settings_.joint_stop_margin_rad));
+      f.detail = Phrase(CAPEK_PHRASE("check", "A%1 is within the supervisor's %2° margin (or beyond its limit): the loop would stop at once"),
+                        {worst_joint + 1, A::f(rad_to_deg(settings_.joint_stop_margin_rad), 0)});
       set_hint(f, CheckHint::AwayFromLimit);
     } else if (worst < settings_.joint_warn_margin_rad) {
       f.verdict = Verdict::Warn;
-      f.detail = fmt("A%d is within %.0f° of its limit: little room for the cleaning's motion",
-                     worst_joint + 1, rad_to_deg(settings_.joint_warn_margin_rad));
+      f.detail = Phrase(CAPEK_PHRASE("check", "A%1 is within %2° of its limit: little room for the cleaning's motion"),
+                        {worst_joint + 1, A::f(rad_to_deg(settings_.joint_warn_margin_rad), 0)});
       set_hint(f, CheckHint::FartherFromLimits);
     } else {
-      f.detail = fmt("every joint at least %.0f° inside its limits", rad_to_deg(settings_.joint_warn_margin_rad));
+      f.detail = Phrase(CAPEK_PHRASE("check", "every joint at least %1° inside its limits"),
+                        {A::f(rad_to_deg(settings_.joint_warn_margin_rad), 0)});
     }
     add(std::move(f));
   }
@@ -540,24 +552,24 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                 {"mass_mismatch_kg", mass_kg},
                 {"tau_ext_nm", json_numbers(JointVector(tau_ext_sum_ * k))},
                 {"threshold_n", settings_.payload_warn_n}};
-    f.figure = fmt("mismatch %.2f N at the flange (flange frame [%.2f, %.2f, %.2f] N; ≈ %+.3f kg): measured %.2f N, "
-                   "tool file '%s' %.2f N",
-                   mismatch, residual_flange.x(), residual_flange.y(), residual_flange.z(), mass_kg,
-                   raw.head<3>().norm(), settings_.tool_label.c_str(), expected.head<3>().norm());
+    f.figure = Phrase(CAPEK_PHRASE("check", "mismatch %1 N at the flange (flange frame [%2, %3, %4] N; ≈ %5 kg): measured %6 N, tool file '%7' %8 N"),
+                      {A::f(mismatch, 2), A::f(residual_flange.x(), 2), A::f(residual_flange.y(), 2),
+                       A::f(residual_flange.z(), 2), signed_f(mass_kg, 3), A::f(raw.head<3>().norm(), 2),
+                       settings_.tool_label, A::f(expected.head<3>().norm(), 2)});
     if (tau_ext_unreported_) {
       f.verdict = Verdict::Warn;
-      f.figure = "τ_ext not reported";
-      f.detail = "the controller's messages did not carry the external torques";
+      f.figure = Phrase(CAPEK_PHRASE("check", "τ_ext not reported"));
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's messages did not carry the external torques"));
     } else if (rep.max_joint_motion_rad > settings_.rest_motion_rad) {
       f.verdict = Verdict::Warn;
-      f.detail = "not judged: the robot moved during the check";
+      f.detail = Phrase(CAPEK_PHRASE("check", "not judged: the robot moved during the check"));
     } else if (mismatch > settings_.payload_warn_n) {
       f.verdict = Verdict::Warn;
-      f.detail = fmt("above %.0f N: the tool file does not describe what is mounted (the cleaning presses 10 N)",
-                     settings_.payload_warn_n);
+      f.detail = Phrase(CAPEK_PHRASE("check", "above %1 N: the tool file does not describe what is mounted (the cleaning presses 10 N)"),
+                        {A::f(settings_.payload_warn_n, 0)});
       set_hint(f, CheckHint::Calibrate, settings_.tool_label);
     } else {
-      f.detail = fmt("within %.0f N of the tool file's weight", settings_.payload_warn_n);
+      f.detail = Phrase(CAPEK_PHRASE("check", "within %1 N of the tool file's weight"), {A::f(settings_.payload_warn_n, 0)});
     }
     add(std::move(f));
   }
@@ -571,12 +583,14 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                 {"external_b", e.external_channel_b},
                 {"partner", e.partner},
                 {"active_during_run", estop_active_}};
-    const auto word = [](bool active) { return active ? "ACTIVE" : "released"; };
-    f.figure = fmt("smartPAD %s, external A %s, external B %s, partner %s", word(e.smartpad),
-                   word(e.external_channel_a), word(e.external_channel_b), word(e.partner));
+    const auto word = [](bool active) {
+      return active ? Phrase(CAPEK_PHRASE("check", "ACTIVE")) : Phrase(CAPEK_PHRASE("check", "released"));
+    };
+    f.figure = Phrase(CAPEK_PHRASE("check", "smartPAD %1, external A %2, external B %3, partner %4"),
+                      {word(e.smartpad), word(e.external_channel_a), word(e.external_channel_b), word(e.partner)});
     if (estop_unreported_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the controller's FRI I/O did not carry the four EStop.* circuits";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's FRI I/O did not carry the four EStop.* circuits"));
       set_hint(f, CheckHint::EStopIo);
     } else if (estop_active_) {
       f.verdict = Verdict::Fail;
@@ -585,10 +599,10 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       if (estop_seen_.external_channel_a) which += " external-A";
       if (estop_seen_.external_channel_b) which += " external-B";
       if (estop_seen_.partner) which += " partner";
-      f.detail = "an e-stop was active during the check:" + which;
+      f.detail = Phrase(CAPEK_PHRASE("check", "an e-stop was active during the check:%1"), {which});  // the circuits' names
       set_hint(f, CheckHint::ReleaseEStop);
     } else {
-      f.detail = "all four circuits released throughout";
+      f.detail = Phrase(CAPEK_PHRASE("check", "all four circuits released throughout"));
     }
     add(std::move(f));
   }
@@ -603,23 +617,24 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       }
     f.values = {{"terminals_set", set}, {"count", count}, {"brush_output_on", brush_on_},
                 {"inconsistent_states", io_inconsistent_}};
-    f.figure = fmt("%d of %d terminals set (%s); brush output %s", count, kIoSignals, set.empty() ? "none" : set.c_str(),
-                   brush_on_ ? "ON" : "off");
+    f.figure = Phrase(CAPEK_PHRASE("check", "%1 of %2 terminals set (%3); brush output %4"),
+                      {count, kIoSignals, set.empty() ? A(Phrase(CAPEK_PHRASE("check", "none"))) : A(set),
+                       brush_on_ ? Phrase(CAPEK_PHRASE("check", "ON")) : Phrase(CAPEK_PHRASE("check", "off"))});
     if (io_unreported_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the controller's FRI I/O did not carry IOBox.Terminals";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's FRI I/O did not carry IOBox.Terminals"));
       set_hint(f, CheckHint::IoBoxIo);
     } else if (io_inconsistent_ > 0) {
       f.verdict = Verdict::Warn;
-      f.detail = fmt("in %d states the terminals contradicted the e-stop circuits (%s)", io_inconsistent_,
-                     io_inconsistent_what_.c_str());
+      f.detail = Phrase(CAPEK_PHRASE("check", "in %1 states the terminals contradicted the e-stop circuits (%2)"),
+                        {io_inconsistent_, io_inconsistent_what_});
       set_hint(f, CheckHint::IoWiring);
     } else if (brush_on_) {
       f.verdict = Verdict::Warn;
-      f.detail = "the brush motor's output was on while nothing was commanded";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the brush motor's output was on while nothing was commanded"));
       set_hint(f, CheckHint::BrushOff);
     } else {
-      f.detail = "the e-stop terminals agree with the circuits; the brush output is off";
+      f.detail = Phrase(CAPEK_PHRASE("check", "the e-stop terminals agree with the circuits; the brush output is off"));
     }
     add(std::move(f));
   }
@@ -653,8 +668,8 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
     }
     if (spacing_ms.size() < 2) {
       f.verdict = Verdict::Warn;
-      f.figure = "no timestamps";
-      f.detail = "the controller's messages carried no (or too few) timestamps";
+      f.figure = Phrase(CAPEK_PHRASE("check", "no timestamps"));
+      f.detail = Phrase(CAPEK_PHRASE("check", "the controller's messages carried no (or too few) timestamps"));
       set_hint(f, CheckHint::FriConfig);
       f.values = {{"stamps", stamps}};
     } else {
@@ -677,28 +692,31 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
                   {"backwards", backwards},
                   {"drift_ppm", drift_ppm},
                   {"offset_s", offset_s}};
-      f.figure = fmt("spacing %.3f–%.3f ms (p99 %.3f ms) against %g ms; from the cycles p99 %.3f ms, max %.3f ms; "
-                     "drift %+.0f ppm against this PC; offset %+.3f s",
-                     smin, smax, p99, period_s * 1e3, dev_p99, dev_max, drift_ppm, offset_s);
+      f.figure = Phrase(CAPEK_PHRASE("check", "spacing %1–%2 ms (p99 %3 ms) against %4 ms; from the cycles p99 %5 ms, max %6 ms; drift %7 ppm against this PC; offset %8 s"),
+                        {A::f(smin, 3), A::f(smax, 3), A::f(p99, 3), A::g(period_s * 1e3), A::f(dev_p99, 3),
+                         A::f(dev_max, 3), signed_f(drift_ppm, 0), signed_f(offset_s, 3)});
       const double period_ms = period_s * 1e3;
-      std::string why;
-      if (backwards > 0) why += fmt("%zu stamps stood or ran back; ", backwards);
+      // Every irregularity found, joined with "; ".
+      Phrase why;
+      const auto also = [&why](const Phrase& p) { why = why.empty() ? p : Phrase(CAPEK_PHRASE("check", "%1; %2"), {why, p}); };
+      if (backwards > 0) also(Phrase(CAPEK_PHRASE("check", "%1 stamps stood or ran back"), {backwards}));
       if (dev_p99 > settings_.stamp_p99_warn_fraction * period_ms)
-        why += fmt("p99 off the cycles above %.0f %% of the period; ", 100 * settings_.stamp_p99_warn_fraction);
+        also(Phrase(CAPEK_PHRASE("check", "p99 off the cycles above %1 % of the period"),
+                    {A::f(100 * settings_.stamp_p99_warn_fraction, 0)}));
       if (dev_max > settings_.stamp_max_warn_fraction * period_ms)
-        why += fmt("worst off the cycles above %.0f %% of the period; ", 100 * settings_.stamp_max_warn_fraction);
+        also(Phrase(CAPEK_PHRASE("check", "worst off the cycles above %1 % of the period"),
+                    {A::f(100 * settings_.stamp_max_warn_fraction, 0)}));
       if (std::abs(drift_ppm) > settings_.drift_warn_ppm)
-        why += fmt("drift beyond ±%.0f ppm; ", settings_.drift_warn_ppm);
+        also(Phrase(CAPEK_PHRASE("check", "drift beyond ±%1 ppm"), {A::f(settings_.drift_warn_ppm, 0)}));
       if (!why.empty()) {
         f.verdict = Verdict::Warn;
-        f.detail = "irregular: " + why.substr(0, why.size() - 2) +
-                   ". The loop's time runs on the controller's cycles (its sequence counter), not on these stamps, "
-                   "but records that use them will be irregular too";
+        f.detail = Phrase(CAPEK_PHRASE("check", "irregular: %1. The loop's time runs on the controller's cycles (its sequence counter), not on these stamps, but records that use them will be irregular too"),
+                          {why});
         set_hint(f, CheckHint::ClockSync);
       } else {
-        f.detail = fmt("regular: p99 within %.0f %% and worst within %.0f %% of the period, drift within ±%.0f ppm",
-                       100 * settings_.stamp_p99_warn_fraction, 100 * settings_.stamp_max_warn_fraction,
-                       settings_.drift_warn_ppm);
+        f.detail = Phrase(CAPEK_PHRASE("check", "regular: p99 within %1 % and worst within %2 % of the period, drift within ±%3 ppm"),
+                          {A::f(100 * settings_.stamp_p99_warn_fraction, 0), A::f(100 * settings_.stamp_max_warn_fraction, 0),
+                           A::f(settings_.drift_warn_ppm, 0)});
       }
     }
     add(std::move(f));
@@ -774,10 +792,10 @@ std::string check_report_md(const CheckReport& r, const CheckSettings& s) {
                                 r.commanding_from_s)
                           : ".\n\n";
   md += "| finding | verdict | figure |\n|---|---|---|\n";
-  for (const auto& f : r.findings) md += "| " + f.title + " | **" + to_string(f.verdict) + "** | " + f.figure + " |\n";
+  for (const auto& f : r.findings) md += "| " + f.title + " | **" + to_string(f.verdict) + "** | " + to_string(f.figure) + " |\n";
   md += "\n";
   for (const auto& f : r.findings) {
-    md += "## " + f.title + ": " + to_string(f.verdict) + "\n\n" + f.figure + "\n\n" + f.detail + ".\n";
+    md += "## " + f.title + ": " + to_string(f.verdict) + "\n\n" + to_string(f.figure) + "\n\n" + to_string(f.detail) + ".\n";
     if (!f.hint.empty()) md += "\n*Hint:* " + f.hint + "\n";
     if (f.key == "joints" && f.values.contains("q_deg")) {
       md += "\n| joint | q [°] | margin [°] |\n|---|---|---|\n";
@@ -797,8 +815,8 @@ nlohmann::ordered_json check_summary_json(const CheckReport& r, const CheckSetti
     findings.push_back({{"key", f.key},
                         {"title", f.title},
                         {"verdict", to_string(f.verdict)},
-                        {"figure", f.figure},
-                        {"detail", f.detail},
+                        {"figure", to_string(f.figure)},
+                        {"detail", to_string(f.detail)},
                         {"hint", f.hint},
                         {"values", f.values}});
   return {{"verdict", to_string(r.verdict)},

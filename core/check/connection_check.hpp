@@ -25,6 +25,7 @@
 #include "link/robot_state.hpp"
 #include "model/robot_description.hpp"
 #include "util/json.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -71,8 +72,10 @@ struct CheckFinding {
   std::string key;      // stable, for summary.json and tests: "period", "quality", …
   std::string title;    // "Period and receive multiplier"
   Verdict verdict = Verdict::Pass;
-  std::string figure;   // the measured figure in one line, with units
-  std::string detail;   // why this verdict (the threshold), or what was not reported
+  // Phrases (util/phrase.hpp): the report files and the CLI write them in English (to_string), the
+  // console in the operator's language with its number format (Texts::phrase).
+  Phrase figure;  // the measured figure in one line, with units
+  Phrase detail;  // why this verdict (the threshold), or what was not reported
   std::string hint;     // what to do about a warn or fail ("" for a pass): to_string(hint_code, hint_tool)
   CheckHint hint_code = CheckHint::None;
   std::string hint_tool;  // Calibrate: the tool's name or file
@@ -172,7 +175,7 @@ class ConnectionCheck {
   bool operation_mode_changed_ = false, control_mode_changed_ = false;
   EStopInputs estop_seen_;          // each circuit active at some time
   int io_inconsistent_ = 0;         // states whose terminals contradicted the named circuits
-  std::string io_inconsistent_what_;
+  Phrase io_inconsistent_what_;
   JointVector q_min_, q_max_;       // measured, over the run
   JointVector tau_ext_sum_ = JointVector::Zero();
   Wrench wrench_raw_sum_ = Wrench::Zero();  // (Jᵀ)⁺ τ_ext, base frame, at the flange point

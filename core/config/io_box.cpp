@@ -49,16 +49,17 @@ Loaded<IoBox> load_io_box_yaml_text(std::string_view text, const std::string& la
           const double number = r.number(n, "number", path).value_or(0);
           if (number != i + 1)
             r.error(n["number"], YamlReader::join(path, "number"),
-                    "must be " + std::to_string(i + 1) + " (signals in order)");
+                    Phrase(CAPEK_PHRASE("yaml", "must be %1 (signals in order)"), {std::to_string(i + 1)}));
           s.number = i + 1;
           s.name = r.string(n, "name", path).value_or("");
           const std::string role = r.string(n, "role", path).value_or("none");
           if (!parse_role(role, s.role))
             r.error(
                 n["role"], YamlReader::join(path, "role"),
-                "unknown role '" + role + "' (none, estop_external_a, estop_external_b, estop_partner, brush_output)");
+                Phrase(CAPEK_PHRASE("yaml", "unknown role '%1' (none, estop_external_a, estop_external_b, estop_partner, brush_output)"),
+                       {role}));
           if (const YAML::Node nc = n["normally_closed"]; nc && !YAML::convert<bool>::decode(nc, s.normally_closed))
-            r.error(nc, YamlReader::join(path, "normally_closed"), "expected true or false");
+            r.error(nc, YamlReader::join(path, "normally_closed"), Phrase(CAPEK_PHRASE("yaml", "expected true or false")));
         }
       }
     }

@@ -23,7 +23,7 @@ Loaded<std::map<std::string, JointVector>> load_poses_yaml_text(std::string_view
           map[name] = Eigen::Map<const JointVector>(q->data());
       }
     } else {
-      r.error(poses, "poses", "expected a map of named poses");
+      r.error(poses, "poses", Phrase(CAPEK_PHRASE("yaml", "expected a map of named poses")));
     }
     if (!r.failed()) out.value = std::move(map);
   }

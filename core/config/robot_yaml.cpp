@@ -33,12 +33,12 @@ void read_limits(YamlReader& r, const YAML::Node& node, const std::string& path,
   const auto hi = r.number(node, "position_max_deg", path);
   const auto v = r.number(node, "velocity_max_deg_s", path);
   const auto t = r.number(node, "torque_max_nm", path);
-  auto complain = [&](const char* key, const char* what) { r.error(node[key], YamlReader::join(path, key), what); };
-  if (lo && hi && !(*lo < *hi)) complain("position_max_deg", "must be greater than position_min_deg");
-  if (lo && (*lo < -360 || *lo > 360)) complain("position_min_deg", "must lie within ±360°");
-  if (hi && (*hi < -360 || *hi > 360)) complain("position_max_deg", "must lie within ±360°");
-  if (v && !(*v > 0)) complain("velocity_max_deg_s", "must be positive");
-  if (t && !(*t > 0)) complain("torque_max_nm", "must be positive");
+  auto complain = [&](const char* key, const Phrase& what) { r.error(node[key], YamlReader::join(path, key), what); };
+  if (lo && hi && !(*lo < *hi)) complain("position_max_deg", Phrase(CAPEK_PHRASE("yaml", "must be greater than position_min_deg")));
+  if (lo && (*lo < -360 || *lo > 360)) complain("position_min_deg", Phrase(CAPEK_PHRASE("yaml", "must lie within ±360°")));
+  if (hi && (*hi < -360 || *hi > 360)) complain("position_max_deg", Phrase(CAPEK_PHRASE("yaml", "must lie within ±360°")));
+  if (v && !(*v > 0)) complain("velocity_max_deg_s", Phrase(CAPEK_PHRASE("yaml", "must be positive")));
+  if (t && !(*t > 0)) complain("torque_max_nm", Phrase(CAPEK_PHRASE("yaml", "must be positive")));
   j.position_min_rad = deg_to_rad(lo.value_or(0));
   j.position_max_rad = deg_to_rad(hi.value_or(0));
   j.velocity_max_rad_s = deg_to_rad(v.value_or(0));
@@ -50,7 +50,7 @@ void read_inertial(YamlReader& r, const YAML::Node& node, const std::string& pat
   const auto m = r.number(node, "mass_kg", path);
   const auto c = r.numbers(node, "com_m", path, 3);
   const auto i = r.numbers(node, "inertia_kgm2", path, 6);
-  if (m && !(*m > 0)) r.error(node["mass_kg"], YamlReader::join(path, "mass_kg"), "must be positive");
+  if (m && !(*m > 0)) r.error(node["mass_kg"], YamlReader::join(path, "mass_kg"), Phrase(CAPEK_PHRASE("yaml", "must be positive")));
   if (!m || !c || !i) return;
   LinkInertial in;
   in.mass_kg = *m;
@@ -62,7 +62,7 @@ void read_inertial(YamlReader& r, const YAML::Node& node, const std::string& pat
   const Eigen::Vector3d p = eig.eigenvalues();
   if (!(p.minCoeff() > 0) || p[0] + p[1] < p[2] * (1 - 1e-9))
     r.error(node["inertia_kgm2"], YamlReader::join(path, "inertia_kgm2"),
-            "not a physical inertia (must be positive definite, principal moments obeying the triangle inequality)");
+            Phrase(CAPEK_PHRASE("yaml", "not a physical inertia (must be positive definite, principal moments obeying the triangle inequality)")));
   j.inertial = in;
 }
 
@@ -112,7 +112,7 @@ Loaded<RobotDescription> load_robot_yaml_text(std::string_view text, const std::
 
 Loaded<RobotDescription> load_robot_yaml_file(const std::string& path) {
   const auto text = read_text_file(path);
-  if (!text) return {std::nullopt, {ConfigError{path, 0, 0, "", "cannot open the file"}}};
+  if (!text) return {std::nullopt, {ConfigError::cannot_open(path)}};
   return load_robot_yaml_text(*text, path);
 }
 

@@ -14,7 +14,7 @@ std::string ConfigError::to_string() const {
   if (line > 0) s << ':' << line << ':' << column;
   s << ": ";
   if (!key_path.empty()) s << key_path << ": ";
-  s << message;
+  s << capek::to_string(message);
   return s.str();
 }
 
@@ -32,7 +32,9 @@ std::optional<YAML::Node> YamlReader::parse(std::string_view text) {
     last_mark_ = root.Mark();
     return root;
   } catch (const YAML::Exception& e) {
-    ConfigError err{file_, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg};
+    // yaml-cpp's own message stays as it is (English, from the library).
+    ConfigError err{file_, e.mark.line + 1, e.mark.column + 1, "",
+                    Phrase(CAPEK_PHRASE("yaml", "YAML syntax error: %1"), {e.msg})};
     if (e.mark.is_null()) err.line = err.column = 0;
     errors_.push_back(std::move(err));
     return std::nullopt;
@@ -42,13 +44,13 @@ std::optional<YAML::Node> YamlReader::parse(std::string_view text) {
 std::optional<YAML::Node> YamlReader::parse_file(const std::string& path) {
   const auto text = read_text_file(path);
   if (!text) {
-    errors_.push_back({file_, 0, 0, "", "cannot open the file"});
+    errors_.push_back(ConfigError::cannot_open(file_));
     return std::nullopt;
   }
   return parse(*text);
 }
 
-void YamlReader::error(const YAML::Node& at, const std::string& path, const std::string& message) {
+void YamlReader::error(const YAML::Node& at, const std::string& path, const Phrase& message) {
   YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
   if (mark.is_null()) mark = last_mark_;
   ConfigError err{file_, 0, 0, path, message};
@@ -63,7 +65,7 @@ bool YamlReader::expect_map(const YAML::Node& node, const std::string& path,
                             std::initializer_list<std::string_view> required,
                             std::initializer_list<std::string_view> optional) {
   if (!node.IsMap()) {
-    error(node, path.empty() ? "(document)" : path, "expected a map of keys");
+    error(node, path.empty() ? "(document)" : path, Phrase(CAPEK_PHRASE("yaml", "expected a map of keys")));
     return false;
   }
   last_mark_ = node.Mark();
@@ -77,23 +79,22 @@ bool YamlReader::expect_map(const YAML::Node& node, const std::string& path,
       std::string list;
       for (auto k : required) list += (list.empty() ? "" : ", ") + std::string(k);
       for (auto k : optional) list += (list.empty() ? "" : ", ") + std::string(k);
-      error(it->first, join(path, key), "unknown key (expected one of: " + list + ")");
+      error(it->first, join(path, key), Phrase(CAPEK_PHRASE("yaml", "unknown key (expected one of: %1)"), {list}));
     }
   }
   for (auto k : required) {
-    if (!node[std::string(k)]) error(node, join(path, k), "missing required key");
+    if (!node[std::string(k)]) error(node, join(path, k), Phrase(CAPEK_PHRASE("yaml", "missing required key")));
   }
   return true;
 }
 
 bool YamlReader::expect_sequence(const YAML::Node& node, const std::string& path, std::size_t exact_size) {
   if (!node.IsSequence()) {
-    error(node, path, "expected a list");
+    error(node, path, Phrase(CAPEK_PHRASE("yaml", "expected a list")));
     return false;
   }
   if (node.size() != exact_size) {
-    error(node, path,
-          "expected exactly " + std::to_string(exact_size) + " entries, got " + std::to_string(node.size()));
+    error(node, path, Phrase(CAPEK_PHRASE("yaml", "expected exactly %1 entries, got %2"), {exact_size, node.size()}));
     return false;
   }
   return true;
@@ -101,16 +102,16 @@ bool YamlReader::expect_sequence(const YAML::Node& node, const std::string& path
 
 std::optional<double> YamlReader::number(const YAML::Node& scalar, const std::string& path) {
   if (!scalar.IsScalar()) {
-    error(scalar, path, "expected a number");
+    error(scalar, path, Phrase(CAPEK_PHRASE("yaml", "expected a number")));
     return std::nullopt;
   }
   double v = 0;
   if (!YAML::convert<double>::decode(scalar, v)) {
-    error(scalar, path, "expected a number, got '" + scalar.Scalar() + "'");
+    error(scalar, path, Phrase(CAPEK_PHRASE("yaml", "expected a number, got '%1'"), {scalar.Scalar()}));
     return std::nullopt;
   }
   if (!std::isfinite(v)) {
-    error(scalar, path, "must be a finite number, got '" + scalar.Scalar() + "'");
+    error(scalar, path, Phrase(CAPEK_PHRASE("yaml", "must be a finite number, got '%1'"), {scalar.Scalar()}));
     return std::nullopt;
   }
   return v;
@@ -126,7 +127,7 @@ std::optional<std::string> YamlReader::string(const YAML::Node& map, std::string
   const YAML::Node n = map[std::string(key)];
   if (!n) return std::nullopt;
   if (!n.IsScalar()) {
-    error(n, join(path, key), "expected a string");
+    error(n, join(path, key), Phrase(CAPEK_PHRASE("yaml", "expected a string")));
     return std::nullopt;
   }
   return n.Scalar();

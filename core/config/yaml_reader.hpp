@@ -22,7 +22,8 @@ class YamlReader {
   // Reads and parses a file; an unreadable file is recorded as an error.
   std::optional<YAML::Node> parse_file(const std::string& path);
 
-  void error(const YAML::Node& at, const std::string& path, const std::string& message);
+  // `message` a phrase (CAPEK_PHRASE("yaml", …)); a std::string is taken verbatim.
+  void error(const YAML::Node& at, const std::string& path, const Phrase& message);
 
   // The node must be a map holding every key in `required`, and no key outside
   // `required` and `optional`. Returns false (after recording why) when it is not a map.

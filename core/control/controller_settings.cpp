@@ -30,8 +30,14 @@ constexpr const char* kKeys[] = {"mode",
                                  "approach_speed_m_s",
                                  "contact_lever_m"};
 
-std::string range_problem(const std::string& name, double v, double lo, double hi) {
-  return name + ": must lie in [" + number_text(lo) + ", " + number_text(hi) + "], got " + number_text(v);
+// The same figures as number_text() writes them, so the English is unchanged (number_arg).
+SettingsProblem range_problem(const char* key, int index, std::string name, double v, double lo, double hi) {
+  SettingsProblem p{key, index, lo, hi, v, std::move(name),
+                    Phrase(CAPEK_PHRASE("settings", "must lie in [%1, %2], got %3"),
+                           {number_arg(lo), number_arg(hi), number_arg(v)}),
+                    {}};
+  p.text = p.name + ": " + to_string(p.message);
+  return p;
 }
 
 // `first`: the index of v[0] in the key's list (the rotations are stiffness[3..5]); the text
@@ -41,12 +47,12 @@ void check_all(std::vector<SettingsProblem>& e, const char* key, const char* nam
                double lo, double hi, int first = 0) {
   for (std::size_t i = 0; i < N; ++i)
     if (!std::isfinite(v[i]) || v[i] < lo || v[i] > hi)
-      e.push_back({key, first + static_cast<int>(i), lo, hi, v[i],
-                   range_problem(std::string(name) + "[" + std::to_string(i) + "]", v[i], lo, hi)});
+      e.push_back(range_problem(key, first + static_cast<int>(i), std::string(name) + "[" + std::to_string(i) + "]",
+                                v[i], lo, hi));
 }
 
 void check(std::vector<SettingsProblem>& e, const char* name, double v, double lo, double hi) {
-  if (!std::isfinite(v) || v < lo || v > hi) e.push_back({name, -1, lo, hi, v, range_problem(name, v, lo, hi)});
+  if (!std::isfinite(v) || v < lo || v > hi) e.push_back(range_problem(name, -1, name, v, lo, hi));
 }
 
 }  // namespace
@@ -124,7 +130,7 @@ Loaded<ControllerSettings> load_controller_yaml_text(std::string_view text, cons
         else if (*m == "robust")
           s.mode = ComplianceMode::Robust;
         else
-          r.error(c["mode"], p + ".mode", "expected thesis or robust, got '" + *m + "'");
+          r.error(c["mode"], p + ".mode", Phrase(CAPEK_PHRASE("settings", "expected thesis or robust, got '%1'"), {*m}));
       }
       auto six = [&](const char* key, std::array<double, 6>& dst) {
         if (const auto v = r.numbers(c, key, p, 6))
@@ -146,15 +152,14 @@ Loaded<ControllerSettings> load_controller_yaml_text(std::string_view text, cons
       if (const auto v = r.number(c, "environment_stiffness_n_per_m", p)) s.environment_stiffness_n_per_m = *v;
       if (const auto v = r.number(c, "contact_lever_m", p)) s.contact_lever_m = *v;
       if (const YAML::Node n = c["notch"]; n && !YAML::convert<bool>::decode(n, s.notch))
-        r.error(n, p + ".notch", "expected true or false");
+        r.error(n, p + ".notch", Phrase(CAPEK_PHRASE("yaml", "expected true or false")));
       if (const YAML::Node d = c["dls"]; d && r.expect_map(d, p + ".dls", {"singular_threshold", "max_damping"})) {
         s.dls.singular_threshold = r.number(d, "singular_threshold", p + ".dls").value_or(s.dls.singular_threshold);
         s.dls.max_damping = r.number(d, "max_damping", p + ".dls").value_or(s.dls.max_damping);
       }
       // Range checks after parsing, reported at the controller map (values are all known here).
       if (!r.failed())
-        for (const auto& problem : s.validate())
-          r.error(c, p + "." + problem.substr(0, problem.find(':')), problem.substr(problem.find(':') + 2));
+        for (const SettingsProblem& problem : s.problems()) r.error(c, p + "." + problem.name, problem.message);
     }
   }
   out.errors = r.errors();
@@ -164,7 +169,7 @@ Loaded<ControllerSettings> load_controller_yaml_text(std::string_view text, cons
 
 Loaded<ControllerSettings> load_controller_yaml_file(const std::string& path) {
   const auto text = read_text_file(path);
-  if (!text) return {std::nullopt, {ConfigError{path, 0, 0, "", "cannot open the file"}}};
+  if (!text) return {std::nullopt, {ConfigError::cannot_open(path)}};
   return load_controller_yaml_text(*text, path);
 }
 

@@ -20,7 +20,9 @@ struct SettingsProblem {
   std::string key;  // "stiffness", "kp", "lowpass_hz", "dls.max_damping"
   int index = -1;
   double min = 0, max = 0, value = 0;
-  std::string text;  // validate()'s line for it
+  std::string name;  // validate()'s name for it: "stiffness (rotation)[1]", "lowpass_hz"
+  Phrase message;    // what is wrong with it: "must lie in [0.1, 100000], got 0"
+  std::string text;  // validate()'s line for it: name + ": " + the message in English
 };
 
 // Everything the compliance laws use. Validated whole (validate()) and swapped into the loop at

@@ -14,6 +14,12 @@ std::string num(double v) {
   return number_text(v);
 }
 
+// A centre of mass or a roller's centre too far out: most often written in millimetres.
+Phrase within_of_flange() {
+  return Phrase(CAPEK_PHRASE("tool", "must lie within %1 m of the flange (metres, not millimetres)"),
+                {number_arg(kMaxToolComDistanceM)});
+}
+
 std::optional<Eigen::Vector3d> vec3(YamlReader& r, const YAML::Node& map, const char* key, const std::string& path) {
   if (const auto v = r.numbers(map, key, path, 3)) return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
   return std::nullopt;
@@ -23,15 +29,16 @@ void read_part(YamlReader& r, const YAML::Node& node, const std::string& path, T
   if (!r.expect_map(node, path, {"name", "mass_kg", "com_m"})) return;
   p.name = r.string(node, "name", path).value_or("");
   if (node["name"] && node["name"].IsScalar() && p.name.empty())
-    r.error(node["name"], YamlReader::join(path, "name"), "must not be empty");
+    r.error(node["name"], YamlReader::join(path, "name"), Phrase(CAPEK_PHRASE("tool", "must not be empty")));
   if (const auto m = r.number(node, "mass_kg", path)) {
-    if (!(*m > 0)) r.error(node["mass_kg"], YamlReader::join(path, "mass_kg"), "must be positive, got " + num(*m));
+    if (!(*m > 0))
+      r.error(node["mass_kg"], YamlReader::join(path, "mass_kg"),
+              Phrase(CAPEK_PHRASE("tool", "must be positive, got %1"), {number_arg(*m)}));
     p.mass_kg = *m;
   }
   if (const auto c = vec3(r, node, "com_m", path)) {
     if (!(c->norm() <= kMaxToolComDistanceM))
-      r.error(node["com_m"], YamlReader::join(path, "com_m"),
-              "must lie within " + num(kMaxToolComDistanceM) + " m of the flange (metres, not millimetres)");
+      r.error(node["com_m"], YamlReader::join(path, "com_m"), within_of_flange());
     p.com_m = *c;
   }
 }
@@ -40,18 +47,18 @@ void read_roller(YamlReader& r, const YAML::Node& node, const std::string& path,
   if (!r.expect_map(node, path, {"centre_m", "axis_deg", "radius_m", "length_m"})) return;
   if (const auto c = vec3(r, node, "centre_m", path)) {
     if (!(c->norm() <= kMaxToolComDistanceM))
-      r.error(node["centre_m"], YamlReader::join(path, "centre_m"),
-              "must lie within " + num(kMaxToolComDistanceM) + " m of the flange (metres, not millimetres)");
+      r.error(node["centre_m"], YamlReader::join(path, "centre_m"), within_of_flange());
     g.centre_m = *c;
   }
   if (const auto a = r.number(node, "axis_deg", path)) {
-    if (!(std::abs(*a) <= 360)) r.error(node["axis_deg"], YamlReader::join(path, "axis_deg"), "must be within ±360°");
+    if (!(std::abs(*a) <= 360)) r.error(node["axis_deg"], YamlReader::join(path, "axis_deg"), Phrase(CAPEK_PHRASE("tool", "must be within ±360°")));
     g.axis_deg = *a;
   }
   auto size = [&](const char* key, double& out) {
     if (const auto v = r.number(node, key, path)) {
       if (!(*v > 0 && *v <= 0.5))
-        r.error(node[key], YamlReader::join(path, key), "must be positive and at most 0.5 m, got " + num(*v));
+        r.error(node[key], YamlReader::join(path, key),
+                Phrase(CAPEK_PHRASE("tool", "must be positive and at most 0.5 m, got %1"), {number_arg(*v)}));
       out = *v;
     }
   };
@@ -61,11 +68,11 @@ void read_roller(YamlReader& r, const YAML::Node& node, const std::string& path,
 
 void read_parts(YamlReader& r, const YAML::Node& node, const std::string& path, ToolDescription& tool) {
   if (!node.IsSequence()) {
-    r.error(node, path, "expected a list of parts (empty for no tool)");
+    r.error(node, path, Phrase(CAPEK_PHRASE("tool", "expected a list of parts (empty for no tool)")));
     return;
   }
   if (node.size() > kMaxToolParts) {
-    r.error(node, path, "at most " + std::to_string(kMaxToolParts) + " parts, got " + std::to_string(node.size()));
+    r.error(node, path, Phrase(CAPEK_PHRASE("tool", "at most %1 parts, got %2"), {kMaxToolParts, node.size()}));
     return;
   }
   tool.parts.resize(node.size());
@@ -75,7 +82,8 @@ void read_parts(YamlReader& r, const YAML::Node& node, const std::string& path, 
     for (std::size_t j = 0; j < i; ++j) {
       if (!tool.parts[i].name.empty() && tool.parts[i].name == tool.parts[j].name) {
         r.error(node[i]["name"], YamlReader::join(YamlReader::index(path, i), "name"),
-                "duplicate part name '" + tool.parts[i].name + "' (also " + YamlReader::index(path, j) + ")");
+                Phrase(CAPEK_PHRASE("tool", "duplicate part name '%1' (also %2)"),
+                       {tool.parts[i].name, YamlReader::index(path, j)}));
         break;
       }
     }
@@ -83,7 +91,8 @@ void read_parts(YamlReader& r, const YAML::Node& node, const std::string& path, 
   const double mass = tool.total_mass();
   if (mass > kMaxToolMassKg)
     r.error(node, path,
-            "total mass " + num(mass) + " kg exceeds the iiwa 7's payload of " + num(kMaxToolMassKg) + " kg");
+            Phrase(CAPEK_PHRASE("tool", "total mass %1 kg exceeds the iiwa 7's payload of %2 kg"),
+                   {number_arg(mass), number_arg(kMaxToolMassKg)}));
 }
 
 void read_offset(YamlReader& r, const YAML::Node& node, const std::string& path, Wrench& offset) {
@@ -140,7 +149,7 @@ Loaded<ToolDescription> load_tool_yaml_text(std::string_view text, const std::st
     const YAML::Node t = (*root)["tool"];
     if (t && r.expect_map(t, "tool", {"name", "parts"}, {"brush_on_offset", "wrench_offset", "roller"})) {
       tool.name = r.string(t, "name", "tool").value_or("");
-      if (t["name"] && t["name"].IsScalar() && tool.name.empty()) r.error(t["name"], "tool.name", "must not be empty");
+      if (t["name"] && t["name"].IsScalar() && tool.name.empty()) r.error(t["name"], "tool.name", Phrase(CAPEK_PHRASE("tool", "must not be empty")));
       if (t["parts"]) read_parts(r, t["parts"], "tool.parts", tool);
       if (t["brush_on_offset"]) read_offset(r, t["brush_on_offset"], "tool.brush_on_offset", tool.brush_on_offset);
       if (t["wrench_offset"]) read_offset(r, t["wrench_offset"], "tool.wrench_offset", tool.wrench_offset);
@@ -154,7 +163,7 @@ Loaded<ToolDescription> load_tool_yaml_text(std::string_view text, const std::st
 
 Loaded<ToolDescription> load_tool_yaml_file(const std::string& path) {
   const auto text = read_text_file(path);
-  if (!text) return {std::nullopt, {ConfigError{path, 0, 0, "", "cannot open the file"}}};
+  if (!text) return {std::nullopt, {ConfigError::cannot_open(path)}};
   return load_tool_yaml_text(*text, path);
 }
 

@@ -250,7 +250,7 @@ Loaded<CellSettings> load_cell_yaml_text(std::string_view text, const std::strin
 
 Loaded<CellSettings> load_cell_yaml_file(const std::string& path) {
   const auto text = read_text_file(path);
-  if (!text) return {std::nullopt, {ConfigError{path, 0, 0, "", "cannot open the file"}}};
+  if (!text) return {std::nullopt, {ConfigError::cannot_open(path)}};
   return load_cell_yaml_text(*text, path);
 }
 

@@ -13,12 +13,17 @@
 #include "check/connection_check.hpp"
 #include "clean_panel.hpp"
 #include "confirmation.hpp"
+#include "config/io_box.hpp"
+#include "config/named_poses.hpp"
 #include "control/builtin_tools.hpp"
+#include "control/controller_settings.hpp"
+#include "control/tool.hpp"
 #include "console_fixture.hpp"
 #include "experiment_form.hpp"
 #include "experiments_panel.hpp"
 #include "fri/fri_link.hpp"
 #include "loop/control_loop.hpp"
+#include "settings_editor.hpp"
 #include "texts.hpp"
 
 using namespace capek;
@@ -195,6 +200,142 @@ class CoreTextsTest : public QObject {
   }
 
   // Every hint of the connection check: the core's English, and Czech.
+  // A settings file the editor's Load… (and --settings) cannot use: where, as the core writes it
+  // (file:line:column, the key path), and what is wrong in the operator's language, figures in its
+  // format; a list of the wrong length and a word for a number too. The English is the core's.
+  void settingsFileErrorsInBothLanguages() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const auto write = [&](const QString& name, const QByteArray& text) {
+      QFile f(dir.filePath(name));
+      if (!f.open(QIODevice::WriteOnly)) return QString();
+      f.write(text);
+      return f.fileName();
+    };
+    const QString range = write(QStringLiteral("range.yaml"), "controller:\n  mode: robust\n  lowpass_hz: 80.5\n");
+    const QString kinds = write(QStringLiteral("kinds.yaml"),
+                                "controller:\n  kp: [0.1, 0.2]\n  stiffness: [1000, x, 1000, 5000, 5000, 5000]\n");
+    QVERIFY(!range.isEmpty() && !kinds.isEmpty());
+    const auto bad_range = load_controller_yaml_file(range.toStdString());
+    const auto bad_kinds = load_controller_yaml_file(kinds.toStdString());
+    QCOMPARE(bad_range.errors.size(), std::size_t{1});
+    QCOMPARE(bad_kinds.errors.size(), std::size_t{2});
+    const ConfigError& e = bad_range.errors.front();
+    const QString where = QStringLiteral("%1:%2:%3: controller.lowpass_hz: ").arg(range).arg(e.line).arg(e.column);
+    QCOMPARE(QString::fromStdString(e.to_string()), where + QStringLiteral("must lie in [0, 50], got 80.5"));
+    QCOMPARE(Texts::config_error(e), QString::fromStdString(e.to_string()));
+    QCOMPARE(Texts::config_errors(bad_kinds.errors),
+             QString::fromStdString(bad_kinds.error_text()).trimmed());
+    QVERIFY(QString::fromStdString(bad_kinds.error_text()).contains(QStringLiteral("expected exactly 7 entries, got 2")));
+
+    Console c;
+    SettingsEditor* editor = c.window->settingsEditor();
+    QString error;
+    QVERIFY(!editor->loadFile(range, &error));
+    QCOMPARE(error, QString::fromStdString(e.to_string()));
+    c.window->setLanguage(QStringLiteral("cs"));
+    QVERIFY(!editor->loadFile(range, &error));
+    QCOMPARE(error, where + QStringLiteral("musí být v rozsahu 0 až 50, zadáno 80,5"));
+    const QStringList czech = Texts::config_errors(bad_kinds.errors).split(QLatin1Char('\n'));
+    c.window->setLanguage(QStringLiteral("en"));
+    QCOMPARE(czech.size(), 2);
+    QVERIFY2(czech[0].startsWith(kinds + QLatin1Char(':')), qPrintable(czech[0]));
+    QVERIFY2(czech[0].endsWith(QStringLiteral(": controller.stiffness[1]: očekáváno číslo, zadáno „x“")),
+             qPrintable(czech[0]));
+    QVERIFY2(czech[1].endsWith(QStringLiteral(": controller.kp: počet položek má být přesně 7, zadáno 2")),
+             qPrintable(czech[1]));
+  }
+
+  // A tool the loop is given is checked as a tool file (ControllerFacade::apply_tool): its errors, and
+  // an I/O box file's, with the key path as the file names it and the rest in the operator's language.
+  void toolAndIoBoxErrorsInBothLanguages() {
+    Console c;
+    ToolDescription tool = *builtin_tool("brush");
+    QVERIFY(tool.parts.size() >= 2);
+    tool.parts[1].mass_kg = -2.5;
+    const auto checked = load_tool_yaml_text(tool_yaml(tool), tool.name + ".yaml");
+    QVERIFY(!checked.ok());
+    QString error;
+    QVERIFY(!c.facade->apply_tool(tool, &error));
+    QCOMPARE(error, QString::fromStdString(checked.error_text()).trimmed());
+    QVERIFY2(error.endsWith(QStringLiteral("tool.parts[1].mass_kg: must be positive, got -2.5")), qPrintable(error));
+    std::string box = "io_box:\n  signals:\n";
+    for (int i = 1; i <= kIoSignals; ++i)
+      box += "    - {number: " + std::to_string(i) + ", name: s" + std::to_string(i) + ", role: " +
+             (i == 8 ? "brush" : "none") + "}\n";
+    const auto io = load_io_box_yaml_text(box, "io-box.yaml");
+    QVERIFY(!io.ok());
+    const ConfigError& e = io.errors.front();
+    QCOMPARE(Texts::config_error(e), QString::fromStdString(e.to_string()));
+    Language::set(QStringLiteral("cs"));
+    QVERIFY(!c.facade->apply_tool(tool, &error));
+    const QString czech_io = Texts::config_error(e);
+    Language::set(QStringLiteral("en"));
+    QVERIFY2(error.endsWith(QStringLiteral("tool.parts[1].mass_kg: musí být kladné, zadáno -2,5")), qPrintable(error));
+    QCOMPARE(czech_io, QStringLiteral("io-box.yaml:%1:%2: %3: neznámá role „brush“ (none, estop_external_a, "
+                                      "estop_external_b, estop_partner, brush_output)")
+                           .arg(e.line)
+                           .arg(e.column)
+                           .arg(QString::fromStdString(e.key_path)));
+  }
+
+  // The connection check's figures and details on a real evaluation (a quiet, healthy session): the
+  // English is the report's, the Czech keeps the protocol's names and writes the figures with a
+  // decimal comma; every worded detail is translated.
+  void checkFiguresInBothLanguages() {
+    CheckSettings settings;
+    settings.tool = *builtin_tool("flange");
+    settings.tool_label = "flange";
+    ConnectionCheck check(RobotDescription::builtin(), settings);
+    for (int k = 0; k <= 100; ++k) {
+      RobotState s;
+      s.time_s = k * 0.01;
+      s.q_rad = s.q_commanded_rad = named_pose("P3").value();
+      s.quality = ConnectionQuality::Excellent;
+      s.session = SessionState::MonitoringReady;
+      s.drives.fill(DriveState::Active);
+      for (int i : {0, 1, 2, 9, 10, 11}) s.io[static_cast<std::size_t>(i)] = true;
+      s.controller_stamp_s = 1.7e9 + s.time_s;
+      check.observe(s, 100 + s.time_s);
+    }
+    CheckLinkFigures link;
+    link.send_period_ms = 10;
+    link.receive_multiplier = 1;
+    link.received = link.answered = 101;
+    link.latency_p50_us = 60;
+    link.latency_p999_us = 400;
+    const CheckReport report = check.evaluate(link);
+    QVERIFY(report.find("quality") && report.find("period") && report.find("payload"));
+    for (const CheckFinding& f : report.findings) {
+      QCOMPARE(Texts::phrase(f.figure), QString::fromStdString(to_string(f.figure)));
+      QCOMPARE(Texts::phrase(f.detail), QString::fromStdString(to_string(f.detail)));
+    }
+    const CheckFinding& quality = *report.find("quality");
+    QCOMPARE(QString::fromStdString(to_string(quality.figure)),
+             QStringLiteral("EXCELLENT 100.0 %, GOOD 0.0 %, FAIR 0.0 %, POOR 0.0 % of 101 states; last EXCELLENT"));
+    Language::set(QStringLiteral("cs"));
+    QStringList czech_details;
+    for (const CheckFinding& f : report.findings) czech_details << Texts::phrase(f.detail);
+    const QString czech_quality = Texts::phrase(quality.figure);
+    const QString czech_period = Texts::phrase(report.find("period")->figure);
+    const QString czech_payload = Texts::phrase(report.find("payload")->figure);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech_quality,
+             QStringLiteral("EXCELLENT 100,0 %, GOOD 0,0 %, FAIR 0,0 %, POOR 0,0 % (počet stavů: 101); poslední EXCELLENT"));
+    QCOMPARE(czech_period,
+             QStringLiteral("sendPeriod 10 ms × receiveMultiplier 1 = 10 ms (perioda v nastavení regulátoru: 10 ms)"));
+    QVERIFY2(czech_payload.startsWith(QStringLiteral("rozdíl ")) && czech_payload.contains(QStringLiteral(" kg): změřeno ")),
+             qPrintable(czech_payload));
+    for (std::size_t i = 0; i < report.findings.size(); ++i) {
+      const CheckFinding& f = report.findings[i];
+      if (f.detail.verbatim()) continue;  // a text of the link's, as it gave it
+      QVERIFY2(czech_details[static_cast<int>(i)] != QString::fromStdString(to_string(f.detail)),
+               qPrintable(czech_details[static_cast<int>(i)]));
+    }
+    QCOMPARE(czech_details[static_cast<int>(report.find("estop") - report.findings.data())],
+             QStringLiteral("všechny čtyři obvody po celou dobu uvolněny"));
+  }
+
   void checkHintsInBothLanguages() {
     const int last = static_cast<int>(CheckHint::ClockSync);  // the enumeration's last
     QStringList english;

@@ -100,7 +100,7 @@ TEST(CellSettings, ShoeShiftBeyondItsLimitsIsRefusedAtItsPlace) {
   EXPECT_NE(e->to_string().find("c.yaml:"), std::string::npos);
   EXPECT_GT(e->line, 0);
   EXPECT_GT(e->column, 0);
-  EXPECT_NE(e->message.find("0.1"), std::string::npos) << e->message;
+  EXPECT_NE(to_string(e->message).find("0.1"), std::string::npos) << to_string(e->message);
 
   const auto turned = load_cell_yaml_text(edited(zero, "shift: {xyz_m: [0, 0, 0], yaw_deg: 31}"), "c.yaml");
   EXPECT_NE(find(turned, "cell.shoe.shift.yaw_deg"), nullptr) << turned.error_text();

@@ -3,11 +3,13 @@
 
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
 #include "control/admittance.hpp"
 #include "control/controller_settings.hpp"
+#include "util/number_text.hpp"
 
 namespace capek {
 namespace {
@@ -172,7 +174,26 @@ TEST(ControllerSettings, ProblemsAsDataMatchTheText) {
   EXPECT_EQ(p[2].index, -1);
   const auto text = s.validate();
   ASSERT_EQ(text.size(), p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(text[i], p[i].text);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(text[i], p[i].text);
+    EXPECT_EQ(p[i].text, p[i].name + ": " + to_string(p[i].message));
+  }
+  EXPECT_EQ(p[0].text, "stiffness (rotation)[1]: must lie in [0.1, 1e+05], got 2e+05");
+  // A file's range error: the same message, at the key path.
+  const auto file = load_controller_yaml_text("controller:\n  lowpass_hz: 1e4\n", "c.yaml");
+  ASSERT_EQ(file.errors.size(), 1u);
+  EXPECT_EQ(file.errors[0].to_string(), "c.yaml:2:3: controller.lowpass_hz: must lie in [0, 50], got 10000");
+}
+
+// The settings' figures as phrase arguments write exactly what number_text() writes (the messages'
+// English unchanged), in every form to_chars chooses: fixed, exponent, and the one %g cannot write.
+TEST(ControllerSettings, NumberArgumentsWriteTheShortestForm) {
+  for (double v : {0.0, -0.0, 1.0, 0.1, 0.3, 0.1 + 0.2, 50.0, 80.5, 1000.0, 1e5, 1.2e5, 1e6, 1.2e6, 1e7, 1e-3, 1e-4,
+                   2e-4, 1.5e-4, 1e-5, 1e-6, -200.0, 123456789.0, 1.0 / 3, 6.02e23, 5e-324,
+                   std::numeric_limits<double>::infinity(), std::nan("")})
+    EXPECT_EQ(to_string(number_arg(v)), number_text(v)) << number_text(v);
+  EXPECT_EQ(number_arg(1e6).kind(), Phrase::Arg::Kind::Number);
+  EXPECT_EQ(number_arg(1e-4).kind(), Phrase::Arg::Kind::Text);  // "1e-04": no decimal point to localise
 }
 
 TEST(ControllerSettings, YamlRoundTripAndErrors) {

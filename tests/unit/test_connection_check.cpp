@@ -85,7 +85,8 @@ CheckReport run(const Synthetic& syn, const std::string& tool = "flange",
 
 std::string verdicts(const CheckReport& r) {
   std::string s;
-  for (const auto& f : r.findings) s += f.key + "=" + to_string(f.verdict) + " (" + f.figure + "; " + f.detail + ")\n";
+  for (const auto& f : r.findings)
+    s += f.key + "=" + to_string(f.verdict) + " (" + to_string(f.figure) + "; " + to_string(f.detail) + ")\n";
   return s;
 }
 
@@ -203,7 +204,7 @@ TEST(ConnectionCheck, LinkFiguresJudgePeriodQualityAndLatency) {
   fast.period_s = 0.005;
   const CheckReport followed = run(fast);
   expect_only(followed, {});
-  EXPECT_NE(followed.find("period")->detail.find("follows the session's period"), std::string::npos);
+  EXPECT_NE(to_string(followed.find("period")->detail).find("follows the session's period"), std::string::npos);
   // Settings not valid at the session's period (a 300 Hz low-pass above 10 ms's Nyquist): fail.
   ControllerSettings sharp;
   sharp.period_s = 0.001;
@@ -212,7 +213,7 @@ TEST(ConnectionCheck, LinkFiguresJudgePeriodQualityAndLatency) {
   slow.period_s = 0.01;
   const CheckReport refused = run(slow, "flange", {}, sharp);
   expect_only(refused, {{"period", Verdict::Fail}});
-  EXPECT_NE(refused.find("period")->detail.find("lowpass_hz"), std::string::npos);
+  EXPECT_NE(to_string(refused.find("period")->detail).find("lowpass_hz"), std::string::npos);
   // 5 ms × receive multiplier 2 is the loop's 10 ms.
   Synthetic doubled;
   doubled.period_s = 0.01;
@@ -256,7 +257,7 @@ TEST(ConnectionCheck, NothingReceivedFailsWithTheLinkError) {
   const CheckReport r = check.evaluate(f);
   EXPECT_EQ(r.verdict, Verdict::Fail);
   ASSERT_EQ(r.findings.size(), 1u);
-  EXPECT_EQ(r.findings[0].detail, f.end_reason);
+  EXPECT_EQ(to_string(r.findings[0].detail), f.end_reason);
 }
 
 TEST(ConnectionCheck, ReportAndSummaryCarryEveryFinding) {

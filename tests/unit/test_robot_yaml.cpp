@@ -37,7 +37,8 @@ int line_of(const std::string& needle, int occurrence = 1) {
 
 bool has_error(const Loaded<RobotDescription>& l, const std::string& path, int line, const std::string& words) {
   for (const auto& e : l.errors)
-    if (e.key_path == path && (line == 0 || e.line == line) && e.message.find(words) != std::string::npos) return true;
+    if (e.key_path == path && (line == 0 || e.line == line) && to_string(e.message).find(words) != std::string::npos)
+      return true;
   return false;
 }
 
@@ -130,7 +131,7 @@ TEST(RobotYaml, WrongJointCountAndLimits) {
 TEST(RobotYaml, SyntaxErrorsAndUnreadableFiles) {
   const auto syntax = load_robot_yaml_text("robot:\n  joints: [1, 2\n", "bad.yaml");
   ASSERT_FALSE(syntax.ok());
-  EXPECT_NE(syntax.errors[0].message.find("syntax"), std::string::npos);
+  EXPECT_NE(to_string(syntax.errors[0].message).find("syntax"), std::string::npos);
   EXPECT_GT(syntax.errors[0].line, 0);
   const auto none = load_robot_yaml_file("/nonexistent/robot.yaml");
   ASSERT_FALSE(none.ok());

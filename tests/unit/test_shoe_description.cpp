@@ -60,12 +60,12 @@ void expect_error(const Loaded<ShoeDescription>& l, const std::string& path, int
     EXPECT_EQ(l.errors[0].line, line) << l.error_text();
   }
   EXPECT_GT(l.errors[0].column, 0);
-  EXPECT_NE(l.errors[0].message.find(words), std::string::npos) << l.error_text();
+  EXPECT_NE(to_string(l.errors[0].message).find(words), std::string::npos) << l.error_text();
 }
 
 bool has_error(const Loaded<ShoeDescription>& l, const std::string& path, const std::string& words) {
   for (const auto& e : l.errors)
-    if (e.key_path == path && e.message.find(words) != std::string::npos) return true;
+    if (e.key_path == path && to_string(e.message).find(words) != std::string::npos) return true;
   return false;
 }
 
@@ -209,7 +209,7 @@ TEST(ShoeDescription, BadNamesPosesAndDocumentsAreRefused) {
   EXPECT_TRUE(has_error(shoes, "shoe", "missing required key")) << shoes.error_text();
   const auto syntax = load("shoe: {name: a\n");
   ASSERT_FALSE(syntax.ok());
-  EXPECT_NE(syntax.errors[0].message.find("YAML syntax error"), std::string::npos);
+  EXPECT_NE(to_string(syntax.errors[0].message).find("YAML syntax error"), std::string::npos);
   const auto missing = load_shoe_yaml_file("/nowhere/shoe.yaml");
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.errors[0].to_string(), "/nowhere/shoe.yaml: cannot open the file");

@@ -40,7 +40,8 @@ int line_of(const std::string& needle) {
 
 bool has_error(const Loaded<ToolDescription>& l, const std::string& path, int line, const std::string& words) {
   for (const auto& e : l.errors)
-    if (e.key_path == path && (line == 0 || e.line == line) && e.message.find(words) != std::string::npos) return true;
+    if (e.key_path == path && (line == 0 || e.line == line) && to_string(e.message).find(words) != std::string::npos)
+      return true;
   return false;
 }
 
@@ -277,7 +278,7 @@ TEST(ToolYaml, EveryErrorIsReportedAtOnceAndSyntaxAndFilesToo) {
 
   const auto syntax = load_tool_yaml_text("tool:\n  parts: [1, 2\n", "bad.yaml");
   ASSERT_FALSE(syntax.ok());
-  EXPECT_NE(syntax.errors[0].message.find("syntax"), std::string::npos);
+  EXPECT_NE(to_string(syntax.errors[0].message).find("syntax"), std::string::npos);
   EXPECT_GT(syntax.errors[0].line, 0);
   const auto none = load_tool_yaml_file("/nonexistent/tool.yaml");
   ASSERT_FALSE(none.ok());
