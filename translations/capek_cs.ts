@@ -1121,6 +1121,77 @@
     </message>
 </context>
 <context>
+    <name>calibration</name>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1: nelze přečíst</translation>
+    </message>
+    <message>
+        <source>%1: format: expected "capek-calibration-baseline" (written by capek calibrate --mount none)</source>
+        <translation>%1: format: očekáváno „capek-calibration-baseline“ (zapisuje ho capek calibrate --mount none)</translation>
+    </message>
+    <message>
+        <source>%1: %2: expected a number</source>
+        <translation>%1: %2: očekáváno číslo</translation>
+    </message>
+    <message>
+        <source>%1: %2: expected %3 numbers</source>
+        <translation>%1: %2: očekávaný počet čísel: %3</translation>
+    </message>
+    <message>
+        <source>%1: %2: expected a list of joint vectors</source>
+        <translation>%1: %2: očekáván seznam vektorů kloubů</translation>
+    </message>
+    <message>
+        <source>recorded at %1 poses, this run plans %2 (--poses)</source>
+        <translation>počet poloh referenčního měření: %1, tento běh jich plánuje: %2 (--poses)</translation>
+    </message>
+    <message>
+        <source>recorded at other poses (pose %1 differs): run the baseline from the same start pose with the same --poses</source>
+        <translation>zaznamenáno v jiných polohách (poloha %1 se liší): spusťte referenční měření ze stejné výchozí polohy se stejným --poses</translation>
+    </message>
+    <message>
+        <source>at least 6 poses are needed, got %1</source>
+        <translation>je potřeba alespoň 6 poloh, zadáno: %1</translation>
+    </message>
+    <message>
+        <source>only %1 orientations are reachable at the calibration point</source>
+        <translation>počet orientací dosažitelných v kalibračním bodě: jen %1</translation>
+    </message>
+    <message>
+        <source>the reachable orientations make a badly conditioned set (condition number %1)</source>
+        <translation>dosažitelné orientace tvoří špatně podmíněnou sadu (číslo podmíněnosti %1)</translation>
+    </message>
+    <message>
+        <source>neither the brush off nor on: nothing to record</source>
+        <translation>kartáč ani vypnutý, ani zapnutý: není co zaznamenat</translation>
+    </message>
+    <message>
+        <source>the brush on without a tool: the motor is not mounted</source>
+        <translation>kartáč zapnutý bez nástroje: motor není namontován</translation>
+    </message>
+    <message>
+        <source>the brush on alone needs a baseline: without a motor-off run the motor's switch-on shift cannot be told from the arm's offset (record the brush off and on, or give a baseline)</source>
+        <translation>jen se zapnutým kartáčem je potřeba referenční měření: bez běhu s vypnutým motorem nelze posun po zapnutí motoru odlišit od offsetu ramene (zaznamenejte kartáč vypnutý i zapnutý, nebo zadejte referenční měření)</translation>
+    </message>
+    <message>
+        <source>a recorded pose holds a value that is not a number</source>
+        <translation>zaznamenaná poloha obsahuje hodnotu, která není číslo</translation>
+    </message>
+    <message>
+        <source>the poses are too alike to separate the unknowns (condition number %1, at most %2): spread the flange's orientations more</source>
+        <translation>polohy jsou si příliš podobné, neznámé nelze oddělit (číslo podmíněnosti %1, nejvýše %2): rozložte orientace příruby více</translation>
+    </message>
+    <message>
+        <source>the fitted mass is %1 kg: no tool, or the wrench is wrong</source>
+        <translation>proložená hmotnost je %1 kg: chybí nástroj, nebo je chybný silový vektor</translation>
+    </message>
+    <message>
+        <source>the tool's mass less the baseline's is %1 kg</source>
+        <translation>hmotnost nástroje po odečtení referenčního měření je %1 kg</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::ArmView</name>
     <message>
         <source>3D view: no OpenGL on this display</source>
@@ -3660,6 +3731,145 @@ Přesto ukončit?</translation>
     </message>
 </context>
 <context>
+    <name>cleaning</name>
+    <message>
+        <source>%1%2</source>
+        <translation>%1%2</translation>
+    </message>
+    <message>
+        <source>%1: must be within %2–%3 %4</source>
+        <translation>%1: musí být v rozmezí %2–%3 %4</translation>
+    </message>
+    <message>
+        <source>force_limit_n: must be above force_n</source>
+        <translation>force_limit_n: musí být větší než force_n</translation>
+    </message>
+    <message>
+        <source>normal_stiffness_n_per_m: force_n / normal_stiffness_n_per_m must reach 3 cm beyond the standoff</source>
+        <translation>normal_stiffness_n_per_m: force_n / normal_stiffness_n_per_m musí sahat 3 cm za odstup od povrchu</translation>
+    </message>
+    <message>
+        <source>heel back</source>
+        <translation>pata zezadu</translation>
+    </message>
+    <message>
+        <source>side +y, behind</source>
+        <translation>bok +y, vzadu</translation>
+    </message>
+    <message>
+        <source>side +y, in front</source>
+        <translation>bok +y, vpředu</translation>
+    </message>
+    <message>
+        <source>top</source>
+        <translation>shora</translation>
+    </message>
+    <message>
+        <source>toe front</source>
+        <translation>špička zepředu</translation>
+    </message>
+    <message>
+        <source>side -y</source>
+        <translation>bok -y</translation>
+    </message>
+    <message>
+        <source>cleaning settings: %1</source>
+        <translation>nastavení čištění není platné: %1</translation>
+    </message>
+    <message>
+        <source>the shoe has no surface with regions to plan on</source>
+        <translation>bota nemá povrch s oblastmi, na kterém by šlo plánovat</translation>
+    </message>
+    <message>
+        <source>the robot is not of the iiwa's structure: no analytic IK</source>
+        <translation>robot nemá strukturu iiwa: chybí analytická IK</translation>
+    </message>
+    <message>
+        <source>the shoe has no upper above its sole</source>
+        <translation>bota nemá nad podešví žádný svršek</translation>
+    </message>
+    <message>
+        <source>across x=%1 mm</source>
+        <translation>napříč x = %1 mm</translation>
+    </message>
+    <message>
+        <source>toe front y=%1 mm</source>
+        <translation>špička zepředu y = %1 mm</translation>
+    </message>
+    <message>
+        <source>heel back y=%1 mm</source>
+        <translation>pata zezadu y = %1 mm</translation>
+    </message>
+    <message>
+        <source>no configuration reaches it</source>
+        <translation>žádná konfigurace ramene na něj nedosáhne</translation>
+    </message>
+    <message>
+        <source>a joint would come within %1° of its limit</source>
+        <translation>kloub by se přiblížil ke své mezi na méně než %1°</translation>
+    </message>
+    <message>
+        <source>the arm or the tool's body comes closer to the shoe than %1 mm</source>
+        <translation>rameno nebo tělo nástroje se přiblíží k botě na méně než %1 mm</translation>
+    </message>
+    <message>
+        <source>the arm would change its configuration inside the stroke</source>
+        <translation>rameno by uprostřed tahu změnilo konfiguraci</translation>
+    </message>
+    <message>
+        <source>touch '%1': the shoe has no surface there</source>
+        <translation>dotyk „%1“: bota tam nemá žádný povrch</translation>
+    </message>
+    <message>
+        <source>touch '%1': %2</source>
+        <translation>dotyk „%1“: %2</translation>
+    </message>
+    <message>
+        <source>stroke '%1': %2</source>
+        <translation>tah „%1“: %2</translation>
+    </message>
+    <message>
+        <source>%1, first half</source>
+        <translation>%1, první polovina</translation>
+    </message>
+    <message>
+        <source>%1, second half</source>
+        <translation>%1, druhá polovina</translation>
+    </message>
+    <message>
+        <source>no stroke reaches the shoe's upper</source>
+        <translation>žádný tah nedosáhne na svršek boty</translation>
+    </message>
+    <message>
+        <source>'touch %1'</source>
+        <translation>dotyk „%1“</translation>
+    </message>
+    <message>
+        <source>stroke '%1'</source>
+        <translation>tah „%1“</translation>
+    </message>
+    <message>
+        <source>%1: no clear way to it from the touch before</source>
+        <translation>%1: od předchozího dotyku k němu nevede volná cesta</translation>
+    </message>
+    <message>
+        <source>%1: no clear way to it from the stroke before</source>
+        <translation>%1: od předchozího tahu k němu nevede volná cesta</translation>
+    </message>
+    <message>
+        <source>%1: no clear way up from its start</source>
+        <translation>%1: z jeho začátku nevede volná cesta nahoru</translation>
+    </message>
+    <message>
+        <source>%1: no clear way down to it from above</source>
+        <translation>%1: shora k němu nevede volná cesta dolů</translation>
+    </message>
+    <message>
+        <source>the plan has no shoe to plan again</source>
+        <translation>plán nemá botu, pro kterou by šel naplánovat znovu</translation>
+    </message>
+</context>
+<context>
     <name>ik</name>
     <message>
         <source>joint %1 outside its limits</source>
@@ -3789,6 +3999,33 @@ Přesto ukončit?</translation>
     <message>
         <source>expected one of %1, got '%2'</source>
         <translation>očekáváno jedno z %1, zadáno „%2“</translation>
+    </message>
+</context>
+<context>
+    <name>shoe</name>
+    <message>
+        <source>%1%2</source>
+        <translation>%1%2</translation>
+    </message>
+    <message>
+        <source>the shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS)</source>
+        <translation>bota nalezena %1, %2, %3 mm a %4° od očekávané polohy (proložení %5 mm RMS)</translation>
+    </message>
+    <message>
+        <source>%1, where it cannot be brushed: %2</source>
+        <translation>%1, kde ji nelze vykartáčovat: %2</translation>
+    </message>
+    <message>
+        <source>its strokes differ from the plan's</source>
+        <translation>její tahy se liší od tahů plánu</translation>
+    </message>
+    <message>
+        <source>only %1 touches found the shoe (4 are needed)</source>
+        <translation>počet dotyků, které botu našly: jen %1 (potřeba jsou 4)</translation>
+    </message>
+    <message>
+        <source>touch %1 is %2 mm from the shoe's surface as fitted (more than %3 mm): the shoe is not the one described, or something else was touched</source>
+        <translation>dotyk %1 je %2 mm od proloženého povrchu boty (víc než %3 mm): bota není ta popsaná, nebo se dotyk trefil do něčeho jiného</translation>
     </message>
 </context>
 </TS>

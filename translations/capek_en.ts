@@ -1121,6 +1121,77 @@
     </message>
 </context>
 <context>
+    <name>calibration</name>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1: cannot be read</translation>
+    </message>
+    <message>
+        <source>%1: format: expected "capek-calibration-baseline" (written by capek calibrate --mount none)</source>
+        <translation>%1: format: expected "capek-calibration-baseline" (written by capek calibrate --mount none)</translation>
+    </message>
+    <message>
+        <source>%1: %2: expected a number</source>
+        <translation>%1: %2: expected a number</translation>
+    </message>
+    <message>
+        <source>%1: %2: expected %3 numbers</source>
+        <translation>%1: %2: expected %3 numbers</translation>
+    </message>
+    <message>
+        <source>%1: %2: expected a list of joint vectors</source>
+        <translation>%1: %2: expected a list of joint vectors</translation>
+    </message>
+    <message>
+        <source>recorded at %1 poses, this run plans %2 (--poses)</source>
+        <translation>recorded at %1 poses, this run plans %2 (--poses)</translation>
+    </message>
+    <message>
+        <source>recorded at other poses (pose %1 differs): run the baseline from the same start pose with the same --poses</source>
+        <translation>recorded at other poses (pose %1 differs): run the baseline from the same start pose with the same --poses</translation>
+    </message>
+    <message>
+        <source>at least 6 poses are needed, got %1</source>
+        <translation>at least 6 poses are needed, got %1</translation>
+    </message>
+    <message>
+        <source>only %1 orientations are reachable at the calibration point</source>
+        <translation>only %1 orientations are reachable at the calibration point</translation>
+    </message>
+    <message>
+        <source>the reachable orientations make a badly conditioned set (condition number %1)</source>
+        <translation>the reachable orientations make a badly conditioned set (condition number %1)</translation>
+    </message>
+    <message>
+        <source>neither the brush off nor on: nothing to record</source>
+        <translation>neither the brush off nor on: nothing to record</translation>
+    </message>
+    <message>
+        <source>the brush on without a tool: the motor is not mounted</source>
+        <translation>the brush on without a tool: the motor is not mounted</translation>
+    </message>
+    <message>
+        <source>the brush on alone needs a baseline: without a motor-off run the motor's switch-on shift cannot be told from the arm's offset (record the brush off and on, or give a baseline)</source>
+        <translation>the brush on alone needs a baseline: without a motor-off run the motor's switch-on shift cannot be told from the arm's offset (record the brush off and on, or give a baseline)</translation>
+    </message>
+    <message>
+        <source>a recorded pose holds a value that is not a number</source>
+        <translation>a recorded pose holds a value that is not a number</translation>
+    </message>
+    <message>
+        <source>the poses are too alike to separate the unknowns (condition number %1, at most %2): spread the flange's orientations more</source>
+        <translation>the poses are too alike to separate the unknowns (condition number %1, at most %2): spread the flange's orientations more</translation>
+    </message>
+    <message>
+        <source>the fitted mass is %1 kg: no tool, or the wrench is wrong</source>
+        <translation>the fitted mass is %1 kg: no tool, or the wrench is wrong</translation>
+    </message>
+    <message>
+        <source>the tool's mass less the baseline's is %1 kg</source>
+        <translation>the tool's mass less the baseline's is %1 kg</translation>
+    </message>
+</context>
+<context>
     <name>capek::console::ArmView</name>
     <message>
         <source>3D view: no OpenGL on this display</source>
@@ -3660,6 +3731,145 @@ Quit anyway?</translation>
     </message>
 </context>
 <context>
+    <name>cleaning</name>
+    <message>
+        <source>%1%2</source>
+        <translation>%1%2</translation>
+    </message>
+    <message>
+        <source>%1: must be within %2–%3 %4</source>
+        <translation>%1: must be within %2–%3 %4</translation>
+    </message>
+    <message>
+        <source>force_limit_n: must be above force_n</source>
+        <translation>force_limit_n: must be above force_n</translation>
+    </message>
+    <message>
+        <source>normal_stiffness_n_per_m: force_n / normal_stiffness_n_per_m must reach 3 cm beyond the standoff</source>
+        <translation>normal_stiffness_n_per_m: force_n / normal_stiffness_n_per_m must reach 3 cm beyond the standoff</translation>
+    </message>
+    <message>
+        <source>heel back</source>
+        <translation>heel back</translation>
+    </message>
+    <message>
+        <source>side +y, behind</source>
+        <translation>side +y, behind</translation>
+    </message>
+    <message>
+        <source>side +y, in front</source>
+        <translation>side +y, in front</translation>
+    </message>
+    <message>
+        <source>top</source>
+        <translation>top</translation>
+    </message>
+    <message>
+        <source>toe front</source>
+        <translation>toe front</translation>
+    </message>
+    <message>
+        <source>side -y</source>
+        <translation>side -y</translation>
+    </message>
+    <message>
+        <source>cleaning settings: %1</source>
+        <translation>cleaning settings: %1</translation>
+    </message>
+    <message>
+        <source>the shoe has no surface with regions to plan on</source>
+        <translation>the shoe has no surface with regions to plan on</translation>
+    </message>
+    <message>
+        <source>the robot is not of the iiwa's structure: no analytic IK</source>
+        <translation>the robot is not of the iiwa's structure: no analytic IK</translation>
+    </message>
+    <message>
+        <source>the shoe has no upper above its sole</source>
+        <translation>the shoe has no upper above its sole</translation>
+    </message>
+    <message>
+        <source>across x=%1 mm</source>
+        <translation>across x=%1 mm</translation>
+    </message>
+    <message>
+        <source>toe front y=%1 mm</source>
+        <translation>toe front y=%1 mm</translation>
+    </message>
+    <message>
+        <source>heel back y=%1 mm</source>
+        <translation>heel back y=%1 mm</translation>
+    </message>
+    <message>
+        <source>no configuration reaches it</source>
+        <translation>no configuration reaches it</translation>
+    </message>
+    <message>
+        <source>a joint would come within %1° of its limit</source>
+        <translation>a joint would come within %1° of its limit</translation>
+    </message>
+    <message>
+        <source>the arm or the tool's body comes closer to the shoe than %1 mm</source>
+        <translation>the arm or the tool's body comes closer to the shoe than %1 mm</translation>
+    </message>
+    <message>
+        <source>the arm would change its configuration inside the stroke</source>
+        <translation>the arm would change its configuration inside the stroke</translation>
+    </message>
+    <message>
+        <source>touch '%1': the shoe has no surface there</source>
+        <translation>touch '%1': the shoe has no surface there</translation>
+    </message>
+    <message>
+        <source>touch '%1': %2</source>
+        <translation>touch '%1': %2</translation>
+    </message>
+    <message>
+        <source>stroke '%1': %2</source>
+        <translation>stroke '%1': %2</translation>
+    </message>
+    <message>
+        <source>%1, first half</source>
+        <translation>%1, first half</translation>
+    </message>
+    <message>
+        <source>%1, second half</source>
+        <translation>%1, second half</translation>
+    </message>
+    <message>
+        <source>no stroke reaches the shoe's upper</source>
+        <translation>no stroke reaches the shoe's upper</translation>
+    </message>
+    <message>
+        <source>'touch %1'</source>
+        <translation>'touch %1'</translation>
+    </message>
+    <message>
+        <source>stroke '%1'</source>
+        <translation>stroke '%1'</translation>
+    </message>
+    <message>
+        <source>%1: no clear way to it from the touch before</source>
+        <translation>%1: no clear way to it from the touch before</translation>
+    </message>
+    <message>
+        <source>%1: no clear way to it from the stroke before</source>
+        <translation>%1: no clear way to it from the stroke before</translation>
+    </message>
+    <message>
+        <source>%1: no clear way up from its start</source>
+        <translation>%1: no clear way up from its start</translation>
+    </message>
+    <message>
+        <source>%1: no clear way down to it from above</source>
+        <translation>%1: no clear way down to it from above</translation>
+    </message>
+    <message>
+        <source>the plan has no shoe to plan again</source>
+        <translation>the plan has no shoe to plan again</translation>
+    </message>
+</context>
+<context>
     <name>ik</name>
     <message>
         <source>joint %1 outside its limits</source>
@@ -3789,6 +3999,33 @@ Quit anyway?</translation>
     <message>
         <source>expected one of %1, got '%2'</source>
         <translation>expected one of %1, got '%2'</translation>
+    </message>
+</context>
+<context>
+    <name>shoe</name>
+    <message>
+        <source>%1%2</source>
+        <translation>%1%2</translation>
+    </message>
+    <message>
+        <source>the shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS)</source>
+        <translation>the shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS)</translation>
+    </message>
+    <message>
+        <source>%1, where it cannot be brushed: %2</source>
+        <translation>%1, where it cannot be brushed: %2</translation>
+    </message>
+    <message>
+        <source>its strokes differ from the plan's</source>
+        <translation>its strokes differ from the plan's</translation>
+    </message>
+    <message>
+        <source>only %1 touches found the shoe (4 are needed)</source>
+        <translation>only %1 touches found the shoe (4 are needed)</translation>
+    </message>
+    <message>
+        <source>touch %1 is %2 mm from the shoe's surface as fitted (more than %3 mm): the shoe is not the one described, or something else was touched</source>
+        <translation>touch %1 is %2 mm from the shoe's surface as fitted (more than %3 mm): the shoe is not the one described, or something else was touched</translation>
     </message>
 </context>
 </TS>

@@ -305,11 +305,11 @@ bool CalibrationWizard::setBaselineFile(const QString& path, QString* error) {
   baseline_error_.clear();
   if (!path.isEmpty()) {
     CalibrationBaseline b;
-    std::string why;
+    Phrase why;
     if (load_baseline(path.toStdString(), b, &why))
       baseline_ = std::move(b);
     else
-      baseline_error_ = QString::fromStdString(why);
+      baseline_error_ = Texts::phrase(why);
   }
   checkChoices();
   if (error) *error = baseline_error_;
@@ -337,13 +337,13 @@ QString CalibrationWizard::problemText() const {
 QString CalibrationWizard::choicesProblem() const {
   if (!baseline_error_.isEmpty()) return tr("Baseline: %1").arg(baseline_error_);
   const CalibrationRunSettings s = runSettings();
-  if (const std::string why = check_calibration_settings(s); !why.empty()) return QString::fromStdString(why);
+  if (const Phrase why = check_calibration_settings(s); !why.empty()) return Texts::phrase(why);
   QString why;
   const auto planned = facade_->plan_calibration(s.poses, &why);
   if (planned.empty()) return tr("No calibration poses from here: %1").arg(why);
   if (baseline_) {
-    if (const std::string m = poses_mismatch(baseline_->poses, planned); !m.empty())
-      return tr("Baseline: %1").arg(QString::fromStdString(m));
+    if (const Phrase m = poses_mismatch(baseline_->poses, planned); !m.empty())
+      return tr("Baseline: %1").arg(Texts::phrase(m));
   }
   return {};
 }

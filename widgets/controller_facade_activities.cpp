@@ -145,9 +145,9 @@ bool ControllerFacade::apply_tool(const ToolDescription& tool, QString* error) {
 
 std::vector<JointVector> ControllerFacade::plan_calibration(const CalibrationPoseSettings& s, QString* why) const {
   const JointVector q = history_.size() > 0 ? history_.latest().q_rad : named_pose(options_.pose.toStdString()).value();
-  std::string reason;
+  Phrase reason;
   auto poses = calibration_poses(robot_, s, q, &reason);
-  if (why) *why = QString::fromStdString(reason);
+  if (why) *why = Texts::phrase(reason);
   return poses;
 }
 
@@ -156,8 +156,8 @@ bool ControllerFacade::start_calibration(const CalibrationRunSettings& s, Confir
     if (error) *error = tr("an experiment, a calibration or a cleaning is already running");
     return false;
   }
-  if (const std::string why = check_calibration_settings(s); !why.empty()) {
-    if (error) *error = QString::fromStdString(why);
+  if (const Phrase why = check_calibration_settings(s); !why.empty()) {
+    if (error) *error = Texts::phrase(why);
     return false;
   }
   calibration_settings_ = s;

@@ -10,6 +10,7 @@
 #include "controller_facade.hpp"
 #include "gui_asker.hpp"
 #include "run_meta.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -37,16 +38,16 @@ constexpr double kForceHistoryS = 30;  // the normal force the GUI keeps
 std::optional<CleaningPlan> ControllerFacade::plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
                                                             QString* why) const {
   if (const auto p = s.validate(); !p.empty()) {
-    if (why) *why = QString::fromStdString(p.front());
+    if (why) *why = Texts::phrase(p.front());
     return std::nullopt;
   }
   if (shoe.mesh.triangles.empty()) {
     if (why) *why = tr("the shoe has no surface to brush");
     return std::nullopt;
   }
-  std::string reason;
+  Phrase reason;
   auto plan = capek::plan_cleaning(robot_, shoe.mesh, shoe.pose, roller_of(current_tool()), s, period_s_, &reason);
-  if (!plan && why) *why = QString::fromStdString(reason);
+  if (!plan && why) *why = Texts::phrase(reason);
   return plan;
 }
 

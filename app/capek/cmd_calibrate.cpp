@@ -59,12 +59,12 @@ int cmd_calibrate(Args& args) {
   bool have_baseline = false;
   if (const auto file = args.value("--baseline")) {
     if (s.no_tool) args.fail("--baseline: not with --mount none (that run makes the baseline)");
-    std::string why;
-    if (!load_baseline(*file, baseline, &why)) args.fail("--baseline: " + why);
+    Phrase why;
+    if (!load_baseline(*file, baseline, &why)) args.fail("--baseline: " + to_string(why));
     have_baseline = true;
     s.baseline = baseline.estimate;
   }
-  if (const std::string why = check_calibration_settings(s); !why.empty()) args.fail("--brush: " + why);
+  if (const Phrase why = check_calibration_settings(s); !why.empty()) args.fail("--brush: " + to_string(why));
   ToolPartSpec flange_part;
   bool have_flange = false;
   if (const auto file = args.value("--flange-part")) {
@@ -93,9 +93,9 @@ int cmd_calibrate(Args& args) {
   std::string error;
   // The baseline holds the arm's error at its own poses only: refuse a run that would plan others.
   if (have_baseline && !robot_link) {
-    const auto planned = calibration_poses(robot, s.poses, start, &error);
-    if (const std::string m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
-      args.fail("--baseline: " + m);
+    const auto planned = calibration_poses(robot, s.poses, start);
+    if (const Phrase m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
+      args.fail("--baseline: " + to_string(m));
   }
 
   std::unique_ptr<SimulatedCell> cell;
@@ -105,9 +105,9 @@ int cmd_calibrate(Args& args) {
     RobotState first;
     auto fri_link = open_robot_link(*robot_link, loop_settings, &first);
     if (have_baseline) {
-      const auto planned = calibration_poses(robot, s.poses, first.q_rad, &error);
-      if (const std::string m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
-        throw std::runtime_error("--baseline: " + m);
+      const auto planned = calibration_poses(robot, s.poses, first.q_rad);
+      if (const Phrase m = poses_mismatch(baseline.poses, planned); !planned.empty() && !m.empty())
+        throw std::runtime_error("--baseline: " + to_string(m));
     }
     link = std::move(fri_link);
   } else {

@@ -48,7 +48,7 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
   const bool plots = !args.flag("--no-plots");
   const bool progress = args.flag("--progress");
   args.finish();
-  if (const auto p = clean.validate(); !p.empty()) args.fail(p.front());
+  if (const auto p = clean.validate(); !p.empty()) args.fail(to_string(p.front()));
 
   auto loaded = load_shoe_yaml_file(*shoe_file);
   if (!loaded.ok()) args.fail("--shoe: " + loaded.errors.front().to_string());
@@ -63,8 +63,9 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
   const RobotDescription& robot = RobotDescription::builtin();
 
   std::string error;
-  auto plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &error);
-  if (!plan) throw std::runtime_error("the plan cannot be run: " + error);
+  Phrase why;
+  auto plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &why);
+  if (!plan) throw std::runtime_error("the plan cannot be run: " + to_string(why));
   std::fprintf(stderr, "capek: clean: %zu touches and %zu strokes planned, about %.0f s\n", plan->probes.size(),
                plan->strokes.size(), plan->estimated_s);
 
@@ -88,8 +89,8 @@ int cmd_clean(Args& args, const std::vector<std::string>& command_line) {
     // The loop follows the robot's period: the plan's paths are sampled at the loop's.
     if (settings.period_s != planned_period_s) {
       cell_settings.period_s = settings.period_s;
-      plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &error);
-      if (!plan) throw std::runtime_error("the plan cannot be run at the robot's period: " + error);
+      plan = plan_cleaning(robot, shoe.mesh, shoe.pose, *tool.roller, clean, settings.period_s, &why);
+      if (!plan) throw std::runtime_error("the plan cannot be run at the robot's period: " + to_string(why));
     }
   } else {
     cell = SimulatedCell::create(robot, cell_settings, plan->entry, &error);

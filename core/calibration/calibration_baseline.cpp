@@ -21,14 +21,18 @@ std::string baseline_json(const CalibrationRunResult& r, const CalibrationPoseSe
   return json_text(doc) + "\n";
 }
 
-bool load_baseline(const std::string& path, CalibrationBaseline& b, std::string* why) {
+bool load_baseline(const std::string& path, CalibrationBaseline& b, Phrase* why) {
   const auto text = read_text_file(path);
   if (!text) {
-    *why = path + ": cannot be read";
+    *why = Phrase(CAPEK_PHRASE("calibration", "%1: cannot be read"), {path});
     return false;
   }
-  const auto doc = parse_json(*text, path, why);  // "path:line:column: not JSON: …"
-  if (!doc) return false;
+  std::string not_json;
+  const auto doc = parse_json(*text, path, &not_json);  // "path:line:column: not JSON: …", the parser's English
+  if (!doc) {
+    *why = Phrase(not_json);
+    return false;
+  }
   using Json = nlohmann::ordered_json;
   static const Json kAbsent;
   // A member, or null when absent (also when the document is not an object).
@@ -38,7 +42,10 @@ bool load_baseline(const std::string& path, CalibrationBaseline& b, std::string*
   };
   auto finite = [](const Json& v) { return v.is_number() && std::isfinite(v.get<double>()); };
   if (member("format") != "capek-calibration-baseline") {
-    *why = path + ": format: expected \"capek-calibration-baseline\" (written by capek calibrate --mount none)";
+    *why = Phrase(CAPEK_PHRASE("calibration",
+                               "%1: format: expected \"capek-calibration-baseline\" (written by capek calibrate "
+                               "--mount none)"),
+                  {path});
     return false;
   }
   auto vec = [&](const Json& v, std::size_t n, double* out) {
@@ -51,28 +58,29 @@ bool load_baseline(const std::string& path, CalibrationBaseline& b, std::string*
   };
   b.estimate.ok = true;
   if (!finite(member("mass_kg"))) {
-    *why = path + ": mass_kg: expected a number";
+    *why = Phrase(CAPEK_PHRASE("calibration", "%1: %2: expected a number"), {path, "mass_kg"});
     return false;
   }
   b.estimate.mass_kg = member("mass_kg").get<double>();
   if (!vec(member("first_moment_kgm"), 3, b.estimate.first_moment.data())) {
-    *why = path + ": first_moment_kgm: expected 3 numbers";
+    *why = Phrase(CAPEK_PHRASE("calibration", "%1: %2: expected %3 numbers"), {path, "first_moment_kgm", 3});
     return false;
   }
   if (!vec(member("offset"), 6, b.estimate.offset.data())) {
-    *why = path + ": offset: expected 6 numbers";
+    *why = Phrase(CAPEK_PHRASE("calibration", "%1: %2: expected %3 numbers"), {path, "offset", 6});
     return false;
   }
   b.estimate.condition = member("condition").is_number() ? member("condition").get<double>() : 0;
   const Json& poses = member("poses");
   if (!poses.is_array() || poses.empty()) {
-    *why = path + ": poses: expected a list of joint vectors";
+    *why = Phrase(CAPEK_PHRASE("calibration", "%1: %2: expected a list of joint vectors"), {path, "poses"});
     return false;
   }
   for (std::size_t i = 0; i < poses.size(); ++i) {
     JointVector q;
     if (!vec(poses[i], kJoints, q.data())) {
-      *why = path + ": poses[" + std::to_string(i) + "]: expected 7 numbers";
+      *why = Phrase(CAPEK_PHRASE("calibration", "%1: %2: expected %3 numbers"),
+                    {path, "poses[" + std::to_string(i) + "]", kJoints});
       return false;
     }
     b.poses.push_back(q);
@@ -80,14 +88,16 @@ bool load_baseline(const std::string& path, CalibrationBaseline& b, std::string*
   return true;
 }
 
-std::string poses_mismatch(const std::vector<JointVector>& baseline, const std::vector<JointVector>& planned) {
+Phrase poses_mismatch(const std::vector<JointVector>& baseline, const std::vector<JointVector>& planned) {
   if (baseline.size() != planned.size())
-    return "recorded at " + std::to_string(baseline.size()) + " poses, this run plans " +
-           std::to_string(planned.size()) + " (--poses)";
+    return Phrase(CAPEK_PHRASE("calibration", "recorded at %1 poses, this run plans %2 (--poses)"),
+                  {baseline.size(), planned.size()});
   for (std::size_t i = 0; i < planned.size(); ++i)
     if ((baseline[i] - planned[i]).cwiseAbs().maxCoeff() > 1e-3)
-      return "recorded at other poses (pose " + std::to_string(i + 1) +
-             " differs): run the baseline from the same start pose with the same --poses";
+      return Phrase(CAPEK_PHRASE("calibration",
+                                 "recorded at other poses (pose %1 differs): run the baseline from the same "
+                                 "start pose with the same --poses"),
+                    {i + 1});
   return {};
 }
 

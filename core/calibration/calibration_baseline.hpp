@@ -17,8 +17,8 @@ struct CalibrationBaseline {
 
 std::string baseline_json(const CalibrationRunResult& r, const CalibrationPoseSettings& s);
 // Reads a baseline file back; false with the reason (naming the file and key) when it is not one.
-bool load_baseline(const std::string& path, CalibrationBaseline& b, std::string* why);
+bool load_baseline(const std::string& path, CalibrationBaseline& b, Phrase* why);
 // Empty when the baseline was recorded at these poses, else why not.
-std::string poses_mismatch(const std::vector<JointVector>& baseline, const std::vector<JointVector>& planned);
+Phrase poses_mismatch(const std::vector<JointVector>& baseline, const std::vector<JointVector>& planned);
 
 }  // namespace capek

@@ -70,15 +70,16 @@ double payload_condition(const std::vector<Eigen::Matrix3d>& orientations) {
 }
 
 std::vector<JointVector> calibration_poses(const RobotDescription& robot, const CalibrationPoseSettings& s,
-                                           const JointVector& start, std::string* why) {
-  auto refuse = [&](const std::string& reason) {
+                                           const JointVector& start, Phrase* why) {
+  auto refuse = [&](const Phrase& reason) {
     if (why) *why = reason;
     return std::vector<JointVector>{};
   };
-  if (s.count < 6) return refuse("at least 6 poses are needed, got " + std::to_string(s.count));
+  if (s.count < 6) return refuse(Phrase(CAPEK_PHRASE("calibration", "at least 6 poses are needed, got %1"), {s.count}));
   const std::vector<Candidate> all = reachable(robot, s, start);
   if (static_cast<int>(all.size()) < s.count)
-    return refuse("only " + std::to_string(all.size()) + " orientations are reachable at the calibration point");
+    return refuse(Phrase(CAPEK_PHRASE("calibration", "only %1 orientations are reachable at the calibration point"),
+                         {all.size()}));
   // Farthest-point selection: start with the orientation nearest the arm's own, then always add
   // the candidate farthest (in rotation angle) from every one chosen.
   std::vector<int> chosen;
@@ -102,8 +103,9 @@ std::vector<JointVector> calibration_poses(const RobotDescription& robot, const 
   for (int c : chosen) rs.push_back(all[c].r);
   const double cond = payload_condition(rs);
   if (!(cond <= kMaxPayloadCondition))
-    return refuse("the reachable orientations make a badly conditioned set (condition number " +
-                  std::to_string(static_cast<int>(cond)) + ")");
+    return refuse(Phrase(
+        CAPEK_PHRASE("calibration", "the reachable orientations make a badly conditioned set (condition number %1)"),
+        {static_cast<int>(cond)}));
   // Visit order: each next pose the nearest in joint space to the one before.
   std::vector<JointVector> out;
   std::vector<bool> used(chosen.size(), false);

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "model/robot_description.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -23,6 +24,6 @@ double payload_condition(const std::vector<Eigen::Matrix3d>& orientations);
 // one before; empty with the reason when the reachable orientations cannot make a well-conditioned
 // set (payload_condition above kMaxPayloadCondition).
 std::vector<JointVector> calibration_poses(const RobotDescription& robot, const CalibrationPoseSettings& settings,
-                                           const JointVector& start, std::string* why = nullptr);
+                                           const JointVector& start, Phrase* why = nullptr);
 
 }  // namespace capek

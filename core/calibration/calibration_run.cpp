@@ -56,12 +56,16 @@ const char* to_string(CalibrationPhase p) {
   return "?";
 }
 
-std::string check_calibration_settings(const CalibrationRunSettings& s) {
-  if (!s.brush_off && !s.brush_on) return "neither the brush off nor on: nothing to record";
-  if (s.brush_on && s.no_tool) return "the brush on without a tool: the motor is not mounted";
+Phrase check_calibration_settings(const CalibrationRunSettings& s) {
+  if (!s.brush_off && !s.brush_on)
+    return Phrase(CAPEK_PHRASE("calibration", "neither the brush off nor on: nothing to record"));
+  if (s.brush_on && s.no_tool)
+    return Phrase(CAPEK_PHRASE("calibration", "the brush on without a tool: the motor is not mounted"));
   if (s.brush_on && !s.brush_off && !s.baseline)
-    return "the brush on alone needs a baseline: without a motor-off run the motor's switch-on shift cannot be told "
-           "from the arm's offset (record the brush off and on, or give a baseline)";
+    return Phrase(
+        CAPEK_PHRASE("calibration",
+                     "the brush on alone needs a baseline: without a motor-off run the motor's switch-on shift "
+                     "cannot be told from the arm's offset (record the brush off and on, or give a baseline)"));
   return {};
 }
 
@@ -74,11 +78,11 @@ CalibrationRunResult run_calibration(Session& session, const CalibrationRunSetti
     out.why = std::move(why);
     return out;
   };
-  if (std::string why = check_calibration_settings(s); !why.empty()) return fail(ActivityNote::text(std::move(why)));
+  if (Phrase why = check_calibration_settings(s); !why.empty()) return fail(ActivityNote::text(std::move(why)));
   if (session.loop().stopped()) return fail(ActivityNote::latched(C::RefusedStopLatched, session.loop()));
   const RobotDescription& robot = session.robot();
   Driver d(session);
-  std::string no_poses;
+  Phrase no_poses;
   out.poses = calibration_poses(robot, s.poses, d.state().q_rad, &no_poses);
   if (out.poses.empty()) return fail(ActivityNote::text(std::move(no_poses)));
   // A joint-position robot: the calibration must not move with the wrench it measures.

@@ -32,7 +32,7 @@ struct CalibrationRunSettings {
 // Empty when these settings can be run, else why not (checked before any motion). The brush on
 // alone needs a baseline: without a motor-off run the fitted offset is the arm's error plus the
 // motor's shift, and only the baseline tells the two apart.
-std::string check_calibration_settings(const CalibrationRunSettings& s);
+Phrase check_calibration_settings(const CalibrationRunSettings& s);
 
 enum class CalibrationPhase { Moving, SpinningUp, Settling, Repeating, Recording };
 const char* to_string(CalibrationPhase p);  // "moving", "spinning up", "settling", "repeating", "recording"

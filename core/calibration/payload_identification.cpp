@@ -22,7 +22,7 @@ PayloadEstimate identify_payload(const std::vector<PayloadObservation>& poses, b
   PayloadEstimate out;
   const int n = static_cast<int>(poses.size());
   if (n < 6) {
-    out.error = "at least 6 poses are needed, got " + std::to_string(n);
+    out.error = Phrase(CAPEK_PHRASE("calibration", "at least 6 poses are needed, got %1"), {n});
     return out;
   }
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(6 * n, 10);
@@ -38,7 +38,7 @@ PayloadEstimate identify_payload(const std::vector<PayloadObservation>& poses, b
     b.segment<6>(6 * k) = poses[k].wrench;
   }
   if (!a.allFinite() || !b.allFinite()) {
-    out.error = "a recorded pose holds a value that is not a number";
+    out.error = Phrase(CAPEK_PHRASE("calibration", "a recorded pose holds a value that is not a number"));
     return out;
   }
   // Scale the columns to unit norm so the condition number compares the poses, not the units.
@@ -48,19 +48,19 @@ PayloadEstimate identify_payload(const std::vector<PayloadObservation>& poses, b
   const Eigen::VectorXd sv = svd.singularValues();
   out.condition = sv(sv.size() - 1) > 0 ? sv(0) / sv(sv.size() - 1) : INFINITY;
   if (!(out.condition <= kMaxPayloadCondition)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "the poses are too alike to separate the unknowns (condition number %.0f, at most %.0f): spread "
-                  "the flange's orientations more",
-                  out.condition, kMaxPayloadCondition);
-    out.error = buf;
+    out.error = Phrase(CAPEK_PHRASE("calibration",
+                                    "the poses are too alike to separate the unknowns (condition number %1, "
+                                    "at most %2): spread the flange's orientations more"),
+                       {Phrase::Arg::f(out.condition, 0), Phrase::Arg::f(kMaxPayloadCondition, 0)});
     return out;
   }
   const Eigen::VectorXd x = scale.cwiseInverse().asDiagonal() * svd.solve(b);
   out.mass_kg = x(0);
   out.first_moment = x.segment<3>(1);
   if (!baseline && !(out.mass_kg > 0.01)) {
-    out.error = "the fitted mass is " + std::to_string(out.mass_kg) + " kg: no tool, or the wrench is wrong";
+    // std::to_string's %f
+    out.error = Phrase(CAPEK_PHRASE("calibration", "the fitted mass is %1 kg: no tool, or the wrench is wrong"),
+                       {Phrase::Arg::f(out.mass_kg, 6)});
     return out;
   }
   out.com_m = std::abs(out.mass_kg) > 1e-9 ? Eigen::Vector3d(out.first_moment / out.mass_kg) : Eigen::Vector3d::Zero();
@@ -81,7 +81,8 @@ PayloadEstimate subtract_baseline(const PayloadEstimate& t, const PayloadEstimat
   out.offset = t.offset - b.offset;
   if (!(out.mass_kg > 0.01)) {
     out.ok = false;
-    out.error = "the tool's mass less the baseline's is " + std::to_string(out.mass_kg) + " kg";
+    out.error = Phrase(CAPEK_PHRASE("calibration", "the tool's mass less the baseline's is %1 kg"),
+                       {Phrase::Arg::f(out.mass_kg, 6)});
     return out;
   }
   out.com_m = out.first_moment / out.mass_kg;

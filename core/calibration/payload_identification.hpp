@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "model/types.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -17,7 +18,7 @@ struct PayloadObservation {
 // wrench offset in the flange frame (a sensor bias; here mostly the controller model's error).
 struct PayloadEstimate {
   bool ok = false;
-  std::string error;  // why not, when !ok
+  Phrase error;  // why not, when !ok
   double mass_kg = 0;
   Eigen::Vector3d com_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();  // m·c: what the fit is linear in

@@ -23,10 +23,9 @@ constexpr double kTouchWaitS = 1.9;           // … and of a touch's seek over 
 constexpr double kMinMarginRad = deg_to_rad(5);  // from a joint's limit along a stroke: the stop's is 2°
 constexpr double kViaMarginRad = deg_to_rad(3);  // … and at a way point between strokes (no press moves it)
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
+// printf's %+.*f as a phrase: the sign always written, the figure in the operator's format.
+Phrase signed_figure(double v, int decimals) {
+  return Phrase(CAPEK_PHRASE("cleaning", "%1%2"), {std::signbit(v) ? "-" : "+", Phrase::Arg::f(std::abs(v), decimals)});
 }
 
 // The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -113,6 +112,7 @@ int touch_mesh(const MeshQuery& query, double radius, int iterations, bool on_su
 // A stroke before IK: the roller's axis (shoe frame) and the centre path with its contacts.
 struct Sweep {
   std::string name;
+  Phrase label;          // the name as a phrase, for a reason that names the stroke (to_string(label) == name)
   Eigen::Vector3d axis;  // the roller's, shoe frame (horizontal)
   std::vector<Eigen::Vector3d> centres, contacts, normals;  // shoe frame
   ShoeRegion region = ShoeRegion::Vamp;
@@ -122,11 +122,12 @@ struct Sweep {
 // `axis`: for each direction d(θ) = cos θ·up + sin θ·side in that plane, the section's farthest point
 // along d (the roller rolls over the section's convex hull, never into a hollow it cannot enter),
 // then corrected in 3D to touch the mesh's nearest point along its normal.
-Sweep sweep(const std::string& name, const TriangleMesh& mesh, const MeshQuery& query, const Eigen::Vector3d& axis,
+Sweep sweep(const Phrase& name, const TriangleMesh& mesh, const MeshQuery& query, const Eigen::Vector3d& axis,
             double offset, const Eigen::Vector3d& side, double from_deg, double to_deg, double radius,
             bool extend_front = true, bool extend_back = true) {
   Sweep s;
-  s.name = name;
+  s.name = to_string(name);
+  s.label = name;
   s.axis = axis;
   std::vector<Eigen::Vector3d> section;
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
@@ -330,14 +331,16 @@ struct Candidate {
 
 }  // namespace
 
-std::vector<std::string> CleaningSettings::validate() const {
-  std::vector<std::string> p;
+std::vector<Phrase> CleaningSettings::validate() const {
+  std::vector<Phrase> p;
   auto within = [&](const char* name, double v, double lo, double hi, const char* unit) {
-    if (!(v >= lo && v <= hi)) p.push_back(std::string(name) + ": must be within " + fmt("%g–%g", lo, hi) + " " + unit);
+    if (!(v >= lo && v <= hi))
+      p.emplace_back(CAPEK_PHRASE("cleaning", "%1: must be within %2–%3 %4"),
+                     std::vector<Phrase::Arg>{name, Phrase::Arg::g(lo), Phrase::Arg::g(hi), unit});
   };
   within("force_n", force_n, 1, 30, "N");
   within("force_limit_n", force_limit_n, 5, 150, "N");
-  if (force_limit_n <= force_n) p.push_back("force_limit_n: must be above force_n");
+  if (force_limit_n <= force_n) p.emplace_back(CAPEK_PHRASE("cleaning", "force_limit_n: must be above force_n"));
   within("stroke_speed_m_s", stroke_speed_m_s, 0.005, 0.2, "m/s");
   within("standoff_m", standoff_m, 0, 0.06, "m");
   within("located_standoff_m", located_standoff_m, 0.005, 0.06, "m");
@@ -348,7 +351,9 @@ std::vector<std::string> CleaningSettings::validate() const {
   within("clearance_m", clearance_m, 0, 0.1, "m");
   within("normal_stiffness_n_per_m", normal_stiffness_n_per_m, 50, 5000, "N/m");
   if (force_n / normal_stiffness_n_per_m < standoff_m + 0.03)
-    p.push_back("normal_stiffness_n_per_m: force_n / normal_stiffness_n_per_m must reach 3 cm beyond the standoff");
+    p.emplace_back(CAPEK_PHRASE(
+        "cleaning",
+        "normal_stiffness_n_per_m: force_n / normal_stiffness_n_per_m must reach 3 cm beyond the standoff"));
   within("tangential_stiffness_n_per_m", tangential_stiffness_n_per_m, 500, 20000, "N/m");
   return p;
 }
@@ -378,32 +383,34 @@ constexpr double kBristleGiveM = 0.01;  // how far the bristles (and the leather
 // of the upper's height: the roller's lowest point then stays above the stand's plate (which
 // reaches 2 cm beyond the sole) even with the shoe 3 cm lower than expected.
 struct ProbeSpec {
-  const char* name;
+  const char *context, *name;  // CAPEK_PHRASE: a reason names the touch in the operator's language
   Eigen::Vector3d at;    // fractions of the extent, 0–1, of the point aimed at
   Eigen::Vector3d from;  // the direction it is aimed from
   Eigen::Vector3d axis;  // the roller's, shoe frame
 };
 const ProbeSpec kProbes[] = {
-    {"heel back", {0.0, 0.5, 0.75}, {-1, 0, 0}, {0, 1, 0}},
-    {"side +y, behind", {0.1, 1.0, 0.75}, {0, 1, 0}, {1, 0, 0}},
-    {"side +y, in front", {0.35, 1.0, 0.75}, {0, 1, 0}, {1, 0, 0}},
-    {"top", {0.3, 0.5, 1.0}, {0, 0, 1}, {1, 0, 0}},
-    {"toe front", {1.0, 0.5, 0.75}, {1, 0, 0}, {0, 1, 0}},
-    {"side -y", {0.4, 0.0, 0.75}, {0, -1, 0}, {1, 0, 0}},
+    {CAPEK_PHRASE("cleaning", "heel back"), {0.0, 0.5, 0.75}, {-1, 0, 0}, {0, 1, 0}},
+    {CAPEK_PHRASE("cleaning", "side +y, behind"), {0.1, 1.0, 0.75}, {0, 1, 0}, {1, 0, 0}},
+    {CAPEK_PHRASE("cleaning", "side +y, in front"), {0.35, 1.0, 0.75}, {0, 1, 0}, {1, 0, 0}},
+    {CAPEK_PHRASE("cleaning", "top"), {0.3, 0.5, 1.0}, {0, 0, 1}, {1, 0, 0}},
+    {CAPEK_PHRASE("cleaning", "toe front"), {1.0, 0.5, 0.75}, {1, 0, 0}, {0, 1, 0}},
+    {CAPEK_PHRASE("cleaning", "side -y"), {0.4, 0.0, 0.75}, {0, -1, 0}, {1, 0, 0}},
 };
 
 std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& expected,
                                       const Pose& shoe, double stroke_standoff, bool with_probes,
                                       const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
-                                      std::string* why) {
-  auto fail = [&](const std::string& w) {
+                                      Phrase* why) {
+  auto fail = [&](const Phrase& w) {
     if (why) *why = w;
     return std::optional<CleaningPlan>();
   };
-  if (const auto p = settings.validate(); !p.empty()) return fail("cleaning settings: " + p.front());
+  if (const auto p = settings.validate(); !p.empty())
+    return fail(Phrase(CAPEK_PHRASE("cleaning", "cleaning settings: %1"), {p.front()}));
   if (mesh.triangles.empty() || mesh.regions.size() != mesh.triangles.size())
-    return fail("the shoe has no surface with regions to plan on");
-  if (!analytic_ik_supported(robot)) return fail("the robot is not of the iiwa's structure: no analytic IK");
+    return fail(Phrase(CAPEK_PHRASE("cleaning", "the shoe has no surface with regions to plan on")));
+  if (!analytic_ik_supported(robot))
+    return fail(Phrase(CAPEK_PHRASE("cleaning", "the robot is not of the iiwa's structure: no analytic IK")));
 
   // The upper's extent in the shoe frame.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
@@ -414,7 +421,7 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
       hi = hi.cwiseMax(mesh.vertices[mesh.triangles[t][k]]);
     }
   }
-  if (!(hi.x() > lo.x())) return fail("the shoe has no upper above its sole");
+  if (!(hi.x() > lo.x())) return fail(Phrase(CAPEK_PHRASE("cleaning", "the shoe has no upper above its sole")));
   const MeshQuery query(mesh);
   const double r = roller.radius_m;
   const Eigen::Vector3d ex = Eigen::Vector3d::UnitX(), ey = Eigen::Vector3d::UnitY();
@@ -422,7 +429,7 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
   // The sweeps: arches across the shoe (the roller along it) from heel to toe, alternating their
   // direction, then the toe's front and the heel's back (the roller across the shoe).
   struct Spec {
-    std::string name;
+    Phrase name;
     Eigen::Vector3d axis, side;
     double offset, from_deg, to_deg;
   };
@@ -432,27 +439,25 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
   for (int k = 0; k < arches; ++k) {
     const double x = lo.x() + (k + 0.5) * length / arches;
     const bool forward = k % 2 == 0;
-    char name[64];
-    std::snprintf(name, sizeof name, "across x=%+.0f mm", 1000 * x);
+    const Phrase name(CAPEK_PHRASE("cleaning", "across x=%1 mm"), {signed_figure(1000 * x, 0)});
     specs.push_back({name, ex, ey, x, forward ? -110.0 : 110.0, forward ? 110.0 : -110.0});
   }
   const double width = hi.y() - lo.y();
   const int ends = std::max(1, static_cast<int>(std::ceil(width / (1.6 * settings.stroke_spacing_m))));
   for (int j = 0; j < ends; ++j) {
     const double y = lo.y() + (j + 0.5) * width / ends;
-    char name[64];
-    std::snprintf(name, sizeof name, "toe front y=%+.0f mm", 1000 * y);
+    const Phrase name(CAPEK_PHRASE("cleaning", "toe front y=%1 mm"), {signed_figure(1000 * y, 0)});
     specs.push_back({name, ey, ex, y, 20, 115});
   }
   for (int j = 0; j < ends; ++j) {
     const double y = lo.y() + (j + 0.5) * width / ends;
-    char name[64];
-    std::snprintf(name, sizeof name, "heel back y=%+.0f mm", 1000 * y);
+    const Phrase name(CAPEK_PHRASE("cleaning", "heel back y=%1 mm"), {signed_figure(1000 * y, 0)});
     specs.push_back({name, ey, ex, y, -20, -115});
   }
 
   const auto obstacles = obstacle_points(mesh, shoe), expected_obstacles = obstacle_points(mesh, expected);
   CleaningPlan plan;
+  std::vector<Phrase> labels;  // the touches' and strokes' names, in plan.probes' then plan.strokes' order
   plan.expected_pose = expected;
   plan.shoe_pose = shoe;
   plan.period_s = period_s;
@@ -460,7 +465,7 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
   // `standoff` outside the surface; nothing (and *problem) when no way round, configuration and δ
   // reaches and clears all of it.
   auto plan_stroke_at = [&](const Sweep& s, const Pose& shoe, const std::vector<Eigen::Vector3d>& obstacles,
-                            double standoff, double deepest, std::string* stroke_problem) -> std::optional<Stroke> {
+                            double standoff, double deepest, Phrase* stroke_problem) -> std::optional<Stroke> {
     // Base frame.
     std::vector<Eigen::Vector3d> centres, contacts, normals;
     for (std::size_t i = 0; i < s.centres.size(); ++i) {
@@ -476,7 +481,7 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
     // Which way round the roller, which configuration and which δ: the best worst-case margin over
     // the stroke's samples, every one reachable and clear.
     Candidate best;
-    std::string last_problem = "no configuration reaches it";
+    Phrase last_problem(CAPEK_PHRASE("cleaning", "no configuration reaches it"));
     for (const double sign : {1.0, -1.0}) {
       const Eigen::Vector3d a = sign * (shoe.linear() * s.axis);
       const Eigen::Matrix3d rf = flange_rotation(a, roller);
@@ -512,7 +517,8 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
         for (int c = 0; c < 8; ++c) {
           if (score[c] <= best.score) continue;
           if (score[c] < kMinMarginRad) {
-            last_problem = "a joint would come within " + fmt("%.0f°", rad_to_deg(kMinMarginRad)) + " of its limit";
+            last_problem = Phrase(CAPEK_PHRASE("cleaning", "a joint would come within %1° of its limit"),
+                                  {Phrase::Arg::f(rad_to_deg(kMinMarginRad), 0)});
             continue;
           }
           // Clear of the shoe at the checked samples.
@@ -521,8 +527,9 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
             const IkResult ik = solve_ik(robot, f, delta);
             if (clearance(robot, ik.columns[c].q, roller, obstacles) < settings.clearance_m) {
               clear = false;
-              last_problem = "the arm or the tool's body comes closer to the shoe than " +
-                             fmt("%.0f mm", 1000 * settings.clearance_m);
+              last_problem =
+                  Phrase(CAPEK_PHRASE("cleaning", "the arm or the tool's body comes closer to the shoe than %1 mm"),
+                         {Phrase::Arg::f(1000 * settings.clearance_m, 0)});
               break;
             }
           }
@@ -539,14 +546,15 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
     const Eigen::Vector3d a = best.sign * (shoe.linear() * s.axis);
     const Eigen::Matrix3d rf = flange_rotation(a, roller);
     const ArmConfiguration config = ArmConfiguration::from_column(best.column);
-    std::string problem;
+    Phrase problem;
+    std::string path_problem;  // JointPath's (loop/joint_path), in its own English
     auto joints = [&](const Eigen::Vector3d& c) -> std::optional<JointVector> {
       Pose f = Pose::Identity();
       f.linear() = rf;
       f.translation() = c - rf * roller.centre_m;
       const IkSolution sol = solve_ik(robot, f, best.delta).in_configuration(config);
       if (!sol.valid()) {
-        problem = to_string(sol.reason());
+        problem = sol.reason();
         return std::nullopt;
       }
       return sol.q;
@@ -561,7 +569,7 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
         const auto j = joints(c);
         if (!j) return nullptr;
         if (!q.empty() && (*j - q.back()).cwiseAbs().maxCoeff() > kMaxJointStep) {
-          problem = "the arm would change its configuration inside the stroke";
+          problem = Phrase(CAPEK_PHRASE("cleaning", "the arm would change its configuration inside the stroke"));
           return nullptr;
         }
         q.push_back(*j);
@@ -570,7 +578,8 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
         const double w = u - static_cast<double>(k);
         frames.push_back(task_frame(((1 - w) * line_normals[k] + w * line_normals[k1]).normalized(), a));
       }
-      auto path = JointPath::make(robot, std::move(q), std::move(frames), kSampleS, 0.5, &problem);
+      auto path = JointPath::make(robot, std::move(q), std::move(frames), kSampleS, 0.5, &path_problem);
+      if (!path) problem = Phrase(path_problem);
       return path ? std::make_shared<const JointPath>(std::move(*path)) : nullptr;
     };
     Stroke stroke;
@@ -583,18 +592,23 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
     // The approach is a hold at the stroke's start that turns the task frame onto its first normal.
     if (const auto q0 = joints(start_out)) {
       auto hold = JointPath::make(robot, {*q0, *q0}, {task_frame(normals.front(), a), task_frame(normals.front(), a)},
-                                  kSampleS, 0.5, &problem);
-      if (hold) stroke.approach = std::make_shared<const JointPath>(std::move(*hold));
+                                  kSampleS, 0.5, &path_problem);
+      if (hold)
+        stroke.approach = std::make_shared<const JointPath>(std::move(*hold));
+      else
+        problem = Phrase(path_problem);
     }
     if (stroke.approach) stroke.brush = make_path(offset, normals, settings.stroke_speed_m_s);
-    if (stroke.brush) stroke.retreat = make_path({offset.back(), end_out}, {normals.back(), normals.back()}, settings.approach_speed_m_s);
+    if (stroke.brush)
+      stroke.retreat =
+          make_path({offset.back(), end_out}, {normals.back(), normals.back()}, settings.approach_speed_m_s);
     if (!stroke.retreat) {
       *stroke_problem = problem;
       return std::nullopt;
     }
     return stroke;
   };
-  auto plan_stroke = [&](const Sweep& s, std::string* problem) {
+  auto plan_stroke = [&](const Sweep& s, Phrase* problem) {
     return plan_stroke_at(s, shoe, obstacles, stroke_standoff, kBristleGiveM, problem);
   };
   // The touches, at the expected pose, seeking from the full standoff (the shoe may be ±3 cm off).
@@ -603,19 +617,22 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
       const Eigen::Vector3d aim = lo + p.at.cwiseProduct(hi - lo) + 0.3 * p.from;
       Sweep s;
       s.name = std::string("touch ") + p.name;
+      s.label = Phrase(p.context, p.name);
       s.axis = p.axis;
       Eigen::Vector3d c = aim, q = aim, n = p.from;
       const int tri = touch_mesh(query, r, 4, false, &c, &q, &n);
-      if (tri < 0) return fail("touch '" + std::string(p.name) + "': the shoe has no surface there");
+      if (tri < 0)
+        return fail(Phrase(CAPEK_PHRASE("cleaning", "touch '%1': the shoe has no surface there"), {s.label}));
       s.region = mesh.regions[tri];
       const Eigen::Vector3d along = n.cross(p.axis).normalized();
       s.centres = {c, c + 0.002 * along};
       s.contacts = {q, q};
       s.normals = {n, n};
-      std::string problem;
+      Phrase problem;
       auto st = plan_stroke_at(s, expected, expected_obstacles, kTouchStandoffM, kUncertaintyM, &problem);
-      if (!st) return fail("touch '" + std::string(p.name) + "': " + problem);
+      if (!st) return fail(Phrase(CAPEK_PHRASE("cleaning", "touch '%1': %2"), {s.label, problem}));
       plan.probes.push_back(std::move(*st));
+      labels.push_back(s.label);
     }
   }
   // A sweep the arm cannot brush in one piece (an arch whose far side would put the motor over the
@@ -623,26 +640,28 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
   for (const Spec& spec : specs) {
     const Sweep whole = sweep(spec.name, mesh, query, spec.axis, spec.offset, spec.side, spec.from_deg, spec.to_deg, r);
     if (whole.centres.size() < 3) continue;  // a plane that misses the upper
-    std::string problem;
+    Phrase problem;
     if (auto st = plan_stroke(whole, &problem)) {
       plan.strokes.push_back(std::move(*st));
+      labels.push_back(whole.label);
       continue;
     }
-    if (std::abs(spec.to_deg - spec.from_deg) < 120) return fail("stroke '" + spec.name + "': " + problem);
+    if (std::abs(spec.to_deg - spec.from_deg) < 120)
+      return fail(Phrase(CAPEK_PHRASE("cleaning", "stroke '%1': %2"), {whole.label, problem}));
     const double mid = 0.5 * (spec.from_deg + spec.to_deg), lap = spec.to_deg > spec.from_deg ? 10 : -10;
-    const Sweep halves[2] = {
-        sweep(spec.name + ", first half", mesh, query, spec.axis, spec.offset, spec.side, spec.from_deg, mid + lap, r,
-              true, false),
-        sweep(spec.name + ", second half", mesh, query, spec.axis, spec.offset, spec.side, mid - lap, spec.to_deg, r,
-              false, true)};
+    const Sweep halves[2] = {sweep(Phrase(CAPEK_PHRASE("cleaning", "%1, first half"), {spec.name}), mesh, query,
+                                   spec.axis, spec.offset, spec.side, spec.from_deg, mid + lap, r, true, false),
+                             sweep(Phrase(CAPEK_PHRASE("cleaning", "%1, second half"), {spec.name}), mesh, query,
+                                   spec.axis, spec.offset, spec.side, mid - lap, spec.to_deg, r, false, true)};
     for (const Sweep& h : halves) {
       if (h.centres.size() < 3) continue;
       auto st = plan_stroke(h, &problem);
-      if (!st) return fail("stroke '" + h.name + "': " + problem);
+      if (!st) return fail(Phrase(CAPEK_PHRASE("cleaning", "stroke '%1': %2"), {h.label, problem}));
       plan.strokes.push_back(std::move(*st));
+      labels.push_back(h.label);
     }
   }
-  if (plan.strokes.empty()) return fail("no stroke reaches the shoe's upper");
+  if (plan.strokes.empty()) return fail(Phrase(CAPEK_PHRASE("cleaning", "no stroke reaches the shoe's upper")));
   // The moves between strokes: straight in joint space where that keeps the arm, the tool and the
   // bristles clear of the shoe at every one of 24 samples; otherwise by way of the two ends lifted
   // (8 cm, then 16 cm) in their strokes' configurations. Before the shoe is found (to and between
@@ -675,7 +694,11 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
   for (Stroke& st : plan.probes) seq.push_back(&st);
   for (Stroke& st : plan.strokes) seq.push_back(&st);
   const std::size_t probes = plan.probes.size();
-  auto what = [&](std::size_t i) { return (i < probes ? "'" : "stroke '") + seq[i]->name + "'"; };
+  // A touch's name says it is one ("touch top"); a stroke's is a place ("across x=+35 mm").
+  auto what = [&](std::size_t i) {
+    return i < probes ? Phrase(CAPEK_PHRASE("cleaning", "'touch %1'"), {labels[i]})
+                      : Phrase(CAPEK_PHRASE("cleaning", "stroke '%1'"), {labels[i]});
+  };
   for (std::size_t i = 1; i < seq.size(); ++i) {
     const bool unknown = i < probes;  // to a touch: the shoe not yet found
     const JointVector from = seq[i - 1]->retreat->back(), to = seq[i]->approach->front();
@@ -689,7 +712,10 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
         break;
       }
     }
-    if (!found) return fail(what(i) + ": no clear way to it from the " + (i <= probes ? "touch" : "stroke") + " before");
+    if (!found)
+      return fail(i <= probes
+                      ? Phrase(CAPEK_PHRASE("cleaning", "%1: no clear way to it from the touch before"), {what(i)})
+                      : Phrase(CAPEK_PHRASE("cleaning", "%1: no clear way to it from the stroke before"), {what(i)}));
   }
   for (std::size_t i = 0; i < seq.size(); ++i) {
     Stroke& st = *seq[i];
@@ -702,11 +728,11 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
       lifted_clear = true;
       break;
     }
-    if (!lifted_clear) return fail(what(i) + ": no clear way up from its start");
+    if (!lifted_clear) return fail(Phrase(CAPEK_PHRASE("cleaning", "%1: no clear way up from its start"), {what(i)}));
   }
   const auto entry = lifted(seq.front()->approach->front(), 0.12, *seq.front());
   if (!entry || !clear_move(*entry, seq.front()->approach->front(), probes > 0))
-    return fail(what(0) + ": no clear way down to it from above");
+    return fail(Phrase(CAPEK_PHRASE("cleaning", "%1: no clear way down to it from above"), {what(0)}));
   plan.entry = *entry;
   double t = transfer_s(robot, plan.entry, seq.front()->approach->front());
   for (std::size_t i = 0; i < seq.size(); ++i) {
@@ -726,8 +752,8 @@ std::optional<CleaningPlan> plan_impl(const RobotDescription& robot, const Trian
 }  // namespace
 
 std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& shoe,
-                                          const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
-                                          std::string* why) {
+                                          const RollerGeometry& roller, const CleaningSettings& settings,
+                                          double period_s, Phrase* why) {
   // With the touches first, the strokes are brushed where the shoe is found, seeking from the
   // located standoff: planned so here too, so that the preview and the estimate are of what runs.
   auto plan = plan_impl(robot, mesh, shoe, shoe, settings.locate_shoe ? settings.located_standoff_m : settings.standoff_m,
@@ -738,9 +764,9 @@ std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const T
 
 std::optional<CleaningPlan> plan_cleaning_at(const RobotDescription& robot, const CleaningPlan& plan, const Pose& found,
                                              const RollerGeometry& roller, const CleaningSettings& settings,
-                                             std::string* why) {
+                                             Phrase* why) {
   if (!plan.mesh) {
-    if (why) *why = "the plan has no shoe to plan again";
+    if (why) *why = Phrase(CAPEK_PHRASE("cleaning", "the plan has no shoe to plan again"));
     return std::nullopt;
   }
   auto again = plan_impl(robot, *plan.mesh, plan.expected_pose, found, settings.located_standoff_m, !plan.probes.empty(),

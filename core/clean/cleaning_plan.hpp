@@ -8,6 +8,7 @@
 #include "loop/joint_path.hpp"
 #include "model/robot_description.hpp"
 #include "shoe/shoe_shape.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -45,8 +46,9 @@ struct CleaningSettings {
   double located_standoff_m = 0.02;  // the found pose is good to a few mm; the bristles' give is 1–5 mm
   double locate_tolerance_m = 0.003;  // a touch further from the fitted surface: not this shoe
 
-  // Every problem, "force_n: must be within 1–30 N", empty when usable.
-  std::vector<std::string> validate() const;
+  // Every problem, "force_n: must be within 1–30 N" (a Phrase: the console words it too), empty when
+  // usable.
+  std::vector<Phrase> validate() const;
 };
 
 // One brushing stroke: a hold at its start (in the first contact's task frame) from which the force
@@ -92,14 +94,14 @@ struct CleaningPlan {
 // settings are invalid: nothing is half-planned.
 std::optional<CleaningPlan> plan_cleaning(const RobotDescription& robot, const TriangleMesh& mesh, const Pose& shoe_pose,
                                           const RollerGeometry& roller, const CleaningSettings& settings, double period_s,
-                                          std::string* why);
+                                          Phrase* why);
 
 // The same plan's touches, and its strokes planned again for the shoe at `found` (from its
 // touches: clean/shoe_locating.hpp), seeking from located_standoff_m; the first stroke's way there
 // starts at the last touch's end. Empty, with the reason, when the shoe there cannot be brushed.
 std::optional<CleaningPlan> plan_cleaning_at(const RobotDescription& robot, const CleaningPlan& plan, const Pose& found,
                                              const RollerGeometry& roller, const CleaningSettings& settings,
-                                             std::string* why);
+                                             Phrase* why);
 
 // The joint move between two strokes (and from/to the start) as the plan estimates it [s].
 double transfer_s(const RobotDescription& robot, const JointVector& from, const JointVector& to);

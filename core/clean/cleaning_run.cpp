@@ -410,7 +410,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     struct Found {
       ShoeFix fix;
       std::optional<CleaningPlan> plan;  // the strokes where it was found, when it was
-      std::string why_not;               // why they cannot be planned there
+      Phrase why_not;                    // why they cannot be planned there
     };
     auto work = std::async(std::launch::async, [&, found, contact] {
       fri::place_beside_loop();  // 1.3 s of work: off the loop's CPU, below its priority
@@ -438,15 +438,21 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
       out.why = ActivityNote::with(C::ShoeNotFound, fix.why);
       return false;
     }
-    char b[200];
-    std::snprintf(b, sizeof b, "the shoe found %+.1f, %+.1f, %+.1f mm and %+.1f° from where expected (fit %.2f mm RMS)",
-                  1000 * fix.shift_m.x(), 1000 * fix.shift_m.y(), 1000 * fix.shift_m.z(), fix.yaw_rad * 180 / kPi,
-                  1000 * fix.rms_residual_m);
-    say(b);
+    // printf's %+.1f: the sign always written, the figure in the operator's format.
+    auto signed_figure = [](double v) {
+      return Phrase(CAPEK_PHRASE("shoe", "%1%2"), {std::signbit(v) ? "-" : "+", Phrase::Arg::f(std::abs(v), 1)});
+    };
+    const Phrase found_at(
+        CAPEK_PHRASE("shoe", "the shoe found %1, %2, %3 mm and %4° from where expected (fit %5 mm RMS)"),
+        {signed_figure(1000 * fix.shift_m.x()), signed_figure(1000 * fix.shift_m.y()),
+         signed_figure(1000 * fix.shift_m.z()), signed_figure(fix.yaw_rad * 180 / kPi),
+         Phrase::Arg::f(1000 * fix.rms_residual_m, 2)});
+    say(to_string(found_at));
     located = std::move(result.plan);
     if (!located || located->strokes.size() != plan.strokes.size()) {
-      out.why = ActivityNote::text(std::string(b) + ", where it cannot be brushed: " +
-                                   (located ? "its strokes differ from the plan's" : result.why_not));
+      out.why = ActivityNote::text(Phrase(
+          CAPEK_PHRASE("shoe", "%1, where it cannot be brushed: %2"),
+          {found_at, located ? Phrase(CAPEK_PHRASE("shoe", "its strokes differ from the plan's")) : result.why_not}));
       located.reset();
       return false;
     }
@@ -647,7 +653,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   if (out.locate_tried) {
     nlohmann::ordered_json l;
     l["found"] = out.fix.ok;
-    if (!out.fix.ok) l["why"] = out.fix.why;
+    if (!out.fix.ok) l["why"] = to_string(out.fix.why);
     l["shift_m"] = {out.fix.shift_m.x(), out.fix.shift_m.y(), out.fix.shift_m.z()};
     l["yaw_deg"] = out.fix.yaw_rad * 180 / kPi;
     l["rms_residual_mm"] = 1000 * out.fix.rms_residual_m;

@@ -89,7 +89,7 @@ ShoeFix locate_shoe(const SurfaceSamples& surface, const Pose& expected, const s
                     const RollerGeometry& roller, double tolerance_m) {
   ShoeFix fix;
   if (touches.size() < kParameters) {
-    fix.why = "only " + std::to_string(touches.size()) + " touches found the shoe (4 are needed)";
+    fix.why = Phrase(CAPEK_PHRASE("shoe", "only %1 touches found the shoe (4 are needed)"), {touches.size()});
     return fix;
   }
   const double h = roller.length_m / 2, r = roller.radius_m;
@@ -158,12 +158,11 @@ ShoeFix locate_shoe(const SurfaceSamples& surface, const Pose& expected, const s
   for (int i = 0; i < f.size(); ++i)
     if (std::abs(f[i]) > fix.worst_residual_m) fix.worst_residual_m = std::abs(f[i]), fix.worst_touch = i;
   if (fix.worst_residual_m > tolerance_m) {
-    char b[200];
-    std::snprintf(b, sizeof b,
-                  "touch %d is %.1f mm from the shoe's surface as fitted (more than %.1f mm): the shoe is not the one "
-                  "described, or something else was touched",
-                  fix.worst_touch + 1, 1000 * fix.worst_residual_m, 1000 * tolerance_m);
-    fix.why = b;
+    fix.why = Phrase(
+        CAPEK_PHRASE("shoe",
+                     "touch %1 is %2 mm from the shoe's surface as fitted (more than %3 mm): the shoe "
+                     "is not the one described, or something else was touched"),
+        {fix.worst_touch + 1, Phrase::Arg::f(1000 * fix.worst_residual_m, 1), Phrase::Arg::f(1000 * tolerance_m, 1)});
     return fix;
   }
   fix.ok = true;

@@ -5,6 +5,7 @@
 #include "control/tool.hpp"
 #include "model/types.hpp"
 #include "shoe/shoe_shape.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -49,7 +50,7 @@ double touch_travel(const SurfaceSamples& surface, const Pose& shoe, const Probe
 
 struct ShoeFix {
   bool ok = false;
-  std::string why;                // when not ok
+  Phrase why;                     // when not ok
   Pose pose = Pose::Identity();   // where the shoe is (base frame)
   Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();  // from the expected pose, base frame …
   double yaw_rad = 0;             // … and the turn about the vertical through its origin

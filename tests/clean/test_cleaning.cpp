@@ -69,10 +69,10 @@ struct Cell {
 };
 
 CleaningPlan plan_for(const CleaningSettings& s, const Pose& pose = builtin_shoe().pose) {
-  std::string why;
+  Phrase why;
   const auto plan = plan_cleaning(RobotDescription::builtin(), builtin_shoe().mesh, pose, *ToolDescription::builtin().roller,
                                   s, 0.01, &why);
-  EXPECT_TRUE(plan) << why;
+  EXPECT_TRUE(plan) << to_string(why);
   return plan ? *plan : CleaningPlan{};
 }
 
@@ -98,9 +98,9 @@ TEST(CleaningPlan, BuiltinShoeIsReachedStrokeByStrokeWithoutAFlip) {
 TEST(ShoeLocating, TouchesOfAShiftedTurnedShoeGiveItsPoseBackAndAForeignShapeIsRefused) {
   const ShoeDescription shoe = builtin_shoe();
   const RollerGeometry roller;
-  std::string why;
+  Phrase why;
   const auto plan = plan_cleaning(RobotDescription::builtin(), shoe.mesh, shoe.pose, roller, CleaningSettings{}, 0.01, &why);
-  ASSERT_TRUE(plan) << why;
+  ASSERT_TRUE(plan) << to_string(why);
   ASSERT_EQ(plan->probes.size(), 6u);
   const SurfaceSamples surface(shoe.mesh);
   // Each touch as the roller would really make it on the displaced shoe: from its start along the
@@ -126,7 +126,7 @@ TEST(ShoeLocating, TouchesOfAShiftedTurnedShoeGiveItsPoseBackAndAForeignShapeIsR
                                        std::pair{Eigen::Vector3d(0.0, 0.0, 0.0), 0.0}}) {
     const Pose actual = displaced_pose(shoe.pose, shift, deg_to_rad(yaw_deg));
     const ShoeFix fix = locate_shoe(surface, shoe.pose, touches_at(actual, surface), roller);
-    ASSERT_TRUE(fix.ok) << fix.why;
+    ASSERT_TRUE(fix.ok) << to_string(fix.why);
     EXPECT_LT((fix.shift_m - shift).norm(), 0.001) << fix.shift_m.transpose();
     EXPECT_NEAR(rad_to_deg(fix.yaw_rad), yaw_deg, 0.3);
     EXPECT_LT(fix.rms_residual_m, 0.0005);
@@ -141,7 +141,7 @@ TEST(ShoeLocating, TouchesOfAShiftedTurnedShoeGiveItsPoseBackAndAForeignShapeIsR
     if (std::abs(t.normal.x()) > 0.9) t.travel_m -= 0.02;
   const ShoeFix foreign = locate_shoe(surface, shoe.pose, wide, roller);
   EXPECT_FALSE(foreign.ok);
-  EXPECT_NE(foreign.why.find("not the one described"), std::string::npos) << foreign.why;
+  EXPECT_NE(to_string(foreign.why).find("not the one described"), std::string::npos) << to_string(foreign.why);
 }
 
 TEST(JointPath, IsRefusedBeyondAJointsSpeedOrLimitAndInterpolatesBetweenSamples) {
@@ -166,26 +166,26 @@ TEST(JointPath, IsRefusedBeyondAJointsSpeedOrLimitAndInterpolatesBetweenSamples)
 TEST(CleaningPlan, AShoeOutOfReachIsRefusedNamingTheStroke) {
   Pose far = builtin_shoe().pose;
   far.translation().x() = 1.3;
-  std::string why;
+  Phrase why;
   CleaningSettings s;
   // The touches come first: the first one out of reach is named …
   EXPECT_FALSE(plan_cleaning(RobotDescription::builtin(), builtin_shoe().mesh, far, *ToolDescription::builtin().roller, s,
                              0.01, &why));
-  EXPECT_NE(why.find("touch '"), std::string::npos) << why;
+  EXPECT_NE(to_string(why).find("touch '"), std::string::npos) << to_string(why);
   // … and without them, the first stroke.
   s.locate_shoe = false;
   EXPECT_FALSE(plan_cleaning(RobotDescription::builtin(), builtin_shoe().mesh, far, *ToolDescription::builtin().roller, s,
                              0.01, &why));
-  EXPECT_NE(why.find("stroke '"), std::string::npos) << why;
+  EXPECT_NE(to_string(why).find("stroke '"), std::string::npos) << to_string(why);
 }
 
 TEST(CleaningPlan, BadSettingsAreRefusedByName) {
   CleaningSettings s;
   s.force_n = 50;
-  std::string why;
+  Phrase why;
   EXPECT_FALSE(plan_cleaning(RobotDescription::builtin(), builtin_shoe().mesh, builtin_shoe().pose,
                              *ToolDescription::builtin().roller, s, 0.01, &why));
-  EXPECT_NE(why.find("force_n"), std::string::npos) << why;
+  EXPECT_NE(to_string(why).find("force_n"), std::string::npos) << to_string(why);
 }
 
 struct RunResult {
@@ -414,7 +414,7 @@ TEST(Cleaning, AStopWhileLocatingTheShoeResumesFromThatTouch) {
   ASSERT_GE(c.ts->asked.size(), 2u);
   EXPECT_EQ(c.ts->asked.back().kind, Question::Kind::ResumeCleaning);
   EXPECT_NE(c.ts->asked.back().text.find("touch 2"), std::string::npos) << c.ts->asked.back().text;
-  EXPECT_TRUE(r.outcome.fix.ok) << r.outcome.fix.why;
+  EXPECT_TRUE(r.outcome.fix.ok) << to_string(r.outcome.fix.why);
   EXPECT_EQ(r.outcome.touches_found, 6);
 }
 

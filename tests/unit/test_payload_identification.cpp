@@ -23,9 +23,9 @@ PayloadObservation observe(const Eigen::Matrix3d& r, double m, const Eigen::Vect
 }
 
 TEST(PayloadIdentification, RecoversMassCentreAndOffsetFromPlannedPoses) {
-  std::string why;
+  Phrase why;
   const auto poses = calibration_poses(RobotDescription::builtin(), {}, named_pose("P3").value(), &why);
-  ASSERT_EQ(poses.size(), 8u) << why;
+  ASSERT_EQ(poses.size(), 8u) << to_string(why);
   const Wrench offset = (Wrench() << 0.3, -0.2, 0.5, 0.05, 0.02, -0.04).finished();
   const Eigen::Vector3d c(0.022, 0.021, 0.079);
   std::vector<PayloadObservation> obs;
@@ -36,7 +36,7 @@ TEST(PayloadIdentification, RecoversMassCentreAndOffsetFromPlannedPoses) {
     obs.push_back(observe(fk.flange.linear(), 2.991, c, offset));
   }
   const PayloadEstimate e = identify_payload(obs);
-  ASSERT_TRUE(e.ok) << e.error;
+  ASSERT_TRUE(e.ok) << to_string(e.error);
   std::printf("planned poses: condition %.2f\n", e.condition);
   EXPECT_LE(e.condition, kMaxPayloadCondition);
   EXPECT_NEAR(e.mass_kg, 2.991, 1e-9);
@@ -54,15 +54,15 @@ TEST(PayloadIdentification, PosesTooAlikeAreRefusedWithTheConditionNumber) {
   }
   const PayloadEstimate e = identify_payload(obs);
   EXPECT_FALSE(e.ok);
-  EXPECT_NE(e.error.find("too alike"), std::string::npos) << e.error;
+  EXPECT_NE(to_string(e.error).find("too alike"), std::string::npos) << to_string(e.error);
   EXPECT_GT(e.condition, kMaxPayloadCondition);
   obs.resize(5);
-  EXPECT_NE(identify_payload(obs).error.find("at least 6"), std::string::npos);
+  EXPECT_NE(to_string(identify_payload(obs).error).find("at least 6"), std::string::npos);
   CalibrationPoseSettings few;
   few.count = 4;
-  std::string why;
+  Phrase why;
   EXPECT_TRUE(calibration_poses(RobotDescription::builtin(), few, named_pose("P3").value(), &why).empty());
-  EXPECT_NE(why.find("at least 6"), std::string::npos) << why;
+  EXPECT_NE(to_string(why).find("at least 6"), std::string::npos) << to_string(why);
 }
 
 }  // namespace
