@@ -2,6 +2,7 @@
 // an experiment's start question (its plan), a parameter's validation error and the run's phase,
 // a cleaning's and the calibration's reasons. Offscreen on the real facade and simulated cell; in
 // English each reads as the core words it for the command line, in Czech it is Czech.
+#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -9,9 +10,14 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "calibration/calibration_baseline.hpp"
+#include "calibration/calibration_run.hpp"
 #include "calibration_wizard.hpp"
 #include "check/connection_check.hpp"
+#include "clean/cleaning_plan.hpp"
+#include "clean/shoe_locating.hpp"
 #include "clean_panel.hpp"
+#include "config/named_poses.hpp"
 #include "confirmation.hpp"
 #include "control/builtin_tools.hpp"
 #include "console_fixture.hpp"
@@ -282,6 +288,124 @@ class CoreTextsTest : public QObject {
     Confirmation::set_answerer({});
     QVERIFY2(ex->summary().startsWith(QStringLiteral("Přerušeno: přerušeno obsluhou")), qPrintable(ex->summary()));
     c.window->setLanguage(QStringLiteral("en"));
+  }
+
+  // The cleaning's phrases: a settings problem, a plan's reason naming the touch or the stroke with
+  // the planner's (or the IK's) reason inside, the shoe's fit inside the run's reason. English as the
+  // core words it for `capek clean`, Czech with Czech numbers and names, and in the Clean panel.
+  void cleaningPhrasesInBothLanguages() {
+    CleaningSettings fast;
+    fast.stroke_speed_m_s = 1;
+    const std::vector<Phrase> problems = fast.validate();
+    QCOMPARE(problems.size(), std::size_t(1));
+    QCOMPARE(QString::fromStdString(to_string(problems.front())),
+             QStringLiteral("stroke_speed_m_s: must be within 0.005–0.2 m/s"));
+    QCOMPARE(Texts::phrase(problems.front()), QString::fromStdString(to_string(problems.front())));
+
+    const RobotDescription& robot = RobotDescription::builtin();
+    const RollerGeometry roller = *ToolDescription::builtin().roller;
+    Pose far = builtin_shoe().pose;
+    far.translation().x() = 1.3;
+    Phrase touch, stroke;
+    QVERIFY(!plan_cleaning(robot, builtin_shoe().mesh, far, roller, CleaningSettings{}, 0.01, &touch));
+    CleaningSettings no_touches;
+    no_touches.locate_shoe = false;
+    QVERIFY(!plan_cleaning(robot, builtin_shoe().mesh, far, roller, no_touches, 0.01, &stroke));
+    QCOMPARE(QString::fromStdString(to_string(touch)),
+             QStringLiteral("touch 'heel back': no configuration reaches it"));
+    QCOMPARE(QString::fromStdString(to_string(stroke)),
+             QStringLiteral("stroke 'across x=-105 mm, first half': no configuration reaches it"));
+    QCOMPARE(Texts::phrase(touch), QString::fromStdString(to_string(touch)));
+    QCOMPARE(Texts::phrase(stroke), QString::fromStdString(to_string(stroke)));
+
+    const ShoeFix fix =
+        locate_shoe(SurfaceSamples(builtin_shoe().mesh), builtin_shoe().pose, std::vector<ProbeTouch>(3), roller);
+    QVERIFY(!fix.ok);
+    QCOMPARE(QString::fromStdString(to_string(fix.why)),
+             QStringLiteral("only 3 touches found the shoe (4 are needed)"));
+    const ActivityNote not_found = ActivityNote::with(ActivityNote::Code::ShoeNotFound, fix.why);
+    QCOMPARE(Texts::activity_note(not_found), QString::fromStdString(to_string(not_found)));
+
+    // The Clean panel's preview, refused by the settings' check, in the operator's language.
+    Console c;
+    CleanPanel* panel = c.window->cleanPanel();
+    CleaningSettings limit_below;
+    limit_below.force_n = 25;
+    limit_below.force_limit_n = 20;
+    panel->setSettings(limit_below);
+    QString english;
+    QVERIFY(!panel->requestPreview(&english));
+    QCOMPARE(english, QStringLiteral("force_limit_n: must be above force_n"));
+    c.window->setLanguage(QStringLiteral("cs"));
+    QString czech;
+    QVERIFY(!panel->requestPreview(&czech));
+    QString czech_fast;
+    QVERIFY(!c.facade->plan_cleaning(builtin_shoe(), fast, &czech_fast));
+    const QString czech_touch = Texts::phrase(touch);
+    const QString czech_stroke = Texts::phrase(stroke);
+    const QString czech_note = Texts::activity_note(not_found);
+    c.window->setLanguage(QStringLiteral("en"));
+    QCOMPARE(czech, QStringLiteral("force_limit_n: musí být větší než force_n"));
+    QCOMPARE(czech_fast, QStringLiteral("stroke_speed_m_s: musí být v rozmezí 0,005–0,2 m/s"));
+    QCOMPARE(czech_note, QStringLiteral("bota nebyla nalezena tam, kde ji uvádí její popis: počet dotyků, které botu "
+                                        "našly: jen 3 (potřeba jsou 4)"));
+    // The touch and the stroke by their Czech names (as Texts::stroke words them), the reason in Czech.
+    QCOMPARE(czech_touch, QStringLiteral("dotyk „pata zezadu“: žádná konfigurace ramene na něj nedosáhne"));
+    QCOMPARE(czech_stroke,
+             QStringLiteral("tah „napříč x = -105 mm, první polovina“: žádná konfigurace ramene na něj nedosáhne"));
+  }
+
+  // The calibration's phrases: its settings check, the poses it cannot plan, the fit's refusal and a
+  // baseline file's problem; English as `capek calibrate` prints them, Czech in the wizard.
+  void calibrationPhrasesInBothLanguages() {
+    CalibrationRunSettings nothing;
+    nothing.brush_off = nothing.brush_on = false;
+    const Phrase none = check_calibration_settings(nothing);
+    QCOMPARE(QString::fromStdString(to_string(none)),
+             QStringLiteral("neither the brush off nor on: nothing to record"));
+    CalibrationPoseSettings few;
+    few.count = 4;
+    Phrase no_poses;
+    QVERIFY(calibration_poses(RobotDescription::builtin(), few, named_pose("P3").value(), &no_poses).empty());
+    QCOMPARE(QString::fromStdString(to_string(no_poses)), QStringLiteral("at least 6 poses are needed, got 4"));
+    PayloadEstimate tool, baseline;
+    tool.ok = baseline.ok = true;
+    tool.mass_kg = 1.0;
+    baseline.mass_kg = 1.5;
+    const PayloadEstimate less = subtract_baseline(tool, baseline);
+    QVERIFY(!less.ok);
+    QCOMPARE(QString::fromStdString(to_string(less.error)),
+             QStringLiteral("the tool's mass less the baseline's is -0.500000 kg"));
+    const ActivityNote fit = ActivityNote::text(less.error);  // as run_calibration reports it
+    QCOMPARE(Texts::activity_note(fit), QString::fromStdString(to_string(fit)));
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("baseline.json"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "capek-calibration-baseline", "mass_kg": "heavy"})");
+    f.close();
+    CalibrationBaseline b;
+    Phrase bad;
+    QVERIFY(!load_baseline(path.toStdString(), b, &bad));
+    QCOMPARE(QString::fromStdString(to_string(bad)), path + QStringLiteral(": mass_kg: expected a number"));
+
+    Console c;
+    c.window->setLanguage(QStringLiteral("cs"));
+    CalibrationWizard* w = c.window->openCalibrationWizard();
+    QString error;
+    QVERIFY(!w->setBaselineFile(path, &error));
+    const QString czech_none = Texts::phrase(none);
+    const QString czech_poses = Texts::phrase(no_poses);
+    const QString czech_fit = Texts::activity_note(fit);
+    const QString problem = w->problemText();
+    w->reject();
+    c.window->setLanguage(QStringLiteral("en"));
+    QCOMPARE(error, path + QStringLiteral(": mass_kg: očekáváno číslo"));
+    QCOMPARE(problem, QStringLiteral("Referenční měření: ") + error);
+    QCOMPARE(czech_none, QStringLiteral("kartáč ani vypnutý, ani zapnutý: není co zaznamenat"));
+    QCOMPARE(czech_poses, QStringLiteral("je potřeba alespoň 6 poloh, zadáno: 4"));
+    QCOMPARE(czech_fit, QStringLiteral("hmotnost nástroje po odečtení referenčního měření je -0,500000 kg"));
   }
 
   // A cleaning answered no: its refusal in the panel is the core's English, in Czech Czech.
