@@ -10,6 +10,7 @@
 #include "controller_facade.hpp"
 #include "gui_asker.hpp"
 #include "run_meta.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -37,16 +38,16 @@ std::optional<CleaningPlan> make_plan(const RobotDescription& robot, const ShoeD
                                       const CleaningSettings& s, const RollerGeometry& roller, double period_s,
                                       QString* why) {
   if (const auto p = s.validate(); !p.empty()) {
-    if (why) *why = QString::fromStdString(p.front());
+    if (why) *why = Texts::phrase(p.front());
     return std::nullopt;
   }
   if (shoe.mesh.triangles.empty()) {
     if (why) *why = ControllerFacade::tr("the shoe has no surface to brush");
     return std::nullopt;
   }
-  std::string reason;
+  Phrase reason;
   auto plan = capek::plan_cleaning(robot, shoe.mesh, shoe.pose, roller, s, period_s, &reason);
-  if (!plan && why) *why = QString::fromStdString(reason);
+  if (!plan && why) *why = Texts::phrase(reason);
   return plan;
 }
 
