@@ -327,7 +327,7 @@ void CleanPanel::useBuiltinShoe() {
 bool CleanPanel::openShoeFile(const QString& path, QString* error) {
   auto loaded = load_shoe_yaml_file(path.toStdString());
   if (!loaded.ok()) {
-    const QString why = QString::fromStdString(loaded.error_text()).trimmed();
+    const QString why = Texts::config_errors(loaded.errors).trimmed();
     shoe_error_->setText(tr("Cannot use %1:\n%2").arg(QFileInfo(path).fileName(), why));
     shoe_error_->setVisible(true);
     if (error) *error = why;
