@@ -238,7 +238,7 @@ int run_fri(const std::vector<std::string>& args) {
       if (!link.receive(st)) {
         // The controller's IDLE ends the run; a lost link is counted and reopened, as the
         // console does after acknowledge, so one stall does not end the measurement.
-        const std::string why = link.last_error();
+        const std::string why = to_string(link.last_error());
         if (why.find("IDLE") != std::string::npos || why.find("stopped") != std::string::npos) break;
         ++losses;
         link_lost = why;
@@ -414,8 +414,8 @@ int run_fri_session(const std::vector<std::string>& args) {
       failure = why;
       return;
     }
-    if (!fri::session_period_matches(link.period_s(), run_settings.period_s, &why)) {
-      failure = "refused: " + why;
+    if (Phrase refusal; !fri::session_period_matches(link.period_s(), run_settings.period_s, &refusal)) {
+      failure = "refused: " + to_string(refusal);
       return;
     }
     Session session(link, RobotDescription::builtin(), run_settings, tool, nullptr);

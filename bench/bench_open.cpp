@@ -82,9 +82,9 @@ void write_record(const std::string& path, std::int64_t rows) {
       s.reference_p_m[j] = s.flange_p_m[j] - s.deflection[j];
     }
     s.brush_on = (i / 60000) % 2 == 1;
-    if (!w.write(s)) throw std::runtime_error("cannot write " + path + ": " + w.error());
+    if (!w.write(s)) throw std::runtime_error("cannot write " + path + ": " + to_string(w.error()));
   }
-  if (!w.close()) throw std::runtime_error("cannot write " + path + ": " + w.error());
+  if (!w.close()) throw std::runtime_error("cannot write " + path + ": " + to_string(w.error()));
 }
 
 }  // namespace

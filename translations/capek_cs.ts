@@ -3660,6 +3660,13 @@ Přesto ukončit?</translation>
     </message>
 </context>
 <context>
+    <name>experiment</name>
+    <message>
+        <source>step_rad: %1 rad on A%2 is above v_max·T = %3 rad at a period of %4 ms (%5 rad/s)</source>
+        <translation>step_rad: %1 rad na A%2 je víc než v_max·T = %3 rad při periodě %4 ms (%5 rad/s)</translation>
+    </message>
+</context>
+<context>
     <name>ik</name>
     <message>
         <source>joint %1 outside its limits</source>
@@ -3719,6 +3726,61 @@ Přesto ukončit?</translation>
     <message>
         <source>the line leaves the reachable space at %1 % of its length: %2</source>
         <translation>přímka opouští dosažitelný prostor v %1 % své délky: %2</translation>
+    </message>
+</context>
+<context>
+    <name>link</name>
+    <message>
+        <source>FRI: %1</source>
+        <translation>FRI: %1</translation>
+    </message>
+    <message>
+        <source>nothing arrived on port %1</source>
+        <translation>na port %1 nic nepřišlo</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message for %1 periods (link lost)</source>
+        <translation>FRI: žádná monitorovací zpráva (počet period: %1, spojení ztraceno)</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message for %1 periods (link lost); since the last one: %2</source>
+        <translation>FRI: žádná monitorovací zpráva (počet period: %1, spojení ztraceno); od poslední: %2</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message within %1 s</source>
+        <translation>FRI: do %1 s nepřišla žádná monitorovací zpráva</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message within %1 s: %2</source>
+        <translation>FRI: do %1 s nepřišla žádná monitorovací zpráva: %2</translation>
+    </message>
+    <message>
+        <source>FRI: receive failed</source>
+        <translation>FRI: příjem selhal</translation>
+    </message>
+    <message>
+        <source>FRI: the controller ended the session (IDLE)</source>
+        <translation>FRI: řídicí jednotka ukončila relaci (IDLE)</translation>
+    </message>
+    <message>
+        <source>FRI: link stopped</source>
+        <translation>FRI: spojení zastaveno</translation>
+    </message>
+    <message>
+        <source>the robot's FRI period is %1 ms, the loop's %2 ms</source>
+        <translation>perioda FRI robota je %1 ms, perioda smyčky %2 ms</translation>
+    </message>
+    <message>
+        <source>the robot's FRI period is %1 ms, at which the controller settings are not valid: %2</source>
+        <translation>perioda FRI robota je %1 ms a nastavení regulátoru při ní není platné: %2</translation>
+    </message>
+    <message>
+        <source>socket: %1</source>
+        <translation>socket: %1</translation>
+    </message>
+    <message>
+        <source>cannot bind %1: %2</source>
+        <translation>nelze obsadit %1: %2</translation>
     </message>
 </context>
 <context>
@@ -3789,6 +3851,73 @@ Přesto ukončit?</translation>
     <message>
         <source>expected one of %1, got '%2'</source>
         <translation>očekáváno jedno z %1, zadáno „%2“</translation>
+    </message>
+</context>
+<context>
+    <name>recorder</name>
+    <message>
+        <source>no output stream</source>
+        <translation>chybí výstupní proud</translation>
+    </message>
+    <message>
+        <source>cannot create</source>
+        <translation>nelze vytvořit</translation>
+    </message>
+    <message>
+        <source>write after close</source>
+        <translation>zápis po zavření</translation>
+    </message>
+    <message>
+        <source>write failed</source>
+        <translation>zápis selhal</translation>
+    </message>
+    <message>
+        <source>flush failed</source>
+        <translation>vyprázdnění vyrovnávací paměti selhalo</translation>
+    </message>
+    <message>
+        <source>close failed</source>
+        <translation>zavření selhalo</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 '%2'</source>
+        <translation>%1 '%2'</translation>
+    </message>
+    <message>
+        <source>%1 '%2': %3</source>
+        <translation>%1 '%2': %3</translation>
+    </message>
+    <message>
+        <source>already recording to '%1'</source>
+        <translation>už se nahrává do '%1'</translation>
+    </message>
+    <message>
+        <source>cannot create directory '%1': %2</source>
+        <translation>nelze vytvořit složku '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot create '%1': %2</source>
+        <translation>nelze vytvořit '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot start the recorder thread: %1</source>
+        <translation>nelze spustit vlákno záznamu: %1</translation>
+    </message>
+    <message>
+        <source>cannot write '%1': %2</source>
+        <translation>nelze zapsat '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot sync '%1': %2</source>
+        <translation>nelze synchronizovat '%1' na disk: %2</translation>
+    </message>
+    <message>
+        <source>cannot close '%1': %2</source>
+        <translation>nelze zavřít '%1': %2</translation>
     </message>
 </context>
 </TS>

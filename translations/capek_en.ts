@@ -3660,6 +3660,13 @@ Quit anyway?</translation>
     </message>
 </context>
 <context>
+    <name>experiment</name>
+    <message>
+        <source>step_rad: %1 rad on A%2 is above v_max·T = %3 rad at a period of %4 ms (%5 rad/s)</source>
+        <translation>step_rad: %1 rad on A%2 is above v_max·T = %3 rad at a period of %4 ms (%5 rad/s)</translation>
+    </message>
+</context>
+<context>
     <name>ik</name>
     <message>
         <source>joint %1 outside its limits</source>
@@ -3719,6 +3726,61 @@ Quit anyway?</translation>
     <message>
         <source>the line leaves the reachable space at %1 % of its length: %2</source>
         <translation>the line leaves the reachable space at %1 % of its length: %2</translation>
+    </message>
+</context>
+<context>
+    <name>link</name>
+    <message>
+        <source>FRI: %1</source>
+        <translation>FRI: %1</translation>
+    </message>
+    <message>
+        <source>nothing arrived on port %1</source>
+        <translation>nothing arrived on port %1</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message for %1 periods (link lost)</source>
+        <translation>FRI: no monitoring message for %1 periods (link lost)</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message for %1 periods (link lost); since the last one: %2</source>
+        <translation>FRI: no monitoring message for %1 periods (link lost); since the last one: %2</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message within %1 s</source>
+        <translation>FRI: no monitoring message within %1 s</translation>
+    </message>
+    <message>
+        <source>FRI: no monitoring message within %1 s: %2</source>
+        <translation>FRI: no monitoring message within %1 s: %2</translation>
+    </message>
+    <message>
+        <source>FRI: receive failed</source>
+        <translation>FRI: receive failed</translation>
+    </message>
+    <message>
+        <source>FRI: the controller ended the session (IDLE)</source>
+        <translation>FRI: the controller ended the session (IDLE)</translation>
+    </message>
+    <message>
+        <source>FRI: link stopped</source>
+        <translation>FRI: link stopped</translation>
+    </message>
+    <message>
+        <source>the robot's FRI period is %1 ms, the loop's %2 ms</source>
+        <translation>the robot's FRI period is %1 ms, the loop's %2 ms</translation>
+    </message>
+    <message>
+        <source>the robot's FRI period is %1 ms, at which the controller settings are not valid: %2</source>
+        <translation>the robot's FRI period is %1 ms, at which the controller settings are not valid: %2</translation>
+    </message>
+    <message>
+        <source>socket: %1</source>
+        <translation>socket: %1</translation>
+    </message>
+    <message>
+        <source>cannot bind %1: %2</source>
+        <translation>cannot bind %1: %2</translation>
     </message>
 </context>
 <context>
@@ -3789,6 +3851,73 @@ Quit anyway?</translation>
     <message>
         <source>expected one of %1, got '%2'</source>
         <translation>expected one of %1, got '%2'</translation>
+    </message>
+</context>
+<context>
+    <name>recorder</name>
+    <message>
+        <source>no output stream</source>
+        <translation>no output stream</translation>
+    </message>
+    <message>
+        <source>cannot create</source>
+        <translation>cannot create</translation>
+    </message>
+    <message>
+        <source>write after close</source>
+        <translation>write after close</translation>
+    </message>
+    <message>
+        <source>write failed</source>
+        <translation>write failed</translation>
+    </message>
+    <message>
+        <source>flush failed</source>
+        <translation>flush failed</translation>
+    </message>
+    <message>
+        <source>close failed</source>
+        <translation>close failed</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 '%2'</source>
+        <translation>%1 '%2'</translation>
+    </message>
+    <message>
+        <source>%1 '%2': %3</source>
+        <translation>%1 '%2': %3</translation>
+    </message>
+    <message>
+        <source>already recording to '%1'</source>
+        <translation>already recording to '%1'</translation>
+    </message>
+    <message>
+        <source>cannot create directory '%1': %2</source>
+        <translation>cannot create directory '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot create '%1': %2</source>
+        <translation>cannot create '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot start the recorder thread: %1</source>
+        <translation>cannot start the recorder thread: %1</translation>
+    </message>
+    <message>
+        <source>cannot write '%1': %2</source>
+        <translation>cannot write '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot sync '%1': %2</source>
+        <translation>cannot sync '%1': %2</translation>
+    </message>
+    <message>
+        <source>cannot close '%1': %2</source>
+        <translation>cannot close '%1': %2</translation>
     </message>
 </context>
 </TS>

@@ -40,7 +40,7 @@ bool ConsoleLink::receive(RobotState& state) {
     const double robot_period_s = link_->period_s();
     if (!fri::session_period_matches(robot_period_s, console_period_s_) && follow_ &&
         !fri::session_period_matches(robot_period_s, refused_period_s_)) {
-      std::string why;
+      Phrase why;
       if (follow_(robot_period_s, &why))
         console_period_s_ = robot_period_s;
       else

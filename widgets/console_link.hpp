@@ -26,7 +26,7 @@ class ConsoleLink : public RobotLink {
   // robot's period (true) or says why it cannot (false, the reason in *why), once per period a
   // session reports. Taken, the loop commands at it; refused, the session is answered, never
   // commanded, as before (issue 15: the console follows the robot's period).
-  void set_period_follower(std::function<bool(double robot_period_s, std::string* why)> follow) {
+  void set_period_follower(std::function<bool(double robot_period_s, Phrase* why)> follow) {
     follow_ = std::move(follow);
   }
 
@@ -34,7 +34,7 @@ class ConsoleLink : public RobotLink {
   void send(const RobotCommand& command) override { link_->send(command); }
   double period_s() const override { return link_->period_s(); }
   std::string description() const override { return link_->description(); }
-  std::string last_error() const override { return link_->last_error(); }
+  Phrase last_error() const override { return link_->last_error(); }
   bool real_time() const override { return link_->real_time(); }
 
   // The embedded cell rebuilt (another tool): the next state comes from this link, its time
@@ -61,7 +61,7 @@ class ConsoleLink : public RobotLink {
   std::function<void()> before_receive_;
   std::function<void(const RobotState&)> held_;
   std::function<bool(const RobotState&)> monitor_;
-  std::function<bool(double, std::string*)> follow_;
+  std::function<bool(double, Phrase*)> follow_;
   double refused_period_s_ = 0;  // the robot's period last refused (asked again only for another)
   bool period_refused_ = false;
   double time_offset_s_ = 0, last_time_s_ = 0;

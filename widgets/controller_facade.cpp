@@ -87,8 +87,8 @@ bool ControllerFacade::start(QString* error) {
     // (the last CPU unless the console's --no-pin).
     fs.realtime_priority = 80;
     auto fri = std::make_unique<fri::FriLink>(fs);
-    if (!fri->start(&why)) {
-      if (error) *error = QString::fromStdString(why);
+    if (!fri->start()) {
+      if (error) *error = Texts::phrase(fri->last_error());
       return false;
     }
     fri_ = fri.get();
@@ -104,7 +104,7 @@ bool ControllerFacade::start(QString* error) {
   link_ = std::make_unique<ConsoleLink>(
       std::move(link), fri_, period_s_, [this] { take_cell_requests(); },
       [this](const RobotState& state) { publish_held(state); });
-  link_->set_period_follower([this](double p, std::string* why) { return follow_period(p, why); });
+  link_->set_period_follower([this](double p, Phrase* why) { return follow_period(p, why); });
   ControllerSettings s;
   s.period_s = period_s_;
   active_ = submitted_ = s;
@@ -180,10 +180,12 @@ bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* erro
 
 // The worker (the loop's thread), in the link's receive: the loop takes the robot's period with
 // the settings it runs now, their filters built here, off the cycle, and taken at the next one.
-bool ControllerFacade::follow_period(double robot_period_s, std::string* why) {
+bool ControllerFacade::follow_period(double robot_period_s, Phrase* why) {
   ControllerSettings s = session_->loop().settings();
-  std::string reason;
-  if (!fri::follow_robot_period(robot_period_s, s, &reason) || !session_->loop().submit_settings(s, &reason)) {
+  Phrase reason;
+  std::string submit_reason;  // the loop's own English (ControlLoop::submit_settings), as it is
+  if (!fri::follow_robot_period(robot_period_s, s, &reason) || !session_->loop().submit_settings(s, &submit_reason)) {
+    if (reason.empty()) reason = submit_reason;
     std::lock_guard<std::mutex> lock(period_refusal_mutex_);
     period_refusal_ = reason;
     if (why) *why = reason;
@@ -196,7 +198,7 @@ bool ControllerFacade::follow_period(double robot_period_s, std::string* why) {
   }
   {
     std::lock_guard<std::mutex> lock(period_refusal_mutex_);
-    period_refusal_.clear();
+    period_refusal_ = {};
   }
   period_s_ = robot_period_s;
   return true;
@@ -204,7 +206,7 @@ bool ControllerFacade::follow_period(double robot_period_s, std::string* why) {
 
 QString ControllerFacade::period_refusal() const {
   std::lock_guard<std::mutex> lock(period_refusal_mutex_);
-  return QString::fromStdString(period_refusal_);
+  return Texts::phrase(period_refusal_);
 }
 
 void ControllerFacade::software_stop() {
@@ -311,10 +313,10 @@ double ControllerFacade::move_duration_s(const JointVector& q) const {
 }
 
 bool ControllerFacade::start_recording(const QString& dir, QString* error) {
-  std::string why;
+  Phrase why;
   const RunMeta meta = console_meta("capek-console", robot_, current_tool(), active_settings(), cell_settings_.seed);
   if (!recorder_.start(dir.toStdString(), true, meta, &why)) {
-    if (error) *error = QString::fromStdString(why);
+    if (error) *error = Texts::phrase(why);
     return false;
   }
   recording_dir_ = dir;
@@ -484,7 +486,8 @@ void ControllerFacade::link_lost() {
   link_up_ = false;
   period_refused_ = false;  // the next session says its own period
   ++link_losses_;
-  const std::string why = session_->link_error();
+  // In English: the status's detail is for logs, and the check's report is written in English.
+  const std::string why = to_string(session_->link_error());
   lost_reason_ = why;
   if (check_) {
     link_->set_monitor(nullptr);

@@ -304,11 +304,11 @@ class ControllerFacade : public QObject {
   const RobotDescription& robot_;
   CellSettings cell_settings_;
   const ToolDescription* tool_ = nullptr;
-  bool follow_period(double robot_period_s, std::string* why);  // the worker, in the link's receive
+  bool follow_period(double robot_period_s, Phrase* why);  // the worker, in the link's receive
   // The loop's period: the cell's, or over FRI the robot's session's once followed (worker writes).
   std::atomic<double> period_s_{0.01};
   mutable std::mutex period_refusal_mutex_;
-  std::string period_refusal_;  // why the robot's period could not be followed
+  Phrase period_refusal_;  // why the robot's period could not be followed
   std::unique_ptr<SimulatedCell> cell_;
   std::unique_ptr<ConsoleLink> link_;  // over SimLink on the cell, or over the FriLink
   fri::FriLink* fri_ = nullptr;        // under link_ when it is the FriLink

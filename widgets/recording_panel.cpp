@@ -16,6 +16,7 @@
 
 #include "language.hpp"
 #include "controller_facade.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 
@@ -88,7 +89,7 @@ bool RecordingPanel::startRecording(QString* error) {
 
 void RecordingPanel::stopRecording() {
   facade_->stop_recording();
-  const QString e = QString::fromStdString(facade_->recorder().error());
+  const QString e = Texts::phrase(facade_->recorder().error());
   error_->setText(e);
   refresh();
 }

@@ -181,7 +181,7 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
   std::filesystem::create_directories(plan.out, ec);
   if (ec) throw std::runtime_error("cannot create " + plan.out + ": " + ec.message());
   CsvSampleWriter csv(plan.out + "/samples.csv", false);
-  if (!csv.ok()) throw std::runtime_error(csv.error());
+  if (!csv.ok()) throw std::runtime_error(to_string(csv.error()));
 
   StateSampler sampler(robot);
   Sample sample;
@@ -194,7 +194,7 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
   const long cycles = std::lround(plan.duration_s / settings.period_s);
   auto write = [&](const RobotState& s) {
     sampler.fill(s, 0, 0, sample);
-    if (!csv.write(sample)) throw std::runtime_error(csv.error());
+    if (!csv.write(sample)) throw std::runtime_error(to_string(csv.error()));
   };
   write(cell->state());
   for (long k = 1; k <= cycles; ++k) {
@@ -221,7 +221,7 @@ int cmd_sim(Args& args, const std::vector<std::string>& command_line) {
       std::this_thread::sleep_until(clock_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                       std::chrono::duration<double>(k * settings.period_s)));
   }
-  if (!csv.close()) throw std::runtime_error(csv.error());
+  if (!csv.close()) throw std::runtime_error(to_string(csv.error()));
 
   RunMeta meta =
       run_meta("capek sim", command_line, settings.seed, settings.period_s, robot.name, to_string(settings.tool));

@@ -276,10 +276,10 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
       f.figure = fmt("sendPeriod %u ms × receiveMultiplier %u = %g ms (the controller settings' period: %g ms)",
                      link.send_period_ms, link.receive_multiplier, period_s * 1e3, settings_period_s * 1e3);
       ControllerSettings at = settings_.controller;
-      std::string why;
+      Phrase why;
       if (!fri::follow_robot_period(period_s, at, &why)) {
         f.verdict = Verdict::Fail;
-        f.detail = why + ": a commanding session would be refused";
+        f.detail = to_string(why) + ": a commanding session would be refused";
         set_hint(f, CheckHint::PeriodNotAllowed);
       } else if (fri::session_period_matches(period_s, settings_period_s)) {
         f.detail = "the loop runs at the session's period";
@@ -758,7 +758,7 @@ CheckReport run_connection_check(fri::FriLink& link, const RobotDescription& rob
   }
   CheckLinkFigures figures = link_figures(link);
   figures.ended_early = ended || cancelled;
-  figures.end_reason = cancelled ? "cancelled" : ended ? link.last_error() : "";
+  figures.end_reason = cancelled ? "cancelled" : ended ? to_string(link.last_error()) : "";
   return check.evaluate(figures);
 }
 

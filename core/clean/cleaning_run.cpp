@@ -295,7 +295,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
   meta.parameters.push_back({"strokes", static_cast<double>(plan.strokes.size())});
   meta.extra.emplace_back("activity", "clean-shoe");
   std::string error;
-  if (!recorder.start(out_dir, true, meta, &error)) return refuse(ActivityNote::with(C::CannotRecord, error));
+  if (Phrase why; !recorder.start(out_dir, true, meta, &why)) return refuse(ActivityNote::with(C::CannotRecord, why));
 
   Run run(session, hooks, recorder, coverage, shoe_in_base, roller, settings.force_n);
   auto say = [&](const std::string& what) {

@@ -52,14 +52,15 @@ class JointStep : public Procedure {
 
   // The step is one period's travel at most: the loop refuses more (ControlLoop::step_to), so a
   // run at another period is refused here, before anything moves, with the limit named.
-  std::string check(const Params& p, const RobotDescription& robot, double period_s) const override {
+  // (The figures as fmt() writes them: 3 significant digits, 4 for the limit and v_max; all finite here.)
+  Phrase check(const Params& p, const RobotDescription& robot, double period_s) const override {
     const int j = static_cast<int>(p.number("joint")) - 1;
     const double step = std::abs(p.number("step_rad"));
     const double limit = ControlLoop::step_limit_rad(robot.joints[j], period_s);
     if (step <= limit) return {};
-    return "step_rad: " + fmt(step, "rad") + " on A" + std::to_string(j + 1) +
-           " is above v_max·T = " + fmt(limit, "rad", 4) + " at a period of " + fmt(period_s * 1e3, "ms") + " (" +
-           fmt(robot.joints[j].velocity_max_rad_s, "rad/s", 4) + ")";
+    return {CAPEK_PHRASE("experiment", "step_rad: %1 rad on A%2 is above v_max·T = %3 rad at a period of %4 ms (%5 rad/s)"),
+            {Phrase::Arg::g(step, 3), j + 1, Phrase::Arg::g(limit, 4), Phrase::Arg::g(period_s * 1e3, 3),
+             Phrase::Arg::g(robot.joints[j].velocity_max_rad_s, 4)}};
   }
 
   void run(ExperimentContext& ctx) override {

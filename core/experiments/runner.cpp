@@ -304,9 +304,9 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   const ControllerSettings settings = procedure.settings(params, before);
   if (const auto problems = settings.validate(); !problems.empty()) return refuse(ActivityNote::with(C::Settings, problems.front()));
   // The one session-period rule (core/fri), as capek --robot, capek-sim and the console apply it.
-  if (std::string why; !fri::session_period_matches(session.period_s(), settings.period_s, &why))
+  if (Phrase why; !fri::session_period_matches(session.period_s(), settings.period_s, &why))
     return refuse(ActivityNote::with(C::Settings, why));
-  if (std::string why = procedure.check(params, robot, session.period_s()); !why.empty())
+  if (Phrase why = procedure.check(params, robot, session.period_s()); !why.empty())
     return refuse(ActivityNote::text(std::move(why)));
   const JointVector start = procedure.start_pose(params);
   const bool at_start = (state.q_rad - start).cwiseAbs().maxCoeff() < 1e-3;
@@ -330,7 +330,7 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   for (auto& p : params.for_meta()) meta.parameters.push_back(p);
   meta.extra.emplace_back("experiment", procedure.name());
   std::string error;
-  if (!recorder.start(out_dir, true, meta, &error)) return refuse(ActivityNote::with(C::CannotRecord, error));
+  if (Phrase why; !recorder.start(out_dir, true, meta, &why)) return refuse(ActivityNote::with(C::CannotRecord, why));
   ctx.recorder_ = &recorder;
   // The run's own controller and tool, taken by the session's loop at its next cycle boundary.
   loop.submit_settings(settings);

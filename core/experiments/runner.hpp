@@ -10,6 +10,7 @@
 #include "control/tool.hpp"
 #include "experiments/parameters.hpp"
 #include "experiments/plot_spec.hpp"
+#include "util/phrase.hpp"
 #include "experiments/run_phase.hpp"
 #include "link/robot_link.hpp"
 #include "loop/control_loop.hpp"
@@ -53,7 +54,7 @@ class Procedure {
   virtual double planned_s(const Params& p, const RobotDescription& robot) const = 0;
   // Why these parameters cannot run on this robot at this period (empty: they can), asked before
   // anything moves; e.g. a step beyond what one period at v_max travels.
-  virtual std::string check(const Params&, const RobotDescription&, double /*period_s*/) const { return {}; }
+  virtual Phrase check(const Params&, const RobotDescription&, double /*period_s*/) const { return {}; }
   // The brush motor runs during the run (the confirmation says so).
   virtual bool uses_brush(const Params&) const { return false; }
   // The motions and stimuli. Every ExperimentContext call that runs cycles returns false once the

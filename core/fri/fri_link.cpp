@@ -13,14 +13,6 @@
 
 namespace capek::fri {
 namespace {
-// "10" rather than std::to_string's "10.000000".
-inline std::string seconds_text(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", s);
-  return b;
-}
-}  // namespace
-namespace {
 
 using Clock = std::chrono::steady_clock;
 
@@ -63,13 +55,13 @@ FriLink::~FriLink() {
 }
 
 bool FriLink::start(std::string* error) {
-  std::string why;
+  Phrase why;
   std::lock_guard io(io_mutex_);
   if (!socket_.open({settings_.bind_address, settings_.port}, &why)) {
     std::lock_guard lock(mutex_);
-    error_ = "FRI: " + why;
+    error_ = Phrase(CAPEK_PHRASE("link", "FRI: %1"), {why});
     ended_ = true;
-    if (error) *error = error_;
+    if (error) *error = to_string(error_);
     return false;
   }
   stopping_ = false;
@@ -100,10 +92,10 @@ void FriLink::stop() {
   socket_.close();
 }
 
-void FriLink::end(const std::string& why) {
+void FriLink::end(Phrase why) {
   {
     std::lock_guard lock(mutex_);
-    if (!ended_) error_ = why;
+    if (!ended_) error_ = std::move(why);
     ended_ = true;
     pending_ = false;
     in_hand_.valid = false;
@@ -116,7 +108,7 @@ void FriLink::reopen() {
   std::lock_guard lock(mutex_);
   reopen_requested_ = true;
   ended_ = false;
-  error_.clear();
+  error_ = {};
 }
 
 FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
@@ -145,12 +137,24 @@ FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
     // loaded machine; a 1 ms link's 5 periods are 5 ms), so it is read rather than the link ended.
     if (t >= deadline_ns && !(in_session_ && socket_.wait(0) > 0)) {
       // What came instead, if anything: a controller of another version is not silence.
-      std::string refused = refusals();
-      if (refused.empty() && !in_session_) refused = "nothing arrived on port " + std::to_string(local_port());
-      end((in_session_ ? "FRI: no monitoring message for " + std::to_string(settings_.receive_timeout_periods) +
-                             " periods (link lost)"
-                       : "FRI: no monitoring message within " + seconds_text(settings_.await_s) + " s") +
-          (refused.empty() ? "" : (in_session_ ? "; since the last one: " : ": ") + refused));
+      // (The refusals are the English of to_string(LinkRefusals), as they are: the console words
+      // them from the figures in the waiting banner.)
+      const std::string refusals_text = refusals();
+      Phrase refused = refusals_text;
+      if (refusals_text.empty() && !in_session_)
+        refused = Phrase(CAPEK_PHRASE("link", "nothing arrived on port %1"), {std::to_string(local_port())});
+      const int periods = settings_.receive_timeout_periods;
+      if (in_session_)
+        end(refused.empty()
+                ? Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message for %1 periods (link lost)"), {periods})
+                : Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message for %1 periods (link lost); since the last "
+                                              "one: %2"),
+                         {periods, refused}));
+      else
+        end(refused.empty()
+                ? Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message within %1 s"), {Phrase::Arg::g(settings_.await_s)})
+                : Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message within %1 s: %2"),
+                         {Phrase::Arg::g(settings_.await_s), refused}));
       return Pumped::Ended;
     }
     // Short slices so stop() and reopen() are seen within 20 ms, and the keeper gives the socket
@@ -179,7 +183,7 @@ FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
       io_mutex_.lock();
       if (stopping_ || !socket_.is_open()) return Pumped::Stopped;
       if (ready < 0) {
-        end("FRI: receive failed");
+        end(Phrase(CAPEK_PHRASE("link", "FRI: receive failed")));
         return Pumped::Ended;
       }
       if (ready == 0) continue;
@@ -195,7 +199,7 @@ FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
     }
     if (n == 0) continue;
     if (n < 0) {
-      end("FRI: receive failed");
+      end(Phrase(CAPEK_PHRASE("link", "FRI: receive failed")));
       return Pumped::Ended;
     }
     // The datagram's age when this thread got it: the latency counts from the kernel's arrival.
@@ -227,7 +231,7 @@ FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
     if (m.session == SessionState::Idle) {
       // Never answered. After a session it is the session's end.
       if (in_session_) {
-        end("FRI: the controller ended the session (IDLE)");
+        end(Phrase(CAPEK_PHRASE("link", "FRI: the controller ended the session (IDLE)")));
         return Pumped::Ended;
       }
       std::lock_guard lock(mutex_);
@@ -624,7 +628,7 @@ bool FriLink::receive(RobotState& state) {
   loop_in_receive_ = false;
   if (r == Pumped::Cycle) return true;
   std::lock_guard lock(mutex_);
-  if (error_.empty()) error_ = "FRI: link stopped";
+  if (error_.empty()) error_ = Phrase(CAPEK_PHRASE("link", "FRI: link stopped"));
   return false;
 }
 
@@ -657,11 +661,11 @@ double FriLink::period_s() const {
   return period_s_locked();
 }
 
-bool session_period_matches(double robot_period_s, double loop_period_s, std::string* why) {
+bool session_period_matches(double robot_period_s, double loop_period_s, Phrase* why) {
   if (std::abs(robot_period_s - loop_period_s) <= 1e-9) return true;
   if (why)
-    *why = "the robot's FRI period is " + seconds_text(1e3 * robot_period_s) + " ms, the loop's " +
-           seconds_text(1e3 * loop_period_s) + " ms";
+    *why = Phrase(CAPEK_PHRASE("link", "the robot's FRI period is %1 ms, the loop's %2 ms"),
+                  {Phrase::Arg::g(1e3 * robot_period_s), Phrase::Arg::g(1e3 * loop_period_s)});
   return false;
 }
 
@@ -712,7 +716,7 @@ std::string FriLink::version_note() const {
          (detected_before_ ? std::string(", before ") + to_string(version_before_) : std::string());
 }
 
-std::string FriLink::last_error() const {
+Phrase FriLink::last_error() const {
   std::lock_guard lock(mutex_);
   return error_;
 }

@@ -115,7 +115,7 @@ struct FriLinkSettings {
 // session's period (FriLink::period_s(): sendPeriod × receiveMultiplier), or the session is
 // refused. True when they are equal (to 1 ns); false otherwise, with the reason in *why
 // ("the robot's FRI period is 5 ms, the loop's 10 ms"). No heap unless refused with a reason.
-bool session_period_matches(double robot_period_s, double loop_period_s, std::string* why = nullptr);
+bool session_period_matches(double robot_period_s, double loop_period_s, Phrase* why = nullptr);
 
 // Reply latency: the monitoring message's arrival (the kernel's timestamp, so the wait for the
 // thread to run is counted) → reply sent, 1 µs bins to 2 ms. Also the loop's own share of it.
@@ -164,7 +164,7 @@ class FriLink : public RobotLink {
   double period_s() const override;
   std::string description() const override;  // to_string(describe())
   LinkDescription describe() const;
-  std::string last_error() const override;
+  Phrase last_error() const override;
 
   // The version replies are sent in: the configured one, the detected one, or nullopt before
   // detection (detect_version).
@@ -208,7 +208,7 @@ class FriLink : public RobotLink {
   LinkRefusals refusals_locked() const;
   // A monitoring message from the session's peer; true when it is one the loop must answer.
   bool handle(const MonitorMessage& m, const Endpoint& from, std::int64_t received_ns);
-  void end(const std::string& why);
+  void end(Phrase why);
   // The pending reply with `cmd`, with mutex_ held.
   void answer_locked(const RobotCommand& cmd);
   void hold_locked();
@@ -275,7 +275,7 @@ class FriLink : public RobotLink {
   std::condition_variable keeper_cv_;
   bool ended_ = false;
   bool reopen_requested_ = false;
-  std::string error_;
+  Phrase error_;
   std::uint32_t period_ms_ = 0, multiplier_ = 1;
   Endpoint session_peer_{};  // the last session's controller (peer_ is the reader's), for description()
   JointVector torque_overlay_ = JointVector::Zero();

@@ -39,19 +39,22 @@ bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s,
       return false;
     }
   }
-  if (error) *error = link.last_error();
+  if (error) *error = to_string(link.last_error());
   return false;
 }
 
-bool follow_robot_period(double robot_period_s, ControllerSettings& settings, std::string* why) {
+bool follow_robot_period(double robot_period_s, ControllerSettings& settings, Phrase* why) {
   ControllerSettings at = settings;
   at.period_s = robot_period_s;
   const std::vector<std::string> problems = at.validate();
   if (!problems.empty()) {
     if (why) {
-      *why = "the robot's FRI period is " + seconds_text(1e3 * robot_period_s) +
-             " ms, at which the controller settings are not valid: ";
-      for (std::size_t i = 0; i < problems.size(); ++i) *why += (i ? "; " : "") + problems[i];
+      // The settings' problems are their own English (ControllerSettings::validate), as they are.
+      std::string all;
+      for (std::size_t i = 0; i < problems.size(); ++i) all += (i ? "; " : "") + problems[i];
+      *why = Phrase(CAPEK_PHRASE("link", "the robot's FRI period is %1 ms, at which the controller settings are not "
+                                         "valid: %2"),
+                    {Phrase::Arg::g(1e3 * robot_period_s), all});
     }
     return false;
   }

@@ -26,6 +26,6 @@ bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s,
 // `settings` at that period when they are valid there, its filters then sized for it by whoever
 // submits them. False with the reason, `settings` unchanged, when they are not: "the robot's FRI
 // period is 2 ms, at which the controller settings are not valid: lowpass_hz: must lie in …".
-bool follow_robot_period(double robot_period_s, ControllerSettings& settings, std::string* why);
+bool follow_robot_period(double robot_period_s, ControllerSettings& settings, Phrase* why);
 
 }  // namespace capek::fri

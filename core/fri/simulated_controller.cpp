@@ -39,9 +39,9 @@ SimulatedController::SimulatedController(SimulatedCell& cell, const SimControlle
 
 bool SimulatedController::open(std::string* error) {
   // The cell is this controller's loop: it steps one period per message sent.
-  std::string why;
+  Phrase why;
   if (!session_period_matches(settings_.send_period_ms * 1e-3, cell_.settings().period_s, &why)) {
-    if (error) *error = "the simulated cell: " + why;
+    if (error) *error = "the simulated cell: " + to_string(why);
     return false;
   }
   return socket_.open(settings_.local, error);

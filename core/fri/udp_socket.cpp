@@ -76,17 +76,24 @@ void UdpSocket::close() {
 }
 
 bool UdpSocket::open(const Endpoint& local, std::string* error) {
+  Phrase why;
+  const bool opened = open(local, &why);
+  if (!opened && error) *error = to_string(why);
+  return opened;
+}
+
+bool UdpSocket::open(const Endpoint& local, Phrase* error) {
   close();
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) {
-    if (error) *error = std::string("socket: ") + std::strerror(errno);
+    if (error) *error = Phrase(CAPEK_PHRASE("link", "socket: %1"), {std::strerror(errno)});
     return false;
   }
   const int on = 1;  // kernel arrival times, for latencies that include scheduling
   ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
   const sockaddr_in s = to_sockaddr(local);
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&s), sizeof s) != 0) {
-    if (error) *error = "cannot bind " + local.to_string() + ": " + std::strerror(errno);
+    if (error) *error = Phrase(CAPEK_PHRASE("link", "cannot bind %1: %2"), {local.to_string(), std::strerror(errno)});
     close();
     return false;
   }

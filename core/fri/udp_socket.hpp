@@ -8,6 +8,8 @@
 #include <span>
 #include <string>
 
+#include "util/phrase.hpp"
+
 namespace capek::fri {
 
 struct Endpoint {
@@ -28,7 +30,9 @@ class UdpSocket {
   UdpSocket(const UdpSocket&) = delete;
   UdpSocket& operator=(const UdpSocket&) = delete;
 
-  // Binds `local` (address 0 = any interface, port 0 = an ephemeral one).
+  // Binds `local` (address 0 = any interface, port 0 = an ephemeral one). The reason as a phrase
+  // (the system's own error text verbatim inside it) for the console, or in English.
+  bool open(const Endpoint& local, Phrase* error);
   bool open(const Endpoint& local, std::string* error);
   void close();
   bool is_open() const { return fd_ >= 0; }

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "link/robot_state.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -20,7 +21,8 @@ class RobotLink {
 
   virtual double period_s() const = 0;
   virtual std::string description() const = 0;
-  virtual std::string last_error() const { return {}; }
+  // Why the link ended, in English by to_string() and in the console's language by Texts::phrase.
+  virtual Phrase last_error() const { return {}; }
   // Whether time passes on its own (a robot, a paced cell): an activity that computes for a while
   // must keep the loop cycling meanwhile. False for a simulation stepped by the cycles, whose time
   // stands still while nothing cycles.

@@ -35,7 +35,7 @@ void add_indexed(std::vector<std::string>& names, const char* prefix, const char
 
 CsvSampleWriter::CsvSampleWriter(std::FILE* file, bool controller_columns, std::size_t buffer_bytes)
     : file_(file), controller_columns_(controller_columns) {
-  if (file_ == nullptr) fail("no output stream", 0);
+  if (file_ == nullptr) fail(Phrase(CAPEK_PHRASE("recorder", "no output stream")), 0);
   init(buffer_bytes);
 }
 
@@ -43,7 +43,7 @@ CsvSampleWriter::CsvSampleWriter(const std::string& path, bool controller_column
     : controller_columns_(controller_columns), path_(path) {
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) {
-    fail("cannot create", errno);
+    fail(Phrase(CAPEK_PHRASE("recorder", "cannot create")), errno);
   } else {
     owns_file_ = true;
     // Our block buffer is the only one: each drain is then a single write(2) of whole
@@ -99,7 +99,7 @@ std::vector<std::string> CsvSampleWriter::header(bool controller_columns, bool c
 bool CsvSampleWriter::write(const Sample& s) {
   if (!ok()) return false;
   if (closed_) {
-    fail("write after close", 0);
+    fail(Phrase(CAPEK_PHRASE("recorder", "write after close")), 0);
     return false;
   }
   if (header_pending_ && !write_header(std::isfinite(s.contact_n))) return false;
@@ -148,7 +148,7 @@ bool CsvSampleWriter::drain() {
   errno = 0;
   const std::size_t n = std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
   if (n != buffer_.size()) {
-    fail("write failed", errno);
+    fail(Phrase(CAPEK_PHRASE("recorder", "write failed")), errno);
     return false;
   }
   buffer_.clear();  // keeps the capacity
@@ -162,7 +162,7 @@ bool CsvSampleWriter::flush() {
   if (!drain()) return false;
   errno = 0;
   if (std::fflush(file_) != 0 || std::ferror(file_)) {
-    fail("flush failed", errno);
+    fail(Phrase(CAPEK_PHRASE("recorder", "flush failed")), errno);
     return false;
   }
   return true;
@@ -175,20 +175,20 @@ bool CsvSampleWriter::close() {
   closed_ = true;
   if (owns_file_ && file_ != nullptr) {
     errno = 0;
-    if (std::fclose(file_) != 0) fail("close failed", errno);
+    if (std::fclose(file_) != 0) fail(Phrase(CAPEK_PHRASE("recorder", "close failed")), errno);
   }
   file_ = nullptr;
   return ok();
 }
 
-void CsvSampleWriter::fail(const char* what, int errnum) {
+// What failed, the path and the system's text verbatim.
+void CsvSampleWriter::fail(const Phrase& what, int errnum) {
   if (!error_.empty()) return;  // the first error is the one that explains the rest
-  error_ = what;
-  if (!path_.empty()) error_ += " '" + path_ + "'";
-  if (errnum != 0) {
-    error_ += ": ";
-    error_ += std::strerror(errnum);
-  }
+  if (path_.empty())
+    error_ = errnum == 0 ? what : Phrase(CAPEK_PHRASE("recorder", "%1: %2"), {what, std::strerror(errnum)});
+  else
+    error_ = errnum == 0 ? Phrase(CAPEK_PHRASE("recorder", "%1 '%2'"), {what, path_})
+                         : Phrase(CAPEK_PHRASE("recorder", "%1 '%2': %3"), {what, path_, std::strerror(errnum)});
 }
 
 }  // namespace capek

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "record/sample.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 
@@ -50,7 +51,8 @@ class CsvSampleWriter {
   bool close();
 
   bool ok() const { return error_.empty(); }
-  std::string error() const { return error_; }
+  // The first I/O error, the system's text verbatim inside it (to_string() for the English).
+  const Phrase& error() const { return error_; }
   bool controller_columns() const { return controller_columns_; }
   bool contact_column() const { return contact_column_; }       // decided by the first row
   std::uint64_t rows_written() const { return rows_written_; }  // accepted by write()
@@ -64,7 +66,7 @@ class CsvSampleWriter {
   bool write_header(bool contact_column);
   bool drain();  // fwrite the block buffer; it holds whole lines only
   bool append_line(const char* begin, const char* end);
-  void fail(const char* what, int errnum);
+  void fail(const Phrase& what, int errnum);
 
   std::FILE* file_ = nullptr;
   bool owns_file_ = false;
@@ -78,7 +80,7 @@ class CsvSampleWriter {
   std::uint64_t rows_written_ = 0;
   std::uint64_t rows_flushed_ = 0;
   std::uint64_t rows_in_buffer_ = 0;
-  std::string error_;
+  Phrase error_;
   std::array<char, kMaxRowBytes> row_{};
 };
 

@@ -28,29 +28,29 @@ Recorder::~Recorder() {
   stop();
 }
 
-bool Recorder::start(const std::string& dir, bool controller_columns, RunMeta meta, std::string* error) {
-  const auto fail = [&](const std::string& what) {
+bool Recorder::start(const std::string& dir, bool controller_columns, RunMeta meta, Phrase* error) {
+  const auto fail = [&](const Phrase& what) {
     set_error(what);
     if (error) *error = what;
     return false;
   };
   if (running_) {
     // Not through set_error: the recording under way has no problem of its own.
-    if (error) *error = "already recording to '" + dir_ + "'";
+    if (error) *error = Phrase(CAPEK_PHRASE("recorder", "already recording to '%1'"), {dir_});
     return false;
   }
   {
     std::lock_guard lock(error_mutex_);
-    error_.clear();
+    error_ = {};
   }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return fail("cannot create directory '" + dir + "': " + ec.message());
+  if (ec) return fail(Phrase(CAPEK_PHRASE("recorder", "cannot create directory '%1': %2"), {dir, ec.message()}));
   const std::string csv_path = options_.csv_path_override.empty()
                                    ? (std::filesystem::path(dir) / "samples.csv").string()
                                    : options_.csv_path_override;
   std::FILE* f = std::fopen(csv_path.c_str(), "wb");
-  if (f == nullptr) return fail("cannot create '" + csv_path + "': " + std::strerror(errno));
+  if (f == nullptr) return fail(Phrase(CAPEK_PHRASE("recorder", "cannot create '%1': %2"), {csv_path, std::strerror(errno)}));
   csv_path_ = csv_path;
   // CsvSampleWriter's block buffer holds whole lines; a stdio buffer behind it would split
   // a block at its own boundary, mid-row, and a crash would leave half a line.
@@ -76,7 +76,7 @@ bool Recorder::start(const std::string& dir, bool controller_columns, RunMeta me
     writer_.reset();
     std::fclose(file_);
     file_ = nullptr;
-    return fail(std::string("cannot start the recorder thread: ") + e.what());
+    return fail(Phrase(CAPEK_PHRASE("recorder", "cannot start the recorder thread: %1"), {e.what()}));
   }
   running_ = true;
   accepting_.store(true, std::memory_order_seq_cst);
@@ -116,12 +116,12 @@ void Recorder::stop() {
   write_meta();
 }
 
-std::string Recorder::error() const {
+Phrase Recorder::error() const {
   std::lock_guard lock(error_mutex_);
   return error_;
 }
 
-void Recorder::set_error(const std::string& what) {
+void Recorder::set_error(const Phrase& what) {
   std::lock_guard lock(error_mutex_);
   if (error_.empty()) error_ = what;  // the first one explains the rest
 }
@@ -159,7 +159,7 @@ void Recorder::consume(const Sample& s) {
 void Recorder::on_write_failure() {
   write_failed_ = true;
   failed_.store(true, std::memory_order_relaxed);
-  set_error("cannot write '" + csv_path_ + "': " + writer_->error());
+  set_error(Phrase(CAPEK_PHRASE("recorder", "cannot write '%1': %2"), {csv_path_, writer_->error()}));
   // Rows the writer accepted into its buffer that never reached the file.
   const std::uint64_t stranded = writer_->rows_written() - writer_->rows_flushed();
   writer_drops_.store(writer_drops_.load(std::memory_order_relaxed) + stranded, std::memory_order_relaxed);
@@ -191,15 +191,15 @@ void Recorder::finish_file() {
   // a device or a pipe may refuse fsync without anything being wrong.
   struct stat st {};
   if (!write_failed_ && ::fstat(::fileno(file_), &st) == 0 && S_ISREG(st.st_mode) && ::fsync(::fileno(file_)) != 0) {
-    set_error("cannot sync '" + csv_path_ + "': " + std::strerror(errno));
+    set_error(Phrase(CAPEK_PHRASE("recorder", "cannot sync '%1': %2"), {csv_path_, std::strerror(errno)}));
   }
 #endif
-  if (std::fclose(file_) != 0) set_error("cannot close '" + csv_path_ + "': " + std::strerror(errno));
+  if (std::fclose(file_) != 0) set_error(Phrase(CAPEK_PHRASE("recorder", "cannot close '%1': %2"), {csv_path_, std::strerror(errno)}));
   file_ = nullptr;
 }
 
 void Recorder::write_meta() {
-  const std::string problem = error();
+  const std::string problem = to_string(error());
   RunMeta meta = meta_;
   // Ours first: meta_json keeps the first of a repeated key, and these counts are the truth.
   std::vector<std::pair<std::string, nlohmann::ordered_json>> extra = {

@@ -58,7 +58,7 @@ class Recorder {
   // the writer. The counters and error() restart from zero. `meta` is kept for stop(); an
   // empty start_time_utc is set to now. False, with `error` set, when already recording or
   // when the directory or the file cannot be created.
-  bool start(const std::string& dir, bool controller_columns, RunMeta meta, std::string* error);
+  bool start(const std::string& dir, bool controller_columns, RunMeta meta, Phrase* error);
 
   // Producer. True when the sample will be written; false when it is dropped (ring full,
   // or writing has failed), and when not recording (not counted then: nothing was lost).
@@ -77,8 +77,9 @@ class Recorder {
   }
   // Bytes of the CSV handed to the file, header included.
   std::uint64_t bytes_written() const { return bytes_written_.load(std::memory_order_relaxed); }
-  // The first problem since start(), or empty.
-  std::string error() const;
+  // The first problem since start(), or empty: to_string() for the English (meta.json, the CLI),
+  // the console in its language (the paths and the system's texts verbatim inside it).
+  Phrase error() const;
   std::size_t ring_capacity() const { return ring_.capacity(); }
 
  private:
@@ -88,7 +89,7 @@ class Recorder {
   void finish_file();
   void on_write_failure();
   void publish_progress(bool force = false);
-  void set_error(const std::string& what);
+  void set_error(const Phrase& what);
   void write_meta();
 
   const RecorderOptions options_;
@@ -124,7 +125,7 @@ class Recorder {
   std::mutex wake_mutex_;
   std::condition_variable wake_;
   mutable std::mutex error_mutex_;
-  std::string error_;
+  Phrase error_;
 };
 
 }  // namespace capek

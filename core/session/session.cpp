@@ -13,11 +13,11 @@ Session::Session(RobotLink& link, const RobotDescription& robot, const Controlle
 bool Session::start(std::string* error) {
   ended_ = !link_.receive(state_);
   if (!ended_) {
-    link_error_.clear();
+    link_error_ = {};
     return true;
   }
   link_error_ = link_.last_error();
-  if (error) *error = "no state from the robot: " + link_error_;
+  if (error) *error = "no state from the robot: " + to_string(link_error_);
   return false;
 }
 

@@ -88,7 +88,7 @@ class Session {
   // One period: the loop on state(), its command to the robot, then the next state. False once
   // the link has ended (link_error() says why); the loop then has LinkLost latched.
   bool cycle();
-  std::string link_error() const { return link_error_; }
+  Phrase link_error() const { return link_error_; }
   bool ended() const { return ended_; }  // the link ended at the last start() or cycle()
   // Called after each cycle's command went out, on the cycling thread (the console publishes).
   void set_observer(std::function<void(const Session&)> f) { observer_ = std::move(f); }
@@ -109,7 +109,7 @@ class Session {
   RobotState state_;
   const RobotCommand* command_;
   RobotCommand initial_command_;
-  std::string link_error_;
+  Phrase link_error_;
   bool ended_ = true;
   std::function<void(const Session&)> observer_;
   Asker* asker_ = nullptr;

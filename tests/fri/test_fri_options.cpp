@@ -39,22 +39,22 @@ TEST(FriVersion, RefusesAnythingElseAndSaysWhatItExpects) {
 }
 
 TEST(FriSessionPeriod, EqualPeriodsMatch) {
-  std::string why = "untouched";
+  Phrase why = std::string("untouched");
   EXPECT_TRUE(session_period_matches(0.01, 0.01, &why));
   EXPECT_TRUE(session_period_matches(0.002 * 5, 0.01, &why));  // sendPeriod × receiveMultiplier, in floating point
   EXPECT_TRUE(session_period_matches(0.005, 0.005 + 1e-10, &why));
-  EXPECT_EQ(why, "untouched");
+  EXPECT_EQ(to_string(why), "untouched");
   EXPECT_TRUE(session_period_matches(0.001, 0.001));
 }
 
 TEST(FriSessionPeriod, AnotherPeriodIsRefusedNamingBoth) {
-  std::string why;
+  Phrase why;
   EXPECT_FALSE(session_period_matches(0.005, 0.01, &why));
-  EXPECT_EQ(why, "the robot's FRI period is 5 ms, the loop's 10 ms");
+  EXPECT_EQ(to_string(why), "the robot's FRI period is 5 ms, the loop's 10 ms");
   EXPECT_FALSE(session_period_matches(0.02, 0.01, &why));
-  EXPECT_EQ(why, "the robot's FRI period is 20 ms, the loop's 10 ms");
+  EXPECT_EQ(to_string(why), "the robot's FRI period is 20 ms, the loop's 10 ms");
   EXPECT_FALSE(session_period_matches(0.0025, 0.002, &why));
-  EXPECT_EQ(why, "the robot's FRI period is 2.5 ms, the loop's 2 ms");
+  EXPECT_EQ(to_string(why), "the robot's FRI period is 2.5 ms, the loop's 2 ms");
   EXPECT_FALSE(session_period_matches(0.01 + 1e-8, 0.01));  // 10 ns off is another period
 }
 

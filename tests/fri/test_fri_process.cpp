@@ -82,7 +82,7 @@ TEST_P(FriProcessTest, FullSessionAgainstCapekSim) {
                    sim_args(GetParam(), link->local_port(), {"--session-s", "1.5", "--receive-multiplier", "2"}));
   const auto order = hold_until_end(*link);
   EXPECT_EQ(sim.wait(), 0) << sim.err();
-  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  EXPECT_NE(to_string(link->last_error()).find("IDLE"), std::string::npos) << to_string(link->last_error());
   ASSERT_FALSE(order.empty());
   EXPECT_EQ(order.front(), SessionState::MonitoringWait);
   EXPECT_EQ(order.back(), SessionState::CommandingActive);
@@ -110,7 +110,7 @@ TEST_P(FriProcessTest, SigtermEndsTheSessionWithIdle) {
   });
   EXPECT_TRUE(signalled);
   EXPECT_EQ(sim.wait(), 0) << sim.err();
-  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  EXPECT_NE(to_string(link->last_error()).find("IDLE"), std::string::npos) << to_string(link->last_error());
   std::string why;
   const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
   ASSERT_TRUE(summary) << why;
@@ -122,7 +122,7 @@ TEST_P(FriProcessTest, RepliesLostOnPurposeEndTheSession) {
   ChildProcess sim(CAPEK_SIM_EXE, sim_args(GetParam(), link->local_port(), {"--drop-replies-after", "1"}));
   const auto order = hold_until_end(*link);
   EXPECT_EQ(sim.wait(), 0) << sim.err();
-  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  EXPECT_NE(to_string(link->last_error()).find("IDLE"), std::string::npos) << to_string(link->last_error());
   std::string why;
   const auto summary = parse_json(sim.out(), "capek-sim's stdout", &why);
   ASSERT_TRUE(summary) << why;
@@ -320,7 +320,7 @@ TEST_P(FriProcessTest, AutoDetectsCapekSimsVersion) {
   ChildProcess sim(CAPEK_SIM_EXE, sim_args(GetParam(), link->local_port(), {"--session-s", "1.5"}));
   const auto order = hold_until_end(*link);
   EXPECT_EQ(sim.wait(), 0) << sim.err();
-  EXPECT_NE(link->last_error().find("IDLE"), std::string::npos) << link->last_error();
+  EXPECT_NE(to_string(link->last_error()).find("IDLE"), std::string::npos) << to_string(link->last_error());
   ASSERT_FALSE(order.empty());
   EXPECT_EQ(order.back(), SessionState::CommandingActive);
   EXPECT_EQ(link->version(), GetParam());

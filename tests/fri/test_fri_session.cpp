@@ -107,7 +107,7 @@ TEST_P(FriSessionTest, WalksAllStatesAndEndsWithIdle) {
     ++commands;
   }
   s.join();
-  EXPECT_NE(s.link->last_error().find("IDLE"), std::string::npos) << s.link->last_error();
+  EXPECT_NE(to_string(s.link->last_error()).find("IDLE"), std::string::npos) << to_string(s.link->last_error());
   const std::vector<SessionState> expected = {SessionState::MonitoringWait, SessionState::MonitoringReady,
                                               SessionState::CommandingWait, SessionState::CommandingActive};
   // The states in the order they first appeared (a reply late on a loaded machine may send
@@ -144,7 +144,7 @@ TEST_P(FriSessionTest, RepliesLostOnPurposeEndTheSessionAndLatchLinkLost) {
   EXPECT_TRUE(commanding_reached);
   EXPECT_EQ(s.summary.end, "replies missing");
   EXPECT_GT(s.summary.replies_ignored, 0u);
-  EXPECT_NE(s.link->last_error().find("IDLE"), std::string::npos) << s.link->last_error();
+  EXPECT_NE(to_string(s.link->last_error()).find("IDLE"), std::string::npos) << to_string(s.link->last_error());
   // The quality fell before the end: the last state the loop saw was no longer EXCELLENT.
   EXPECT_LT(static_cast<int>(st.quality), static_cast<int>(ConnectionQuality::Excellent));
   EXPECT_TRUE(supervisor.stopped());

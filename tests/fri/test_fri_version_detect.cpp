@@ -85,7 +85,7 @@ TEST_P(FriVersionTest, AMismatchIsReportedWithTheVersionTheDatagramsLookLike) {
   for (int k = 0; k < 12; ++k) ctl.send(SessionState::MonitoringWait);
   RobotState st;
   EXPECT_FALSE(link.receive(st));
-  const std::string e = link.last_error();
+  const std::string e = to_string(link.last_error());
   const std::string c = to_string(client), o = to_string(controller);
   const std::string head = "FRI: no monitoring message within 0.4 s: 12 datagrams from " + ctl.address() +
                            ", none an FRI " + c + " monitoring message (";
@@ -117,7 +117,7 @@ TEST_P(FriVersionTest, AutoDetectsTheControllersVersionAndSaysIt) {
   Controller ctl(v, link.local_port());
   ctl.send(SessionState::MonitoringReady);
   RobotState st;
-  ASSERT_TRUE(link.receive(st)) << link.last_error();
+  ASSERT_TRUE(link.receive(st)) << to_string(link.last_error());
   link.send(RobotCommand{st.q_commanded_rad, false});
   CommandMessage c;
   ASSERT_TRUE(ctl.reply(c)) << "the reply is not an FRI " << to_string(v) << " command message";
@@ -135,7 +135,7 @@ TEST_P(FriVersionTest, AutoDetectsTheControllersVersionAndSaysIt) {
   ctl.send(SessionState::MonitoringReady);
   ctl.v = v;
   ctl.send(SessionState::MonitoringReady);
-  ASSERT_TRUE(link.receive(st)) << link.last_error();
+  ASSERT_TRUE(link.receive(st)) << to_string(link.last_error());
   link.send(RobotCommand{st.q_commanded_rad, false});
   ASSERT_TRUE(ctl.reply(c));
   EXPECT_EQ(link.version(), v);
@@ -157,12 +157,12 @@ TEST_P(FriVersionTest, AutoKeepsTheVersionAcrossReopenAndRedetectsANewSessionsOt
   ASSERT_TRUE(ctl.reply(c));
   ctl.send(SessionState::Idle);
   EXPECT_FALSE(link.receive(st));
-  EXPECT_NE(link.last_error().find("IDLE"), std::string::npos) << link.last_error();
+  EXPECT_NE(to_string(link.last_error()).find("IDLE"), std::string::npos) << to_string(link.last_error());
   link.reopen();
   EXPECT_EQ(link.version(), v);  // kept
   ctl.v = other(v);
   ctl.send(SessionState::MonitoringWait);
-  ASSERT_TRUE(link.receive(st)) << link.last_error();
+  ASSERT_TRUE(link.receive(st)) << to_string(link.last_error());
   link.send(RobotCommand{st.q_commanded_rad, false});
   ASSERT_TRUE(ctl.reply(c)) << "the reply is not an FRI " << to_string(other(v)) << " command message";
   EXPECT_EQ(link.version(), other(v));
@@ -182,7 +182,7 @@ TEST(FriVersionDiagnosis, AutoWithDatagramsOfNeitherVersionGivesBothReasons) {
   for (int k = 0; k < 3; ++k) ASSERT_TRUE(ctl.sock.send(junk, {kLoopback, link.local_port()}));
   RobotState st;
   EXPECT_FALSE(link.receive(st));
-  const std::string e = link.last_error();
+  const std::string e = to_string(link.last_error());
   EXPECT_TRUE(std::regex_match(e, std::regex("FRI: no monitoring message within 0\\.4 s: 3 datagrams from "
                                              "127\\.0\\.0\\.1:[0-9]+, none an FRI 1\\.15 or 2\\.7 monitoring message "
                                              "\\(1\\.15: [^;]+; 2\\.7: frame length does not match the datagram\\)")))
@@ -203,9 +203,9 @@ TEST(FriVersionDiagnosis, IdleMessagesWithoutConnectionInfoAndForeignSendersAreN
   ctl.send_bytes(bare);
   RobotState st;
   EXPECT_FALSE(link.receive(st));
-  EXPECT_EQ(link.last_error(), "FRI: no monitoring message within 0.4 s: 3 datagrams from " + ctl.address() +
+  EXPECT_EQ(to_string(link.last_error()), "FRI: no monitoring message within 0.4 s: 3 datagrams from " + ctl.address() +
                                    ", 1 without connectionInfo, 2 IDLE before a session")
-      << link.last_error();
+      << to_string(link.last_error());
 
   FriLinkSettings elsewhere = settings(Version::V1_15);
   elsewhere.controller_address = 0x0200007f;  // 127.0.0.2
@@ -214,9 +214,9 @@ TEST(FriVersionDiagnosis, IdleMessagesWithoutConnectionInfoAndForeignSendersAreN
   Controller ctl2(Version::V1_15, link2.local_port());
   ctl2.send(SessionState::MonitoringWait);
   EXPECT_FALSE(link2.receive(st));
-  EXPECT_EQ(link2.last_error(), "FRI: no monitoring message within 0.4 s: 1 datagram from " + ctl2.address() +
+  EXPECT_EQ(to_string(link2.last_error()), "FRI: no monitoring message within 0.4 s: 1 datagram from " + ctl2.address() +
                                     " refused: not the controller 127.0.0.2")
-      << link2.last_error();
+      << to_string(link2.last_error());
 }
 
 TEST(FriVersionDiagnosis, NothingAtAllIsSaidAsSuch) {
@@ -224,7 +224,7 @@ TEST(FriVersionDiagnosis, NothingAtAllIsSaidAsSuch) {
   ASSERT_TRUE(link.start());
   RobotState st;
   EXPECT_FALSE(link.receive(st));
-  EXPECT_EQ(link.last_error(),
+  EXPECT_EQ(to_string(link.last_error()),
             "FRI: no monitoring message within 0.1 s: nothing arrived on port " + std::to_string(link.local_port()));
 }
 
@@ -242,7 +242,7 @@ TEST(FriVersionDiagnosis, ALinkLostToUndecodableDatagramsSaysWhatCame) {
   ctl.v = Version::V1_15;
   for (int k = 0; k < 3; ++k) ctl.send(SessionState::MonitoringReady, 20);
   EXPECT_FALSE(link.receive(st));
-  const std::string e = link.last_error();
+  const std::string e = to_string(link.last_error());
   const std::string head = "FRI: no monitoring message for 4 periods (link lost); since the last one: 3 datagrams from " +
                            ctl.address() + ", none an FRI 2.7 monitoring message (";
   EXPECT_EQ(e.rfind(head, 0), 0u) << e;

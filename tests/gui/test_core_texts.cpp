@@ -8,6 +8,8 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <chrono>
+#include <thread>
 
 #include "calibration_wizard.hpp"
 #include "check/connection_check.hpp"
@@ -16,9 +18,12 @@
 #include "control/builtin_tools.hpp"
 #include "console_fixture.hpp"
 #include "experiment_form.hpp"
+#include "experiments/runner.hpp"
 #include "experiments_panel.hpp"
 #include "fri/fri_link.hpp"
+#include "fri/fri_session.hpp"
 #include "loop/control_loop.hpp"
+#include "record/recorder.hpp"
 #include "texts.hpp"
 
 using namespace capek;
@@ -122,6 +127,155 @@ class CoreTextsTest : public QObject {
     // The IK's reason is a phrase inside the line's: both in Czech.
     QVERIFY2(czech_line.startsWith(QStringLiteral("přímka opouští dosažitelný prostor")), qPrintable(czech_line));
     QVERIFY2(!czech_line.contains(QStringLiteral("reach")), qPrintable(czech_line));
+  }
+
+  // The FRI link's end reasons (issue 16): a real link that heard nothing within its await time, and
+  // a second one that cannot bind the first one's port. English as the core words it; Czech with
+  // the await time in Czech format, the port and the system's error text as they are; the same
+  // reason inside an activity's.
+  void friLinkEndInBothLanguages() {
+    fri::FriLinkSettings s;
+    s.bind_address = htonl(INADDR_LOOPBACK);
+    s.port = 0;
+    s.await_s = 0.1;
+    fri::FriLink link(s);
+    QVERIFY(link.start());
+    RobotState state;
+    QVERIFY(!link.receive(state));
+    const Phrase silence = link.last_error();
+    const QString port = QString::number(link.local_port());
+    QCOMPARE(QString::fromStdString(to_string(silence)),
+             QStringLiteral("FRI: no monitoring message within 0.1 s: nothing arrived on port ") + port);
+    QCOMPARE(Texts::phrase(silence), QString::fromStdString(to_string(silence)));
+    const ActivityNote note = ActivityNote::with(ActivityNote::Code::LinkEnded, silence);
+    QCOMPARE(Texts::activity_note(note), QString::fromStdString(to_string(note)));
+
+    fri::FriLinkSettings taken = s;
+    taken.port = link.local_port();
+    fri::FriLink second(taken);
+    std::string english;
+    QVERIFY(!second.start(&english));
+    const Phrase bind = second.last_error();
+    QCOMPARE(english, to_string(bind));
+    const std::string prefix = "FRI: cannot bind 127.0.0.1:" + port.toStdString() + ": ";
+    QVERIFY2(english.starts_with(prefix) && english.size() > prefix.size(), english.c_str());
+    const QString os_text = QString::fromStdString(english.substr(prefix.size()));
+    QCOMPARE(Texts::phrase(bind), QString::fromStdString(english));
+
+    Language::set(QStringLiteral("cs"));
+    const QString czech_silence = Texts::phrase(silence);
+    const QString czech_note = Texts::activity_note(note);
+    const QString czech_bind = Texts::phrase(bind);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech_silence,
+             QStringLiteral("FRI: do 0,1 s nepřišla žádná monitorovací zpráva: na port ") + port + QStringLiteral(" nic nepřišlo"));
+    QCOMPARE(czech_note, QStringLiteral("spojení s robotem skončilo: ") + czech_silence);
+    QCOMPARE(czech_bind, QStringLiteral("FRI: nelze obsadit 127.0.0.1:") + port + QStringLiteral(": ") + os_text);
+  }
+
+  // The robot's FRI period refused (the stop banner's reason, ControllerFacade::period_refusal):
+  // the settings' own problems inside it as they are; and a session at another period than an
+  // experiment's, as the experiment runner refuses it.
+  void periodRefusalInBothLanguages() {
+    ControllerSettings settings;
+    const ControllerSettings before = settings;
+    Phrase why;
+    QVERIFY(!fri::follow_robot_period(0.0125, settings, &why));
+    QCOMPARE(settings.period_s, before.period_s);
+    const std::string english = to_string(why);
+    const std::string prefix = "the robot's FRI period is 12.5 ms, at which the controller settings are not valid: ";
+    QVERIFY2(english.starts_with(prefix + "period_s: "), english.c_str());
+    const QString problems = QString::fromStdString(english.substr(prefix.size()));
+    QCOMPARE(Texts::phrase(why), QString::fromStdString(english));
+
+    Phrase other;
+    QVERIFY(!fri::session_period_matches(0.0025, 0.002, &other));
+    QCOMPARE(to_string(other), std::string("the robot's FRI period is 2.5 ms, the loop's 2 ms"));
+    const ActivityNote note = ActivityNote::with(ActivityNote::Code::Settings, other);
+    QCOMPARE(Texts::activity_note(note), QString::fromStdString(to_string(note)));
+
+    Language::set(QStringLiteral("cs"));
+    const QString czech = Texts::phrase(why);
+    const QString czech_note = Texts::activity_note(note);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech, QStringLiteral("perioda FRI robota je 12,5 ms a nastavení regulátoru při ní není platné: ") + problems);
+    QCOMPARE(czech_note,
+             QStringLiteral("nastavení regulátoru není platné: perioda FRI robota je 2,5 ms, perioda smyčky 2 ms"));
+  }
+
+  // The recorder's errors (the recording panel's and an activity's "cannot record"): a folder that
+  // cannot be made, and a disk that is full, the CSV writer's own reason inside the recorder's.
+  // The paths and the system's texts as they are.
+  void recorderErrorsInBothLanguages() {
+    QTemporaryDir dir;
+    QFile plain(dir.filePath(QStringLiteral("plain")));
+    QVERIFY(plain.open(QIODevice::WriteOnly));
+    plain.close();
+    const std::string sub = plain.fileName().toStdString() + "/sub";
+    Recorder recorder;
+    Phrase cannot;
+    QVERIFY(!recorder.start(sub, true, RunMeta{}, &cannot));
+    const std::string english = to_string(cannot);
+    const std::string prefix = "cannot create directory '" + sub + "': ";
+    QVERIFY2(english.starts_with(prefix) && english.size() > prefix.size(), english.c_str());
+    const QString os_text = QString::fromStdString(english.substr(prefix.size()));
+    QCOMPARE(to_string(recorder.error()), english);
+    QCOMPARE(Texts::phrase(cannot), QString::fromStdString(english));
+    const ActivityNote note = ActivityNote::with(ActivityNote::Code::CannotRecord, cannot);
+    QCOMPARE(Texts::activity_note(note), QString::fromStdString(to_string(note)));
+
+    RecorderOptions full;
+    full.csv_path_override = "/dev/full";  // every write fails with ENOSPC
+    full.ring_capacity = 1024;
+    Recorder failing(full);
+    Phrase start_error;
+    QVERIFY2(failing.start(dir.path().toStdString(), false, RunMeta{}, &start_error), to_string(start_error).c_str());
+    for (int i = 0; failing.error().empty() && i < 20000; ++i) {
+      Sample sample;
+      sample.t_s = 1e-3 * i;
+      failing.push(sample);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    failing.stop();
+    const Phrase failed = failing.error();
+    const std::string full_english = to_string(failed);
+    const std::string full_prefix = "cannot write '/dev/full': write failed: ";
+    QVERIFY2(full_english.starts_with(full_prefix) && full_english.size() > full_prefix.size(), full_english.c_str());
+    const QString full_os_text = QString::fromStdString(full_english.substr(full_prefix.size()));
+    QCOMPARE(Texts::phrase(failed), QString::fromStdString(full_english));
+
+    Language::set(QStringLiteral("cs"));
+    const QString czech = Texts::phrase(cannot);
+    const QString czech_note = Texts::activity_note(note);
+    const QString czech_full = Texts::phrase(failed);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech, QStringLiteral("nelze vytvořit složku '") + QString::fromStdString(sub) + QStringLiteral("': ") + os_text);
+    QCOMPARE(czech_note, QStringLiteral("nelze nahrávat: ") + czech);
+    QCOMPARE(czech_full, QStringLiteral("nelze zapsat '/dev/full': zápis selhal: ") + full_os_text);
+  }
+
+  // An experiment's own check (joint-step's step above one period's travel), as the runner refuses
+  // it before anything moves: English as the CLI prints it, Czech with decimal commas.
+  void experimentCheckInBothLanguages() {
+    const auto procedure = make_procedure("joint-step");
+    QVERIFY(procedure);
+    std::string error;
+    const auto params = experiment_params(*procedure, {"step_rad=0.017"}, &error);
+    QVERIFY2(params, error.c_str());
+    const Phrase why = procedure->check(*params, RobotDescription::builtin(), 0.0025);
+    QCOMPARE(QString::fromStdString(to_string(why)),
+             QStringLiteral("step_rad: 0.017 rad on A1 is above v_max·T = 0.004272 rad at a period of 2.5 ms (1.71 rad/s)"));
+    QCOMPARE(Texts::phrase(why), QString::fromStdString(to_string(why)));
+    const ActivityNote note = ActivityNote::text(why);
+    QCOMPARE(Texts::activity_note(note), QString::fromStdString(to_string(note)));
+    QVERIFY(procedure->check(*params, RobotDescription::builtin(), 0.01).empty());
+
+    Language::set(QStringLiteral("cs"));
+    const QString czech = Texts::phrase(why);
+    const QString czech_note = Texts::activity_note(note);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech, QStringLiteral("step_rad: 0,017 rad na A1 je víc než v_max·T = 0,004272 rad při periodě 2,5 ms (1,71 rad/s)"));
+    QCOMPARE(czech_note, czech);
   }
 
   // The FRI link as the timing panel names it: the core's English, and Czech around the addresses.

@@ -107,8 +107,8 @@ CsvTable round_trip(const std::vector<Sample>& samples, bool controller_columns)
   const std::string path = temp_file("samples.csv");
   {
     CsvSampleWriter w(path, controller_columns);
-    for (const Sample& s : samples) EXPECT_TRUE(w.write(s)) << w.error();
-    EXPECT_TRUE(w.close()) << w.error();
+    for (const Sample& s : samples) EXPECT_TRUE(w.write(s)) << to_string(w.error());
+    EXPECT_TRUE(w.close()) << to_string(w.error());
     EXPECT_TRUE(w.contact_column());
   }
   CsvTable t = read_csv_file(path);

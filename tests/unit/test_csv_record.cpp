@@ -141,9 +141,9 @@ TEST(CsvSampleWriter, WritesTheHeaderLineAndPlainRows) {
   s.fault = 12;
   {
     CsvSampleWriter w(path, false);
-    ASSERT_TRUE(w.ok()) << w.error();
+    ASSERT_TRUE(w.ok()) << to_string(w.error());
     ASSERT_TRUE(w.write(s));
-    ASSERT_TRUE(w.close()) << w.error();
+    ASSERT_TRUE(w.close()) << to_string(w.error());
     EXPECT_EQ(w.rows_written(), 1u);
     EXPECT_EQ(w.rows_flushed(), 1u);
   }
@@ -171,8 +171,8 @@ TEST(CsvSampleWriter, TheFirstSampleDecidesTheContactColumn) {
   auto write = [&](const std::string& name, bool controller, const std::vector<Sample>& rows) {
     const std::string path = dir.file(name);
     CsvSampleWriter w(path, controller, 4096);
-    for (const Sample& s : rows) EXPECT_TRUE(w.write(s)) << w.error();
-    EXPECT_TRUE(w.close()) << w.error();
+    for (const Sample& s : rows) EXPECT_TRUE(w.write(s)) << to_string(w.error());
+    EXPECT_TRUE(w.close()) << to_string(w.error());
     return std::make_pair(read_all(path), w.contact_column());
   };
   std::vector<Sample> rows;
@@ -215,12 +215,12 @@ TEST(CsvSampleWriter, AFlushBeforeTheFirstRowLeavesTheHeaderToIt) {
   TempDir dir;
   const std::string path = dir.file("early.csv");
   CsvSampleWriter w(path, false);
-  ASSERT_TRUE(w.flush()) << w.error();
+  ASSERT_TRUE(w.flush()) << to_string(w.error());
   EXPECT_EQ(read_all(path), "");  // nothing is known about the columns yet
   Sample s = cycle_sample(1);
   s.contact_n = 4.0;
   ASSERT_TRUE(w.write(s));
-  ASSERT_TRUE(w.close()) << w.error();
+  ASSERT_TRUE(w.close()) << to_string(w.error());
   const CsvTable t = read_csv_text(read_all(path));
   ASSERT_TRUE(t.ok()) << t.error;
   EXPECT_EQ(t.names, CsvSampleWriter::header(false, true));
@@ -246,8 +246,8 @@ TEST(CsvRecord, RoundTripIsBitIdentical) {
     const std::string path = dir.file(controller ? "ctrl.csv" : "base.csv");
     {
       CsvSampleWriter w(path, controller, 4096);  // a small buffer, so that rows straddle drains
-      for (const auto& s : samples) ASSERT_TRUE(w.write(s)) << w.error();
-      ASSERT_TRUE(w.close()) << w.error();
+      for (const auto& s : samples) ASSERT_TRUE(w.write(s)) << to_string(w.error());
+      ASSERT_TRUE(w.close()) << to_string(w.error());
     }
     const CsvTable t = read_csv_file(path);
     ASSERT_TRUE(t.ok()) << t.error;
@@ -284,7 +284,7 @@ TEST(CsvRecord, NanAndInfinityRoundTrip) {
   {
     CsvSampleWriter w(f, false);
     ASSERT_TRUE(w.write(s));
-    ASSERT_TRUE(w.close()) << w.error();
+    ASSERT_TRUE(w.close()) << to_string(w.error());
     std::rewind(f);
     char buf[4096];
     text.assign(buf, std::fread(buf, 1, sizeof buf, f));
@@ -334,9 +334,9 @@ TEST(CsvRecord, WritesAndReadsAMillionRows) {
   {
     CsvSampleWriter w(path, true, 1 << 20);
     for (int i = 0; i < kRows; ++i) {
-      if (!w.write(cycle_sample(i))) FAIL() << "row " << i << ": " << w.error();
+      if (!w.write(cycle_sample(i))) FAIL() << "row " << i << ": " << to_string(w.error());
     }
-    ASSERT_TRUE(w.close()) << w.error();
+    ASSERT_TRUE(w.close()) << to_string(w.error());
     EXPECT_EQ(w.rows_written(), static_cast<std::uint64_t>(kRows));
     EXPECT_EQ(w.rows_flushed(), static_cast<std::uint64_t>(kRows));
   }
@@ -364,13 +364,13 @@ TEST(CsvSampleWriter, DiskFullIsReportedNotThrown) {
   const Sample s = cycle_sample(7);
   {
     CsvSampleWriter w(std::string("/dev/full"), true);
-    ASSERT_TRUE(w.ok()) << w.error();  // opening succeeds, writing cannot
+    ASSERT_TRUE(w.ok()) << to_string(w.error());  // opening succeeds, writing cannot
     bool all_written = true;
     for (int i = 0; i < 10'000 && all_written; ++i) all_written = w.write(s);
     EXPECT_FALSE(all_written) << "the buffer drains long before 10^4 rows";
     EXPECT_FALSE(w.flush());
     EXPECT_FALSE(w.error().empty());
-    EXPECT_NE(w.error().find("/dev/full"), std::string::npos) << w.error();
+    EXPECT_NE(to_string(w.error()).find("/dev/full"), std::string::npos) << to_string(w.error());
     EXPECT_FALSE(w.write(s)) << "the error is latched";
     EXPECT_FALSE(w.close());
   }
@@ -390,7 +390,7 @@ TEST(CsvSampleWriter, DiskFullIsReportedNotThrown) {
 TEST(CsvSampleWriter, UnopenableFileIsReported) {
   CsvSampleWriter w(std::string("/nonexistent-dir/x.csv"), false);
   EXPECT_FALSE(w.ok());
-  EXPECT_NE(w.error().find("/nonexistent-dir/x.csv"), std::string::npos) << w.error();
+  EXPECT_NE(to_string(w.error()).find("/nonexistent-dir/x.csv"), std::string::npos) << to_string(w.error());
   EXPECT_FALSE(w.write(Sample{}));
   EXPECT_FALSE(w.flush());
   EXPECT_FALSE(w.close());
@@ -411,7 +411,7 @@ TEST(CsvSampleWriter, FileOnDiskHoldsOnlyWholeLinesBeforeAnyFlush) {
   ASSERT_TRUE(t.ok()) << t.error;
   EXPECT_FALSE(t.truncated_last_line);
   EXPECT_EQ(t.rows(), w.rows_flushed());
-  EXPECT_TRUE(w.close()) << w.error();
+  EXPECT_TRUE(w.close()) << to_string(w.error());
 }
 
 TEST(CsvReader, FileCutInsideTheLastRowKeepsTheCompleteRows) {

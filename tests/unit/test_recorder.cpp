@@ -249,8 +249,8 @@ TEST(Recorder, MillionSamplesAtFullSpeedWithoutDrops) {
   RecordProperty("ring_alloc_ms",
                  std::to_string(std::chrono::duration<double, std::milli>(Clock::now() - t_alloc).count()));
   TempDir dir;
-  std::string error;
-  ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << error;
+  Phrase error;
+  ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << to_string(error);
 
   std::uint64_t rejected = 0;
   const auto t0 = Clock::now();
@@ -265,7 +265,7 @@ TEST(Recorder, MillionSamplesAtFullSpeedWithoutDrops) {
   EXPECT_EQ(rejected, 0u);
   EXPECT_EQ(recorder.drops(), 0u);
   EXPECT_EQ(recorder.samples_written(), kCount);
-  EXPECT_EQ(recorder.error(), "");
+  EXPECT_EQ(to_string(recorder.error()), "");
   EXPECT_EQ(recorder.bytes_written(), fs::file_size(dir.file("samples.csv")));
 
   std::ifstream in(dir.file("samples.csv"), std::ios::binary);
@@ -290,8 +290,8 @@ TEST(Recorder, MillionSamplesAtFullSpeedWithoutDrops) {
 TEST(Recorder, FlushesWithoutStop) {
   Recorder recorder;  // default flush interval
   TempDir dir;
-  std::string error;
-  ASSERT_TRUE(recorder.start(dir.str(), true, RunMeta{}, &error)) << error;
+  Phrase error;
+  ASSERT_TRUE(recorder.start(dir.str(), true, RunMeta{}, &error)) << to_string(error);
   for (std::uint64_t i = 0; i < 100; ++i) ASSERT_TRUE(recorder.push(make_sample(i)));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
 
@@ -306,7 +306,7 @@ TEST(Recorder, FlushesWithoutStop) {
   EXPECT_EQ(recorder.samples_written(), 100u);
   EXPECT_EQ(recorder.bytes_written(), text->size());
   recorder.stop();
-  EXPECT_EQ(recorder.error(), "");
+  EXPECT_EQ(to_string(recorder.error()), "");
 }
 
 TEST(Recorder, DiskFullIsReportedAndPushKeepsReturning) {
@@ -316,18 +316,18 @@ TEST(Recorder, DiskFullIsReportedAndPushKeepsReturning) {
   options.ring_capacity = 1024;
   Recorder recorder(options);
   TempDir dir;
-  std::string error;
-  ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << error;
+  Phrase error;
+  ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << to_string(error);
 
   std::uint64_t pushes = 0;
   std::uint64_t accepted = 0;
   const auto deadline = Clock::now() + std::chrono::seconds(10);
-  while (recorder.error().empty() && Clock::now() < deadline) {
+  while (to_string(recorder.error()).empty() && Clock::now() < deadline) {
     accepted += recorder.push(make_sample(pushes++));
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
-  ASSERT_NE(recorder.error(), "");
-  EXPECT_NE(recorder.error().find("/dev/full"), std::string::npos) << recorder.error();
+  ASSERT_NE(to_string(recorder.error()), "");
+  EXPECT_NE(to_string(recorder.error()).find("/dev/full"), std::string::npos) << to_string(recorder.error());
 
   // Once the failure is latched, a push is refused without waiting for anything.
   constexpr int kMore = 100'000;
@@ -339,7 +339,7 @@ TEST(Recorder, DiskFullIsReportedAndPushKeepsReturning) {
   EXPECT_LT(elapsed, std::chrono::seconds(2));  // ~ns each; only a hang would fail this
 
   recorder.stop();
-  EXPECT_NE(recorder.error(), "");
+  EXPECT_NE(to_string(recorder.error()), "");
   EXPECT_EQ(recorder.samples_written(), 0u);
   EXPECT_EQ(recorder.samples_written() + recorder.drops(), pushes);  // every push accounted for
   EXPECT_GE(recorder.drops(), accepted);
@@ -350,7 +350,7 @@ TEST(Recorder, DiskFullIsReportedAndPushKeepsReturning) {
   const auto meta = parse_json(*meta_text, "meta.json", &why);
   ASSERT_TRUE(meta) << why;
   ASSERT_TRUE(meta->at("record_error").is_string());
-  EXPECT_EQ(meta->at("record_error"), recorder.error());
+  EXPECT_EQ(meta->at("record_error"), to_string(recorder.error()));
   EXPECT_EQ(meta->at("drops").get<std::uint64_t>(), pushes);
 }
 
@@ -358,9 +358,9 @@ TEST(Recorder, StartFailsWhenTheDirectoryCannotBeCreated) {
   TempDir dir;
   std::ofstream(dir.file("plain_file")) << "x";
   Recorder recorder;
-  std::string error;
+  Phrase error;
   EXPECT_FALSE(recorder.start(dir.file("plain_file") + "/sub", false, RunMeta{}, &error));
-  EXPECT_NE(error, "");
+  EXPECT_NE(to_string(error), "");
   EXPECT_FALSE(recorder.recording());
   EXPECT_FALSE(recorder.push(Sample{}));
   EXPECT_EQ(recorder.drops(), 0u);  // not recording: nothing was lost
@@ -374,11 +374,11 @@ TEST(Recorder, MetaJsonWrittenOnStopWithCounts) {
   meta.period_s = 0.001;
   meta.extra = {{"custom", {{"a", 1}}}, {"samples", "the caller's, overridden"}};
   Recorder recorder;
-  std::string error;
-  ASSERT_TRUE(recorder.start(dir.str(), true, meta, &error)) << error;
+  Phrase error;
+  ASSERT_TRUE(recorder.start(dir.str(), true, meta, &error)) << to_string(error);
   EXPECT_TRUE(recorder.recording());
   EXPECT_FALSE(recorder.start(dir.str(), true, meta, &error));  // one recording at a time
-  EXPECT_NE(error, "");
+  EXPECT_NE(to_string(error), "");
   for (std::uint64_t i = 0; i < 10; ++i) ASSERT_TRUE(recorder.push(make_sample(i)));
   recorder.stop();
   recorder.stop();  // idempotent
@@ -417,8 +417,8 @@ TEST(Recorder, CountsDropsWhenTheRingIsFull) {
   options.idle_sleep = std::chrono::milliseconds(200);  // the writer is asleep during the burst
   Recorder recorder(options);
   TempDir dir;
-  std::string error;
-  ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << error;
+  Phrase error;
+  ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << to_string(error);
   std::uint64_t refused = 0;
   constexpr std::uint64_t kCount = 1000;
   for (std::uint64_t i = 0; i < kCount; ++i) refused += !recorder.push(make_sample(i));
@@ -439,8 +439,8 @@ TEST(Recorder, StopWhileTheProducerRuns) {
   Recorder recorder(options);
   for (int round = 0; round < 2; ++round) {
     TempDir dir;
-    std::string error;
-    ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << error;
+    Phrase error;
+    ASSERT_TRUE(recorder.start(dir.str(), false, RunMeta{}, &error)) << to_string(error);
     std::atomic<bool> quit{false};
     std::uint64_t accepted = 0;
     std::vector<std::uint64_t> accepted_t;
@@ -460,7 +460,7 @@ TEST(Recorder, StopWhileTheProducerRuns) {
     quit = true;
     producer.join();
 
-    EXPECT_EQ(recorder.error(), "");
+    EXPECT_EQ(to_string(recorder.error()), "");
     EXPECT_GT(accepted, 0u);
     EXPECT_EQ(recorder.samples_written(), accepted);
     std::ifstream in(dir.file("samples.csv"), std::ios::binary);
