@@ -48,7 +48,8 @@ std::unique_ptr<fri::FriLink> open_robot_link(fri::FriLinkSettings settings, Con
   if (const std::string note = link->version_note(); !note.empty()) std::fprintf(stderr, "capek: %s\n", note.c_str());
   if (!held) throw std::runtime_error(error);
   const double said = loop_settings.period_s, robot = link->period_s();
-  if (Phrase why; !fri::follow_robot_period(robot, loop_settings, &why)) throw std::runtime_error("refused: " + to_string(why));
+  if (Phrase why; !fri::follow_robot_period(robot, loop_settings, &why))
+    throw std::runtime_error("refused: " + to_string(why));
   if (!fri::session_period_matches(robot, said))
     std::fprintf(stderr, "capek: the loop follows the robot's FRI period, %g ms (the controller settings said %g ms)\n",
                  1e3 * robot, 1e3 * said);

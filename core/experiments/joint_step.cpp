@@ -58,9 +58,10 @@ class JointStep : public Procedure {
     const double step = std::abs(p.number("step_rad"));
     const double limit = ControlLoop::step_limit_rad(robot.joints[j], period_s);
     if (step <= limit) return {};
-    return {CAPEK_PHRASE("experiment", "step_rad: %1 rad on A%2 is above v_max·T = %3 rad at a period of %4 ms (%5 rad/s)"),
-            {Phrase::Arg::g(step, 3), j + 1, Phrase::Arg::g(limit, 4), Phrase::Arg::g(period_s * 1e3, 3),
-             Phrase::Arg::g(robot.joints[j].velocity_max_rad_s, 4)}};
+    return {
+        CAPEK_PHRASE("experiment", "step_rad: %1 rad on A%2 is above v_max·T = %3 rad at a period of %4 ms (%5 rad/s)"),
+        {Phrase::Arg::g(step, 3), j + 1, Phrase::Arg::g(limit, 4), Phrase::Arg::g(period_s * 1e3, 3),
+         Phrase::Arg::g(robot.joints[j].velocity_max_rad_s, 4)}};
   }
 
   void run(ExperimentContext& ctx) override {

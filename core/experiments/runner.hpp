@@ -10,7 +10,6 @@
 #include "control/tool.hpp"
 #include "experiments/parameters.hpp"
 #include "experiments/plot_spec.hpp"
-#include "util/phrase.hpp"
 #include "experiments/run_phase.hpp"
 #include "link/robot_link.hpp"
 #include "loop/control_loop.hpp"
@@ -21,6 +20,7 @@
 #include "session/session.hpp"
 #include "sim/cell_settings.hpp"
 #include "util/json.hpp"
+#include "util/phrase.hpp"
 
 namespace capek {
 

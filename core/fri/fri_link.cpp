@@ -147,14 +147,15 @@ FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
       if (in_session_)
         end(refused.empty()
                 ? Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message for %1 periods (link lost)"), {periods})
-                : Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message for %1 periods (link lost); since the last "
-                                              "one: %2"),
+                : Phrase(CAPEK_PHRASE("link",
+                                      "FRI: no monitoring message for %1 periods (link lost); since the last "
+                                      "one: %2"),
                          {periods, refused}));
       else
-        end(refused.empty()
-                ? Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message within %1 s"), {Phrase::Arg::g(settings_.await_s)})
-                : Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message within %1 s: %2"),
-                         {Phrase::Arg::g(settings_.await_s), refused}));
+        end(refused.empty() ? Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message within %1 s"),
+                                     {Phrase::Arg::g(settings_.await_s)})
+                            : Phrase(CAPEK_PHRASE("link", "FRI: no monitoring message within %1 s: %2"),
+                                     {Phrase::Arg::g(settings_.await_s), refused}));
       return Pumped::Ended;
     }
     // Short slices so stop() and reopen() are seen within 20 ms, and the keeper gives the socket

@@ -52,8 +52,9 @@ bool follow_robot_period(double robot_period_s, ControllerSettings& settings, Ph
       // The settings' problems are their own English (ControllerSettings::validate), as they are.
       std::string all;
       for (std::size_t i = 0; i < problems.size(); ++i) all += (i ? "; " : "") + problems[i];
-      *why = Phrase(CAPEK_PHRASE("link", "the robot's FRI period is %1 ms, at which the controller settings are not "
-                                         "valid: %2"),
+      *why = Phrase(CAPEK_PHRASE("link",
+                                 "the robot's FRI period is %1 ms, at which the controller settings are not "
+                                 "valid: %2"),
                     {Phrase::Arg::g(1e3 * robot_period_s), all});
     }
     return false;

@@ -50,7 +50,8 @@ bool Recorder::start(const std::string& dir, bool controller_columns, RunMeta me
                                    ? (std::filesystem::path(dir) / "samples.csv").string()
                                    : options_.csv_path_override;
   std::FILE* f = std::fopen(csv_path.c_str(), "wb");
-  if (f == nullptr) return fail(Phrase(CAPEK_PHRASE("recorder", "cannot create '%1': %2"), {csv_path, std::strerror(errno)}));
+  if (f == nullptr)
+    return fail(Phrase(CAPEK_PHRASE("recorder", "cannot create '%1': %2"), {csv_path, std::strerror(errno)}));
   csv_path_ = csv_path;
   // CsvSampleWriter's block buffer holds whole lines; a stdio buffer behind it would split
   // a block at its own boundary, mid-row, and a crash would leave half a line.
@@ -194,7 +195,8 @@ void Recorder::finish_file() {
     set_error(Phrase(CAPEK_PHRASE("recorder", "cannot sync '%1': %2"), {csv_path_, std::strerror(errno)}));
   }
 #endif
-  if (std::fclose(file_) != 0) set_error(Phrase(CAPEK_PHRASE("recorder", "cannot close '%1': %2"), {csv_path_, std::strerror(errno)}));
+  if (std::fclose(file_) != 0)
+    set_error(Phrase(CAPEK_PHRASE("recorder", "cannot close '%1': %2"), {csv_path_, std::strerror(errno)}));
   file_ = nullptr;
 }
 

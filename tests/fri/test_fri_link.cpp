@@ -275,7 +275,8 @@ TEST_P(FriLinkTest, SilenceInASessionEndsTheLink) {
   ASSERT_TRUE(link.receive(st));
   link.send(RobotCommand{st.q_rad, false});
   EXPECT_FALSE(link.receive(st));  // nothing more comes: 3 × 5 ms later the link is lost
-  EXPECT_NE(to_string(link.last_error()).find("no monitoring message"), std::string::npos) << to_string(link.last_error());
+  EXPECT_NE(to_string(link.last_error()).find("no monitoring message"), std::string::npos)
+      << to_string(link.last_error());
   // After acknowledge the caller reopens, and a new session is served.
   link.reopen();
   ctl.send(ctl.message(SessionState::MonitoringWait, 1, 5));

@@ -204,7 +204,7 @@ TEST(FriVersionDiagnosis, IdleMessagesWithoutConnectionInfoAndForeignSendersAreN
   RobotState st;
   EXPECT_FALSE(link.receive(st));
   EXPECT_EQ(to_string(link.last_error()), "FRI: no monitoring message within 0.4 s: 3 datagrams from " + ctl.address() +
-                                   ", 1 without connectionInfo, 2 IDLE before a session")
+                                              ", 1 without connectionInfo, 2 IDLE before a session")
       << to_string(link.last_error());
 
   FriLinkSettings elsewhere = settings(Version::V1_15);
@@ -214,8 +214,8 @@ TEST(FriVersionDiagnosis, IdleMessagesWithoutConnectionInfoAndForeignSendersAreN
   Controller ctl2(Version::V1_15, link2.local_port());
   ctl2.send(SessionState::MonitoringWait);
   EXPECT_FALSE(link2.receive(st));
-  EXPECT_EQ(to_string(link2.last_error()), "FRI: no monitoring message within 0.4 s: 1 datagram from " + ctl2.address() +
-                                    " refused: not the controller 127.0.0.2")
+  EXPECT_EQ(to_string(link2.last_error()), "FRI: no monitoring message within 0.4 s: 1 datagram from " +
+                                               ctl2.address() + " refused: not the controller 127.0.0.2")
       << to_string(link2.last_error());
 }
 

@@ -15,8 +15,8 @@
 #include "check/connection_check.hpp"
 #include "clean_panel.hpp"
 #include "confirmation.hpp"
-#include "control/builtin_tools.hpp"
 #include "console_fixture.hpp"
+#include "control/builtin_tools.hpp"
 #include "experiment_form.hpp"
 #include "experiments/runner.hpp"
 #include "experiments_panel.hpp"
@@ -167,8 +167,8 @@ class CoreTextsTest : public QObject {
     const QString czech_note = Texts::activity_note(note);
     const QString czech_bind = Texts::phrase(bind);
     Language::set(QStringLiteral("en"));
-    QCOMPARE(czech_silence,
-             QStringLiteral("FRI: do 0,1 s nepřišla žádná monitorovací zpráva: na port ") + port + QStringLiteral(" nic nepřišlo"));
+    QCOMPARE(czech_silence, QStringLiteral("FRI: do 0,1 s nepřišla žádná monitorovací zpráva: na port ") + port +
+                                QStringLiteral(" nic nepřišlo"));
     QCOMPARE(czech_note, QStringLiteral("spojení s robotem skončilo: ") + czech_silence);
     QCOMPARE(czech_bind, QStringLiteral("FRI: nelze obsadit 127.0.0.1:") + port + QStringLiteral(": ") + os_text);
   }
@@ -198,7 +198,8 @@ class CoreTextsTest : public QObject {
     const QString czech = Texts::phrase(why);
     const QString czech_note = Texts::activity_note(note);
     Language::set(QStringLiteral("en"));
-    QCOMPARE(czech, QStringLiteral("perioda FRI robota je 12,5 ms a nastavení regulátoru při ní není platné: ") + problems);
+    QCOMPARE(czech,
+             QStringLiteral("perioda FRI robota je 12,5 ms a nastavení regulátoru při ní není platné: ") + problems);
     QCOMPARE(czech_note,
              QStringLiteral("nastavení regulátoru není platné: perioda FRI robota je 2,5 ms, perioda smyčky 2 ms"));
   }
@@ -249,7 +250,8 @@ class CoreTextsTest : public QObject {
     const QString czech_note = Texts::activity_note(note);
     const QString czech_full = Texts::phrase(failed);
     Language::set(QStringLiteral("en"));
-    QCOMPARE(czech, QStringLiteral("nelze vytvořit složku '") + QString::fromStdString(sub) + QStringLiteral("': ") + os_text);
+    QCOMPARE(czech,
+             QStringLiteral("nelze vytvořit složku '") + QString::fromStdString(sub) + QStringLiteral("': ") + os_text);
     QCOMPARE(czech_note, QStringLiteral("nelze nahrávat: ") + czech);
     QCOMPARE(czech_full, QStringLiteral("nelze zapsat '/dev/full': zápis selhal: ") + full_os_text);
   }
@@ -263,8 +265,9 @@ class CoreTextsTest : public QObject {
     const auto params = experiment_params(*procedure, {"step_rad=0.017"}, &error);
     QVERIFY2(params, error.c_str());
     const Phrase why = procedure->check(*params, RobotDescription::builtin(), 0.0025);
-    QCOMPARE(QString::fromStdString(to_string(why)),
-             QStringLiteral("step_rad: 0.017 rad on A1 is above v_max·T = 0.004272 rad at a period of 2.5 ms (1.71 rad/s)"));
+    QCOMPARE(
+        QString::fromStdString(to_string(why)),
+        QStringLiteral("step_rad: 0.017 rad on A1 is above v_max·T = 0.004272 rad at a period of 2.5 ms (1.71 rad/s)"));
     QCOMPARE(Texts::phrase(why), QString::fromStdString(to_string(why)));
     const ActivityNote note = ActivityNote::text(why);
     QCOMPARE(Texts::activity_note(note), QString::fromStdString(to_string(note)));
@@ -274,7 +277,8 @@ class CoreTextsTest : public QObject {
     const QString czech = Texts::phrase(why);
     const QString czech_note = Texts::activity_note(note);
     Language::set(QStringLiteral("en"));
-    QCOMPARE(czech, QStringLiteral("step_rad: 0,017 rad na A1 je víc než v_max·T = 0,004272 rad při periodě 2,5 ms (1,71 rad/s)"));
+    QCOMPARE(czech, QStringLiteral(
+                        "step_rad: 0,017 rad na A1 je víc než v_max·T = 0,004272 rad při periodě 2,5 ms (1,71 rad/s)"));
     QCOMPARE(czech_note, czech);
   }
 
