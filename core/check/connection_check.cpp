@@ -289,7 +289,7 @@ CheckReport ConnectionCheck::evaluate(const CheckLinkFigures& link) const {
           CAPEK_PHRASE("check", "sendPeriod %1 ms × receiveMultiplier %2 = %3 ms (the controller settings' period: %4 ms)"),
           {link.send_period_ms, link.receive_multiplier, A::g(period_s * 1e3), A::g(settings_period_s * 1e3)});
       ControllerSettings at = settings_.controller;
-      std::string why;
+      Phrase why;
       if (!fri::follow_robot_period(period_s, at, &why)) {
         f.verdict = Verdict::Fail;
         f.detail = Phrase(CAPEK_PHRASE("check", "%1: a commanding session would be refused"), {why});
@@ -776,7 +776,7 @@ CheckReport run_connection_check(fri::FriLink& link, const RobotDescription& rob
   }
   CheckLinkFigures figures = link_figures(link);
   figures.ended_early = ended || cancelled;
-  figures.end_reason = cancelled ? "cancelled" : ended ? link.last_error() : "";
+  figures.end_reason = cancelled ? "cancelled" : ended ? to_string(link.last_error()) : "";
   return check.evaluate(figures);
 }
 
