@@ -46,7 +46,8 @@ class CleanPanel : public QWidget {
   QString lastOutputDir() const { return last_dir_; }
 
   // The plan in the panel and the 3D view, nothing moves: made off the GUI thread, shown with
-  // previewShown(). False (with the reason) when it cannot be started: while a plan is being made.
+  // previewShown(). False (with the reason) when it cannot be started: while a plan is being made,
+  // or for settings that do not validate.
   bool requestPreview(QString* error);
   // Refused with the reason, or started (the plan is made, then the run confirms).
   bool requestRun(QString* error);

@@ -179,7 +179,8 @@ class ControllerFacade : public QObject {
   // - plan_cleaning: the plan alone, nothing moves, made where it is called (empty with the reason).
   // - plan_cleaning_async: the same on a thread of its own, so that the window stays live (the
   //   built-in shoe's plan takes about 1.4 s); `done` is called on the GUI thread. One plan at a
-  //   time: refused with the reason while one is being made (cleaning_planning()).
+  //   time: refused at once with the reason while one is being made (cleaning_planning()) and for
+  //   settings that do not validate.
   // - start_cleaning: refused at once with its reason while stopped, while another activity runs or
   //   a plan is being made, or when the shoe or the shift cannot be run. Otherwise the cleaning is
   //   busy from here: the plan is made off the GUI thread, and one that cannot be made (or an Abort

@@ -64,6 +64,11 @@ bool ControllerFacade::plan_cleaning_async(const ShoeDescription& shoe, const Cl
     if (why) *why = tr("a plan is being made: wait for it");
     return false;
   }
+  // Settings that cannot be planned with are refused at once: the check is quick.
+  if (const auto p = s.validate(); !p.empty()) {
+    if (why) *why = Texts::phrase(p.front());
+    return false;
+  }
   planner_ = std::thread([this, shoe, s, roller = roller_of(current_tool()), period = period_s_.load(),
                           done = std::move(done)] {
     auto reason = std::make_shared<QString>();
