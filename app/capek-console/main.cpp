@@ -65,9 +65,8 @@ bool display_available() {
 
 // A bad start option: one line on stderr (English, for scripts) and exit 2; with a display also a
 // dialog with the same text in the console's language (the one asked for, else the last used),
-// since an operator who started the console from a launcher never sees stderr. `message` is a
-// QT_TRANSLATE_NOOP("main", …) source with %1… for `args` (the core's reasons stay English).
-// `translated` words it once the console's language is set (a dialog only).
+// since an operator who started the console from a launcher never sees stderr. `translated` words
+// it once the console's language is set (for the dialog only).
 [[noreturn]] void fail_with(const QString& option, const QString& english, const std::function<QString()>& translated) {
   std::fprintf(stderr, "capek-console: %s: %s\n", qPrintable(option), qPrintable(english));
   if (display_available()) {
@@ -89,10 +88,8 @@ bool display_available() {
   std::exit(2);
 }
 
-// A bad start option: one line on stderr (English, for scripts) and exit 2; with a display also a
-// dialog with the same text in the console's language (the one asked for, else the last used),
-// since an operator who started the console from a launcher never sees stderr. `message` is a
-// QT_TRANSLATE_NOOP("main", …) source with %1… for `args` (the core's reasons stay English).
+// fail_with() for a message that is a QT_TRANSLATE_NOOP("main", …) source with %1… for `args`
+// (args given as they are: the core's reasons, already worded).
 [[noreturn]] void fail(const QString& option, const char* message, const QStringList& args = {}) {
   QString english = QString::fromUtf8(message);
   for (const QString& a : args) english = english.arg(a);
