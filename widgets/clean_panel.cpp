@@ -658,6 +658,8 @@ void CleanPanel::refresh() {
     QString text = tr("Stroke %1 of %2: %3").arg(k + 1).arg(p.strokes).arg(name);
     if (busy && stopped) text += QStringLiteral("\n") + tr("Stopped: acknowledge to be asked whether to resume from it");
     stroke_->setText(text);
+  } else {
+    stroke_->clear();  // a run that ended before its first stroke: its reason is in the summary
   }
   stroke_bar_->setValue(static_cast<int>(std::lround(std::clamp(p.stroke_fraction, 0.0, 1.0) * kSteps)));
   stroke_bar_->setFormat(tr("%1 %").arg(100 * p.stroke_fraction, 0, 'f', 0));

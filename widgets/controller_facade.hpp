@@ -408,6 +408,7 @@ class ControllerFacade : public QObject {
   std::thread planner_;
   void begin_cleaning(std::unique_ptr<CleaningJob> job, std::optional<CleaningPlan> plan, const QString& why);
   void end_cleaning_unstarted(ActivityNote why);
+  void reset_cleaning_progress();
   // Worker, while a cleaning runs: what publish_cleaning() reads.
   const CleaningJob* cleaning_running_ = nullptr;
   std::vector<unsigned char> coverage_published_;

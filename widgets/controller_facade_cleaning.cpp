@@ -114,8 +114,10 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
   job->shift = simulated() ? shift : std::nullopt;
   job->out_dir = out_dir.toStdString();
   job->ask = std::move(ask);
-  // Busy from here: no other activity starts while the plan is being made.
+  // Busy from here: no other activity starts while the plan is being made. The bars are this
+  // run's from here too (the worker runs no cleaning now, so the worker's figures are free).
   abort_cleaning_ = false;
+  reset_cleaning_progress();
   cleaning_phase_ = ExperimentPhase::Planning;
   // Shared: std::function wants a copyable functor.
   std::shared_ptr<CleaningJob> handed = std::move(job);
@@ -133,12 +135,24 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
   return true;
 }
 
+// GUI thread, with no cleaning on the worker: the progress the panel reads starts afresh.
+void ControllerFacade::reset_cleaning_progress() {
+  cleaning_progress_ = CleaningProgress{};
+  cleaning_stroke_ = -1;
+  cleaning_touch_ = -1;
+  cleaning_stroke_fraction_ = 0;
+  cleaning_overall_ = 0;
+  std::lock_guard<std::mutex> lock(phase_mutex_);
+  cleaning_phase_text_.clear();
+}
+
 // A cleaning that ends before it starts: no plan, an Abort while it was being made, no coverage grid.
 void ControllerFacade::end_cleaning_unstarted(ActivityNote why) {
   cleaning_result_ = CleaningResult{};
   cleaning_result_.refused = why.code != ActivityNote::Code::AbortedByOperator;
   cleaning_result_.aborted = !cleaning_result_.refused;
   cleaning_result_.why = std::move(why);
+  reset_cleaning_progress();  // not the previous run's bars
   cleaning_phase_ = ExperimentPhase::None;
   Q_EMIT cleaningFinished();
 }
@@ -174,18 +188,10 @@ void ControllerFacade::begin_cleaning(std::unique_ptr<CleaningJob> job, std::opt
   }
   coverage_shoe_pose_ = simulated() ? planned.actual_shoe_pose() : shoe.pose;
   normal_force_.clear();
-  cleaning_progress_ = CleaningProgress{};
+  reset_cleaning_progress();
   cleaning_progress_.strokes = static_cast<int>(job->plan->strokes.size());
   cleaning_result_ = CleaningResult{};
-  cleaning_stroke_ = -1;
-  cleaning_touch_ = -1;
-  cleaning_stroke_fraction_ = 0;
-  cleaning_overall_ = 0;
   coverage_overflow_ = false;
-  {
-    std::lock_guard<std::mutex> lock(phase_mutex_);
-    cleaning_phase_text_.clear();
-  }
   cleaning_job_ = std::move(job);
   cleaning_phase_ = ExperimentPhase::Pending;  // the worker takes it from here
   Q_EMIT cleaningStarted();

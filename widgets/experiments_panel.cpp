@@ -123,7 +123,6 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
   connect(open_, &QPushButton::clicked, this, [this] { QDesktopServices::openUrl(QUrl::fromLocalFile(last_dir_)); });
   connect(facade_, &ControllerFacade::experimentFinished, this,
           [this](bool, const QString& summary, const QString& dir) {
-            finished_ = true;
             summary_->setPlainText(summary);
             if (!dir.isEmpty()) last_dir_ = dir;
             open_->setEnabled(!last_dir_.isEmpty());
@@ -198,7 +197,7 @@ bool ExperimentsPanel::requestExperiment(QString* error) {
   };
   if (!facade_->start_experiment(name, form_->overrides(), dir, confirm, error)) return false;
   last_dir_ = dir;
-  finished_ = false;
+  requested_ = true;
   message_->clear();
   summary_->setPlainText(tr("Running…"));
   return true;
@@ -259,8 +258,10 @@ void ExperimentsPanel::refresh() {
   choice_->setEnabled(!busy);
   form_->setEnabled(!busy);
   // The runner's fraction (the record's time against the procedure's plan), with its phase
-  // beside it; an aborted run keeps the bar where it stopped, a completed one is full.
-  const double fraction = busy || finished_ ? facade_->experiment_progress() : 0.0;
+  // beside it; an aborted run keeps the bar where it stopped, a completed one is full. It follows
+  // the run from the request on, not from "busy": the worker ends "busy" a moment before the
+  // GUI hears that the run finished, and a refresh in between must not drop the bar to 0.
+  const double fraction = requested_ ? facade_->experiment_progress() : 0.0;
   progress_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * kProgressSteps)));
   progress_->setFormat(tr("%1 %").arg(Texts::number(100 * fraction, 1)));
   if (busy) {

@@ -55,7 +55,7 @@ class ExperimentsPanel : public QWidget {
   QProgressBar* progress_;
   QPlainTextEdit* summary_;
   QString last_dir_;
-  bool finished_ = false;
+  bool requested_ = false;  // a run was requested here: the bar shows its progress until the next
 };
 
 }  // namespace capek::console
