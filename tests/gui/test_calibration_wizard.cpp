@@ -198,8 +198,9 @@ class CalibrationWizardTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(c.facade->history().size() > 10, 10000);
     int asked = 0;
     Confirmation::set_answerer([&](const QString& q) {
-      if (q.contains(QStringLiteral("calibration pose")) && ++asked == 2)
-        QTimer::singleShot(0, c.window->stopAction(), &QAction::trigger);
+      // Pressed inside the answer, not after it: a deferred press could come after a loaded
+      // machine's worker had already moved on to the third pose's question.
+      if (q.contains(QStringLiteral("calibration pose")) && ++asked == 2) c.window->stopAction()->trigger();
       return true;
     });
     CalibrationWizard* w = c.window->openCalibrationWizard();

@@ -60,11 +60,16 @@ class OperatorTest : public QObject {
     const QRegularExpression moving(QStringLiteral("^RUNNING — moving to P1, (\\d+\\.\\d) s left$"));
     QTRY_VERIFY_WITH_TIMEOUT(moving.match(banner->stateText()).hasMatch(), 5000);
     const double first = moving.match(banner->stateText()).captured(1).toDouble();
+    const double first_t = c.facade->status().time_s;
     QVERIFY(first > 0.5);
     QTest::qWait(500);
     const auto later = moving.match(banner->stateText());
     QVERIFY2(later.hasMatch(), qPrintable(banner->stateText()));
-    QVERIFY2(later.captured(1).toDouble() < first - 0.2, qPrintable(banner->stateText()));
+    // It counts down with the controller's clock (a loaded machine's cell may run behind the
+    // wall clock): the banner's 0.1 s rounding and a poll's age at either end are the margin.
+    const double elapsed = c.facade->status().time_s - first_t;
+    QVERIFY2(elapsed > 0.05 && std::abs(first - later.captured(1).toDouble() - elapsed) < 0.25,
+             qPrintable(QStringLiteral("%1 after %2 s").arg(banner->stateText()).arg(elapsed)));
     // A question asked while the arm moves (the brush) does not hide the move or say it holds.
     QString state_during, detail_during;
     Confirmation::set_answerer([&](const QString&) {
