@@ -748,82 +748,6 @@
         <translation>, řídicí jednotka %1</translation>
     </message>
     <message>
-        <source>1 datagram from %1</source>
-        <translation>1 datagram z %1</translation>
-    </message>
-    <message>
-        <source>%1 datagrams from %2</source>
-        <translation>datagramy z %2: %1</translation>
-    </message>
-    <message>
-        <source> (and other ports)</source>
-        <translation> (i z dalších portů)</translation>
-    </message>
-    <message>
-        <source>FRI 1.15 or 2.7</source>
-        <translation>FRI 1.15 nebo 2.7</translation>
-    </message>
-    <message>
-        <source>none an %1 monitoring message</source>
-        <translation>žádný není monitorovací zprávou %1</translation>
-    </message>
-    <message>
-        <source>%1 not an %2 monitoring message</source>
-        <translation>%1 z nich není monitorovací zprávou %2</translation>
-    </message>
-    <message>
-        <source>all decodable as both 1.15 and 2.7 (none taken)</source>
-        <translation>všechny čitelné jako 1.15 i 2.7 (žádný nepřijat)</translation>
-    </message>
-    <message>
-        <source>%1 decodable as both 1.15 and 2.7 (not taken)</source>
-        <translation>%1 z nich čitelných jako 1.15 i 2.7 (nepřijaty)</translation>
-    </message>
-    <message>
-        <source>all without connectionInfo</source>
-        <translation>všechny bez connectionInfo</translation>
-    </message>
-    <message>
-        <source>%1 without connectionInfo</source>
-        <translation>%1 z nich bez connectionInfo</translation>
-    </message>
-    <message>
-        <source>all IDLE (the controller's FRI session has not started)</source>
-        <translation>všechny IDLE (relace FRI řídicí jednotky nezačala)</translation>
-    </message>
-    <message>
-        <source>%1 IDLE before a session</source>
-        <translation>%1 z nich IDLE před relací</translation>
-    </message>
-    <message>
-        <source>they look like FRI 2.7 (length + CRC-32 framing)</source>
-        <translation>vypadají jako FRI 2.7 (rámec s délkou a CRC-32)</translation>
-    </message>
-    <message>
-        <source>%1 of them look like FRI 2.7 (length + CRC-32 framing)</source>
-        <translation>%1 z nich vypadá jako FRI 2.7 (rámec s délkou a CRC-32)</translation>
-    </message>
-    <message>
-        <source>they decode as FRI 1.15 (bare protobuf, no framing)</source>
-        <translation>dekódují se jako FRI 1.15 (čistý protobuf bez rámce)</translation>
-    </message>
-    <message>
-        <source>%1 of them decode as FRI 1.15 (bare protobuf, no framing)</source>
-        <translation>%1 z nich se dekóduje jako FRI 1.15 (čistý protobuf bez rámce)</translation>
-    </message>
-    <message>
-        <source>: try --fri %1 or --fri auto</source>
-        <translation>: zkuste --fri %1 nebo --fri auto</translation>
-    </message>
-    <message>
-        <source> refused: not the session's controller %1</source>
-        <translation> — odmítnuto, nepochází od řídicí jednotky relace %1</translation>
-    </message>
-    <message>
-        <source> refused: not the controller %1</source>
-        <translation> — odmítnuto, nepochází od řídicí jednotky %1</translation>
-    </message>
-    <message>
         <source>a stop is latched (emergency stop or drives off): release and reset it first</source>
         <translation>zastavení je zablokováno (nouzové zastavení nebo vypnuté pohony): nejprve je uvolněte a resetujte</translation>
     </message>
@@ -2254,20 +2178,12 @@
         <translation>%1 vzorků, %2 ztracených</translation>
     </message>
     <message>
-        <source>the shoe has no surface to brush</source>
-        <translation>bota nemá povrch ke kartáčování</translation>
-    </message>
-    <message>
         <source>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</source>
         <translation>posun boty patří simulované buňce: u robotu stojí bota tam, kde stojí</translation>
     </message>
     <message>
         <source>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</source>
         <translation>%1 je naskenovaná síť: simulovaná buňka staví boty jen z primitiv; kartáčujte ji na robotu</translation>
-    </message>
-    <message>
-        <source>the plan cannot be made: %1</source>
-        <translation>plán nelze sestavit: %1</translation>
     </message>
     <message>
         <source>a plan is being made: wait for it</source>
@@ -4167,6 +4083,14 @@ Přesto ukončit?</translation>
         <source>the plan has no shoe to plan again</source>
         <translation>plán nemá botu, pro kterou by šel naplánovat znovu</translation>
     </message>
+    <message>
+        <source>the shoe has no surface to brush</source>
+        <translation>bota nemá povrch ke kartáčování</translation>
+    </message>
+    <message>
+        <source>the plan cannot be made: %1</source>
+        <translation>plán nelze sestavit: %1</translation>
+    </message>
 </context>
 <context>
     <name>experiment</name>
@@ -4290,6 +4214,113 @@ Přesto ukončit?</translation>
     <message>
         <source>cannot bind %1: %2</source>
         <translation>nelze obsadit %1: %2</translation>
+    </message>
+    <message>
+        <source>expected auto, 1.14, 1.15, 1.16 or 2.7, got '%1'</source>
+        <translation>očekáváno auto, 1.14, 1.15, 1.16 nebo 2.7, zadáno „%1“</translation>
+    </message>
+    <message>
+        <source>1 datagram from %1</source>
+        <translation>1 datagram z %1</translation>
+    </message>
+    <message>
+        <source>%1 datagrams from %2</source>
+        <translation>datagramy z %2: %1</translation>
+    </message>
+    <message>
+        <source>%1 (and other ports)</source>
+        <translation>%1 (i z dalších portů)</translation>
+    </message>
+    <message>
+        <source>FRI 1.15 or 2.7</source>
+        <translation>FRI 1.15 nebo 2.7</translation>
+    </message>
+    <message>
+        <source>none an %1 monitoring message</source>
+        <translation>žádný není monitorovací zprávou %1</translation>
+    </message>
+    <message>
+        <source>%1 not an %2 monitoring message</source>
+        <translation>%1 z nich není monitorovací zprávou %2</translation>
+    </message>
+    <message>
+        <source>all decodable as both 1.15 and 2.7 (none taken)</source>
+        <translation>všechny čitelné jako 1.15 i 2.7 (žádný nepřijat)</translation>
+    </message>
+    <message>
+        <source>%1 decodable as both 1.15 and 2.7 (not taken)</source>
+        <translation>%1 z nich čitelných jako 1.15 i 2.7 (nepřijaty)</translation>
+    </message>
+    <message>
+        <source>all without connectionInfo</source>
+        <translation>všechny bez connectionInfo</translation>
+    </message>
+    <message>
+        <source>%1 without connectionInfo</source>
+        <translation>%1 z nich bez connectionInfo</translation>
+    </message>
+    <message>
+        <source>all IDLE (the controller's FRI session has not started)</source>
+        <translation>všechny IDLE (relace FRI řídicí jednotky nezačala)</translation>
+    </message>
+    <message>
+        <source>%1 IDLE before a session</source>
+        <translation>%1 z nich IDLE před relací</translation>
+    </message>
+    <message>
+        <source>they look like FRI 2.7 (length + CRC-32 framing)</source>
+        <translation>vypadají jako FRI 2.7 (rámec s délkou a CRC-32)</translation>
+    </message>
+    <message>
+        <source>%1 of them look like FRI 2.7 (length + CRC-32 framing)</source>
+        <translation>%1 z nich vypadá jako FRI 2.7 (rámec s délkou a CRC-32)</translation>
+    </message>
+    <message>
+        <source>they decode as FRI 1.15 (bare protobuf, no framing)</source>
+        <translation>dekódují se jako FRI 1.15 (čistý protobuf bez rámce)</translation>
+    </message>
+    <message>
+        <source>%1 of them decode as FRI 1.15 (bare protobuf, no framing)</source>
+        <translation>%1 z nich se dekóduje jako FRI 1.15 (čistý protobuf bez rámce)</translation>
+    </message>
+    <message>
+        <source>%1: try --fri %2 or --fri auto</source>
+        <translation>%1: zkuste --fri %2 nebo --fri auto</translation>
+    </message>
+    <message>
+        <source>%1 refused: not the session's controller %2</source>
+        <translation>%1 — odmítnuto, nepochází od řídicí jednotky relace %2</translation>
+    </message>
+    <message>
+        <source>%1 refused: not the controller %2</source>
+        <translation>%1 — odmítnuto, nepochází od řídicí jednotky %2</translation>
+    </message>
+    <message>
+        <source>expected HOST[:PORT] with a port in 1–65535, got '%1'</source>
+        <translation>očekáváno HOST[:PORT] s portem 1–65535, zadáno „%1“</translation>
+    </message>
+    <message>
+        <source>expected HOST[:PORT], got '%1'</source>
+        <translation>očekáváno HOST[:PORT], zadáno „%1“</translation>
+    </message>
+    <message>
+        <source>cannot resolve host '%1' to an IPv4 address</source>
+        <translation>název počítače „%1“ nelze přeložit na adresu IPv4</translation>
+    </message>
+</context>
+<context>
+    <name>list</name>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
     </message>
 </context>
 <context>
@@ -4439,6 +4470,10 @@ Přesto ukončit?</translation>
         <source>expected thesis or robust, got '%1'</source>
         <translation>očekáváno thesis nebo robust, zadáno „%1“</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>shoe</name>
@@ -4465,6 +4500,58 @@ Přesto ukončit?</translation>
     <message>
         <source>touch %1 is %2 mm from the shoe's surface as fitted (more than %3 mm): the shoe is not the one described, or something else was touched</source>
         <translation>dotyk %1 je %2 mm od proloženého povrchu boty (víc než %3 mm): bota není ta popsaná, nebo se dotyk trefil do něčeho jiného</translation>
+    </message>
+    <message>
+        <source>must not be empty</source>
+        <translation>nesmí být prázdné</translation>
+    </message>
+    <message>
+        <source>has both primitives and mesh: give one of them</source>
+        <translation>má primitiva i síť: uveďte jen jedno z nich</translation>
+    </message>
+    <message>
+        <source>needs primitives (boxes and ellipsoids) or a mesh (a scan's file)</source>
+        <translation>potřebuje primitiva (kvádry a elipsoidy) nebo síť (soubor skenu)</translation>
+    </message>
+    <message>
+        <source>the shoe must stand within the arm's reach (|xy| ≤ 0.85 m, 0 ≤ z ≤ 1.2 m)</source>
+        <translation>bota musí stát v dosahu paže (|xy| ≤ 0,85 m, 0 ≤ z ≤ 1,2 m)</translation>
+    </message>
+    <message>
+        <source>must be letters, digits, _ or - (the cell's geom is shoe_&lt;name&gt;), got '%1'</source>
+        <translation>smí obsahovat jen písmena, číslice, _ nebo - (geometrie buňky je shoe_&lt;název&gt;), zadáno „%1“</translation>
+    </message>
+    <message>
+        <source>expected box or ellipsoid, got '%1'</source>
+        <translation>očekáváno box nebo ellipsoid, zadáno „%1“</translation>
+    </message>
+    <message>
+        <source>must be positive, got %1</source>
+        <translation>musí být kladné, zadáno %1</translation>
+    </message>
+    <message>
+        <source>must be at most %1 m (metres, not millimetres), got %2</source>
+        <translation>musí být nejvýše %1 m (v metrech, ne v milimetrech), zadáno %2</translation>
+    </message>
+    <message>
+        <source>must lie within %1 m of the shoe's origin (metres, not millimetres)</source>
+        <translation>musí ležet nejvýše %1 m od počátku boty (v metrech, ne v milimetrech)</translation>
+    </message>
+    <message>
+        <source>unknown region '%1' (expected sole, toe, vamp, quarters or heel)</source>
+        <translation>neznámá oblast „%1“ (očekáváno sole, toe, vamp, quarters nebo heel)</translation>
+    </message>
+    <message>
+        <source>expected a list of at least one primitive</source>
+        <translation>očekáván seznam s alespoň jedním primitivem</translation>
+    </message>
+    <message>
+        <source>duplicate primitive name '%1' (also %2)</source>
+        <translation>opakovaný název primitiva „%1“ (také %2)</translation>
+    </message>
+    <message>
+        <source>leave nothing but the sole to brush: no visible primitive outside the sole region</source>
+        <translation>k čištění by zbyla jen podrážka: mimo oblast podrážky není žádné viditelné primitivum</translation>
     </message>
 </context>
 <context>

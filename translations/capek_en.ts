@@ -748,82 +748,6 @@
         <translation>, controller %1</translation>
     </message>
     <message>
-        <source>1 datagram from %1</source>
-        <translation>1 datagram from %1</translation>
-    </message>
-    <message>
-        <source>%1 datagrams from %2</source>
-        <translation>%1 datagrams from %2</translation>
-    </message>
-    <message>
-        <source> (and other ports)</source>
-        <translation> (and other ports)</translation>
-    </message>
-    <message>
-        <source>FRI 1.15 or 2.7</source>
-        <translation>FRI 1.15 or 2.7</translation>
-    </message>
-    <message>
-        <source>none an %1 monitoring message</source>
-        <translation>none an %1 monitoring message</translation>
-    </message>
-    <message>
-        <source>%1 not an %2 monitoring message</source>
-        <translation>%1 not an %2 monitoring message</translation>
-    </message>
-    <message>
-        <source>all decodable as both 1.15 and 2.7 (none taken)</source>
-        <translation>all decodable as both 1.15 and 2.7 (none taken)</translation>
-    </message>
-    <message>
-        <source>%1 decodable as both 1.15 and 2.7 (not taken)</source>
-        <translation>%1 decodable as both 1.15 and 2.7 (not taken)</translation>
-    </message>
-    <message>
-        <source>all without connectionInfo</source>
-        <translation>all without connectionInfo</translation>
-    </message>
-    <message>
-        <source>%1 without connectionInfo</source>
-        <translation>%1 without connectionInfo</translation>
-    </message>
-    <message>
-        <source>all IDLE (the controller's FRI session has not started)</source>
-        <translation>all IDLE (the controller's FRI session has not started)</translation>
-    </message>
-    <message>
-        <source>%1 IDLE before a session</source>
-        <translation>%1 IDLE before a session</translation>
-    </message>
-    <message>
-        <source>they look like FRI 2.7 (length + CRC-32 framing)</source>
-        <translation>they look like FRI 2.7 (length + CRC-32 framing)</translation>
-    </message>
-    <message>
-        <source>%1 of them look like FRI 2.7 (length + CRC-32 framing)</source>
-        <translation>%1 of them look like FRI 2.7 (length + CRC-32 framing)</translation>
-    </message>
-    <message>
-        <source>they decode as FRI 1.15 (bare protobuf, no framing)</source>
-        <translation>they decode as FRI 1.15 (bare protobuf, no framing)</translation>
-    </message>
-    <message>
-        <source>%1 of them decode as FRI 1.15 (bare protobuf, no framing)</source>
-        <translation>%1 of them decode as FRI 1.15 (bare protobuf, no framing)</translation>
-    </message>
-    <message>
-        <source>: try --fri %1 or --fri auto</source>
-        <translation>: try --fri %1 or --fri auto</translation>
-    </message>
-    <message>
-        <source> refused: not the session's controller %1</source>
-        <translation> refused: not the session's controller %1</translation>
-    </message>
-    <message>
-        <source> refused: not the controller %1</source>
-        <translation> refused: not the controller %1</translation>
-    </message>
-    <message>
         <source>a stop is latched (emergency stop or drives off): release and reset it first</source>
         <translation>a stop is latched (emergency stop or drives off): release and reset it first</translation>
     </message>
@@ -2254,20 +2178,12 @@
         <translation>%1 samples, %2 drops</translation>
     </message>
     <message>
-        <source>the shoe has no surface to brush</source>
-        <translation>the shoe has no surface to brush</translation>
-    </message>
-    <message>
         <source>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</source>
         <translation>the shoe's shift is the simulated cell's: on the robot the shoe is where it stands</translation>
     </message>
     <message>
         <source>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</source>
         <translation>%1 is a scanned mesh: the simulated cell builds shoes from primitives only; brush it on the robot</translation>
-    </message>
-    <message>
-        <source>the plan cannot be made: %1</source>
-        <translation>the plan cannot be made: %1</translation>
     </message>
     <message>
         <source>a plan is being made: wait for it</source>
@@ -4167,6 +4083,14 @@ Quit anyway?</translation>
         <source>the plan has no shoe to plan again</source>
         <translation>the plan has no shoe to plan again</translation>
     </message>
+    <message>
+        <source>the shoe has no surface to brush</source>
+        <translation>the shoe has no surface to brush</translation>
+    </message>
+    <message>
+        <source>the plan cannot be made: %1</source>
+        <translation>the plan cannot be made: %1</translation>
+    </message>
 </context>
 <context>
     <name>experiment</name>
@@ -4290,6 +4214,113 @@ Quit anyway?</translation>
     <message>
         <source>cannot bind %1: %2</source>
         <translation>cannot bind %1: %2</translation>
+    </message>
+    <message>
+        <source>expected auto, 1.14, 1.15, 1.16 or 2.7, got '%1'</source>
+        <translation>expected auto, 1.14, 1.15, 1.16 or 2.7, got '%1'</translation>
+    </message>
+    <message>
+        <source>1 datagram from %1</source>
+        <translation>1 datagram from %1</translation>
+    </message>
+    <message>
+        <source>%1 datagrams from %2</source>
+        <translation>%1 datagrams from %2</translation>
+    </message>
+    <message>
+        <source>%1 (and other ports)</source>
+        <translation>%1 (and other ports)</translation>
+    </message>
+    <message>
+        <source>FRI 1.15 or 2.7</source>
+        <translation>FRI 1.15 or 2.7</translation>
+    </message>
+    <message>
+        <source>none an %1 monitoring message</source>
+        <translation>none an %1 monitoring message</translation>
+    </message>
+    <message>
+        <source>%1 not an %2 monitoring message</source>
+        <translation>%1 not an %2 monitoring message</translation>
+    </message>
+    <message>
+        <source>all decodable as both 1.15 and 2.7 (none taken)</source>
+        <translation>all decodable as both 1.15 and 2.7 (none taken)</translation>
+    </message>
+    <message>
+        <source>%1 decodable as both 1.15 and 2.7 (not taken)</source>
+        <translation>%1 decodable as both 1.15 and 2.7 (not taken)</translation>
+    </message>
+    <message>
+        <source>all without connectionInfo</source>
+        <translation>all without connectionInfo</translation>
+    </message>
+    <message>
+        <source>%1 without connectionInfo</source>
+        <translation>%1 without connectionInfo</translation>
+    </message>
+    <message>
+        <source>all IDLE (the controller's FRI session has not started)</source>
+        <translation>all IDLE (the controller's FRI session has not started)</translation>
+    </message>
+    <message>
+        <source>%1 IDLE before a session</source>
+        <translation>%1 IDLE before a session</translation>
+    </message>
+    <message>
+        <source>they look like FRI 2.7 (length + CRC-32 framing)</source>
+        <translation>they look like FRI 2.7 (length + CRC-32 framing)</translation>
+    </message>
+    <message>
+        <source>%1 of them look like FRI 2.7 (length + CRC-32 framing)</source>
+        <translation>%1 of them look like FRI 2.7 (length + CRC-32 framing)</translation>
+    </message>
+    <message>
+        <source>they decode as FRI 1.15 (bare protobuf, no framing)</source>
+        <translation>they decode as FRI 1.15 (bare protobuf, no framing)</translation>
+    </message>
+    <message>
+        <source>%1 of them decode as FRI 1.15 (bare protobuf, no framing)</source>
+        <translation>%1 of them decode as FRI 1.15 (bare protobuf, no framing)</translation>
+    </message>
+    <message>
+        <source>%1: try --fri %2 or --fri auto</source>
+        <translation>%1: try --fri %2 or --fri auto</translation>
+    </message>
+    <message>
+        <source>%1 refused: not the session's controller %2</source>
+        <translation>%1 refused: not the session's controller %2</translation>
+    </message>
+    <message>
+        <source>%1 refused: not the controller %2</source>
+        <translation>%1 refused: not the controller %2</translation>
+    </message>
+    <message>
+        <source>expected HOST[:PORT] with a port in 1–65535, got '%1'</source>
+        <translation>expected HOST[:PORT] with a port in 1–65535, got '%1'</translation>
+    </message>
+    <message>
+        <source>expected HOST[:PORT], got '%1'</source>
+        <translation>expected HOST[:PORT], got '%1'</translation>
+    </message>
+    <message>
+        <source>cannot resolve host '%1' to an IPv4 address</source>
+        <translation>cannot resolve host '%1' to an IPv4 address</translation>
+    </message>
+</context>
+<context>
+    <name>list</name>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
     </message>
 </context>
 <context>
@@ -4439,6 +4470,10 @@ Quit anyway?</translation>
         <source>expected thesis or robust, got '%1'</source>
         <translation>expected thesis or robust, got '%1'</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>shoe</name>
@@ -4465,6 +4500,58 @@ Quit anyway?</translation>
     <message>
         <source>touch %1 is %2 mm from the shoe's surface as fitted (more than %3 mm): the shoe is not the one described, or something else was touched</source>
         <translation>touch %1 is %2 mm from the shoe's surface as fitted (more than %3 mm): the shoe is not the one described, or something else was touched</translation>
+    </message>
+    <message>
+        <source>must not be empty</source>
+        <translation>must not be empty</translation>
+    </message>
+    <message>
+        <source>has both primitives and mesh: give one of them</source>
+        <translation>has both primitives and mesh: give one of them</translation>
+    </message>
+    <message>
+        <source>needs primitives (boxes and ellipsoids) or a mesh (a scan's file)</source>
+        <translation>needs primitives (boxes and ellipsoids) or a mesh (a scan's file)</translation>
+    </message>
+    <message>
+        <source>the shoe must stand within the arm's reach (|xy| ≤ 0.85 m, 0 ≤ z ≤ 1.2 m)</source>
+        <translation>the shoe must stand within the arm's reach (|xy| ≤ 0.85 m, 0 ≤ z ≤ 1.2 m)</translation>
+    </message>
+    <message>
+        <source>must be letters, digits, _ or - (the cell's geom is shoe_&lt;name&gt;), got '%1'</source>
+        <translation>must be letters, digits, _ or - (the cell's geom is shoe_&lt;name&gt;), got '%1'</translation>
+    </message>
+    <message>
+        <source>expected box or ellipsoid, got '%1'</source>
+        <translation>expected box or ellipsoid, got '%1'</translation>
+    </message>
+    <message>
+        <source>must be positive, got %1</source>
+        <translation>must be positive, got %1</translation>
+    </message>
+    <message>
+        <source>must be at most %1 m (metres, not millimetres), got %2</source>
+        <translation>must be at most %1 m (metres, not millimetres), got %2</translation>
+    </message>
+    <message>
+        <source>must lie within %1 m of the shoe's origin (metres, not millimetres)</source>
+        <translation>must lie within %1 m of the shoe's origin (metres, not millimetres)</translation>
+    </message>
+    <message>
+        <source>unknown region '%1' (expected sole, toe, vamp, quarters or heel)</source>
+        <translation>unknown region '%1' (expected sole, toe, vamp, quarters or heel)</translation>
+    </message>
+    <message>
+        <source>expected a list of at least one primitive</source>
+        <translation>expected a list of at least one primitive</translation>
+    </message>
+    <message>
+        <source>duplicate primitive name '%1' (also %2)</source>
+        <translation>duplicate primitive name '%1' (also %2)</translation>
+    </message>
+    <message>
+        <source>leave nothing but the sole to brush: no visible primitive outside the sole region</source>
+        <translation>leave nothing but the sole to brush: no visible primitive outside the sole region</translation>
     </message>
 </context>
 <context>

@@ -142,4 +142,23 @@ CS = {
         'ale záznamy, které je používají, budou nepravidelné také',
     'regular: p99 within %1 % and worst within %2 % of the period, drift within ±%3 ppm':
         'pravidelné: p99 do %1 % a nejhorší do %2 % periody, drift do ±%3 ppm',
+    # The shoe file's own checks (core/shoe/shoe_description.cpp)
+    'has both primitives and mesh: give one of them': 'má primitiva i síť: uveďte jen jedno z nich',
+    "needs primitives (boxes and ellipsoids) or a mesh (a scan's file)":
+        'potřebuje primitiva (kvádry a elipsoidy) nebo síť (soubor skenu)',
+    "the shoe must stand within the arm's reach (|xy| ≤ 0.85 m, 0 ≤ z ≤ 1.2 m)":
+        'bota musí stát v dosahu paže (|xy| ≤ 0,85 m, 0 ≤ z ≤ 1,2 m)',
+    "must be letters, digits, _ or - (the cell's geom is shoe_<name>), got '%1'":
+        'smí obsahovat jen písmena, číslice, _ nebo - (geometrie buňky je shoe_<název>), zadáno „%1“',
+    "expected box or ellipsoid, got '%1'": 'očekáváno box nebo ellipsoid, zadáno „%1“',
+    'must be at most %1 m (metres, not millimetres), got %2':
+        'musí být nejvýše %1 m (v metrech, ne v milimetrech), zadáno %2',
+    "must lie within %1 m of the shoe's origin (metres, not millimetres)":
+        'musí ležet nejvýše %1 m od počátku boty (v metrech, ne v milimetrech)',
+    "unknown region '%1' (expected sole, toe, vamp, quarters or heel)":
+        'neznámá oblast „%1“ (očekáváno sole, toe, vamp, quarters nebo heel)',
+    'expected a list of at least one primitive': 'očekáván seznam s alespoň jedním primitivem',
+    "duplicate primitive name '%1' (also %2)": 'opakovaný název primitiva „%1“ (také %2)',
+    'leave nothing but the sole to brush: no visible primitive outside the sole region':
+        'k čištění by zbyla jen podrážka: mimo oblast podrážky není žádné viditelné primitivum',
 }

@@ -114,11 +114,11 @@ CS = {
         'Zkontrolujte synchronizaci času řídicí jednotky (NTP) a její vytížení; porovnejte s kolísáním FRI na smartPADu.',
     'Check which tool is mounted, or run `capek calibrate --tool %1 --out FILE --robot HOST` and use the calibrated file.':
         'Zkontrolujte, který nástroj je namontován, nebo spusťte `capek calibrate --tool %1 --out FILE --robot HOST` a použijte zkalibrovaný soubor.',
-    # What the FRI link refused (widgets/link_texts.cpp: Texts::fri_refusals); counts after a colon
+    # What the FRI link refused (core/fri/fri_link.cpp: phrase(LinkRefusals)); counts after a colon
     # or as "N z nich", so that no Czech plural form is needed.
     '1 datagram from %1': '1 datagram z %1',
     '%1 datagrams from %2': 'datagramy z %2: %1',
-    ' (and other ports)': ' (i z dalších portů)',
+    '%1 (and other ports)': '%1 (i z dalších portů)',
     'FRI 1.15 or 2.7': 'FRI 1.15 nebo 2.7',
     'none an %1 monitoring message': 'žádný není monitorovací zprávou %1',
     '%1 not an %2 monitoring message': '%1 z nich není monitorovací zprávou %2',
@@ -133,7 +133,11 @@ CS = {
     'they decode as FRI 1.15 (bare protobuf, no framing)': 'dekódují se jako FRI 1.15 (čistý protobuf bez rámce)',
     '%1 of them decode as FRI 1.15 (bare protobuf, no framing)':
         '%1 z nich se dekóduje jako FRI 1.15 (čistý protobuf bez rámce)',
-    ': try --fri %1 or --fri auto': ': zkuste --fri %1 nebo --fri auto',
-    " refused: not the session's controller %1": ' — odmítnuto, nepochází od řídicí jednotky relace %1',
-    ' refused: not the controller %1': ' — odmítnuto, nepochází od řídicí jednotky %1',
+    '%1: try --fri %2 or --fri auto': '%1: zkuste --fri %2 nebo --fri auto',
+    "%1 refused: not the session's controller %2": '%1 — odmítnuto, nepochází od řídicí jednotky relace %2',
+    '%1 refused: not the controller %2': '%1 — odmítnuto, nepochází od řídicí jednotky %2',
+    # Lists of a core phrase's parts (core/util/phrase.cpp: listed)
+    '%1, %2': '%1, %2',
+    '%1; %2': '%1; %2',
+    '%1 (%2)': '%1 (%2)',
 }

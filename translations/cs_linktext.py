@@ -35,6 +35,11 @@ CS = {
     'flush failed': 'vyprázdnění vyrovnávací paměti selhalo',
     'close failed': 'zavření selhalo',
     '%1: %2': '%1: %2',
+    # The start options' HOST[:PORT] and --fri (core/fri: parse_endpoint, parse_client_version)
+    "expected HOST[:PORT] with a port in 1–65535, got '%1'": 'očekáváno HOST[:PORT] s portem 1–65535, zadáno „%1“',
+    "expected HOST[:PORT], got '%1'": 'očekáváno HOST[:PORT], zadáno „%1“',
+    "cannot resolve host '%1' to an IPv4 address": 'název počítače „%1“ nelze přeložit na adresu IPv4',
+    "expected auto, 1.14, 1.15, 1.16 or 2.7, got '%1'": 'očekáváno auto, 1.14, 1.15, 1.16 nebo 2.7, zadáno „%1“',
     "%1 '%2'": "%1 '%2'",
     "%1 '%2': %3": "%1 '%2': %3",
     # The experiments' own checks (core/experiments/joint_step.cpp)

@@ -318,7 +318,7 @@ void CleanPanel::useBuiltinShoe() {
   shoe_error_->clear();
   shoe_error_->setVisible(false);
   preview_.reset();
-  plan_reason_.clear();
+  plan_reason_ = {};
   if (arm_) arm_->setCleaningPlan(nullptr);
   if (arm_) arm_->setIncomingShoe(std::nullopt);
   retranslate();
@@ -337,7 +337,7 @@ bool CleanPanel::openShoeFile(const QString& path, QString* error) {
   shoe_error_->clear();
   shoe_error_->setVisible(false);
   preview_.reset();
-  plan_reason_.clear();
+  plan_reason_ = {};
   if (arm_) arm_->setCleaningPlan(nullptr);
   if (arm_) arm_->setIncomingShoe(std::nullopt);
   retranslate();
@@ -383,7 +383,7 @@ bool CleanPanel::requestPreview(QString* error) {
   QPointer<CleanPanel> self(this);
   const bool planning = facade_->plan_cleaning_async(
       *shoe_, settings(),
-      [self](std::optional<CleaningPlan> plan, const QString& why) {
+      [self](std::optional<CleaningPlan> plan, const Phrase& why) {
         if (self) self->showPreview(std::move(plan), why);
       },
       error);
@@ -398,7 +398,7 @@ bool CleanPanel::requestPreview(QString* error) {
   return true;
 }
 
-void CleanPanel::showPreview(std::optional<CleaningPlan> plan, const QString& why) {
+void CleanPanel::showPreview(std::optional<CleaningPlan> plan, const Phrase& why) {
   if (arm_) {
     // Where the shoe will stand once the run starts (the cell gets it then), when not there already.
     CellSettings incoming = facade_->shown_cell();
@@ -419,7 +419,7 @@ void CleanPanel::showPreview(std::optional<CleaningPlan> plan, const QString& wh
     Q_EMIT previewShown(false);
     return;
   }
-  plan_reason_.clear();
+  plan_reason_ = {};
   preview_ = std::make_shared<const CleaningPlan>(std::move(*plan));
   if (arm_) {
     arm_->setCleaningPlan(preview_);
@@ -609,8 +609,8 @@ void CleanPanel::retranslate() {
   run_->setText(tr("Run…"));
   abort_->setText(tr("Abort"));
   overall_label_->setText(tr("Overall"));
-  if (!plan_reason_.isEmpty())
-    plan_->setText(tr("The plan cannot be made: %1").arg(plan_reason_));
+  if (!plan_reason_.empty())
+    plan_->setText(tr("The plan cannot be made: %1").arg(Texts::phrase(plan_reason_)));
   else if (preview_ && !facade_->cleaning_busy())
     showPlan(*preview_);
   else if (!preview_ && !facade_->cleaning_plan())

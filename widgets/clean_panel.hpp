@@ -74,7 +74,7 @@ class CleanPanel : public QWidget {
   void refresh();
   void finished();
   void showPlan(const CleaningPlan& plan);
-  void showPreview(std::optional<CleaningPlan> plan, const QString& why);
+  void showPreview(std::optional<CleaningPlan> plan, const Phrase& why);
   bool ask(const Question& q, double force_n);
   QString resultText() const;
 
@@ -82,7 +82,7 @@ class CleanPanel : public QWidget {
   ArmView* arm_;
   std::shared_ptr<const ShoeDescription> shoe_;
   std::shared_ptr<const CleaningPlan> preview_;
-  QString plan_reason_;  // why the last preview could not be made
+  Phrase plan_reason_;  // why the last preview could not be made (worded when shown)
   QGroupBox *shoe_box_, *settings_box_, *shift_box_, *run_box_;
   QLabel *shoe_label_, *shoe_name_, *shoe_error_;
   QPushButton *builtin_, *open_;

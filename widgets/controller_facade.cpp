@@ -168,9 +168,9 @@ bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* erro
     if (error) *error = tr("an experiment, a calibration or a cleaning is running: apply the settings after it");
     return false;
   }
-  std::string why;
+  Phrase why;
   if (!session_ || !session_->loop().submit_settings(s, &why)) {
-    if (error) *error = QString::fromStdString(why).trimmed();
+    if (error) *error = Texts::phrase(why);
     return false;
   }
   std::lock_guard<std::mutex> lock(settings_mutex_);
@@ -184,9 +184,7 @@ bool ControllerFacade::apply_settings(const ControllerSettings& s, QString* erro
 bool ControllerFacade::follow_period(double robot_period_s, Phrase* why) {
   ControllerSettings s = session_->loop().settings();
   Phrase reason;
-  std::string submit_reason;  // the loop's own English (ControlLoop::submit_settings), as it is
-  if (!fri::follow_robot_period(robot_period_s, s, &reason) || !session_->loop().submit_settings(s, &submit_reason)) {
-    if (reason.empty()) reason = submit_reason;
+  if (!fri::follow_robot_period(robot_period_s, s, &reason) || !session_->loop().submit_settings(s, &reason)) {
     std::lock_guard<std::mutex> lock(period_refusal_mutex_);
     period_refusal_ = reason;
     if (why) *why = reason;
@@ -313,13 +311,9 @@ double ControllerFacade::move_duration_s(const JointVector& q) const {
   return JointTrajectory::duration(from, q, robot_, JointTrajectory::Limits{});
 }
 
-bool ControllerFacade::start_recording(const QString& dir, QString* error) {
-  Phrase why;
+bool ControllerFacade::start_recording(const QString& dir, Phrase* why) {
   const RunMeta meta = console_meta("capek-console", robot_, current_tool(), active_settings(), cell_settings_.seed);
-  if (!recorder_.start(dir.toStdString(), true, meta, &why)) {
-    if (error) *error = Texts::phrase(why);
-    return false;
-  }
+  if (!recorder_.start(dir.toStdString(), true, meta, why)) return false;
   recording_dir_ = dir;
   recording_started_s_ = status_.time_s;
   return true;

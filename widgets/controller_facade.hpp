@@ -135,7 +135,7 @@ class ControllerFacade : public QObject {
   // How long move_to(q) takes from where the arm is now (its trajectory at the loop's limits), s.
   double move_duration_s(const JointVector& q) const;
 
-  bool start_recording(const QString& dir, QString* error);
+  bool start_recording(const QString& dir, Phrase* why);  // the recorder's reason, worded when shown
   void stop_recording();
   bool recording() const { return recorder_.recording(); }
   const Recorder& recorder() const { return recorder_; }
@@ -198,7 +198,8 @@ class ControllerFacade : public QObject {
   using Ask = std::function<bool(const Question& q)>;  // GUI thread; true: yes
   std::optional<CleaningPlan> plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
                                             QString* why) const;
-  using PlanDone = std::function<void(std::optional<CleaningPlan> plan, const QString& why)>;
+  // `why`: the core's reason (a phrase, worded when shown, so it follows a language switch).
+  using PlanDone = std::function<void(std::optional<CleaningPlan> plan, const Phrase& why)>;
   bool plan_cleaning_async(const ShoeDescription& shoe, const CleaningSettings& s, PlanDone done, QString* why);
   bool cleaning_planning() const { return planner_.joinable(); }
   bool start_cleaning(const ShoeDescription& shoe, const CleaningSettings& s, const std::optional<ShoeShift>& shift,
@@ -406,7 +407,7 @@ class ControllerFacade : public QObject {
   // The thread making a plan (plan_cleaning_async): joined on the GUI thread when its plan is handed
   // over, or at shutdown.
   std::thread planner_;
-  void begin_cleaning(std::unique_ptr<CleaningJob> job, std::optional<CleaningPlan> plan, const QString& why);
+  void begin_cleaning(std::unique_ptr<CleaningJob> job, std::optional<CleaningPlan> plan, const Phrase& why);
   void end_cleaning_unstarted(ActivityNote why);
   void reset_cleaning_progress();
   // Worker, while a cleaning runs: what publish_cleaning() reads.

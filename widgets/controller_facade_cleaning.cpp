@@ -36,26 +36,26 @@ constexpr double kForceHistoryS = 30;  // the normal force the GUI keeps
 // Any thread: the robot description is immutable; the roller and the period are the caller's.
 std::optional<CleaningPlan> make_plan(const RobotDescription& robot, const ShoeDescription& shoe,
                                       const CleaningSettings& s, const RollerGeometry& roller, double period_s,
-                                      QString* why) {
+                                      Phrase* why) {
   if (const auto p = s.validate(); !p.empty()) {
-    if (why) *why = Texts::phrase(p.front());
+    if (why) *why = p.front();
     return std::nullopt;
   }
   if (shoe.mesh.triangles.empty()) {
-    if (why) *why = ControllerFacade::tr("the shoe has no surface to brush");
+    if (why) *why = Phrase(CAPEK_PHRASE("cleaning", "the shoe has no surface to brush"));
     return std::nullopt;
   }
-  Phrase reason;
-  auto plan = capek::plan_cleaning(robot, shoe.mesh, shoe.pose, roller, s, period_s, &reason);
-  if (!plan && why) *why = Texts::phrase(reason);
-  return plan;
+  return capek::plan_cleaning(robot, shoe.mesh, shoe.pose, roller, s, period_s, why);
 }
 
 }  // namespace
 
 std::optional<CleaningPlan> ControllerFacade::plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
                                                             QString* why) const {
-  return make_plan(robot_, shoe, s, roller_of(current_tool()), period_s_, why);
+  Phrase reason;
+  auto plan = make_plan(robot_, shoe, s, roller_of(current_tool()), period_s_, &reason);
+  if (!plan && why) *why = Texts::phrase(reason);
+  return plan;
 }
 
 bool ControllerFacade::plan_cleaning_async(const ShoeDescription& shoe, const CleaningSettings& s, PlanDone done,
@@ -71,7 +71,7 @@ bool ControllerFacade::plan_cleaning_async(const ShoeDescription& shoe, const Cl
   }
   planner_ = std::thread([this, shoe, s, roller = roller_of(current_tool()), period = period_s_.load(),
                           done = std::move(done)] {
-    auto reason = std::make_shared<QString>();
+    auto reason = std::make_shared<Phrase>();
     auto plan = std::make_shared<std::optional<CleaningPlan>>(make_plan(robot_, shoe, s, roller, period, reason.get()));
     // Dropped if the facade is gone; shutdown() joins this thread first, so `this` outlives it.
     QMetaObject::invokeMethod(
@@ -124,7 +124,7 @@ bool ControllerFacade::start_cleaning(const ShoeDescription& shoe, const Cleanin
   QString why;
   const bool planning = plan_cleaning_async(
       shoe, s,
-      [this, handed](std::optional<CleaningPlan> plan, const QString& reason) {
+      [this, handed](std::optional<CleaningPlan> plan, const Phrase& reason) {
         begin_cleaning(std::make_unique<CleaningJob>(std::move(*handed)), std::move(plan), reason);
       },
       &why);
@@ -159,11 +159,11 @@ void ControllerFacade::end_cleaning_unstarted(ActivityNote why) {
 
 // GUI thread, with the plan made off it: the run is handed to the worker (or ends here).
 void ControllerFacade::begin_cleaning(std::unique_ptr<CleaningJob> job, std::optional<CleaningPlan> plan,
-                                      const QString& why) {
+                                      const Phrase& why) {
   if (abort_cleaning_ || quit_)
     return end_cleaning_unstarted(ActivityNote::with(ActivityNote::Code::AbortedByOperator));
   if (!plan)
-    return end_cleaning_unstarted(ActivityNote::text(tr("the plan cannot be made: %1").arg(why).toStdString()));
+    return end_cleaning_unstarted(ActivityNote::text(Phrase(CAPEK_PHRASE("cleaning", "the plan cannot be made: %1"), {why})));
   job->plan = std::make_shared<const CleaningPlan>(std::move(*plan));
   try {
     job->coverage = std::make_unique<CoverageGrid>(job->shoe.mesh);

@@ -58,11 +58,10 @@ RecordingPanel::RecordingPanel(ControllerFacade* facade, QWidget* parent) : QWid
   });
   connect(folder_, &QLineEdit::editingFinished, this, [this] { Q_EMIT folderChanged(folder_->text()); });
   connect(toggle_, &QPushButton::clicked, this, [this] {
-    QString error;
     if (facade_->recording())
       stopRecording();
-    else if (!startRecording(&error))
-      error_->setText(error);
+    else
+      startRecording(nullptr);  // a failure is shown in error_
   });
   connect(facade_, &ControllerFacade::updated, this, &RecordingPanel::refresh);
   retranslate();
@@ -73,6 +72,10 @@ void RecordingPanel::setFolder(const QString& folder) {
   Q_EMIT folderChanged(folder);
 }
 
+QString RecordingPanel::errorText() const {
+  return error_->text();
+}
+
 QString RecordingPanel::folder() const {
   return folder_->text();
 }
@@ -80,17 +83,19 @@ QString RecordingPanel::folder() const {
 bool RecordingPanel::startRecording(QString* error) {
   const QString dir =
       QDir(folder_->text()).filePath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
-  if (!facade_->start_recording(dir, error)) return false;
-  last_dir_ = dir;
-  error_->clear();
+  error_phrase_ = {};
+  const bool started = facade_->start_recording(dir, &error_phrase_);
+  if (started) last_dir_ = dir;
+  error_->setText(Texts::phrase(error_phrase_));
+  if (!started && error) *error = error_->text();
   refresh();
-  return true;
+  return started;
 }
 
 void RecordingPanel::stopRecording() {
   facade_->stop_recording();
-  const QString e = Texts::phrase(facade_->recorder().error());
-  error_->setText(e);
+  error_phrase_ = facade_->recorder().error();
+  error_->setText(Texts::phrase(error_phrase_));
   refresh();
 }
 
@@ -107,6 +112,7 @@ void RecordingPanel::retranslate() {
   browse_->setToolTip(tr("Choose the folder"));
   toggle_->setToolTip(tr("Every sample into samples.csv, the run's settings into meta.json"));
   drops_->setToolTip(tr("Samples the recorder could not keep; anything but 0 means a gap in the file"));
+  error_->setText(Texts::phrase(error_phrase_));
   refresh();
 }
 

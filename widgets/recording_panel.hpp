@@ -1,6 +1,8 @@
 #pragma once
 #include <QWidget>
 
+#include "util/phrase.hpp"
+
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -21,6 +23,7 @@ class RecordingPanel : public QWidget {
   bool startRecording(QString* error);
   void stopRecording();
   QString lastRecordingDir() const { return last_dir_; }
+  QString errorText() const;  // the red line under the controls: the last start's or stop's error
 
  Q_SIGNALS:
   void folderChanged(const QString& folder);
@@ -35,6 +38,7 @@ class RecordingPanel : public QWidget {
   ControllerFacade* facade_;
   QGroupBox* box_;
   QLabel *folder_label_, *state_, *samples_, *drops_, *size_, *error_;
+  Phrase error_phrase_;  // the last start's or stop's error, worded in the current language
   QLineEdit* folder_;
   QPushButton *browse_, *toggle_;
   QString last_dir_;

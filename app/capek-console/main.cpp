@@ -106,6 +106,11 @@ bool display_available() {
   fail_with(option, QString::fromStdString(e.to_string()), [&] { return capek::console::Texts::config_error(e); });
 }
 
+// The core's reason (a Phrase): English on stderr, the console's language in the dialog.
+[[noreturn]] void fail(const QString& option, const capek::Phrase& why) {
+  fail_with(option, QString::fromStdString(capek::to_string(why)), [&] { return capek::console::Texts::phrase(why); });
+}
+
 double cpu_seconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -191,13 +196,12 @@ int main(int argc, char** argv) {
       fail(QStringLiteral("--robot"), QT_TRANSLATE_NOOP("main", "expected HOST[:PORT] with a port in 1…65535, got '%1'"),
            {target});
     std::optional<capek::fri::Version> version;  // auto
-    std::string why;
+    capek::Phrase why;
     if (p.isSet(QStringLiteral("fri")) &&
         !capek::fri::parse_client_version(p.value(QStringLiteral("fri")).toStdString(), version, &why))
-      fail(QStringLiteral("--fri"), "%1", {QString::fromStdString(why)});
+      fail(QStringLiteral("--fri"), why);
     capek::fri::FriLinkSettings fs;
-    if (!capek::fri::robot_link_settings(target.toStdString(), version, fs, &why))
-      fail(QStringLiteral("--robot"), "%1", {QString::fromStdString(why)});
+    if (!capek::fri::robot_link_settings(target.toStdString(), version, fs, &why)) fail(QStringLiteral("--robot"), why);
     // The worker (which does the exchange) and the keeper on the last CPU unless --no-pin.
     fs.cpu = p.isSet(QStringLiteral("no-pin")) ? -1 : capek::fri::last_cpu();
     robot = fs;

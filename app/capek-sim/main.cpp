@@ -79,8 +79,8 @@ int run(std::vector<std::string> argv) {
   }
   if (const auto port = args.integer("--port", 0, 65535)) s.local.port = static_cast<std::uint16_t>(*port);
   if (const auto client = args.value("--client")) {
-    std::string error;
-    if (!parse_endpoint(*client, 30200, s.client, &error)) args.fail("--client: " + error);
+    Phrase error;
+    if (!parse_endpoint(*client, 30200, s.client, &error)) args.fail("--client: " + to_string(error));
   }
   if (const auto ms = args.integer("--period-ms", 1, 10)) s.send_period_ms = static_cast<int>(*ms);
   if (const auto v = args.value("--fri")) {

@@ -13,8 +13,8 @@ std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
   std::optional<fri::Version> version;  // auto: detected from the controller's first datagrams
   if (const auto v = args.value("--fri")) {
     if (!robot) args.fail("--fri: only with --robot");
-    std::string why;
-    if (!fri::parse_client_version(*v, version, &why)) args.fail("--fri: " + why);
+    Phrase why;
+    if (!fri::parse_client_version(*v, version, &why)) args.fail("--fri: " + to_string(why));
   }
   fri::FriLinkSettings settings;
   if (const auto n = args.integer("--fri-timeout-periods", 1, 100000)) {
@@ -26,8 +26,8 @@ std::optional<fri::FriLinkSettings> robot_link_options(Args& args) {
   if (no_pin && !robot) args.fail("--no-pin: only with --robot");
   settings.cpu = no_pin ? -1 : fri::last_cpu();
   if (!robot) return std::nullopt;
-  std::string why;
-  if (!fri::robot_link_settings(*robot, version, settings, &why)) args.fail("--robot: " + why);
+  Phrase why;
+  if (!fri::robot_link_settings(*robot, version, settings, &why)) args.fail("--robot: " + to_string(why));
   return settings;
 }
 

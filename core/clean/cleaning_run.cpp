@@ -262,7 +262,7 @@ CleaningOutcome run_cleaning(const CleaningPlan& plan, Session& session, const C
     return t;
   }();
   for (const ControllerSettings* c : {&press, &touching})
-    if (const auto p = c->validate(); !p.empty()) return refuse(ActivityNote::with(C::Controller, p.front()));
+    if (const auto p = c->problems(); !p.empty()) return refuse(ActivityNote::with(C::Controller, p.front().phrase()));
 
   Question q;
   q.kind = Question::Kind::StartCleaning;

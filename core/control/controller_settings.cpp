@@ -57,6 +57,16 @@ void check(std::vector<SettingsProblem>& e, const char* name, double v, double l
 
 }  // namespace
 
+Phrase SettingsProblem::phrase() const {
+  return Phrase(CAPEK_PHRASE("settings", "%1: %2"), {name, message});
+}
+
+Phrase listed(const std::vector<SettingsProblem>& problems) {
+  std::vector<Phrase> parts;
+  for (const SettingsProblem& p : problems) parts.push_back(p.phrase());
+  return listed(parts);
+}
+
 const char* to_string(ComplianceMode m) {
   return m == ComplianceMode::Thesis ? "thesis" : "robust";
 }

@@ -23,7 +23,10 @@ struct SettingsProblem {
   std::string name;  // validate()'s name for it: "stiffness (rotation)[1]", "lowpass_hz"
   Phrase message;    // what is wrong with it: "must lie in [0.1, 100000], got 0"
   std::string text;  // validate()'s line for it: name + ": " + the message in English
+  Phrase phrase() const;  // the same line as a phrase: the name as it is, the message translated
 };
+// Every problem in one phrase, "name: message; name: message" (empty for none).
+Phrase listed(const std::vector<SettingsProblem>& problems);
 
 // Everything the compliance laws use. Validated whole (validate()) and swapped into the loop at
 // a cycle boundary, all of it or none. Axes are [x, y, z, rx, ry, rz] in the base frame:

@@ -173,7 +173,7 @@ std::optional<double> ExperimentContext::mark_time(const std::string& name) cons
 }
 
 bool ExperimentContext::submit_settings(const ControllerSettings& s) {
-  std::string error;
+  Phrase error;
   if (session_.loop().submit_settings(s, &error)) return true;
   end(ActivityNote::with(ActivityNote::Code::SettingsRefused, error));
   return false;
@@ -302,7 +302,8 @@ ExperimentOutcome run_experiment(Procedure& procedure, const Params& params, Ses
   if (loop.stopped()) return refuse(ActivityNote::latched(C::StopLatched, loop));
   const ControllerSettings before = loop.settings();
   const ControllerSettings settings = procedure.settings(params, before);
-  if (const auto problems = settings.validate(); !problems.empty()) return refuse(ActivityNote::with(C::Settings, problems.front()));
+  if (const auto problems = settings.problems(); !problems.empty())
+    return refuse(ActivityNote::with(C::Settings, problems.front().phrase()));
   // The one session-period rule (core/fri), as capek --robot, capek-sim and the console apply it.
   if (Phrase why; !fri::session_period_matches(session.period_s(), settings.period_s, &why))
     return refuse(ActivityNote::with(C::Settings, why));

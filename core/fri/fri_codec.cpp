@@ -406,14 +406,15 @@ bool parse_version(std::string_view text, Version& out, std::string* error) {
   return false;
 }
 
-bool parse_client_version(std::string_view text, std::optional<Version>& out, std::string* error) {
+bool parse_client_version(std::string_view text, std::optional<Version>& out, Phrase* error) {
   if (text == "auto") {
     out.reset();
     return true;
   }
   Version v{};
   if (!parse_version(text, v, nullptr)) {
-    if (error) *error = "expected auto, 1.14, 1.15, 1.16 or 2.7, got '" + std::string(text) + "'";
+    if (error)
+      *error = Phrase(CAPEK_PHRASE("link", "expected auto, 1.14, 1.15, 1.16 or 2.7, got '%1'"), {std::string(text)});
     return false;
   }
   out = v;

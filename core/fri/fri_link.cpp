@@ -137,11 +137,8 @@ FriLink::Pumped FriLink::pump(bool for_loop, bool rescue) {
     // loaded machine; a 1 ms link's 5 periods are 5 ms), so it is read rather than the link ended.
     if (t >= deadline_ns && !(in_session_ && socket_.wait(0) > 0)) {
       // What came instead, if anything: a controller of another version is not silence.
-      // (The refusals are the English of to_string(LinkRefusals), as they are: the console words
-      // them from the figures in the waiting banner.)
-      const std::string refusals_text = refusals();
-      Phrase refused = refusals_text;
-      if (refusals_text.empty() && !in_session_)
+      Phrase refused = phrase(refusal_report());
+      if (refused.empty() && !in_session_)
         refused = Phrase(CAPEK_PHRASE("link", "nothing arrived on port %1"), {std::to_string(local_port())});
       const int periods = settings_.receive_timeout_periods;
       if (in_session_)
@@ -312,9 +309,6 @@ void FriLink::refused_from_locked(const Endpoint& from) {
 }
 
 namespace {
-std::string count_text(std::uint64_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
 std::string address_text(std::uint32_t address) {
   std::string a = Endpoint{address, 0}.to_string();
   return a.substr(0, a.rfind(':'));
@@ -344,43 +338,67 @@ LinkRefusals FriLink::refusals_locked() const {
   return out;
 }
 
-std::string to_string(const LinkRefusals& r) {
-  std::string t;
+// The words are the console's too (Texts::fri_refusals): counts after the noun where a plural
+// would be needed in Czech, the codec's reasons and the addresses as they are.
+Phrase phrase(const LinkRefusals& r) {
+  const auto datagrams_from = [](std::uint64_t n, const std::string& from) {
+    return n == 1 ? Phrase(CAPEK_PHRASE("link", "1 datagram from %1"), {from})
+                  : Phrase(CAPEK_PHRASE("link", "%1 datagrams from %2"), {n, from});
+  };
+  std::vector<Phrase> parts;
   if (r.datagrams > 0) {
-    t = count_text(r.datagrams, "datagram", "datagrams") + " from " + r.from + (r.several_ports ? " (and other ports)" : "");
-    const std::string version = !r.version.empty() ? "FRI " + r.version : "FRI 1.15 or 2.7";
-    const auto reasons = [&] {
-      std::string w;
-      for (int k = 0; k < 2; ++k) {
-        if (!r.why[static_cast<std::size_t>(k)]) continue;
-        if (!w.empty()) w += "; ";
-        if (r.version.empty()) w += std::string(to_string(static_cast<Version>(k))) + ": ";
-        w += r.why[static_cast<std::size_t>(k)];
-      }
-      return w.empty() ? w : " (" + w + ")";
-    };
-    const auto part = [&](std::uint64_t n, const std::string& all, const std::string& some) {
-      if (n == 0) return;
-      t += ", " + (n == r.datagrams ? all : std::to_string(n) + " " + some);
-    };
-    part(r.undecodable, "none an " + version + " monitoring message" + reasons(),
-         "not an " + version + " monitoring message" + reasons());
-    part(r.ambiguous, "all decodable as both 1.15 and 2.7 (none taken)", "decodable as both 1.15 and 2.7 (not taken)");
-    part(r.no_connection, "all without connectionInfo", "without connectionInfo");
-    part(r.idle, "all IDLE (the controller's FRI session has not started)", "IDLE before a session");
-    if (r.other_version > 0) {
-      const bool framed = r.other == "2.7";
-      t += std::string("; ") + (r.other_version == r.undecodable ? "they" : std::to_string(r.other_version) + " of them") +
-           (framed ? " look like FRI 2.7 (length + CRC-32 framing)" : " decode as FRI 1.15 (bare protobuf, no framing)");
-      if (r.suggest_other) t += ": try --fri " + r.other + " or --fri auto";
+    Phrase t = datagrams_from(r.datagrams, r.from);
+    if (r.several_ports) t = Phrase(CAPEK_PHRASE("link", "%1 (and other ports)"), {t});
+    const Phrase version = !r.version.empty() ? Phrase("FRI " + r.version) : Phrase(CAPEK_PHRASE("link", "FRI 1.15 or 2.7"));
+    std::string reasons;  // the codec's own words
+    for (int k = 0; k < 2; ++k) {
+      if (!r.why[static_cast<std::size_t>(k)]) continue;
+      if (!reasons.empty()) reasons += "; ";
+      if (r.version.empty()) reasons += std::string(to_string(static_cast<Version>(k))) + ": ";
+      reasons += r.why[static_cast<std::size_t>(k)];
     }
+    std::vector<Phrase> said{t};
+    const auto part = [&](std::uint64_t n, const Phrase& all, const Phrase& some) {
+      if (n > 0) said.push_back(n == r.datagrams ? all : some);
+    };
+    const auto with_reasons = [&](Phrase p) {
+      return reasons.empty() ? p : Phrase(CAPEK_PHRASE("list", "%1 (%2)"), {p, reasons});
+    };
+    part(r.undecodable, with_reasons(Phrase(CAPEK_PHRASE("link", "none an %1 monitoring message"), {version})),
+         with_reasons(Phrase(CAPEK_PHRASE("link", "%1 not an %2 monitoring message"), {r.undecodable, version})));
+    part(r.ambiguous, Phrase(CAPEK_PHRASE("link", "all decodable as both 1.15 and 2.7 (none taken)")),
+         Phrase(CAPEK_PHRASE("link", "%1 decodable as both 1.15 and 2.7 (not taken)"), {r.ambiguous}));
+    part(r.no_connection, Phrase(CAPEK_PHRASE("link", "all without connectionInfo")),
+         Phrase(CAPEK_PHRASE("link", "%1 without connectionInfo"), {r.no_connection}));
+    part(r.idle, Phrase(CAPEK_PHRASE("link", "all IDLE (the controller's FRI session has not started)")),
+         Phrase(CAPEK_PHRASE("link", "%1 IDLE before a session"), {r.idle}));
+    t = listed(said, ',');
+    if (r.other_version > 0) {
+      const bool all = r.other_version == r.undecodable;
+      Phrase other =
+          r.other == "2.7"
+              ? (all ? Phrase(CAPEK_PHRASE("link", "they look like FRI 2.7 (length + CRC-32 framing)"))
+                     : Phrase(CAPEK_PHRASE("link", "%1 of them look like FRI 2.7 (length + CRC-32 framing)"),
+                              {r.other_version}))
+              : (all ? Phrase(CAPEK_PHRASE("link", "they decode as FRI 1.15 (bare protobuf, no framing)"))
+                     : Phrase(CAPEK_PHRASE("link", "%1 of them decode as FRI 1.15 (bare protobuf, no framing)"),
+                              {r.other_version}));
+      if (r.suggest_other) other = Phrase(CAPEK_PHRASE("link", "%1: try --fri %2 or --fri auto"), {other, r.other});
+      t = listed({t, other});
+    }
+    parts.push_back(t);
   }
   if (r.foreign > 0) {
-    if (!t.empty()) t += "; ";
-    t += count_text(r.foreign, "datagram", "datagrams") + " from " + r.foreign_from + " refused: " +
-         (r.foreign_in_session ? "not the session's controller " : "not the controller ") + r.expected;
+    const Phrase from = datagrams_from(r.foreign, r.foreign_from);
+    parts.push_back(r.foreign_in_session
+                        ? Phrase(CAPEK_PHRASE("link", "%1 refused: not the session's controller %2"), {from, r.expected})
+                        : Phrase(CAPEK_PHRASE("link", "%1 refused: not the controller %2"), {from, r.expected}));
   }
-  return t;
+  return listed(parts);
+}
+
+std::string to_string(const LinkRefusals& r) {
+  return to_string(phrase(r));
 }
 
 std::string FriLink::refusals() const {

@@ -89,6 +89,8 @@ struct LinkRefusals {
   bool empty() const { return datagrams == 0 && foreign == 0; }
 };
 // "312 datagrams from 127.0.0.1:30201, none an FRI 1.15 monitoring message (…); …", "" when empty.
+// In words, the console's as well (Texts::phrase).
+Phrase phrase(const LinkRefusals& r);
 std::string to_string(const LinkRefusals& r);
 
 struct FriLinkSettings {

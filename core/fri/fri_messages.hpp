@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "link/robot_state.hpp"
+#include "util/phrase.hpp"
 
 namespace capek::fri {
 
@@ -22,7 +23,7 @@ bool parse_version(std::string_view text, Version& out, std::string* error);
 // The client's --fri (capek, capek-console): "auto" (nullopt: detected from the controller's first
 // datagrams, FriLinkSettings::detect_version) or a version as parse_version spells it. False
 // otherwise, with "expected auto, 1.14, 1.15, 1.16 or 2.7, got 'TEXT'" in *error.
-bool parse_client_version(std::string_view text, std::optional<Version>& out, std::string* error);
+bool parse_client_version(std::string_view text, std::optional<Version>& out, Phrase* error);
 
 inline constexpr std::uint32_t kMonitorMessageId = 0x245142;  // LBRMONITORMESSAGEID
 inline constexpr std::uint32_t kCommandMessageId = 0x34001;   // LBRCOMMANDMESSAGEID

@@ -13,8 +13,7 @@ inline std::string seconds_text(double s) {
 }
 }  // namespace
 
-bool robot_link_settings(const std::string& robot, std::optional<Version> v, FriLinkSettings& out,
-                         std::string* error) {
+bool robot_link_settings(const std::string& robot, std::optional<Version> v, FriLinkSettings& out, Phrase* error) {
   Endpoint e;
   if (!parse_endpoint(robot, 30200, e, error)) return false;
   out.version = v.value_or(Version::V1_15);
@@ -46,17 +45,13 @@ bool hold_until_commanding(RobotLink& link, RobotState& state, double timeout_s,
 bool follow_robot_period(double robot_period_s, ControllerSettings& settings, Phrase* why) {
   ControllerSettings at = settings;
   at.period_s = robot_period_s;
-  const std::vector<std::string> problems = at.validate();
+  const std::vector<SettingsProblem> problems = at.problems();
   if (!problems.empty()) {
-    if (why) {
-      // The settings' problems are their own English (ControllerSettings::validate), as they are.
-      std::string all;
-      for (std::size_t i = 0; i < problems.size(); ++i) all += (i ? "; " : "") + problems[i];
+    if (why)
       *why = Phrase(CAPEK_PHRASE("link",
                                  "the robot's FRI period is %1 ms, at which the controller settings are not "
                                  "valid: %2"),
-                    {Phrase::Arg::g(1e3 * robot_period_s), all});
-    }
+                    {Phrase::Arg::g(1e3 * robot_period_s), listed(problems)});
     return false;
   }
   settings = at;

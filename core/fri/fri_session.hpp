@@ -13,8 +13,7 @@ namespace capek::fri {
 
 // Parses HOST[:PORT] into link settings (the port defaults to 30200), with the version `v` or, for
 // nullopt (--fri auto), the version detected from the controller's datagrams. False with the reason.
-bool robot_link_settings(const std::string& robot, std::optional<Version> v, FriLinkSettings& out,
-                         std::string* error);
+bool robot_link_settings(const std::string& robot, std::optional<Version> v, FriLinkSettings& out, Phrase* error);
 
 // Receives and answers with a hold (the controller's own commanded position) until the
 // session reaches COMMANDING_ACTIVE with quality GOOD or better (what the supervisor requires while

@@ -20,7 +20,7 @@ std::string Endpoint::to_string() const {
   return std::string(buf) + ":" + std::to_string(port);
 }
 
-bool parse_endpoint(const std::string& text, std::uint16_t default_port, Endpoint& out, std::string* error) {
+bool parse_endpoint(const std::string& text, std::uint16_t default_port, Endpoint& out, Phrase* error) {
   std::string host = text;
   std::uint16_t port = default_port;
   if (const auto colon = text.rfind(':'); colon != std::string::npos) {
@@ -29,13 +29,13 @@ bool parse_endpoint(const std::string& text, std::uint16_t default_port, Endpoin
     unsigned value = 0;
     const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), value);
     if (p.empty() || ec != std::errc() || end != p.data() + p.size() || value == 0 || value > 65535) {
-      if (error) *error = "expected HOST[:PORT] with a port in 1–65535, got '" + text + "'";
+      if (error) *error = Phrase(CAPEK_PHRASE("link", "expected HOST[:PORT] with a port in 1–65535, got '%1'"), {text});
       return false;
     }
     port = static_cast<std::uint16_t>(value);
   }
   if (host.empty()) {
-    if (error) *error = "expected HOST[:PORT], got '" + text + "'";
+    if (error) *error = Phrase(CAPEK_PHRASE("link", "expected HOST[:PORT], got '%1'"), {text});
     return false;
   }
   in_addr a{};
@@ -45,7 +45,7 @@ bool parse_endpoint(const std::string& text, std::uint16_t default_port, Endpoin
     hints.ai_socktype = SOCK_DGRAM;
     addrinfo* res = nullptr;
     if (getaddrinfo(host.c_str(), nullptr, &hints, &res) != 0 || !res) {
-      if (error) *error = "cannot resolve host '" + host + "' to an IPv4 address";
+      if (error) *error = Phrase(CAPEK_PHRASE("link", "cannot resolve host '%1' to an IPv4 address"), {host});
       return false;
     }
     a = reinterpret_cast<sockaddr_in*>(res->ai_addr)->sin_addr;

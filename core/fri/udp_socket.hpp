@@ -21,7 +21,7 @@ struct Endpoint {
 
 // "HOST" or "HOST:PORT" (dotted IPv4 or a name resolving to IPv4); the port is `default_port`
 // when absent. False with the reason in `error` otherwise.
-bool parse_endpoint(const std::string& text, std::uint16_t default_port, Endpoint& out, std::string* error);
+bool parse_endpoint(const std::string& text, std::uint16_t default_port, Endpoint& out, Phrase* error);
 
 class UdpSocket {
  public:

@@ -60,13 +60,10 @@ FrequencyTracker ControlLoop::make_tracker(double period_s) {
   return FrequencyTracker(tracker);
 }
 
-bool ControlLoop::submit_settings(const ControllerSettings& s, std::string* error) {
-  const auto problems = s.validate();
+bool ControlLoop::submit_settings(const ControllerSettings& s, Phrase* error) {
+  const auto problems = s.problems();
   if (!problems.empty()) {
-    if (error) {
-      error->clear();
-      for (const auto& p : problems) *error += p + "\n";
-    }
+    if (error) *error = listed(problems);
     return false;
   }
   TrackingNotch notch = make_notch(s.period_s);

@@ -43,7 +43,7 @@ class ControlLoop {
 
   // Any thread. Validated here; applied at the next cycle boundary. False (with the reasons)
   // when invalid: nothing changes then.
-  bool submit_settings(const ControllerSettings& s, std::string* error = nullptr);
+  bool submit_settings(const ControllerSettings& s, Phrase* error = nullptr);
   // Any thread: a new tool (a calibration's result) — its compensation replaces the old one whole at
   // the next cycle boundary, with the virtual-mass floor it sets. Built here, so the cycle only
   // copies plain numbers.

@@ -40,13 +40,13 @@ class ShoeReader {
     const YAML::Node s = root["shoe"];
     if (!s || !r_.expect_map(s, "shoe", {"name", "pose"}, {"primitives", "mesh"})) return;
     shoe.name = r_.string(s, "name", "shoe").value_or("");
-    if (s["name"] && s["name"].IsScalar() && shoe.name.empty()) r_.error(s["name"], "shoe.name", "must not be empty");
+    if (s["name"] && s["name"].IsScalar() && shoe.name.empty()) r_.error(s["name"], "shoe.name", Phrase(CAPEK_PHRASE("shoe", "must not be empty")));
     if (s["pose"]) shoe.pose = pose(s["pose"], "shoe.pose");
     const bool primitives = s["primitives"].IsDefined(), mesh = s["mesh"].IsDefined();
     if (primitives == mesh) {
       r_.error(s, "shoe",
-               primitives ? "has both primitives and mesh: give one of them"
-                          : "needs primitives (boxes and ellipsoids) or a mesh (a scan's file)");
+               primitives ? Phrase(CAPEK_PHRASE("shoe", "has both primitives and mesh: give one of them"))
+                          : Phrase(CAPEK_PHRASE("shoe", "needs primitives (boxes and ellipsoids) or a mesh (a scan's file)")));
       return;
     }
     if (primitives)
@@ -66,7 +66,7 @@ class ShoeReader {
       // The cell's own rule for where a shoe can stand (cell_settings.cpp).
       if (p.translation().head<2>().norm() > 0.85 || p.translation().z() < 0 || p.translation().z() > 1.2)
         r_.error(node["xyz_m"], YamlReader::join(path, "xyz_m"),
-                 "the shoe must stand within the arm's reach (|xy| ≤ 0.85 m, 0 ≤ z ≤ 1.2 m)");
+                 Phrase(CAPEK_PHRASE("shoe", "the shoe must stand within the arm's reach (|xy| ≤ 0.85 m, 0 ≤ z ≤ 1.2 m)")));
     }
     if (rpy)
       p.linear() = (Eigen::AngleAxisd(deg_to_rad((*rpy)[2]), Eigen::Vector3d::UnitZ()) *
@@ -88,7 +88,8 @@ class ShoeReader {
       p.name = *name;
       if (!geom_name(p.name))
         r_.error(node["name"], YamlReader::join(path, "name"),
-                 "must be letters, digits, _ or - (the cell's geom is shoe_<name>), got '" + p.name + "'");
+                 Phrase(CAPEK_PHRASE("shoe", "must be letters, digits, _ or - (the cell's geom is shoe_<name>), got '%1'"),
+                        {p.name}));
     }
     if (const auto type = r_.string(node, "type", path)) {
       if (*type == "box")
@@ -96,39 +97,41 @@ class ShoeReader {
       else if (*type == "ellipsoid")
         p.type = ShoePrimitive::Type::Ellipsoid;
       else
-        r_.error(node["type"], YamlReader::join(path, "type"), "expected box or ellipsoid, got '" + *type + "'");
+        r_.error(node["type"], YamlReader::join(path, "type"),
+                 Phrase(CAPEK_PHRASE("shoe", "expected box or ellipsoid, got '%1'"), {*type}));
     }
     if (const auto h = vec3(node, "half_size_m", path)) {
       p.half_size_m = *h;
       for (int k = 0; k < 3; ++k) {
         const std::string at = YamlReader::index(YamlReader::join(path, "half_size_m"), static_cast<std::size_t>(k));
         if (!((*h)[k] > 0))
-          r_.error(node["half_size_m"][k], at, "must be positive, got " + number_text((*h)[k]));
+          r_.error(node["half_size_m"][k], at, Phrase(CAPEK_PHRASE("shoe", "must be positive, got %1"), {number_arg((*h)[k])}));
         else if ((*h)[k] > kMaxHalfSizeM)
           r_.error(node["half_size_m"][k], at,
-                   "must be at most " + number_text(kMaxHalfSizeM) + " m (metres, not millimetres), got " +
-                       number_text((*h)[k]));
+                   Phrase(CAPEK_PHRASE("shoe", "must be at most %1 m (metres, not millimetres), got %2"),
+                          {number_arg(kMaxHalfSizeM), number_arg((*h)[k])}));
       }
     }
     if (const auto c = vec3(node, "centre_m", path)) {
       p.centre_m = *c;
       if (c->norm() > kMaxHalfSizeM)
         r_.error(node["centre_m"], YamlReader::join(path, "centre_m"),
-                 "must lie within " + number_text(kMaxHalfSizeM) + " m of the shoe's origin (metres, not millimetres)");
+                 Phrase(CAPEK_PHRASE("shoe", "must lie within %1 m of the shoe's origin (metres, not millimetres)"),
+                        {number_arg(kMaxHalfSizeM)}));
     }
     if (const auto region = r_.string(node, "region", path)) {
       if (const auto r = region_named(*region))
         p.region = *r;
       else
         r_.error(node["region"], YamlReader::join(path, "region"),
-                 "unknown region '" + *region + "' (expected sole, toe, vamp, quarters or heel)");
+                 Phrase(CAPEK_PHRASE("shoe", "unknown region '%1' (expected sole, toe, vamp, quarters or heel)"), {*region}));
     }
     return r_.errors().size() == errors;
   }
 
   void read_primitives(const YAML::Node& node, const std::string& path, ShoeDescription& shoe) {
     if (!node.IsSequence() || node.size() == 0) {
-      r_.error(node, path, "expected a list of at least one primitive");
+      r_.error(node, path, Phrase(CAPEK_PHRASE("shoe", "expected a list of at least one primitive")));
       return;
     }
     bool ok = true;
@@ -140,7 +143,8 @@ class ShoeReader {
         if (!shoe.primitives[i].name.empty() && shoe.primitives[i].name == shoe.primitives[j].name) {
           r_.error(
               node[i]["name"], YamlReader::join(YamlReader::index(path, i), "name"),
-              "duplicate primitive name '" + shoe.primitives[i].name + "' (also " + YamlReader::index(path, j) + ")");
+              Phrase(CAPEK_PHRASE("shoe", "duplicate primitive name '%1' (also %2)"),
+                     {shoe.primitives[i].name, YamlReader::index(path, j)}));
           ok = false;
           break;
         }
@@ -151,7 +155,9 @@ class ShoeReader {
     bool upper = false;
     for (const auto r : shoe.mesh.regions) upper = upper || r != ShoeRegion::Sole;
     if (!upper)
-      r_.error(node, path, "leave nothing but the sole to brush: no visible primitive outside the sole region");
+      r_.error(node, path,
+               Phrase(CAPEK_PHRASE("shoe",
+                                   "leave nothing but the sole to brush: no visible primitive outside the sole region")));
   }
 
   void read_mesh(const YAML::Node& node, const std::string& path, ShoeDescription& shoe) {
@@ -160,14 +166,15 @@ class ShoeReader {
     if (node["scale"]) {
       const auto s = r_.number(node, "scale", path);
       if (s && !(*s > 0))
-        r_.error(node["scale"], YamlReader::join(path, "scale"), "must be positive, got " + number_text(*s));
+        r_.error(node["scale"], YamlReader::join(path, "scale"),
+                 Phrase(CAPEK_PHRASE("shoe", "must be positive, got %1"), {number_arg(*s)}));
       if (!s || !(*s > 0)) return;
       scale = *s;
     }
     const auto file = r_.string(node, "file", path);
     if (!file) return;
     if (file->empty()) {
-      r_.error(node["file"], YamlReader::join(path, "file"), "must not be empty");
+      r_.error(node["file"], YamlReader::join(path, "file"), Phrase(CAPEK_PHRASE("shoe", "must not be empty")));
       return;
     }
     const std::filesystem::path p(*file);
@@ -206,7 +213,7 @@ Loaded<ShoeDescription> load_shoe_yaml_text(std::string_view text, const std::st
 
 Loaded<ShoeDescription> load_shoe_yaml_file(const std::string& path) {
   const auto text = read_text_file(path);
-  if (!text) return {std::nullopt, {ConfigError{path, 0, 0, "", "cannot open the file"}}};
+  if (!text) return {std::nullopt, {ConfigError::cannot_open(path)}};
   return load_shoe_yaml_text(*text, path, std::filesystem::path(path).parent_path().string());
 }
 

@@ -41,4 +41,14 @@ std::string to_string(const Phrase& p) {
   return fill_pattern(p.pattern(), args);
 }
 
+Phrase listed(const std::vector<Phrase>& parts, char separator) {
+  if (parts.empty()) return {};
+  Phrase all = parts.front();
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    all = separator == ','
+              ? Phrase(CAPEK_PHRASE("list", "%1, %2"), {all, parts[i]})
+              : Phrase(CAPEK_PHRASE("list", "%1; %2"), {all, parts[i]});
+  return all;
+}
+
 }  // namespace capek

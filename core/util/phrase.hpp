@@ -84,6 +84,10 @@ class Phrase {
 std::string to_string(const Phrase& p);
 std::string to_string(const Phrase::Arg& a);
 
+// The parts in order, "a; b; c" (';') or "a, b, c" (','): each part translated in the console. An
+// empty list is an empty phrase.
+Phrase listed(const std::vector<Phrase>& parts, char separator = ';');
+
 // Fills %1…%9 of `pattern` with `args` in one pass, so an argument's own "%2" stays as it is; a %N
 // without an argument stays as written. The console fills its translations with it too.
 std::string fill_pattern(const std::string& pattern, const std::vector<std::string>& args);

@@ -63,8 +63,8 @@ struct Controller {
 
 FriLinkSettings settings(std::optional<Version> v, double await_s = 0.4) {
   FriLinkSettings s;
-  std::string why;
-  EXPECT_TRUE(robot_link_settings("127.0.0.1", v, s, &why)) << why;
+  Phrase why;
+  EXPECT_TRUE(robot_link_settings("127.0.0.1", v, s, &why)) << to_string(why);
   s.controller_address = 0;  // the scripted controller's own, unconfigured
   s.bind_address = kLoopback;
   s.port = 0;
@@ -251,7 +251,7 @@ TEST(FriVersionDiagnosis, ALinkLostToUndecodableDatagramsSaysWhatCame) {
 
 TEST(FriVersionOption, AutoAndTheVersionsParseAndAnythingElseIsRefused) {
   std::optional<Version> v = Version::V1_15;
-  std::string error;
+  Phrase error;
   EXPECT_TRUE(parse_client_version("auto", v, &error));
   EXPECT_EQ(v, std::nullopt);
   for (const char* text : {"1.14", "1.15", "1.16"}) {
@@ -263,11 +263,12 @@ TEST(FriVersionOption, AutoAndTheVersionsParseAndAnythingElseIsRefused) {
   for (const char* text : {"3.0", "", "Auto", "auto ", "2.5"}) {
     EXPECT_FALSE(parse_client_version(text, v, &error)) << text;
     EXPECT_EQ(v, Version::V2_7) << "unchanged when refused";
-    EXPECT_EQ(error, std::string("expected auto, 1.14, 1.15, 1.16 or 2.7, got '") + text + "'");
+    EXPECT_EQ(to_string(error), std::string("expected auto, 1.14, 1.15, 1.16 or 2.7, got '") + text + "'");
   }
   // capek-sim, the controller, keeps an explicit version: "auto" is not one.
   Version explicit_v = Version::V1_15;
-  EXPECT_FALSE(parse_version("auto", explicit_v, &error));
+  std::string version_error;
+  EXPECT_FALSE(parse_version("auto", explicit_v, &version_error));
   FriLinkSettings s;
   ASSERT_TRUE(robot_link_settings("127.0.0.1", std::nullopt, s, &error));
   EXPECT_TRUE(s.detect_version);

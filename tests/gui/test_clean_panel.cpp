@@ -154,6 +154,16 @@ class CleanPanelTest : public QObject {
     QVERIFY2(panel->planText().startsWith(QStringLiteral("The plan cannot be made: ")), qPrintable(panel->planText()));
     QVERIFY2(panel->planText().length() > 30, qPrintable(panel->planText()));
     qInfo("%s", qPrintable(panel->planText()));
+    // The reason follows a language switch (it is kept as the core's phrase, not as a text).
+    const QString english_reason = panel->planText();
+    c.window->setLanguage(QStringLiteral("cs"));
+    const QString czech_reason = panel->planText();
+    c.window->setLanguage(QStringLiteral("en"));
+    QVERIFY2(czech_reason.startsWith(QStringLiteral("Plán nelze sestavit: ")), qPrintable(czech_reason));
+    QVERIFY2(!czech_reason.contains(QStringLiteral("stroke")) && !czech_reason.contains(QStringLiteral("touch")) &&
+                 !czech_reason.contains(QStringLiteral("reach")),
+             qPrintable(czech_reason));
+    QCOMPARE(panel->planText(), english_reason);
     QCOMPARE(c.window->armView()->cleaningStrokesShown(), 0);
     QVERIFY(!c.facade->cleaning_busy());
     // A broken file: the loader's message with its place; the shoe stays the one before.
@@ -292,7 +302,7 @@ class CleanPanelTest : public QObject {
     const JointVector q0 = c.facade->history().latest().q_rad;
     QStringList questions;
     bool ghost = false;
-    double controller_time_while_open = 0;
+    double controller_time_while_open = 0, wall_time_while_open = 0;
     Confirmation::set_answerer([&](const QString& q) {
       questions << q;
       ghost = c.window->armView()->hasTargetPose();
@@ -300,8 +310,11 @@ class CleanPanelTest : public QObject {
       // machine) may have kept it from refreshing until the question came.
       QTest::qWait(200);
       const double t0 = c.facade->status().time_s;
+      QElapsedTimer wall;
+      wall.start();
       QTest::qWait(2000);  // the operator reads the question; the GUI's event loop runs meanwhile
       controller_time_while_open = c.facade->status().time_s - t0;
+      wall_time_while_open = 1e-3 * static_cast<double>(wall.elapsed());
       return false;
     });
     QSignalSpy finished(c.facade.get(), &ControllerFacade::cleaningFinished);
@@ -312,8 +325,12 @@ class CleanPanelTest : public QObject {
     QCOMPARE(questions.size(), 1);
     QVERIFY2(questions.first().startsWith(QStringLiteral("Find the shoe by touching it at 6 points, then brush it")),
              qPrintable(questions.first()));
-    QVERIFY2(controller_time_while_open > 1.8 && controller_time_while_open < 2.2,
-             qPrintable(QString::number(controller_time_while_open)));
+    // In step with the wall clock while asked: not held (a stall would lose it all), not run
+    // flat out (ahead of it). The status is a poll old at either end, and a loaded machine's
+    // stalls of the worker are lost time, so the margins are those.
+    QVERIFY2(controller_time_while_open > 0.75 * wall_time_while_open &&
+                 controller_time_while_open < wall_time_while_open + 0.15,
+             qPrintable(QStringLiteral("%1 s of controller time in %2 s").arg(controller_time_while_open).arg(wall_time_while_open)));
     QVERIFY(ghost);  // the first target shown while asked …
     QVERIFY(!c.window->armView()->hasTargetPose());  // … and gone with the answer
     QVERIFY(c.facade->cleaning_result().refused);
@@ -527,10 +544,11 @@ class CleanPanelTest : public QObject {
   void shiftRefusedOverFri() {
     ControllerFacade::Options o;
     fri::FriLinkSettings fs;
-    std::string why;
+    Phrase why;
     const std::uint16_t port = free_udp_port();
     QVERIFY(port != 0);
-    QVERIFY2(fri::robot_link_settings("127.0.0.1:" + std::to_string(port), fri::Version::V1_15, fs, &why), why.c_str());
+    QVERIFY2(fri::robot_link_settings("127.0.0.1:" + std::to_string(port), fri::Version::V1_15, fs, &why),
+             to_string(why).c_str());
     o.robot = fs;
     Console c(o);
     QVERIFY(c.started);

@@ -56,6 +56,10 @@ std::vector<std::string> sim_args(std::uint16_t client_port, int period_ms = 10)
           "1.15",
           "--idle-after-missed",
           "250",
+          // Two late replies in a row would make the link FAIR and the supervisor stop the session:
+          // a loaded machine's, not the link's (as tests/fri/test_fri_process.cpp allows too).
+          "--fair-after-missed",
+          "20",
           "--rt-priority",
           "0",
           "--tool",  // what the console's settings mount (its tool compensation), so nothing deflects it
@@ -68,7 +72,11 @@ std::vector<std::string> sim_args(std::uint16_t client_port, int period_ms = 10)
 bool robot_options(std::uint16_t port, ControllerFacade::Options& o, std::string* why,
                    std::optional<fri::Version> version = fri::Version::V1_15) {
   fri::FriLinkSettings fs;
-  if (!fri::robot_link_settings("127.0.0.1:" + std::to_string(port), version, fs, why)) return false;
+  Phrase reason;
+  if (!fri::robot_link_settings("127.0.0.1:" + std::to_string(port), version, fs, &reason)) {
+    if (why) *why = to_string(reason);
+    return false;
+  }
   fs.receive_timeout_periods = 100;
   o.robot = fs;
   return true;

@@ -31,9 +31,12 @@
 #include "experiments_panel.hpp"
 #include "fri/fri_link.hpp"
 #include "fri/fri_session.hpp"
+#include "fri/udp_socket.hpp"
 #include "loop/control_loop.hpp"
 #include "record/recorder.hpp"
+#include "recording_panel.hpp"
 #include "settings_editor.hpp"
+#include "shoe/shoe_description.hpp"
 #include "texts.hpp"
 
 using namespace capek;
@@ -119,6 +122,18 @@ class CoreTextsTest : public QObject {
     const ActivityNote note = ActivityNote::with(ActivityNote::Code::MoveRefused, step);
     QCOMPARE(Texts::activity_note(note), QString::fromStdString(to_string(note)));
 
+    // Settings the loop refuses (ControlLoop::submit_settings): every problem, the names as the
+    // file's keys, what is wrong in the operator's language.
+    ControllerSettings bad = settings;
+    bad.stiffness[1] = 2e6;
+    bad.lowpass_hz = -1;
+    Phrase refused_settings;
+    QVERIFY(!loop.submit_settings(bad, &refused_settings));
+    QCOMPARE(QString::fromStdString(to_string(refused_settings)),
+             QStringLiteral("stiffness (translation)[1]: must lie in [1, 1e+06], got 2e+06; lowpass_hz: must lie in [0, "
+                            "100], got -1"));
+    QCOMPARE(Texts::phrase(refused_settings), QString::fromStdString(to_string(refused_settings)));
+
     Phrase line;
     Pose away = Pose::Identity();
     away.translation() << 2.0, 0, 0.5;
@@ -129,7 +144,10 @@ class CoreTextsTest : public QObject {
     const QString czech_step = Texts::phrase(step);
     const QString czech_line = Texts::phrase(line);
     const QString czech_note = Texts::activity_note(note);
+    const QString czech_settings = Texts::phrase(refused_settings);
     Language::set(QStringLiteral("en"));
+    QCOMPARE(czech_settings, QStringLiteral("stiffness (translation)[1]: musí být v rozsahu 1 až 1e+06, zadáno 2e+06; "
+                                            "lowpass_hz: musí být v rozsahu 0 až 100, zadáno -1"));
     QCOMPARE(czech_step, QStringLiteral("skok: A3 by za jeden cyklus urazil 0,05 rad, více než v_max·T = 0,008718 rad "
                                         "(1,745 rad/s × 0,005 s)"));
     QVERIFY2(czech_note.endsWith(czech_step), qPrintable(czech_note));
@@ -181,6 +199,82 @@ class CoreTextsTest : public QObject {
                                 QStringLiteral(" nic nepřišlo"));
     QCOMPARE(czech_note, QStringLiteral("spojení s robotem skončilo: ") + czech_silence);
     QCOMPARE(czech_bind, QStringLiteral("FRI: nelze obsadit 127.0.0.1:") + port + QStringLiteral(": ") + os_text);
+
+    // A link that heard only something else: the refused datagrams inside its silence reason, the
+    // codec's reasons and the addresses as they are, the rest in Czech.
+    fri::FriLinkSettings heard = s;
+    heard.controller_address = htonl(INADDR_LOOPBACK);
+    fri::FriLink third(heard);
+    QVERIFY(third.start());
+    fri::UdpSocket peer;
+    QVERIFY(peer.open(fri::Endpoint{htonl(INADDR_LOOPBACK), 0}, static_cast<std::string*>(nullptr)));
+    const std::uint8_t junk[] = {0xde, 0xad, 0xbe, 0xef, 0x01, 0x02};
+    QVERIFY(peer.send(junk, fri::Endpoint{htonl(INADDR_LOOPBACK), third.local_port()}));
+    QVERIFY(!third.receive(state));
+    const Phrase refused = third.last_error();
+    const QString from = QStringLiteral("127.0.0.1:") + QString::number(peer.local_port());
+    const QRegularExpression shape(QStringLiteral("^FRI: no monitoring message within 0\\.1 s: 1 datagram from ") +
+                                   QRegularExpression::escape(from) +
+                                   QStringLiteral(", none an FRI 1\\.15 monitoring message \\((.+)\\)$"));
+    const auto english_refused = shape.match(QString::fromStdString(to_string(refused)));
+    QVERIFY2(english_refused.hasMatch(), to_string(refused).c_str());
+    QCOMPARE(Texts::phrase(refused), QString::fromStdString(to_string(refused)));
+    Language::set(QStringLiteral("cs"));
+    const QString czech_refused = Texts::phrase(refused);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech_refused, QStringLiteral("FRI: do 0,1 s nepřišla žádná monitorovací zpráva: 1 datagram z ") + from +
+                                QStringLiteral(", žádný není monitorovací zprávou FRI 1.15 (") +
+                                english_refused.captured(1) + QLatin1Char(')'));
+  }
+
+  // The start options' robot and FRI version (capek-console --robot, --fri; the start dialog's
+  // detail): what is wrong in the operator's language, the text given as it is.
+  void startOptionErrorsInBothLanguages() {
+    fri::FriLinkSettings fs;
+    Phrase port, host, version;
+    QVERIFY(!fri::robot_link_settings("10.0.0.2:70000", std::nullopt, fs, &port));
+    QVERIFY(!fri::robot_link_settings("no-such-host.invalid", std::nullopt, fs, &host));
+    std::optional<fri::Version> v;
+    QVERIFY(!fri::parse_client_version("3.0", v, &version));
+    QCOMPARE(to_string(port), std::string("expected HOST[:PORT] with a port in 1–65535, got '10.0.0.2:70000'"));
+    QCOMPARE(to_string(host), std::string("cannot resolve host 'no-such-host.invalid' to an IPv4 address"));
+    QCOMPARE(to_string(version), std::string("expected auto, 1.14, 1.15, 1.16 or 2.7, got '3.0'"));
+    QCOMPARE(Texts::phrase(host), QString::fromStdString(to_string(host)));
+    Language::set(QStringLiteral("cs"));
+    const QString czech_port = Texts::phrase(port), czech_host = Texts::phrase(host), czech_version = Texts::phrase(version);
+    Language::set(QStringLiteral("en"));
+    QCOMPARE(czech_port, QStringLiteral("očekáváno HOST[:PORT] s portem 1–65535, zadáno „10.0.0.2:70000“"));
+    QCOMPARE(czech_host, QStringLiteral("název počítače „no-such-host.invalid“ nelze přeložit na adresu IPv4"));
+    QCOMPARE(czech_version, QStringLiteral("očekáváno auto, 1.14, 1.15, 1.16 nebo 2.7, zadáno „3.0“"));
+  }
+
+  // A shoe file's own checks (the Clean panel's Load…): the key paths as the file names them.
+  void shoeFileErrorsInBothLanguages() {
+    const char* text =
+        "shoe:\n"
+        "  name: test\n"
+        "  pose: {xyz_m: [0.5, 0, 0.2], rpy_deg: [0, 0, 0]}\n"
+        "  primitives:\n"
+        "    - {name: sole, type: box, half_size_m: [0.1, 0.04, 0.01], centre_m: [0, 0, 0], region: sole}\n"
+        "    - {name: sole, type: cone, half_size_m: [50, 0.04, 0.03], centre_m: [0, 0, 0.04], region: top}\n";
+    const auto loaded = load_shoe_yaml_text(text, "bad-shoe.yaml", "");
+    QVERIFY(!loaded.ok());
+    QCOMPARE(Texts::config_errors(loaded.errors), QString::fromStdString(loaded.error_text()).trimmed());
+    const QString english = Texts::config_errors(loaded.errors);
+    for (const char* part : {"shoe.primitives[1].type: expected box or ellipsoid, got 'cone'",
+                             "shoe.primitives[1].half_size_m[0]: must be at most 0.3 m (metres, not millimetres), got 50",
+                             "shoe.primitives[1].region: unknown region 'top' (expected sole, toe, vamp, quarters or heel)"})
+      QVERIFY2(english.contains(QString::fromUtf8(part)), qPrintable(english));
+    Language::set(QStringLiteral("cs"));
+    const QString czech = Texts::config_errors(loaded.errors);
+    Language::set(QStringLiteral("en"));
+    for (const char* part : {"shoe.primitives[1].type: očekáváno box nebo ellipsoid, zadáno „cone“",
+                             "shoe.primitives[1].half_size_m[0]: musí být nejvýše 0,3 m (v metrech, ne v milimetrech), "
+                             "zadáno 50",
+                             "shoe.primitives[1].region: neznámá oblast „top“ (očekáváno sole, toe, vamp, quarters nebo "
+                             "heel)"})
+      QVERIFY2(czech.contains(QString::fromUtf8(part)), qPrintable(czech));
+    QVERIFY2(!czech.contains(QStringLiteral("expected")) && !czech.contains(QStringLiteral("must")), qPrintable(czech));
   }
 
   // The robot's FRI period refused (the stop banner's reason, ControllerFacade::period_refusal):
@@ -208,8 +302,10 @@ class CoreTextsTest : public QObject {
     const QString czech = Texts::phrase(why);
     const QString czech_note = Texts::activity_note(note);
     Language::set(QStringLiteral("en"));
-    QCOMPARE(czech,
-             QStringLiteral("perioda FRI robota je 12,5 ms a nastavení regulátoru při ní není platné: ") + problems);
+    // The settings' problems inside it in Czech too, the names as the file's keys.
+    QCOMPARE(problems, QStringLiteral("period_s: must lie in [0.001, 0.01], got 0.0125"));
+    QCOMPARE(czech, QStringLiteral("perioda FRI robota je 12,5 ms a nastavení regulátoru při ní není platné: period_s: "
+                                   "musí být v rozsahu 0,001 až 0,01, zadáno 0,0125"));
     QCOMPARE(czech_note,
              QStringLiteral("nastavení regulátoru není platné: perioda FRI robota je 2,5 ms, perioda smyčky 2 ms"));
   }
@@ -264,6 +360,22 @@ class CoreTextsTest : public QObject {
              QStringLiteral("nelze vytvořit složku '") + QString::fromStdString(sub) + QStringLiteral("': ") + os_text);
     QCOMPARE(czech_note, QStringLiteral("nelze nahrávat: ") + czech);
     QCOMPARE(czech_full, QStringLiteral("nelze zapsat '/dev/full': zápis selhal: ") + full_os_text);
+
+    // The recording panel's error line follows a language switch.
+    Console c;
+    RecordingPanel* panel = c.window->recordingPanel();
+    panel->setFolder(plain.fileName());
+    QString panel_error;
+    QVERIFY(!panel->startRecording(&panel_error));
+    QCOMPARE(panel->errorText(), panel_error);
+    QVERIFY2(panel_error.startsWith(QStringLiteral("cannot create directory '") + plain.fileName() + QLatin1Char('/')),
+             qPrintable(panel_error));
+    c.window->setLanguage(QStringLiteral("cs"));
+    const QString czech_panel = panel->errorText();
+    c.window->setLanguage(QStringLiteral("en"));
+    QVERIFY2(czech_panel.startsWith(QStringLiteral("nelze vytvořit složku '") + plain.fileName() + QLatin1Char('/')),
+             qPrintable(czech_panel));
+    QCOMPARE(panel->errorText(), panel_error);
   }
 
   // An experiment's own check (joint-step's step above one period's travel), as the runner refuses

@@ -261,10 +261,10 @@ TEST(ControlLoopProperties, CommandIsAlwaysFiniteInsideTheLimitsAndRateLimited) 
     // --- requests from "other threads", between cycles
     if (r.chance(0.0005)) {
       const ControllerSettings next = r.random_settings();
-      std::string error;
-      const bool ok = l.submit_settings(next, &error);
-      ASSERT_EQ(ok, next.validate().empty()) << error;
-      ASSERT_EQ(ok, error.empty()) << error;
+      Phrase reason;
+      const bool ok = l.submit_settings(next, &reason);
+      ASSERT_EQ(ok, next.validate().empty()) << to_string(reason);
+      ASSERT_EQ(ok, reason.empty()) << to_string(reason);
       ++(ok ? cov.settings_valid : cov.settings_invalid);
     }
     if (r.chance(0.002)) {
@@ -785,9 +785,9 @@ TEST(ControlLoopSettingsSwap, InvalidSubmissionIsRefusedNamesTheFieldAndChangesN
     // Broken on top of settings that differ everywhere: a half-applied swap would show.
     ControllerSettings bad = different_settings();
     c.spoil(bad);
-    std::string error;
-    EXPECT_FALSE(loop.submit_settings(bad, &error));
-    EXPECT_NE(error.find(c.field), std::string::npos) << error;
+    Phrase reason;
+    EXPECT_FALSE(loop.submit_settings(bad, &reason));
+    EXPECT_NE(to_string(reason).find(c.field), std::string::npos) << to_string(reason);
     EXPECT_EQ(loop.settings().fingerprint(), before);
     for (int k = 0; k < 5; ++k) loop.cycle(healthy(p3(), t += 0.01));
     EXPECT_EQ(loop.settings().fingerprint(), before);
@@ -802,10 +802,10 @@ TEST(ControlLoopSettingsSwap, EveryProblemIsNamedWhenSeveralFieldsAreInvalid) {
   bad.stiffness[0] = 0;
   bad.kp[1] = kNaN;
   bad.period_s = 0;
-  std::string error;
-  EXPECT_FALSE(loop.submit_settings(bad, &error));
+  Phrase reason;
+  EXPECT_FALSE(loop.submit_settings(bad, &reason));
   for (const char* field : {"stiffness (translation)[0]", "kp[1]", "period_s"})
-    EXPECT_NE(error.find(field), std::string::npos) << field << " in:\n" << error;
+    EXPECT_NE(to_string(reason).find(field), std::string::npos) << field << " in:\n" << to_string(reason);
 }
 
 // A refused submission does not cancel a valid one that is still pending.
@@ -836,9 +836,9 @@ TEST(ControlLoopSettingsSwap, ValidSubmissionAppliesWholeAtTheNextCycleBoundary)
   loop.move_to(target, {1.0, 50.0});
   for (int k = 0; k < 30; ++k) q = loop.cycle(healthy(q, t += a.period_s)).q_rad;
 
-  std::string error;
-  ASSERT_TRUE(loop.submit_settings(b, &error)) << error;
-  EXPECT_TRUE(error.empty());
+  Phrase reason;
+  ASSERT_TRUE(loop.submit_settings(b, &reason)) << to_string(reason);
+  EXPECT_TRUE(reason.empty());
   // Submitted, not applied: the active settings are still a, in every field.
   EXPECT_EQ(loop.settings().fingerprint(), a.fingerprint());
   expect_same_settings(loop.settings(), a);
