@@ -93,6 +93,10 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
     ch.x = new QValueAxis;
     ch.y = new QCategoryAxis;
     ch.x->setLabelFormat(QStringLiteral("%.0f"));  // whole seconds, the same in every language
+    // The window's range before the first sample (a robot not yet sending): Qt's default 0…1 in
+    // whole seconds would read "0 0 1 1 1". redraw() refines the tick count to the width.
+    ch.x->setRange(-window_s_, 0);
+    ch.x->setTickCount(4);
     apply_ticks(ch.y, nice_ticks(-1, 1));
     ch.chart->addAxis(ch.x, Qt::AlignBottom);
     ch.chart->addAxis(ch.y, Qt::AlignLeft);
@@ -201,6 +205,15 @@ QPolygonF PlotPanel::drawnPoints(int channel) const {
 
 QStringList PlotPanel::valueAxisLabels(int chart) const {
   return charts_[chart].y->categoriesLabels();
+}
+
+QStringList PlotPanel::timeAxisLabels(int chart) const {
+  const QtCharts::QValueAxis* x = charts_[chart].x;
+  QStringList labels;
+  const int n = x->tickCount();
+  for (int i = 0; i < n; ++i)
+    labels << QString::asprintf("%.0f", x->min() + i * (x->max() - x->min()) / std::max(1, n - 1));
+  return labels;
 }
 
 void PlotPanel::changeEvent(QEvent* e) {

@@ -54,6 +54,7 @@ class PlotPanel : public QWidget {
   QPolygonF drawnPoints(int channel) const;
   QWidget* chartArea() const { return charts_area_; }
   QStringList valueAxisLabels(int chart) const;  // the y axis's tick labels, for tests
+  QStringList timeAxisLabels(int chart) const;   // the time axis's, as Qt lays them out from its range
 
  Q_SIGNALS:
   void windowSecondsChanged(int seconds);

@@ -26,6 +26,7 @@
 #include "console_fixture.hpp"
 #include "fri/fri_session.hpp"
 #include "language.hpp"
+#include "plot_panel.hpp"
 #include "texts.hpp"
 
 using namespace capek;
@@ -552,6 +553,11 @@ class CleanPanelTest : public QObject {
     o.robot = fs;
     Console c(o);
     QVERIFY(c.started);
+    // No sample yet: the plots' time axes already show the window, not Qt's 0…1 as "0 0 1 1 1".
+    QStringList times = c.window->plotPanel()->timeAxisLabels(0);
+    QVERIFY2(times.size() >= 3 && times.first() == QStringLiteral("-30") && times.last() == QStringLiteral("0"),
+             qPrintable(times.join(QLatin1Char(' '))));
+    QCOMPARE(times.removeDuplicates(), 0);
     QVERIFY(!c.facade->simulated());
     CleanPanel* panel = c.window->cleanPanel();
     QTRY_VERIFY(!panel->findChild<QDoubleSpinBox*>(QStringLiteral("cleanShiftX"))->isEnabled());
