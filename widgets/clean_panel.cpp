@@ -315,8 +315,8 @@ CleanPanel::CleanPanel(ControllerFacade* facade, ArmView* arm, QWidget* parent)
 
 void CleanPanel::useBuiltinShoe() {
   shoe_ = std::shared_ptr<const ShoeDescription>(&builtin_shoe(), [](const ShoeDescription*) {});
-  shoe_error_->clear();
-  shoe_error_->setVisible(false);
+  shoe_errors_.clear();
+  showShoeErrors();
   preview_.reset();
   plan_reason_ = {};
   if (arm_) arm_->setCleaningPlan(nullptr);
@@ -327,21 +327,28 @@ void CleanPanel::useBuiltinShoe() {
 bool CleanPanel::openShoeFile(const QString& path, QString* error) {
   auto loaded = load_shoe_yaml_file(path.toStdString());
   if (!loaded.ok()) {
-    const QString why = Texts::config_errors(loaded.errors).trimmed();
-    shoe_error_->setText(tr("Cannot use %1:\n%2").arg(QFileInfo(path).fileName(), why));
-    shoe_error_->setVisible(true);
-    if (error) *error = why;
+    shoe_error_file_ = QFileInfo(path).fileName();
+    shoe_errors_ = loaded.errors;
+    showShoeErrors();
+    if (error) *error = Texts::config_errors(loaded.errors).trimmed();
     return false;
   }
   shoe_ = std::make_shared<const ShoeDescription>(std::move(*loaded.value));
-  shoe_error_->clear();
-  shoe_error_->setVisible(false);
+  shoe_errors_.clear();
+  showShoeErrors();
   preview_.reset();
   plan_reason_ = {};
   if (arm_) arm_->setCleaningPlan(nullptr);
   if (arm_) arm_->setIncomingShoe(std::nullopt);
   retranslate();
   return true;
+}
+
+void CleanPanel::showShoeErrors() {
+  shoe_error_->setText(shoe_errors_.empty() ? QString()
+                                            : tr("Cannot use %1:\n%2")
+                                                  .arg(shoe_error_file_, Texts::config_errors(shoe_errors_).trimmed()));
+  shoe_error_->setVisible(!shoe_errors_.empty());
 }
 
 CleaningSettings CleanPanel::settings() const {
@@ -609,6 +616,7 @@ void CleanPanel::retranslate() {
   run_->setText(tr("Run…"));
   abort_->setText(tr("Abort"));
   overall_label_->setText(tr("Overall"));
+  showShoeErrors();
   if (!plan_reason_.empty())
     plan_->setText(tr("The plan cannot be made: %1").arg(Texts::phrase(plan_reason_)));
   else if (preview_ && !facade_->cleaning_busy())

@@ -85,6 +85,10 @@ class CleanPanel : public QWidget {
   Phrase plan_reason_;  // why the last preview could not be made (worded when shown)
   QGroupBox *shoe_box_, *settings_box_, *shift_box_, *run_box_;
   QLabel *shoe_label_, *shoe_name_, *shoe_error_;
+  // The shoe file that could not be used and why, worded when shown (so in the current language).
+  QString shoe_error_file_;
+  std::vector<ConfigError> shoe_errors_;
+  void showShoeErrors();
   QPushButton *builtin_, *open_;
   QLabel *force_label_, *limit_label_, *speed_label_, *spacing_label_, *out_label_;
   QDoubleSpinBox *force_, *limit_, *speed_, *spacing_;

@@ -176,6 +176,15 @@ class CleanPanelTest : public QObject {
     auto* shown = panel->findChild<QLabel*>(QStringLiteral("cleanShoeError"));
     QVERIFY2(shown->text().contains(QRegularExpression(QStringLiteral("bad\\.yaml:\\d+:\\d+"))),
              qPrintable(shown->text()));
+    QVERIFY2(shown->text().contains(QStringLiteral("expected box or ellipsoid, got 'cube'")), qPrintable(shown->text()));
+    // In the language the operator switches to, the place as it is.
+    c.window->setLanguage(QStringLiteral("cs"));
+    const QString czech_shoe_error = shown->text();
+    c.window->setLanguage(QStringLiteral("en"));
+    QVERIFY2(czech_shoe_error.startsWith(QStringLiteral("bad.yaml nelze použít:")) &&
+                 czech_shoe_error.contains(QRegularExpression(QStringLiteral("bad\\.yaml:\\d+:\\d+"))) &&
+                 czech_shoe_error.contains(QStringLiteral("očekáváno box nebo ellipsoid, zadáno „cube“")),
+             qPrintable(czech_shoe_error));
     QCOMPARE(QString::fromStdString(panel->shoe().source), far_file);
     // The view draws the cell's own shoe parts where the shoe stands.
     QCOMPARE(c.window->armView()->cell().shoe_parts.size(), CellSettings::builtin().shoe_parts.size());
