@@ -13,6 +13,8 @@ packages=(
   xvfb xauth fonts-dejavu-core
   # Issue 17: the icon's PNGs, the Debian package (dpkg-shlibdeps, file) and its checks.
   librsvg2-bin dpkg-dev file desktop-file-utils lintian
+  # Issue 16: Qt's own dialogs (the file dialog, message boxes) in Czech.
+  qttranslations5-l10n
 )
 
 missing=()

@@ -2319,6 +2319,10 @@
         <source>Moves the arm to the pose (asks first)</source>
         <translation>Přesune rameno do polohy (nejdřív se zeptá)</translation>
     </message>
+    <message>
+        <source>Waiting for confirmation…</source>
+        <translation>Čeká na potvrzení…</translation>
+    </message>
 </context>
 <context>
     <name>capek::console::HelpMenu</name>
@@ -2423,16 +2427,8 @@
         <translation>&lt;h3&gt;Zastavení a potvrzení&lt;/h3&gt;&lt;p&gt;&lt;b&gt;SOFTWAROVÉ ZASTAVENÍ (Esc)&lt;/b&gt; zastaví a zastavení drží: rameno stojí. Není to nouzové zastavení: v nebezpečí použijte nouzové zastavení na smartPADu nebo v buňce. Po každém zastavení uvolněte a resetujte nouzové zastavení a stiskněte &lt;b&gt;Potvrdit&lt;/b&gt;. Nic, co bylo požadováno před zastavením, samo nepokračuje.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Experiments&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Motion and experiments&lt;/b&gt; choose a pose or an experiment. Parameters are checked as you type (a red field is out of range). &lt;b&gt;Move…&lt;/b&gt; and &lt;b&gt;Run…&lt;/b&gt; ask first, naming the target pose, its joints and the duration, and show the target in blue in the 3D view. &lt;b&gt;Abort&lt;/b&gt; holds the arm; the results go to the output folder (report.md, summary.json, samples.csv).&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Experimenty&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Pohyb a experimenty&lt;/b&gt; zvolte polohu nebo experiment. Parametry se kontrolují při psaní (červené pole je mimo rozsah). &lt;b&gt;Přesunout…&lt;/b&gt; a &lt;b&gt;Spustit…&lt;/b&gt; se nejdřív zeptají, uvedou cílovou polohu, její klouby a dobu trvání a cíl ukážou modře ve 3D pohledu. &lt;b&gt;Přerušit&lt;/b&gt; rameno zastaví; výsledky jsou ve výstupní složce (report.md, summary.json, samples.csv).&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>&lt;h3&gt;Calibration&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Calibrate tool…&lt;/b&gt; measures the tool's mass, centre of mass and offsets. The wizard moves the arm pose by pose, each move confirmed with its target shown in blue. Keep the tool free: nothing may touch it. Save or Apply the result at the end.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Kalibrace&lt;/h3&gt;&lt;p&gt;&lt;b&gt;Kalibrovat nástroj…&lt;/b&gt; změří hmotnost nástroje, jeho těžiště a posuny. Průvodce přesouvá rameno z polohy do polohy, každý přesun potvrdíte a jeho cíl je zobrazen modře. Nástroj musí být volný: nic se ho nesmí dotýkat. Na konci výsledek uložte nebo použijte.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;h3&gt;Cleaning&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Clean shoe&lt;/b&gt;, &lt;b&gt;Preview&lt;/b&gt; plans the strokes over the shoe (nothing moves). Starting asks with the strokes, the time and the force; the brush runs while the arm presses the shoe. The coverage is drawn green (brushed) and red. After a stop, acknowledge it and the console asks whether to resume.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Čištění&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Čištění boty&lt;/b&gt; &lt;b&gt;Náhled&lt;/b&gt; naplánuje tahy po botě (nic se nepohne). Spuštění se zeptá s počtem tahů, dobou a silou; kartáč běží, zatímco rameno tlačí na botu. Pokrytí je vykresleno zeleně (vykartáčováno) a červeně. Po zastavení ho potvrďte a konzole se zeptá, zda pokračovat.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Recording&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Recording&lt;/b&gt; choose a folder and start: every control cycle goes to samples.csv, with meta.json beside it. Experiments and cleanings record their own runs as well.&lt;/p&gt;</source>
@@ -2489,6 +2485,30 @@
     <message>
         <source>&amp;About Capek Console</source>
         <translation>&amp;O programu Capek Console</translation>
+    </message>
+    <message>
+        <source>Ctrl+O</source>
+        <translation>Ctrl+O</translation>
+    </message>
+    <message>
+        <source>Open a recording to replay it</source>
+        <translation>Otevře záznam k přehrání</translation>
+    </message>
+    <message>
+        <source>Ctrl+Q</source>
+        <translation>Ctrl+Q</translation>
+    </message>
+    <message>
+        <source>Quit (asks first while a recording, an experiment, a calibration or a cleaning runs)</source>
+        <translation>Ukončí konzoli (nejdřív se zeptá, běží-li záznam, experiment, kalibrace nebo čištění)</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Experiments&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Experiments&lt;/b&gt; choose a pose or an experiment. Parameters are checked as you type (a red field is out of range). &lt;b&gt;Move…&lt;/b&gt; and &lt;b&gt;Run…&lt;/b&gt; ask first, naming the target pose, its joints and the duration, and show the target in blue in the 3D view. &lt;b&gt;Abort&lt;/b&gt; holds the arm; the results go to the output folder (report.md, summary.json, samples.csv).&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Experimenty&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Experimenty&lt;/b&gt; zvolte polohu nebo experiment. Parametry se kontrolují při psaní (červené pole je mimo rozsah). &lt;b&gt;Přesunout…&lt;/b&gt; a &lt;b&gt;Spustit…&lt;/b&gt; se nejdřív zeptají, uvedou cílovou polohu, její klouby a dobu trvání a cíl ukážou modře ve 3D pohledu. &lt;b&gt;Přerušit&lt;/b&gt; rameno zastaví; výsledky jsou ve výstupní složce (report.md, summary.json, samples.csv).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Cleaning&lt;/h3&gt;&lt;p&gt;In &lt;b&gt;Cleaning&lt;/b&gt;, &lt;b&gt;Preview&lt;/b&gt; plans the strokes over the shoe (nothing moves). Starting asks with the strokes, the time and the force; the brush runs while the arm presses the shoe. The coverage is drawn green (brushed) and red. After a stop, acknowledge it and the console asks whether to resume.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Čištění&lt;/h3&gt;&lt;p&gt;V záložce &lt;b&gt;Čištění&lt;/b&gt; &lt;b&gt;Náhled&lt;/b&gt; naplánuje tahy po botě (nic se nepohne). Spuštění se zeptá s počtem tahů, dobou a silou; kartáč běží, zatímco rameno tlačí na botu. Pokrytí je vykresleno zeleně (vykartáčováno) a červeně. Po zastavení ho potvrďte a konzole se zeptá, zda pokračovat.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -3533,6 +3553,14 @@ Přesto ukončit?</translation>
     <message>
         <source>● Recording to %1 — %2, %3 samples, %4 dropped</source>
         <translation>● Záznam do %1 — %2, %3 vzorků, %4 ztracených</translation>
+    </message>
+    <message>
+        <source>RUNNING — planning the shoe's strokes (nothing moves yet)</source>
+        <translation>BĚŽÍ — plánují se tahy po botě (zatím se nic nepohne)</translation>
+    </message>
+    <message>
+        <source>The cleaning asks before anything moves; Software stop (Esc) stops it</source>
+        <translation>Čištění se zeptá, než se cokoli pohne; softwarové zastavení (Esc) ho zastaví</translation>
     </message>
 </context>
 <context>

@@ -56,4 +56,8 @@ CS = {
     'Read settings from a YAML file into the editor; nothing is applied until Apply':
         'Načte nastavení ze souboru YAML do editoru; nic se nepoužije, dokud nestisknete Použít',
     "Write the editor's settings to a YAML file": 'Zapíše nastavení z editoru do souboru YAML',
+    'Waiting for confirmation…': 'Čeká na potvrzení…',
+    "RUNNING — planning the shoe's strokes (nothing moves yet)": 'BĚŽÍ — plánují se tahy po botě (zatím se nic nepohne)',
+    'The cleaning asks before anything moves; Software stop (Esc) stops it':
+        'Čištění se zeptá, než se cokoli pohne; softwarové zastavení (Esc) ho zastaví',
 }

@@ -40,6 +40,7 @@ add_library(capek_widgets STATIC
   replay_window.cpp
   safety_panel.cpp
   sample_history.cpp
+  screen_fit.cpp
   series_layer.cpp
   settings_editor.cpp
   stop_banner.cpp

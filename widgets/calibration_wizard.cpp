@@ -21,6 +21,7 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <QScrollArea>
 #include <QWizardPage>
 #include <algorithm>
 #include <cmath>
@@ -49,6 +50,21 @@ Page* as_page(QWizardPage* p) {
   return static_cast<Page*>(p);
 }
 
+// The page's content in a scroll area: on a 1280×800 screen the wizard below the stop banner is
+// shorter than its texts, and it scrolls rather than leaving its buttons off the screen.
+QVBoxLayout* scrolled_layout(QWizardPage* page) {
+  auto* outer = new QVBoxLayout(page);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(page);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* inner = new QWidget(scroll);
+  scroll->setWidget(inner);
+  outer->addWidget(scroll);
+  return new QVBoxLayout(inner);
+}
+
 QString num(double v, int decimals) {
   return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
 }
@@ -75,7 +91,9 @@ CalibrationWizard::CalibrationWizard(ControllerFacade* facade, ArmView* arm, QWi
   setObjectName(QStringLiteral("calibrationWizard"));
   setWizardStyle(QWizard::ClassicStyle);
   setOption(QWizard::NoBackButtonOnLastPage);
-  setMinimumSize(900, 680);  // the Czech texts, wrapped, fit without scrolling
+  // The Czech texts, wrapped, fit without scrolling at 680 px; shorter (a 1280×800 screen) they scroll.
+  setMinimumSize(900, 480);
+  resize(900, 680);
   buildIntro();
   buildRun();
   buildResult();
@@ -103,7 +121,7 @@ CalibrationWizard::~CalibrationWizard() {
 
 void CalibrationWizard::buildIntro() {
   intro_ = new Page(this);
-  auto* v = new QVBoxLayout(intro_);
+  auto* v = scrolled_layout(intro_);
   explain_ = new QLabel(intro_);
   explain_->setWordWrap(true);
   explain_->setTextFormat(Qt::RichText);
@@ -160,7 +178,7 @@ void CalibrationWizard::buildIntro() {
 
 void CalibrationWizard::buildRun() {
   run_ = new Page(this);
-  auto* v = new QVBoxLayout(run_);
+  auto* v = scrolled_layout(run_);
   phase_ = new QLabel(run_);
   phase_->setObjectName(QStringLiteral("calibrationPhase"));
   phase_->setWordWrap(true);
@@ -197,7 +215,7 @@ void CalibrationWizard::buildRun() {
 
 void CalibrationWizard::buildResult() {
   result_page_ = new Page(this);
-  auto* v = new QVBoxLayout(result_page_);
+  auto* v = scrolled_layout(result_page_);
   result_summary_ = new QLabel(result_page_);
   result_summary_->setWordWrap(true);
   v->addWidget(result_summary_);

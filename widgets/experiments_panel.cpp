@@ -124,7 +124,9 @@ ExperimentsPanel::ExperimentsPanel(ControllerFacade* facade, QWidget* parent) : 
   connect(facade_, &ControllerFacade::experimentFinished, this,
           [this](bool, const QString& summary, const QString& dir) {
             summary_->setPlainText(summary);
-            if (!dir.isEmpty()) last_dir_ = dir;
+            // A run declined or refused before it wrote anything leaves no folder: the button keeps
+            // the last one that exists.
+            if (!dir.isEmpty() && QDir(dir).exists()) last_dir_ = dir;
             open_->setEnabled(!last_dir_.isEmpty());
             refresh();
           });
@@ -196,10 +198,10 @@ bool ExperimentsPanel::requestExperiment(QString* error) {
     return Confirmation::ask(this, tr("Run an experiment"), question + QStringLiteral("\n\n") + tr("Start?"), target);
   };
   if (!facade_->start_experiment(name, form_->overrides(), dir, confirm, error)) return false;
-  last_dir_ = dir;
   requested_ = true;
+  waiting_shown_ = true;
   message_->clear();
-  summary_->setPlainText(tr("Running…"));
+  summary_->setPlainText(tr("Waiting for confirmation…"));
   return true;
 }
 
@@ -267,6 +269,10 @@ void ExperimentsPanel::refresh() {
   if (busy) {
     const QString phase = facade_->experiment_phase_text();
     phase_->setText(phase.isEmpty() ? tr("waiting for confirmation") : tr("Phase: %1").arg(phase));
+    if (!phase.isEmpty() && waiting_shown_) {  // confirmed: the run has a phase
+      waiting_shown_ = false;
+      summary_->setPlainText(tr("Running…"));
+    }
   } else {
     phase_->setText(!form_->valid() ? tr("Fix the marked parameter first")
                     : stopped       ? tr("Acknowledge the stop first")

@@ -55,6 +55,7 @@ class ExperimentsPanel : public QWidget {
   QProgressBar* progress_;
   QPlainTextEdit* summary_;
   QString last_dir_;
+  bool waiting_shown_ = false;  // the summary says "Waiting for confirmation…" until the run has a phase
   bool requested_ = false;  // a run was requested here: the bar shows its progress until the next
 };
 

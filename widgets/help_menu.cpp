@@ -1,15 +1,18 @@
 #include "help_menu.hpp"
 
 #include <QAction>
+#include <QDate>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QEvent>
+#include <QLocale>
 #include <QPushButton>
 #include <QTextBrowser>
 #include <QVBoxLayout>
 #include <QtGlobal>
 
 #include "capek_version.hpp"
+#include "texts.hpp"
 
 namespace capek::console {
 namespace {
@@ -52,20 +55,30 @@ QString HelpMenu::pageTitle(Page p) const {
   return {};
 }
 
+namespace {
+// The compiler's "Dec 18 2026" as 2026-12-18: the same in every language.
+QString build_date() {
+  const QDate d = QLocale::c().toDate(QStringLiteral(__DATE__).simplified(), QStringLiteral("MMM d yyyy"));
+  return d.isValid() ? d.toString(Qt::ISODate) : QStringLiteral(__DATE__);
+}
+}  // namespace
+
 QString HelpMenu::text(Page p) const {
   switch (p) {
     case Page::About:
       return QStringLiteral("<h3>Capek Console %1</h3>").arg(QStringLiteral(CAPEK_VERSION)) +
              tr("<p>The operator console of the KUKA LBR iiwa 7 shoe-cleaning cell.</p>") +
              QStringLiteral("<table>") + row(tr("Version"), QStringLiteral(CAPEK_VERSION)) +
-             row(tr("Build"), tr("%1, built %2 %3").arg(QStringLiteral(CAPEK_BUILD_TYPE), QStringLiteral(__DATE__),
+             row(tr("Build"), tr("%1, built %2 %3").arg(QStringLiteral(CAPEK_BUILD_TYPE), build_date(),
                                                         QStringLiteral(__TIME__))) +
              row(tr("Qt"), tr("%1 (built with %2)").arg(QString::fromLatin1(qVersion()), QStringLiteral(QT_VERSION_STR))) +
-             row(tr("Connection"), connection_.toHtmlEscaped()) + QStringLiteral("</table>");
+             row(tr("Connection"), Texts::connection(connection_).toHtmlEscaped()) + QStringLiteral("</table>");
     case Page::Shortcuts:
       return QStringLiteral("<table>") +
              row(tr("Esc"), tr("Software stop, from any window of the console (not the hardware emergency stop)")) +
              row(tr("F1"), tr("This operator guide")) +
+             row(tr("Ctrl+O"), tr("Open a recording to replay it")) +
+             row(tr("Ctrl+Q"), tr("Quit (asks first while a recording, an experiment, a calibration or a cleaning runs)")) +
              row(tr("Alt+F, Alt+V, Alt+L, Alt+S, Alt+H"), tr("The menus: File, View, Language, Settings, Help")) +
              row(tr("Tab, Shift+Tab"), tr("The next or previous field or button")) +
              row(tr("Space"), tr("Presses the focused button")) +
@@ -81,7 +94,7 @@ QString HelpMenu::text(Page p) const {
                 "It is not the emergency stop: in danger use the smartPAD's or the cell's emergency stop. "
                 "After any stop, release and reset the emergency stop, then press <b>Acknowledge</b>. "
                 "Nothing asked before the stop continues by itself.</p>") +
-             tr("<h3>Experiments</h3><p>In <b>Motion and experiments</b> choose a pose or an experiment. "
+             tr("<h3>Experiments</h3><p>In <b>Experiments</b> choose a pose or an experiment. "
                 "Parameters are checked as you type (a red field is out of range). <b>Move…</b> and "
                 "<b>Run…</b> ask first, naming the target pose, its joints and the duration, and show the "
                 "target in blue in the 3D view. <b>Abort</b> holds the arm; the results go to the output "
@@ -90,7 +103,7 @@ QString HelpMenu::text(Page p) const {
                 "and offsets. The wizard moves the arm pose by pose, each move confirmed with its target "
                 "shown in blue. Keep the tool free: nothing may touch it. Save or Apply the result at "
                 "the end.</p>") +
-             tr("<h3>Cleaning</h3><p>In <b>Clean shoe</b>, <b>Preview</b> plans the strokes over the shoe "
+             tr("<h3>Cleaning</h3><p>In <b>Cleaning</b>, <b>Preview</b> plans the strokes over the shoe "
                 "(nothing moves). Starting asks with the strokes, the time and the force; the brush runs "
                 "while the arm presses the shoe. The coverage is drawn green (brushed) and red. After a "
                 "stop, acknowledge it and the console asks whether to resume.</p>") +

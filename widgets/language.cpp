@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QEvent>
+#include <QLibraryInfo>
 #include <QLocale>
 #include <QTranslator>
 #include <QWidget>
@@ -16,6 +17,12 @@ static void init_translation_resources() {
 namespace capek::console {
 namespace {
 std::unique_ptr<QTranslator>& translator() {
+  static std::unique_ptr<QTranslator> t;
+  return t;
+}
+// Qt's own texts (the file dialog's buttons, a message box's Yes/No) from Debian's
+// qttranslations5-l10n; without that package they stay English and nothing else changes.
+std::unique_ptr<QTranslator>& qt_translator() {
   static std::unique_ptr<QTranslator> t;
   return t;
 }
@@ -38,7 +45,13 @@ bool Language::set(const QString& c) {
   // Files are never written through it: QString's own number conversions stay in the C locale.
   QLocale::setDefault(locale());
   for (QWidget* w : QApplication::topLevelWidgets()) w->setLocale(locale());
+  auto qt = std::make_unique<QTranslator>();
+  const bool qt_loaded = c != QLatin1String("en") &&
+                         qt->load(QStringLiteral("qtbase_%1").arg(c), QLibraryInfo::location(QLibraryInfo::TranslationsPath));
   if (translator()) QCoreApplication::removeTranslator(translator().get());
+  if (qt_translator()) QCoreApplication::removeTranslator(qt_translator().get());
+  qt_translator() = qt_loaded ? std::move(qt) : nullptr;
+  if (qt_translator()) QCoreApplication::installTranslator(qt_translator().get());
   translator() = std::move(next);
   QCoreApplication::installTranslator(translator().get());
   // installTranslator() posts the LanguageChange events; deliver them now, so every label has

@@ -36,6 +36,7 @@
 #include "recording_panel.hpp"
 #include "replay_window.hpp"
 #include "safety_panel.hpp"
+#include "screen_fit.hpp"
 #include "settings_editor.hpp"
 #include "stop_banner.hpp"
 #include "timing_panel.hpp"
@@ -296,12 +297,7 @@ void MainWindow::restoreSettings() {
   if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray())) resize(1600, 1000);
   // Never larger than the screen it opens on (a layout kept from a bigger screen, or the default
   // on a 1280×800 one): the banner and the docks' edges must be in view.
-  // (The offscreen platform's nominal 800×600 screen is no screen: nothing to fit there.)
-  if (const QScreen* screen = this->screen(); screen && QGuiApplication::platformName() != QLatin1String("offscreen")) {
-    const QSize room = screen->availableGeometry().size();
-    if (width() > room.width() || height() > room.height())
-      resize(std::min(width(), room.width()), std::min(height(), room.height()));
-  }
+  fit_to_screen(this);
   restoreState(s.value(QStringLiteral("window/state")).toByteArray());
 }
 
@@ -318,6 +314,7 @@ ReplayWindow* MainWindow::openRecording(const QString& path) {
   auto* replay = new ReplayWindow(facade_, this);
   replay->setAttribute(Qt::WA_DeleteOnClose);
   replay->show();
+  fit_to_screen(replay);  // its 1500×950 on a 1280×800 screen
   replay->open(path);
   return replay;
 }

@@ -4,6 +4,8 @@
 #include <QFileInfo>
 
 #include "language.hpp"
+#include "safety/supervisor.hpp"
+#include "texts.hpp"
 #include "util/json.hpp"
 
 namespace capek::console {
@@ -17,12 +19,24 @@ QString q(const std::string& s) {
   return QString::fromStdString(s);
 }
 
+// A fault code's text as the file has it, or, in another language than the file's English, the
+// console's words for it when the file's table is this program's (the same code, the same text):
+// a recording of another version keeps its own words.
+QString fault_text(std::uint16_t code, const std::string& text) {
+  static const auto ours = fault_code_table();
+  const auto it = ours.find(code);
+  if (Language::current() == QLatin1String("en") || it == ours.end() || it->second != text) return q(text);
+  const auto r = static_cast<StopReason>(code);
+  return QString::fromLatin1(code_name(r)) + QStringLiteral(": ") + Texts::reason(r);
+}
+
 }  // namespace
 
 QString ReplayInfo::fault(const LoadedRecording& r, unsigned code) {
   if (r.meta) {
     const auto it = r.meta->fault_codes.find(static_cast<std::uint16_t>(code));
-    if (it != r.meta->fault_codes.end()) return QStringLiteral("%1: %2").arg(code).arg(q(it->second));
+    if (it != r.meta->fault_codes.end())
+      return QStringLiteral("%1: %2").arg(code).arg(fault_text(static_cast<std::uint16_t>(code), it->second));
   }
   return QString::number(code);
 }
@@ -65,7 +79,7 @@ QString ReplayInfo::html(const LoadedRecording& r) {
   }
   if (!m.fault_codes.empty()) {
     h += QStringLiteral("<h4>%1</h4><table>").arg(tr("Fault codes").toHtmlEscaped());
-    for (const auto& [code, text] : m.fault_codes) h += row(QString::number(code), q(text));
+    for (const auto& [code, text] : m.fault_codes) h += row(QString::number(code), fault_text(code, text));
     h += QStringLiteral("</table>");
   }
   if (!m.settings.is_null()) {

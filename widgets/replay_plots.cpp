@@ -65,7 +65,7 @@ ReplayPlots::ReplayPlots(QWidget* parent) : QWidget(parent) {
     ch.cursor->setZValue(101);
     ch.view = new QChartView(ch.chart);
     ch.view->setRenderHint(QPainter::Antialiasing, false);
-    ch.view->setMinimumHeight(110);
+    ch.view->setMinimumHeight(130);  // below it Qt Charts elides the time labels and axis title to "…"
     ch.frame = new PlotFrame(ch.view, splitter);
     QVector<PlotFrame::LegendEntry> legend;
     for (int k = 0; k < ch.count; ++k) legend.push_back({QString::fromUtf8(channel_name(ch.first + k)), curve_pen(c, k).color()});
@@ -199,6 +199,9 @@ void ReplayPlots::redraw() {
         if (!std::isfinite(lo)) lo = -1, hi = 1;
         const double pad = std::max(1e-3, 0.08 * (hi - lo));
         ch.y->setRange(lo - pad, hi + pad);
+        // As many value ticks as the plot's height has room for (one label per 30 px): Qt's five on
+        // a short plot elide every label to "…".
+        ch.y->setTickCount(std::clamp(static_cast<int>(area.height() / 30), 2, 5));
         ch.y->applyNiceNumbers();
         ch.x->setRange(t0_, t1_);
         // Round time ticks (0, 2, 4 … s), whatever the record's length.

@@ -96,8 +96,16 @@ ReplayWindow::ReplayWindow(ControllerFacade* facade, QWidget* parent) : QMainWin
   overlay_row->addWidget(overlay_label_);
   v->addLayout(overlay_row);
 
-  plots_ = new ReplayPlots(central);
-  v->addWidget(plots_, 1);
+  // The plots scroll when the window is shorter than their minimum (a 1280×800 screen), so the
+  // window fits the screen with its controls and the 3D view in view.
+  auto* plots_scroll = new QScrollArea(central);
+  plots_scroll->setObjectName(QStringLiteral("replayPlotsScroll"));
+  plots_scroll->setFrameShape(QFrame::NoFrame);
+  plots_scroll->setWidgetResizable(true);
+  plots_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  plots_ = new ReplayPlots(plots_scroll);
+  plots_scroll->setWidget(plots_);
+  v->addWidget(plots_scroll, 1);
   setCentralWidget(central);
 
   arm_ = new ArmView(facade_, facade_->shown_cell());

@@ -138,6 +138,9 @@ void StopBanner::refresh() {
                                                                       Texts::cause(s.latched))
                                       : tr("Latched: %1").arg(Texts::cause(s.latched)));
     detail_->setText(d);
+  } else if (s.cleaning_running && facade_->cleaning_planning()) {
+    state_->setText(tr("RUNNING — planning the shoe's strokes (nothing moves yet)") + t1);
+    detail_->setText(tr("The cleaning asks before anything moves; Software stop (Esc) stops it"));
   } else if (s.cleaning_running) {
     state_->setText(tr("RUNNING — shoe cleaning in progress") + t1);
     detail_->setText(tr("Software stop (Esc) stops it; after the Acknowledge you are asked whether to resume"));

@@ -275,8 +275,11 @@ class ConsoleTest : public QObject {
     QCOMPARE(c.window->stopAction()->text(), QStringLiteral("SOFTWAROVÉ ZASTAVENÍ (Esc)"));
     QCOMPARE(ack->text(), QStringLiteral("Potvrdit"));
     QTRY_VERIFY(c.window->stopBanner()->stateText().startsWith(QStringLiteral("CHOD")));
+    // Qt's own dialogs too (Open recording's file dialog), from Debian's qttranslations5-l10n.
+    QCOMPARE(QCoreApplication::translate("QFileDialog", "Look in:"), QStringLiteral("Hledat v:"));
     c.window->setLanguage(QStringLiteral("en"));
     QCOMPARE(ack->text(), QStringLiteral("Acknowledge"));
+    QCOMPARE(QCoreApplication::translate("QFileDialog", "Look in:"), QStringLiteral("Look in:"));
   }
 
   void settingsSurviveARestart() {

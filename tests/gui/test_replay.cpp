@@ -133,6 +133,13 @@ class ReplayTest : public QObject {
     const QString info = r->infoText();
     for (const char* expected : {"joint-step", "Tool", "Controller mode", "Fault codes", "poses", "P1", "Settings"})
       QVERIFY2(info.contains(QString::fromUtf8(expected)), qPrintable(info));
+    // The fault codes as the file words them in English; in Czech the console's words for them.
+    QVERIFY2(info.contains(QStringLiteral("software_stop: The operator pressed the software Stop.")), qPrintable(info));
+    c.window->setLanguage(QStringLiteral("cs"));
+    const QString czech_info = r->infoText();
+    c.window->setLanguage(QStringLiteral("en"));
+    QVERIFY2(czech_info.contains(QStringLiteral("software_stop: softwarové zastavení (konzole)")), qPrintable(czech_info));
+    QVERIFY2(!czech_info.contains(QStringLiteral("The operator pressed")), qPrintable(czech_info));
     QVERIFY(r->reportTabs()->count() >= 2);  // report.md and the PNGs
     QCOMPARE(r->reportTabs()->tabText(0), QStringLiteral("report.md"));
 

@@ -26,6 +26,10 @@ if [ "$console" = 1 ]; then
     grep -qx "$lib" <<<"$names" || fail "Depends lacks $lib: $depends"
   done
 fi
+if [ "$console" = 1 ]; then
+  # Qt's own dialogs in the console's language (a recommendation: English works without it).
+  [ "$(field Recommends)" = qttranslations5-l10n ] || fail "Recommends is '$(field Recommends)'"
+fi
 if printf '%s\n' "$names" | grep -E -- '-dev$|gtest|gmock|benchmark|kdl|nanopb' ; then
   fail "Depends names a package of the build: $depends"
 fi
