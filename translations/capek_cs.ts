@@ -1603,6 +1603,18 @@
         <source>Not applied: %1</source>
         <translation>Nepoužito: %1</translation>
     </message>
+    <message>
+        <source>Calibration completed</source>
+        <translation>Kalibrace dokončena</translation>
+    </message>
+    <message>
+        <source>Calibration not completed</source>
+        <translation>Kalibrace nedokončena</translation>
+    </message>
+    <message>
+        <source>Not completed: %1. The robot holds where it is.</source>
+        <translation>Nedokončeno: %1. Robot stojí na místě.</translation>
+    </message>
 </context>
 <context>
     <name>capek::console::CheckDialog</name>

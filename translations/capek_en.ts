@@ -1603,6 +1603,18 @@
         <source>Not applied: %1</source>
         <translation>Not applied: %1</translation>
     </message>
+    <message>
+        <source>Calibration completed</source>
+        <translation>Calibration completed</translation>
+    </message>
+    <message>
+        <source>Calibration not completed</source>
+        <translation>Calibration not completed</translation>
+    </message>
+    <message>
+        <source>Not completed: %1. The robot holds where it is.</source>
+        <translation>Not completed: %1. The robot holds where it is.</translation>
+    </message>
 </context>
 <context>
     <name>capek::console::CheckDialog</name>

@@ -60,4 +60,7 @@ CS = {
     "RUNNING — planning the shoe's strokes (nothing moves yet)": 'BĚŽÍ — plánují se tahy po botě (zatím se nic nepohne)',
     'The cleaning asks before anything moves; Software stop (Esc) stops it':
         'Čištění se zeptá, než se cokoli pohne; softwarové zastavení (Esc) ho zastaví',
+    'Calibration completed': 'Kalibrace dokončena',
+    'Calibration not completed': 'Kalibrace nedokončena',
+    'Not completed: %1. The robot holds where it is.': 'Nedokončeno: %1. Robot stojí na místě.',
 }

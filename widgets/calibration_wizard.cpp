@@ -65,6 +65,15 @@ QVBoxLayout* scrolled_layout(QWizardPage* page) {
   return new QVBoxLayout(inner);
 }
 
+// Whether a run that ended so left a latched stop behind (its Abort latches one; a pose declined
+// leaves none). The status the wizard sees may not show the stop yet when the run's end arrives.
+bool ends_in_a_stop(const ActivityNote& why) {
+  using C = ActivityNote::Code;
+  const C c = why.code == C::PoseNotConfirmed ? why.inner : why.code;
+  return c == C::StopLatched || c == C::StopWhileAsked || c == C::AbortedByOperator || c == C::Stopped ||
+         c == C::RefusedStopLatched || c == C::StopsPending;
+}
+
 QString num(double v, int decimals) {
   return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
 }
@@ -276,7 +285,7 @@ void CalibrationWizard::retranslate() {
   baseline_path_->setPlaceholderText(tr("a file from capek calibrate --mount none"));
   baseline_browse_->setText(tr("Browse…"));
   keep_flange_->setText(tr("Keep the current tool's flange part; the rest is the brush motor"));
-  run_->setTitle(tr("Calibrating"));
+  run_->setTitle(!finished_ ? tr("Calibrating") : result_.completed ? tr("Calibration completed") : tr("Calibration not completed"));
   run_->setSubTitle(tr("Every move is confirmed first; the estimate appears from the sixth pose"));
   abort_->setText(tr("Abort (the robot holds)"));
   poses_table_->setHorizontalHeaderLabels(
@@ -536,10 +545,14 @@ void CalibrationWizard::onFinished(const CalibrationRunResult& r) {
       if (QTableWidgetItem* item = poses_table_->item(rowOf(rec.pose, rec.brush_on), 3))
         item->setText(QString::number(rec.attempts));
   } else {
-    phase_->setText(tr("Not completed: %1. The robot holds where it is; acknowledge the stop to continue.")
-                        .arg(Texts::activity_note(r.why)));
+    // "Acknowledge" only when there is a stop to acknowledge (a declined pose latches none).
+    phase_->setText(facade_->stopped() || ends_in_a_stop(r.why)
+                        ? tr("Not completed: %1. The robot holds where it is; acknowledge the stop to continue.")
+                              .arg(Texts::activity_note(r.why))
+                        : tr("Not completed: %1. The robot holds where it is.").arg(Texts::activity_note(r.why)));
     phase_->setStyleSheet(QStringLiteral("font-weight:bold;color:#b00020"));
   }
+  run_->setTitle(r.completed ? tr("Calibration completed") : tr("Calibration not completed"));
   as_page(run_)->changed();
 }
 

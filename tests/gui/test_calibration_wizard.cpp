@@ -212,6 +212,7 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(asked, 2);
     QVERIFY(!w->result().completed);
     QVERIFY(w->phaseText().contains(QStringLiteral("robot holds")));
+    QVERIFY2(w->phaseText().contains(QStringLiteral("acknowledge the stop")), qPrintable(w->phaseText()));
     QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 5000);
     wait_controller_time(*c.facade, 1.0);
     QVERIFY(c.facade->stopped());  // latched
@@ -246,6 +247,9 @@ class CalibrationWizardTest : public QObject {
     QVERIFY(!w->result().completed);
     QVERIFY2(w->result().error.find("not confirmed") != std::string::npos, w->result().error.c_str());
     QVERIFY(w->phaseText().contains(QStringLiteral("not confirmed")));
+    // Nothing latched, so nothing to acknowledge is asked for.
+    QVERIFY2(!w->phaseText().contains(QStringLiteral("acknowledge")), qPrintable(w->phaseText()));
+    QCOMPARE(w->currentPage()->title(), QStringLiteral("Calibration not completed"));
     QVERIFY(!c.window->armView()->hasTargetPose());
     wait_controller_time(*c.facade, 1.0);
     QVERIFY((latest_q(*c.facade) - before).cwiseAbs().maxCoeff() < 1e-3);
