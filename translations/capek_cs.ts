@@ -1793,7 +1793,7 @@
     </message>
     <message>
         <source>%1 strokes, %2 (estimated), on %3</source>
-        <translation>Počet tahů %1, %2 (odhad), bota %3</translation>
+        <translation>Počet tahů %1, %2 (odhad), bota: %3</translation>
     </message>
     <message>
         <source>Planned where the touches found the shoe.</source>
@@ -1886,10 +1886,6 @@
     <message>
         <source>Shoe</source>
         <translation>Bota</translation>
-    </message>
-    <message>
-        <source>built-in (%1)</source>
-        <translation>vestavěná (%1)</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
@@ -2074,6 +2070,14 @@
     <message>
         <source>Aborted before it started: %1</source>
         <translation>Přerušeno před začátkem: %1</translation>
+    </message>
+    <message>
+        <source>the built-in shoe</source>
+        <translation>vestavěná</translation>
+    </message>
+    <message>
+        <source>built-in</source>
+        <translation>vestavěná</translation>
     </message>
 </context>
 <context>

@@ -1888,10 +1888,6 @@
         <translation>Shoe</translation>
     </message>
     <message>
-        <source>built-in (%1)</source>
-        <translation>built-in (%1)</translation>
-    </message>
-    <message>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -2074,6 +2070,14 @@
     <message>
         <source>Aborted before it started: %1</source>
         <translation>Aborted before it started: %1</translation>
+    </message>
+    <message>
+        <source>the built-in shoe</source>
+        <translation>the built-in shoe</translation>
+    </message>
+    <message>
+        <source>built-in</source>
+        <translation>built-in</translation>
     </message>
 </context>
 <context>

@@ -63,4 +63,6 @@ CS = {
     'Calibration completed': 'Kalibrace dokončena',
     'Calibration not completed': 'Kalibrace nedokončena',
     'Not completed: %1. The robot holds where it is.': 'Nedokončeno: %1. Robot stojí na místě.',
+    'the built-in shoe': 'vestavěná',
+    'built-in': 'vestavěná',
 }

@@ -472,7 +472,7 @@ CS = {
     'Open a shoe file': 'Otevřít soubor boty',
     'Shoe files (*.yaml *.yml);;All files (*)': 'Soubory bot (*.yaml *.yml);;Všechny soubory (*)',
     'Cannot use %1:\n%2': '%1 nelze použít:\n%2',
-    '%1 strokes, %2 (estimated), on %3': 'Počet tahů %1, %2 (odhad), bota %3',
+    '%1 strokes, %2 (estimated), on %3': 'Počet tahů %1, %2 (odhad), bota: %3',
     '%1. %2 (%3, %4 s)': '%1. %2 (%3, %4 s)',
     'Resume the cleaning?': 'Pokračovat v čištění?',
     'Clean the shoe?': 'Vyčistit botu?',

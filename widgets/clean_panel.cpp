@@ -441,7 +441,8 @@ void CleanPanel::showPreview(std::optional<CleaningPlan> plan, const Phrase& why
 void CleanPanel::showPlan(const CleaningPlan& plan) {
   QString text = tr("%1 strokes, %2 (estimated), on %3")
                      .arg(plan.strokes.size())
-                     .arg(Texts::about_duration(plan.estimated_s), QString::fromStdString(shoe_->name));
+                     .arg(Texts::about_duration(plan.estimated_s),
+                          shoe_->source == "built-in" ? tr("the built-in shoe") : QString::fromStdString(shoe_->name));
   if (plan.located)
     text += QStringLiteral("\n") + tr("Planned where the touches found the shoe.");
   else if (!plan.probes.empty())
@@ -580,7 +581,7 @@ void CleanPanel::retranslate() {
   shoe_label_->setText(tr("Shoe"));
   const bool builtin = shoe_ && shoe_->source == "built-in";
   if (shoe_)
-    shoe_name_->setText(builtin ? tr("built-in (%1)").arg(QString::fromStdString(shoe_->name))
+    shoe_name_->setText(builtin ? tr("built-in")  // its file's name, "builtin", says nothing more
                                 : tr("%1 (%2)").arg(QString::fromStdString(shoe_->name),
                                                     QFileInfo(QString::fromStdString(shoe_->source)).fileName()));
   builtin_->setText(tr("Built-in"));
