@@ -61,7 +61,9 @@ first check of a robot); and capek-sim, a simulated cell speaking FRI over
 UDP. Everything runs on a simulated cell (MuJoCo) without a robot.")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Qt's own dialogs (file dialog, message boxes) in the console's language; English without it.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS qttranslations5-l10n)
+if(CAPEK_BUILD_CONSOLE)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS qttranslations5-l10n)
+endif()
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)  # programs only, no library for others
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)

@@ -65,15 +65,6 @@ QVBoxLayout* scrolled_layout(QWizardPage* page) {
   return new QVBoxLayout(inner);
 }
 
-// Whether a run that ended so left a latched stop behind (its Abort latches one; a pose declined
-// leaves none). The status the wizard sees may not show the stop yet when the run's end arrives.
-bool ends_in_a_stop(const ActivityNote& why) {
-  using C = ActivityNote::Code;
-  const C c = why.code == C::PoseNotConfirmed ? why.inner : why.code;
-  return c == C::StopLatched || c == C::StopWhileAsked || c == C::AbortedByOperator || c == C::Stopped ||
-         c == C::RefusedStopLatched || c == C::StopsPending;
-}
-
 QString num(double v, int decimals) {
   return std::isfinite(v) ? Texts::number(v, decimals) : QStringLiteral("—");
 }
@@ -110,6 +101,7 @@ CalibrationWizard::CalibrationWizard(ControllerFacade* facade, ArmView* arm, QWi
   connect(facade_, &ControllerFacade::calibrationFinished, this, &CalibrationWizard::onFinished);
   // A stop latched meanwhile (or acknowledged) changes whether Start is possible.
   connect(facade_, &ControllerFacade::updated, this, [this] {
+    if (not_completed_shown_ && stop_shown_ != facade_->stopped()) showNotCompleted();
     if (currentPage() != intro_) return;
     const QString problem = problemText();
     if (problem == problem_->text()) return;
@@ -545,11 +537,7 @@ void CalibrationWizard::onFinished(const CalibrationRunResult& r) {
       if (QTableWidgetItem* item = poses_table_->item(rowOf(rec.pose, rec.brush_on), 3))
         item->setText(QString::number(rec.attempts));
   } else {
-    // "Acknowledge" only when there is a stop to acknowledge (a declined pose latches none).
-    phase_->setText(facade_->stopped() || ends_in_a_stop(r.why)
-                        ? tr("Not completed: %1. The robot holds where it is; acknowledge the stop to continue.")
-                              .arg(Texts::activity_note(r.why))
-                        : tr("Not completed: %1. The robot holds where it is.").arg(Texts::activity_note(r.why)));
+    showNotCompleted();
     phase_->setStyleSheet(QStringLiteral("font-weight:bold;color:#b00020"));
   }
   run_->setTitle(r.completed ? tr("Calibration completed") : tr("Calibration not completed"));
@@ -638,6 +626,18 @@ void CalibrationWizard::fillResult() {
                 .arg(matter.join(QStringLiteral("; "))));
   result_differences_->setStyleSheet(matter.isEmpty() ? QString()
                                                       : QStringLiteral("font-weight:bold;color:#8a5a00"));
+}
+
+// "Acknowledge" only while there is a stop to acknowledge: a run that gives up after it moved
+// latches one, a first pose declined none; kept current as the status changes (it may show the
+// stop a poll after the run's end arrives, and the operator may acknowledge meanwhile).
+void CalibrationWizard::showNotCompleted() {
+  not_completed_shown_ = true;
+  stop_shown_ = facade_->stopped();
+  const QString why = Texts::activity_note(result_.why);
+  phase_->setText(stop_shown_
+                      ? tr("Not completed: %1. The robot holds where it is; acknowledge the stop to continue.").arg(why)
+                      : tr("Not completed: %1. The robot holds where it is.").arg(why));
 }
 
 QString CalibrationWizard::phaseText() const {

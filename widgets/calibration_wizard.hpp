@@ -110,6 +110,9 @@ class CalibrationWizard : public QWizard {
   QPushButton *save_, *apply_;
 
   bool running_ = false, finished_ = false, started_ = false;
+  // The run ended not completed: its line follows whether a stop is latched (showNotCompleted).
+  bool not_completed_shown_ = false, stop_shown_ = false;
+  void showNotCompleted();
   bool abort_pressed_ = false;  // Abort pressed during this run: no question is asked any more
   CalibrationRunSettings started_settings_;
   CalibrationProgress last_progress_;

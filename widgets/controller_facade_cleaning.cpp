@@ -140,6 +140,7 @@ void ControllerFacade::reset_cleaning_progress() {
   cleaning_progress_ = CleaningProgress{};
   cleaning_stroke_ = -1;
   cleaning_touch_ = -1;
+  cleaning_touches_ = 0;
   cleaning_stroke_fraction_ = 0;
   cleaning_overall_ = 0;
   std::lock_guard<std::mutex> lock(phase_mutex_);

@@ -130,6 +130,7 @@ PlotPanel::PlotPanel(ControllerFacade* facade, int redraw_hz, bool opengl_series
   connect(window_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
     window_s_ = window_->currentData().toInt();
     Q_EMIT windowSecondsChanged(window_s_);
+    for (Chart& ch : charts_) ch.x->setRange(-window_s_, 0);  // before the first sample too (redraw waits for one)
     redraw();
   });
   connect(pause_, &QPushButton::toggled, this, &PlotPanel::setPaused);

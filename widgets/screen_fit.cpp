@@ -1,13 +1,16 @@
 #include "screen_fit.hpp"
 
 #include <QGuiApplication>
+#include <QPointer>
 #include <QScreen>
+#include <QTimer>
 #include <QWidget>
 #include <algorithm>
 
 namespace capek::console {
 
-void fit_to_screen(QWidget* window) {
+namespace {
+void fit_now(QWidget* window) {
   const QScreen* screen = window->screen();
   if (!screen || QGuiApplication::platformName() == QLatin1String("offscreen")) return;
   const QRect room = screen->availableGeometry();
@@ -24,6 +27,16 @@ void fit_to_screen(QWidget* window) {
     const int y = std::clamp(now.top(), room.top(), std::max(room.top(), room.bottom() - now.height() + 1));
     if (x != now.left() || y != now.top()) window->move(x, y);
   }
+}
+}  // namespace
+
+void fit_to_screen(QWidget* window) {
+  fit_now(window);
+  // Once more when the event loop runs: a window not shown yet has no frame to allow for, and one
+  // just shown gets its title bar from the window manager only then.
+  QTimer::singleShot(0, window, [w = QPointer<QWidget>(window)] {
+    if (w && w->isVisible()) fit_now(w);
+  });
 }
 
 }  // namespace capek::console

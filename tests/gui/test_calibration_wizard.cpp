@@ -212,7 +212,7 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(asked, 2);
     QVERIFY(!w->result().completed);
     QVERIFY(w->phaseText().contains(QStringLiteral("robot holds")));
-    QVERIFY2(w->phaseText().contains(QStringLiteral("acknowledge the stop")), qPrintable(w->phaseText()));
+    QTRY_VERIFY2(w->phaseText().contains(QStringLiteral("acknowledge the stop")), qPrintable(w->phaseText()));
     QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 5000);
     wait_controller_time(*c.facade, 1.0);
     QVERIFY(c.facade->stopped());  // latched
@@ -254,6 +254,32 @@ class CalibrationWizardTest : public QObject {
     wait_controller_time(*c.facade, 1.0);
     QVERIFY((latest_q(*c.facade) - before).cwiseAbs().maxCoeff() < 1e-3);
     QVERIFY(!c.facade->stopped());
+    w->reject();
+  }
+
+  // A later pose declined, after the arm has moved: the run holds under a latched stop, and the
+  // wizard asks for the Acknowledge until it is given, then no longer.
+  void aLaterPoseDeclinedAsksForAcknowledgeUntilGiven() {
+    Console c(unpaced());
+    QVERIFY(c.started);
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->history().size() > 10, 10000);
+    int asked = 0;
+    Confirmation::set_answerer([&](const QString& q) { return !(q.contains(QStringLiteral("calibration pose")) && ++asked == 2); });
+    CalibrationWizard* w = c.window->openCalibrationWizard();
+    w->setPoses(kPoses);
+    w->setBrush(CalibrationWizard::Brush::Off);
+    QTRY_VERIFY2(w->problemText().isEmpty(), qPrintable(w->problemText()));
+    w->next();
+    QTRY_VERIFY_WITH_TIMEOUT(w->finished(), 120000);
+    Confirmation::set_answerer({});
+    QCOMPARE(asked, 2);
+    QVERIFY(!w->result().completed);
+    QTRY_VERIFY_WITH_TIMEOUT(c.facade->stopped(), 5000);
+    QTRY_VERIFY2(w->phaseText().contains(QStringLiteral("acknowledge the stop")), qPrintable(w->phaseText()));
+    c.facade->acknowledge();
+    QTRY_VERIFY_WITH_TIMEOUT(!c.facade->stopped(), 5000);
+    QTRY_VERIFY2(!w->phaseText().contains(QStringLiteral("acknowledge")), qPrintable(w->phaseText()));
+    QVERIFY2(w->phaseText().contains(QStringLiteral("robot holds")), qPrintable(w->phaseText()));
     w->reject();
   }
 

@@ -418,6 +418,8 @@ class ConsoleTest : public QObject {
     double controller_time_while_open = 0, wall_time_while_open = 0;
     double moved_while_open = 0;
     Confirmation::set_answerer([&](const QString&) {
+      // The status as the GUI has it after a fresh poll (it may have been busy when the question came).
+      QTest::qWait(200);
       const double t0 = c.facade->status().time_s;
       const JointVector q0 = c.facade->history().latest().q_rad;
       QElapsedTimer open;

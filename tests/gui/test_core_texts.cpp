@@ -233,18 +233,21 @@ class CoreTextsTest : public QObject {
     fri::FriLinkSettings fs;
     Phrase port, host, version;
     QVERIFY(!fri::robot_link_settings("10.0.0.2:70000", std::nullopt, fs, &port));
-    QVERIFY(!fri::robot_link_settings("no-such-host.invalid", std::nullopt, fs, &host));
+    // A label longer than DNS allows (63): the resolver refuses it without asking a server.
+    const std::string unresolvable = std::string(70, 'a') + ".invalid";
+    QVERIFY(!fri::robot_link_settings(unresolvable, std::nullopt, fs, &host));
     std::optional<fri::Version> v;
     QVERIFY(!fri::parse_client_version("3.0", v, &version));
     QCOMPARE(to_string(port), std::string("expected HOST[:PORT] with a port in 1–65535, got '10.0.0.2:70000'"));
-    QCOMPARE(to_string(host), std::string("cannot resolve host 'no-such-host.invalid' to an IPv4 address"));
+    QCOMPARE(to_string(host), "cannot resolve host '" + unresolvable + "' to an IPv4 address");
     QCOMPARE(to_string(version), std::string("expected auto, 1.14, 1.15, 1.16 or 2.7, got '3.0'"));
     QCOMPARE(Texts::phrase(host), QString::fromStdString(to_string(host)));
     Language::set(QStringLiteral("cs"));
     const QString czech_port = Texts::phrase(port), czech_host = Texts::phrase(host), czech_version = Texts::phrase(version);
     Language::set(QStringLiteral("en"));
     QCOMPARE(czech_port, QStringLiteral("očekáváno HOST[:PORT] s portem 1–65535, zadáno „10.0.0.2:70000“"));
-    QCOMPARE(czech_host, QStringLiteral("název počítače „no-such-host.invalid“ nelze přeložit na adresu IPv4"));
+    QCOMPARE(czech_host, QStringLiteral("název počítače „") + QString::fromStdString(unresolvable) +
+                             QStringLiteral("“ nelze přeložit na adresu IPv4"));
     QCOMPARE(czech_version, QStringLiteral("očekáváno auto, 1.14, 1.15, 1.16 nebo 2.7, zadáno „3.0“"));
   }
 

@@ -26,10 +26,11 @@ if [ "$console" = 1 ]; then
     grep -qx "$lib" <<<"$names" || fail "Depends lacks $lib: $depends"
   done
 fi
-if [ "$console" = 1 ]; then
-  # Qt's own dialogs in the console's language (a recommendation: English works without it).
-  [ "$(field Recommends)" = qttranslations5-l10n ] || fail "Recommends is '$(field Recommends)'"
-fi
+# Qt's own dialogs in the console's language (a recommendation: English works without it); without
+# the console there is no Qt to translate.
+expected_recommends=$([ "$console" = 1 ] && echo qttranslations5-l10n || true)
+[ "$(field Recommends)" = "$expected_recommends" ] || fail "Recommends is '$(field Recommends)', expected '$expected_recommends'"
+
 if printf '%s\n' "$names" | grep -E -- '-dev$|gtest|gmock|benchmark|kdl|nanopb' ; then
   fail "Depends names a package of the build: $depends"
 fi
