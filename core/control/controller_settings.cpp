@@ -32,12 +32,8 @@ constexpr const char* kKeys[] = {"mode",
 
 // The same figures as number_text() writes them, so the English is unchanged (number_arg).
 SettingsProblem range_problem(const char* key, int index, std::string name, double v, double lo, double hi) {
-  SettingsProblem p{key, index, lo, hi, v, std::move(name),
-                    Phrase(CAPEK_PHRASE("settings", "must lie in [%1, %2], got %3"),
-                           {number_arg(lo), number_arg(hi), number_arg(v)}),
-                    {}};
-  p.text = p.name + ": " + to_string(p.message);
-  return p;
+  return {key, index, lo, hi, v, std::move(name),
+          Phrase(CAPEK_PHRASE("settings", "must lie in [%1, %2], got %3"), {number_arg(lo), number_arg(hi), number_arg(v)})};
 }
 
 // `first`: the index of v[0] in the key's list (the rotations are stiffness[3..5]); the text
@@ -73,7 +69,7 @@ const char* to_string(ComplianceMode m) {
 
 std::vector<std::string> ControllerSettings::validate() const {
   std::vector<std::string> e;
-  for (const SettingsProblem& p : problems()) e.push_back(p.text);
+  for (const SettingsProblem& p : problems()) e.push_back(to_string(p.phrase()));
   return e;
 }
 

@@ -22,8 +22,8 @@ struct SettingsProblem {
   double min = 0, max = 0, value = 0;
   std::string name;  // validate()'s name for it: "stiffness (rotation)[1]", "lowpass_hz"
   Phrase message;    // what is wrong with it: "must lie in [0.1, 100000], got 0"
-  std::string text;  // validate()'s line for it: name + ": " + the message in English
-  Phrase phrase() const;  // the same line as a phrase: the name as it is, the message translated
+  // validate()'s line for it, "name: message": the name as it is, the message translated.
+  Phrase phrase() const;
 };
 // Every problem in one phrase, "name: message; name: message" (empty for none).
 Phrase listed(const std::vector<SettingsProblem>& problems);

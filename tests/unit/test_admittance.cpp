@@ -167,7 +167,7 @@ TEST(ControllerSettings, ProblemsAsDataMatchTheText) {
   EXPECT_EQ(p[0].min, 0.1);
   EXPECT_EQ(p[0].max, 1e5);
   EXPECT_EQ(p[0].value, 2e5);
-  EXPECT_NE(p[0].text.find("stiffness (rotation)[1]"), std::string::npos) << p[0].text;
+  EXPECT_NE(to_string(p[0].phrase()).find("stiffness (rotation)[1]"), std::string::npos) << to_string(p[0].phrase());
   EXPECT_EQ(p[1].key, "kp");
   EXPECT_EQ(p[1].index, 2);
   EXPECT_EQ(p[2].key, "lowpass_hz");
@@ -175,10 +175,10 @@ TEST(ControllerSettings, ProblemsAsDataMatchTheText) {
   const auto text = s.validate();
   ASSERT_EQ(text.size(), p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    EXPECT_EQ(text[i], p[i].text);
-    EXPECT_EQ(p[i].text, p[i].name + ": " + to_string(p[i].message));
+    EXPECT_EQ(text[i], to_string(p[i].phrase()));
+    EXPECT_EQ(to_string(p[i].phrase()), p[i].name + ": " + to_string(p[i].message));
   }
-  EXPECT_EQ(p[0].text, "stiffness (rotation)[1]: must lie in [0.1, 1e+05], got 2e+05");
+  EXPECT_EQ(to_string(p[0].phrase()), "stiffness (rotation)[1]: must lie in [0.1, 1e+05], got 2e+05");
   // A file's range error: the same message, at the key path.
   const auto file = load_controller_yaml_text("controller:\n  lowpass_hz: 1e4\n", "c.yaml");
   ASSERT_EQ(file.errors.size(), 1u);
