@@ -33,14 +33,19 @@ bool same_parts(const std::vector<ShoePrimitive>& a, const std::vector<ShoePrimi
 
 constexpr double kForceHistoryS = 30;  // the normal force the GUI keeps
 
-// Any thread: the robot description is immutable; the roller and the period are the caller's.
+// The settings' first problem as the panel shows it (without the planner's "cleaning settings:"),
+// checked by both ways of planning before anything else: the check is quick.
+bool settings_valid(const CleaningSettings& s, Phrase* why) {
+  const auto p = s.validate();
+  if (!p.empty() && why) *why = p.front();
+  return p.empty();
+}
+
+// Any thread, with settings that are valid: the robot description is immutable; the roller and
+// the period are the caller's.
 std::optional<CleaningPlan> make_plan(const RobotDescription& robot, const ShoeDescription& shoe,
                                       const CleaningSettings& s, const RollerGeometry& roller, double period_s,
                                       Phrase* why) {
-  if (const auto p = s.validate(); !p.empty()) {
-    if (why) *why = p.front();
-    return std::nullopt;
-  }
   if (shoe.mesh.triangles.empty()) {
     if (why) *why = Phrase(CAPEK_PHRASE("cleaning", "the shoe has no surface to brush"));
     return std::nullopt;
@@ -53,7 +58,8 @@ std::optional<CleaningPlan> make_plan(const RobotDescription& robot, const ShoeD
 std::optional<CleaningPlan> ControllerFacade::plan_cleaning(const ShoeDescription& shoe, const CleaningSettings& s,
                                                             QString* why) const {
   Phrase reason;
-  auto plan = make_plan(robot_, shoe, s, roller_of(current_tool()), period_s_, &reason);
+  auto plan = settings_valid(s, &reason) ? make_plan(robot_, shoe, s, roller_of(current_tool()), period_s_, &reason)
+                                         : std::nullopt;
   if (!plan && why) *why = Texts::phrase(reason);
   return plan;
 }
@@ -64,9 +70,9 @@ bool ControllerFacade::plan_cleaning_async(const ShoeDescription& shoe, const Cl
     if (why) *why = tr("a plan is being made: wait for it");
     return false;
   }
-  // Settings that cannot be planned with are refused at once: the check is quick.
-  if (const auto p = s.validate(); !p.empty()) {
-    if (why) *why = Texts::phrase(p.front());
+  // Settings that cannot be planned with are refused at once, not after a thread.
+  if (Phrase problem; !settings_valid(s, &problem)) {
+    if (why) *why = Texts::phrase(problem);
     return false;
   }
   planner_ = std::thread([this, shoe, s, roller = roller_of(current_tool()), period = period_s_.load(),
